@@ -116,6 +116,24 @@ static void BM_HbPointFromNeighbour(benchmark::State& s) {
 }
 BENCHMARK(BM_HbPointFromNeighbour)->Arg(19)->Arg(10)->Unit(benchmark::kMicrosecond);
 
+// The same HB point (from the 1.9° cycle) with the central-difference Jacobian in Newton.
+static void BM_HbPointFromNeighbourFdJacobian(benchmark::State& s) {
+    const LcoPoint& from = line()[2];
+    HarmonicBalanceProblem pb(plate(), AmplitudeParameter::TipTwist, kAmp, LcoLine::ConstantRootAngle, kRoot,
+                              from.state.velocity);
+    NewtonOptions o;
+    o.jacobian = JacobianMethod::CentralDifference;
+    LcoPoint p;
+    for (auto _ : s) {
+        p = solveLco(pb, from.state, o);
+        benchmark::DoNotOptimize(std::as_const(p.state.velocity));
+    }
+    if (!p.status.converged) s.SkipWithError(("HB did not converge: " + p.status.reason).c_str());
+    s.counters["newton_iterations"] = p.status.iterations;
+    s.counters["velocity_mps"] = p.state.velocity;
+}
+BENCHMARK(BM_HbPointFromNeighbourFdJacobian)->Unit(benchmark::kMicrosecond);
+
 static void BM_FlutterBoundary41(benchmark::State& s) {
     const auto angles = boundaryAngles();
     FlutterBoundaryResult r;
@@ -157,8 +175,8 @@ BENCHMARK(BM_TimeMarchToLcoFromSteady)->Unit(benchmark::kMillisecond);
 
 // Jacobians. The steady mean rows have an analytic Jacobian (SteadyDeflection.h); the state and
 // steps are those of tests/core/aeroelastic/SteadyDeflectionTest.cpp (W-0290, θ_R = 12°, U =
-// 18 m/s, most of the span stalled). The HB residual has only central differences (no
-// analytic or AD Jacobian exists); its cost and the residual's are shown for comparison.
+// 18 m/s, most of the span stalled). The HB residual's Jacobian is by forward-mode AD (the
+// default) or central differences; both are measured, with the residual's cost for comparison.
 namespace {
 const AeroelasticModel& wing() {
     static const AeroelasticModel m(structure::bundledSpecimen("W-0290"), {});
@@ -196,11 +214,24 @@ static void BM_HbResidual(benchmark::State& s) {
 }
 BENCHMARK(BM_HbResidual)->Unit(benchmark::kMicrosecond);
 
+// The HB Jacobian ∂R/∂x by forward-mode AD (the solver's default) and by central differences,
+// at the same converged cycle; rel_diff_vs_fd = ‖J_AD − J_FD‖_F / ‖J_AD‖_F.
+static void BM_HbJacobianAutoDiff(benchmark::State& s) {
+    const LcoPoint& p = cycle();
+    HarmonicBalanceProblem pb(plate(), AmplitudeParameter::TipTwist, kAmp, LcoLine::ConstantRootAngle, kRoot, p.state.velocity);
+    const Eigen::VectorXd x = pb.pack(p.state);
+    for (auto _ : s) benchmark::DoNotOptimize(pb.jacobian(x, JacobianMethod::AutoDiff)(0, 0));
+    const Eigen::MatrixXd J = pb.jacobian(x, JacobianMethod::AutoDiff);
+    s.counters["rel_diff_vs_fd"] = (J - pb.jacobian(x, JacobianMethod::CentralDifference)).norm() / J.norm();
+    s.counters["unknowns"] = pb.unknowns();
+}
+BENCHMARK(BM_HbJacobianAutoDiff)->Unit(benchmark::kMicrosecond);
+
 static void BM_HbJacobianCentralDifference(benchmark::State& s) {
     const LcoPoint& p = cycle();
     HarmonicBalanceProblem pb(plate(), AmplitudeParameter::TipTwist, kAmp, LcoLine::ConstantRootAngle, kRoot, p.state.velocity);
     const Eigen::VectorXd x = pb.pack(p.state);
-    for (auto _ : s) benchmark::DoNotOptimize(pb.jacobian(x)(0, 0));
+    for (auto _ : s) benchmark::DoNotOptimize(pb.jacobian(x, JacobianMethod::CentralDifference)(0, 0));
     s.counters["unknowns"] = pb.unknowns();
 }
 BENCHMARK(BM_HbJacobianCentralDifference)->Unit(benchmark::kMicrosecond);
