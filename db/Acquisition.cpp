@@ -32,7 +32,10 @@ StoredCalibration calibrateFromStaticTests(Connection& c, const std::string& cod
     out.points = calibration::toCalibrationTest(tests, spec->chord);
     out.fit = calibration::fitStaticCalibration(out.points);
     auto rec = calibration::toCalibrationRecords(out.fit, out.points);
+    const bool simulated =
+        std::any_of(tests.begin(), tests.end(), [](const lab::StaticTest& t) { return t.simulated; });
     for (auto* r : {&rec.bending, &rec.torsion}) {
+        r->simulated = simulated;  // a fit to simulated-rig points is simulated too
         r->staticTestId = ids.front();
         r->operatorName = op;
         r->date = date.empty() ? lab::nowIso() : date;

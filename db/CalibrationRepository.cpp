@@ -16,10 +16,10 @@ std::int64_t CalibrationRepository::insert(const Calibration& cal) {
     Statement st(c_,
                  "INSERT INTO calibrations(specimen_id, channel, gauge_id, static_test_id, slope, intercept,"
                  " slope_std_error, intercept_std_error, r_squared, n, residual_std_error, points_json, operator,"
-                 " date, superseded_by, sw_version, written_at) VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,NULL,?,?)");
+                 " date, superseded_by, simulated, sw_version, written_at) VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,NULL,?,?,?)");
     st.bindAll(sid, lab::toString(cal.channel), nullptr, nullptr, cal.slope, cal.intercept, cal.slopeStdError,
                cal.interceptStdError, cal.rSquared, cal.n, cal.residualStdError, pts.dump(), cal.operatorName,
-               cal.date, softwareVersion(), writeTime());
+               cal.date, cal.simulated, softwareVersion(), writeTime());
     st.bindId(3, cal.gaugeId).bindId(4, cal.staticTestId);
     try {
         st.run();
@@ -47,11 +47,27 @@ std::int64_t CalibrationRepository::supersede(std::int64_t oldId, const Calibrat
     return id;
 }
 
+void CalibrationRepository::remove(std::int64_t id) {
+    if (!find(id)) throw InputError("calibration id", std::to_string(id), "is not in the database");
+    const std::string deps = dependentsOf(
+        c_, id,
+        {{"runs", "SELECT 'series ' || quote(s.name) || ' run ' || r.sequence FROM runs r JOIN test_series s"
+                  " ON s.id = r.series_id WHERE r.bending_calibration_id = ?1 OR r.torsion_calibration_id = ?1"
+                  " ORDER BY s.name, r.sequence"},
+         {"(it supersedes) calibration versions",
+          "SELECT CAST(id AS TEXT) FROM calibrations WHERE superseded_by = ? ORDER BY id"}});
+    if (!deps.empty())
+        throw InputError("calibration id", std::to_string(id),
+                         "cannot be removed (versions are immutable; only an unused one that supersedes nothing"
+                         " may go): " + deps);
+    deleteRow(c_, "calibrations", id);
+}
+
 std::vector<Calibration> CalibrationRepository::query(const std::string& where,
                                                       const std::vector<std::string>& args) {
     std::string sql = "SELECT c.id, s.code, c.channel, c.gauge_id, c.static_test_id, c.slope, c.intercept,"
                       " c.slope_std_error, c.intercept_std_error, c.r_squared, c.n, c.residual_std_error,"
-                      " c.points_json, c.operator, c.date, c.superseded_by FROM calibrations c"
+                      " c.points_json, c.operator, c.date, c.superseded_by, c.simulated FROM calibrations c"
                       " JOIN specimens s ON s.id = c.specimen_id " +
                       where + " ORDER BY c.id";
     Statement st(c_, sql.c_str());
@@ -77,6 +93,7 @@ std::vector<Calibration> CalibrationRepository::query(const std::string& where,
         c.operatorName = st.getText(13);
         c.date = st.getText(14);
         c.supersededBy = st.getInt(15);
+        c.simulated = st.getInt(16) != 0;
         v.push_back(std::move(c));
     }
     return v;

@@ -10,6 +10,7 @@
 #include "db/SeriesRepository.h"
 #include "db/SpecimenRepository.h"
 #include "db/StaticTestRepository.h"
+#include "db/VibrationRepository.h"
 
 #include <cstdio>
 #include <optional>
@@ -26,13 +27,15 @@ std::string toString(CsvEntity e) {
     case CsvEntity::StaticPoints: return "static-points";
     case CsvEntity::Runs: return "runs";
     case CsvEntity::Frame: return "frame";
+    case CsvEntity::ModeShapes: return "mode-shapes";
     }
     return "materials";
 }
 
 const std::vector<CsvEntity>& allCsvEntities() {
     static const std::vector<CsvEntity> v = {CsvEntity::Materials, CsvEntity::Specimens, CsvEntity::Gauges,
-                                             CsvEntity::StaticPoints, CsvEntity::Runs, CsvEntity::Frame};
+                                             CsvEntity::StaticPoints, CsvEntity::Runs, CsvEntity::Frame,
+                                             CsvEntity::ModeShapes};
     return v;
 }
 
@@ -60,17 +63,18 @@ std::vector<std::string> csvHeader(CsvEntity e) {
     case CsvEntity::StaticPoints:
         return {"specimen", "test", "date", "operator", "load_chord_fraction", "output_unit", "point", "load_N",
                 "weights_g", "pointer_leading_mm", "pointer_trailing_mm", "bending_output", "torsion_output",
-                "deflection_mm", "twist_deg"};
+                "deflection_mm", "twist_deg", "simulated"};
     case CsvEntity::Runs:
         return {"series", "specimen", "series_kind", "tunnel", "series_date", "operator", "model_options_json",
-                "sequence", "started_at", "ended_at", "status", "abort_reason", "velocity_m_s",
+                "series_simulated", "sequence", "started_at", "ended_at", "status", "abort_reason", "velocity_m_s",
                 "manometer_reading", "manometer_unit", "air_temperature_C", "air_pressure_kPa",
                 "air_density_kg_m3", "root_angle_deg", "output_unit", "zero_bending_before",
                 "zero_torsion_before", "zero_bending_after", "zero_torsion_after", "mean_bending", "mean_torsion",
                 "osc_bending", "osc_torsion", "tip_deflection_mean_mm", "tip_deflection_amplitude_mm",
-                "tip_twist_mean_deg", "tip_twist_amplitude_deg", "flutter_observed", "frequency_Hz", "simulated",
-                "bending_calibration_id", "torsion_calibration_id", "notes"};
+                "tip_twist_mean_deg", "tip_twist_amplitude_deg", "flutter_observed", "divergence_observed",
+                "frequency_Hz", "simulated", "bending_calibration_id", "torsion_calibration_id", "notes"};
     case CsvEntity::Frame: return {"quantity", "alpha_deg", "value"};
+    case CsvEntity::ModeShapes: return {"specimen", "test", "mode", "x_mm", "y_mm", "amplitude"};
     }
     return {};
 }
@@ -91,6 +95,7 @@ std::string opt(const std::optional<double>& v) { return v ? formatExact(*v) : s
 template <class F> std::string optLab(const std::optional<double>& v, F f) {
     return v ? formatLab(f(*v)) : std::string();
 }
+std::string flag(bool b) { return b ? "1" : "0"; }
 std::string idText(std::int64_t id) { return id ? std::to_string(id) : std::string(); }
 
 struct Writer {
@@ -134,14 +139,14 @@ std::string exportCsv(Connection& c, CsvEntity e) {
                        lab::toString(t.outputUnit), std::to_string(p.sequence), opt(p.load), optLab(p.weights, u::kgToG),
                        optLab(p.pointerLeading, u::mToMm), optLab(p.pointerTrailing, u::mToMm),
                        formatExact(p.bendingOutput), formatExact(p.torsionOutput), optLab(p.deflection, u::mToMm),
-                       optLab(p.twist, u::radToDeg)});
+                       optLab(p.twist, u::radToDeg), flag(t.simulated)});
         break;
     case CsvEntity::Runs: {
         RunRepository rr(c);
         for (const auto& s : SeriesRepository(c).all())
             for (const auto& r : rr.forSeries(s.id))
                 w.row({s.name, s.specimenCode, lab::toString(s.kind), s.tunnel, s.date, s.operatorName,
-                       s.modelOptionsJson, std::to_string(r.sequence), r.startedAt, r.endedAt,
+                       s.modelOptionsJson, flag(s.simulated), std::to_string(r.sequence), r.startedAt, r.endedAt,
                        lab::toString(r.status), r.abortReason, formatExact(r.velocity), opt(r.manometerReading),
                        r.manometerUnit, optLab(r.airTemperature, u::kelvinToCelsius),
                        optLab(r.airPressure, u::paToKpa), opt(r.airDensity), formatLab(u::radToDeg(r.rootAngle)),
@@ -149,13 +154,20 @@ std::string exportCsv(Connection& c, CsvEntity e) {
                        opt(r.zeroBendingAfter), opt(r.zeroTorsionAfter), opt(r.meanBending), opt(r.meanTorsion),
                        opt(r.oscBending), opt(r.oscTorsion), optLab(r.tipDeflectionMean, u::mToMm),
                        optLab(r.tipDeflectionAmplitude, u::mToMm), optLab(r.tipTwistMean, u::radToDeg),
-                       optLab(r.tipTwistAmplitude, u::radToDeg), r.flutterObserved ? "1" : "0", opt(r.frequency),
-                       r.simulated ? "1" : "0", idText(r.bendingCalibrationId), idText(r.torsionCalibrationId),
+                       optLab(r.tipTwistAmplitude, u::radToDeg), flag(r.flutterObserved), flag(r.divergenceObserved),
+                       opt(r.frequency), flag(r.simulated), idText(r.bendingCalibrationId), idText(r.torsionCalibrationId),
                        r.notes});
         break;
     }
     case CsvEntity::Frame:
         throw InputError("entity", "frame", "is exported one frame at a time (exportFrameCsv)");
+    case CsvEntity::ModeShapes:
+        for (const auto& t : VibrationRepository(c).all())
+            for (size_t k = 0; k < t.modes.size(); ++k)
+                for (const auto& p : t.modes[k].shapePoints)
+                    w.row({t.specimenCode, std::to_string(t.id), std::to_string(k + 1), formatLab(u::mToMm(p.x)),
+                           formatLab(u::mToMm(p.y)), formatExact(p.amplitude)});
+        break;
     }
     return w.out;
 }

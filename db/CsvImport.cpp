@@ -13,6 +13,7 @@
 #include "db/SeriesRepository.h"
 #include "db/SpecimenRepository.h"
 #include "db/StaticTestRepository.h"
+#include "db/VibrationRepository.h"
 
 #include <algorithm>
 #include <cmath>
@@ -168,7 +169,7 @@ int importGauges(Connection& c, const std::string& text, const std::string& what
     return static_cast<int>(list.size());
 }
 
-int importStaticPoints(Connection& c, const std::string& text, const std::string& what) {
+int importStaticPoints(Connection& c, const std::string& text, const std::string& what, int& simulated) {
     Rows rows(text, what, csvHeader(CsvEntity::StaticPoints));
     std::vector<lab::StaticTest> tests;  // in order of first appearance
     std::map<std::pair<std::string, std::string>, size_t> index;
@@ -181,6 +182,7 @@ int importStaticPoints(Connection& c, const std::string& text, const std::string
         t.operatorName = rows.text("operator");
         if (auto v = rows.opt("load_chord_fraction")) t.loadChordPosition = *v;
         t.outputUnit = lab::outputUnitFromString(rows.required("output_unit"), rows.where("output_unit"));
+        t.simulated = rows.flag("simulated");
         auto key = std::make_pair(t.specimenCode, t.label);
         auto it = index.find(key);
         if (it == index.end()) {
@@ -189,8 +191,8 @@ int importStaticPoints(Connection& c, const std::string& text, const std::string
         } else {
             const auto& first = tests[it->second];
             if (first.date != t.date || first.operatorName != t.operatorName || first.outputUnit != t.outputUnit ||
-                first.loadChordPosition != t.loadChordPosition)
-                throw InputError(rows.where("date/operator/output_unit/load_chord_fraction"), t.label,
+                first.loadChordPosition != t.loadChordPosition || first.simulated != t.simulated)
+                throw InputError(rows.where("date/operator/output_unit/load_chord_fraction/simulated"), t.label,
                                  "must be the same on every row of a test");
         }
         lab::StaticTestPoint p;
@@ -210,15 +212,22 @@ int importStaticPoints(Connection& c, const std::string& text, const std::string
     for (const auto& t : tests) {
         t.validate();
         n += static_cast<int>(t.points.size());
+        if (t.simulated) simulated += static_cast<int>(t.points.size());
     }
     for (const auto& t : tests) {
-        if (auto id = repo.findId(t.specimenCode, t.label)) repo.addPoints(*id, t.points);
-        else repo.insert(t);
+        if (auto id = repo.findId(t.specimenCode, t.label)) {
+            if (repo.find(*id)->simulated != t.simulated)
+                throw InputError("static test '" + t.label + "' of specimen " + t.specimenCode + " simulated",
+                                 t.simulated ? "1" : "0", "must match the stored test");
+            repo.addPoints(*id, t.points);
+        } else {
+            repo.insert(t);
+        }
     }
     return n;
 }
 
-int importRuns(Connection& c, const std::string& text, const std::string& what) {
+int importRuns(Connection& c, const std::string& text, const std::string& what, int& simulated) {
     Rows rows(text, what, csvHeader(CsvEntity::Runs));
     std::vector<lab::TestSeries> series;
     std::map<std::string, std::vector<lab::WindTunnelRun>> runs;
@@ -233,6 +242,7 @@ int importRuns(Connection& c, const std::string& text, const std::string& what) 
         s.operatorName = rows.text("operator");
         s.modelOptionsJson = rows.text("model_options_json", "{}");
         if (s.modelOptionsJson.empty()) s.modelOptionsJson = "{}";
+        s.simulated = rows.flag("series_simulated");
         if (!runs.count(s.name)) {
             s.validate();
             series.push_back(s);
@@ -265,8 +275,10 @@ int importRuns(Connection& c, const std::string& text, const std::string& what) 
         w.tipTwistMean = mapOpt(rows.opt("tip_twist_mean_deg"), u::degToRad);
         w.tipTwistAmplitude = mapOpt(rows.opt("tip_twist_amplitude_deg"), u::degToRad);
         w.flutterObserved = rows.flag("flutter_observed");
+        w.divergenceObserved = rows.flag("divergence_observed");
         w.frequency = rows.opt("frequency_Hz");
         w.simulated = rows.flag("simulated");
+        if (w.simulated) ++simulated;
         w.bendingCalibrationId = rows.id("bending_calibration_id");
         w.torsionCalibrationId = rows.id("torsion_calibration_id");
         w.notes = rows.text("notes");
@@ -298,6 +310,46 @@ int importRuns(Connection& c, const std::string& text, const std::string& what) 
     return n;
 }
 
+// Measured mode-shape points (docs/database.md): each row names a stored vibration test by id
+// (and optionally its specimen, checked), a mode by its 1-based number or its label, and a
+// point in mm with its amplitude. The points of every mode named replace its stored ones.
+int importModeShapes(Connection& c, const std::string& text, const std::string& what) {
+    Rows rows(text, what, csvHeader(CsvEntity::ModeShapes));
+    VibrationRepository repo(c);
+    std::map<std::int64_t, lab::VibrationTest> tests;
+    std::set<std::pair<std::int64_t, size_t>> replaced;
+    for (size_t r = 0; r < rows.size(); ++r) {
+        rows.at(r);
+        const std::int64_t id = rows.id("test");
+        auto it = tests.find(id);
+        if (it == tests.end()) {
+            auto t = repo.find(id);
+            if (!t) throw InputError(rows.where("test"), rows.text("test"), "is not a stored vibration test id");
+            it = tests.emplace(id, *t).first;
+        }
+        auto& t = it->second;
+        if (rows.has("specimen") && !rows.text("specimen").empty() && rows.text("specimen") != t.specimenCode)
+            throw InputError(rows.where("specimen"), rows.text("specimen"),
+                             "must be the test's specimen (" + t.specimenCode + ")");
+        const std::string m = rows.required("mode");
+        size_t k = t.modes.size();
+        for (size_t i = 0; i < t.modes.size(); ++i)
+            if (t.modes[i].label == m) k = i;
+        if (k == t.modes.size()) {
+            const int n = rows.integer("mode", 0);
+            if (n < 1 || n > static_cast<int>(t.modes.size()))
+                throw InputError(rows.where("mode"), m,
+                                 "must be a mode label or number 1.." + std::to_string(t.modes.size()) +
+                                     " of vibration test " + std::to_string(id));
+            k = static_cast<size_t>(n - 1);
+        }
+        if (replaced.insert({id, k}).second) t.modes[k].shapePoints.clear();
+        t.modes[k].shapePoints.push_back({u::mmToM(rows.num("x_mm")), u::mmToM(rows.num("y_mm")), rows.num("amplitude")});
+    }
+    for (const auto& [id, t] : tests) repo.update(t);  // validates every point
+    return static_cast<int>(rows.size());
+}
+
 std::string frameNameOf(const std::string& source) {
     std::string base = source.substr(source.find_last_of('/') + 1);
     if (base.rfind("frame_", 0) == 0 && base.size() > 10 && base.substr(base.size() - 4) == ".csv")
@@ -317,8 +369,9 @@ ImportResult importCsv(Connection& c, CsvEntity e, const std::string& text, cons
     case CsvEntity::Materials: r.records = importMaterials(c, text); break;
     case CsvEntity::Specimens: r.records = importSpecimens(c, text, what); break;
     case CsvEntity::Gauges: r.records = importGauges(c, text, what); break;
-    case CsvEntity::StaticPoints: r.records = importStaticPoints(c, text, what); break;
-    case CsvEntity::Runs: r.records = importRuns(c, text, what); break;
+    case CsvEntity::StaticPoints: r.records = importStaticPoints(c, text, what, r.simulated); break;
+    case CsvEntity::Runs: r.records = importRuns(c, text, what, r.simulated); break;
+    case CsvEntity::ModeShapes: r.records = importModeShapes(c, text, what); break;
     case CsvEntity::Frame: {
         const std::string name = frameNameOf(source.empty() ? "frame" : source);
         AirfoilRepository(c).insertFrame(aero::parseAirfoilFrame(text, name));

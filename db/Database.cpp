@@ -3,9 +3,14 @@
 #include "db/Migrations.h"
 #include "db/RunRepository.h"
 
+#include "core/common/Error.h"
+
+#include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <sys/stat.h>
+#include <unistd.h>
 
 namespace flutter::db {
 
@@ -116,6 +121,49 @@ Database::Database(const std::string& path, const OpenOptions& o)
     conn_.enableWal();
     migratedFrom_ = migrateTo(conn_);
     if (o.recoverInterrupted) interrupted_ = RunRepository(conn_).abortInterrupted();
+}
+
+namespace {
+bool sameFile(const std::string& a, const std::string& b) {
+    struct stat sa {}, sb {};
+    return ::stat(a.c_str(), &sa) == 0 && ::stat(b.c_str(), &sb) == 0 && sa.st_dev == sb.st_dev &&
+           sa.st_ino == sb.st_ino;
+}
+void removeWithSidecars(const std::string& p) {
+    for (const char* ext : {"", "-wal", "-shm", "-journal"}) std::remove((p + ext).c_str());
+}
+}  // namespace
+
+void saveCopy(Database& db, const std::string& destination) {
+    if (destination.empty()) throw InputError("copy destination", "", "must name a file");
+    if (destination == db.path() || sameFile(destination, db.path()))
+        throw InputError("copy destination", destination, "is the open database itself; choose another file");
+    const std::string tmp = destination + ".tmp-" + std::to_string(::getpid());
+    removeWithSidecars(tmp);
+    auto fail = [&](const std::string& why) {
+        removeWithSidecars(tmp);
+        throw DbError("cannot save a copy of '" + db.path() + "' to '" + destination + "': " + why);
+    };
+    sqlite3* out = nullptr;
+    if (sqlite3_open_v2(tmp.c_str(), &out, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr) != SQLITE_OK) {
+        const std::string why = out ? sqlite3_errmsg(out) : "out of memory";
+        sqlite3_close(out);
+        fail(why);
+    }
+    db.connection().checkThread();
+    sqlite3_backup* b = sqlite3_backup_init(out, "main", db.connection().handle(), "main");
+    int rc = SQLITE_ERROR;
+    if (b) {
+        rc = sqlite3_backup_step(b, -1);  // the whole file in one step: a consistent snapshot
+        sqlite3_backup_finish(b);
+    }
+    const std::string why = sqlite3_errmsg(out);
+    // The copy is a standalone file: rollback journal mode, so that no -wal file is needed.
+    if (rc == SQLITE_DONE) sqlite3_exec(out, "PRAGMA journal_mode=DELETE", nullptr, nullptr, nullptr);
+    if (sqlite3_close(out) != SQLITE_OK) rc = SQLITE_ERROR;
+    if (rc != SQLITE_DONE) fail(why);
+    if (std::rename(tmp.c_str(), destination.c_str()) != 0) fail(std::strerror(errno));
+    for (const char* ext : {"-wal", "-shm", "-journal"}) std::remove((destination + ext).c_str());
 }
 
 CheckReport checkDatabase(const std::string& path) {

@@ -42,6 +42,14 @@ private:
     int interrupted_ = 0;
 };
 
+// Writes a consistent copy of the open database to `destination` (File > Save copy) by the
+// SQLite online backup API: into a temporary file beside the destination, then renamed into
+// place (atomic: the destination is either untouched or the complete copy; no partial file is
+// left on failure). Refuses (InputError) a destination that is the open file itself; DbError
+// with the path and the reason when the copy cannot be written (e.g. missing directory).
+// An existing destination file is replaced.
+void saveCopy(Database& db, const std::string& destination);
+
 // What `flutterlab db check` reports.
 struct CheckReport {
     bool ok = false;

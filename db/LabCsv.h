@@ -9,9 +9,9 @@
 
 namespace flutter::db {
 
-enum class CsvEntity { Materials, Specimens, Gauges, StaticPoints, Runs, Frame };
+enum class CsvEntity { Materials, Specimens, Gauges, StaticPoints, Runs, Frame, ModeShapes };
 
-// "materials", "specimens", "gauges", "static-points", "runs", "frame".
+// "materials", "specimens", "gauges", "static-points", "runs", "frame", "mode-shapes".
 std::string toString(CsvEntity e);
 CsvEntity csvEntityFromString(const std::string& s);  // InputError for an unknown entity
 const std::vector<CsvEntity>& allCsvEntities();
@@ -22,7 +22,8 @@ std::vector<std::string> csvHeader(CsvEntity e);
 
 struct ImportResult {
     CsvEntity entity = CsvEntity::Materials;
-    int records = 0;  // rows (materials, specimens, gauges, points, runs) or 1 frame
+    int records = 0;  // rows (materials, specimens, gauges, points, runs, shape points) or 1 frame
+    int simulated = 0;  // of those, records marked simulated (static points of simulated tests, runs)
 };
 
 // Imports `text`. `sourceName` (a file name) names the frame ("frame_8019.csv" → "8019") and

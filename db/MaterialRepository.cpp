@@ -1,5 +1,6 @@
 #include "db/MaterialRepository.h"
 
+#include "core/common/Error.h"
 #include "db/RepoSupport.h"
 
 namespace flutter::db {
@@ -41,30 +42,82 @@ IsotropicMaterial isoFrom(const Statement& s) {
 }
 }  // namespace
 
-std::int64_t MaterialRepository::insert(const PlyMaterial& m) {
-    m.validate();
-    Statement st(c_, kInsert);
-    st.bindAll(m.name, "ply", m.E_L, m.E_T, m.nu_LT, m.G_LT, nullptr, nullptr, nullptr, m.density,
-               m.plyThickness, laminate::toString(m.status), m.source, softwareVersion(), writeTime());
+namespace {
+// The 15 columns of kInsert / kUpdate in order (a ply binds NULL for the isotropic constants
+// and vice versa).
+void bindPly(Statement& st, const PlyMaterial& m) {
+    st.bindAll(m.name, "ply", m.E_L, m.E_T, m.nu_LT, m.G_LT, nullptr, nullptr, nullptr, m.density, m.plyThickness,
+               laminate::toString(m.status), m.source, softwareVersion(), writeTime());
+}
+void bindIso(Statement& st, const IsotropicMaterial& m) {
+    st.bindAll(m.name, "isotropic", nullptr, nullptr, nullptr, nullptr, m.E, m.nu, m.G, m.density, nullptr,
+               laminate::toString(m.status), m.source, softwareVersion(), writeTime());
+}
+const char* const kUpdate =
+    "UPDATE materials SET name = ?, kind = ?, e_l_pa = ?, e_t_pa = ?, nu_lt = ?, g_lt_pa = ?, e_pa = ?, nu = ?,"
+    " g_pa = ?, density_kg_m3 = ?, ply_thickness_m = ?, status = ?, source = ?, sw_version = ?, written_at = ?"
+    " WHERE name = ?";
+
+void run(Statement& st, const std::string& name) {
     try {
         st.run();
     } catch (const DbError& e) {
-        rethrowConstraint(e, "material name", m.name);
+        rethrowConstraint(e, "material name", name);
     }
+}
+
+// The stored kind of `name` ("ply", "isotropic"); InputError when absent.
+std::string kindOf(Connection& c, const std::string& name) {
+    Statement st(c, "SELECT kind FROM materials WHERE name = ?");
+    st.bind(1, name);
+    if (!st.step()) throw InputError("material name", name, "is not a material in the database");
+    return st.getText(0);
+}
+}  // namespace
+
+std::int64_t MaterialRepository::insert(const PlyMaterial& m) {
+    m.validate();
+    Statement st(c_, kInsert);
+    bindPly(st, m);
+    run(st, m.name);
     return c_.lastInsertId();
 }
 
 std::int64_t MaterialRepository::insert(const IsotropicMaterial& m) {
     m.validate();
     Statement st(c_, kInsert);
-    st.bindAll(m.name, "isotropic", nullptr, nullptr, nullptr, nullptr, m.E, m.nu, m.G, m.density, nullptr,
-               laminate::toString(m.status), m.source, softwareVersion(), writeTime());
-    try {
-        st.run();
-    } catch (const DbError& e) {
-        rethrowConstraint(e, "material name", m.name);
-    }
+    bindIso(st, m);
+    run(st, m.name);
     return c_.lastInsertId();
+}
+
+void MaterialRepository::update(const PlyMaterial& m) {
+    m.validate();
+    if (kindOf(c_, m.name) != "ply")
+        throw InputError("material name", m.name, "is an isotropic material; update it as isotropic");
+    Statement st(c_, kUpdate);
+    bindPly(st, m);
+    st.bind(16, m.name);
+    run(st, m.name);
+}
+
+void MaterialRepository::update(const IsotropicMaterial& m) {
+    m.validate();
+    if (kindOf(c_, m.name) != "isotropic")
+        throw InputError("material name", m.name, "is a ply material; update it as a ply");
+    Statement st(c_, kUpdate);
+    bindIso(st, m);
+    st.bind(16, m.name);
+    run(st, m.name);
+}
+
+void MaterialRepository::remove(const std::string& name) {
+    kindOf(c_, name);
+    const std::int64_t id = materialIdOf(c_, name, "material name");
+    const std::string deps = dependentsOf(
+        c_, id, {{"specimens", "SELECT code FROM specimens WHERE ply_material_id = ?1 OR fairing_material_id = ?1 ORDER BY code"}});
+    if (!deps.empty()) throw InputError("material name", name, "cannot be removed: used by " + deps);
+    deleteRow(c_, "materials", id);
 }
 
 std::optional<PlyMaterial> MaterialRepository::findPly(const std::string& name) {

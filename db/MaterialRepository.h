@@ -16,6 +16,12 @@ public:
     explicit MaterialRepository(Connection& c) : c_(c) {}
     std::int64_t insert(const laminate::PlyMaterial& m);       // validates first
     std::int64_t insert(const laminate::IsotropicMaterial& m);  // validates first
+    // Replace the stored material of the same name (and kind); validate like insert;
+    // InputError when the name is unknown or of the other kind.
+    void update(const laminate::PlyMaterial& m);
+    void update(const laminate::IsotropicMaterial& m);
+    // Removes a material; refuses (InputError naming them) while specimens use it.
+    void remove(const std::string& name);
     std::optional<laminate::PlyMaterial> findPly(const std::string& name);
     std::optional<laminate::IsotropicMaterial> findIsotropic(const std::string& name);
     bool contains(const std::string& name);

@@ -8,6 +8,15 @@ namespace {
 // Every row records the software version and UTC time of its last write (sw_version,
 // written_at): the repositories bind them on every INSERT/UPDATE.
 #define STAMP "sw_version TEXT NOT NULL, written_at TEXT NOT NULL"
+// The immutable columns of a calibration version (its trigger, created by steps 1 and 3).
+#define CALIBRATION_FIELDS_CHANGED \
+    "OR NEW.slope IS NOT OLD.slope OR NEW.intercept IS NOT OLD.intercept" \
+    " OR NEW.slope_std_error IS NOT OLD.slope_std_error OR NEW.intercept_std_error IS NOT OLD.intercept_std_error" \
+    " OR NEW.r_squared IS NOT OLD.r_squared OR NEW.n IS NOT OLD.n" \
+    " OR NEW.residual_std_error IS NOT OLD.residual_std_error OR NEW.points_json IS NOT OLD.points_json" \
+    " OR NEW.channel IS NOT OLD.channel OR NEW.specimen_id IS NOT OLD.specimen_id" \
+    " OR NEW.gauge_id IS NOT OLD.gauge_id OR NEW.static_test_id IS NOT OLD.static_test_id" \
+    " OR NEW.operator IS NOT OLD.operator OR NEW.date IS NOT OLD.date"
 
 const char* const kSchemaV1 = R"SQL(
 CREATE TABLE flutterlab_info (key TEXT PRIMARY KEY, value TEXT NOT NULL);
@@ -101,13 +110,7 @@ CREATE TABLE calibrations (
 );
 CREATE TRIGGER calibrations_immutable BEFORE UPDATE ON calibrations
 WHEN OLD.superseded_by IS NOT NULL OR NEW.superseded_by IS NULL
-  OR NEW.slope IS NOT OLD.slope OR NEW.intercept IS NOT OLD.intercept
-  OR NEW.slope_std_error IS NOT OLD.slope_std_error OR NEW.intercept_std_error IS NOT OLD.intercept_std_error
-  OR NEW.r_squared IS NOT OLD.r_squared OR NEW.n IS NOT OLD.n
-  OR NEW.residual_std_error IS NOT OLD.residual_std_error OR NEW.points_json IS NOT OLD.points_json
-  OR NEW.channel IS NOT OLD.channel OR NEW.specimen_id IS NOT OLD.specimen_id
-  OR NEW.gauge_id IS NOT OLD.gauge_id OR NEW.static_test_id IS NOT OLD.static_test_id
-  OR NEW.operator IS NOT OLD.operator OR NEW.date IS NOT OLD.date
+  )SQL" CALIBRATION_FIELDS_CHANGED R"SQL(
 BEGIN SELECT RAISE(ABORT, 'calibration versions are immutable (only superseded_by may be set, once)'); END;
 CREATE TRIGGER calibrations_no_delete BEFORE DELETE ON calibrations
 BEGIN SELECT RAISE(ABORT, 'calibration versions are immutable (no delete)'); END;
@@ -222,7 +225,59 @@ CREATE TABLE coefficient_sets (
 );
 ALTER TABLE runs ADD COLUMN simulated INTEGER NOT NULL DEFAULT 0;
 )SQL";
+
+// Version 3: a `simulated` column on every record the simulated rig makes (version 2 marked
+// them by words, back-filled here), divergence observed and the owner of a running run on
+// runs, measured mode-shape points, and calibration versions that may be removed while no
+// run uses them and they supersede nothing.
+const char* const kSchemaV3 = R"SQL(
+ALTER TABLE static_tests ADD COLUMN simulated INTEGER NOT NULL DEFAULT 0 CHECK (simulated IN (0, 1));
+ALTER TABLE vibration_tests ADD COLUMN simulated INTEGER NOT NULL DEFAULT 0 CHECK (simulated IN (0, 1));
+ALTER TABLE test_series ADD COLUMN simulated INTEGER NOT NULL DEFAULT 0 CHECK (simulated IN (0, 1));
+ALTER TABLE calibrations ADD COLUMN simulated INTEGER NOT NULL DEFAULT 0 CHECK (simulated IN (0, 1));
+ALTER TABLE runs ADD COLUMN divergence_observed INTEGER NOT NULL DEFAULT 0 CHECK (divergence_observed IN (0, 1));
+ALTER TABLE runs ADD COLUMN owner TEXT NOT NULL DEFAULT '';
+
+CREATE TABLE vibration_mode_points (
+  id INTEGER PRIMARY KEY,
+  mode_id INTEGER NOT NULL REFERENCES vibration_modes(id) ON DELETE CASCADE,
+  sequence INTEGER NOT NULL,
+  x_m REAL NOT NULL, y_m REAL NOT NULL, amplitude REAL NOT NULL,
+  )SQL" STAMP R"SQL(,
+  UNIQUE (mode_id, sequence)
+);
+CREATE INDEX vibration_mode_points_mode ON vibration_mode_points(mode_id);
+
+-- Back-fill: version 2 marked simulated records by words.
+UPDATE static_tests SET simulated = 1
+ WHERE instr(upper(label), 'SIMULATED') > 0 OR instr(lower(notes), 'simulated = true') > 0
+    OR lower(operator) = 'simulated rig';
+UPDATE vibration_tests SET simulated = 1
+ WHERE instr(lower(notes), 'simulated = true') > 0 OR lower(operator) = 'simulated rig';
+UPDATE test_series SET simulated = 1
+ WHERE instr(upper(name), 'SIMULATED') > 0 OR instr(lower(notes), 'simulated = true') > 0
+    OR lower(operator) = 'simulated rig';
+UPDATE runs SET divergence_observed = 1
+ WHERE status = 'aborted' AND instr(abort_reason, 'diverged') > 0;
+
+-- Calibrations: the immutability trigger is recreated around the back-fill (which it would
+-- refuse) and now also keeps `simulated` fixed.
+DROP TRIGGER calibrations_immutable;
+UPDATE calibrations SET simulated = 1
+ WHERE lower(operator) = 'simulated rig'
+    OR static_test_id IN (SELECT id FROM static_tests WHERE simulated = 1);
+CREATE TRIGGER calibrations_immutable BEFORE UPDATE ON calibrations
+WHEN OLD.superseded_by IS NOT NULL OR NEW.superseded_by IS NULL
+  )SQL" CALIBRATION_FIELDS_CHANGED R"SQL( OR NEW.simulated IS NOT OLD.simulated
+BEGIN SELECT RAISE(ABORT, 'calibration versions are immutable (only superseded_by may be set, once)'); END;
+DROP TRIGGER calibrations_no_delete;
+CREATE TRIGGER calibrations_no_delete BEFORE DELETE ON calibrations
+WHEN EXISTS (SELECT 1 FROM runs WHERE bending_calibration_id = OLD.id OR torsion_calibration_id = OLD.id)
+  OR EXISTS (SELECT 1 FROM calibrations WHERE superseded_by = OLD.id)
+BEGIN SELECT RAISE(ABORT, 'calibration versions in use (by a run, or superseding another) cannot be removed'); END;
+)SQL";
 #undef STAMP
+#undef CALIBRATION_FIELDS_CHANGED
 
 void step(Connection& c, int to, const char* sql) {
     Transaction t(c);
@@ -241,13 +296,15 @@ void migrate1to2(Connection& c) {
     step(c, 2, kSchemaV2);
 }
 
+void migrate2to3(Connection& c) { step(c, 3, kSchemaV3); }
+
 int migrateTo(Connection& c, int target) {
     const int from = c.userVersion();
     if (target > kLatestSchemaVersion || target < from)
         throw DbError("cannot migrate '" + c.path() + "' from schema " + std::to_string(from) + " to " +
                       std::to_string(target));
     using Step = void (*)(Connection&);
-    static const Step steps[] = {&migrate0to1, &migrate1to2};
+    static const Step steps[] = {&migrate0to1, &migrate1to2, &migrate2to3};
     for (int v = from; v < target; ++v) steps[v](c);
     return from;
 }

@@ -6,7 +6,7 @@ namespace flutter::db {
 // PRAGMA application_id of every FlutterLab database: ASCII "FLab".
 inline constexpr int kApplicationId = 0x464C6162;
 // The schema version this program writes (PRAGMA user_version).
-inline constexpr int kLatestSchemaVersion = 2;
+inline constexpr int kLatestSchemaVersion = 3;
 
 // Migrates the open database from its user_version up to `target` (≤ kLatestSchemaVersion),
 // one step N → N+1 at a time, each step (DDL, data changes and the new user_version) in one
@@ -17,5 +17,8 @@ int migrateTo(Connection& c, int target = kLatestSchemaVersion);
 // The individual steps (exposed for the migration tests).
 void migrate0to1(Connection& c);  // base schema
 void migrate1to2(Connection& c);  // key/value metadata, prediction cache, coefficient sets, simulated flag
+// simulated columns (back-filled from version 2's words), divergence_observed and owner on runs,
+// vibration_mode_points, removable unused calibration versions
+void migrate2to3(Connection& c);
 
 }  // namespace flutter::db

@@ -24,6 +24,37 @@ std::int64_t materialIdOf(Connection& c, const std::string& name, const std::str
     return st.getInt(0);
 }
 
+void removeMetadata(Connection& c, const std::string& entity, std::int64_t id) {
+    Statement st(c, "DELETE FROM metadata WHERE entity = ? AND entity_id = ?");
+    st.bindAll(entity, id).run();
+}
+
+void deleteRow(Connection& c, const char* table, std::int64_t id) {
+    Transaction tx(c);
+    Statement del(c, (std::string("DELETE FROM ") + table + " WHERE id = ?").c_str());
+    del.bind(1, id).run();
+    removeMetadata(c, table, id);
+    tx.commit();
+}
+
+std::string dependentsOf(Connection& c, std::int64_t id,
+                         const std::vector<std::pair<std::string, std::string>>& queries) {
+    std::string out;
+    for (const auto& [label, sql] : queries) {
+        Statement st(c, sql.c_str());
+        st.bind(1, id);
+        std::string names;
+        int n = 0;
+        while (st.step()) {
+            if (n < 10) names += (n ? ", " : "") + st.getText(0);
+            ++n;
+        }
+        if (n > 10) names += ", ... (" + std::to_string(n) + " in all)";
+        if (n) out += (out.empty() ? "" : "; ") + label + " " + names;
+    }
+    return out;
+}
+
 void rethrowConstraint(const DbError& e, const std::string& field, const std::string& value) {
     const std::string w = e.what();
     if (w.find("UNIQUE") != std::string::npos)

@@ -6,6 +6,8 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace flutter::db {
 
@@ -17,6 +19,17 @@ inline std::string writeTime() { return lab::nowIso(); }
 std::int64_t specimenIdOf(Connection& c, const std::string& code, const std::string& field = "specimen");
 std::string specimenCodeOf(Connection& c, std::int64_t id);
 std::int64_t materialIdOf(Connection& c, const std::string& name, const std::string& field);
+
+// Deletes the metadata rows of one entity (when it is removed).
+void removeMetadata(Connection& c, const std::string& entity, std::int64_t id);
+// Deletes row `id` of `table` (a fixed table name, never user text; its children cascade)
+// and its metadata, in one transaction.
+void deleteRow(Connection& c, const char* table, std::int64_t id);
+
+// "static tests 'a', 'b'; series 'S'": the dependents found by each (label, SQL with one
+// integer parameter returning a name column). Empty when nothing depends.
+std::string dependentsOf(Connection& c, std::int64_t id,
+                         const std::vector<std::pair<std::string, std::string>>& queries);
 
 // Rethrows a UNIQUE/CHECK/FOREIGN KEY failure as InputError naming the record and field.
 [[noreturn]] void rethrowConstraint(const DbError& e, const std::string& field, const std::string& value);

@@ -3,9 +3,36 @@
 #include "core/common/Error.h"
 #include "db/RepoSupport.h"
 
+#include <cerrno>
+#include <csignal>
+#include <unistd.h>
+
 namespace flutter::db {
 
 using lab::WindTunnelRun;
+
+std::string processOwner() {
+    char host[256] = {};
+    if (::gethostname(host, sizeof host - 1) != 0) host[0] = 0;
+    return std::string(host) + ":" + std::to_string(::getpid());
+}
+
+bool ownerAlive(const std::string& owner) {
+    if (owner.empty()) return false;  // written by version <= 2: nobody owns it
+    const auto colon = owner.rfind(':');
+    if (colon == std::string::npos) return false;
+    const std::string self = processOwner();
+    if (owner.substr(0, colon) != self.substr(0, self.rfind(':')))
+        return true;  // another host: its processes cannot be seen from here, so assume alive
+    long pid = 0;
+    try {
+        pid = std::stol(owner.substr(colon + 1));
+    } catch (...) {
+        return false;
+    }
+    if (pid <= 0) return false;
+    return ::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM;
+}
 
 namespace {
 // Column list shared by INSERT, UPDATE and SELECT (same order as bindRun/readRun).
@@ -14,7 +41,7 @@ const char* const kCols[] = {
     "air_temperature_k", "air_pressure_pa", "air_density_kg_m3", "root_angle_rad", "output_unit",
     "zero_bending_before", "zero_torsion_before", "zero_bending_after", "zero_torsion_after", "mean_bending",
     "mean_torsion", "osc_bending", "osc_torsion", "tip_deflection_mean_m", "tip_deflection_amplitude_m",
-    "tip_twist_mean_rad", "tip_twist_amplitude_rad", "flutter_observed", "frequency_hz", "simulated",
+    "tip_twist_mean_rad", "tip_twist_amplitude_rad", "flutter_observed", "divergence_observed", "frequency_hz", "simulated", "owner",
     "bending_calibration_id", "torsion_calibration_id", "notes", "sw_version", "written_at"};
 constexpr int kNCols = sizeof kCols / sizeof kCols[0];
 
@@ -39,8 +66,10 @@ void bindRun(Statement& st, int first, const WindTunnelRun& r) {
                           &r.tipDeflectionAmplitude, &r.tipTwistMean, &r.tipTwistAmplitude})
         b(*v);
     b(r.flutterObserved);
+    b(r.divergenceObserved);
     b(r.frequency);
     b(r.simulated);
+    b(r.status == lab::RunStatus::Running ? processOwner() : std::string());
     st.bindId(i++, r.bendingCalibrationId);
     st.bindId(i++, r.torsionCalibrationId);
     b(r.notes);
@@ -71,8 +100,10 @@ WindTunnelRun readRun(const Statement& st) {
                     &r.tipDeflectionAmplitude, &r.tipTwistMean, &r.tipTwistAmplitude})
         *v = st.getOptDouble(i++);
     r.flutterObserved = st.getInt(i++) != 0;
+    r.divergenceObserved = st.getInt(i++) != 0;
     r.frequency = st.getOptDouble(i++);
     r.simulated = st.getInt(i++) != 0;
+    ++i;  // owner: read by abortInterrupted only
     r.bendingCalibrationId = st.getInt(i++);
     r.torsionCalibrationId = st.getInt(i++);
     r.notes = st.getText(i++);
@@ -151,12 +182,28 @@ std::vector<WindTunnelRun> RunRepository::forSeries(std::int64_t seriesId) {
 }
 
 int RunRepository::abortInterrupted() {
-    Statement any(c_, "SELECT count(*) FROM runs WHERE status = 'running'");
-    if (any.step() && any.getInt(0) == 0) return 0;  // the usual case: no write at all
-    Statement st(c_, "UPDATE runs SET status = 'aborted', abort_reason = 'interrupted', sw_version = ?,"
-                     " written_at = ? WHERE status = 'running'");
-    st.bindAll(softwareVersion(), writeTime()).run();
-    return c_.changes();
+    std::vector<std::int64_t> dead;
+    {
+        Statement st(c_, "SELECT id, owner FROM runs WHERE status = 'running'");
+        while (st.step())
+            if (!ownerAlive(st.getText(1))) dead.push_back(st.getInt(0));
+    }
+    if (dead.empty()) return 0;  // the usual case: no write at all
+    Transaction tx(c_);
+    Statement st(c_, "UPDATE runs SET status = 'aborted', abort_reason = 'interrupted', owner = '',"
+                     " sw_version = ?, written_at = ? WHERE id = ? AND status = 'running'");
+    int n = 0;
+    for (auto id : dead) {
+        st.bindAll(softwareVersion(), writeTime(), id).run();
+        n += c_.changes();
+    }
+    tx.commit();
+    return n;
+}
+
+void RunRepository::remove(std::int64_t id) {
+    if (!find(id)) throw InputError("run id", std::to_string(id), "is not a run in the database");
+    deleteRow(c_, "runs", id);  // time histories cascade
 }
 
 }  // namespace flutter::db

@@ -4,9 +4,15 @@
 
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 namespace flutter::db {
+
+// "host:pid" of this process: the owner recorded for a run stored `running`.
+std::string processOwner();
+// False when `owner` is empty or names a process of this host that is not alive.
+bool ownerAlive(const std::string& owner);
 
 // Wind-tunnel runs (table `runs`), unique by (series, sequence).
 class RunRepository {
@@ -21,7 +27,12 @@ public:
     void update(const lab::WindTunnelRun& r);  // by r.id; validates
     std::optional<lab::WindTunnelRun> find(std::int64_t id);
     std::vector<lab::WindTunnelRun> forSeries(std::int64_t seriesId);  // by sequence
-    // Marks runs left `running` (by a crash) as `aborted` with reason "interrupted"; returns how many.
+    // Removes a run with its time histories (and metadata); InputError when the id is unknown.
+    void remove(std::int64_t id);
+    // Recovery on opening: marks a `running` run `aborted` with reason "interrupted" when its
+    // owner ("host:pid", column `owner`, written when a run is stored running) is empty
+    // (written by version <= 2) or is a process of this host that is no longer alive. Runs of
+    // a live process, or of another host, are left alone. Returns how many were aborted.
     int abortInterrupted();
 
 private:

@@ -12,6 +12,12 @@ class SeriesRepository {
 public:
     explicit SeriesRepository(Connection& c) : c_(c) {}
     std::int64_t insert(const lab::TestSeries& s);  // validates first
+    // Replaces the stored series s.id (name, specimen, kind, ...); validates like insert;
+    // InputError when the id is unknown or the new name is taken.
+    void update(const lab::TestSeries& s);
+    // Removes a series; refuses (InputError naming them) while runs, airfoil frames or
+    // coefficient sets refer to it.
+    void remove(std::int64_t id);
     std::optional<lab::TestSeries> find(const std::string& name);
     std::optional<lab::TestSeries> find(std::int64_t id);
     std::vector<lab::TestSeries> forSpecimen(const std::string& code);

@@ -116,7 +116,8 @@ SimulatedSeries simulateSeries(Connection& c, const std::string& code, const Ser
     s.tunnel = "simulated rig";
     s.date = "2026-01-01";
     s.operatorName = "simulated rig";
-    s.notes = "simulated = true. SIMULATED series (never data): runs synthesised by the simulated rig";
+    s.simulated = true;
+    s.notes = "SIMULATED series (never data): runs synthesised by the simulated rig";
     const bool calibrated = calibrationInForce(c, code).has_value();
     Transaction tx(c);
     out.seriesId = SeriesRepository(c).insert(s);

@@ -26,6 +26,11 @@ std::optional<double> opt(const Json& j, const std::string& what) {
 double num(const Json& o, const std::string& k) { return o.at(k).asNumber(k); }
 std::string str(const Json& o, const std::string& k) { return o.at(k).asString(k); }
 int integer(const Json& o, const std::string& k) { return static_cast<int>(num(o, k)); }
+// A flag added by format version 2: absent (a version-1 document) reads false.
+bool flag(const Json& o, const std::string& k) {
+    const Json& v = o.get(k);
+    return v.isNull() ? false : v.asBool(k);
+}
 
 Json plyJson(const laminate::PlyMaterial& m) {
     Json j;
@@ -47,7 +52,7 @@ Json specimenToJson(Connection& c, const std::string& code) {
     if (!s) throw InputError("specimen", code, "is not in the database");
     Json d;
     d["format"] = "flutterlab-specimen";
-    d["format_version"] = 1;
+    d["format_version"] = 2;
     MaterialRepository mr(c);
     d["materials"] = Json::Array{};
     if (auto m = mr.findPly(s->plyMaterial)) d["materials"].push(plyJson(*m));
@@ -76,6 +81,7 @@ Json specimenToJson(Connection& c, const std::string& code) {
         Json x;
         x["id"] = static_cast<double>(t.id), x["label"] = t.label, x["date"] = t.date, x["operator"] = t.operatorName;
         x["load_chord_fraction"] = t.loadChordPosition, x["output_unit"] = toString(t.outputUnit), x["notes"] = t.notes;
+        x["simulated"] = t.simulated;
         x["points"] = Json::Array{};
         for (const auto& p : t.points) {
             Json q;
@@ -97,6 +103,7 @@ Json specimenToJson(Connection& c, const std::string& code) {
         x["intercept_std_error"] = k.interceptStdError, x["r_squared"] = k.rSquared, x["n"] = k.n;
         x["residual_std_error"] = k.residualStdError, x["operator"] = k.operatorName, x["date"] = k.date;
         x["superseded_by"] = k.supersededBy ? Json(static_cast<double>(k.supersededBy)) : Json();
+        x["simulated"] = k.simulated;
         x["points"] = Json::Array{};
         for (const auto& [px, py] : k.points) x["points"].push(Json::Array{px, py});
         d["calibrations"].push(x);
@@ -105,12 +112,15 @@ Json specimenToJson(Connection& c, const std::string& code) {
     for (const auto& t : VibrationRepository(c).forSpecimen(code)) {
         Json x;
         x["method"] = toString(t.method), x["date"] = t.date, x["operator"] = t.operatorName, x["notes"] = t.notes;
+        x["simulated"] = t.simulated;
         x["modes"] = Json::Array{};
         for (const auto& m : t.modes) {
             Json y;
             y["label"] = m.label, y["frequency_hz"] = m.frequency, y["damping_ratio"] = opt(m.dampingRatio);
             y["node_line_m"] = Json::Array{};
             for (const auto& n : m.nodeLine) y["node_line_m"].push(Json::Array{n.spanwise, n.chordwise});
+            y["shape_points"] = Json::Array{};  // [x_m, y_m, amplitude]
+            for (const auto& p : m.shapePoints) y["shape_points"].push(Json::Array{p.x, p.y, p.amplitude});
             x["modes"].push(y);
         }
         d["vibration_tests"].push(x);
@@ -121,6 +131,7 @@ Json specimenToJson(Connection& c, const std::string& code) {
         Json x;
         x["name"] = s2.name, x["kind"] = toString(s2.kind), x["tunnel"] = s2.tunnel, x["date"] = s2.date;
         x["operator"] = s2.operatorName, x["model_options"] = Json::parse(s2.modelOptionsJson), x["notes"] = s2.notes;
+        x["simulated"] = s2.simulated;
         x["runs"] = Json::Array{};
         for (const auto& r : rr.forSeries(s2.id)) {
             Json y;
@@ -137,7 +148,8 @@ Json specimenToJson(Connection& c, const std::string& code) {
             y["tip_deflection_mean_m"] = opt(r.tipDeflectionMean);
             y["tip_deflection_amplitude_m"] = opt(r.tipDeflectionAmplitude);
             y["tip_twist_mean_rad"] = opt(r.tipTwistMean), y["tip_twist_amplitude_rad"] = opt(r.tipTwistAmplitude);
-            y["flutter_observed"] = r.flutterObserved, y["frequency_hz"] = opt(r.frequency);
+            y["flutter_observed"] = r.flutterObserved, y["divergence_observed"] = r.divergenceObserved;
+            y["frequency_hz"] = opt(r.frequency);
             y["simulated"] = r.simulated, y["notes"] = r.notes;
             y["bending_calibration_id"] = r.bendingCalibrationId ? Json(static_cast<double>(r.bendingCalibrationId)) : Json();
             y["torsion_calibration_id"] = r.torsionCalibrationId ? Json(static_cast<double>(r.torsionCalibrationId)) : Json();
@@ -152,8 +164,12 @@ std::string exportSpecimenJson(Connection& c, const std::string& code) { return 
 
 std::string importSpecimenJson(Connection& c, const std::string& text) {
     const Json d = Json::parse(text);
-    if (d.get("format") != Json("flutterlab-specimen") || d.get("format_version") != Json(1))
-        throw InputError("specimen JSON format", d.get("format").dump(), "must be flutterlab-specimen version 1");
+    // Version 2 added the simulated / divergence_observed flags and the shape points; a
+    // version-1 document reads them as false / none.
+    if (d.get("format") != Json("flutterlab-specimen") ||
+        (d.get("format_version") != Json(1) && d.get("format_version") != Json(2)))
+        throw InputError("specimen JSON format", d.get("format").dump() + " version " + d.get("format_version").dump(),
+                         "must be flutterlab-specimen version 1 or 2");
     Transaction tx(c);
     MaterialRepository mr(c);
     for (const auto& m : d.at("materials").asArray("materials")) {
@@ -205,7 +221,7 @@ std::string importSpecimenJson(Connection& c, const std::string& text) {
         lab::StaticTest t;
         t.specimenCode = s.code, t.label = str(x, "label"), t.date = str(x, "date"), t.operatorName = str(x, "operator");
         t.loadChordPosition = num(x, "load_chord_fraction"), t.outputUnit = lab::outputUnitFromString(str(x, "output_unit"));
-        t.notes = str(x, "notes");
+        t.notes = str(x, "notes"), t.simulated = flag(x, "simulated");
         for (const auto& q : x.at("points").asArray("points")) {
             lab::StaticTestPoint p;
             p.sequence = integer(q, "sequence"), p.load = opt(q.get("load_N"), "load_N");
@@ -234,6 +250,7 @@ std::string importSpecimenJson(Connection& c, const std::string& text) {
         k.slope = num(x, "slope"), k.intercept = num(x, "intercept"), k.slopeStdError = num(x, "slope_std_error");
         k.interceptStdError = num(x, "intercept_std_error"), k.rSquared = num(x, "r_squared"), k.n = integer(x, "n");
         k.residualStdError = num(x, "residual_std_error"), k.operatorName = str(x, "operator"), k.date = str(x, "date");
+        k.simulated = flag(x, "simulated");
         for (const auto& p : x.at("points").asArray("points"))
             k.points.emplace_back(p.asArray("point").at(0).asNumber(), p.asArray("point").at(1).asNumber());
         const std::int64_t id = cr.insert(k);
@@ -248,13 +265,19 @@ std::string importSpecimenJson(Connection& c, const std::string& text) {
     for (const auto& x : d.at("vibration_tests").asArray("vibration_tests")) {
         lab::VibrationTest t;
         t.specimenCode = s.code, t.method = lab::vibrationMethodFromString(str(x, "method")), t.date = str(x, "date");
-        t.operatorName = str(x, "operator"), t.notes = str(x, "notes");
+        t.operatorName = str(x, "operator"), t.notes = str(x, "notes"), t.simulated = flag(x, "simulated");
         for (const auto& y : x.at("modes").asArray("modes")) {
             lab::VibrationMode m;
             m.label = str(y, "label"), m.frequency = num(y, "frequency_hz");
             m.dampingRatio = opt(y.get("damping_ratio"), "damping_ratio");
             for (const auto& n : y.at("node_line_m").asArray("node_line_m"))
                 m.nodeLine.push_back({n.asArray().at(0).asNumber(), n.asArray().at(1).asNumber()});
+            if (!y.get("shape_points").isNull())
+                for (const auto& p : y.at("shape_points").asArray("shape_points")) {
+                    const auto& a = p.asArray("shape point");
+                    if (a.size() != 3) throw InputError("shape point", p.dump(), "must be [x_m, y_m, amplitude]");
+                    m.shapePoints.push_back({a[0].asNumber(), a[1].asNumber(), a[2].asNumber()});
+                }
             t.modes.push_back(m);
         }
         VibrationRepository(c).insert(t);
@@ -265,6 +288,7 @@ std::string importSpecimenJson(Connection& c, const std::string& text) {
         ts.name = str(x, "name"), ts.specimenCode = s.code, ts.kind = lab::seriesKindFromString(str(x, "kind"));
         ts.tunnel = str(x, "tunnel"), ts.date = str(x, "date"), ts.operatorName = str(x, "operator");
         ts.modelOptionsJson = x.at("model_options").dump(), ts.notes = str(x, "notes");
+        ts.simulated = flag(x, "simulated");
         const std::int64_t sid = SeriesRepository(c).insert(ts);
         for (const auto& y : x.at("runs").asArray("runs")) {
             lab::WindTunnelRun r;
@@ -286,6 +310,7 @@ std::string importSpecimenJson(Connection& c, const std::string& text) {
                 {"tip_twist_amplitude_rad", &r.tipTwistAmplitude}, {"frequency_hz", &r.frequency}};
             for (const auto& [k, p] : o) *p = opt(y.get(k), k);
             r.flutterObserved = y.at("flutter_observed").asBool("flutter_observed");
+            r.divergenceObserved = flag(y, "divergence_observed");
             r.simulated = y.at("simulated").asBool("simulated"), r.notes = str(y, "notes");
             r.bendingCalibrationId = mapId(calIds, y.get("bending_calibration_id"), "run bending_calibration_id");
             r.torsionCalibrationId = mapId(calIds, y.get("torsion_calibration_id"), "run torsion_calibration_id");

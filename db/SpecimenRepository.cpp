@@ -1,5 +1,6 @@
 #include "db/SpecimenRepository.h"
 
+#include "core/common/Error.h"
 #include "db/RepoSupport.h"
 
 namespace flutter::db {
@@ -35,33 +36,70 @@ Specimen from(const Statement& st) {
 }
 }  // namespace
 
-std::int64_t SpecimenRepository::insert(const Specimen& s) {
+namespace {
+// Validates, resolves the material names and binds the 18 columns (code ... written_at) of
+// INSERT / UPDATE from parameter 1.
+void bindSpecimen(Connection& c, Statement& st, const Specimen& s) {
     s.validate();
     const std::string p = "specimen " + s.code + " ";
-    const std::int64_t ply = materialIdOf(c_, s.plyMaterial, p + "ply material");
+    const std::int64_t ply = materialIdOf(c, s.plyMaterial, p + "ply material");
     std::int64_t foam = 0;
     if (s.hasFairing()) {
-        foam = materialIdOf(c_, s.fairingMaterial, p + "fairing material");
+        foam = materialIdOf(c, s.fairingMaterial, p + "fairing material");
     } else {
-        Statement f(c_, "SELECT id FROM materials WHERE name = ?");
+        Statement f(c, "SELECT id FROM materials WHERE name = ?");
         f.bind(1, s.fairingMaterial);
         if (f.step()) foam = f.getInt(0);
     }
-    Statement st(c_,
-                 "INSERT INTO specimens(code, layup, kind, free_length_m, chord_m, plies, ply_material_id,"
-                 " fairing, fairing_material_id, fairing_start, thickness_ratio, measured_thickness_m,"
-                 " measured_mass_kg, k22c, k22c_provenance, notes, sw_version, written_at)"
-                 " VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
     st.bindAll(s.code, s.layup, structure::toString(s.kind), s.freeLength, s.chord, s.plies, ply, s.fairing,
                nullptr, s.fairingStart, s.thicknessRatio, s.measuredThickness, s.measuredMass,
                s.cubicTorsionStiffness, s.cubicTorsionProvenance, s.notes, softwareVersion(), writeTime());
     st.bindId(9, foam);
+}
+
+void run(Statement& st, const Specimen& s) {
     try {
         st.run();
     } catch (const DbError& e) {
         rethrowConstraint(e, "specimen code", s.code);
     }
+}
+}  // namespace
+
+std::int64_t SpecimenRepository::insert(const Specimen& s) {
+    Statement st(c_,
+                 "INSERT INTO specimens(code, layup, kind, free_length_m, chord_m, plies, ply_material_id,"
+                 " fairing, fairing_material_id, fairing_start, thickness_ratio, measured_thickness_m,"
+                 " measured_mass_kg, k22c, k22c_provenance, notes, sw_version, written_at)"
+                 " VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
+    bindSpecimen(c_, st, s);
+    run(st, s);
     return c_.lastInsertId();
+}
+
+void SpecimenRepository::update(const Specimen& s) {
+    specimenIdOf(c_, s.code, "specimen code");
+    Statement st(c_,
+                 "UPDATE specimens SET code = ?, layup = ?, kind = ?, free_length_m = ?, chord_m = ?, plies = ?,"
+                 " ply_material_id = ?, fairing = ?, fairing_material_id = ?, fairing_start = ?, thickness_ratio = ?,"
+                 " measured_thickness_m = ?, measured_mass_kg = ?, k22c = ?, k22c_provenance = ?, notes = ?,"
+                 " sw_version = ?, written_at = ? WHERE code = ?");
+    st.bind(19, s.code);
+    bindSpecimen(c_, st, s);
+    run(st, s);
+}
+
+void SpecimenRepository::remove(const std::string& code) {
+    const std::int64_t id = specimenIdOf(c_, code, "specimen code");
+    const std::string deps = dependentsOf(
+        c_, id,
+        {{"strain gauges", "SELECT quote(serial) FROM strain_gauges WHERE specimen_id = ? ORDER BY serial"},
+         {"static tests", "SELECT quote(label) FROM static_tests WHERE specimen_id = ? ORDER BY label"},
+         {"calibration versions", "SELECT CAST(id AS TEXT) FROM calibrations WHERE specimen_id = ? ORDER BY id"},
+         {"vibration tests", "SELECT CAST(id AS TEXT) FROM vibration_tests WHERE specimen_id = ? ORDER BY id"},
+         {"series", "SELECT quote(name) FROM test_series WHERE specimen_id = ? ORDER BY name"}});
+    if (!deps.empty()) throw InputError("specimen code", code, "cannot be removed: used by " + deps);
+    deleteRow(c_, "specimens", id);
 }
 
 std::optional<Specimen> SpecimenRepository::find(const std::string& code) {

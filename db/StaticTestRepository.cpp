@@ -9,6 +9,8 @@ using lab::StaticTest;
 using lab::StaticTestPoint;
 
 namespace {
+std::string what(const StaticTest& t) { return "static test '" + t.label + "' of specimen " + t.specimenCode; }
+
 void insertPoints(Connection& c, std::int64_t testId, const std::vector<StaticTestPoint>& pts,
                   const std::string& what) {
     Statement st(c,
@@ -26,38 +28,71 @@ void insertPoints(Connection& c, std::int64_t testId, const std::vector<StaticTe
         }
     }
 }
+
+// Binds the test's columns (specimen_id, label, date, operator, load_chord_position,
+// output_unit, notes, simulated, sw_version, written_at) from parameter 1: shared by INSERT
+// and UPDATE.
+void bindTest(Statement& st, std::int64_t specimenId, const StaticTest& t) {
+    st.bindAll(specimenId, t.label, t.date, t.operatorName, t.loadChordPosition, lab::toString(t.outputUnit),
+               t.notes, t.simulated, softwareVersion(), writeTime());
+}
 }  // namespace
 
 std::int64_t StaticTestRepository::insert(const StaticTest& t) {
     t.validate();
-    const std::string what = "static test '" + t.label + "' of specimen " + t.specimenCode;
-    const std::int64_t sid = specimenIdOf(c_, t.specimenCode, what + " specimen");
+    const std::int64_t sid = specimenIdOf(c_, t.specimenCode, what(t) + " specimen");
     Transaction tx(c_);
     Statement st(c_,
                  "INSERT INTO static_tests(specimen_id, label, date, operator, load_chord_position, output_unit,"
-                 " notes, sw_version, written_at) VALUES (?,?,?,?,?,?,?,?,?)");
-    st.bindAll(sid, t.label, t.date, t.operatorName, t.loadChordPosition, lab::toString(t.outputUnit), t.notes,
-               softwareVersion(), writeTime());
+                 " notes, simulated, sw_version, written_at) VALUES (?,?,?,?,?,?,?,?,?,?)");
+    bindTest(st, sid, t);
     try {
         st.run();
     } catch (const DbError& e) {
-        rethrowConstraint(e, what + " label", t.label);
+        rethrowConstraint(e, what(t) + " label", t.label);
     }
     const std::int64_t id = c_.lastInsertId();
-    insertPoints(c_, id, t.points, what);
+    insertPoints(c_, id, t.points, what(t));
     tx.commit();
     return id;
 }
 
 void StaticTestRepository::addPoints(std::int64_t testId, const std::vector<StaticTestPoint>& points) {
-    for (auto& t : all())
-        if (t.id == testId) {
-            t.points.insert(t.points.end(), points.begin(), points.end());
-            t.validate();
-            insertPoints(c_, testId, points, "static test '" + t.label + "' of specimen " + t.specimenCode);
-            return;
-        }
-    throw InputError("static test id", std::to_string(testId), "is not in the database");
+    auto t = find(testId);
+    if (!t) throw InputError("static test id", std::to_string(testId), "is not in the database");
+    t->points.insert(t->points.end(), points.begin(), points.end());
+    t->validate();
+    insertPoints(c_, testId, points, what(*t));
+}
+
+void StaticTestRepository::update(const StaticTest& t) {
+    t.validate();
+    if (!find(t.id)) throw InputError(what(t) + " id", std::to_string(t.id), "is not a static test in the database");
+    const std::int64_t sid = specimenIdOf(c_, t.specimenCode, what(t) + " specimen");
+    Transaction tx(c_);
+    Statement st(c_, "UPDATE static_tests SET specimen_id = ?, label = ?, date = ?, operator = ?,"
+                     " load_chord_position = ?, output_unit = ?, notes = ?, simulated = ?, sw_version = ?,"
+                     " written_at = ? WHERE id = ?");
+    bindTest(st, sid, t);
+    st.bind(11, t.id);
+    try {
+        st.run();
+    } catch (const DbError& e) {
+        rethrowConstraint(e, what(t) + " label", t.label);
+    }
+    Statement del(c_, "DELETE FROM static_points WHERE static_test_id = ?");
+    del.bind(1, t.id).run();
+    insertPoints(c_, t.id, t.points, what(t));
+    tx.commit();
+}
+
+void StaticTestRepository::remove(std::int64_t id) {
+    const auto t = find(id);
+    if (!t) throw InputError("static test id", std::to_string(id), "is not a static test in the database");
+    const std::string deps = dependentsOf(
+        c_, id, {{"calibration versions", "SELECT CAST(id AS TEXT) FROM calibrations WHERE static_test_id = ? ORDER BY id"}});
+    if (!deps.empty()) throw InputError(what(*t), std::to_string(id), "cannot be removed: used by " + deps);
+    deleteRow(c_, "static_tests", id);  // points cascade
 }
 
 std::optional<std::int64_t> StaticTestRepository::findId(const std::string& code, const std::string& label) {
@@ -68,13 +103,13 @@ std::optional<std::int64_t> StaticTestRepository::findId(const std::string& code
     return st.getInt(0);
 }
 
-std::vector<StaticTest> StaticTestRepository::query(const std::string* code) {
+std::vector<StaticTest> StaticTestRepository::query(const char* where, const std::string* arg) {
     std::string sql = "SELECT t.id, s.code, t.label, t.date, t.operator, t.load_chord_position, t.output_unit,"
-                      " t.notes FROM static_tests t JOIN specimens s ON s.id = t.specimen_id";
-    if (code) sql += " WHERE s.code = ?";
+                      " t.notes, t.simulated FROM static_tests t JOIN specimens s ON s.id = t.specimen_id ";
+    sql += where;
     sql += " ORDER BY s.code, t.label";
     Statement st(c_, sql.c_str());
-    if (code) st.bind(1, *code);
+    if (arg) st.bind(1, *arg);
     std::vector<StaticTest> v;
     while (st.step()) {
         StaticTest t;
@@ -86,6 +121,7 @@ std::vector<StaticTest> StaticTestRepository::query(const std::string* code) {
         t.loadChordPosition = st.getDouble(5);
         t.outputUnit = lab::outputUnitFromString(st.getText(6));
         t.notes = st.getText(7);
+        t.simulated = st.getInt(8) != 0;
         v.push_back(t);
     }
     Statement pts(c_, "SELECT sequence, load_n, weights_kg, pointer_leading_m, pointer_trailing_m, bending_output,"
@@ -111,7 +147,15 @@ std::vector<StaticTest> StaticTestRepository::query(const std::string* code) {
     return v;
 }
 
-std::vector<StaticTest> StaticTestRepository::forSpecimen(const std::string& code) { return query(&code); }
-std::vector<StaticTest> StaticTestRepository::all() { return query(nullptr); }
+std::optional<StaticTest> StaticTestRepository::find(std::int64_t id) {
+    const std::string s = std::to_string(id);
+    auto v = query("WHERE t.id = CAST(? AS INTEGER)", &s);
+    if (v.empty()) return std::nullopt;
+    return v.front();
+}
+std::vector<StaticTest> StaticTestRepository::forSpecimen(const std::string& code) {
+    return query("WHERE s.code = ?", &code);
+}
+std::vector<StaticTest> StaticTestRepository::all() { return query("", nullptr); }
 
 }  // namespace flutter::db

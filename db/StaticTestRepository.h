@@ -2,6 +2,7 @@
 #include "core/common/LabRecords.h"
 #include "db/Connection.h"
 
+#include <optional>
 #include <vector>
 
 namespace flutter::db {
@@ -14,12 +15,18 @@ public:
     std::int64_t insert(const lab::StaticTest& t);
     // Appends points to a stored test (validated together with the existing ones).
     void addPoints(std::int64_t testId, const std::vector<lab::StaticTestPoint>& points);
+    // Replaces the stored test t.id (fields and all its points) in one transaction; validates
+    // like insert; InputError when the id is unknown. Writes nothing when invalid.
+    void update(const lab::StaticTest& t);
+    // Removes a test and its points; refuses (InputError naming them) while calibrations refer to it.
+    void remove(std::int64_t id);
+    std::optional<lab::StaticTest> find(std::int64_t id);  // with points
     std::vector<lab::StaticTest> forSpecimen(const std::string& code);  // with points
     std::vector<lab::StaticTest> all();
     std::optional<std::int64_t> findId(const std::string& code, const std::string& label);
 
 private:
-    std::vector<lab::StaticTest> query(const std::string* code);
+    std::vector<lab::StaticTest> query(const char* where, const std::string* arg);
     Connection& c_;
 };
 

@@ -12,6 +12,7 @@
 #include "db/Database.h"
 #include "db/LabCsv.h"
 #include "db/VibrationCsv.h"
+#include "db/VibrationRepository.h"
 
 #include <QCommandLineParser>
 #include <QFile>
@@ -37,6 +38,8 @@ int importCsvAlias(const QStringList& args, db::CsvEntity e, const char* what) {
     if (p.isSet("json"))
         printJson(QJsonObject{{"entity", QString::fromStdString(db::toString(e))},
                               {"records", r.records},
+                              {"simulated", r.simulated > 0},
+                              {"simulated_records", r.simulated},
                               {"db", QString::fromStdString(dbPath)},
                               {"file", QString::fromStdString(file)}});
     else
@@ -59,9 +62,14 @@ int importVibration(const QStringList& args) {
     db::Database d(dbPath);
     const auto ids = db::importVibrationCsv(d.connection(), f.readAll().toStdString(), file);
     QJsonArray a;
-    for (auto id : ids) a.append(double(id));
+    bool simulated = false;
+    for (auto id : ids) {
+        a.append(double(id));
+        simulated |= db::VibrationRepository(d.connection()).find(id)->simulated;
+    }
     if (p.isSet("json"))
         printJson(QJsonObject{{"entity", "vibration"}, {"records", int(ids.size())}, {"vibration_test_ids", a},
+                              {"simulated", simulated},
                               {"db", QString::fromStdString(dbPath)}, {"file", QString::fromStdString(file)}});
     else
         QTextStream(stdout) << "imported " << ids.size() << " vibration test(s)\n";

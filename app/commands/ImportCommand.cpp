@@ -4,7 +4,11 @@
 #include "core/common/Error.h"
 #include "db/Database.h"
 #include "db/LabCsv.h"
+#include "db/RunRepository.h"
+#include "db/SeriesRepository.h"
 #include "db/SpecimenJson.h"
+#include "db/StaticTestRepository.h"
+#include "db/VibrationRepository.h"
 
 #include <QCommandLineParser>
 #include <QFile>
@@ -35,10 +39,12 @@ bool parse(const QStringList& args, const QString& what, Parsed& out) {
     return true;
 }
 
-void report(const Parsed& a, const std::string& entity, int records) {
+void report(const Parsed& a, const std::string& entity, int records, int simulated = 0) {
     if (a.json)
         printJson(QJsonObject{{"entity", QString::fromStdString(entity)},
                               {"records", records},
+                              {"simulated", simulated > 0},
+                              {"simulated_records", simulated},
                               {"db", QString::fromStdString(a.db)},
                               {"file", QString::fromStdString(a.file)}});
     else
@@ -51,7 +57,7 @@ int importEntity(db::CsvEntity e, const QStringList& args) {
     if (!parse(args, QString::fromStdString(db::toString(e)) + " CSV", a)) return 0;
     db::Database d(a.db);
     const auto r = db::importCsvFile(d.connection(), e, a.file);
-    report(a, db::toString(e), r.records);
+    report(a, db::toString(e), r.records, r.simulated);
     return 0;
 }
 
@@ -62,8 +68,17 @@ int importSpecimenJson(const QStringList& args) {
     if (!f.open(QIODevice::ReadOnly)) throw InputError("JSON file", a.file, "cannot be opened");
     const QByteArray bytes = f.readAll();
     db::Database d(a.db);
-    db::importSpecimenJson(d.connection(), bytes.toStdString());
-    report(a, "specimen", 1);
+    const std::string code = db::importSpecimenJson(d.connection(), bytes.toStdString());
+    // Simulated records the document brought: static and vibration tests, series, runs.
+    auto& c = d.connection();
+    int simulated = 0;
+    for (const auto& t : db::StaticTestRepository(c).forSpecimen(code)) simulated += t.simulated;
+    for (const auto& t : db::VibrationRepository(c).forSpecimen(code)) simulated += t.simulated;
+    for (const auto& s : db::SeriesRepository(c).forSpecimen(code)) {
+        simulated += s.simulated;
+        for (const auto& r : db::RunRepository(c).forSeries(s.id)) simulated += r.simulated;
+    }
+    report(a, "specimen", 1, simulated);
     return 0;
 }
 
@@ -77,6 +92,8 @@ FLUTTERLAB_IMPORT(gauges, Gauges, "gauges", "strain gauges (CSV)")
 FLUTTERLAB_IMPORT(static_points, StaticPoints, "static-points", "static tests and their points (CSV)")
 FLUTTERLAB_IMPORT(runs, Runs, "runs", "test series and wind-tunnel runs (CSV)")
 FLUTTERLAB_IMPORT(frame, Frame, "frame", "one 2-D airfoil frame (NASA TM-84245 frame CSV)")
+FLUTTERLAB_IMPORT(mode_shapes, ModeShapes, "mode-shapes",
+                  "measured mode-shape points of stored vibration tests (CSV: test, mode, x_mm, y_mm, amplitude)")
 #undef FLUTTERLAB_IMPORT
 
 RegisterCommand regSpecimen{{"import", "specimen", "a whole specimen with its tests (JSON)", false, &importSpecimenJson}};

@@ -4,9 +4,12 @@
 #include "app/CommandRegistry.h"
 #include "core/common/Units.h"
 #include "db/Database.h"
+#include "db/RunRepository.h"
 #include "db/SimulatedCampaign.h"
+#include "db/VibrationRepository.h"
 
 #include <QCommandLineParser>
+#include <QJsonArray>
 #include <algorithm>
 #include <QTextStream>
 
@@ -57,7 +60,7 @@ int runStatic(const QStringList& args) {
     const auto s = db::simulateStaticTests(d.connection(), code, seedOf(p, 1), optionalInt(p, "number", 1));
     if (p.isSet("json")) {
         printJson(QJsonObject{{"specimen", QString::fromStdString(code)},
-                              {"simulated", true},
+                              {"simulated", s.force.simulated && s.moment.simulated},
                               {"force_test_id", double(s.forceTestId)},
                               {"moment_test_id", double(s.momentTestId)},
                               {"force_points", pointsJson(s.force)},
@@ -81,17 +84,18 @@ int runVibration(const QStringList& args) {
     const std::string code = requireCommon(p);
     db::Database d(p.value("db").toStdString());
     const auto id = db::simulateVibration(d.connection(), code, optionalDouble(p, "scatter", 0.01), seedOf(p, 2));
-    const auto rig = db::rigSetup(d.connection(), code);
-    calibration::VibrationRigOptions vo;
-    vo.relativeScatter = optionalDouble(p, "scatter", 0.01);
-    vo.seed = seedOf(p, 2);
-    const auto t = calibration::simulateVibrationTest(rig.model, vo);  // the same draw as stored
+    const auto t = *db::VibrationRepository(d.connection()).find(id);  // as stored
     QJsonArray modes;
-    for (const auto& m : t.modes)
-        modes.append(QJsonObject{{"label", QString::fromStdString(m.label)}, {"frequency_hz", m.frequency}});
+    for (const auto& m : t.modes) {
+        QJsonArray shape;
+        for (const auto& sp : m.shapePoints) shape.append(QJsonArray{sp.x, sp.y, sp.amplitude});
+        modes.append(QJsonObject{{"label", QString::fromStdString(m.label)},
+                                 {"frequency_hz", m.frequency},
+                                 {"shape_points", shape}});
+    }
     if (p.isSet("json")) {
         printJson(QJsonObject{{"specimen", QString::fromStdString(code)},
-                              {"simulated", true},
+                              {"simulated", t.simulated},
                               {"vibration_test_id", double(id)},
                               {"modes", modes}});
         return 0;
@@ -137,6 +141,9 @@ int runSeries(const QStringList& args) {
         QJsonObject r{{"run_id", double(s.runIds[i])}, {"velocity_mps", o.velocities[i]}};
         const bool aborted = std::count(s.abortedRunIds.begin(), s.abortedRunIds.end(), s.runIds[i]) > 0;
         r["aborted"] = aborted;
+        const auto stored = db::RunRepository(d.connection()).find(s.runIds[i]);
+        r["simulated"] = stored && stored->simulated;
+        r["divergence_observed"] = stored && stored->divergenceObserved;
         const auto it = std::find_if(s.reduced.begin(), s.reduced.end(),
                                      [&](const db::ReducedRun& x) { return x.run.id == s.runIds[i]; });
         if (it != s.reduced.end()) {

@@ -3,6 +3,7 @@
 #include "core/common/Error.h"
 #include "core/common/Units.h"
 #include "core/structure/FreeVibration.h"
+#include "core/structure/ModeShape.h"
 #include "core/structure/StaticSolver.h"
 
 #include <cmath>
@@ -36,6 +37,18 @@ double torsionVolts(const SimulatedInstrument& s, double th) {
     return s.torsionZeroV + voltsFromStrain(s.torsionStrainPerRad * th, s.torsionBridge);
 }
 
+std::vector<lab::ModeShapePoint> sampledShape(const structure::StructuralModel& model, const Eigen::VectorXd& q) {
+    // The grid runs from the clamp (first column, a node of every mode: not a measuring
+    // station) to the tip: kShapeSpanwise + 1 columns give stations at l/5, 2l/5, ..., l.
+    const auto g = structure::sampleModeShape(model, q, kShapeSpanwise + 1, kShapeChordwise);
+    const double peak = g.w.cwiseAbs().maxCoeff();
+    std::vector<lab::ModeShapePoint> pts;
+    for (int j = 0; j < kShapeChordwise; ++j)
+        for (int i = 1; i <= kShapeSpanwise; ++i)  // y of ModeGrid: from -c/2 (TE) to +c/2 (LE)
+            pts.push_back({g.x[i], 0.5 * model.chord - g.y[j], peak > 0 ? g.w(j, i) / peak : 0.0});
+    return pts;
+}
+
 namespace {
 
 std::vector<int> stepSequence(int n) {  // 0, 1..n, -1..-n (thesis §3.2: positive first, then negative)
@@ -63,7 +76,8 @@ lab::StaticTest simulateStatic(const structure::StructuralModel& lin, const Simu
     t.operatorName = "simulated rig";
     t.loadChordPosition = 0.5;
     t.outputUnit = lab::OutputUnit::Volt;
-    t.notes = std::string("simulated = true. Simulated rig (never data): ") +
+    t.simulated = true;
+    t.notes = std::string("Simulated rig (never data): ") +
               (couple ? "couple test, equal weights at the leading and trailing edges (M = m g c)"
                       : "force test, weights at mid-chord") +
               ", Ritz static model with K22^C = " + InputError::str(o.cubicTorsion) + " N/m^3";
@@ -107,6 +121,8 @@ lab::StaticTest simulateMomentTest(const structure::StructuralModel& m, const Si
 lab::VibrationTest simulateVibrationTest(const structure::StructuralModel& model, const VibrationRigOptions& o) {
     if (!(o.relativeScatter >= 0 && o.relativeScatter < 0.2))
         throw InputError("vibration scatter", InputError::str(o.relativeScatter), "must lie in [0, 0.2)");
+    if (!(o.shapeNoise >= 0 && o.shapeNoise < 0.5))
+        throw InputError("mode shape noise", InputError::str(o.shapeNoise), "must lie in [0, 0.5)");
     const auto vib = structure::freeVibration(model);
     const int n = o.modes > 0 ? std::min<int>(o.modes, vib.frequenciesHz.size()) : int(vib.frequenciesHz.size());
     std::mt19937_64 rng(o.seed);
@@ -116,12 +132,17 @@ lab::VibrationTest simulateVibrationTest(const structure::StructuralModel& model
     t.method = lab::VibrationMethod::Sweep;
     t.date = o.date;
     t.operatorName = "simulated rig";
-    t.notes = "simulated = true. SIMULATED vibration test (never data): Ritz model frequencies with " +
-              InputError::str(100 * o.relativeScatter) + "% Gaussian scatter";
+    t.simulated = true;
+    t.notes = "SIMULATED vibration test (never data): Ritz model frequencies with " +
+              InputError::str(100 * o.relativeScatter) + "% Gaussian scatter; mode shapes at " +
+              std::to_string(kShapeChordwise) + " x " + std::to_string(kShapeSpanwise) +
+              " points with Gaussian noise of SD " + InputError::str(o.shapeNoise) + " of the peak";
     for (int k = 0; k < n; ++k) {
         lab::VibrationMode m;
         m.label = "mode " + std::to_string(k + 1);
         m.frequency = vib.frequenciesHz(k) * (1 + o.relativeScatter * n01(rng));
+        m.shapePoints = sampledShape(model, vib.shapes.col(k));
+        for (auto& p : m.shapePoints) p.amplitude += o.shapeNoise * n01(rng);
         t.modes.push_back(m);
     }
     t.validate();
@@ -139,11 +160,11 @@ SimulatedRun simulateRun(const ResponseModel& response, const SimulatedInstrumen
     size_t n = r.tipDeflectionM.size();
     if (r.tipTwistRad.size() != n)
         throw InputError("response model '" + r.model + "' samples", std::to_string(n), "must be equal per channel");
-    bool aborted = !r.converged;
+    bool aborted = !r.converged, diverged = false;
     std::string why = r.converged ? "" : "the response model did not converge: " + r.message;
     for (size_t i = 0; i < n; ++i)
         if (!(std::abs(r.tipTwistRad[i]) <= o.maxTwistRad) || !std::isfinite(r.tipDeflectionM[i])) {
-            aborted = true;
+            aborted = diverged = true;
             why = "tip twist beyond " + InputError::str(units::radToDeg(o.maxTwistRad)) + " deg at t = " +
                   InputError::str(i / o.sampleRateHz) + " s (the simulated wing diverged)";
             n = i;
@@ -160,7 +181,7 @@ SimulatedRun simulateRun(const ResponseModel& response, const SimulatedInstrumen
     auto& h = s.history;
     h.sampleRateHz = o.sampleRateHz;
     h.simulated = true;
-    h.notes = {"simulated = true", "SIMULATED run (never data), response model: " + r.model};
+    h.notes = {"SIMULATED run (never data), response model: " + r.model};
     h.channels = {{"bending", "V", {}}, {"torsion", "V", {}}};
     s.aborted = aborted;
     for (size_t i = 0; i < n; ++i) {
@@ -179,7 +200,8 @@ SimulatedRun simulateRun(const ResponseModel& response, const SimulatedInstrumen
     run.zeroTorsionBefore = ins.torsionZeroV + o.windOffNoiseV * n01(rng);
     run.zeroBendingAfter = ins.bendingZeroV + o.windOffNoiseV * n01(rng);
     run.zeroTorsionAfter = ins.torsionZeroV + o.windOffNoiseV * n01(rng);
-    run.notes = "simulated = true. SIMULATED run (never data); response model: " + r.model;
+    run.notes = "SIMULATED run (never data); response model: " + r.model;
+    run.divergenceObserved = diverged;
     if (aborted) {
         run.status = lab::RunStatus::Aborted;
         run.abortReason = "simulated: " + why;

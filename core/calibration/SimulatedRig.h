@@ -1,7 +1,8 @@
 #pragma once
 // The simulated test rig (issue 7 item 6): for training, demos and end-to-end tests, NEVER data.
-// Everything it makes carries simulated = true (runs, time histories) or is labelled
-// "SIMULATED" (static and vibration tests, whose records have no flag: label/notes/operator).
+// Everything it makes carries simulated = true (static and vibration tests, runs, time
+// histories; the db layer sets it on the series and calibrations it makes from them), and its
+// human-facing names say "SIMULATED" too.
 //
 // The simulated instrument: the tip motion of a model (w, θ) → gauge strain through stated
 // sensitivities → bridge volts through the exact forward bridge model (Bridge.h,
@@ -14,7 +15,11 @@
 // negative; a force test at mid-chord (p = 1/2) and a couple test (equal weights at the
 // leading and trailing edges: M = m g c). The "true" deflections come from the Ritz static
 // model with the rig's K22^C; pointers (leading/trailing edge) read with ruler noise, bridges
-// with output noise. Vibration test: the Ritz model's frequencies times (1 + N(0, scatter)).
+// with output noise. Vibration test: the Ritz model's frequencies times (1 + N(0, scatter)),
+// and each mode's shape measured at 3 chordwise (LE, mid-chord, TE) x 5 spanwise (l/5 ... l)
+// points: the Ritz mode w(x, y) normalised to a peak |w| = 1 over those points, plus
+// N(0, shapeNoise) on each amplitude. A run whose tip twist passes maxTwist is a static
+// divergence: aborted, divergenceObserved = true.
 // Wind-tunnel run: a ResponseModel (a callable, so the aeroelastic time marching plugs in)
 // gives the tip motion sampled at the stated rate; it is synthesised into the bridge outputs.
 #include "core/calibration/Bridge.h"
@@ -60,8 +65,15 @@ lab::StaticTest simulateForceTest(const structure::StructuralModel& linearModel,
 lab::StaticTest simulateMomentTest(const structure::StructuralModel& linearModel, const SimulatedInstrument& ins,
                                    const StaticRigOptions& opt, int number = 1);
 
+// The measured mode-shape grid of the simulated vibration test.
+inline constexpr int kShapeChordwise = 3, kShapeSpanwise = 5;
+// The noise-free shape points of modal amplitudes q on that grid: x spanwise from the clamp,
+// y chordwise from the leading edge [m], amplitude w / max|w| over the grid (sign kept).
+std::vector<lab::ModeShapePoint> sampledShape(const structure::StructuralModel& model, const Eigen::VectorXd& q);
+
 struct VibrationRigOptions {
     double relativeScatter = 0.01;  // SD of the frequency scatter, fraction
+    double shapeNoise = 0.02;       // SD of the mode-shape amplitude noise, fraction of the peak
     int modes = 0;                  // 0: all of the model's
     unsigned seed = 2;
     std::string date = "2026-01-01";

@@ -177,7 +177,9 @@ void StaticTest::validate() const {
     requireNonEmpty("static test specimen", specimenCode);
     requireNonEmpty(p + "label", label);
     requireTimeOrEmpty(p + "date", date);
-    requireFinite(p + "load chord position", loadChordPosition);
+    if (!(loadChordPosition >= 0 && loadChordPosition <= 1))  // also rejects NaN
+        throw InputError(p + "load chord position", InputError::str(loadChordPosition),
+                         "must lie in [0, 1] (fraction of chord from the leading edge)");
     std::set<int> seen;
     for (const auto& pt : points) {
         const std::string q = p + "point " + std::to_string(pt.sequence) + " ";
@@ -232,6 +234,11 @@ void VibrationTest::validate() const {
         for (const auto& n : m.nodeLine) {
             requireFinite(q + "node-line spanwise", n.spanwise);
             requireFinite(q + "node-line chordwise", n.chordwise);
+        }
+        for (const auto& sp : m.shapePoints) {
+            requireFinite(q + "shape point x", sp.x);
+            requireFinite(q + "shape point y", sp.y);
+            requireFinite(q + "shape point amplitude", sp.amplitude);
         }
     }
 }

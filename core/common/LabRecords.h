@@ -72,6 +72,7 @@ struct StaticTest {
     double loadChordPosition = 0.25;  // where the load acts, fraction of chord from LE
     OutputUnit outputUnit = OutputUnit::MilliVoltPerVolt;
     std::string notes;
+    bool simulated = false;  // made by the simulated rig, never data
     std::vector<StaticTestPoint> points;
     void validate() const;
 };
@@ -90,6 +91,7 @@ struct Calibration {
     std::vector<std::pair<double, double>> points;  // (x, y) used in the fit
     std::string operatorName, date;
     std::int64_t supersededBy = 0;  // 0 = current
+    bool simulated = false;         // fitted to simulated-rig data, never data
     void validate() const;
 };
 
@@ -98,11 +100,18 @@ struct NodeLinePoint {
     double chordwise = 0;  // from the leading edge [m]
 };
 
+// One measured point of a mode shape: x spanwise from the clamp [m], y chordwise from the
+// leading edge [m], amplitude normalised (any scale; the sign carries the phase, 0 or 180 deg).
+struct ModeShapePoint {
+    double x = 0, y = 0, amplitude = 0;
+};
+
 struct VibrationMode {
     std::string label;  // "1B", "1T", "2B", ...
     double frequency = 0;  // [Hz]
     std::optional<double> dampingRatio;
     std::vector<NodeLinePoint> nodeLine;
+    std::vector<ModeShapePoint> shapePoints{};  // measured mode shape, empty when not measured
 };
 
 struct VibrationTest {
@@ -110,6 +119,7 @@ struct VibrationTest {
     std::string specimenCode;
     VibrationMethod method = VibrationMethod::Sweep;
     std::string date, operatorName, notes;
+    bool simulated = false;  // made by the simulated rig, never data
     std::vector<VibrationMode> modes;
     void validate() const;
 };
@@ -122,6 +132,7 @@ struct TestSeries {
     std::string tunnel, date, operatorName;
     std::string modelOptionsJson = "{}";  // model options for the predictions (a JSON object)
     std::string notes;
+    bool simulated = false;  // a series of the simulated rig, never data
     void validate() const;
 };
 
@@ -143,6 +154,7 @@ struct WindTunnelRun {
     std::optional<double> tipDeflectionMean, tipDeflectionAmplitude;  // [m]
     std::optional<double> tipTwistMean, tipTwistAmplitude;            // [rad]
     bool flutterObserved = false;
+    bool divergenceObserved = false;  // the wing diverged statically during the run
     std::optional<double> frequency;  // [Hz]
     bool simulated = false;
     std::int64_t bendingCalibrationId = 0, torsionCalibrationId = 0;  // versions used, 0 = none

@@ -148,10 +148,12 @@ TEST(Acquisition, DemoDatabaseHoldsTheSimulatedCampaignEndToEnd) {
     ASSERT_EQ(tests.size(), 2u);
     for (const auto& t : tests) {
         EXPECT_NE(t.label.find("SIMULATED"), std::string::npos);
-        EXPECT_NE(t.notes.find("simulated = true"), std::string::npos);
+        EXPECT_TRUE(t.simulated);
     }
     const auto cal = calibrationInForce(c, kCode);
     ASSERT_TRUE(cal);
+    EXPECT_TRUE(cal->bending.simulated);
+    EXPECT_TRUE(cal->torsion.simulated);
     EXPECT_EQ(cal->bending.staticTestId, tests[0].id);
     // The calibration finds the rig's instrument (exactly linear half/full bridges).
     const auto rig = rigSetup(c, kCode);
@@ -159,12 +161,16 @@ TEST(Acquisition, DemoDatabaseHoldsTheSimulatedCampaignEndToEnd) {
     const double bTrue = bb.amplifierGain * bb.excitationV * bb.gaugeFactor / 2 * rig.instrument.bendingStrainPerM;
     EXPECT_NEAR(cal->fit.bending.line.slope / bTrue, 1, 0.01 + 4 * cal->fit.bending.line.slopeSE / bTrue);
     // Vibration test.
-    ASSERT_EQ(VibrationRepository(c).forSpecimen(kCode).size(), 1u);
+    const auto vib = VibrationRepository(c).forSpecimen(kCode);
+    ASSERT_EQ(vib.size(), 1u);
+    EXPECT_TRUE(vib[0].simulated);
+    for (const auto& m : vib[0].modes) EXPECT_EQ(m.shapePoints.size(), 15u);
     // The series: every run simulated, reduced through the calibration in force.
     const auto series = SeriesRepository(c).forSpecimen(kCode);
     ASSERT_EQ(series.size(), 1u);
     EXPECT_EQ(series[0].kind, lab::SeriesKind::ConstantRootAngle);
     EXPECT_NE(series[0].name.find("SIMULATED"), std::string::npos);
+    EXPECT_TRUE(series[0].simulated);
     const auto runs = RunRepository(c).forSeries(series[0].id);
     const auto expected = demoCampaignSeries();
     ASSERT_GE(runs.size(), 3u);
@@ -183,9 +189,11 @@ TEST(Acquisition, DemoDatabaseHoldsTheSimulatedCampaignEndToEnd) {
             ++aborted;
             EXPECT_EQ(i + 1, runs.size());
             EXPECT_NE(r.abortReason.find("simulated"), std::string::npos);
+            EXPECT_EQ(r.divergenceObserved, r.abortReason.find("diverged") != std::string::npos);
             continue;
         }
         EXPECT_EQ(r.status, lab::RunStatus::Complete);
+        EXPECT_FALSE(r.divergenceObserved);
         EXPECT_EQ(r.bendingCalibrationId, cal->bending.id);
         EXPECT_EQ(r.torsionCalibrationId, cal->torsion.id);
         ASSERT_TRUE(r.tipTwistMean && r.tipTwistAmplitude);

@@ -165,6 +165,12 @@ TEST(Repositories, RunsRoundTripEveryFieldAndInterruptedRunsAreAborted) {
         r3.startedAt = "2026-03-01T09:00:00Z";
         r3.endedAt = r3.startedAt;
         EXPECT_THROW(rr.insert(r3), InputError);
+        // The running run is owned by this (live) process: recovery leaves it alone...
+        EXPECT_EQ(rr.abortInterrupted(), 0);
+        // ... until its owner is a process that has died (as after a crash).
+        Statement own(c, "UPDATE runs SET owner = ? WHERE id = ?");
+        const std::string self = processOwner();
+        own.bindAll(self.substr(0, self.rfind(':') + 1) + std::to_string(dbtest::deadPid()), rid).run();
     }
     Database db(f.path);
     EXPECT_EQ(db.interruptedRuns(), 1);

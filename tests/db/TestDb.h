@@ -42,3 +42,16 @@ inline void spit(const std::string& path, const std::string& bytes) {
 }
 
 }  // namespace dbtest
+
+#include <sys/wait.h>
+namespace dbtest {
+// The pid of a process that has exited and been reaped (so no process of this pid is alive,
+// barring reuse of the number in the instant between).
+inline int deadPid() {
+    const pid_t p = ::fork();
+    if (p == 0) ::_exit(0);
+    int status = 0;
+    ::waitpid(p, &status, 0);
+    return static_cast<int>(p);
+}
+}  // namespace dbtest

@@ -13,6 +13,7 @@
 #include "core/structure/Specimen.h"
 
 #include <gtest/gtest.h>
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -43,8 +44,9 @@ TEST(SimulatedRig, StaticTestLoadsAreFiveGramStepsAndMarkedSimulated) {
     const auto f = simulateForceTest(m, instrument(m), o);
     const auto c = simulateMomentTest(m, instrument(m), o);
     ASSERT_EQ(f.points.size(), 9u);
-    EXPECT_NE(f.label.find("SIMULATED"), std::string::npos);
-    EXPECT_NE(f.notes.find("simulated = true"), std::string::npos);
+    EXPECT_NE(f.label.find("SIMULATED"), std::string::npos);  // for people
+    EXPECT_TRUE(f.simulated);                                  // for programs
+    EXPECT_TRUE(c.simulated);
     EXPECT_EQ(staticLoadKind(f), StaticLoadKind::Force);
     EXPECT_EQ(staticLoadKind(c), StaticLoadKind::Couple);
     for (size_t i = 0; i < f.points.size(); ++i) {
@@ -123,9 +125,50 @@ TEST(SimulatedRig, VibrationFrequenciesScatterAboutTheModel) {
     const auto v = structure::freeVibration(m);
     ASSERT_EQ(t.modes.size(), size_t(v.frequenciesHz.size()));
     for (size_t k = 0; k < t.modes.size(); ++k) EXPECT_NEAR(t.modes[k].frequency / v.frequenciesHz(k), 1.0, 0.05);
-    EXPECT_NE(t.notes.find("simulated = true"), std::string::npos);
+    EXPECT_TRUE(t.simulated);
     o.relativeScatter = 0;
     EXPECT_DOUBLE_EQ(simulateVibrationTest(m, o).modes[0].frequency, v.frequenciesHz(0));
+}
+
+TEST(SimulatedRig, ModeShapesAreA3By5GridOfThePredictedModeWithTheStatedNoise) {
+    const auto m = model();
+    const auto v = structure::freeVibration(m);
+    VibrationRigOptions o;
+    o.shapeNoise = 0;
+    const auto clean = simulateVibrationTest(m, o);
+    for (size_t k = 0; k < clean.modes.size(); ++k) {
+        const auto& pts = clean.modes[k].shapePoints;
+        ASSERT_EQ(pts.size(), size_t(kShapeChordwise * kShapeSpanwise));
+        double peak = 0;
+        for (const auto& p : pts) {
+            // Stations: x = l/5 ... l, y = 0 (LE), c/2, c (TE); amplitude = w / max |w|, the
+            // model's deflection evaluated directly at the point (not through the grid sampler).
+            EXPECT_GT(p.x, 0.19 * m.length);
+            EXPECT_LE(p.x, m.length * (1 + 1e-12));
+            EXPECT_GE(p.y, -1e-15);
+            EXPECT_LE(p.y, m.chord * (1 + 1e-12));
+            peak = std::max(peak, std::abs(m.deflection(v.shapes.col(k), p.x, 0.5 * m.chord - p.y)));
+        }
+        for (const auto& p : pts)
+            EXPECT_NEAR(p.amplitude, m.deflection(v.shapes.col(k), p.x, 0.5 * m.chord - p.y) / peak, 1e-9);
+    }
+    // The first mode of the plate is first bending: one sign everywhere, growing to the tip.
+    const auto& b = clean.modes[0].shapePoints;
+    for (size_t i = 1; i < b.size(); ++i) EXPECT_GT(b[i].amplitude * b[0].amplitude, 0);
+    EXPECT_GT(std::abs(b[kShapeSpanwise - 1].amplitude), std::abs(b[0].amplitude));
+    // Noise: the residuals against the clean shape have the stated SD (chi-square bounds at
+    // this many points: 15 x modes residuals, SD of the SD estimate ~ 1/sqrt(2n)).
+    o.shapeNoise = 0.02;
+    const auto noisy = simulateVibrationTest(m, o);
+    double ss = 0;
+    int n = 0;
+    for (size_t k = 0; k < noisy.modes.size(); ++k)
+        for (size_t i = 0; i < noisy.modes[k].shapePoints.size(); ++i, ++n)
+            ss += std::pow(noisy.modes[k].shapePoints[i].amplitude - clean.modes[k].shapePoints[i].amplitude, 2);
+    const double sd = std::sqrt(ss / n);
+    EXPECT_NEAR(sd / 0.02, 1.0, 4.0 / std::sqrt(2.0 * n));
+    o.shapeNoise = -1;
+    EXPECT_THROW(simulateVibrationTest(m, o), InputError);
 }
 
 TEST(SimulatedRig, RunThroughCalibrationAndReductionRecoversTheTipMotion) {
