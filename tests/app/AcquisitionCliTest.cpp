@@ -6,6 +6,7 @@
 #include <QJsonObject>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <gtest/gtest.h>
 
@@ -128,4 +129,48 @@ TEST(AcquisitionCli, ImportVibrationAndAliases) {
     EXPECT_EQ(r.code, 1);
     r = runCli({"import", "run", "--db", d.path});
     EXPECT_EQ(r.code, 2);
+}
+
+TEST(AcquisitionCli, SimulatedVibrationShapesAndImportModeShapes) {
+    TempDb d("shapes");
+    fill(d);
+    auto r = runCli({"simulate", "vibration", "--db", d.path, "--specimen", "W-0290", "--json"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    auto s = json(r.out);
+    EXPECT_TRUE(s["simulated"].toBool());  // read back from the stored test
+    const auto modes = s["modes"].toArray();
+    ASSERT_FALSE(modes.isEmpty());
+    EXPECT_EQ(modes[0].toObject()["shape_points"].toArray().size(), 15);
+    const std::string id = QString::number(s["vibration_test_id"].toDouble()).toStdString();
+    // A lab's measured shape for mode 1 replaces the simulated one.
+    const std::string csv = "/tmp/flutterlab_cliacq_" + std::to_string(getpid()) + "_shapes.csv";
+    std::ofstream(csv) << "test,mode,x_mm,y_mm,amplitude\n" << id << ",1,100,0,0.4\n" << id << ",1,200,0,1\n";
+    r = runCli({"import", "mode-shapes", "--db", d.path, csv, "--json"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    auto o = json(r.out);
+    EXPECT_EQ(o["entity"].toString(), "mode-shapes");
+    EXPECT_EQ(o["records"].toInt(), 2);
+    EXPECT_FALSE(o["simulated"].toBool());
+    // An unknown test is refused (exit 1) and names the line.
+    std::ofstream(csv) << "test,mode,x_mm,y_mm,amplitude\n999,1,100,0,0.4\n";
+    r = runCli({"import", "mode-shapes", "--db", d.path, csv});
+    EXPECT_EQ(r.code, 1);
+    EXPECT_NE(r.err.find("line 2 test"), std::string::npos) << r.err;
+    std::remove(csv.c_str());
+    // The export carries the imported points (2) for mode 1 and the simulated ones of the others.
+    const std::string out = "/tmp/flutterlab_cliacq_" + std::to_string(getpid()) + "_export";
+    r = runCli({"db", "export", "--db", d.path, "--out", out, "--json"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    std::ifstream in(out + "/mode-shapes.csv");
+    std::string line;
+    int mode1 = 0, rows = 0;
+    std::getline(in, line);
+    EXPECT_EQ(line, "specimen,test,mode,x_mm,y_mm,amplitude");
+    while (std::getline(in, line)) {
+        ++rows;
+        if (line.find("W-0290," + id + ",1,") == 0) ++mode1;
+    }
+    EXPECT_EQ(mode1, 2);
+    EXPECT_EQ(rows, 2 + 15 * (modes.size() - 1));
+    if (std::system(("rm -rf '" + out + "'").c_str()) != 0) ADD_FAILURE() << "cannot remove " << out;
 }

@@ -44,7 +44,7 @@ TEST(DbCli, ImportCheckExportAndReimport) {
     const std::string dir = "/tmp/flutterlab_cliexp_" + std::to_string(getpid());
     r = runCli({"db", "export", "--db", d.path, "--out", dir, "--json"});
     ASSERT_EQ(r.code, 0) << r.err;
-    EXPECT_EQ(json(r.out)["files"].toArray().size(), 5 + 10);  // 5 entity CSVs + 10 specimen JSONs
+    EXPECT_EQ(json(r.out)["files"].toArray().size(), 6 + 10);  // 6 entity CSVs (mode-shapes too) + 10 specimen JSONs
     // The exports import into a fresh database.
     ASSERT_EQ(runCli({"import", "materials", "--db", e.path, dir + "/materials.csv"}).code, 0);
     ASSERT_EQ(runCli({"import", "specimens", "--db", e.path, dir + "/specimens.csv"}).code, 0);

@@ -100,9 +100,10 @@ TEST(Repositories, CalibrationVersionsAreImmutableAndRunsReferToThem) {
     EXPECT_EQ(cr.current("P-0290", lab::GaugeChannel::Bending)->id, v2);
     EXPECT_EQ(cr.find(v1)->points, dbtest::calibration("P-0290", 0.01).points);
     EXPECT_THROW(cr.supersede(v1, dbtest::calibration("P-0290", 0.012)), InputError);  // already superseded
-    // The database itself refuses edits and deletes, whoever tries.
+    // The database itself refuses edits, and deletes of versions in use, whoever tries: v2
+    // supersedes v1 (a delete of v2 alone), and below a run uses v1.
     EXPECT_THROW(Statement(c, "UPDATE calibrations SET slope = 2 WHERE id = 2").run(), DbError);
-    EXPECT_THROW(Statement(c, "DELETE FROM calibrations").run(), DbError);
+    EXPECT_THROW(Statement(c, "DELETE FROM calibrations WHERE id = 2").run(), DbError);
     EXPECT_THROW(Statement(c, "UPDATE calibrations SET superseded_by = NULL WHERE id = 1").run(), DbError);
     EXPECT_EQ(cr.find(v2)->slope, 0.011);
 
@@ -111,6 +112,8 @@ TEST(Repositories, CalibrationVersionsAreImmutableAndRunsReferToThem) {
     r.bendingCalibrationId = v1;
     const auto rid = RunRepository(c).insert(r);
     EXPECT_EQ(RunRepository(c).find(rid)->bendingCalibrationId, v1);
+    EXPECT_THROW(Statement(c, "DELETE FROM calibrations").run(), DbError);
+    EXPECT_EQ(cr.all().size(), 2u);
     r.sequence = 2;
     r.bendingCalibrationId = 999;  // no such version
     EXPECT_THROW(RunRepository(c).insert(r), InputError);

@@ -46,8 +46,6 @@ void buildVersion2(const std::string& path) {
     ASSERT_EQ(c.userVersion(), 2);
     Transaction t(c);
     auto ins = [&](const char* sql) { Statement(c, sql).run(); };
-    const char* stamp = "'0.1.0', '2026-01-01T00:00:00Z'";
-    (void)stamp;
     ins("INSERT INTO materials(name, kind, e_l_pa, e_t_pa, nu_lt, g_lt_pa, density_kg_m3, ply_thickness_m, status,"
         " sw_version, written_at) VALUES ('AS4', 'ply', 98e9, 7.9e9, 0.28, 5.6e9, 1520, 1.34e-4, 'nominal', 'v2', 'x')");
     ins("INSERT INTO specimens(code, layup, kind, free_length_m, chord_m, plies, ply_material_id, fairing,"
@@ -119,8 +117,11 @@ TEST(SchemaV3, Version2FileMigratesAndBackFillsTheSimulatedColumns) {
     EXPECT_EQ(db.interruptedRuns(), 1);
     EXPECT_EQ(RunRepository(c).forSeries(2).at(0).status, lab::RunStatus::Aborted);
     // Calibrations stay immutable after the trigger was recreated, simulated included.
-    EXPECT_THROW(Statement(c, "UPDATE calibrations SET simulated = 0 WHERE id = 1").run(), DbError);
-    EXPECT_THROW(Statement(c, "UPDATE calibrations SET slope = 1 WHERE id = 3").run(), DbError);
+    EXPECT_THROW(Statement(c, "UPDATE calibrations SET superseded_by = 3, simulated = 0 WHERE id = 1").run(), DbError);
+    EXPECT_THROW(Statement(c, "UPDATE calibrations SET superseded_by = 3, slope = 1 WHERE id = 1").run(), DbError);
+    Statement(c, "UPDATE calibrations SET superseded_by = 3 WHERE id = 1").run();  // the one change allowed
+    EXPECT_EQ(CalibrationRepository(c).find(1)->supersededBy, 3);
+    EXPECT_TRUE(CalibrationRepository(c).find(1)->simulated);
     EXPECT_EQ(checkDatabase(f.path).integrity, "ok");
     EXPECT_EQ(checkDatabase(f.path).foreignKeyViolations, 0);
 }
@@ -386,10 +387,11 @@ TEST(SchemaV3, RemoveRefusesWithDependentsAndNamesThem) {
     EXPECT_EQ(scalar(c, "SELECT count(*) FROM time_histories"), 0);
     EXPECT_EQ(scalar(c, "SELECT count(*) FROM metadata"), 0);
     ser.remove(sid);
-    // k2 supersedes k1 and is used by nobody now; k1 is superseded (supersedes nothing).
-    EXPECT_THROW(cr.remove(k1 + 100), InputError);
-    cr.remove(k2);
+    // No run uses k2 now, but it still supersedes k1: refused until k1 (superseded by k2,
+    // superseding nothing) is gone.
+    EXPECT_THROW(cr.remove(k2), InputError);
     cr.remove(k1);
+    cr.remove(k2);
     tr.remove(t.id);
     EXPECT_EQ(scalar(c, "SELECT count(*) FROM static_points"), 0);
     auto v = dbtest::vibration("W-0290");
