@@ -41,7 +41,8 @@ const char* const kCols[] = {
     "air_temperature_k", "air_pressure_pa", "air_density_kg_m3", "root_angle_rad", "output_unit",
     "zero_bending_before", "zero_torsion_before", "zero_bending_after", "zero_torsion_after", "mean_bending",
     "mean_torsion", "osc_bending", "osc_torsion", "tip_deflection_mean_m", "tip_deflection_amplitude_m",
-    "tip_twist_mean_rad", "tip_twist_amplitude_rad", "flutter_observed", "divergence_observed", "frequency_hz", "simulated", "owner",
+    "tip_twist_mean_rad", "tip_twist_amplitude_rad", "flutter_observed", "divergence_observed", "frequency_hz",
+    "simulated", "owner",
     "bending_calibration_id", "torsion_calibration_id", "notes", "sw_version", "written_at"};
 constexpr int kNCols = sizeof kCols / sizeof kCols[0];
 
