@@ -5,6 +5,7 @@
 #include "app/DemoOutputs.h"
 
 #include <QCommandLineParser>
+#include <QHash>
 #include <QDate>
 #include <QDateTime>
 #include <QDir>
@@ -21,6 +22,11 @@ int runDemo(const QStringList& args) {
                                "$FLUTTERLAB_FRAMES_DIR or ../shared/data/mcalister).", "DIR"});
     p.addOption({"date", "Date shown in the reports (default: today, UTC).", "YYYY-MM-DD"});
     if (!parseArgs(p, args, "Build the demo database and write its reports headless.")) return 0;
+    // Qt's PDF engine keeps its embedded fonts in a QHash: with the per-process random seed
+    // the font objects (and their subset tags) come out in another order in every process, so
+    // the same report gave other bytes. A fixed seed, set before any PDF engine exists, makes
+    // the bytes reproducible across runs (this process only writes reports).
+    qSetGlobalQHashSeed(0);
     const QString date = p.isSet("date") ? p.value("date") : QDateTime::currentDateTimeUtc().date().toString(Qt::ISODate);
     if (!QDate::fromString(date, Qt::ISODate).isValid())
         throw UsageError("--date must be YYYY-MM-DD, not '" + date.toStdString() + "'");

@@ -8,6 +8,7 @@
 #include "ui/report/ReportComposer.h"
 
 #include <QCommandLineParser>
+#include <QHash>
 #include <QDate>
 #include <QDateTime>
 #include <QFileInfo>
@@ -26,6 +27,11 @@ int runReport(const QStringList& args) {
     p.addOption({"out", "Output file.", "PATH"});
     p.addOption({"date", "Date shown in the report (default: today, UTC).", "YYYY-MM-DD"});
     if (!parseArgs(p, args, "Write a correlation report of a series or a specimen.")) return 0;
+    // Qt's PDF engine keeps its embedded fonts in a QHash: with the per-process random seed
+    // the font objects (and their subset tags) come out in another order in every process, so
+    // the same report gave other bytes. A fixed seed, set before any PDF engine exists, makes
+    // the bytes reproducible across runs (this process only writes reports).
+    qSetGlobalQHashSeed(0);
     if (!p.isSet("db")) throw UsageError("--db FILE is required");
     if (!p.isSet("out")) throw UsageError("--out PATH is required");
     if (p.isSet("series") == p.isSet("specimen")) throw UsageError("give exactly one of --series NAME, --specimen CODE");

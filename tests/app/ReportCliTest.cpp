@@ -28,9 +28,10 @@ class ReportCli : public ::testing::Test {
 protected:
     void SetUp() override {
         ASSERT_TRUE(dir_.isValid());
+        // A copy of the test tree's demo database (built once by the ctest fixture): the W-0290
+        // reports do not depend on whether the NASA frames were there.
         db_ = dir_.filePath("demo.flab").toStdString();
-        auto r = runCli({"db", "demo", "--db", db_, "--frames-dir", "/nonexistent/frames"});
-        ASSERT_EQ(r.code, 0) << r.err;
+        ASSERT_TRUE(QFile::copy(FLUTTERLAB_TEST_DEMO_DB, QString::fromStdString(db_)));
     }
     QTemporaryDir dir_;
     std::string db_;
