@@ -49,6 +49,18 @@ std::vector<FlutterComparison> measuredFlutterOnsets(const std::vector<lab::Wind
     return rows;
 }
 
+MeasuredDivergence measuredDivergence(const std::vector<lab::WindTunnelRun>& runs) {
+    MeasuredDivergence d;
+    for (const auto& r : runs)
+        if (r.status != lab::RunStatus::Running && r.divergenceObserved && (!d.velocity || r.velocity < *d.velocity))
+            d.velocity = r.velocity, d.run = r.sequence, d.simulated = r.simulated;
+    if (d.velocity)
+        for (const auto& r : runs)
+            if (r.status != lab::RunStatus::Running && !r.divergenceObserved && r.velocity < *d.velocity)
+                d.lastSteadyVelocity = std::max(d.lastSteadyVelocity, r.velocity);
+    return d;
+}
+
 std::optional<LcoAmplitudes> lcoAtVelocity(const std::vector<aeroelastic::LcoPoint>& cycles, double u) {
     for (size_t i = 0; i + 1 < cycles.size(); ++i) {
         const auto& a = cycles[i];
@@ -75,6 +87,7 @@ AeroelasticCorrelation correlateAeroelastic(const aeroelastic::AeroelasticModel&
     report(0, "U-g analysis");
     res.ug = aeroelastic::analyzeUg(model, o.boundary.ug);
     res.predictedDivergence = res.ug.divergenceVelocity;
+    res.measuredDivergence = measuredDivergence(runs);
     if (const auto* f = res.ug.lowestFlutter()) {
         res.ugFlutterVelocity = f->velocity;
         res.ugFlutterFrequency = f->frequencyHz;

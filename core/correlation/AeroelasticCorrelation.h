@@ -33,6 +33,18 @@ struct FlutterComparison {
     bool farBranch = false;
 };
 
+// Measured divergence (runs' divergenceObserved, a run where the wing diverged statically):
+// the lowest velocity of a run that diverged; the bracket's lower end is the highest velocity
+// below it of a run that did not diverge (0 when none). Any status counts (a diverged run is
+// usually stored aborted); running runs are ignored.
+struct MeasuredDivergence {
+    std::optional<double> velocity;    // [m/s], nullopt when no run diverged
+    double lastSteadyVelocity = 0;     // [m/s]
+    int run = 0;                       // sequence of the first diverged run
+    bool simulated = false;
+};
+MeasuredDivergence measuredDivergence(const std::vector<lab::WindTunnelRun>& runs);
+
 struct LcoComparison {
     int run = 0;  // sequence
     double rootAngle = 0, velocity = 0;
@@ -48,6 +60,7 @@ struct BoundaryCurvePoint {
 
 struct AeroelasticCorrelation {
     std::optional<double> predictedDivergence;  // [m/s]
+    MeasuredDivergence measuredDivergence;
     std::optional<double> ugFlutterVelocity, ugFlutterFrequency;
     aeroelastic::UgResult ug;  // for the U-g / U-f plots
     std::vector<FlutterComparison> flutter;  // ascending root angle

@@ -1,5 +1,6 @@
 #include "core/correlation/ModeCorrelation.h"
 
+#include "core/common/Error.h"
 #include "core/structure/FreeVibration.h"
 #include "core/structure/ModeShape.h"
 
@@ -40,15 +41,56 @@ std::vector<PredictedMode> predictedModes(const structure::StructuralModel& mode
     return out;
 }
 
+Eigen::VectorXd sampleAtPoints(const structure::StructuralModel& model, const Eigen::VectorXd& q,
+                               const std::vector<lab::ModeShapePoint>& points) {
+    if (q.size() != model.size())
+        throw InputError("modal amplitudes", std::to_string(q.size()) + " values", "must have one per mode");
+    Eigen::VectorXd w(static_cast<Eigen::Index>(points.size()));
+    for (size_t k = 0; k < points.size(); ++k)
+        w(static_cast<Eigen::Index>(k)) = model.deflection(q, points[k].x, model.chord / 2 - points[k].y);
+    return w;
+}
+
+double shapeMac(const structure::StructuralModel& model, const Eigen::VectorXd& q,
+                const std::vector<lab::ModeShapePoint>& points) {
+    if (points.empty()) throw InputError("measured mode shape", "0 points", "must have at least one point");
+    Eigen::VectorXd a(static_cast<Eigen::Index>(points.size()));
+    for (size_t k = 0; k < points.size(); ++k) {
+        if (!std::isfinite(points[k].amplitude) || !std::isfinite(points[k].x) || !std::isfinite(points[k].y))
+            throw InputError("measured mode shape point " + std::to_string(k + 1), "non-finite", "must be finite");
+        a(static_cast<Eigen::Index>(k)) = points[k].amplitude;
+    }
+    if (a.squaredNorm() == 0) throw InputError("measured mode shape", "all amplitudes zero", "must not vanish");
+    const Eigen::VectorXd b = sampleAtPoints(model, q, points);
+    if (b.squaredNorm() == 0) return 0;  // the predicted mode has a node at every point
+    return structure::mac(a, b);
+}
+
 std::vector<ModeComparison> correlateModes(const structure::StructuralModel& model, const lab::VibrationTest& test,
                                            const std::map<std::string, Eigen::VectorXd>& measuredShapes) {
     const auto pred = predictedModes(model);
     std::vector<bool> used(pred.size(), false);
     std::vector<int> pairedWith(test.modes.size(), -1);
+    // 0) measured modes with shape points: by the best MAC, largest first
+    std::map<std::pair<size_t, size_t>, double> macs;
+    for (size_t m = 0; m < test.modes.size(); ++m)
+        if (!test.modes[m].shapePoints.empty())
+            for (size_t p = 0; p < pred.size(); ++p) macs[{m, p}] = shapeMac(model, pred[p].shape, test.modes[m].shapePoints);
+    std::vector<bool> byMac(test.modes.size(), false);
+    for (;;) {
+        double best = -1;
+        std::pair<size_t, size_t> at{0, 0};
+        for (const auto& [mp, v] : macs)
+            if (pairedWith[mp.first] < 0 && !used[mp.second] && v > best) best = v, at = mp;
+        if (best < 0) break;
+        pairedWith[at.first] = static_cast<int>(at.second);
+        used[at.second] = true;
+        byMac[at.first] = true;
+    }
     // 1) by label
     for (size_t m = 0; m < test.modes.size(); ++m)
         for (size_t p = 0; p < pred.size(); ++p)
-            if (!used[p] && pred[p].label == test.modes[m].label) {
+            if (pairedWith[m] < 0 && !used[p] && pred[p].label == test.modes[m].label) {
                 pairedWith[m] = static_cast<int>(p);
                 used[p] = true;
                 break;
@@ -77,8 +119,13 @@ std::vector<ModeComparison> correlateModes(const structure::StructuralModel& mod
             const auto& pm = pred[static_cast<size_t>(pairedWith[m])];
             c.predictedMode = pm.name;
             c.predictedHz = pm.frequencyHz;
+            c.pairedByMac = byMac[m];
             const auto it = measuredShapes.find(c.label);
-            if (it != measuredShapes.end() && it->second.size() == pm.shape.size())
+            if (byMac[m])
+                c.mac = macs.at({m, static_cast<size_t>(pairedWith[m])});
+            else if (!test.modes[m].shapePoints.empty())
+                c.mac = shapeMac(model, pm.shape, test.modes[m].shapePoints);
+            else if (it != measuredShapes.end() && it->second.size() == pm.shape.size())
                 c.mac = structure::mac(pm.shape, it->second);
             else
                 c.missingReason = "no measured mode shape";

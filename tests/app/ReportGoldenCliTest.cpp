@@ -35,6 +35,8 @@
 #include <cmath>
 #include <gtest/gtest.h>
 #include <map>
+#include <optional>
+#include <set>
 
 using namespace flutter;
 using namespace demotest;
@@ -176,9 +178,48 @@ TEST_F(DemoReportGolden, PredictedFrequenciesAreTheGeneralisedEigenvaluesAndMeas
             for (double f : hz) nearest = std::min(nearest, std::abs(f - number(row[1])));
             EXPECT_LE(nearest, 0.005 + 1e-9) << row[1];
             predictedModes.insert(row[5]);
+            // MAC: the measured shape points against the paired eigenvector (the direct solve's,
+            // matched by frequency) sampled there, w(x, c/2 − y), recomputed here.
+            const QJsonArray pts = m["shape_points"].toArray();
+            if (pts.isEmpty()) {
+                EXPECT_EQ(row[6], "n/a — no measured mode shape");
+                continue;
+            }
+            ASSERT_TRUE(isNumber(row[6])) << row[6];
+            long k = 0;
+            for (long j = 0; j < static_cast<long>(hz.size()); ++j)
+                if (std::abs(hz[static_cast<size_t>(j)] - number(row[1])) < std::abs(hz[static_cast<size_t>(k)] - number(row[1]))) k = j;
+            const Eigen::VectorXd q = eig.eigenvectors().col(k);
+            double ab = 0, aa = 0, bb = 0;
+            for (const auto& x : pts) {
+                const auto p = x.toArray();
+                const double a = p[2].toDouble(), b = model.deflection(q, p[0].toDouble(), model.chord / 2 - p[1].toDouble());
+                ab += a * b, aa += a * a, bb += b * b;
+            }
+            EXPECT_NEAR(number(row[6]), ab * ab / (aa * bb), 0.0005 + 1e-9) << row[0];
+            // The simulated rig samples the predicted modes (with noise): the first modes match.
+            if (i < 2) {
+                EXPECT_GT(number(row[6]), 0.9) << row[0];
+            }
         }
         EXPECT_EQ(predictedModes.size(), t->rows.size());  // each predicted mode paired once
     }
+}
+
+TEST_F(DemoReportGolden, MeasuredDivergenceIsTheLowestRunThatDiverged) {
+    const auto* dt = seriesReport().find("divergence-speed");
+    ASSERT_TRUE(dt && dt->rows.size() == 1);
+    std::optional<double> lowest;
+    int run = 0;
+    for (const auto& x : runs()) {
+        const auto r = x.toObject();
+        if (r["divergence_observed"].toBool() && (!lowest || r["velocity_mps"].toDouble() < *lowest))
+            lowest = r["velocity_mps"].toDouble(), run = r["sequence"].toInt();
+    }
+    ASSERT_TRUE(lowest) << "the demo campaign's wing diverges";
+    EXPECT_NEAR(number(dt->rows[0][2]), *lowest, 0.005 + 1e-9);
+    EXPECT_EQ(dt->rows[0][0].rfind("U-g divergence (run " + std::to_string(run) + " diverged; measured bracket ", 0), 0u)
+        << dt->rows[0][0];
 }
 
 TEST_F(DemoReportGolden, RunsOnsetLcoAndCalibrationsAreTheRecords) {

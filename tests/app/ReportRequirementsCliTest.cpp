@@ -133,6 +133,14 @@ TEST_F(ReportRequirements, PdftoppmRendersEveryPage) {
     EXPECT_EQ(code, 0);
     EXPECT_EQ(clitest::slurp(err), "");
     EXPECT_EQ(QDir(QString::fromStdString(path("png"))).entryList({"page*.png"}).size(), pages);
+    // The demo campaign's records carry simulated = true (schema 3): notes and title block say so.
+    const std::string text = pdfText(pdf);
+    EXPECT_NE(text.find("Data SIMULATED (simulated rig, not measured): 2 static tests, 1 vibration test, 1 series"),
+              std::string::npos) << text;
+    EXPECT_NE(text.find("Simulated data: series 'SIMULATED W-0290 root angle 2 deg' is simulated"), std::string::npos);
+    EXPECT_NE(text.find("Simulated data: calibration version 1 (bending) is simulated"), std::string::npos);
+    EXPECT_NE(text.find("Simulated data: static test"), std::string::npos);
+    EXPECT_NE(text.find("Simulated data: vibration test"), std::string::npos);
 }
 
 TEST_F(ReportRequirements, SameDatabaseGivesIdenticalHtmlAndPdfBytesAcrossRuns) {

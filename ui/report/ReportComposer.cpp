@@ -10,7 +10,6 @@
 #include "db/CalibrationRepository.h"
 #include "db/Database.h"
 #include "db/MaterialRepository.h"
-#include "db/MetadataRepository.h"
 #include "db/RunRepository.h"
 #include "db/SeriesRepository.h"
 #include "db/SpecimenRepository.h"
@@ -30,7 +29,6 @@ namespace flutter::ui {
 namespace {
 
 QString q(const std::string& s) { return QString::fromStdString(s); }
-bool mentionsSimulated(const std::string& notes) { return q(notes).contains("simulated", Qt::CaseInsensitive); }
 
 // Model options of a series (a JSON object, docs/cli/report.md) on top of model.md §6's
 // defaults; air density from the runs' mean when the options do not give one.
@@ -186,21 +184,26 @@ ReportDocument composeReport(db::Database& database, const ReportSelection& sel,
     structure::StructuralOptions so;
     const auto structural = structure::buildStructuralModel(specimen, lib, so);
     for (const auto& w : structural.warnings) notes.add("Structural model: " + w);
-    db::MetadataRepository meta(c);
+    // Simulated records (their `simulated` fields, schema 3): notes and the title block.
+    struct {
+        int staticTests = 0, vibrationTests = 0, series = 0, calibrations = 0, runs = 0, allRuns = 0;
+    } simulated;
     std::vector<correlation::StaticCorrelation> statics;
     for (const auto& t : db::StaticTestRepository(c).forSpecimen(code)) {
         statics.push_back(correlation::correlateStaticTest(structural, t));
-        const auto m = meta.get("static_tests", t.id, "simulated");
-        if (mentionsSimulated(t.notes) || (m && m->type() == Json::Type::Bool && m->asBool()))
+        if (t.simulated) {
+            ++simulated.staticTests;
             notes.add("Simulated data: static test '" + t.label + "' is simulated, not measured");
+        }
     }
     addStaticSection(doc, statics, badges);
     std::vector<VibrationTestRows> vib;
     for (const auto& t : db::VibrationRepository(c).forSpecimen(code)) {
         vib.push_back({q(lab::toString(t.method) + " " + t.date), correlation::correlateModes(structural, t), t.modes});
-        const auto m = meta.get("vibration_tests", t.id, "simulated");
-        if (mentionsSimulated(t.notes) || (m && m->type() == Json::Type::Bool && m->asBool()))
+        if (t.simulated) {
+            ++simulated.vibrationTests;
             notes.add("Simulated data: vibration test of " + t.date + " is simulated, not measured");
+        }
     }
     addVibrationSection(doc, structural, vib, badges);
 
@@ -213,7 +216,12 @@ ReportDocument composeReport(db::Database& database, const ReportSelection& sel,
         allRuns.insert(allRuns.end(), runs.begin(), runs.end());
         const QString name = q(s.name);
         addRunsSection(doc, name, runs);
+        if (s.simulated) {
+            ++simulated.series;
+            notes.add("Simulated data: series '" + s.name + "' is simulated, not measured");
+        }
         notes.addSimulatedRuns(s.name, runs);
+        for (const auto& r : runs) simulated.runs += r.simulated, ++simulated.allRuns;
         if (s.kind == lab::SeriesKind::AirfoilFrames) continue;
         if (runs.empty()) {
             notes.add("Series '" + s.name + "' has no runs: nothing to correlate");
@@ -249,7 +257,25 @@ ReportDocument composeReport(db::Database& database, const ReportSelection& sel,
         for (auto id : ids)
             if (auto cal = calRepo.find(id)) cals.push_back(*cal);
     }
+    for (const auto& cal : cals)
+        if (cal.simulated) {
+            ++simulated.calibrations;
+            notes.add("Simulated data: calibration version " + std::to_string(cal.id) + " (" +
+                      lab::toString(cal.channel) + ") is simulated, not measured");
+        }
     addCalibrationSection(doc, cals, allRuns);
+    QStringList sim;
+    auto count = [&](int n, const char* one, const char* many) {
+        if (n > 0) sim << QString("%1 %2").arg(n).arg(n == 1 ? one : many);
+    };
+    count(simulated.staticTests, "static test", "static tests");
+    count(simulated.vibrationTests, "vibration test", "vibration tests");
+    count(simulated.series, "series", "series");
+    count(simulated.calibrations, "calibration version", "calibration versions");
+    if (simulated.runs > 0) sim << QString("%1 of %2 runs").arg(simulated.runs).arg(simulated.allRuns);
+    doc.titleBlock.insert(doc.titleBlock.end() - 1,
+                          {"Data", sim.isEmpty() ? QString("measured (no record is marked simulated)")
+                                                 : "SIMULATED (simulated rig, not measured): " + sim.join(", ")});
     doc.titleBlock.insert(doc.titleBlock.end() - 1,
                           {"Model options", "structure: 5 Ritz modes, linear statics and free vibration" +
                                                 (options.isEmpty() ? QString() : "; " + options.join("; "))});

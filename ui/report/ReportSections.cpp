@@ -101,9 +101,18 @@ void addVibrationSection(ReportDocument& doc, const structure::StructuralModel& 
 void addAeroelasticSections(ReportDocument& doc, const QString& series, const correlation::AeroelasticCorrelation& c,
                             const QStringList& badges) {
     auto& s = doc.addSection("Divergence and flutter: " + series);
+    // Measured (runs' divergenceObserved): the lowest velocity of a run that diverged; the row
+    // names that run and the bracket from the highest velocity below it without divergence.
     ReportTable div{"Divergence speed: " + series, comparisonHeaders("Analysis", "m/s"), {}};
-    div.rows.push_back(comparisonRow("U-g divergence", c.predictedDivergence, std::nullopt, 2,
-                                     "n/a — no divergence predicted"));
+    const auto& md = c.measuredDivergence;
+    QString divLabel = "U-g divergence";
+    if (md.velocity)
+        divLabel += QString(" (run %1 diverged; measured bracket %2)")
+                        .arg(md.run)
+                        .arg(md.lastSteadyVelocity > 0
+                                 ? formatNumber(md.lastSteadyVelocity, 2) + "–" + formatNumber(*md.velocity, 2) + " m/s"
+                                 : "below " + formatNumber(*md.velocity, 2) + " m/s");
+    div.rows.push_back(comparisonRow(divLabel, c.predictedDivergence, md.velocity, 2, "n/a — no divergence predicted"));
     ReportTable ug{"Linear flutter (U-g, zero root angle): " + series, comparisonHeaders("Quantity", ""), {}};
     std::optional<double> u0, f0;
     for (const auto& r : c.flutter)

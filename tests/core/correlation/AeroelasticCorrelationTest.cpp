@@ -89,3 +89,25 @@ TEST(AeroelasticCorrelation, LcoOutsideThePredictedBranchIsAbsent) {
     EXPECT_FALSE(c.lco[0].predictedTwistAmplitude);
     EXPECT_EQ(c.lco[0].missingReason, "no predicted cycle at this velocity");
 }
+
+TEST(AeroelasticCorrelation, MeasuredDivergenceIsTheLowestDivergedRunWithItsBracket) {
+    std::vector<lab::WindTunnelRun> runs;
+    int seq = 0;
+    for (double u : {30.0, 36.0, 34.0, 38.0, 37.0}) {
+        lab::WindTunnelRun r;
+        r.sequence = ++seq;
+        r.velocity = u;
+        r.status = u >= 37 ? lab::RunStatus::Aborted : lab::RunStatus::Complete;
+        r.divergenceObserved = u >= 37;
+        runs.push_back(r);
+    }
+    auto d = correlation::measuredDivergence(runs);
+    ASSERT_TRUE(d.velocity);
+    EXPECT_EQ(*d.velocity, 37.0);
+    EXPECT_EQ(d.run, 5);
+    EXPECT_EQ(d.lastSteadyVelocity, 36.0);
+    runs[1].status = lab::RunStatus::Running;  // a running run does not count
+    EXPECT_EQ(correlation::measuredDivergence(runs).lastSteadyVelocity, 34.0);
+    for (auto& r : runs) r.divergenceObserved = false;
+    EXPECT_FALSE(correlation::measuredDivergence(runs).velocity);
+}

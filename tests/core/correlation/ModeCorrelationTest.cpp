@@ -1,4 +1,5 @@
 #include "core/correlation/ModeCorrelation.h"
+#include "core/common/Error.h"
 #include "core/laminate/Material.h"
 #include "core/structure/Specimen.h"
 
@@ -69,4 +70,53 @@ TEST(ModeCorrelation, MoreMeasuredModesThanPredictedLeavesTheRestUnpaired) {
     EXPECT_TRUE(rows[4].predictedHz);
     EXPECT_FALSE(rows[5].predictedHz);
     EXPECT_EQ(rows[6].missingReason, "no predicted mode left to pair with");
+}
+
+namespace {
+// A 3 (chord) × 5 (span) grid of points, as the simulated rig measures (y from the leading edge).
+std::vector<lab::ModeShapePoint> grid(const structure::StructuralModel& m, const Eigen::VectorXd& q, double scale = 1) {
+    std::vector<lab::ModeShapePoint> pts;
+    for (int i = 1; i <= 5; ++i)
+        for (int j = 0; j < 3; ++j) {
+            const double x = m.length * i / 5.0, y = m.chord * j / 2.0;
+            pts.push_back({x, y, scale * m.deflection(q, x, m.chord / 2 - y)});
+        }
+    return pts;
+}
+}  // namespace
+
+TEST(ModeCorrelation, MacOfAPredictedModeAgainstItselfAtThePointsIsOne) {
+    const auto m = plate();
+    const auto pred = correlation::predictedModes(m);
+    for (const auto& p : pred) EXPECT_NEAR(correlation::shapeMac(m, p.shape, grid(m, p.shape, -3.5)), 1.0, 1e-12) << p.name;
+    // The sampling is w(x, c/2 − y): at the leading edge (y = 0) the model's +c/2.
+    const Eigen::VectorXd w = correlation::sampleAtPoints(m, pred[1].shape, {{m.length, 0, 0}});
+    EXPECT_DOUBLE_EQ(w(0), m.deflection(pred[1].shape, m.length, m.chord / 2));
+}
+
+TEST(ModeCorrelation, OrthogonalModesAtSymmetricPointsGiveMacNearZero) {
+    // Uncoupled plate: 1B is symmetric about mid-chord, 1T antisymmetric; on chord points
+    // symmetric about mid-chord Σ w_B w_T = 0.
+    const auto m = plate();
+    const auto pred = correlation::predictedModes(m);
+    EXPECT_LT(correlation::shapeMac(m, pred[1].shape, grid(m, pred[0].shape)), 1e-12);
+    EXPECT_THROW(correlation::shapeMac(m, pred[0].shape, {}), InputError);
+    EXPECT_THROW(correlation::shapeMac(m, pred[0].shape, {{0.1, 0.01, 0}}), InputError);
+}
+
+TEST(ModeCorrelation, ShapesArePairedByTheBestMacWhateverTheirLabels) {
+    const auto m = plate();
+    const auto pred = correlation::predictedModes(m);
+    lab::VibrationTest t;
+    // Mislabelled on purpose: the shape decides.
+    t.modes.push_back({"1B", 40, std::nullopt, {}, grid(m, pred[1].shape)});
+    t.modes.push_back({"1T", 11, std::nullopt, {}, grid(m, pred[0].shape)});
+    t.modes.push_back({"x", 70, std::nullopt, {}, {}});
+    const auto rows = correlation::correlateModes(m, t);
+    EXPECT_EQ(rows[0].predictedMode, pred[1].name);
+    EXPECT_EQ(rows[1].predictedMode, pred[0].name);
+    EXPECT_TRUE(rows[0].pairedByMac && rows[1].pairedByMac && !rows[2].pairedByMac);
+    EXPECT_NEAR(*rows[0].mac, 1.0, 1e-12);
+    EXPECT_FALSE(rows[2].mac);
+    EXPECT_EQ(rows[2].missingReason, "no measured mode shape");
 }
