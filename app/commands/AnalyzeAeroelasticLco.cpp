@@ -71,9 +71,11 @@ int runLco(const QStringList& args) {
         printJson(QJsonObject{{"specimen", QString::fromStdString(m.structure().specimenCode)},
                               {"points", a},
                               {"converged", r.status.converged},
+                              {"start", QString::fromStdString(r.start)},
                               {"reason", QString::fromStdString(r.status.reason)}});
     } else {
         QTextStream out(stdout);
+        if (!r.start.empty()) out << "# start: " << QString::fromStdString(r.start) << "\n";
         out << "velocity_mps  root_angle_deg  frequency_hz  tip_twist_mean_deg  tip_twist_amp_deg  tip_defl_mean_mm  tip_defl_amp_mm  converged\n";
         for (const auto& pt : r.points) {
             out << pt.state.velocity << "  " << units::radToDeg(pt.state.rootAngle) << "  " << pt.frequencyHz << "  "

@@ -1,5 +1,6 @@
 #include "core/aeroelastic/LcoContinuation.h"
 
+#include "core/aeroelastic/LcoOnsetStart.h"
 #include "core/aeroelastic/SteadyStability.h"
 #include "core/common/Error.h"
 
@@ -156,30 +157,15 @@ LcoLineResult lcoLine(const AeroelasticModel& m, AmplitudeParameter par, LcoLine
     HarmonicState start;
     if (line == LcoLine::ConstantRootAngle && o.start == LcoStart::SteadyOnset) {
         checkAngles({fixed});
-        const UgResult ug0 = analyzeUg(m, o.ug);
-        const double ref = ug0.divergenceVelocity ? *ug0.divergenceVelocity
-                                                  : (ug0.flutter.empty() ? 20.0 : ug0.flutter.front().velocity);
-        std::vector<double> vs;
-        for (double r = 0.3; r <= 1.8 + 1e-9; r += 0.01) vs.push_back(r * ref);
-        const SteadyOnset on = steadyInstabilityOnset(m, fixed, vs);
-        if (!on.found || on.mode.size() != m.size()) {
-            res.status.reason = "the steady branch does not lose stability between 0.3 and 1.8 x " + InputError::str(ref) + " m/s";
+        const OnsetStart os = lcoAtSteadyOnset(m, par, fixed, amps.front(), analyzeUg(m, o.ug), o.newton);
+        if (!os.point.status.converged) {
+            res.status = os.point.status;
+            res.status.reason = os.onset.found ? "start at the steady-branch onset: " + os.point.status.reason
+                                               : os.point.status.reason;
             return res;
         }
-        const double k1 = 2 * M_PI * on.frequencyHz * m.semiChord() / on.velocity;
-        HarmonicBalanceProblem pb(m, par, amps.front(), line, fixed, on.velocity);
-        LcoPoint p0 = solveLco(pb, guessFromShape(m, on.mode, k1, on.velocity, par, amps.front(), fixed), o.newton);
-        if (!p0.status.converged && !ug0.flutter.empty()) {  // second shape: the U-g flutter vector
-            const HarmonicState u = guessFromUg(m, ug0.flutter.front(), par, amps.front(), 0.0);
-            const Eigen::VectorXcd shape = u.q.cos.cast<std::complex<double>>() - std::complex<double>(0, 1) * u.q.sin.cast<std::complex<double>>();
-            p0 = solveLco(pb, guessFromShape(m, shape, k1, on.velocity, par, amps.front(), fixed), o.newton);
-        }
-        if (!p0.status.converged) {
-            res.status = p0.status;
-            res.status.reason = "start at the steady-branch onset: " + p0.status.reason;
-            return res;
-        }
-        start = p0.state;
+        res.start = "steady-branch onset at " + InputError::str(os.onset.velocity) + " m/s, " + os.route;
+        start = os.point.state;
     } else if (line == LcoLine::ConstantRootAngle) {
         checkAngles({fixed});
         const FlutterBoundaryResult fb = flutterBoundary(m, {fixed}, o);
@@ -188,6 +174,7 @@ LcoLineResult lcoLine(const AeroelasticModel& m, AmplitudeParameter par, LcoLine
             return res;
         }
         start = fb.points.back().lco.state;
+        res.start = "flutter boundary continued from the zero-root-angle U-g point";
     } else {
         requirePositive("velocity_mps", fixed);
         std::vector<double> angles;
@@ -204,6 +191,7 @@ LcoLineResult lcoLine(const AeroelasticModel& m, AmplitudeParameter par, LcoLine
                 start.rootAngle = pts[i - 1].rootAngle + t * (pts[i].rootAngle - pts[i - 1].rootAngle);
                 start.velocity = fixed;
                 found = true;
+                res.start = "flutter boundary crossing " + InputError::str(fixed) + " m/s";
             }
         }
         if (!found) {

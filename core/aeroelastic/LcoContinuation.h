@@ -8,6 +8,7 @@
 // angle as the mean is tried (accepted unless it is on the far branch).
 #include "core/aeroelastic/HarmonicBalanceSolver.h"
 
+#include <string>
 #include <vector>
 
 namespace flutter::aeroelastic {
@@ -54,9 +55,12 @@ std::vector<LcoPoint> lcoOverAmplitude(const AeroelasticModel& model, AmplitudeP
 // θ_R (constant root angle), or to the root angle where the boundary passes U (constant
 // velocity, linear interpolation between boundary points); every point is checked against the
 // U-g branches for the far branch.
+// With LcoStart::SteadyOnset the start is lcoAtSteadyOnset's (LcoOnsetStart.h: direct, then
+// an amplitude homotopy from above, then the steady mean on both sides of the stall break).
 struct LcoLineResult {
     SolverStatus status;
     std::vector<LcoPoint> points;
+    std::string start;  // how the first point's guess was reached (empty when it was not)
 };
 LcoLineResult lcoLine(const AeroelasticModel& model, AmplitudeParameter parameter, LcoLine line, double fixedValue,
                       const std::vector<double>& amplitudes, const FlutterBoundaryOptions& options = {},

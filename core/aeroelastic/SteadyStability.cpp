@@ -44,9 +44,10 @@ SteadyStabilityPoint steadyStability(const AeroelasticModel& m, double U, double
     return p;
 }
 
-SteadyOnset steadyInstabilityOnset(const AeroelasticModel& m, double th, const std::vector<double>& vs) {
+SteadyOnset steadyInstabilityOnset(const AeroelasticModel& m, double th, const std::vector<double>& vs, bool stopAtOnset,
+                                   const Eigen::VectorXd& guess0) {
     SteadyOnset o;
-    Eigen::VectorXd guess;
+    Eigen::VectorXd guess = guess0;
     for (double U : vs) {
         o.points.push_back(steadyStability(m, U, th, guess));
         const auto& p = o.points.back();
@@ -59,6 +60,7 @@ SteadyOnset steadyInstabilityOnset(const AeroelasticModel& m, double th, const s
                 o.velocity = a.velocity + t * (p.velocity - a.velocity);
                 o.frequencyHz = p.frequencyHz;
                 o.mode = p.mode;
+                if (stopAtOnset) break;
             }
         }
     }

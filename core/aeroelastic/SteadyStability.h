@@ -34,6 +34,9 @@ struct SteadyOnset {
     double velocity = 0, frequencyHz = 0;
     Eigen::VectorXcd mode;  // of the first unstable point
 };
-SteadyOnset steadyInstabilityOnset(const AeroelasticModel& model, double rootAngle, const std::vector<double>& velocities);
+// stopAtOnset: stop sweeping at the first unstable point (points ends there); guess: the steady
+// solution to continue from at the first velocity (empty: a cold start).
+SteadyOnset steadyInstabilityOnset(const AeroelasticModel& model, double rootAngle, const std::vector<double>& velocities,
+                                   bool stopAtOnset = false, const Eigen::VectorXd& guess = {});
 
 }  // namespace flutter::aeroelastic

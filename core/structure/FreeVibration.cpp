@@ -2,6 +2,7 @@
 
 #include "core/common/Error.h"
 #include "core/common/Units.h"
+#include "core/structure/NewtonStopRule.h"
 
 #include <Eigen/Dense>
 #include <Eigen/Eigenvalues>
@@ -66,18 +67,7 @@ NonlinearMode amplitudeDependentMode(const StructuralModel& m, int fixed, double
         w2 += dw2;
         const double res = residual(r.q, w2).norm() / scale;
         const double step = std::sqrt(dq.squaredNorm() / r.q.squaredNorm() + dw2 * dw2 / (w2 * w2));
-        r.status.iterations = it;
-        r.status.residualNorm = res;
-        r.status.stepNorm = step;
-        if (!std::isfinite(res)) {
-            r.status.reason = "diverged (non-finite residual)";
-            break;
-        }
-        if (res <= o.tolerance || (step <= o.tolerance && res <= 1e3 * o.tolerance)) {
-            r.status.converged = true;
-            r.status.reason = "converged";
-            break;
-        }
+        if (newtonShouldStop(r.status, it, res, step, o.tolerance)) break;
     }
     if (!r.status.converged && r.status.reason.empty()) r.status.reason = "iteration limit";
     r.omega2 = w2;

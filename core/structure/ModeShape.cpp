@@ -15,7 +15,8 @@ ModeGrid sampleModeShape(const StructuralModel& m, const Eigen::VectorXd& q, int
         throw InputError("modal amplitudes", std::to_string(q.size()) + " values", "must have one per mode");
     ModeGrid g;
     g.w.resize(ny, nx);
-    for (int i = 0; i < nx; ++i) g.x.push_back(m.length * std::max(1e-6, double(i) / (nx - 1)));
+    g.clampedFirstColumn = true;
+    for (int i = 0; i < nx; ++i) g.x.push_back(m.length * double(i) / (nx - 1));
     for (int j = 0; j < ny; ++j) g.y.push_back(m.chord * (-0.5 + double(j) / (ny - 1)));
     for (int j = 0; j < ny; ++j)
         for (int i = 0; i < nx; ++i) g.w(j, i) = m.deflection(q, g.x[i], g.y[j]);
@@ -30,12 +31,14 @@ struct Crossings {
     int nx;
     std::unordered_map<long, Eigen::Vector2d> points;
 
-    bool pos(int i, int j) const { return g.w(j, i) >= 0; }
+    // The value the contouring uses: on a clamped grid the clamp column takes column 1's.
+    double w(int i, int j) const { return g.w(j, i == 0 && g.clampedFirstColumn ? 1 : i); }
+    bool pos(int i, int j) const { return w(i, j) >= 0; }
     long hEdge(int i, int j) { return add(2L * (long(j) * nx + i), i, j, i + 1, j); }
     long vEdge(int i, int j) { return add(2L * (long(j) * nx + i) + 1, i, j, i, j + 1); }
     long add(long id, int i0, int j0, int i1, int j1) {
         if (!points.count(id)) {
-            const double a = g.w(j0, i0), b = g.w(j1, i1), t = a / (a - b);
+            const double a = w(i0, j0), b = w(i1, j1), t = a / (a - b);
             points[id] = Eigen::Vector2d(g.x[i0] + t * (g.x[i1] - g.x[i0]), g.y[j0] + t * (g.y[j1] - g.y[j0]));
         }
         return id;
@@ -62,7 +65,7 @@ std::vector<Polyline> nodeLines(const ModeGrid& g) {
             if (e.size() == 2) {
                 segs.push_back({e[0], e[1]});
             } else if (e.size() == 4) {  // saddle: bottom, right, top, left all crossed
-                const bool centre = 0.25 * (g.w(j, i) + g.w(j, i + 1) + g.w(j + 1, i + 1) + g.w(j + 1, i)) >= 0;
+                const bool centre = 0.25 * (c.w(i, j) + c.w(i + 1, j) + c.w(i + 1, j + 1) + c.w(i, j + 1)) >= 0;
                 // if the centre has the sign of corner 00, corner 00's region connects to 11's:
                 // separate the corners 10 and 01 instead
                 if (centre == p00) {

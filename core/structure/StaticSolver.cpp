@@ -1,6 +1,7 @@
 #include "core/structure/StaticSolver.h"
 
 #include "core/common/Error.h"
+#include "core/structure/NewtonStopRule.h"
 
 #include <Eigen/Dense>
 #include <cmath>
@@ -51,18 +52,7 @@ StaticResult solveStatic(const StructuralModel& m, const TipLoad& load, const St
             const Eigen::VectorXd dq = ldlt.solve(-R);
             r.q += dq;
             const double res = residual(r.q).norm() / qNorm, step = dq.norm() / std::max(r.q.norm(), 1e-300);
-            r.status.iterations = it;
-            r.status.residualNorm = res;
-            r.status.stepNorm = step;
-            if (!std::isfinite(res)) {
-                r.status.reason = "diverged (non-finite residual)";
-                break;
-            }
-            if (res <= o.tolerance || (step <= o.tolerance && res <= 1e3 * o.tolerance)) {
-                r.status.converged = true;
-                r.status.reason = "converged";
-                break;
-            }
+            if (newtonShouldStop(r.status, it, res, step, o.tolerance)) break;
         }
         if (!r.status.converged && r.status.reason.empty()) r.status.reason = "iteration limit";
     }

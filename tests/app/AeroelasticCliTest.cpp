@@ -64,6 +64,37 @@ TEST(AeroelasticCli, BadInputIsAnErrorNamingTheField) {
     EXPECT_EQ(r.code, 2) << r.err;  // usage: no amplitude
 }
 
+// Issue 5's bad-input rules on every command that takes the input (the test above covers
+// steady's velocity and root angle, lco's twist amplitude, ug's --modes 6): each is exit 1 with
+// an InputError naming the field.
+TEST(AeroelasticCli, BadInputRulesOnEveryCommand) {
+    struct Case {
+        std::vector<std::string> args;
+        std::string field;
+    };
+    const std::vector<Case> cases{
+        {{"analyze", "ug", "--specimen", "P-0290", "--modes", "0"}, "modes"},
+        {{"analyze", "lco", "--specimen", "P-0290", "--modes", "6", "--root-angle-deg", "2", "--twist-amplitude-deg", "1"}, "modes"},
+        {{"analyze", "lco", "--specimen", "P-0290", "--velocity", "-5", "--twist-amplitude-deg", "1"}, "velocity"},
+        {{"analyze", "lco", "--specimen", "P-0290", "--root-angle-deg", "90", "--twist-amplitude-deg", "1"}, "root-angle-deg"},
+        {{"analyze", "lco", "--specimen", "P-0290", "--root-angle-deg", "-90", "--twist-amplitude-deg", "1"}, "root-angle-deg"},
+        {{"analyze", "lco", "--specimen", "P-1520", "--root-angle-deg", "1", "--bending-amplitude-m", "0", "--start", "onset"}, "amplitude"},
+        {{"analyze", "lco", "--specimen", "P-0290", "--root-angle-deg", "2", "--twist-amplitude-deg", "0:2:1"}, "amplitude"},
+        {{"analyze", "flutter-boundary", "--specimen", "P-0290", "--root-angles-deg", "0:90:10"}, "root-angles-deg"},
+        {{"analyze", "steady", "--specimen", "P-0290", "--velocity", "10", "--root-angles-deg", "-90:0:10"}, "root-angles-deg"},
+        {{"analyze", "timemarch", "--specimen", "P-0290", "--velocity", "-1", "--root-angle-deg", "2", "--duration", "0.01"}, "velocity"},
+        {{"analyze", "timemarch", "--specimen", "P-0290", "--velocity", "10", "--root-angle-deg", "90", "--duration", "0.01"}, "root-angle-deg"},
+        {{"analyze", "timemarch", "--specimen", "P-0290", "--modes", "0", "--velocity", "10", "--root-angle-deg", "2", "--duration", "0.01"}, "modes"},
+    };
+    for (const auto& c : cases) {
+        const auto r = runCli(c.args);
+        std::string line;
+        for (const auto& a : c.args) line += a + " ";
+        EXPECT_EQ(r.code, 1) << line << "\n" << r.err;
+        EXPECT_NE(r.err.find(c.field), std::string::npos) << line << "\n" << r.err;
+    }
+}
+
 TEST(AeroelasticCli, SteadyLineAndLcoPoint) {
     auto r = runCli({"analyze", "steady", "--specimen", "W-0290", "--velocity", "15", "--root-angles-deg", "0:12:4", "--json"});
     ASSERT_EQ(r.code, 0) << r.err;

@@ -2,6 +2,7 @@
 // default configuration (2 modes). These are physics expectations, not numbers typed in from
 // the code: where one does not come out with the bundled data it is DISABLED_ with the reason.
 #include "core/aeroelastic/LcoContinuation.h"
+#include "core/aeroelastic/LcoOnsetStart.h"
 #include "core/aeroelastic/SteadyStability.h"
 #include "core/aeroelastic/UgFlutter.h"
 #include "core/common/Units.h"
@@ -82,6 +83,51 @@ TEST(ThesisTrends, FlutterSpeedFallsWithRootAnglePlate) { expectFlutterSpeedFall
 // from zero root angle stops at 0.19°, and the boundary restarts from the steady-instability
 // onset (model.md §9) — this test exercises that path.
 TEST(ThesisTrends, FlutterSpeedFallsWithRootAngleWing) { expectFlutterSpeedFalls("W-0290"); }
+TEST(ThesisTrends, FlutterSpeedFallsWithRootAngleNinetyZeroLayup) {
+    expectFlutterSpeedFalls("P-9002");
+    expectFlutterSpeedFalls("W-9002");
+}
+
+// Wash-in ([−15_2/0]s, [−30_2/0]s): the flutter that occurs is the bending flutter at the
+// steady-branch onset (model.md §9), and its speed falls with the root angle, by the onset
+// (linearised time-marching system) and by the harmonic balance started there (0.1 mm).
+// The HB boundary continued from the zero-root-angle U-g point does not fall (49–52 m/s on
+// P-1520 over 0–20°): it follows the torsional branch about a mean continued from the zero
+// deflection at ~3 U_D, a statically diverged equilibrium — not the physical onset
+// (docs/validation-aeroelastic.md, table of boundary speed versus root angle).
+TEST(ThesisTrends, WashInFlutterSpeedFallsWithRootAngle) {
+    for (const char* code : {"P-1520", "W-1520", "P-3020"}) {  // W-3020 behaves as P-3020 (doc table)
+        const AeroelasticModel m(structure::bundledSpecimen(code), {});
+        const UgResult ug = analyzeUg(m);
+        double lastOnset = 1e300, lastCycle = 1e300;
+        for (double deg : {1.0, 2.0, 5.0}) {
+            const OnsetStart s = lcoAtSteadyOnset(m, AmplitudeParameter::TipDeflection, units::degToRad(deg), 1e-4, ug);
+            ASSERT_TRUE(s.onset.found) << code << " " << deg;
+            ASSERT_TRUE(s.point.status.converged) << code << " " << deg << ": " << s.point.status.reason;
+            EXPECT_LT(s.onset.velocity, lastOnset) << code << " " << deg;
+            EXPECT_LT(s.point.state.velocity, lastCycle) << code << " " << deg;
+            lastOnset = s.onset.velocity;
+            lastCycle = s.point.state.velocity;
+        }
+    }
+}
+
+// Wash-out ([+15_2/0]s): the lift twists the sections nose-down, the mean tip twist stays
+// near θ_R and the span stalls only when the root angle itself approaches the 10° break: the
+// flutter speed is flat (within 0.5% of the U-g speed) up to 10° and falls beyond (15°). The
+// thesis' trend holds for this layup only past the stall angle; that is what the model gives.
+TEST(ThesisTrends, WashOutFlutterSpeedFlatUntilTheRootAngleStalls) {
+    for (const char* code : {"P+1520", "W+1520"}) {
+        const AeroelasticModel m(structure::bundledSpecimen(code), {});
+        const auto r = flutterBoundary(m, {0.0, units::degToRad(5), units::degToRad(10), units::degToRad(15)});
+        ASSERT_EQ(r.points.size(), 4u) << code << ": " << r.status.reason;
+        const double u0 = r.points[0].velocity;
+        EXPECT_NEAR(r.points[1].velocity, u0, 0.005 * u0) << code;
+        EXPECT_NEAR(r.points[2].velocity, u0, 0.005 * u0) << code;
+        EXPECT_LT(r.points[3].velocity, 0.99 * r.points[2].velocity) << code;
+        for (const auto& p : r.points) EXPECT_FALSE(p.lco.farBranch) << code;
+    }
+}
 
 // [−15_2/0]s: the nonlinear flutter is low-frequency bending flutter near the divergence
 // speed. Located as model.md §9 says: the onset where the system linearised about the stalled
@@ -106,19 +152,22 @@ TEST(ThesisTrends, WashInLayupHasLowFrequencyFlutterNearDivergence) {
 }
 
 // The same by harmonic balance started at the steady-branch onset (LcoStart::SteadyOnset),
-// bending amplitude 0.1 mm at θ_R = 1°: a low-frequency bending cycle near U_D. Plate only: on
-// the W-1520 wing the Newton iteration from the onset stops ("no descent"), reported in
-// docs/validation-aeroelastic.md.
-TEST(ThesisTrends, WashInPlateBendingLcoFromTheSteadyOnset) {
-    const AeroelasticModel m(structure::bundledSpecimen("P-1520"), {});
-    const Linear l = linear("P-1520");
-    FlutterBoundaryOptions o;
-    o.start = LcoStart::SteadyOnset;
-    const auto r = lcoLine(m, AmplitudeParameter::TipDeflection, LcoLine::ConstantRootAngle, units::degToRad(1), {1e-4, 1e-3}, o);
-    ASSERT_TRUE(r.status.converged) << r.status.reason;
-    for (const auto& p : r.points) {
-        EXPECT_NEAR(p.state.velocity, *l.divergence, 0.10 * *l.divergence);
-        EXPECT_LT(p.frequencyHz, 0.5 * l.frequency);
-        EXPECT_GT(p.tipDeflection.amplitude() / m.semiChord(), 0.5 * p.tipTwist.amplitude());  // bending-dominated
+// bending amplitude 0.1 mm and 1 mm at θ_R = 1°: a low-frequency bending cycle near U_D, on
+// the plate and on the wing (the wing's start needs the amplitude homotopy of LcoOnsetStart.h;
+// its cycle is checked independently in LcoOnsetStartTest.cpp).
+TEST(ThesisTrends, WashInBendingLcoFromTheSteadyOnset) {
+    for (const char* code : {"P-1520", "W-1520"}) {
+        const AeroelasticModel m(structure::bundledSpecimen(code), {});
+        const Linear l = linear(code);
+        FlutterBoundaryOptions o;
+        o.start = LcoStart::SteadyOnset;
+        const auto r = lcoLine(m, AmplitudeParameter::TipDeflection, LcoLine::ConstantRootAngle, units::degToRad(1), {1e-4, 1e-3}, o);
+        ASSERT_TRUE(r.status.converged) << code << ": " << r.status.reason;
+        for (const auto& p : r.points) {
+            EXPECT_NEAR(p.state.velocity, *l.divergence, 0.10 * *l.divergence) << code;
+            EXPECT_LT(p.frequencyHz, 0.5 * l.frequency) << code;
+            EXPECT_GT(p.tipDeflection.amplitude() / m.semiChord(), 0.5 * p.tipTwist.amplitude()) << code;  // bending-dominated
+            EXPECT_FALSE(p.farBranch) << code;
+        }
     }
 }

@@ -75,3 +75,58 @@ TEST(ModeShape, Mac) {
     EXPECT_THROW(mac(a, Eigen::Vector3d::Zero()), InputError);
     EXPECT_THROW(sampleModeShape(m, Eigen::VectorXd::Zero(2)), InputError);
 }
+
+namespace {
+// P-0290 with the default 5 modes; the natural mode whose Ritz vector is dominated by the
+// Ritz function `ritz` (0 = 1st bending, 2 = 2nd bending).
+struct P0290 {
+    StructuralModel m = buildStructuralModel(bundledSpecimen("P-0290"), laminate::MaterialLibrary::bundled());
+    VibrationModes v = freeVibration(m);
+    Eigen::VectorXd modeDominatedBy(int ritz) const {
+        for (int k = 0; k < v.shapes.cols(); ++k) {
+            Eigen::Index imax;
+            v.shapes.col(k).cwiseAbs().maxCoeff(&imax);
+            if (imax == ritz) return v.shapes.col(k);
+        }
+        return {};
+    }
+};
+}  // namespace
+
+// Node lines exclude the clamped edge (w ≡ 0 there for every mode). The 1st bending mode of
+// P-0290 has no node line; its Ritz vector carries a little of the chordwise function ξ(1−ξ),
+// whose non-zero root slope makes w change sign across the chord within ~1e-3 l of the clamp,
+// which used to be reported as a line along the clamp.
+TEST(ModeShape, FirstBendingOfP0290HasNoNodeLine) {
+    const P0290 p;
+    const Eigen::VectorXd q = p.modeDominatedBy(0);
+    ASSERT_EQ(q.size(), p.m.size());
+    EXPECT_TRUE(nodeLines(sampleModeShape(p.m, q)).empty());
+    EXPECT_TRUE(nodeLines(sampleModeShape(p.m, q, 201, 41)).empty());
+}
+
+// 2nd bending of P-0290: one line across the chord near the cantilever beam's node 0.7834 l
+// (Blevins, Table 8-1). The plate mode mixes in the other bending-type Ritz functions, so the
+// line need not sit exactly there: it must cross the whole chord, stay within 0.05 l of the
+// beam node, and agree with an independent root of w(x, y) along the span found by bisection
+// on the model's deflection at the chord stations the line crosses (marching squares
+// interpolates linearly within a cell h = l/60: error ≈ h²/8·|w''/w'| ≲ 1e-3 l).
+TEST(ModeShape, SecondBendingOfP0290HasOneSpanwiseCrossingLine) {
+    const P0290 p;
+    const Eigen::VectorXd q = p.modeDominatedBy(2);
+    ASSERT_EQ(q.size(), p.m.size());
+    const auto lines = nodeLines(sampleModeShape(p.m, q));
+    ASSERT_EQ(lines.size(), 1u);
+    EXPECT_NEAR(std::abs(lines[0].front().y() - lines[0].back().y()), p.m.chord, 1e-12);
+    for (const auto& pt : lines[0]) {
+        EXPECT_NEAR(pt.x() / p.m.length, 0.7834, 0.05);
+        double a = 0.5 * p.m.length, b = p.m.length;  // bisection for w(x, y) = 0 on [0.5 l, l]
+        const double wa = p.m.deflection(q, a, pt.y());
+        ASSERT_LT(wa * p.m.deflection(q, b, pt.y()), 0);
+        for (int it = 0; it < 60; ++it) {
+            const double c = 0.5 * (a + b);
+            if ((p.m.deflection(q, c, pt.y()) < 0) == (wa < 0)) a = c; else b = c;
+        }
+        EXPECT_NEAR(pt.x(), 0.5 * (a + b), 1e-3 * p.m.length);
+    }
+}
