@@ -24,7 +24,7 @@ ModeGrid sampleModeShape(const StructuralModel& model, const Eigen::VectorXd& q,
 // On a clamped grid the clamped edge is excluded: w vanishes identically there, and next to it
 // w ≈ ξ a(η) + ξ² b(η) where a comes only from the seed's chordwise function ξ(1 − ξ), which
 // violates the root-slope condition (RitzModes.h), so the sign of w changes across the chord in
-// a boundary layer of width ~|a/b| at the clamp (≈ 1e-3 l for the bundled plates' 1st bending)
+// a boundary layer of width ~|a/b| at the clamp (up to 3.4e-3 l for P-0290's 1st bending, q4/q0 = −0.018)
 // — an artefact of the kinematically inadmissible function, not a node line. The clamp column
 // therefore takes the signs and values of the first interior column x[1]: node lines are
 // resolved at grid scale off the clamp, and a line that reaches the clamp (1st torsion's

@@ -2,6 +2,7 @@
 // against the core, exit codes.
 #include "CliRunner.h"
 
+#include "core/aeroelastic/LcoContinuation.h"
 #include "core/aeroelastic/SimplifiedDivergence.h"
 #include "core/aeroelastic/UgFlutter.h"
 
@@ -122,6 +123,26 @@ TEST(AeroelasticCli, SteadyLineAndLcoPoint) {
     ASSERT_EQ(t.code, 0) << t.err;
     EXPECT_EQ(t.out.rfind("time_s,tip_deflection_m,tip_twist_rad\n", 0), 0u);
     EXPECT_GT(std::count(t.out.begin(), t.out.end(), '\n'), 100);
+}
+
+// As a user runs it: the W-1520 bending cycle from the steady-branch onset converges (the start
+// needs the amplitude homotopy, which the JSON "start" reports) and equals the core's.
+TEST(AeroelasticCli, WashInWingLcoFromTheOnset) {
+    const auto r = runCli({"analyze", "lco", "--specimen", "W-1520", "--root-angle-deg", "1", "--bending-amplitude-m", "1e-4",
+                           "--start", "onset", "--json"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    const QJsonObject o = parse(r);
+    EXPECT_TRUE(o["converged"].toBool());
+    EXPECT_NE(o["start"].toString().toStdString().find("amplitude homotopy"), std::string::npos) << r.out;
+    const aeroelastic::AeroelasticModel m(structure::bundledSpecimen("W-1520"), {});
+    aeroelastic::FlutterBoundaryOptions fo;
+    fo.start = aeroelastic::LcoStart::SteadyOnset;
+    const auto core = aeroelastic::lcoLine(m, aeroelastic::AmplitudeParameter::TipDeflection, aeroelastic::LcoLine::ConstantRootAngle,
+                                           M_PI / 180, {1e-4}, fo);
+    ASSERT_TRUE(core.status.converged);
+    const QJsonObject p = o["points"].toArray()[0].toObject();
+    EXPECT_NEAR(p["velocity_mps"].toDouble(), core.points[0].state.velocity, 1e-9 * core.points[0].state.velocity);
+    EXPECT_NEAR(p["frequency_hz"].toDouble(), core.points[0].frequencyHz, 1e-9 * core.points[0].frequencyHz);
 }
 
 TEST(AeroelasticCli, NonConvergenceIsExitOneWithTheReason) {

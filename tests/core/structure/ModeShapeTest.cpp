@@ -106,9 +106,9 @@ TEST(ModeShape, FirstBendingOfP0290HasNoNodeLine) {
 }
 
 // 2nd bending of P-0290: one line across the chord near the cantilever beam's node 0.7834 l
-// (Blevins, Table 8-1). The plate mode mixes in the other bending-type Ritz functions, so the
-// line need not sit exactly there: it must cross the whole chord, stay within 0.05 l of the
-// beam node, and agree with an independent root of w(x, y) along the span found by bisection
+// (Blevins, Table 8-1). The plate mode mixes in the chordwise Ritz function (q4/q2 ≈ 0.12 on
+// P-0290), which bends the line by a few 1e-3 l (0.7827–0.7851 l measured): it must cross the
+// whole chord, stay within 0.01 l of the beam node, and agree with an independent root of w(x, y) along the span found by bisection
 // on the model's deflection at the chord stations the line crosses (marching squares
 // interpolates linearly within a cell h = l/60: error ≈ h²/8·|w''/w'| ≲ 1e-3 l).
 TEST(ModeShape, SecondBendingOfP0290HasOneSpanwiseCrossingLine) {
@@ -119,7 +119,7 @@ TEST(ModeShape, SecondBendingOfP0290HasOneSpanwiseCrossingLine) {
     ASSERT_EQ(lines.size(), 1u);
     EXPECT_NEAR(std::abs(lines[0].front().y() - lines[0].back().y()), p.m.chord, 1e-12);
     for (const auto& pt : lines[0]) {
-        EXPECT_NEAR(pt.x() / p.m.length, 0.7834, 0.05);
+        EXPECT_NEAR(pt.x() / p.m.length, 0.7834, 0.01);
         double a = 0.5 * p.m.length, b = p.m.length;  // bisection for w(x, y) = 0 on [0.5 l, l]
         const double wa = p.m.deflection(q, a, pt.y());
         ASSERT_LT(wa * p.m.deflection(q, b, pt.y()), 0);
