@@ -3,14 +3,19 @@
 #include "db/SeriesRepository.h"
 #include "db/SpecimenRepository.h"
 #include "ui/analysis/AnalysisRunner.h"
+#include "ui/analysis/ReportExportJob.h"
 #include "ui/data/DatabaseSession.h"
 #include "ui/data/SnapshotLoader.h"
 #include "ui/editors/Editors.h"
 #include "ui/plots/PlotView.h"
 #include "ui/views/CorrelationPlots.h"
+#include "ui/views/EntityPredictions.h"
+#include "ui/views/ReportExportPanel.h"
 #include "ui/views/SeriesView.h"
 
 #include <QAction>
+#include <QDate>
+#include <QDockWidget>
 #include <QFileInfo>
 #include <QHeaderView>
 #include <QMenuBar>
@@ -38,7 +43,7 @@ LabWindow::LabWindow(QWidget* parent) : MainWindow(parent) {
     cancel_->hide();
     statusBar()->addPermanentWidget(progress_);
     statusBar()->addPermanentWidget(cancel_);
-    connect(cancel_, &QPushButton::clicked, runner_, &AnalysisRunner::cancel);
+    connect(cancel_, &QPushButton::clicked, runner_, [this] { runner_->cancel(); });
     connect(runner_, &AnalysisRunner::started, this, [this](const QString&, const QString& what) {
         progress_->setValue(0);
         progress_->show();
@@ -50,20 +55,36 @@ LabWindow::LabWindow(QWidget* parent) : MainWindow(parent) {
         progress_->setFormat(m);
     });
     auto idle = [this] {
+        if (runner_->isRunning()) return;  // another view's analysis goes on
         progress_->hide();
         cancel_->hide();
     };
-    connect(runner_, &AnalysisRunner::finished, this, [this, idle](const QString&, const Json&, bool cached) {
+    // A view waiting for its prediction gets it (or the reason it has none).
+    auto deliver = [this](const QString& owner, const Json* result, const QString& state) {
+        const auto it = pendingViews_.find(owner);
+        if (it == pendingViews_.end()) return;
+        const ViewUpdate update = std::move(it->second);
+        pendingViews_.erase(it);
+        try {
+            if (session_->isOpen()) update(result, state);
+        } catch (const std::exception& e) {  // the entity went away meanwhile
+            statusBar()->showMessage(tr("Cannot show it: %1").arg(e.what()), 8000);
+        }
+    };
+    connect(runner_, &AnalysisRunner::finished, this, [this, idle, deliver](const QString& owner, const Json& r, bool cached) {
         idle();
         statusBar()->showMessage(cached ? tr("Prediction from the cache") : tr("Prediction ready"), 4000);
+        deliver(owner, &r, tr("ready"));
     });
-    connect(runner_, &AnalysisRunner::failed, this, [this, idle](const QString&, const QString& m) {
+    connect(runner_, &AnalysisRunner::failed, this, [this, idle, deliver](const QString& owner, const QString& m) {
         idle();
         statusBar()->showMessage(tr("Analysis stopped: %1").arg(m), 8000);
+        deliver(owner, nullptr, tr("not available: %1").arg(m));
     });
 
     connect(session_, &DatabaseSession::opened, this, [this] {  // views of the previous database go
         runner_->cancel();
+        pendingViews_.clear();
         while (tabs().count() > 0) {
             QWidget* w = tabs().widget(0);
             tabs().removeTab(0);
@@ -79,9 +100,92 @@ LabWindow::LabWindow(QWidget* parent) : MainWindow(parent) {
     saveCopyAction()->setToolTip(tr("Not available: db/ has no backup (SQLite backup API / VACUUM INTO) yet"));
     saveCopyAction()->setStatusTip(saveCopyAction()->toolTip());
     buildLabMenu();
+    buildReportExport();
 }
 
 LabWindow::~LabWindow() = default;
+
+void LabWindow::buildReportExport() {
+    reportJob_ = new ReportExportJob(this);
+    reportPanel_ = new ReportExportPanel();
+    reportDock_ = new QDockWidget(tr("Export report"), this);
+    reportDock_->setObjectName("ReportExportDock");
+    reportDock_->setWidget(reportPanel_);
+    addDockWidget(Qt::RightDockWidgetArea, reportDock_);
+    reportDock_->hide();
+    reportProgress_ = new QProgressBar();
+    reportProgress_->setObjectName("reportProgress");
+    reportProgress_->setRange(0, 1000);
+    reportProgress_->setMaximumWidth(220);
+    reportProgress_->hide();
+    reportCancel_ = new QPushButton(tr("Cancel report"));
+    reportCancel_->hide();
+    statusBar()->addPermanentWidget(reportProgress_);
+    statusBar()->addPermanentWidget(reportCancel_);
+    connect(reportCancel_, &QPushButton::clicked, reportJob_, [this] { reportJob_->cancel(); });
+    connect(this, &MainWindow::exportReportRequested, this, [this] {
+        reportPanel_->setSelection(selectedReportSelection());
+        reportDock_->show();
+        reportDock_->raise();
+    });
+    connect(projectTree().selectionModel(), &QItemSelectionModel::currentChanged, this,
+            [this] { reportPanel_->setSelection(selectedReportSelection()); });
+    connect(reportPanel_, &ReportExportPanel::exportRequested, this,
+            [this](const ReportSelection& sel, ReportFormat f, const QString& path) { exportReport(sel, f, path); });
+    connect(reportJob_, &ReportExportJob::started, this, [this](const QString& what) {
+        reportProgress_->setValue(0);
+        reportProgress_->show();
+        reportCancel_->show();
+        reportPanel_->setBusy(true);
+        statusBar()->showMessage(tr("Writing the %1…").arg(what));
+    });
+    connect(reportJob_, &ReportExportJob::progress, this, [this](double f, const QString& m) {
+        reportProgress_->setValue(static_cast<int>(f * 1000));
+        reportProgress_->setFormat(m);
+    });
+    connect(reportJob_, &ReportExportJob::finished, this, [this](bool ok, const QStringList& files, const QString& e) {
+        reportProgress_->hide();
+        reportCancel_->hide();
+        reportPanel_->setBusy(false);
+        const QString text = ok ? tr("Report written: %1").arg(files.join(", ")) : tr("Report not written: %1").arg(e);
+        reportPanel_->setResult(text);
+        statusBar()->showMessage(text, 15000);
+    });
+}
+
+std::optional<ReportSelection> LabWindow::selectedReportSelection() const {
+    if (!session_->isOpen()) return std::nullopt;
+    auto& tree = const_cast<LabWindow*>(this)->projectTree();
+    for (QModelIndex i = tree.currentIndex(); i.isValid(); i = i.parent()) {
+        const NodeKind k = ProjectTreeModel::kind(i);
+        if (k == NodeKind::TestSeries)
+            if (const auto s = db::SeriesRepository(session_->database().connection()).find(ProjectTreeModel::id(i)))
+                return ReportSelection{ReportScope::Series, QString::fromStdString(s->name)};
+        if (k == NodeKind::Run) continue;  // its series is the parent
+        if (k == NodeKind::Specimen) break;
+    }
+    const std::string code = selectedSpecimenCode();
+    if (code.empty()) return std::nullopt;
+    return ReportSelection{ReportScope::Specimen, QString::fromStdString(code)};
+}
+
+bool LabWindow::exportReport(const ReportSelection& selection, ReportFormat format, const QString& path, QString* error) {
+    QString e;
+    if (!session_->isOpen()) e = tr("no database is open");
+    ReportContext context;
+    context.date = QDate::currentDate().toString(Qt::ISODate);
+    context.databaseLabel = QFileInfo(session_->path()).fileName();
+    if (e.isEmpty() && reportJob_->start(session_->path(), selection, format, path, context, &e)) return true;
+    statusBar()->showMessage(tr("Report not written: %1").arg(e), 10000);
+    reportPanel_->setResult(tr("Report not written: %1").arg(e));
+    if (error) *error = e;
+    return false;
+}
+
+void LabWindow::predict(const QString& owner, PredictionRequest request, ViewUpdate update) {
+    pendingViews_[owner] = std::move(update);  // before start: a cache hit finishes inside it
+    runner_->start(owner, request.kind, request.key, std::move(request.job));
+}
 
 void LabWindow::buildLabMenu() {
     auto* lab = menuBar()->addMenu(tr("&Lab"));
@@ -148,27 +252,38 @@ std::string LabWindow::selectedSpecimenCode() const {
 }
 
 EntityEditor* LabWindow::openEditor(EditorKind kind, const std::string& specimenCode) {
-    std::string code = specimenCode.empty() ? selectedSpecimenCode() : specimenCode;
-    const bool needsSpecimen = kind != EditorKind::Material && kind != EditorKind::Specimen;
-    if (needsSpecimen && code.empty()) {
+    const std::string code = !editorNeedsSpecimen(kind) ? std::string() : specimenCode.empty() ? selectedSpecimenCode() : specimenCode;
+    if (editorNeedsSpecimen(kind) && code.empty()) {
         statusBar()->showMessage(tr("Select a specimen in the project tree first"), 6000);
         return nullptr;
     }
-    const QString on = QString::fromStdString(code);
-    auto& u = undoStack();
-    auto& s = *session_;
-    QString title;
-    std::function<QWidget*()> make;
-    switch (kind) {
-        case EditorKind::Material: title = tr("New material"); make = [&] { return new MaterialEditor(s, u); }; break;
-        case EditorKind::Specimen: title = tr("New specimen"); make = [&] { return new SpecimenEditor(s, u); }; break;
-        case EditorKind::StrainGauge: title = tr("New gauge %1").arg(on); make = [&] { return new GaugeEditor(s, u, code); }; break;
-        case EditorKind::StaticTest: title = tr("New static test %1").arg(on); make = [&] { return new StaticTestEditor(s, u, code); }; break;
-        case EditorKind::VibrationTest: title = tr("New vibration test %1").arg(on); make = [&] { return new VibrationTestEditor(s, u, code); }; break;
-        case EditorKind::TestSeries: title = tr("New test series %1").arg(on); make = [&] { return new SeriesEditor(s, u, code); }; break;
-    }
-    return qobject_cast<EntityEditor*>(openTab(title, make));
+    return qobject_cast<EntityEditor*>(
+        openTab(editorTitle(kind, code), [&] { return makeEditor(kind, *session_, undoStack(), code); }));
 }
+
+namespace {
+// The vibration tab: the frequencies table over the node-line plot.
+QWidget* newVibrationView() {
+    auto* split = new QSplitter(Qt::Vertical);
+    auto* table = new QTableWidget(0, 3);
+    table->setObjectName("FrequencyTable");
+    table->setHorizontalHeaderLabels({LabWindow::tr("Mode"), LabWindow::tr("Measured [Hz]"), LabWindow::tr("Predicted [Hz]")});
+    table->horizontalHeader()->setStretchLastSection(true);
+    split->addWidget(table);
+    split->addWidget(new PlotView(PlotSpec{}));
+    split->setStretchFactor(1, 3);
+    return split;
+}
+void showVibration(QWidget* view, const VibrationPlots& p) {
+    if (!view) return;
+    if (auto* table = view->findChild<QTableWidget*>("FrequencyTable")) {
+        table->setRowCount(static_cast<int>(p.frequencyRows.size()));
+        for (int r = 0; r < table->rowCount(); ++r)
+            for (int c = 0; c < 3; ++c) table->setItem(r, c, new QTableWidgetItem(p.frequencyRows[r].value(c)));
+    }
+    if (auto* plot = view->findChild<PlotView*>()) plot->setSpec(p.nodeLines);
+}
+}  // namespace
 
 SeriesView* LabWindow::openSeries(qint64 id) {
     if (!session_->isOpen()) return nullptr;
@@ -184,30 +299,36 @@ QWidget* LabWindow::openEntity(NodeKind kind, qint64 id) {
     auto& d = session_->database();
     try {
         switch (kind) {
-            case NodeKind::StaticTest: {
+            case NodeKind::StaticTest: {  // measured now, the model curves from the runner
                 const auto p = staticTestPlots(d, id);
                 openPlot(p.momentTwist.title, p.momentTwist);
-                return openPlot(p.loadDeflection.title, p.loadDeflection);
+                PlotView* view = openPlot(p.loadDeflection.title, p.loadDeflection);
+                predict(QString("static:%1").arg(id), staticTestPrediction(d, id), [this, id](const Json* r, const QString& st) {
+                    const auto q = staticTestPlots(session_->database(), id, r, st);
+                    for (const PlotSpec* s : {&q.loadDeflection, &q.momentTwist})
+                        if (auto* v = qobject_cast<PlotView*>(tabWidget(s->title))) v->setSpec(*s);
+                });
+                return view;
             }
             case NodeKind::VibrationTest: {
                 const auto p = vibrationTestPlots(d, id);
-                return openTab(p.nodeLines.title, [&] {
-                    auto* split = new QSplitter(Qt::Vertical);
-                    auto* table = new QTableWidget(static_cast<int>(p.frequencyRows.size()), 3);
-                    table->setObjectName("FrequencyTable");
-                    table->setHorizontalHeaderLabels({tr("Mode"), tr("Measured [Hz]"), tr("Predicted [Hz]")});
-                    for (int r = 0; r < table->rowCount(); ++r)
-                        for (int c = 0; c < 3; ++c) table->setItem(r, c, new QTableWidgetItem(p.frequencyRows[r][c]));
-                    table->horizontalHeader()->setStretchLastSection(true);
-                    split->addWidget(table);
-                    split->addWidget(new PlotView(p.nodeLines));
-                    split->setStretchFactor(1, 3);
-                    return split;
+                QWidget* view = openTab(p.nodeLines.title, newVibrationView);
+                showVibration(view, p);
+                predict(QString("vibration:%1").arg(id), vibrationTestPrediction(d, id), [this, id](const Json* r, const QString& st) {
+                    const auto q = vibrationTestPlots(session_->database(), id, r, st);
+                    showVibration(tabWidget(q.nodeLines.title), q);
                 });
+                return view;
             }
             case NodeKind::AirfoilFrame: {
-                const auto spec = airfoilFramePlot(d, frameName(d, id));
-                return openPlot(spec.title, spec);
+                const std::string name = frameName(d, id);
+                const auto spec = airfoilFramePlot(d, name);
+                PlotView* view = openPlot(spec.title, spec);
+                predict(QString("frame:%1").arg(id), airfoilFramePrediction(d, name), [this, name](const Json* r, const QString& st) {
+                    const auto q = airfoilFramePlot(session_->database(), name, r, st);
+                    if (auto* v = qobject_cast<PlotView*>(tabWidget(q.title))) v->setSpec(q);
+                });
+                return view;
             }
             case NodeKind::TestSeries: return openSeries(id);
             case NodeKind::Run: {

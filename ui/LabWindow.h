@@ -3,14 +3,28 @@
 // Open / Open recent open databases (no modal message: failures go to the status bar), Lab >
 // New ... opens the editors as tabs, activating a tree node opens its view (static test plots,
 // frequencies table and node lines, 2-D loop, series view with run logging). Background
-// analyses show a progress bar and a Cancel button in the status bar.
+// analyses show a progress bar and a Cancel button in the status bar. The predictions of every
+// view (static test, vibration test, airfoil frame, series) run on the AnalysisRunner: a view
+// opens at once with its measured data and a "prediction: computing…" badge, and gets its
+// curves when the runner finishes (at once on a cache hit).
+//
+// File ▸ Export ▸ Report shows the ReportExportPanel dock (no modal dialog); exportReport()
+// writes the report of a series or specimen in the background (ReportExportJob, its own
+// database connection) with a second progress bar and Cancel in the status bar.
 //
 // Save copy needs SQLite's backup API (or VACUUM INTO) behind db/, which db/ does not offer
 // yet; without SQL outside db/ the action stays disabled with a tooltip saying so.
+#include "core/common/Json.h"
 #include "ui/MainWindow.h"
+#include "ui/editors/Editors.h"
+#include "ui/report/ReportComposer.h"
 
+#include <functional>
+#include <map>
+#include <optional>
 #include <string>
 
+class QDockWidget;
 class QProgressBar;
 class QPushButton;
 
@@ -19,9 +33,10 @@ namespace flutter::ui {
 class AnalysisRunner;
 class DatabaseSession;
 class EntityEditor;
+class ReportExportJob;
+class ReportExportPanel;
 class SeriesView;
-
-enum class EditorKind { Material, Specimen, StrainGauge, StaticTest, VibrationTest, TestSeries };
+struct PredictionRequest;
 
 class LabWindow : public MainWindow {
     Q_OBJECT
@@ -45,9 +60,33 @@ public:
     QProgressBar& progressBar() { return *progress_; }
     QPushButton& cancelButton() { return *cancel_; }
 
+    // Export ▸ Report: the series (a series or run node) or specimen (a specimen or any of its
+    // tests) selected in the project tree; nullopt when nothing fits.
+    std::optional<ReportSelection> selectedReportSelection() const;
+    // Starts writing the report in the background; false (and the reason in the status bar)
+    // when no database is open or an export is running. The result goes to the status bar
+    // and the panel; ReportExportJob::finished tells the files.
+    bool exportReport(const ReportSelection& selection, ReportFormat format, const QString& path,
+                      QString* error = nullptr);
+    ReportExportJob& reportJob() { return *reportJob_; }
+    ReportExportPanel& reportPanel() { return *reportPanel_; }
+    QDockWidget& reportDock() { return *reportDock_; }
+    QProgressBar& reportProgressBar() { return *reportProgress_; }
+    QPushButton& reportCancelButton() { return *reportCancel_; }
+
 private:
+    using ViewUpdate = std::function<void(const Json* prediction, const QString& state)>;
     void reload();
     void buildLabMenu();
+    void buildReportExport();
+    // Runs the request on the runner under owner; update(result or nullptr, state) when it ends.
+    void predict(const QString& owner, PredictionRequest request, ViewUpdate update);
+    std::map<QString, ViewUpdate> pendingViews_;
+    ReportExportJob* reportJob_ = nullptr;
+    ReportExportPanel* reportPanel_ = nullptr;
+    QDockWidget* reportDock_ = nullptr;
+    QProgressBar* reportProgress_ = nullptr;
+    QPushButton* reportCancel_ = nullptr;
     DatabaseSession* session_ = nullptr;
     AnalysisRunner* runner_ = nullptr;
     QProgressBar* progress_ = nullptr;

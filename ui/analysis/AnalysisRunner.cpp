@@ -16,24 +16,29 @@ AnalysisRunner::AnalysisRunner(DatabaseSession& session, QObject* parent) : QObj
 }
 
 AnalysisRunner::~AnalysisRunner() {
-    if (running_) {
-        running_->cancel->store(true);
-        running_->watcher->disconnect(this);
-        running_->watcher->waitForFinished();
-        delete running_->watcher;
+    for (auto& [owner, r] : running_) {
+        r->cancel->store(true);
+        r->watcher->disconnect(this);
+        r->watcher->waitForFinished();
+        delete r->watcher;
     }
 }
 
-bool AnalysisRunner::isRunning() const { return static_cast<bool>(running_); }
+bool AnalysisRunner::isRunning() const { return !running_.empty(); }
+bool AnalysisRunner::isRunning(const QString& owner) const { return running_.count(owner) > 0; }
+
+void AnalysisRunner::abandon(Running& r) {
+    r.cancel->store(true);
+    r.watcher->disconnect(this);
+    auto* w = r.watcher;  // let it finish on its own; delete when done
+    connect(w, &QFutureWatcher<Json>::finished, w, &QObject::deleteLater);
+    if (w->isFinished()) w->deleteLater();
+}
 
 void AnalysisRunner::start(const QString& owner, const std::string& kind, const Json& inputs, Job job) {
-    if (running_) {
-        running_->cancel->store(true);
-        running_->watcher->disconnect(this);
-        auto* w = running_->watcher;  // let it finish on its own; delete when done
-        connect(w, &QFutureWatcher<Json>::finished, w, &QObject::deleteLater);
-        if (w->isFinished()) w->deleteLater();
-        running_.reset();
+    if (auto it = running_.find(owner); it != running_.end()) {
+        abandon(*it->second);
+        running_.erase(it);
     }
     if (session_.isOpen()) {
         try {
@@ -45,16 +50,17 @@ void AnalysisRunner::start(const QString& owner, const std::string& kind, const 
         } catch (const std::exception&) {  // an unreadable cache entry: recompute
         }
     }
-    running_ = std::make_unique<Running>();
-    running_->owner = owner;
-    running_->kind = kind;
-    running_->inputs = inputs;
-    running_->cancel = std::make_shared<std::atomic<bool>>(false);
-    running_->error = std::make_shared<std::string>();
-    running_->watcher = new QFutureWatcher<Json>(this);
-    connect(running_->watcher, &QFutureWatcher<Json>::finished, this, &AnalysisRunner::onDone);
-    auto cancelFlag = running_->cancel;
-    auto error = running_->error;
+    auto r = std::make_unique<Running>();
+    r->kind = kind;
+    r->inputs = inputs;
+    r->cancel = std::make_shared<std::atomic<bool>>(false);
+    r->error = std::make_shared<std::string>();
+    r->watcher = new QFutureWatcher<Json>(this);
+    auto* watcher = r->watcher;
+    connect(watcher, &QFutureWatcher<Json>::finished, this, [this, owner, watcher] { onDone(owner, watcher); });
+    auto cancelFlag = r->cancel;
+    auto error = r->error;
+    running_[owner] = std::move(r);
     QPointer<AnalysisRunner> self(this);
     ProgressCallback cb = [cancelFlag, self](double f, const std::string& m) {
         if (self)
@@ -64,7 +70,7 @@ void AnalysisRunner::start(const QString& owner, const std::string& kind, const 
         return !cancelFlag->load();
     };
     emit started(owner, QString::fromStdString(kind));
-    running_->watcher->setFuture(QtConcurrent::run([job, cb, error]() -> Json {
+    watcher->setFuture(QtConcurrent::run([job, cb, error]() -> Json {
         try {
             return job(cb);
         } catch (const std::exception& e) {
@@ -75,16 +81,22 @@ void AnalysisRunner::start(const QString& owner, const std::string& kind, const 
 }
 
 void AnalysisRunner::cancel() {
-    if (running_) running_->cancel->store(true);
+    for (auto& [owner, r] : running_) r->cancel->store(true);
 }
 
-void AnalysisRunner::onDone() {
-    if (!running_) return;
-    std::unique_ptr<Running> r = std::move(running_);
+void AnalysisRunner::cancel(const QString& owner) {
+    if (auto it = running_.find(owner); it != running_.end()) it->second->cancel->store(true);
+}
+
+void AnalysisRunner::onDone(const QString& owner, QFutureWatcher<Json>* watcher) {
+    auto it = running_.find(owner);
+    if (it == running_.end() || it->second->watcher != watcher) return;
+    std::unique_ptr<Running> r = std::move(it->second);
+    running_.erase(it);
     const Json result = r->watcher->result();
     r->watcher->deleteLater();
     if (!r->error->empty() || result.isNull()) {
-        emit failed(r->owner, r->error->empty() ? tr("no result") : QString::fromStdString(*r->error));
+        emit failed(owner, r->error->empty() ? tr("no result") : QString::fromStdString(*r->error));
         return;
     }
     if (session_.isOpen()) {
@@ -93,11 +105,11 @@ void AnalysisRunner::onDone() {
         } catch (const std::exception&) {  // a read-only database: keep going without the cache
         }
     }
-    emit finished(r->owner, result, false);
+    emit finished(owner, result, false);
 }
 
 void AnalysisRunner::waitForIdle() {
-    while (running_) {
+    while (!running_.empty()) {
         QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
         QThread::msleep(2);
     }

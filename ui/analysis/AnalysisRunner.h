@@ -1,9 +1,10 @@
 #pragma once
-// Runs one analysis at a time in the background (issue 8 §5): QtConcurrent::run on the global
-// pool with a ProgressCallback that reports through queued signals (the GUI thread never waits)
-// and returns false once cancel() was asked, so the core throws Cancelled. Results are cached
-// by input hash in db::PredictionCache on the GUI thread (the db connection never leaves it):
-// a cache hit finishes at once, without a thread.
+// Runs analyses in the background (issue 8 §5): QtConcurrent::run on the global pool with a
+// ProgressCallback that reports through queued signals (the GUI thread never waits) and
+// returns false once cancel() was asked, so the core throws Cancelled. One job per owner (a
+// view): starting a job for an owner cancels that owner's previous job, other owners' jobs
+// keep running. Results are cached by input hash in db::PredictionCache on the GUI thread
+// (the db connection never leaves it): a cache hit finishes at once, without a thread.
 #include "core/common/Json.h"
 #include "core/common/SolverStatus.h"
 
@@ -11,6 +12,7 @@
 #include <QObject>
 #include <atomic>
 #include <functional>
+#include <map>
 #include <memory>
 
 namespace flutter::ui {
@@ -24,12 +26,14 @@ public:
     explicit AnalysisRunner(DatabaseSession& session, QObject* parent = nullptr);
     ~AnalysisRunner() override;
 
-    // Starts `job` unless the cache holds (kind, inputs); a running job is cancelled first.
+    // Starts `job` unless the cache holds (kind, inputs); the owner's running job is cancelled first.
     void start(const QString& owner, const std::string& kind, const Json& inputs, Job job);
-    void cancel();
+    void cancel();                       // every job
+    void cancel(const QString& owner);   // that owner's job
     bool isRunning() const;
+    bool isRunning(const QString& owner) const;
     int cacheHits() const { return hits_; }
-    void waitForIdle();  // tests: blocks until the job ends (the event loop keeps turning)
+    void waitForIdle();  // tests: blocks until every job ends (the event loop keeps turning)
 
 signals:
     void started(const QString& owner, const QString& what);
@@ -39,17 +43,17 @@ signals:
 
 private:
     struct Running {
-        QString owner;
         std::string kind;
         Json inputs;
         std::shared_ptr<std::atomic<bool>> cancel;
         QFutureWatcher<Json>* watcher = nullptr;
         std::shared_ptr<std::string> error;
     };
-    void onDone();
+    void onDone(const QString& owner, QFutureWatcher<Json>* watcher);
+    void abandon(Running& r);  // cancel, and let the thread end on its own
 
     DatabaseSession& session_;
-    std::unique_ptr<Running> running_;
+    std::map<QString, std::unique_ptr<Running>> running_;
     int hits_ = 0;
 };
 

@@ -6,6 +6,7 @@
 #include "core/structure/StructuralModel.h"
 
 #include <cmath>
+#include <cstdio>
 
 namespace flutter::ui {
 namespace {
@@ -26,6 +27,37 @@ bool step(const ProgressCallback& p, double f, const std::string& m) {
     return true;
 }
 
+std::string degText(double rad) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.2f", rad * 180 / M_PI);
+    return b;
+}
+
+// Tip-twist amplitudes 0.25° to 8° by 0.25° (as the report's LCO correlation), continued from
+// the flutter boundary at θ_R; only converged cycles on the near branch are kept.
+LcoPrediction lcoPrediction(const aeroelastic::AeroelasticModel& model, double rootAngle, const ProgressCallback& p) {
+    std::vector<double> amps;
+    for (int i = 1; i <= 32; ++i) amps.push_back(0.25 * i * M_PI / 180);
+    LcoPrediction out;
+    out.rootAngle = rootAngle;
+    const auto line = aeroelastic::lcoLine(model, aeroelastic::AmplitudeParameter::TipTwist,
+                                           aeroelastic::LcoLine::ConstantRootAngle, rootAngle, amps, {}, p);
+    for (const auto& c : line.points) {
+        if (!c.status.converged || c.farBranch) continue;
+        out.velocity.push_back(c.state.velocity);
+        out.meanTipDeflection.push_back(c.tipDeflection.mean);
+        out.totalTipAngle.push_back(rootAngle + c.tipTwist.mean);  // thesis §5: root angle + tip twist
+        out.deflectionAmplitude.push_back(c.tipDeflection.amplitude());
+        out.twistAmplitude.push_back(c.tipTwist.amplitude());
+    }
+    if (out.velocity.empty())
+        out.note = "LCO at root angle " + degText(rootAngle) + " deg not converged: " +
+                   (line.status.reason.empty() ? "no converged cycle" : line.status.reason);
+    else if (!line.status.converged)
+        out.note = "LCO at root angle " + degText(rootAngle) + " deg: " + line.status.reason;
+    return out;
+}
+
 }  // namespace
 
 Json SeriesAnalysisInputs::cacheKey() const {
@@ -34,6 +66,7 @@ Json SeriesAnalysisInputs::cacheKey() const {
     j["options"] = options.toJson();
     j["velocities"] = arr(velocities);
     j["root_angles"] = arr(rootAngles);
+    j["lco_root_angles"] = arr(lcoRootAngles);
     return j;
 }
 
@@ -62,6 +95,19 @@ Json SeriesPrediction::toJson() const {
     j["boundary_angle"] = arr(boundaryAngle);
     j["boundary_velocity"] = arr(boundaryVelocity);
     j["boundary_frequency_hz"] = arr(boundaryFrequencyHz);
+    Json::Array lc;
+    for (const auto& l : lco) {
+        Json o{Json::Object{}};
+        o["root_angle"] = Json(l.rootAngle);
+        o["velocity"] = arr(l.velocity);
+        o["mean_tip_deflection"] = arr(l.meanTipDeflection);
+        o["total_tip_angle"] = arr(l.totalTipAngle);
+        o["deflection_amplitude"] = arr(l.deflectionAmplitude);
+        o["twist_amplitude"] = arr(l.twistAmplitude);
+        o["note"] = Json(l.note);
+        lc.push_back(o);
+    }
+    j["lco"] = Json(lc);
     Json::Array n;
     for (const auto& s : notes) n.emplace_back(s);
     j["notes"] = Json(n);
@@ -78,6 +124,10 @@ SeriesPrediction SeriesPrediction::fromJson(const Json& j) {
     p.boundaryAngle = vec(j.get("boundary_angle"));
     p.boundaryVelocity = vec(j.get("boundary_velocity"));
     p.boundaryFrequencyHz = vec(j.get("boundary_frequency_hz"));
+    for (const auto& o : j.get("lco").isArray() ? j.at("lco").asArray() : Json::Array{})
+        p.lco.push_back({o.at("root_angle").asNumber(), vec(o.get("velocity")), vec(o.get("mean_tip_deflection")),
+                         vec(o.get("total_tip_angle")), vec(o.get("deflection_amplitude")),
+                         vec(o.get("twist_amplitude")), o.get("note").isString() ? o.at("note").asString() : ""});
     if (j.get("notes").isArray())
         for (const auto& n : j.at("notes").asArray()) p.notes.push_back(n.asString());
     return p;
@@ -149,6 +199,14 @@ SeriesPrediction computeSeriesPrediction(const SeriesAnalysisInputs& in, const P
         if (!fb.status.converged) out.notes.push_back("flutter boundary: " + fb.status.reason);
     } else {
         out.notes.push_back("flutter boundary not computed (model options)");
+    }
+    for (std::size_t i = 0; i < in.lcoRootAngles.size(); ++i) {
+        const double f0 = 0.9 + 0.1 * i / in.lcoRootAngles.size(), f1 = 0.9 + 0.1 * (i + 1) / in.lcoRootAngles.size();
+        ProgressCallback sub = [&](double f, const std::string& m) {
+            return !progress || progress(f0 + (f1 - f0) * f, "LCO: " + m);
+        };
+        step(progress, f0, "LCO");
+        out.lco.push_back(lcoPrediction(model, in.lcoRootAngles[i], sub));
     }
     step(progress, 1.0, "done");
     return out;

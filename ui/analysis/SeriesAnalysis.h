@@ -4,7 +4,9 @@
 // steady tip deflection/twist against root angle on each velocity line (core/aeroelastic
 // steadyOverRootAngle, or the linear strip-theory solution when nonlinear aerodynamics is off),
 // the U-g/U-f branches (analyzeUg) and the harmonic-balance flutter boundary
-// (flutterBoundary). Results go through JSON so that db::PredictionCache can keep them.
+// (flutterBoundary) and, for a constant-root-angle series, the harmonic-balance limit cycles
+// on each of its root angles (lcoLine, Figures 21-24: mean tip deflection, total tip angle =
+// root angle + mean tip twist, amplitudes against U). Results go through JSON so that db::PredictionCache can keep them.
 #include "core/common/Json.h"
 #include "core/common/SolverStatus.h"
 #include "core/laminate/Material.h"
@@ -22,6 +24,7 @@ struct SeriesAnalysisInputs {
     ModelOptions options;
     std::vector<double> velocities;  // velocity lines [m/s]
     std::vector<double> rootAngles;  // [rad], ascending from 0
+    std::vector<double> lcoRootAngles;  // [rad], lines of constant root angle for the LCO; empty: none
     Json specimenJson;               // the specimen as stored (cache key)
 
     Json cacheKey() const;           // what the prediction depends on
@@ -35,10 +38,18 @@ struct Branch {
     std::string name;
     std::vector<double> velocity, damping, frequencyHz;
 };
+// The HB limit cycles on one line of constant root angle: converged near-branch cycles only,
+// in amplitude order; none (and `note` says why) when the continuation found none.
+struct LcoPrediction {
+    double rootAngle = 0;  // [rad]
+    std::vector<double> velocity, meanTipDeflection, totalTipAngle, deflectionAmplitude, twistAmplitude;  // SI
+    std::string note;  // why cycles are missing (empty when the whole line converged)
+};
 struct SeriesPrediction {
     std::vector<SteadyLine> steady;
     std::vector<Branch> ug;
     std::vector<double> boundaryAngle, boundaryVelocity, boundaryFrequencyHz;
+    std::vector<LcoPrediction> lco;
     std::vector<std::string> notes;  // what did not converge, what was left out
 
     Json toJson() const;

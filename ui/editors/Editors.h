@@ -1,72 +1,31 @@
 #pragma once
-// The creation editors of every entity the project tree shows (issue 8 §2). Each one takes
-// lab units (mm, g, deg, GPa/MPa for moduli) and stores SI via core/common/Units.h; the
-// records' validate() and the repositories decide what is valid (the same rules as db/).
+// The creation editors of every entity the project tree shows (issue 8 §2), made by
+// makeEditor: an EntityEditor with the kind's fields and its Writer. Each one takes lab units
+// (mm, g, deg, GPa/MPa for moduli) and stores SI via core/common/Units.h; the records'
+// validate() and the repositories decide what is valid (the same rules as db/).
+//   Material: ply or isotropic.  Specimen.  StrainGauge, StaticTest (points one per line:
+//   "load_g, bending, torsion[, deflection_mm, twist_deg]", the load as the mass hung in grams),
+//   VibrationTest (modes one per line: "label, frequency_Hz[, damping_ratio]"), TestSeries:
+//   these four belong to a specimen.
 #include "ui/editors/EntityEditor.h"
+
+#include <vector>
 
 namespace flutter::ui {
 
-// Ply or isotropic material.
-class MaterialEditor : public EntityEditor {
-    Q_OBJECT
-public:
-    MaterialEditor(DatabaseSession& s, QUndoStack& u, QWidget* parent = nullptr);
-protected:
-    Written write(db::Connection& c) override;
-};
+enum class EditorKind { Material, Specimen, StrainGauge, StaticTest, VibrationTest, TestSeries };
 
-class SpecimenEditor : public EntityEditor {
-    Q_OBJECT
-public:
-    SpecimenEditor(DatabaseSession& s, QUndoStack& u, QWidget* parent = nullptr);
-protected:
-    Written write(db::Connection& c) override;
-};
-
-class GaugeEditor : public EntityEditor {
-    Q_OBJECT
-public:
-    GaugeEditor(DatabaseSession& s, QUndoStack& u, std::string specimenCode, QWidget* parent = nullptr);
-protected:
-    Written write(db::Connection& c) override;
-private:
-    std::string code_;
-};
-
-// A static test with its points, one per line: "load_g, bending, torsion[, deflection_mm, twist_deg]"
-// (load as the mass hung, in grams).
-class StaticTestEditor : public EntityEditor {
-    Q_OBJECT
-public:
-    StaticTestEditor(DatabaseSession& s, QUndoStack& u, std::string specimenCode, QWidget* parent = nullptr);
-protected:
-    Written write(db::Connection& c) override;
-private:
-    std::string code_;
-};
-
-// A vibration test with its modes, one per line: "label, frequency_Hz[, damping_ratio]".
-class VibrationTestEditor : public EntityEditor {
-    Q_OBJECT
-public:
-    VibrationTestEditor(DatabaseSession& s, QUndoStack& u, std::string specimenCode, QWidget* parent = nullptr);
-protected:
-    Written write(db::Connection& c) override;
-private:
-    std::string code_;
-};
-
-class SeriesEditor : public EntityEditor {
-    Q_OBJECT
-public:
-    SeriesEditor(DatabaseSession& s, QUndoStack& u, std::string specimenCode, QWidget* parent = nullptr);
-protected:
-    Written write(db::Connection& c) override;
-private:
-    std::string code_;
-};
+bool editorNeedsSpecimen(EditorKind kind);
+QString editorTitle(EditorKind kind, const std::string& specimenCode);
+EntityEditor* makeEditor(EditorKind kind, DatabaseSession& session, QUndoStack& undo, const std::string& specimenCode,
+                         QWidget* parent = nullptr);
 
 // Rows of comma-separated numbers (blank lines skipped); InputError(field, line, rule) otherwise.
 std::vector<std::vector<double>> parseNumberRows(const QString& text, const std::string& field, int minColumns);
+
+namespace detail {  // the material and specimen side (MaterialEditors.cpp); makeEditor is in TestEditors.cpp
+EntityEditor* makeMaterialSideEditor(EditorKind kind, DatabaseSession& s, QUndoStack& u, const std::string& code,
+                                     QWidget* parent);
+}
 
 }  // namespace flutter::ui

@@ -20,7 +20,8 @@ bool EntityEditor::save() {
     try {
         auto& c = session_.database().connection();
         db::Transaction t(c);
-        w = write(c);
+        if (!writer_) throw std::logic_error("editor without a writer");
+        w = writer_(c);
         t.commit();
     } catch (const InputError& e) {
         showError(e);

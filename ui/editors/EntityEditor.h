@@ -7,6 +7,7 @@
 #include "ui/editors/EntityForm.h"
 
 #include <QUndoStack>
+#include <functional>
 #include <string>
 
 namespace flutter::ui {
@@ -16,20 +17,23 @@ class DatabaseSession;
 class EntityEditor : public EntityForm {
     Q_OBJECT
 public:
-    EntityEditor(const QString& title, DatabaseSession& session, QUndoStack& undo, QWidget* parent = nullptr);
-    bool save();  // true when written
-
-signals:
-    void saved(qint64 id);
-
-protected:
     struct Written {
         std::string retractionKey;
         QString undoText;
         std::int64_t id = 0;
     };
-    // Builds the record from the form, validates and writes it (caller's transaction).
-    virtual Written write(db::Connection& c) = 0;
+    // Builds the record from the form, validates and writes it (in save()'s transaction).
+    using Writer = std::function<Written(db::Connection&)>;
+
+    EntityEditor(const QString& title, DatabaseSession& session, QUndoStack& undo, QWidget* parent = nullptr);
+    void setWriter(Writer writer) { writer_ = std::move(writer); }
+    bool save();  // true when written
+
+signals:
+    void saved(qint64 id);
+
+private:
+    Writer writer_;
     DatabaseSession& session_;
     QUndoStack& undo_;
 };

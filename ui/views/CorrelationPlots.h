@@ -14,12 +14,18 @@ namespace flutter::ui {
 // "assumed material: NAME" for each assumed material the specimen uses.
 QStringList provenanceBadges(db::Database& d, const structure::Specimen& s);
 
+// The plots of one entity, measured (read from the database) over its prediction: the JSON
+// result of the entity's PredictionRequest (EntityPredictions.h) computed in the background;
+// `prediction` null while it is being computed or when it failed (`state` says which, in a
+// badge). Never computes a prediction itself.
+
 // Figures 14-15: load-deflection and moment-twist of a static test against the linear model
 // and, when the specimen has a fitted K22^C, the model with cubic stiffening (dashed).
 struct StaticPlots {
     PlotSpec loadDeflection, momentTwist;
 };
-StaticPlots staticTestPlots(db::Database& d, std::int64_t staticTestId);
+StaticPlots staticTestPlots(db::Database& d, std::int64_t staticTestId, const Json* prediction = nullptr,
+                            const QString& state = "computing…");
 
 // Table 1 and Figure 16: measured against predicted frequencies (rows: mode, measured Hz,
 // predicted Hz) and node lines (free vibration with 5 modes + ModeShape::nodeLines).
@@ -27,16 +33,22 @@ struct VibrationPlots {
     PlotSpec nodeLines;
     std::vector<QStringList> frequencyRows;
 };
-VibrationPlots vibrationTestPlots(db::Database& d, std::int64_t vibrationTestId);
+VibrationPlots vibrationTestPlots(db::Database& d, std::int64_t vibrationTestId, const Json* prediction = nullptr,
+                                  const QString& state = "computing…");
 
 // Figure 17: a measured 2-D frame's C_L loop against the ONERA model (time marching of the
 // frame's own motion; McAlister static curves, Appendix D coefficients).
-PlotSpec airfoilFramePlot(db::Database& d, const std::string& frameName);
+PlotSpec airfoilFramePlot(db::Database& d, const std::string& frameName, const Json* prediction = nullptr,
+                          const QString& state = "computing…");
 
-// Figures 18-20 and 21: the series' runs (measured) over the predictions; `prediction` null
-// while it is being computed (a badge says so).
+// Figures 18-20 and 21-24: the series' runs (measured) over the predictions; `prediction` null
+// while it is being computed (a badge says so). LCO (SeriesPlots.cpp): mean tip deflection,
+// total tip angle (root angle + mean twist), deflection and twist amplitudes against U, the
+// HB cycles of each constant root angle dotted (thesis style); a line whose continuation
+// found no cycle is absent and its note is a badge.
 struct SeriesPlots {
-    PlotSpec steadyDeflection, steadyTwist, vg, vf, flutterBoundary, lcoAmplitude;
+    PlotSpec steadyDeflection, steadyTwist, vg, vf, flutterBoundary;
+    PlotSpec lco[4];  // LcoQuantity order: mean deflection, total tip angle, deflection and twist amplitudes
 };
 SeriesPlots seriesPlots(db::Database& d, std::int64_t seriesId, const SeriesPrediction* prediction,
                         const QString& predictionState);

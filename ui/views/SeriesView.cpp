@@ -18,7 +18,7 @@
 namespace flutter::ui {
 
 namespace {
-const char* kKind = "series_prediction_v1";
+const char* kKind = "series_prediction_v2";  // v2: with the LCO lines
 }
 
 SeriesView::SeriesView(DatabaseSession& session, QUndoStack& undo, AnalysisRunner& runner, std::int64_t seriesId,
@@ -52,7 +52,9 @@ SeriesView::SeriesView(DatabaseSession& session, QUndoStack& undo, AnalysisRunne
     vg_ = add(tr("U-g"));
     vf_ = add(tr("U-f"));
     boundary_ = add(tr("Flutter boundary"));
-    lco_ = add(tr("LCO"));
+    const QString lcoTabs[4] = {tr("LCO mean deflection"), tr("LCO total tip angle"), tr("LCO deflection amplitude"),
+                                tr("LCO twist amplitude")};
+    for (int k = 0; k < 4; ++k) lco_[k] = add(lcoTabs[k]);
     split->addWidget(plots_);
     split->setStretchFactor(1, 1);
     split->setSizes({360, 1000});  // the plots get the room
@@ -84,7 +86,9 @@ SeriesView::SeriesView(DatabaseSession& session, QUndoStack& undo, AnalysisRunne
 
 SeriesView::~SeriesView() = default;
 
-std::vector<PlotView*> SeriesView::plotViews() const { return {steadyDeflection_, steadyTwist_, vg_, vf_, boundary_, lco_}; }
+std::vector<PlotView*> SeriesView::plotViews() const {
+    return {steadyDeflection_, steadyTwist_, vg_, vf_, boundary_, lco_[0], lco_[1], lco_[2], lco_[3]};
+}
 
 void SeriesView::requestPrediction() {
     if (!session_.isOpen()) return;
@@ -117,7 +121,7 @@ void SeriesView::refresh() {
         vg_->setSpec(p.vg);
         vf_->setSpec(p.vf);
         boundary_->setSpec(p.flutterBoundary);
-        lco_->setSpec(p.lcoAmplitude);
+        for (int k = 0; k < 4; ++k) lco_[k]->setSpec(p.lco[k]);
     } catch (const std::exception& e) {
         form_->showGeneralError(QString::fromStdString(e.what()));
     }

@@ -1,7 +1,7 @@
 #pragma once
 // A test series at work (issue 8 §3-5): the run log form and the model options on the left,
 // the series' plots on the right (steady tip deflection and twist against root angle, U-g,
-// U-f, flutter boundary, LCO amplitude). Every save reloads the measured runs at once; the
+// U-f, flutter boundary, LCO mean deflection, total tip angle and amplitudes). Every save reloads the measured runs at once; the
 // predictions are computed in the background (AnalysisRunner, cached by input hash) and
 // overlaid when they arrive; until then a badge says they are pending.
 #include "ui/analysis/SeriesAnalysis.h"
@@ -33,6 +33,7 @@ public:
     ModelOptionsPanel& optionsPanel() { return *options_; }
     QTabWidget& plotTabs() { return *plots_; }
     PlotView& steadyPlot() { return *steadyDeflection_; }
+    PlotView& lcoPlot(int quantity) { return *lco_[quantity]; }  // LcoQuantity order
     std::vector<PlotView*> plotViews() const;
     bool hasPrediction() const { return prediction_.has_value(); }
 
@@ -48,7 +49,8 @@ private:
     ModelOptionsPanel* options_ = nullptr;
     QTabWidget* plots_ = nullptr;
     PlotView *steadyDeflection_ = nullptr, *steadyTwist_ = nullptr, *vg_ = nullptr, *vf_ = nullptr,
-             *boundary_ = nullptr, *lco_ = nullptr;
+             *boundary_ = nullptr;
+    PlotView* lco_[4] = {};  // mean deflection, total tip angle, deflection and twist amplitudes
     std::optional<SeriesPrediction> prediction_;
     std::string predictionKey_;  // cache key text of prediction_ / the running job
     QString state_ = "pending";

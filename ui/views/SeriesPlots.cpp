@@ -1,0 +1,191 @@
+#include "ui/views/CorrelationPlots.h"
+
+#include "core/common/Error.h"
+#include "core/common/Units.h"
+#include "db/MaterialRepository.h"
+#include "db/RunRepository.h"
+#include "db/SeriesRepository.h"
+#include "db/SpecimenJson.h"
+#include "db/SpecimenRepository.h"
+#include "ui/data/Retraction.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+namespace flutter::ui {
+namespace {
+
+QString q(const std::string& s) { return QString::fromStdString(s); }
+
+structure::Specimen specimenOf(db::Database& d, const std::string& code) {
+    auto s = db::SpecimenRepository(d.connection()).find(code);
+    if (!s) throw InputError("specimen", code, "is not in the database");
+    return *s;
+}
+
+std::vector<lab::WindTunnelRun> liveRuns(db::Database& d, std::int64_t seriesId) {
+    std::vector<lab::WindTunnelRun> out;
+    for (auto& r : db::RunRepository(d.connection()).forSeries(seriesId))
+        if (!isRetracted(d.connection(), retractionKey("runs", r.id))) out.push_back(r);
+    return out;
+}
+
+double velocityBin(double u) { return std::round(u * 2.0) / 2.0; }
+
+}  // namespace
+
+SeriesAnalysisInputs seriesAnalysisInputs(db::Database& d, std::int64_t seriesId) {
+    auto& c = d.connection();
+    const auto series = db::SeriesRepository(c).find(seriesId);
+    if (!series || series->specimenCode.empty()) throw InputError("test series", std::to_string(seriesId), "has no specimen");
+    SeriesAnalysisInputs in;
+    in.specimen = specimenOf(d, series->specimenCode);
+    in.materials = db::MaterialRepository(c).library();
+    in.options = loadModelOptions(c, seriesId);
+    in.specimenJson = db::specimenToJson(c, series->specimenCode);
+    std::vector<double> vs;
+    double maxAngle = units::degToRad(10.0);
+    const bool lco = series->kind == lab::SeriesKind::ConstantRootAngle && in.options.nonlinearAerodynamics &&
+                     in.options.flutterBoundary;
+    for (const auto& r : liveRuns(d, seriesId)) {
+        const double b = velocityBin(r.velocity);
+        if (b > 0 && std::find(vs.begin(), vs.end(), b) == vs.end()) vs.push_back(b);
+        maxAngle = std::max(maxAngle, std::abs(r.rootAngle));
+        // LCO lines: the series' root angles, to 0.01° (as the report groups them)
+        const double a = units::degToRad(std::round(units::radToDeg(r.rootAngle) * 100) / 100);
+        if (lco && r.status != lab::RunStatus::Aborted &&
+            std::find(in.lcoRootAngles.begin(), in.lcoRootAngles.end(), a) == in.lcoRootAngles.end())
+            in.lcoRootAngles.push_back(a);
+    }
+    std::sort(in.lcoRootAngles.begin(), in.lcoRootAngles.end());
+    std::sort(vs.begin(), vs.end());
+    if (vs.empty()) vs.push_back(15.0);
+    in.velocities = vs;
+    const int n = static_cast<int>(std::ceil(units::radToDeg(maxAngle)));
+    for (int i = 0; i <= n; ++i) in.rootAngles.push_back(units::degToRad(i));
+    return in;
+}
+
+SeriesPlots seriesPlots(db::Database& d, std::int64_t seriesId, const SeriesPrediction* pred, const QString& state) {
+    auto& c = d.connection();
+    const auto series = db::SeriesRepository(c).find(seriesId);
+    if (!series) throw InputError("test series", std::to_string(seriesId), "is not in the database");
+    QStringList badges;
+    if (!series->specimenCode.empty()) badges = provenanceBadges(d, specimenOf(d, series->specimenCode));
+    if (!pred) badges << QString("prediction: %1").arg(state);
+    const auto runs = liveRuns(d, seriesId);
+
+    std::map<double, VelocityLine> lines;
+    CorrelationData vg, vf, fb, lco[4];
+    vg.badges = vf.badges = fb.badges = badges;
+    for (auto& l : lco) l.badges = badges;
+    MeasuredSet flutterAtZero{"measured flutter onset", {}, SymbolShape::Diamond};
+    MeasuredSet freq{"measured", {}, SymbolShape::Circle};
+    MeasuredSet boundary{"runs", {}, SymbolShape::Circle};
+    MeasuredSet lcoRuns[4];  // LcoQuantity order
+    for (const auto& r : runs) {
+        if (r.status == lab::RunStatus::Aborted) continue;
+        auto& line = lines[velocityBin(r.velocity)];
+        line.velocity = velocityBin(r.velocity);
+        if (r.tipDeflectionMean || r.tipTwistMean) line.measured.push_back({r.rootAngle, 0, r.flutterObserved, r.simulated});
+        if (r.flutterObserved) flutterAtZero.points.push_back({r.velocity, 0.0, true, r.simulated});
+        if (r.frequency) freq.points.push_back({r.velocity, *r.frequency, r.flutterObserved, r.simulated});
+        boundary.points.push_back({r.rootAngle, r.velocity, r.flutterObserved, r.simulated});
+        const std::optional<double> lcoValues[4] = {
+            r.tipDeflectionMean, r.tipTwistMean ? std::optional<double>(r.rootAngle + *r.tipTwistMean) : std::nullopt,
+            r.tipDeflectionAmplitude, r.tipTwistAmplitude};
+        for (int k = 0; k < 4; ++k)
+            if (lcoValues[k]) lcoRuns[k].points.push_back({r.velocity, *lcoValues[k], r.flutterObserved, r.simulated});
+    }
+    // Deflection and twist use the same lines with different y values.
+    std::map<double, VelocityLine> twistLines = lines;
+    for (auto& [v, line] : lines) {
+        line.measured.clear();
+        twistLines[v].measured.clear();
+        for (const auto& r : runs)
+            if (r.status != lab::RunStatus::Aborted && velocityBin(r.velocity) == v) {
+                if (r.tipDeflectionMean) line.measured.push_back({r.rootAngle, *r.tipDeflectionMean, r.flutterObserved, r.simulated});
+                if (r.tipTwistMean) twistLines[v].measured.push_back({r.rootAngle, *r.tipTwistMean, r.flutterObserved, r.simulated});
+            }
+    }
+    if (pred) {
+        for (const auto& s : pred->steady) {
+            auto& dl = lines[s.velocity];
+            auto& tl = twistLines[s.velocity];
+            dl.velocity = tl.velocity = s.velocity;
+            for (std::size_t i = 0; i < s.rootAngle.size(); ++i) {
+                dl.predicted.push_back({s.rootAngle[i], s.tipDeflection[i]});
+                tl.predicted.push_back({s.rootAngle[i], s.tipTwist[i]});
+            }
+        }
+        for (const auto& b : pred->ug) {
+            PredictedCurve g{q(b.name), {}, LineStyle::Solid}, f = g;
+            for (std::size_t i = 0; i < b.velocity.size(); ++i) {
+                g.points.push_back({b.velocity[i], b.damping[i]});
+                f.points.push_back({b.velocity[i], b.frequencyHz[i]});
+            }
+            vg.predicted.push_back(g);
+            vf.predicted.push_back(f);
+        }
+        if (!pred->boundaryAngle.empty()) {
+            PredictedCurve p{"harmonic balance", {}, LineStyle::Solid};
+            for (std::size_t i = 0; i < pred->boundaryAngle.size(); ++i)
+                p.points.push_back({pred->boundaryAngle[i], pred->boundaryVelocity[i]});
+            fb.predicted.push_back(p);
+        } else {
+            fb.badges << "flutter boundary prediction not available (see model options)";
+        }
+        for (const auto& n : pred->notes) vg.badges << q(n);
+        for (const auto& l : pred->lco) {
+            const QString name = QString("harmonic balance, root angle %1°").arg(units::radToDeg(l.rootAngle), 0, 'f', 1);
+            const std::vector<double>* ys[4] = {&l.meanTipDeflection, &l.totalTipAngle, &l.deflectionAmplitude,
+                                                &l.twistAmplitude};
+            for (int k = 0; k < 4; ++k) {
+                if (!l.note.empty()) lco[k].badges << q(l.note);
+                if (l.velocity.empty()) continue;  // not converged: absent, the note says so
+                PredictedCurve c{name, {}, LineStyle::Dotted};
+                for (std::size_t i = 0; i < l.velocity.size(); ++i) c.points.push_back({l.velocity[i], (*ys[k])[i]});
+                lco[k].predicted.push_back(c);
+            }
+        }
+        if (pred->lco.empty())
+            for (auto& l : lco)
+                l.badges << (series->kind == lab::SeriesKind::ConstantRootAngle
+                                 ? "LCO prediction not computed (model options: nonlinear aerodynamics and HB boundary)"
+                                 : "LCO prediction: computed for constant-root-angle series only");
+    }
+    auto toVector = [](const std::map<double, VelocityLine>& m) {
+        std::vector<VelocityLine> v;
+        for (const auto& [k, l] : m)
+            if (!l.measured.empty() || !l.predicted.empty()) v.push_back(l);
+        return v;
+    };
+    if (!flutterAtZero.points.empty()) vg.measured.push_back(flutterAtZero);
+    if (!freq.points.empty()) vf.measured.push_back(freq);
+    if (!boundary.points.empty()) fb.measured.push_back(boundary);
+    for (int k = 0; k < 4; ++k)
+        if (!lcoRuns[k].points.empty()) {
+            lcoRuns[k].name = "measured";
+            lco[k].measured.push_back(lcoRuns[k]);
+        }
+    const QString name = q(series->name);
+    SeriesPlots out;
+    out.steadyDeflection = steadyTipPlot(TipQuantity::Deflection, toVector(lines), name + ": steady tip deflection", badges);
+    out.steadyTwist = steadyTipPlot(TipQuantity::Twist, toVector(twistLines), name + ": steady tip twist", badges);
+    vg.title = name + ": U-g";
+    vf.title = name + ": U-f";
+    fb.title = name + ": flutter boundary";
+    const char* lcoTitles[4] = {": LCO mean tip deflection", ": LCO total tip angle", ": LCO deflection amplitude",
+                                ": LCO twist amplitude"};
+    for (int k = 0; k < 4; ++k) lco[k].title = name + lcoTitles[k];
+    out.vg = vgPlot(vg);
+    out.vf = vfPlot(vf);
+    out.flutterBoundary = flutterBoundaryPlot(fb);
+    const LcoQuantity kinds[4] = {LcoQuantity::MeanTipDeflection, LcoQuantity::TotalTipAngle,
+                                  LcoQuantity::DeflectionAmplitude, LcoQuantity::TwistAmplitude};
+    for (int k = 0; k < 4; ++k) out.lco[k] = lcoPlot(kinds[k], lco[k]);
+    return out;
+}
+
+}  // namespace flutter::ui
