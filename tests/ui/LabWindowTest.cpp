@@ -246,6 +246,7 @@ TEST_F(Lab, EntityViewsShowExperimentAndTheory) {
     ASSERT_EQ(tests.size(), 1u);
     auto* plot = qobject_cast<PlotView*>(window().openEntity(NodeKind::StaticTest, tests[0].id));
     ASSERT_NE(plot, nullptr);
+    window().runner().waitForIdle();  // the model curves come from the runner
     EXPECT_EQ(plot->spec().experiments.size(), 1u);
     EXPECT_GE(plot->spec().predictions.size(), 1u);  // linear (no K22^C: badge instead of cubic)
     EXPECT_TRUE(plot->spec().badges.join(" ").contains("K22^C"));
@@ -257,6 +258,7 @@ TEST_F(Lab, EntityViewsShowExperimentAndTheory) {
     ASSERT_EQ(vts.size(), 1u);
     QWidget* w = window().openEntity(NodeKind::VibrationTest, vts[0].id);
     ASSERT_NE(w, nullptr);
+    window().runner().waitForIdle();
     ASSERT_NE(window().currentPlot(), nullptr);
     EXPECT_FALSE(window().currentPlot()->spec().predictions.empty());
     // Undo of the vibration test removes it from the tree; the database keeps the row.
@@ -268,6 +270,7 @@ TEST_F(Lab, EntityViewsShowExperimentAndTheory) {
     if (!window().projectModel().find(NodeKind::AirfoilFrame, 1).isValid()) GTEST_SKIP() << "no frames in the demo";
     auto* frame = qobject_cast<PlotView*>(window().openEntity(NodeKind::AirfoilFrame, 1));
     ASSERT_NE(frame, nullptr);
+    window().runner().waitForIdle();
     EXPECT_FALSE(frame->spec().experiments.empty());
     EXPECT_FALSE(frame->spec().predictions.empty());
 }

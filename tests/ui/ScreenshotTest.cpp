@@ -18,6 +18,7 @@
 #include "ui/editors/Editors.h"
 #include "ui/editors/RunLogForm.h"
 #include "ui/views/ModelOptionsPanel.h"
+#include "ui/views/ReportExportPanel.h"
 #include "ui/views/SeriesView.h"
 #include <QCheckBox>
 #include <QSettings>
@@ -153,12 +154,14 @@ TEST_F(Screenshot, ApplicationViews) {
     ASSERT_EQ(tests.size(), 1u);
     auto* ld = qobject_cast<PlotView*>(w.openEntity(NodeKind::StaticTest, tests[0].id));
     ASSERT_NE(ld, nullptr);
+    w.runner().waitForIdle();
     shoot("app_static_load_deflection", {ld});
 
     auto* vib = w.openEditor(EditorKind::VibrationTest, code);
     vib->setValue("modes", "1B, 7.6\n1T, 39\n2B, 48");
     ASSERT_TRUE(vib->save());
     ASSERT_NE(w.openEntity(NodeKind::VibrationTest, db::VibrationRepository(conn).forSpecimen(code)[0].id), nullptr);
+    w.runner().waitForIdle();
     minPixels = 12;
     shoot("app_vibration_node_lines", {w.currentPlot()});
     minPixels = kMinDataPixels / 2;
@@ -166,6 +169,7 @@ TEST_F(Screenshot, ApplicationViews) {
     if (w.projectModel().find(NodeKind::AirfoilFrame, 1).isValid()) {
         auto* loop = qobject_cast<PlotView*>(w.openEntity(NodeKind::AirfoilFrame, 1));
         ASSERT_NE(loop, nullptr);
+        w.runner().waitForIdle();
         shoot("app_airfoil_loop", {loop});
     }
 
@@ -192,9 +196,30 @@ TEST_F(Screenshot, ApplicationViews) {
     w.runner().waitForIdle();
     ASSERT_TRUE(view->hasPrediction());
     const QStringList stems = {"app_series_steady_deflection", "app_series_steady_twist", "app_series_ug",
-                               "app_series_uf", "app_series_flutter_boundary", "app_series_lco"};
+                               "app_series_uf", "app_series_flutter_boundary", "app_series_lco_mean_deflection",
+                               "app_series_lco_total_tip_angle", "app_series_lco_deflection_amplitude",
+                               "app_series_lco_twist_amplitude"};
     for (int i = 0; i < view->plotTabs().count(); ++i) {
         view->plotTabs().setCurrentIndex(i);
         shoot(stems.value(i, QString("app_series_%1").arg(i)), {view->plotViews()[i]});
+    }
+
+    // The demo's constant-root-angle series: LCO with the harmonic-balance prediction.
+    for (const auto& s : db::SeriesRepository(conn).forSpecimen("W-0290")) {
+        if (s.kind != flutter::lab::SeriesKind::ConstantRootAngle) continue;
+        SeriesView* demo = w.openSeries(s.id);
+        ASSERT_NE(demo, nullptr);
+        w.runner().waitForIdle();
+        demo->plotTabs().setCurrentIndex(8);  // LCO twist amplitude
+        EXPECT_FALSE(demo->lcoPlot(3).spec().predictions.empty());
+        shoot("app_series_lco_with_prediction", {&demo->lcoPlot(3)});
+        demo->plotTabs().setCurrentIndex(5);
+        shoot("app_series_lco_mean_deflection_with_prediction", {&demo->lcoPlot(0)});
+        // File > Export > Report: the panel docked beside the plots.
+        w.projectTree().setCurrentIndex(w.projectModel().find(NodeKind::TestSeries, s.id));
+        emit w.exportReportRequested();
+        w.reportPanel().setPath(tmp.filePath("report.pdf"));
+        shoot("app_report_export_panel", {});
+        break;
     }
 }
