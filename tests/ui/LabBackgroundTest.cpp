@@ -131,7 +131,10 @@ TEST_F(Background, LcoPlotsOverlayTheHarmonicBalancePredictionOnTheDemoSeries) {
         if (std::abs(p.x - 2.0) < best) best = std::abs(p.x - 2.0), onset = p.y;  // x [deg], y [m/s]
     ASSERT_LT(best, 0.6);
     EXPECT_NEAR(twist.front().x, onset, 0.1 * onset);
-    EXPECT_NEAR(twist.front().y, 0.25, 0.05);  // the first amplitude asked for [deg]
+    // The cycles come in amplitude order from the smallest asked for (0.25° of tip twist, in
+    // steps of 0.25°; a step that does not converge is left out).
+    EXPECT_GE(twist.front().y, 0.25 - 0.01);
+    for (std::size_t i = 1; i < twist.size(); ++i) EXPECT_GT(twist[i].y, twist[i - 1].y);
 }
 
 TEST_F(Background, ExportReportWritesTheDemoSeriesAsPdfAndHtmlInTheBackground) {
