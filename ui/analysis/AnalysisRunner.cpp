@@ -1,11 +1,11 @@
 #include "ui/analysis/AnalysisRunner.h"
 
 #include "db/PredictionCache.h"
+#include "ui/analysis/QueuedProgress.h"
 #include "ui/data/DatabaseSession.h"
 
 #include <QCoreApplication>
 #include <QEventLoop>
-#include <QPointer>
 #include <QThread>
 #include <QtConcurrent/QtConcurrentRun>
 
@@ -61,14 +61,7 @@ void AnalysisRunner::start(const QString& owner, const std::string& kind, const 
     auto cancelFlag = r->cancel;
     auto error = r->error;
     running_[owner] = std::move(r);
-    QPointer<AnalysisRunner> self(this);
-    ProgressCallback cb = [cancelFlag, self](double f, const std::string& m) {
-        if (self)
-            QMetaObject::invokeMethod(self, [self, f, msg = QString::fromStdString(m)] {
-                if (self) emit self->progress(f, msg);
-            }, Qt::QueuedConnection);
-        return !cancelFlag->load();
-    };
+    const ProgressCallback cb = queuedProgress(this, cancelFlag);
     emit started(owner, QString::fromStdString(kind));
     watcher->setFuture(QtConcurrent::run([job, cb, error]() -> Json {
         try {

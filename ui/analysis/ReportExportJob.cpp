@@ -1,10 +1,10 @@
 #include "ui/analysis/ReportExportJob.h"
 
 #include "db/Database.h"
+#include "ui/analysis/QueuedProgress.h"
 
 #include <QCoreApplication>
 #include <QEventLoop>
-#include <QPointer>
 #include <QThread>
 #include <QtConcurrent/QtConcurrentRun>
 
@@ -31,14 +31,7 @@ bool ReportExportJob::start(const QString& databasePath, const ReportSelection& 
     watcher_ = new QFutureWatcher<Outcome>(this);
     connect(watcher_, &QFutureWatcher<Outcome>::finished, this, &ReportExportJob::onDone);
     auto cancelFlag = cancel_;
-    QPointer<ReportExportJob> self(this);
-    ProgressCallback cb = [cancelFlag, self](double f, const std::string& m) {
-        if (self)
-            QMetaObject::invokeMethod(self, [self, f, msg = QString::fromStdString(m)] {
-                if (self) emit self->progress(f, msg);
-            }, Qt::QueuedConnection);
-        return !cancelFlag->load();
-    };
+    const ProgressCallback cb = queuedProgress(this, cancelFlag);
     emit started(tr("%1 report of %2").arg(toString(format).toUpper(), selection.name));
     const std::string dbPath = databasePath.toStdString();
     watcher_->setFuture(QtConcurrent::run([dbPath, selection, format, path, context, cb]() -> Outcome {

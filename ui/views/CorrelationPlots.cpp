@@ -16,12 +16,6 @@ namespace {
 
 QString q(const std::string& s) { return QString::fromStdString(s); }
 
-structure::Specimen specimenOf(db::Database& d, const std::string& code) {
-    auto s = db::SpecimenRepository(d.connection()).find(code);
-    if (!s) throw InputError("specimen", code, "is not in the database");
-    return *s;
-}
-
 }  // namespace
 
 QStringList provenanceBadges(db::Database& d, const structure::Specimen& s) {
@@ -39,7 +33,7 @@ StaticPlots staticTestPlots(db::Database& d, std::int64_t id, const Json* predic
     const auto all = db::StaticTestRepository(d.connection()).all();
     const auto it = std::find_if(all.begin(), all.end(), [&](const lab::StaticTest& t) { return t.id == id; });
     if (it == all.end()) throw InputError("static test", std::to_string(id), "is not in the database");
-    const auto spec = specimenOf(d, it->specimenCode);
+    const auto spec = storedSpecimen(d, it->specimenCode);
     const double arm = spec.chord * (0.5 - it->loadChordPosition);  // nose-up arm about mid-chord
     MeasuredSet defl{q(it->label), {}, SymbolShape::Circle}, twist{q(it->label), {}, SymbolShape::Square};
     for (const auto& p : it->points) {

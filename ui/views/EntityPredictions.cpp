@@ -19,12 +19,6 @@
 namespace flutter::ui {
 namespace {
 
-structure::Specimen specimenOf(db::Database& d, const std::string& code) {
-    auto s = db::SpecimenRepository(d.connection()).find(code);
-    if (!s) throw InputError("specimen", code, "is not in the database");
-    return *s;
-}
-
 void step(const ProgressCallback& p, double f, const std::string& m) {
     if (p && !p(f, m)) throw Cancelled();
 }
@@ -45,6 +39,12 @@ std::vector<XY> xyFrom(const Json& j) {
 }
 
 }  // namespace
+
+structure::Specimen storedSpecimen(db::Database& d, const std::string& code) {
+    auto s = db::SpecimenRepository(d.connection()).find(code);
+    if (!s) throw InputError("specimen", code, "is not in the database");
+    return *s;
+}
 
 Json curvesToJson(const std::vector<PredictedCurve>& curves) {
     Json::Array a;
@@ -71,7 +71,7 @@ PredictionRequest staticTestPrediction(db::Database& d, std::int64_t id) {
     const auto all = db::StaticTestRepository(d.connection()).all();
     const auto t = std::find_if(all.begin(), all.end(), [&](const lab::StaticTest& x) { return x.id == id; });
     if (t == all.end()) throw InputError("static test", std::to_string(id), "is not in the database");
-    const auto spec = specimenOf(d, t->specimenCode);
+    const auto spec = storedSpecimen(d, t->specimenCode);
     const auto lib = db::MaterialRepository(d.connection()).library();
     const double arm = spec.chord * (0.5 - t->loadChordPosition);  // nose-up arm about mid-chord
     double maxLoad = 0;

@@ -5,6 +5,7 @@
 // on) and its job runs on a worker with no db and no Qt widgets. Results travel as JSON (so
 // db::PredictionCache can keep them) and are turned back into curves by the plot functions
 // of CorrelationPlots.h.
+#include "core/structure/Specimen.h"
 #include "db/Database.h"
 #include "ui/analysis/AnalysisRunner.h"
 #include "ui/plots/PlotKinds.h"
@@ -27,6 +28,9 @@ PredictionRequest vibrationTestPrediction(db::Database& d, std::int64_t vibratio
 
 // Airfoil frame: the ONERA loop of the frame's motion. Result {"loop": curves}.
 PredictionRequest airfoilFramePrediction(db::Database& d, const std::string& frameName);
+
+// The specimen as stored; InputError("specimen", code, …) when it is not in the database.
+structure::Specimen storedSpecimen(db::Database& d, const std::string& code);
 
 Json curvesToJson(const std::vector<PredictedCurve>& curves);
 std::vector<PredictedCurve> curvesFromJson(const Json& j);

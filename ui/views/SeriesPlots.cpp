@@ -8,6 +8,7 @@
 #include "db/SpecimenJson.h"
 #include "db/SpecimenRepository.h"
 #include "ui/data/Retraction.h"
+#include "ui/views/EntityPredictions.h"
 
 #include <algorithm>
 #include <cmath>
@@ -17,12 +18,6 @@ namespace flutter::ui {
 namespace {
 
 QString q(const std::string& s) { return QString::fromStdString(s); }
-
-structure::Specimen specimenOf(db::Database& d, const std::string& code) {
-    auto s = db::SpecimenRepository(d.connection()).find(code);
-    if (!s) throw InputError("specimen", code, "is not in the database");
-    return *s;
-}
 
 std::vector<lab::WindTunnelRun> liveRuns(db::Database& d, std::int64_t seriesId) {
     std::vector<lab::WindTunnelRun> out;
@@ -40,7 +35,7 @@ SeriesAnalysisInputs seriesAnalysisInputs(db::Database& d, std::int64_t seriesId
     const auto series = db::SeriesRepository(c).find(seriesId);
     if (!series || series->specimenCode.empty()) throw InputError("test series", std::to_string(seriesId), "has no specimen");
     SeriesAnalysisInputs in;
-    in.specimen = specimenOf(d, series->specimenCode);
+    in.specimen = storedSpecimen(d, series->specimenCode);
     in.materials = db::MaterialRepository(c).library();
     in.options = loadModelOptions(c, seriesId);
     in.specimenJson = db::specimenToJson(c, series->specimenCode);
@@ -72,7 +67,7 @@ SeriesPlots seriesPlots(db::Database& d, std::int64_t seriesId, const SeriesPred
     const auto series = db::SeriesRepository(c).find(seriesId);
     if (!series) throw InputError("test series", std::to_string(seriesId), "is not in the database");
     QStringList badges;
-    if (!series->specimenCode.empty()) badges = provenanceBadges(d, specimenOf(d, series->specimenCode));
+    if (!series->specimenCode.empty()) badges = provenanceBadges(d, storedSpecimen(d, series->specimenCode));
     if (!pred) badges << QString("prediction: %1").arg(state);
     const auto runs = liveRuns(d, seriesId);
 
