@@ -43,6 +43,11 @@ protected:
 };
 
 bool computing(const PlotSpec& s) { return s.badges.join(" ").contains("computing"); }
+int predictedNodeLines(const PlotView& v) {  // PlotKinds nodeLinePlot: "<mode> predicted (<Hz>)"
+    int n = 0;
+    for (const auto& c : v.spec().predictions) n += c.name.contains("predicted");
+    return n;
+}
 
 }  // namespace
 
@@ -71,12 +76,27 @@ TEST_F(Background, EntityViewsShowComputingFirstThenThePrediction) {
     auto* table = w->findChild<QTableWidget*>("FrequencyTable");
     ASSERT_NE(table, nullptr);
     ASSERT_EQ(table->rowCount(), 3);
+    EXPECT_TRUE(window().runner().isRunning());
+    EXPECT_TRUE(table->item(0, 2)->text().contains("computing"));
+    // The plate outline is drawn as a line from the start; predicted node lines come later.
+    EXPECT_EQ(predictedNodeLines(*window().currentPlot()), 0);
+    EXPECT_TRUE(computing(window().currentPlot()->spec()));
     window().runner().waitForIdle();
     bool ok = false;
     EXPECT_GT(table->item(0, 2)->text().toDouble(&ok), 0.0);
     EXPECT_TRUE(ok) << table->item(0, 2)->text().toStdString();
-    EXPECT_FALSE(window().currentPlot()->spec().predictions.empty());
+    EXPECT_GT(predictedNodeLines(*window().currentPlot()), 0);
+    EXPECT_FALSE(computing(window().currentPlot()->spec()));
 
+    // Opened again: the cache answers at once, without a thread (the key is the specimen's
+    // model, so the vibration test logged meanwhile does not invalidate it).
+    const int hits = window().runner().cacheHits();
+    plot = qobject_cast<PlotView*>(window().openEntity(NodeKind::StaticTest, id));
+    ASSERT_NE(plot, nullptr);
+    EXPECT_FALSE(window().runner().isRunning());
+    EXPECT_EQ(window().runner().cacheHits(), hits + 1);
+    EXPECT_FALSE(plot->spec().predictions.empty());
+    EXPECT_FALSE(computing(plot->spec()));
 
     if (!window().projectModel().find(NodeKind::AirfoilFrame, 1).isValid()) GTEST_SKIP() << "no frames in the demo";
     auto* frame = qobject_cast<PlotView*>(window().openEntity(NodeKind::AirfoilFrame, 1));
@@ -123,7 +143,16 @@ TEST_F(Background, LcoPlotsOverlayTheHarmonicBalancePredictionOnTheDemoSeries) {
     for (const auto& p : fb.front().parts.at(0))
         if (std::abs(p.x - 2.0) < best) best = std::abs(p.x - 2.0), onset = p.y;  // x [deg], y [m/s]
     ASSERT_LT(best, 0.6);
-    EXPECT_NEAR(twist.front().x, onset, 0.1 * onset);
+    // Tolerance from the branch itself: the boundary is the cycle of a_fb = 0.05° (Boundary
+    // options' amplitude), the first plotted one has a0 = 0.25°, the next a1. Along a branch
+    // U - U_f ~ c·a^p the step a_fb → a0 is (a0^p - a_fb^p)/(a1^p - a0^p) times the step
+    // a0 → a1: 0.32 for p = 2 (smooth Hopf), 0.8 for p = 1, 1.33 for p = 0.5; the factor
+    // 2·(a0 - a_fb)/(a1 - a0) = 1.6 covers p >= 0.35, plus 0.01 m/s for the convergence of the
+    // two solvers. Measured on the demo: 31.43 vs 31.41 m/s, bound 0.09 m/s.
+    ASSERT_GE(twist.size(), 2u);
+    const double aFb = 0.05, a0 = twist[0].y, a1 = twist[1].y;
+    const double bound = 2 * (a0 - aFb) / (a1 - a0) * std::abs(twist[1].x - twist[0].x) + 0.01;
+    EXPECT_NEAR(twist.front().x, onset, bound);
     // The cycles come in amplitude order from the smallest asked for (0.25° of tip twist, in
     // steps of 0.25°; a step that does not converge is left out).
     EXPECT_GE(twist.front().y, 0.25 - 0.01);

@@ -179,15 +179,17 @@ TEST_F(Screenshot, ApplicationViews) {
     SeriesView* view = w.openSeries(db::SeriesRepository(conn).find("P-0290 screenshot series")->id);
     ASSERT_NE(view, nullptr);
     view->optionsPanel().findChild<QCheckBox*>("flutterBoundary")->setChecked(false);
-    struct R { const char *u, *a, *d, *t, *amp; bool flutter; };
-    for (const R& r : {R{"15", "2", "2.0", "0.3", "", false}, R{"15", "5", "4.8", "0.8", "", false},
-                       R{"15", "8", "7.0", "1.4", "2.5", true}, R{"20", "4", "6.5", "1.2", "3.0", true}}) {
+    // The oscillating runs give both amplitudes: each of the four LCO plots has symbols.
+    struct R { const char *u, *a, *d, *t, *amp, *damp; bool flutter; };
+    for (const R& r : {R{"15", "2", "2.0", "0.3", "", "", false}, R{"15", "5", "4.8", "0.8", "", "", false},
+                       R{"15", "8", "7.0", "1.4", "2.5", "6", true}, R{"20", "4", "6.5", "1.2", "3.0", "8", true}}) {
         auto& f = view->runForm();
         f.setValue("velocity", r.u);
         f.setValue("rootAngle", r.a);
         f.setValue("tipDeflection", r.d);
         f.setValue("tipTwist", r.t);
         f.setValue("twistAmplitude", r.amp);
+        f.setValue("deflectionAmplitude", r.damp);
         f.setValue("frequency", r.flutter ? "9.5" : "");
         f.setValue("flutter", r.flutter ? "1" : "0");
         ASSERT_TRUE(f.saveRunning()) << f.generalError().toStdString();

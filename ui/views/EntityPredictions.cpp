@@ -46,6 +46,18 @@ structure::Specimen storedSpecimen(db::Database& d, const std::string& code) {
     return *s;
 }
 
+Json specimenModelJson(db::Database& d, const std::string& code) {
+    const Json all = db::specimenToJson(d.connection(), code);
+    Json key{Json::Object{}};
+    key["format"] = all.get("format");
+    key["format_version"] = all.get("format_version");
+    key["materials"] = all.get("materials");
+    Json specimen = all.get("specimen");
+    if (specimen.isObject()) specimen["notes"] = Json();
+    key["specimen"] = specimen;
+    return key;
+}
+
 Json curvesToJson(const std::vector<PredictedCurve>& curves) {
     Json::Array a;
     for (const auto& c : curves) {
@@ -79,7 +91,7 @@ PredictionRequest staticTestPrediction(db::Database& d, std::int64_t id) {
         maxLoad = std::max(maxLoad, std::abs(p.load ? *p.load : p.weights.value_or(0.0) * units::kStandardGravity));
     if (maxLoad <= 0) maxLoad = 1.0;
     Json key{Json::Object{}};
-    key["specimen"] = db::specimenToJson(d.connection(), spec.code);
+    key["specimen"] = specimenModelJson(d, spec.code);
     key["max_load"] = Json(maxLoad);
     key["arm"] = Json(arm);
     PredictionRequest r{"static_prediction_v1", key, {}};
@@ -116,7 +128,7 @@ PredictionRequest vibrationTestPrediction(db::Database& d, std::int64_t id) {
             if (v.id != id) continue;
             const auto lib = db::MaterialRepository(d.connection()).library();
             Json key{Json::Object{}};
-            key["specimen"] = db::specimenToJson(d.connection(), spec.code);
+            key["specimen"] = specimenModelJson(d, spec.code);
             key["modes"] = Json(5);
             PredictionRequest r{"vibration_prediction_v1", key, {}};
             r.job = [spec, lib](const ProgressCallback& progress) {

@@ -32,6 +32,12 @@ PredictionRequest airfoilFramePrediction(db::Database& d, const std::string& fra
 // The specimen as stored; InputError("specimen", code, …) when it is not in the database.
 structure::Specimen storedSpecimen(db::Database& d, const std::string& code);
 
+// What a model of the specimen depends on, as a cache key: its definition and the materials
+// it uses as stored (db::specimenToJson without its gauges, tests, calibrations and series,
+// and without its notes), so that logging a test or a run does not invalidate the
+// predictions of the others.
+Json specimenModelJson(db::Database& d, const std::string& code);
+
 Json curvesToJson(const std::vector<PredictedCurve>& curves);
 std::vector<PredictedCurve> curvesFromJson(const Json& j);
 

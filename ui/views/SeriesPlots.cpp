@@ -38,7 +38,7 @@ SeriesAnalysisInputs seriesAnalysisInputs(db::Database& d, std::int64_t seriesId
     in.specimen = storedSpecimen(d, series->specimenCode);
     in.materials = db::MaterialRepository(c).library();
     in.options = loadModelOptions(c, seriesId);
-    in.specimenJson = db::specimenToJson(c, series->specimenCode);
+    in.specimenJson = specimenModelJson(d, series->specimenCode);
     std::vector<double> vs;
     double maxAngle = units::degToRad(10.0);
     const bool lco = series->kind == lab::SeriesKind::ConstantRootAngle && in.options.nonlinearAerodynamics &&
