@@ -1,7 +1,10 @@
 #include "ui/LabWindow.h"
 
+#include "db/MaterialRepository.h"
 #include "db/SeriesRepository.h"
 #include "db/SpecimenRepository.h"
+#include "db/StaticTestRepository.h"
+#include "db/VibrationRepository.h"
 #include "ui/analysis/AnalysisRunner.h"
 #include "ui/analysis/ReportExportJob.h"
 #include "ui/data/DatabaseSession.h"
@@ -93,12 +96,11 @@ LabWindow::LabWindow(QWidget* parent) : MainWindow(parent) {
         undoStack().clear();
     });
     connect(session_, &DatabaseSession::changed, this, &LabWindow::reload);
+    connect(session_, &DatabaseSession::failed, this, [this](const QString& m) { statusBar()->showMessage(m, 10000); });
     connect(this, &MainWindow::newDatabaseRequested, this, [this](const QString& p) { openDatabase(p, true); });
     connect(this, &MainWindow::openDatabaseRequested, this, [this](const QString& p) { openDatabase(p, false); });
     connect(this, &MainWindow::nodeActivated, this, [this](NodeKind k, qint64 id) { openEntity(k, id); });
-    saveCopyAction()->setEnabled(false);
-    saveCopyAction()->setToolTip(tr("Not available: db/ has no backup (SQLite backup API / VACUUM INTO) yet"));
-    saveCopyAction()->setStatusTip(saveCopyAction()->toolTip());
+    connect(this, &MainWindow::saveCopyRequested, this, [this](const QString& p) { saveCopy(p); });
     buildLabMenu();
     buildReportExport();
 }
@@ -212,6 +214,21 @@ bool LabWindow::openDatabase(const QString& path, bool create, QString* error) {
     return ok;
 }
 
+bool LabWindow::saveCopy(const QString& path, QString* error) {
+    QString e;
+    if (!session_->isOpen()) e = tr("no database is open");
+    else
+        try {
+            db::saveCopy(session_->database(), path.toStdString());
+        } catch (const std::exception& x) {
+            e = QString::fromStdString(x.what());
+        }
+    if (e.isEmpty()) statusBar()->showMessage(tr("Copy saved: %1").arg(path), 6000);
+    else statusBar()->showMessage(tr("Copy not saved: %1").arg(e), 10000);
+    if (error) *error = e;
+    return e.isEmpty();
+}
+
 bool LabWindow::openInitialDatabase(QString* error) {
     const QString last = QSettings().value("lastDatabase").toString();
     if (!last.isEmpty() && QFileInfo::exists(last) && openDatabase(last, false)) return true;
@@ -259,6 +276,59 @@ EntityEditor* LabWindow::openEditor(EditorKind kind, const std::string& specimen
     }
     return qobject_cast<EntityEditor*>(
         openTab(editorTitle(kind, code), [&] { return makeEditor(kind, *session_, undoStack(), code); }));
+}
+
+EntityEditor* LabWindow::editEntity(NodeKind kind, qint64 id) {
+    if (!session_->isOpen()) return nullptr;
+    auto& c = session_->database().connection();
+    try {
+        std::optional<EntityRecord> record;
+        EditorKind ek = EditorKind::Material;
+        std::string code, title;
+        switch (kind) {
+            case NodeKind::Material: {
+                const std::string name = materialName(session_->database(), id);
+                db::MaterialRepository repo(c);
+                if (auto p = repo.findPly(name)) record = *p;
+                else if (auto f = repo.findIsotropic(name)) record = *f;
+                title = "material " + name;
+                break;
+            }
+            case NodeKind::Specimen: {
+                db::SpecimenRepository repo(c);
+                for (const auto& sp : repo.all())
+                    if (repo.idOf(sp.code) == id) record = sp, code = sp.code;
+                ek = EditorKind::Specimen, title = "specimen " + code;
+                break;
+            }
+            case NodeKind::StaticTest:
+                if (auto t = db::StaticTestRepository(c).find(id)) record = *t, code = t->specimenCode, title = "static test " + t->label;
+                ek = EditorKind::StaticTest;
+                break;
+            case NodeKind::VibrationTest:
+                if (auto v = db::VibrationRepository(c).find(id)) record = *v, code = v->specimenCode, title = "vibration test " + v->date;
+                ek = EditorKind::VibrationTest;
+                break;
+            case NodeKind::TestSeries:
+                if (auto t = db::SeriesRepository(c).find(id)) record = *t, code = t->specimenCode, title = "series " + t->name;
+                ek = EditorKind::TestSeries;
+                break;
+            default: break;
+        }
+        if (!record) {
+            statusBar()->showMessage(tr("Nothing to edit there"), 6000);
+            return nullptr;
+        }
+        const QString tabTitle = tr("Edit %1 (%2)").arg(QString::fromStdString(title)).arg(id);
+        return qobject_cast<EntityEditor*>(openTab(tabTitle, [&]() -> QWidget* {
+            auto* e = makeEditor(ek, *session_, undoStack(), code);
+            e->edit(*record);
+            return e;
+        }));
+    } catch (const std::exception& e) {
+        statusBar()->showMessage(tr("Cannot edit it: %1").arg(e.what()), 10000);
+        return nullptr;
+    }
 }
 
 namespace {

@@ -54,8 +54,15 @@ public:
     // Editors of child entities need a specimen: `specimenCode`, else the one selected in the tree.
     EntityEditor* openEditor(EditorKind kind, const std::string& specimenCode = {});
     QWidget* openEntity(NodeKind kind, qint64 id);
+    // The stored material / specimen / static test / vibration test / series of the tree node
+    // in its editor (save = update, undoable); nullptr (reason in the status bar) otherwise.
+    EntityEditor* editEntity(NodeKind kind, qint64 id);
     SeriesView* openSeries(qint64 seriesId);
     std::string selectedSpecimenCode() const;
+
+    // File ▸ Save copy: db::saveCopy (SQLite online backup to a temporary file renamed into
+    // place); the open database stays the working one. false and the reason (status bar) on failure.
+    bool saveCopy(const QString& path, QString* error = nullptr);
 
     QProgressBar& progressBar() { return *progress_; }
     QPushButton& cancelButton() { return *cancel_; }

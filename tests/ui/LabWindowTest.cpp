@@ -13,7 +13,6 @@
 #include "db/VibrationRepository.h"
 #include "ui/analysis/AnalysisRunner.h"
 #include "ui/data/DatabaseSession.h"
-#include "ui/data/Retraction.h"
 #include "ui/editors/Editors.h"
 #include "ui/editors/RunLogForm.h"
 #include "ui/plots/PlotBuilder.h"
@@ -69,8 +68,7 @@ TEST_F(Lab, OpensTheDemoDatabaseOnFirstStart) {
     EXPECT_TRUE(window().session().isOpen());
     const QModelIndex specimens = window().projectModel().index(1, 0);
     EXPECT_EQ(specimens.data().toString(), "Specimens (10)");
-    EXPECT_FALSE(window().saveCopyAction()->isEnabled());
-    EXPECT_FALSE(window().saveCopyAction()->toolTip().isEmpty());
+    EXPECT_TRUE(window().saveCopyAction()->isEnabled());
     // The assumed fairing material is flagged in the tree.
     const auto hits = window().projectModel().match(window().projectModel().index(0, 0), Qt::DisplayRole,
                                                     "Styrofoam HD-300 [assumed]", 1, Qt::MatchExactly | Qt::MatchRecursive);
@@ -120,7 +118,7 @@ TEST_F(Lab, CreateSpecimenLogThreeRunsUndoRedo) {
     window().runner().waitForIdle();
     EXPECT_EQ(view->steadyPlot().spec().experiments[0].points.size(), 2u);
     EXPECT_FALSE(window().projectModel().find(NodeKind::Run, runs[2].id).isValid());
-    EXPECT_TRUE(isRetracted(conn(), retractionKey("runs", runs[2].id)));
+    EXPECT_FALSE(db::RunRepository(conn()).find(runs[2].id).has_value()) << "undo removes the run";
     // Undo all three runs: the measured curve goes, the count drops back.
     for (int i = 0; i < 4; ++i) undo.undo();
     window().runner().waitForIdle();

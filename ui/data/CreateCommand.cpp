@@ -1,22 +1,33 @@
 #include "ui/data/CreateCommand.h"
 
-#include "db/RunRepository.h"
-#include "ui/data/Retraction.h"
-
 namespace flutter::ui {
-
-CreateCommand::CreateCommand(DatabaseSession& session, std::string retractionKey, const QString& text)
-    : session_(session), key_(std::move(retractionKey)) {
-    setText(text);
+namespace {
+// Runs write(connection) in a transaction; false and DatabaseSession::failed on an error.
+template <class F>
+bool inTransaction(DatabaseSession& s, const QString& what, F write) {
+    if (!s.isOpen()) return false;
+    try {
+        auto& c = s.database().connection();
+        db::Transaction t(c);
+        write(c);
+        t.commit();
+    } catch (const std::exception& e) {
+        s.notifyFailed(QObject::tr("Cannot %1: %2").arg(what, QString::fromStdString(e.what())));
+        return false;
+    }
+    s.notifyChanged();
+    return true;
 }
+const char* table(const EntityRecord& r) {
+    static const char* names[] = {"materials", "materials", "specimens", "strain_gauges", "static_tests",
+                                  "vibration_tests", "test_series", "runs"};
+    return names[r.index()];
+}
+}  // namespace
 
-void CreateCommand::apply(bool retracted) {
-    if (!session_.isOpen()) return;
-    auto& c = session_.database().connection();
-    db::Transaction t(c);
-    setRetracted(c, key_, retracted);
-    t.commit();
-    session_.notifyChanged();
+CreateCommand::CreateCommand(DatabaseSession& session, EntityRecord created, const QString& text)
+    : session_(session), record_(std::move(created)) {
+    setText(text);
 }
 
 void CreateCommand::redo() {
@@ -24,27 +35,30 @@ void CreateCommand::redo() {
         first_ = false;
         return;
     }
-    apply(false);
+    inTransaction(session_, QObject::tr("redo %1").arg(text()), [&](db::Connection& c) {
+        const std::int64_t old = session_.currentId(table(record_), recordId(record_));
+        const std::int64_t id = insertRecord(c, record_);
+        if (old && id && id != old) session_.renumber(table(record_), old, id);
+    });
 }
 
-void CreateCommand::undo() { apply(true); }
+void CreateCommand::undo() {
+    EntityRecord now = record_;
+    setRecordId(now, session_.currentId(table(record_), recordId(record_)));
+    inTransaction(session_, QObject::tr("undo %1").arg(text()), [&](db::Connection& c) { removeRecord(c, now); });
+}
 
-RunUpdateCommand::RunUpdateCommand(DatabaseSession& session, lab::WindTunnelRun before, lab::WindTunnelRun after,
-                                   const QString& text)
+UpdateCommand::UpdateCommand(DatabaseSession& session, EntityRecord before, EntityRecord after, const QString& text)
     : session_(session), before_(std::move(before)), after_(std::move(after)) {
     setText(text);
 }
 
-void RunUpdateCommand::write(const lab::WindTunnelRun& r) {
-    if (!session_.isOpen()) return;
-    auto& c = session_.database().connection();
-    db::Transaction t(c);
-    db::RunRepository(c).update(r);
-    t.commit();
-    session_.notifyChanged();
+void UpdateCommand::write(EntityRecord r) {
+    setRecordId(r, session_.currentId(table(r), recordId(r)));
+    inTransaction(session_, text(), [&](db::Connection& c) { updateRecord(c, r); });
 }
 
-void RunUpdateCommand::redo() {
+void UpdateCommand::redo() {
     if (first_) {
         first_ = false;
         return;
@@ -52,6 +66,6 @@ void RunUpdateCommand::redo() {
     write(after_);
 }
 
-void RunUpdateCommand::undo() { write(before_); }
+void UpdateCommand::undo() { write(before_); }
 
 }  // namespace flutter::ui

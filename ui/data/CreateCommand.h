@@ -1,45 +1,45 @@
 #pragma once
-// The undoable creation of one entity (issue 8 §2). The first redo() is the write the editor
-// already did (inside a db::Transaction, after validate()); undo() retracts the entity
-// (Retraction.h: db/ has no delete) and redo() brings it back, each in a transaction; both
-// emit the session's changed() so the tree and the plots reload.
+// The undoable writes of the editors (issue 8 §2), each in one db::Transaction through the
+// repositories (EntityRecord.h), each emitting the session's changed() so the tree and the
+// plots reload. The first redo() is the write the editor already did.
+//   CreateCommand: undo() removes the entity (the repository refuses, naming the dependents,
+//     when something refers to it: the reason goes to DatabaseSession::failed), redo()
+//     inserts it again (SQLite gives it back the same id when it was the last one; otherwise
+//     the new id is recorded with DatabaseSession::renumber so later commands find it).
+//   UpdateCommand: undo() writes `before` back, redo() `after`.
 #include "ui/data/DatabaseSession.h"
-
-#include "core/common/LabRecords.h"
+#include "ui/data/EntityRecord.h"
 
 #include <QUndoCommand>
-#include <string>
 
 namespace flutter::ui {
 
 class CreateCommand : public QUndoCommand {
 public:
-    CreateCommand(DatabaseSession& session, std::string retractionKey, const QString& text);
+    CreateCommand(DatabaseSession& session, EntityRecord created, const QString& text);
     void redo() override;
     void undo() override;
-    const std::string& key() const { return key_; }
+    const EntityRecord& record() const { return record_; }
 
 private:
-    void apply(bool retracted);
     DatabaseSession& session_;
-    std::string key_;
+    EntityRecord record_;
     bool first_ = true;
 };
 
-// An edit of a stored run (complete / abort / corrections): RunRepository::update. The
-// first redo() is the update the form already wrote; undo() writes `before` back, redo() `after`.
-class RunUpdateCommand : public QUndoCommand {
+class UpdateCommand : public QUndoCommand {
 public:
-    RunUpdateCommand(DatabaseSession& session, lab::WindTunnelRun before, lab::WindTunnelRun after,
-                     const QString& text);
+    UpdateCommand(DatabaseSession& session, EntityRecord before, EntityRecord after, const QString& text);
     void redo() override;
     void undo() override;
 
 private:
-    void write(const lab::WindTunnelRun& r);
+    void write(EntityRecord r);
     DatabaseSession& session_;
-    lab::WindTunnelRun before_, after_;
+    EntityRecord before_, after_;
     bool first_ = true;
 };
+
+using RunUpdateCommand = UpdateCommand;  // complete / abort / corrections of a run
 
 }  // namespace flutter::ui

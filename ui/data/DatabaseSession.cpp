@@ -19,6 +19,7 @@ bool DatabaseSession::open(const QString& path, bool create, QString* error) {
         o.create = create;
         auto next = std::make_unique<db::Database>(path.toStdString(), o);
         db_ = std::move(next);
+        renumbered_.clear();
     } catch (const std::exception& e) {
         if (error) *error = QString::fromStdString(e.what());
         return false;

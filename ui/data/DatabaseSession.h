@@ -6,7 +6,11 @@
 
 #include <QObject>
 #include <QString>
+#include <cstdint>
+#include <map>
 #include <memory>
+#include <string>
+#include <utility>
 
 namespace flutter::ui {
 
@@ -28,13 +32,30 @@ public:
     QString path() const;
 
     void notifyChanged() { emit changed(); }
+    void notifyFailed(const QString& message) { emit failed(message); }
+
+    // Ids of entities an undo removed and a redo inserted again under another id: commands
+    // made before keep the old id and look the current one up here (per table, transitively).
+    void renumber(const std::string& table, std::int64_t from, std::int64_t to) {
+        renumbered_.erase({table, to});  // `to` is a live id again
+        renumbered_[{table, from}] = to;
+    }
+    std::int64_t currentId(const std::string& table, std::int64_t id) const {
+        std::size_t steps = 0;  // bounded: a chain is never longer than the map
+        for (auto it = renumbered_.find({table, id}); it != renumbered_.end() && steps++ <= renumbered_.size();
+             it = renumbered_.find({table, id}))
+            id = it->second;
+        return id;
+    }
 
 signals:
     void changed();
     void opened(const QString& path);
+    void failed(const QString& message);  // a write that did not happen (e.g. an undo db/ refused)
 
 private:
     std::unique_ptr<db::Database> db_;
+    std::map<std::pair<std::string, std::int64_t>, std::int64_t> renumbered_;
 };
 
 }  // namespace flutter::ui

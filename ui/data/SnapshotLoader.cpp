@@ -54,7 +54,6 @@ ProjectSnapshot loadSnapshot(db::Database& d) {
     std::int64_t mid = 0;
     for (const auto& p : lib.plies) {
         ++mid;
-        if (isRetracted(c, retractionKey("materials", p.name))) continue;
         SnapshotItem m{mid, p.name, p.status == laminate::MaterialStatus::Assumed ? "assumed" : "", {}};
         m.properties = {{"Kind", "ply"},
                         {"E_L", num(p.E_L / 1e9, 2) + " GPa"},
@@ -69,7 +68,6 @@ ProjectSnapshot loadSnapshot(db::Database& d) {
     }
     for (const auto& f : lib.isotropic) {
         ++mid;
-        if (isRetracted(c, retractionKey("materials", f.name))) continue;
         SnapshotItem m{mid, f.name, f.status == laminate::MaterialStatus::Assumed ? "assumed" : "", {}};
         m.properties = {{"Kind", "isotropic"},
                         {"E", num(f.E / 1e6, 2) + " MPa"},
@@ -86,7 +84,6 @@ ProjectSnapshot loadSnapshot(db::Database& d) {
     db::RunRepository runs(c);
     for (const auto& sp : specimens.all()) {
         const std::int64_t sid = specimens.idOf(sp.code);
-        if (isRetracted(c, retractionKey("specimens", sid))) continue;
         SpecimenItem item;
         item.id = sid;
         item.label = sp.code + " " + sp.layup;
@@ -106,33 +103,33 @@ ProjectSnapshot loadSnapshot(db::Database& d) {
                            {"K22^C", sp.cubicTorsionStiffness ? num(*sp.cubicTorsionStiffness, 1) + " N/m³" : "none"},
                            {"Notes", sp.notes}};
         for (const auto& t : db::StaticTestRepository(c).forSpecimen(sp.code)) {
-            if (isRetracted(c, retractionKey("static_tests", t.id))) continue;
-            item.staticTests.push_back({t.id, t.label, "", {{"Date", t.date}, {"Operator", t.operatorName},
-                                                            {"Points", std::to_string(t.points.size())},
-                                                            {"Output unit", lab::toString(t.outputUnit)}}});
+            item.staticTests.push_back({t.id, t.label, t.simulated ? "simulated" : "",
+                                        {{"Date", t.date}, {"Operator", t.operatorName},
+                                         {"Points", std::to_string(t.points.size())},
+                                         {"Output unit", lab::toString(t.outputUnit)},
+                                         {"Simulated", t.simulated ? "yes" : "no"}}});
         }
         for (const auto& cal : db::CalibrationRepository(c).forSpecimen(sp.code))
             item.calibrations.push_back({cal.id, lab::toString(cal.channel) + " v" + std::to_string(cal.id) +
                                                      (cal.supersededBy ? " (superseded)" : ""),
-                                         "",
+                                         cal.simulated ? "simulated" : "",
                                          {{"Slope", num(cal.slope, 6)}, {"Intercept", num(cal.intercept, 6)},
-                                          {"R²", num(cal.rSquared, 4)}, {"n", std::to_string(cal.n)}}});
+                                          {"R²", num(cal.rSquared, 4)}, {"n", std::to_string(cal.n)},
+                                          {"Simulated", cal.simulated ? "yes" : "no"}}});
         for (const auto& v : db::VibrationRepository(c).forSpecimen(sp.code)) {
-            if (isRetracted(c, retractionKey("vibration_tests", v.id))) continue;
-            SnapshotItem vi{v.id, lab::toString(v.method) + " " + v.date, "", {{"Operator", v.operatorName}}};
+            SnapshotItem vi{v.id, lab::toString(v.method) + " " + v.date, v.simulated ? "simulated" : "",
+                            {{"Operator", v.operatorName}, {"Simulated", v.simulated ? "yes" : "no"}}};
             for (const auto& m : v.modes) vi.properties.push_back({"Mode " + m.label, num(m.frequency, 2) + " Hz"});
             item.vibrationTests.push_back(vi);
         }
         for (const auto& ts : series.forSpecimen(sp.code)) {
-            if (isRetracted(c, retractionKey("test_series", ts.id))) continue;
             TestSeriesItem si;
             si.id = ts.id;
             si.label = ts.name;
             si.properties = {{"Kind", lab::toString(ts.kind)}, {"Tunnel", ts.tunnel}, {"Date", ts.date},
-                             {"Model options", ts.modelOptionsJson}};
-            bool simulated = false;
+                             {"Model options", ts.modelOptionsJson}, {"Simulated", ts.simulated ? "yes" : "no"}};
+            bool simulated = ts.simulated;
             for (const auto& r : runs.forSeries(ts.id)) {
-                if (isRetracted(c, retractionKey("runs", r.id))) continue;
                 SnapshotItem ri{r.id,
                                 "Run " + std::to_string(r.sequence) + ": " + num(r.velocity, 1) + " m/s, " +
                                     num(units::radToDeg(r.rootAngle), 1) + "° (" + lab::toString(r.status) + ")",

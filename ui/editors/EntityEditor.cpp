@@ -10,19 +10,37 @@ namespace flutter::ui {
 EntityEditor::EntityEditor(const QString& title, DatabaseSession& session, QUndoStack& undo, QWidget* parent)
     : EntityForm(title, parent), session_(session), undo_(undo) {}
 
+bool EntityEditor::edit(const EntityRecord& record) {
+    if (!show_) return false;
+    show_(record);
+    existing_ = record;
+    clearErrors();
+    return true;
+}
+
 bool EntityEditor::save() {
     clearErrors();
     if (!session_.isOpen()) {
         showGeneralError(tr("No database is open."));
         return false;
     }
-    Written w;
+    std::optional<EntityRecord> written;
+    std::int64_t id = 0;
     try {
+        if (!build_) throw std::logic_error("editor without a builder");
         auto& c = session_.database().connection();
         db::Transaction t(c);
-        if (!writer_) throw std::logic_error("editor without a writer");
-        w = writer_(c);
+        EntityRecord r = build_(existing_ ? &*existing_ : nullptr);
+        if (existing_) {
+            setRecordId(r, recordId(*existing_));
+            updateRecord(c, r);
+            id = recordId(r);
+        } else {
+            id = insertRecord(c, r);
+            setRecordId(r, id);
+        }
         t.commit();
+        written = std::move(r);
     } catch (const InputError& e) {
         showError(e);
         return false;
@@ -30,10 +48,16 @@ bool EntityEditor::save() {
         showGeneralError(QString::fromStdString(e.what()));
         return false;
     }
-    undo_.push(new CreateCommand(session_, w.retractionKey, w.undoText));
+    const QString what = describe_ ? describe_(*written) : QString();
+    if (existing_) {
+        undo_.push(new UpdateCommand(session_, *existing_, *written, tr("edit %1").arg(what)));
+        existing_ = written;
+    } else {
+        undo_.push(new CreateCommand(session_, *written, tr("new %1").arg(what)));
+    }
     session_.notifyChanged();
-    showInfo(tr("Saved: %1").arg(w.undoText));
-    emit saved(w.id);
+    showInfo(tr("Saved: %1").arg(what));
+    emit saved(id);
     return true;
 }
 

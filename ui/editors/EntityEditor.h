@@ -1,13 +1,18 @@
 #pragma once
-// Base of the creation editors (issue 8 §2): save() reads the form (lab units -> SI),
-// lets the record's validate() and the repository judge it, writes it in one db::Transaction
-// and pushes a CreateCommand (undo retracts it). On an InputError nothing is written and the
-// message is shown next to the field it names.
+// Base of the entity editors (issue 8 §2). A new entity: save() builds the record from the
+// form (lab units -> SI), inserts it through its repository in one db::Transaction and pushes
+// a CreateCommand (undo removes it). An existing one (edit(record): the form shows it): save()
+// builds the record over the stored one (fields the form does not show are kept), updates it
+// through the repository and pushes an UpdateCommand (undo writes the previous record back).
+// The records' validate() and the repositories judge; on an InputError nothing is written
+// and the message is shown next to the field it names.
 #include "db/Connection.h"
+#include "ui/data/EntityRecord.h"
 #include "ui/editors/EntityForm.h"
 
 #include <QUndoStack>
 #include <functional>
+#include <optional>
 #include <string>
 
 namespace flutter::ui {
@@ -17,23 +22,28 @@ class DatabaseSession;
 class EntityEditor : public EntityForm {
     Q_OBJECT
 public:
-    struct Written {
-        std::string retractionKey;
-        QString undoText;
-        std::int64_t id = 0;
-    };
-    // Builds the record from the form, validates and writes it (in save()'s transaction).
-    using Writer = std::function<Written(db::Connection&)>;
+    // Builds the record from the form over `base` (the stored record when editing, else null).
+    using Builder = std::function<EntityRecord(const EntityRecord* base)>;
+    using Shower = std::function<void(const EntityRecord&)>;  // record -> form fields
+    using Describer = std::function<QString(const EntityRecord&)>;  // "material AS4" for the undo text
 
     EntityEditor(const QString& title, DatabaseSession& session, QUndoStack& undo, QWidget* parent = nullptr);
-    void setWriter(Writer writer) { writer_ = std::move(writer); }
+    void setBuilder(Builder b, Shower s, Describer d) {
+        build_ = std::move(b), show_ = std::move(s), describe_ = std::move(d);
+    }
+    // Edit the stored `record` (false when this kind cannot be edited: no Shower).
+    bool edit(const EntityRecord& record);
+    bool isEditing() const { return existing_.has_value(); }
     bool save();  // true when written
 
 signals:
     void saved(qint64 id);
 
 private:
-    Writer writer_;
+    Builder build_;
+    Shower show_;
+    Describer describe_;
+    std::optional<EntityRecord> existing_;
     DatabaseSession& session_;
     QUndoStack& undo_;
 };

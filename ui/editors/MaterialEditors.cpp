@@ -2,7 +2,6 @@
 #include "db/GaugeRepository.h"
 #include "db/MaterialRepository.h"
 #include "db/SpecimenRepository.h"
-#include "ui/data/Retraction.h"
 #include "ui/editors/Editors.h"
 
 #include <QDate>
@@ -13,7 +12,8 @@ namespace {
 // Moduli are typed in GPa / MPa: 1 GPa = 1e6 kPa, 1 MPa = 1e3 kPa (units::kpaToPa).
 double gpaToPa(double v) { return units::kpaToPa(v * 1e6); }
 double mpaToPa(double v) { return units::kpaToPa(v * 1e3); }
-std::string s(const QString& q) { return q.toStdString(); }
+std::string s(const QString& x) { return x.toStdString(); }
+QString q(const std::string& x) { return QString::fromStdString(x); }
 
 EntityEditor* materialEditor(DatabaseSession& ses, QUndoStack& u, const std::string& code, QWidget* parent) {
     auto* e = new EntityEditor(EntityEditor::tr("New material"), ses, u, parent);
@@ -30,36 +30,66 @@ EntityEditor* materialEditor(DatabaseSession& ses, QUndoStack& u, const std::str
     e->addChoice("status", EntityEditor::tr("Status"), {"nominal", "measured", "assumed"});
     e->addText("source", EntityEditor::tr("Source"));
     QObject::connect(e->addButton(EntityEditor::tr("Save material")), &QPushButton::clicked, e, [e] { e->save(); });
-    e->setWriter([e, code](db::Connection& c) -> EntityEditor::Written {
-        db::MaterialRepository repo(c);
-        const auto status = laminate::materialStatusFromString(s(e->text("status")));
-        if (e->text("kind") == "ply") {
-            laminate::PlyMaterial m;
+    e->setBuilder(
+        [e](const EntityRecord* base) -> EntityRecord {
+            const auto status = laminate::materialStatusFromString(s(e->text("status")));
+            if (e->text("kind") == "ply") {
+                auto m = base && std::holds_alternative<laminate::PlyMaterial>(*base) ? std::get<laminate::PlyMaterial>(*base)
+                                                                                     : laminate::PlyMaterial{};
+                m.name = s(e->text("name"));
+                m.E_L = gpaToPa(e->number("E_L"));
+                m.E_T = gpaToPa(e->number("E_T"));
+                m.nu_LT = e->number("nu_LT");
+                m.G_LT = gpaToPa(e->number("G_LT"));
+                m.density = e->number("density");
+                m.plyThickness = units::mmToM(e->number("plyThickness"));
+                m.status = status;
+                m.source = s(e->text("source"));
+                m.validate();
+                return m;
+            }
+            auto m = base && std::holds_alternative<laminate::IsotropicMaterial>(*base)
+                         ? std::get<laminate::IsotropicMaterial>(*base)
+                         : laminate::IsotropicMaterial{};
             m.name = s(e->text("name"));
-            m.E_L = gpaToPa(e->number("E_L"));
-            m.E_T = gpaToPa(e->number("E_T"));
-            m.nu_LT = e->number("nu_LT");
-            m.G_LT = gpaToPa(e->number("G_LT"));
+            m.E = mpaToPa(e->number("E"));
+            m.nu = e->number("nu");
+            m.G = m.E / (2 * (1 + m.nu));
             m.density = e->number("density");
-            m.plyThickness = units::mmToM(e->number("plyThickness"));
             m.status = status;
             m.source = s(e->text("source"));
             m.validate();
-            repo.insert(m);
-            return {retractionKey("materials", m.name), EntityEditor::tr("new material %1").arg(e->text("name")), 0};
-        }
-        laminate::IsotropicMaterial m;
-        m.name = s(e->text("name"));
-        m.E = mpaToPa(e->number("E"));
-        m.nu = e->number("nu");
-        m.G = m.E / (2 * (1 + m.nu));
-        m.density = e->number("density");
-        m.status = status;
-        m.source = s(e->text("source"));
-        m.validate();
-        repo.insert(m);
-        return {retractionKey("materials", m.name), EntityEditor::tr("new material %1").arg(e->text("name")), 0};
-    });
+            return m;
+        },
+        [e](const EntityRecord& r) {
+            const auto num = [](double v) { return QString::number(v, 'g', 10); };
+            e->field("kind")->setEnabled(false);  // a material keeps its kind
+            e->field("name")->setEnabled(false);  // and its name (the key)
+            if (const auto* m = std::get_if<laminate::PlyMaterial>(&r)) {
+                e->setValue("kind", "ply");
+                e->setValue("name", q(m->name));
+                e->setValue("E_L", num(m->E_L / 1e9));
+                e->setValue("E_T", num(m->E_T / 1e9));
+                e->setValue("nu_LT", num(m->nu_LT));
+                e->setValue("G_LT", num(m->G_LT / 1e9));
+                e->setValue("density", num(m->density));
+                e->setValue("plyThickness", num(units::mToMm(m->plyThickness)));
+                e->setValue("status", q(laminate::toString(m->status)));
+                e->setValue("source", q(m->source));
+            } else if (const auto* f = std::get_if<laminate::IsotropicMaterial>(&r)) {
+                e->setValue("kind", "isotropic");
+                e->setValue("name", q(f->name));
+                e->setValue("E", num(f->E / 1e6));
+                e->setValue("nu", num(f->nu));
+                e->setValue("density", num(f->density));
+                e->setValue("status", q(laminate::toString(f->status)));
+                e->setValue("source", q(f->source));
+            }
+        },
+        [](const EntityRecord& r) {
+            const auto* p = std::get_if<laminate::PlyMaterial>(&r);
+            return EntityEditor::tr("material %1").arg(q(p ? p->name : std::get<laminate::IsotropicMaterial>(r).name));
+        });
     return e;
 }
 
@@ -78,27 +108,46 @@ EntityEditor* specimenEditor(DatabaseSession& ses, QUndoStack& u, const std::str
     e->addNumber("mass", EntityEditor::tr("Measured mass"), "g", {}, "mass");
     e->addText("notes", EntityEditor::tr("Notes"));
     QObject::connect(e->addButton(EntityEditor::tr("Save specimen")), &QPushButton::clicked, e, [e] { e->save(); });
-    e->setWriter([e, code](db::Connection& c) -> EntityEditor::Written {
-        structure::Specimen sp;
-        sp.code = s(e->text("code"));
-        sp.layup = s(e->text("layup"));
-        sp.kind = structure::specimenKindFromString(s(e->text("kind")));
-        sp.freeLength = units::mmToM(e->number("freeLength"));
-        sp.chord = units::mmToM(e->number("chord"));
-        sp.plies = static_cast<int>(e->optNumber("plies").value_or(0));
-        sp.plyMaterial = s(e->text("plyMaterial"));
-        sp.fairing = e->text("fairing").isEmpty() ? "none" : s(e->text("fairing"));
-        sp.fairingMaterial = s(e->text("fairingMaterial"));
-        if (sp.hasFairing() && sp.fairing.size() >= 8 && sp.fairing.rfind("NACA00", 0) == 0)
-            sp.thicknessRatio = std::stoi(sp.fairing.substr(6)) / 100.0;
-        if (auto t = e->optNumber("thickness")) sp.measuredThickness = units::mmToM(*t);
-        if (auto m = e->optNumber("mass")) sp.measuredMass = units::gToKg(*m);
-        sp.notes = s(e->text("notes"));
-        sp.validate();
-        db::SpecimenRepository repo(c);
-        const auto id = repo.insert(sp);
-        return {retractionKey("specimens", id), EntityEditor::tr("new specimen %1").arg(e->text("code")), id};
-    });
+    e->setBuilder(
+        [e](const EntityRecord* base) -> EntityRecord {
+            structure::Specimen sp = base ? std::get<structure::Specimen>(*base) : structure::Specimen{};
+            sp.code = s(e->text("code"));
+            sp.layup = s(e->text("layup"));
+            sp.kind = structure::specimenKindFromString(s(e->text("kind")));
+            sp.freeLength = units::mmToM(e->number("freeLength"));
+            sp.chord = units::mmToM(e->number("chord"));
+            sp.plies = static_cast<int>(e->optNumber("plies").value_or(0));
+            sp.plyMaterial = s(e->text("plyMaterial"));
+            sp.fairing = e->text("fairing").isEmpty() ? "none" : s(e->text("fairing"));
+            sp.fairingMaterial = s(e->text("fairingMaterial"));
+            if (sp.hasFairing() && sp.fairing.size() >= 8 && sp.fairing.rfind("NACA00", 0) == 0)
+                sp.thicknessRatio = std::stoi(sp.fairing.substr(6)) / 100.0;
+            sp.measuredThickness.reset();
+            sp.measuredMass.reset();
+            if (auto t = e->optNumber("thickness")) sp.measuredThickness = units::mmToM(*t);
+            if (auto m = e->optNumber("mass")) sp.measuredMass = units::gToKg(*m);
+            sp.notes = s(e->text("notes"));
+            sp.validate();
+            return sp;
+        },
+        [e](const EntityRecord& r) {
+            const auto& sp = std::get<structure::Specimen>(r);
+            const auto num = [](double v) { return QString::number(v, 'g', 10); };
+            e->field("code")->setEnabled(false);  // the key
+            e->setValue("code", q(sp.code));
+            e->setValue("layup", q(sp.layup));
+            e->setValue("kind", q(structure::toString(sp.kind)));
+            e->setValue("freeLength", num(units::mToMm(sp.freeLength)));
+            e->setValue("chord", num(units::mToMm(sp.chord)));
+            e->setValue("plies", QString::number(sp.plies));
+            e->setValue("plyMaterial", q(sp.plyMaterial));
+            e->setValue("fairing", q(sp.fairing));
+            e->setValue("fairingMaterial", q(sp.fairingMaterial));
+            e->setValue("thickness", sp.measuredThickness ? num(units::mToMm(*sp.measuredThickness)) : QString());
+            e->setValue("mass", sp.measuredMass ? num(*sp.measuredMass * 1e3) : QString());
+            e->setValue("notes", q(sp.notes));
+        },
+        [](const EntityRecord& r) { return EntityEditor::tr("specimen %1").arg(q(std::get<structure::Specimen>(r).code)); });
     return e;
 }
 
@@ -115,26 +164,27 @@ EntityEditor* gaugeEditor(DatabaseSession& ses, QUndoStack& u, const std::string
     e->addText("location", EntityEditor::tr("Location"));
     e->addText("calibrationDue", EntityEditor::tr("Calibration due"), {}, "calibration due");
     QObject::connect(e->addButton(EntityEditor::tr("Save gauge")), &QPushButton::clicked, e, [e] { e->save(); });
-    e->setWriter([e, code](db::Connection& c) -> EntityEditor::Written {
-        lab::StrainGauge g;
-        g.specimenCode = code;
-        g.channel = lab::gaugeChannelFromString(s(e->text("channel")));
-        g.model = s(e->text("model"));
-        g.serial = s(e->text("serial"));
-        g.gaugeFactor = e->number("gaugeFactor");
-        g.bridge = lab::bridgeTypeFromString(s(e->text("bridge")));
-        g.excitation = e->number("excitation");
-        g.amplifierGain = e->number("gain");
-        g.spanwisePosition = units::mmToM(e->number("position"));
-        g.location = s(e->text("location"));
-        g.calibrationDue = s(e->text("calibrationDue"));
-        g.validate();
-        const auto id = db::GaugeRepository(c).insert(g);
-        return {retractionKey("strain_gauges", id), EntityEditor::tr("new gauge %1").arg(e->text("serial")), id};
-    });
+    e->setBuilder(
+        [e, code](const EntityRecord*) -> EntityRecord {
+            lab::StrainGauge g;
+            g.specimenCode = code;
+            g.channel = lab::gaugeChannelFromString(s(e->text("channel")));
+            g.model = s(e->text("model"));
+            g.serial = s(e->text("serial"));
+            g.gaugeFactor = e->number("gaugeFactor");
+            g.bridge = lab::bridgeTypeFromString(s(e->text("bridge")));
+            g.excitation = e->number("excitation");
+            g.amplifierGain = e->number("gain");
+            g.spanwisePosition = units::mmToM(e->number("position"));
+            g.location = s(e->text("location"));
+            g.calibrationDue = s(e->text("calibrationDue"));
+            g.validate();
+            return g;
+        },
+        {},  // db/ has no GaugeRepository::update: gauges are not edited
+        [](const EntityRecord& r) { return EntityEditor::tr("gauge %1").arg(q(std::get<lab::StrainGauge>(r).serial)); });
     return e;
 }
-
 
 }  // namespace
 

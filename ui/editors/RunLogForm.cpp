@@ -9,7 +9,6 @@
 #include "db/SeriesRepository.h"
 #include "ui/data/CreateCommand.h"
 #include "ui/data/DatabaseSession.h"
-#include "ui/data/Retraction.h"
 
 #include <QPushButton>
 #include <QShortcut>
@@ -100,6 +99,7 @@ bool RunLogForm::saveRunning() {
     clearErrors();
     if (!session_.isOpen()) return showGeneralError(tr("No database is open.")), false;
     std::int64_t id = 0;
+    lab::WindTunnelRun stored;
     try {
         lab::WindTunnelRun r = readRun();
         auto& c = session_.database().connection();
@@ -128,6 +128,8 @@ bool RunLogForm::saveRunning() {
         r.validate();
         id = runs.insert(r);
         t.commit();
+        stored = r;
+        stored.id = id;
     } catch (const InputError& e) {
         showError(e);
         return false;
@@ -136,7 +138,7 @@ bool RunLogForm::saveRunning() {
         return false;
     }
     current_ = id;
-    undo_.push(new CreateCommand(session_, retractionKey("runs", id), tr("log run %1").arg(id)));
+    undo_.push(new CreateCommand(session_, stored, tr("log run %1").arg(id)));
     session_.notifyChanged();
     showInfo(tr("Run %1 saved (running). Complete or abort it.").arg(id));
     completeButton_->setEnabled(true);

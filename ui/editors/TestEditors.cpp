@@ -2,7 +2,6 @@
 #include "db/SeriesRepository.h"
 #include "db/StaticTestRepository.h"
 #include "db/VibrationRepository.h"
-#include "ui/data/Retraction.h"
 #include "ui/editors/Editors.h"
 
 #include <QDate>
@@ -35,7 +34,9 @@ std::vector<std::vector<double>> parseNumberRows(const QString& text, const std:
 }
 
 namespace {
-std::string s(const QString& q) { return q.toStdString(); }
+std::string s(const QString& x) { return x.toStdString(); }
+QString q(const std::string& x) { return QString::fromStdString(x); }
+QString num(double v) { return QString::number(v, 'g', 10); }
 QString today() { return QDate::currentDate().toString(Qt::ISODate); }
 
 
@@ -49,30 +50,50 @@ EntityEditor* staticTestEditor(DatabaseSession& ses, QUndoStack& u, const std::s
     e->addLines("points", EntityEditor::tr("Points"), EntityEditor::tr("mass g, bending, torsion[, deflection mm, twist deg] per line"), "points");
     e->addText("notes", EntityEditor::tr("Notes"));
     QObject::connect(e->addButton(EntityEditor::tr("Save static test")), &QPushButton::clicked, e, [e] { e->save(); });
-    e->setWriter([e, code](db::Connection& c) -> EntityEditor::Written {
-        lab::StaticTest t;
-        t.specimenCode = code;
-        t.label = s(e->text("label"));
-        t.date = s(e->text("date"));
-        t.operatorName = s(e->text("operator"));
-        t.loadChordPosition = e->number("loadChord");
-        t.outputUnit = lab::outputUnitFromString(s(e->text("outputUnit")));
-        t.notes = s(e->text("notes"));
-        int seq = 0;
-        for (const auto& r : parseNumberRows(e->text("points"), "points", 3)) {
-            lab::StaticTestPoint p;
-            p.sequence = ++seq;
-            p.weights = units::gToKg(r[0]);
-            p.bendingOutput = r[1];
-            p.torsionOutput = r[2];
-            if (r.size() > 3) p.deflection = units::mmToM(r[3]);
-            if (r.size() > 4) p.twist = units::degToRad(r[4]);
-            t.points.push_back(p);
-        }
-        t.validate();
-        const auto id = db::StaticTestRepository(c).insert(t);
-        return {retractionKey("static_tests", id), EntityEditor::tr("new static test %1").arg(e->text("label")), id};
-    });
+    e->setBuilder(
+        [e, code](const EntityRecord* base) -> EntityRecord {
+            lab::StaticTest t = base ? std::get<lab::StaticTest>(*base) : lab::StaticTest{};
+            if (!base) t.specimenCode = code;
+            t.label = s(e->text("label"));
+            t.date = s(e->text("date"));
+            t.operatorName = s(e->text("operator"));
+            t.loadChordPosition = e->number("loadChord");
+            t.outputUnit = lab::outputUnitFromString(s(e->text("outputUnit")));
+            t.notes = s(e->text("notes"));
+            t.points.clear();
+            int seq = 0;
+            for (const auto& r : parseNumberRows(e->text("points"), "points", 3)) {
+                lab::StaticTestPoint p;
+                p.sequence = ++seq;
+                p.weights = units::gToKg(r[0]);
+                p.bendingOutput = r[1];
+                p.torsionOutput = r[2];
+                if (r.size() > 3) p.deflection = units::mmToM(r[3]);
+                if (r.size() > 4) p.twist = units::degToRad(r[4]);
+                t.points.push_back(p);
+            }
+            t.validate();
+            return t;
+        },
+        [e](const EntityRecord& r) {
+            const auto& t = std::get<lab::StaticTest>(r);
+            e->setValue("label", q(t.label));
+            e->setValue("date", q(t.date));
+            e->setValue("operator", q(t.operatorName));
+            e->setValue("loadChord", num(t.loadChordPosition));
+            e->setValue("outputUnit", q(lab::toString(t.outputUnit)));
+            e->setValue("notes", q(t.notes));
+            QStringList lines;  // mass g (a load in N as its mass), bending, torsion[, mm, deg]
+            for (const auto& p : t.points) {
+                const double kg = p.weights ? *p.weights : p.load.value_or(0.0) / units::kStandardGravity;
+                QStringList cells{num(kg * 1e3), num(p.bendingOutput), num(p.torsionOutput)};
+                if (p.deflection || p.twist) cells << num(units::mToMm(p.deflection.value_or(0.0)));
+                if (p.twist) cells << num(units::radToDeg(*p.twist));
+                lines << cells.join(", ");
+            }
+            e->setValue("points", lines.join("\n"));
+        },
+        [](const EntityRecord& r) { return EntityEditor::tr("static test %1").arg(q(std::get<lab::StaticTest>(r).label)); });
     return e;
 }
 
@@ -84,30 +105,47 @@ EntityEditor* vibrationTestEditor(DatabaseSession& ses, QUndoStack& u, const std
     e->addLines("modes", EntityEditor::tr("Modes"), EntityEditor::tr("label, frequency Hz[, damping ratio] per line, e.g. 1B, 8.1"), "frequency");
     e->addText("notes", EntityEditor::tr("Notes"));
     QObject::connect(e->addButton(EntityEditor::tr("Save vibration test")), &QPushButton::clicked, e, [e] { e->save(); });
-    e->setWriter([e, code](db::Connection& c) -> EntityEditor::Written {
-        lab::VibrationTest v;
-        v.specimenCode = code;
-        v.method = lab::vibrationMethodFromString(s(e->text("method")));
-        v.date = s(e->text("date"));
-        v.operatorName = s(e->text("operator"));
-        v.notes = s(e->text("notes"));
-        int lineNo = 0;
-        for (const QString& raw : e->text("modes").split('\n')) {
-            ++lineNo;
-            const QStringList cells = raw.trimmed().split(QRegExp("[,;\\t ]+"), Qt::SkipEmptyParts);
-            if (cells.isEmpty()) continue;
-            lab::VibrationMode m;
-            m.label = s(cells[0]);
-            bool ok = cells.size() >= 2;
-            if (ok) m.frequency = cells[1].toDouble(&ok);
-            if (!ok) throw InputError("mode frequency", raw.toStdString(), "line " + std::to_string(lineNo) + " needs 'label, Hz'");
-            if (cells.size() >= 3) m.dampingRatio = cells[2].toDouble();
-            v.modes.push_back(m);
-        }
-        v.validate();
-        const auto id = db::VibrationRepository(c).insert(v);
-        return {retractionKey("vibration_tests", id), EntityEditor::tr("new vibration test %1").arg(e->text("date")), id};
-    });
+    e->setBuilder(
+        [e, code](const EntityRecord* base) -> EntityRecord {
+            lab::VibrationTest v = base ? std::get<lab::VibrationTest>(*base) : lab::VibrationTest{};
+            if (!base) v.specimenCode = code;
+            v.method = lab::vibrationMethodFromString(s(e->text("method")));
+            v.date = s(e->text("date"));
+            v.operatorName = s(e->text("operator"));
+            v.notes = s(e->text("notes"));
+            const auto stored = v.modes;  // node lines and shape points stay with their mode's label
+            v.modes.clear();
+            int lineNo = 0;
+            for (const QString& raw : e->text("modes").split('\n')) {
+                ++lineNo;
+                const QStringList cells = raw.trimmed().split(QRegExp("[,;\\t ]+"), Qt::SkipEmptyParts);
+                if (cells.isEmpty()) continue;
+                lab::VibrationMode m;
+                m.label = s(cells[0]);
+                for (const auto& old : stored)
+                    if (old.label == m.label) m = old;
+                m.dampingRatio.reset();
+                bool ok = cells.size() >= 2;
+                if (ok) m.frequency = cells[1].toDouble(&ok);
+                if (!ok) throw InputError("mode frequency", raw.toStdString(), "line " + std::to_string(lineNo) + " needs 'label, Hz'");
+                if (cells.size() >= 3) m.dampingRatio = cells[2].toDouble();
+                v.modes.push_back(m);
+            }
+            v.validate();
+            return v;
+        },
+        [e](const EntityRecord& r) {
+            const auto& v = std::get<lab::VibrationTest>(r);
+            e->setValue("method", q(lab::toString(v.method)));
+            e->setValue("date", q(v.date));
+            e->setValue("operator", q(v.operatorName));
+            e->setValue("notes", q(v.notes));
+            QStringList lines;
+            for (const auto& m : v.modes)
+                lines << (q(m.label) + ", " + num(m.frequency) + (m.dampingRatio ? ", " + num(*m.dampingRatio) : QString()));
+            e->setValue("modes", lines.join("\n"));
+        },
+        [](const EntityRecord& r) { return EntityEditor::tr("vibration test %1").arg(q(std::get<lab::VibrationTest>(r).date)); });
     return e;
 }
 
@@ -120,22 +158,31 @@ EntityEditor* seriesEditor(DatabaseSession& ses, QUndoStack& u, const std::strin
     e->addText("operator", EntityEditor::tr("Operator"));
     e->addText("notes", EntityEditor::tr("Notes"));
     QObject::connect(e->addButton(EntityEditor::tr("Save test series")), &QPushButton::clicked, e, [e] { e->save(); });
-    e->setWriter([e, code](db::Connection& c) -> EntityEditor::Written {
-        lab::TestSeries t;
-        t.name = s(e->text("name"));
-        t.specimenCode = code;
-        t.kind = lab::seriesKindFromString(s(e->text("kind")));
-        t.tunnel = s(e->text("tunnel"));
-        t.date = s(e->text("date"));
-        t.operatorName = s(e->text("operator"));
-        t.notes = s(e->text("notes"));
-        t.validate();
-        const auto id = db::SeriesRepository(c).insert(t);
-        return {retractionKey("test_series", id), EntityEditor::tr("new test series %1").arg(e->text("name")), id};
-    });
+    e->setBuilder(
+        [e, code](const EntityRecord* base) -> EntityRecord {
+            lab::TestSeries t = base ? std::get<lab::TestSeries>(*base) : lab::TestSeries{};
+            if (!base) t.specimenCode = code;
+            t.name = s(e->text("name"));
+            t.kind = lab::seriesKindFromString(s(e->text("kind")));
+            t.tunnel = s(e->text("tunnel"));
+            t.date = s(e->text("date"));
+            t.operatorName = s(e->text("operator"));
+            t.notes = s(e->text("notes"));
+            t.validate();
+            return t;
+        },
+        [e](const EntityRecord& r) {
+            const auto& t = std::get<lab::TestSeries>(r);
+            e->setValue("name", q(t.name));
+            e->setValue("kind", q(lab::toString(t.kind)));
+            e->setValue("tunnel", q(t.tunnel));
+            e->setValue("date", q(t.date));
+            e->setValue("operator", q(t.operatorName));
+            e->setValue("notes", q(t.notes));
+        },
+        [](const EntityRecord& r) { return EntityEditor::tr("test series %1").arg(q(std::get<lab::TestSeries>(r).name)); });
     return e;
 }
-
 
 }  // namespace
 

@@ -38,13 +38,14 @@ StaticPlots staticTestPlots(db::Database& d, std::int64_t id, const Json* predic
     MeasuredSet defl{q(it->label), {}, SymbolShape::Circle}, twist{q(it->label), {}, SymbolShape::Square};
     for (const auto& p : it->points) {
         const double F = p.load ? *p.load : p.weights.value_or(0.0) * units::kStandardGravity;
-        if (p.deflection) defl.points.push_back({F, *p.deflection, false, false});
-        if (p.twist) twist.points.push_back({F * arm, *p.twist, false, false});
+        if (p.deflection) defl.points.push_back({F, *p.deflection, false, it->simulated});
+        if (p.twist) twist.points.push_back({F * arm, *p.twist, false, it->simulated});
     }
     CorrelationData cd, ct;
     cd.title = QString("Load–deflection %1 %2").arg(q(spec.code), q(it->label));
     ct.title = QString("Moment–twist %1 %2").arg(q(spec.code), q(it->label));
     cd.badges = ct.badges = provenanceBadges(d, spec);
+    if (it->simulated) cd.badges << "simulated static test", ct.badges << "simulated static test";
     if (!defl.points.empty()) cd.measured.push_back(defl);
     if (!twist.points.empty()) ct.measured.push_back(twist);
     if (!spec.cubicTorsionStiffness) {
@@ -70,6 +71,7 @@ VibrationPlots vibrationTestPlots(db::Database& d, std::int64_t id, const Json* 
             nd.lengthM = spec.freeLength;
             nd.chordM = spec.chord;
             nd.badges = provenanceBadges(d, spec);
+            if (v.simulated) nd.badges << "simulated vibration test";
             if (!prediction) nd.badges << QString("prediction: %1").arg(state);
             const Json::Array none;
             const auto& predicted = prediction && prediction->get("modes").isArray() ? prediction->at("modes").asArray() : none;
@@ -80,7 +82,7 @@ VibrationPlots vibrationTestPlots(db::Database& d, std::int64_t id, const Json* 
                 m.name = k < int(v.modes.size()) ? q(v.modes[k].label) : QString("mode %1").arg(k + 1);
                 if (k < int(v.modes.size())) {
                     m.measuredHz = v.modes[k].frequency;
-                    for (const auto& p : v.modes[k].nodeLine) m.measuredNodePoints.push_back({p.spanwise, p.chordwise, false, false});
+                    for (const auto& p : v.modes[k].nodeLine) m.measuredNodePoints.push_back({p.spanwise, p.chordwise, false, v.simulated});
                 }
                 if (k < int(predicted.size())) {
                     m.predictedHz = predicted[k].at("hz").asNumber();

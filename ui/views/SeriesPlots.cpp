@@ -7,7 +7,6 @@
 #include "db/SeriesRepository.h"
 #include "db/SpecimenJson.h"
 #include "db/SpecimenRepository.h"
-#include "ui/data/Retraction.h"
 #include "ui/views/EntityPredictions.h"
 
 #include <algorithm>
@@ -20,10 +19,7 @@ namespace {
 QString q(const std::string& s) { return QString::fromStdString(s); }
 
 std::vector<lab::WindTunnelRun> liveRuns(db::Database& d, std::int64_t seriesId) {
-    std::vector<lab::WindTunnelRun> out;
-    for (auto& r : db::RunRepository(d.connection()).forSeries(seriesId))
-        if (!isRetracted(d.connection(), retractionKey("runs", r.id))) out.push_back(r);
-    return out;
+    return db::RunRepository(d.connection()).forSeries(seriesId);  // an undone run is removed (db/ remove)
 }
 
 double velocityBin(double u) { return std::round(u * 2.0) / 2.0; }
@@ -69,7 +65,9 @@ SeriesPlots seriesPlots(db::Database& d, std::int64_t seriesId, const SeriesPred
     QStringList badges;
     if (!series->specimenCode.empty()) badges = provenanceBadges(d, storedSpecimen(d, series->specimenCode));
     if (!pred) badges << QString("prediction: %1").arg(state);
-    const auto runs = liveRuns(d, seriesId);
+    if (series->simulated) badges << "simulated series";
+    auto runs = liveRuns(d, seriesId);
+    for (auto& r : runs) r.simulated = r.simulated || series->simulated;  // a simulated series' runs are flagged
 
     std::map<double, VelocityLine> lines;
     CorrelationData vg, vf, fb, lco[4];

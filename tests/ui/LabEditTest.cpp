@@ -1,0 +1,257 @@
+// The window on the db7 API (issue 8 §1-2, §6): File > Save copy through db::saveCopy, undo
+// of a creation removes the entity through its repository (redo inserts it again), editors
+// edit stored entities (update through the repository, undo/redo, field messages and nothing
+// written on invalid input), and the simulated flags of the records are on screen.
+#include "LabFixture.h"
+#include "core/common/Units.h"
+#include "db/CalibrationRepository.h"
+#include "db/MaterialRepository.h"
+#include "db/SeriesRepository.h"
+#include "db/SpecimenRepository.h"
+#include "db/StaticTestRepository.h"
+#include "db/VibrationRepository.h"
+#include "ui/data/DatabaseSession.h"
+#include "ui/editors/Editors.h"
+#include "ui/plots/PlotView.h"
+#include "ui/views/CorrelationPlots.h"
+#include "ui/views/SeriesView.h"
+
+#include <QFileInfo>
+#include <QUndoStack>
+
+using namespace flutter;
+using namespace flutter::ui;
+using flutter::ui::test::fill;
+
+namespace {
+
+class LabEdit : public test::LabFixture {
+protected:
+    db::Connection& conn() { return window().session().database().connection(); }
+    QUndoStack& undo() { return window().undoStack(); }
+    std::int64_t specimenId(const std::string& code) { return db::SpecimenRepository(conn()).idOf(code); }
+    std::int64_t newStaticTest(const std::string& code) {
+        auto* st = window().openEditor(EditorKind::StaticTest, code);
+        fill(*st, "label", "edit me");
+        fill(*st, "points", "0, 0, 0, 0, 0\n100, 0.1, 0.01, 1.2, 0.1");
+        EXPECT_TRUE(st->save()) << st->generalError().toStdString();
+        return db::StaticTestRepository(conn()).forSpecimen(code).back().id;
+    }
+};
+
+}  // namespace
+
+TEST_F(LabEdit, SaveCopyOpensAndHoldsTheNewEntities) {
+    auto* sp = window().openEditor(EditorKind::Specimen);
+    fill(*sp, "code", "C-0001");
+    fill(*sp, "freeLength", "300");
+    fill(*sp, "chord", "80");
+    ASSERT_TRUE(sp->save()) << sp->generalError().toStdString();
+    const QString copy = dir_.filePath("copy.flab");
+    QString error;
+    ASSERT_TRUE(window().saveCopy(copy, &error)) << error.toStdString();
+    ASSERT_TRUE(QFileInfo::exists(copy));
+    // The open database is still the working one; the copy is a database of its own.
+    EXPECT_NE(window().session().path(), copy);
+    db::Database d(copy.toStdString(), {});
+    const auto s = db::SpecimenRepository(d.connection()).find("C-0001");
+    ASSERT_TRUE(s.has_value());
+    EXPECT_NEAR(s->chord, 0.080, 1e-12);
+    EXPECT_EQ(db::SpecimenRepository(d.connection()).all().size(), db::SpecimenRepository(conn()).all().size());
+    // Onto the open file itself: refused, said, nothing broken.
+    EXPECT_FALSE(window().saveCopy(window().session().path(), &error));
+    EXPECT_FALSE(error.isEmpty());
+    EXPECT_TRUE(db::SpecimenRepository(conn()).find("C-0001").has_value());
+}
+
+TEST_F(LabEdit, UndoOfACreationRemovesItAndRedoInsertsItAgain) {
+    const auto id = newStaticTest("P-0290");
+    ASSERT_TRUE(window().projectModel().find(NodeKind::StaticTest, id).isValid());
+    undo().undo();
+    EXPECT_FALSE(db::StaticTestRepository(conn()).find(id).has_value());
+    EXPECT_FALSE(window().projectModel().find(NodeKind::StaticTest, id).isValid());
+    undo().redo();
+    const auto back = db::StaticTestRepository(conn()).forSpecimen("P-0290");
+    ASSERT_EQ(back.size(), 1u);
+    EXPECT_EQ(back[0].label, "edit me");
+    EXPECT_EQ(back[0].points.size(), 2u);
+    EXPECT_TRUE(window().projectModel().find(NodeKind::StaticTest, back[0].id).isValid());
+
+    // A specimen with a series: undoing the specimen first would leave the series without it;
+    // the stack undoes the series first, then the specimen, and db/ agrees.
+    auto* sp = window().openEditor(EditorKind::Specimen);
+    fill(*sp, "code", "U-0001");
+    ASSERT_TRUE(sp->save()) << sp->generalError().toStdString();
+    auto* se = window().openEditor(EditorKind::TestSeries, "U-0001");
+    fill(*se, "name", "U-0001 series");
+    ASSERT_TRUE(se->save()) << se->generalError().toStdString();
+    undo().undo();
+    EXPECT_FALSE(db::SeriesRepository(conn()).find("U-0001 series").has_value());
+    undo().undo();
+    EXPECT_FALSE(db::SpecimenRepository(conn()).find("U-0001").has_value());
+    undo().redo();
+    undo().redo();
+    const auto series = db::SeriesRepository(conn()).find("U-0001 series");
+    ASSERT_TRUE(series.has_value());
+    EXPECT_EQ(series->specimenCode, "U-0001");
+}
+
+TEST_F(LabEdit, UndoThatDbRefusesIsSaidAndKeepsTheEntity) {
+    // A static test created, then (outside the stack) something refers to its specimen's test:
+    // a calibration fitted on it. Undoing the creation is refused by db/ and said.
+    const auto id = newStaticTest("P-0290");
+    lab::Calibration cal;
+    cal.specimenCode = "P-0290";
+    cal.channel = lab::GaugeChannel::Bending;
+    cal.staticTestId = id;
+    cal.slope = 0.01;
+    cal.points = {{0, 0}, {1, 0.01}, {2, 0.02}};
+    cal.n = 3;
+    cal.rSquared = 1;
+    cal.date = "2026-01-01";
+    try {
+        db::CalibrationRepository(conn()).insert(cal);
+    } catch (const std::exception& e) {
+        GTEST_SKIP() << "calibration not accepted: " << e.what();
+    }
+    QString said;
+    QObject::connect(&window().session(), &DatabaseSession::failed, [&](const QString& m) { said = m; });
+    undo().undo();
+    EXPECT_TRUE(db::StaticTestRepository(conn()).find(id).has_value());
+    EXPECT_FALSE(said.isEmpty());
+}
+
+TEST_F(LabEdit, EditorsEditStoredEntitiesWithUndoRedoAndRejectInvalidEdits) {
+    auto& c = conn();
+    // Specimen: the chord.
+    const auto before = *db::SpecimenRepository(c).find("P-0290");
+    auto* sp = window().editEntity(NodeKind::Specimen, specimenId("P-0290"));
+    ASSERT_NE(sp, nullptr);
+    EXPECT_TRUE(sp->isEditing());
+    EXPECT_NEAR(sp->number("chord"), units::mToMm(before.chord), 1e-9);
+    fill(*sp, "chord", "-5");
+    EXPECT_FALSE(sp->save());
+    EXPECT_FALSE(sp->errorText("chord").isEmpty()) << sp->generalError().toStdString();
+    EXPECT_DOUBLE_EQ(db::SpecimenRepository(c).find("P-0290")->chord, before.chord) << "nothing written";
+    fill(*sp, "chord", "80");
+    ASSERT_TRUE(sp->save()) << sp->generalError().toStdString();
+    EXPECT_NEAR(db::SpecimenRepository(c).find("P-0290")->chord, 0.080, 1e-12);
+    EXPECT_EQ(db::SpecimenRepository(c).find("P-0290")->layup, before.layup) << "the other fields kept";
+    undo().undo();
+    EXPECT_DOUBLE_EQ(db::SpecimenRepository(c).find("P-0290")->chord, before.chord);
+    undo().redo();
+    EXPECT_NEAR(db::SpecimenRepository(c).find("P-0290")->chord, 0.080, 1e-12);
+
+    // Material: the first ply material's E_T.
+    const auto ply = db::MaterialRepository(c).library().plies.at(0);
+    auto* m = window().editEntity(NodeKind::Material, 1);
+    ASSERT_NE(m, nullptr);
+    fill(*m, "E_T", "-1");
+    EXPECT_FALSE(m->save());
+    EXPECT_FALSE(m->errorText("E_T").isEmpty()) << m->generalError().toStdString();
+    EXPECT_DOUBLE_EQ(db::MaterialRepository(c).findPly(ply.name)->E_T, ply.E_T);
+    fill(*m, "E_T", "11");
+    ASSERT_TRUE(m->save()) << m->generalError().toStdString();
+    EXPECT_NEAR(db::MaterialRepository(c).findPly(ply.name)->E_T, 11e9, 1);
+    undo().undo();
+    EXPECT_DOUBLE_EQ(db::MaterialRepository(c).findPly(ply.name)->E_T, ply.E_T);
+    undo().redo();
+    EXPECT_NEAR(db::MaterialRepository(c).findPly(ply.name)->E_T, 11e9, 1);
+
+    // Static test: the label and a point.
+    const auto sid = newStaticTest("P-0290");
+    auto* st = window().editEntity(NodeKind::StaticTest, sid);
+    ASSERT_NE(st, nullptr);
+    fill(*st, "points", "0, 0, 0\nfifty, 0.1, 0.01");
+    EXPECT_FALSE(st->save());
+    EXPECT_FALSE(st->errorText("points").isEmpty());
+    EXPECT_EQ(db::StaticTestRepository(c).find(sid)->points.size(), 2u);
+    fill(*st, "points", "0, 0, 0\n100, 0.1, 0.01\n200, 0.2, 0.02");
+    fill(*st, "label", "edited");
+    ASSERT_TRUE(st->save()) << st->generalError().toStdString();
+    EXPECT_EQ(db::StaticTestRepository(c).find(sid)->label, "edited");
+    EXPECT_EQ(db::StaticTestRepository(c).find(sid)->points.size(), 3u);
+    undo().undo();
+    EXPECT_EQ(db::StaticTestRepository(c).find(sid)->label, "edit me");
+    EXPECT_EQ(db::StaticTestRepository(c).find(sid)->points.size(), 2u);
+    undo().redo();
+    EXPECT_EQ(db::StaticTestRepository(c).find(sid)->label, "edited");
+
+    // Vibration test: a frequency.
+    auto* vn = window().openEditor(EditorKind::VibrationTest, "P-0290");
+    fill(*vn, "modes", "1B, 7.9\n1T, 40");
+    ASSERT_TRUE(vn->save()) << vn->generalError().toStdString();
+    const auto vid = db::VibrationRepository(c).forSpecimen("P-0290").back().id;
+    auto* v = window().editEntity(NodeKind::VibrationTest, vid);
+    ASSERT_NE(v, nullptr);
+    fill(*v, "modes", "1B, -7.9\n1T, 40");
+    EXPECT_FALSE(v->save());
+    EXPECT_FALSE(v->errorText("modes").isEmpty()) << v->generalError().toStdString();
+    EXPECT_DOUBLE_EQ(db::VibrationRepository(c).find(vid)->modes.at(0).frequency, 7.9);
+    fill(*v, "modes", "1B, 8.1\n1T, 40");
+    ASSERT_TRUE(v->save()) << v->generalError().toStdString();
+    EXPECT_DOUBLE_EQ(db::VibrationRepository(c).find(vid)->modes.at(0).frequency, 8.1);
+    undo().undo();
+    EXPECT_DOUBLE_EQ(db::VibrationRepository(c).find(vid)->modes.at(0).frequency, 7.9);
+    undo().redo();
+    EXPECT_DOUBLE_EQ(db::VibrationRepository(c).find(vid)->modes.at(0).frequency, 8.1);
+
+    // Series: the name (model options and the other fields the form does not show are kept).
+    const auto series = db::SeriesRepository(c).forSpecimen("W-0290").at(0);
+    auto* se = window().editEntity(NodeKind::TestSeries, series.id);
+    ASSERT_NE(se, nullptr);
+    fill(*se, "name", "");
+    EXPECT_FALSE(se->save());
+    EXPECT_FALSE(se->errorText("name").isEmpty()) << se->generalError().toStdString();
+    EXPECT_EQ(db::SeriesRepository(c).find(series.id)->name, series.name);
+    fill(*se, "name", "renamed series");
+    ASSERT_TRUE(se->save()) << se->generalError().toStdString();
+    const auto renamed = *db::SeriesRepository(c).find(series.id);
+    EXPECT_EQ(renamed.name, "renamed series");
+    EXPECT_EQ(renamed.modelOptionsJson, series.modelOptionsJson);
+    EXPECT_EQ(renamed.simulated, series.simulated);
+    undo().undo();
+    EXPECT_EQ(db::SeriesRepository(c).find(series.id)->name, series.name);
+    undo().redo();
+    EXPECT_EQ(db::SeriesRepository(c).find(series.id)->name, "renamed series");
+}
+
+TEST_F(LabEdit, SimulatedRecordsAreFlaggedFromTheirFields) {
+    auto& c = conn();
+    int flagged = 0;
+    auto label = [&](NodeKind k, std::int64_t id) {
+        const QModelIndex i = window().projectModel().find(k, id);
+        EXPECT_TRUE(i.isValid());
+        return i.data().toString();
+    };
+    for (const auto& sp : db::SpecimenRepository(c).all()) {
+        for (const auto& t : db::StaticTestRepository(c).forSpecimen(sp.code)) {
+            EXPECT_EQ(label(NodeKind::StaticTest, t.id).contains("[simulated]"), t.simulated) << t.label;
+            flagged += t.simulated;
+            if (t.simulated) {
+                const auto p = staticTestPlots(window().session().database(), t.id);
+                EXPECT_TRUE(p.loadDeflection.badges.join(" ").contains("simulated"));
+            }
+        }
+        for (const auto& v : db::VibrationRepository(c).forSpecimen(sp.code)) {
+            EXPECT_EQ(label(NodeKind::VibrationTest, v.id).contains("[simulated]"), v.simulated);
+            flagged += v.simulated;
+        }
+        for (const auto& k : db::CalibrationRepository(c).forSpecimen(sp.code)) {
+            EXPECT_EQ(label(NodeKind::Calibration, k.id).contains("[simulated]"), k.simulated);
+            flagged += k.simulated;
+        }
+        for (const auto& s : db::SeriesRepository(c).forSpecimen(sp.code)) {
+            if (s.simulated) EXPECT_TRUE(label(NodeKind::TestSeries, s.id).contains("[simulated]")) << s.name;
+            flagged += s.simulated;
+        }
+    }
+    EXPECT_GT(flagged, 0) << "the demo's simulated campaign";
+    // The flag is the field, not the words: a measured static test named SIMULATED is not flagged.
+    auto* st = window().openEditor(EditorKind::StaticTest, "P-0290");
+    fill(*st, "label", "SIMULATED in name only");
+    fill(*st, "points", "0, 0, 0\n100, 0.1, 0.01");
+    ASSERT_TRUE(st->save()) << st->generalError().toStdString();
+    const auto id = db::StaticTestRepository(c).forSpecimen("P-0290").back().id;
+    EXPECT_FALSE(label(NodeKind::StaticTest, id).contains("[simulated]"));
+}

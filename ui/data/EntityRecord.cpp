@@ -1,0 +1,80 @@
+#include "ui/data/EntityRecord.h"
+
+#include "db/GaugeRepository.h"
+#include "db/MaterialRepository.h"
+#include "db/RunRepository.h"
+#include "db/SeriesRepository.h"
+#include "db/SpecimenRepository.h"
+#include "db/StaticTestRepository.h"
+#include "db/VibrationRepository.h"
+#include "ui/data/Retraction.h"
+#include "core/common/Error.h"
+
+namespace flutter::ui {
+namespace {
+template <class... F>
+struct Overload : F... {
+    using F::operator()...;
+};
+template <class... F>
+Overload(F...) -> Overload<F...>;
+}  // namespace
+
+std::int64_t insertRecord(db::Connection& c, const EntityRecord& r) {
+    return std::visit(
+        Overload{[&](const laminate::PlyMaterial& m) -> std::int64_t { return db::MaterialRepository(c).insert(m), 0; },
+                 [&](const laminate::IsotropicMaterial& m) -> std::int64_t { return db::MaterialRepository(c).insert(m), 0; },
+                 [&](const structure::Specimen& s) { return db::SpecimenRepository(c).insert(s); },
+                 [&](const lab::StrainGauge& g) {
+                     if (g.id && isRetracted(c, retractionKey("strain_gauges", g.id))) {  // brought back
+                         setRetracted(c, retractionKey("strain_gauges", g.id), false);
+                         return g.id;
+                     }
+                     return db::GaugeRepository(c).insert(g);
+                 },
+                 [&](const lab::StaticTest& t) { return db::StaticTestRepository(c).insert(t); },
+                 [&](const lab::VibrationTest& t) { return db::VibrationRepository(c).insert(t); },
+                 [&](const lab::TestSeries& s) { return db::SeriesRepository(c).insert(s); },
+                 [&](const lab::WindTunnelRun& x) { return db::RunRepository(c).insert(x); }},
+        r);
+}
+
+void updateRecord(db::Connection& c, const EntityRecord& r) {
+    std::visit(Overload{[&](const laminate::PlyMaterial& m) { db::MaterialRepository(c).update(m); },
+                        [&](const laminate::IsotropicMaterial& m) { db::MaterialRepository(c).update(m); },
+                        [&](const structure::Specimen& s) { db::SpecimenRepository(c).update(s); },
+                        [&](const lab::StrainGauge&) { throw InputError("strain gauge", "update", "is not offered by db/"); },
+                        [&](const lab::StaticTest& t) { db::StaticTestRepository(c).update(t); },
+                        [&](const lab::VibrationTest& t) { db::VibrationRepository(c).update(t); },
+                        [&](const lab::TestSeries& s) { db::SeriesRepository(c).update(s); },
+                        [&](const lab::WindTunnelRun& x) { db::RunRepository(c).update(x); }},
+               r);
+}
+
+void removeRecord(db::Connection& c, const EntityRecord& r) {
+    std::visit(Overload{[&](const laminate::PlyMaterial& m) { db::MaterialRepository(c).remove(m.name); },
+                        [&](const laminate::IsotropicMaterial& m) { db::MaterialRepository(c).remove(m.name); },
+                        [&](const structure::Specimen& s) { db::SpecimenRepository(c).remove(s.code); },
+                        [&](const lab::StrainGauge& g) { setRetracted(c, retractionKey("strain_gauges", g.id), true); },
+                        [&](const lab::StaticTest& t) { db::StaticTestRepository(c).remove(t.id); },
+                        [&](const lab::VibrationTest& t) { db::VibrationRepository(c).remove(t.id); },
+                        [&](const lab::TestSeries& s) { db::SeriesRepository(c).remove(s.id); },
+                        [&](const lab::WindTunnelRun& x) { db::RunRepository(c).remove(x.id); }},
+               r);
+}
+
+std::int64_t recordId(const EntityRecord& r) {
+    return std::visit(Overload{[](const laminate::PlyMaterial&) -> std::int64_t { return 0; },
+                               [](const laminate::IsotropicMaterial&) -> std::int64_t { return 0; },
+                               [](const structure::Specimen&) -> std::int64_t { return 0; },
+                               [](const auto& x) -> std::int64_t { return x.id; }},
+                      r);
+}
+
+void setRecordId(EntityRecord& r, std::int64_t id) {
+    std::visit(Overload{[](laminate::PlyMaterial&) {}, [](laminate::IsotropicMaterial&) {}, [](structure::Specimen&) {},
+                        [id](auto& x) { x.id = id; }},
+               r);
+}
+
+}  // namespace flutter::ui
