@@ -242,7 +242,9 @@ TEST_F(LabEdit, SimulatedRecordsAreFlaggedFromTheirFields) {
             flagged += k.simulated;
         }
         for (const auto& s : db::SeriesRepository(c).forSpecimen(sp.code)) {
-            if (s.simulated) EXPECT_TRUE(label(NodeKind::TestSeries, s.id).contains("[simulated]")) << s.name;
+            if (s.simulated) {
+                EXPECT_TRUE(label(NodeKind::TestSeries, s.id).contains("[simulated]")) << s.name;
+            }
             flagged += s.simulated;
         }
     }

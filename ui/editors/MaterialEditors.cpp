@@ -15,7 +15,7 @@ double mpaToPa(double v) { return units::kpaToPa(v * 1e3); }
 std::string s(const QString& x) { return x.toStdString(); }
 QString q(const std::string& x) { return QString::fromStdString(x); }
 
-EntityEditor* materialEditor(DatabaseSession& ses, QUndoStack& u, const std::string& code, QWidget* parent) {
+EntityEditor* materialEditor(DatabaseSession& ses, QUndoStack& u, QWidget* parent) {
     auto* e = new EntityEditor(EntityEditor::tr("New material"), ses, u, parent);
     e->addChoice("kind", EntityEditor::tr("Kind"), {"ply", "isotropic"});
     e->addText("name", EntityEditor::tr("Name"), {}, "material name");
@@ -93,7 +93,7 @@ EntityEditor* materialEditor(DatabaseSession& ses, QUndoStack& u, const std::str
     return e;
 }
 
-EntityEditor* specimenEditor(DatabaseSession& ses, QUndoStack& u, const std::string& code, QWidget* parent) {
+EntityEditor* specimenEditor(DatabaseSession& ses, QUndoStack& u, QWidget* parent) {
     auto* e = new EntityEditor(EntityEditor::tr("New specimen"), ses, u, parent);
     e->addText("code", EntityEditor::tr("Code"), {}, "specimen code");
     e->addText("layup", EntityEditor::tr("Layup"), "[0_2/90]s", "layup");
@@ -192,8 +192,8 @@ namespace detail {
 EntityEditor* makeMaterialSideEditor(EditorKind kind, DatabaseSession& s, QUndoStack& u, const std::string& code,
                                      QWidget* parent) {
     switch (kind) {
-        case EditorKind::Material: return materialEditor(s, u, code, parent);
-        case EditorKind::Specimen: return specimenEditor(s, u, code, parent);
+        case EditorKind::Material: return materialEditor(s, u, parent);
+        case EditorKind::Specimen: return specimenEditor(s, u, parent);
         case EditorKind::StrainGauge: return gaugeEditor(s, u, code, parent);
         default: return nullptr;
     }
