@@ -199,6 +199,14 @@ void LabWindow::buildLabMenu() {
         const EditorKind k = kind;
         lab->addAction(text, this, [this, k] { openEditor(k); });
     }
+    lab->addSeparator();
+    // The entity selected in the tree, in its editor (save = update, undoable).
+    auto* edit = lab->addAction(tr("&Edit selected"), this, [this] {
+        const QModelIndex i = projectTree().currentIndex();
+        editEntity(ProjectTreeModel::kind(i), ProjectTreeModel::id(i));
+    });
+    edit->setObjectName("EditSelected");
+    edit->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
 }
 
 bool LabWindow::openDatabase(const QString& path, bool create, QString* error) {

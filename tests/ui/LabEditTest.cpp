@@ -16,7 +16,10 @@
 #include "ui/views/CorrelationPlots.h"
 #include "ui/views/SeriesView.h"
 
+#include <QAction>
 #include <QFileInfo>
+#include <QTabWidget>
+#include <QTreeView>
 #include <QUndoStack>
 
 using namespace flutter;
@@ -141,6 +144,13 @@ TEST_F(LabEdit, EditorsEditStoredEntitiesWithUndoRedoAndRejectInvalidEdits) {
     EXPECT_DOUBLE_EQ(db::SpecimenRepository(c).find("P-0290")->chord, before.chord);
     undo().redo();
     EXPECT_NEAR(db::SpecimenRepository(c).find("P-0290")->chord, 0.080, 1e-12);
+
+    // Lab > Edit selected (Ctrl+E) opens the same editor for the node selected in the tree.
+    window().projectTree().setCurrentIndex(window().projectModel().find(NodeKind::Specimen, specimenId("P-0290")));
+    auto* action = window().findChild<QAction*>("EditSelected");
+    ASSERT_NE(action, nullptr);
+    action->trigger();
+    EXPECT_EQ(window().tabs().currentWidget(), sp);
 
     // Material: the first ply material's E_T.
     const auto ply = db::MaterialRepository(c).library().plies.at(0);

@@ -1,6 +1,7 @@
 #pragma once
-// The creation editors of every entity the project tree shows (issue 8 §2), made by
-// makeEditor: an EntityEditor with the kind's fields and its Writer. Each one takes lab units
+// The editors of every entity the project tree shows (issue 8 §2), made by makeEditor: an
+// EntityEditor with the kind's fields, its builder and its shower — a new entity, or a stored
+// one after EntityEditor::edit(record) (not strain gauges: db/ cannot update them). Each one takes lab units
 // (mm, g, deg, GPa/MPa for moduli) and stores SI via core/common/Units.h; the records'
 // validate() and the repositories decide what is valid (the same rules as db/).
 //   Material: ply or isotropic.  Specimen.  StrainGauge, StaticTest (points one per line:
