@@ -206,6 +206,30 @@ TEST_F(LabEdit, EditorsEditStoredEntitiesWithUndoRedoAndRejectInvalidEdits) {
     undo().redo();
     EXPECT_DOUBLE_EQ(db::VibrationRepository(c).find(vid)->modes.at(0).frequency, 8.1);
 
+    // A stored vibration test with measured node lines and mode shapes (the demo's simulated
+    // campaign): editing a frequency keeps them, and its simulated flag.
+    for (const auto& sp : db::SpecimenRepository(c).all())
+        for (const auto& stored : db::VibrationRepository(c).forSpecimen(sp.code)) {
+            if (stored.modes.empty() || stored.modes[0].shapePoints.empty()) continue;
+            auto* ve = window().editEntity(NodeKind::VibrationTest, stored.id);
+            ASSERT_NE(ve, nullptr);
+            QStringList lines = ve->text("modes").split('\n');
+            lines[0] = QString::fromStdString(stored.modes[0].label) + ", 12.5";
+            fill(*ve, "modes", lines.join('\n'));
+            ASSERT_TRUE(ve->save()) << ve->generalError().toStdString();
+            const auto after = *db::VibrationRepository(c).find(stored.id);
+            EXPECT_DOUBLE_EQ(after.modes[0].frequency, 12.5);
+            ASSERT_EQ(after.modes.size(), stored.modes.size());
+            for (std::size_t k = 0; k < after.modes.size(); ++k) {
+                EXPECT_EQ(after.modes[k].shapePoints.size(), stored.modes[k].shapePoints.size());
+                EXPECT_EQ(after.modes[k].nodeLine.size(), stored.modes[k].nodeLine.size());
+            }
+            EXPECT_EQ(after.simulated, stored.simulated);
+            goto shapesChecked;
+        }
+    ADD_FAILURE() << "the demo has no vibration test with mode shapes";
+shapesChecked:
+
     // Series: the name (model options and the other fields the form does not show are kept).
     const auto series = db::SeriesRepository(c).forSpecimen("W-0290").at(0);
     auto* se = window().editEntity(NodeKind::TestSeries, series.id);

@@ -118,7 +118,11 @@ EntityEditor* vibrationTestEditor(DatabaseSession& ses, QUndoStack& u, const std
             int lineNo = 0;
             for (const QString& raw : e->text("modes").split('\n')) {
                 ++lineNo;
-                const QStringList cells = raw.trimmed().split(QRegExp("[,;\\t ]+"), Qt::SkipEmptyParts);
+                // "label, Hz[, damping]"; a label may hold spaces ("mode 1") when commas separate
+                // the cells, else the cells are separated by blanks ("1B 8.1").
+                const QString line = raw.trimmed();
+                QStringList cells = line.split(QRegExp(line.contains(QRegExp("[,;\\t]")) ? "\\s*[,;\\t]\\s*" : "\\s+"),
+                                               Qt::SkipEmptyParts);
                 if (cells.isEmpty()) continue;
                 lab::VibrationMode m;
                 m.label = s(cells[0]);
