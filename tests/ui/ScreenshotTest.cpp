@@ -18,6 +18,7 @@
 #include "ui/editors/Editors.h"
 #include "ui/editors/RunLogForm.h"
 #include "ui/views/ModelOptionsPanel.h"
+#include "ui/views/ReportExportPanel.h"
 #include "ui/views/SeriesView.h"
 #include <QCheckBox>
 #include <QSettings>
@@ -153,12 +154,14 @@ TEST_F(Screenshot, ApplicationViews) {
     ASSERT_EQ(tests.size(), 1u);
     auto* ld = qobject_cast<PlotView*>(w.openEntity(NodeKind::StaticTest, tests[0].id));
     ASSERT_NE(ld, nullptr);
+    w.runner().waitForIdle();
     shoot("app_static_load_deflection", {ld});
 
     auto* vib = w.openEditor(EditorKind::VibrationTest, code);
     vib->setValue("modes", "1B, 7.6\n1T, 39\n2B, 48");
     ASSERT_TRUE(vib->save());
     ASSERT_NE(w.openEntity(NodeKind::VibrationTest, db::VibrationRepository(conn).forSpecimen(code)[0].id), nullptr);
+    w.runner().waitForIdle();
     minPixels = 12;
     shoot("app_vibration_node_lines", {w.currentPlot()});
     minPixels = kMinDataPixels / 2;
@@ -166,6 +169,7 @@ TEST_F(Screenshot, ApplicationViews) {
     if (w.projectModel().find(NodeKind::AirfoilFrame, 1).isValid()) {
         auto* loop = qobject_cast<PlotView*>(w.openEntity(NodeKind::AirfoilFrame, 1));
         ASSERT_NE(loop, nullptr);
+        w.runner().waitForIdle();
         shoot("app_airfoil_loop", {loop});
     }
 
@@ -175,15 +179,17 @@ TEST_F(Screenshot, ApplicationViews) {
     SeriesView* view = w.openSeries(db::SeriesRepository(conn).find("P-0290 screenshot series")->id);
     ASSERT_NE(view, nullptr);
     view->optionsPanel().findChild<QCheckBox*>("flutterBoundary")->setChecked(false);
-    struct R { const char *u, *a, *d, *t, *amp; bool flutter; };
-    for (const R& r : {R{"15", "2", "2.0", "0.3", "", false}, R{"15", "5", "4.8", "0.8", "", false},
-                       R{"15", "8", "7.0", "1.4", "2.5", true}, R{"20", "4", "6.5", "1.2", "3.0", true}}) {
+    // The oscillating runs give both amplitudes: each of the four LCO plots has symbols.
+    struct R { const char *u, *a, *d, *t, *amp, *damp; bool flutter; };
+    for (const R& r : {R{"15", "2", "2.0", "0.3", "", "", false}, R{"15", "5", "4.8", "0.8", "", "", false},
+                       R{"15", "8", "7.0", "1.4", "2.5", "6", true}, R{"20", "4", "6.5", "1.2", "3.0", "8", true}}) {
         auto& f = view->runForm();
         f.setValue("velocity", r.u);
         f.setValue("rootAngle", r.a);
         f.setValue("tipDeflection", r.d);
         f.setValue("tipTwist", r.t);
         f.setValue("twistAmplitude", r.amp);
+        f.setValue("deflectionAmplitude", r.damp);
         f.setValue("frequency", r.flutter ? "9.5" : "");
         f.setValue("flutter", r.flutter ? "1" : "0");
         ASSERT_TRUE(f.saveRunning()) << f.generalError().toStdString();
@@ -192,9 +198,30 @@ TEST_F(Screenshot, ApplicationViews) {
     w.runner().waitForIdle();
     ASSERT_TRUE(view->hasPrediction());
     const QStringList stems = {"app_series_steady_deflection", "app_series_steady_twist", "app_series_ug",
-                               "app_series_uf", "app_series_flutter_boundary", "app_series_lco"};
+                               "app_series_uf", "app_series_flutter_boundary", "app_series_lco_mean_deflection",
+                               "app_series_lco_total_tip_angle", "app_series_lco_deflection_amplitude",
+                               "app_series_lco_twist_amplitude"};
     for (int i = 0; i < view->plotTabs().count(); ++i) {
         view->plotTabs().setCurrentIndex(i);
         shoot(stems.value(i, QString("app_series_%1").arg(i)), {view->plotViews()[i]});
+    }
+
+    // The demo's constant-root-angle series: LCO with the harmonic-balance prediction.
+    for (const auto& s : db::SeriesRepository(conn).forSpecimen("W-0290")) {
+        if (s.kind != flutter::lab::SeriesKind::ConstantRootAngle) continue;
+        SeriesView* demo = w.openSeries(s.id);
+        ASSERT_NE(demo, nullptr);
+        w.runner().waitForIdle();
+        demo->plotTabs().setCurrentIndex(8);  // LCO twist amplitude
+        EXPECT_FALSE(demo->lcoPlot(3).spec().predictions.empty());
+        shoot("app_series_lco_with_prediction", {&demo->lcoPlot(3)});
+        demo->plotTabs().setCurrentIndex(5);
+        shoot("app_series_lco_mean_deflection_with_prediction", {&demo->lcoPlot(0)});
+        // File > Export > Report: the panel docked beside the plots.
+        w.projectTree().setCurrentIndex(w.projectModel().find(NodeKind::TestSeries, s.id));
+        emit w.exportReportRequested();
+        w.reportPanel().setPath(tmp.filePath("report.pdf"));
+        shoot("app_report_export_panel", {});
+        break;
     }
 }
