@@ -63,7 +63,7 @@ std::vector<std::string> csvHeader(CsvEntity e) {
     case CsvEntity::StaticPoints:
         return {"specimen", "test", "date", "operator", "load_chord_fraction", "output_unit", "point", "load_N",
                 "weights_g", "pointer_leading_mm", "pointer_trailing_mm", "bending_output", "torsion_output",
-                "deflection_mm", "twist_deg", "simulated"};
+                "deflection_mm", "twist_deg", "simulated", "load_kind"};
     case CsvEntity::Runs:
         return {"series", "specimen", "series_kind", "tunnel", "series_date", "operator", "model_options_json",
                 "series_simulated", "sequence", "started_at", "ended_at", "status", "abort_reason", "velocity_m_s",
@@ -139,7 +139,7 @@ std::string exportCsv(Connection& c, CsvEntity e) {
                        lab::toString(t.outputUnit), std::to_string(p.sequence), opt(p.load), optLab(p.weights, u::kgToG),
                        optLab(p.pointerLeading, u::mToMm), optLab(p.pointerTrailing, u::mToMm),
                        formatExact(p.bendingOutput), formatExact(p.torsionOutput), optLab(p.deflection, u::mToMm),
-                       optLab(p.twist, u::radToDeg), flag(t.simulated)});
+                       optLab(p.twist, u::radToDeg), flag(t.simulated), lab::toString(t.loadKind)});
         break;
     case CsvEntity::Runs: {
         RunRepository rr(c);

@@ -183,6 +183,8 @@ int importStaticPoints(Connection& c, const std::string& text, const std::string
         if (auto v = rows.opt("load_chord_fraction")) t.loadChordPosition = *v;
         t.outputUnit = lab::outputUnitFromString(rows.required("output_unit"), rows.where("output_unit"));
         t.simulated = rows.flag("simulated");
+        if (const std::string k = rows.text("load_kind"); !k.empty())
+            t.loadKind = lab::staticLoadKindFromString(k, rows.where("load_kind"));
         auto key = std::make_pair(t.specimenCode, t.label);
         auto it = index.find(key);
         if (it == index.end()) {
@@ -191,8 +193,9 @@ int importStaticPoints(Connection& c, const std::string& text, const std::string
         } else {
             const auto& first = tests[it->second];
             if (first.date != t.date || first.operatorName != t.operatorName || first.outputUnit != t.outputUnit ||
-                first.loadChordPosition != t.loadChordPosition || first.simulated != t.simulated)
-                throw InputError(rows.where("date/operator/output_unit/load_chord_fraction/simulated"), t.label,
+                first.loadChordPosition != t.loadChordPosition || first.simulated != t.simulated ||
+                first.loadKind != t.loadKind)
+                throw InputError(rows.where("date/operator/output_unit/load_chord_fraction/simulated/load_kind"), t.label,
                                  "must be the same on every row of a test");
         }
         lab::StaticTestPoint p;

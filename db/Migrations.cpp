@@ -232,6 +232,7 @@ ALTER TABLE runs ADD COLUMN simulated INTEGER NOT NULL DEFAULT 0;
 // run uses them and they supersede nothing.
 const char* const kSchemaV3 = R"SQL(
 ALTER TABLE static_tests ADD COLUMN simulated INTEGER NOT NULL DEFAULT 0 CHECK (simulated IN (0, 1));
+ALTER TABLE static_tests ADD COLUMN load_kind TEXT NOT NULL DEFAULT 'force' CHECK (load_kind IN ('force', 'couple'));
 ALTER TABLE vibration_tests ADD COLUMN simulated INTEGER NOT NULL DEFAULT 0 CHECK (simulated IN (0, 1));
 ALTER TABLE test_series ADD COLUMN simulated INTEGER NOT NULL DEFAULT 0 CHECK (simulated IN (0, 1));
 ALTER TABLE calibrations ADD COLUMN simulated INTEGER NOT NULL DEFAULT 0 CHECK (simulated IN (0, 1));
@@ -252,6 +253,9 @@ CREATE INDEX vibration_mode_points_mode ON vibration_mode_points(mode_id);
 UPDATE static_tests SET simulated = 1
  WHERE instr(upper(label), 'SIMULATED') > 0 OR instr(lower(notes), 'simulated = true') > 0
     OR lower(operator) = 'simulated rig';
+-- Version 2 told a couple (moment) test from a force test by its words, as the calibration did.
+UPDATE static_tests SET load_kind = 'couple'
+ WHERE instr(lower(label || ' ' || notes), 'moment') > 0 OR instr(lower(label || ' ' || notes), 'couple') > 0;
 UPDATE vibration_tests SET simulated = 1
  WHERE instr(lower(notes), 'simulated = true') > 0 OR lower(operator) = 'simulated rig';
 UPDATE test_series SET simulated = 1

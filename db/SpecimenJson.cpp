@@ -80,7 +80,7 @@ Json specimenToJson(Connection& c, const std::string& code) {
     for (const auto& t : StaticTestRepository(c).forSpecimen(code)) {
         Json x;
         x["id"] = static_cast<double>(t.id), x["label"] = t.label, x["date"] = t.date, x["operator"] = t.operatorName;
-        x["load_chord_fraction"] = t.loadChordPosition, x["output_unit"] = toString(t.outputUnit), x["notes"] = t.notes;
+        x["load_chord_fraction"] = t.loadChordPosition, x["load_kind"] = toString(t.loadKind), x["output_unit"] = toString(t.outputUnit), x["notes"] = t.notes;
         x["simulated"] = t.simulated;
         x["points"] = Json::Array{};
         for (const auto& p : t.points) {
@@ -222,6 +222,8 @@ std::string importSpecimenJson(Connection& c, const std::string& text) {
         t.specimenCode = s.code, t.label = str(x, "label"), t.date = str(x, "date"), t.operatorName = str(x, "operator");
         t.loadChordPosition = num(x, "load_chord_fraction"), t.outputUnit = lab::outputUnitFromString(str(x, "output_unit"));
         t.notes = str(x, "notes"), t.simulated = flag(x, "simulated");
+        if (const Json& k = x.get("load_kind"); !k.isNull())  // format version 1 had none: a force test
+            t.loadKind = lab::staticLoadKindFromString(k.asString("load_kind"), "static test '" + t.label + "' load_kind");
         for (const auto& q : x.at("points").asArray("points")) {
             lab::StaticTestPoint p;
             p.sequence = integer(q, "sequence"), p.load = opt(q.get("load_N"), "load_N");

@@ -30,11 +30,11 @@ void insertPoints(Connection& c, std::int64_t testId, const std::vector<StaticTe
 }
 
 // Binds the test's columns (specimen_id, label, date, operator, load_chord_position,
-// output_unit, notes, simulated, sw_version, written_at) from parameter 1: shared by INSERT
-// and UPDATE.
+// output_unit, notes, simulated, load_kind, sw_version, written_at) from parameter 1: shared
+// by INSERT and UPDATE.
 void bindTest(Statement& st, std::int64_t specimenId, const StaticTest& t) {
     st.bindAll(specimenId, t.label, t.date, t.operatorName, t.loadChordPosition, lab::toString(t.outputUnit),
-               t.notes, t.simulated, softwareVersion(), writeTime());
+               t.notes, t.simulated, lab::toString(t.loadKind), softwareVersion(), writeTime());
 }
 }  // namespace
 
@@ -44,7 +44,7 @@ std::int64_t StaticTestRepository::insert(const StaticTest& t) {
     Transaction tx(c_);
     Statement st(c_,
                  "INSERT INTO static_tests(specimen_id, label, date, operator, load_chord_position, output_unit,"
-                 " notes, simulated, sw_version, written_at) VALUES (?,?,?,?,?,?,?,?,?,?)");
+                 " notes, simulated, load_kind, sw_version, written_at) VALUES (?,?,?,?,?,?,?,?,?,?,?)");
     bindTest(st, sid, t);
     try {
         st.run();
@@ -71,10 +71,10 @@ void StaticTestRepository::update(const StaticTest& t) {
     const std::int64_t sid = specimenIdOf(c_, t.specimenCode, what(t) + " specimen");
     Transaction tx(c_);
     Statement st(c_, "UPDATE static_tests SET specimen_id = ?, label = ?, date = ?, operator = ?,"
-                     " load_chord_position = ?, output_unit = ?, notes = ?, simulated = ?, sw_version = ?,"
-                     " written_at = ? WHERE id = ?");
+                     " load_chord_position = ?, output_unit = ?, notes = ?, simulated = ?, load_kind = ?,"
+                     " sw_version = ?, written_at = ? WHERE id = ?");
     bindTest(st, sid, t);
-    st.bind(11, t.id);
+    st.bind(12, t.id);
     try {
         st.run();
     } catch (const DbError& e) {
@@ -105,7 +105,7 @@ std::optional<std::int64_t> StaticTestRepository::findId(const std::string& code
 
 std::vector<StaticTest> StaticTestRepository::query(const char* where, const std::string* arg) {
     std::string sql = "SELECT t.id, s.code, t.label, t.date, t.operator, t.load_chord_position, t.output_unit,"
-                      " t.notes, t.simulated FROM static_tests t JOIN specimens s ON s.id = t.specimen_id ";
+                      " t.notes, t.simulated, t.load_kind FROM static_tests t JOIN specimens s ON s.id = t.specimen_id ";
     sql += where;
     sql += " ORDER BY s.code, t.label";
     Statement st(c_, sql.c_str());
@@ -122,6 +122,7 @@ std::vector<StaticTest> StaticTestRepository::query(const char* where, const std
         t.outputUnit = lab::outputUnitFromString(st.getText(6));
         t.notes = st.getText(7);
         t.simulated = st.getInt(8) != 0;
+        t.loadKind = lab::staticLoadKindFromString(st.getText(9), what(t) + " load kind");
         v.push_back(t);
     }
     Statement pts(c_, "SELECT sequence, load_n, weights_kg, pointer_leading_m, pointer_trailing_m, bending_output,"

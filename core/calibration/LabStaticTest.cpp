@@ -9,13 +9,6 @@
 
 namespace flutter::calibration {
 
-StaticLoadKind staticLoadKind(const lab::StaticTest& t) {
-    std::string s = t.label + " " + t.notes;
-    std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
-    return s.find("moment") != std::string::npos || s.find("couple") != std::string::npos ? StaticLoadKind::Couple
-                                                                                          : StaticLoadKind::Force;
-}
-
 StaticTest toCalibrationTest(const lab::StaticTest& t, double c) {
     requirePositive("chord", c);
     StaticTest out;

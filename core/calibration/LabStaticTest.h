@@ -6,16 +6,16 @@
 //     about mid-chord M = F c (1/2 − p) (nose-up positive, the leading edge at η = +1/2);
 //   couple (moment) test: equal and opposite thread forces ±F at the leading and trailing
 //     edges: no net force, M = F c.
-// The kind is the record's: a test whose label or notes contain "moment" or "couple" (any
-// case) is a couple test. Deflection and twist: the derived values when stored, else from the
+// The kind is the record's loadKind (lab::StaticLoadKind; databases of schema 2 had no such
+// field: migration 2 → 3 takes a test whose label or notes say "moment" or "couple" for one). Deflection and twist: the derived values when stored, else from the
 // pointers at the leading and trailing edges, w = (p_L + p_T)/2, θ = atan((p_L − p_T)/c).
 #include "core/calibration/StaticTest.h"
 #include "core/common/LabRecords.h"
 
 namespace flutter::calibration {
 
-enum class StaticLoadKind { Force, Couple };
-StaticLoadKind staticLoadKind(const lab::StaticTest& t);
+using lab::StaticLoadKind;
+inline StaticLoadKind staticLoadKind(const lab::StaticTest& t) { return t.loadKind; }
 
 // InputError when a point has neither deflection/twist nor both pointers.
 StaticTest toCalibrationTest(const lab::StaticTest& t, double chordM);

@@ -74,6 +74,7 @@ lab::StaticTest simulateStatic(const structure::StructuralModel& lin, const Simu
     t.label = std::string("SIMULATED ") + (couple ? "moment " : "force ") + std::to_string(number);
     t.date = o.date;
     t.operatorName = "simulated rig";
+    t.loadKind = couple ? lab::StaticLoadKind::Couple : lab::StaticLoadKind::Force;
     t.loadChordPosition = 0.5;
     t.outputUnit = lab::OutputUnit::Volt;
     t.simulated = true;

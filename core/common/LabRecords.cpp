@@ -65,6 +65,8 @@ std::string toString(RunStatus s) {
     return s == RunStatus::Running ? "running" : s == RunStatus::Complete ? "complete" : "aborted";
 }
 
+std::string toString(StaticLoadKind k) { return k == StaticLoadKind::Couple ? "couple" : "force"; }
+
 GaugeChannel gaugeChannelFromString(const std::string& s, const std::string& f) {
     static const char* const w[] = {"bending", "torsion"};
     static const GaugeChannel v[] = {GaugeChannel::Bending, GaugeChannel::Torsion};
@@ -94,6 +96,12 @@ SeriesKind seriesKindFromString(const std::string& s, const std::string& f) {
 RunStatus runStatusFromString(const std::string& s, const std::string& f) {
     static const char* const w[] = {"running", "complete", "aborted"};
     static const RunStatus v[] = {RunStatus::Running, RunStatus::Complete, RunStatus::Aborted};
+    return fromWords(s, f, w, v);
+}
+
+StaticLoadKind staticLoadKindFromString(const std::string& s, const std::string& f) {
+    static const char* const w[] = {"force", "couple"};
+    static const StaticLoadKind v[] = {StaticLoadKind::Force, StaticLoadKind::Couple};
     return fromWords(s, f, w, v);
 }
 

@@ -17,6 +17,10 @@ enum class OutputUnit { MilliVoltPerVolt, Volt };  // bridge outputs: mV/V (rati
 enum class VibrationMethod { Sweep, Pluck };
 enum class SeriesKind { ConstantVelocity, ConstantRootAngle, AirfoilFrames };
 enum class RunStatus { Running, Complete, Aborted };
+// How a static test loads the tip (thesis §3.2): weights at a chord position (a tip force and
+// its moment about mid-chord) or a couple (equal and opposite forces ±F at the leading and
+// trailing edges: no net force, M = F c).
+enum class StaticLoadKind { Force, Couple };
 
 std::string toString(GaugeChannel);     // "bending" | "torsion"
 std::string toString(BridgeType);       // "quarter" | "half" | "full"
@@ -24,6 +28,7 @@ std::string toString(OutputUnit);       // "mV/V" | "V"
 std::string toString(VibrationMethod);  // "sweep" | "pluck"
 std::string toString(SeriesKind);       // "constant_velocity" | "constant_root_angle" | "airfoil_frames"
 std::string toString(RunStatus);        // "running" | "complete" | "aborted"
+std::string toString(StaticLoadKind);   // "force" | "couple"
 // Parsers; throw InputError naming `field` for an unknown word.
 GaugeChannel gaugeChannelFromString(const std::string& s, const std::string& field = "channel");
 BridgeType bridgeTypeFromString(const std::string& s, const std::string& field = "bridge type");
@@ -31,6 +36,7 @@ OutputUnit outputUnitFromString(const std::string& s, const std::string& field =
 VibrationMethod vibrationMethodFromString(const std::string& s, const std::string& field = "method");
 SeriesKind seriesKindFromString(const std::string& s, const std::string& field = "series kind");
 RunStatus runStatusFromString(const std::string& s, const std::string& field = "status");
+StaticLoadKind staticLoadKindFromString(const std::string& s, const std::string& field = "load kind");
 
 // ISO 8601 UTC time stamps "YYYY-MM-DDTHH:MM:SS[.fff][Z]" (or a date "YYYY-MM-DD") to seconds
 // since 1970; throws InputError naming `field` when malformed.
@@ -69,7 +75,8 @@ struct StaticTest {
     std::string label;  // unique per specimen ("bending 1")
     std::string date;   // ISO
     std::string operatorName;
-    double loadChordPosition = 0.25;  // where the load acts, fraction of chord from LE
+    StaticLoadKind loadKind = StaticLoadKind::Force;
+    double loadChordPosition = 0.25;  // where a force test's load acts, fraction of chord from LE
     OutputUnit outputUnit = OutputUnit::MilliVoltPerVolt;
     std::string notes;
     bool simulated = false;  // made by the simulated rig, never data

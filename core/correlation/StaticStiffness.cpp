@@ -43,7 +43,12 @@ StaticCorrelation correlateStaticTest(const structure::StructuralModel& model, c
     StaticCorrelation r;
     r.testLabel = test.label;
     r.loadChordPosition = test.loadChordPosition;
-    const double arm = model.chord * (0.5 - test.loadChordPosition);  // M = F · arm
+    r.loadKind = test.loadKind;
+    // Tip force and moment per unit point load F: a force test's F at chord fraction a gives
+    // (F, F c (1/2 − a)); a couple test's ±F at the edges gives (0, F c).
+    const bool couple = test.loadKind == lab::StaticLoadKind::Couple;
+    const double forcePerLoad = couple ? 0.0 : 1.0;
+    const double arm = couple ? model.chord : model.chord * (0.5 - test.loadChordPosition);  // M = F · arm
     const bool hasArm = std::abs(arm) > 1e-9 * model.chord;
     double fMin = 0, fMax = 0;
     for (const auto& p : test.points) {
@@ -51,23 +56,26 @@ StaticCorrelation correlateStaticTest(const structure::StructuralModel& model, c
         if (!f) continue;
         fMin = std::min(fMin, *f);
         fMax = std::max(fMax, *f);
-        if (p.deflection) r.loadDeflection.emplace_back(*f, *p.deflection);
+        if (p.deflection && !couple) r.loadDeflection.emplace_back(*f, *p.deflection);
         if (p.twist && hasArm) r.momentTwist.emplace_back(*f * arm, *p.twist);
     }
-    r.bending.measured = reciprocalSlope(r.loadDeflection, r.bending.missingReason);
+    if (!couple) r.bending.measured = reciprocalSlope(r.loadDeflection, r.bending.missingReason);
+    else r.bending.missingReason = "couple test: no tip force";
     if (hasArm) r.torsion.measured = reciprocalSlope(r.momentTwist, r.torsion.missingReason);
     else r.torsion.missingReason = "load at mid-chord: no tip moment";
 
-    const auto unit = structure::solveStatic(model, structure::TipLoad{1.0, arm});
-    if (unit.status.converged && unit.tipDeflection > 0) r.bending.predicted = 1.0 / unit.tipDeflection;
-    else if (r.bending.missingReason.empty()) r.bending.missingReason = "static solution: " + unit.status.reason;
+    const auto unit = structure::solveStatic(model, structure::TipLoad{forcePerLoad, arm});
+    if (!couple) {
+        if (unit.status.converged && unit.tipDeflection > 0) r.bending.predicted = 1.0 / unit.tipDeflection;
+        else if (r.bending.missingReason.empty()) r.bending.missingReason = "static solution: " + unit.status.reason;
+    }
     if (hasArm) {
         if (unit.status.converged && arm / unit.tipTwist > 0) r.torsion.predicted = arm / unit.tipTwist;
         else if (r.torsion.missingReason.empty()) r.torsion.missingReason = "static solution: " + unit.status.reason;
     }
     if (unit.status.converged && fMax > fMin) {
         for (double f : {fMin, fMax}) {
-            r.predictedLoadDeflection.emplace_back(f, f * unit.tipDeflection);
+            if (!couple) r.predictedLoadDeflection.emplace_back(f, f * unit.tipDeflection);
             if (hasArm) r.predictedMomentTwist.emplace_back(f * arm, f * unit.tipTwist);
         }
     }

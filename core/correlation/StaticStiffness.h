@@ -8,6 +8,8 @@
 // nose-up moment M = F c (1/2 − a) about the mid-chord (model.md §5's TipLoad). The measured
 // stiffnesses are the reciprocal least-squares slopes (with intercept, so a pointer zero offset
 // does not bias them):  k_b = 1 / (dδ/dF),  k_t = 1 / (dθ/dM) with M = F c (1/2 − a).
+// A couple test (lab::StaticLoadKind::Couple: ±F at the leading and trailing edges) has no
+// tip force and M = F c: it gives k_t only.
 // The predicted ones are the same quotients of the linear solution for F = 1 N (the model is
 // linear without K22^C, so the quotient is the slope): k_b = 1/δ(1 N), k_t = M(1 N)/θ(1 N).
 #include "core/common/LabRecords.h"
@@ -28,6 +30,7 @@ struct StiffnessValue {
 struct StaticCorrelation {
     std::string testLabel;
     double loadChordPosition = 0.25;
+    lab::StaticLoadKind loadKind = lab::StaticLoadKind::Force;
     StiffnessValue bending;  // F / δ [N/m]
     StiffnessValue torsion;  // M / θ [N·m/rad]
     // Measured points (SI) for the plots: (F [N], δ [m]) and (M [N·m], θ [rad]).

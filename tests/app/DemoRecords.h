@@ -142,6 +142,19 @@ inline std::vector<std::pair<double, double>> staticPoints(const QJsonObject& te
     return v;
 }
 
+// The (tip moment [N·m], twist [rad]) points of a couple test: ±F at the edges, M = F c.
+inline std::vector<std::pair<double, double>> couplePoints(const QJsonObject& test, double chord) {
+    std::vector<std::pair<double, double>> v;
+    for (const auto& x : test["points"].toArray()) {
+        const auto p = x.toObject();
+        double load = NAN;
+        if (p["load_N"].isDouble()) load = p["load_N"].toDouble();
+        else if (p["weights_kg"].isDouble()) load = 9.80665 * p["weights_kg"].toDouble();
+        if (std::isfinite(load) && p["twist_rad"].isDouble()) v.emplace_back(load * chord, p["twist_rad"].toDouble());
+    }
+    return v;
+}
+
 // Least-squares slope dy/dx with intercept (throughOrigin = false) of points.
 inline double lsSlope(const std::vector<std::pair<double, double>>& pts, bool throughOrigin) {
     double sx = 0, sy = 0;

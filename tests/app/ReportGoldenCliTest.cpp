@@ -133,6 +133,18 @@ TEST_F(DemoReportGolden, StaticStiffnessAgainstTheStaticPointsAndADirectSolve) {
             const auto t = tests[i].toObject();
             const auto& row = bend->rows[static_cast<size_t>(i)];
             EXPECT_EQ(row[0], t["label"].toString().toStdString());
+            if (t["load_kind"].toString() == "couple") {
+                // Couple test (±F at the edges): no tip force, M = F c. Predicted k_t = M/θ of
+                // K q = Q(0, c) solved directly; measured = 1 / least-squares slope of (F c, θ).
+                EXPECT_EQ(row[1], "n/a — couple test: no tip force");
+                const auto& trow = tors->rows[static_cast<size_t>(i)];
+                const Eigen::VectorXd q = model.K.ldlt().solve(structure::tipLoadVector(model, {0.0, model.chord}));
+                EXPECT_NEAR(number(trow[1]), model.chord / model.pitch(q, model.length, 0), 0.0005 + 1e-9);
+                const auto pts = couplePoints(t, model.chord);
+                ASSERT_GE(pts.size(), 3u);
+                EXPECT_NEAR(number(trow[2]), 1.0 / lsSlope(pts, false), 0.0005 + 1e-9);
+                continue;
+            }
             const double a = t["load_chord_fraction"].toDouble(0.25);
             const double arm = model.chord * (0.5 - a);
             // Predicted: K q = Q for a unit tip force at arm, solved directly (linear model).

@@ -97,6 +97,10 @@ TEST(SchemaV3, Version2FileMigratesAndBackFillsTheSimulatedColumns) {
     auto statics = StaticTestRepository(c).forSpecimen("P-0290");
     ASSERT_EQ(statics.size(), 4u);
     for (const auto& t : statics) EXPECT_EQ(t.simulated, t.label != "bending 1") << t.label;
+    // Load kind back-filled from the words version 2's calibration went by ("moment", "couple").
+    for (const auto& t : statics)
+        EXPECT_EQ(t.loadKind, t.label.rfind("moment", 0) == 0 ? lab::StaticLoadKind::Couple : lab::StaticLoadKind::Force)
+            << t.label;
     auto cals = CalibrationRepository(c).all();
     ASSERT_EQ(cals.size(), 3u);
     EXPECT_TRUE(cals[0].simulated);   // operator "simulated rig"
@@ -487,6 +491,7 @@ TEST(SchemaV3, CsvAndSpecimenJsonCarryTheNewFieldsAndModeShapesImport) {
     dbtest::fillBundled(dbb.connection());
     auto t = dbtest::staticTest("W-0290");
     t.simulated = true;
+    t.loadKind = lab::StaticLoadKind::Couple;
     StaticTestRepository(c).insert(t);
     auto s = dbtest::series("W-0290", "sim series");
     s.simulated = true;
@@ -525,6 +530,18 @@ TEST(SchemaV3, CsvAndSpecimenJsonCarryTheNewFieldsAndModeShapesImport) {
     const auto rr = importCsv(dbb.connection(), CsvEntity::Runs, exportCsv(c, CsvEntity::Runs));
     EXPECT_EQ(rr.simulated, 1);
     EXPECT_TRUE(StaticTestRepository(dbb.connection()).all().at(0).simulated);
+    EXPECT_EQ(StaticTestRepository(dbb.connection()).all().at(0).loadKind, lab::StaticLoadKind::Couple);
+    {  // an unknown load kind is refused, naming the column
+        std::string bad = exportCsv(c, CsvEntity::StaticPoints);
+        for (size_t at; (at = bad.find(",couple")) != std::string::npos;) bad.replace(at, 7, ",torque");
+        for (size_t at; (at = bad.find(t.label)) != std::string::npos;) bad.replace(at, t.label.size(), "other label");
+        try {
+            importCsv(dbb.connection(), CsvEntity::StaticPoints, bad);
+            ADD_FAILURE() << "load kind 'torque' accepted";
+        } catch (const InputError& e) {
+            EXPECT_NE(std::string(e.what()).find("load_kind"), std::string::npos) << e.what();
+        }
+    }
     const auto s2 = SeriesRepository(dbb.connection()).find("sim series");
     ASSERT_TRUE(s2);
     EXPECT_TRUE(s2->simulated);

@@ -75,3 +75,45 @@ TEST(StaticStiffness, TooFewPointsGiveNoMeasurementWithTheReason) {
     EXPECT_EQ(r.bending.missingReason, "fewer than 3 measured points");
     EXPECT_TRUE(r.bending.predicted);
 }
+
+TEST(StaticStiffness, CoupleTestGivesTorsionOnlyAndEqualsTheSuperposedEdgeLoads) {
+    // A couple test: ±F at the edges, M = F c, no tip force. By linearity its twist is the
+    // difference of a 1 N force test at the leading edge (a = 0: F and M = +c/2) and one at the
+    // trailing edge (a = 1: F and M = −c/2), whose forces cancel: k_t = c / (θ_LE − θ_TE).
+    const auto m = plate("P+1520");  // bending–torsion coupled: the force terms do not vanish
+    const double kt = 0.3;
+    lab::StaticTest t;
+    t.label = "couple";
+    t.loadKind = lab::StaticLoadKind::Couple;
+    t.loadChordPosition = 0.5;
+    for (int i = 0; i < 6; ++i) {
+        lab::StaticTestPoint p;
+        p.sequence = i + 1;
+        p.load = 0.2 * (i - 2);
+        p.deflection = 1e-4 * i;  // not used: a couple test has no force
+        p.twist = *p.load * m.chord / kt + 2e-3;
+        t.points.push_back(p);
+    }
+    const auto r = correlation::correlateStaticTest(m, t);
+    EXPECT_FALSE(r.bending.measured);
+    EXPECT_FALSE(r.bending.predicted);
+    EXPECT_EQ(r.bending.missingReason, "couple test: no tip force");
+    EXPECT_TRUE(r.loadDeflection.empty());
+    ASSERT_TRUE(r.torsion.measured && r.torsion.predicted);
+    EXPECT_NEAR(*r.torsion.measured, kt, 1e-9 * kt);
+    ASSERT_EQ(r.momentTwist.size(), 6u);
+    EXPECT_NEAR(r.momentTwist.back().first, 0.6 * m.chord, 1e-12);
+
+    const double le = syntheticTest(40, kt, 0.0, m.chord).loadChordPosition;
+    const double te = syntheticTest(40, kt, 1.0, m.chord).loadChordPosition;
+    const auto rLe = correlation::correlateStaticTest(m, syntheticTest(40, kt, le, m.chord));
+    const auto rTe = correlation::correlateStaticTest(m, syntheticTest(40, kt, te, m.chord));
+    ASSERT_EQ(rLe.predictedMomentTwist.size(), 2u);
+    ASSERT_EQ(rTe.predictedMomentTwist.size(), 2u);
+    // Twist per newton of each edge load, from the predicted lines (M, θ) at the largest load F.
+    const double fLe = rLe.predictedMomentTwist.back().first / (0.5 * m.chord);
+    const double thetaLe = rLe.predictedMomentTwist.back().second / fLe;
+    const double fTe = rTe.predictedMomentTwist.back().first / (-0.5 * m.chord);
+    const double thetaTe = rTe.predictedMomentTwist.back().second / fTe;
+    EXPECT_NEAR(*r.torsion.predicted, m.chord / (thetaLe - thetaTe), 1e-9 * *r.torsion.predicted);
+}
