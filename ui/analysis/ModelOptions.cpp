@@ -1,6 +1,8 @@
 #include "ui/analysis/ModelOptions.h"
 
+#include "core/common/Error.h"
 #include "db/MetadataRepository.h"
+#include "db/SeriesRepository.h"
 
 namespace flutter::ui {
 
@@ -9,7 +11,7 @@ Json ModelOptions::toJson() const {
     j["modes"] = Json(modes);
     j["cubic_stiffening"] = Json(cubicStiffening);
     j["nonlinear_aerodynamics"] = Json(nonlinearAerodynamics);
-    j["spanwise_drop"] = Json(spanwiseDrop);
+    j["spanwise_lift_drop"] = Json(spanwiseDrop);
     j["finite_span_reduction"] = Json(finiteSpanReduction);
     j["exact_angle"] = Json(exactAngle);
     j["flutter_boundary"] = Json(flutterBoundary);
@@ -25,7 +27,8 @@ ModelOptions ModelOptions::fromJson(const Json& j) {
     if (j.contains("modes")) o.modes = static_cast<int>(j.at("modes").asNumber("modes"));
     b("cubic_stiffening", o.cubicStiffening);
     b("nonlinear_aerodynamics", o.nonlinearAerodynamics);
-    b("spanwise_drop", o.spanwiseDrop);
+    b("spanwise_drop", o.spanwiseDrop);  // the key of session 1's GUI
+    b("spanwise_lift_drop", o.spanwiseDrop);
     b("finite_span_reduction", o.finiteSpanReduction);
     b("exact_angle", o.exactAngle);
     b("flutter_boundary", o.flutterBoundary);
@@ -47,12 +50,25 @@ aeroelastic::AeroelasticConfig ModelOptions::config() const {
 }
 
 ModelOptions loadModelOptions(db::Connection& c, std::int64_t seriesId) {
-    const auto j = db::MetadataRepository(c).get("test_series", seriesId, "model_options");
-    return j ? ModelOptions::fromJson(*j) : ModelOptions{};
+    if (const auto s = db::SeriesRepository(c).find(seriesId)) {
+        const Json j = Json::parse(s->modelOptionsJson.empty() ? "{}" : s->modelOptionsJson);
+        if (j.isObject() && !j.asObject("model options").empty()) return ModelOptions::fromJson(j);
+    }
+    const auto legacy = db::MetadataRepository(c).get("test_series", seriesId, "model_options");
+    return legacy ? ModelOptions::fromJson(*legacy) : ModelOptions{};
 }
 
 void storeModelOptions(db::Connection& c, std::int64_t seriesId, const ModelOptions& o) {
-    db::MetadataRepository(c).set("test_series", seriesId, "model_options", o.toJson());
+    db::SeriesRepository repo(c);
+    auto s = repo.find(seriesId);
+    if (!s) throw InputError("series id", std::to_string(seriesId), "is not a series in the database");
+    const Json old = Json::parse(s->modelOptionsJson.empty() ? "{}" : s->modelOptionsJson);
+    Json::Object merged = old.isObject() ? old.asObject("model options") : Json::Object{};
+    merged.erase("spanwise_drop");  // session 1's name of spanwise_lift_drop
+    const Json gui = o.toJson();  // named: a range-for over a temporary's member would dangle
+    for (const auto& [key, value] : gui.asObject("model options")) merged[key] = value;
+    s->modelOptionsJson = Json(merged).dump();
+    repo.update(*s);
 }
 
 }  // namespace flutter::ui

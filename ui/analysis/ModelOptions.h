@@ -2,8 +2,12 @@
 // The model options of a test series' predictions (issue 8 §5): modes, cubic stiffening,
 // nonlinear aerodynamics (static stall curves + ONERA; off = linear strip theory for the steady
 // lines and no harmonic-balance boundary), spanwise lift drop (C-2), finite-span reduction
-// (C-3), exact angle, curve and ONERA sets. Kept per series in the metadata table
-// (MetadataRepository, "test_series", id, "model_options"): db/ has no series update.
+// (C-3), exact angle, curve and ONERA sets. Kept in the series' own `model_options_json`
+// (SeriesRepository), the object the report reads too (ReportComposer's configFor, keys in
+// docs/cli/report.md), so the GUI and the report predict with the same options. Storing
+// merges: keys the GUI does not show (air_density, ug_k_min, ...) are kept. Databases whose
+// GUI kept them in the metadata table (session 1: MetadataRepository "test_series"/id/
+// "model_options") are read from there when the series has none.
 #include "core/aeroelastic/AeroelasticConfig.h"
 #include "core/common/Json.h"
 #include "db/Connection.h"
@@ -24,7 +28,8 @@ struct ModelOptions {
     std::string oneraSet = "appendix-d";
 
     Json toJson() const;
-    static ModelOptions fromJson(const Json& j);  // missing keys keep the defaults
+    // Missing keys keep the defaults; "spanwise_drop" is read as "spanwise_lift_drop".
+    static ModelOptions fromJson(const Json& j);
     aeroelastic::AeroelasticConfig config() const;
 };
 

@@ -47,6 +47,16 @@ aeroelastic::AeroelasticConfig configFor(const lab::TestSeries& series, const st
         else if (key == "spanwise_lift_drop") c.spanwiseLiftDrop = v.asBool(f + key);
         else if (key == "finite_span_reduction") c.finiteSpanReduction = v.asBool(f + key);
         else if (key == "drag") c.drag = v.asBool(f + key);
+        else if (key == "exact_angle") c.exactAngle = v.asBool(f + key);
+        else if (key == "spanwise_drop") c.spanwiseLiftDrop = v.asBool(f + key);  // session 1's GUI name
+        else if (key == "nonlinear_aerodynamics" || key == "flutter_boundary") {
+            // GUI view choices (ui/analysis/ModelOptions.h): the report always computes the
+            // nonlinear predictions and the harmonic-balance boundary; say so when they differ.
+            if (!v.asBool(f + key))
+                notes.add("Series '" + series.name + "' has '" + key +
+                          "' off in the GUI; the report computes it (nonlinear aerodynamics and the "
+                          "harmonic-balance flutter boundary)");
+        }
         else if (key == "newton_max_iterations") solver.boundary.newton.maxIterations = static_cast<int>(v.asNumber(f + key));
         else if (key == "ug_k_min") solver.boundary.ug.kMin = v.asNumber(f + key);
         else if (key == "ug_k_max") solver.boundary.ug.kMax = v.asNumber(f + key);
