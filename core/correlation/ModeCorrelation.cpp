@@ -66,6 +66,19 @@ double shapeMac(const structure::StructuralModel& model, const Eigen::VectorXd& 
     return structure::mac(a, b);
 }
 
+namespace {
+// Why a measured shape cannot give a MAC ("" when it can): shapeMac's refusals, as text.
+std::string shapeProblem(const std::vector<lab::ModeShapePoint>& points) {
+    if (points.empty()) return "no shape points";
+    double norm = 0;
+    for (const auto& p : points) {
+        if (!std::isfinite(p.amplitude) || !std::isfinite(p.x) || !std::isfinite(p.y)) return "a non-finite shape point";
+        norm += p.amplitude * p.amplitude;
+    }
+    return norm == 0 ? "all shape amplitudes zero" : "";
+}
+}  // namespace
+
 std::vector<ModeComparison> correlateModes(const structure::StructuralModel& model, const lab::VibrationTest& test,
                                            const std::map<std::string, Eigen::VectorXd>& measuredShapes) {
     const auto pred = predictedModes(model);
@@ -74,7 +87,7 @@ std::vector<ModeComparison> correlateModes(const structure::StructuralModel& mod
     // 0) measured modes with shape points: by the best MAC, largest first
     std::map<std::pair<size_t, size_t>, double> macs;
     for (size_t m = 0; m < test.modes.size(); ++m)
-        if (!test.modes[m].shapePoints.empty())
+        if (shapeProblem(test.modes[m].shapePoints).empty())
             for (size_t p = 0; p < pred.size(); ++p) macs[{m, p}] = shapeMac(model, pred[p].shape, test.modes[m].shapePoints);
     std::vector<bool> byMac(test.modes.size(), false);
     for (;;) {
@@ -123,8 +136,12 @@ std::vector<ModeComparison> correlateModes(const structure::StructuralModel& mod
             const auto it = measuredShapes.find(c.label);
             if (byMac[m])
                 c.mac = macs.at({m, static_cast<size_t>(pairedWith[m])});
-            else if (!test.modes[m].shapePoints.empty())
-                c.mac = shapeMac(model, pm.shape, test.modes[m].shapePoints);
+            else if (!test.modes[m].shapePoints.empty()) {
+                if (const std::string why = shapeProblem(test.modes[m].shapePoints); why.empty())
+                    c.mac = shapeMac(model, pm.shape, test.modes[m].shapePoints);
+                else
+                    c.missingReason = "measured mode shape unusable: " + why;  // the other modes go on
+            }
             else if (it != measuredShapes.end() && it->second.size() == pm.shape.size())
                 c.mac = structure::mac(pm.shape, it->second);
             else

@@ -120,3 +120,23 @@ TEST(ModeCorrelation, ShapesArePairedByTheBestMacWhateverTheirLabels) {
     EXPECT_FALSE(rows[2].mac);
     EXPECT_EQ(rows[2].missingReason, "no measured mode shape");
 }
+
+TEST(ModeCorrelation, AnUnusableMeasuredShapeLosesOnlyItsOwnMac) {
+    // One mode's shape points all zero (a bad record): that mode has no MAC and says why; the
+    // other modes are still paired by their shapes and keep theirs.
+    const auto m = plate();
+    const auto pred = correlation::predictedModes(m);
+    lab::VibrationTest t;
+    auto zero = grid(m, pred[1].shape);
+    for (auto& p : zero) p.amplitude = 0;
+    t.modes.push_back({"first", 11, std::nullopt, {}, grid(m, pred[0].shape)});
+    t.modes.push_back({"second", 40, std::nullopt, {}, zero});
+    std::vector<correlation::ModeComparison> rows;
+    ASSERT_NO_THROW(rows = correlation::correlateModes(m, t));
+    ASSERT_EQ(rows.size(), 2u);
+    ASSERT_TRUE(rows[0].mac);
+    EXPECT_NEAR(*rows[0].mac, 1.0, 1e-12);
+    EXPECT_FALSE(rows[1].mac);
+    EXPECT_EQ(rows[1].missingReason, "measured mode shape unusable: all shape amplitudes zero");
+    EXPECT_FALSE(rows[1].pairedByMac);
+}
