@@ -7,6 +7,7 @@
 #include "db/AirfoilRepository.h"
 #include "db/Database.h"
 #include "db/MaterialRepository.h"
+#include "db/RepoSupport.h"
 #include "db/SimulatedCampaign.h"
 #include "db/SeriesRepository.h"
 #include "db/SpecimenRepository.h"
@@ -69,6 +70,7 @@ void buildDemoDatabase(const std::string& path, const std::string& framesDir, st
     removeDb(tmp);
     try {
         {
+            const ScopedWriteTime at(kDemoWriteTime);  // reproducible bytes (RepoSupport.h)
             Database db(tmp);
             Connection& c = db.connection();
             Transaction tx(c);

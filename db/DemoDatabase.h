@@ -18,6 +18,8 @@ void buildDemoDatabase(const std::string& path, const std::string& framesDir, st
 // The demo's SIMULATED campaign (simulated rig, never data): specimen and series settings
 // (short records and a modest sample rate keep the build fast).
 inline constexpr const char* kDemoCampaignSpecimen = "W-0290";
+// Every `written_at` of the demo database (the rig's date): rebuilding gives the same bytes.
+inline constexpr const char* kDemoWriteTime = "2026-01-01T00:00:00.000Z";
 SeriesRigOptions demoCampaignSeries();
 
 // $FLUTTERLAB_DEMO_DB, else $XDG_DATA_HOME/FlutterLab/demo.flab, else

@@ -4,6 +4,19 @@
 
 namespace flutter::db {
 
+namespace {
+thread_local std::string fixedWriteTime;  // empty: the clock
+}
+
+std::string writeTime() { return fixedWriteTime.empty() ? lab::nowIso() : fixedWriteTime; }
+
+ScopedWriteTime::ScopedWriteTime(std::string iso) : previous_(std::move(fixedWriteTime)) {
+    lab::isoTimeToSeconds(iso, "fixed write time");  // InputError when malformed
+    fixedWriteTime = std::move(iso);
+}
+ScopedWriteTime::~ScopedWriteTime() { fixedWriteTime = std::move(previous_); }
+
+
 std::int64_t specimenIdOf(Connection& c, const std::string& code, const std::string& field) {
     Statement st(c, "SELECT id FROM specimens WHERE code = ?");
     st.bind(1, code);

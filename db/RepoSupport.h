@@ -13,7 +13,20 @@ namespace flutter::db {
 
 // The software version stamped on every write: "0.1.0+githash".
 inline std::string softwareVersion() { return std::string(kVersion) + "+" + kGitHash; }
-inline std::string writeTime() { return lab::nowIso(); }
+// The time stamp of every write (`written_at`): the clock, unless a ScopedWriteTime on this
+// thread fixes it (the demo database is built at the rig's date, so that rebuilding it gives
+// the same file, and the same SHA-256 in its reports' title blocks).
+std::string writeTime();
+class ScopedWriteTime {
+public:
+    explicit ScopedWriteTime(std::string iso);
+    ~ScopedWriteTime();
+    ScopedWriteTime(const ScopedWriteTime&) = delete;
+    ScopedWriteTime& operator=(const ScopedWriteTime&) = delete;
+
+private:
+    std::string previous_;
+};
 
 // Id of a stored specimen; throws InputError naming `field` when it is not in the database.
 std::int64_t specimenIdOf(Connection& c, const std::string& code, const std::string& field = "specimen");

@@ -153,13 +153,15 @@ TEST_F(ReportRequirements, SameDatabaseGivesIdenticalHtmlAndPdfBytesAcrossRuns) 
     EXPECT_TRUE(p1 == clitest::slurp(write("--specimen", "P-0290", "pdf", path("2.pdf"))));
 }
 
-TEST_F(ReportRequirements, RebuiltDemoDatabaseGivesTheGoldenTablesButAnotherDatabaseSha) {
-    // The demo database rebuilt from scratch (without the frames): every row's written_at stamp
-    // is the time of the build, so the file and its SHA-256 differ (and with it the report's
-    // title block), while the tables (CSV, no title block) are the golden bytes.
-    const std::string rebuilt = path("rebuilt/demo.flab");
-    const auto r = runCli({"db", "demo", "--db", rebuilt, "--frames-dir", "/nonexistent/frames"});
-    ASSERT_EQ(r.code, 0) << r.err;
+TEST_F(ReportRequirements, RebuiltDemoDatabaseGivesTheGoldenTablesAndTheSameDatabaseSha) {
+    // The demo database rebuilt from scratch (without the frames), twice: its written_at stamps
+    // are fixed to the rig's date (db::kDemoWriteTime), so the two files, their SHA-256 and with
+    // it the reports' title blocks are the same; the tables are the golden bytes.
+    const std::string rebuilt = path("rebuilt/demo.flab"), again = path("rebuilt-again/demo.flab");
+    for (const auto& db : {rebuilt, again}) {
+        const auto r = runCli({"db", "demo", "--db", db, "--frames-dir", "/nonexistent/frames"});
+        ASSERT_EQ(r.code, 0) << r.err;
+    }
     const auto rep = writeCsvReport(rebuilt, "--specimen", "W-0290", QString::fromStdString(path("tb")));
     ASSERT_FALSE(rep.tables.empty()) << rep.error;
     EXPECT_EQ(rep.goldenText, clitest::slurp(FLUTTERLAB_SOURCE_DIR "/tests/ui/golden/demo_specimen_W-0290_tables.csv"));
@@ -168,7 +170,8 @@ TEST_F(ReportRequirements, RebuiltDemoDatabaseGivesTheGoldenTablesButAnotherData
                                "--date", "2024-06-01"});
         return QJsonDocument::fromJson(QByteArray::fromStdString(x.out)).object()["database_sha256"].toString();
     };
-    const QString a = sha(rebuilt), b = sha(FLUTTERLAB_TEST_DEMO_DB);
+    const QString a = sha(rebuilt), b = sha(again);
     EXPECT_EQ(a.size(), 64);
-    EXPECT_NE(a, b);
+    EXPECT_EQ(a, b);
+    EXPECT_EQ(clitest::slurp(rebuilt), clitest::slurp(again));
 }

@@ -2,6 +2,8 @@
 #include "db/AirfoilRepository.h"
 #include "db/Database.h"
 #include "db/DemoDatabase.h"
+#include "db/RepoSupport.h"
+#include "core/common/Error.h"
 #include "db/MaterialRepository.h"
 #include "db/SeriesRepository.h"
 #include "db/SpecimenRepository.h"
@@ -56,4 +58,34 @@ TEST(DemoDatabase, DefaultPathsFollowTheEnvironment) {
     EXPECT_EQ(defaultFramesDir("/src"), "/frames");
     ::unsetenv("FLUTTERLAB_FRAMES_DIR");
     if (h) ::setenv("HOME", home.c_str(), 1);
+}
+
+TEST(DemoDatabase, RebuildingGivesTheSameBytes) {
+    // written_at is fixed to the rig's date while the demo is built (ScopedWriteTime), and
+    // everything else it writes is deterministic: two builds are the same file.
+    dbtest::TempFile a("demo-a"), b("demo-b");
+    buildDemoDatabase(a.path, "/nonexistent/frames", nullptr);
+    buildDemoDatabase(b.path, "/nonexistent/frames", nullptr);
+    const std::string x = dbtest::slurp(a.path), y = dbtest::slurp(b.path);
+    ASSERT_FALSE(x.empty());
+    EXPECT_TRUE(x == y) << "demo databases differ (" << x.size() << " vs " << y.size() << " bytes)";
+    Database db(a.path);
+    Statement st(db.connection(), "SELECT count(*) FROM materials WHERE written_at <> ?");
+    st.bind(1, std::string(kDemoWriteTime));
+    ASSERT_TRUE(st.step());
+    EXPECT_EQ(st.getInt(0), 0);
+}
+
+TEST(DemoDatabase, ScopedWriteTimeRestoresTheClockAndRefusesAMalformedStamp) {
+    EXPECT_THROW(ScopedWriteTime("yesterday"), flutter::InputError);
+    {
+        const ScopedWriteTime at("2026-01-01T00:00:00.000Z");
+        EXPECT_EQ(writeTime(), "2026-01-01T00:00:00.000Z");
+        {
+            const ScopedWriteTime inner("2025-06-01T12:00:00.000Z");
+            EXPECT_EQ(writeTime(), "2025-06-01T12:00:00.000Z");
+        }
+        EXPECT_EQ(writeTime(), "2026-01-01T00:00:00.000Z");
+    }
+    EXPECT_NE(writeTime(), "2026-01-01T00:00:00.000Z");  // the clock again
 }
