@@ -1,10 +1,28 @@
 #include "db/GaugeRepository.h"
 
+#include "core/common/Error.h"
 #include "db/RepoSupport.h"
 
 namespace flutter::db {
 
 using lab::StrainGauge;
+
+namespace {
+// Binds the gauge's columns (specimen_id, channel, model, serial, gauge_factor, bridge_type,
+// excitation_v, amplifier_gain, spanwise_position_m, location, calibration_due, sw_version,
+// written_at) from parameter 1 and runs: shared by INSERT and UPDATE.
+void bindAndRun(Statement& st, std::int64_t sid, const StrainGauge& g, std::optional<std::int64_t> id) {
+    st.bindAll(sid, lab::toString(g.channel), g.model, g.serial, g.gaugeFactor, lab::toString(g.bridge),
+               g.excitation, g.amplifierGain, g.spanwisePosition, g.location, g.calibrationDue,
+               softwareVersion(), writeTime());
+    if (id) st.bind(14, *id);
+    try {
+        st.run();
+    } catch (const DbError& e) {
+        rethrowConstraint(e, "strain gauge of specimen " + g.specimenCode + " serial", g.serial);
+    }
+}
+}  // namespace
 
 std::int64_t GaugeRepository::insert(const StrainGauge& g) {
     g.validate();
@@ -13,15 +31,40 @@ std::int64_t GaugeRepository::insert(const StrainGauge& g) {
                  "INSERT INTO strain_gauges(specimen_id, channel, model, serial, gauge_factor, bridge_type,"
                  " excitation_v, amplifier_gain, spanwise_position_m, location, calibration_due, sw_version,"
                  " written_at) VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?)");
-    st.bindAll(sid, lab::toString(g.channel), g.model, g.serial, g.gaugeFactor, lab::toString(g.bridge),
-               g.excitation, g.amplifierGain, g.spanwisePosition, g.location, g.calibrationDue,
-               softwareVersion(), writeTime());
-    try {
-        st.run();
-    } catch (const DbError& e) {
-        rethrowConstraint(e, "strain gauge of specimen " + g.specimenCode + " serial", g.serial);
-    }
+    bindAndRun(st, sid, g, std::nullopt);
     return c_.lastInsertId();
+}
+
+void GaugeRepository::update(const StrainGauge& g) {
+    g.validate();
+    if (!find(g.id))
+        throw InputError("strain gauge '" + g.serial + "' id", std::to_string(g.id), "is not a strain gauge in the database");
+    const std::int64_t sid = specimenIdOf(c_, g.specimenCode, "strain gauge '" + g.serial + "' specimen");
+    Transaction tx(c_);
+    Statement st(c_,
+                 "UPDATE strain_gauges SET specimen_id = ?, channel = ?, model = ?, serial = ?, gauge_factor = ?,"
+                 " bridge_type = ?, excitation_v = ?, amplifier_gain = ?, spanwise_position_m = ?, location = ?,"
+                 " calibration_due = ?, sw_version = ?, written_at = ? WHERE id = ?");
+    bindAndRun(st, sid, g, g.id);
+    tx.commit();
+}
+
+void GaugeRepository::remove(std::int64_t id) {
+    const auto g = find(id);
+    if (!g) throw InputError("strain gauge id", std::to_string(id), "is not a strain gauge in the database");
+    const std::string deps = dependentsOf(
+        c_, id, {{"calibration versions", "SELECT CAST(id AS TEXT) FROM calibrations WHERE gauge_id = ? ORDER BY id"}});
+    if (!deps.empty())
+        throw InputError("strain gauge '" + g->serial + "' of specimen " + g->specimenCode, std::to_string(id),
+                         "cannot be removed: used by " + deps);
+    deleteRow(c_, "strain_gauges", id);
+}
+
+std::optional<StrainGauge> GaugeRepository::find(std::int64_t id) {
+    const std::string key = std::to_string(id);
+    auto v = query("WHERE g.id = CAST(? AS INTEGER)", &key);
+    if (v.empty()) return std::nullopt;
+    return v.front();
 }
 
 std::vector<StrainGauge> GaugeRepository::query(const char* where, const std::string* code) {

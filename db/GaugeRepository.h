@@ -2,6 +2,7 @@
 #include "core/common/LabRecords.h"
 #include "db/Connection.h"
 
+#include <optional>
 #include <vector>
 
 namespace flutter::db {
@@ -11,6 +12,11 @@ class GaugeRepository {
 public:
     explicit GaugeRepository(Connection& c) : c_(c) {}
     std::int64_t insert(const lab::StrainGauge& g);  // validates first
+    // By g.id; validates; InputError for an unknown id or a serial taken on the specimen.
+    void update(const lab::StrainGauge& g);
+    // InputError for an unknown id, or naming the calibration versions that refer to it.
+    void remove(std::int64_t id);
+    std::optional<lab::StrainGauge> find(std::int64_t id);
     std::vector<lab::StrainGauge> forSpecimen(const std::string& code);
     std::vector<lab::StrainGauge> all();  // ordered by specimen code, serial
 

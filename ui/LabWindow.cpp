@@ -1,5 +1,6 @@
 #include "ui/LabWindow.h"
 
+#include "db/GaugeRepository.h"
 #include "db/MaterialRepository.h"
 #include "db/SeriesRepository.h"
 #include "db/SpecimenRepository.h"
@@ -320,6 +321,10 @@ EntityEditor* LabWindow::editEntity(NodeKind kind, qint64 id) {
             case NodeKind::TestSeries:
                 if (auto t = db::SeriesRepository(c).find(id)) record = *t, code = t->specimenCode, title = "series " + t->name;
                 ek = EditorKind::TestSeries;
+                break;
+            case NodeKind::StrainGauge:
+                if (auto g = db::GaugeRepository(c).find(id)) record = *g, code = g->specimenCode, title = "gauge " + g->serial;
+                ek = EditorKind::StrainGauge;
                 break;
             default: break;
         }

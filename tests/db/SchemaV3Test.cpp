@@ -4,6 +4,7 @@
 #include "TestDb.h"
 #include "core/common/Error.h"
 #include "db/Database.h"
+#include "db/GaugeRepository.h"
 #include "db/Migrations.h"
 #include "db/LabCsv.h"
 #include "db/RepoSupport.h"
@@ -562,4 +563,47 @@ TEST(SchemaV3, CsvAndSpecimenJsonCarryTheNewFieldsAndModeShapesImport) {
     EXPECT_EQ(exportSpecimenJson(cj, "W-0290"), doc);
     EXPECT_TRUE(CalibrationRepository(cj).all().at(0).simulated);
     EXPECT_EQ(VibrationRepository(cj).forSpecimen("W-0290").at(0).modes[1].shapePoints.size(), 2u);
+}
+
+TEST(SchemaV3, StrainGaugesUpdateAndRemoveLikeTheOtherEntities) {
+    TempFile f("gauges");
+    Database db(f.path);
+    auto& c = db.connection();
+    dbtest::fillBundled(c);
+    GaugeRepository gauges(c);
+    const auto a = gauges.insert(dbtest::gauge("P-0290", "A1"));
+    const auto b = gauges.insert(dbtest::gauge("P-0290", "B2"));
+    // Update round-trips; an invalid update, an unknown id and a taken serial write nothing.
+    auto g = *gauges.find(a);
+    g.gaugeFactor = 2.11;
+    g.location = "root, lower surface";
+    gauges.update(g);
+    EXPECT_EQ(gauges.find(a)->gaugeFactor, 2.11);
+    EXPECT_EQ(gauges.find(a)->location, "root, lower surface");
+    auto bad = g;
+    bad.gaugeFactor = -1;
+    EXPECT_THROW(gauges.update(bad), InputError);
+    auto unknown = g;
+    unknown.id = 9999;
+    EXPECT_THROW(gauges.update(unknown), InputError);
+    auto taken = g;
+    taken.serial = "B2";
+    EXPECT_THROW(gauges.update(taken), InputError);
+    EXPECT_EQ(gauges.find(a)->serial, "A1");
+    EXPECT_EQ(gauges.find(a)->gaugeFactor, 2.11);
+    // A gauge a calibration version refers to is not removed, and the version is named.
+    auto k = dbtest::calibration("P-0290", 0.05);
+    k.gaugeId = a;
+    const auto kid = CalibrationRepository(c).insert(k);
+    try {
+        gauges.remove(a);
+        ADD_FAILURE() << "a gauge in use was removed";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("calibration versions " + std::to_string(kid)), std::string::npos) << e.what();
+    }
+    EXPECT_TRUE(gauges.find(a));
+    gauges.remove(b);
+    EXPECT_FALSE(gauges.find(b));
+    EXPECT_THROW(gauges.remove(b), InputError);
+    EXPECT_EQ(gauges.forSpecimen("P-0290").size(), 1u);
 }

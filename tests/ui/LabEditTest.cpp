@@ -5,6 +5,7 @@
 #include "LabFixture.h"
 #include "core/common/Units.h"
 #include "db/CalibrationRepository.h"
+#include "db/GaugeRepository.h"
 #include "db/MaterialRepository.h"
 #include "db/SeriesRepository.h"
 #include "db/SpecimenRepository.h"
@@ -290,4 +291,38 @@ TEST_F(LabEdit, SimulatedRecordsAreFlaggedFromTheirFields) {
     ASSERT_TRUE(st->save()) << st->generalError().toStdString();
     const auto id = db::StaticTestRepository(c).forSpecimen("P-0290").back().id;
     EXPECT_FALSE(label(NodeKind::StaticTest, id).contains("[simulated]"));
+}
+
+TEST_F(LabEdit, StrainGaugesAreEditedAndTheirCreationUndoneThroughTheRepository) {
+    auto* g = window().openEditor(EditorKind::StrainGauge, "P-0290");
+    fill(*g, "serial", "G-7");
+    fill(*g, "gaugeFactor", "2.05");
+    fill(*g, "position", "12.5");
+    ASSERT_TRUE(g->save()) << g->generalError().toStdString();
+    auto gauges = db::GaugeRepository(conn()).forSpecimen("P-0290");
+    ASSERT_EQ(gauges.size(), 1u);
+    const auto id = gauges[0].id;
+    EXPECT_NEAR(gauges[0].spanwisePosition, 0.0125, 1e-15);  // mm at the edge, m stored
+
+    // Edit: the stored gauge is shown, changed and updated; undo writes the previous one back.
+    auto* e = window().editEntity(NodeKind::StrainGauge, id);
+    ASSERT_TRUE(e);
+    EXPECT_EQ(e->text("serial"), "G-7");
+    fill(*e, "gaugeFactor", "-1");
+    EXPECT_FALSE(e->save());  // invalid: said next to the field, nothing written
+    EXPECT_FALSE(e->errorText("gaugeFactor").isEmpty());
+    EXPECT_NEAR(db::GaugeRepository(conn()).find(id)->gaugeFactor, 2.05, 1e-12);
+    fill(*e, "gaugeFactor", "2.10");
+    ASSERT_TRUE(e->save()) << e->generalError().toStdString();
+    EXPECT_NEAR(db::GaugeRepository(conn()).find(id)->gaugeFactor, 2.10, 1e-12);
+    undo().undo();
+    EXPECT_NEAR(db::GaugeRepository(conn()).find(id)->gaugeFactor, 2.05, 1e-12);
+
+    // Undo of the creation removes the row itself (no retraction any more); redo brings it back.
+    undo().undo();
+    EXPECT_TRUE(db::GaugeRepository(conn()).forSpecimen("P-0290").empty());
+    undo().redo();
+    gauges = db::GaugeRepository(conn()).forSpecimen("P-0290");
+    ASSERT_EQ(gauges.size(), 1u);
+    EXPECT_EQ(gauges[0].serial, "G-7");
 }

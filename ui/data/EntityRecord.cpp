@@ -7,7 +7,6 @@
 #include "db/SpecimenRepository.h"
 #include "db/StaticTestRepository.h"
 #include "db/VibrationRepository.h"
-#include "ui/data/Retraction.h"
 #include "core/common/Error.h"
 
 namespace flutter::ui {
@@ -25,13 +24,7 @@ std::int64_t insertRecord(db::Connection& c, const EntityRecord& r) {
         Overload{[&](const laminate::PlyMaterial& m) -> std::int64_t { return db::MaterialRepository(c).insert(m), 0; },
                  [&](const laminate::IsotropicMaterial& m) -> std::int64_t { return db::MaterialRepository(c).insert(m), 0; },
                  [&](const structure::Specimen& s) { return db::SpecimenRepository(c).insert(s); },
-                 [&](const lab::StrainGauge& g) {
-                     if (g.id && isRetracted(c, retractionKey("strain_gauges", g.id))) {  // brought back
-                         setRetracted(c, retractionKey("strain_gauges", g.id), false);
-                         return g.id;
-                     }
-                     return db::GaugeRepository(c).insert(g);
-                 },
+                 [&](const lab::StrainGauge& g) { return db::GaugeRepository(c).insert(g); },
                  [&](const lab::StaticTest& t) { return db::StaticTestRepository(c).insert(t); },
                  [&](const lab::VibrationTest& t) { return db::VibrationRepository(c).insert(t); },
                  [&](const lab::TestSeries& s) { return db::SeriesRepository(c).insert(s); },
@@ -43,7 +36,7 @@ void updateRecord(db::Connection& c, const EntityRecord& r) {
     std::visit(Overload{[&](const laminate::PlyMaterial& m) { db::MaterialRepository(c).update(m); },
                         [&](const laminate::IsotropicMaterial& m) { db::MaterialRepository(c).update(m); },
                         [&](const structure::Specimen& s) { db::SpecimenRepository(c).update(s); },
-                        [&](const lab::StrainGauge&) { throw InputError("strain gauge", "update", "is not offered by db/"); },
+                        [&](const lab::StrainGauge& g) { db::GaugeRepository(c).update(g); },
                         [&](const lab::StaticTest& t) { db::StaticTestRepository(c).update(t); },
                         [&](const lab::VibrationTest& t) { db::VibrationRepository(c).update(t); },
                         [&](const lab::TestSeries& s) { db::SeriesRepository(c).update(s); },
@@ -55,7 +48,7 @@ void removeRecord(db::Connection& c, const EntityRecord& r) {
     std::visit(Overload{[&](const laminate::PlyMaterial& m) { db::MaterialRepository(c).remove(m.name); },
                         [&](const laminate::IsotropicMaterial& m) { db::MaterialRepository(c).remove(m.name); },
                         [&](const structure::Specimen& s) { db::SpecimenRepository(c).remove(s.code); },
-                        [&](const lab::StrainGauge& g) { setRetracted(c, retractionKey("strain_gauges", g.id), true); },
+                        [&](const lab::StrainGauge& g) { db::GaugeRepository(c).remove(g.id); },
                         [&](const lab::StaticTest& t) { db::StaticTestRepository(c).remove(t.id); },
                         [&](const lab::VibrationTest& t) { db::VibrationRepository(c).remove(t.id); },
                         [&](const lab::TestSeries& s) { db::SeriesRepository(c).remove(s.id); },

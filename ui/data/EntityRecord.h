@@ -2,8 +2,7 @@
 // One stored entity of the lab database as the undo commands keep it (issue 8 §2): the core
 // record with its id (or its name / code for materials and specimens). insert / update /
 // remove go through the entity's repository (db/ validates and names what depends on an
-// entity it refuses to remove). Strain gauges: db/ has no GaugeRepository::remove, so their
-// removal is a retraction (Retraction.h) that the tree skips.
+// entity it refuses to remove).
 #include "core/common/LabRecords.h"
 #include "core/laminate/Material.h"
 #include "core/structure/Specimen.h"

@@ -10,7 +10,6 @@
 #include "db/SpecimenRepository.h"
 #include "db/StaticTestRepository.h"
 #include "db/VibrationRepository.h"
-#include "ui/data/Retraction.h"
 
 #include <cstdio>
 
@@ -148,7 +147,6 @@ ProjectSnapshot loadSnapshot(db::Database& d) {
             item.testSeries.push_back(si);
         }
         for (const auto& g : db::GaugeRepository(c).forSpecimen(sp.code)) {
-            if (isRetracted(c, retractionKey("strain_gauges", g.id))) continue;
             item.gauges.push_back({g.id, lab::toString(g.channel) + " " + g.serial, "",
                                    {{"Model", g.model}, {"Gauge factor", num(g.gaugeFactor, 3)},
                                     {"Bridge", lab::toString(g.bridge)}, {"Excitation", num(g.excitation, 2) + " V"},

@@ -1,6 +1,6 @@
 #pragma once
 // Fills the project tree's ProjectSnapshot from an open database (issue 8 §1), through the
-// repositories only. Entities retracted by an undone creation (Retraction.h) are left out.
+// repositories only.
 // Numbers are shown in lab units (mm, g, deg, m/s) via core/common/Units.h; a material whose
 // status is `assumed` and a run marked `simulated` carry that provenance (issue 8 §6), and a
 // specimen built from an assumed material carries "assumed" too.

@@ -165,9 +165,9 @@ EntityEditor* gaugeEditor(DatabaseSession& ses, QUndoStack& u, const std::string
     e->addText("calibrationDue", EntityEditor::tr("Calibration due"), {}, "calibration due");
     QObject::connect(e->addButton(EntityEditor::tr("Save gauge")), &QPushButton::clicked, e, [e] { e->save(); });
     e->setBuilder(
-        [e, code](const EntityRecord*) -> EntityRecord {
-            lab::StrainGauge g;
-            g.specimenCode = code;
+        [e, code](const EntityRecord* base) -> EntityRecord {
+            lab::StrainGauge g = base ? std::get<lab::StrainGauge>(*base) : lab::StrainGauge{};
+            if (!base) g.specimenCode = code;
             g.channel = lab::gaugeChannelFromString(s(e->text("channel")));
             g.model = s(e->text("model"));
             g.serial = s(e->text("serial"));
@@ -181,7 +181,20 @@ EntityEditor* gaugeEditor(DatabaseSession& ses, QUndoStack& u, const std::string
             g.validate();
             return g;
         },
-        {},  // db/ has no GaugeRepository::update: gauges are not edited
+        [e](const EntityRecord& r) {
+            const auto& g = std::get<lab::StrainGauge>(r);
+            const auto num = [](double v) { return QString::number(v, 'g', 10); };
+            e->setValue("channel", q(lab::toString(g.channel)));
+            e->setValue("model", q(g.model));
+            e->setValue("serial", q(g.serial));
+            e->setValue("gaugeFactor", num(g.gaugeFactor));
+            e->setValue("bridge", q(lab::toString(g.bridge)));
+            e->setValue("excitation", num(g.excitation));
+            e->setValue("gain", num(g.amplifierGain));
+            e->setValue("position", num(units::mToMm(g.spanwisePosition)));
+            e->setValue("location", q(g.location));
+            e->setValue("calibrationDue", q(g.calibrationDue));
+        },
         [](const EntityRecord& r) { return EntityEditor::tr("gauge %1").arg(q(std::get<lab::StrainGauge>(r).serial)); });
     return e;
 }

@@ -45,6 +45,7 @@ EntityEditor* staticTestEditor(DatabaseSession& ses, QUndoStack& u, const std::s
     e->addText("label", EntityEditor::tr("Label"), "bending 1", "label");
     e->addText("date", EntityEditor::tr("Date"), today(), "date");
     e->addText("operator", EntityEditor::tr("Operator"));
+    e->addChoice("loadKind", EntityEditor::tr("Load"), {"force", "couple"}, "load kind");
     e->addNumber("loadChord", EntityEditor::tr("Load chord position"), "of chord", "0.25", "load chord position");
     e->addChoice("outputUnit", EntityEditor::tr("Output unit"), {"mV/V", "V"}, "output unit");
     e->addLines("points", EntityEditor::tr("Points"), EntityEditor::tr("mass g, bending, torsion[, deflection mm, twist deg] per line"), "points");
@@ -57,6 +58,7 @@ EntityEditor* staticTestEditor(DatabaseSession& ses, QUndoStack& u, const std::s
             t.label = s(e->text("label"));
             t.date = s(e->text("date"));
             t.operatorName = s(e->text("operator"));
+            t.loadKind = lab::staticLoadKindFromString(s(e->text("loadKind")), "load kind");
             t.loadChordPosition = e->number("loadChord");
             t.outputUnit = lab::outputUnitFromString(s(e->text("outputUnit")));
             t.notes = s(e->text("notes"));
@@ -80,6 +82,7 @@ EntityEditor* staticTestEditor(DatabaseSession& ses, QUndoStack& u, const std::s
             e->setValue("label", q(t.label));
             e->setValue("date", q(t.date));
             e->setValue("operator", q(t.operatorName));
+            e->setValue("loadKind", q(lab::toString(t.loadKind)));
             e->setValue("loadChord", num(t.loadChordPosition));
             e->setValue("outputUnit", q(lab::toString(t.outputUnit)));
             e->setValue("notes", q(t.notes));
