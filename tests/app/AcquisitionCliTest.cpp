@@ -11,20 +11,9 @@
 #include <gtest/gtest.h>
 
 using clitest::runCli;
+using clitest::TempDb;
 
 namespace {
-struct TempDb {
-    std::string path;
-    explicit TempDb(const std::string& tag)
-        : path("/tmp/flutterlab_cliacq_" + std::to_string(getpid()) + "_" + tag + ".flab") {
-        clean();
-    }
-    ~TempDb() { clean(); }
-    void clean() {
-        for (const char* e : {"", "-wal", "-shm"}) std::remove((path + e).c_str());
-    }
-};
-QJsonObject json(const std::string& out) { return QJsonDocument::fromJson(QByteArray::fromStdString(out)).object(); }
 const std::string kRes = std::string(FLUTTERLAB_SOURCE_DIR) + "/resources/";
 
 void fill(const TempDb& d) {
@@ -38,7 +27,7 @@ TEST(AcquisitionCli, SimulateCalibrateAndCorrelate) {
     fill(d);
     auto r = runCli({"simulate", "static", "--db", d.path, "--specimen", "W-0290", "--json"});
     ASSERT_EQ(r.code, 0) << r.err;
-    auto s = json(r.out);
+    auto s = clitest::jsonObject(r.out);
     EXPECT_TRUE(s["simulated"].toBool());
     const QString force = QString::number(s["force_test_id"].toDouble()), moment = QString::number(s["moment_test_id"].toDouble());
     const double kRig = s["rig_cubic_torsion_n_per_m3"].toDouble();
@@ -47,7 +36,7 @@ TEST(AcquisitionCli, SimulateCalibrateAndCorrelate) {
     r = runCli({"calibrate", "--db", d.path, "--specimen", "W-0290", "--static-test", force.toStdString(),
                 "--static-test", moment.toStdString(), "--json"});
     ASSERT_EQ(r.code, 0) << r.err;
-    auto c = json(r.out);
+    auto c = clitest::jsonObject(r.out);
     EXPECT_TRUE(c["bending"].toObject()["superseded_id"].isNull());
     EXPECT_GT(c["torsion"].toObject()["r_squared"].toDouble(), 0.99);
     // The rig's "true" K22^C is found within 3 SE by the fit on the same 5-mode model.
@@ -60,7 +49,7 @@ TEST(AcquisitionCli, SimulateCalibrateAndCorrelate) {
 
     r = runCli({"calibrate", "--db", d.path, "--specimen", "W-0290", "--static-test", force.toStdString(), "--json"});
     ASSERT_EQ(r.code, 0) << r.err;
-    EXPECT_EQ(json(r.out)["bending"].toObject()["superseded_id"].toDouble(), firstBending);
+    EXPECT_EQ(clitest::jsonObject(r.out)["bending"].toObject()["superseded_id"].toDouble(), firstBending);
 
     r = runCli({"calibrate", "--db", d.path, "--specimen", "W-0290"});
     EXPECT_EQ(r.code, 2);
@@ -72,7 +61,7 @@ TEST(AcquisitionCli, SimulateCalibrateAndCorrelate) {
 TEST(AcquisitionCli, ImportSignalReducesARunThroughTheCalibration) {
     TempDb d("sig");
     fill(d);
-    auto s = json(runCli({"simulate", "static", "--db", d.path, "--specimen", "W-0290", "--json"}).out);
+    auto s = clitest::jsonObject(runCli({"simulate", "static", "--db", d.path, "--specimen", "W-0290", "--json"}).out);
     ASSERT_EQ(runCli({"calibrate", "--db", d.path, "--specimen", "W-0290", "--static-test",
                       QString::number(s["force_test_id"].toDouble()).toStdString(), "--static-test",
                       QString::number(s["moment_test_id"].toDouble()).toStdString()})
@@ -80,17 +69,17 @@ TEST(AcquisitionCli, ImportSignalReducesARunThroughTheCalibration) {
               0);
     auto v = runCli({"simulate", "vibration", "--db", d.path, "--specimen", "W-0290", "--json"});
     ASSERT_EQ(v.code, 0) << v.err;
-    EXPECT_GE(json(v.out)["modes"].toArray().size(), 2);
+    EXPECT_GE(clitest::jsonObject(v.out)["modes"].toArray().size(), 2);
     // A short simulated series, then a hand-made record replacing run 1's.
     auto r = runCli({"simulate", "series", "--db", d.path, "--specimen", "W-0290", "--velocities", "20",
                      "--duration", "0.4", "--sample-rate", "200", "--settle", "0.2", "--json"});
     ASSERT_EQ(r.code, 0) << r.err;
-    auto ser = json(r.out);
+    auto ser = clitest::jsonObject(r.out);
     EXPECT_TRUE(ser["reduced"].toBool());
     EXPECT_NE(ser["response_model"].toString().indexOf("aeroelastic time marching"), -1);
     const QString run = QString::number(ser["runs"].toArray()[0].toObject()["run_id"].toDouble());
     // Bending constant at its no-load output (the zeros), torsion 50 mV peak at 25 Hz about it.
-    const auto cal = json(runCli({"calibrate", "--db", d.path, "--specimen", "W-0290", "--static-test",
+    const auto cal = clitest::jsonObject(runCli({"calibrate", "--db", d.path, "--specimen", "W-0290", "--static-test",
                                   QString::number(s["force_test_id"].toDouble()).toStdString(), "--static-test",
                                   QString::number(s["moment_test_id"].toDouble()).toStdString(), "--json"})
                               .out);
@@ -105,7 +94,7 @@ TEST(AcquisitionCli, ImportSignalReducesARunThroughTheCalibration) {
     r = runCli({"import", "signal", "--db", d.path, "--run", run.toStdString(), "--threshold", "0.004", csv, "--json"});
     std::remove(csv.c_str());
     ASSERT_EQ(r.code, 0) << r.err;
-    auto o = json(r.out);
+    auto o = clitest::jsonObject(r.out);
     EXPECT_FALSE(o["steady"].toBool());
     EXPECT_NEAR(o["frequency_hz"].toDouble(), 25.0, 0.025);
     EXPECT_NEAR(o["tip_twist_amplitude_deg"].toDouble(), 0.05 / std::abs(tSlope) * 180 / M_PI,
@@ -124,7 +113,7 @@ TEST(AcquisitionCli, ImportVibrationAndAliases) {
     auto r = runCli({"import", "vibration", "--db", d.path, csv, "--json"});
     std::remove(csv.c_str());
     ASSERT_EQ(r.code, 0) << r.err;
-    EXPECT_EQ(json(r.out)["records"].toInt(), 1);
+    EXPECT_EQ(clitest::jsonObject(r.out)["records"].toInt(), 1);
     r = runCli({"import", "static", "--db", d.path, "/nonexistent.csv"});
     EXPECT_EQ(r.code, 1);
     r = runCli({"import", "run", "--db", d.path});
@@ -136,7 +125,7 @@ TEST(AcquisitionCli, SimulatedVibrationShapesAndImportModeShapes) {
     fill(d);
     auto r = runCli({"simulate", "vibration", "--db", d.path, "--specimen", "W-0290", "--json"});
     ASSERT_EQ(r.code, 0) << r.err;
-    auto s = json(r.out);
+    auto s = clitest::jsonObject(r.out);
     EXPECT_TRUE(s["simulated"].toBool());  // read back from the stored test
     const auto modes = s["modes"].toArray();
     ASSERT_FALSE(modes.isEmpty());
@@ -147,7 +136,7 @@ TEST(AcquisitionCli, SimulatedVibrationShapesAndImportModeShapes) {
     std::ofstream(csv) << "test,mode,x_mm,y_mm,amplitude\n" << id << ",1,100,0,0.4\n" << id << ",1,200,0,1\n";
     r = runCli({"import", "mode-shapes", "--db", d.path, csv, "--json"});
     ASSERT_EQ(r.code, 0) << r.err;
-    auto o = json(r.out);
+    auto o = clitest::jsonObject(r.out);
     EXPECT_EQ(o["entity"].toString(), "mode-shapes");
     EXPECT_EQ(o["records"].toInt(), 2);
     EXPECT_FALSE(o["simulated"].toBool());

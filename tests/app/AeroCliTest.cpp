@@ -16,13 +16,12 @@ using namespace flutter::aero;
 
 namespace {
 std::string frame(const char* n) { return std::string(FLUTTERLAB_SHARED_DIR) + "/data/mcalister/frame_" + n + ".csv"; }
-QJsonObject parse(const std::string& s) { return QJsonDocument::fromJson(QByteArray::fromStdString(s)).object(); }
 }  // namespace
 
 TEST(AeroCli, FourierMatchesTheCoreClosedForms) {
     auto r = runCli({"analyze", "fourier", "--curve", "appendix-c-wing", "--alpha0-deg", "15", "--alphav-deg", "10", "--json"});
     ASSERT_EQ(r.code, 0) << r.err;
-    const auto o = parse(r.out);
+    const auto o = clitest::jsonObject(r.out);
     const auto h = phaseHarmonics(stallPieces(appendixCWing().lift), flutter::units::degToRad(15), flutter::units::degToRad(10));
     EXPECT_NEAR(o["lift_deviation"].toObject()["mean"].toDouble(), h.mean, 1e-14);
     EXPECT_NEAR(o["lift_deviation"].toObject()["first"].toDouble(), h.first, 1e-14);
@@ -36,7 +35,7 @@ TEST(AeroCli, FourierMatchesTheCoreClosedForms) {
 TEST(AeroCli, LoopReportsTheLoopAndItsError) {
     auto r = runCli({"analyze", "loop", "--frame", frame("8019"), "--json"});
     ASSERT_EQ(r.code, 0) << r.err;
-    const auto o = parse(r.out);
+    const auto o = clitest::jsonObject(r.out);
     ASSERT_EQ(o["alpha_deg"].toArray().size(), 720);
     ASSERT_EQ(o["cl"].toArray().size(), 720);
     ASSERT_EQ(o["cm"].toArray().size(), 720);
@@ -55,7 +54,7 @@ TEST(AeroCli, IdentifyWritesAUsableSet) {
     auto r = runCli({"identify", "onera", "--frames", frame("8019"), "--static", frame("13205"), frame("13217"), "--out", out,
                      "--starts", "1", "--max-iterations", "2", "--json"});
     ASSERT_EQ(r.code, 0) << r.err;
-    const auto o = parse(r.out);
+    const auto o = clitest::jsonObject(r.out);
     const auto fit = o["fit"].toObject();
     EXPECT_EQ(fit["frames"].toArray().size(), 1);
     const double before = fit["error_before"].toObject()["cl"].toObject()["rms"].toDouble();
@@ -66,7 +65,7 @@ TEST(AeroCli, IdentifyWritesAUsableSet) {
     // The stored set is usable by the analyses and reproduces the reported error.
     auto l = runCli({"analyze", "loop", "--frame", frame("8019"), "--curve", out, "--coefficients", out, "--cycles", "4", "--json"});
     ASSERT_EQ(l.code, 0) << l.err;
-    EXPECT_NEAR(parse(l.out)["error"].toObject()["cl"].toObject()["rms"].toDouble(), after, 1e-9);
+    EXPECT_NEAR(clitest::jsonObject(l.out)["error"].toObject()["cl"].toObject()["rms"].toDouble(), after, 1e-9);
     std::remove(out.c_str());
     EXPECT_EQ(runCli({"identify", "onera", "--out", out}).code, 2);
     EXPECT_EQ(runCli({"identify", "onera", "--frames", frame("8019")}).code, 2);

@@ -18,18 +18,10 @@
 using clitest::runCli;
 using namespace flutter;
 
-namespace {
-QJsonObject parse(const clitest::CliResult& r) {
-    const auto doc = QJsonDocument::fromJson(QByteArray::fromStdString(r.out));
-    EXPECT_TRUE(doc.isObject()) << r.out << r.err;
-    return doc.object();
-}
-}  // namespace
-
 TEST(AeroelasticCli, UgKeysAndValuesAgreeWithTheCore) {
     const auto r = runCli({"analyze", "ug", "--specimen", "P-0290", "--json"});
     ASSERT_EQ(r.code, 0) << r.err;
-    const QJsonObject o = parse(r);
+    const QJsonObject o = clitest::jsonObject(r);
     const aeroelastic::AeroelasticModel m(structure::bundledSpecimen("P-0290"), {});
     const auto core = aeroelastic::analyzeUg(m);
     ASSERT_FALSE(core.flutter.empty());
@@ -42,7 +34,7 @@ TEST(AeroelasticCli, UgKeysAndValuesAgreeWithTheCore) {
     EXPECT_NEAR(o["divergence_mps"].toDouble(), *core.divergenceVelocity, 1e-9 * *core.divergenceVelocity);
     EXPECT_EQ(o["branches"].toArray().size(), 2);
     // Wash-out: divergence null.
-    const QJsonObject w = parse(runCli({"analyze", "ug", "--specimen", "P+1520", "--json"}));
+    const QJsonObject w = clitest::jsonObject(runCli({"analyze", "ug", "--specimen", "P+1520", "--json"}));
     EXPECT_TRUE(w["divergence_mps"].isNull());
 }
 
@@ -99,7 +91,7 @@ TEST(AeroelasticCli, BadInputRulesOnEveryCommand) {
 TEST(AeroelasticCli, SteadyLineAndLcoPoint) {
     auto r = runCli({"analyze", "steady", "--specimen", "W-0290", "--velocity", "15", "--root-angles-deg", "0:12:4", "--json"});
     ASSERT_EQ(r.code, 0) << r.err;
-    const QJsonArray pts = parse(r)["points"].toArray();
+    const QJsonArray pts = clitest::jsonObject(r)["points"].toArray();
     ASSERT_EQ(pts.size(), 4);
     for (const auto& p : pts) {
         EXPECT_TRUE(p.toObject()["converged"].toBool());
@@ -108,7 +100,7 @@ TEST(AeroelasticCli, SteadyLineAndLcoPoint) {
     EXPECT_GT(pts[3].toObject()["tip_deflection_m"].toDouble(), pts[1].toObject()["tip_deflection_m"].toDouble());
     r = runCli({"analyze", "lco", "--specimen", "P-0290", "--root-angle-deg", "0", "--twist-amplitude-deg", "0.05", "--json"});
     ASSERT_EQ(r.code, 0) << r.err;
-    const QJsonObject p = parse(r)["points"].toArray()[0].toObject();
+    const QJsonObject p = clitest::jsonObject(r)["points"].toArray()[0].toObject();
     for (const char* k : {"velocity_mps", "root_angle_deg", "frequency_hz", "k", "tip_deflection_m", "tip_twist_rad", "converged"})
         EXPECT_TRUE(p.contains(k)) << k;
     const aeroelastic::AeroelasticModel m(structure::bundledSpecimen("P-0290"), {});
@@ -131,7 +123,7 @@ TEST(AeroelasticCli, WashInWingLcoFromTheOnset) {
     const auto r = runCli({"analyze", "lco", "--specimen", "W-1520", "--root-angle-deg", "1", "--bending-amplitude-m", "1e-4",
                            "--start", "onset", "--json"});
     ASSERT_EQ(r.code, 0) << r.err;
-    const QJsonObject o = parse(r);
+    const QJsonObject o = clitest::jsonObject(r);
     EXPECT_TRUE(o["converged"].toBool());
     EXPECT_NE(o["start"].toString().toStdString().find("amplitude homotopy"), std::string::npos) << r.out;
     const aeroelastic::AeroelasticModel m(structure::bundledSpecimen("W-1520"), {});
@@ -155,13 +147,13 @@ TEST(AeroelasticCli, NonConvergenceIsExitOneWithTheReason) {
 TEST(AeroelasticCli, FlutterBoundaryAndFigure5) {
     auto r = runCli({"analyze", "flutter-boundary", "--specimen", "P-0290", "--root-angles-deg", "0:2:1", "--json"});
     ASSERT_EQ(r.code, 0) << r.err;
-    const QJsonArray pts = parse(r)["points"].toArray();
+    const QJsonArray pts = clitest::jsonObject(r)["points"].toArray();
     ASSERT_EQ(pts.size(), 3);
     for (const char* k : {"root_angle_deg", "velocity_mps", "frequency_hz"}) EXPECT_TRUE(pts[0].toObject().contains(k)) << k;
     EXPECT_LT(pts[2].toObject()["velocity_mps"].toDouble(), pts[0].toObject()["velocity_mps"].toDouble());
     r = runCli({"analyze", "divergence-simple", "--root-angles-deg", "0:2:2", "--points", "5", "--json"});
     ASSERT_EQ(r.code, 0) << r.err;
-    const QJsonArray cs = parse(r)["curves"].toArray();
+    const QJsonArray cs = clitest::jsonObject(r)["curves"].toArray();
     ASSERT_EQ(cs.size(), 2);
     const QJsonArray last = cs[0].toObject()["points"].toArray()[4].toObject()["roots"].toArray();  // Q~ = 3, α_R = 0
     EXPECT_EQ(last.size(), 3);

@@ -13,18 +13,10 @@
 using clitest::runCli;
 using namespace flutter;
 
-namespace {
-QJsonObject parse(const clitest::CliResult& r) {
-    const auto doc = QJsonDocument::fromJson(QByteArray::fromStdString(r.out));
-    EXPECT_TRUE(doc.isObject()) << r.out << r.err;
-    return doc.object();
-}
-}  // namespace
-
 TEST(AnalyzeStructureCli, LaminateKeysAndValues) {
     const auto r = runCli({"analyze", "laminate", "--layup", "[+15_2/0]s", "--json"});
     ASSERT_EQ(r.code, 0) << r.err;
-    const QJsonObject o = parse(r);
+    const QJsonObject o = clitest::jsonObject(r);
     for (const char* k : {"D", "A", "B", "thickness_m"}) EXPECT_TRUE(o.contains(k)) << k;
     const auto L = laminate::laminateStiffness(laminate::parseLayup("[+15_2/0]s"),
                                                laminate::MaterialLibrary::bundled().ply("AS4/3501-6 (flexural)"));
@@ -49,7 +41,7 @@ TEST(AnalyzeStructureCli, LaminateBadInput) {
 TEST(AnalyzeStructureCli, ModesKeysAndValues) {
     const auto r = runCli({"analyze", "modes", "--specimen", "P-0290", "--modes", "5", "--json"});
     ASSERT_EQ(r.code, 0) << r.err;
-    const QJsonObject o = parse(r);
+    const QJsonObject o = clitest::jsonObject(r);
     for (const char* k : {"frequencies_hz", "beta", "torsion_g", "torsion_f", "K", "M"}) EXPECT_TRUE(o.contains(k)) << k;
     const auto m = structure::buildStructuralModel(structure::bundledSpecimen("P-0290"),
                                                    laminate::MaterialLibrary::bundled());
@@ -72,7 +64,7 @@ TEST(AnalyzeStructureCli, ModesKeysAndValues) {
 TEST(AnalyzeStructureCli, StaticKeysSignsAndCubic) {
     auto r = runCli({"analyze", "static", "--specimen", "P+1520", "--tip-force", "0.5", "--json"});
     ASSERT_EQ(r.code, 0) << r.err;
-    QJsonObject o = parse(r);
+    QJsonObject o = clitest::jsonObject(r);
     for (const char* k : {"tip_deflection_m", "tip_twist_rad", "converged", "iterations"}) EXPECT_TRUE(o.contains(k)) << k;
     const auto m = structure::buildStructuralModel(structure::bundledSpecimen("P+1520"),
                                                    laminate::MaterialLibrary::bundled());
@@ -87,15 +79,15 @@ TEST(AnalyzeStructureCli, StaticKeysSignsAndCubic) {
     EXPECT_NE(r.err.find("K22^C"), std::string::npos) << r.err;
     r = runCli({"analyze", "static", "--specimen", "P+1520", "--tip-moment", "0.1", "--cubic", "--k22c", "1e5", "--json"});
     ASSERT_EQ(r.code, 0) << r.err;
-    const double cubicTwist = parse(r)["tip_twist_rad"].toDouble();
+    const double cubicTwist = clitest::jsonObject(r)["tip_twist_rad"].toDouble();
     r = runCli({"analyze", "static", "--specimen", "P+1520", "--tip-moment", "0.1", "--json"});
-    const double linearTwist = parse(r)["tip_twist_rad"].toDouble();
+    const double linearTwist = clitest::jsonObject(r)["tip_twist_rad"].toDouble();
     EXPECT_GT(cubicTwist, 0);
     EXPECT_LT(cubicTwist, linearTwist);
     // sweep
     r = runCli({"analyze", "static", "--specimen", "P-0290", "--tip-force", "0:1:0.25", "--json"});
     ASSERT_EQ(r.code, 0) << r.err;
-    EXPECT_EQ(parse(r)["sweep"].toArray().size(), 5);
+    EXPECT_EQ(clitest::jsonObject(r)["sweep"].toArray().size(), 5);
     EXPECT_EQ(runCli({"analyze", "static", "--specimen", "P-0290"}).code, 2);
     EXPECT_EQ(runCli({"analyze", "static", "--specimen", "P-0290", "--tip-force", "abc"}).code, 2);
 }
@@ -103,7 +95,7 @@ TEST(AnalyzeStructureCli, StaticKeysSignsAndCubic) {
 TEST(AnalyzeStructureCli, NodeLinesInMetres) {
     const auto r = runCli({"analyze", "nodelines", "--specimen", "P-0290", "--mode", "2", "--json"});
     ASSERT_EQ(r.code, 0) << r.err;
-    const QJsonObject o = parse(r);
+    const QJsonObject o = clitest::jsonObject(r);
     const QJsonArray lines = o["polylines"].toArray();
     ASSERT_EQ(lines.size(), 1);  // the uncoupled plate's 1st torsion mode: the mid-chord line
     for (const auto& pt : lines[0].toArray()) {

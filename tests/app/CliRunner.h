@@ -1,6 +1,12 @@
 #pragma once
-// Runs the real flutterlab executable in a child process and captures its output.
+// Runs the real flutterlab executable in a child process and captures its output; the
+// helpers the CLI tests share (temporary database files, the JSON a command printed).
+#include <QByteArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <cstdio>
 #include <cstdlib>
+#include <gtest/gtest.h>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -48,6 +54,33 @@ inline CliResult runCli(const std::vector<std::string>& args, const std::string&
     std::remove((base + ".out").c_str());
     std::remove((base + ".err").c_str());
     return r;
+}
+
+// A temporary database file /tmp/flutterlab_cli_<pid>_<tag>.flab, removed (with its -wal and
+// -shm) before and after.
+struct TempDb {
+    std::string path;
+    explicit TempDb(const std::string& tag)
+        : path("/tmp/flutterlab_cli_" + std::to_string(getpid()) + "_" + tag + ".flab") {
+        clean();
+    }
+    ~TempDb() { clean(); }
+    TempDb(const TempDb&) = delete;
+    TempDb& operator=(const TempDb&) = delete;
+    void clean() const {
+        for (const char* e : {"", "-wal", "-shm"}) std::remove((path + e).c_str());
+    }
+};
+
+// The JSON object printed on stdout (an empty object when it is not one).
+inline QJsonObject jsonObject(const std::string& out) {
+    return QJsonDocument::fromJson(QByteArray::fromStdString(out)).object();
+}
+// The same of a run, failing the test (with its output) when stdout is not a JSON object.
+inline QJsonObject jsonObject(const CliResult& r) {
+    const auto doc = QJsonDocument::fromJson(QByteArray::fromStdString(r.out));
+    EXPECT_TRUE(doc.isObject()) << r.out << r.err;
+    return doc.object();
 }
 
 }  // namespace clitest

@@ -7,20 +7,9 @@
 #include <gtest/gtest.h>
 
 using clitest::runCli;
+using clitest::TempDb;
 
 namespace {
-struct TempDb {
-    std::string path;
-    explicit TempDb(const std::string& tag)
-        : path("/tmp/flutterlab_clidb_" + std::to_string(getpid()) + "_" + tag + ".flab") {
-        clean();
-    }
-    ~TempDb() { clean(); }
-    void clean() {
-        for (const char* e : {"", "-wal", "-shm"}) std::remove((path + e).c_str());
-    }
-};
-QJsonObject json(const std::string& out) { return QJsonDocument::fromJson(QByteArray::fromStdString(out)).object(); }
 const std::string kRes = std::string(FLUTTERLAB_SOURCE_DIR) + "/resources/";
 }  // namespace
 
@@ -28,13 +17,13 @@ TEST(DbCli, ImportCheckExportAndReimport) {
     TempDb d("a"), e("b");
     auto r = runCli({"import", "materials", "--db", d.path, kRes + "materials.csv", "--json"});
     ASSERT_EQ(r.code, 0) << r.err;
-    EXPECT_EQ(json(r.out)["records"].toInt(), 2);
+    EXPECT_EQ(clitest::jsonObject(r.out)["records"].toInt(), 2);
     r = runCli({"import", "specimens", "--db", d.path, kRes + "specimens.csv"});
     ASSERT_EQ(r.code, 0) << r.err;
 
     r = runCli({"db", "check", "--db", d.path, "--json"});
     ASSERT_EQ(r.code, 0) << r.err;
-    auto o = json(r.out);
+    auto o = clitest::jsonObject(r.out);
     EXPECT_TRUE(o["ok"].toBool());
     EXPECT_EQ(o["schema_version"].toInt(), o["latest_schema_version"].toInt());
     EXPECT_EQ(o["integrity"].toString(), "ok");
@@ -44,12 +33,12 @@ TEST(DbCli, ImportCheckExportAndReimport) {
     const std::string dir = "/tmp/flutterlab_cliexp_" + std::to_string(getpid());
     r = runCli({"db", "export", "--db", d.path, "--out", dir, "--json"});
     ASSERT_EQ(r.code, 0) << r.err;
-    EXPECT_EQ(json(r.out)["files"].toArray().size(), 6 + 10);  // 6 entity CSVs (mode-shapes too) + 10 specimen JSONs
+    EXPECT_EQ(clitest::jsonObject(r.out)["files"].toArray().size(), 6 + 10);  // 6 entity CSVs (mode-shapes too) + 10 specimen JSONs
     // The exports import into a fresh database.
     ASSERT_EQ(runCli({"import", "materials", "--db", e.path, dir + "/materials.csv"}).code, 0);
     ASSERT_EQ(runCli({"import", "specimens", "--db", e.path, dir + "/specimens.csv"}).code, 0);
     r = runCli({"db", "check", "--db", e.path, "--json"});
-    EXPECT_EQ(json(r.out)["tables"].toObject()["specimens"].toInt(), 10);
+    EXPECT_EQ(clitest::jsonObject(r.out)["tables"].toObject()["specimens"].toInt(), 10);
     // Importing the same specimens again is refused whole (exit 1, message names the record).
     r = runCli({"import", "specimens", "--db", e.path, dir + "/specimens.csv"});
     EXPECT_EQ(r.code, 1);
@@ -71,17 +60,17 @@ TEST(DbCli, RefusalsAndUsageErrors) {
     EXPECT_NE(r.err.find("ply material"), std::string::npos) << r.err;
     r = runCli({"db", "migrate", "--db", d.path, "--json"});
     ASSERT_EQ(r.code, 0) << r.err;
-    EXPECT_FALSE(json(r.out)["migrated"].toBool());
+    EXPECT_FALSE(clitest::jsonObject(r.out)["migrated"].toBool());
 }
 
 TEST(DbCli, DemoDatabaseNotesMissingFrames) {
     TempDb d("demo");
     auto r = runCli({"db", "demo", "--db", d.path, "--frames-dir", "/nonexistent/frames", "--json"});
     ASSERT_EQ(r.code, 0) << r.err;
-    const auto notes = json(r.out)["notes"].toArray();
+    const auto notes = clitest::jsonObject(r.out)["notes"].toArray();
     bool leftOut = false;
     for (const auto& n : notes) leftOut |= n.toString().contains("left out");
     EXPECT_TRUE(leftOut);
     r = runCli({"db", "check", "--db", d.path, "--json"});
-    EXPECT_EQ(json(r.out)["tables"].toObject()["specimens"].toInt(), 10);
+    EXPECT_EQ(clitest::jsonObject(r.out)["tables"].toObject()["specimens"].toInt(), 10);
 }

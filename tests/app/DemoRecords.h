@@ -129,14 +129,19 @@ inline Report writeCsvReport(const std::string& db, const std::string& scopeOpti
     return rep;
 }
 
-// The (tip load [N], tip deflection [m]) points of an exported static test with both given.
+// A static point's load [N]: load_N, else g · weights_kg; NaN when neither.
+inline double pointLoadN(const QJsonObject& p) {
+    if (p["load_N"].isDouble()) return p["load_N"].toDouble();
+    if (p["weights_kg"].isDouble()) return 9.80665 * p["weights_kg"].toDouble();
+    return NAN;
+}
+
+// The (tip load [N], tip deflection [m]) points of an exported force test with both given.
 inline std::vector<std::pair<double, double>> staticPoints(const QJsonObject& test) {
     std::vector<std::pair<double, double>> v;
     for (const auto& x : test["points"].toArray()) {
         const auto p = x.toObject();
-        double load = NAN;
-        if (p["load_N"].isDouble()) load = p["load_N"].toDouble();
-        else if (p["weights_kg"].isDouble()) load = 9.80665 * p["weights_kg"].toDouble();
+        const double load = pointLoadN(p);
         if (std::isfinite(load) && p["deflection_m"].isDouble()) v.emplace_back(load, p["deflection_m"].toDouble());
     }
     return v;
@@ -147,9 +152,7 @@ inline std::vector<std::pair<double, double>> couplePoints(const QJsonObject& te
     std::vector<std::pair<double, double>> v;
     for (const auto& x : test["points"].toArray()) {
         const auto p = x.toObject();
-        double load = NAN;
-        if (p["load_N"].isDouble()) load = p["load_N"].toDouble();
-        else if (p["weights_kg"].isDouble()) load = 9.80665 * p["weights_kg"].toDouble();
+        const double load = pointLoadN(p);
         if (std::isfinite(load) && p["twist_rad"].isDouble()) v.emplace_back(load * chord, p["twist_rad"].toDouble());
     }
     return v;

@@ -12,7 +12,6 @@
 using clitest::runCli;
 
 namespace {
-QJsonObject json(const std::string& out) { return QJsonDocument::fromJson(QByteArray::fromStdString(out)).object(); }
 QByteArray readAll(const QString& p) {
     QFile f(p);
     return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
@@ -48,7 +47,7 @@ TEST_F(ReportCli, SpecimenReportIsReproducibleHeadless) {
         auto r = runCli({"report", "--db", db_, "--specimen", "W-0290", "--format", "csv", "--out", out, "--date",
                          "2024-06-01", "--json"}, env);
         ASSERT_EQ(r.code, 0) << r.err;
-        const auto o = json(r.out);
+        const auto o = clitest::jsonObject(r.out);
         EXPECT_EQ(o["scope"].toString(), "specimen");
         EXPECT_EQ(o["format"].toString(), "csv");
         EXPECT_EQ(o["database_sha256"].toString().size(), 64);
@@ -100,7 +99,7 @@ TEST(DemoCli, WritesTheDemoDatabaseAndItsReports) {
                      haveFrames ? frames.toStdString() : "/nonexistent", "--date", "2024-06-01", "--json"},
                     "env -u DISPLAY -u WAYLAND_DISPLAY -u QT_QPA_PLATFORM");
     ASSERT_EQ(r.code, 0) << r.err;
-    const auto o = json(r.out);
+    const auto o = clitest::jsonObject(r.out);
     QStringList files;
     for (const auto& f : o["files"].toArray()) files << f.toString();
     ASSERT_GE(files.size(), 3);

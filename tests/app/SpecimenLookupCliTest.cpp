@@ -10,7 +10,6 @@
 using clitest::runCli;
 
 namespace {
-QJsonObject json(const clitest::CliResult& r) { return QJsonDocument::fromJson(QByteArray::fromStdString(r.out)).object(); }
 }  // namespace
 
 TEST(SpecimenLookupCli, DemoDatabaseByDefaultAndExplicitDbGiveTheSameModes) {
@@ -19,7 +18,7 @@ TEST(SpecimenLookupCli, DemoDatabaseByDefaultAndExplicitDbGiveTheSameModes) {
     auto b = runCli({"analyze", "modes", "--specimen", "P-0290", "--db", demo, "--json"});
     ASSERT_EQ(a.code, 0) << a.err;
     ASSERT_EQ(b.code, 0) << b.err;
-    EXPECT_EQ(json(a)["frequencies_hz"], json(b)["frequencies_hz"]);
+    EXPECT_EQ(clitest::jsonObject(a)["frequencies_hz"], clitest::jsonObject(b)["frequencies_hz"]);
 }
 
 TEST(SpecimenLookupCli, UnknownSpecimenAndMissingDbAreClearErrors) {
@@ -50,7 +49,7 @@ TEST(SpecimenLookupCli, SpecimenAddedToALabDatabaseIsAnalysable) {
     auto a = runCli({"analyze", "modes", "--specimen", "Q-0290", "--db", db, "--json"});
     auto b = runCli({"analyze", "modes", "--specimen", "P-0290", "--db", db, "--json"});
     ASSERT_EQ(a.code, 0) << a.err;
-    EXPECT_EQ(json(a)["frequencies_hz"], json(b)["frequencies_hz"]);
+    EXPECT_EQ(clitest::jsonObject(a)["frequencies_hz"], clitest::jsonObject(b)["frequencies_hz"]);
     // Not in the demo database, which was not touched.
     EXPECT_EQ(runCli({"analyze", "modes", "--specimen", "Q-0290", "--json"}).code, 1);
     std::system(("rm -rf " + dir).c_str());
