@@ -1,4 +1,5 @@
 #include "CliRunner.h"
+#include "TestPaths.h"
 
 #include "core/aero/FrameLoop.h"
 #include "core/aero/StallFourier.h"
@@ -15,7 +16,7 @@ using clitest::runCli;
 using namespace flutter::aero;
 
 namespace {
-std::string frame(const char* n) { return std::string(FLUTTERLAB_SHARED_DIR) + "/data/mcalister/frame_" + n + ".csv"; }
+std::string frame(const char* n) { return testpaths::framePath(n); }
 }  // namespace
 
 TEST(AeroCli, FourierMatchesTheCoreClosedForms) {
@@ -33,6 +34,7 @@ TEST(AeroCli, FourierMatchesTheCoreClosedForms) {
 }
 
 TEST(AeroCli, LoopReportsTheLoopAndItsError) {
+    REQUIRE_FRAMES();
     auto r = runCli({"analyze", "loop", "--frame", frame("8019"), "--json"});
     ASSERT_EQ(r.code, 0) << r.err;
     const auto o = clitest::jsonObject(r.out);
@@ -50,6 +52,7 @@ TEST(AeroCli, LoopReportsTheLoopAndItsError) {
 }
 
 TEST(AeroCli, IdentifyWritesAUsableSet) {
+    REQUIRE_FRAMES();
     const std::string out = "/tmp/flutterlab_aero_cli_" + std::to_string(getpid()) + ".json";
     auto r = runCli({"identify", "onera", "--frames", frame("8019"), "--static", frame("13205"), frame("13217"), "--out", out,
                      "--starts", "1", "--max-iterations", "2", "--json"});

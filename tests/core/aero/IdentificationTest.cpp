@@ -1,3 +1,4 @@
+#include "TestPaths.h"
 #include "core/aero/OneraIdentification.h"
 #include "core/common/Error.h"
 #include "core/common/Units.h"
@@ -11,7 +12,6 @@ using flutter::units::degToRad;
 using flutter::units::radToDeg;
 
 namespace {
-std::string framePath(const char* n) { return std::string(FLUTTERLAB_SHARED_DIR) + "/data/mcalister/frame_" + n + ".csv"; }
 
 // Synthetic "measured" points: the model's own loop at 97 phases (not the loop's samples).
 AirfoilFrame syntheticFrame(const StaticCurveSet& c, const OneraCoefficients& o, double meanDeg, double ampDeg, double k) {
@@ -56,7 +56,8 @@ TEST(Identification, StaticFitRecoversAKnownCurveOfItsFamily) {
 }
 
 TEST(Identification, StaticFitOfQuasiStaticFramesReproducesTheBuiltinSet) {
-    const std::vector<AirfoilFrame> qs{readAirfoilFrame(framePath("13205")), readAirfoilFrame(framePath("13217"))};
+    REQUIRE_FRAMES();
+    const std::vector<AirfoilFrame> qs{readAirfoilFrame(testpaths::framePath("13205")), readAirfoilFrame(testpaths::framePath("13217"))};
     const auto r = fitStaticCurves(qs, naca0012TwoD());
     EXPECT_TRUE(r.liftStatus.converged) << r.liftStatus.reason;
     EXPECT_LT(r.liftAfter.rms, r.liftBefore.rms);
