@@ -36,6 +36,13 @@ if(NOT FLUTTERLAB_GIT_HASH)
   set(FLUTTERLAB_GIT_HASH "unknown")
 endif()
 
+# The version and git hash as a header generated into the build tree (never in the sources):
+# #include "flutterlab/Version.h" from db/, ui/ and app/ (target flutter_version).
+configure_file(${CMAKE_CURRENT_SOURCE_DIR}/cmake/Version.h.in
+               ${CMAKE_CURRENT_BINARY_DIR}/generated/flutterlab/Version.h @ONLY)
+add_library(flutter_version INTERFACE)
+target_include_directories(flutter_version INTERFACE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+
 # Where the shared reference data (NASA frames) live; tests read them from there.
 set(FLUTTERLAB_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" CACHE PATH
     "Folder holding the project's shared reference data (data/mcalister/ ...)")

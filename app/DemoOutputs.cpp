@@ -1,6 +1,6 @@
 #include "app/DemoOutputs.h"
 
-#include "core/common/BundledResources.h"
+#include "core/io/BundledResources.h"
 #include "db/Database.h"
 #include "db/DemoDatabase.h"
 #include "db/SeriesRepository.h"

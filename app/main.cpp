@@ -3,7 +3,7 @@
 // offscreen platform before the application object exists.
 #include "app/CliSupport.h"
 #include "app/CommandRegistry.h"
-#include "core/common/VersionInfo.h"
+#include "flutterlab/Version.h"
 #include "ui/LabWindow.h"
 
 #include <QApplication>

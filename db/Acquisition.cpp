@@ -1,7 +1,7 @@
 #include "db/Acquisition.h"
 
-#include "core/calibration/CalibrationRecord.h"
-#include "core/calibration/LabStaticTest.h"
+#include "core/lab/CalibrationRecord.h"
+#include "core/lab/LabStaticTest.h"
 #include "core/calibration/RunConversion.h"
 #include "core/calibration/StaticCalibration.h"
 #include "core/common/Error.h"
@@ -29,7 +29,7 @@ StoredCalibration calibrateFromStaticTests(Connection& c, const std::string& cod
         tests.push_back(*it);
     }
     StoredCalibration out;
-    out.points = calibration::toCalibrationTest(tests, spec->chord);
+    out.points = calibration::toStaticReadings(tests, spec->chord);
     out.fit = calibration::fitStaticCalibration(out.points);
     auto rec = calibration::toCalibrationRecords(out.fit, out.points);
     const bool simulated =

@@ -2,8 +2,8 @@
 // The acquisition workflow on a database (issue 7 items 2 and 5): static calibration stored as
 // immutable calibration versions, and runs reduced and converted through the version in force.
 #include "core/calibration/CalibrationFit.h"
-#include "core/calibration/StaticTest.h"
-#include "core/common/LabRecords.h"
+#include "core/calibration/StaticReadings.h"
+#include "core/lab/LabRecords.h"
 #include "core/signal/Reduction.h"
 #include "core/signal/TimeHistory.h"
 #include "db/Connection.h"
@@ -18,7 +18,7 @@ struct StoredCalibration {
     lab::Calibration bending, torsion;   // as stored (ids set)
     std::int64_t supersededBending = 0, supersededTorsion = 0;  // previous versions, 0 = none
     calibration::CalibrationFit fit;
-    calibration::StaticTest points;      // the pooled points, in SI
+    calibration::StaticReadings points;      // the pooled points, in SI
 };
 
 // Fits the specimen's static tests `testIds` (pooled; InputError for an id that is not the

@@ -1,6 +1,6 @@
 #pragma once
 #include "core/aero/AirfoilFrame.h"
-#include "core/common/Json.h"
+#include "core/io/Json.h"
 #include "db/Connection.h"
 
 #include <optional>

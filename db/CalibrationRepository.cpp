@@ -1,7 +1,7 @@
 #include "db/CalibrationRepository.h"
 
 #include "core/common/Error.h"
-#include "core/common/Json.h"
+#include "core/io/Json.h"
 #include "db/RepoSupport.h"
 
 namespace flutter::db {

@@ -1,5 +1,5 @@
 #pragma once
-#include "core/common/LabRecords.h"
+#include "core/lab/LabRecords.h"
 #include "db/Connection.h"
 
 #include <optional>

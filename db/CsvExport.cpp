@@ -1,5 +1,5 @@
 #include "core/aero/AirfoilFrame.h"
-#include "core/common/Csv.h"
+#include "core/io/Csv.h"
 #include "core/common/Error.h"
 #include "core/common/Units.h"
 #include "db/AirfoilRepository.h"

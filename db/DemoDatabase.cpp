@@ -1,7 +1,7 @@
 #include "db/DemoDatabase.h"
 
 #include "core/aero/AirfoilFrame.h"
-#include "core/common/LabRecords.h"
+#include "core/lab/LabRecords.h"
 #include "core/laminate/Material.h"
 #include "core/structure/Specimen.h"
 #include "db/AirfoilRepository.h"

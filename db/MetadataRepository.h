@@ -1,5 +1,5 @@
 #pragma once
-#include "core/common/Json.h"
+#include "core/io/Json.h"
 #include "db/Connection.h"
 
 #include <map>

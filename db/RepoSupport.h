@@ -1,7 +1,7 @@
 #pragma once
 // Helpers shared by the repositories (internal to db/).
-#include "core/common/LabRecords.h"
-#include "core/common/VersionInfo.h"
+#include "core/lab/LabRecords.h"
+#include "flutterlab/Version.h"
 #include "db/Connection.h"
 
 #include <cstdint>

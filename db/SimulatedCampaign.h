@@ -5,7 +5,7 @@
 // calibrations fitted to them, series, runs and time histories; people see "SIMULATED" in
 // labels and names and operator "simulated rig"). Measured mode shapes: 3 x 5 points per mode.
 #include "core/calibration/SimulatedRig.h"
-#include "core/common/SolverStatus.h"
+#include "core/numerics/SolverStatus.h"
 #include "db/Acquisition.h"
 #include "db/Connection.h"
 

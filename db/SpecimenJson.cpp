@@ -1,7 +1,7 @@
 #include "db/SpecimenJson.h"
 
 #include "core/common/Error.h"
-#include "core/common/LabRecords.h"
+#include "core/lab/LabRecords.h"
 #include "db/CalibrationRepository.h"
 #include "db/GaugeRepository.h"
 #include "db/MaterialRepository.h"

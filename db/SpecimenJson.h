@@ -4,7 +4,7 @@
 // strain gauges, static tests with points, calibration versions, vibration tests with modes
 // and node lines, and its test series with their runs. Time histories are not included
 // (they stay in the database; see docs/database.md).
-#include "core/common/Json.h"
+#include "core/io/Json.h"
 #include "db/Connection.h"
 
 #include <string>

@@ -1,8 +1,8 @@
 #include "db/VibrationCsv.h"
 
-#include "core/common/Csv.h"
+#include "core/io/Csv.h"
 #include "core/common/Error.h"
-#include "core/common/LabRecords.h"
+#include "core/lab/LabRecords.h"
 #include "db/VibrationRepository.h"
 
 namespace flutter::db {

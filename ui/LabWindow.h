@@ -14,7 +14,7 @@
 //
 // Save copy needs SQLite's backup API (or VACUUM INTO) behind db/, which db/ does not offer
 // yet; without SQL outside db/ the action stays disabled with a tooltip saying so.
-#include "core/common/Json.h"
+#include "core/io/Json.h"
 #include "ui/MainWindow.h"
 #include "ui/editors/Editors.h"
 #include "ui/report/ReportComposer.h"

@@ -1,6 +1,6 @@
 #include "ui/MainWindow.h"
 
-#include "core/common/VersionInfo.h"
+#include "flutterlab/Version.h"
 #include "ui/plots/PlotView.h"
 #include "ui/project/PropertiesPanel.h"
 #include "ui/project/RecentDatabases.h"

@@ -1,7 +1,7 @@
 #pragma once
 // Shared pieces of the aero commands (analyze loop, analyze fourier, identify onera).
 #include "core/aero/LoopError.h"
-#include "core/common/Json.h"
+#include "core/io/Json.h"
 
 #include <QJsonDocument>
 #include <QJsonObject>

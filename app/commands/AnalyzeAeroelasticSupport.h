@@ -3,7 +3,7 @@
 // divergence-simple` commands (docs/cli/aeroelastic.md). JSON keys are stable.
 #include "core/aeroelastic/AeroelasticModel.h"
 #include "core/aeroelastic/HarmonicBalanceSolver.h"
-#include "core/common/SolverStatus.h"
+#include "core/numerics/SolverStatus.h"
 
 #include <QCommandLineParser>
 #include <QJsonObject>

@@ -7,7 +7,7 @@
 #include "app/CommandRegistry.h"
 #include "core/common/Error.h"
 #include "core/common/Units.h"
-#include "core/signal/TimeHistoryCsv.h"
+#include "core/io/TimeHistoryCsv.h"
 #include "db/Acquisition.h"
 #include "db/Database.h"
 #include "db/LabCsv.h"

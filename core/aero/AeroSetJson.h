@@ -3,7 +3,7 @@
 // docs/cli/aero.md), plus lookup by name or file for every analysis.
 #include "core/aero/OneraCoefficients.h"
 #include "core/aero/StaticCurve.h"
-#include "core/common/Json.h"
+#include "core/io/Json.h"
 
 #include <string>
 #include <vector>

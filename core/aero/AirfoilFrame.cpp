@@ -1,6 +1,6 @@
 #include "core/aero/AirfoilFrame.h"
 
-#include "core/common/Csv.h"
+#include "core/io/Csv.h"
 #include "core/common/Error.h"
 
 #include <cmath>

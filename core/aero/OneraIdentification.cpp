@@ -1,7 +1,7 @@
 #include "core/aero/OneraIdentification.h"
 
 #include "core/common/Error.h"
-#include "core/common/LevenbergMarquardt.h"
+#include "core/numerics/LevenbergMarquardt.h"
 #include "core/common/Units.h"
 
 #include <cmath>

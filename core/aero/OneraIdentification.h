@@ -1,7 +1,7 @@
 #pragma once
 // Identification of model coefficients from measured frames (issue 4 item 7, model.md §11):
 // first the static curves from quasi-static frames, then the ONERA coefficients from dynamic
-// frames, by bounded Levenberg–Marquardt (core/common/LevenbergMarquardt.h) with multiple
+// frames, by bounded Levenberg–Marquardt (core/numerics/LevenbergMarquardt.h) with multiple
 // starts; residuals are the loop-error residuals (LoopError.h), so "error after" is exactly
 // what the fit minimised.
 #include "core/aero/AirfoilFrame.h"
@@ -9,7 +9,7 @@
 #include "core/aero/LoopError.h"
 #include "core/aero/OneraCoefficients.h"
 #include "core/aero/StaticCurve.h"
-#include "core/common/SolverStatus.h"
+#include "core/numerics/SolverStatus.h"
 
 #include <string>
 #include <vector>

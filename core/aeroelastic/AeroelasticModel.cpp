@@ -2,7 +2,7 @@
 
 #include "core/aero/AeroSetJson.h"
 #include "core/common/Error.h"
-#include "core/common/GaussLegendre.h"
+#include "core/numerics/GaussLegendre.h"
 #include "core/laminate/Material.h"
 
 #include <cmath>

@@ -61,7 +61,7 @@ FloquetResult floquetMultipliers(const AeroelasticTimeSystem& sys, const Eigen::
     const int Nr = K;
     FloquetResult r;
     if (!Phi.allFinite()) {
-        r.status.reason = "non-finite monodromy matrix";
+        r.status.stop(SolverReason::Diverged, "non-finite monodromy matrix");
         return r;
     }
     Eigen::EigenSolver<Eigen::MatrixXd> es(Phi, false);
@@ -77,7 +77,7 @@ FloquetResult floquetMultipliers(const AeroelasticTimeSystem& sys, const Eigen::
     r.stable = r.largestNonTrivial < 1;
     r.status.converged = true;
     r.status.iterations = Nr;
-    r.status.reason = "converged";
+    r.status.stop(SolverReason::Converged, "converged");
     return r;
 }
 

@@ -1,6 +1,6 @@
 #include "core/aeroelastic/HarmonicBalanceResidual.h"
 
-#include "core/aeroelastic/NewtonSolver.h"
+#include "core/numerics/NewtonSolver.h"
 #include "core/common/Error.h"
 
 #include <cmath>
@@ -131,13 +131,13 @@ Eigen::MatrixXd autoDiffJacobian(const HarmonicBalanceProblem& pb, const Eigen::
 }
 }  // namespace
 
-Eigen::MatrixXd HarmonicBalanceProblem::jacobian(const Eigen::VectorXd& x, JacobianMethod method) const {
+Eigen::MatrixXd HarmonicBalanceProblem::jacobian(const Eigen::VectorXd& x, numerics::JacobianMethod method) const {
     switch (method) {
-        case JacobianMethod::AutoDiff:
+        case numerics::JacobianMethod::AutoDiff:
             if (x.size() <= aero::kSmallAdDerivatives) return autoDiffJacobian<aero::AdScalarSmall>(*this, x);
             if (x.size() <= aero::kMaxAdDerivatives) return autoDiffJacobian<aero::AdScalar>(*this, x);
             break;  // more unknowns than AD slots (not reachable with ≤ 5 modes): differences
-        case JacobianMethod::CentralDifference:
+        case numerics::JacobianMethod::CentralDifference:
             break;
     }
     return centralDifferenceJacobian(x);
@@ -150,7 +150,7 @@ Eigen::MatrixXd HarmonicBalanceProblem::centralDifferenceJacobian(const Eigen::V
     // iteration's backtracking copes with that.
     Eigen::VectorXd h(x.size());
     for (int j = 0; j < x.size(); ++j) h[j] = 1e-6 * (1 + std::abs(x[j]));
-    return aeroelastic::centralDifferenceJacobian([this](const Eigen::VectorXd& z) { return residual(z); }, x, h);
+    return numerics::centralDifferenceJacobian([this](const Eigen::VectorXd& z) { return residual(z); }, x, h);
 }
 
 #define FLUTTER_INSTANTIATE_HB(T)                                                                                        \

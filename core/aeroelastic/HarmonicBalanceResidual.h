@@ -13,7 +13,7 @@
 // Jacobian ∂R/∂x: by forward-mode automatic differentiation of the whole chain (the default;
 // x seeded with unit derivatives, residual<T> evaluated with T = aero::AdScalarSmall for ≤ 8
 // unknowns, else aero::AdScalar), or by
-// central differences (JacobianMethod::CentralDifference). Every piece the residual uses is
+// central differences (numerics::JacobianMethod::CentralDifference). Every piece the residual uses is
 // templated on the scalar: unpack (U = U_ref √x_last), the strip modal forces (2-72) with drag
 // and the spanwise drop, the section harmonic balance (2-62)–(2-70), the stall-state law at the
 // mean ΔC_L and the stall Fourier closed forms (2-50)–(2-55) with their break phases, and the
@@ -23,7 +23,7 @@
 // derivative of the side the state lies on.
 #include "core/aero/AutoDiff.h"
 #include "core/aeroelastic/AeroelasticModel.h"
-#include "core/aeroelastic/NewtonSolver.h"
+#include "core/numerics/NewtonSolver.h"
 #include "core/aeroelastic/StripAerodynamics.h"
 
 #include <Eigen/Core>
@@ -63,7 +63,7 @@ public:
     template <class T>
     Eigen::Matrix<T, Eigen::Dynamic, 1> stateResidual(const HarmonicStateT<T>& s) const;
     // ∂R/∂x in the scaled unknowns, by AD (default) or central differences (steps in the .cpp).
-    Eigen::MatrixXd jacobian(const Eigen::VectorXd& x, JacobianMethod method = JacobianMethod::AutoDiff) const;
+    Eigen::MatrixXd jacobian(const Eigen::VectorXd& x, numerics::JacobianMethod method = numerics::JacobianMethod::AutoDiff) const;
     Eigen::MatrixXd centralDifferenceJacobian(const Eigen::VectorXd& x) const;
 
     const AeroelasticModel& model() const { return *m_; }

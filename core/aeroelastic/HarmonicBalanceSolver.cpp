@@ -18,18 +18,18 @@ void fillTipOutputs(const AeroelasticModel& m, LcoPoint& p) {
     p.frequencyHz = p.state.k * p.state.velocity / m.semiChord() / (2 * M_PI);
 }
 
-LcoPoint solveLco(const HarmonicBalanceProblem& pb, const HarmonicState& guess, const NewtonOptions& opt) {
+LcoPoint solveLco(const HarmonicBalanceProblem& pb, const HarmonicState& guess, const numerics::NewtonOptions& opt) {
     Eigen::VectorXd x = pb.pack(guess);
-    NewtonOptions o = opt;
+    numerics::NewtonOptions o = opt;
     if (!std::isfinite(o.maxStep)) o.maxStep = 0.05;  // q/c, k and U²/U_ref² per step
     LcoPoint p;
-    p.status = newtonSolve([&](const Eigen::VectorXd& z) { return pb.residual(z); },
+    p.status = numerics::newtonSolve([&](const Eigen::VectorXd& z) { return pb.residual(z); },
                            [&](const Eigen::VectorXd& z) { return pb.jacobian(z, o.jacobian); }, x, o);
     p.state = pb.unpack(x);
     fillTipOutputs(pb.model(), p);
     if (p.status.converged && p.state.k < 1e-4) {
         p.status.converged = false;
-        p.status.reason = "converged to a zero-frequency (static) solution";
+        p.status.stop(SolverReason::WrongBranch, "converged to a zero-frequency (static) solution");
     }
     return p;
 }

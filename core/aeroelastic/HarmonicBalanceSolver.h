@@ -3,9 +3,9 @@
 // converged or why not, iterations, residual, the cycle's tip outputs, and a warning when the
 // iteration landed on the far high-speed, low-frequency branch the thesis warns of (§4.5.2).
 #include "core/aeroelastic/HarmonicBalanceResidual.h"
-#include "core/aeroelastic/NewtonSolver.h"
+#include "core/numerics/NewtonSolver.h"
 #include "core/aeroelastic/UgFlutter.h"
-#include "core/common/SolverStatus.h"
+#include "core/numerics/SolverStatus.h"
 
 #include <optional>
 #include <string>
@@ -28,7 +28,7 @@ struct LcoPoint {
 };
 
 // Solves from the guess state (the fixed sine/cosine of the problem override the guess').
-LcoPoint solveLco(const HarmonicBalanceProblem& problem, const HarmonicState& guess, const NewtonOptions& options = {});
+LcoPoint solveLco(const HarmonicBalanceProblem& problem, const HarmonicState& guess, const numerics::NewtonOptions& options = {});
 
 // The tip outputs of a harmonic state.
 void fillTipOutputs(const AeroelasticModel& model, LcoPoint& p);

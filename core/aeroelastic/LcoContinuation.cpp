@@ -73,7 +73,7 @@ FlutterBoundaryResult flutterBoundary(const AeroelasticModel& m, const std::vect
     FlutterBoundaryResult res;
     res.ug = analyzeUg(m, o.ug);
     if (res.ug.flutter.empty()) {
-        res.status.reason = "no U-g flutter point at zero root angle to start from";
+        res.status.stop(SolverReason::NoSolution, "no U-g flutter point at zero root angle to start from");
         return res;
     }
     const FlutterPoint& f0 = res.ug.flutter.front();
@@ -82,7 +82,7 @@ FlutterBoundaryResult flutterBoundary(const AeroelasticModel& m, const std::vect
     int iters = cur.status.iterations;
     if (!cur.status.converged) {
         res.status = cur.status;
-        res.status.reason = "zero root angle start: " + cur.status.reason;
+        res.status.stop(cur.status.code, "zero root angle start: " + cur.status.reason);
         return res;
     }
     // A cold start at root angle th1 (pb's fixed value set to it): the U-g point with the mean of
@@ -172,8 +172,8 @@ FlutterBoundaryResult flutterBoundary(const AeroelasticModel& m, const std::vect
                 if (restarted) continue;
                 res.status.iterations = iters;
                 res.status.residualNorm = trial.status.residualNorm;
-                res.status.reason = "continuation stopped at root angle " + InputError::str(theta * 180 / M_PI) +
-                                    " deg: " + trial.status.reason;
+                res.status.stop(SolverReason::Partial, "continuation stopped at root angle " + InputError::str(theta * 180 / M_PI) +
+                                    " deg: " + trial.status.reason);
                 return res;
             }
         }
@@ -184,13 +184,13 @@ FlutterBoundaryResult flutterBoundary(const AeroelasticModel& m, const std::vect
     res.status.converged = true;
     res.status.iterations = iters;
     res.status.residualNorm = cur.status.residualNorm;
-    res.status.reason = "converged";
+    res.status.stop(SolverReason::Converged, "converged");
     return res;
 }
 
 std::vector<LcoPoint> lcoOverAmplitude(const AeroelasticModel& m, AmplitudeParameter par, LcoLine line, double fixed,
                                        const std::vector<double>& amps, const HarmonicState& start,
-                                       const NewtonOptions& newton, const ProgressCallback& progress) {
+                                       const numerics::NewtonOptions& newton, const ProgressCallback& progress) {
     if (amps.empty()) throw InputError("amplitudes", "(empty)", "need at least one amplitude");
     const double uRef = start.velocity > 0 ? start.velocity : 1.0;
     HarmonicBalanceProblem pb(m, par, amps.front(), line, fixed, uRef);
@@ -221,8 +221,8 @@ LcoLineResult lcoLine(const AeroelasticModel& m, AmplitudeParameter par, LcoLine
         const OnsetStart os = lcoAtSteadyOnset(m, par, fixed, amps.front(), analyzeUg(m, o.ug), o.newton);
         if (!os.point.status.converged) {
             res.status = os.point.status;
-            res.status.reason = os.onset.found ? "start at the steady-branch onset: " + os.point.status.reason
-                                               : os.point.status.reason;
+            res.status.stop(os.onset.found ? os.point.status.code : SolverReason::NoSolution, os.onset.found ? "start at the steady-branch onset: " + os.point.status.reason
+                                               : os.point.status.reason);
             return res;
         }
         res.start = "steady-branch onset at " + InputError::str(os.onset.velocity) + " m/s, " + os.route;
@@ -256,8 +256,8 @@ LcoLineResult lcoLine(const AeroelasticModel& m, AmplitudeParameter par, LcoLine
             }
         }
         if (!found) {
-            res.status.reason = "the flutter boundary does not pass " + InputError::str(fixed) +
-                                " m/s between 0 and the last continued root angle (" + fb.status.reason + ")";
+            res.status.stop(SolverReason::NoSolution, "the flutter boundary does not pass " + InputError::str(fixed) +
+                                " m/s between 0 and the last continued root angle (" + fb.status.reason + ")");
             return res;
         }
     }
@@ -269,7 +269,7 @@ LcoLineResult lcoLine(const AeroelasticModel& m, AmplitudeParameter par, LcoLine
         all = all && p.status.converged;
     }
     res.status.converged = all;
-    res.status.reason = all ? "converged" : "some points did not converge (see each point)";
+    res.status.stop(all ? SolverReason::Converged : SolverReason::Partial, all ? "converged" : "some points did not converge (see each point)");
     return res;
 }
 

@@ -24,7 +24,7 @@ struct FlutterBoundaryOptions {
     double amplitude = 0.05 * M_PI / 180;  // small tip twist [rad] (or deflection [m])
     double minStep = 0.05 * M_PI / 180, maxStep = 0.5 * M_PI / 180;  // root-angle steps [rad]
     double maxRelativeVelocityChange = 0.05;
-    NewtonOptions newton;
+    numerics::NewtonOptions newton;
     UgOptions ug;
     void validate() const;
 };
@@ -48,7 +48,7 @@ FlutterBoundaryResult flutterBoundary(const AeroelasticModel& model, const std::
 // constant velocity: fixedValue = U, unknowns k, θ_R) from a converged start state.
 std::vector<LcoPoint> lcoOverAmplitude(const AeroelasticModel& model, AmplitudeParameter parameter, LcoLine line,
                                        double fixedValue, const std::vector<double>& amplitudes,
-                                       const HarmonicState& start, const NewtonOptions& newton = {},
+                                       const HarmonicState& start, const numerics::NewtonOptions& newton = {},
                                        const ProgressCallback& progress = {});
 
 // A full line: the start at the first amplitude comes from the flutter boundary continued to

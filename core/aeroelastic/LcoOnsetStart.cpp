@@ -18,7 +18,7 @@ std::string num(double v) {
 }  // namespace
 
 OnsetStart lcoAtSteadyOnset(const AeroelasticModel& m, AmplitudeParameter par, double th, double amp,
-                            const UgResult& ug0, const NewtonOptions& newton) {
+                            const UgResult& ug0, const numerics::NewtonOptions& newton) {
     requireFinite("amplitude", amp);
     if (amp == 0) throw InputError("amplitude", "0", "the limit-cycle amplitude must be non-zero");
     OnsetStart res;
@@ -44,7 +44,7 @@ OnsetStart lcoAtSteadyOnset(const AeroelasticModel& m, AmplitudeParameter par, d
     }
     const SteadyOnset& on = res.onset;
     if (!on.found || on.mode.size() != m.size()) {
-        res.point.status.reason = "the steady branch does not lose stability between 0.3 and 1.8 x " + num(ref) + " m/s";
+        res.point.status.stop(SolverReason::NoSolution, "the steady branch does not lose stability between 0.3 and 1.8 x " + num(ref) + " m/s");
         return res;
     }
     const double k1 = 2 * M_PI * on.frequencyHz * m.semiChord() / on.velocity;

@@ -41,6 +41,6 @@ struct OnsetStart {
 // ug0: the model's U-g result (its divergence speed scales the onset search, 0.3–1.8 U_D, or
 // the flutter speed when there is no divergence; its flutter vector is the second shape).
 OnsetStart lcoAtSteadyOnset(const AeroelasticModel& model, AmplitudeParameter parameter, double rootAngle,
-                            double amplitude, const UgResult& ug0, const NewtonOptions& newton = {});
+                            double amplitude, const UgResult& ug0, const numerics::NewtonOptions& newton = {});
 
 }  // namespace flutter::aeroelastic

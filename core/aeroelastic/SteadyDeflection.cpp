@@ -70,13 +70,13 @@ SteadyPoint solveSteady(const AeroelasticModel& m, double U, double thetaR, cons
     const int n = m.size();
     Eigen::VectorXd q = guess.size() == n ? guess : Eigen::VectorXd::Zero(n);
     const bool cubic = opt.cubicStiffening;
-    NewtonOptions no = opt.newton;
+    numerics::NewtonOptions no = opt.newton;
     // Unknowns in metres; limit a step to a tenth of the chord (a twist of ~0.1 rad per step).
     if (!std::isfinite(no.maxStep)) no.maxStep = 0.1 * m.chord();
     SteadyPoint p;
     p.velocity = U;
     p.rootAngle = thetaR;
-    p.status = newtonSolve([&](const Eigen::VectorXd& x) { return steadyResidual(m, x, U, thetaR, cubic); },
+    p.status = numerics::newtonSolve([&](const Eigen::VectorXd& x) { return steadyResidual(m, x, U, thetaR, cubic); },
                            [&](const Eigen::VectorXd& x) { return steadyJacobian(m, x, U, thetaR, cubic); }, q, no);
     p.q = q;
     p.tipDeflection = m.tipDeflection(q);

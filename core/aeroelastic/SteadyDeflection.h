@@ -10,8 +10,8 @@
 // angle and of constant root angle over velocity are continued point to point (previous
 // solution, then the secant through the last two, as the guess).
 #include "core/aeroelastic/AeroelasticModel.h"
-#include "core/aeroelastic/NewtonSolver.h"
-#include "core/common/SolverStatus.h"
+#include "core/numerics/NewtonSolver.h"
+#include "core/numerics/SolverStatus.h"
 
 #include <Eigen/Core>
 #include <vector>
@@ -28,7 +28,7 @@ struct SteadyPoint {
 };
 
 struct SteadyOptions {
-    NewtonOptions newton;
+    numerics::NewtonOptions newton;
     bool cubicStiffening = true;  // use the model's K22^C when it has one (config.cubicStiffening)
 };
 

@@ -156,7 +156,7 @@ TimeMarchResult timeMarch(const AeroelasticTimeSystem& sys, const Eigen::VectorX
     for (long i = 1; i <= steps; ++i) {
         sys.step(x, dtau);
         if (!x.allFinite()) {
-            r.status.reason = "non-finite state at t = " + InputError::str(i * dt) + " s (diverged)";
+            r.status.stop(SolverReason::Diverged, "non-finite state at t = " + InputError::str(i * dt) + " s (diverged)");
             r.finalState = x;
             return r;
         }
@@ -166,7 +166,7 @@ TimeMarchResult timeMarch(const AeroelasticTimeSystem& sys, const Eigen::VectorX
     r.finalState = x;
     r.status.converged = true;
     r.status.iterations = int(steps);
-    r.status.reason = "marched to the end";
+    r.status.stop(SolverReason::Converged, "marched to the end");
     return r;
 }
 

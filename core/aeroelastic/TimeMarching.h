@@ -15,7 +15,7 @@
 #include "core/aero/SectionTimeMarching.h"
 #include "core/aeroelastic/AeroelasticModel.h"
 #include "core/aeroelastic/HarmonicBalanceResidual.h"
-#include "core/common/SolverStatus.h"
+#include "core/numerics/SolverStatus.h"
 
 #include <Eigen/Core>
 #include <vector>

@@ -182,7 +182,7 @@ UgResult analyzeUg(const AeroelasticModel& m, const UgOptions& opt, const Progre
     res.divergenceVelocity = divergenceVelocity(m);
     res.status.converged = true;
     res.status.iterations = opt.kPoints;
-    res.status.reason = res.flutter.empty() ? "no flutter crossing in the k range" : "converged";
+    res.status.stop(res.flutter.empty() ? SolverReason::NoSolution : SolverReason::Converged, res.flutter.empty() ? "no flutter crossing in the k range" : "converged");
     return res;
 }
 

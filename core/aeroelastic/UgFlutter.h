@@ -12,7 +12,7 @@
 // Divergence (ω → 0 as k → 0) is found directly: det(K − ½ρU²A(0)) = 0, i.e. the real positive
 // eigenvalues μ of K⁻¹A(0), U_D = √(2/(ρμ)) for the largest such μ.
 #include "core/aeroelastic/AeroelasticModel.h"
-#include "core/common/SolverStatus.h"
+#include "core/numerics/SolverStatus.h"
 
 #include <optional>
 #include <string>

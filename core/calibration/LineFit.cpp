@@ -1,7 +1,7 @@
 #include "core/calibration/LineFit.h"
 
 #include "core/common/Error.h"
-#include "core/common/StudentT.h"
+#include "core/numerics/StudentT.h"
 
 #include <cmath>
 #include <limits>

@@ -10,7 +10,7 @@
 //   steady/unsteady: the reduction's threshold test (any channel's amplitude above its stated
 //     threshold, in output units); flutterObserved = unsteady; frequency set only when unsteady.
 #include "core/calibration/CalibrationFit.h"
-#include "core/common/LabRecords.h"
+#include "core/lab/LabRecords.h"
 #include "core/signal/Reduction.h"
 
 #include <map>

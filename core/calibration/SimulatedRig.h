@@ -23,7 +23,7 @@
 // Wind-tunnel run: a ResponseModel (a callable, so the aeroelastic time marching plugs in)
 // gives the tip motion sampled at the stated rate; it is synthesised into the bridge outputs.
 #include "core/calibration/Bridge.h"
-#include "core/common/LabRecords.h"
+#include "core/lab/LabRecords.h"
 #include "core/signal/TimeHistory.h"
 #include "core/structure/StructuralModel.h"
 

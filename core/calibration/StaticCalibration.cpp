@@ -1,7 +1,7 @@
 #include "core/calibration/StaticCalibration.h"
 
 #include "core/common/Error.h"
-#include "core/common/StudentT.h"
+#include "core/numerics/StudentT.h"
 
 #include <cmath>
 #include <complex>
@@ -38,7 +38,7 @@ Eigen::Matrix2d invertSensitivity(const Eigen::Matrix2d& S) {
 
 }  // namespace
 
-CalibrationFit fitStaticCalibration(const StaticTest& test, const StaticCalibrationOptions& opt) {
+CalibrationFit fitStaticCalibration(const StaticReadings& test, const StaticCalibrationOptions& opt) {
     requirePositive("flag threshold", opt.flagThreshold);
     CalibrationFit f;
     f.specimenCode = test.specimenCode;
@@ -57,7 +57,7 @@ CalibrationFit fitStaticCalibration(const StaticTest& test, const StaticCalibrat
     return f;
 }
 
-CoupledCalibration fitCoupledCalibration(const std::vector<StaticTestPoint>& pts) {
+CoupledCalibration fitCoupledCalibration(const std::vector<StaticReading>& pts) {
     const int n = static_cast<int>(pts.size());
     if (n < 4) throw InputError("coupled calibration points", InputError::str(n), "need at least 4 points");
     Eigen::MatrixXd X(n, 3);

@@ -2,7 +2,7 @@
 // Static calibration: from a static test's points to a CalibrationFit, and readings back
 // through it (docs/calibration.md, "Static calibration").
 #include "core/calibration/CalibrationFit.h"
-#include "core/calibration/StaticTest.h"
+#include "core/calibration/StaticReadings.h"
 
 namespace flutter::calibration {
 
@@ -13,10 +13,10 @@ struct StaticCalibrationOptions {
 
 // Bending output ~ tip deflection and torsion output ~ tip twist over all points (and the
 // coupled matrix when asked). InputError on too few points or no variation.
-CalibrationFit fitStaticCalibration(const StaticTest& test, const StaticCalibrationOptions& opt = {});
+CalibrationFit fitStaticCalibration(const StaticReadings& test, const StaticCalibrationOptions& opt = {});
 
 // Fits the coupled matrix alone (n >= 4 points, rank-3 design).
-CoupledCalibration fitCoupledCalibration(const std::vector<StaticTestPoint>& points);
+CoupledCalibration fitCoupledCalibration(const std::vector<StaticReading>& points);
 
 // A reading converted back to tip deflection and twist, with intervals at `confidence`.
 struct ConvertedReading {

@@ -1,7 +1,7 @@
 #include "core/calibration/StiffnessCorrelation.h"
 
 #include "core/common/Error.h"
-#include "core/common/LevenbergMarquardt.h"
+#include "core/numerics/LevenbergMarquardt.h"
 
 #include <cmath>
 #include <limits>
@@ -26,12 +26,12 @@ std::optional<LineFit> lineOf(const std::vector<double>& load, const std::vector
 
 }  // namespace
 
-structure::StaticResult predictStaticPoint(const structure::StructuralModel& m, double k, const StaticTestPoint& p,
+structure::StaticResult predictStaticPoint(const structure::StructuralModel& m, double k, const StaticReading& p,
                                            const structure::StaticOptions& o) {
     return structure::solveStatic(withCubic(m, k), {p.tipForceN, p.tipMomentNm}, o);
 }
 
-StiffnessCorrelation correlateStiffness(const structure::StructuralModel& lin, const std::vector<StaticTestPoint>& pts,
+StiffnessCorrelation correlateStiffness(const structure::StructuralModel& lin, const std::vector<StaticReading>& pts,
                                         const StiffnessCorrelationOptions& o) {
     if (lin.torsionIndex < 0)
         throw InputError("structural model modes", std::to_string(lin.size()), "needs a torsion mode (at least 2 modes)");

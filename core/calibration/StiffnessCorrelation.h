@@ -8,7 +8,7 @@
 // solveStatic (Newton–Raphson on K q + K22^C q_t³ e_t = Q, (2-22)-(2-23)) on a copy of the linear
 // model with cubicTorsion = K. K minimises Σ (θ_i(K) − θ_i,meas)² (twist residuals only: K22^C
 // enters the torsion row alone, the deflection hardly depends on it). Levenberg–Marquardt
-// (core/common/LevenbergMarquardt.h) on the scaled parameter p = K / K_ref,
+// (core/numerics/LevenbergMarquardt.h) on the scaled parameter p = K / K_ref,
 // K_ref = K22^L / q_ref², q_ref the linear torsion coordinate at the point of largest linear
 // twist (so p = 1 doubles the torsional stiffness there). K is not bounded below (so its
 // standard error exists and a linear specimen gives K ≈ 0 within it); the SE is the Gauss–Newton
@@ -20,8 +20,8 @@
 // once linear (K22^C = 0) and once with the fitted K22^C. Percent difference
 // 100 (measured − predicted) / predicted.
 #include "core/calibration/LineFit.h"
-#include "core/calibration/StaticTest.h"
-#include "core/common/SolverStatus.h"
+#include "core/calibration/StaticReadings.h"
+#include "core/numerics/SolverStatus.h"
 #include "core/structure/StaticSolver.h"
 #include "core/structure/StructuralModel.h"
 
@@ -60,12 +60,12 @@ struct StiffnessCorrelation {
 // `linearModel` is the specimen's Ritz model (its own cubicTorsion is ignored). Needs at least 2
 // points with a load and a non-zero predicted twist (InputError otherwise).
 StiffnessCorrelation correlateStiffness(const structure::StructuralModel& linearModel,
-                                        const std::vector<StaticTestPoint>& points,
+                                        const std::vector<StaticReading>& points,
                                         const StiffnessCorrelationOptions& options = {});
 
 // The model's tip deflection and twist for a point's loads with a given K22^C.
 structure::StaticResult predictStaticPoint(const structure::StructuralModel& linearModel, double cubicTorsion,
-                                           const StaticTestPoint& point,
+                                           const StaticReading& point,
                                            const structure::StaticOptions& options = {});
 
 }  // namespace flutter::calibration

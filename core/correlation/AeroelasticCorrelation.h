@@ -13,8 +13,8 @@
 // interpolation in U between the first pair of converged, near-branch cycles bracketing it.
 // A prediction that cannot be had is absent with the reason (never a number).
 #include "core/aeroelastic/LcoContinuation.h"
-#include "core/common/LabRecords.h"
-#include "core/common/SolverStatus.h"
+#include "core/lab/LabRecords.h"
+#include "core/numerics/SolverStatus.h"
 
 #include <optional>
 #include <string>

@@ -16,7 +16,7 @@
 // predicted mode of that name; 3) the rest are paired in ascending frequency with the
 // remaining predicted modes. MAC is given wherever a measured shape exists (shape points, or a
 // shape in Ritz coordinates passed in measuredShapes), else absent: "no measured mode shape".
-#include "core/common/LabRecords.h"
+#include "core/lab/LabRecords.h"
 #include "core/structure/RitzModes.h"
 #include "core/structure/StructuralModel.h"
 

@@ -12,7 +12,7 @@
 // tip force and M = F c: it gives k_t only.
 // The predicted ones are the same quotients of the linear solution for F = 1 N (the model is
 // linear without K22^C, so the quotient is the slope): k_b = 1/δ(1 N), k_t = M(1 N)/θ(1 N).
-#include "core/common/LabRecords.h"
+#include "core/lab/LabRecords.h"
 #include "core/structure/StructuralModel.h"
 
 #include <optional>

@@ -1,7 +1,7 @@
 #include "core/laminate/Material.h"
 
-#include "core/common/BundledResources.h"
-#include "core/common/Csv.h"
+#include "core/io/BundledResources.h"
+#include "core/io/Csv.h"
 #include "core/common/Error.h"
 
 #include <algorithm>

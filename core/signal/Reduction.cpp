@@ -59,7 +59,7 @@ RunReduction reduceTimeHistory(const TimeHistory& h, const ReductionOptions& o) 
     const double bin = fs / yref.size();
     if (!refFit.status.converged || std::fabs(refFit.frequencyHz - peak.frequencyHz) > 2 * bin) {
         r.fitStatus.converged = false;
-        if (refFit.status.converged) r.fitStatus.reason = "sine fit moved more than two bins from the FFT peak";
+        if (refFit.status.converged) r.fitStatus.stop(SolverReason::WrongBranch, "sine fit moved more than two bins from the FFT peak");
         refFit = fitSineAtFrequency(yref, fs, peak.frequencyHz, so);
         r.frequencyHz = peak.frequencyHz;
         r.frequencySE = bin;  // resolution-limited

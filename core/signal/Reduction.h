@@ -7,7 +7,7 @@
 // reference channel. The run is "unsteady" (oscillating) when any channel's amplitude exceeds
 // its stated threshold, otherwise "steady" (a static-deflection point; only the means count).
 // Values stay in the channels' recorded units; calibration/StaticCalibration.h converts them.
-#include "core/common/SolverStatus.h"
+#include "core/numerics/SolverStatus.h"
 #include "core/signal/Spectrum.h"
 #include "core/signal/TimeHistory.h"
 

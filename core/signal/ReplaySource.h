@@ -4,7 +4,7 @@
 // paced in real time (a chunk ending at frame k is delivered at start + k/fs, as a digitiser
 // would deliver it). The clock is injectable so that pacing is tested without timing.
 #include "core/signal/SampleSource.h"
-#include "core/signal/TimeHistoryCsv.h"
+#include "core/io/TimeHistoryCsv.h"
 
 #include <atomic>
 #include <condition_variable>

@@ -4,7 +4,7 @@
 // driver (e.g. Comedi, packaged in Debian as libcomedi) implements the same five calls in its
 // own file and nothing else changes. The simulated rig produces a TimeHistory and replays it
 // through MemoryReplaySource, whose simulated() is then true.
-#include "core/common/SolverStatus.h"
+#include "core/numerics/SolverStatus.h"
 #include "core/signal/TimeHistory.h"
 
 #include <cstddef>

@@ -130,7 +130,7 @@ SineFit fitSineAtFrequency(const std::vector<double>& y, double fs, double fHz, 
     SineFit f;
     finish(p, q, false, f);
     f.status.converged = true;
-    f.status.reason = "linear least squares at a fixed frequency";
+    f.status.stop(SolverReason::Converged, "linear least squares at a fixed frequency");
     return f;
 }
 
@@ -144,7 +144,7 @@ SineFit fitSine(const std::vector<double>& y, double fs, double f0, const SineFi
     q << lin, units::hzToRadPerS(f0);
     double S = sse(p, q);
     SineFit f;
-    f.status.reason = "iteration limit";
+    f.status.stop(SolverReason::MaxIterations, "iteration limit");
     double yMax = 0;
     for (double v : y) yMax = std::max(yMax, std::fabs(v));
     for (int it = 1; it <= o.maxIterations; ++it) {
@@ -152,7 +152,7 @@ SineFit fitSine(const std::vector<double>& y, double fs, double f0, const SineFi
         // With no oscillation the frequency is not identifiable (the omega column of J is
         // proportional to the amplitude); column scaling would hide that, so test it here.
         if (std::hypot(q(m - 2), q(m - 1)) <= 1e-12 * yMax) {
-            f.status.reason = "no oscillation in the record (amplitude at rounding level)";
+            f.status.stop(SolverReason::NoSolution, "no oscillation in the record (amplitude at rounding level)");
             break;
         }
         const Eigen::MatrixXd J = jacobian(p, q, true);
@@ -167,7 +167,7 @@ SineFit fitSine(const std::vector<double>& y, double fs, double f0, const SineFi
             if (!(sc(j) > 0)) sc(j) = 1.0;
         Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(J * sc.cwiseInverse().asDiagonal());
         if (qr.rank() < J.cols()) {
-            f.status.reason = "singular Jacobian (no oscillation to fit?)";
+            f.status.stop(SolverReason::NoSolution, "singular Jacobian (no oscillation to fit?)");
             break;
         }
         Eigen::VectorXd dq = sc.cwiseInverse().asDiagonal() * qr.solve(r);
@@ -181,7 +181,7 @@ SineFit fitSine(const std::vector<double>& y, double fs, double f0, const SineFi
         }
         if (Snew > S) {  // no descent along the Gauss-Newton direction: at the minimum to rounding
             f.status.converged = true;
-            f.status.reason = "converged (no further decrease)";
+            f.status.stop(SolverReason::Converged, "converged (no further decrease)");
             break;
         }
         const double dw = std::fabs(qn(m) - q(m));
@@ -190,14 +190,14 @@ SineFit fitSine(const std::vector<double>& y, double fs, double f0, const SineFi
         S = Snew;
         if (dw <= o.frequencyTolerance * std::fabs(q(m))) {
             f.status.converged = true;
-            f.status.reason = "converged";
+            f.status.stop(SolverReason::Converged, "converged");
             break;
         }
     }
     f.status.residualNorm = std::sqrt(S);
     if (!(q(m) > 0 && q(m) < units::kPi * fs)) {
         f.status.converged = false;
-        f.status.reason = "frequency left (0, Nyquist)";
+        f.status.stop(SolverReason::Diverged, "frequency left (0, Nyquist)");
     }
     finish(p, q, true, f);
     return f;

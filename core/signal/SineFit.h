@@ -8,7 +8,7 @@
 //   phi = atan2(A, B) - omega T/2.
 // Standard errors from s^2 (J^T J)^-1, s^2 = SSE/(N - 5), propagated to R and phi by their
 // gradients. The drift term D is optional (fitDrift = false fits C + A cos + B sin).
-#include "core/common/SolverStatus.h"
+#include "core/numerics/SolverStatus.h"
 
 #include <vector>
 

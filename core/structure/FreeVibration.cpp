@@ -2,7 +2,7 @@
 
 #include "core/common/Error.h"
 #include "core/common/Units.h"
-#include "core/structure/NewtonStopRule.h"
+#include "core/numerics/NewtonStopRule.h"
 
 #include <Eigen/Dense>
 #include <Eigen/Eigenvalues>
@@ -14,7 +14,7 @@ VibrationModes freeVibration(const StructuralModel& m) {
     VibrationModes v;
     Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(m.K, m.M);
     if (es.info() != Eigen::Success) {
-        v.status = {false, 0, 0.0, 0.0, "mass matrix not positive definite"};
+        v.status.stop(SolverReason::SingularJacobian, "mass matrix not positive definite");
         return v;
     }
     v.omega2 = es.eigenvalues();
@@ -26,8 +26,12 @@ VibrationModes freeVibration(const StructuralModel& m) {
     }
     v.frequenciesHz = v.omega2.array().max(0.0).sqrt() / (2 * units::kPi);
     const bool positive = v.omega2.minCoeff() > 0;
-    v.status = {positive, 1, (m.K * v.shapes - m.M * v.shapes * v.omega2.asDiagonal()).norm() / m.K.norm(), 0.0,
-                positive ? "converged" : "stiffness matrix not positive definite"};
+    v.status.converged = positive;
+    v.status.iterations = 1;
+    v.status.residualNorm =
+        (m.K * v.shapes - m.M * v.shapes * v.omega2.asDiagonal()).norm() / m.K.norm();
+    v.status.stop(positive ? SolverReason::Converged : SolverReason::WrongBranch,
+                  positive ? "converged" : "stiffness matrix not positive definite");
     return v;
 }
 
@@ -56,7 +60,9 @@ NonlinearMode amplitudeDependentMode(const StructuralModel& m, int fixed, double
         J.col(fixed) = -m.M * r.q;  // the fixed amplitude's column is replaced by ∂R/∂ω²
         Eigen::FullPivLU<Eigen::MatrixXd> lu(J);
         if (!lu.isInvertible()) {
-            r.status = {false, it, R.norm() / scale, 0.0, "singular Jacobian"};
+            r.status.iterations = it;
+            r.status.residualNorm = R.norm() / scale;
+            r.status.stop(SolverReason::SingularJacobian, "singular Jacobian");
             break;
         }
         const Eigen::VectorXd dx = lu.solve(-R);
@@ -67,14 +73,15 @@ NonlinearMode amplitudeDependentMode(const StructuralModel& m, int fixed, double
         w2 += dw2;
         const double res = residual(r.q, w2).norm() / scale;
         const double step = std::sqrt(dq.squaredNorm() / r.q.squaredNorm() + dw2 * dw2 / (w2 * w2));
-        if (newtonShouldStop(r.status, it, res, step, o.tolerance)) break;
+        if (numerics::NewtonStopRule::residualOrStepAtFloor(o.tolerance).shouldStop(r.status, it, res, step)) break;
     }
-    if (!r.status.converged && r.status.reason.empty()) r.status.reason = "iteration limit";
+    if (!r.status.converged && r.status.reason.empty())
+        r.status.stop(SolverReason::MaxIterations, "iteration limit");
     r.omega2 = w2;
     r.frequencyHz = w2 > 0 ? std::sqrt(w2) / (2 * units::kPi) : 0.0;
     if (w2 <= 0 && r.status.converged) {
         r.status.converged = false;
-        r.status.reason = "converged to a non-positive omega^2";
+        r.status.stop(SolverReason::WrongBranch, "converged to a non-positive omega^2");
     }
     return r;
 }

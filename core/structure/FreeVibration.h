@@ -1,5 +1,5 @@
 #pragma once
-#include "core/common/SolverStatus.h"
+#include "core/numerics/SolverStatus.h"
 #include "core/structure/StructuralModel.h"
 
 #include <Eigen/Core>

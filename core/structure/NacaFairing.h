@@ -1,5 +1,5 @@
 #pragma once
-#include "core/common/GaussLegendre.h"
+#include "core/numerics/GaussLegendre.h"
 
 namespace flutter::structure {
 

@@ -1,7 +1,7 @@
 #include "core/structure/StaticSolver.h"
 
 #include "core/common/Error.h"
-#include "core/structure/NewtonStopRule.h"
+#include "core/numerics/NewtonStopRule.h"
 
 #include <Eigen/Dense>
 #include <cmath>
@@ -38,7 +38,8 @@ StaticResult solveStatic(const StructuralModel& m, const TipLoad& load, const St
     };
     if (qNorm == 0) {
         r.q.setZero();
-        r.status = {true, 0, 0.0, 0.0, "zero load"};
+        r.status.converged = true;
+        r.status.stop(SolverReason::Converged, "zero load");
     } else {
         for (int it = 1; it <= o.maxIterations; ++it) {
             const Eigen::VectorXd R = residual(r.q);
@@ -46,15 +47,18 @@ StaticResult solveStatic(const StructuralModel& m, const TipLoad& load, const St
             if (kc != 0 && t >= 0) J(t, t) += 3 * kc * r.q(t) * r.q(t);
             Eigen::LDLT<Eigen::MatrixXd> ldlt(J);
             if (ldlt.info() != Eigen::Success || !(ldlt.isPositive())) {
-                r.status = {false, it, R.norm() / qNorm, 0.0, "singular or indefinite Jacobian"};
+                r.status.iterations = it;
+                r.status.residualNorm = R.norm() / qNorm;
+                r.status.stop(SolverReason::SingularJacobian, "singular or indefinite Jacobian");
                 break;
             }
             const Eigen::VectorXd dq = ldlt.solve(-R);
             r.q += dq;
             const double res = residual(r.q).norm() / qNorm, step = dq.norm() / std::max(r.q.norm(), 1e-300);
-            if (newtonShouldStop(r.status, it, res, step, o.tolerance)) break;
+            if (numerics::NewtonStopRule::residualOrStepAtFloor(o.tolerance).shouldStop(r.status, it, res, step)) break;
         }
-        if (!r.status.converged && r.status.reason.empty()) r.status.reason = "iteration limit";
+        if (!r.status.converged && r.status.reason.empty())
+        r.status.stop(SolverReason::MaxIterations, "iteration limit");
     }
     r.tipDeflection = tipDeflection(m, r.q);
     r.tipTwist = tipTwist(m, r.q, o.exactAngle);

@@ -1,7 +1,7 @@
 #include "core/structure/StructuralModel.h"
 
 #include "core/common/Error.h"
-#include "core/common/GaussLegendre.h"
+#include "core/numerics/GaussLegendre.h"
 #include "core/structure/NacaFairing.h"
 
 #include <Eigen/Dense>

@@ -5,7 +5,7 @@
 // 100 (p − m)/|m| of the printed cells, within their rounding).
 #include "CliRunner.h"
 
-#include "core/common/Csv.h"
+#include "core/io/Csv.h"
 
 #include <QDir>
 #include <QFileInfo>

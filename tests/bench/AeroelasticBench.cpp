@@ -13,7 +13,7 @@
 #include "core/aeroelastic/HarmonicBalanceSolver.h"
 #include "core/aeroelastic/LcoContinuation.h"
 #include "core/aeroelastic/LcoVerification.h"
-#include "core/aeroelastic/NewtonSolver.h"
+#include "core/numerics/NewtonSolver.h"
 #include "core/aeroelastic/SteadyDeflection.h"
 #include "core/aeroelastic/TimeMarching.h"
 #include "core/aeroelastic/UgFlutter.h"

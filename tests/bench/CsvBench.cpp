@@ -1,6 +1,6 @@
 // Parsing the bundled reference CSVs (a baseline for the I/O benchmarks).
-#include "core/common/BundledResources.h"
-#include "core/common/Csv.h"
+#include "core/io/BundledResources.h"
+#include "core/io/Csv.h"
 
 #include <benchmark/benchmark.h>
 

@@ -1,6 +1,6 @@
 #include "Fixtures.h"
 #include "TestDb.h"
-#include "core/common/Csv.h"
+#include "core/io/Csv.h"
 #include "core/common/Error.h"
 #include "db/AirfoilRepository.h"
 #include "db/Database.h"

@@ -1,6 +1,6 @@
 #pragma once
 // Sample records of every kind, for the repository, JSON and migration tests.
-#include "core/common/LabRecords.h"
+#include "core/lab/LabRecords.h"
 #include "core/common/Units.h"
 #include "core/laminate/Material.h"
 #include "core/structure/Specimen.h"

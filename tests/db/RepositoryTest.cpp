@@ -1,7 +1,7 @@
 #include "Fixtures.h"
 #include "TestDb.h"
 #include "core/common/Error.h"
-#include "core/common/VersionInfo.h"
+#include "flutterlab/Version.h"
 #include "db/AirfoilRepository.h"
 #include "db/Database.h"
 #include "db/MetadataRepository.h"

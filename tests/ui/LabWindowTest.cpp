@@ -3,7 +3,7 @@
 // the series plot gains curves, undo and redo take them away and back (and the database
 // agrees), and every editor rejects an invalid value with a message and writes nothing.
 #include "LabFixture.h"
-#include "core/signal/TimeHistoryCsv.h"
+#include "core/io/TimeHistoryCsv.h"
 #include "db/GaugeRepository.h"
 #include "db/MaterialRepository.h"
 #include "db/RunRepository.h"

@@ -1,5 +1,5 @@
 #include "SampleReport.h"
-#include "core/common/Csv.h"
+#include "core/io/Csv.h"
 #include "ui/report/ReportCsv.h"
 
 #include <QFile>

@@ -5,8 +5,8 @@
 // view): starting a job for an owner cancels that owner's previous job, other owners' jobs
 // keep running. Results are cached by input hash in db::PredictionCache on the GUI thread
 // (the db connection never leaves it): a cache hit finishes at once, without a thread.
-#include "core/common/Json.h"
-#include "core/common/SolverStatus.h"
+#include "core/io/Json.h"
+#include "core/numerics/SolverStatus.h"
 
 #include <QFutureWatcher>
 #include <QObject>

@@ -9,7 +9,7 @@
 // GUI kept them in the metadata table (session 1: MetadataRepository "test_series"/id/
 // "model_options") are read from there when the series has none.
 #include "core/aeroelastic/AeroelasticConfig.h"
-#include "core/common/Json.h"
+#include "core/io/Json.h"
 #include "db/Connection.h"
 
 #include <cstdint>

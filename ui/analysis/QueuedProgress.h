@@ -3,7 +3,7 @@
 // fraction and message to the receiver's progress(double, QString) signal on the receiver's
 // thread (queued, the worker never waits) and returns false once `cancel` is set, so the
 // core throws Cancelled.
-#include "core/common/SolverStatus.h"
+#include "core/numerics/SolverStatus.h"
 
 #include <QPointer>
 #include <QString>

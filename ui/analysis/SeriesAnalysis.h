@@ -7,8 +7,8 @@
 // (flutterBoundary) and, for a constant-root-angle series, the harmonic-balance limit cycles
 // on each of its root angles (lcoLine, Figures 21-24: mean tip deflection, total tip angle =
 // root angle + mean tip twist, amplitudes against U). Results go through JSON so that db::PredictionCache can keep them.
-#include "core/common/Json.h"
-#include "core/common/SolverStatus.h"
+#include "core/io/Json.h"
+#include "core/numerics/SolverStatus.h"
 #include "core/laminate/Material.h"
 #include "core/structure/Specimen.h"
 #include "ui/analysis/ModelOptions.h"

@@ -3,7 +3,7 @@
 // record with its id (or its name / code for materials and specimens). insert / update /
 // remove go through the entity's repository (db/ validates and names what depends on an
 // entity it refuses to remove).
-#include "core/common/LabRecords.h"
+#include "core/lab/LabRecords.h"
 #include "core/laminate/Material.h"
 #include "core/structure/Specimen.h"
 #include "db/Connection.h"

@@ -3,7 +3,7 @@
 #include "core/calibration/Manometer.h"
 #include "core/common/Units.h"
 #include "core/signal/Reduction.h"
-#include "core/signal/TimeHistoryCsv.h"
+#include "core/io/TimeHistoryCsv.h"
 #include "db/CalibrationRepository.h"
 #include "db/RunRepository.h"
 #include "db/SeriesRepository.h"

@@ -7,7 +7,7 @@
 // channels), flutter observed, notes. Ctrl+Return saves it at once as `running`; Complete and
 // Abort (with a reason) finish it explicitly. Every write is undoable (CreateCommand,
 // RunUpdateCommand) and the session's changed() makes the series plot redraw.
-#include "core/common/LabRecords.h"
+#include "core/lab/LabRecords.h"
 #include "ui/editors/EntityForm.h"
 
 #include <QUndoStack>

@@ -2,9 +2,9 @@
 
 #include "core/aeroelastic/AeroelasticModel.h"
 #include "core/common/Error.h"
-#include "core/common/Json.h"
+#include "core/io/Json.h"
 #include "core/common/Units.h"
-#include "core/common/VersionInfo.h"
+#include "flutterlab/Version.h"
 #include "core/correlation/CorrelationNotes.h"
 #include "db/AirfoilRepository.h"
 #include "db/CalibrationRepository.h"

@@ -7,7 +7,7 @@
 //
 // Reproducible: nothing comes from the clock or the environment. The date is passed in
 // (ReportContext::date); the same database and context give the same document.
-#include "core/common/SolverStatus.h"
+#include "core/numerics/SolverStatus.h"
 #include "ui/report/ReportDocument.h"
 
 #include <QString>

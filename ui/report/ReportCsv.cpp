@@ -1,6 +1,6 @@
 #include "ui/report/ReportCsv.h"
 
-#include "core/common/Csv.h"
+#include "core/io/Csv.h"
 #include "ui/common/AtomicFile.h"
 
 #include <QDir>

@@ -1,7 +1,7 @@
 #pragma once
 // The sections of a correlation report, from correlation results (internal to ReportComposer;
 // exposed for its tests). Numbers are SI in, lab units out (mm, deg, Hz, m/s, N/m, N·m/rad).
-#include "core/common/LabRecords.h"
+#include "core/lab/LabRecords.h"
 #include "core/correlation/AeroelasticCorrelation.h"
 #include "core/correlation/ModeCorrelation.h"
 #include "core/correlation/StaticStiffness.h"

@@ -1,6 +1,6 @@
 #include "core/calibration/LineFit.h"
 #include "core/common/Error.h"
-#include "core/common/StudentT.h"
+#include "core/numerics/StudentT.h"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // The simulated rig (issue 7 item 6) against the instrument it inverts, and the path
 // simulated static test -> calibration -> run record -> reduction -> run fields.
-#include "core/calibration/CalibrationRecord.h"
-#include "core/calibration/LabStaticTest.h"
+#include "core/lab/CalibrationRecord.h"
+#include "core/lab/LabStaticTest.h"
 #include "core/calibration/RunConversion.h"
 #include "core/calibration/SimulatedRig.h"
 #include "core/calibration/StaticCalibration.h"
@@ -29,11 +29,11 @@ structure::StructuralModel model() {
 SimulatedInstrument instrument(const structure::StructuralModel& m) {
     return defaultInstrument(m.length, m.laminate.thickness);
 }
-StaticTest pooled(const structure::StructuralModel& m, const SimulatedInstrument& ins, unsigned seed) {
+StaticReadings pooled(const structure::StructuralModel& m, const SimulatedInstrument& ins, unsigned seed) {
     StaticRigOptions o;
     o.seed = seed;
     o.stepsEachWay = 10;
-    return toCalibrationTest({simulateForceTest(m, ins, o), simulateMomentTest(m, ins, o)}, m.chord);
+    return toStaticReadings({simulateForceTest(m, ins, o), simulateMomentTest(m, ins, o)}, m.chord);
 }
 }  // namespace
 
@@ -55,7 +55,7 @@ TEST(SimulatedRig, StaticTestLoadsAreFiveGramStepsAndMarkedSimulated) {
         EXPECT_NEAR(*f.points[i].load, units::gramsForceToN(5.0 * k), 1e-12);
     }
     // The couple test in SI: M = m g c, no net force.
-    const auto s = toCalibrationTest(c, m.chord);
+    const auto s = toStaticReadings(c, m.chord);
     EXPECT_EQ(s.points[2].tipForceN, 0);
     EXPECT_NEAR(s.points[2].tipMomentNm, units::gramsForceToN(10) * m.chord, 1e-12);
 }
@@ -105,7 +105,7 @@ TEST(SimulatedRig, StoredInterceptStandardErrorMatchesMonteCarloScatter) {
     double s1 = 0, s2 = 0, seMean = 0;
     const int N = 3000;
     for (int k = 0; k < N; ++k) {
-        StaticTest t;
+        StaticReadings t;
         t.specimenCode = "X";
         for (double xi : x) t.points.push_back({0, 0, xi, xi, 0.5 + 2 * xi + 0.2 * n01(rng), 1 + xi + 0.1 * n01(rng)});
         const auto rec = toCalibrationRecords(fitStaticCalibration(t), t);

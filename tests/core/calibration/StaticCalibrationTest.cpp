@@ -1,6 +1,6 @@
 #include "core/calibration/StaticCalibration.h"
 #include "core/common/Error.h"
-#include "core/common/StudentT.h"
+#include "core/numerics/StudentT.h"
 
 #include <gtest/gtest.h>
 
@@ -13,19 +13,19 @@ using namespace flutter::calibration;
 namespace {
 // A static test: bending loads (w varied, theta ~ 0) then torsion moments (theta varied),
 // outputs y = offset + S x (+ noise).
-StaticTest makeTest(const Eigen::Matrix2d& S, const Eigen::Vector2d& off, double sigma, unsigned seed) {
+StaticReadings makeTest(const Eigen::Matrix2d& S, const Eigen::Vector2d& off, double sigma, unsigned seed) {
     std::mt19937 rng(seed);
     std::normal_distribution<double> noise(0, sigma);
-    StaticTest t;
+    StaticReadings t;
     t.specimenCode = "W-0290";
     for (int i = 0; i < 8; ++i) {
-        StaticTestPoint p;
+        StaticReading p;
         p.tipDeflectionM = 0.004 * i;
         p.tipTwistRad = 0.0005 * (i % 3);  // small twist under bending loads
         t.points.push_back(p);
     }
     for (int i = 1; i <= 8; ++i) {
-        StaticTestPoint p;
+        StaticReading p;
         p.tipDeflectionM = 0.001 * (i % 2);
         p.tipTwistRad = 0.01 * i;
         t.points.push_back(p);
@@ -43,10 +43,10 @@ TEST(StaticCalibration, ExactDataRecoverLinesAndMatrix) {
     Eigen::Matrix2d S;
     S << 50.0, 2.0, -1.5, 12.0;  // V/m, V/rad
     const Eigen::Vector2d off(0.02, -0.01);
-    StaticTest t = makeTest(S, off, 0.0, 1);
+    StaticReadings t = makeTest(S, off, 0.0, 1);
     S(0, 1) = 0;  // the uncoupled lines must then be exact too
     S(1, 0) = 0;
-    StaticTest u = makeTest(S, off, 0.0, 1);
+    StaticReadings u = makeTest(S, off, 0.0, 1);
     CalibrationFit f = fitStaticCalibration(u);
     EXPECT_NEAR(f.bending.line.slope, 50.0, 1e-10);
     EXPECT_NEAR(f.torsion.line.slope, 12.0, 1e-10);
@@ -89,12 +89,12 @@ TEST(StaticCalibration, CoupledMatrixRemovesCrossTalkBias) {
 // constant and deflection columns and S is diagonal, the coupled linearised interval equals the
 // single-line delta-method interval t' s/|b| sqrt(1/m + 1/n + (x0 - x_bar)^2/Sxx) with n - 3 dof.
 TEST(StaticCalibration, CoupledIntervalReducesToLineIntervalForOrthogonalDesign) {
-    StaticTest t;
+    StaticReadings t;
     const double w[] = {0, 1, 2, 3, 0, 1, 2, 3}, th[] = {-1, 1, -1, 1, 1, -1, 1, -1};
     std::mt19937 rng(5);
     std::normal_distribution<double> noise(0, 0.01);
     for (int i = 0; i < 8; ++i) {
-        StaticTestPoint p;
+        StaticReading p;
         p.tipDeflectionM = 0.01 * w[i];
         p.tipTwistRad = 0.02 * th[i];
         p.bendingOutput = 40 * p.tipDeflectionM + noise(rng);
@@ -142,7 +142,7 @@ TEST(StaticCalibration, OscillationPhasorsConvertBack) {
 TEST(StaticCalibration, FlagsPointsAndRejectsDegenerateCoupledDesign) {
     Eigen::Matrix2d S;
     S << 50.0, 0.0, 0.0, 12.0;
-    StaticTest t = makeTest(S, Eigen::Vector2d::Zero(), 1e-3, 9);
+    StaticReadings t = makeTest(S, Eigen::Vector2d::Zero(), 1e-3, 9);
     t.points[3].bendingOutput += 0.05;
     CalibrationFit f = fitStaticCalibration(t);
     ASSERT_EQ(f.bending.flaggedPoints.size(), 1u);

@@ -30,7 +30,7 @@ double stiffeningFor10Deg(const structure::StructuralModel& m) {
 }
 
 // Moment test points to ~12 deg (couple) plus force points, from the model with K, plus noise.
-std::vector<StaticTestPoint> modelPoints(const structure::StructuralModel& m, double K, double twistNoise,
+std::vector<StaticReading> modelPoints(const structure::StructuralModel& m, double K, double twistNoise,
                                          double deflNoise, unsigned seed, double scaleDeflection = 1,
                                          double scaleTwist = 1) {
     std::mt19937_64 rng(seed);
@@ -40,10 +40,10 @@ std::vector<StaticTestPoint> modelPoints(const structure::StructuralModel& m, do
     const double mMax = units::degToRad(12) / unit.tipTwist;
     const auto unitF = predictStaticPoint(m, 0, {1.0, 0, 0, 0, 0, 0});
     const double fMax = 0.1 * m.length / unitF.tipDeflection;
-    std::vector<StaticTestPoint> pts;
+    std::vector<StaticReading> pts;
     for (int k = -8; k <= 8; ++k) {
         for (bool couple : {true, false}) {
-            StaticTestPoint p;
+            StaticReading p;
             p.tipMomentNm = couple ? mMax * k / 8 : 0;
             p.tipForceN = couple ? 0 : fMax * k / 8;
             const auto s = predictStaticPoint(m, K, p);
@@ -106,6 +106,6 @@ TEST(StiffnessCorrelation, StiffnessDifferencesMatchAScaledSpecimen) {
 TEST(StiffnessCorrelation, RejectsPointsWithoutTwist) {
     const auto m = wingModel();
     EXPECT_THROW(correlateStiffness(m, {}), InputError);
-    std::vector<StaticTestPoint> zeros(4);
+    std::vector<StaticReading> zeros(4);
     EXPECT_THROW(correlateStiffness(m, zeros), InputError);
 }

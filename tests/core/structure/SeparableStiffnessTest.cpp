@@ -2,7 +2,7 @@
 // products of 1-D integrals, K_ij = l c Σ D_ab X_ab Y_ab (the seed's STIFF routine). Here X is
 // a 48-point Gauss rule over the whole span (no split) and Y is exact polynomial algebra in η,
 // so neither shares the model's 2-D quadrature loop.
-#include "core/common/GaussLegendre.h"
+#include "core/numerics/GaussLegendre.h"
 #include "core/structure/StructuralModel.h"
 
 #include <cmath>

@@ -1,0 +1,133 @@
+#include "core/io/Csv.h"
+
+#include "core/common/Error.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+
+namespace flutter::csv {
+
+int Table::column(const std::string& name) const {
+    for (size_t i = 0; i < header.size(); ++i)
+        if (header[i] == name) return static_cast<int>(i);
+    return -1;
+}
+
+Table parse(const std::string& text, bool hasHeader) {
+    Table t;
+    size_t i = 0;
+    const size_t n = text.size();
+    int line = 1;
+    bool headerDone = !hasHeader;
+    while (i < n) {
+        // Comment or blank line at record start.
+        if (text[i] == '#') {
+            size_t e = text.find('\n', i);
+            std::string c = text.substr(i + 1, (e == std::string::npos ? n : e) - i - 1);
+            if (!c.empty() && c.back() == '\r') c.pop_back();
+            t.comments.push_back(c);
+            i = (e == std::string::npos) ? n : e + 1;
+            ++line;
+            continue;
+        }
+        if (text[i] == '\n' || (text[i] == '\r' && i + 1 < n && text[i + 1] == '\n')) {
+            i += (text[i] == '\r') ? 2 : 1;
+            ++line;
+            continue;
+        }
+        const int startLine = line;
+        std::vector<std::string> rec;
+        std::string field;
+        bool quoted = false, wasQuoted = false;
+        for (;;) {
+            if (i >= n) {
+                if (quoted)
+                    throw InputError("CSV line " + std::to_string(startLine), "",
+                                     "unterminated quoted field");
+                rec.push_back(field);
+                break;
+            }
+            char ch = text[i];
+            if (quoted) {
+                if (ch == '"') {
+                    if (i + 1 < n && text[i + 1] == '"') {
+                        field += '"';
+                        i += 2;
+                    } else {
+                        quoted = false;
+                        ++i;
+                    }
+                } else {
+                    if (ch == '\n') ++line;
+                    field += ch;
+                    ++i;
+                }
+                continue;
+            }
+            if (ch == '"' && field.empty() && !wasQuoted) {
+                quoted = wasQuoted = true;
+                ++i;
+            } else if (ch == ',') {
+                rec.push_back(field);
+                field.clear();
+                wasQuoted = false;
+                ++i;
+            } else if (ch == '\n' || ch == '\r') {
+                rec.push_back(field);
+                i += (ch == '\r' && i + 1 < n && text[i + 1] == '\n') ? 2 : 1;
+                ++line;
+                break;
+            } else {
+                field += ch;
+                ++i;
+            }
+        }
+        if (!headerDone) {
+            t.header = std::move(rec);
+            headerDone = true;
+        } else {
+            t.rows.push_back(std::move(rec));
+            t.rowLines.push_back(startLine);
+        }
+    }
+    return t;
+}
+
+std::string escape(const std::string& f) {
+    bool need = f.find_first_of(",\"\r\n") != std::string::npos ||
+                (!f.empty() && (f.front() == ' ' || f.back() == ' '));
+    if (!need) return f;
+    std::string out = "\"";
+    for (char c : f) {
+        if (c == '"') out += '"';
+        out += c;
+    }
+    out += '"';
+    return out;
+}
+
+std::string joinRow(const std::vector<std::string>& fields) {
+    std::string out;
+    for (size_t i = 0; i < fields.size(); ++i) {
+        if (i) out += ',';
+        out += escape(fields[i]);
+    }
+    return out;
+}
+
+double toDouble(const std::string& text, const std::string& field) {
+    size_t b = text.find_first_not_of(" \t");
+    size_t e = text.find_last_not_of(" \t\r");
+    if (b == std::string::npos) throw InputError(field, text, "must be a number");
+    std::string s = text.substr(b, e - b + 1);
+    errno = 0;
+    char* end = nullptr;
+    double v = std::strtod(s.c_str(), &end);
+    if (end != s.c_str() + s.size() || errno == ERANGE)
+        throw InputError(field, text, "must be a number");
+    if (!std::isfinite(v)) throw InputError(field, text, "must be a finite number");
+    return v;
+}
+
+}  // namespace flutter::csv
