@@ -14,9 +14,6 @@ add_custom_command(
           ${PROJECT_SOURCE_DIR}/resources/specimens.csv
   COMMENT "Embedding resources/*.csv")
 
-configure_file(${CMAKE_CURRENT_SOURCE_DIR}/common/Version.h.in
-               ${CMAKE_CURRENT_BINARY_DIR}/generated/flutterlab/Version.h @ONLY)
-
 add_library(flutter_core STATIC ${FLUTTER_CORE_SOURCES} ${_bundled_cpp})
 target_include_directories(flutter_core PUBLIC ${PROJECT_SOURCE_DIR}
                            ${CMAKE_CURRENT_BINARY_DIR}/generated)
