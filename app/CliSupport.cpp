@@ -42,7 +42,9 @@ int optionalInt(const QCommandLineParser& p, const QString& option, int fallback
     if (!p.isSet(option)) return fallback;
     bool ok = false;
     int v = p.value(option).toInt(&ok);
-    if (!ok) throw UsageError(("--" + option + " = '" + p.value(option) + "': must be an integer").toStdString());
+    if (!ok)
+        throw UsageError(
+            ("--" + option + " = '" + p.value(option) + "': must be an integer").toStdString());
     return v;
 }
 
@@ -50,10 +52,13 @@ std::vector<double> parseRange(const QString& text, const QString& option) {
     const QStringList parts = text.split(':');
     if (parts.size() == 1) return {toNumber(parts[0], option)};
     if (parts.size() != 3)
-        throw UsageError(("--" + option + " = '" + text + "': must be A or A:B:STEP").toStdString());
-    double a = toNumber(parts[0], option), b = toNumber(parts[1], option), s = toNumber(parts[2], option);
+        throw UsageError(
+            ("--" + option + " = '" + text + "': must be A or A:B:STEP").toStdString());
+    double a = toNumber(parts[0], option), b = toNumber(parts[1], option),
+           s = toNumber(parts[2], option);
     if (!(s > 0) || b < a)
-        throw UsageError(("--" + option + " = '" + text + "': needs STEP > 0 and B >= A").toStdString());
+        throw UsageError(
+            ("--" + option + " = '" + text + "': needs STEP > 0 and B >= A").toStdString());
     std::vector<double> v;
     const long n = static_cast<long>(std::floor((b - a) / s + 1e-9));
     if (n > 100000) throw UsageError(("--" + option + ": more than 100000 points").toStdString());

@@ -13,9 +13,9 @@ namespace flutter::app {
 using Handler = std::function<int(const QStringList& args)>;
 
 struct CommandSpec {
-    QString group;         // "analyze", "report", "db", ...
-    QString name;          // "laminate" for `analyze laminate`; empty for a group-level command
-    QString summary;       // one line for --help
+    QString group;    // "analyze", "report", "db", ...
+    QString name;     // "laminate" for `analyze laminate`; empty for a group-level command
+    QString summary;  // one line for --help
     bool rendersPlots = false;  // needs a QApplication (offscreen platform when headless)
     Handler run;
 };

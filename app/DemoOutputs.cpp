@@ -36,21 +36,26 @@ QString demoFramesDir(const QString& framesDir) {
 // A file-name part: letters, digits, '+', '-', '.', '_' kept, everything else '_'.
 static QString fileSafe(const QString& name) {
     QString s;
-    for (const QChar c : name) s += (c.isLetterOrNumber() || QString("+-._").contains(c)) ? c : QChar('_');
+    for (const QChar c : name)
+        s += (c.isLetterOrNumber() || QString("+-._").contains(c)) ? c : QChar('_');
     return s;
 }
 
-QStringList writeDemoOutputs(const QString& outDir, const QString& framesDir, const QString& date, QStringList* notes) {
+QStringList writeDemoOutputs(const QString& outDir, const QString& framesDir, const QString& date,
+                             QStringList* notes) {
     QStringList files;
     const QString dbPath = outDir + "/demo.flab";
     std::vector<std::string> buildNotes;
-    db::buildDemoDatabase(dbPath.toStdString(), demoFramesDir(framesDir).toStdString(), &buildNotes);
+    db::buildDemoDatabase(dbPath.toStdString(), demoFramesDir(framesDir).toStdString(),
+                          &buildNotes);
     if (notes)
         for (const auto& n : buildNotes) *notes << QString::fromStdString(n);
     files << dbPath;
     // The reference inputs, with their provenance columns, exactly as bundled.
-    files << writeText(outDir + "/materials.csv", QByteArray::fromStdString(bundled::materialsCsv()));
-    files << writeText(outDir + "/specimens.csv", QByteArray::fromStdString(bundled::specimensCsv()));
+    files << writeText(outDir + "/materials.csv",
+                       QByteArray::fromStdString(bundled::materialsCsv()));
+    files << writeText(outDir + "/specimens.csv",
+                       QByteArray::fromStdString(bundled::specimensCsv()));
 
     ui::ReportContext ctx;
     ctx.date = date;
@@ -65,16 +70,19 @@ QStringList writeDemoOutputs(const QString& outDir, const QString& framesDir, co
         const bool hasTests = !db::StaticTestRepository(c).forSpecimen(s.code).empty() ||
                               !db::VibrationRepository(c).forSpecimen(s.code).empty() ||
                               !db::SeriesRepository(c).forSpecimen(s.code).empty();
-        if (hasTests) selections.push_back({ui::ReportScope::Specimen, QString::fromStdString(s.code)});
+        if (hasTests)
+            selections.push_back({ui::ReportScope::Specimen, QString::fromStdString(s.code)});
     }
     for (const auto& s : db::SeriesRepository(c).all())
         selections.push_back({ui::ReportScope::Series, QString::fromStdString(s.name)});
     QDir(outDir).mkpath("reports/csv");
     for (const auto& sel : selections) {
-        const QString base = (sel.scope == ui::ReportScope::Series ? "series-" : "specimen-") + fileSafe(sel.name);
+        const QString base =
+            (sel.scope == ui::ReportScope::Series ? "series-" : "specimen-") + fileSafe(sel.name);
         for (auto format : {ui::ReportFormat::Pdf, ui::ReportFormat::Html, ui::ReportFormat::Csv}) {
-            const QString path = format == ui::ReportFormat::Csv ? outDir + "/reports/csv/" + base + ".csv"
-                                                                 : outDir + "/reports/" + base + "." + ui::toString(format);
+            const QString path = format == ui::ReportFormat::Csv
+                                     ? outDir + "/reports/csv/" + base + ".csv"
+                                     : outDir + "/reports/" + base + "." + ui::toString(format);
             QStringList written;
             QString error;
             if (!ui::writeReport(database, sel, format, path, ctx, {}, &written, &error))

@@ -37,7 +37,8 @@ std::map<std::string, std::unique_ptr<OpenedLibrary>>& libraryCache() {
 
 std::string resolveDb(const QString& dbPath) {
     if (!dbPath.isEmpty()) {
-        if (!QFileInfo::exists(dbPath)) throw InputError("--db", dbPath.toStdString(), "no such database file");
+        if (!QFileInfo::exists(dbPath))
+            throw InputError("--db", dbPath.toStdString(), "no such database file");
         return dbPath.toStdString();
     }
     return ensureDemoDatabase();
@@ -45,7 +46,9 @@ std::string resolveDb(const QString& dbPath) {
 
 const laminate::MaterialLibrary& libraryOf(const std::string& path, db::Database& d) {
     auto& slot = libraryCache()[path];
-    if (!slot) slot = std::make_unique<OpenedLibrary>(OpenedLibrary{db::MaterialRepository(d.connection()).library()});
+    if (!slot)
+        slot = std::make_unique<OpenedLibrary>(
+            OpenedLibrary{db::MaterialRepository(d.connection()).library()});
     return slot->materials;
 }
 
@@ -53,7 +56,8 @@ const laminate::MaterialLibrary& libraryOf(const std::string& path, db::Database
 
 std::string ensureDemoDatabase() {
     const std::string path = db::defaultDemoDatabasePath();
-    if (!QFileInfo::exists(QString::fromStdString(path))) db::buildDemoDatabase(path, framesDirBesideSourceTree(), nullptr);
+    if (!QFileInfo::exists(QString::fromStdString(path)))
+        db::buildDemoDatabase(path, framesDirBesideSourceTree(), nullptr);
     return path;
 }
 

@@ -44,15 +44,15 @@ void printGroupHelp(const QString& group) {
 }
 
 bool hasDisplay() {
-    return !qEnvironmentVariableIsEmpty("DISPLAY") || !qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY") ||
+    return !qEnvironmentVariableIsEmpty("DISPLAY") ||
+           !qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY") ||
            !qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM");
 }
 
 int runGui(int argc, char** argv) {
     if (!hasDisplay()) {
-        std::fprintf(stderr,
-                     "flutterlab: no display (DISPLAY unset). Use a subcommand, e.g. "
-                     "`flutterlab demo --out DIR`, or ./scripts/run --headless.\n");
+        std::fprintf(stderr, "flutterlab: no display (DISPLAY unset). Use a subcommand, e.g. "
+                             "`flutterlab demo --out DIR`, or ./scripts/run --headless.\n");
         return 2;
     }
     QApplication app(argc, argv);
@@ -80,13 +80,15 @@ int main(int argc, char** argv) {
         if (json)
             printJson(QJsonObject{{"version", flutter::kVersion}, {"git_hash", flutter::kGitHash}});
         else
-            QTextStream(stdout) << "flutterlab " << flutter::kVersion << " (git " << flutter::kGitHash << ")\n";
+            QTextStream(stdout) << "flutterlab " << flutter::kVersion << " (git "
+                                << flutter::kGitHash << ")\n";
         return 0;
     }
     bool knownGroup = false;
     for (const auto& g : commandGroups()) knownGroup |= (first == g.name);
     if (!knownGroup) {
-        std::fprintf(stderr, "flutterlab: unknown command '%s' (flutterlab --help lists them)\n", argv[1]);
+        std::fprintf(stderr, "flutterlab: unknown command '%s' (flutterlab --help lists them)\n",
+                     argv[1]);
         return 2;
     }
     auto& reg = CommandRegistry::instance();

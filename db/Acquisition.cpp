@@ -1,10 +1,10 @@
 #include "db/Acquisition.h"
 
-#include "core/lab/CalibrationRecord.h"
-#include "core/lab/LabStaticTest.h"
 #include "core/calibration/RunConversion.h"
 #include "core/calibration/StaticCalibration.h"
 #include "core/common/Error.h"
+#include "core/lab/CalibrationRecord.h"
+#include "core/lab/LabStaticTest.h"
 #include "db/CalibrationRepository.h"
 #include "db/RunRepository.h"
 #include "db/SeriesRepository.h"
@@ -16,7 +16,8 @@
 
 namespace flutter::db {
 
-StoredCalibration calibrateFromStaticTests(Connection& c, const std::string& code, const std::vector<std::int64_t>& ids,
+StoredCalibration calibrateFromStaticTests(Connection& c, const std::string& code,
+                                           const std::vector<std::int64_t>& ids,
                                            const std::string& op, const std::string& date) {
     if (ids.empty()) throw InputError("static test id", "none", "at least one is required");
     const auto spec = SpecimenRepository(c).find(code);
@@ -24,16 +25,19 @@ StoredCalibration calibrateFromStaticTests(Connection& c, const std::string& cod
     const auto all = StaticTestRepository(c).forSpecimen(code);
     std::vector<lab::StaticTest> tests;
     for (auto id : ids) {
-        auto it = std::find_if(all.begin(), all.end(), [&](const lab::StaticTest& t) { return t.id == id; });
-        if (it == all.end()) throw InputError("static test id", std::to_string(id), "must be a static test of " + code);
+        auto it = std::find_if(all.begin(), all.end(),
+                               [&](const lab::StaticTest& t) { return t.id == id; });
+        if (it == all.end())
+            throw InputError("static test id", std::to_string(id),
+                             "must be a static test of " + code);
         tests.push_back(*it);
     }
     StoredCalibration out;
     out.points = calibration::toStaticReadings(tests, spec->chord);
     out.fit = calibration::fitStaticCalibration(out.points);
     auto rec = calibration::toCalibrationRecords(out.fit, out.points);
-    const bool simulated =
-        std::any_of(tests.begin(), tests.end(), [](const lab::StaticTest& t) { return t.simulated; });
+    const bool simulated = std::any_of(tests.begin(), tests.end(),
+                                       [](const lab::StaticTest& t) { return t.simulated; });
     for (auto* r : {&rec.bending, &rec.torsion}) {
         r->simulated = simulated;  // a fit to simulated-rig points is simulated too
         r->staticTestId = ids.front();
@@ -66,7 +70,8 @@ std::optional<CalibrationInForce> calibrationInForce(Connection& c, const std::s
     return CalibrationInForce{*b, *t, calibration::fitFromRecords(*b, *t)};
 }
 
-void storeRunHistory(Connection& c, std::int64_t runId, const signal::TimeHistory& h, bool replace) {
+void storeRunHistory(Connection& c, std::int64_t runId, const signal::TimeHistory& h,
+                     bool replace) {
     h.validate();
     TimeHistoryRepository repo(c);
     Transaction tx(c);
@@ -92,26 +97,32 @@ signal::TimeHistory loadRunHistory(Connection& c, std::int64_t runId) {
     for (const auto& name : repo.channels(runId)) {
         auto r = repo.load(runId, name);
         if (!r) continue;
-        if (h.channels.empty()) h.sampleRateHz = r->sampleRate;
+        if (h.channels.empty())
+            h.sampleRateHz = r->sampleRate;
         else if (r->sampleRate != h.sampleRateHz)
             throw InputError("run " + std::to_string(runId) + " channel '" + name + "' sample rate",
                              InputError::str(r->sampleRate), "must equal the other channels'");
         h.channels.push_back({r->channel, r->unit, r->samples});
     }
-    if (h.channels.empty()) throw InputError("run " + std::to_string(runId) + " time histories", "none", "are stored");
+    if (h.channels.empty())
+        throw InputError("run " + std::to_string(runId) + " time histories", "none", "are stored");
     h.validate();
     return h;
 }
 
-ReducedRun reduceRun(Connection& c, std::int64_t runId, const signal::TimeHistory& h, const RunReductionSettings& s) {
+ReducedRun reduceRun(Connection& c, std::int64_t runId, const signal::TimeHistory& h,
+                     const RunReductionSettings& s) {
     RunRepository runs(c);
     auto run = runs.find(runId);
     if (!run) throw InputError("run id", std::to_string(runId), "must be a stored run");
     const auto series = SeriesRepository(c).find(run->seriesId);
     if (!series || series->specimenCode.empty())
-        throw InputError("run " + std::to_string(runId) + " series", "", "must belong to a specimen's series");
+        throw InputError("run " + std::to_string(runId) + " series", "",
+                         "must belong to a specimen's series");
     const auto cal = calibrationInForce(c, series->specimenCode);
-    if (!cal) throw InputError("calibration of " + series->specimenCode, "none", "a calibration must be in force");
+    if (!cal)
+        throw InputError("calibration of " + series->specimenCode, "none",
+                         "a calibration must be in force");
     signal::ReductionOptions ro;
     ro.amplitudeThreshold = s.amplitudeThreshold;
     ro.referenceChannel = s.torsionChannel;  // flutter shows first and clearest in torsion

@@ -15,10 +15,10 @@
 namespace flutter::db {
 
 struct StoredCalibration {
-    lab::Calibration bending, torsion;   // as stored (ids set)
+    lab::Calibration bending, torsion;                          // as stored (ids set)
     std::int64_t supersededBending = 0, supersededTorsion = 0;  // previous versions, 0 = none
     calibration::CalibrationFit fit;
-    calibration::StaticReadings points;      // the pooled points, in SI
+    calibration::StaticReadings points;  // the pooled points, in SI
 };
 
 // Fits the specimen's static tests `testIds` (pooled; InputError for an id that is not the
@@ -26,7 +26,8 @@ struct StoredCalibration {
 // superseding the current one, in one transaction. static_test_id = the first test's id.
 StoredCalibration calibrateFromStaticTests(Connection& c, const std::string& code,
                                            const std::vector<std::int64_t>& testIds,
-                                           const std::string& operatorName = "", const std::string& date = "");
+                                           const std::string& operatorName = "",
+                                           const std::string& date = "");
 
 // The current bending and torsion versions and the fit rebuilt from their stored points.
 struct CalibrationInForce {
@@ -37,7 +38,8 @@ std::optional<CalibrationInForce> calibrationInForce(Connection& c, const std::s
 
 // Stores a record's channels as the run's time histories (one per channel, its unit); with
 // `replace` a stored channel of the same name is replaced (else a duplicate is a DbError).
-void storeRunHistory(Connection& c, std::int64_t runId, const signal::TimeHistory& h, bool replace = false);
+void storeRunHistory(Connection& c, std::int64_t runId, const signal::TimeHistory& h,
+                     bool replace = false);
 // Loads the run's stored bending and torsion histories as one record (same rate and length).
 signal::TimeHistory loadRunHistory(Connection& c, std::int64_t runId);
 
@@ -54,7 +56,8 @@ struct ReducedRun {
 // Reduces `h` (the run's record), subtracts the run's wind-off zeros, converts through the
 // specimen's calibration in force, and updates the run (status complete, end time set when
 // empty, calibration ids of the versions used). InputError when no calibration is in force.
-ReducedRun reduceRun(Connection& c, std::int64_t runId, const signal::TimeHistory& h, const RunReductionSettings& s);
+ReducedRun reduceRun(Connection& c, std::int64_t runId, const signal::TimeHistory& h,
+                     const RunReductionSettings& s);
 // The same from the run's stored time histories.
 ReducedRun reduceStoredRun(Connection& c, std::int64_t runId, const RunReductionSettings& s);
 

@@ -14,20 +14,25 @@ void validateAirfoilFrame(const AirfoilFrame& f) {
     if (f.name.empty()) throw InputError("airfoil frame name", "", "must not be empty");
     requirePositive(p + "chord", f.chord);
     requireFinite(p + "mach", f.mach);
-    if (!(f.mach >= 0 && f.mach < 1)) throw InputError(p + "mach", InputError::str(f.mach), "must lie in [0, 1)");
+    if (!(f.mach >= 0 && f.mach < 1))
+        throw InputError(p + "mach", InputError::str(f.mach), "must lie in [0, 1)");
     requireFinite(p + "reduced frequency", f.reducedFrequency);
     if (f.reducedFrequency < 0)
-        throw InputError(p + "reduced frequency", InputError::str(f.reducedFrequency), "must not be negative");
-    for (auto [n, v] : {std::pair<const char*, double>{"alpha mean", f.alphaMeanDeg}, {"alpha amplitude", f.alphaAmplitudeDeg}}) {
+        throw InputError(p + "reduced frequency", InputError::str(f.reducedFrequency),
+                         "must not be negative");
+    for (auto [n, v] : {std::pair<const char*, double>{"alpha mean", f.alphaMeanDeg},
+                        {"alpha amplitude", f.alphaAmplitudeDeg}}) {
         requireFinite(p + n + " [deg]", v);
-        if (!(std::fabs(v) < 90)) throw InputError(p + n + " [deg]", InputError::str(v), "|angle| must be below 90 deg");
+        if (!(std::fabs(v) < 90))
+            throw InputError(p + n + " [deg]", InputError::str(v), "|angle| must be below 90 deg");
     }
     for (const auto* loop : {&f.cl, &f.cm, &f.cd})
         for (const auto& pt : *loop) {
             requireFinite(p + "loop alpha [deg]", pt.alphaDeg);
             requireFinite(p + "loop value", pt.value);
             if (!(std::fabs(pt.alphaDeg) < 90))
-                throw InputError(p + "loop alpha [deg]", InputError::str(pt.alphaDeg), "|angle| must be below 90 deg");
+                throw InputError(p + "loop alpha [deg]", InputError::str(pt.alphaDeg),
+                                 "|angle| must be below 90 deg");
         }
 }
 
@@ -35,11 +40,12 @@ std::int64_t AirfoilRepository::insertFrame(const AirfoilFrame& f, std::int64_t 
     validateAirfoilFrame(f);
     const std::string v = softwareVersion(), w = writeTime();
     Transaction tx(c_);
-    Statement st(c_, "INSERT INTO airfoil_frames(name, series_id, description, source, chord_m, mach,"
-                     " reduced_frequency, alpha_mean_deg, alpha_amplitude_deg, sw_version, written_at)"
-                     " VALUES (?,?,?,?,?,?,?,?,?,?,?)");
-    st.bindAll(f.name, nullptr, f.description, f.source, f.chord, f.mach, f.reducedFrequency, f.alphaMeanDeg,
-               f.alphaAmplitudeDeg, v, w);
+    Statement st(c_,
+                 "INSERT INTO airfoil_frames(name, series_id, description, source, chord_m, mach,"
+                 " reduced_frequency, alpha_mean_deg, alpha_amplitude_deg, sw_version, written_at)"
+                 " VALUES (?,?,?,?,?,?,?,?,?,?,?)");
+    st.bindAll(f.name, nullptr, f.description, f.source, f.chord, f.mach, f.reducedFrequency,
+               f.alphaMeanDeg, f.alphaAmplitudeDeg, v, w);
     st.bindId(2, seriesId);
     try {
         st.run();
@@ -47,9 +53,11 @@ std::int64_t AirfoilRepository::insertFrame(const AirfoilFrame& f, std::int64_t 
         rethrowConstraint(e, "airfoil frame name", f.name);
     }
     const std::int64_t id = c_.lastInsertId();
-    Statement pt(c_, "INSERT INTO airfoil_loop_points(frame_id, quantity, sequence, alpha_deg, value, sw_version,"
+    Statement pt(c_, "INSERT INTO airfoil_loop_points(frame_id, quantity, sequence, alpha_deg, "
+                     "value, sw_version,"
                      " written_at) VALUES (?,?,?,?,?,?,?)");
-    const std::pair<const char*, const std::vector<aero::LoopPoint>*> loops[] = {{"cl", &f.cl}, {"cm", &f.cm}, {"cd", &f.cd}};
+    const std::pair<const char*, const std::vector<aero::LoopPoint>*> loops[] = {
+        {"cl", &f.cl}, {"cm", &f.cm}, {"cd", &f.cd}};
     for (const auto& [q, pts] : loops)
         for (size_t i = 0; i < pts->size(); ++i)
             pt.bindAll(id, q, static_cast<int>(i), (*pts)[i].alphaDeg, (*pts)[i].value, v, w).run();
@@ -58,8 +66,9 @@ std::int64_t AirfoilRepository::insertFrame(const AirfoilFrame& f, std::int64_t 
 }
 
 std::optional<AirfoilFrame> AirfoilRepository::frame(const std::string& name) {
-    Statement st(c_, "SELECT id, description, source, chord_m, mach, reduced_frequency, alpha_mean_deg,"
-                     " alpha_amplitude_deg FROM airfoil_frames WHERE name = ?");
+    Statement st(c_,
+                 "SELECT id, description, source, chord_m, mach, reduced_frequency, alpha_mean_deg,"
+                 " alpha_amplitude_deg FROM airfoil_frames WHERE name = ?");
     st.bind(1, name);
     if (!st.step()) return std::nullopt;
     AirfoilFrame f;
@@ -92,11 +101,14 @@ std::vector<std::string> AirfoilRepository::frameNames() {
 
 std::int64_t AirfoilRepository::insertCoefficients(const CoefficientSet& s) {
     if (s.name.empty()) throw InputError("coefficient set name", "", "must not be empty");
-    if (s.model.empty()) throw InputError("coefficient set '" + s.name + "' model", "", "must not be empty");
+    if (s.model.empty())
+        throw InputError("coefficient set '" + s.name + "' model", "", "must not be empty");
     if (!s.coefficients.isObject())
-        throw InputError("coefficient set '" + s.name + "' coefficients", s.coefficients.dump(), "must be a JSON object");
-    Statement st(c_, "INSERT INTO coefficient_sets(name, model, series_id, coefficients_json, sw_version,"
-                     " written_at) VALUES (?,?,?,?,?,?)");
+        throw InputError("coefficient set '" + s.name + "' coefficients", s.coefficients.dump(),
+                         "must be a JSON object");
+    Statement st(
+        c_, "INSERT INTO coefficient_sets(name, model, series_id, coefficients_json, sw_version,"
+            " written_at) VALUES (?,?,?,?,?,?)");
     st.bindAll(s.name, s.model, nullptr, s.coefficients.dump(), softwareVersion(), writeTime());
     st.bindId(3, s.seriesId);
     try {
@@ -108,7 +120,8 @@ std::int64_t AirfoilRepository::insertCoefficients(const CoefficientSet& s) {
 }
 
 std::optional<CoefficientSet> AirfoilRepository::coefficients(const std::string& name) {
-    Statement st(c_, "SELECT id, model, series_id, coefficients_json FROM coefficient_sets WHERE name = ?");
+    Statement st(
+        c_, "SELECT id, model, series_id, coefficients_json FROM coefficient_sets WHERE name = ?");
     st.bind(1, name);
     if (!st.step()) return std::nullopt;
     CoefficientSet s;

@@ -13,13 +13,17 @@ std::int64_t CalibrationRepository::insert(const Calibration& cal) {
     const std::int64_t sid = specimenIdOf(c_, cal.specimenCode, "calibration specimen");
     Json pts = Json::Array{};
     for (const auto& [x, y] : cal.points) pts.push(Json::Array{x, y});
-    Statement st(c_,
-                 "INSERT INTO calibrations(specimen_id, channel, gauge_id, static_test_id, slope, intercept,"
-                 " slope_std_error, intercept_std_error, r_squared, n, residual_std_error, points_json, operator,"
-                 " date, superseded_by, simulated, sw_version, written_at) VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,NULL,?,?,?)");
-    st.bindAll(sid, lab::toString(cal.channel), nullptr, nullptr, cal.slope, cal.intercept, cal.slopeStdError,
-               cal.interceptStdError, cal.rSquared, cal.n, cal.residualStdError, pts.dump(), cal.operatorName,
-               cal.date, cal.simulated, softwareVersion(), writeTime());
+    Statement st(
+        c_,
+        "INSERT INTO calibrations(specimen_id, channel, gauge_id, static_test_id, slope, intercept,"
+        " slope_std_error, intercept_std_error, r_squared, n, residual_std_error, points_json, "
+        "operator,"
+        " date, superseded_by, simulated, sw_version, written_at) VALUES "
+        "(?,?,?,?,?,?,?,?,?,?,?,?,?,?,NULL,?,?,?)");
+    st.bindAll(sid, lab::toString(cal.channel), nullptr, nullptr, cal.slope, cal.intercept,
+               cal.slopeStdError, cal.interceptStdError, cal.rSquared, cal.n, cal.residualStdError,
+               pts.dump(), cal.operatorName, cal.date, cal.simulated, softwareVersion(),
+               writeTime());
     st.bindId(3, cal.gaugeId).bindId(4, cal.staticTestId);
     try {
         st.run();
@@ -37,11 +41,14 @@ std::int64_t CalibrationRepository::supersede(std::int64_t oldId, const Calibrat
         throw InputError("calibration id", std::to_string(oldId),
                          "is already superseded by " + std::to_string(old->supersededBy));
     if (old->specimenCode != next.specimenCode || old->channel != next.channel)
-        throw InputError("superseding calibration", next.specimenCode + " " + lab::toString(next.channel),
-                         "must be for the same specimen and channel as version " + std::to_string(oldId));
+        throw InputError(
+            "superseding calibration", next.specimenCode + " " + lab::toString(next.channel),
+            "must be for the same specimen and channel as version " + std::to_string(oldId));
     Transaction tx(c_);
     const std::int64_t id = insert(next);
-    Statement up(c_, "UPDATE calibrations SET superseded_by = ?, sw_version = ?, written_at = ? WHERE id = ?");
+    Statement up(
+        c_,
+        "UPDATE calibrations SET superseded_by = ?, sw_version = ?, written_at = ? WHERE id = ?");
     up.bindAll(id, softwareVersion(), writeTime(), oldId).run();
     tx.commit();
     return id;
@@ -51,25 +58,30 @@ void CalibrationRepository::remove(std::int64_t id) {
     if (!find(id)) throw InputError("calibration id", std::to_string(id), "is not in the database");
     const std::string deps = dependentsOf(
         c_, id,
-        {{"runs", "SELECT 'series ' || quote(s.name) || ' run ' || r.sequence FROM runs r JOIN test_series s"
-                  " ON s.id = r.series_id WHERE r.bending_calibration_id = ?1 OR r.torsion_calibration_id = ?1"
+        {{"runs", "SELECT 'series ' || quote(s.name) || ' run ' || r.sequence FROM runs r JOIN "
+                  "test_series s"
+                  " ON s.id = r.series_id WHERE r.bending_calibration_id = ?1 OR "
+                  "r.torsion_calibration_id = ?1"
                   " ORDER BY s.name, r.sequence"},
          {"(it supersedes) calibration versions",
           "SELECT CAST(id AS TEXT) FROM calibrations WHERE superseded_by = ? ORDER BY id"}});
     if (!deps.empty())
-        throw InputError("calibration id", std::to_string(id),
-                         "cannot be removed (versions are immutable; only an unused one that supersedes nothing"
-                         " may go): " + deps);
+        throw InputError(
+            "calibration id", std::to_string(id),
+            "cannot be removed (versions are immutable; only an unused one that supersedes nothing"
+            " may go): " +
+                deps);
     deleteRow(c_, "calibrations", id);
 }
 
 std::vector<Calibration> CalibrationRepository::query(const std::string& where,
                                                       const std::vector<std::string>& args) {
-    std::string sql = "SELECT c.id, s.code, c.channel, c.gauge_id, c.static_test_id, c.slope, c.intercept,"
-                      " c.slope_std_error, c.intercept_std_error, c.r_squared, c.n, c.residual_std_error,"
-                      " c.points_json, c.operator, c.date, c.superseded_by, c.simulated FROM calibrations c"
-                      " JOIN specimens s ON s.id = c.specimen_id " +
-                      where + " ORDER BY c.id";
+    std::string sql =
+        "SELECT c.id, s.code, c.channel, c.gauge_id, c.static_test_id, c.slope, c.intercept,"
+        " c.slope_std_error, c.intercept_std_error, c.r_squared, c.n, c.residual_std_error,"
+        " c.points_json, c.operator, c.date, c.superseded_by, c.simulated FROM calibrations c"
+        " JOIN specimens s ON s.id = c.specimen_id " +
+        where + " ORDER BY c.id";
     Statement st(c_, sql.c_str());
     for (size_t i = 0; i < args.size(); ++i) st.bind(static_cast<int>(i + 1), args[i]);
     std::vector<Calibration> v;
@@ -105,8 +117,10 @@ std::optional<Calibration> CalibrationRepository::find(std::int64_t id) {
     return v.front();
 }
 
-std::optional<Calibration> CalibrationRepository::current(const std::string& code, lab::GaugeChannel ch) {
-    auto v = query("WHERE s.code = ? AND c.channel = ? AND c.superseded_by IS NULL", {code, lab::toString(ch)});
+std::optional<Calibration> CalibrationRepository::current(const std::string& code,
+                                                          lab::GaugeChannel ch) {
+    auto v = query("WHERE s.code = ? AND c.channel = ? AND c.superseded_by IS NULL",
+                   {code, lab::toString(ch)});
     if (v.empty()) return std::nullopt;
     return v.back();
 }

@@ -26,7 +26,8 @@ public:
     std::vector<lab::Calibration> all();
 
 private:
-    std::vector<lab::Calibration> query(const std::string& where, const std::vector<std::string>& args);
+    std::vector<lab::Calibration> query(const std::string& where,
+                                        const std::vector<std::string>& args);
     Connection& c_;
 };
 

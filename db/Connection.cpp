@@ -31,7 +31,8 @@ void Connection::enableWal() { exec("PRAGMA journal_mode=WAL"); }
 
 void Connection::checkThread() const {
     if (std::this_thread::get_id() != owner_)
-        throw DbError("'" + path_ + "': connection used from another thread (one connection per thread)");
+        throw DbError("'" + path_ +
+                      "': connection used from another thread (one connection per thread)");
 }
 
 std::string Connection::error(const std::string& context) const {
@@ -80,7 +81,8 @@ Statement& Statement::bind(int i, std::int64_t v) {
     return *this;
 }
 Statement& Statement::bind(int i, const std::string& v) {
-    check(c_, sqlite3_bind_text(st_, i, v.data(), static_cast<int>(v.size()), SQLITE_TRANSIENT), "bind");
+    check(c_, sqlite3_bind_text(st_, i, v.data(), static_cast<int>(v.size()), SQLITE_TRANSIENT),
+          "bind");
     return *this;
 }
 Statement& Statement::bind(int i, std::nullptr_t) {
@@ -128,7 +130,9 @@ std::optional<double> Statement::getOptDouble(int col) const {
     return getDouble(col);
 }
 const void* Statement::blobData(int col) const { return sqlite3_column_blob(st_, col); }
-size_t Statement::blobSize(int col) const { return static_cast<size_t>(sqlite3_column_bytes(st_, col)); }
+size_t Statement::blobSize(int col) const {
+    return static_cast<size_t>(sqlite3_column_bytes(st_, col));
+}
 
 Transaction::Transaction(Connection& c) : c_(c) {
     outer_ = sqlite3_get_autocommit(c_.handle()) != 0;
@@ -140,8 +144,8 @@ Transaction::~Transaction() {
     if (outer_)
         sqlite3_exec(c_.handle(), "ROLLBACK", nullptr, nullptr, nullptr);
     else
-        sqlite3_exec(c_.handle(), "ROLLBACK TO flutterlab_nested; RELEASE flutterlab_nested", nullptr, nullptr,
-                     nullptr);
+        sqlite3_exec(c_.handle(), "ROLLBACK TO flutterlab_nested; RELEASE flutterlab_nested",
+                     nullptr, nullptr, nullptr);
 }
 
 void Transaction::commit() {

@@ -1,7 +1,7 @@
 #include "core/aero/AirfoilFrame.h"
-#include "core/io/Csv.h"
 #include "core/common/Error.h"
 #include "core/common/Units.h"
+#include "core/io/Csv.h"
 #include "db/AirfoilRepository.h"
 #include "db/GaugeRepository.h"
 #include "db/LabCsv.h"
@@ -33,9 +33,9 @@ std::string toString(CsvEntity e) {
 }
 
 const std::vector<CsvEntity>& allCsvEntities() {
-    static const std::vector<CsvEntity> v = {CsvEntity::Materials, CsvEntity::Specimens, CsvEntity::Gauges,
-                                             CsvEntity::StaticPoints, CsvEntity::Runs, CsvEntity::Frame,
-                                             CsvEntity::ModeShapes};
+    static const std::vector<CsvEntity> v = {
+        CsvEntity::Materials, CsvEntity::Specimens, CsvEntity::Gauges,    CsvEntity::StaticPoints,
+        CsvEntity::Runs,      CsvEntity::Frame,     CsvEntity::ModeShapes};
     return v;
 }
 
@@ -51,28 +51,89 @@ CsvEntity csvEntityFromString(const std::string& s) {
 std::vector<std::string> csvHeader(CsvEntity e) {
     switch (e) {
     case CsvEntity::Materials:
-        return {"name", "kind", "E_L_Pa", "E_T_Pa", "nu_LT", "G_LT_Pa", "density_kg_m3", "ply_thickness_m",
-                "status", "source"};
+        return {"name",    "kind",          "E_L_Pa",          "E_T_Pa", "nu_LT",
+                "G_LT_Pa", "density_kg_m3", "ply_thickness_m", "status", "source"};
     case CsvEntity::Specimens:
-        return {"code", "layup", "kind", "free_length_mm", "chord_mm", "plies", "ply_material", "fairing",
-                "fairing_material", "fairing_start_fraction", "thickness_ratio", "measured_thickness_mm",
-                "measured_mass_g", "k22c", "k22c_provenance", "notes"};
+        return {"code",
+                "layup",
+                "kind",
+                "free_length_mm",
+                "chord_mm",
+                "plies",
+                "ply_material",
+                "fairing",
+                "fairing_material",
+                "fairing_start_fraction",
+                "thickness_ratio",
+                "measured_thickness_mm",
+                "measured_mass_g",
+                "k22c",
+                "k22c_provenance",
+                "notes"};
     case CsvEntity::Gauges:
-        return {"specimen", "channel", "model", "serial", "gauge_factor", "bridge_type", "excitation_V",
-                "amplifier_gain", "spanwise_position_mm", "location", "calibration_due"};
+        return {"specimen",     "channel",        "model",
+                "serial",       "gauge_factor",   "bridge_type",
+                "excitation_V", "amplifier_gain", "spanwise_position_mm",
+                "location",     "calibration_due"};
     case CsvEntity::StaticPoints:
-        return {"specimen", "test", "date", "operator", "load_chord_fraction", "output_unit", "point", "load_N",
-                "weights_g", "pointer_leading_mm", "pointer_trailing_mm", "bending_output", "torsion_output",
-                "deflection_mm", "twist_deg", "simulated", "load_kind"};
+        return {"specimen",
+                "test",
+                "date",
+                "operator",
+                "load_chord_fraction",
+                "output_unit",
+                "point",
+                "load_N",
+                "weights_g",
+                "pointer_leading_mm",
+                "pointer_trailing_mm",
+                "bending_output",
+                "torsion_output",
+                "deflection_mm",
+                "twist_deg",
+                "simulated",
+                "load_kind"};
     case CsvEntity::Runs:
-        return {"series", "specimen", "series_kind", "tunnel", "series_date", "operator", "model_options_json",
-                "series_simulated", "sequence", "started_at", "ended_at", "status", "abort_reason", "velocity_m_s",
-                "manometer_reading", "manometer_unit", "air_temperature_C", "air_pressure_kPa",
-                "air_density_kg_m3", "root_angle_deg", "output_unit", "zero_bending_before",
-                "zero_torsion_before", "zero_bending_after", "zero_torsion_after", "mean_bending", "mean_torsion",
-                "osc_bending", "osc_torsion", "tip_deflection_mean_mm", "tip_deflection_amplitude_mm",
-                "tip_twist_mean_deg", "tip_twist_amplitude_deg", "flutter_observed", "divergence_observed",
-                "frequency_Hz", "simulated", "bending_calibration_id", "torsion_calibration_id", "notes"};
+        return {"series",
+                "specimen",
+                "series_kind",
+                "tunnel",
+                "series_date",
+                "operator",
+                "model_options_json",
+                "series_simulated",
+                "sequence",
+                "started_at",
+                "ended_at",
+                "status",
+                "abort_reason",
+                "velocity_m_s",
+                "manometer_reading",
+                "manometer_unit",
+                "air_temperature_C",
+                "air_pressure_kPa",
+                "air_density_kg_m3",
+                "root_angle_deg",
+                "output_unit",
+                "zero_bending_before",
+                "zero_torsion_before",
+                "zero_bending_after",
+                "zero_torsion_after",
+                "mean_bending",
+                "mean_torsion",
+                "osc_bending",
+                "osc_torsion",
+                "tip_deflection_mean_mm",
+                "tip_deflection_amplitude_mm",
+                "tip_twist_mean_deg",
+                "tip_twist_amplitude_deg",
+                "flutter_observed",
+                "divergence_observed",
+                "frequency_Hz",
+                "simulated",
+                "bending_calibration_id",
+                "torsion_calibration_id",
+                "notes"};
     case CsvEntity::Frame: return {"quantity", "alpha_deg", "value"};
     case CsvEntity::ModeShapes: return {"specimen", "test", "mode", "x_mm", "y_mm", "amplitude"};
     }
@@ -111,51 +172,84 @@ std::string exportCsv(Connection& c, CsvEntity e) {
     case CsvEntity::Materials: {
         const auto lib = MaterialRepository(c).library();
         for (const auto& m : lib.plies)
-            w.row({m.name, "ply", formatExact(m.E_L), formatExact(m.E_T), formatExact(m.nu_LT), formatExact(m.G_LT),
-                   formatExact(m.density), formatExact(m.plyThickness), laminate::toString(m.status), m.source});
+            w.row({m.name, "ply", formatExact(m.E_L), formatExact(m.E_T), formatExact(m.nu_LT),
+                   formatExact(m.G_LT), formatExact(m.density), formatExact(m.plyThickness),
+                   laminate::toString(m.status), m.source});
         for (const auto& m : lib.isotropic)
-            w.row({m.name, "isotropic", formatExact(m.E), formatExact(m.E), formatExact(m.nu), formatExact(m.G),
-                   formatExact(m.density), "", laminate::toString(m.status), m.source});
+            w.row({m.name, "isotropic", formatExact(m.E), formatExact(m.E), formatExact(m.nu),
+                   formatExact(m.G), formatExact(m.density), "", laminate::toString(m.status),
+                   m.source});
         break;
     }
     case CsvEntity::Specimens:
         for (const auto& s : SpecimenRepository(c).all())
             w.row({s.code, s.layup, structure::toString(s.kind), formatLab(u::mToMm(s.freeLength)),
-                   formatLab(u::mToMm(s.chord)), std::to_string(s.plies), s.plyMaterial, s.fairing, s.fairingMaterial,
-                   formatExact(s.fairingStart), formatExact(s.thicknessRatio), optLab(s.measuredThickness, u::mToMm),
-                   optLab(s.measuredMass, u::kgToG), opt(s.cubicTorsionStiffness), s.cubicTorsionProvenance,
-                   s.notes});
+                   formatLab(u::mToMm(s.chord)), std::to_string(s.plies), s.plyMaterial, s.fairing,
+                   s.fairingMaterial, formatExact(s.fairingStart), formatExact(s.thicknessRatio),
+                   optLab(s.measuredThickness, u::mToMm), optLab(s.measuredMass, u::kgToG),
+                   opt(s.cubicTorsionStiffness), s.cubicTorsionProvenance, s.notes});
         break;
     case CsvEntity::Gauges:
         for (const auto& g : GaugeRepository(c).all())
-            w.row({g.specimenCode, lab::toString(g.channel), g.model, g.serial, formatExact(g.gaugeFactor),
-                   lab::toString(g.bridge), formatExact(g.excitation), formatExact(g.amplifierGain),
-                   formatLab(u::mToMm(g.spanwisePosition)), g.location, g.calibrationDue});
+            w.row({g.specimenCode, lab::toString(g.channel), g.model, g.serial,
+                   formatExact(g.gaugeFactor), lab::toString(g.bridge), formatExact(g.excitation),
+                   formatExact(g.amplifierGain), formatLab(u::mToMm(g.spanwisePosition)),
+                   g.location, g.calibrationDue});
         break;
     case CsvEntity::StaticPoints:
         for (const auto& t : StaticTestRepository(c).all())
             for (const auto& p : t.points)
-                w.row({t.specimenCode, t.label, t.date, t.operatorName, formatExact(t.loadChordPosition),
-                       lab::toString(t.outputUnit), std::to_string(p.sequence), opt(p.load), optLab(p.weights, u::kgToG),
+                w.row({t.specimenCode, t.label, t.date, t.operatorName,
+                       formatExact(t.loadChordPosition), lab::toString(t.outputUnit),
+                       std::to_string(p.sequence), opt(p.load), optLab(p.weights, u::kgToG),
                        optLab(p.pointerLeading, u::mToMm), optLab(p.pointerTrailing, u::mToMm),
-                       formatExact(p.bendingOutput), formatExact(p.torsionOutput), optLab(p.deflection, u::mToMm),
-                       optLab(p.twist, u::radToDeg), flag(t.simulated), lab::toString(t.loadKind)});
+                       formatExact(p.bendingOutput), formatExact(p.torsionOutput),
+                       optLab(p.deflection, u::mToMm), optLab(p.twist, u::radToDeg),
+                       flag(t.simulated), lab::toString(t.loadKind)});
         break;
     case CsvEntity::Runs: {
         RunRepository rr(c);
         for (const auto& s : SeriesRepository(c).all())
             for (const auto& r : rr.forSeries(s.id))
-                w.row({s.name, s.specimenCode, lab::toString(s.kind), s.tunnel, s.date, s.operatorName,
-                       s.modelOptionsJson, flag(s.simulated), std::to_string(r.sequence), r.startedAt, r.endedAt,
-                       lab::toString(r.status), r.abortReason, formatExact(r.velocity), opt(r.manometerReading),
-                       r.manometerUnit, optLab(r.airTemperature, u::kelvinToCelsius),
-                       optLab(r.airPressure, u::paToKpa), opt(r.airDensity), formatLab(u::radToDeg(r.rootAngle)),
-                       lab::toString(r.outputUnit), opt(r.zeroBendingBefore), opt(r.zeroTorsionBefore),
-                       opt(r.zeroBendingAfter), opt(r.zeroTorsionAfter), opt(r.meanBending), opt(r.meanTorsion),
-                       opt(r.oscBending), opt(r.oscTorsion), optLab(r.tipDeflectionMean, u::mToMm),
-                       optLab(r.tipDeflectionAmplitude, u::mToMm), optLab(r.tipTwistMean, u::radToDeg),
-                       optLab(r.tipTwistAmplitude, u::radToDeg), flag(r.flutterObserved), flag(r.divergenceObserved),
-                       opt(r.frequency), flag(r.simulated), idText(r.bendingCalibrationId), idText(r.torsionCalibrationId),
+                w.row({s.name,
+                       s.specimenCode,
+                       lab::toString(s.kind),
+                       s.tunnel,
+                       s.date,
+                       s.operatorName,
+                       s.modelOptionsJson,
+                       flag(s.simulated),
+                       std::to_string(r.sequence),
+                       r.startedAt,
+                       r.endedAt,
+                       lab::toString(r.status),
+                       r.abortReason,
+                       formatExact(r.velocity),
+                       opt(r.manometerReading),
+                       r.manometerUnit,
+                       optLab(r.airTemperature, u::kelvinToCelsius),
+                       optLab(r.airPressure, u::paToKpa),
+                       opt(r.airDensity),
+                       formatLab(u::radToDeg(r.rootAngle)),
+                       lab::toString(r.outputUnit),
+                       opt(r.zeroBendingBefore),
+                       opt(r.zeroTorsionBefore),
+                       opt(r.zeroBendingAfter),
+                       opt(r.zeroTorsionAfter),
+                       opt(r.meanBending),
+                       opt(r.meanTorsion),
+                       opt(r.oscBending),
+                       opt(r.oscTorsion),
+                       optLab(r.tipDeflectionMean, u::mToMm),
+                       optLab(r.tipDeflectionAmplitude, u::mToMm),
+                       optLab(r.tipTwistMean, u::radToDeg),
+                       optLab(r.tipTwistAmplitude, u::radToDeg),
+                       flag(r.flutterObserved),
+                       flag(r.divergenceObserved),
+                       opt(r.frequency),
+                       flag(r.simulated),
+                       idText(r.bendingCalibrationId),
+                       idText(r.torsionCalibrationId),
                        r.notes});
         break;
     }
@@ -165,8 +259,9 @@ std::string exportCsv(Connection& c, CsvEntity e) {
         for (const auto& t : VibrationRepository(c).all())
             for (size_t k = 0; k < t.modes.size(); ++k)
                 for (const auto& p : t.modes[k].shapePoints)
-                    w.row({t.specimenCode, std::to_string(t.id), std::to_string(k + 1), formatLab(u::mToMm(p.x)),
-                           formatLab(u::mToMm(p.y)), formatExact(p.amplitude)});
+                    w.row({t.specimenCode, std::to_string(t.id), std::to_string(k + 1),
+                           formatLab(u::mToMm(p.x)), formatLab(u::mToMm(p.y)),
+                           formatExact(p.amplitude)});
         break;
     }
     return w.out;

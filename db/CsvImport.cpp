@@ -1,8 +1,8 @@
 #include "core/aero/AirfoilFrame.h"
-#include "core/io/Csv.h"
 #include "core/common/Error.h"
-#include "core/lab/LabRecords.h"
 #include "core/common/Units.h"
+#include "core/io/Csv.h"
+#include "core/lab/LabRecords.h"
 #include "core/laminate/Material.h"
 #include "core/structure/Specimen.h"
 #include "db/AirfoilRepository.h"
@@ -32,12 +32,14 @@ namespace {
 // Row access by header name with record-naming errors ("gauges CSV line 4 gauge_factor").
 class Rows {
 public:
-    Rows(const std::string& text, const std::string& what, const std::vector<std::string>& allowed) : what_(what) {
+    Rows(const std::string& text, const std::string& what, const std::vector<std::string>& allowed)
+        : what_(what) {
         t_ = csv::parse(text);
         std::set<std::string> seen;
         for (const auto& h : t_.header) {
             if (std::find(allowed.begin(), allowed.end(), h) == allowed.end())
-                throw InputError(what + " CSV header", h, "is not a known column (see docs/database.md)");
+                throw InputError(what + " CSV header", h,
+                                 "is not a known column (see docs/database.md)");
             if (!seen.insert(h).second) throw InputError(what + " CSV header", h, "appears twice");
         }
         for (size_t r = 0; r < t_.rows.size(); ++r)
@@ -99,7 +101,8 @@ std::string label(const std::string& entity, const std::string& source) {
 }
 
 int importMaterials(Connection& c, const std::string& text) {
-    const laminate::MaterialLibrary lib = laminate::MaterialLibrary::fromCsv(text);  // validates each row
+    const laminate::MaterialLibrary lib =
+        laminate::MaterialLibrary::fromCsv(text);  // validates each row
     MaterialRepository repo(c);
     for (const auto& m : lib.plies) repo.insert(m);
     for (const auto& m : lib.isotropic) repo.insert(m);
@@ -127,7 +130,8 @@ int importSpecimens(Connection& c, const std::string& text, const std::string& w
             if (s.fairing.empty()) s.fairing = "none";
             s.fairingMaterial = rows.text("fairing_material", s.fairingMaterial);
             if (auto v = rows.opt("fairing_start_fraction")) s.fairingStart = *v;
-            if (auto v = rows.opt("thickness_ratio")) s.thicknessRatio = *v;
+            if (auto v = rows.opt("thickness_ratio"))
+                s.thicknessRatio = *v;
             else if (s.hasFairing() && s.fairing.size() == 8)
                 s.thicknessRatio = std::atoi(s.fairing.c_str() + 6) / 100.0;
             s.measuredThickness = mapOpt(rows.opt("measured_thickness_mm"), u::mmToM);
@@ -155,7 +159,8 @@ int importGauges(Connection& c, const std::string& text, const std::string& what
         g.model = rows.text("model");
         g.serial = rows.required("serial");
         g.gaugeFactor = rows.num("gauge_factor");
-        g.bridge = lab::bridgeTypeFromString(rows.required("bridge_type"), rows.where("bridge_type"));
+        g.bridge =
+            lab::bridgeTypeFromString(rows.required("bridge_type"), rows.where("bridge_type"));
         g.excitation = rows.num("excitation_V");
         g.amplifierGain = rows.num("amplifier_gain");
         g.spanwisePosition = u::mmToM(rows.num("spanwise_position_mm"));
@@ -169,7 +174,8 @@ int importGauges(Connection& c, const std::string& text, const std::string& what
     return static_cast<int>(list.size());
 }
 
-int importStaticPoints(Connection& c, const std::string& text, const std::string& what, int& simulated) {
+int importStaticPoints(Connection& c, const std::string& text, const std::string& what,
+                       int& simulated) {
     Rows rows(text, what, csvHeader(CsvEntity::StaticPoints));
     std::vector<lab::StaticTest> tests;  // in order of first appearance
     std::map<std::pair<std::string, std::string>, size_t> index;
@@ -181,7 +187,8 @@ int importStaticPoints(Connection& c, const std::string& text, const std::string
         t.date = rows.text("date");
         t.operatorName = rows.text("operator");
         if (auto v = rows.opt("load_chord_fraction")) t.loadChordPosition = *v;
-        t.outputUnit = lab::outputUnitFromString(rows.required("output_unit"), rows.where("output_unit"));
+        t.outputUnit =
+            lab::outputUnitFromString(rows.required("output_unit"), rows.where("output_unit"));
         t.simulated = rows.flag("simulated");
         if (const std::string k = rows.text("load_kind"); !k.empty())
             t.loadKind = lab::staticLoadKindFromString(k, rows.where("load_kind"));
@@ -192,11 +199,13 @@ int importStaticPoints(Connection& c, const std::string& text, const std::string
             tests.push_back(t);
         } else {
             const auto& first = tests[it->second];
-            if (first.date != t.date || first.operatorName != t.operatorName || first.outputUnit != t.outputUnit ||
+            if (first.date != t.date || first.operatorName != t.operatorName ||
+                first.outputUnit != t.outputUnit ||
                 first.loadChordPosition != t.loadChordPosition || first.simulated != t.simulated ||
                 first.loadKind != t.loadKind)
-                throw InputError(rows.where("date/operator/output_unit/load_chord_fraction/simulated/load_kind"), t.label,
-                                 "must be the same on every row of a test");
+                throw InputError(
+                    rows.where("date/operator/output_unit/load_chord_fraction/simulated/load_kind"),
+                    t.label, "must be the same on every row of a test");
         }
         lab::StaticTestPoint p;
         p.sequence = rows.integer("point", static_cast<int>(tests[it->second].points.size()));
@@ -220,7 +229,8 @@ int importStaticPoints(Connection& c, const std::string& text, const std::string
     for (const auto& t : tests) {
         if (auto id = repo.findId(t.specimenCode, t.label)) {
             if (repo.find(*id)->simulated != t.simulated)
-                throw InputError("static test '" + t.label + "' of specimen " + t.specimenCode + " simulated",
+                throw InputError("static test '" + t.label + "' of specimen " + t.specimenCode +
+                                     " simulated",
                                  t.simulated ? "1" : "0", "must match the stored test");
             repo.addPoints(*id, t.points);
         } else {
@@ -252,7 +262,8 @@ int importRuns(Connection& c, const std::string& text, const std::string& what, 
         }
         lab::WindTunnelRun w;
         w.sequence = rows.integer("sequence", -1);
-        if (w.sequence < 0) throw InputError(rows.where("sequence"), rows.text("sequence"), "is required, >= 0");
+        if (w.sequence < 0)
+            throw InputError(rows.where("sequence"), rows.text("sequence"), "is required, >= 0");
         w.startedAt = rows.required("started_at");
         w.endedAt = rows.text("ended_at");
         w.status = lab::runStatusFromString(rows.required("status"), rows.where("status"));
@@ -264,7 +275,8 @@ int importRuns(Connection& c, const std::string& text, const std::string& what, 
         w.airPressure = mapOpt(rows.opt("air_pressure_kPa"), u::kpaToPa);
         w.airDensity = rows.opt("air_density_kg_m3");
         w.rootAngle = u::degToRad(rows.num("root_angle_deg"));
-        w.outputUnit = lab::outputUnitFromString(rows.required("output_unit"), rows.where("output_unit"));
+        w.outputUnit =
+            lab::outputUnitFromString(rows.required("output_unit"), rows.where("output_unit"));
         w.zeroBendingBefore = rows.opt("zero_bending_before");
         w.zeroTorsionBefore = rows.opt("zero_torsion_before");
         w.zeroBendingAfter = rows.opt("zero_bending_after");
@@ -296,8 +308,10 @@ int importRuns(Connection& c, const std::string& text, const std::string& what, 
         std::vector<lab::WindTunnelRun> all;
         if (auto old = sr.find(s.name)) {
             if (old->specimenCode != s.specimenCode || old->kind != s.kind)
-                throw InputError("series '" + s.name + "' specimen/kind", s.specimenCode + "/" + lab::toString(s.kind),
-                                 "must match the stored series (" + old->specimenCode + "/" + lab::toString(old->kind) + ")");
+                throw InputError("series '" + s.name + "' specimen/kind",
+                                 s.specimenCode + "/" + lab::toString(s.kind),
+                                 "must match the stored series (" + old->specimenCode + "/" +
+                                     lab::toString(old->kind) + ")");
             sid = old->id;
             all = rr.forSeries(sid);
         } else {
@@ -327,11 +341,14 @@ int importModeShapes(Connection& c, const std::string& text, const std::string& 
         auto it = tests.find(id);
         if (it == tests.end()) {
             auto t = repo.find(id);
-            if (!t) throw InputError(rows.where("test"), rows.text("test"), "is not a stored vibration test id");
+            if (!t)
+                throw InputError(rows.where("test"), rows.text("test"),
+                                 "is not a stored vibration test id");
             it = tests.emplace(id, *t).first;
         }
         auto& t = it->second;
-        if (rows.has("specimen") && !rows.text("specimen").empty() && rows.text("specimen") != t.specimenCode)
+        if (rows.has("specimen") && !rows.text("specimen").empty() &&
+            rows.text("specimen") != t.specimenCode)
             throw InputError(rows.where("specimen"), rows.text("specimen"),
                              "must be the test's specimen (" + t.specimenCode + ")");
         const std::string m = rows.required("mode");
@@ -342,12 +359,14 @@ int importModeShapes(Connection& c, const std::string& text, const std::string& 
             const int n = rows.integer("mode", 0);
             if (n < 1 || n > static_cast<int>(t.modes.size()))
                 throw InputError(rows.where("mode"), m,
-                                 "must be a mode label or number 1.." + std::to_string(t.modes.size()) +
-                                     " of vibration test " + std::to_string(id));
+                                 "must be a mode label or number 1.." +
+                                     std::to_string(t.modes.size()) + " of vibration test " +
+                                     std::to_string(id));
             k = static_cast<size_t>(n - 1);
         }
         if (replaced.insert({id, k}).second) t.modes[k].shapePoints.clear();
-        t.modes[k].shapePoints.push_back({u::mmToM(rows.num("x_mm")), u::mmToM(rows.num("y_mm")), rows.num("amplitude")});
+        t.modes[k].shapePoints.push_back(
+            {u::mmToM(rows.num("x_mm")), u::mmToM(rows.num("y_mm")), rows.num("amplitude")});
     }
     for (const auto& [id, t] : tests) repo.update(t);  // validates every point
     return static_cast<int>(rows.size());
@@ -363,7 +382,8 @@ std::string frameNameOf(const std::string& source) {
 
 }  // namespace
 
-ImportResult importCsv(Connection& c, CsvEntity e, const std::string& text, const std::string& source) {
+ImportResult importCsv(Connection& c, CsvEntity e, const std::string& text,
+                       const std::string& source) {
     const std::string what = label(toString(e), source);
     Transaction tx(c);  // one transaction per import: all records or none
     ImportResult r;

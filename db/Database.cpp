@@ -22,7 +22,8 @@ bool fileExists(const std::string& path) {
 }
 
 std::uint32_t be32(const unsigned char* p) {
-    return (std::uint32_t(p[0]) << 24) | (std::uint32_t(p[1]) << 16) | (std::uint32_t(p[2]) << 8) | p[3];
+    return (std::uint32_t(p[0]) << 24) | (std::uint32_t(p[1]) << 16) | (std::uint32_t(p[2]) << 8) |
+           p[3];
 }
 
 // Reads the 100-byte SQLite header without SQLite (so nothing can touch the file); refuses
@@ -38,13 +39,16 @@ std::uint64_t checkHeader(const std::string& path) {
     const auto got = f.gcount();
     if (got == 0) throw DbError("'" + path + "' is an empty file, not a FlutterLab database");
     if (got < 100 || std::memcmp(h, "SQLite format 3", 16) != 0)
-        throw DbError("'" + path + "' is not an SQLite database (bad or truncated header); not a FlutterLab database");
+        throw DbError(
+            "'" + path +
+            "' is not an SQLite database (bad or truncated header); not a FlutterLab database");
     const std::uint32_t pageSize = h[16] * 256u + h[17] == 1 ? 65536u : h[16] * 256u + h[17];
     const std::uint32_t pages = be32(h + 28);
     const bool countValid = be32(h + 92) == be32(h + 24);  // "version-valid-for" = change counter
     if (countValid && pages > 0 && size < std::uint64_t(pages) * pageSize)
-        throw DbError("'" + path + "' is corrupt (truncated: " + std::to_string(size) + " bytes, header states " +
-                      std::to_string(pages) + " pages of " + std::to_string(pageSize) + " bytes)");
+        throw DbError("'" + path + "' is corrupt (truncated: " + std::to_string(size) +
+                      " bytes, header states " + std::to_string(pages) + " pages of " +
+                      std::to_string(pageSize) + " bytes)");
     return size;
 }
 
@@ -64,19 +68,21 @@ int refuseForeign(Connection& c, std::uint64_t fileSize, std::uint64_t quickChec
         throw DbError("'" + p + "' is corrupt or not a database: " + e.what());
     }
     if (appId != kApplicationId)
-        throw DbError("'" + p + "' is an SQLite database but not a FlutterLab database (application_id " +
+        throw DbError("'" + p +
+                      "' is an SQLite database but not a FlutterLab database (application_id " +
                       std::to_string(appId) + ")");
     const int v = c.userVersion();
     if (v > kLatestSchemaVersion)
-        throw DbError("'" + p + "' was written by a newer FlutterLab (schema version " + std::to_string(v) +
-                      ", this program knows up to " + std::to_string(kLatestSchemaVersion) +
-                      "); upgrade FlutterLab to open it");
+        throw DbError("'" + p + "' was written by a newer FlutterLab (schema version " +
+                      std::to_string(v) + ", this program knows up to " +
+                      std::to_string(kLatestSchemaVersion) + "); upgrade FlutterLab to open it");
     std::string quick;
     try {
         // quick_check reads every page: on large files only the schema is read on opening
         // (`flutterlab db check` always runs the full integrity_check).
-        quick = fileSize <= quickCheckLimit ? oneText(c, "PRAGMA quick_check(5)")
-                                            : (oneText(c, "SELECT count(*) FROM sqlite_schema"), std::string("ok"));
+        quick = fileSize <= quickCheckLimit
+                    ? oneText(c, "PRAGMA quick_check(5)")
+                    : (oneText(c, "SELECT count(*) FROM sqlite_schema"), std::string("ok"));
     } catch (const DbError& e) {
         throw DbError("'" + p + "' is corrupt: " + e.what());
     }
@@ -109,7 +115,8 @@ bool Database::preflight(const std::string& path, const OpenOptions& o) {
     const int v = inspectDatabaseFile(path, o.quickCheckLimitBytes);
     if (v < kLatestSchemaVersion && !o.migrate)
         throw DbError("'" + path + "' has schema version " + std::to_string(v) + " (latest " +
-                      std::to_string(kLatestSchemaVersion) + "); run `flutterlab db migrate --db " + path + "`");
+                      std::to_string(kLatestSchemaVersion) + "); run `flutterlab db migrate --db " +
+                      path + "`");
     return false;
 }
 
@@ -125,7 +132,8 @@ Database::Database(const std::string& path, const OpenOptions& o)
 
 namespace {
 bool sameFile(const std::string& a, const std::string& b) {
-    struct stat sa {}, sb {};
+    struct stat sa {
+    }, sb{};
     return ::stat(a.c_str(), &sa) == 0 && ::stat(b.c_str(), &sb) == 0 && sa.st_dev == sb.st_dev &&
            sa.st_ino == sb.st_ino;
 }
@@ -137,7 +145,8 @@ void removeWithSidecars(const std::string& p) {
 void saveCopy(Database& db, const std::string& destination) {
     if (destination.empty()) throw InputError("copy destination", "", "must name a file");
     if (destination == db.path() || sameFile(destination, db.path()))
-        throw InputError("copy destination", destination, "is the open database itself; choose another file");
+        throw InputError("copy destination", destination,
+                         "is the open database itself; choose another file");
     const std::string tmp = destination + ".tmp-" + std::to_string(::getpid());
     removeWithSidecars(tmp);
     auto fail = [&](const std::string& why) {
@@ -145,7 +154,8 @@ void saveCopy(Database& db, const std::string& destination) {
         throw DbError("cannot save a copy of '" + db.path() + "' to '" + destination + "': " + why);
     };
     sqlite3* out = nullptr;
-    if (sqlite3_open_v2(tmp.c_str(), &out, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr) != SQLITE_OK) {
+    if (sqlite3_open_v2(tmp.c_str(), &out, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr) !=
+        SQLITE_OK) {
         const std::string why = out ? sqlite3_errmsg(out) : "out of memory";
         sqlite3_close(out);
         fail(why);
@@ -159,7 +169,8 @@ void saveCopy(Database& db, const std::string& destination) {
     }
     const std::string why = sqlite3_errmsg(out);
     // The copy is a standalone file: rollback journal mode, so that no -wal file is needed.
-    if (rc == SQLITE_DONE) sqlite3_exec(out, "PRAGMA journal_mode=DELETE", nullptr, nullptr, nullptr);
+    if (rc == SQLITE_DONE)
+        sqlite3_exec(out, "PRAGMA journal_mode=DELETE", nullptr, nullptr, nullptr);
     if (sqlite3_close(out) != SQLITE_OK) rc = SQLITE_ERROR;
     if (rc != SQLITE_DONE) fail(why);
     if (std::rename(tmp.c_str(), destination.c_str()) != 0) fail(std::strerror(errno));
@@ -181,7 +192,8 @@ CheckReport checkDatabase(const std::string& path) {
         Statement st(c, "PRAGMA foreign_key_check");
         while (st.step()) ++r.foreignKeyViolations;
     }
-    Statement tables(c, "SELECT name FROM sqlite_schema WHERE type = 'table' AND name NOT LIKE 'sqlite_%' ORDER BY name");
+    Statement tables(c, "SELECT name FROM sqlite_schema WHERE type = 'table' AND name NOT LIKE "
+                        "'sqlite_%' ORDER BY name");
     while (tables.step()) {
         const std::string t = tables.getText(0);
         // Table names come from sqlite_schema, never from the user; quoted as identifiers.

@@ -31,7 +31,7 @@ public:
     Connection& connection() { return conn_; }
     const std::string& path() const { return conn_.path(); }
     int schemaVersion() { return conn_.userVersion(); }
-    int migratedFrom() const { return migratedFrom_; }     // version found on opening
+    int migratedFrom() const { return migratedFrom_; }    // version found on opening
     int interruptedRuns() const { return interrupted_; }  // runs marked aborted on opening
 
 private:

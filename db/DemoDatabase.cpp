@@ -8,8 +8,8 @@
 #include "db/Database.h"
 #include "db/MaterialRepository.h"
 #include "db/RepoSupport.h"
-#include "db/SimulatedCampaign.h"
 #include "db/SeriesRepository.h"
+#include "db/SimulatedCampaign.h"
 #include "db/SpecimenRepository.h"
 
 #include <algorithm>
@@ -31,7 +31,8 @@ std::vector<std::string> frameFiles(const std::string& dir) {
     if (DIR* d = ::opendir(dir.c_str())) {
         while (dirent* e = ::readdir(d)) {
             std::string n = e->d_name;
-            if (n.rfind("frame_", 0) == 0 && n.size() > 10 && n.substr(n.size() - 4) == ".csv") v.push_back(dir + "/" + n);
+            if (n.rfind("frame_", 0) == 0 && n.size() > 10 && n.substr(n.size() - 4) == ".csv")
+                v.push_back(dir + "/" + n);
         }
         ::closedir(d);
     }
@@ -61,11 +62,13 @@ SeriesRigOptions demoCampaignSeries() {
     return o;
 }
 
-void buildDemoDatabase(const std::string& path, const std::string& framesDir, std::vector<std::string>* notes) {
+void buildDemoDatabase(const std::string& path, const std::string& framesDir,
+                       std::vector<std::string>* notes) {
     auto note = [&](const std::string& s) {
         if (notes) notes->push_back(s);
     };
-    if (auto slash = path.find_last_of('/'); slash != std::string::npos && slash > 0) mkdirs(path.substr(0, slash));
+    if (auto slash = path.find_last_of('/'); slash != std::string::npos && slash > 0)
+        mkdirs(path.substr(0, slash));
     const std::string tmp = path + ".building-" + std::to_string(::getpid());
     removeDb(tmp);
     try {
@@ -81,19 +84,23 @@ void buildDemoDatabase(const std::string& path, const std::string& framesDir, st
             SpecimenRepository sr(c);
             for (const auto& s : structure::bundledSpecimens()) sr.insert(s);
             note(std::to_string(lib.plies.size() + lib.isotropic.size()) + " materials and " +
-                 std::to_string(structure::bundledSpecimens().size()) + " specimens from the bundled data");
+                 std::to_string(structure::bundledSpecimens().size()) +
+                 " specimens from the bundled data");
             {
                 // One SIMULATED campaign made by the simulated rig (never data): static tests,
                 // calibration, vibration test and a constant-root-angle series through flutter.
                 const auto k = simulateCampaign(c, kDemoCampaignSpecimen, demoCampaignSeries());
                 int unsteady = 0;
                 for (const auto& r : k.series.reduced) unsteady += r.run.flutterObserved ? 1 : 0;
-                note("SIMULATED campaign for " + std::string(kDemoCampaignSpecimen) + " (simulated rig, never data): " +
-                     std::to_string(k.statics.force.points.size() + k.statics.moment.points.size()) +
-                     " static points, calibration versions " + std::to_string(k.calibration.bending.id) + "/" +
-                     std::to_string(k.calibration.torsion.id) + ", a vibration test, " +
-                     std::to_string(k.series.runIds.size()) + " runs (" + std::to_string(unsteady) +
-                     " unsteady) from " + k.series.responseModel);
+                note(
+                    "SIMULATED campaign for " + std::string(kDemoCampaignSpecimen) +
+                    " (simulated rig, never data): " +
+                    std::to_string(k.statics.force.points.size() + k.statics.moment.points.size()) +
+                    " static points, calibration versions " +
+                    std::to_string(k.calibration.bending.id) + "/" +
+                    std::to_string(k.calibration.torsion.id) + ", a vibration test, " +
+                    std::to_string(k.series.runIds.size()) + " runs (" + std::to_string(unsteady) +
+                    " unsteady) from " + k.series.responseModel);
             }
             if (isDir(framesDir)) {
                 lab::TestSeries s;
@@ -110,7 +117,8 @@ void buildDemoDatabase(const std::string& path, const std::string& framesDir, st
                 }
                 note(std::to_string(n) + " McAlister frames from " + framesDir);
             } else {
-                note("frames folder '" + framesDir + "' not found: the McAlister frame series was left out");
+                note("frames folder '" + framesDir +
+                     "' not found: the McAlister frame series was left out");
             }
             tx.commit();
             c.exec("PRAGMA wal_checkpoint(TRUNCATE)");
@@ -127,7 +135,8 @@ void buildDemoDatabase(const std::string& path, const std::string& framesDir, st
 
 std::string defaultDemoDatabasePath() {
     if (const char* p = std::getenv("FLUTTERLAB_DEMO_DB"); p && *p) return p;
-    if (const char* x = std::getenv("XDG_DATA_HOME"); x && *x) return std::string(x) + "/FlutterLab/demo.flab";
+    if (const char* x = std::getenv("XDG_DATA_HOME"); x && *x)
+        return std::string(x) + "/FlutterLab/demo.flab";
     const char* home = std::getenv("HOME");
     return std::string(home && *home ? home : ".") + "/.local/share/FlutterLab/demo.flab";
 }

@@ -10,10 +10,12 @@ namespace flutter::db {
 // Builds a fresh demo database at `path` (an existing file there is replaced atomically: the
 // new database is written next to it and renamed over it). Fills the bundled materials and
 // the 10 bundled specimens, one SIMULATED campaign for W-0290 (db/SimulatedCampaign.h: static
-// tests, calibration, vibration test, a constant-root-angle series through flutter), and, when `framesDir` exists, a test series "McAlister frames"
-// (kind airfoil_frames) with every frame_*.csv in it. `notes` (may be null) receives what was
-// done or left out (e.g. "frames folder ... not found: the McAlister series was left out").
-void buildDemoDatabase(const std::string& path, const std::string& framesDir, std::vector<std::string>* notes);
+// tests, calibration, vibration test, a constant-root-angle series through flutter), and, when
+// `framesDir` exists, a test series "McAlister frames" (kind airfoil_frames) with every frame_*.csv
+// in it. `notes` (may be null) receives what was done or left out (e.g. "frames folder ... not
+// found: the McAlister series was left out").
+void buildDemoDatabase(const std::string& path, const std::string& framesDir,
+                       std::vector<std::string>* notes);
 
 // The demo's SIMULATED campaign (simulated rig, never data): specimen and series settings
 // (short records and a modest sample rate keep the build fast).

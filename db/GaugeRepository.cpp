@@ -11,10 +11,11 @@ namespace {
 // Binds the gauge's columns (specimen_id, channel, model, serial, gauge_factor, bridge_type,
 // excitation_v, amplifier_gain, spanwise_position_m, location, calibration_due, sw_version,
 // written_at) from parameter 1 and runs: shared by INSERT and UPDATE.
-void bindAndRun(Statement& st, std::int64_t sid, const StrainGauge& g, std::optional<std::int64_t> id) {
-    st.bindAll(sid, lab::toString(g.channel), g.model, g.serial, g.gaugeFactor, lab::toString(g.bridge),
-               g.excitation, g.amplifierGain, g.spanwisePosition, g.location, g.calibrationDue,
-               softwareVersion(), writeTime());
+void bindAndRun(Statement& st, std::int64_t sid, const StrainGauge& g,
+                std::optional<std::int64_t> id) {
+    st.bindAll(sid, lab::toString(g.channel), g.model, g.serial, g.gaugeFactor,
+               lab::toString(g.bridge), g.excitation, g.amplifierGain, g.spanwisePosition,
+               g.location, g.calibrationDue, softwareVersion(), writeTime());
     if (id) st.bind(14, *id);
     try {
         st.run();
@@ -26,11 +27,13 @@ void bindAndRun(Statement& st, std::int64_t sid, const StrainGauge& g, std::opti
 
 std::int64_t GaugeRepository::insert(const StrainGauge& g) {
     g.validate();
-    const std::int64_t sid = specimenIdOf(c_, g.specimenCode, "strain gauge '" + g.serial + "' specimen");
-    Statement st(c_,
-                 "INSERT INTO strain_gauges(specimen_id, channel, model, serial, gauge_factor, bridge_type,"
-                 " excitation_v, amplifier_gain, spanwise_position_m, location, calibration_due, sw_version,"
-                 " written_at) VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?)");
+    const std::int64_t sid =
+        specimenIdOf(c_, g.specimenCode, "strain gauge '" + g.serial + "' specimen");
+    Statement st(
+        c_,
+        "INSERT INTO strain_gauges(specimen_id, channel, model, serial, gauge_factor, bridge_type,"
+        " excitation_v, amplifier_gain, spanwise_position_m, location, calibration_due, sw_version,"
+        " written_at) VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?)");
     bindAndRun(st, sid, g, std::nullopt);
     return c_.lastInsertId();
 }
@@ -38,25 +41,32 @@ std::int64_t GaugeRepository::insert(const StrainGauge& g) {
 void GaugeRepository::update(const StrainGauge& g) {
     g.validate();
     if (!find(g.id))
-        throw InputError("strain gauge '" + g.serial + "' id", std::to_string(g.id), "is not a strain gauge in the database");
-    const std::int64_t sid = specimenIdOf(c_, g.specimenCode, "strain gauge '" + g.serial + "' specimen");
+        throw InputError("strain gauge '" + g.serial + "' id", std::to_string(g.id),
+                         "is not a strain gauge in the database");
+    const std::int64_t sid =
+        specimenIdOf(c_, g.specimenCode, "strain gauge '" + g.serial + "' specimen");
     Transaction tx(c_);
-    Statement st(c_,
-                 "UPDATE strain_gauges SET specimen_id = ?, channel = ?, model = ?, serial = ?, gauge_factor = ?,"
-                 " bridge_type = ?, excitation_v = ?, amplifier_gain = ?, spanwise_position_m = ?, location = ?,"
-                 " calibration_due = ?, sw_version = ?, written_at = ? WHERE id = ?");
+    Statement st(c_, "UPDATE strain_gauges SET specimen_id = ?, channel = ?, model = ?, serial = "
+                     "?, gauge_factor = ?,"
+                     " bridge_type = ?, excitation_v = ?, amplifier_gain = ?, spanwise_position_m "
+                     "= ?, location = ?,"
+                     " calibration_due = ?, sw_version = ?, written_at = ? WHERE id = ?");
     bindAndRun(st, sid, g, g.id);
     tx.commit();
 }
 
 void GaugeRepository::remove(std::int64_t id) {
     const auto g = find(id);
-    if (!g) throw InputError("strain gauge id", std::to_string(id), "is not a strain gauge in the database");
+    if (!g)
+        throw InputError("strain gauge id", std::to_string(id),
+                         "is not a strain gauge in the database");
     const std::string deps = dependentsOf(
-        c_, id, {{"calibration versions", "SELECT CAST(id AS TEXT) FROM calibrations WHERE gauge_id = ? ORDER BY id"}});
+        c_, id,
+        {{"calibration versions",
+          "SELECT CAST(id AS TEXT) FROM calibrations WHERE gauge_id = ? ORDER BY id"}});
     if (!deps.empty())
-        throw InputError("strain gauge '" + g->serial + "' of specimen " + g->specimenCode, std::to_string(id),
-                         "cannot be removed: used by " + deps);
+        throw InputError("strain gauge '" + g->serial + "' of specimen " + g->specimenCode,
+                         std::to_string(id), "cannot be removed: used by " + deps);
     deleteRow(c_, "strain_gauges", id);
 }
 
@@ -68,10 +78,11 @@ std::optional<StrainGauge> GaugeRepository::find(std::int64_t id) {
 }
 
 std::vector<StrainGauge> GaugeRepository::query(const char* where, const std::string* code) {
-    std::string sql =
-        "SELECT g.id, s.code, g.channel, g.model, g.serial, g.gauge_factor, g.bridge_type, g.excitation_v,"
-        " g.amplifier_gain, g.spanwise_position_m, g.location, g.calibration_due FROM strain_gauges g"
-        " JOIN specimens s ON s.id = g.specimen_id ";
+    std::string sql = "SELECT g.id, s.code, g.channel, g.model, g.serial, g.gauge_factor, "
+                      "g.bridge_type, g.excitation_v,"
+                      " g.amplifier_gain, g.spanwise_position_m, g.location, g.calibration_due "
+                      "FROM strain_gauges g"
+                      " JOIN specimens s ON s.id = g.specimen_id ";
     sql += where;
     sql += " ORDER BY s.code, g.serial";
     Statement st(c_, sql.c_str());

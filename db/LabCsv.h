@@ -23,12 +23,14 @@ std::vector<std::string> csvHeader(CsvEntity e);
 struct ImportResult {
     CsvEntity entity = CsvEntity::Materials;
     int records = 0;  // rows (materials, specimens, gauges, points, runs, shape points) or 1 frame
-    int simulated = 0;  // of those, records marked simulated (static points of simulated tests, runs)
+    int simulated =
+        0;  // of those, records marked simulated (static points of simulated tests, runs)
 };
 
 // Imports `text`. `sourceName` (a file name) names the frame ("frame_8019.csv" → "8019") and
 // prefixes error messages. Throws InputError (bad data) or DbError; nothing written then.
-ImportResult importCsv(Connection& c, CsvEntity e, const std::string& text, const std::string& sourceName = "");
+ImportResult importCsv(Connection& c, CsvEntity e, const std::string& text,
+                       const std::string& sourceName = "");
 // Reads the file and imports it.
 ImportResult importCsvFile(Connection& c, CsvEntity e, const std::string& path);
 

@@ -9,12 +9,13 @@ using laminate::IsotropicMaterial;
 using laminate::PlyMaterial;
 
 namespace {
-const char* const kInsert =
-    "INSERT INTO materials(name, kind, e_l_pa, e_t_pa, nu_lt, g_lt_pa, e_pa, nu, g_pa, density_kg_m3,"
-    " ply_thickness_m, status, source, sw_version, written_at) VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)";
-const char* const kSelect =
-    "SELECT name, kind, e_l_pa, e_t_pa, nu_lt, g_lt_pa, e_pa, nu, g_pa, density_kg_m3, ply_thickness_m,"
-    " status, source FROM materials";
+const char* const kInsert = "INSERT INTO materials(name, kind, e_l_pa, e_t_pa, nu_lt, g_lt_pa, "
+                            "e_pa, nu, g_pa, density_kg_m3,"
+                            " ply_thickness_m, status, source, sw_version, written_at) VALUES "
+                            "(?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)";
+const char* const kSelect = "SELECT name, kind, e_l_pa, e_t_pa, nu_lt, g_lt_pa, e_pa, nu, g_pa, "
+                            "density_kg_m3, ply_thickness_m,"
+                            " status, source FROM materials";
 
 PlyMaterial plyFrom(const Statement& s) {
     PlyMaterial m;
@@ -46,17 +47,19 @@ namespace {
 // The 15 columns of kInsert / kUpdate in order (a ply binds NULL for the isotropic constants
 // and vice versa).
 void bindPly(Statement& st, const PlyMaterial& m) {
-    st.bindAll(m.name, "ply", m.E_L, m.E_T, m.nu_LT, m.G_LT, nullptr, nullptr, nullptr, m.density, m.plyThickness,
-               laminate::toString(m.status), m.source, softwareVersion(), writeTime());
+    st.bindAll(m.name, "ply", m.E_L, m.E_T, m.nu_LT, m.G_LT, nullptr, nullptr, nullptr, m.density,
+               m.plyThickness, laminate::toString(m.status), m.source, softwareVersion(),
+               writeTime());
 }
 void bindIso(Statement& st, const IsotropicMaterial& m) {
-    st.bindAll(m.name, "isotropic", nullptr, nullptr, nullptr, nullptr, m.E, m.nu, m.G, m.density, nullptr,
-               laminate::toString(m.status), m.source, softwareVersion(), writeTime());
+    st.bindAll(m.name, "isotropic", nullptr, nullptr, nullptr, nullptr, m.E, m.nu, m.G, m.density,
+               nullptr, laminate::toString(m.status), m.source, softwareVersion(), writeTime());
 }
-const char* const kUpdate =
-    "UPDATE materials SET name = ?, kind = ?, e_l_pa = ?, e_t_pa = ?, nu_lt = ?, g_lt_pa = ?, e_pa = ?, nu = ?,"
-    " g_pa = ?, density_kg_m3 = ?, ply_thickness_m = ?, status = ?, source = ?, sw_version = ?, written_at = ?"
-    " WHERE name = ?";
+const char* const kUpdate = "UPDATE materials SET name = ?, kind = ?, e_l_pa = ?, e_t_pa = ?, "
+                            "nu_lt = ?, g_lt_pa = ?, e_pa = ?, nu = ?,"
+                            " g_pa = ?, density_kg_m3 = ?, ply_thickness_m = ?, status = ?, source "
+                            "= ?, sw_version = ?, written_at = ?"
+                            " WHERE name = ?";
 
 void run(Statement& st, const std::string& name) {
     try {
@@ -94,7 +97,8 @@ std::int64_t MaterialRepository::insert(const IsotropicMaterial& m) {
 void MaterialRepository::update(const PlyMaterial& m) {
     m.validate();
     if (kindOf(c_, m.name) != "ply")
-        throw InputError("material name", m.name, "is an isotropic material; update it as isotropic");
+        throw InputError("material name", m.name,
+                         "is an isotropic material; update it as isotropic");
     Statement st(c_, kUpdate);
     bindPly(st, m);
     st.bind(16, m.name);
@@ -114,9 +118,12 @@ void MaterialRepository::update(const IsotropicMaterial& m) {
 void MaterialRepository::remove(const std::string& name) {
     kindOf(c_, name);
     const std::int64_t id = materialIdOf(c_, name, "material name");
-    const std::string deps = dependentsOf(
-        c_, id, {{"specimens", "SELECT code FROM specimens WHERE ply_material_id = ?1 OR fairing_material_id = ?1 ORDER BY code"}});
-    if (!deps.empty()) throw InputError("material name", name, "cannot be removed: used by " + deps);
+    const std::string deps =
+        dependentsOf(c_, id,
+                     {{"specimens", "SELECT code FROM specimens WHERE ply_material_id = ?1 OR "
+                                    "fairing_material_id = ?1 ORDER BY code"}});
+    if (!deps.empty())
+        throw InputError("material name", name, "cannot be removed: used by " + deps);
     deleteRow(c_, "materials", id);
 }
 
@@ -144,8 +151,10 @@ laminate::MaterialLibrary MaterialRepository::library() {
     laminate::MaterialLibrary lib;
     Statement st(c_, (std::string(kSelect) + " ORDER BY name").c_str());
     while (st.step()) {
-        if (st.getText(1) == "ply") lib.plies.push_back(plyFrom(st));
-        else lib.isotropic.push_back(isoFrom(st));
+        if (st.getText(1) == "ply")
+            lib.plies.push_back(plyFrom(st));
+        else
+            lib.isotropic.push_back(isoFrom(st));
     }
     return lib;
 }

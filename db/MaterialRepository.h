@@ -14,7 +14,7 @@ namespace flutter::db {
 class MaterialRepository {
 public:
     explicit MaterialRepository(Connection& c) : c_(c) {}
-    std::int64_t insert(const laminate::PlyMaterial& m);       // validates first
+    std::int64_t insert(const laminate::PlyMaterial& m);        // validates first
     std::int64_t insert(const laminate::IsotropicMaterial& m);  // validates first
     // Replace the stored material of the same name (and kind); validate like insert;
     // InputError when the name is unknown or of the other kind.

@@ -9,13 +9,15 @@ namespace {
 // written_at): the repositories bind them on every INSERT/UPDATE.
 #define STAMP "sw_version TEXT NOT NULL, written_at TEXT NOT NULL"
 // The immutable columns of a calibration version (its trigger, created by steps 1 and 3).
-#define CALIBRATION_FIELDS_CHANGED \
-    "OR NEW.slope IS NOT OLD.slope OR NEW.intercept IS NOT OLD.intercept" \
-    " OR NEW.slope_std_error IS NOT OLD.slope_std_error OR NEW.intercept_std_error IS NOT OLD.intercept_std_error" \
-    " OR NEW.r_squared IS NOT OLD.r_squared OR NEW.n IS NOT OLD.n" \
-    " OR NEW.residual_std_error IS NOT OLD.residual_std_error OR NEW.points_json IS NOT OLD.points_json" \
-    " OR NEW.channel IS NOT OLD.channel OR NEW.specimen_id IS NOT OLD.specimen_id" \
-    " OR NEW.gauge_id IS NOT OLD.gauge_id OR NEW.static_test_id IS NOT OLD.static_test_id" \
+#define CALIBRATION_FIELDS_CHANGED                                                                 \
+    "OR NEW.slope IS NOT OLD.slope OR NEW.intercept IS NOT OLD.intercept"                          \
+    " OR NEW.slope_std_error IS NOT OLD.slope_std_error OR NEW.intercept_std_error IS NOT "        \
+    "OLD.intercept_std_error"                                                                      \
+    " OR NEW.r_squared IS NOT OLD.r_squared OR NEW.n IS NOT OLD.n"                                 \
+    " OR NEW.residual_std_error IS NOT OLD.residual_std_error OR NEW.points_json IS NOT "          \
+    "OLD.points_json"                                                                              \
+    " OR NEW.channel IS NOT OLD.channel OR NEW.specimen_id IS NOT OLD.specimen_id"                 \
+    " OR NEW.gauge_id IS NOT OLD.gauge_id OR NEW.static_test_id IS NOT OLD.static_test_id"         \
     " OR NEW.operator IS NOT OLD.operator OR NEW.date IS NOT OLD.date"
 
 const char* const kSchemaV1 = R"SQL(
@@ -305,8 +307,8 @@ void migrate2to3(Connection& c) { step(c, 3, kSchemaV3); }
 int migrateTo(Connection& c, int target) {
     const int from = c.userVersion();
     if (target > kLatestSchemaVersion || target < from)
-        throw DbError("cannot migrate '" + c.path() + "' from schema " + std::to_string(from) + " to " +
-                      std::to_string(target));
+        throw DbError("cannot migrate '" + c.path() + "' from schema " + std::to_string(from) +
+                      " to " + std::to_string(target));
     using Step = void (*)(Connection&);
     static const Step steps[] = {&migrate0to1, &migrate1to2, &migrate2to3};
     for (int v = from; v < target; ++v) steps[v](c);

@@ -16,7 +16,8 @@ int migrateTo(Connection& c, int target = kLatestSchemaVersion);
 
 // The individual steps (exposed for the migration tests).
 void migrate0to1(Connection& c);  // base schema
-void migrate1to2(Connection& c);  // key/value metadata, prediction cache, coefficient sets, simulated flag
+void migrate1to2(
+    Connection& c);  // key/value metadata, prediction cache, coefficient sets, simulated flag
 // simulated columns (back-filled from version 2's words), divergence_observed and owner on runs,
 // vibration_mode_points, removable unused calibration versions
 void migrate2to3(Connection& c);

@@ -19,13 +19,18 @@ std::string PredictionCache::keyOf(const std::string& kind, const Json& inputs) 
 }
 
 void PredictionCache::put(const std::string& kind, const Json& inputs, const Json& result) {
-    Statement st(c_, "INSERT OR REPLACE INTO predictions(input_hash, kind, inputs_json, result_json, sw_version,"
-                     " written_at) VALUES (?,?,?,?,?,?)");
-    st.bindAll(keyOf(kind, inputs), kind, inputs.dump(), result.dump(), softwareVersion(), writeTime()).run();
+    Statement st(
+        c_,
+        "INSERT OR REPLACE INTO predictions(input_hash, kind, inputs_json, result_json, sw_version,"
+        " written_at) VALUES (?,?,?,?,?,?)");
+    st.bindAll(keyOf(kind, inputs), kind, inputs.dump(), result.dump(), softwareVersion(),
+               writeTime())
+        .run();
 }
 
 std::optional<Json> PredictionCache::get(const std::string& kind, const Json& inputs) {
-    Statement st(c_, "SELECT inputs_json, result_json FROM predictions WHERE input_hash = ? AND kind = ?");
+    Statement st(
+        c_, "SELECT inputs_json, result_json FROM predictions WHERE input_hash = ? AND kind = ?");
     st.bindAll(keyOf(kind, inputs), kind);
     if (!st.step()) return std::nullopt;
     if (st.getText(0) != inputs.dump()) return std::nullopt;  // hash collision: not ours

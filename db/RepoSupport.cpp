@@ -16,7 +16,6 @@ ScopedWriteTime::ScopedWriteTime(std::string iso) : previous_(std::move(fixedWri
 }
 ScopedWriteTime::~ScopedWriteTime() { fixedWriteTime = std::move(previous_); }
 
-
 std::int64_t specimenIdOf(Connection& c, const std::string& code, const std::string& field) {
     Statement st(c, "SELECT id FROM specimens WHERE code = ?");
     st.bind(1, code);

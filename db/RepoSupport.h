@@ -1,8 +1,8 @@
 #pragma once
 // Helpers shared by the repositories (internal to db/).
 #include "core/lab/LabRecords.h"
-#include "flutterlab/Version.h"
 #include "db/Connection.h"
+#include "flutterlab/Version.h"
 
 #include <cstdint>
 #include <string>
@@ -29,7 +29,8 @@ private:
 };
 
 // Id of a stored specimen; throws InputError naming `field` when it is not in the database.
-std::int64_t specimenIdOf(Connection& c, const std::string& code, const std::string& field = "specimen");
+std::int64_t specimenIdOf(Connection& c, const std::string& code,
+                          const std::string& field = "specimen");
 std::string specimenCodeOf(Connection& c, std::int64_t id);
 std::int64_t materialIdOf(Connection& c, const std::string& name, const std::string& field);
 
@@ -45,6 +46,7 @@ std::string dependentsOf(Connection& c, std::int64_t id,
                          const std::vector<std::pair<std::string, std::string>>& queries);
 
 // Rethrows a UNIQUE/CHECK/FOREIGN KEY failure as InputError naming the record and field.
-[[noreturn]] void rethrowConstraint(const DbError& e, const std::string& field, const std::string& value);
+[[noreturn]] void rethrowConstraint(const DbError& e, const std::string& field,
+                                    const std::string& value);
 
 }  // namespace flutter::db

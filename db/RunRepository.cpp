@@ -36,14 +36,40 @@ bool ownerAlive(const std::string& owner) {
 
 namespace {
 // Column list shared by INSERT, UPDATE and SELECT (same order as bindRun/readRun).
-const char* const kCols[] = {
-    "started_at", "ended_at", "status", "abort_reason", "velocity_mps", "manometer_reading", "manometer_unit",
-    "air_temperature_k", "air_pressure_pa", "air_density_kg_m3", "root_angle_rad", "output_unit",
-    "zero_bending_before", "zero_torsion_before", "zero_bending_after", "zero_torsion_after", "mean_bending",
-    "mean_torsion", "osc_bending", "osc_torsion", "tip_deflection_mean_m", "tip_deflection_amplitude_m",
-    "tip_twist_mean_rad", "tip_twist_amplitude_rad", "flutter_observed", "divergence_observed", "frequency_hz",
-    "simulated", "owner",
-    "bending_calibration_id", "torsion_calibration_id", "notes", "sw_version", "written_at"};
+const char* const kCols[] = {"started_at",
+                             "ended_at",
+                             "status",
+                             "abort_reason",
+                             "velocity_mps",
+                             "manometer_reading",
+                             "manometer_unit",
+                             "air_temperature_k",
+                             "air_pressure_pa",
+                             "air_density_kg_m3",
+                             "root_angle_rad",
+                             "output_unit",
+                             "zero_bending_before",
+                             "zero_torsion_before",
+                             "zero_bending_after",
+                             "zero_torsion_after",
+                             "mean_bending",
+                             "mean_torsion",
+                             "osc_bending",
+                             "osc_torsion",
+                             "tip_deflection_mean_m",
+                             "tip_deflection_amplitude_m",
+                             "tip_twist_mean_rad",
+                             "tip_twist_amplitude_rad",
+                             "flutter_observed",
+                             "divergence_observed",
+                             "frequency_hz",
+                             "simulated",
+                             "owner",
+                             "bending_calibration_id",
+                             "torsion_calibration_id",
+                             "notes",
+                             "sw_version",
+                             "written_at"};
 constexpr int kNCols = sizeof kCols / sizeof kCols[0];
 
 // Binds kCols starting at parameter `first`.
@@ -62,9 +88,10 @@ void bindRun(Statement& st, int first, const WindTunnelRun& r) {
     b(r.airDensity);
     b(r.rootAngle);
     b(lab::toString(r.outputUnit));
-    for (const auto* v : {&r.zeroBendingBefore, &r.zeroTorsionBefore, &r.zeroBendingAfter, &r.zeroTorsionAfter,
-                          &r.meanBending, &r.meanTorsion, &r.oscBending, &r.oscTorsion, &r.tipDeflectionMean,
-                          &r.tipDeflectionAmplitude, &r.tipTwistMean, &r.tipTwistAmplitude})
+    for (const auto* v :
+         {&r.zeroBendingBefore, &r.zeroTorsionBefore, &r.zeroBendingAfter, &r.zeroTorsionAfter,
+          &r.meanBending, &r.meanTorsion, &r.oscBending, &r.oscTorsion, &r.tipDeflectionMean,
+          &r.tipDeflectionAmplitude, &r.tipTwistMean, &r.tipTwistAmplitude})
         b(*v);
     b(r.flutterObserved);
     b(r.divergenceObserved);
@@ -96,9 +123,10 @@ WindTunnelRun readRun(const Statement& st) {
     r.airDensity = st.getOptDouble(i++);
     r.rootAngle = st.getDouble(i++);
     r.outputUnit = lab::outputUnitFromString(st.getText(i++));
-    for (auto* v : {&r.zeroBendingBefore, &r.zeroTorsionBefore, &r.zeroBendingAfter, &r.zeroTorsionAfter,
-                    &r.meanBending, &r.meanTorsion, &r.oscBending, &r.oscTorsion, &r.tipDeflectionMean,
-                    &r.tipDeflectionAmplitude, &r.tipTwistMean, &r.tipTwistAmplitude})
+    for (auto* v :
+         {&r.zeroBendingBefore, &r.zeroTorsionBefore, &r.zeroBendingAfter, &r.zeroTorsionAfter,
+          &r.meanBending, &r.meanTorsion, &r.oscBending, &r.oscTorsion, &r.tipDeflectionMean,
+          &r.tipDeflectionAmplitude, &r.tipTwistMean, &r.tipTwistAmplitude})
         *v = st.getOptDouble(i++);
     r.flutterObserved = st.getInt(i++) != 0;
     r.divergenceObserved = st.getInt(i++) != 0;
@@ -113,7 +141,8 @@ WindTunnelRun readRun(const Statement& st) {
 
 std::string joined(const char* sep, bool assign) {
     std::string s;
-    for (int k = 0; k < kNCols; ++k) s += (k ? sep : "") + std::string(kCols[k]) + (assign ? " = ?" : "");
+    for (int k = 0; k < kNCols; ++k)
+        s += (k ? sep : "") + std::string(kCols[k]) + (assign ? " = ?" : "");
     return s;
 }
 }  // namespace
@@ -130,11 +159,13 @@ std::int64_t RunRepository::insert(const WindTunnelRun& r, bool checkSequence) {
         r.validate();
     }
     static const std::string sql = "INSERT INTO runs(series_id, sequence, " + joined(", ", false) +
-                                   ") VALUES (?, ?" + [] {
+                                   ") VALUES (?, ?" +
+                                   [] {
                                        std::string q;
                                        for (int k = 0; k < kNCols; ++k) q += ", ?";
                                        return q;
-                                   }() + ")";
+                                   }() +
+                                   ")";
     if (!insert_) insert_ = std::make_unique<Statement>(c_, sql.c_str());
     Statement& st = *insert_;
     st.bind(1, r.seriesId).bind(2, r.sequence);
@@ -142,8 +173,9 @@ std::int64_t RunRepository::insert(const WindTunnelRun& r, bool checkSequence) {
     try {
         st.run();
     } catch (const DbError& e) {
-        rethrowConstraint(e, "run " + std::to_string(r.sequence) + " of series id " + std::to_string(r.seriesId),
-                          std::to_string(r.sequence));
+        rethrowConstraint(
+            e, "run " + std::to_string(r.sequence) + " of series id " + std::to_string(r.seriesId),
+            std::to_string(r.sequence));
     }
     return c_.lastInsertId();
 }
@@ -153,7 +185,9 @@ void RunRepository::update(const WindTunnelRun& r) {
     bool found = false;
     for (auto& x : runs)
         if (x.id == r.id) x = r, found = true;
-    if (!found) throw InputError("run id", std::to_string(r.id), "is not a run of series id " + std::to_string(r.seriesId));
+    if (!found)
+        throw InputError("run id", std::to_string(r.id),
+                         "is not a run of series id " + std::to_string(r.seriesId));
     lab::validateRunSequence(runs);
     static const std::string sql = "UPDATE runs SET " + joined(", ", true) + " WHERE id = ?";
     Statement st(c_, sql.c_str());
@@ -163,8 +197,8 @@ void RunRepository::update(const WindTunnelRun& r) {
 }
 
 std::vector<WindTunnelRun> RunRepository::query(const char* where, std::int64_t arg) {
-    std::string sql = "SELECT id, series_id, sequence, " + joined(", ", false) + " FROM runs " + where +
-                      " ORDER BY sequence";
+    std::string sql = "SELECT id, series_id, sequence, " + joined(", ", false) + " FROM runs " +
+                      where + " ORDER BY sequence";
     Statement st(c_, sql.c_str());
     st.bind(1, arg);
     std::vector<WindTunnelRun> v;

@@ -9,13 +9,16 @@ using lab::TestSeries;
 
 namespace {
 // Validates, then binds (name, specimen_id, kind, tunnel, date, operator, model_options_json,
-// notes, simulated, sw_version, written_at) from parameter 1, shared by INSERT and UPDATE, and runs.
+// notes, simulated, sw_version, written_at) from parameter 1, shared by INSERT and UPDATE, and
+// runs.
 void bindAndRun(Connection& c, Statement& st, const TestSeries& s) {
     s.validate();
     const std::int64_t sid =
-        s.specimenCode.empty() ? 0 : specimenIdOf(c, s.specimenCode, "series '" + s.name + "' specimen");
-    st.bindAll(s.name, nullptr, lab::toString(s.kind), s.tunnel, s.date, s.operatorName, s.modelOptionsJson,
-               s.notes, s.simulated, softwareVersion(), writeTime());
+        s.specimenCode.empty()
+            ? 0
+            : specimenIdOf(c, s.specimenCode, "series '" + s.name + "' specimen");
+    st.bindAll(s.name, nullptr, lab::toString(s.kind), s.tunnel, s.date, s.operatorName,
+               s.modelOptionsJson, s.notes, s.simulated, softwareVersion(), writeTime());
     st.bindId(2, sid);
     try {
         st.run();
@@ -26,7 +29,8 @@ void bindAndRun(Connection& c, Statement& st, const TestSeries& s) {
 }  // namespace
 
 std::int64_t SeriesRepository::insert(const TestSeries& s) {
-    Statement st(c_, "INSERT INTO test_series(name, specimen_id, kind, tunnel, date, operator, model_options_json,"
+    Statement st(c_, "INSERT INTO test_series(name, specimen_id, kind, tunnel, date, operator, "
+                     "model_options_json,"
                      " notes, simulated, sw_version, written_at) VALUES (?,?,?,?,?,?,?,?,?,?,?)");
     bindAndRun(c_, st, s);
     return c_.lastInsertId();
@@ -34,9 +38,13 @@ std::int64_t SeriesRepository::insert(const TestSeries& s) {
 
 void SeriesRepository::update(const TestSeries& s) {
     s.validate();
-    if (!find(s.id)) throw InputError("series '" + s.name + "' id", std::to_string(s.id), "is not a series in the database");
-    Statement st(c_, "UPDATE test_series SET name = ?, specimen_id = ?, kind = ?, tunnel = ?, date = ?, operator = ?,"
-                     " model_options_json = ?, notes = ?, simulated = ?, sw_version = ?, written_at = ? WHERE id = ?");
+    if (!find(s.id))
+        throw InputError("series '" + s.name + "' id", std::to_string(s.id),
+                         "is not a series in the database");
+    Statement st(c_, "UPDATE test_series SET name = ?, specimen_id = ?, kind = ?, tunnel = ?, date "
+                     "= ?, operator = ?,"
+                     " model_options_json = ?, notes = ?, simulated = ?, sw_version = ?, "
+                     "written_at = ? WHERE id = ?");
     st.bind(12, s.id);
     bindAndRun(c_, st, s);
 }
@@ -44,18 +52,24 @@ void SeriesRepository::update(const TestSeries& s) {
 void SeriesRepository::remove(std::int64_t id) {
     const auto s = find(id);
     if (!s) throw InputError("series id", std::to_string(id), "is not a series in the database");
-    const std::string deps =
-        dependentsOf(c_, id,
-                     {{"runs", "SELECT CAST(sequence AS TEXT) FROM runs WHERE series_id = ? ORDER BY sequence"},
-                      {"airfoil frames", "SELECT quote(name) FROM airfoil_frames WHERE series_id = ? ORDER BY name"},
-                      {"coefficient sets", "SELECT quote(name) FROM coefficient_sets WHERE series_id = ? ORDER BY name"}});
-    if (!deps.empty()) throw InputError("series '" + s->name + "'", std::to_string(id), "cannot be removed: used by " + deps);
+    const std::string deps = dependentsOf(
+        c_, id,
+        {{"runs", "SELECT CAST(sequence AS TEXT) FROM runs WHERE series_id = ? ORDER BY sequence"},
+         {"airfoil frames",
+          "SELECT quote(name) FROM airfoil_frames WHERE series_id = ? ORDER BY name"},
+         {"coefficient sets",
+          "SELECT quote(name) FROM coefficient_sets WHERE series_id = ? ORDER BY name"}});
+    if (!deps.empty())
+        throw InputError("series '" + s->name + "'", std::to_string(id),
+                         "cannot be removed: used by " + deps);
     deleteRow(c_, "test_series", id);
 }
 
 std::vector<TestSeries> SeriesRepository::query(const char* where, const std::string* arg) {
-    std::string sql = "SELECT t.id, t.name, coalesce(s.code, ''), t.kind, t.tunnel, t.date, t.operator,"
-                      " t.model_options_json, t.notes, t.simulated FROM test_series t LEFT JOIN specimens s ON s.id = t.specimen_id ";
+    std::string sql =
+        "SELECT t.id, t.name, coalesce(s.code, ''), t.kind, t.tunnel, t.date, t.operator,"
+        " t.model_options_json, t.notes, t.simulated FROM test_series t LEFT JOIN specimens s ON "
+        "s.id = t.specimen_id ";
     sql += where;
     sql += " ORDER BY t.id";
     Statement st(c_, sql.c_str());

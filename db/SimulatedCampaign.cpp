@@ -48,7 +48,8 @@ RigSetup rigSetup(Connection& c, const std::string& code) {
     return r;
 }
 
-SimulatedStatic simulateStaticTests(Connection& c, const std::string& code, unsigned seed, int number) {
+SimulatedStatic simulateStaticTests(Connection& c, const std::string& code, unsigned seed,
+                                    int number) {
     const RigSetup rig = rigSetup(c, code);
     calibration::StaticRigOptions o;
     o.seed = seed;
@@ -74,7 +75,8 @@ SimulatedStatic simulateStaticTests(Connection& c, const std::string& code, unsi
     return s;
 }
 
-std::int64_t simulateVibration(Connection& c, const std::string& code, double scatter, unsigned seed) {
+std::int64_t simulateVibration(Connection& c, const std::string& code, double scatter,
+                               unsigned seed) {
     const RigSetup rig = rigSetup(c, code);
     calibration::VibrationRigOptions o;
     o.relativeScatter = scatter;
@@ -90,7 +92,8 @@ SimulatedSeries simulateSeries(Connection& c, const std::string& code, const Ser
     cfg.gaussPoints = o.gaussPoints;
     cfg.cubicStiffening = o.cubicStiffening;
     if (o.cubicStiffening) cfg.cubicTorsion = rig.cubicTorsion;
-    auto model = std::make_shared<aeroelastic::AeroelasticModel>(spec, MaterialRepository(c).library(), cfg);
+    auto model =
+        std::make_shared<aeroelastic::AeroelasticModel>(spec, MaterialRepository(c).library(), cfg);
     calibration::AeroelasticResponseOptions ao;
     ao.settleS = o.settleS;
     ao.march.stepsPerSecond = o.stepsPerSecond;
@@ -99,14 +102,16 @@ SimulatedSeries simulateSeries(Connection& c, const std::string& code, const Ser
 
 SimulatedSeries simulateSeries(Connection& c, const std::string& code, const SeriesRigOptions& o,
                                const calibration::ResponseModel& response) {
-    if (o.velocities.empty()) throw InputError("series velocities", "none", "at least one is required");
+    if (o.velocities.empty())
+        throw InputError("series velocities", "none", "at least one is required");
     for (size_t i = 1; i < o.velocities.size(); ++i)
         if (!(o.velocities[i] > o.velocities[i - 1]))
-            throw InputError("series velocity " + std::to_string(i + 1), InputError::str(o.velocities[i]),
-                             "must increase");
+            throw InputError("series velocity " + std::to_string(i + 1),
+                             InputError::str(o.velocities[i]), "must increase");
     const RigSetup rig = rigSetup(c, code);
     SimulatedSeries out;
-    out.amplitudeThresholdV = o.amplitudeThresholdV > 0 ? o.amplitudeThresholdV : 20 * rig.instrument.outputNoiseV;
+    out.amplitudeThresholdV =
+        o.amplitudeThresholdV > 0 ? o.amplitudeThresholdV : 20 * rig.instrument.outputNoiseV;
     lab::TestSeries s;
     char deg[32];
     std::snprintf(deg, sizeof deg, "%g", units::radToDeg(o.rootAngleRad));
@@ -123,7 +128,8 @@ SimulatedSeries simulateSeries(Connection& c, const std::string& code, const Ser
     out.seriesId = SeriesRepository(c).insert(s);
     RunRepository runs(c);
     for (size_t i = 0; i < o.velocities.size(); ++i) {
-        if (o.progress && !o.progress(double(i) / o.velocities.size(), "run " + std::to_string(i + 1)))
+        if (o.progress &&
+            !o.progress(double(i) / o.velocities.size(), "run " + std::to_string(i + 1)))
             throw Cancelled();
         calibration::RunRigOptions ro;
         ro.velocity = o.velocities[i];
@@ -153,11 +159,12 @@ SimulatedSeries simulateSeries(Connection& c, const std::string& code, const Ser
     return out;
 }
 
-SimulatedCampaign simulateCampaign(Connection& c, const std::string& code, const SeriesRigOptions& series) {
+SimulatedCampaign simulateCampaign(Connection& c, const std::string& code,
+                                   const SeriesRigOptions& series) {
     SimulatedCampaign k;
     k.statics = simulateStaticTests(c, code);
-    k.calibration = calibrateFromStaticTests(c, code, {k.statics.forceTestId, k.statics.momentTestId},
-                                             "simulated rig", "2026-01-01");
+    k.calibration = calibrateFromStaticTests(
+        c, code, {k.statics.forceTestId, k.statics.momentTestId}, "simulated rig", "2026-01-01");
     k.vibrationTestId = simulateVibration(c, code);
     k.series = simulateSeries(c, code, series);
     return k;

@@ -31,28 +31,30 @@ struct SimulatedStatic {
 };
 // Stores a force and a couple test (5 g steps; the number of steps so that the largest load
 // gives about 10 deg of twist / 15% of the span in deflection, 4..20 steps each way).
-SimulatedStatic simulateStaticTests(Connection& c, const std::string& code, unsigned seed = 1, int number = 1);
+SimulatedStatic simulateStaticTests(Connection& c, const std::string& code, unsigned seed = 1,
+                                    int number = 1);
 
-std::int64_t simulateVibration(Connection& c, const std::string& code, double relativeScatter = 0.01, unsigned seed = 2);
+std::int64_t simulateVibration(Connection& c, const std::string& code,
+                               double relativeScatter = 0.01, unsigned seed = 2);
 
 struct SeriesRigOptions {
-    std::string name;                  // "" = "SIMULATED <code> root angle <deg> deg"
-    double rootAngleRad = 0.0349066;   // 2 deg
-    std::vector<double> velocities;    // [m/s], increasing
+    std::string name;                 // "" = "SIMULATED <code> root angle <deg> deg"
+    double rootAngleRad = 0.0349066;  // 2 deg
+    std::vector<double> velocities;   // [m/s], increasing
     double durationS = 1.0, sampleRateHz = 400;
     double settleS = 1.0;
-    double amplitudeThresholdV = -1;   // steady/unsteady threshold; <= 0: 20 output-noise SDs
-    int modes = 2;                     // of the aeroelastic model
+    double amplitudeThresholdV = -1;  // steady/unsteady threshold; <= 0: 20 output-noise SDs
+    int modes = 2;                    // of the aeroelastic model
     int gaussPoints = 8;
-    bool cubicStiffening = true;       // the rig's K22^C in the aeroelastic model too
-    double stepsPerSecond = 0;         // RK4 steps of the time marching; 0 = its default
+    bool cubicStiffening = true;  // the rig's K22^C in the aeroelastic model too
+    double stepsPerSecond = 0;    // RK4 steps of the time marching; 0 = its default
     unsigned seed = 3;
     ProgressCallback progress;
 };
 struct SimulatedSeries {
     std::int64_t seriesId = 0;
     std::vector<std::int64_t> runIds;
-    std::vector<ReducedRun> reduced;   // the reduced runs (none when no calibration was in force)
+    std::vector<ReducedRun> reduced;  // the reduced runs (none when no calibration was in force)
     std::vector<std::int64_t> abortedRunIds;  // runs whose simulated response diverged
     std::string responseModel;
     double amplitudeThresholdV = 0;
@@ -71,6 +73,7 @@ struct SimulatedCampaign {
     SimulatedSeries series;
 };
 // Static tests -> calibration from both -> vibration test -> series.
-SimulatedCampaign simulateCampaign(Connection& c, const std::string& code, const SeriesRigOptions& series);
+SimulatedCampaign simulateCampaign(Connection& c, const std::string& code,
+                                   const SeriesRigOptions& series);
 
 }  // namespace flutter::db

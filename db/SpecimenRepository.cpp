@@ -9,7 +9,8 @@ using structure::Specimen;
 
 namespace {
 const char* const kSelect =
-    "SELECT s.code, s.layup, s.kind, s.free_length_m, s.chord_m, s.plies, pm.name, s.fairing, fm.name,"
+    "SELECT s.code, s.layup, s.kind, s.free_length_m, s.chord_m, s.plies, pm.name, s.fairing, "
+    "fm.name,"
     " s.fairing_start, s.thickness_ratio, s.measured_thickness_m, s.measured_mass_kg, s.k22c,"
     " s.k22c_provenance, s.notes FROM specimens s JOIN materials pm ON pm.id = s.ply_material_id"
     " LEFT JOIN materials fm ON fm.id = s.fairing_material_id";
@@ -51,9 +52,10 @@ void bindSpecimen(Connection& c, Statement& st, const Specimen& s) {
         f.bind(1, s.fairingMaterial);
         if (f.step()) foam = f.getInt(0);
     }
-    st.bindAll(s.code, s.layup, structure::toString(s.kind), s.freeLength, s.chord, s.plies, ply, s.fairing,
-               nullptr, s.fairingStart, s.thicknessRatio, s.measuredThickness, s.measuredMass,
-               s.cubicTorsionStiffness, s.cubicTorsionProvenance, s.notes, softwareVersion(), writeTime());
+    st.bindAll(s.code, s.layup, structure::toString(s.kind), s.freeLength, s.chord, s.plies, ply,
+               s.fairing, nullptr, s.fairingStart, s.thicknessRatio, s.measuredThickness,
+               s.measuredMass, s.cubicTorsionStiffness, s.cubicTorsionProvenance, s.notes,
+               softwareVersion(), writeTime());
     st.bindId(9, foam);
 }
 
@@ -67,11 +69,12 @@ void run(Statement& st, const Specimen& s) {
 }  // namespace
 
 std::int64_t SpecimenRepository::insert(const Specimen& s) {
-    Statement st(c_,
-                 "INSERT INTO specimens(code, layup, kind, free_length_m, chord_m, plies, ply_material_id,"
-                 " fairing, fairing_material_id, fairing_start, thickness_ratio, measured_thickness_m,"
-                 " measured_mass_kg, k22c, k22c_provenance, notes, sw_version, written_at)"
-                 " VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
+    Statement st(
+        c_,
+        "INSERT INTO specimens(code, layup, kind, free_length_m, chord_m, plies, ply_material_id,"
+        " fairing, fairing_material_id, fairing_start, thickness_ratio, measured_thickness_m,"
+        " measured_mass_kg, k22c, k22c_provenance, notes, sw_version, written_at)"
+        " VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
     bindSpecimen(c_, st, s);
     run(st, s);
     return c_.lastInsertId();
@@ -79,11 +82,14 @@ std::int64_t SpecimenRepository::insert(const Specimen& s) {
 
 void SpecimenRepository::update(const Specimen& s) {
     specimenIdOf(c_, s.code, "specimen code");
-    Statement st(c_,
-                 "UPDATE specimens SET code = ?, layup = ?, kind = ?, free_length_m = ?, chord_m = ?, plies = ?,"
-                 " ply_material_id = ?, fairing = ?, fairing_material_id = ?, fairing_start = ?, thickness_ratio = ?,"
-                 " measured_thickness_m = ?, measured_mass_kg = ?, k22c = ?, k22c_provenance = ?, notes = ?,"
-                 " sw_version = ?, written_at = ? WHERE code = ?");
+    Statement st(
+        c_,
+        "UPDATE specimens SET code = ?, layup = ?, kind = ?, free_length_m = ?, chord_m = ?, plies "
+        "= ?,"
+        " ply_material_id = ?, fairing = ?, fairing_material_id = ?, fairing_start = ?, "
+        "thickness_ratio = ?,"
+        " measured_thickness_m = ?, measured_mass_kg = ?, k22c = ?, k22c_provenance = ?, notes = ?,"
+        " sw_version = ?, written_at = ? WHERE code = ?");
     st.bind(19, s.code);
     bindSpecimen(c_, st, s);
     run(st, s);
@@ -93,12 +99,17 @@ void SpecimenRepository::remove(const std::string& code) {
     const std::int64_t id = specimenIdOf(c_, code, "specimen code");
     const std::string deps = dependentsOf(
         c_, id,
-        {{"strain gauges", "SELECT quote(serial) FROM strain_gauges WHERE specimen_id = ? ORDER BY serial"},
-         {"static tests", "SELECT quote(label) FROM static_tests WHERE specimen_id = ? ORDER BY label"},
-         {"calibration versions", "SELECT CAST(id AS TEXT) FROM calibrations WHERE specimen_id = ? ORDER BY id"},
-         {"vibration tests", "SELECT CAST(id AS TEXT) FROM vibration_tests WHERE specimen_id = ? ORDER BY id"},
+        {{"strain gauges",
+          "SELECT quote(serial) FROM strain_gauges WHERE specimen_id = ? ORDER BY serial"},
+         {"static tests",
+          "SELECT quote(label) FROM static_tests WHERE specimen_id = ? ORDER BY label"},
+         {"calibration versions",
+          "SELECT CAST(id AS TEXT) FROM calibrations WHERE specimen_id = ? ORDER BY id"},
+         {"vibration tests",
+          "SELECT CAST(id AS TEXT) FROM vibration_tests WHERE specimen_id = ? ORDER BY id"},
          {"series", "SELECT quote(name) FROM test_series WHERE specimen_id = ? ORDER BY name"}});
-    if (!deps.empty()) throw InputError("specimen code", code, "cannot be removed: used by " + deps);
+    if (!deps.empty())
+        throw InputError("specimen code", code, "cannot be removed: used by " + deps);
     deleteRow(c_, "specimens", id);
 }
 

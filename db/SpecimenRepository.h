@@ -13,7 +13,8 @@ namespace flutter::db {
 class SpecimenRepository {
 public:
     explicit SpecimenRepository(Connection& c) : c_(c) {}
-    // Validates, resolves the material names; InputError if the code exists or a material is unknown.
+    // Validates, resolves the material names; InputError if the code exists or a material is
+    // unknown.
     std::int64_t insert(const structure::Specimen& s);
     // Replaces the stored specimen of the same code; validates like insert; InputError when
     // the code or a material is unknown.
@@ -22,7 +23,7 @@ public:
     // calibrations, vibration tests or series refer to it.
     void remove(const std::string& code);
     std::optional<structure::Specimen> find(const std::string& code);
-    std::vector<structure::Specimen> all();  // ordered by code
+    std::vector<structure::Specimen> all();      // ordered by code
     std::int64_t idOf(const std::string& code);  // InputError when absent
 
 private:

@@ -9,18 +9,21 @@ using lab::StaticTest;
 using lab::StaticTestPoint;
 
 namespace {
-std::string what(const StaticTest& t) { return "static test '" + t.label + "' of specimen " + t.specimenCode; }
+std::string what(const StaticTest& t) {
+    return "static test '" + t.label + "' of specimen " + t.specimenCode;
+}
 
 void insertPoints(Connection& c, std::int64_t testId, const std::vector<StaticTestPoint>& pts,
                   const std::string& what) {
-    Statement st(c,
-                 "INSERT INTO static_points(static_test_id, sequence, load_n, weights_kg, pointer_leading_m,"
-                 " pointer_trailing_m, bending_output, torsion_output, deflection_m, twist_rad, sw_version,"
-                 " written_at) VALUES (?,?,?,?,?,?,?,?,?,?,?,?)");
+    Statement st(
+        c,
+        "INSERT INTO static_points(static_test_id, sequence, load_n, weights_kg, pointer_leading_m,"
+        " pointer_trailing_m, bending_output, torsion_output, deflection_m, twist_rad, sw_version,"
+        " written_at) VALUES (?,?,?,?,?,?,?,?,?,?,?,?)");
     const std::string v = softwareVersion(), t = writeTime();
     for (const auto& p : pts) {
-        st.bindAll(testId, p.sequence, p.load, p.weights, p.pointerLeading, p.pointerTrailing, p.bendingOutput,
-                   p.torsionOutput, p.deflection, p.twist, v, t);
+        st.bindAll(testId, p.sequence, p.load, p.weights, p.pointerLeading, p.pointerTrailing,
+                   p.bendingOutput, p.torsionOutput, p.deflection, p.twist, v, t);
         try {
             st.run();
         } catch (const DbError& e) {
@@ -33,8 +36,9 @@ void insertPoints(Connection& c, std::int64_t testId, const std::vector<StaticTe
 // output_unit, notes, simulated, load_kind, sw_version, written_at) from parameter 1: shared
 // by INSERT and UPDATE.
 void bindTest(Statement& st, std::int64_t specimenId, const StaticTest& t) {
-    st.bindAll(specimenId, t.label, t.date, t.operatorName, t.loadChordPosition, lab::toString(t.outputUnit),
-               t.notes, t.simulated, lab::toString(t.loadKind), softwareVersion(), writeTime());
+    st.bindAll(specimenId, t.label, t.date, t.operatorName, t.loadChordPosition,
+               lab::toString(t.outputUnit), t.notes, t.simulated, lab::toString(t.loadKind),
+               softwareVersion(), writeTime());
 }
 }  // namespace
 
@@ -42,9 +46,10 @@ std::int64_t StaticTestRepository::insert(const StaticTest& t) {
     t.validate();
     const std::int64_t sid = specimenIdOf(c_, t.specimenCode, what(t) + " specimen");
     Transaction tx(c_);
-    Statement st(c_,
-                 "INSERT INTO static_tests(specimen_id, label, date, operator, load_chord_position, output_unit,"
-                 " notes, simulated, load_kind, sw_version, written_at) VALUES (?,?,?,?,?,?,?,?,?,?,?)");
+    Statement st(
+        c_, "INSERT INTO static_tests(specimen_id, label, date, operator, load_chord_position, "
+            "output_unit,"
+            " notes, simulated, load_kind, sw_version, written_at) VALUES (?,?,?,?,?,?,?,?,?,?,?)");
     bindTest(st, sid, t);
     try {
         st.run();
@@ -57,7 +62,8 @@ std::int64_t StaticTestRepository::insert(const StaticTest& t) {
     return id;
 }
 
-void StaticTestRepository::addPoints(std::int64_t testId, const std::vector<StaticTestPoint>& points) {
+void StaticTestRepository::addPoints(std::int64_t testId,
+                                     const std::vector<StaticTestPoint>& points) {
     auto t = find(testId);
     if (!t) throw InputError("static test id", std::to_string(testId), "is not in the database");
     t->points.insert(t->points.end(), points.begin(), points.end());
@@ -67,12 +73,15 @@ void StaticTestRepository::addPoints(std::int64_t testId, const std::vector<Stat
 
 void StaticTestRepository::update(const StaticTest& t) {
     t.validate();
-    if (!find(t.id)) throw InputError(what(t) + " id", std::to_string(t.id), "is not a static test in the database");
+    if (!find(t.id))
+        throw InputError(what(t) + " id", std::to_string(t.id),
+                         "is not a static test in the database");
     const std::int64_t sid = specimenIdOf(c_, t.specimenCode, what(t) + " specimen");
     Transaction tx(c_);
-    Statement st(c_, "UPDATE static_tests SET specimen_id = ?, label = ?, date = ?, operator = ?,"
-                     " load_chord_position = ?, output_unit = ?, notes = ?, simulated = ?, load_kind = ?,"
-                     " sw_version = ?, written_at = ? WHERE id = ?");
+    Statement st(
+        c_, "UPDATE static_tests SET specimen_id = ?, label = ?, date = ?, operator = ?,"
+            " load_chord_position = ?, output_unit = ?, notes = ?, simulated = ?, load_kind = ?,"
+            " sw_version = ?, written_at = ? WHERE id = ?");
     bindTest(st, sid, t);
     st.bind(12, t.id);
     try {
@@ -88,14 +97,20 @@ void StaticTestRepository::update(const StaticTest& t) {
 
 void StaticTestRepository::remove(std::int64_t id) {
     const auto t = find(id);
-    if (!t) throw InputError("static test id", std::to_string(id), "is not a static test in the database");
+    if (!t)
+        throw InputError("static test id", std::to_string(id),
+                         "is not a static test in the database");
     const std::string deps = dependentsOf(
-        c_, id, {{"calibration versions", "SELECT CAST(id AS TEXT) FROM calibrations WHERE static_test_id = ? ORDER BY id"}});
-    if (!deps.empty()) throw InputError(what(*t), std::to_string(id), "cannot be removed: used by " + deps);
+        c_, id,
+        {{"calibration versions",
+          "SELECT CAST(id AS TEXT) FROM calibrations WHERE static_test_id = ? ORDER BY id"}});
+    if (!deps.empty())
+        throw InputError(what(*t), std::to_string(id), "cannot be removed: used by " + deps);
     deleteRow(c_, "static_tests", id);  // points cascade
 }
 
-std::optional<std::int64_t> StaticTestRepository::findId(const std::string& code, const std::string& label) {
+std::optional<std::int64_t> StaticTestRepository::findId(const std::string& code,
+                                                         const std::string& label) {
     Statement st(c_, "SELECT t.id FROM static_tests t JOIN specimens s ON s.id = t.specimen_id"
                      " WHERE s.code = ? AND t.label = ?");
     st.bindAll(code, label);
@@ -104,8 +119,10 @@ std::optional<std::int64_t> StaticTestRepository::findId(const std::string& code
 }
 
 std::vector<StaticTest> StaticTestRepository::query(const char* where, const std::string* arg) {
-    std::string sql = "SELECT t.id, s.code, t.label, t.date, t.operator, t.load_chord_position, t.output_unit,"
-                      " t.notes, t.simulated, t.load_kind FROM static_tests t JOIN specimens s ON s.id = t.specimen_id ";
+    std::string sql =
+        "SELECT t.id, s.code, t.label, t.date, t.operator, t.load_chord_position, t.output_unit,"
+        " t.notes, t.simulated, t.load_kind FROM static_tests t JOIN specimens s ON s.id = "
+        "t.specimen_id ";
     sql += where;
     sql += " ORDER BY s.code, t.label";
     Statement st(c_, sql.c_str());
@@ -125,9 +142,11 @@ std::vector<StaticTest> StaticTestRepository::query(const char* where, const std
         t.loadKind = lab::staticLoadKindFromString(st.getText(9), what(t) + " load kind");
         v.push_back(t);
     }
-    Statement pts(c_, "SELECT sequence, load_n, weights_kg, pointer_leading_m, pointer_trailing_m, bending_output,"
-                      " torsion_output, deflection_m, twist_rad FROM static_points WHERE static_test_id = ?"
-                      " ORDER BY sequence");
+    Statement pts(
+        c_, "SELECT sequence, load_n, weights_kg, pointer_leading_m, pointer_trailing_m, "
+            "bending_output,"
+            " torsion_output, deflection_m, twist_rad FROM static_points WHERE static_test_id = ?"
+            " ORDER BY sequence");
     for (auto& t : v) {
         pts.bind(1, t.id);
         while (pts.step()) {

@@ -18,9 +18,10 @@ public:
     // Replaces the stored test t.id (fields and all its points) in one transaction; validates
     // like insert; InputError when the id is unknown. Writes nothing when invalid.
     void update(const lab::StaticTest& t);
-    // Removes a test and its points; refuses (InputError naming them) while calibrations refer to it.
+    // Removes a test and its points; refuses (InputError naming them) while calibrations refer to
+    // it.
     void remove(std::int64_t id);
-    std::optional<lab::StaticTest> find(std::int64_t id);  // with points
+    std::optional<lab::StaticTest> find(std::int64_t id);               // with points
     std::vector<lab::StaticTest> forSpecimen(const std::string& code);  // with points
     std::vector<lab::StaticTest> all();
     std::optional<std::int64_t> findId(const std::string& code, const std::string& label);

@@ -31,7 +31,9 @@ std::string TimeHistoryRepository::encode(const std::vector<double>& samples) {
 }
 
 std::vector<double> TimeHistoryRepository::decode(const void* data, size_t bytes) {
-    if (bytes % 8) throw DbError("time history BLOB of " + std::to_string(bytes) + " bytes is not float64 samples");
+    if (bytes % 8)
+        throw DbError("time history BLOB of " + std::to_string(bytes) +
+                      " bytes is not float64 samples");
     if (bytes == 0) return {};
     if (hostIsLittleEndian() && reinterpret_cast<std::uintptr_t>(data) % alignof(double) == 0) {
         const auto* d = static_cast<const double*>(data);
@@ -55,23 +57,29 @@ std::int64_t TimeHistoryRepository::store(const lab::TimeHistory& h) {
     h.validate();
     const std::string blob = encode(h.samples);
     Transaction tx(c_);
-    Statement st(c_, "INSERT INTO time_histories(run_id, channel, unit, sample_rate_hz, sample_count, samples,"
-                     " sw_version, written_at) VALUES (?,?,?,?,?,?,?,?)");
-    st.bindAll(h.runId, h.channel, h.unit, h.sampleRate, static_cast<std::int64_t>(h.samples.size()));
+    Statement st(
+        c_,
+        "INSERT INTO time_histories(run_id, channel, unit, sample_rate_hz, sample_count, samples,"
+        " sw_version, written_at) VALUES (?,?,?,?,?,?,?,?)");
+    st.bindAll(h.runId, h.channel, h.unit, h.sampleRate,
+               static_cast<std::int64_t>(h.samples.size()));
     st.bindBlob(6, blob.data(), blob.size());
     st.bind(7, softwareVersion()).bind(8, writeTime());
     try {
         st.run();
     } catch (const DbError& e) {
-        rethrowConstraint(e, "time history of run id " + std::to_string(h.runId) + " channel", h.channel);
+        rethrowConstraint(e, "time history of run id " + std::to_string(h.runId) + " channel",
+                          h.channel);
     }
     const std::int64_t id = c_.lastInsertId();
     tx.commit();
     return id;
 }
 
-std::optional<lab::TimeHistory> TimeHistoryRepository::load(std::int64_t runId, const std::string& channel) {
-    Statement st(c_, "SELECT id, unit, sample_rate_hz, samples FROM time_histories WHERE run_id = ? AND channel = ?");
+std::optional<lab::TimeHistory> TimeHistoryRepository::load(std::int64_t runId,
+                                                            const std::string& channel) {
+    Statement st(c_, "SELECT id, unit, sample_rate_hz, samples FROM time_histories WHERE run_id = "
+                     "? AND channel = ?");
     st.bindAll(runId, channel);
     if (!st.step()) return std::nullopt;
     lab::TimeHistory h;

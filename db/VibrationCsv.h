@@ -13,6 +13,7 @@ namespace flutter::db {
 
 std::vector<std::string> vibrationCsvHeader();
 // Returns the ids of the stored tests. InputError names the line.
-std::vector<std::int64_t> importVibrationCsv(Connection& c, const std::string& text, const std::string& sourceName = "");
+std::vector<std::int64_t> importVibrationCsv(Connection& c, const std::string& text,
+                                             const std::string& sourceName = "");
 
 }  // namespace flutter::db

@@ -8,23 +8,30 @@ namespace flutter::db {
 using lab::VibrationTest;
 
 namespace {
-std::string what(const VibrationTest& t) { return "vibration test " + std::to_string(t.id) + " of specimen " + t.specimenCode; }
+std::string what(const VibrationTest& t) {
+    return "vibration test " + std::to_string(t.id) + " of specimen " + t.specimenCode;
+}
 }  // namespace
 
 void VibrationRepository::insertModes(std::int64_t id, const VibrationTest& t) {
     const std::string v = softwareVersion(), w = writeTime();
-    Statement mode(c_, "INSERT INTO vibration_modes(vibration_test_id, sequence, label, frequency_hz,"
-                       " damping_ratio, sw_version, written_at) VALUES (?,?,?,?,?,?,?)");
-    Statement node(c_, "INSERT INTO node_line_points(mode_id, sequence, spanwise_m, chordwise_m, sw_version,"
-                       " written_at) VALUES (?,?,?,?,?,?)");
-    Statement shape(c_, "INSERT INTO vibration_mode_points(mode_id, sequence, x_m, y_m, amplitude, sw_version,"
-                        " written_at) VALUES (?,?,?,?,?,?,?)");
+    Statement mode(c_,
+                   "INSERT INTO vibration_modes(vibration_test_id, sequence, label, frequency_hz,"
+                   " damping_ratio, sw_version, written_at) VALUES (?,?,?,?,?,?,?)");
+    Statement node(
+        c_, "INSERT INTO node_line_points(mode_id, sequence, spanwise_m, chordwise_m, sw_version,"
+            " written_at) VALUES (?,?,?,?,?,?)");
+    Statement shape(
+        c_, "INSERT INTO vibration_mode_points(mode_id, sequence, x_m, y_m, amplitude, sw_version,"
+            " written_at) VALUES (?,?,?,?,?,?,?)");
     for (size_t i = 0; i < t.modes.size(); ++i) {
         const auto& m = t.modes[i];
         mode.bindAll(id, static_cast<int>(i), m.label, m.frequency, m.dampingRatio, v, w).run();
         const std::int64_t mid = c_.lastInsertId();
         for (size_t k = 0; k < m.nodeLine.size(); ++k)
-            node.bindAll(mid, static_cast<int>(k), m.nodeLine[k].spanwise, m.nodeLine[k].chordwise, v, w).run();
+            node.bindAll(mid, static_cast<int>(k), m.nodeLine[k].spanwise, m.nodeLine[k].chordwise,
+                         v, w)
+                .run();
         for (size_t k = 0; k < m.shapePoints.size(); ++k) {
             const auto& p = m.shapePoints[k];
             shape.bindAll(mid, static_cast<int>(k), p.x, p.y, p.amplitude, v, w).run();
@@ -36,10 +43,11 @@ std::int64_t VibrationRepository::insert(const VibrationTest& t) {
     t.validate();
     const std::int64_t sid = specimenIdOf(c_, t.specimenCode, "vibration test specimen");
     Transaction tx(c_);
-    Statement st(c_, "INSERT INTO vibration_tests(specimen_id, method, date, operator, notes, simulated,"
-                     " sw_version, written_at) VALUES (?,?,?,?,?,?,?,?)");
-    st.bindAll(sid, lab::toString(t.method), t.date, t.operatorName, t.notes, t.simulated, softwareVersion(),
-               writeTime())
+    Statement st(
+        c_, "INSERT INTO vibration_tests(specimen_id, method, date, operator, notes, simulated,"
+            " sw_version, written_at) VALUES (?,?,?,?,?,?,?,?)");
+    st.bindAll(sid, lab::toString(t.method), t.date, t.operatorName, t.notes, t.simulated,
+               softwareVersion(), writeTime())
         .run();
     const std::int64_t id = c_.lastInsertId();
     insertModes(id, t);
@@ -49,28 +57,37 @@ std::int64_t VibrationRepository::insert(const VibrationTest& t) {
 
 void VibrationRepository::update(const VibrationTest& t) {
     t.validate();
-    if (!find(t.id)) throw InputError(what(t) + " id", std::to_string(t.id), "is not a vibration test in the database");
+    if (!find(t.id))
+        throw InputError(what(t) + " id", std::to_string(t.id),
+                         "is not a vibration test in the database");
     const std::int64_t sid = specimenIdOf(c_, t.specimenCode, what(t) + " specimen");
     Transaction tx(c_);
-    Statement st(c_, "UPDATE vibration_tests SET specimen_id = ?, method = ?, date = ?, operator = ?, notes = ?,"
-                     " simulated = ?, sw_version = ?, written_at = ? WHERE id = ?");
-    st.bindAll(sid, lab::toString(t.method), t.date, t.operatorName, t.notes, t.simulated, softwareVersion(),
-               writeTime(), t.id)
+    Statement st(
+        c_,
+        "UPDATE vibration_tests SET specimen_id = ?, method = ?, date = ?, operator = ?, notes = ?,"
+        " simulated = ?, sw_version = ?, written_at = ? WHERE id = ?");
+    st.bindAll(sid, lab::toString(t.method), t.date, t.operatorName, t.notes, t.simulated,
+               softwareVersion(), writeTime(), t.id)
         .run();
-    Statement del(c_, "DELETE FROM vibration_modes WHERE vibration_test_id = ?");  // node/shape points cascade
+    Statement del(
+        c_,
+        "DELETE FROM vibration_modes WHERE vibration_test_id = ?");  // node/shape points cascade
     del.bind(1, t.id).run();
     insertModes(t.id, t);
     tx.commit();
 }
 
 void VibrationRepository::remove(std::int64_t id) {
-    if (!find(id)) throw InputError("vibration test id", std::to_string(id), "is not a vibration test in the database");
+    if (!find(id))
+        throw InputError("vibration test id", std::to_string(id),
+                         "is not a vibration test in the database");
     deleteRow(c_, "vibration_tests", id);  // modes, node and shape points cascade
 }
 
 std::vector<VibrationTest> VibrationRepository::query(const char* where, const std::string* arg) {
     std::vector<VibrationTest> out;
-    std::string sql = "SELECT t.id, s.code, t.method, t.date, t.operator, t.notes, t.simulated FROM vibration_tests t"
+    std::string sql = "SELECT t.id, s.code, t.method, t.date, t.operator, t.notes, t.simulated "
+                      "FROM vibration_tests t"
                       " JOIN specimens s ON s.id = t.specimen_id ";
     sql += where;
     sql += " ORDER BY t.id";
@@ -89,8 +106,11 @@ std::vector<VibrationTest> VibrationRepository::query(const char* where, const s
     }
     Statement modes(c_, "SELECT id, label, frequency_hz, damping_ratio FROM vibration_modes"
                         " WHERE vibration_test_id = ? ORDER BY sequence");
-    Statement nodes(c_, "SELECT spanwise_m, chordwise_m FROM node_line_points WHERE mode_id = ? ORDER BY sequence");
-    Statement shape(c_, "SELECT x_m, y_m, amplitude FROM vibration_mode_points WHERE mode_id = ? ORDER BY sequence");
+    Statement nodes(
+        c_,
+        "SELECT spanwise_m, chordwise_m FROM node_line_points WHERE mode_id = ? ORDER BY sequence");
+    Statement shape(c_, "SELECT x_m, y_m, amplitude FROM vibration_mode_points WHERE mode_id = ? "
+                        "ORDER BY sequence");
     for (auto& t : out) {
         modes.bind(1, t.id);
         while (modes.step()) {
@@ -102,7 +122,9 @@ std::vector<VibrationTest> VibrationRepository::query(const char* where, const s
             while (nodes.step()) m.nodeLine.push_back({nodes.getDouble(0), nodes.getDouble(1)});
             nodes.reset();
             shape.bind(1, modes.getInt(0));
-            while (shape.step()) m.shapePoints.push_back({shape.getDouble(0), shape.getDouble(1), shape.getDouble(2)});
+            while (shape.step())
+                m.shapePoints.push_back(
+                    {shape.getDouble(0), shape.getDouble(1), shape.getDouble(2)});
             shape.reset();
             t.modes.push_back(m);
         }

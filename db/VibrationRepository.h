@@ -21,7 +21,7 @@ public:
     void remove(std::int64_t id);
     std::optional<lab::VibrationTest> find(std::int64_t id);
     std::vector<lab::VibrationTest> forSpecimen(const std::string& code);  // by id
-    std::vector<lab::VibrationTest> all();                                  // by id
+    std::vector<lab::VibrationTest> all();                                 // by id
 
 private:
     std::vector<lab::VibrationTest> query(const char* where, const std::string* arg);

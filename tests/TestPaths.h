@@ -14,7 +14,9 @@ inline std::string sharedDir() {
 
 inline std::string framesDir() { return sharedDir() + "/data/mcalister"; }
 
-inline std::string framePath(const std::string& name) { return framesDir() + "/frame_" + name + ".csv"; }
+inline std::string framePath(const std::string& name) {
+    return framesDir() + "/frame_" + name + ".csv";
+}
 
 inline bool haveFrames() {
     struct stat st {};

@@ -75,16 +75,19 @@ LabWindow::LabWindow(QWidget* parent) : MainWindow(parent) {
             statusBar()->showMessage(tr("Cannot show it: %1").arg(e.what()), 8000);
         }
     };
-    connect(runner_, &AnalysisRunner::finished, this, [this, idle, deliver](const QString& owner, const Json& r, bool cached) {
-        idle();
-        statusBar()->showMessage(cached ? tr("Prediction from the cache") : tr("Prediction ready"), 4000);
-        deliver(owner, &r, tr("ready"));
-    });
-    connect(runner_, &AnalysisRunner::failed, this, [this, idle, deliver](const QString& owner, const QString& m) {
-        idle();
-        statusBar()->showMessage(tr("Analysis stopped: %1").arg(m), 8000);
-        deliver(owner, nullptr, tr("not available: %1").arg(m));
-    });
+    connect(runner_, &AnalysisRunner::finished, this,
+            [this, idle, deliver](const QString& owner, const Json& r, bool cached) {
+                idle();
+                statusBar()->showMessage(
+                    cached ? tr("Prediction from the cache") : tr("Prediction ready"), 4000);
+                deliver(owner, &r, tr("ready"));
+            });
+    connect(runner_, &AnalysisRunner::failed, this,
+            [this, idle, deliver](const QString& owner, const QString& m) {
+                idle();
+                statusBar()->showMessage(tr("Analysis stopped: %1").arg(m), 8000);
+                deliver(owner, nullptr, tr("not available: %1").arg(m));
+            });
 
     connect(session_, &DatabaseSession::opened, this, [this] {  // views of the previous database go
         runner_->cancel();
@@ -97,10 +100,14 @@ LabWindow::LabWindow(QWidget* parent) : MainWindow(parent) {
         undoStack().clear();
     });
     connect(session_, &DatabaseSession::changed, this, &LabWindow::reload);
-    connect(session_, &DatabaseSession::failed, this, [this](const QString& m) { statusBar()->showMessage(m, 10000); });
-    connect(this, &MainWindow::newDatabaseRequested, this, [this](const QString& p) { openDatabase(p, true); });
-    connect(this, &MainWindow::openDatabaseRequested, this, [this](const QString& p) { openDatabase(p, false); });
-    connect(this, &MainWindow::nodeActivated, this, [this](NodeKind k, qint64 id) { openEntity(k, id); });
+    connect(session_, &DatabaseSession::failed, this,
+            [this](const QString& m) { statusBar()->showMessage(m, 10000); });
+    connect(this, &MainWindow::newDatabaseRequested, this,
+            [this](const QString& p) { openDatabase(p, true); });
+    connect(this, &MainWindow::openDatabaseRequested, this,
+            [this](const QString& p) { openDatabase(p, false); });
+    connect(this, &MainWindow::nodeActivated, this,
+            [this](NodeKind k, qint64 id) { openEntity(k, id); });
     connect(this, &MainWindow::saveCopyRequested, this, [this](const QString& p) { saveCopy(p); });
     buildLabMenu();
     buildReportExport();
@@ -134,7 +141,9 @@ void LabWindow::buildReportExport() {
     connect(projectTree().selectionModel(), &QItemSelectionModel::currentChanged, this,
             [this] { reportPanel_->setSelection(selectedReportSelection()); });
     connect(reportPanel_, &ReportExportPanel::exportRequested, this,
-            [this](const ReportSelection& sel, ReportFormat f, const QString& path) { exportReport(sel, f, path); });
+            [this](const ReportSelection& sel, ReportFormat f, const QString& path) {
+                exportReport(sel, f, path);
+            });
     connect(reportJob_, &ReportExportJob::started, this, [this](const QString& what) {
         reportProgress_->setValue(0);
         reportProgress_->show();
@@ -146,14 +155,16 @@ void LabWindow::buildReportExport() {
         reportProgress_->setValue(static_cast<int>(f * 1000));
         reportProgress_->setFormat(m);
     });
-    connect(reportJob_, &ReportExportJob::finished, this, [this](bool ok, const QStringList& files, const QString& e) {
-        reportProgress_->hide();
-        reportCancel_->hide();
-        reportPanel_->setBusy(false);
-        const QString text = ok ? tr("Report written: %1").arg(files.join(", ")) : tr("Report not written: %1").arg(e);
-        reportPanel_->setResult(text);
-        statusBar()->showMessage(text, 15000);
-    });
+    connect(reportJob_, &ReportExportJob::finished, this,
+            [this](bool ok, const QStringList& files, const QString& e) {
+                reportProgress_->hide();
+                reportCancel_->hide();
+                reportPanel_->setBusy(false);
+                const QString text = ok ? tr("Report written: %1").arg(files.join(", "))
+                                        : tr("Report not written: %1").arg(e);
+                reportPanel_->setResult(text);
+                statusBar()->showMessage(text, 15000);
+            });
 }
 
 std::optional<ReportSelection> LabWindow::selectedReportSelection() const {
@@ -162,7 +173,8 @@ std::optional<ReportSelection> LabWindow::selectedReportSelection() const {
     for (QModelIndex i = tree.currentIndex(); i.isValid(); i = i.parent()) {
         const NodeKind k = ProjectTreeModel::kind(i);
         if (k == NodeKind::TestSeries)
-            if (const auto s = db::SeriesRepository(session_->database().connection()).find(ProjectTreeModel::id(i)))
+            if (const auto s = db::SeriesRepository(session_->database().connection())
+                                   .find(ProjectTreeModel::id(i)))
                 return ReportSelection{ReportScope::Series, QString::fromStdString(s->name)};
         if (k == NodeKind::Run) continue;  // its series is the parent
         if (k == NodeKind::Specimen) break;
@@ -172,13 +184,15 @@ std::optional<ReportSelection> LabWindow::selectedReportSelection() const {
     return ReportSelection{ReportScope::Specimen, QString::fromStdString(code)};
 }
 
-bool LabWindow::exportReport(const ReportSelection& selection, ReportFormat format, const QString& path, QString* error) {
+bool LabWindow::exportReport(const ReportSelection& selection, ReportFormat format,
+                             const QString& path, QString* error) {
     QString e;
     if (!session_->isOpen()) e = tr("no database is open");
     ReportContext context;
     context.date = QDate::currentDate().toString(Qt::ISODate);
     context.databaseLabel = QFileInfo(session_->path()).fileName();
-    if (e.isEmpty() && reportJob_->start(session_->path(), selection, format, path, context, &e)) return true;
+    if (e.isEmpty() && reportJob_->start(session_->path(), selection, format, path, context, &e))
+        return true;
     statusBar()->showMessage(tr("Report not written: %1").arg(e), 10000);
     reportPanel_->setResult(tr("Report not written: %1").arg(e));
     if (error) *error = e;
@@ -193,9 +207,12 @@ void LabWindow::predict(const QString& owner, PredictionRequest request, ViewUpd
 void LabWindow::buildLabMenu() {
     auto* lab = menuBar()->addMenu(tr("&Lab"));
     const std::pair<QString, EditorKind> items[] = {
-        {tr("New &material"), EditorKind::Material},       {tr("New &specimen"), EditorKind::Specimen},
-        {tr("New strain &gauge"), EditorKind::StrainGauge}, {tr("New s&tatic test"), EditorKind::StaticTest},
-        {tr("New &vibration test"), EditorKind::VibrationTest}, {tr("New test s&eries"), EditorKind::TestSeries}};
+        {tr("New &material"), EditorKind::Material},
+        {tr("New &specimen"), EditorKind::Specimen},
+        {tr("New strain &gauge"), EditorKind::StrainGauge},
+        {tr("New s&tatic test"), EditorKind::StaticTest},
+        {tr("New &vibration test"), EditorKind::VibrationTest},
+        {tr("New test s&eries"), EditorKind::TestSeries}};
     for (const auto& [text, kind] : items) {
         const EditorKind k = kind;
         lab->addAction(text, this, [this, k] { openEditor(k); });
@@ -225,15 +242,18 @@ bool LabWindow::openDatabase(const QString& path, bool create, QString* error) {
 
 bool LabWindow::saveCopy(const QString& path, QString* error) {
     QString e;
-    if (!session_->isOpen()) e = tr("no database is open");
+    if (!session_->isOpen())
+        e = tr("no database is open");
     else
         try {
             db::saveCopy(session_->database(), path.toStdString());
         } catch (const std::exception& x) {
             e = QString::fromStdString(x.what());
         }
-    if (e.isEmpty()) statusBar()->showMessage(tr("Copy saved: %1").arg(path), 6000);
-    else statusBar()->showMessage(tr("Copy not saved: %1").arg(e), 10000);
+    if (e.isEmpty())
+        statusBar()->showMessage(tr("Copy saved: %1").arg(path), 6000);
+    else
+        statusBar()->showMessage(tr("Copy not saved: %1").arg(e), 10000);
     if (error) *error = e;
     return e.isEmpty();
 }
@@ -243,8 +263,10 @@ bool LabWindow::openInitialDatabase(QString* error) {
     if (!last.isEmpty() && QFileInfo::exists(last) && openDatabase(last, false)) return true;
     QString e;
     const bool ok = session_->openDemo(&e);
-    if (ok) QSettings().setValue("lastDatabase", session_->path());
-    else statusBar()->showMessage(tr("Could not open the demo database: %1").arg(e), 10000);
+    if (ok)
+        QSettings().setValue("lastDatabase", session_->path());
+    else
+        statusBar()->showMessage(tr("Could not open the demo database: %1").arg(e), 10000);
     if (error) *error = e;
     return ok;
 }
@@ -268,7 +290,8 @@ void LabWindow::reload() {
 
 std::string LabWindow::selectedSpecimenCode() const {
     if (!session_->isOpen()) return {};
-    for (QModelIndex i = const_cast<LabWindow*>(this)->projectTree().currentIndex(); i.isValid(); i = i.parent())
+    for (QModelIndex i = const_cast<LabWindow*>(this)->projectTree().currentIndex(); i.isValid();
+         i = i.parent())
         if (ProjectTreeModel::kind(i) == NodeKind::Specimen) {
             db::SpecimenRepository repo(session_->database().connection());
             for (const auto& s : repo.all())
@@ -278,13 +301,15 @@ std::string LabWindow::selectedSpecimenCode() const {
 }
 
 EntityEditor* LabWindow::openEditor(EditorKind kind, const std::string& specimenCode) {
-    const std::string code = !editorNeedsSpecimen(kind) ? std::string() : specimenCode.empty() ? selectedSpecimenCode() : specimenCode;
+    const std::string code = !editorNeedsSpecimen(kind) ? std::string()
+                             : specimenCode.empty()     ? selectedSpecimenCode()
+                                                        : specimenCode;
     if (editorNeedsSpecimen(kind) && code.empty()) {
         statusBar()->showMessage(tr("Select a specimen in the project tree first"), 6000);
         return nullptr;
     }
-    return qobject_cast<EntityEditor*>(
-        openTab(editorTitle(kind, code), [&] { return makeEditor(kind, *session_, undoStack(), code); }));
+    return qobject_cast<EntityEditor*>(openTab(
+        editorTitle(kind, code), [&] { return makeEditor(kind, *session_, undoStack(), code); }));
 }
 
 EntityEditor* LabWindow::editEntity(NodeKind kind, qint64 id) {
@@ -295,38 +320,44 @@ EntityEditor* LabWindow::editEntity(NodeKind kind, qint64 id) {
         EditorKind ek = EditorKind::Material;
         std::string code, title;
         switch (kind) {
-            case NodeKind::Material: {
-                const std::string name = materialName(session_->database(), id);
-                db::MaterialRepository repo(c);
-                if (auto p = repo.findPly(name)) record = *p;
-                else if (auto f = repo.findIsotropic(name)) record = *f;
-                title = "material " + name;
-                break;
-            }
-            case NodeKind::Specimen: {
-                db::SpecimenRepository repo(c);
-                for (const auto& sp : repo.all())
-                    if (repo.idOf(sp.code) == id) record = sp, code = sp.code;
-                ek = EditorKind::Specimen, title = "specimen " + code;
-                break;
-            }
-            case NodeKind::StaticTest:
-                if (auto t = db::StaticTestRepository(c).find(id)) record = *t, code = t->specimenCode, title = "static test " + t->label;
-                ek = EditorKind::StaticTest;
-                break;
-            case NodeKind::VibrationTest:
-                if (auto v = db::VibrationRepository(c).find(id)) record = *v, code = v->specimenCode, title = "vibration test " + v->date;
-                ek = EditorKind::VibrationTest;
-                break;
-            case NodeKind::TestSeries:
-                if (auto t = db::SeriesRepository(c).find(id)) record = *t, code = t->specimenCode, title = "series " + t->name;
-                ek = EditorKind::TestSeries;
-                break;
-            case NodeKind::StrainGauge:
-                if (auto g = db::GaugeRepository(c).find(id)) record = *g, code = g->specimenCode, title = "gauge " + g->serial;
-                ek = EditorKind::StrainGauge;
-                break;
-            default: break;
+        case NodeKind::Material: {
+            const std::string name = materialName(session_->database(), id);
+            db::MaterialRepository repo(c);
+            if (auto p = repo.findPly(name))
+                record = *p;
+            else if (auto f = repo.findIsotropic(name))
+                record = *f;
+            title = "material " + name;
+            break;
+        }
+        case NodeKind::Specimen: {
+            db::SpecimenRepository repo(c);
+            for (const auto& sp : repo.all())
+                if (repo.idOf(sp.code) == id) record = sp, code = sp.code;
+            ek = EditorKind::Specimen, title = "specimen " + code;
+            break;
+        }
+        case NodeKind::StaticTest:
+            if (auto t = db::StaticTestRepository(c).find(id))
+                record = *t, code = t->specimenCode, title = "static test " + t->label;
+            ek = EditorKind::StaticTest;
+            break;
+        case NodeKind::VibrationTest:
+            if (auto v = db::VibrationRepository(c).find(id))
+                record = *v, code = v->specimenCode, title = "vibration test " + v->date;
+            ek = EditorKind::VibrationTest;
+            break;
+        case NodeKind::TestSeries:
+            if (auto t = db::SeriesRepository(c).find(id))
+                record = *t, code = t->specimenCode, title = "series " + t->name;
+            ek = EditorKind::TestSeries;
+            break;
+        case NodeKind::StrainGauge:
+            if (auto g = db::GaugeRepository(c).find(id))
+                record = *g, code = g->specimenCode, title = "gauge " + g->serial;
+            ek = EditorKind::StrainGauge;
+            break;
+        default: break;
         }
         if (!record) {
             statusBar()->showMessage(tr("Nothing to edit there"), 6000);
@@ -350,7 +381,8 @@ QWidget* newVibrationView() {
     auto* split = new QSplitter(Qt::Vertical);
     auto* table = new QTableWidget(0, 3);
     table->setObjectName("FrequencyTable");
-    table->setHorizontalHeaderLabels({LabWindow::tr("Mode"), LabWindow::tr("Measured [Hz]"), LabWindow::tr("Predicted [Hz]")});
+    table->setHorizontalHeaderLabels(
+        {LabWindow::tr("Mode"), LabWindow::tr("Measured [Hz]"), LabWindow::tr("Predicted [Hz]")});
     table->horizontalHeader()->setStretchLastSection(true);
     split->addWidget(table);
     split->addWidget(new PlotView(PlotSpec{}));
@@ -362,7 +394,8 @@ void showVibration(QWidget* view, const VibrationPlots& p) {
     if (auto* table = view->findChild<QTableWidget*>("FrequencyTable")) {
         table->setRowCount(static_cast<int>(p.frequencyRows.size()));
         for (int r = 0; r < table->rowCount(); ++r)
-            for (int c = 0; c < 3; ++c) table->setItem(r, c, new QTableWidgetItem(p.frequencyRows[r].value(c)));
+            for (int c = 0; c < 3; ++c)
+                table->setItem(r, c, new QTableWidgetItem(p.frequencyRows[r].value(c)));
     }
     if (auto* plot = view->findChild<PlotView*>()) plot->setSpec(p.nodeLines);
 }
@@ -372,9 +405,9 @@ SeriesView* LabWindow::openSeries(qint64 id) {
     if (!session_->isOpen()) return nullptr;
     const auto series = db::SeriesRepository(session_->database().connection()).find(id);
     if (!series) return nullptr;
-    return qobject_cast<SeriesView*>(openTab(tr("Series %1").arg(QString::fromStdString(series->name)), [&] {
-        return new SeriesView(*session_, undoStack(), *runner_, id);
-    }));
+    return qobject_cast<SeriesView*>(
+        openTab(tr("Series %1").arg(QString::fromStdString(series->name)),
+                [&] { return new SeriesView(*session_, undoStack(), *runner_, id); }));
 }
 
 QWidget* LabWindow::openEntity(NodeKind kind, qint64 id) {
@@ -382,43 +415,47 @@ QWidget* LabWindow::openEntity(NodeKind kind, qint64 id) {
     auto& d = session_->database();
     try {
         switch (kind) {
-            case NodeKind::StaticTest: {  // measured now, the model curves from the runner
-                const auto p = staticTestPlots(d, id);
-                openPlot(p.momentTwist.title, p.momentTwist);
-                PlotView* view = openPlot(p.loadDeflection.title, p.loadDeflection);
-                predict(QString("static:%1").arg(id), staticTestPrediction(d, id), [this, id](const Json* r, const QString& st) {
-                    const auto q = staticTestPlots(session_->database(), id, r, st);
-                    for (const PlotSpec* s : {&q.loadDeflection, &q.momentTwist})
-                        if (auto* v = qobject_cast<PlotView*>(tabWidget(s->title))) v->setSpec(*s);
-                });
-                return view;
-            }
-            case NodeKind::VibrationTest: {
-                const auto p = vibrationTestPlots(d, id);
-                QWidget* view = openTab(p.nodeLines.title, newVibrationView);
-                showVibration(view, p);
-                predict(QString("vibration:%1").arg(id), vibrationTestPrediction(d, id), [this, id](const Json* r, const QString& st) {
-                    const auto q = vibrationTestPlots(session_->database(), id, r, st);
-                    showVibration(tabWidget(q.nodeLines.title), q);
-                });
-                return view;
-            }
-            case NodeKind::AirfoilFrame: {
-                const std::string name = frameName(d, id);
-                const auto spec = airfoilFramePlot(d, name);
-                PlotView* view = openPlot(spec.title, spec);
-                predict(QString("frame:%1").arg(id), airfoilFramePrediction(d, name), [this, name](const Json* r, const QString& st) {
-                    const auto q = airfoilFramePlot(session_->database(), name, r, st);
-                    if (auto* v = qobject_cast<PlotView*>(tabWidget(q.title))) v->setSpec(q);
-                });
-                return view;
-            }
-            case NodeKind::TestSeries: return openSeries(id);
-            case NodeKind::Run: {
-                const QModelIndex run = projectModel().find(NodeKind::Run, id);
-                return run.isValid() ? openSeries(ProjectTreeModel::id(run.parent())) : nullptr;
-            }
-            default: return nullptr;
+        case NodeKind::StaticTest: {  // measured now, the model curves from the runner
+            const auto p = staticTestPlots(d, id);
+            openPlot(p.momentTwist.title, p.momentTwist);
+            PlotView* view = openPlot(p.loadDeflection.title, p.loadDeflection);
+            predict(QString("static:%1").arg(id), staticTestPrediction(d, id),
+                    [this, id](const Json* r, const QString& st) {
+                        const auto q = staticTestPlots(session_->database(), id, r, st);
+                        for (const PlotSpec* s : {&q.loadDeflection, &q.momentTwist})
+                            if (auto* v = qobject_cast<PlotView*>(tabWidget(s->title)))
+                                v->setSpec(*s);
+                    });
+            return view;
+        }
+        case NodeKind::VibrationTest: {
+            const auto p = vibrationTestPlots(d, id);
+            QWidget* view = openTab(p.nodeLines.title, newVibrationView);
+            showVibration(view, p);
+            predict(QString("vibration:%1").arg(id), vibrationTestPrediction(d, id),
+                    [this, id](const Json* r, const QString& st) {
+                        const auto q = vibrationTestPlots(session_->database(), id, r, st);
+                        showVibration(tabWidget(q.nodeLines.title), q);
+                    });
+            return view;
+        }
+        case NodeKind::AirfoilFrame: {
+            const std::string name = frameName(d, id);
+            const auto spec = airfoilFramePlot(d, name);
+            PlotView* view = openPlot(spec.title, spec);
+            predict(QString("frame:%1").arg(id), airfoilFramePrediction(d, name),
+                    [this, name](const Json* r, const QString& st) {
+                        const auto q = airfoilFramePlot(session_->database(), name, r, st);
+                        if (auto* v = qobject_cast<PlotView*>(tabWidget(q.title))) v->setSpec(q);
+                    });
+            return view;
+        }
+        case NodeKind::TestSeries: return openSeries(id);
+        case NodeKind::Run: {
+            const QModelIndex run = projectModel().find(NodeKind::Run, id);
+            return run.isValid() ? openSeries(ProjectTreeModel::id(run.parent())) : nullptr;
+        }
+        default: return nullptr;
         }
     } catch (const std::exception& e) {
         statusBar()->showMessage(tr("Cannot show it: %1").arg(e.what()), 10000);

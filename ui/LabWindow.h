@@ -61,7 +61,8 @@ public:
     std::string selectedSpecimenCode() const;
 
     // File ▸ Save copy: db::saveCopy (SQLite online backup to a temporary file renamed into
-    // place); the open database stays the working one. false and the reason (status bar) on failure.
+    // place); the open database stays the working one. false and the reason (status bar) on
+    // failure.
     bool saveCopy(const QString& path, QString* error = nullptr);
 
     QProgressBar& progressBar() { return *progress_; }

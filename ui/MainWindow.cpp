@@ -54,14 +54,16 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     });
     setCentralWidget(tabs_);
 
-    connect(tree_->selectionModel(), &QItemSelectionModel::currentChanged, this,
-            [this](const QModelIndex& current, const QModelIndex&) { onCurrentNodeChanged(current); });
+    connect(
+        tree_->selectionModel(), &QItemSelectionModel::currentChanged, this,
+        [this](const QModelIndex& current, const QModelIndex&) { onCurrentNodeChanged(current); });
     connect(tree_, &QTreeView::activated, this, [this](const QModelIndex& index) {
         if (ProjectTreeModel::kind(index) != NodeKind::Group)
             emit nodeActivated(ProjectTreeModel::kind(index), ProjectTreeModel::id(index));
     });
 
-    connect(undo_, &QUndoStack::indexChanged, this, [this] { properties_->showNode(tree_->currentIndex()); });
+    connect(undo_, &QUndoStack::indexChanged, this,
+            [this] { properties_->showNode(tree_->currentIndex()); });
 
     databaseLabel_ = new QLabel();
     statusBar()->addPermanentWidget(databaseLabel_);
@@ -77,26 +79,40 @@ MainWindow::~MainWindow() = default;
 void MainWindow::buildMenus() {
     auto* file = menuBar()->addMenu(tr("&File"));
     // Dialogs only here, behind actions a user triggers.
-    file->addAction(tr("&New database…"), this, [this] {
-        const QString p = QFileDialog::getSaveFileName(this, tr("New database"), {}, tr("FlutterLab database (*.flab *.sqlite)"));
-        if (!p.isEmpty()) emit newDatabaseRequested(p);
-    }, QKeySequence::New);
-    file->addAction(tr("&Open database…"), this, [this] {
-        const QString p = QFileDialog::getOpenFileName(this, tr("Open database"), {}, tr("FlutterLab database (*.flab *.sqlite);;All files (*)"));
-        if (!p.isEmpty()) emit openDatabaseRequested(p);
-    }, QKeySequence::Open);
+    file->addAction(
+        tr("&New database…"), this,
+        [this] {
+            const QString p = QFileDialog::getSaveFileName(
+                this, tr("New database"), {}, tr("FlutterLab database (*.flab *.sqlite)"));
+            if (!p.isEmpty()) emit newDatabaseRequested(p);
+        },
+        QKeySequence::New);
+    file->addAction(
+        tr("&Open database…"), this,
+        [this] {
+            const QString p = QFileDialog::getOpenFileName(
+                this, tr("Open database"), {},
+                tr("FlutterLab database (*.flab *.sqlite);;All files (*)"));
+            if (!p.isEmpty()) emit openDatabaseRequested(p);
+        },
+        QKeySequence::Open);
     recentMenu_ = file->addMenu(tr("Open &recent"));
     recentMenu_->setObjectName("RecentMenu");
-    saveCopy_ = file->addAction(tr("&Save copy as…"), this, [this] {
-        const QString p = QFileDialog::getSaveFileName(this, tr("Save a copy of the database"));
-        if (!p.isEmpty()) emit saveCopyRequested(p);
-    }, QKeySequence::SaveAs);
+    saveCopy_ = file->addAction(
+        tr("&Save copy as…"), this,
+        [this] {
+            const QString p = QFileDialog::getSaveFileName(this, tr("Save a copy of the database"));
+            if (!p.isEmpty()) emit saveCopyRequested(p);
+        },
+        QKeySequence::SaveAs);
     auto* exportMenu = file->addMenu(tr("&Export"));
     exportMenu->addAction(tr("&Plot…"), this, [this] {
         if (!currentPlot()) return;
-        const QString p = QFileDialog::getSaveFileName(this, tr("Export plot"), {}, tr("PNG (*.png);;SVG (*.svg);;PDF (*.pdf)"));
+        const QString p = QFileDialog::getSaveFileName(this, tr("Export plot"), {},
+                                                       tr("PNG (*.png);;SVG (*.svg);;PDF (*.pdf)"));
         QString error;
-        if (!p.isEmpty() && !exportCurrentPlot(p, &error)) QMessageBox::warning(this, tr("Export failed"), error);
+        if (!p.isEmpty() && !exportCurrentPlot(p, &error))
+            QMessageBox::warning(this, tr("Export failed"), error);
     });
     exportMenu->addAction(tr("&Report…"), this, [this] { emit exportReportRequested(); });
     file->addSeparator();
@@ -135,14 +151,20 @@ void MainWindow::setSnapshot(const ProjectSnapshot& snapshot) {
     snapshot_ = snapshot;
     model_->setSnapshot(snapshot_);
     tree_->expandToDepth(1);
-    if (!snapshot_.databasePath.empty()) RecentDatabases::add(QString::fromStdString(snapshot_.databasePath));
+    if (!snapshot_.databasePath.empty())
+        RecentDatabases::add(QString::fromStdString(snapshot_.databasePath));
     rebuildRecentMenu();
     showStatus();
 }
 
 void MainWindow::showStatus() {
-    const QString db = snapshot_.databasePath.empty() ? tr("no database") : QString::fromStdString(snapshot_.databasePath);
-    databaseLabel_->setText(tr("%1 — %2 specimens, %3 runs").arg(db).arg(snapshot_.specimens.size()).arg(snapshot_.runCount()));
+    const QString db = snapshot_.databasePath.empty()
+                           ? tr("no database")
+                           : QString::fromStdString(snapshot_.databasePath);
+    databaseLabel_->setText(tr("%1 — %2 specimens, %3 runs")
+                                .arg(db)
+                                .arg(snapshot_.specimens.size())
+                                .arg(snapshot_.runCount()));
 }
 
 PlotView* MainWindow::openPlot(const QString& title, const PlotSpec& spec) {

@@ -40,7 +40,8 @@ inline QStringList expandMultiValued(const QStringList& args, const QStringList&
             const QString name = a.mid(2).section('=', 0, 0);
             current = multi.contains(name) && !a.contains('=') ? name : QString();
             out << a;
-            if (!current.isEmpty() && i + 1 < args.size() && !args[i + 1].startsWith("--")) out << args[++i];
+            if (!current.isEmpty() && i + 1 < args.size() && !args[i + 1].startsWith("--"))
+                out << args[++i];
             continue;
         }
         if (!current.isEmpty() && i > 0) {

@@ -24,10 +24,14 @@ Json harmonicsJson(const aero::PhaseHarmonics& h) {
 
 int runFourier(const QStringList& args) {
     QCommandLineParser p;
-    p.addOption({"curve", "Static curve set: a built-in name or a JSON file.", "NAME|FILE.json", "appendix-c-wing"});
+    p.addOption({"curve", "Static curve set: a built-in name or a JSON file.", "NAME|FILE.json",
+                 "appendix-c-wing"});
     p.addOption({"alpha0-deg", "Mean angle of attack [deg].", "A"});
     p.addOption({"alphav-deg", "Amplitude [deg] (>= 0).", "B"});
-    if (!parseArgs(p, args, "Fourier harmonics of the stall deviation for alpha = alpha0 + alphav sin(phi).")) return 0;
+    if (!parseArgs(
+            p, args,
+            "Fourier harmonics of the stall deviation for alpha = alpha0 + alphav sin(phi)."))
+        return 0;
     const double a0 = requireDouble(p, "alpha0-deg"), av = requireDouble(p, "alphav-deg");
     const auto curves = aero::resolveCurveSet(p.value("curve").toStdString());
     const double a0r = units::degToRad(a0), avr = units::degToRad(av);
@@ -45,14 +49,16 @@ int runFourier(const QStringList& args) {
         printJson(aerocli::toQt(out));
     } else {
         QTextStream s(stdout);
-        s << "dCL: mean " << L.mean << "  first (sin phi) " << L.first << "  second (cos 2phi) " << L.second << "\n"
+        s << "dCL: mean " << L.mean << "  first (sin phi) " << L.first << "  second (cos 2phi) "
+          << L.second << "\n"
           << "dCM: mean " << M.mean << "  first " << M.first << "  second " << M.second << "\n"
           << "CD0: mean " << D.mean << "  first " << D.first << "  second " << D.second << "\n";
     }
     return 0;
 }
 
-RegisterCommand reg{{"analyze", "fourier", "Fourier harmonics of a static curve's stall deviation", false, &runFourier}};
+RegisterCommand reg{{"analyze", "fourier", "Fourier harmonics of a static curve's stall deviation",
+                     false, &runFourier}};
 
 }  // namespace
 }  // namespace flutter::app

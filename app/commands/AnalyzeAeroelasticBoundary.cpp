@@ -1,4 +1,5 @@
-// flutterlab analyze flutter-boundary --specimen CODE --root-angles-deg 0:20:0.5 [--amplitude-deg 0.05]
+// flutterlab analyze flutter-boundary --specimen CODE --root-angles-deg 0:20:0.5 [--amplitude-deg
+// 0.05]
 #include "app/CliSupport.h"
 #include "app/CommandRegistry.h"
 #include "app/commands/AnalyzeAeroelasticSupport.h"
@@ -15,8 +16,10 @@ int runBoundary(const QStringList& args) {
     QCommandLineParser p;
     addAeroelasticOptions(p);
     p.addOption({"root-angles-deg", "Root angles A:B:STEP [deg], continued from 0.", "RANGE"});
-    p.addOption({"amplitude-deg", "Small tip-twist amplitude of the boundary [deg] (default 0.05).", "X"});
-    if (!parseArgs(p, args, "Nonlinear flutter boundary versus root angle (thesis Figure 20).")) return 0;
+    p.addOption(
+        {"amplitude-deg", "Small tip-twist amplitude of the boundary [deg] (default 0.05).", "X"});
+    if (!parseArgs(p, args, "Nonlinear flutter boundary versus root angle (thesis Figure 20)."))
+        return 0;
     if (!p.isSet("root-angles-deg")) throw UsageError("--root-angles-deg is required");
     const auto m = aeroelasticModelFromOptions(p);
     aeroelastic::FlutterBoundaryOptions o;
@@ -39,13 +42,15 @@ int runBoundary(const QStringList& args) {
         QTextStream out(stdout);
         out << "root_angle_deg  velocity_mps  frequency_hz  mean_tip_twist_deg\n";
         for (const auto& b : r.points)
-            out << units::radToDeg(b.rootAngle) << "  " << b.velocity << "  " << b.frequencyHz << "  "
-                << units::radToDeg(b.lco.tipTwist.mean) << (b.lco.farBranch ? "  # far branch" : "") << "\n";
+            out << units::radToDeg(b.rootAngle) << "  " << b.velocity << "  " << b.frequencyHz
+                << "  " << units::radToDeg(b.lco.tipTwist.mean)
+                << (b.lco.farBranch ? "  # far branch" : "") << "\n";
     }
     return convergenceExit(r.status.converged, "flutter boundary", r.status.reason);
 }
 
-RegisterCommand reg{{"analyze", "flutter-boundary", "nonlinear flutter speed versus root angle", false, &runBoundary}};
+RegisterCommand reg{{"analyze", "flutter-boundary", "nonlinear flutter speed versus root angle",
+                     false, &runBoundary}};
 
 }  // namespace
 }  // namespace flutter::app

@@ -1,5 +1,6 @@
 // flutterlab analyze lco --specimen CODE (--root-angle-deg A | --velocity V)
-//   (--twist-amplitude-deg X | --bending-amplitude-m X)   (X or A:B:STEP for continuation)  [--verify]
+//   (--twist-amplitude-deg X | --bending-amplitude-m X)   (X or A:B:STEP for continuation)
+//   [--verify]
 #include "app/CliSupport.h"
 #include "app/CommandRegistry.h"
 #include "app/commands/AnalyzeAeroelasticSupport.h"
@@ -21,31 +22,49 @@ int runLco(const QStringList& args) {
     addAeroelasticOptions(p);
     p.addOption({"root-angle-deg", "Line of constant root angle [deg] (unknowns k and U^2).", "A"});
     p.addOption({"velocity", "Line of constant velocity [m/s] (unknowns k and root angle).", "V"});
-    p.addOption({"twist-amplitude-deg", "Tip-twist amplitude [deg] (torsional flutter); X or A:B:STEP.", "X"});
-    p.addOption({"bending-amplitude-m", "Tip-deflection amplitude [m] (bending flutter); X or A:B:STEP.", "X"});
-    p.addOption({"start", "Start of a constant-root-angle line: boundary (default; continued from the U-g point) "
-                          "or onset (where the steady branch loses stability: wash-in bending flutter).", "HOW"});
-    p.addOption({"verify", "Verify every converged cycle by time marching and Floquet multipliers (slow)."});
-    if (!parseArgs(p, args, "Stall-flutter limit cycles by harmonic balance (thesis 2.11, Appendix F).")) return 0;
-    if (p.isSet("root-angle-deg") == p.isSet("velocity")) throw UsageError("give exactly one of --root-angle-deg, --velocity");
+    p.addOption({"twist-amplitude-deg",
+                 "Tip-twist amplitude [deg] (torsional flutter); X or A:B:STEP.", "X"});
+    p.addOption({"bending-amplitude-m",
+                 "Tip-deflection amplitude [m] (bending flutter); X or A:B:STEP.", "X"});
+    p.addOption(
+        {"start",
+         "Start of a constant-root-angle line: boundary (default; continued from the U-g point) "
+         "or onset (where the steady branch loses stability: wash-in bending flutter).",
+         "HOW"});
+    p.addOption({"verify",
+                 "Verify every converged cycle by time marching and Floquet multipliers (slow)."});
+    if (!parseArgs(p, args,
+                   "Stall-flutter limit cycles by harmonic balance (thesis 2.11, Appendix F)."))
+        return 0;
+    if (p.isSet("root-angle-deg") == p.isSet("velocity"))
+        throw UsageError("give exactly one of --root-angle-deg, --velocity");
     if (p.isSet("twist-amplitude-deg") == p.isSet("bending-amplitude-m"))
         throw UsageError("give exactly one of --twist-amplitude-deg, --bending-amplitude-m");
     const auto m = aeroelasticModelFromOptions(p);
     const bool twist = p.isSet("twist-amplitude-deg");
-    std::vector<double> amps = parseRange(p.value(twist ? "twist-amplitude-deg" : "bending-amplitude-m"),
-                                          twist ? "twist-amplitude-deg" : "bending-amplitude-m");
+    std::vector<double> amps =
+        parseRange(p.value(twist ? "twist-amplitude-deg" : "bending-amplitude-m"),
+                   twist ? "twist-amplitude-deg" : "bending-amplitude-m");
     for (double& a : amps) {
-        if (a == 0) throw InputError(twist ? "twist-amplitude-deg" : "bending-amplitude-m", "0", "the amplitude must be non-zero");
+        if (a == 0)
+            throw InputError(twist ? "twist-amplitude-deg" : "bending-amplitude-m", "0",
+                             "the amplitude must be non-zero");
         if (twist) a = units::degToRad(a);
     }
-    const LcoLine line = p.isSet("velocity") ? LcoLine::ConstantVelocity : LcoLine::ConstantRootAngle;
-    const double fixed = line == LcoLine::ConstantVelocity ? requireDouble(p, "velocity") : anglesFromOption(p, "root-angle-deg").front();
+    const LcoLine line =
+        p.isSet("velocity") ? LcoLine::ConstantVelocity : LcoLine::ConstantRootAngle;
+    const double fixed = line == LcoLine::ConstantVelocity
+                             ? requireDouble(p, "velocity")
+                             : anglesFromOption(p, "root-angle-deg").front();
     if (line == LcoLine::ConstantVelocity) requirePositive("velocity", fixed);
     FlutterBoundaryOptions fo;
     const QString start = p.value("start");
-    if (!start.isEmpty() && start != "boundary" && start != "onset") throw UsageError("--start must be boundary or onset");
+    if (!start.isEmpty() && start != "boundary" && start != "onset")
+        throw UsageError("--start must be boundary or onset");
     if (start == "onset") fo.start = LcoStart::SteadyOnset;
-    LcoLineResult r = lcoLine(m, twist ? AmplitudeParameter::TipTwist : AmplitudeParameter::TipDeflection, line, fixed, amps, fo);
+    LcoLineResult r =
+        lcoLine(m, twist ? AmplitudeParameter::TipTwist : AmplitudeParameter::TipDeflection, line,
+                fixed, amps, fo);
     std::vector<LcoVerification> checks;
     if (p.isSet("verify"))
         for (auto& pt : r.points) {
@@ -76,11 +95,14 @@ int runLco(const QStringList& args) {
     } else {
         QTextStream out(stdout);
         if (!r.start.empty()) out << "# start: " << QString::fromStdString(r.start) << "\n";
-        out << "velocity_mps  root_angle_deg  frequency_hz  tip_twist_mean_deg  tip_twist_amp_deg  tip_defl_mean_mm  tip_defl_amp_mm  converged\n";
+        out << "velocity_mps  root_angle_deg  frequency_hz  tip_twist_mean_deg  tip_twist_amp_deg  "
+               "tip_defl_mean_mm  tip_defl_amp_mm  converged\n";
         for (const auto& pt : r.points) {
-            out << pt.state.velocity << "  " << units::radToDeg(pt.state.rootAngle) << "  " << pt.frequencyHz << "  "
-                << units::radToDeg(pt.tipTwist.mean) << "  " << units::radToDeg(pt.tipTwist.amplitude()) << "  "
-                << units::mToMm(pt.tipDeflection.mean) << "  " << units::mToMm(pt.tipDeflection.amplitude()) << "  "
+            out << pt.state.velocity << "  " << units::radToDeg(pt.state.rootAngle) << "  "
+                << pt.frequencyHz << "  " << units::radToDeg(pt.tipTwist.mean) << "  "
+                << units::radToDeg(pt.tipTwist.amplitude()) << "  "
+                << units::mToMm(pt.tipDeflection.mean) << "  "
+                << units::mToMm(pt.tipDeflection.amplitude()) << "  "
                 << (pt.status.converged ? "yes" : "no");
             if (pt.stable) out << (*pt.stable ? "  stable" : "  unstable");
             if (!pt.note.empty()) out << "  # " << QString::fromStdString(pt.note);
@@ -96,7 +118,8 @@ int runLco(const QStringList& args) {
     return convergenceExit(r.status.converged, "limit-cycle harmonic balance", reason);
 }
 
-RegisterCommand reg{{"analyze", "lco", "stall-flutter limit cycles (harmonic balance)", false, &runLco}};
+RegisterCommand reg{
+    {"analyze", "lco", "stall-flutter limit cycles (harmonic balance)", false, &runLco}};
 
 }  // namespace
 }  // namespace flutter::app

@@ -17,13 +17,16 @@ void addAeroelasticOptions(QCommandLineParser& p) {
     p.addOption({"db", "Lab database (default: the demo database, built on first use).", "FILE"});
     p.addOption({"modes", "Number of Ritz modes 1..5 (default 2: 1st bending, 1st torsion).", "N"});
     p.addOption({"gauss", "Gauss points per direction and span segment (default 12).", "N"});
-    p.addOption({"curves", "Static curve set: appendix-c-wing (default), naca0012-2d or a JSON file.", "NAME"});
+    p.addOption({"curves",
+                 "Static curve set: appendix-c-wing (default), naca0012-2d or a JSON file.",
+                 "NAME"});
     p.addOption({"onera", "ONERA coefficient set: appendix-d (default) or a JSON file.", "NAME"});
     p.addOption({"no-spanwise-drop", "Turn off the spanwise lift drop 1.11(1 - xi^9) (C-2)."});
     p.addOption({"finite-span", "Turn on the finite-span angle reduction (C-3)."});
     p.addOption({"no-drag", "Leave the drag out of the modal forces."});
     p.addOption({"exact-angle", "Report tip twists as atan(dw/dy)."});
-    p.addOption({"cubic", "Cubic torsional stiffening K22^C (the specimen's fitted value or --k22c)."});
+    p.addOption(
+        {"cubic", "Cubic torsional stiffening K22^C (the specimen's fitted value or --k22c)."});
     p.addOption({"k22c", "K22^C [N/m^3] to use with --cubic.", "VALUE"});
     p.addOption({"rho", "Air density [kg/m^3] (default 1.226).", "RHO"});
     p.addOption({"mu", "Air viscosity [Pa s] (default 1.78e-5).", "MU"});
@@ -52,7 +55,9 @@ aeroelastic::AeroelasticModel aeroelasticModelFromOptions(const QCommandLinePars
 std::vector<double> anglesFromOption(const QCommandLineParser& p, const QString& option) {
     std::vector<double> v = parseRange(p.value(option), option);
     for (double& a : v) {
-        if (!(std::abs(a) < 90)) throw InputError(option.toStdString(), InputError::str(a), "|root angle| must be < 90 deg");
+        if (!(std::abs(a) < 90))
+            throw InputError(option.toStdString(), InputError::str(a),
+                             "|root angle| must be < 90 deg");
         a = units::degToRad(a);
     }
     return v;
@@ -83,12 +88,10 @@ QJsonObject lcoPointJson(const aeroelastic::LcoPoint& p) {
                   {"far_branch", p.farBranch}};
     if (!p.note.empty()) o["note"] = QString::fromStdString(p.note);
     if (p.stable) o["stable"] = *p.stable;
-    o["state"] = QJsonObject{{"q_mean", toJson(p.state.q.mean)},
-                             {"q_sin", toJson(p.state.q.sin)},
-                             {"q_cos", toJson(p.state.q.cos)},
-                             {"k", p.state.k},
-                             {"velocity_mps", p.state.velocity},
-                             {"root_angle_rad", p.state.rootAngle}};
+    o["state"] =
+        QJsonObject{{"q_mean", toJson(p.state.q.mean)}, {"q_sin", toJson(p.state.q.sin)},
+                    {"q_cos", toJson(p.state.q.cos)},   {"k", p.state.k},
+                    {"velocity_mps", p.state.velocity}, {"root_angle_rad", p.state.rootAngle}};
     return o;
 }
 
@@ -106,20 +109,26 @@ Eigen::VectorXd vectorOf(const QJsonValue& v, int n, const char* key) {
 
 aeroelastic::HarmonicState harmonicStateFromJsonFile(const QString& path, int modes) {
     QFile f(path);
-    if (!f.open(QIODevice::ReadOnly)) throw InputError("initial", path.toStdString(), "cannot be opened for reading");
+    if (!f.open(QIODevice::ReadOnly))
+        throw InputError("initial", path.toStdString(), "cannot be opened for reading");
     QJsonParseError err{};
     const QJsonDocument d = QJsonDocument::fromJson(f.readAll(), &err);
-    if (d.isNull()) throw InputError("initial", path.toStdString(), "not JSON: " + err.errorString().toStdString());
+    if (d.isNull())
+        throw InputError("initial", path.toStdString(),
+                         "not JSON: " + err.errorString().toStdString());
     QJsonObject o = d.object();
     if (o.contains("points")) {
         const QJsonArray pts = o["points"].toArray();
         if (pts.isEmpty()) throw InputError("initial", path.toStdString(), "has no points");
         o = pts[0].toObject();
     }
-    if (!o.contains("state")) throw InputError("initial", path.toStdString(), "has no \"state\" (write it with analyze lco --json)");
+    if (!o.contains("state"))
+        throw InputError("initial", path.toStdString(),
+                         "has no \"state\" (write it with analyze lco --json)");
     const QJsonObject s = o["state"].toObject();
     aeroelastic::HarmonicState h;
-    h.q = {vectorOf(s["q_mean"], modes, "q_mean"), vectorOf(s["q_sin"], modes, "q_sin"), vectorOf(s["q_cos"], modes, "q_cos")};
+    h.q = {vectorOf(s["q_mean"], modes, "q_mean"), vectorOf(s["q_sin"], modes, "q_sin"),
+           vectorOf(s["q_cos"], modes, "q_cos")};
     h.k = s["k"].toDouble();
     h.velocity = s["velocity_mps"].toDouble();
     h.rootAngle = s["root_angle_rad"].toDouble();

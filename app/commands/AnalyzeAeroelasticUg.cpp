@@ -1,4 +1,5 @@
-// flutterlab analyze ug --specimen CODE [--modes 2] [--k-min K] [--k-max K] [--k-points N] [--structural-damping G]
+// flutterlab analyze ug --specimen CODE [--modes 2] [--k-min K] [--k-max K] [--k-points N]
+// [--structural-damping G]
 #include "app/CliSupport.h"
 #include "app/CommandRegistry.h"
 #include "app/commands/AnalyzeAeroelasticSupport.h"
@@ -19,8 +20,10 @@ int runUg(const QStringList& args) {
     p.addOption({"k-min", "Smallest reduced frequency of the sweep (default 0.02).", "K"});
     p.addOption({"k-max", "Largest reduced frequency (default 3).", "K"});
     p.addOption({"k-points", "Log-spaced sweep points (default 160).", "N"});
-    p.addOption({"structural-damping", "Structural damping g_s: flutter where g = g_s (default 0).", "G"});
-    if (!parseArgs(p, args, "Linear flutter (U-g method) and divergence (thesis 2.8, model.md 8).")) return 0;
+    p.addOption(
+        {"structural-damping", "Structural damping g_s: flutter where g = g_s (default 0).", "G"});
+    if (!parseArgs(p, args, "Linear flutter (U-g method) and divergence (thesis 2.8, model.md 8)."))
+        return 0;
     const auto m = aeroelasticModelFromOptions(p);
     aeroelastic::UgOptions o;
     o.kMin = optionalDouble(p, "k-min", o.kMin);
@@ -31,29 +34,42 @@ int runUg(const QStringList& args) {
     if (p.isSet("json")) {
         QJsonArray fl, br;
         for (const auto& f : r.flutter)
-            fl.append(QJsonObject{{"velocity_mps", f.velocity}, {"frequency_hz", f.frequencyHz}, {"k", f.k},
-                                  {"branch", f.branch}, {"branch_mode", QString::fromStdString(f.branchMode)}});
+            fl.append(QJsonObject{{"velocity_mps", f.velocity},
+                                  {"frequency_hz", f.frequencyHz},
+                                  {"k", f.k},
+                                  {"branch", f.branch},
+                                  {"branch_mode", QString::fromStdString(f.branchMode)}});
         for (const auto& b : r.branches) {
             QJsonArray pts;
             for (const auto& q : b.points)
-                pts.append(QJsonObject{{"k", q.k}, {"velocity_mps", finiteOrNull(q.velocity)},
-                                       {"frequency_hz", finiteOrNull(q.frequencyHz)}, {"damping", finiteOrNull(q.damping)}});
-            br.append(QJsonObject{{"index", b.index}, {"start_mode", QString::fromStdString(b.startMode)}, {"points", pts}});
+                pts.append(QJsonObject{{"k", q.k},
+                                       {"velocity_mps", finiteOrNull(q.velocity)},
+                                       {"frequency_hz", finiteOrNull(q.frequencyHz)},
+                                       {"damping", finiteOrNull(q.damping)}});
+            br.append(QJsonObject{{"index", b.index},
+                                  {"start_mode", QString::fromStdString(b.startMode)},
+                                  {"points", pts}});
         }
-        printJson(QJsonObject{{"specimen", QString::fromStdString(m.structure().specimenCode)},
-                              {"modes", m.size()},
-                              {"flutter", fl},
-                              {"divergence_mps", r.divergenceVelocity ? QJsonValue(*r.divergenceVelocity) : QJsonValue()},
-                              {"branches", br}});
+        printJson(
+            QJsonObject{{"specimen", QString::fromStdString(m.structure().specimenCode)},
+                        {"modes", m.size()},
+                        {"flutter", fl},
+                        {"divergence_mps",
+                         r.divergenceVelocity ? QJsonValue(*r.divergenceVelocity) : QJsonValue()},
+                        {"branches", br}});
     } else {
         QTextStream out(stdout);
-        out << "specimen " << QString::fromStdString(m.structure().specimenCode) << ", " << m.size() << " modes\n";
+        out << "specimen " << QString::fromStdString(m.structure().specimenCode) << ", " << m.size()
+            << " modes\n";
         for (const auto& f : r.flutter)
-            out << "flutter: U = " << f.velocity << " m/s, f = " << f.frequencyHz << " Hz, k = " << f.k << ", branch "
-                << f.branch << " (" << QString::fromStdString(f.branchMode) << ")\n";
+            out << "flutter: U = " << f.velocity << " m/s, f = " << f.frequencyHz
+                << " Hz, k = " << f.k << ", branch " << f.branch << " ("
+                << QString::fromStdString(f.branchMode) << ")\n";
         if (r.flutter.empty()) out << "flutter: none in the k range\n";
-        if (r.divergenceVelocity) out << "divergence: U = " << *r.divergenceVelocity << " m/s\n";
-        else out << "divergence: none\n";
+        if (r.divergenceVelocity)
+            out << "divergence: U = " << *r.divergenceVelocity << " m/s\n";
+        else
+            out << "divergence: none\n";
     }
     return 0;
 }

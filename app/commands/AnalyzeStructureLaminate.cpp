@@ -16,11 +16,13 @@ int runLaminate(const QStringList& args) {
     p.addOption({"material", "Ply material name (default \"AS4/3501-6 (flexural)\").", "NAME",
                  "AS4/3501-6 (flexural)"});
     p.addOption({"ply-thickness", "Ply thickness [m] overriding the material's.", "M"});
-    p.addOption({"db", "Take the material from this lab database (default: the bundled library).", "FILE"});
+    p.addOption(
+        {"db", "Take the material from this lab database (default: the bundled library).", "FILE"});
     if (!parseArgs(p, args, "Laminate stiffness A, B, D (thesis (2-1)-(2-4)).")) return 0;
     if (!p.isSet("layup")) throw UsageError("--layup is required");
     const laminate::Layup layup = laminate::parseLayup(p.value("layup").toStdString());
-    const laminate::PlyMaterial& ply = lookupMaterials(p.value("db")).ply(p.value("material").toStdString());
+    const laminate::PlyMaterial& ply =
+        lookupMaterials(p.value("db")).ply(p.value("material").toStdString());
     const double tp = optionalDouble(p, "ply-thickness", 0.0);
     if (p.isSet("ply-thickness")) requirePositive("ply thickness", tp);
     const laminate::LaminateStiffness L = laminate::laminateStiffness(layup, ply, tp);
@@ -34,12 +36,14 @@ int runLaminate(const QStringList& args) {
                       {"unsymmetric", L.unsymmetric},
                       {"material", QString::fromStdString(ply.name)},
                       {"material_status", QString::fromStdString(laminate::toString(ply.status))},
-                      {"warnings", toJson(L.unsymmetric ? std::vector<std::string>{L.warning} : std::vector<std::string>{})}};
+                      {"warnings", toJson(L.unsymmetric ? std::vector<std::string>{L.warning}
+                                                        : std::vector<std::string>{})}};
         printJson(o);
     } else {
         QTextStream out(stdout);
-        out << "layup " << p.value("layup") << " (" << layup.plies() << " plies), " << QString::fromStdString(ply.name)
-            << "\nthickness " << L.thickness * 1e3 << " mm\nD [N m]:\n";
+        out << "layup " << p.value("layup") << " (" << layup.plies() << " plies), "
+            << QString::fromStdString(ply.name) << "\nthickness " << L.thickness * 1e3
+            << " mm\nD [N m]:\n";
         for (int i = 0; i < 3; ++i)
             out << "  " << L.D(i, 0) << "  " << L.D(i, 1) << "  " << L.D(i, 2) << "\n";
         if (L.unsymmetric) out << "warning: " << QString::fromStdString(L.warning) << "\n";
@@ -47,7 +51,8 @@ int runLaminate(const QStringList& args) {
     return 0;
 }
 
-RegisterCommand reg{{"analyze", "laminate", "laminate stiffness A, B, D of a layup", false, &runLaminate}};
+RegisterCommand reg{
+    {"analyze", "laminate", "laminate stiffness A, B, D of a layup", false, &runLaminate}};
 
 }  // namespace
 }  // namespace flutter::app

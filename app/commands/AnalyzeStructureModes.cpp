@@ -12,7 +12,8 @@ namespace {
 int runModes(const QStringList& args) {
     QCommandLineParser p;
     addModelOptions(p);
-    if (!parseArgs(p, args, "Free vibration of a specimen's Rayleigh-Ritz model (thesis 2.6).")) return 0;
+    if (!parseArgs(p, args, "Free vibration of a specimen's Rayleigh-Ritz model (thesis 2.6)."))
+        return 0;
     const structure::StructuralModel m = modelFromOptions(p);
     const structure::VibrationModes v = structure::freeVibration(m);
     if (!v.status.converged) throw std::runtime_error("free vibration failed: " + v.status.reason);
@@ -32,16 +33,18 @@ int runModes(const QStringList& args) {
                               {"warnings", toJson(m.warnings)}});
     } else {
         QTextStream out(stdout);
-        out << m.specimenCode.c_str() << ": beta = " << m.beta << ", g = " << m.modes.g(1) << ", " << m.modes.g(2)
-            << "\n";
+        out << m.specimenCode.c_str() << ": beta = " << m.beta << ", g = " << m.modes.g(1) << ", "
+            << m.modes.g(2) << "\n";
         for (int k = 0; k < v.frequenciesHz.size(); ++k)
-            out << "  mode " << k + 1 << ": " << QString::number(v.frequenciesHz(k), 'f', 2) << " Hz\n";
+            out << "  mode " << k + 1 << ": " << QString::number(v.frequenciesHz(k), 'f', 2)
+                << " Hz\n";
         for (const auto& w : m.warnings) out << "warning: " << w.c_str() << "\n";
     }
     return 0;
 }
 
-RegisterCommand reg{{"analyze", "modes", "natural frequencies and modes of a specimen", false, &runModes}};
+RegisterCommand reg{
+    {"analyze", "modes", "natural frequencies and modes of a specimen", false, &runModes}};
 
 }  // namespace
 }  // namespace flutter::app

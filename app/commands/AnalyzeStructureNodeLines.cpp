@@ -16,14 +16,16 @@ int runNodeLines(const QStringList& args) {
     p.addOption({"mode", "Natural mode number, 1 = lowest frequency.", "K"});
     p.addOption({"nx", "Grid points along the span (default 61).", "N"});
     p.addOption({"ny", "Grid points along the chord (default 21).", "N"});
-    if (!parseArgs(p, args, "Node lines (w = 0) of a natural mode, as polylines in metres.")) return 0;
+    if (!parseArgs(p, args, "Node lines (w = 0) of a natural mode, as polylines in metres."))
+        return 0;
     if (!p.isSet("mode")) throw UsageError("--mode is required");
     const structure::StructuralModel m = modelFromOptions(p);
     const structure::VibrationModes v = structure::freeVibration(m);
     const int k = optionalInt(p, "mode", 1);
     if (k < 1 || k > m.size())
         throw InputError("mode", std::to_string(k), "must lie in 1.." + std::to_string(m.size()));
-    const auto grid = structure::sampleModeShape(m, v.shapes.col(k - 1), optionalInt(p, "nx", 61), optionalInt(p, "ny", 21));
+    const auto grid = structure::sampleModeShape(m, v.shapes.col(k - 1), optionalInt(p, "nx", 61),
+                                                 optionalInt(p, "ny", 21));
     const auto lines = structure::nodeLines(grid);
     if (p.isSet("json")) {
         QJsonArray polylines;
@@ -40,7 +42,8 @@ int runNodeLines(const QStringList& args) {
                               {"polylines", polylines}});
     } else {
         QTextStream out(stdout);
-        out << "# mode " << k << " (" << v.frequenciesHz(k - 1) << " Hz): x_m y_m, polylines separated by blank lines\n";
+        out << "# mode " << k << " (" << v.frequenciesHz(k - 1)
+            << " Hz): x_m y_m, polylines separated by blank lines\n";
         for (const auto& l : lines) {
             for (const auto& pt : l) out << pt.x() << " " << pt.y() << "\n";
             out << "\n";
@@ -49,7 +52,8 @@ int runNodeLines(const QStringList& args) {
     return 0;
 }
 
-RegisterCommand reg{{"analyze", "nodelines", "node lines of a natural mode (polylines in metres)", false, &runNodeLines}};
+RegisterCommand reg{{"analyze", "nodelines", "node lines of a natural mode (polylines in metres)",
+                     false, &runNodeLines}};
 
 }  // namespace
 }  // namespace flutter::app

@@ -23,19 +23,29 @@ QJsonObject resultJson(const structure::StaticResult& r) {
 int runStatic(const QStringList& args) {
     QCommandLineParser p;
     addModelOptions(p);
-    p.addOption({"tip-force", "Tip force at mid-chord [N], positive up; A or A:B:STEP for a sweep.", "N"});
-    p.addOption({"tip-moment", "Tip moment [N m], positive nose-up; A or A:B:STEP for a sweep.", "NM"});
-    p.addOption({"cubic", "Cubic torsional stiffening K22^C (the specimen's fitted value or --k22c)."});
+    p.addOption(
+        {"tip-force", "Tip force at mid-chord [N], positive up; A or A:B:STEP for a sweep.", "N"});
+    p.addOption(
+        {"tip-moment", "Tip moment [N m], positive nose-up; A or A:B:STEP for a sweep.", "NM"});
+    p.addOption(
+        {"cubic", "Cubic torsional stiffening K22^C (the specimen's fitted value or --k22c)."});
     p.addOption({"k22c", "K22^C [N/m^3] to use with --cubic.", "VALUE"});
     p.addOption({"exact-angle", "Report the tip twist as atan(dw/dy)."});
     if (!parseArgs(p, args, "Static tip-load deflection and twist (thesis 2.5).")) return 0;
-    if (!p.isSet("tip-force") && !p.isSet("tip-moment")) throw UsageError("give --tip-force and/or --tip-moment");
+    if (!p.isSet("tip-force") && !p.isSet("tip-moment"))
+        throw UsageError("give --tip-force and/or --tip-moment");
     if (p.isSet("k22c") && !p.isSet("cubic")) throw UsageError("--k22c needs --cubic");
     const double k22c = optionalDouble(p, "k22c", 0.0);
-    const structure::StructuralModel m = modelFromOptions(p, p.isSet("cubic"), p.isSet("k22c") ? &k22c : nullptr);
-    const std::vector<double> forces = p.isSet("tip-force") ? parseRange(p.value("tip-force"), "tip-force") : std::vector<double>{0.0};
-    const std::vector<double> moments = p.isSet("tip-moment") ? parseRange(p.value("tip-moment"), "tip-moment") : std::vector<double>{0.0};
-    if (forces.size() > 1 && moments.size() > 1) throw UsageError("sweep either the force or the moment, not both");
+    const structure::StructuralModel m =
+        modelFromOptions(p, p.isSet("cubic"), p.isSet("k22c") ? &k22c : nullptr);
+    const std::vector<double> forces = p.isSet("tip-force")
+                                           ? parseRange(p.value("tip-force"), "tip-force")
+                                           : std::vector<double>{0.0};
+    const std::vector<double> moments = p.isSet("tip-moment")
+                                            ? parseRange(p.value("tip-moment"), "tip-moment")
+                                            : std::vector<double>{0.0};
+    if (forces.size() > 1 && moments.size() > 1)
+        throw UsageError("sweep either the force or the moment, not both");
     std::vector<structure::TipLoad> loads;
     for (double f : forces)
         for (double mt : moments) loads.push_back({f, mt});
@@ -63,12 +73,14 @@ int runStatic(const QStringList& args) {
         out << "force_N  moment_Nm  tip_deflection_mm  tip_twist_deg  converged\n";
         for (const auto& r : results)
             out << r.load.force << "  " << r.load.moment << "  " << r.tipDeflection * 1e3 << "  "
-                << r.tipTwist * 180 / 3.14159265358979323846 << "  " << (r.status.converged ? "yes" : "no") << "\n";
+                << r.tipTwist * 180 / 3.14159265358979323846 << "  "
+                << (r.status.converged ? "yes" : "no") << "\n";
     }
     if (!allConverged) {
         for (const auto& r : results)
             if (!r.status.converged) {
-                fprintf(stderr, "flutterlab: static solve did not converge: %s\n", r.status.reason.c_str());
+                fprintf(stderr, "flutterlab: static solve did not converge: %s\n",
+                        r.status.reason.c_str());
                 break;
             }
         return 1;
@@ -76,7 +88,8 @@ int runStatic(const QStringList& args) {
     return 0;
 }
 
-RegisterCommand reg{{"analyze", "static", "tip-load static deflection and twist", false, &runStatic}};
+RegisterCommand reg{
+    {"analyze", "static", "tip-load static deflection and twist", false, &runStatic}};
 
 }  // namespace
 }  // namespace flutter::app

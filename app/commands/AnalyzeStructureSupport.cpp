@@ -14,7 +14,8 @@ void addModelOptions(QCommandLineParser& p) {
     p.addOption({"fairing-torsion-knockdown", "Factor on the foam's D66 (default 1).", "F"});
 }
 
-structure::StructuralModel modelFromOptions(const QCommandLineParser& p, bool cubic, const double* cubicOverride) {
+structure::StructuralModel modelFromOptions(const QCommandLineParser& p, bool cubic,
+                                            const double* cubicOverride) {
     if (!p.isSet("specimen")) throw UsageError("--specimen is required");
     const SpecimenSource src = lookupSpecimen(p.value("specimen"), p.value("db"));
     structure::StructuralOptions o;

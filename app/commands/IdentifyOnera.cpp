@@ -42,19 +42,26 @@ int runIdentify(const QStringList& rawArgs) {
     QCommandLineParser p;
     p.addOption({"frames", "Dynamic frame CSVs to fit (one or more).", "FILE.csv"});
     p.addOption({"static", "Quasi-static frame CSVs: fit the static curves first.", "FILE.csv"});
-    p.addOption({"curve", "Static curves when --static is not given.", "NAME|FILE.json", "naca0012-mcalister-static"});
+    p.addOption({"curve", "Static curves when --static is not given.", "NAME|FILE.json",
+                 "naca0012-mcalister-static"});
     p.addOption({"coefficients", "Initial ONERA set.", "NAME|FILE.json", "appendix-d"});
     p.addOption({"out", "Output JSON file for the identified set.", "SET.json"});
     p.addOption({"name", "Name of the identified set.", "NAME", "onera-fitted"});
-    p.addOption({"starts", "Levenberg-Marquardt starts (first: the initial set; others random within bounds).", "N", "3"});
+    p.addOption(
+        {"starts",
+         "Levenberg-Marquardt starts (first: the initial set; others random within bounds).", "N",
+         "3"});
     p.addOption({"max-iterations", "Iteration limit per start.", "N", "40"});
     p.addOption({"fit", "lift, moment or both.", "WHICH", "both"});
-    if (!parseArgs(p, args, "Identify ONERA coefficients (and static curves) from measured frames.")) return 0;
+    if (!parseArgs(p, args,
+                   "Identify ONERA coefficients (and static curves) from measured frames."))
+        return 0;
     const QStringList frameFiles = p.values("frames");
     if (frameFiles.isEmpty()) throw UsageError("--frames needs at least one file");
     if (!p.isSet("out")) throw UsageError("--out is required");
     const QString which = p.value("fit");
-    if (which != "lift" && which != "moment" && which != "both") throw UsageError("--fit must be lift, moment or both");
+    if (which != "lift" && which != "moment" && which != "both")
+        throw UsageError("--fit must be lift, moment or both");
     const int starts = optionalInt(p, "starts", 3), maxIt = optionalInt(p, "max-iterations", 40);
     if (starts < 1 || maxIt < 1) throw UsageError("--starts and --max-iterations must be >= 1");
 
@@ -121,22 +128,29 @@ int runIdentify(const QStringList& rawArgs) {
     out["fit"] = fit;
     aero::writeTextFile(p.value("out").toStdString(), out.dump(2) + "\n");
 
-    const bool converged = (!fo.fitLift || r.liftStatus.converged) && (!fo.fitMoment || r.momentStatus.converged);
+    const bool converged =
+        (!fo.fitLift || r.liftStatus.converged) && (!fo.fitMoment || r.momentStatus.converged);
     if (!converged)
-        std::fprintf(stderr, "warning: Levenberg-Marquardt stopped before convergence (%s); the set is the best point reached\n",
-                     (fo.fitLift && !r.liftStatus.converged ? r.liftStatus.reason : r.momentStatus.reason).c_str());
+        std::fprintf(
+            stderr,
+            "warning: Levenberg-Marquardt stopped before convergence (%s); the set is the best "
+            "point reached\n",
+            (fo.fitLift && !r.liftStatus.converged ? r.liftStatus.reason : r.momentStatus.reason)
+                .c_str());
     if (p.isSet("json")) {
         printJson(aerocli::toQt(out));
     } else {
         QTextStream s(stdout);
         s << "wrote " << p.value("out") << "\n"
-          << "cl rms " << r.before.cl.rms << " -> " << r.after.cl.rms << ", cm rms " << r.before.cm.rms << " -> "
-          << r.after.cm.rms << "\n";
+          << "cl rms " << r.before.cl.rms << " -> " << r.after.cl.rms << ", cm rms "
+          << r.before.cm.rms << " -> " << r.after.cm.rms << "\n";
     }
     return 0;
 }
 
-RegisterCommand reg{{"identify", "onera", "fit ONERA coefficients (and static curves) to measured frames", false, &runIdentify}};
+RegisterCommand reg{{"identify", "onera",
+                     "fit ONERA coefficients (and static curves) to measured frames", false,
+                     &runIdentify}};
 
 }  // namespace
 }  // namespace flutter::app

@@ -31,7 +31,9 @@ int importCsvAlias(const QStringList& args, db::CsvEntity e, const char* what) {
     QCommandLineParser p;
     p.addOption({"db", "The FlutterLab database file (created when missing).", "FILE"});
     p.addPositionalArgument("FILE", "The CSV file.");
-    if (!parseArgs(p, args, QString("Import ") + what + " (CSV, docs/database.md), all or nothing.")) return 0;
+    if (!parseArgs(p, args,
+                   QString("Import ") + what + " (CSV, docs/database.md), all or nothing."))
+        return 0;
     const auto [dbPath, file] = dbAndFile(p);
     db::Database d(dbPath);
     const auto r = db::importCsvFile(d.connection(), e, file);
@@ -43,18 +45,23 @@ int importCsvAlias(const QStringList& args, db::CsvEntity e, const char* what) {
                               {"db", QString::fromStdString(dbPath)},
                               {"file", QString::fromStdString(file)}});
     else
-        QTextStream(stdout) << "imported " << r.records << " " << QString::fromStdString(db::toString(e))
-                            << " record(s)\n";
+        QTextStream(stdout) << "imported " << r.records << " "
+                            << QString::fromStdString(db::toString(e)) << " record(s)\n";
     return 0;
 }
 
-int importStatic(const QStringList& a) { return importCsvAlias(a, db::CsvEntity::StaticPoints, "static tests and their points"); }
-int importRun(const QStringList& a) { return importCsvAlias(a, db::CsvEntity::Runs, "test series and wind-tunnel runs"); }
+int importStatic(const QStringList& a) {
+    return importCsvAlias(a, db::CsvEntity::StaticPoints, "static tests and their points");
+}
+int importRun(const QStringList& a) {
+    return importCsvAlias(a, db::CsvEntity::Runs, "test series and wind-tunnel runs");
+}
 
 int importVibration(const QStringList& args) {
     QCommandLineParser p;
     p.addOption({"db", "The FlutterLab database file (created when missing).", "FILE"});
-    p.addPositionalArgument("FILE", "CSV: specimen,date,method,mode,frequency_hz,damping_ratio,notes.");
+    p.addPositionalArgument("FILE",
+                            "CSV: specimen,date,method,mode,frequency_hz,damping_ratio,notes.");
     if (!parseArgs(p, args, "Import vibration tests (one row per mode), all or nothing.")) return 0;
     const auto [dbPath, file] = dbAndFile(p);
     QFile f(QString::fromStdString(file));
@@ -68,9 +75,12 @@ int importVibration(const QStringList& args) {
         simulated |= db::VibrationRepository(d.connection()).find(id)->simulated;
     }
     if (p.isSet("json"))
-        printJson(QJsonObject{{"entity", "vibration"}, {"records", int(ids.size())}, {"vibration_test_ids", a},
+        printJson(QJsonObject{{"entity", "vibration"},
+                              {"records", int(ids.size())},
+                              {"vibration_test_ids", a},
                               {"simulated", simulated},
-                              {"db", QString::fromStdString(dbPath)}, {"file", QString::fromStdString(file)}});
+                              {"db", QString::fromStdString(dbPath)},
+                              {"file", QString::fromStdString(file)}});
     else
         QTextStream(stdout) << "imported " << ids.size() << " vibration test(s)\n";
     return 0;
@@ -80,22 +90,29 @@ int importSignal(const QStringList& args) {
     QCommandLineParser p;
     p.addOption({"db", "The FlutterLab database file.", "FILE"});
     p.addOption({"run", "Id of the stored run the record belongs to.", "ID"});
-    p.addOption({"sample-rate", "Sample rate [Hz] (overrides the file's; required for files without one).", "HZ"});
-    p.addOption({"channels", "Channel names of a bare file (no header row), comma separated.", "NAMES"});
-    p.addOption({"threshold", "Reduce the run: steady/unsteady amplitude threshold in output units.", "V"});
+    p.addOption({"sample-rate",
+                 "Sample rate [Hz] (overrides the file's; required for files without one).", "HZ"});
+    p.addOption(
+        {"channels", "Channel names of a bare file (no header row), comma separated.", "NAMES"});
+    p.addOption(
+        {"threshold", "Reduce the run: steady/unsteady amplitude threshold in output units.", "V"});
     p.addPositionalArgument("FILE", "Time-history CSV (docs/calibration.md §4).");
-    if (!parseArgs(p, args, "Import a run's time-history CSV as its stored time histories (replacing stored channels of the same names); with --threshold also "
-                            "reduce it through the calibration in force into the run's fields."))
+    if (!parseArgs(p, args,
+                   "Import a run's time-history CSV as its stored time histories (replacing stored "
+                   "channels of the same names); with --threshold also "
+                   "reduce it through the calibration in force into the run's fields."))
         return 0;
     const auto [dbPath, file] = dbAndFile(p);
     if (!p.isSet("run")) throw UsageError("--run ID is required");
     bool ok = false;
     const qlonglong runId = p.value("run").toLongLong(&ok);
-    if (!ok || runId <= 0) throw UsageError("--run: '" + p.value("run").toStdString() + "' is not a positive id");
+    if (!ok || runId <= 0)
+        throw UsageError("--run: '" + p.value("run").toStdString() + "' is not a positive id");
     signal::TimeHistoryCsvOptions o;
     o.sampleRateHz = optionalDouble(p, "sample-rate", 0);
     if (p.isSet("channels"))
-        for (const auto& n : p.value("channels").split(',')) o.bareChannelNames.push_back(n.trimmed().toStdString());
+        for (const auto& n : p.value("channels").split(','))
+            o.bareChannelNames.push_back(n.trimmed().toStdString());
     const auto h = signal::readTimeHistoryCsv(file, o);
     db::Database d(dbPath);
     auto& c = d.connection();
@@ -120,17 +137,23 @@ int importSignal(const QStringList& args) {
         out["torsion_calibration_id"] = double(r.run.torsionCalibrationId);
     }
     tx.commit();
-    if (p.isSet("json")) printJson(out);
+    if (p.isSet("json"))
+        printJson(out);
     else
-        QTextStream(stdout) << "stored " << h.channels.size() << " channel(s), " << h.frames() << " frames for run "
-                            << runId << (p.isSet("threshold") ? " and reduced it" : "") << "\n";
+        QTextStream(stdout) << "stored " << h.channels.size() << " channel(s), " << h.frames()
+                            << " frames for run " << runId
+                            << (p.isSet("threshold") ? " and reduced it" : "") << "\n";
     return 0;
 }
 
-RegisterCommand regStatic{{"import", "static", "static tests and their points (CSV)", false, &importStatic}};
-RegisterCommand regRun{{"import", "run", "test series and wind-tunnel runs (CSV)", false, &importRun}};
-RegisterCommand regVib{{"import", "vibration", "vibration tests, one row per mode (CSV)", false, &importVibration}};
-RegisterCommand regSignal{{"import", "signal", "a run's time-history CSV (optionally reduced)", false, &importSignal}};
+RegisterCommand regStatic{
+    {"import", "static", "static tests and their points (CSV)", false, &importStatic}};
+RegisterCommand regRun{
+    {"import", "run", "test series and wind-tunnel runs (CSV)", false, &importRun}};
+RegisterCommand regVib{
+    {"import", "vibration", "vibration tests, one row per mode (CSV)", false, &importVibration}};
+RegisterCommand regSignal{
+    {"import", "signal", "a run's time-history CSV (optionally reduced)", false, &importSignal}};
 
 }  // namespace
 }  // namespace flutter::app

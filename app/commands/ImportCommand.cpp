@@ -28,8 +28,10 @@ bool parse(const QStringList& args, const QString& what, Parsed& out) {
     QCommandLineParser p;
     p.addOption({"db", "The FlutterLab database file (created when missing).", "FILE"});
     p.addPositionalArgument("FILE", "The file to import.");
-    if (!parseArgs(p, args, "Import " + what + " into a database: every record is validated first and the whole "
-                                              "file is written in one transaction (all or nothing)."))
+    if (!parseArgs(p, args,
+                   "Import " + what +
+                       " into a database: every record is validated first and the whole "
+                       "file is written in one transaction (all or nothing)."))
         return false;
     if (!p.isSet("db")) throw UsageError("--db FILE is required");
     if (p.positionalArguments().size() != 1) throw UsageError("exactly one input FILE is required");
@@ -48,8 +50,8 @@ void report(const Parsed& a, const std::string& entity, int records, int simulat
                               {"db", QString::fromStdString(a.db)},
                               {"file", QString::fromStdString(a.file)}});
     else
-        QTextStream(stdout) << "imported " << records << " " << QString::fromStdString(entity) << " record(s) from "
-                            << QString::fromStdString(a.file) << "\n";
+        QTextStream(stdout) << "imported " << records << " " << QString::fromStdString(entity)
+                            << " record(s) from " << QString::fromStdString(a.file) << "\n";
 }
 
 int importEntity(db::CsvEntity e, const QStringList& args) {
@@ -82,21 +84,24 @@ int importSpecimenJson(const QStringList& args) {
     return 0;
 }
 
-#define FLUTTERLAB_IMPORT(var, entity, name, summary)                                                            \
-    int run_##var(const QStringList& args) { return importEntity(db::CsvEntity::entity, args); }                \
+#define FLUTTERLAB_IMPORT(var, entity, name, summary)                                              \
+    int run_##var(const QStringList& args) { return importEntity(db::CsvEntity::entity, args); }   \
     RegisterCommand reg_##var{{"import", name, summary, false, &run_##var}};
 
 FLUTTERLAB_IMPORT(materials, Materials, "materials", "ply and isotropic materials (CSV)")
 FLUTTERLAB_IMPORT(specimens, Specimens, "specimens", "specimens (CSV)")
 FLUTTERLAB_IMPORT(gauges, Gauges, "gauges", "strain gauges (CSV)")
-FLUTTERLAB_IMPORT(static_points, StaticPoints, "static-points", "static tests and their points (CSV)")
+FLUTTERLAB_IMPORT(static_points, StaticPoints, "static-points",
+                  "static tests and their points (CSV)")
 FLUTTERLAB_IMPORT(runs, Runs, "runs", "test series and wind-tunnel runs (CSV)")
 FLUTTERLAB_IMPORT(frame, Frame, "frame", "one 2-D airfoil frame (NASA TM-84245 frame CSV)")
-FLUTTERLAB_IMPORT(mode_shapes, ModeShapes, "mode-shapes",
-                  "measured mode-shape points of stored vibration tests (CSV: test, mode, x_mm, y_mm, amplitude)")
+FLUTTERLAB_IMPORT(
+    mode_shapes, ModeShapes, "mode-shapes",
+    "measured mode-shape points of stored vibration tests (CSV: test, mode, x_mm, y_mm, amplitude)")
 #undef FLUTTERLAB_IMPORT
 
-RegisterCommand regSpecimen{{"import", "specimen", "a whole specimen with its tests (JSON)", false, &importSpecimenJson}};
+RegisterCommand regSpecimen{
+    {"import", "specimen", "a whole specimen with its tests (JSON)", false, &importSpecimenJson}};
 
 }  // namespace
 }  // namespace flutter::app

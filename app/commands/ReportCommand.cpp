@@ -8,10 +8,10 @@
 #include "ui/report/ReportComposer.h"
 
 #include <QCommandLineParser>
-#include <QHash>
 #include <QDate>
 #include <QDateTime>
 #include <QFileInfo>
+#include <QHash>
 #include <QJsonArray>
 #include <QTextStream>
 
@@ -23,7 +23,8 @@ int runReport(const QStringList& args) {
     p.addOption({"db", "The database file (opened read-mostly: never created).", "FILE"});
     p.addOption({"series", "Report on this test series.", "NAME"});
     p.addOption({"specimen", "Report on this specimen and all its tests.", "CODE"});
-    p.addOption({"format", "pdf, html or csv (csv: one file per table, named from --out).", "FORMAT", "pdf"});
+    p.addOption({"format", "pdf, html or csv (csv: one file per table, named from --out).",
+                 "FORMAT", "pdf"});
     p.addOption({"out", "Output file.", "PATH"});
     p.addOption({"date", "Date shown in the report (default: today, UTC).", "YYYY-MM-DD"});
     if (!parseArgs(p, args, "Write a correlation report of a series or a specimen.")) return 0;
@@ -34,12 +35,18 @@ int runReport(const QStringList& args) {
     qSetGlobalQHashSeed(0);
     if (!p.isSet("db")) throw UsageError("--db FILE is required");
     if (!p.isSet("out")) throw UsageError("--out PATH is required");
-    if (p.isSet("series") == p.isSet("specimen")) throw UsageError("give exactly one of --series NAME, --specimen CODE");
+    if (p.isSet("series") == p.isSet("specimen"))
+        throw UsageError("give exactly one of --series NAME, --specimen CODE");
     const auto format = ui::reportFormatFromString(p.value("format"));
-    if (!format) throw UsageError("--format must be pdf, html or csv, not '" + p.value("format").toStdString() + "'");
+    if (!format)
+        throw UsageError("--format must be pdf, html or csv, not '" +
+                         p.value("format").toStdString() + "'");
     const QString path = p.value("db");
-    if (!QFileInfo(path).isFile()) throw InputError("--db", path.toStdString(), "must be an existing database file");
-    const QString date = p.isSet("date") ? p.value("date") : QDateTime::currentDateTimeUtc().date().toString(Qt::ISODate);
+    if (!QFileInfo(path).isFile())
+        throw InputError("--db", path.toStdString(), "must be an existing database file");
+    const QString date = p.isSet("date")
+                             ? p.value("date")
+                             : QDateTime::currentDateTimeUtc().date().toString(Qt::ISODate);
     if (!QDate::fromString(date, Qt::ISODate).isValid())
         throw UsageError("--date must be YYYY-MM-DD, not '" + date.toStdString() + "'");
 
@@ -50,7 +57,8 @@ int runReport(const QStringList& args) {
     db::OpenOptions o;
     o.create = false;
     db::Database database(path.toStdString(), o);
-    const ui::ReportSelection sel{p.isSet("series") ? ui::ReportScope::Series : ui::ReportScope::Specimen,
+    const ui::ReportSelection sel{p.isSet("series") ? ui::ReportScope::Series
+                                                    : ui::ReportScope::Specimen,
                                   p.isSet("series") ? p.value("series") : p.value("specimen")};
     QStringList files;
     QString error;
@@ -59,13 +67,14 @@ int runReport(const QStringList& args) {
     if (p.isSet("json")) {
         QJsonArray a;
         for (const auto& f : files) a.append(QFileInfo(f).absoluteFilePath());
-        printJson(QJsonObject{{"database", QFileInfo(path).absoluteFilePath()},
-                              {"database_sha256", ctx.databaseSha256},
-                              {"scope", sel.scope == ui::ReportScope::Series ? "series" : "specimen"},
-                              {"name", sel.name},
-                              {"format", ui::toString(*format)},
-                              {"date", date},
-                              {"files", a}});
+        printJson(
+            QJsonObject{{"database", QFileInfo(path).absoluteFilePath()},
+                        {"database_sha256", ctx.databaseSha256},
+                        {"scope", sel.scope == ui::ReportScope::Series ? "series" : "specimen"},
+                        {"name", sel.name},
+                        {"format", ui::toString(*format)},
+                        {"date", date},
+                        {"files", a}});
     } else {
         QTextStream out(stdout);
         for (const auto& f : files) out << f << "\n";
@@ -73,7 +82,8 @@ int runReport(const QStringList& args) {
     return 0;
 }
 
-RegisterCommand reg{{"report", "", "write a correlation report (pdf, html, csv)", true, &runReport}};
+RegisterCommand reg{
+    {"report", "", "write a correlation report (pdf, html, csv)", true, &runReport}};
 
 }  // namespace
 }  // namespace flutter::app

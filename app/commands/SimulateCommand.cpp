@@ -10,8 +10,8 @@
 
 #include <QCommandLineParser>
 #include <QJsonArray>
-#include <algorithm>
 #include <QTextStream>
+#include <algorithm>
 
 namespace flutter::app {
 namespace {
@@ -51,13 +51,15 @@ int runStatic(const QStringList& args) {
     QCommandLineParser p;
     addCommon(p);
     p.addOption({"number", "Test number in the labels ('SIMULATED force N').", "N", "1"});
-    if (!parseArgs(p, args, "Simulate a force test and a couple (moment) test in 5 g steps and store them "
-                            "(labelled SIMULATED)."))
+    if (!parseArgs(p, args,
+                   "Simulate a force test and a couple (moment) test in 5 g steps and store them "
+                   "(labelled SIMULATED)."))
         return 0;
     const std::string code = requireCommon(p);
     db::Database d(p.value("db").toStdString());
     const auto rig = db::rigSetup(d.connection(), code);
-    const auto s = db::simulateStaticTests(d.connection(), code, seedOf(p, 1), optionalInt(p, "number", 1));
+    const auto s =
+        db::simulateStaticTests(d.connection(), code, seedOf(p, 1), optionalInt(p, "number", 1));
     if (p.isSet("json")) {
         printJson(QJsonObject{{"specimen", QString::fromStdString(code)},
                               {"simulated", s.force.simulated && s.moment.simulated},
@@ -70,9 +72,10 @@ int runStatic(const QStringList& args) {
                               {"torsion_strain_per_rad", rig.instrument.torsionStrainPerRad}});
         return 0;
     }
-    QTextStream(stdout) << "SIMULATED static tests of " << QString::fromStdString(code) << ": force test "
-                        << s.forceTestId << " (" << s.force.points.size() << " points), moment test "
-                        << s.momentTestId << " (" << s.moment.points.size() << " points)\n";
+    QTextStream(stdout) << "SIMULATED static tests of " << QString::fromStdString(code)
+                        << ": force test " << s.forceTestId << " (" << s.force.points.size()
+                        << " points), moment test " << s.momentTestId << " ("
+                        << s.moment.points.size() << " points)\n";
     return 0;
 }
 
@@ -80,10 +83,13 @@ int runVibration(const QStringList& args) {
     QCommandLineParser p;
     addCommon(p);
     p.addOption({"scatter", "Relative SD of the frequency scatter.", "F", "0.01"});
-    if (!parseArgs(p, args, "Simulate a vibration test (model frequencies with scatter) and store it.")) return 0;
+    if (!parseArgs(p, args,
+                   "Simulate a vibration test (model frequencies with scatter) and store it."))
+        return 0;
     const std::string code = requireCommon(p);
     db::Database d(p.value("db").toStdString());
-    const auto id = db::simulateVibration(d.connection(), code, optionalDouble(p, "scatter", 0.01), seedOf(p, 2));
+    const auto id = db::simulateVibration(d.connection(), code, optionalDouble(p, "scatter", 0.01),
+                                          seedOf(p, 2));
     const auto t = *db::VibrationRepository(d.connection()).find(id);  // as stored
     QJsonArray modes;
     for (const auto& m : t.modes) {
@@ -110,17 +116,20 @@ int runVibration(const QStringList& args) {
 int runSeries(const QStringList& args) {
     QCommandLineParser p;
     addCommon(p);
-    p.addOption({"root-angle-deg", "Root angle of the constant-root-angle series [deg].", "DEG", "2"});
+    p.addOption(
+        {"root-angle-deg", "Root angle of the constant-root-angle series [deg].", "DEG", "2"});
     p.addOption({"velocities", "Tunnel speeds A:B:STEP or one value [m/s].", "RANGE"});
     p.addOption({"duration", "Record length per run [s].", "S", "1"});
     p.addOption({"sample-rate", "Sample rate of the records [Hz].", "HZ", "400"});
     p.addOption({"settle", "Marched before each record starts [s].", "S", "1"});
-    p.addOption({"threshold", "Steady/unsteady amplitude threshold [V] (default 20 noise SDs).", "V"});
+    p.addOption(
+        {"threshold", "Steady/unsteady amplitude threshold [V] (default 20 noise SDs).", "V"});
     p.addOption({"modes", "Modes of the aeroelastic model.", "N", "2"});
     p.addOption({"name", "Series name (default 'SIMULATED CODE root angle DEG deg').", "NAME", ""});
-    if (!parseArgs(p, args, "Simulate a constant-root-angle series of wind-tunnel runs by aeroelastic time "
-                            "marching, store runs and time histories (simulated = true) and reduce them "
-                            "through the calibration in force (if any)."))
+    if (!parseArgs(p, args,
+                   "Simulate a constant-root-angle series of wind-tunnel runs by aeroelastic time "
+                   "marching, store runs and time histories (simulated = true) and reduce them "
+                   "through the calibration in force (if any)."))
         return 0;
     const std::string code = requireCommon(p);
     if (!p.isSet("velocities")) throw UsageError("--velocities is required");
@@ -139,13 +148,15 @@ int runSeries(const QStringList& args) {
     QJsonArray runs;
     for (size_t i = 0; i < s.runIds.size(); ++i) {
         QJsonObject r{{"run_id", double(s.runIds[i])}, {"velocity_mps", o.velocities[i]}};
-        const bool aborted = std::count(s.abortedRunIds.begin(), s.abortedRunIds.end(), s.runIds[i]) > 0;
+        const bool aborted =
+            std::count(s.abortedRunIds.begin(), s.abortedRunIds.end(), s.runIds[i]) > 0;
         r["aborted"] = aborted;
         const auto stored = db::RunRepository(d.connection()).find(s.runIds[i]);
         r["simulated"] = stored && stored->simulated;
         r["divergence_observed"] = stored && stored->divergenceObserved;
-        const auto it = std::find_if(s.reduced.begin(), s.reduced.end(),
-                                     [&](const db::ReducedRun& x) { return x.run.id == s.runIds[i]; });
+        const auto it =
+            std::find_if(s.reduced.begin(), s.reduced.end(),
+                         [&](const db::ReducedRun& x) { return x.run.id == s.runIds[i]; });
         if (it != s.reduced.end()) {
             const auto& x = it->run;
             r["steady"] = !x.flutterObserved;
@@ -170,19 +181,22 @@ int runSeries(const QStringList& args) {
         return 0;
     }
     QTextStream out(stdout);
-    out << "SIMULATED series " << s.seriesId << " (" << s.runIds.size() << " runs), response model: "
-        << QString::fromStdString(s.responseModel) << "\n";
+    out << "SIMULATED series " << s.seriesId << " (" << s.runIds.size()
+        << " runs), response model: " << QString::fromStdString(s.responseModel) << "\n";
     if (s.reduced.empty()) out << "  no calibration in force: runs stored unreduced\n";
     for (const auto& rr : s.reduced)
-        out << "  U = " << rr.run.velocity << " m/s: " << (rr.run.flutterObserved ? "unsteady" : "steady")
-            << ", twist " << units::radToDeg(*rr.run.tipTwistMean) << " deg mean, "
+        out << "  U = " << rr.run.velocity
+            << " m/s: " << (rr.run.flutterObserved ? "unsteady" : "steady") << ", twist "
+            << units::radToDeg(*rr.run.tipTwistMean) << " deg mean, "
             << units::radToDeg(*rr.run.tipTwistAmplitude) << " deg amplitude\n";
     return 0;
 }
 
-RegisterCommand regStatic{{"simulate", "static", "simulated force and moment tests (5 g steps)", false, &runStatic}};
+RegisterCommand regStatic{
+    {"simulate", "static", "simulated force and moment tests (5 g steps)", false, &runStatic}};
 RegisterCommand regVib{{"simulate", "vibration", "simulated vibration test", false, &runVibration}};
-RegisterCommand regSeries{{"simulate", "series", "simulated constant-root-angle series of runs", false, &runSeries}};
+RegisterCommand regSeries{
+    {"simulate", "series", "simulated constant-root-angle series of runs", false, &runSeries}};
 
 }  // namespace
 }  // namespace flutter::app

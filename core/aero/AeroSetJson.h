@@ -17,8 +17,9 @@ StaticCurve staticCurveFromJson(const Json& v, const std::string& path = "curve"
 StaticCurveSet curveSetFromJson(const Json& v);
 OneraCoefficients oneraFromJson(const Json& v);
 
-// Built-in names: "appendix-c-wing", "naca0012-2d", "naca0012-mcalister-static" (curves); "appendix-d", "appendix-d-low-re" (Appendix D with
-// its low-Re law at every Reynolds number) (coefficients).
+// Built-in names: "appendix-c-wing", "naca0012-2d", "naca0012-mcalister-static" (curves);
+// "appendix-d", "appendix-d-low-re" (Appendix D with its low-Re law at every Reynolds number)
+// (coefficients).
 std::vector<std::string> builtinCurveSetNames();
 // A built-in name, or a path to a JSON file (a curve set, or an object with a "curves" key).
 StaticCurveSet resolveCurveSet(const std::string& nameOrFile);

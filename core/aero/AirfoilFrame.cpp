@@ -1,7 +1,7 @@
 #include "core/aero/AirfoilFrame.h"
 
-#include "core/io/Csv.h"
 #include "core/common/Error.h"
+#include "core/io/Csv.h"
 
 #include <cmath>
 #include <fstream>
@@ -35,8 +35,8 @@ AirfoilFrame parseAirfoilFrame(const std::string& text, const std::string& name)
     while (std::getline(in, line)) {
         ++lineNo;
         if (!line.empty() && line.back() == '\r') line.pop_back();
-        const std::string where = "frame " + (name.empty() ? std::string("CSV") : name) +
-                                  " line " + std::to_string(lineNo);
+        const std::string where = "frame " + (name.empty() ? std::string("CSV") : name) + " line " +
+                                  std::to_string(lineNo);
         if (trim(line).empty()) continue;
         if (line[0] == '#') {
             std::string c = trim(line.substr(1));
@@ -50,7 +50,8 @@ AirfoilFrame parseAirfoilFrame(const std::string& text, const std::string& name)
                     auto eq = tok.find('=');
                     if (eq == std::string::npos)
                         throw InputError(where, tok, "parameter must be written key=value");
-                    kv[tok.substr(0, eq)] = csv::toDouble(tok.substr(eq + 1), where + " " + tok.substr(0, eq));
+                    kv[tok.substr(0, eq)] =
+                        csv::toDouble(tok.substr(eq + 1), where + " " + tok.substr(0, eq));
                 }
                 for (const char* k : {"chord_m", "mach", "reduced_frequency", "alpha_mean_deg",
                                       "alpha_amplitude_deg"})
@@ -60,10 +61,18 @@ AirfoilFrame parseAirfoilFrame(const std::string& text, const std::string& name)
                 f.reducedFrequency = kv["reduced_frequency"];
                 f.alphaMeanDeg = kv["alpha_mean_deg"];
                 f.alphaAmplitudeDeg = kv["alpha_amplitude_deg"];
-                if (!(f.chord > 0)) throw InputError(where + " chord_m", InputError::str(f.chord), "must be positive");
-                if (!(f.mach >= 0 && f.mach < 1)) throw InputError(where + " mach", InputError::str(f.mach), "must lie in [0, 1)");
-                if (!(f.reducedFrequency >= 0)) throw InputError(where + " reduced_frequency", InputError::str(f.reducedFrequency), "must not be negative");
-                if (!(f.alphaAmplitudeDeg >= 0)) throw InputError(where + " alpha_amplitude_deg", InputError::str(f.alphaAmplitudeDeg), "must not be negative");
+                if (!(f.chord > 0))
+                    throw InputError(where + " chord_m", InputError::str(f.chord),
+                                     "must be positive");
+                if (!(f.mach >= 0 && f.mach < 1))
+                    throw InputError(where + " mach", InputError::str(f.mach),
+                                     "must lie in [0, 1)");
+                if (!(f.reducedFrequency >= 0))
+                    throw InputError(where + " reduced_frequency",
+                                     InputError::str(f.reducedFrequency), "must not be negative");
+                if (!(f.alphaAmplitudeDeg >= 0))
+                    throw InputError(where + " alpha_amplitude_deg",
+                                     InputError::str(f.alphaAmplitudeDeg), "must not be negative");
                 haveParams = true;
             } else if (f.description.empty()) {
                 f.description = c;
@@ -80,18 +89,26 @@ AirfoilFrame parseAirfoilFrame(const std::string& text, const std::string& name)
             haveHeader = true;
             continue;
         }
-        LoopPoint p{csv::toDouble(r[1], where + " alpha_deg"), csv::toDouble(r[2], where + " value")};
+        LoopPoint p{csv::toDouble(r[1], where + " alpha_deg"),
+                    csv::toDouble(r[2], where + " value")};
         if (std::fabs(p.alphaDeg) >= 90.0)
             throw InputError(where + " alpha_deg", r[1], "must lie within +-90 deg");
         const std::string q = trim(r[0]);
-        if (q == "cl") f.cl.push_back(p);
-        else if (q == "cm") f.cm.push_back(p);
-        else if (q == "cd") f.cd.push_back(p);
-        else throw InputError(where + " quantity", q, "must be cl, cm or cd");
+        if (q == "cl")
+            f.cl.push_back(p);
+        else if (q == "cm")
+            f.cm.push_back(p);
+        else if (q == "cd")
+            f.cd.push_back(p);
+        else
+            throw InputError(where + " quantity", q, "must be cl, cm or cd");
     }
     if (!haveParams)
-        throw InputError("frame " + name, "", "has no parameter line '# chord_m=.. mach=.. reduced_frequency=.. alpha_mean_deg=.. alpha_amplitude_deg=..'");
-    if (!haveHeader) throw InputError("frame " + name, "", "has no header row quantity,alpha_deg,value");
+        throw InputError("frame " + name, "",
+                         "has no parameter line '# chord_m=.. mach=.. reduced_frequency=.. "
+                         "alpha_mean_deg=.. alpha_amplitude_deg=..'");
+    if (!haveHeader)
+        throw InputError("frame " + name, "", "has no header row quantity,alpha_deg,value");
     if (f.cl.empty() && f.cm.empty() && f.cd.empty())
         throw InputError("frame " + name, "", "holds no data rows");
     return f;
@@ -104,8 +121,10 @@ AirfoilFrame readAirfoilFrame(const std::string& path) {
     ss << in.rdbuf();
     std::string base = path.substr(path.find_last_of('/') + 1);
     std::string name = base;
-    if (base.rfind("frame_", 0) == 0 && base.size() > 10) name = base.substr(6, base.size() - 10);
-    else if (auto dot = base.rfind('.'); dot != std::string::npos) name = base.substr(0, dot);
+    if (base.rfind("frame_", 0) == 0 && base.size() > 10)
+        name = base.substr(6, base.size() - 10);
+    else if (auto dot = base.rfind('.'); dot != std::string::npos)
+        name = base.substr(0, dot);
     return parseAirfoilFrame(ss.str(), name);
 }
 
@@ -114,8 +133,9 @@ std::string formatAirfoilFrame(const AirfoilFrame& f) {
     os.precision(10);
     os << "# " << (f.description.empty() ? "airfoil frame" : f.description) << "\n";
     if (!f.source.empty()) os << "# Source: " << f.source << "\n";
-    os << "# chord_m=" << f.chord << " mach=" << f.mach << " reduced_frequency=" << f.reducedFrequency
-       << " alpha_mean_deg=" << f.alphaMeanDeg << " alpha_amplitude_deg=" << f.alphaAmplitudeDeg << "\n";
+    os << "# chord_m=" << f.chord << " mach=" << f.mach
+       << " reduced_frequency=" << f.reducedFrequency << " alpha_mean_deg=" << f.alphaMeanDeg
+       << " alpha_amplitude_deg=" << f.alphaAmplitudeDeg << "\n";
     os << "quantity,alpha_deg,value\n";
     auto dump = [&](const char* q, const std::vector<LoopPoint>& v) {
         for (const auto& p : v) os << q << "," << p.alphaDeg << "," << p.value << "\n";

@@ -31,9 +31,6 @@ constexpr int kSmallAdDerivatives = 8;
 using AdScalarSmall = Eigen::AutoDiffScalar<Eigen::Matrix<double, kSmallAdDerivatives, 1>>;
 
 inline double valueOf(double x) { return x; }
-template <class D>
-double valueOf(const Eigen::AutoDiffScalar<D>& x) {
-    return x.value();
-}
+template <class D> double valueOf(const Eigen::AutoDiffScalar<D>& x) { return x.value(); }
 
 }  // namespace flutter::aero

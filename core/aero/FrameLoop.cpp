@@ -9,8 +9,8 @@ SectionMotion frameMotion(const AirfoilFrame& f) {
     return pitchMotion(units::degToRad(f.alphaMeanDeg), units::degToRad(f.alphaAmplitudeDeg), 0.25);
 }
 
-LoopSamples predictFrameLoop(const AirfoilFrame& f, const StaticCurveSet& curves, const OneraCoefficients& onera,
-                             const FrameLoopOptions& opt) {
+LoopSamples predictFrameLoop(const AirfoilFrame& f, const StaticCurveSet& curves,
+                             const OneraCoefficients& onera, const FrameLoopOptions& opt) {
     const SectionMotion m = frameMotion(f);
     const double k = f.reducedFrequency;
     requirePositive("reduced_frequency", k);

@@ -10,8 +10,8 @@
 namespace flutter::aero {
 
 enum class LoopMethod {
-    TimeMarching,     // RK4, stall coefficients from the instantaneous ΔC_L (default)
-    HarmonicBalance   // (2-62)–(2-70) with the 2nd harmonic, coefficients at the mean ΔC_L
+    TimeMarching,    // RK4, stall coefficients from the instantaneous ΔC_L (default)
+    HarmonicBalance  // (2-62)–(2-70) with the 2nd harmonic, coefficients at the mean ΔC_L
 };
 
 struct FrameLoopOptions {
@@ -21,7 +21,7 @@ struct FrameLoopOptions {
 };
 
 SectionMotion frameMotion(const AirfoilFrame& f);
-LoopSamples predictFrameLoop(const AirfoilFrame& f, const StaticCurveSet& curves, const OneraCoefficients& onera,
-                             const FrameLoopOptions& opt = {});
+LoopSamples predictFrameLoop(const AirfoilFrame& f, const StaticCurveSet& curves,
+                             const OneraCoefficients& onera, const FrameLoopOptions& opt = {});
 
 }  // namespace flutter::aero

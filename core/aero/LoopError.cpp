@@ -11,7 +11,9 @@ namespace flutter::aero {
 std::vector<double> loopResiduals(const std::vector<double>& a, const std::vector<double>& c,
                                   const std::vector<LoopPoint>& measured) {
     const std::size_t n = a.size();
-    if (n < 3 || c.size() != n) throw InputError("predicted_loop", std::to_string(n) + " points", "needs >= 3 points and as many values as angles");
+    if (n < 3 || c.size() != n)
+        throw InputError("predicted_loop", std::to_string(n) + " points",
+                         "needs >= 3 points and as many values as angles");
     // Interpolate along every segment [i, i+1] of the cycle (cyclically): the segments of one
     // monotone branch cover adjacent, non-overlapping α-intervals, so the nearest value over
     // all segments containing α_m is the nearest branch's value at α_m.
@@ -56,7 +58,8 @@ ErrorStats errorStats(const std::vector<double>& r) {
 
 LoopError loopError(const LoopSamples& L, const AirfoilFrame& f) {
     if (L.alpha.size() < 720)
-        throw InputError("predicted_loop", std::to_string(L.alpha.size()) + " points", "the loop error needs >= 720 points per cycle");
+        throw InputError("predicted_loop", std::to_string(L.alpha.size()) + " points",
+                         "the loop error needs >= 720 points per cycle");
     LoopError e;
     e.cl = errorStats(loopResiduals(L.alpha, L.cl, f.cl));
     e.cm = errorStats(loopResiduals(L.alpha, L.cm, f.cm));

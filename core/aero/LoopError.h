@@ -27,7 +27,8 @@ struct LoopError {
 
 // Signed errors C_m − C_p (nearest branch) of measured points against one predicted
 // coefficient loop (alpha in rad, both vectors one closed cycle).
-std::vector<double> loopResiduals(const std::vector<double>& alphaRad, const std::vector<double>& predicted,
+std::vector<double> loopResiduals(const std::vector<double>& alphaRad,
+                                  const std::vector<double>& predicted,
                                   const std::vector<LoopPoint>& measured);
 ErrorStats errorStats(const std::vector<double>& residuals);
 // Both coefficients of a frame against a predicted loop; InputError if the loop has < 720 points.

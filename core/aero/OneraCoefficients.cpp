@@ -7,8 +7,7 @@
 
 namespace flutter::aero {
 
-template <class T>
-StallStateT<T> stallStateFrom(const StallLaw& law, const T& dCL) {
+template <class T> StallStateT<T> stallStateFrom(const StallLaw& law, const T& dCL) {
     using std::sqrt;
     const T x = dCL * dCL;
     StallStateT<T> s;
@@ -31,10 +30,13 @@ StallStateT<T> stallStateFrom(const StallLaw& law, const T& dCL) {
     return s;
 }
 
-StallState stallStateFrom(const StallLaw& law, double dCL) { return stallStateFrom<double>(law, dCL); }
+StallState stallStateFrom(const StallLaw& law, double dCL) {
+    return stallStateFrom<double>(law, dCL);
+}
 
 template StallStateT<AdScalar> stallStateFrom<AdScalar>(const StallLaw&, const AdScalar&);
-template StallStateT<AdScalarSmall> stallStateFrom<AdScalarSmall>(const StallLaw&, const AdScalarSmall&);
+template StallStateT<AdScalarSmall> stallStateFrom<AdScalarSmall>(const StallLaw&,
+                                                                  const AdScalarSmall&);
 
 const StallLaw& OneraCoefficients::law(double re, Coefficient z) const {
     const bool low = re <= criticalReynolds;

@@ -23,14 +23,10 @@ struct StallLaw {
 // a = 2 d w, r = w² (1 + d²); d = a/√(4r − a²), w = a/(2d) (underdamped when 4r > a²).
 // Templated on the scalar (double or AdScalar) so that the harmonic-balance
 // Jacobian can differentiate through the law (a, r, e are polynomials in ΔC_L; d, w as above).
-template <class T>
-struct StallStateT {
-    T a = 0, r = 0, e = 0, d = 0, w = 0;
-};
+template <class T> struct StallStateT { T a = 0, r = 0, e = 0, d = 0, w = 0; };
 using StallState = StallStateT<double>;
 StallState stallStateFrom(const StallLaw& law, double dCL);
-template <class T>
-StallStateT<T> stallStateFrom(const StallLaw& law, const T& dCL);
+template <class T> StallStateT<T> stallStateFrom(const StallLaw& law, const T& dCL);
 
 struct OneraCoefficients {
     std::string name;
@@ -44,7 +40,9 @@ struct OneraCoefficients {
     // `sigmaLift(a0L)`. An identified set stores σ_L itself (sigmaLiftFollowsA0 = false).
     bool sigmaLiftFollowsA0 = true;
 
-    const OneraLinear& linear(Coefficient z) const { return z == Coefficient::Lift ? lift : moment; }
+    const OneraLinear& linear(Coefficient z) const {
+        return z == Coefficient::Lift ? lift : moment;
+    }
     double sigmaLift(double a0L) const { return sigmaLiftFollowsA0 ? a0L : lift.sigma; }
     const StallLaw& law(double reynolds, Coefficient z = Coefficient::Lift) const;
     // Stall-state coefficients from the lift deviation ΔC_L (both coefficients use ΔC_L).

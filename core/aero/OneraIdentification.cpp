@@ -1,8 +1,8 @@
 #include "core/aero/OneraIdentification.h"
 
 #include "core/common/Error.h"
-#include "core/numerics/LevenbergMarquardt.h"
 #include "core/common/Units.h"
+#include "core/numerics/LevenbergMarquardt.h"
 
 #include <cmath>
 #include <limits>
@@ -14,33 +14,42 @@ const double kInf = std::numeric_limits<double>::infinity();
 
 StaticCurve staticModel(const Eigen::VectorXd& p, const std::vector<double>& knotsDeg) {
     std::vector<std::pair<double, double>> pts{{p[1], p[0] * p[1]}};
-    for (std::size_t k = 0; k < knotsDeg.size(); ++k) pts.push_back({degToRad(knotsDeg[k]), p[Eigen::Index(2 + k)]});
+    for (std::size_t k = 0; k < knotsDeg.size(); ++k)
+        pts.push_back({degToRad(knotsDeg[k]), p[Eigen::Index(2 + k)]});
     return StaticCurve::fromTable(p[0], pts);
 }
 
-Eigen::VectorXd staticResiduals(const StaticCurve& c, const std::vector<AirfoilFrame>& fr, bool lift) {
+Eigen::VectorXd staticResiduals(const StaticCurve& c, const std::vector<AirfoilFrame>& fr,
+                                bool lift) {
     std::vector<double> r;
     for (const auto& f : fr)
-        for (const auto& pt : lift ? f.cl : f.cm) r.push_back(pt.value - c.value(degToRad(pt.alphaDeg)));
+        for (const auto& pt : lift ? f.cl : f.cm)
+            r.push_back(pt.value - c.value(degToRad(pt.alphaDeg)));
     return Eigen::Map<Eigen::VectorXd>(r.data(), Eigen::Index(r.size()));
 }
 
 std::vector<ParameterEstimate> estimates(const std::vector<std::string>& names, const LmResult& r) {
     std::vector<ParameterEstimate> out;
     for (std::size_t i = 0; i < names.size(); ++i)
-        out.push_back({names[i], r.x[Eigen::Index(i)], r.standardErrors[Eigen::Index(i)], r.atBound[i]});
+        out.push_back(
+            {names[i], r.x[Eigen::Index(i)], r.standardErrors[Eigen::Index(i)], r.atBound[i]});
     return out;
 }
 
-ErrorStats statsOf(const Eigen::VectorXd& r) { return errorStats(std::vector<double>(r.data(), r.data() + r.size())); }
+ErrorStats statsOf(const Eigen::VectorXd& r) {
+    return errorStats(std::vector<double>(r.data(), r.data() + r.size()));
+}
 }  // namespace
 
 StaticFitResult fitStaticCurves(const std::vector<AirfoilFrame>& qs, const StaticCurveSet& initial,
                                 const StaticFitOptions& opt) {
-    if (qs.empty()) throw InputError("static_frames", "none", "at least one quasi-static frame is needed");
+    if (qs.empty())
+        throw InputError("static_frames", "none", "at least one quasi-static frame is needed");
     for (std::size_t k = 0; k < opt.knotsDeg.size(); ++k)
-        if (!(opt.knotsDeg[k] > opt.breakMaxDeg) || (k > 0 && !(opt.knotsDeg[k] > opt.knotsDeg[k - 1])))
-            throw InputError("knots_deg", InputError::str(opt.knotsDeg[k]), "knots must increase and lie above the largest break angle");
+        if (!(opt.knotsDeg[k] > opt.breakMaxDeg) ||
+            (k > 0 && !(opt.knotsDeg[k] > opt.knotsDeg[k - 1])))
+            throw InputError("knots_deg", InputError::str(opt.knotsDeg[k]),
+                             "knots must increase and lie above the largest break angle");
     StaticFitResult res;
     res.curves = initial;
     res.curves.name = opt.name;
@@ -54,7 +63,8 @@ StaticFitResult fitStaticCurves(const std::vector<AirfoilFrame>& qs, const Stati
         const StaticCurve& c0 = lift ? initial.lift : initial.moment;
         Eigen::VectorXd x0(n), lo(n), hi(n);
         x0[0] = c0.a0();
-        x0[1] = std::min(std::max(c0.stallAngle(), degToRad(opt.breakMinDeg)), degToRad(opt.breakMaxDeg));
+        x0[1] = std::min(std::max(c0.stallAngle(), degToRad(opt.breakMinDeg)),
+                         degToRad(opt.breakMaxDeg));
         lo[0] = lift ? 0.0 : -2.0;
         hi[0] = lift ? 10.0 : 2.0;
         lo[1] = degToRad(opt.breakMinDeg);
@@ -64,7 +74,10 @@ StaticFitResult fitStaticCurves(const std::vector<AirfoilFrame>& qs, const Stati
             lo[Eigen::Index(2 + k)] = -3;
             hi[Eigen::Index(2 + k)] = 3;
         }
-        LmProblem prob{[&](const Eigen::VectorXd& p) { return staticResiduals(staticModel(p, opt.knotsDeg), qs, lift); }, lo, hi};
+        LmProblem prob{[&](const Eigen::VectorXd& p) {
+                           return staticResiduals(staticModel(p, opt.knotsDeg), qs, lift);
+                       },
+                       lo, hi};
         LmOptions lo_;
         lo_.starts = opt.starts;
         lo_.maxIterations = 100;
@@ -93,7 +106,8 @@ LoopError pooledLoopError(const std::vector<AirfoilFrame>& frames, const StaticC
 
 namespace {
 // Parameter layout per coefficient: λ, α, s, σ, a0, a2, r0, r2, e0, e2.
-const char* kNames[] = {"lambda", "alpha", "s", "sigma", "law_a0", "law_a2", "law_r0", "law_r2", "law_e0", "law_e2"};
+const char* kNames[] = {"lambda", "alpha",  "s",      "sigma",  "law_a0",
+                        "law_a2", "law_r0", "law_r2", "law_e0", "law_e2"};
 
 void pack(const OneraLinear& z, const StallLaw& l, Eigen::VectorXd& x) {
     x.resize(10);
@@ -115,12 +129,15 @@ OneraFitResult fitOnera(const std::vector<AirfoilFrame>& frames, const StaticCur
     for (const auto& f : frames) {
         requirePositive("frame " + f.name + " reduced_frequency", f.reducedFrequency);
         if ((f.reynolds() <= initial.criticalReynolds) != low)
-            throw InputError("frames", f.name, "all frames of one fit must lie on the same side of the critical Reynolds number");
+            throw InputError(
+                "frames", f.name,
+                "all frames of one fit must lie on the same side of the critical Reynolds number");
     }
     OneraFitResult res;
     res.set = initial;
     res.set.name = opt.name;
-    res.set.description = "ONERA coefficients fitted (Levenberg-Marquardt, loop-error residuals) to frames";
+    res.set.description =
+        "ONERA coefficients fitted (Levenberg-Marquardt, loop-error residuals) to frames";
     for (const auto& f : frames) res.set.description += " " + f.name;
     res.set.lift.sigma = initial.sigmaLift(curves.lift.a0());
     res.set.sigmaLiftFollowsA0 = false;
@@ -137,7 +154,8 @@ OneraFitResult fitOnera(const std::vector<AirfoilFrame>& frames, const StaticCur
         const bool lift = z == 0;
         if (lift ? !opt.fitLift : !opt.fitMoment) continue;
         OneraLinear& lin = lift ? res.set.lift : res.set.moment;
-        StallLaw& law = lift ? (low ? res.set.liftLowRe : res.set.liftHighRe) : (low ? res.set.momentLowRe : res.set.momentHighRe);
+        StallLaw& law = lift ? (low ? res.set.liftLowRe : res.set.liftHighRe)
+                             : (low ? res.set.momentLowRe : res.set.momentHighRe);
         if (lift) {
             lo << 0.01, 0.0, 0.0, 0.0, 0.02, 0.0, 0.02, 0.0, -3.0, -10.0;
             hi << 2.0, 1.5, 10.0, 15.0, 2.0, 5.0, 1.5, 3.0, 3.0, 5.0;
@@ -151,11 +169,13 @@ OneraFitResult fitOnera(const std::vector<AirfoilFrame>& frames, const StaticCur
         OneraCoefficients trial = res.set;
         auto residuals = [&](const Eigen::VectorXd& x) {
             unpack(x, lift ? trial.lift : trial.moment,
-                   lift ? (low ? trial.liftLowRe : trial.liftHighRe) : (low ? trial.momentLowRe : trial.momentHighRe));
+                   lift ? (low ? trial.liftLowRe : trial.liftHighRe)
+                        : (low ? trial.momentLowRe : trial.momentHighRe));
             std::vector<double> r;
             for (const auto& f : frames) {
                 const auto L = predictFrameLoop(f, curves, trial, opt.loop);
-                const auto e = lift ? loopResiduals(L.alpha, L.cl, f.cl) : loopResiduals(L.alpha, L.cm, f.cm);
+                const auto e =
+                    lift ? loopResiduals(L.alpha, L.cl, f.cl) : loopResiduals(L.alpha, L.cm, f.cm);
                 r.insert(r.end(), e.begin(), e.end());
             }
             return Eigen::VectorXd(Eigen::Map<Eigen::VectorXd>(r.data(), Eigen::Index(r.size())));
@@ -173,11 +193,13 @@ OneraFitResult fitOnera(const std::vector<AirfoilFrame>& frames, const StaticCur
         const LmResult r = levenbergMarquardt({residuals, lo, hi}, x0, lmo);
         unpack(r.x, lin, law);
         for (int i = 0; i < 10; ++i)
-            res.parameters.push_back({std::string(lift ? "lift." : "moment.") + kNames[i], r.x[i], r.standardErrors[i], r.atBound[std::size_t(i)]});
+            res.parameters.push_back({std::string(lift ? "lift." : "moment.") + kNames[i], r.x[i],
+                                      r.standardErrors[i], r.atBound[std::size_t(i)]});
         (lift ? res.liftStatus : res.momentStatus) = r.status;
     }
     for (std::size_t i = 0; i < frames.size(); ++i)
-        res.frames[i].after = loopError(predictFrameLoop(frames[i], curves, res.set, opt.loop), frames[i]);
+        res.frames[i].after =
+            loopError(predictFrameLoop(frames[i], curves, res.set, opt.loop), frames[i]);
     res.after = pooledLoopError(frames, curves, res.set, opt.loop);
     return res;
 }

@@ -38,8 +38,8 @@ struct StaticFitResult {
     ErrorStats liftBefore, liftAfter, momentBefore, momentAfter;
     SolverStatus liftStatus, momentStatus;
 };
-StaticFitResult fitStaticCurves(const std::vector<AirfoilFrame>& quasiStatic, const StaticCurveSet& initial,
-                                const StaticFitOptions& opt = {});
+StaticFitResult fitStaticCurves(const std::vector<AirfoilFrame>& quasiStatic,
+                                const StaticCurveSet& initial, const StaticFitOptions& opt = {});
 
 // ONERA parameters fitted per coefficient (the moment equations do not involve the lift's
 // ONERA parameters, so the two fits are independent):

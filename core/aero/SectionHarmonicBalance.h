@@ -11,24 +11,23 @@
 namespace flutter::aero {
 
 // C(τ) = mean + s sin kτ + c cos kτ + s2 sin 2kτ + c2 cos 2kτ.
-template <class T>
-struct HarmonicsT {
+template <class T> struct HarmonicsT {
     T mean = 0, s = 0, c = 0, s2 = 0, c2 = 0;
     T at(double k, double tau) const { return atPhase(k * tau); }
     T atPhase(double phase) const {  // phase = kτ
-        return T(mean + s * std::sin(phase) + c * std::cos(phase) + s2 * std::sin(2 * phase) + c2 * std::cos(2 * phase));
+        return T(mean + s * std::sin(phase) + c * std::cos(phase) + s2 * std::sin(2 * phase) +
+                 c2 * std::cos(2 * phase));
     }
 };
 using Harmonics = HarmonicsT<double>;
 
 struct SectionHarmonicOptions {
-    bool stall = true;          // include C_z2 (off: linear ONERA only)
-    bool secondHarmonic = true; // keep the 2k terms of ΔC and C_z2
-    double reynolds = 0;        // selects the stall law (≤ criticalReynolds: low-Re law)
+    bool stall = true;           // include C_z2 (off: linear ONERA only)
+    bool secondHarmonic = true;  // keep the 2k terms of ΔC and C_z2
+    double reynolds = 0;         // selects the stall law (≤ criticalReynolds: low-Re law)
 };
 
-template <class T>
-struct SectionHarmonicResultT {
+template <class T> struct SectionHarmonicResultT {
     HarmonicsT<T> lift, moment;              // C_L, C_M (about the quarter chord)
     HarmonicsT<T> liftLinear, momentLinear;  // C_z1 parts (2-65)
     StallHarmonicsT<T> dCL, dCM;             // ΔC harmonics (2-50)–(2-55)
@@ -51,8 +50,9 @@ std::complex<double> stallTransfer(const StallState& st, double omega);
 //   second harmonic H(2k)(ΔC_2c − iΔC_2s); stall coefficients at the mean ΔC_L.
 // σ_L is `onera.sigmaLift(curves.lift.a0())`; a0M comes from the moment curve.
 // This is the per-station evaluation the strip theory calls.
-SectionHarmonicResult sectionHarmonics(const SectionMotion& motion, double k, const StaticCurveSet& curves,
-                                       const OneraCoefficients& onera, const SectionHarmonicOptions& opt = {});
+SectionHarmonicResult sectionHarmonics(const SectionMotion& motion, double k,
+                                       const StaticCurveSet& curves, const OneraCoefficients& onera,
+                                       const SectionHarmonicOptions& opt = {});
 
 // Same, with the ΔC pieces prepared once (the strip theory calls this per station per
 // Newton iteration; stallPieces() allocates).
@@ -61,21 +61,24 @@ struct PreparedCurves {
     const StaticCurveSet* set;
     std::vector<PolynomialPiece> lift, moment;
 };
-SectionHarmonicResult sectionHarmonics(const SectionMotion& motion, double k, const PreparedCurves& curves,
-                                       const OneraCoefficients& onera, const SectionHarmonicOptions& opt = {});
+SectionHarmonicResult sectionHarmonics(const SectionMotion& motion, double k,
+                                       const PreparedCurves& curves, const OneraCoefficients& onera,
+                                       const SectionHarmonicOptions& opt = {});
 // Differentiable version (T = double or AdScalar): the same equations with the
 // motion and k as the scalar type; complex arithmetic in real and imaginary parts. Derivatives
 // of the stall part combine those of the ΔC harmonics (StallFourier.h), of the stall-state law
 // at the mean ΔC_L (OneraCoefficients.h) and of the transfers H(k) and C(k). Exact except where
 // a break sits at a swing extreme (StallFourier.h).
 template <class T>
-SectionHarmonicResultT<T> sectionHarmonics(const SectionMotionT<T>& motion, const T& k, const PreparedCurves& curves,
-                                           const OneraCoefficients& onera, const SectionHarmonicOptions& opt = {});
+SectionHarmonicResultT<T>
+sectionHarmonics(const SectionMotionT<T>& motion, const T& k, const PreparedCurves& curves,
+                 const OneraCoefficients& onera, const SectionHarmonicOptions& opt = {});
 
 // One cycle of the loop reconstructed from the harmonics: n points at kτ = 2π i/n.
 struct LoopSamples {
     std::vector<double> alpha, cl, cm;  // α [rad]
 };
-LoopSamples reconstructLoop(const SectionMotion& motion, double k, const SectionHarmonicResult& r, int n = 720);
+LoopSamples reconstructLoop(const SectionMotion& motion, double k, const SectionHarmonicResult& r,
+                            int n = 720);
 
 }  // namespace flutter::aero

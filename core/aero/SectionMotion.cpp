@@ -7,7 +7,9 @@ namespace flutter::aero {
 SectionMotion pitchMotion(double theta0, double amp, double eta) {
     requireFinite("theta0", theta0);
     requireFinite("theta_amplitude", amp);
-    if (!(eta >= -0.5 && eta <= 0.5)) throw InputError("pivot_eta", InputError::str(eta), "must lie on the chord, in [-0.5, 0.5]");
+    if (!(eta >= -0.5 && eta <= 0.5))
+        throw InputError("pivot_eta", InputError::str(eta),
+                         "must lie on the chord, in [-0.5, 0.5]");
     SectionMotion m;
     m.theta0 = theta0;
     m.thetaS = amp;

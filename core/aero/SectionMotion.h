@@ -3,9 +3,9 @@
 // h̄(τ) = h̄0 + h̄s sin kτ + h̄c cos kτ (2-41), h̄ = h/b the quarter-chord deflection (positive up).
 namespace flutter::aero {
 
-// Templated on the scalar (double; AdScalar for the harmonic-balance Jacobian, core/aero/AutoDiff.h).
-template <class T>
-struct SectionMotionT {
+// Templated on the scalar (double; AdScalar for the harmonic-balance Jacobian,
+// core/aero/AutoDiff.h).
+template <class T> struct SectionMotionT {
     T theta0 = 0, thetaS = 0, thetaC = 0;  // [rad]
     T h0 = 0, hS = 0, hC = 0;              // h/b
     // Effective angle α = θ − h̄' (2-27e) → (2-42): α0 = θ0, αs = θs + k h̄c, αc = θc − k h̄s.

@@ -9,14 +9,16 @@
 namespace flutter::aero {
 namespace {
 void check(const OneraStationModel& m) {
-    if (!m.curves || !m.onera) throw InputError("model", "null", "curves and ONERA coefficients are required");
+    if (!m.curves || !m.onera)
+        throw InputError("model", "null", "curves and ONERA coefficients are required");
 }
 double sigmaOf(const OneraStationModel& m, Coefficient z) {
     return z == Coefficient::Lift ? m.onera->sigmaLift(m.curves->lift.a0()) : m.onera->moment.sigma;
 }
 }  // namespace
 
-OneraState oneraStateDerivative(const OneraState& x, const StationKinematics& q, const OneraStationModel& m) {
+OneraState oneraStateDerivative(const OneraState& x, const StationKinematics& q,
+                                const OneraStationModel& m) {
     OneraState dx;
     const StaticCurve* curve[2] = {&m.curves->lift, &m.curves->moment};
     const double dCL = m.stall ? m.curves->lift.stallDeviation(q.alpha) : 0.0;
@@ -41,7 +43,8 @@ OneraState oneraStateDerivative(const OneraState& x, const StationKinematics& q,
     return dx;
 }
 
-StationForces oneraForces(const OneraState& x, const StationKinematics& q, const OneraStationModel& m) {
+StationForces oneraForces(const OneraState& x, const StationKinematics& q,
+                          const OneraStationModel& m) {
     StationForces f;
     const auto& L = m.onera->lift;
     const auto& M = m.onera->moment;
@@ -80,11 +83,12 @@ MotionFunction harmonicMotion(const SectionMotion& m, double k) {
     };
 }
 
-TimeHistory marchSection(const MotionFunction& motion, double tauEnd, double h, const OneraStationModel& m,
-                         const OneraState* initial) {
+TimeHistory marchSection(const MotionFunction& motion, double tauEnd, double h,
+                         const OneraStationModel& m, const OneraState* initial) {
     check(m);
     requirePositive("step", h);
-    if (!(tauEnd >= 0) || !std::isfinite(tauEnd)) throw InputError("tau_end", InputError::str(tauEnd), "must be finite and >= 0");
+    if (!(tauEnd >= 0) || !std::isfinite(tauEnd))
+        throw InputError("tau_end", InputError::str(tauEnd), "must be finite and >= 0");
     std::vector<double> breaks;
     if (m.stall)
         for (const StaticCurve* c : {&m.curves->lift, &m.curves->moment})
@@ -93,7 +97,9 @@ TimeHistory marchSection(const MotionFunction& motion, double tauEnd, double h, 
                 breaks.push_back(-r.start);
             }
     auto alphaAt = [&](double t) { return motion(t).kinematics().alpha; };
-    auto f = [&](double t, const OneraState& x) { return oneraStateDerivative(x, motion(t).kinematics(), m); };
+    auto f = [&](double t, const OneraState& x) {
+        return oneraStateDerivative(x, motion(t).kinematics(), m);
+    };
     // Stage times are clamped to [tmin, tmax]: at a break the forcing is discontinuous and
     // each sub-step must see the one-sided values of its own side (the bisection bracket).
     auto rk4 = [&](double t, double dt, OneraState& x, double tmin, double tmax) {
@@ -110,8 +116,10 @@ TimeHistory marchSection(const MotionFunction& motion, double tauEnd, double h, 
         // With λ = 0 the lag equation integrates α_z(a0 α' + σ θ''): start it on
         // α_z(a0 α + σ θ') so that no constant offset remains (λ > 0 transients decay).
         const auto q0 = motion(0).kinematics();
-        if (m.onera->lift.lambda == 0) x[kClGamma] += m.onera->lift.alpha * sigmaOf(m, Coefficient::Lift) * q0.thetaDot;
-        if (m.onera->moment.lambda == 0) x[kCmGamma] += m.onera->moment.alpha * m.onera->moment.sigma * q0.thetaDot;
+        if (m.onera->lift.lambda == 0)
+            x[kClGamma] += m.onera->lift.alpha * sigmaOf(m, Coefficient::Lift) * q0.thetaDot;
+        if (m.onera->moment.lambda == 0)
+            x[kCmGamma] += m.onera->moment.alpha * m.onera->moment.sigma * q0.thetaDot;
     }
     auto record = [&](double t) {
         const auto q = motion(t).kinematics();
@@ -169,7 +177,8 @@ Harmonics harmonicsOfCycle(const std::vector<double>& y) {
 LoopMarchResult marchHarmonicLoop(const SectionMotion& motion, double k, const OneraStationModel& m,
                                   const LoopMarchOptions& opt) {
     requirePositive("k", k);
-    if (opt.stepsPerCycle < 8) throw InputError("steps_per_cycle", std::to_string(opt.stepsPerCycle), "must be >= 8");
+    if (opt.stepsPerCycle < 8)
+        throw InputError("steps_per_cycle", std::to_string(opt.stepsPerCycle), "must be >= 8");
     if (opt.cycles < 1) throw InputError("cycles", std::to_string(opt.cycles), "must be >= 1");
     const double period = 2 * M_PI / k;
     const int N = opt.stepsPerCycle;

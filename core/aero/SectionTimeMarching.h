@@ -39,7 +39,8 @@ struct OneraStationModel {
 //   C_zγ' = −λ C_zγ + λ (a0 α + σ θ') + α_z (a0 α' + σ θ'')
 //   C_z2'' = −a C_z2' − r C_z2 − r [ΔC_z(α) + e dΔC_z/dα · α']
 // Usable inside a larger ODE system (the strip theory's), which supplies the kinematics.
-OneraState oneraStateDerivative(const OneraState& x, const StationKinematics& kin, const OneraStationModel& m);
+OneraState oneraStateDerivative(const OneraState& x, const StationKinematics& kin,
+                                const OneraStationModel& m);
 
 // C_z = s α' + k_v θ'' + C_zγ + C_z2 (2-27a,b). The apparent-mass part s α' + k_v θ'' is
 // returned separately too (the strip theory moves it to its mass matrix).
@@ -47,7 +48,8 @@ struct StationForces {
     double cl = 0, cm = 0;
     double clApparent = 0, cmApparent = 0;
 };
-StationForces oneraForces(const OneraState& x, const StationKinematics& kin, const OneraStationModel& m);
+StationForces oneraForces(const OneraState& x, const StationKinematics& kin,
+                          const OneraStationModel& m);
 
 // The steady state of the ONERA states at constant α (α' = θ' = θ'' = 0): C_zγ = a0 α
 // (λ > 0; for λ = 0 the lag equation is a pure integrator and C_zγ = α_z a0 α is chosen),
@@ -57,7 +59,9 @@ OneraState oneraSteadyState(double alpha, const OneraStationModel& m);
 // A prescribed motion θ(τ), h̄(τ) with its first two derivatives.
 struct MotionSample {
     double theta = 0, thetaDot = 0, thetaDDot = 0, h = 0, hDot = 0, hDDot = 0;
-    StationKinematics kinematics() const { return {theta - hDot, thetaDot - hDDot, thetaDot, thetaDDot}; }
+    StationKinematics kinematics() const {
+        return {theta - hDot, thetaDot - hDDot, thetaDot, thetaDDot};
+    }
 };
 using MotionFunction = std::function<MotionSample(double tau)>;
 MotionFunction harmonicMotion(const SectionMotion& m, double k);
@@ -68,19 +72,20 @@ struct TimeHistory {
 };
 
 // Classical RK4 from τ = 0 to tauEnd with step h, starting from `initial` (default: the
-// steady state at α(0), plus α_z σ θ'(0) in C_zγ where λ = 0). Steps are split where α crosses a break ±α_i of the lift or moment
-// curve (found by bisection on α(τ)), so RK4 never integrates across a kink of ΔC or a jump
-// of dΔC/dα inside a step and keeps its order.
-TimeHistory marchSection(const MotionFunction& motion, double tauEnd, double step, const OneraStationModel& m,
-                         const OneraState* initial = nullptr);
+// steady state at α(0), plus α_z σ θ'(0) in C_zγ where λ = 0). Steps are split where α crosses a
+// break ±α_i of the lift or moment curve (found by bisection on α(τ)), so RK4 never integrates
+// across a kink of ΔC or a jump of dΔC/dα inside a step and keeps its order.
+TimeHistory marchSection(const MotionFunction& motion, double tauEnd, double step,
+                         const OneraStationModel& m, const OneraState* initial = nullptr);
 
 struct LoopMarchOptions {
     int stepsPerCycle = 720;
     int cycles = 6;
 };
 struct LoopMarchResult {
-    LoopSamples loop;         // the last cycle, stepsPerCycle points, kτ = 2π i/n
-    Harmonics lift, moment;   // of the last cycle (rectangle rule, exact for periodic trig. polynomials)
+    LoopSamples loop;  // the last cycle, stepsPerCycle points, kτ = 2π i/n
+    Harmonics lift,
+        moment;  // of the last cycle (rectangle rule, exact for periodic trig. polynomials)
 };
 // Time-marches a harmonic motion at reduced frequency k (> 0) and returns the last cycle.
 LoopMarchResult marchHarmonicLoop(const SectionMotion& motion, double k, const OneraStationModel& m,

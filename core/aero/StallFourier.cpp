@@ -16,7 +16,8 @@ std::vector<PolynomialPiece> stallPieces(const StaticCurve& curve) {
         const double hi = i + 1 < r.size() ? r[i + 1].start : inf;
         out.push_back({r[i].start, hi, r[i].start, r[i].coeffs});
         std::vector<double> neg(r[i].coeffs.size());
-        for (std::size_t j = 0; j < neg.size(); ++j) neg[j] = (j % 2 == 0 ? -1.0 : 1.0) * r[i].coeffs[j];
+        for (std::size_t j = 0; j < neg.size(); ++j)
+            neg[j] = (j % 2 == 0 ? -1.0 : 1.0) * r[i].coeffs[j];
         out.push_back({-hi, -r[i].start, -r[i].start, neg});
     }
     return out;
@@ -25,13 +26,13 @@ std::vector<PolynomialPiece> stallPieces(const StaticCurve& curve) {
 std::vector<PolynomialPiece> dragPieces(const DragModel& drag) {
     const double inf = std::numeric_limits<double>::infinity();
     std::vector<double> neg(drag.coeffs.size());
-    for (std::size_t j = 0; j < neg.size(); ++j) neg[j] = (j % 2 == 0 ? 1.0 : -1.0) * drag.coeffs[j];
+    for (std::size_t j = 0; j < neg.size(); ++j)
+        neg[j] = (j % 2 == 0 ? 1.0 : -1.0) * drag.coeffs[j];
     return {{0.0, inf, 0.0, drag.coeffs}, {-inf, 0.0, 0.0, neg}};
 }
 
 namespace {
-template <class T>
-T breakPhase(double alphaBreak, const T& alpha0, const T& alphaV) {
+template <class T> T breakPhase(double alphaBreak, const T& alpha0, const T& alphaV) {
     // (2-44b), clipped to ±π/2 when the break is outside the swing (2-44c); a clipped phase is
     // a constant (zero derivative).
     using std::asin;
@@ -43,8 +44,7 @@ T breakPhase(double alphaBreak, const T& alpha0, const T& alphaV) {
     return asin(x);
 }
 
-template <class T>
-T evalPiece(const PolynomialPiece& p, const T& alpha) {
+template <class T> T evalPiece(const PolynomialPiece& p, const T& alpha) {
     T v = 0;
     const T d = alpha - p.anchor;
     for (std::size_t j = p.coeffs.size(); j-- > 0;) v = v * d + p.coeffs[j];
@@ -53,7 +53,8 @@ T evalPiece(const PolynomialPiece& p, const T& alpha) {
 }  // namespace
 
 template <class T>
-PhaseHarmonicsT<T> phaseHarmonics(const std::vector<PolynomialPiece>& pieces, const T& alpha0, const T& alphaV) {
+PhaseHarmonicsT<T> phaseHarmonics(const std::vector<PolynomialPiece>& pieces, const T& alpha0,
+                                  const T& alphaV) {
     using std::cos;
     using std::sin;
     const double a0v = valueOf(alpha0), avv = valueOf(alphaV);
@@ -76,7 +77,7 @@ PhaseHarmonicsT<T> phaseHarmonics(const std::vector<PolynomialPiece>& pieces, co
         b.assign(std::size_t(J + 1), T(0));
         T avPow = 1;  // α_v^m
         for (int m = 0; m <= J; ++m) {
-            T sum = 0, Dp = 1;  // D^0
+            T sum = 0, Dp = 1;   // D^0
             double binomJm = 1;  // C(m,m) = 1
             for (int j = m; j <= J; ++j) {
                 sum += binomJm * p.coeffs[std::size_t(j)] * Dp;
@@ -93,7 +94,8 @@ PhaseHarmonicsT<T> phaseHarmonics(const std::vector<PolynomialPiece>& pieces, co
         I[1] = c1 - c2;
         T p1 = s1, p2 = s2;  // sin^{m−1} at both ends, m = 2 first
         for (int m = 2; m <= J + 2; ++m) {
-            I[std::size_t(m)] = -(p2 * c2 - p1 * c1) / double(m) + double(m - 1) / m * I[std::size_t(m - 2)];
+            I[std::size_t(m)] =
+                -(p2 * c2 - p1 * c1) / double(m) + double(m - 1) / m * I[std::size_t(m - 2)];
             p1 *= s1;
             p2 *= s2;
         }
@@ -107,21 +109,24 @@ PhaseHarmonicsT<T> phaseHarmonics(const std::vector<PolynomialPiece>& pieces, co
     return h;
 }
 
-PhaseHarmonics phaseHarmonics(const std::vector<PolynomialPiece>& pieces, double alpha0, double alphaV) {
+PhaseHarmonics phaseHarmonics(const std::vector<PolynomialPiece>& pieces, double alpha0,
+                              double alphaV) {
     return phaseHarmonics<double>(pieces, alpha0, alphaV);
 }
 
 template <class T>
-StallHarmonicsT<T> stallHarmonics(const std::vector<PolynomialPiece>& pieces, const T& alpha0, const T& alphaS,
-                                  const T& alphaC) {
+StallHarmonicsT<T> stallHarmonics(const std::vector<PolynomialPiece>& pieces, const T& alpha0,
+                                  const T& alphaS, const T& alphaC) {
     using std::sqrt;
     requireFinite("alpha_s", valueOf(alphaS));
     requireFinite("alpha_c", valueOf(alphaC));
     const double avv = std::hypot(valueOf(alphaS), valueOf(alphaC));
     T av = 0;
     if (avv > 0) {
-        if constexpr (std::is_same_v<T, double>) av = avv;  // hypot: no overflow/underflow
-        else av = sqrt(alphaS * alphaS + alphaC * alphaC);
+        if constexpr (std::is_same_v<T, double>)
+            av = avv;  // hypot: no overflow/underflow
+        else
+            av = sqrt(alphaS * alphaS + alphaC * alphaC);
     }
     const PhaseHarmonicsT<T> ph = phaseHarmonics(pieces, alpha0, av);
     StallHarmonicsT<T> h;
@@ -137,18 +142,21 @@ StallHarmonicsT<T> stallHarmonics(const std::vector<PolynomialPiece>& pieces, co
     return h;
 }
 
-StallHarmonics stallHarmonics(const std::vector<PolynomialPiece>& pieces, double alpha0, double alphaS,
-                              double alphaC) {
+StallHarmonics stallHarmonics(const std::vector<PolynomialPiece>& pieces, double alpha0,
+                              double alphaS, double alphaC) {
     return stallHarmonics<double>(pieces, alpha0, alphaS, alphaC);
 }
 
-StallHarmonics stallHarmonics(const StaticCurve& curve, double alpha0, double alphaS, double alphaC) {
+StallHarmonics stallHarmonics(const StaticCurve& curve, double alpha0, double alphaS,
+                              double alphaC) {
     return stallHarmonics(stallPieces(curve), alpha0, alphaS, alphaC);
 }
 
-#define FLUTTER_INSTANTIATE_STALL_FOURIER(T)                                                                   \
-    template PhaseHarmonicsT<T> phaseHarmonics<T>(const std::vector<PolynomialPiece>&, const T&, const T&); \
-    template StallHarmonicsT<T> stallHarmonics<T>(const std::vector<PolynomialPiece>&, const T&, const T&, const T&);
+#define FLUTTER_INSTANTIATE_STALL_FOURIER(T)                                                       \
+    template PhaseHarmonicsT<T> phaseHarmonics<T>(const std::vector<PolynomialPiece>&, const T&,   \
+                                                  const T&);                                       \
+    template StallHarmonicsT<T> stallHarmonics<T>(const std::vector<PolynomialPiece>&, const T&,   \
+                                                  const T&, const T&);
 FLUTTER_INSTANTIATE_STALL_FOURIER(double)
 FLUTTER_INSTANTIATE_STALL_FOURIER(AdScalar)
 FLUTTER_INSTANTIATE_STALL_FOURIER(AdScalarSmall)

@@ -36,33 +36,32 @@ std::vector<PolynomialPiece> dragPieces(const DragModel& drag);
 // break lies exactly at the swing's extreme α0 ± α_v (a kink: one-sided derivatives there, and
 // dφ/dα = 1/√(1 − x²) grows without bound as the break approaches the extreme, so relative
 // accuracy degrades like ε/√(1 − x²) close to it).
-template <class T>
-struct PhaseHarmonicsT {
-    T mean = 0, first = 0, second = 0;
-};
+template <class T> struct PhaseHarmonicsT { T mean = 0, first = 0, second = 0; };
 using PhaseHarmonics = PhaseHarmonicsT<double>;
-PhaseHarmonics phaseHarmonics(const std::vector<PolynomialPiece>& pieces, double alpha0, double alphaV);
+PhaseHarmonics phaseHarmonics(const std::vector<PolynomialPiece>& pieces, double alpha0,
+                              double alphaV);
 template <class T>
-PhaseHarmonicsT<T> phaseHarmonics(const std::vector<PolynomialPiece>& pieces, const T& alpha0, const T& alphaV);
+PhaseHarmonicsT<T> phaseHarmonics(const std::vector<PolynomialPiece>& pieces, const T& alpha0,
+                                  const T& alphaV);
 
 // The same in the motion's own time: α(τ) = α0 + α_s sin kτ + α_c cos kτ (2-42a) =
 // α0 + α_v sin(kτ + ξ), cos ξ = α_s/α_v, sin ξ = α_c/α_v (2-43). Then (2-55)
 // ΔC_s = ΔC_v α_s/α_v, ΔC_c = ΔC_v α_c/α_v, and from cos 2φ = cos 2ξ cos 2kτ − sin 2ξ sin 2kτ
 // the second harmonic ΔC_2s = −ΔC_2 sin 2ξ, ΔC_2c = ΔC_2 cos 2ξ.
-template <class T>
-struct StallHarmonicsT {
-    T mean = 0;      // ΔC_z0
-    T v = 0;         // ΔC_zv (first harmonic amplitude along sin φ)
-    T s = 0, c = 0;      // ΔC_zs, ΔC_zc
-    T s2 = 0, c2 = 0;    // second harmonic sin 2kτ, cos 2kτ
+template <class T> struct StallHarmonicsT {
+    T mean = 0;        // ΔC_z0
+    T v = 0;           // ΔC_zv (first harmonic amplitude along sin φ)
+    T s = 0, c = 0;    // ΔC_zs, ΔC_zc
+    T s2 = 0, c2 = 0;  // second harmonic sin 2kτ, cos 2kτ
 };
 using StallHarmonics = StallHarmonicsT<double>;
-StallHarmonics stallHarmonics(const std::vector<PolynomialPiece>& pieces, double alpha0, double alphaS,
-                              double alphaC);
+StallHarmonics stallHarmonics(const std::vector<PolynomialPiece>& pieces, double alpha0,
+                              double alphaS, double alphaC);
 // Differentiable version (α_v = √(α_s² + α_c²) must be > 0 for derivatives to exist).
 template <class T>
-StallHarmonicsT<T> stallHarmonics(const std::vector<PolynomialPiece>& pieces, const T& alpha0, const T& alphaS,
-                                  const T& alphaC);
-StallHarmonics stallHarmonics(const StaticCurve& curve, double alpha0, double alphaS, double alphaC);
+StallHarmonicsT<T> stallHarmonics(const std::vector<PolynomialPiece>& pieces, const T& alpha0,
+                                  const T& alphaS, const T& alphaC);
+StallHarmonics stallHarmonics(const StaticCurve& curve, double alpha0, double alphaS,
+                              double alphaC);
 
 }  // namespace flutter::aero

@@ -8,8 +8,8 @@ namespace flutter::aero {
 // One region of the stall deviation (2-29): ΔC = Σ_j coeffs[j] (|α| − start)^j on
 // [start, next region's start) (the last region extends to +∞). Angles in rad.
 struct StallRegion {
-    double start = 0;             // α_i [rad], > 0
-    std::vector<double> coeffs;   // a_i0 .. a_iJ (J ≤ 20)
+    double start = 0;            // α_i [rad], > 0
+    std::vector<double> coeffs;  // a_i0 .. a_iJ (J ≤ 20)
 };
 
 // A static force curve C(α) = a0 α − ΔC(α) (2-28a), ΔC odd in α and ≡ 0 for |α| < α_1
@@ -30,9 +30,9 @@ public:
     const std::vector<StallRegion>& regions() const { return regions_; }
     double stallAngle() const;  // α_1, or +∞ when there is no region
 
-    double value(double alphaRad) const;               // C(α)
-    double derivative(double alphaRad) const;          // dC/dα
-    double stallDeviation(double alphaRad) const;      // ΔC(α)
+    double value(double alphaRad) const;                     // C(α)
+    double derivative(double alphaRad) const;                // dC/dα
+    double stallDeviation(double alphaRad) const;            // ΔC(α)
     double stallDeviationDerivative(double alphaRad) const;  // dΔC/dα
 
     // max over breaks i ≥ 2 of |ΔC from region i−1 at α_i − ΔC of region i at α_i|, and

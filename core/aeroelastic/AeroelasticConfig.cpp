@@ -14,7 +14,8 @@ void AeroelasticConfig::validate() const {
     requirePositive("fairing_torsion_knockdown", fairingTorsionKnockdown);
     if (cubicTorsion) requireFinite("cubic_torsion", *cubicTorsion);
     if (curveSet.empty()) throw InputError("curve_set", "", "must name a curve set or a JSON file");
-    if (oneraSet.empty()) throw InputError("onera_set", "", "must name a coefficient set or a JSON file");
+    if (oneraSet.empty())
+        throw InputError("onera_set", "", "must name a coefficient set or a JSON file");
 }
 
 }  // namespace flutter::aeroelastic

@@ -2,15 +2,16 @@
 
 #include "core/aero/AeroSetJson.h"
 #include "core/common/Error.h"
-#include "core/numerics/GaussLegendre.h"
 #include "core/laminate/Material.h"
+#include "core/numerics/GaussLegendre.h"
 
 #include <cmath>
 
 namespace flutter::aeroelastic {
 
 namespace {
-structure::StructuralModel buildFor(const structure::Specimen& s, const laminate::MaterialLibrary& lib,
+structure::StructuralModel buildFor(const structure::Specimen& s,
+                                    const laminate::MaterialLibrary& lib,
                                     const AeroelasticConfig& c) {
     c.validate();
     structure::StructuralOptions o;
@@ -29,8 +30,8 @@ AeroelasticModel::AeroelasticModel(const structure::Specimen& s, const Aeroelast
     init();
 }
 
-AeroelasticModel::AeroelasticModel(const structure::Specimen& s, const laminate::MaterialLibrary& lib,
-                                   const AeroelasticConfig& c)
+AeroelasticModel::AeroelasticModel(const structure::Specimen& s,
+                                   const laminate::MaterialLibrary& lib, const AeroelasticConfig& c)
     : structure_(buildFor(s, lib, c)), config_(c) {
     init();
 }
@@ -44,15 +45,19 @@ AeroelasticModel::AeroelasticModel(structure::StructuralModel m, const Aeroelast
 
 void AeroelasticModel::init() {
     curves_ = std::make_shared<aero::StaticCurveSet>(aero::resolveCurveSet(config_.curveSet));
-    if (config_.inducedDrag && curves_->drag.aspectRatio == 0) curves_->drag.aspectRatio = aspectRatio();
+    if (config_.inducedDrag && curves_->drag.aspectRatio == 0)
+        curves_->drag.aspectRatio = aspectRatio();
     if (!config_.inducedDrag) curves_->drag.aspectRatio = 0;
     prepared_ = std::make_shared<aero::PreparedCurves>(*curves_);
     dragPieces_ = aero::dragPieces(curves_->drag);
     onera_ = aero::resolveOnera(config_.oneraSet);
-    angleFactor_ = config_.finiteSpanReduction ? aero::finiteSpanAngle(1.0, curves_->lift.a0(), aspectRatio()) : 1.0;
+    angleFactor_ = config_.finiteSpanReduction
+                       ? aero::finiteSpanAngle(1.0, curves_->lift.a0(), aspectRatio())
+                       : 1.0;
     cubic_ = config_.cubicStiffening ? structure_.cubicTorsion : 0.0;
     if (config_.cubicStiffening && (cubic_ == 0 || structure_.torsionIndex < 0))
-        throw InputError("cubic_stiffening", "on", "needs a torsion mode and a fitted or given K22^C");
+        throw InputError("cubic_stiffening", "on",
+                         "needs a torsion mode and a fitted or given K22^C");
 
     // Spanwise stations: Gauss–Legendre per span segment [0, ξs], [ξs, 1] (the fairing's start),
     // the same split the structure uses.
@@ -82,7 +87,8 @@ void AeroelasticModel::init() {
 
 Eigen::VectorXd AeroelasticModel::tipDeflectionShape() const {
     Eigen::VectorXd s(size());
-    for (int i = 0; i < size(); ++i) s[i] = structure_.modes.phi(i, 1.0) * structure_.modes.psi(i, 0.0);
+    for (int i = 0; i < size(); ++i)
+        s[i] = structure_.modes.phi(i, 1.0) * structure_.modes.psi(i, 0.0);
     return s;
 }
 
@@ -93,7 +99,9 @@ Eigen::VectorXd AeroelasticModel::tipTwistShape() const {
     return s;
 }
 
-double AeroelasticModel::tipDeflection(const Eigen::VectorXd& q) const { return tipDeflectionShape().dot(q); }
+double AeroelasticModel::tipDeflection(const Eigen::VectorXd& q) const {
+    return tipDeflectionShape().dot(q);
+}
 
 double AeroelasticModel::tipTwist(const Eigen::VectorXd& q) const {
     const double t = tipTwistShape().dot(q);

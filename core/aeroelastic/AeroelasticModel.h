@@ -29,8 +29,8 @@ public:
     // Builds the structure with config.modes modes; throws InputError on bad input.
     AeroelasticModel(const structure::Specimen& specimen, const AeroelasticConfig& config = {});
     // The same with a given material library (the CLI's lookup).
-    AeroelasticModel(const structure::Specimen& specimen, const laminate::MaterialLibrary& materials,
-                     const AeroelasticConfig& config);
+    AeroelasticModel(const structure::Specimen& specimen,
+                     const laminate::MaterialLibrary& materials, const AeroelasticConfig& config);
     // Uses a given structural model (its size sets the number of modes).
     AeroelasticModel(structure::StructuralModel structure, const AeroelasticConfig& config = {});
 
@@ -48,7 +48,9 @@ public:
     double length() const { return structure_.length; }
     double aspectRatio() const { return 2 * structure_.length / structure_.chord; }
     double rho() const { return config_.airDensity; }
-    double reynolds(double velocity) const { return rho() * velocity * chord() / config_.airViscosity; }
+    double reynolds(double velocity) const {
+        return rho() * velocity * chord() / config_.airViscosity;
+    }
     // Multiplier of every angle from (C-3), 1 when off.
     double angleFactor() const { return angleFactor_; }
     // K22^C [N/m³] in use (0 when cubic stiffening is off).

@@ -8,8 +8,8 @@
 
 namespace flutter::aeroelastic {
 
-FloquetResult floquetMultipliers(const AeroelasticTimeSystem& sys, const Eigen::VectorXd& x0, double period, int steps,
-                                 const ProgressCallback& progress) {
+FloquetResult floquetMultipliers(const AeroelasticTimeSystem& sys, const Eigen::VectorXd& x0,
+                                 double period, int steps, const ProgressCallback& progress) {
     requirePositive("period", period);
     if (steps < 16) throw InputError("steps_per_period", std::to_string(steps), "must be >= 16");
     const int N = sys.size();
@@ -34,7 +34,8 @@ FloquetResult floquetMultipliers(const AeroelasticTimeSystem& sys, const Eigen::
     const double b = m.semiChord(), f = m.angleFactor();
     auto holdInvariant = [&](Eigen::VectorXd& x, const Eigen::VectorXd& ref) {
         if (!integrator) return;
-        const Eigen::VectorXd dq = x.head(n) - ref.head(n), dv = x.segment(n, n) - ref.segment(n, n);
+        const Eigen::VectorXd dq = x.head(n) - ref.head(n),
+                              dv = x.segment(n, n) - ref.segment(n, n);
         for (int s = 0; s < ns; ++s) {
             const auto& st = m.stations()[s];
             const double dThetaDot = f * st.pitch.dot(dv);

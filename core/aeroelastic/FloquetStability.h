@@ -21,7 +21,8 @@ struct FloquetResult {
 };
 
 // period [s]; stepsPerPeriod RK4 steps per march.
-FloquetResult floquetMultipliers(const AeroelasticTimeSystem& system, const Eigen::VectorXd& pointOnCycle, double period,
+FloquetResult floquetMultipliers(const AeroelasticTimeSystem& system,
+                                 const Eigen::VectorXd& pointOnCycle, double period,
                                  int stepsPerPeriod = 400, const ProgressCallback& progress = {});
 
 }  // namespace flutter::aeroelastic

@@ -1,20 +1,22 @@
 #include "core/aeroelastic/HarmonicBalanceResidual.h"
 
-#include "core/numerics/NewtonSolver.h"
 #include "core/common/Error.h"
+#include "core/numerics/NewtonSolver.h"
 
 #include <cmath>
 #include <limits>
 
 namespace flutter::aeroelastic {
 
-HarmonicBalanceProblem::HarmonicBalanceProblem(const AeroelasticModel& m, AmplitudeParameter par, double amp, LcoLine line,
-                                               double fixed, double uRef)
+HarmonicBalanceProblem::HarmonicBalanceProblem(const AeroelasticModel& m, AmplitudeParameter par,
+                                               double amp, LcoLine line, double fixed, double uRef)
     : m_(&m), par_(par), amp_(0), line_(line), fixed_(fixed), uRef_(uRef), n_(m.size()) {
     requirePositive("u_ref", uRef);
     if (par == AmplitudeParameter::TipTwist) {
         p_ = m.torsionIndex();
-        if (p_ < 0) throw InputError("modes", std::to_string(m.size()), "a tip-twist amplitude needs the torsion mode (modes >= 2)");
+        if (p_ < 0)
+            throw InputError("modes", std::to_string(m.size()),
+                             "a tip-twist amplitude needs the torsion mode (modes >= 2)");
         shape_ = m.tipTwistShape()[p_];
     } else {
         p_ = 0;
@@ -40,12 +42,14 @@ Eigen::VectorXd HarmonicBalanceProblem::pack(const HarmonicState& s) const {
     for (int i = 0; i < n_; ++i)
         if (i != p_) x[j++] = s.q.cos[i] / c;
     x[j++] = s.k;
-    x[j++] = line_ == LcoLine::ConstantRootAngle ? s.velocity * s.velocity / (uRef_ * uRef_) : s.rootAngle;
+    x[j++] = line_ == LcoLine::ConstantRootAngle ? s.velocity * s.velocity / (uRef_ * uRef_)
+                                                 : s.rootAngle;
     return x;
 }
 
 template <class T>
-HarmonicStateT<T> HarmonicBalanceProblem::unpack(const Eigen::Matrix<T, Eigen::Dynamic, 1>& x) const {
+HarmonicStateT<T>
+HarmonicBalanceProblem::unpack(const Eigen::Matrix<T, Eigen::Dynamic, 1>& x) const {
     using std::sqrt;
     const double c = m_->chord();
     HarmonicStateT<T> s;
@@ -66,10 +70,13 @@ HarmonicStateT<T> HarmonicBalanceProblem::unpack(const Eigen::Matrix<T, Eigen::D
     return s;
 }
 
-HarmonicState HarmonicBalanceProblem::unpack(const Eigen::VectorXd& x) const { return unpack<double>(x); }
+HarmonicState HarmonicBalanceProblem::unpack(const Eigen::VectorXd& x) const {
+    return unpack<double>(x);
+}
 
 template <class T>
-Eigen::Matrix<T, Eigen::Dynamic, 1> HarmonicBalanceProblem::stateResidual(const HarmonicStateT<T>& s) const {
+Eigen::Matrix<T, Eigen::Dynamic, 1>
+HarmonicBalanceProblem::stateResidual(const HarmonicStateT<T>& s) const {
     const auto& S = m_->structure();
     const T U = s.velocity, w = s.k * U / m_->semiChord();
     const T w2 = w * w;
@@ -101,18 +108,25 @@ Eigen::Matrix<T, Eigen::Dynamic, 1> HarmonicBalanceProblem::stateResidual(const 
     return r;
 }
 
-Eigen::VectorXd HarmonicBalanceProblem::stateResidual(const HarmonicState& s) const { return stateResidual<double>(s); }
+Eigen::VectorXd HarmonicBalanceProblem::stateResidual(const HarmonicState& s) const {
+    return stateResidual<double>(s);
+}
 
 template <class T>
-Eigen::Matrix<T, Eigen::Dynamic, 1> HarmonicBalanceProblem::residual(const Eigen::Matrix<T, Eigen::Dynamic, 1>& x) const {
+Eigen::Matrix<T, Eigen::Dynamic, 1>
+HarmonicBalanceProblem::residual(const Eigen::Matrix<T, Eigen::Dynamic, 1>& x) const {
     const HarmonicStateT<T> s = unpack<T>(x);
     using aero::valueOf;
-    if (!(valueOf(s.k) > 0) || !(valueOf(s.velocity) > 0) || !(std::abs(valueOf(s.rootAngle)) < M_PI / 2))
-        return Eigen::Matrix<T, Eigen::Dynamic, 1>::Constant(3 * n_, T(std::numeric_limits<double>::quiet_NaN()));
+    if (!(valueOf(s.k) > 0) || !(valueOf(s.velocity) > 0) ||
+        !(std::abs(valueOf(s.rootAngle)) < M_PI / 2))
+        return Eigen::Matrix<T, Eigen::Dynamic, 1>::Constant(
+            3 * n_, T(std::numeric_limits<double>::quiet_NaN()));
     return stateResidual<T>(s);
 }
 
-Eigen::VectorXd HarmonicBalanceProblem::residual(const Eigen::VectorXd& x) const { return residual<double>(x); }
+Eigen::VectorXd HarmonicBalanceProblem::residual(const Eigen::VectorXd& x) const {
+    return residual<double>(x);
+}
 
 namespace {
 template <class AdScalar>
@@ -124,21 +138,24 @@ Eigen::MatrixXd autoDiffJacobian(const HarmonicBalanceProblem& pb, const Eigen::
     const Eigen::Matrix<AdScalar, Eigen::Dynamic, 1> r = pb.residual<AdScalar>(xa);
     Eigen::MatrixXd J(r.size(), N);
     for (int i = 0; i < r.size(); ++i) {
-        if (!std::isfinite(r[i].value())) J.row(i).setConstant(std::numeric_limits<double>::quiet_NaN());
-        else J.row(i) = r[i].derivatives().head(N).transpose();
+        if (!std::isfinite(r[i].value()))
+            J.row(i).setConstant(std::numeric_limits<double>::quiet_NaN());
+        else
+            J.row(i) = r[i].derivatives().head(N).transpose();
     }
     return J;
 }
 }  // namespace
 
-Eigen::MatrixXd HarmonicBalanceProblem::jacobian(const Eigen::VectorXd& x, numerics::JacobianMethod method) const {
+Eigen::MatrixXd HarmonicBalanceProblem::jacobian(const Eigen::VectorXd& x,
+                                                 numerics::JacobianMethod method) const {
     switch (method) {
-        case numerics::JacobianMethod::AutoDiff:
-            if (x.size() <= aero::kSmallAdDerivatives) return autoDiffJacobian<aero::AdScalarSmall>(*this, x);
-            if (x.size() <= aero::kMaxAdDerivatives) return autoDiffJacobian<aero::AdScalar>(*this, x);
-            break;  // more unknowns than AD slots (not reachable with ≤ 5 modes): differences
-        case numerics::JacobianMethod::CentralDifference:
-            break;
+    case numerics::JacobianMethod::AutoDiff:
+        if (x.size() <= aero::kSmallAdDerivatives)
+            return autoDiffJacobian<aero::AdScalarSmall>(*this, x);
+        if (x.size() <= aero::kMaxAdDerivatives) return autoDiffJacobian<aero::AdScalar>(*this, x);
+        break;  // more unknowns than AD slots (not reachable with ≤ 5 modes): differences
+    case numerics::JacobianMethod::CentralDifference: break;
     }
     return centralDifferenceJacobian(x);
 }
@@ -150,13 +167,17 @@ Eigen::MatrixXd HarmonicBalanceProblem::centralDifferenceJacobian(const Eigen::V
     // iteration's backtracking copes with that.
     Eigen::VectorXd h(x.size());
     for (int j = 0; j < x.size(); ++j) h[j] = 1e-6 * (1 + std::abs(x[j]));
-    return numerics::centralDifferenceJacobian([this](const Eigen::VectorXd& z) { return residual(z); }, x, h);
+    return numerics::centralDifferenceJacobian(
+        [this](const Eigen::VectorXd& z) { return residual(z); }, x, h);
 }
 
-#define FLUTTER_INSTANTIATE_HB(T)                                                                                        \
-    template HarmonicStateT<T> HarmonicBalanceProblem::unpack<T>(const Eigen::Matrix<T, Eigen::Dynamic, 1>&) const;     \
-    template Eigen::Matrix<T, Eigen::Dynamic, 1> HarmonicBalanceProblem::stateResidual<T>(const HarmonicStateT<T>&) const; \
-    template Eigen::Matrix<T, Eigen::Dynamic, 1> HarmonicBalanceProblem::residual<T>(const Eigen::Matrix<T, Eigen::Dynamic, 1>&) const;
+#define FLUTTER_INSTANTIATE_HB(T)                                                                  \
+    template HarmonicStateT<T> HarmonicBalanceProblem::unpack<T>(                                  \
+        const Eigen::Matrix<T, Eigen::Dynamic, 1>&) const;                                         \
+    template Eigen::Matrix<T, Eigen::Dynamic, 1> HarmonicBalanceProblem::stateResidual<T>(         \
+        const HarmonicStateT<T>&) const;                                                           \
+    template Eigen::Matrix<T, Eigen::Dynamic, 1> HarmonicBalanceProblem::residual<T>(              \
+        const Eigen::Matrix<T, Eigen::Dynamic, 1>&) const;
 FLUTTER_INSTANTIATE_HB(double)
 FLUTTER_INSTANTIATE_HB(aero::AdScalar)
 FLUTTER_INSTANTIATE_HB(aero::AdScalarSmall)

@@ -13,8 +13,8 @@
 // Jacobian ∂R/∂x: by forward-mode automatic differentiation of the whole chain (the default;
 // x seeded with unit derivatives, residual<T> evaluated with T = aero::AdScalarSmall for ≤ 8
 // unknowns, else aero::AdScalar), or by
-// central differences (numerics::JacobianMethod::CentralDifference). Every piece the residual uses is
-// templated on the scalar: unpack (U = U_ref √x_last), the strip modal forces (2-72) with drag
+// central differences (numerics::JacobianMethod::CentralDifference). Every piece the residual uses
+// is templated on the scalar: unpack (U = U_ref √x_last), the strip modal forces (2-72) with drag
 // and the spanwise drop, the section harmonic balance (2-62)–(2-70), the stall-state law at the
 // mean ΔC_L and the stall Fourier closed forms (2-50)–(2-55) with their break phases, and the
 // cubic terms above. The AD Jacobian is exact to rounding wherever the residual is
@@ -23,8 +23,8 @@
 // derivative of the side the state lies on.
 #include "core/aero/AutoDiff.h"
 #include "core/aeroelastic/AeroelasticModel.h"
-#include "core/numerics/NewtonSolver.h"
 #include "core/aeroelastic/StripAerodynamics.h"
+#include "core/numerics/NewtonSolver.h"
 
 #include <Eigen/Core>
 
@@ -34,8 +34,7 @@ enum class AmplitudeParameter { TipTwist, TipDeflection };
 enum class LcoLine { ConstantRootAngle, ConstantVelocity };
 
 // A full harmonic state of the wing (templated on the scalar for the AD Jacobian).
-template <class T>
-struct HarmonicStateT {
+template <class T> struct HarmonicStateT {
     ModalHarmonicsT<T> q;
     T k = 0, velocity = 0, rootAngle = 0;
 };
@@ -45,8 +44,8 @@ class HarmonicBalanceProblem {
 public:
     // amplitude: tip twist [rad] or tip deflection [m] amplitude of the sine part (≠ 0).
     // fixedValue: θ_R for ConstantRootAngle, U for ConstantVelocity. uRef scales U².
-    HarmonicBalanceProblem(const AeroelasticModel& model, AmplitudeParameter parameter, double amplitude, LcoLine line,
-                           double fixedValue, double uRef);
+    HarmonicBalanceProblem(const AeroelasticModel& model, AmplitudeParameter parameter,
+                           double amplitude, LcoLine line, double fixedValue, double uRef);
 
     int unknowns() const { return 3 * n_; }
     int fixedMode() const { return p_; }
@@ -56,14 +55,16 @@ public:
     // Residual of a full state (3n rows, same scaling) — used by tests and verification.
     Eigen::VectorXd stateResidual(const HarmonicState& s) const;
     // The same in any scalar T (double or aero::AdScalar).
+    template <class T> HarmonicStateT<T> unpack(const Eigen::Matrix<T, Eigen::Dynamic, 1>& x) const;
     template <class T>
-    HarmonicStateT<T> unpack(const Eigen::Matrix<T, Eigen::Dynamic, 1>& x) const;
-    template <class T>
-    Eigen::Matrix<T, Eigen::Dynamic, 1> residual(const Eigen::Matrix<T, Eigen::Dynamic, 1>& x) const;
+    Eigen::Matrix<T, Eigen::Dynamic, 1>
+    residual(const Eigen::Matrix<T, Eigen::Dynamic, 1>& x) const;
     template <class T>
     Eigen::Matrix<T, Eigen::Dynamic, 1> stateResidual(const HarmonicStateT<T>& s) const;
     // ∂R/∂x in the scaled unknowns, by AD (default) or central differences (steps in the .cpp).
-    Eigen::MatrixXd jacobian(const Eigen::VectorXd& x, numerics::JacobianMethod method = numerics::JacobianMethod::AutoDiff) const;
+    Eigen::MatrixXd
+    jacobian(const Eigen::VectorXd& x,
+             numerics::JacobianMethod method = numerics::JacobianMethod::AutoDiff) const;
     Eigen::MatrixXd centralDifferenceJacobian(const Eigen::VectorXd& x) const;
 
     const AeroelasticModel& model() const { return *m_; }

@@ -18,13 +18,15 @@ void fillTipOutputs(const AeroelasticModel& m, LcoPoint& p) {
     p.frequencyHz = p.state.k * p.state.velocity / m.semiChord() / (2 * M_PI);
 }
 
-LcoPoint solveLco(const HarmonicBalanceProblem& pb, const HarmonicState& guess, const numerics::NewtonOptions& opt) {
+LcoPoint solveLco(const HarmonicBalanceProblem& pb, const HarmonicState& guess,
+                  const numerics::NewtonOptions& opt) {
     Eigen::VectorXd x = pb.pack(guess);
     numerics::NewtonOptions o = opt;
     if (!std::isfinite(o.maxStep)) o.maxStep = 0.05;  // q/c, k and U²/U_ref² per step
     LcoPoint p;
-    p.status = numerics::newtonSolve([&](const Eigen::VectorXd& z) { return pb.residual(z); },
-                           [&](const Eigen::VectorXd& z) { return pb.jacobian(z, o.jacobian); }, x, o);
+    p.status = numerics::newtonSolve(
+        [&](const Eigen::VectorXd& z) { return pb.residual(z); },
+        [&](const Eigen::VectorXd& z) { return pb.jacobian(z, o.jacobian); }, x, o);
     p.state = pb.unpack(x);
     fillTipOutputs(pb.model(), p);
     if (p.status.converged && p.state.k < 1e-4) {
@@ -34,15 +36,16 @@ LcoPoint solveLco(const HarmonicBalanceProblem& pb, const HarmonicState& guess, 
     return p;
 }
 
-HarmonicState guessFromUg(const AeroelasticModel& m, const FlutterPoint& f, AmplitudeParameter par, double amp,
-                          double rootAngle) {
+HarmonicState guessFromUg(const AeroelasticModel& m, const FlutterPoint& f, AmplitudeParameter par,
+                          double amp, double rootAngle) {
     const UgEigen e = ugEigen(m, f.k);
     int best = 0;
     double bg = 1e300;
     for (int j = 0; j < e.Z.size(); ++j) {
         if (e.Z[j].real() <= 0) continue;
         const double w = 1 / std::sqrt(e.Z[j].real());
-        const double score = std::abs(e.Z[j].imag() / e.Z[j].real()) + std::abs(w / (2 * M_PI) - f.frequencyHz) / f.frequencyHz;
+        const double score = std::abs(e.Z[j].imag() / e.Z[j].real()) +
+                             std::abs(w / (2 * M_PI) - f.frequencyHz) / f.frequencyHz;
         if (score < bg) {
             bg = score;
             best = j;
@@ -51,11 +54,12 @@ HarmonicState guessFromUg(const AeroelasticModel& m, const FlutterPoint& f, Ampl
     return guessFromShape(m, e.vectors.col(best), f.k, f.velocity, par, amp, rootAngle);
 }
 
-HarmonicState guessFromShape(const AeroelasticModel& m, const Eigen::VectorXcd& shape, double k, double U,
-                             AmplitudeParameter par, double amp, double rootAngle) {
+HarmonicState guessFromShape(const AeroelasticModel& m, const Eigen::VectorXcd& shape, double k,
+                             double U, AmplitudeParameter par, double amp, double rootAngle) {
     const int n = m.size();
     const int p = par == AmplitudeParameter::TipTwist ? m.torsionIndex() : 0;
-    const double sh = par == AmplitudeParameter::TipTwist ? m.tipTwistShape()[p] : m.tipDeflectionShape()[p];
+    const double sh =
+        par == AmplitudeParameter::TipTwist ? m.tipTwistShape()[p] : m.tipDeflectionShape()[p];
     Eigen::VectorXcd v = shape;
     // Phasor of mode p must be X_p = −i q_ps (q_pc = 0).
     v *= std::complex<double>(0, -amp / sh) / v[p];
@@ -77,12 +81,14 @@ void flagFarBranch(LcoPoint& p, const UgResult& ug) {
     if (ug.flutter.empty()) return;
     const FlutterPoint* near = &ug.flutter.front();
     for (const auto& f : ug.flutter)
-        if (std::abs(f.velocity - p.state.velocity) < std::abs(near->velocity - p.state.velocity)) near = &f;
+        if (std::abs(f.velocity - p.state.velocity) < std::abs(near->velocity - p.state.velocity))
+            near = &f;
     if (p.state.k < 0.5 * near->k && p.state.velocity > 1.3 * near->velocity) {
         p.farBranch = true;
         std::ostringstream os;
-        os << "on the far high-speed low-frequency branch (k = " << p.state.k << " vs U-g flutter k = " << near->k
-           << ", U = " << p.state.velocity << " vs " << near->velocity << " m/s; thesis 4.5.2)";
+        os << "on the far high-speed low-frequency branch (k = " << p.state.k
+           << " vs U-g flutter k = " << near->k << ", U = " << p.state.velocity << " vs "
+           << near->velocity << " m/s; thesis 4.5.2)";
         p.note = os.str();
     }
 }

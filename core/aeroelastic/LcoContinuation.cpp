@@ -11,9 +11,11 @@ namespace flutter::aeroelastic {
 
 void FlutterBoundaryOptions::validate() const {
     requireFinite("amplitude", amplitude);
-    if (amplitude == 0) throw InputError("amplitude", "0", "the limit-cycle amplitude must be non-zero");
+    if (amplitude == 0)
+        throw InputError("amplitude", "0", "the limit-cycle amplitude must be non-zero");
     requirePositive("min_step", minStep);
-    if (!(maxStep >= minStep)) throw InputError("max_step", InputError::str(maxStep), "must be >= min_step");
+    if (!(maxStep >= minStep))
+        throw InputError("max_step", InputError::str(maxStep), "must be >= min_step");
     requirePositive("max_relative_velocity_change", maxRelativeVelocityChange);
     newton.validate();
     ug.validate();
@@ -23,7 +25,9 @@ namespace {
 void checkAngles(const std::vector<double>& a) {
     for (double v : a) {
         requireFinite("root_angle", v);
-        if (std::abs(v) >= M_PI / 2) throw InputError("root_angle_deg", InputError::str(v * 180 / M_PI), "|root angle| must be < 90 deg");
+        if (std::abs(v) >= M_PI / 2)
+            throw InputError("root_angle_deg", InputError::str(v * 180 / M_PI),
+                             "|root angle| must be < 90 deg");
     }
 }
 
@@ -67,17 +71,20 @@ bool onPhysicalBranch(const AeroelasticModel& m, const HarmonicState& s, Eigen::
 }  // namespace
 
 FlutterBoundaryResult flutterBoundary(const AeroelasticModel& m, const std::vector<double>& angles,
-                                      const FlutterBoundaryOptions& o, const ProgressCallback& progress) {
+                                      const FlutterBoundaryOptions& o,
+                                      const ProgressCallback& progress) {
     o.validate();
     checkAngles(angles);
     FlutterBoundaryResult res;
     res.ug = analyzeUg(m, o.ug);
     if (res.ug.flutter.empty()) {
-        res.status.stop(SolverReason::NoSolution, "no U-g flutter point at zero root angle to start from");
+        res.status.stop(SolverReason::NoSolution,
+                        "no U-g flutter point at zero root angle to start from");
         return res;
     }
     const FlutterPoint& f0 = res.ug.flutter.front();
-    HarmonicBalanceProblem pb(m, o.parameter, o.amplitude, LcoLine::ConstantRootAngle, 0.0, f0.velocity);
+    HarmonicBalanceProblem pb(m, o.parameter, o.amplitude, LcoLine::ConstantRootAngle, 0.0,
+                              f0.velocity);
     LcoPoint cur = solveLco(pb, guessFromUg(m, f0, o.parameter, o.amplitude, 0.0), o.newton);
     int iters = cur.status.iterations;
     if (!cur.status.converged) {
@@ -91,7 +98,8 @@ FlutterBoundaryResult flutterBoundary(const AeroelasticModel& m, const std::vect
     // steady mean there, the U-g flutter vector and the onset's eigenvector as shapes.
     auto coldStart = [&](double th1) {
         HarmonicState guess = guessFromUg(m, f0, o.parameter, o.amplitude, th1);
-        if (const Eigen::VectorXd q = steadyFromRest(m, f0.velocity, th1); q.size() == m.size()) guess.q.mean = q;
+        if (const Eigen::VectorXd q = steadyFromRest(m, f0.velocity, th1); q.size() == m.size())
+            guess.q.mean = q;
         LcoPoint cold = solveLco(pb, guess, o.newton);
         iters += cold.status.iterations;
         if (cold.status.converged) return cold;
@@ -101,10 +109,13 @@ FlutterBoundaryResult flutterBoundary(const AeroelasticModel& m, const std::vect
         if (on.found && on.frequencyHz > 0 && on.mode.size() == m.size()) {
             const double k1 = 2 * M_PI * on.frequencyHz * m.semiChord() / on.velocity;
             const HarmonicState u = guessFromUg(m, f0, o.parameter, o.amplitude, 0.0);
-            const Eigen::VectorXcd ugShape = u.q.cos.cast<std::complex<double>>() -
-                                             std::complex<double>(0, 1) * u.q.sin.cast<std::complex<double>>();
+            const Eigen::VectorXcd ugShape =
+                u.q.cos.cast<std::complex<double>>() -
+                std::complex<double>(0, 1) * u.q.sin.cast<std::complex<double>>();
             for (const Eigen::VectorXcd* shape : {&ugShape, &on.mode}) {
-                cold = solveLco(pb, guessFromShape(m, *shape, k1, on.velocity, o.parameter, o.amplitude, th1), o.newton);
+                cold = solveLco(
+                    pb, guessFromShape(m, *shape, k1, on.velocity, o.parameter, o.amplitude, th1),
+                    o.newton);
                 iters += cold.status.iterations;
                 if (cold.status.converged) break;
             }
@@ -132,10 +143,15 @@ FlutterBoundaryResult flutterBoundary(const AeroelasticModel& m, const std::vect
                 trial.status.reason =
                     physTrial.size() == m.size()
                         ? "the mean left the steady branch connected to rest (tip twist " +
-                              InputError::str(m.tipTwistShape().dot(trial.state.q.mean) * 180 / M_PI) + " deg against " +
-                              InputError::str(m.tipTwistShape().dot(physTrial) * 180 / M_PI) + " deg)"
-                        : "no steady branch connected to rest at " + InputError::str(trial.state.velocity) +
-                              " m/s to check the mean against (the wing diverges statically on the way there, or the "
+                              InputError::str(m.tipTwistShape().dot(trial.state.q.mean) * 180 /
+                                              M_PI) +
+                              " deg against " +
+                              InputError::str(m.tipTwistShape().dot(physTrial) * 180 / M_PI) +
+                              " deg)"
+                        : "no steady branch connected to rest at " +
+                              InputError::str(trial.state.velocity) +
+                              " m/s to check the mean against (the wing diverges statically on the "
+                              "way there, or the "
                               "branch is ill-defined this close to zero root angle)";
             }
             if (trial.status.converged && (small || step <= o.minStep * (1 + 1e-9))) {
@@ -157,7 +173,8 @@ FlutterBoundaryResult flutterBoundary(const AeroelasticModel& m, const std::vect
                     pb.setFixedValue(th1);
                     LcoPoint cold = coldStart(th1);
                     Eigen::VectorXd physCold;
-                    if (cold.status.converged && !onPhysicalBranch(m, cold.state, physCold)) cold.status.converged = false;
+                    if (cold.status.converged && !onPhysicalBranch(m, cold.state, physCold))
+                        cold.status.converged = false;
                     if (cold.status.converged) flagFarBranch(cold, res.ug);
                     if (cold.status.converged && !cold.farBranch) {
                         theta = th1;
@@ -172,14 +189,16 @@ FlutterBoundaryResult flutterBoundary(const AeroelasticModel& m, const std::vect
                 if (restarted) continue;
                 res.status.iterations = iters;
                 res.status.residualNorm = trial.status.residualNorm;
-                res.status.stop(SolverReason::Partial, "continuation stopped at root angle " + InputError::str(theta * 180 / M_PI) +
-                                    " deg: " + trial.status.reason);
+                res.status.stop(SolverReason::Partial, "continuation stopped at root angle " +
+                                                           InputError::str(theta * 180 / M_PI) +
+                                                           " deg: " + trial.status.reason);
                 return res;
             }
         }
         flagFarBranch(cur, res.ug);
         res.points.push_back(boundaryPoint(cur));
-        if (progress && !progress(double(i + 1) / angles.size(), "flutter boundary")) throw Cancelled();
+        if (progress && !progress(double(i + 1) / angles.size(), "flutter boundary"))
+            throw Cancelled();
     }
     res.status.converged = true;
     res.status.iterations = iters;
@@ -188,9 +207,11 @@ FlutterBoundaryResult flutterBoundary(const AeroelasticModel& m, const std::vect
     return res;
 }
 
-std::vector<LcoPoint> lcoOverAmplitude(const AeroelasticModel& m, AmplitudeParameter par, LcoLine line, double fixed,
-                                       const std::vector<double>& amps, const HarmonicState& start,
-                                       const numerics::NewtonOptions& newton, const ProgressCallback& progress) {
+std::vector<LcoPoint> lcoOverAmplitude(const AeroelasticModel& m, AmplitudeParameter par,
+                                       LcoLine line, double fixed, const std::vector<double>& amps,
+                                       const HarmonicState& start,
+                                       const numerics::NewtonOptions& newton,
+                                       const ProgressCallback& progress) {
     if (amps.empty()) throw InputError("amplitudes", "(empty)", "need at least one amplitude");
     const double uRef = start.velocity > 0 ? start.velocity : 1.0;
     HarmonicBalanceProblem pb(m, par, amps.front(), line, fixed, uRef);
@@ -201,16 +222,19 @@ std::vector<LcoPoint> lcoOverAmplitude(const AeroelasticModel& m, AmplitudeParam
         LcoPoint p = solveLco(pb, guess, newton);
         if (p.status.converged) guess = p.state;
         out.push_back(p);
-        if (progress && !progress(double(i + 1) / amps.size(), "limit-cycle continuation")) throw Cancelled();
+        if (progress && !progress(double(i + 1) / amps.size(), "limit-cycle continuation"))
+            throw Cancelled();
     }
     return out;
 }
 
 LcoLineResult lcoLine(const AeroelasticModel& m, AmplitudeParameter par, LcoLine line, double fixed,
-                      const std::vector<double>& amps, const FlutterBoundaryOptions& o0, const ProgressCallback& progress) {
+                      const std::vector<double>& amps, const FlutterBoundaryOptions& o0,
+                      const ProgressCallback& progress) {
     if (amps.empty()) throw InputError("amplitudes", "(empty)", "need at least one amplitude");
     for (double a : amps)
-        if (a == 0 || !std::isfinite(a)) throw InputError("amplitude", InputError::str(a), "must be finite and non-zero");
+        if (a == 0 || !std::isfinite(a))
+            throw InputError("amplitude", InputError::str(a), "must be finite and non-zero");
     FlutterBoundaryOptions o = o0;
     o.parameter = par;
     o.amplitude = amps.front();
@@ -218,14 +242,18 @@ LcoLineResult lcoLine(const AeroelasticModel& m, AmplitudeParameter par, LcoLine
     HarmonicState start;
     if (line == LcoLine::ConstantRootAngle && o.start == LcoStart::SteadyOnset) {
         checkAngles({fixed});
-        const OnsetStart os = lcoAtSteadyOnset(m, par, fixed, amps.front(), analyzeUg(m, o.ug), o.newton);
+        const OnsetStart os =
+            lcoAtSteadyOnset(m, par, fixed, amps.front(), analyzeUg(m, o.ug), o.newton);
         if (!os.point.status.converged) {
             res.status = os.point.status;
-            res.status.stop(os.onset.found ? os.point.status.code : SolverReason::NoSolution, os.onset.found ? "start at the steady-branch onset: " + os.point.status.reason
-                                               : os.point.status.reason);
+            res.status.stop(os.onset.found ? os.point.status.code : SolverReason::NoSolution,
+                            os.onset.found
+                                ? "start at the steady-branch onset: " + os.point.status.reason
+                                : os.point.status.reason);
             return res;
         }
-        res.start = "steady-branch onset at " + InputError::str(os.onset.velocity) + " m/s, " + os.route;
+        res.start =
+            "steady-branch onset at " + InputError::str(os.onset.velocity) + " m/s, " + os.route;
         start = os.point.state;
     } else if (line == LcoLine::ConstantRootAngle) {
         checkAngles({fixed});
@@ -249,15 +277,18 @@ LcoLineResult lcoLine(const AeroelasticModel& m, AmplitudeParameter par, LcoLine
                 const double t = a / (a - b);
                 const auto& P = t < 0.5 ? pts[i - 1] : pts[i];
                 start = P.lco.state;
-                start.rootAngle = pts[i - 1].rootAngle + t * (pts[i].rootAngle - pts[i - 1].rootAngle);
+                start.rootAngle =
+                    pts[i - 1].rootAngle + t * (pts[i].rootAngle - pts[i - 1].rootAngle);
                 start.velocity = fixed;
                 found = true;
                 res.start = "flutter boundary crossing " + InputError::str(fixed) + " m/s";
             }
         }
         if (!found) {
-            res.status.stop(SolverReason::NoSolution, "the flutter boundary does not pass " + InputError::str(fixed) +
-                                " m/s between 0 and the last continued root angle (" + fb.status.reason + ")");
+            res.status.stop(SolverReason::NoSolution,
+                            "the flutter boundary does not pass " + InputError::str(fixed) +
+                                " m/s between 0 and the last continued root angle (" +
+                                fb.status.reason + ")");
             return res;
         }
     }
@@ -269,7 +300,8 @@ LcoLineResult lcoLine(const AeroelasticModel& m, AmplitudeParameter par, LcoLine
         all = all && p.status.converged;
     }
     res.status.converged = all;
-    res.status.stop(all ? SolverReason::Converged : SolverReason::Partial, all ? "converged" : "some points did not converge (see each point)");
+    res.status.stop(all ? SolverReason::Converged : SolverReason::Partial,
+                    all ? "converged" : "some points did not converge (see each point)");
     return res;
 }
 

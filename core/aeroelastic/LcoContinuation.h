@@ -37,18 +37,22 @@ struct FlutterBoundaryPoint {
 struct FlutterBoundaryResult {
     SolverStatus status;  // converged = every requested angle reached
     std::vector<FlutterBoundaryPoint> points;
-    UgResult ug;          // the zero-root-angle start
+    UgResult ug;  // the zero-root-angle start
 };
 
 // rootAngles [rad], ascending in |θ_R| from 0 (the first need not be 0: the path starts at 0).
-FlutterBoundaryResult flutterBoundary(const AeroelasticModel& model, const std::vector<double>& rootAngles,
-                                      const FlutterBoundaryOptions& options = {}, const ProgressCallback& progress = {});
+FlutterBoundaryResult flutterBoundary(const AeroelasticModel& model,
+                                      const std::vector<double>& rootAngles,
+                                      const FlutterBoundaryOptions& options = {},
+                                      const ProgressCallback& progress = {});
 
 // Amplitude continuation on one line (constant root angle: fixedValue = θ_R, unknowns k, U²;
 // constant velocity: fixedValue = U, unknowns k, θ_R) from a converged start state.
-std::vector<LcoPoint> lcoOverAmplitude(const AeroelasticModel& model, AmplitudeParameter parameter, LcoLine line,
-                                       double fixedValue, const std::vector<double>& amplitudes,
-                                       const HarmonicState& start, const numerics::NewtonOptions& newton = {},
+std::vector<LcoPoint> lcoOverAmplitude(const AeroelasticModel& model, AmplitudeParameter parameter,
+                                       LcoLine line, double fixedValue,
+                                       const std::vector<double>& amplitudes,
+                                       const HarmonicState& start,
+                                       const numerics::NewtonOptions& newton = {},
                                        const ProgressCallback& progress = {});
 
 // A full line: the start at the first amplitude comes from the flutter boundary continued to
@@ -62,8 +66,9 @@ struct LcoLineResult {
     std::vector<LcoPoint> points;
     std::string start;  // how the first point's guess was reached (empty when it was not)
 };
-LcoLineResult lcoLine(const AeroelasticModel& model, AmplitudeParameter parameter, LcoLine line, double fixedValue,
-                      const std::vector<double>& amplitudes, const FlutterBoundaryOptions& options = {},
+LcoLineResult lcoLine(const AeroelasticModel& model, AmplitudeParameter parameter, LcoLine line,
+                      double fixedValue, const std::vector<double>& amplitudes,
+                      const FlutterBoundaryOptions& options = {},
                       const ProgressCallback& progress = {});
 
 }  // namespace flutter::aeroelastic

@@ -17,13 +17,15 @@ std::string num(double v) {
 }
 }  // namespace
 
-OnsetStart lcoAtSteadyOnset(const AeroelasticModel& m, AmplitudeParameter par, double th, double amp,
-                            const UgResult& ug0, const numerics::NewtonOptions& newton) {
+OnsetStart lcoAtSteadyOnset(const AeroelasticModel& m, AmplitudeParameter par, double th,
+                            double amp, const UgResult& ug0,
+                            const numerics::NewtonOptions& newton) {
     requireFinite("amplitude", amp);
     if (amp == 0) throw InputError("amplitude", "0", "the limit-cycle amplitude must be non-zero");
     OnsetStart res;
-    const double ref = ug0.divergenceVelocity ? *ug0.divergenceVelocity
-                                              : (ug0.flutter.empty() ? 20.0 : ug0.flutter.front().velocity);
+    const double ref = ug0.divergenceVelocity
+                           ? *ug0.divergenceVelocity
+                           : (ug0.flutter.empty() ? 20.0 : ug0.flutter.front().velocity);
     // Coarse sweep (0.05 ref) to the first unstable point, then the bracket again at 0.01 ref,
     // continued from the last stable coarse point's steady solution.
     std::vector<double> vs;
@@ -37,21 +39,25 @@ OnsetStart lcoAtSteadyOnset(const AeroelasticModel& m, AmplitudeParameter par, d
         const SteadyOnset f = steadyInstabilityOnset(m, th, fine, true, a.steady.q);
         if (f.found) res.onset = f;
     }
-    if (!res.onset.found) {  // the coarse sweep can miss a narrow onset (steady solve failing near U_D)
+    if (!res.onset
+             .found) {  // the coarse sweep can miss a narrow onset (steady solve failing near U_D)
         vs.clear();
         for (double r = 0.3; r <= 1.8 + 1e-9; r += 0.01) vs.push_back(r * ref);
         res.onset = steadyInstabilityOnset(m, th, vs, true);
     }
     const SteadyOnset& on = res.onset;
     if (!on.found || on.mode.size() != m.size()) {
-        res.point.status.stop(SolverReason::NoSolution, "the steady branch does not lose stability between 0.3 and 1.8 x " + num(ref) + " m/s");
+        res.point.status.stop(SolverReason::NoSolution,
+                              "the steady branch does not lose stability between 0.3 and 1.8 x " +
+                                  num(ref) + " m/s");
         return res;
     }
     const double k1 = 2 * M_PI * on.frequencyHz * m.semiChord() / on.velocity;
     std::vector<Eigen::VectorXcd> shapes{on.mode};
     if (!ug0.flutter.empty()) {
         const HarmonicState u = guessFromUg(m, ug0.flutter.front(), par, amp, 0.0);
-        shapes.push_back(u.q.cos.cast<std::complex<double>>() - std::complex<double>(0, 1) * u.q.sin.cast<std::complex<double>>());
+        shapes.push_back(u.q.cos.cast<std::complex<double>>() -
+                         std::complex<double>(0, 1) * u.q.sin.cast<std::complex<double>>());
     }
     HarmonicBalanceProblem pb(m, par, amp, LcoLine::ConstantRootAngle, th, on.velocity);
     auto solveAt = [&](double a, const HarmonicState& g) {
@@ -71,7 +77,8 @@ OnsetStart lcoAtSteadyOnset(const AeroelasticModel& m, AmplitudeParameter par, d
         if (first.status.reason.empty()) first = p;
     }
     // 2. amplitude homotopy from above
-    const double cap = par == AmplitudeParameter::TipDeflection ? 0.25 * m.chord() : 5.0 * M_PI / 180;
+    const double cap =
+        par == AmplitudeParameter::TipDeflection ? 0.25 * m.chord() : 5.0 * M_PI / 180;
     for (const auto& s : shapes) {
         for (double a = 2 * std::abs(amp); a <= cap * (1 + 1e-12); a *= 2) {
             const double big = std::copysign(a, amp);
@@ -94,7 +101,8 @@ OnsetStart lcoAtSteadyOnset(const AeroelasticModel& m, AmplitudeParameter par, d
             }
             if (p.status.converged) {
                 res.point = p;
-                res.route = "amplitude homotopy from " + num(big) + (par == AmplitudeParameter::TipDeflection ? " m" : " rad");
+                res.route = "amplitude homotopy from " + num(big) +
+                            (par == AmplitudeParameter::TipDeflection ? " m" : " rad");
                 return res;
             }
             break;  // the big start converged but the way down did not: try the next route

@@ -32,15 +32,16 @@
 namespace flutter::aeroelastic {
 
 struct OnsetStart {
-    LcoPoint point;      // at the requested amplitude; status says whether it converged and why not
-    SteadyOnset onset;   // the steady-branch onset found (found = false: no start at all)
-    std::string route;   // "direct", "amplitude homotopy from A_big", "steady mean at U x r", or ""
-    int attempts = 0;    // Newton solves tried
+    LcoPoint point;     // at the requested amplitude; status says whether it converged and why not
+    SteadyOnset onset;  // the steady-branch onset found (found = false: no start at all)
+    std::string route;  // "direct", "amplitude homotopy from A_big", "steady mean at U x r", or ""
+    int attempts = 0;   // Newton solves tried
 };
 
 // ug0: the model's U-g result (its divergence speed scales the onset search, 0.3–1.8 U_D, or
 // the flutter speed when there is no divergence; its flutter vector is the second shape).
-OnsetStart lcoAtSteadyOnset(const AeroelasticModel& model, AmplitudeParameter parameter, double rootAngle,
-                            double amplitude, const UgResult& ug0, const numerics::NewtonOptions& newton = {});
+OnsetStart lcoAtSteadyOnset(const AeroelasticModel& model, AmplitudeParameter parameter,
+                            double rootAngle, double amplitude, const UgResult& ug0,
+                            const numerics::NewtonOptions& newton = {});
 
 }  // namespace flutter::aeroelastic

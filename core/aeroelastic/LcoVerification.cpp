@@ -6,9 +6,10 @@
 
 namespace flutter::aeroelastic {
 
-LcoVerification verifyLco(const AeroelasticModel& m, const LcoPoint& p, const LcoVerificationOptions& o,
-                          const ProgressCallback& progress) {
-    if (!p.status.converged) throw InputError("lco", p.status.reason, "only a converged cycle can be verified");
+LcoVerification verifyLco(const AeroelasticModel& m, const LcoPoint& p,
+                          const LcoVerificationOptions& o, const ProgressCallback& progress) {
+    if (!p.status.converged)
+        throw InputError("lco", p.status.reason, "only a converged cycle can be verified");
     if (o.cycles < 4) throw InputError("cycles", std::to_string(o.cycles), "must be >= 4");
     LcoVerification v;
     v.hb = {p.tipTwist.mean, p.tipTwist.amplitude(), p.frequencyHz, 0};
@@ -28,13 +29,15 @@ LcoVerification verifyLco(const AeroelasticModel& m, const LcoPoint& p, const Lc
     v.stayed = v.tm.frequencyHz > 0 && v.tm.amplitude < o.leaveFactor * v.hb.amplitude &&
                v.tm.amplitude > v.hb.amplitude / o.leaveFactor;
     if (!v.stayed) {
-        v.note = "the march left the cycle (tip-twist amplitude " + InputError::str(v.tm.amplitude) + " rad vs " +
-                 InputError::str(v.hb.amplitude) + ")";
+        v.note = "the march left the cycle (tip-twist amplitude " +
+                 InputError::str(v.tm.amplitude) + " rad vs " + InputError::str(v.hb.amplitude) +
+                 ")";
         v.stable = false;
         return v;
     }
     if (o.floquet) {
-        v.floquet = floquetMultipliers(sys, r.finalState, 1 / v.tm.frequencyHz, o.floquetStepsPerPeriod);
+        v.floquet =
+            floquetMultipliers(sys, r.finalState, 1 / v.tm.frequencyHz, o.floquetStepsPerPeriod);
         v.stable = v.floquet->stable;
     }
     return v;

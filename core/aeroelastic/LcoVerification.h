@@ -19,15 +19,18 @@ struct LcoVerificationOptions {
 };
 
 struct LcoVerification {
-    bool stayed = false;  // the march kept a periodic motion of comparable amplitude
+    bool stayed = false;   // the march kept a periodic motion of comparable amplitude
     CycleMeasures hb, tm;  // tip twist
-    double amplitudeDifference = 0, meanDifference = 0, frequencyDifference = 0;  // TM − HB (relative for amplitude and frequency; rad for the mean)
+    double amplitudeDifference = 0, meanDifference = 0,
+           frequencyDifference =
+               0;  // TM − HB (relative for amplitude and frequency; rad for the mean)
     std::optional<FloquetResult> floquet;
     std::optional<bool> stable;
     std::string note;
 };
 
-LcoVerification verifyLco(const AeroelasticModel& model, const LcoPoint& cycle, const LcoVerificationOptions& options = {},
+LcoVerification verifyLco(const AeroelasticModel& model, const LcoPoint& cycle,
+                          const LcoVerificationOptions& options = {},
                           const ProgressCallback& progress = {});
 
 }  // namespace flutter::aeroelastic

@@ -9,10 +9,13 @@
 namespace flutter::aeroelastic {
 
 std::vector<SimplifiedDivergenceRoot> simplifiedDivergenceRoots(double Q, double aR, double as) {
-    if (!(Q >= 0) || !std::isfinite(Q)) throw InputError("q_tilde", InputError::str(Q), "must be finite and >= 0");
+    if (!(Q >= 0) || !std::isfinite(Q))
+        throw InputError("q_tilde", InputError::str(Q), "must be finite and >= 0");
     requirePositive("stall_angle", as);
     requireFinite("root_angle", aR);
-    if (!(std::abs(aR) < as)) throw InputError("root_angle", InputError::str(aR), "|root angle| must be below the stall angle");
+    if (!(std::abs(aR) < as))
+        throw InputError("root_angle", InputError::str(aR),
+                         "|root angle| must be below the stall angle");
     std::vector<SimplifiedDivergenceRoot> out;
     const double tol = 1e-12;
     // Linear branch (tip within ±α_s).
@@ -41,8 +44,9 @@ std::vector<SimplifiedDivergenceRoot> simplifiedDivergenceRoots(double Q, double
     return out;
 }
 
-std::vector<SimplifiedDivergenceCurve> simplifiedDivergenceCurves(const std::vector<double>& rootAngles, double as,
-                                                                  double qMax, int points) {
+std::vector<SimplifiedDivergenceCurve>
+simplifiedDivergenceCurves(const std::vector<double>& rootAngles, double as, double qMax,
+                           int points) {
     requirePositive("q_max", qMax);
     if (points < 2) throw InputError("points", std::to_string(points), "must be >= 2");
     std::vector<SimplifiedDivergenceCurve> out;

@@ -15,13 +15,14 @@
 namespace flutter::aeroelastic {
 
 struct SimplifiedDivergenceRoot {
-    double q2 = 0;        // tip twist [rad]
-    bool stalled = false; // part of the span beyond ±α_s
+    double q2 = 0;         // tip twist [rad]
+    bool stalled = false;  // part of the span beyond ±α_s
     bool stable = false;
 };
 
 // All equilibria at Q̃ ≥ 0, root angle α_R and stall angle α_s > |α_R| [rad], sorted by q2.
-std::vector<SimplifiedDivergenceRoot> simplifiedDivergenceRoots(double qTilde, double rootAngle, double stallAngle);
+std::vector<SimplifiedDivergenceRoot> simplifiedDivergenceRoots(double qTilde, double rootAngle,
+                                                                double stallAngle);
 
 // The Figure 5 curves: for each root angle, the roots over a Q̃ grid.
 struct SimplifiedDivergenceCurve {
@@ -29,7 +30,8 @@ struct SimplifiedDivergenceCurve {
     std::vector<double> qTilde;
     std::vector<std::vector<SimplifiedDivergenceRoot>> roots;  // per Q̃
 };
-std::vector<SimplifiedDivergenceCurve> simplifiedDivergenceCurves(const std::vector<double>& rootAngles, double stallAngle,
-                                                                  double qMax = 3.0, int points = 61);
+std::vector<SimplifiedDivergenceCurve>
+simplifiedDivergenceCurves(const std::vector<double>& rootAngles, double stallAngle,
+                           double qMax = 3.0, int points = 61);
 
 }  // namespace flutter::aeroelastic

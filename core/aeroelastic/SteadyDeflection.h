@@ -19,11 +19,11 @@
 namespace flutter::aeroelastic {
 
 struct SteadyPoint {
-    double velocity = 0, rootAngle = 0;  // [m/s], [rad]
-    Eigen::VectorXd q;                   // modal amplitudes [m]
+    double velocity = 0, rootAngle = 0;      // [m/s], [rad]
+    Eigen::VectorXd q;                       // modal amplitudes [m]
     double tipDeflection = 0, tipTwist = 0;  // mid-chord [m], [rad]
-    double stallStartXi = -1;  // smallest ξ of a stalled station (-1: none stalls)
-    double stalledFraction = 0;  // span fraction (quadrature weight) stalled
+    double stallStartXi = -1;                // smallest ξ of a stalled station (-1: none stalls)
+    double stalledFraction = 0;              // span fraction (quadrature weight) stalled
     SolverStatus status;
 };
 
@@ -33,10 +33,10 @@ struct SteadyOptions {
 };
 
 // Residual (scaled) and its analytic Jacobian of the mean rows.
-Eigen::VectorXd steadyResidual(const AeroelasticModel& m, const Eigen::VectorXd& q, double velocity, double rootAngle,
-                               bool cubic = true);
-Eigen::MatrixXd steadyJacobian(const AeroelasticModel& m, const Eigen::VectorXd& q, double velocity, double rootAngle,
-                               bool cubic = true);
+Eigen::VectorXd steadyResidual(const AeroelasticModel& m, const Eigen::VectorXd& q, double velocity,
+                               double rootAngle, bool cubic = true);
+Eigen::MatrixXd steadyJacobian(const AeroelasticModel& m, const Eigen::VectorXd& q, double velocity,
+                               double rootAngle, bool cubic = true);
 
 // One point from the guess q0 (zero when empty).
 SteadyPoint solveSteady(const AeroelasticModel& m, double velocity, double rootAngle,
@@ -44,10 +44,12 @@ SteadyPoint solveSteady(const AeroelasticModel& m, double velocity, double rootA
 
 // Lines with continuation; every point is returned, with its own status.
 std::vector<SteadyPoint> steadyOverRootAngle(const AeroelasticModel& m, double velocity,
-                                             const std::vector<double>& rootAngles, const SteadyOptions& opt = {},
+                                             const std::vector<double>& rootAngles,
+                                             const SteadyOptions& opt = {},
                                              const ProgressCallback& progress = {});
 std::vector<SteadyPoint> steadyOverVelocity(const AeroelasticModel& m, double rootAngle,
-                                            const std::vector<double>& velocities, const SteadyOptions& opt = {},
+                                            const std::vector<double>& velocities,
+                                            const SteadyOptions& opt = {},
                                             const ProgressCallback& progress = {});
 
 // The linear static aeroelastic solution (K − ½ρU²A(0)) q = ½ρU² F(θ_R) (stall off).

@@ -7,7 +7,8 @@
 
 namespace flutter::aeroelastic {
 
-SteadyStabilityPoint steadyStability(const AeroelasticModel& m, double U, double th, const Eigen::VectorXd& guess) {
+SteadyStabilityPoint steadyStability(const AeroelasticModel& m, double U, double th,
+                                     const Eigen::VectorXd& guess) {
     SteadyStabilityPoint p;
     p.velocity = U;
     p.rootAngle = th;
@@ -44,7 +45,8 @@ SteadyStabilityPoint steadyStability(const AeroelasticModel& m, double U, double
     return p;
 }
 
-SteadyOnset steadyInstabilityOnset(const AeroelasticModel& m, double th, const std::vector<double>& vs, bool stopAtOnset,
+SteadyOnset steadyInstabilityOnset(const AeroelasticModel& m, double th,
+                                   const std::vector<double>& vs, bool stopAtOnset,
                                    const Eigen::VectorXd& guess0) {
     SteadyOnset o;
     Eigen::VectorXd guess = guess0;

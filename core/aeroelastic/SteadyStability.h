@@ -15,16 +15,16 @@ namespace flutter::aeroelastic {
 struct SteadyStabilityPoint {
     double velocity = 0, rootAngle = 0;
     SteadyPoint steady;
-    double growthRate = 0;  // largest Re of the eigenvalues [1/s]
-    double frequencyHz = 0; // of that eigenvalue
+    double growthRate = 0;   // largest Re of the eigenvalues [1/s]
+    double frequencyHz = 0;  // of that eigenvalue
     bool stable = false;
     // Modal part q of that eigenvector as a phasor (X = q_c − i q_s, model.md §1), for an
     // HB start; the eigenvalue of positive frequency is taken.
     Eigen::VectorXcd mode;
 };
 
-SteadyStabilityPoint steadyStability(const AeroelasticModel& model, double velocity, double rootAngle,
-                                     const Eigen::VectorXd& guess = {});
+SteadyStabilityPoint steadyStability(const AeroelasticModel& model, double velocity,
+                                     double rootAngle, const Eigen::VectorXd& guess = {});
 
 // Along a line of constant root angle (continued); the onset is the first velocity where the
 // equilibrium turns unstable, linearly interpolated in the growth rate.
@@ -36,7 +36,8 @@ struct SteadyOnset {
 };
 // stopAtOnset: stop sweeping at the first unstable point (points ends there); guess: the steady
 // solution to continue from at the first velocity (empty: a cold start).
-SteadyOnset steadyInstabilityOnset(const AeroelasticModel& model, double rootAngle, const std::vector<double>& velocities,
-                                   bool stopAtOnset = false, const Eigen::VectorXd& guess = {});
+SteadyOnset steadyInstabilityOnset(const AeroelasticModel& model, double rootAngle,
+                                   const std::vector<double>& velocities, bool stopAtOnset = false,
+                                   const Eigen::VectorXd& guess = {});
 
 }  // namespace flutter::aeroelastic

@@ -10,15 +10,13 @@
 namespace flutter::aeroelastic {
 
 namespace {
-template <class T>
-T dotT(const Eigen::VectorXd& a, const Eigen::Matrix<T, Eigen::Dynamic, 1>& b) {
+template <class T> T dotT(const Eigen::VectorXd& a, const Eigen::Matrix<T, Eigen::Dynamic, 1>& b) {
     T s = 0;
     for (int i = 0; i < a.size(); ++i) s += a[i] * b[i];
     return s;
 }
 
-template <class T>
-bool carriesDerivatives(const T& x) {
+template <class T> bool carriesDerivatives(const T& x) {
     if constexpr (std::is_same_v<T, double>) {
         (void)x;
         return false;
@@ -28,8 +26,9 @@ bool carriesDerivatives(const T& x) {
 }
 
 template <class T>
-ModalHarmonicsT<T> modalForcesImpl(const AeroelasticModel& m, const ModalHarmonicsT<T>& q, const T& k, const T& U,
-                                   const T& thetaR, const StripOptions& opt, std::vector<StationLoads>* detail) {
+ModalHarmonicsT<T> modalForcesImpl(const AeroelasticModel& m, const ModalHarmonicsT<T>& q,
+                                   const T& k, const T& U, const T& thetaR, const StripOptions& opt,
+                                   std::vector<StationLoads>* detail) {
     using aero::valueOf;
     using std::cos;
     using std::sin;
@@ -53,8 +52,10 @@ ModalHarmonicsT<T> modalForcesImpl(const AeroelasticModel& m, const ModalHarmoni
         sm.h0 = f * dotT(st.heave, q.mean) / b;
         sm.hS = f * dotT(st.heave, q.sin) / b;
         sm.hC = f * dotT(st.heave, q.cos) / b;
-        const aero::SectionHarmonicResultT<T> r = aero::sectionHarmonics(sm, k, m.preparedCurves(), m.onera(), so);
-        const T L0 = st.liftFactor * r.lift.mean, Ls = st.liftFactor * r.lift.s, Lc = st.liftFactor * r.lift.c;
+        const aero::SectionHarmonicResultT<T> r =
+            aero::sectionHarmonics(sm, k, m.preparedCurves(), m.onera(), so);
+        const T L0 = st.liftFactor * r.lift.mean, Ls = st.liftFactor * r.lift.s,
+                Lc = st.liftFactor * r.lift.c;
         T D0 = 0, Ds = 0, Dc = 0;
         const T a0 = sm.alpha0(), as = sm.alphaS(k), ac = sm.alphaC(k);
         if (drag || detail) {
@@ -70,7 +71,8 @@ ModalHarmonicsT<T> modalForcesImpl(const AeroelasticModel& m, const ModalHarmoni
             }
         }
         const T dragWeight = drag ? sinR : T(0.0);
-        const T fz0 = L0 * cosR + D0 * dragWeight, fzs = Ls * cosR + Ds * dragWeight, fzc = Lc * cosR + Dc * dragWeight;
+        const T fz0 = L0 * cosR + D0 * dragWeight, fzs = Ls * cosR + Ds * dragWeight,
+                fzc = Lc * cosR + Dc * dragWeight;
         // c ψ_i(1/4) φ_i = c·heave_i; c² C_M ψ_i'(1/4) φ_i / c = c²·pitch_i.
         const double wc = st.weight * c, wc2 = st.weight * c * c;
         for (int i = 0; i < n; ++i) {
@@ -112,29 +114,35 @@ ModalHarmonicsT<T> modalForcesImpl(const AeroelasticModel& m, const ModalHarmoni
 }
 }  // namespace
 
-ModalHarmonics modalForces(const AeroelasticModel& m, const ModalHarmonics& q, double k, double U, double thetaR,
-                           const StripOptions& opt, std::vector<StationLoads>* detail) {
+ModalHarmonics modalForces(const AeroelasticModel& m, const ModalHarmonics& q, double k, double U,
+                           double thetaR, const StripOptions& opt,
+                           std::vector<StationLoads>* detail) {
     return modalForcesImpl<double>(m, q, k, U, thetaR, opt, detail);
 }
 
 template <class T>
-ModalHarmonicsT<T> modalForces(const AeroelasticModel& m, const ModalHarmonicsT<T>& q, const T& k, const T& U,
-                               const T& thetaR, const StripOptions& opt) {
+ModalHarmonicsT<T> modalForces(const AeroelasticModel& m, const ModalHarmonicsT<T>& q, const T& k,
+                               const T& U, const T& thetaR, const StripOptions& opt) {
     return modalForcesImpl<T>(m, q, k, U, thetaR, opt, nullptr);
 }
 
-template ModalHarmonicsT<double> modalForces<double>(const AeroelasticModel&, const ModalHarmonicsT<double>&, const double&,
-                                                     const double&, const double&, const StripOptions&);
-template ModalHarmonicsT<aero::AdScalarSmall> modalForces<aero::AdScalarSmall>(
-    const AeroelasticModel&, const ModalHarmonicsT<aero::AdScalarSmall>&, const aero::AdScalarSmall&,
-    const aero::AdScalarSmall&, const aero::AdScalarSmall&, const StripOptions&);
-template ModalHarmonicsT<aero::AdScalar> modalForces<aero::AdScalar>(const AeroelasticModel&,
-                                                                     const ModalHarmonicsT<aero::AdScalar>&,
-                                                                     const aero::AdScalar&, const aero::AdScalar&,
-                                                                     const aero::AdScalar&, const StripOptions&);
+template ModalHarmonicsT<double> modalForces<double>(const AeroelasticModel&,
+                                                     const ModalHarmonicsT<double>&, const double&,
+                                                     const double&, const double&,
+                                                     const StripOptions&);
+template ModalHarmonicsT<aero::AdScalarSmall>
+modalForces<aero::AdScalarSmall>(const AeroelasticModel&,
+                                 const ModalHarmonicsT<aero::AdScalarSmall>&,
+                                 const aero::AdScalarSmall&, const aero::AdScalarSmall&,
+                                 const aero::AdScalarSmall&, const StripOptions&);
+template ModalHarmonicsT<aero::AdScalar>
+modalForces<aero::AdScalar>(const AeroelasticModel&, const ModalHarmonicsT<aero::AdScalar>&,
+                            const aero::AdScalar&, const aero::AdScalar&, const aero::AdScalar&,
+                            const StripOptions&);
 
 Eigen::MatrixXcd linearOperator(const AeroelasticModel& m, double k) {
-    if (!(k >= 0) || !std::isfinite(k)) throw InputError("k", InputError::str(k), "reduced frequency must be finite and >= 0");
+    if (!(k >= 0) || !std::isfinite(k))
+        throw InputError("k", InputError::str(k), "reduced frequency must be finite and >= 0");
     const int n = m.size();
     Eigen::MatrixXcd A(n, n);
     StripOptions opt;

@@ -24,11 +24,12 @@ namespace flutter::aeroelastic {
 
 // Modal harmonics, templated on the scalar (double; aero::AdScalar for the harmonic-balance
 // Jacobian, core/aero/AutoDiff.h).
-template <class T>
-struct ModalHarmonicsT {
+template <class T> struct ModalHarmonicsT {
     using Vector = Eigen::Matrix<T, Eigen::Dynamic, 1>;
     Vector mean, sin, cos;
-    static ModalHarmonicsT zero(int n) { return {Vector::Zero(n), Vector::Zero(n), Vector::Zero(n)}; }
+    static ModalHarmonicsT zero(int n) {
+        return {Vector::Zero(n), Vector::Zero(n), Vector::Zero(n)};
+    }
 };
 using ModalHarmonics = ModalHarmonicsT<double>;
 
@@ -37,10 +38,10 @@ struct StationLoads {
     double xi = 0;
     aero::SectionMotion motion;  // angles as the section sees them (after (C-3))
     double alpha0 = 0, alphaS = 0, alphaC = 0;
-    aero::Harmonics cl, cm;      // C_L after (C-2), C_M
+    aero::Harmonics cl, cm;  // C_L after (C-2), C_M
     double cdMean = 0, cdS = 0, cdC = 0;
-    double dclMean = 0;          // mean ΔC_L (before (C-2))
-    bool stalled = false;        // |α| exceeds the lift curve's first break during the cycle
+    double dclMean = 0;    // mean ΔC_L (before (C-2))
+    bool stalled = false;  // |α| exceeds the lift curve's first break during the cycle
 };
 
 struct StripOptions {
@@ -49,8 +50,8 @@ struct StripOptions {
 
 // Mean and first-harmonic modal forces [N] (2-72) at velocity U [m/s], reduced frequency
 // k ≥ 0 and root angle θ_R [rad]. `detail`, when given, receives one entry per station.
-ModalHarmonics modalForces(const AeroelasticModel& model, const ModalHarmonics& q, double k, double velocity,
-                           double rootAngle, const StripOptions& opt = {},
+ModalHarmonics modalForces(const AeroelasticModel& model, const ModalHarmonics& q, double k,
+                           double velocity, double rootAngle, const StripOptions& opt = {},
                            std::vector<StationLoads>* detail = nullptr);
 // The same, differentiable (T = double or aero::AdScalar): every step above
 // in the scalar T — modal amplitudes → station motion (2-60), (2-61) → section harmonics
@@ -60,8 +61,9 @@ ModalHarmonics modalForces(const AeroelasticModel& model, const ModalHarmonics& 
 // carries derivatives, even at θ_R = 0 where their value vanishes but their θ_R-derivative
 // (C_D cos θ_R) does not.
 template <class T>
-ModalHarmonicsT<T> modalForces(const AeroelasticModel& model, const ModalHarmonicsT<T>& q, const T& k, const T& velocity,
-                               const T& rootAngle, const StripOptions& opt = {});
+ModalHarmonicsT<T> modalForces(const AeroelasticModel& model, const ModalHarmonicsT<T>& q,
+                               const T& k, const T& velocity, const T& rootAngle,
+                               const StripOptions& opt = {});
 
 // The linear first-harmonic operator at zero root angle, stall off (model.md §8):
 // Q = ½ρU² A(k) q in phasors X = x_c − i x_s; A [m] is complex n×n, real at k = 0 (A(0), the

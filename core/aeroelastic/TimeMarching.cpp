@@ -12,24 +12,30 @@ namespace flutter::aeroelastic {
 
 using aero::OneraState;
 
-AeroelasticTimeSystem::AeroelasticTimeSystem(const AeroelasticModel& m, double U, double thetaR, aero::StallCoefficients mode)
-    : model_(&m), U_(U), thetaR_(thetaR), n_(m.size()), mode_(mode), frozen_(m.stations().size(), 0.0) {
+AeroelasticTimeSystem::AeroelasticTimeSystem(const AeroelasticModel& m, double U, double thetaR,
+                                             aero::StallCoefficients mode)
+    : model_(&m), U_(U), thetaR_(thetaR), n_(m.size()), mode_(mode),
+      frozen_(m.stations().size(), 0.0) {
     requirePositive("velocity_mps", U);
-    if (!(std::abs(thetaR) < M_PI / 2)) throw InputError("root_angle", InputError::str(thetaR), "|root angle| must be < 90 deg");
+    if (!(std::abs(thetaR) < M_PI / 2))
+        throw InputError("root_angle", InputError::str(thetaR), "|root angle| must be < 90 deg");
     const double b = m.semiChord(), c = m.chord(), f = m.angleFactor(), qd = 0.5 * m.rho() * U * U;
     const auto& on = m.onera();
     massTau_ = (U / b) * (U / b) * m.structure().M;
     for (const StripStation& st : m.stations()) {
         const Eigen::VectorXd aL = f * (on.lift.kv * st.pitch - on.lift.s * st.heave / b);
         const Eigen::VectorXd aM = f * (on.moment.kv * st.pitch - on.moment.s * st.heave / b);
-        massTau_ -= qd * st.weight * (c * std::cos(thetaR) * st.liftFactor * st.heave * aL.transpose() + c * c * st.pitch * aM.transpose());
+        massTau_ -= qd * st.weight *
+                    (c * std::cos(thetaR) * st.liftFactor * st.heave * aL.transpose() +
+                     c * c * st.pitch * aM.transpose());
     }
     massInverse_ = massTau_.inverse();
 }
 
 Eigen::VectorXd AeroelasticTimeSystem::derivative(const Eigen::VectorXd& x) const {
     const AeroelasticModel& m = *model_;
-    const double b = m.semiChord(), c = m.chord(), f = m.angleFactor(), qd = 0.5 * m.rho() * U_ * U_;
+    const double b = m.semiChord(), c = m.chord(), f = m.angleFactor(),
+                 qd = 0.5 * m.rho() * U_ * U_;
     const double cosR = std::cos(thetaR_), sinR = std::sin(thetaR_);
     const bool drag = m.config().drag && sinR != 0;
     const double ar = m.curves().drag.aspectRatio;
@@ -48,7 +54,8 @@ Eigen::VectorXd AeroelasticTimeSystem::derivative(const Eigen::VectorXd& x) cons
         thetaDot[s] = f * st.pitch.dot(qd1);
         hDot[s] = f * st.heave.dot(qd1) / b;
         alpha[s] = th - hDot[s];
-        const double cl = st.liftFactor * (on.lift.s * thetaDot[s] + xs[aero::kClGamma] + xs[aero::kCl2]);
+        const double cl =
+            st.liftFactor * (on.lift.s * thetaDot[s] + xs[aero::kClGamma] + xs[aero::kCl2]);
         const double cm = on.moment.s * thetaDot[s] + xs[aero::kCmGamma] + xs[aero::kCm2];
         double cd = 0;
         if (drag) {
@@ -70,7 +77,8 @@ Eigen::VectorXd AeroelasticTimeSystem::derivative(const Eigen::VectorXd& x) cons
         kin.thetaDDot = f * st.pitch.dot(qdd);
         kin.alphaDot = kin.thetaDot - f * st.heave.dot(qdd) / b;
         om.frozenDCL = frozen_[s];
-        dx.segment<aero::kOneraStates>(o) = aero::oneraStateDerivative(x.segment<aero::kOneraStates>(o), kin, om);
+        dx.segment<aero::kOneraStates>(o) =
+            aero::oneraStateDerivative(x.segment<aero::kOneraStates>(o), kin, om);
     }
     return dx;
 }
@@ -100,8 +108,10 @@ Eigen::VectorXd AeroelasticTimeSystem::stateOnCycle(const HarmonicState& hs) {
         const auto r = aero::sectionHarmonics(sm, k, m.preparedCurves(), on, so);
         const int o = 2 * n_ + aero::kOneraStates * int(s);
         const double alphaDot0 = k * sm.alphaS(k), thetaDDot0 = -k * k * sm.thetaC;
-        x[o + aero::kClGamma] = r.liftLinear.mean + r.liftLinear.c - on.lift.s * alphaDot0 - on.lift.kv * thetaDDot0;
-        x[o + aero::kCmGamma] = r.momentLinear.mean + r.momentLinear.c - on.moment.s * alphaDot0 - on.moment.kv * thetaDDot0;
+        x[o + aero::kClGamma] =
+            r.liftLinear.mean + r.liftLinear.c - on.lift.s * alphaDot0 - on.lift.kv * thetaDDot0;
+        x[o + aero::kCmGamma] = r.momentLinear.mean + r.momentLinear.c - on.moment.s * alphaDot0 -
+                                on.moment.kv * thetaDDot0;
         x[o + aero::kCl2] = (r.lift.mean - r.liftLinear.mean) + (r.lift.c - r.liftLinear.c);
         x[o + aero::kCl2Dot] = k * (r.lift.s - r.liftLinear.s);
         x[o + aero::kCm2] = (r.moment.mean - r.momentLinear.mean) + (r.moment.c - r.momentLinear.c);
@@ -118,29 +128,39 @@ Eigen::VectorXd AeroelasticTimeSystem::steadyState(const Eigen::VectorXd& q) con
     aero::OneraStationModel om{&m.curves(), &m.onera(), m.reynolds(U_), true, mode_, 0.0};
     for (size_t s = 0; s < m.stations().size(); ++s) {
         const double a = m.angleFactor() * (thetaR_ + m.stations()[s].pitch.dot(q));
-        x.segment<aero::kOneraStates>(2 * n_ + aero::kOneraStates * int(s)) = aero::oneraSteadyState(a, om);
+        x.segment<aero::kOneraStates>(2 * n_ + aero::kOneraStates * int(s)) =
+            aero::oneraSteadyState(a, om);
     }
     return x;
 }
 
-double AeroelasticTimeSystem::tipDeflection(const Eigen::VectorXd& x) const { return model_->tipDeflection(x.head(n_)); }
-double AeroelasticTimeSystem::tipTwist(const Eigen::VectorXd& x) const { return model_->tipTwist(x.head(n_)); }
+double AeroelasticTimeSystem::tipDeflection(const Eigen::VectorXd& x) const {
+    return model_->tipDeflection(x.head(n_));
+}
+double AeroelasticTimeSystem::tipTwist(const Eigen::VectorXd& x) const {
+    return model_->tipTwist(x.head(n_));
+}
 
 void TimeMarchOptions::validate() const {
     if (!(stepsPerSecond >= 0) || !std::isfinite(stepsPerSecond))
-        throw InputError("steps_per_second", InputError::str(stepsPerSecond), "must be >= 0 (0 = automatic)");
-    if (recordEvery < 1) throw InputError("record_every", std::to_string(recordEvery), "must be >= 1");
+        throw InputError("steps_per_second", InputError::str(stepsPerSecond),
+                         "must be >= 0 (0 = automatic)");
+    if (recordEvery < 1)
+        throw InputError("record_every", std::to_string(recordEvery), "must be >= 1");
 }
 
-TimeMarchResult timeMarch(const AeroelasticTimeSystem& sys, const Eigen::VectorXd& x0, double duration,
-                          const TimeMarchOptions& o, const ProgressCallback& progress) {
+TimeMarchResult timeMarch(const AeroelasticTimeSystem& sys, const Eigen::VectorXd& x0,
+                          double duration, const TimeMarchOptions& o,
+                          const ProgressCallback& progress) {
     o.validate();
     requirePositive("duration", duration);
-    if (x0.size() != sys.size()) throw InputError("initial_state", std::to_string(x0.size()), "wrong state size");
+    if (x0.size() != sys.size())
+        throw InputError("initial_state", std::to_string(x0.size()), "wrong state size");
     const AeroelasticModel& m = sys.model();
     double sps = o.stepsPerSecond;
     if (sps == 0) {
-        Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(m.structure().K, m.structure().M);
+        Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(m.structure().K,
+                                                                     m.structure().M);
         sps = 256 * std::sqrt(es.eigenvalues().maxCoeff()) / (2 * M_PI);
     }
     const long steps = std::max(1L, long(std::ceil(duration * sps)));
@@ -156,12 +176,14 @@ TimeMarchResult timeMarch(const AeroelasticTimeSystem& sys, const Eigen::VectorX
     for (long i = 1; i <= steps; ++i) {
         sys.step(x, dtau);
         if (!x.allFinite()) {
-            r.status.stop(SolverReason::Diverged, "non-finite state at t = " + InputError::str(i * dt) + " s (diverged)");
+            r.status.stop(SolverReason::Diverged,
+                          "non-finite state at t = " + InputError::str(i * dt) + " s (diverged)");
             r.finalState = x;
             return r;
         }
         if (i % o.recordEvery == 0 || i == steps) record(i * dt);
-        if (progress && i % 1000 == 0 && !progress(double(i) / steps, "time marching")) throw Cancelled();
+        if (progress && i % 1000 == 0 && !progress(double(i) / steps, "time marching"))
+            throw Cancelled();
     }
     r.finalState = x;
     r.status.converged = true;
@@ -170,7 +192,8 @@ TimeMarchResult timeMarch(const AeroelasticTimeSystem& sys, const Eigen::VectorX
     return r;
 }
 
-CycleMeasures measureTail(const std::vector<double>& t, const std::vector<double>& y, double window) {
+CycleMeasures measureTail(const std::vector<double>& t, const std::vector<double>& y,
+                          double window) {
     CycleMeasures c;
     if (t.size() < 3) return c;
     const double t0 = t.back() - window;
@@ -186,7 +209,8 @@ CycleMeasures measureTail(const std::vector<double>& t, const std::vector<double
     c.amplitude = 0.5 * (hi - lo);
     std::vector<double> up;
     for (size_t i = i0 + 1; i < t.size(); ++i)
-        if (y[i - 1] < c.mean && y[i] >= c.mean) up.push_back(t[i - 1] + (c.mean - y[i - 1]) / (y[i] - y[i - 1]) * (t[i] - t[i - 1]));
+        if (y[i - 1] < c.mean && y[i] >= c.mean)
+            up.push_back(t[i - 1] + (c.mean - y[i - 1]) / (y[i] - y[i - 1]) * (t[i] - t[i - 1]));
     (void)sum;
     if (up.size() >= 2) {
         c.cycles = int(up.size()) - 1;

@@ -5,7 +5,8 @@
 //   oneraStateDerivative) driven by α = θ − h̄', α' = θ' − h̄'', θ', θ'' of the station.
 // The apparent-mass parts of C_L, C_M (s α' + k_v θ'' contain q'') move to the left:
 //   [(U/b)² M − ½ρU² Σ w (c cos θ_R F heave a_Lᵀ + c² pitch a_Mᵀ)] q'' = −K q − cubic
-//     + ½ρU² Σ w [c (cos θ_R F (s_L θ' + C_Lγ + C_L2) + sin θ_R C_D) heave + c² (s_M θ' + C_Mγ + C_M2) pitch],
+//     + ½ρU² Σ w [c (cos θ_R F (s_L θ' + C_Lγ + C_L2) + sin θ_R C_D) heave + c² (s_M θ' + C_Mγ +
+//     C_M2) pitch],
 //   a_z = f (k_vz pitch − s_z heave/b)   (f from (C-3), F from (C-2), as in StripAerodynamics).
 // Drag has no lag: C_D = C_D0(α) + C_L²/(π AR) with the C_L without its apparent-mass part
 // (keeping it would make the left side nonlinear in q''; the neglected part is of the order
@@ -32,7 +33,7 @@ public:
     const AeroelasticModel& model() const { return *model_; }
 
     Eigen::VectorXd derivative(const Eigen::VectorXd& x) const;  // d/dτ
-    void step(Eigen::VectorXd& x, double dtau) const;             // one RK4 step
+    void step(Eigen::VectorXd& x, double dtau) const;            // one RK4 step
 
     // The state at τ = 0 of a harmonic cycle (structural and ONERA states from the HB harmonics);
     // in Frozen mode it also freezes each station's ΔC_L at the cycle's mean.
@@ -66,8 +67,9 @@ struct TimeMarchResult {
     SolverStatus status;  // converged = marched to the end with finite states
 };
 
-TimeMarchResult timeMarch(const AeroelasticTimeSystem& system, const Eigen::VectorXd& initial, double duration,
-                          const TimeMarchOptions& options = {}, const ProgressCallback& progress = {});
+TimeMarchResult timeMarch(const AeroelasticTimeSystem& system, const Eigen::VectorXd& initial,
+                          double duration, const TimeMarchOptions& options = {},
+                          const ProgressCallback& progress = {});
 
 // Mean, amplitude ((max − min)/2) and frequency (mean spacing of upward mean crossings) of the
 // tip twist over the tail [t_end − window, t_end] of a history.
@@ -75,6 +77,7 @@ struct CycleMeasures {
     double mean = 0, amplitude = 0, frequencyHz = 0;
     int cycles = 0;
 };
-CycleMeasures measureTail(const std::vector<double>& time, const std::vector<double>& signal, double window);
+CycleMeasures measureTail(const std::vector<double>& time, const std::vector<double>& signal,
+                          double window);
 
 }  // namespace flutter::aeroelastic

@@ -18,14 +18,16 @@ void UgOptions::validate() const {
     requirePositive("k_min", kMin);
     requirePositive("k_max", kMax);
     if (!(kMax > kMin)) throw InputError("k_max", InputError::str(kMax), "must exceed k_min");
-    if (kPoints < 3 || kPoints > 100000) throw InputError("k_points", std::to_string(kPoints), "must be 3..100000");
+    if (kPoints < 3 || kPoints > 100000)
+        throw InputError("k_points", std::to_string(kPoints), "must be 3..100000");
     requireFinite("structural_damping", structuralDamping);
 }
 
 UgEigen ugEigen(const AeroelasticModel& m, double k) {
     const auto& S = m.structure();
     const double b = m.semiChord();
-    const Eigen::MatrixXcd B = S.M.cast<cd>() + (m.rho() * b * b / (2 * k * k)) * linearOperator(m, k);
+    const Eigen::MatrixXcd B =
+        S.M.cast<cd>() + (m.rho() * b * b / (2 * k * k)) * linearOperator(m, k);
     const Eigen::MatrixXcd KB = S.K.cast<cd>().partialPivLu().solve(B);
     Eigen::ComplexEigenSolver<Eigen::MatrixXcd> es(KB);
     UgEigen e{es.eigenvalues(), es.eigenvectors()};
@@ -72,7 +74,8 @@ std::vector<int> match(const Eigen::MatrixXcd& prev, const Eigen::MatrixXcd& nex
 }
 
 // Eigenpair of the branch continued from vector v at k (the closest eigenvector).
-std::pair<cd, Eigen::VectorXcd> follow(const AeroelasticModel& m, double k, const Eigen::VectorXcd& v) {
+std::pair<cd, Eigen::VectorXcd> follow(const AeroelasticModel& m, double k,
+                                       const Eigen::VectorXcd& v) {
     const UgEigen e = ugEigen(m, k);
     int best = 0;
     double bs = -1;
@@ -114,7 +117,8 @@ std::optional<double> divergenceVelocity(const AeroelasticModel& m) {
     return std::sqrt(2 / (m.rho() * muMax));
 }
 
-UgResult analyzeUg(const AeroelasticModel& m, const UgOptions& opt, const ProgressCallback& progress) {
+UgResult analyzeUg(const AeroelasticModel& m, const UgOptions& opt,
+                   const ProgressCallback& progress) {
     opt.validate();
     const int n = m.size();
     const double b = m.semiChord(), gs = opt.structuralDamping;
@@ -131,7 +135,8 @@ UgResult analyzeUg(const AeroelasticModel& m, const UgOptions& opt, const Progre
         if (s == 0) {
             std::iota(perm.begin(), perm.end(), 0);
             // Order the branches by in-vacuo-like frequency (largest Re Z = lowest ω first).
-            std::sort(perm.begin(), perm.end(), [&](int a, int c) { return e.Z[a].real() > e.Z[c].real(); });
+            std::sort(perm.begin(), perm.end(),
+                      [&](int a, int c) { return e.Z[a].real() > e.Z[c].real(); });
         } else {
             Eigen::MatrixXcd prev(n, n);
             for (int a = 0; a < n; ++a) prev.col(a) = vec[a];
@@ -149,7 +154,8 @@ UgResult analyzeUg(const AeroelasticModel& m, const UgOptions& opt, const Progre
                 const UgPoint& q = br.points.back();
                 const double g0 = q.damping - gs, g1 = p.damping - gs;
                 // Onset: g rises through g_s as U grows (k falls).
-                if (std::isfinite(g0) && std::isfinite(g1) && g0 < 0 && g1 >= 0 && p.velocity > q.velocity) {
+                if (std::isfinite(g0) && std::isfinite(g1) && g0 < 0 && g1 >= 0 &&
+                    p.velocity > q.velocity) {
                     double ka = kPrev, kb = k;  // g(ka) < gs ≤ g(kb)
                     Eigen::VectorXcd va = vec[a];
                     cd Zm = Z;
@@ -182,7 +188,8 @@ UgResult analyzeUg(const AeroelasticModel& m, const UgOptions& opt, const Progre
     res.divergenceVelocity = divergenceVelocity(m);
     res.status.converged = true;
     res.status.iterations = opt.kPoints;
-    res.status.stop(res.flutter.empty() ? SolverReason::NoSolution : SolverReason::Converged, res.flutter.empty() ? "no flutter crossing in the k range" : "converged");
+    res.status.stop(res.flutter.empty() ? SolverReason::NoSolution : SolverReason::Converged,
+                    res.flutter.empty() ? "no flutter crossing in the k range" : "converged");
     return res;
 }
 

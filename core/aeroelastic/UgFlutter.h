@@ -33,7 +33,7 @@ struct UgPoint {
 
 struct UgBranch {
     int index = 0;
-    std::string startMode;  // the Ritz mode dominating the branch at kMax (lowest speed)
+    std::string startMode;        // the Ritz mode dominating the branch at kMax (lowest speed)
     std::vector<UgPoint> points;  // in sweep order (k falling)
 };
 
@@ -45,10 +45,12 @@ struct FlutterPoint {
 
 struct UgResult {
     SolverStatus status;
-    std::vector<UgBranch> branches;     // the U-g and U-f curves (thesis Figure 19)
-    std::vector<FlutterPoint> flutter;  // sorted by velocity
+    std::vector<UgBranch> branches;            // the U-g and U-f curves (thesis Figure 19)
+    std::vector<FlutterPoint> flutter;         // sorted by velocity
     std::optional<double> divergenceVelocity;  // [m/s]
-    const FlutterPoint* lowestFlutter() const { return flutter.empty() ? nullptr : &flutter.front(); }
+    const FlutterPoint* lowestFlutter() const {
+        return flutter.empty() ? nullptr : &flutter.front();
+    }
 };
 
 UgResult analyzeUg(const AeroelasticModel& model, const UgOptions& options = {},

@@ -14,9 +14,9 @@
 namespace flutter::calibration {
 
 struct AeroelasticResponseOptions {
-    double settleS = 1.5;                  // marched before the record starts [s]
-    double perturbationTwistRad = 0.035;   // added tip twist at t = 0 [rad] (2 deg)
-    aeroelastic::TimeMarchOptions march;   // step rate etc.
+    double settleS = 1.5;                 // marched before the record starts [s]
+    double perturbationTwistRad = 0.035;  // added tip twist at t = 0 [rad] (2 deg)
+    aeroelastic::TimeMarchOptions march;  // step rate etc.
 };
 
 ResponseModel aeroelasticResponse(std::shared_ptr<const aeroelastic::AeroelasticModel> model,

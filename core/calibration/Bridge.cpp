@@ -8,9 +8,9 @@ namespace flutter::calibration {
 
 std::string toString(BridgeType t) {
     switch (t) {
-        case BridgeType::Quarter: return "quarter";
-        case BridgeType::Half: return "half";
-        case BridgeType::Full: return "full";
+    case BridgeType::Quarter: return "quarter";
+    case BridgeType::Half: return "half";
+    case BridgeType::Full: return "full";
     }
     return "half";
 }
@@ -30,7 +30,8 @@ void BridgeConfig::validate() const {
     requirePositive("gauge resistance [ohm]", gaugeResistanceOhm);
     requireFinite("lead resistance [ohm]", leadResistanceOhm);
     if (leadResistanceOhm < 0)
-        throw InputError("lead resistance [ohm]", InputError::str(leadResistanceOhm), "must not be negative");
+        throw InputError("lead resistance [ohm]", InputError::str(leadResistanceOhm),
+                         "must not be negative");
 }
 
 double bridgeRatio(double v, const BridgeConfig& cfg) {
@@ -46,13 +47,13 @@ double strainFromRatio(double vr, const BridgeConfig& cfg) {
     requireFinite("bridge ratio [V/V]", vr);
     const double lead = 1.0 + cfg.leadResistanceOhm / cfg.gaugeResistanceOhm;
     switch (cfg.type) {
-        case BridgeType::Quarter:
-            if (!(vr < 0.5))
-                throw InputError("bridge ratio [V/V]", InputError::str(vr),
-                                 "must be below 0.5 for a quarter bridge");
-            return 4.0 * vr / (cfg.gaugeFactor * (1.0 - 2.0 * vr)) * lead;
-        case BridgeType::Half: return 2.0 * vr / cfg.gaugeFactor * lead;
-        case BridgeType::Full: return vr / cfg.gaugeFactor;
+    case BridgeType::Quarter:
+        if (!(vr < 0.5))
+            throw InputError("bridge ratio [V/V]", InputError::str(vr),
+                             "must be below 0.5 for a quarter bridge");
+        return 4.0 * vr / (cfg.gaugeFactor * (1.0 - 2.0 * vr)) * lead;
+    case BridgeType::Half: return 2.0 * vr / cfg.gaugeFactor * lead;
+    case BridgeType::Full: return vr / cfg.gaugeFactor;
     }
     return 0.0;
 }
@@ -75,12 +76,12 @@ double ratioFromStrain(double eps, const BridgeConfig& cfg) {
     const double rg = cfg.gaugeResistanceOhm, rl = cfg.leadResistanceOhm;
     const double x = cfg.gaugeFactor * eps;  // dR/R of an active gauge
     switch (cfg.type) {
-        case BridgeType::Quarter:  // R1 active (+ lead), R2 completion (+ lead), R3 = R4 = R_g
-            return wheatstoneRatio(rg * (1 + x) + rl, rg + rl, rg, rg);
-        case BridgeType::Half:  // R1 = +eps, R2 = -eps (each with a lead), R3 = R4 = R_g
-            return wheatstoneRatio(rg * (1 + x) + rl, rg * (1 - x) + rl, rg, rg);
-        case BridgeType::Full:  // R1, R3 = +eps; R2, R4 = -eps
-            return wheatstoneRatio(rg * (1 + x), rg * (1 - x), rg * (1 + x), rg * (1 - x));
+    case BridgeType::Quarter:  // R1 active (+ lead), R2 completion (+ lead), R3 = R4 = R_g
+        return wheatstoneRatio(rg * (1 + x) + rl, rg + rl, rg, rg);
+    case BridgeType::Half:  // R1 = +eps, R2 = -eps (each with a lead), R3 = R4 = R_g
+        return wheatstoneRatio(rg * (1 + x) + rl, rg * (1 - x) + rl, rg, rg);
+    case BridgeType::Full:  // R1, R3 = +eps; R2, R4 = -eps
+        return wheatstoneRatio(rg * (1 + x), rg * (1 - x), rg * (1 + x), rg * (1 - x));
     }
     return 0.0;
 }

@@ -26,14 +26,14 @@ enum class BridgeType {
     Full,     // four active gauges, alternating sign (+,-,+,-)
 };
 
-std::string toString(BridgeType t);           // "quarter", "half", "full"
+std::string toString(BridgeType t);                     // "quarter", "half", "full"
 BridgeType bridgeTypeFromString(const std::string& s);  // throws InputError
 
 struct BridgeConfig {
     BridgeType type = BridgeType::Half;
-    double gaugeFactor = 2.0;         // GF, dimensionless
-    double excitationV = 5.0;         // V_ex [V]
-    double amplifierGain = 1000.0;    // G, V/V between bridge output and recorded volts
+    double gaugeFactor = 2.0;           // GF, dimensionless
+    double excitationV = 5.0;           // V_ex [V]
+    double amplifierGain = 1000.0;      // G, V/V between bridge output and recorded volts
     double gaugeResistanceOhm = 120.0;  // R_g
     double leadResistanceOhm = 0.0;     // R_L per lead (three-wire quarter/half bridge)
 

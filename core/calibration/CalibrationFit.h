@@ -18,17 +18,17 @@ struct ChannelCalibration {
     std::string outputQuantity;    // "bending_output" or "torsion_output"
     LineFit line;
     std::vector<double> studentizedResiduals;  // per static-test point, in point order
-    std::vector<int> flaggedPoints;            // indices with |t_i| > flagThreshold (kept in the fit)
+    std::vector<int> flaggedPoints;  // indices with |t_i| > flagThreshold (kept in the fit)
 };
 
 // Cross-coupled calibration [B; T] = offset + S [w; theta], fitted by least squares on the
 // design X = [1, w, theta] for each output separately (same X).
 struct CoupledCalibration {
-    Eigen::Matrix2d sensitivity = Eigen::Matrix2d::Zero();    // S: rows B, T; columns w, theta
+    Eigen::Matrix2d sensitivity = Eigen::Matrix2d::Zero();  // S: rows B, T; columns w, theta
     Eigen::Vector2d offset = Eigen::Vector2d::Zero();
     Eigen::Matrix2d sensitivitySE = Eigen::Matrix2d::Zero();  // standard errors of S
     Eigen::Vector2d offsetSE = Eigen::Vector2d::Zero();
-    Eigen::Vector2d residualSE = Eigen::Vector2d::Zero();     // s_B, s_T with n - 3 dof
+    Eigen::Vector2d residualSE = Eigen::Vector2d::Zero();  // s_B, s_T with n - 3 dof
     Eigen::Vector2d rSquared = Eigen::Vector2d::Zero();
     Eigen::Matrix3d designInverse = Eigen::Matrix3d::Zero();  // (X^T X)^-1, order (1, w, theta)
     int n = 0;

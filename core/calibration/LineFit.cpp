@@ -11,12 +11,14 @@ namespace flutter::calibration {
 namespace {
 
 void checkConfidence(double c) {
-    if (!(c > 0.0 && c < 1.0)) throw InputError("confidence", InputError::str(c), "must lie in (0, 1)");
+    if (!(c > 0.0 && c < 1.0))
+        throw InputError("confidence", InputError::str(c), "must lie in (0, 1)");
 }
 
 void checkFit(const LineFit& f) {
     if (f.n < 3) throw InputError("calibration fit n", InputError::str(f.n), "must be at least 3");
-    if (!(f.sxx > 0)) throw InputError("calibration fit Sxx", InputError::str(f.sxx), "must be positive");
+    if (!(f.sxx > 0))
+        throw InputError("calibration fit Sxx", InputError::str(f.sxx), "must be positive");
 }
 
 }  // namespace
@@ -24,7 +26,8 @@ void checkFit(const LineFit& f) {
 LineFit fitLine(const std::vector<double>& x, const std::vector<double>& y,
                 LineFitDiagnostics* diag, double flagThreshold) {
     if (x.size() != y.size())
-        throw InputError("calibration points", InputError::str(x.size()) + " x, " + InputError::str(y.size()) + " y",
+        throw InputError("calibration points",
+                         InputError::str(x.size()) + " x, " + InputError::str(y.size()) + " y",
                          "need as many readings as loads");
     const int n = static_cast<int>(x.size());
     if (n < 3) throw InputError("calibration points", InputError::str(n), "need at least 3 points");
@@ -44,7 +47,8 @@ LineFit fitLine(const std::vector<double>& x, const std::vector<double>& y,
         const double dx = x[i] - f.meanX, dy = y[i] - f.meanY;
         sxx += dx * dx, sxy += dx * dy, syy += dy * dy;
     }
-    if (!(sxx > 0)) throw InputError("calibration points x", "all equal", "need at least two different loads");
+    if (!(sxx > 0))
+        throw InputError("calibration points x", "all equal", "need at least two different loads");
     f.sxx = sxx;
     f.slope = sxy / sxx;
     f.intercept = f.meanY - f.slope * f.meanX;
@@ -99,7 +103,8 @@ Interval calibrationInterval(const LineFit& f, double y0, double confidence, int
     checkConfidence(confidence);
     requireFinite("reading", y0);
     if (m < 1) throw InputError("readings averaged", InputError::str(m), "must be at least 1");
-    if (f.slope == 0.0) throw InputError("calibration slope", "0", "must not be zero to convert a reading");
+    if (f.slope == 0.0)
+        throw InputError("calibration slope", "0", "must not be zero to convert a reading");
     const double t = stats::studentTQuantile(0.5 + 0.5 * confidence, f.n - 2);
     const double s = f.residualSE, b = f.slope;
     Interval r;
@@ -112,7 +117,8 @@ Interval calibrationInterval(const LineFit& f, double y0, double confidence, int
         return r;
     }
     const double d = r.estimate - f.meanX;
-    const double half = t * s / std::fabs(b) * std::sqrt((1.0 - g) * (1.0 / m + 1.0 / f.n) + d * d / f.sxx);
+    const double half =
+        t * s / std::fabs(b) * std::sqrt((1.0 - g) * (1.0 / m + 1.0 / f.n) + d * d / f.sxx);
     r.lower = f.meanX + (d - half) / (1.0 - g);
     r.upper = f.meanX + (d + half) / (1.0 - g);
     return r;

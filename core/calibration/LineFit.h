@@ -28,10 +28,10 @@ struct LineFit {
 };
 
 struct LineFitDiagnostics {
-    std::vector<double> residuals;               // e_i = y_i - a - b x_i
-    std::vector<double> leverage;                // h_i
-    std::vector<double> studentizedResiduals;    // externally studentised t_i (0 where undefined)
-    std::vector<int> flagged;                    // indices with |t_i| > threshold (kept in the fit)
+    std::vector<double> residuals;             // e_i = y_i - a - b x_i
+    std::vector<double> leverage;              // h_i
+    std::vector<double> studentizedResiduals;  // externally studentised t_i (0 where undefined)
+    std::vector<int> flagged;                  // indices with |t_i| > threshold (kept in the fit)
 };
 
 // Fits the line; needs n >= 3 points and x not all equal (InputError otherwise).
@@ -52,7 +52,8 @@ Interval predictionInterval(const LineFit& fit, double x, double confidence = 0.
 // Inverse prediction (calibration interval) for x given the mean y0 of m new readings: the set
 // of x whose prediction interval for a mean of m readings contains y0 (Fieller's theorem):
 //   g = t^2 s^2 / (b^2 Sxx),  x0 = (y0 - a)/b,
-//   x in x_bar + [ (x0 - x_bar) +- (t s/|b|) sqrt((1-g)(1/m + 1/n) + (x0 - x_bar)^2/Sxx) ] / (1 - g)
+//   x in x_bar + [ (x0 - x_bar) +- (t s/|b|) sqrt((1-g)(1/m + 1/n) + (x0 - x_bar)^2/Sxx) ] / (1 -
+//   g)
 // When g >= 1 the slope is not significantly non-zero and the set is unbounded (bounded =
 // false, lower/upper = -inf/+inf).
 Interval calibrationInterval(const LineFit& fit, double y0, double confidence = 0.95, int m = 1);

@@ -9,13 +9,16 @@ namespace flutter::calibration {
 
 ManometerUnit manometerUnitFromString(const std::string& s) {
     if (s == "in" || s == "inch" || s == "inches") return ManometerUnit::InchesOfLiquid;
-    if (s == "mm" || s == "millimetres" || s == "millimeters") return ManometerUnit::MillimetresOfLiquid;
+    if (s == "mm" || s == "millimetres" || s == "millimeters")
+        return ManometerUnit::MillimetresOfLiquid;
     throw InputError("manometer unit", s, "must be in or mm");
 }
 
 std::string toString(ManometerUnit u) { return u == ManometerUnit::InchesOfLiquid ? "in" : "mm"; }
 
-void ManometerSettings::validate() const { requirePositive("manometer specific gravity", specificGravity); }
+void ManometerSettings::validate() const {
+    requirePositive("manometer specific gravity", specificGravity);
+}
 
 double airDensity(double temperatureK, double pressurePa) {
     requirePositive("air temperature [K]", temperatureK);
@@ -34,17 +37,21 @@ double AirState::density() const {
 double manometerHeightM(double reading, const ManometerSettings& s) {
     s.validate();
     requireFinite("manometer reading", reading);
-    if (reading < 0) throw InputError("manometer reading", InputError::str(reading), "must not be negative");
-    return s.unit == ManometerUnit::InchesOfLiquid ? units::inchToM(reading) : units::mmToM(reading);
+    if (reading < 0)
+        throw InputError("manometer reading", InputError::str(reading), "must not be negative");
+    return s.unit == ManometerUnit::InchesOfLiquid ? units::inchToM(reading)
+                                                   : units::mmToM(reading);
 }
 
 double dynamicPressurePa(double reading, const ManometerSettings& s) {
-    return s.specificGravity * units::kWaterDensity * units::kStandardGravity * manometerHeightM(reading, s);
+    return s.specificGravity * units::kWaterDensity * units::kStandardGravity *
+           manometerHeightM(reading, s);
 }
 
 double velocityFromDynamicPressure(double q, double rho) {
     requireFinite("dynamic pressure [Pa]", q);
-    if (q < 0) throw InputError("dynamic pressure [Pa]", InputError::str(q), "must not be negative");
+    if (q < 0)
+        throw InputError("dynamic pressure [Pa]", InputError::str(q), "must not be negative");
     requirePositive("air density [kg/m^3]", rho);
     return std::sqrt(2.0 * q / rho);
 }

@@ -1,6 +1,7 @@
 #pragma once
 // Tunnel speed from the alcohol manometer on the pitot tube (thesis §3.4; docs/calibration.md):
-//   q = SG rho_w g h                 dynamic pressure of a column h of liquid of specific gravity SG
+//   q = SG rho_w g h                 dynamic pressure of a column h of liquid of specific gravity
+//   SG
 //                                    (rho_w = units::kWaterDensity, g = units::kStandardGravity)
 //   rho = p / (R T)                  ideal-gas air density, R = 287.05 J/(kg K)
 //   U = sqrt(2 q / rho)              incompressible pitot relation (M < 0.1 in this tunnel)
@@ -39,6 +40,7 @@ double velocityFromDynamicPressure(double qPa, double rho);
 // Reading -> tunnel velocity [m/s].
 double tunnelVelocity(double reading, const ManometerSettings& s, const AirState& air);
 // Inverse (for the simulated rig and for tables): the reading that gives velocity U.
-double manometerReadingForVelocity(double velocityMps, const ManometerSettings& s, const AirState& air);
+double manometerReadingForVelocity(double velocityMps, const ManometerSettings& s,
+                                   const AirState& air);
 
 }  // namespace flutter::calibration

@@ -11,15 +11,16 @@ std::optional<double> meanOf(const std::optional<double>& a, const std::optional
 }
 }  // namespace
 
-std::map<std::string, double> runWindOffZeros(const lab::WindTunnelRun& r, const std::string& bc, const std::string& tc) {
+std::map<std::string, double> runWindOffZeros(const lab::WindTunnelRun& r, const std::string& bc,
+                                              const std::string& tc) {
     std::map<std::string, double> z;
     if (auto v = meanOf(r.zeroBendingBefore, r.zeroBendingAfter)) z[bc] = *v;
     if (auto v = meanOf(r.zeroTorsionBefore, r.zeroTorsionAfter)) z[tc] = *v;
     return z;
 }
 
-void applyReduction(lab::WindTunnelRun& run, const signal::RunReduction& red, const CalibrationFit& fit,
-                    const RunConversionOptions& o) {
+void applyReduction(lab::WindTunnelRun& run, const signal::RunReduction& red,
+                    const CalibrationFit& fit, const RunConversionOptions& o) {
     const auto* b = red.channel(o.bendingChannel);
     const auto* t = red.channel(o.torsionChannel);
     if (!b) throw InputError("reduction channel", o.bendingChannel, "must be present (bending)");
@@ -31,8 +32,9 @@ void applyReduction(lab::WindTunnelRun& run, const signal::RunReduction& red, co
     // Zeroed means are changes from the wind-off zero; without zeros they are changes from 0,
     // so convert the raw reading through the fit instead.
     const bool zeroed = b->zero != 0 || t->zero != 0;
-    const ConvertedReading c = zeroed ? convertZeroedReading(fit, b->zeroedMean, t->zeroedMean, 0.95, 1, o.useCoupled)
-                                      : convertReading(fit, b->mean, t->mean, 0.95, 1, o.useCoupled);
+    const ConvertedReading c =
+        zeroed ? convertZeroedReading(fit, b->zeroedMean, t->zeroedMean, 0.95, 1, o.useCoupled)
+               : convertReading(fit, b->mean, t->mean, 0.95, 1, o.useCoupled);
     run.tipDeflectionMean = c.tipDeflectionM.estimate;
     run.tipTwistMean = c.tipTwistRad.estimate;
     const PhysicalOscillation p =
@@ -40,8 +42,10 @@ void applyReduction(lab::WindTunnelRun& run, const signal::RunReduction& red, co
     run.tipDeflectionAmplitude = p.tipDeflectionAmplitudeM;
     run.tipTwistAmplitude = p.tipTwistAmplitudeRad;
     run.flutterObserved = !red.steady;
-    if (!red.steady) run.frequency = red.frequencyHz;
-    else run.frequency.reset();
+    if (!red.steady)
+        run.frequency = red.frequencyHz;
+    else
+        run.frequency.reset();
 }
 
 }  // namespace flutter::calibration

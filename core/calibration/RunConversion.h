@@ -19,7 +19,8 @@
 namespace flutter::calibration {
 
 // Channel name -> zero; empty when the run has no zero readings.
-std::map<std::string, double> runWindOffZeros(const lab::WindTunnelRun& run, const std::string& bendingChannel = "bending",
+std::map<std::string, double> runWindOffZeros(const lab::WindTunnelRun& run,
+                                              const std::string& bendingChannel = "bending",
                                               const std::string& torsionChannel = "torsion");
 
 struct RunConversionOptions {
@@ -28,7 +29,7 @@ struct RunConversionOptions {
 };
 
 // Writes the results into `run` (the calibration ids are the caller's to set).
-void applyReduction(lab::WindTunnelRun& run, const signal::RunReduction& reduction, const CalibrationFit& fit,
-                    const RunConversionOptions& options = {});
+void applyReduction(lab::WindTunnelRun& run, const signal::RunReduction& reduction,
+                    const CalibrationFit& fit, const RunConversionOptions& options = {});
 
 }  // namespace flutter::calibration

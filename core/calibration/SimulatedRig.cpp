@@ -18,7 +18,8 @@ void SimulatedInstrument::validate() const {
     requirePositive("torsion strain per radian", torsionStrainPerRad);
     requireFinite("bending zero", bendingZeroV);
     requireFinite("torsion zero", torsionZeroV);
-    if (!(outputNoiseV >= 0)) throw InputError("output noise", InputError::str(outputNoiseV), "must be >= 0");
+    if (!(outputNoiseV >= 0))
+        throw InputError("output noise", InputError::str(outputNoiseV), "must be >= 0");
 }
 
 SimulatedInstrument defaultInstrument(double l, double t) {
@@ -37,7 +38,8 @@ double torsionVolts(const SimulatedInstrument& s, double th) {
     return s.torsionZeroV + voltsFromStrain(s.torsionStrainPerRad * th, s.torsionBridge);
 }
 
-std::vector<lab::ModeShapePoint> sampledShape(const structure::StructuralModel& model, const Eigen::VectorXd& q) {
+std::vector<lab::ModeShapePoint> sampledShape(const structure::StructuralModel& model,
+                                              const Eigen::VectorXd& q) {
     // The grid runs from the clamp (first column, a node of every mode: not a measuring
     // station) to the tip: kShapeSpanwise + 1 columns give stations at l/5, 2l/5, ..., l.
     const auto g = structure::sampleModeShape(model, q, kShapeSpanwise + 1, kShapeChordwise);
@@ -51,19 +53,23 @@ std::vector<lab::ModeShapePoint> sampledShape(const structure::StructuralModel& 
 
 namespace {
 
-std::vector<int> stepSequence(int n) {  // 0, 1..n, -1..-n (thesis §3.2: positive first, then negative)
+std::vector<int>
+stepSequence(int n) {  // 0, 1..n, -1..-n (thesis §3.2: positive first, then negative)
     std::vector<int> v{0};
     for (int i = 1; i <= n; ++i) v.push_back(i);
     for (int i = 1; i <= n; ++i) v.push_back(-i);
     return v;
 }
 
-lab::StaticTest simulateStatic(const structure::StructuralModel& lin, const SimulatedInstrument& ins,
-                               const StaticRigOptions& o, bool couple, int number) {
+lab::StaticTest simulateStatic(const structure::StructuralModel& lin,
+                               const SimulatedInstrument& ins, const StaticRigOptions& o,
+                               bool couple, int number) {
     ins.validate();
     requirePositive("static step mass", o.stepMassKg);
-    if (o.stepsEachWay < 1) throw InputError("static steps", std::to_string(o.stepsEachWay), "must be at least 1");
-    if (!(o.pointerNoiseM >= 0)) throw InputError("pointer noise", InputError::str(o.pointerNoiseM), "must be >= 0");
+    if (o.stepsEachWay < 1)
+        throw InputError("static steps", std::to_string(o.stepsEachWay), "must be at least 1");
+    if (!(o.pointerNoiseM >= 0))
+        throw InputError("pointer noise", InputError::str(o.pointerNoiseM), "must be >= 0");
     requireFinite("rig K22^C", o.cubicTorsion);
     structure::StructuralModel m = lin;
     m.cubicTorsion = o.cubicTorsion;
@@ -85,11 +91,13 @@ lab::StaticTest simulateStatic(const structure::StructuralModel& lin, const Simu
     int seq = 0;
     Eigen::VectorXd guess;
     for (int k : stepSequence(o.stepsEachWay)) {
-        const double mass = std::abs(k) * o.stepMassKg, F = k * o.stepMassKg * units::kStandardGravity;
+        const double mass = std::abs(k) * o.stepMassKg,
+                     F = k * o.stepMassKg * units::kStandardGravity;
         const structure::TipLoad load{couple ? 0.0 : F, couple ? F * lin.chord : 0.0};
         const auto s = structure::solveStatic(m, load, {}, guess);
-        if (!s.status.converged) throw InputError("simulated static point " + std::to_string(seq + 1), s.status.reason,
-                                                  "the static model must converge");
+        if (!s.status.converged)
+            throw InputError("simulated static point " + std::to_string(seq + 1), s.status.reason,
+                             "the static model must converge");
         guess = s.q;
         lab::StaticTestPoint p;
         p.sequence = ++seq;
@@ -110,22 +118,27 @@ lab::StaticTest simulateStatic(const structure::StructuralModel& lin, const Simu
 
 }  // namespace
 
-lab::StaticTest simulateForceTest(const structure::StructuralModel& m, const SimulatedInstrument& ins,
-                                  const StaticRigOptions& o, int number) {
+lab::StaticTest simulateForceTest(const structure::StructuralModel& m,
+                                  const SimulatedInstrument& ins, const StaticRigOptions& o,
+                                  int number) {
     return simulateStatic(m, ins, o, false, number);
 }
-lab::StaticTest simulateMomentTest(const structure::StructuralModel& m, const SimulatedInstrument& ins,
-                                   const StaticRigOptions& o, int number) {
+lab::StaticTest simulateMomentTest(const structure::StructuralModel& m,
+                                   const SimulatedInstrument& ins, const StaticRigOptions& o,
+                                   int number) {
     return simulateStatic(m, ins, o, true, number);
 }
 
-lab::VibrationTest simulateVibrationTest(const structure::StructuralModel& model, const VibrationRigOptions& o) {
+lab::VibrationTest simulateVibrationTest(const structure::StructuralModel& model,
+                                         const VibrationRigOptions& o) {
     if (!(o.relativeScatter >= 0 && o.relativeScatter < 0.2))
-        throw InputError("vibration scatter", InputError::str(o.relativeScatter), "must lie in [0, 0.2)");
+        throw InputError("vibration scatter", InputError::str(o.relativeScatter),
+                         "must lie in [0, 0.2)");
     if (!(o.shapeNoise >= 0 && o.shapeNoise < 0.5))
         throw InputError("mode shape noise", InputError::str(o.shapeNoise), "must lie in [0, 0.5)");
     const auto vib = structure::freeVibration(model);
-    const int n = o.modes > 0 ? std::min<int>(o.modes, vib.frequenciesHz.size()) : int(vib.frequenciesHz.size());
+    const int n = o.modes > 0 ? std::min<int>(o.modes, vib.frequenciesHz.size())
+                              : int(vib.frequenciesHz.size());
     std::mt19937_64 rng(o.seed);
     std::normal_distribution<double> n01(0, 1);
     lab::VibrationTest t;
@@ -150,7 +163,8 @@ lab::VibrationTest simulateVibrationTest(const structure::StructuralModel& model
     return t;
 }
 
-SimulatedRun simulateRun(const ResponseModel& response, const SimulatedInstrument& ins, const RunRigOptions& o) {
+SimulatedRun simulateRun(const ResponseModel& response, const SimulatedInstrument& ins,
+                         const RunRigOptions& o) {
     ins.validate();
     requirePositive("run velocity", o.velocity);
     requireFinite("run root angle", o.rootAngle);
@@ -160,19 +174,22 @@ SimulatedRun simulateRun(const ResponseModel& response, const SimulatedInstrumen
     const TipResponse r = response(o.velocity, o.rootAngle, o.durationS, o.sampleRateHz);
     size_t n = r.tipDeflectionM.size();
     if (r.tipTwistRad.size() != n)
-        throw InputError("response model '" + r.model + "' samples", std::to_string(n), "must be equal per channel");
+        throw InputError("response model '" + r.model + "' samples", std::to_string(n),
+                         "must be equal per channel");
     bool aborted = !r.converged, diverged = false;
     std::string why = r.converged ? "" : "the response model did not converge: " + r.message;
     for (size_t i = 0; i < n; ++i)
         if (!(std::abs(r.tipTwistRad[i]) <= o.maxTwistRad) || !std::isfinite(r.tipDeflectionM[i])) {
             aborted = diverged = true;
-            why = "tip twist beyond " + InputError::str(units::radToDeg(o.maxTwistRad)) + " deg at t = " +
-                  InputError::str(i / o.sampleRateHz) + " s (the simulated wing diverged)";
+            why = "tip twist beyond " + InputError::str(units::radToDeg(o.maxTwistRad)) +
+                  " deg at t = " + InputError::str(i / o.sampleRateHz) +
+                  " s (the simulated wing diverged)";
             n = i;
             break;
         }
     if (n < 16 && !aborted)
-        throw InputError("response model '" + r.model + "' samples", std::to_string(n), "need at least 16");
+        throw InputError("response model '" + r.model + "' samples", std::to_string(n),
+                         "need at least 16");
     if (n < 16) n = 0;
     std::mt19937_64 rng(o.seed);
     std::normal_distribution<double> n01(0, 1);
@@ -186,8 +203,10 @@ SimulatedRun simulateRun(const ResponseModel& response, const SimulatedInstrumen
     h.channels = {{"bending", "V", {}}, {"torsion", "V", {}}};
     s.aborted = aborted;
     for (size_t i = 0; i < n; ++i) {
-        h.channels[0].samples.push_back(bendingVolts(ins, r.tipDeflectionM[i]) + ins.outputNoiseV * n01(rng));
-        h.channels[1].samples.push_back(torsionVolts(ins, r.tipTwistRad[i]) + ins.outputNoiseV * n01(rng));
+        h.channels[0].samples.push_back(bendingVolts(ins, r.tipDeflectionM[i]) +
+                                        ins.outputNoiseV * n01(rng));
+        h.channels[1].samples.push_back(torsionVolts(ins, r.tipTwistRad[i]) +
+                                        ins.outputNoiseV * n01(rng));
     }
     if (n > 0) h.validate();
     auto& run = s.run;
@@ -211,7 +230,8 @@ SimulatedRun simulateRun(const ResponseModel& response, const SimulatedInstrumen
     return s;
 }
 
-ResponseModel sinusoidalResponse(double w0, double th0, double aw, double ath, double f, double ph) {
+ResponseModel sinusoidalResponse(double w0, double th0, double aw, double ath, double f,
+                                 double ph) {
     return [=](double, double, double duration, double fs) {
         TipResponse r;
         r.model = "synthetic sinusoid (no physics)";

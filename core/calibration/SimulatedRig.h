@@ -34,12 +34,14 @@
 namespace flutter::calibration {
 
 struct SimulatedInstrument {
-    BridgeConfig bendingBridge{BridgeType::Half, 2.055, 5.0, 250.0, 120.0, 0.0};  // EA-06-125AD-120 pair
-    BridgeConfig torsionBridge{BridgeType::Full, 2.02, 5.0, 250.0, 120.0, 0.0};   // two EA-06-250TK rosettes
-    double bendingStrainPerM = 0;    // gauge strain per metre of tip deflection
-    double torsionStrainPerRad = 0;  // gauge strain per radian of tip twist
+    BridgeConfig bendingBridge{
+        BridgeType::Half, 2.055, 5.0, 250.0, 120.0, 0.0};  // EA-06-125AD-120 pair
+    BridgeConfig torsionBridge{
+        BridgeType::Full, 2.02, 5.0, 250.0, 120.0, 0.0};  // two EA-06-250TK rosettes
+    double bendingStrainPerM = 0;                        // gauge strain per metre of tip deflection
+    double torsionStrainPerRad = 0;                      // gauge strain per radian of tip twist
     double bendingZeroV = 0.012, torsionZeroV = -0.007;  // no-load outputs (wind-off zeros) [V]
-    double outputNoiseV = 2e-4;      // Gaussian SD of each recorded output [V]
+    double outputNoiseV = 2e-4;                          // Gaussian SD of each recorded output [V]
     void validate() const;
 };
 
@@ -51,25 +53,29 @@ double bendingVolts(const SimulatedInstrument& ins, double tipDeflectionM);
 double torsionVolts(const SimulatedInstrument& ins, double tipTwistRad);
 
 struct StaticRigOptions {
-    double stepMassKg = 0.005;   // 5 g steps
-    int stepsEachWay = 6;        // 0, +1..+N steps, then -1..-N
-    double pointerNoiseM = 3e-4; // SD of a ruler reading
-    double cubicTorsion = 0;     // the simulated specimen's "true" K22^C [N/m³]
+    double stepMassKg = 0.005;    // 5 g steps
+    int stepsEachWay = 6;         // 0, +1..+N steps, then -1..-N
+    double pointerNoiseM = 3e-4;  // SD of a ruler reading
+    double cubicTorsion = 0;      // the simulated specimen's "true" K22^C [N/m³]
     unsigned seed = 1;
     std::string date = "2026-01-01";
 };
 
-// Force test (label "SIMULATED force N"; loads at mid-chord) and couple test ("SIMULATED moment N").
-lab::StaticTest simulateForceTest(const structure::StructuralModel& linearModel, const SimulatedInstrument& ins,
-                                  const StaticRigOptions& opt, int number = 1);
-lab::StaticTest simulateMomentTest(const structure::StructuralModel& linearModel, const SimulatedInstrument& ins,
-                                   const StaticRigOptions& opt, int number = 1);
+// Force test (label "SIMULATED force N"; loads at mid-chord) and couple test ("SIMULATED moment
+// N").
+lab::StaticTest simulateForceTest(const structure::StructuralModel& linearModel,
+                                  const SimulatedInstrument& ins, const StaticRigOptions& opt,
+                                  int number = 1);
+lab::StaticTest simulateMomentTest(const structure::StructuralModel& linearModel,
+                                   const SimulatedInstrument& ins, const StaticRigOptions& opt,
+                                   int number = 1);
 
 // The measured mode-shape grid of the simulated vibration test.
 inline constexpr int kShapeChordwise = 3, kShapeSpanwise = 5;
 // The noise-free shape points of modal amplitudes q on that grid: x spanwise from the clamp,
 // y chordwise from the leading edge [m], amplitude w / max|w| over the grid (sign kept).
-std::vector<lab::ModeShapePoint> sampledShape(const structure::StructuralModel& model, const Eigen::VectorXd& q);
+std::vector<lab::ModeShapePoint> sampledShape(const structure::StructuralModel& model,
+                                              const Eigen::VectorXd& q);
 
 struct VibrationRigOptions {
     double relativeScatter = 0.01;  // SD of the frequency scatter, fraction
@@ -78,12 +84,13 @@ struct VibrationRigOptions {
     unsigned seed = 2;
     std::string date = "2026-01-01";
 };
-lab::VibrationTest simulateVibrationTest(const structure::StructuralModel& model, const VibrationRigOptions& opt);
+lab::VibrationTest simulateVibrationTest(const structure::StructuralModel& model,
+                                         const VibrationRigOptions& opt);
 
 // Tip motion sampled uniformly from t = 0 (after the model's own settling, if any).
 struct TipResponse {
     std::vector<double> tipDeflectionM, tipTwistRad;
-    std::string model;       // what produced it (shown in the run's notes)
+    std::string model;  // what produced it (shown in the run's notes)
     bool converged = true;
     std::string message;
 };
@@ -93,7 +100,7 @@ using ResponseModel = std::function<TipResponse(double, double, double, double)>
 struct RunRigOptions {
     double velocity = 0, rootAngle = 0;  // [m/s], [rad]
     double durationS = 1.0, sampleRateHz = 500;
-    double windOffNoiseV = 5e-5;  // scatter of the wind-off zero readings before/after
+    double windOffNoiseV = 5e-5;             // scatter of the wind-off zero readings before/after
     double maxTwistRad = 0.785398163397448;  // 45 deg: beyond it the run is aborted
     unsigned seed = 3;
     std::string startedAt = "2026-01-01T10:00:00Z";
@@ -103,17 +110,19 @@ struct RunRigOptions {
 // small-angle kinematics and the rig's limits), makes an aborted run (status aborted, reason
 // stated) whose record holds the samples before that point (none when fewer than 16).
 struct SimulatedRun {
-    lab::WindTunnelRun run;       // simulated = true; zeros before/after set; results left empty
+    lab::WindTunnelRun run;  // simulated = true; zeros before/after set; results left empty
     bool aborted = false;
     signal::TimeHistory history;  // channels "bending", "torsion" [V]; simulated = true
     std::string responseModel;
     bool responseConverged = true;
 };
-SimulatedRun simulateRun(const ResponseModel& response, const SimulatedInstrument& ins, const RunRigOptions& opt);
+SimulatedRun simulateRun(const ResponseModel& response, const SimulatedInstrument& ins,
+                         const RunRigOptions& opt);
 
 // A response of known content (NO physics), for tests of the pipeline: w = w0 + A_w sin(2πft),
 // θ = θ0 + A_θ sin(2πft + φ). Labelled "synthetic sinusoid" in every run it makes.
-ResponseModel sinusoidalResponse(double meanDeflectionM, double meanTwistRad, double deflectionAmplitudeM,
-                                 double twistAmplitudeRad, double frequencyHz, double twistPhaseRad);
+ResponseModel sinusoidalResponse(double meanDeflectionM, double meanTwistRad,
+                                 double deflectionAmplitudeM, double twistAmplitudeRad,
+                                 double frequencyHz, double twistPhaseRad);
 
 }  // namespace flutter::calibration

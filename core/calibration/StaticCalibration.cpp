@@ -19,7 +19,8 @@ ChannelCalibration fitChannel(const std::vector<double>& x, const std::vector<do
     try {
         c.line = fitLine(x, y, &d, threshold);
     } catch (const InputError& e) {
-        throw InputError(std::string(output) + " vs " + physical + ": " + e.field(), e.value(), e.rule());
+        throw InputError(std::string(output) + " vs " + physical + ": " + e.field(), e.value(),
+                         e.rule());
     }
     c.studentizedResiduals = d.studentizedResiduals;
     c.flaggedPoints = d.flagged;
@@ -30,7 +31,8 @@ ChannelCalibration fitChannel(const std::vector<double>& x, const std::vector<do
 Eigen::Matrix2d invertSensitivity(const Eigen::Matrix2d& S) {
     const double det = S.determinant();
     if (!(std::fabs(det) > 1e-14 * S.cwiseAbs().maxCoeff() * S.cwiseAbs().maxCoeff()))
-        throw InputError("coupled calibration matrix", "singular", "must be invertible to convert a reading");
+        throw InputError("coupled calibration matrix", "singular",
+                         "must be invertible to convert a reading");
     Eigen::Matrix2d inv;
     inv << S(1, 1), -S(0, 1), -S(1, 0), S(0, 0);
     return inv / det;
@@ -38,7 +40,8 @@ Eigen::Matrix2d invertSensitivity(const Eigen::Matrix2d& S) {
 
 }  // namespace
 
-CalibrationFit fitStaticCalibration(const StaticReadings& test, const StaticCalibrationOptions& opt) {
+CalibrationFit fitStaticCalibration(const StaticReadings& test,
+                                    const StaticCalibrationOptions& opt) {
     requirePositive("flag threshold", opt.flagThreshold);
     CalibrationFit f;
     f.specimenCode = test.specimenCode;
@@ -59,7 +62,9 @@ CalibrationFit fitStaticCalibration(const StaticReadings& test, const StaticCali
 
 CoupledCalibration fitCoupledCalibration(const std::vector<StaticReading>& pts) {
     const int n = static_cast<int>(pts.size());
-    if (n < 4) throw InputError("coupled calibration points", InputError::str(n), "need at least 4 points");
+    if (n < 4)
+        throw InputError("coupled calibration points", InputError::str(n),
+                         "need at least 4 points");
     Eigen::MatrixXd X(n, 3);
     Eigen::MatrixXd Y(n, 2);
     for (int i = 0; i < n; ++i) {
@@ -78,14 +83,16 @@ CoupledCalibration fitCoupledCalibration(const std::vector<StaticReading>& pts) 
     Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(Xs);
     qr.setThreshold(1e-10);
     if (qr.rank() < 3)
-        throw InputError("coupled calibration points", "deflection and twist not varied independently",
+        throw InputError("coupled calibration points",
+                         "deflection and twist not varied independently",
                          "the design [1, w, theta] must have full rank");
-    const Eigen::MatrixXd betaS = qr.solve(Y);               // 3 x 2, scaled
+    const Eigen::MatrixXd betaS = qr.solve(Y);  // 3 x 2, scaled
     const Eigen::MatrixXd beta = scale.cwiseInverse().asDiagonal() * betaS;
     const Eigen::Matrix3d XtXs_inv = (Xs.transpose() * Xs).inverse();
     CoupledCalibration c;
     c.n = n;
-    c.designInverse = scale.cwiseInverse().asDiagonal() * XtXs_inv * scale.cwiseInverse().asDiagonal();
+    c.designInverse =
+        scale.cwiseInverse().asDiagonal() * XtXs_inv * scale.cwiseInverse().asDiagonal();
     const Eigen::MatrixXd E = Y - X * beta;
     for (int k = 0; k < 2; ++k) {
         const double sse = E.col(k).squaredNorm();
@@ -104,8 +111,8 @@ CoupledCalibration fitCoupledCalibration(const std::vector<StaticReading>& pts) 
     return c;
 }
 
-ConvertedReading convertReading(const CalibrationFit& fit, double b, double t, double confidence, int m,
-                                bool useCoupled) {
+ConvertedReading convertReading(const CalibrationFit& fit, double b, double t, double confidence,
+                                int m, bool useCoupled) {
     ConvertedReading r;
     if (!(useCoupled && fit.coupled)) {
         r.tipDeflectionM = calibrationInterval(fit.bending.line, b, confidence, m);
@@ -115,9 +122,11 @@ ConvertedReading convertReading(const CalibrationFit& fit, double b, double t, d
     const CoupledCalibration& c = *fit.coupled;
     requireFinite("bending reading", b);
     requireFinite("torsion reading", t);
-    if (!(confidence > 0 && confidence < 1)) throw InputError("confidence", InputError::str(confidence), "must lie in (0, 1)");
+    if (!(confidence > 0 && confidence < 1))
+        throw InputError("confidence", InputError::str(confidence), "must lie in (0, 1)");
     if (m < 1) throw InputError("readings averaged", InputError::str(m), "must be at least 1");
-    if (c.n < 4) throw InputError("coupled calibration n", InputError::str(c.n), "must be at least 4");
+    if (c.n < 4)
+        throw InputError("coupled calibration n", InputError::str(c.n), "must be at least 4");
     const Eigen::Matrix2d Si = invertSensitivity(c.sensitivity);
     const Eigen::Vector2d x = Si * (Eigen::Vector2d(b, t) - c.offset);
     const Eigen::Vector3d z(1.0, x(0), x(1));
@@ -140,16 +149,17 @@ ConvertedReading convertReading(const CalibrationFit& fit, double b, double t, d
     return r;
 }
 
-ConvertedReading convertZeroedReading(const CalibrationFit& fit, double db, double dt, double confidence,
-                                      int m, bool useCoupled) {
+ConvertedReading convertZeroedReading(const CalibrationFit& fit, double db, double dt,
+                                      double confidence, int m, bool useCoupled) {
     if (useCoupled && fit.coupled)
-        return convertReading(fit, db + fit.coupled->offset(0), dt + fit.coupled->offset(1), confidence, m, true);
-    return convertReading(fit, db + fit.bending.line.intercept, dt + fit.torsion.line.intercept, confidence, m,
-                          false);
+        return convertReading(fit, db + fit.coupled->offset(0), dt + fit.coupled->offset(1),
+                              confidence, m, true);
+    return convertReading(fit, db + fit.bending.line.intercept, dt + fit.torsion.line.intercept,
+                          confidence, m, false);
 }
 
-PhysicalOscillation convertOscillation(const CalibrationFit& fit, double ab, double pb, double at, double pt,
-                                       bool useCoupled) {
+PhysicalOscillation convertOscillation(const CalibrationFit& fit, double ab, double pb, double at,
+                                       double pt, bool useCoupled) {
     using C = std::complex<double>;
     for (double v : {ab, pb, at, pt}) requireFinite("oscillation amplitude/phase", v);
     const C yb = std::polar(ab, pb), yt = std::polar(at, pt);

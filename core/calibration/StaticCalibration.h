@@ -13,7 +13,8 @@ struct StaticCalibrationOptions {
 
 // Bending output ~ tip deflection and torsion output ~ tip twist over all points (and the
 // coupled matrix when asked). InputError on too few points or no variation.
-CalibrationFit fitStaticCalibration(const StaticReadings& test, const StaticCalibrationOptions& opt = {});
+CalibrationFit fitStaticCalibration(const StaticReadings& test,
+                                    const StaticCalibrationOptions& opt = {});
 
 // Fits the coupled matrix alone (n >= 4 points, rank-3 design).
 CoupledCalibration fitCoupledCalibration(const std::vector<StaticReading>& points);
@@ -29,13 +30,15 @@ struct ConvertedReading {
 // (calibrationInterval). Coupled: x = S^-1 (y - offset) with the linearised covariance
 //   cov x = S^-1 diag( s_k^2 (1/m + z^T (X^T X)^-1 z) ) S^-T,  z = (1, x),
 // (outputs' residuals taken as uncorrelated) and t quantile with n - 3 dof.
-ConvertedReading convertReading(const CalibrationFit& fit, double bendingOutput, double torsionOutput,
-                                double confidence = 0.95, int m = 1, bool useCoupled = true);
+ConvertedReading convertReading(const CalibrationFit& fit, double bendingOutput,
+                                double torsionOutput, double confidence = 0.95, int m = 1,
+                                bool useCoupled = true);
 
 // Same for readings from which the wind-off zeros were subtracted (run means): the zero is taken
 // as the fit's no-load output (intercept, or the coupled offset); its own scatter is ignored.
-ConvertedReading convertZeroedReading(const CalibrationFit& fit, double bendingChange, double torsionChange,
-                                      double confidence = 0.95, int m = 1, bool useCoupled = true);
+ConvertedReading convertZeroedReading(const CalibrationFit& fit, double bendingChange,
+                                      double torsionChange, double confidence = 0.95, int m = 1,
+                                      bool useCoupled = true);
 
 // Converts wind-off-zeroed oscillation amplitudes (phasors) to tip motion: amplitude / |slope|,
 // phase + 180 deg for a negative slope; coupled: S^-1 applied to the complex amplitudes.

@@ -18,7 +18,7 @@ struct StaticReading {
 };
 
 struct StaticReadings {
-    std::string specimenCode;   // e.g. "W-0290"
+    std::string specimenCode;      // e.g. "W-0290"
     std::string outputUnit = "V";  // unit of the outputs: "V" (amplifier), "mV/V" or "strain"
     std::vector<StaticReading> points;
 };

@@ -26,15 +26,18 @@ std::optional<LineFit> lineOf(const std::vector<double>& load, const std::vector
 
 }  // namespace
 
-structure::StaticResult predictStaticPoint(const structure::StructuralModel& m, double k, const StaticReading& p,
+structure::StaticResult predictStaticPoint(const structure::StructuralModel& m, double k,
+                                           const StaticReading& p,
                                            const structure::StaticOptions& o) {
     return structure::solveStatic(withCubic(m, k), {p.tipForceN, p.tipMomentNm}, o);
 }
 
-StiffnessCorrelation correlateStiffness(const structure::StructuralModel& lin, const std::vector<StaticReading>& pts,
+StiffnessCorrelation correlateStiffness(const structure::StructuralModel& lin,
+                                        const std::vector<StaticReading>& pts,
                                         const StiffnessCorrelationOptions& o) {
     if (lin.torsionIndex < 0)
-        throw InputError("structural model modes", std::to_string(lin.size()), "needs a torsion mode (at least 2 modes)");
+        throw InputError("structural model modes", std::to_string(lin.size()),
+                         "needs a torsion mode (at least 2 modes)");
     requireFinite("initial K22^C", o.initialCubicTorsion);
     for (size_t i = 0; i < pts.size(); ++i) {
         const std::string f = "static point " + std::to_string(i + 1) + " ";
@@ -65,15 +68,18 @@ StiffnessCorrelation correlateStiffness(const structure::StructuralModel& lin, c
         const structure::StructuralModel m = withCubic(lin, k);
         Eigen::VectorXd th(pts.size());
         for (size_t i = 0; i < pts.size(); ++i)
-            th(i) = structure::solveStatic(m, {pts[i].tipForceN, pts[i].tipMomentNm}, o.staticOptions,
-                                           linear[i].q).tipTwist;
+            th(i) = structure::solveStatic(m, {pts[i].tipForceN, pts[i].tipMomentNm},
+                                           o.staticOptions, linear[i].q)
+                        .tipTwist;
         return th;
     };
     Eigen::VectorXd measured(pts.size());
     for (size_t i = 0; i < pts.size(); ++i) measured(i) = pts[i].tipTwistRad;
 
     LmProblem prob;
-    prob.residuals = [&](const Eigen::VectorXd& x) -> Eigen::VectorXd { return twists(x(0) * kRef) - measured; };
+    prob.residuals = [&](const Eigen::VectorXd& x) -> Eigen::VectorXd {
+        return twists(x(0) * kRef) - measured;
+    };
     const double inf = std::numeric_limits<double>::infinity();
     prob.lower = Eigen::VectorXd::Constant(1, -inf);
     prob.upper = Eigen::VectorXd::Constant(1, inf);
@@ -81,7 +87,8 @@ StiffnessCorrelation correlateStiffness(const structure::StructuralModel& lin, c
     lo.maxIterations = o.maxIterations;
     lo.costTolerance = 1e-14;
     lo.stepTolerance = 1e-12;
-    const LmResult fit = levenbergMarquardt(prob, Eigen::VectorXd::Constant(1, o.initialCubicTorsion / kRef), lo);
+    const LmResult fit =
+        levenbergMarquardt(prob, Eigen::VectorXd::Constant(1, o.initialCubicTorsion / kRef), lo);
     r.status = fit.status;
     r.cubicTorsion = fit.x(0) * kRef;
     r.cubicTorsionSE = fit.standardErrors(0) * kRef;
@@ -100,7 +107,8 @@ StiffnessCorrelation correlateStiffness(const structure::StructuralModel& lin, c
             load.push_back(bending ? p.tipForceN : p.tipMomentNm);
             meas.push_back(bending ? p.tipDeflectionM : p.tipTwistRad);
             predLin.push_back(bending ? linear[i].tipDeflection : linear[i].tipTwist);
-            const auto s = structure::solveStatic(fitted, {p.tipForceN, p.tipMomentNm}, o.staticOptions, linear[i].q);
+            const auto s = structure::solveStatic(fitted, {p.tipForceN, p.tipMomentNm},
+                                                  o.staticOptions, linear[i].q);
             predFit.push_back(bending ? s.tipDeflection : s.tipTwist);
         }
         const auto m = lineOf(load, meas), l = lineOf(load, predLin), f = lineOf(load, predFit);

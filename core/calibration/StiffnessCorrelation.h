@@ -37,21 +37,21 @@ struct StiffnessCorrelationOptions {
 };
 
 struct StiffnessComparison {
-    int n = 0;                     // points on the line
-    double measured = 0;           // 1/slope of the measured line [N/m or N m/rad]
-    double measuredSE = 0;         // slopeSE / slope²
-    double predictedLinear = 0;    // model without cubic stiffening
-    double predictedFitted = 0;    // model with the fitted K22^C
+    int n = 0;                   // points on the line
+    double measured = 0;         // 1/slope of the measured line [N/m or N m/rad]
+    double measuredSE = 0;       // slopeSE / slope²
+    double predictedLinear = 0;  // model without cubic stiffening
+    double predictedFitted = 0;  // model with the fitted K22^C
     double percentDifferenceLinear = 0, percentDifferenceFitted = 0;
 };
 
 struct StiffnessCorrelation {
     double cubicTorsion = 0;    // fitted K22^C [N/m³] (generalised, on the 1st torsion coordinate)
     double cubicTorsionSE = 0;  // its standard error
-    double referenceCubicTorsion = 0;  // K_ref (scale of the fit, see above)
-    int n = 0;                  // points in the fit
+    double referenceCubicTorsion = 0;                     // K_ref (scale of the fit, see above)
+    int n = 0;                                            // points in the fit
     double rmsTwistLinearRad = 0, rmsTwistFittedRad = 0;  // RMS twist residual without / with K22^C
-    std::vector<double> predictedTwistRad;  // per point, with the fitted K22^C
+    std::vector<double> predictedTwistRad;                // per point, with the fitted K22^C
     std::optional<StiffnessComparison> bending;  // needs >= 3 pure-force points with varied F
     std::optional<StiffnessComparison> torsion;  // needs >= 3 pure-moment points with varied M
     SolverStatus status;
@@ -64,8 +64,8 @@ StiffnessCorrelation correlateStiffness(const structure::StructuralModel& linear
                                         const StiffnessCorrelationOptions& options = {});
 
 // The model's tip deflection and twist for a point's loads with a given K22^C.
-structure::StaticResult predictStaticPoint(const structure::StructuralModel& linearModel, double cubicTorsion,
-                                           const StaticReading& point,
+structure::StaticResult predictStaticPoint(const structure::StructuralModel& linearModel,
+                                           double cubicTorsion, const StaticReading& point,
                                            const structure::StaticOptions& options = {});
 
 }  // namespace flutter::calibration

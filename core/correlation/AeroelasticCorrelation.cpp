@@ -52,16 +52,19 @@ std::vector<FlutterComparison> measuredFlutterOnsets(const std::vector<lab::Wind
 MeasuredDivergence measuredDivergence(const std::vector<lab::WindTunnelRun>& runs) {
     MeasuredDivergence d;
     for (const auto& r : runs)
-        if (r.status != lab::RunStatus::Running && r.divergenceObserved && (!d.velocity || r.velocity < *d.velocity))
+        if (r.status != lab::RunStatus::Running && r.divergenceObserved &&
+            (!d.velocity || r.velocity < *d.velocity))
             d.velocity = r.velocity, d.run = r.sequence, d.simulated = r.simulated;
     if (d.velocity)
         for (const auto& r : runs)
-            if (r.status != lab::RunStatus::Running && !r.divergenceObserved && r.velocity < *d.velocity)
+            if (r.status != lab::RunStatus::Running && !r.divergenceObserved &&
+                r.velocity < *d.velocity)
                 d.lastSteadyVelocity = std::max(d.lastSteadyVelocity, r.velocity);
     return d;
 }
 
-std::optional<LcoAmplitudes> lcoAtVelocity(const std::vector<aeroelastic::LcoPoint>& cycles, double u) {
+std::optional<LcoAmplitudes> lcoAtVelocity(const std::vector<aeroelastic::LcoPoint>& cycles,
+                                           double u) {
     for (size_t i = 0; i + 1 < cycles.size(); ++i) {
         const auto& a = cycles[i];
         const auto& b = cycles[i + 1];
@@ -69,7 +72,8 @@ std::optional<LcoAmplitudes> lcoAtVelocity(const std::vector<aeroelastic::LcoPoi
         const double ua = a.state.velocity, ub = b.state.velocity;
         if ((u - ua) * (u - ub) > 0 || ua == ub) continue;
         const double t = (u - ua) / (ub - ua);
-        return LcoAmplitudes{a.tipTwist.amplitude() + t * (b.tipTwist.amplitude() - a.tipTwist.amplitude()),
+        return LcoAmplitudes{a.tipTwist.amplitude() +
+                                 t * (b.tipTwist.amplitude() - a.tipTwist.amplitude()),
                              a.tipDeflection.amplitude() +
                                  t * (b.tipDeflection.amplitude() - a.tipDeflection.amplitude())};
     }
@@ -92,8 +96,9 @@ AeroelasticCorrelation correlateAeroelastic(const aeroelastic::AeroelasticModel&
         res.ugFlutterVelocity = f->velocity;
         res.ugFlutterFrequency = f->frequencyHz;
     } else {
-        res.notConverged.push_back("U-g: no flutter crossing for k in [" + std::to_string(o.boundary.ug.kMin) + ", " +
-                                   std::to_string(o.boundary.ug.kMax) + "] (" + res.ug.status.reason + ")");
+        res.notConverged.push_back(
+            "U-g: no flutter crossing for k in [" + std::to_string(o.boundary.ug.kMin) + ", " +
+            std::to_string(o.boundary.ug.kMax) + "] (" + res.ug.status.reason + ")");
     }
 
     res.flutter = measuredFlutterOnsets(runs, o.angleTolerance);
@@ -111,12 +116,14 @@ AeroelasticCorrelation correlateAeroelastic(const aeroelastic::AeroelasticModel&
         paths.push_back(aeroelastic::flutterBoundary(model, *angles, o.boundary));
         const auto& fb = paths.back();
         if (!fb.status.converged)
-            res.notConverged.push_back("flutter boundary (root angles " + std::string(angles == &pos ? ">= 0" : "< 0") +
+            res.notConverged.push_back("flutter boundary (root angles " +
+                                       std::string(angles == &pos ? ">= 0" : "< 0") +
                                        "): " + fb.status.reason);
         for (size_t i = 0; i < angles->size(); ++i)
             found[(*angles)[i]] = {i < fb.points.size() ? &fb.points[i] : nullptr,
                                    fb.status.converged ? std::string() : fb.status.reason};
-        for (const auto& p : fb.points) res.boundary.push_back({p.rootAngle, p.velocity, p.frequencyHz});
+        for (const auto& p : fb.points)
+            res.boundary.push_back({p.rootAngle, p.velocity, p.frequencyHz});
     }
     std::sort(res.boundary.begin(), res.boundary.end(),
               [](const auto& a, const auto& b) { return a.rootAngle < b.rootAngle; });
@@ -155,10 +162,11 @@ AeroelasticCorrelation correlateAeroelastic(const aeroelastic::AeroelasticModel&
         for (const auto& [angle, i] : curveOf)
             if (std::abs(angle - r.rootAngle) <= o.angleTolerance) idx = i;
         if (idx == res.lcoCurves.size()) {
-            report(0.7 + 0.3 * done / std::max(1, lcoRuns), "LCO at root angle " + degText(r.rootAngle) + " deg");
+            report(0.7 + 0.3 * done / std::max(1, lcoRuns),
+                   "LCO at root angle " + degText(r.rootAngle) + " deg");
             const auto line = aeroelastic::lcoLine(model, aeroelastic::AmplitudeParameter::TipTwist,
-                                                   aeroelastic::LcoLine::ConstantRootAngle, r.rootAngle, amps,
-                                                   o.boundary);
+                                                   aeroelastic::LcoLine::ConstantRootAngle,
+                                                   r.rootAngle, amps, o.boundary);
             AeroelasticCorrelation::LcoCurve curve{r.rootAngle, {}};
             for (const auto& p : line.points)
                 if (p.status.converged && !p.farBranch) curve.points.push_back(p);
@@ -174,8 +182,9 @@ AeroelasticCorrelation correlateAeroelastic(const aeroelastic::AeroelasticModel&
             c.predictedTwistAmplitude = a->twist;
             c.predictedDeflectionAmplitude = a->deflection;
         } else {
-            c.missingReason = curve.points.empty() ? "not converged: no LCO computed at this root angle"
-                                                   : "no predicted cycle at this velocity";
+            c.missingReason = curve.points.empty()
+                                  ? "not converged: no LCO computed at this root angle"
+                                  : "no predicted cycle at this velocity";
         }
         res.lco.push_back(std::move(c));
     }

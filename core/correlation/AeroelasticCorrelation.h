@@ -23,7 +23,7 @@
 namespace flutter::correlation {
 
 struct FlutterComparison {
-    double rootAngle = 0;  // [rad]
+    double rootAngle = 0;                                       // [rad]
     std::optional<double> measuredVelocity, measuredFrequency;  // [m/s], [Hz]
     int measuredRun = 0;                                        // sequence, 0 = none
     bool measuredSimulated = false;
@@ -38,9 +38,9 @@ struct FlutterComparison {
 // below it of a run that did not diverge (0 when none). Any status counts (a diverged run is
 // usually stored aborted); running runs are ignored.
 struct MeasuredDivergence {
-    std::optional<double> velocity;    // [m/s], nullopt when no run diverged
-    double lastSteadyVelocity = 0;     // [m/s]
-    int run = 0;                       // sequence of the first diverged run
+    std::optional<double> velocity;  // [m/s], nullopt when no run diverged
+    double lastSteadyVelocity = 0;   // [m/s]
+    int run = 0;                     // sequence of the first diverged run
     bool simulated = false;
 };
 MeasuredDivergence measuredDivergence(const std::vector<lab::WindTunnelRun>& runs);
@@ -62,9 +62,9 @@ struct AeroelasticCorrelation {
     std::optional<double> predictedDivergence;  // [m/s]
     MeasuredDivergence measuredDivergence;
     std::optional<double> ugFlutterVelocity, ugFlutterFrequency;
-    aeroelastic::UgResult ug;  // for the U-g / U-f plots
-    std::vector<FlutterComparison> flutter;  // ascending root angle
-    std::vector<LcoComparison> lco;          // in run order
+    aeroelastic::UgResult ug;                  // for the U-g / U-f plots
+    std::vector<FlutterComparison> flutter;    // ascending root angle
+    std::vector<LcoComparison> lco;            // in run order
     std::vector<BoundaryCurvePoint> boundary;  // predicted, for the plots
     struct LcoCurve {
         double rootAngle = 0;
@@ -94,6 +94,7 @@ AeroelasticCorrelation correlateAeroelastic(const aeroelastic::AeroelasticModel&
 struct LcoAmplitudes {
     double twist = 0, deflection = 0;
 };
-std::optional<LcoAmplitudes> lcoAtVelocity(const std::vector<aeroelastic::LcoPoint>& cycles, double velocity);
+std::optional<LcoAmplitudes> lcoAtVelocity(const std::vector<aeroelastic::LcoPoint>& cycles,
+                                           double velocity);
 
 }  // namespace flutter::correlation

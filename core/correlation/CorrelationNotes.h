@@ -15,7 +15,8 @@ public:
     void add(const std::string& note);  // ignored when already present or empty
     // "Assumed material: NAME (SOURCE)" for every material of the specimen whose status is
     // assumed, "Nominal material: ..." for nominal ones (literature values, not measured).
-    void addMaterials(const structure::Specimen& specimen, const laminate::MaterialLibrary& library);
+    void addMaterials(const structure::Specimen& specimen,
+                      const laminate::MaterialLibrary& library);
     // "Simulated data: N of M runs of series 'S' are simulated, not measured" when N > 0.
     void addSimulatedRuns(const std::string& series, const std::vector<lab::WindTunnelRun>& runs);
     // "Did not converge: WHAT: REASON".

@@ -14,11 +14,11 @@ using Kind = structure::RitzModeSet::Kind;
 
 std::string shortModeLabel(Kind k) {
     switch (k) {
-        case Kind::FirstBending: return "1B";
-        case Kind::FirstTorsion: return "1T";
-        case Kind::SecondBending: return "2B";
-        case Kind::SecondTorsion: return "2T";
-        case Kind::Chordwise: return "1C";
+    case Kind::FirstBending: return "1B";
+    case Kind::FirstTorsion: return "1T";
+    case Kind::SecondBending: return "2B";
+    case Kind::SecondTorsion: return "2T";
+    case Kind::Chordwise: return "1C";
     }
     return "?";
 }
@@ -35,8 +35,8 @@ std::vector<PredictedMode> predictedModes(const structure::StructuralModel& mode
             if (share > bestShare) bestShare = share, best = i;
         }
         const Kind kind = model.modes.kind(best);
-        out.push_back({shortModeLabel(kind), structure::RitzModeSet::name(kind), vib.frequenciesHz(k),
-                       vib.shapes.col(k)});
+        out.push_back({shortModeLabel(kind), structure::RitzModeSet::name(kind),
+                       vib.frequenciesHz(k), vib.shapes.col(k)});
     }
     return out;
 }
@@ -44,23 +44,29 @@ std::vector<PredictedMode> predictedModes(const structure::StructuralModel& mode
 Eigen::VectorXd sampleAtPoints(const structure::StructuralModel& model, const Eigen::VectorXd& q,
                                const std::vector<lab::ModeShapePoint>& points) {
     if (q.size() != model.size())
-        throw InputError("modal amplitudes", std::to_string(q.size()) + " values", "must have one per mode");
+        throw InputError("modal amplitudes", std::to_string(q.size()) + " values",
+                         "must have one per mode");
     Eigen::VectorXd w(static_cast<Eigen::Index>(points.size()));
     for (size_t k = 0; k < points.size(); ++k)
-        w(static_cast<Eigen::Index>(k)) = model.deflection(q, points[k].x, model.chord / 2 - points[k].y);
+        w(static_cast<Eigen::Index>(k)) =
+            model.deflection(q, points[k].x, model.chord / 2 - points[k].y);
     return w;
 }
 
 double shapeMac(const structure::StructuralModel& model, const Eigen::VectorXd& q,
                 const std::vector<lab::ModeShapePoint>& points) {
-    if (points.empty()) throw InputError("measured mode shape", "0 points", "must have at least one point");
+    if (points.empty())
+        throw InputError("measured mode shape", "0 points", "must have at least one point");
     Eigen::VectorXd a(static_cast<Eigen::Index>(points.size()));
     for (size_t k = 0; k < points.size(); ++k) {
-        if (!std::isfinite(points[k].amplitude) || !std::isfinite(points[k].x) || !std::isfinite(points[k].y))
-            throw InputError("measured mode shape point " + std::to_string(k + 1), "non-finite", "must be finite");
+        if (!std::isfinite(points[k].amplitude) || !std::isfinite(points[k].x) ||
+            !std::isfinite(points[k].y))
+            throw InputError("measured mode shape point " + std::to_string(k + 1), "non-finite",
+                             "must be finite");
         a(static_cast<Eigen::Index>(k)) = points[k].amplitude;
     }
-    if (a.squaredNorm() == 0) throw InputError("measured mode shape", "all amplitudes zero", "must not vanish");
+    if (a.squaredNorm() == 0)
+        throw InputError("measured mode shape", "all amplitudes zero", "must not vanish");
     const Eigen::VectorXd b = sampleAtPoints(model, q, points);
     if (b.squaredNorm() == 0) return 0;  // the predicted mode has a node at every point
     return structure::mac(a, b);
@@ -72,15 +78,17 @@ std::string shapeProblem(const std::vector<lab::ModeShapePoint>& points) {
     if (points.empty()) return "no shape points";
     double norm = 0;
     for (const auto& p : points) {
-        if (!std::isfinite(p.amplitude) || !std::isfinite(p.x) || !std::isfinite(p.y)) return "a non-finite shape point";
+        if (!std::isfinite(p.amplitude) || !std::isfinite(p.x) || !std::isfinite(p.y))
+            return "a non-finite shape point";
         norm += p.amplitude * p.amplitude;
     }
     return norm == 0 ? "all shape amplitudes zero" : "";
 }
 }  // namespace
 
-std::vector<ModeComparison> correlateModes(const structure::StructuralModel& model, const lab::VibrationTest& test,
-                                           const std::map<std::string, Eigen::VectorXd>& measuredShapes) {
+std::vector<ModeComparison>
+correlateModes(const structure::StructuralModel& model, const lab::VibrationTest& test,
+               const std::map<std::string, Eigen::VectorXd>& measuredShapes) {
     const auto pred = predictedModes(model);
     std::vector<bool> used(pred.size(), false);
     std::vector<int> pairedWith(test.modes.size(), -1);
@@ -88,7 +96,8 @@ std::vector<ModeComparison> correlateModes(const structure::StructuralModel& mod
     std::map<std::pair<size_t, size_t>, double> macs;
     for (size_t m = 0; m < test.modes.size(); ++m)
         if (shapeProblem(test.modes[m].shapePoints).empty())
-            for (size_t p = 0; p < pred.size(); ++p) macs[{m, p}] = shapeMac(model, pred[p].shape, test.modes[m].shapePoints);
+            for (size_t p = 0; p < pred.size(); ++p)
+                macs[{m, p}] = shapeMac(model, pred[p].shape, test.modes[m].shapePoints);
     std::vector<bool> byMac(test.modes.size(), false);
     for (;;) {
         double best = -1;
@@ -112,8 +121,9 @@ std::vector<ModeComparison> correlateModes(const structure::StructuralModel& mod
     std::vector<size_t> rest;
     for (size_t m = 0; m < test.modes.size(); ++m)
         if (pairedWith[m] < 0) rest.push_back(m);
-    std::stable_sort(rest.begin(), rest.end(),
-                     [&](size_t a, size_t b) { return test.modes[a].frequency < test.modes[b].frequency; });
+    std::stable_sort(rest.begin(), rest.end(), [&](size_t a, size_t b) {
+        return test.modes[a].frequency < test.modes[b].frequency;
+    });
     size_t p = 0;
     for (size_t m : rest) {
         while (p < pred.size() && used[p]) ++p;
@@ -127,7 +137,8 @@ std::vector<ModeComparison> correlateModes(const structure::StructuralModel& mod
         c.label = test.modes[m].label;
         c.measuredHz = test.modes[m].frequency;
         if (pairedWith[m] < 0) {
-            c.missingReason = pred.empty() ? "free vibration did not converge" : "no predicted mode left to pair with";
+            c.missingReason = pred.empty() ? "free vibration did not converge"
+                                           : "no predicted mode left to pair with";
         } else {
             const auto& pm = pred[static_cast<size_t>(pairedWith[m])];
             c.predictedMode = pm.name;
@@ -140,9 +151,9 @@ std::vector<ModeComparison> correlateModes(const structure::StructuralModel& mod
                 if (const std::string why = shapeProblem(test.modes[m].shapePoints); why.empty())
                     c.mac = shapeMac(model, pm.shape, test.modes[m].shapePoints);
                 else
-                    c.missingReason = "measured mode shape unusable: " + why;  // the other modes go on
-            }
-            else if (it != measuredShapes.end() && it->second.size() == pm.shape.size())
+                    c.missingReason =
+                        "measured mode shape unusable: " + why;  // the other modes go on
+            } else if (it != measuredShapes.end() && it->second.size() == pm.shape.size())
                 c.mac = structure::mac(pm.shape, it->second);
             else
                 c.missingReason = "no measured mode shape";

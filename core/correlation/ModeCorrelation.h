@@ -58,7 +58,8 @@ double shapeMac(const structure::StructuralModel& model, const Eigen::VectorXd& 
 
 // One row per measured mode, in the test's order. measuredShapes (optional) maps a measured
 // label to its shape in the model's Ritz coordinates.
-std::vector<ModeComparison> correlateModes(const structure::StructuralModel& model, const lab::VibrationTest& test,
-                                           const std::map<std::string, Eigen::VectorXd>& measuredShapes = {});
+std::vector<ModeComparison>
+correlateModes(const structure::StructuralModel& model, const lab::VibrationTest& test,
+               const std::map<std::string, Eigen::VectorXd>& measuredShapes = {});
 
 }  // namespace flutter::correlation

@@ -18,7 +18,8 @@ std::optional<double> pointLoad(const lab::StaticTestPoint& p) {
 namespace {
 
 // 1 / slope of y against x, or the reason it cannot be had.
-std::optional<double> reciprocalSlope(const std::vector<std::pair<double, double>>& pts, std::string& why) {
+std::optional<double> reciprocalSlope(const std::vector<std::pair<double, double>>& pts,
+                                      std::string& why) {
     if (pts.size() < 3) {
         why = "fewer than 3 measured points";
         return std::nullopt;
@@ -39,7 +40,8 @@ std::optional<double> reciprocalSlope(const std::vector<std::pair<double, double
 
 }  // namespace
 
-StaticCorrelation correlateStaticTest(const structure::StructuralModel& model, const lab::StaticTest& test) {
+StaticCorrelation correlateStaticTest(const structure::StructuralModel& model,
+                                      const lab::StaticTest& test) {
     StaticCorrelation r;
     r.testLabel = test.label;
     r.loadChordPosition = test.loadChordPosition;
@@ -48,7 +50,8 @@ StaticCorrelation correlateStaticTest(const structure::StructuralModel& model, c
     // (F, F c (1/2 − a)); a couple test's ±F at the edges gives (0, F c).
     const bool couple = test.loadKind == lab::StaticLoadKind::Couple;
     const double forcePerLoad = couple ? 0.0 : 1.0;
-    const double arm = couple ? model.chord : model.chord * (0.5 - test.loadChordPosition);  // M = F · arm
+    const double arm =
+        couple ? model.chord : model.chord * (0.5 - test.loadChordPosition);  // M = F · arm
     const bool hasArm = std::abs(arm) > 1e-9 * model.chord;
     double fMin = 0, fMax = 0;
     for (const auto& p : test.points) {
@@ -59,19 +62,27 @@ StaticCorrelation correlateStaticTest(const structure::StructuralModel& model, c
         if (p.deflection && !couple) r.loadDeflection.emplace_back(*f, *p.deflection);
         if (p.twist && hasArm) r.momentTwist.emplace_back(*f * arm, *p.twist);
     }
-    if (!couple) r.bending.measured = reciprocalSlope(r.loadDeflection, r.bending.missingReason);
-    else r.bending.missingReason = "couple test: no tip force";
-    if (hasArm) r.torsion.measured = reciprocalSlope(r.momentTwist, r.torsion.missingReason);
-    else r.torsion.missingReason = "load at mid-chord: no tip moment";
+    if (!couple)
+        r.bending.measured = reciprocalSlope(r.loadDeflection, r.bending.missingReason);
+    else
+        r.bending.missingReason = "couple test: no tip force";
+    if (hasArm)
+        r.torsion.measured = reciprocalSlope(r.momentTwist, r.torsion.missingReason);
+    else
+        r.torsion.missingReason = "load at mid-chord: no tip moment";
 
     const auto unit = structure::solveStatic(model, structure::TipLoad{forcePerLoad, arm});
     if (!couple) {
-        if (unit.status.converged && unit.tipDeflection > 0) r.bending.predicted = 1.0 / unit.tipDeflection;
-        else if (r.bending.missingReason.empty()) r.bending.missingReason = "static solution: " + unit.status.reason;
+        if (unit.status.converged && unit.tipDeflection > 0)
+            r.bending.predicted = 1.0 / unit.tipDeflection;
+        else if (r.bending.missingReason.empty())
+            r.bending.missingReason = "static solution: " + unit.status.reason;
     }
     if (hasArm) {
-        if (unit.status.converged && arm / unit.tipTwist > 0) r.torsion.predicted = arm / unit.tipTwist;
-        else if (r.torsion.missingReason.empty()) r.torsion.missingReason = "static solution: " + unit.status.reason;
+        if (unit.status.converged && arm / unit.tipTwist > 0)
+            r.torsion.predicted = arm / unit.tipTwist;
+        else if (r.torsion.missingReason.empty())
+            r.torsion.missingReason = "static solution: " + unit.status.reason;
     }
     if (unit.status.converged && fMax > fMin) {
         for (double f : {fMin, fMax}) {

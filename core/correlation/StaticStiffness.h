@@ -43,6 +43,7 @@ struct StaticCorrelation {
 std::optional<double> pointLoad(const lab::StaticTestPoint& p);
 
 // Correlates one static test with the model (linear: the model's K22^C is not used).
-StaticCorrelation correlateStaticTest(const structure::StructuralModel& model, const lab::StaticTest& test);
+StaticCorrelation correlateStaticTest(const structure::StructuralModel& model,
+                                      const lab::StaticTest& test);
 
 }  // namespace flutter::correlation

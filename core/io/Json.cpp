@@ -79,7 +79,8 @@ std::vector<double> Json::asNumbers(const std::string& what) const {
     const auto& a = asArray(what);
     std::vector<double> out;
     out.reserve(a.size());
-    for (size_t i = 0; i < a.size(); ++i) out.push_back(a[i].asNumber(what + "[" + std::to_string(i) + "]"));
+    for (size_t i = 0; i < a.size(); ++i)
+        out.push_back(a[i].asNumber(what + "[" + std::to_string(i) + "]"));
     return out;
 }
 
@@ -212,8 +213,8 @@ struct Parser {
                 ++col;
             }
         }
-        throw InputError("JSON text at offset " + std::to_string(i) + " (line " + std::to_string(line) +
-                             ", column " + std::to_string(col) + ")",
+        throw InputError("JSON text at offset " + std::to_string(i) + " (line " +
+                             std::to_string(line) + ", column " + std::to_string(col) + ")",
                          s.substr(i, 20), why);
     }
     void ws() {
@@ -248,10 +249,14 @@ struct Parser {
         for (int k = 0; k < 4; ++k) {
             char c = s[i++];
             v <<= 4;
-            if (c >= '0' && c <= '9') v |= unsigned(c - '0');
-            else if (c >= 'a' && c <= 'f') v |= unsigned(c - 'a' + 10);
-            else if (c >= 'A' && c <= 'F') v |= unsigned(c - 'A' + 10);
-            else fail("bad \\u escape");
+            if (c >= '0' && c <= '9')
+                v |= unsigned(c - '0');
+            else if (c >= 'a' && c <= 'f')
+                v |= unsigned(c - 'a' + 10);
+            else if (c >= 'A' && c <= 'F')
+                v |= unsigned(c - 'A' + 10);
+            else
+                fail("bad \\u escape");
         }
         return v;
     }
@@ -315,8 +320,14 @@ struct Parser {
                     ++i;
                     v[k] = value();
                     ws();
-                    if (i < s.size() && s[i] == ',') { ++i; continue; }
-                    if (i < s.size() && s[i] == '}') { ++i; break; }
+                    if (i < s.size() && s[i] == ',') {
+                        ++i;
+                        continue;
+                    }
+                    if (i < s.size() && s[i] == '}') {
+                        ++i;
+                        break;
+                    }
                     fail("expected ',' or '}'");
                 }
             }
@@ -330,8 +341,14 @@ struct Parser {
                 while (true) {
                     v.push(value());
                     ws();
-                    if (i < s.size() && s[i] == ',') { ++i; continue; }
-                    if (i < s.size() && s[i] == ']') { ++i; break; }
+                    if (i < s.size() && s[i] == ',') {
+                        ++i;
+                        continue;
+                    }
+                    if (i < s.size() && s[i] == ']') {
+                        ++i;
+                        break;
+                    }
                     fail("expected ',' or ']'");
                 }
             }
@@ -346,11 +363,15 @@ struct Parser {
         } else if (c == '-' || (c >= '0' && c <= '9')) {
             size_t b = i;
             if (s[i] == '-') ++i;
-            while (i < s.size() && std::string("0123456789.eE+-").find(s[i]) != std::string::npos) ++i;
+            while (i < s.size() && std::string("0123456789.eE+-").find(s[i]) != std::string::npos)
+                ++i;
             std::string num = s.substr(b, i - b);
             char* end = nullptr;
             double d = std::strtod(num.c_str(), &end);
-            if (end != num.c_str() + num.size() || !std::isfinite(d)) { i = b; fail("bad number"); }
+            if (end != num.c_str() + num.size() || !std::isfinite(d)) {
+                i = b;
+                fail("bad number");
+            }
             v = Json(d);
         } else {
             fail("unexpected character");

@@ -1,8 +1,8 @@
 #include "core/io/TimeHistoryCsv.h"
 
-#include "core/io/Csv.h"
 #include "core/common/Error.h"
 #include "core/common/Units.h"
+#include "core/io/Csv.h"
 
 #include <algorithm>
 #include <cctype>
@@ -145,7 +145,8 @@ void TimeHistoryCsvReader::Impl::readHeader() {
                 for (const std::string& pair : splitFields(val)) {
                     const size_t eq = pair.find('=');
                     if (eq == std::string::npos)
-                        throw InputError(where(l.first) + " units", pair, "must be written name=unit");
+                        throw InputError(where(l.first) + " units", pair,
+                                         "must be written name=unit");
                     unitOf[trim(pair.substr(0, eq))] = trim(pair.substr(eq + 1));
                 }
             } else {
@@ -163,43 +164,54 @@ void TimeHistoryCsvReader::Impl::readHeader() {
     columns = static_cast<int>(names.size());
     if (bare) {
         if (columns < 2)
-            throw InputError(where(l.first), l.second, "a bare file needs a time column and at least one value column");
+            throw InputError(where(l.first), l.second,
+                             "a bare file needs a time column and at least one value column");
         timeCol = 0;
         std::vector<std::string> ch = opt.bareChannelNames;
         if (ch.empty()) {
-            if (columns == 2) ch = {"signal"};
+            if (columns == 2)
+                ch = {"signal"};
             else
                 for (int i = 1; i < columns; ++i) ch.push_back("channel" + std::to_string(i));
         }
         if (static_cast<int>(ch.size()) != columns - 1)
             throw InputError(where(l.first), InputError::str(columns) + " columns",
-                             "bare file needs time plus " + InputError::str(ch.size()) + " value columns");
+                             "bare file needs time plus " + InputError::str(ch.size()) +
+                                 " value columns");
         names = {"time"};
         names.insert(names.end(), ch.begin(), ch.end());
     }
     for (int i = 0; i < columns; ++i) {
-        if (names[i].empty()) throw InputError(where(l.first) + " column " + std::to_string(i + 1), "", "needs a name");
+        if (names[i].empty())
+            throw InputError(where(l.first) + " column " + std::to_string(i + 1), "",
+                             "needs a name");
         if (isTimeName(names[i])) {
-            if (timeCol >= 0 && timeCol != i) throw InputError(where(l.first), names[i], "only one time column allowed");
+            if (timeCol >= 0 && timeCol != i)
+                throw InputError(where(l.first), names[i], "only one time column allowed");
             timeCol = i;
         }
     }
     for (int i = 0; i < columns; ++i) {
         if (i == timeCol) continue;
         for (int j : channelCols)
-            if (names[j] == names[i]) throw InputError(where(l.first), names[i], "column names must be unique");
+            if (names[j] == names[i])
+                throw InputError(where(l.first), names[i], "column names must be unique");
         channelCols.push_back(i);
         Channel c;
         c.name = names[i];
         c.unit = unitOf.count(names[i]) ? unitOf[names[i]] : "";
         header.channels.push_back(c);
     }
-    if (channelCols.empty()) throw InputError(where(l.first), l.second, "needs at least one value column");
+    if (channelCols.empty())
+        throw InputError(where(l.first), l.second, "needs at least one value column");
     if (timeCol >= 0) {
-        std::string tu = unitOf.count(names[timeCol]) ? unitOf[names[timeCol]]
-                                                       : (lower(names[timeCol]) == "time_ms" ? "ms" : "s");
-        if (tu == "ms") timeScale = units::msToS(1.0);
-        else if (tu != "s") throw InputError(source + " time unit", tu, "must be s or ms");
+        std::string tu = unitOf.count(names[timeCol])
+                             ? unitOf[names[timeCol]]
+                             : (lower(names[timeCol]) == "time_ms" ? "ms" : "s");
+        if (tu == "ms")
+            timeScale = units::msToS(1.0);
+        else if (tu != "s")
+            throw InputError(source + " time unit", tu, "must be s or ms");
     }
     if (opt.sampleRateHz > 0) {
         header.sampleRateHz = opt.sampleRateHz;
@@ -207,7 +219,8 @@ void TimeHistoryCsvReader::Impl::readHeader() {
     }
     if (timeCol < 0) {
         if (!rateStated)
-            throw InputError(source + " sample_rate_hz", "not stated", "is required when there is no time column");
+            throw InputError(source + " sample_rate_hz", "not stated",
+                             "is required when there is no time column");
         dt = 1.0 / header.sampleRateHz;
         return;
     }
@@ -220,21 +233,30 @@ void TimeHistoryCsvReader::Impl::readHeader() {
         return;
     }
     if (!peekDataLine(1, r1))
-        throw InputError(source, "one row", "needs at least two rows to infer the sample rate from the time column");
+        throw InputError(source, "one row",
+                         "needs at least two rows to infer the sample rate from the time column");
     dt = parseRow(r1)[timeCol] - t0;
     if (!(dt > 0))
-        throw InputError(where(r1.first) + " time", InputError::str(t0 + dt), "must increase from the previous row");
+        throw InputError(where(r1.first) + " time", InputError::str(t0 + dt),
+                         "must increase from the previous row");
     header.sampleRateHz = 1.0 / dt;
 }
 
-std::vector<double> TimeHistoryCsvReader::Impl::parseRow(const std::pair<int, std::string>& l) const {
+std::vector<double>
+TimeHistoryCsvReader::Impl::parseRow(const std::pair<int, std::string>& l) const {
     const std::vector<std::string> f = splitFields(l.second);
     if (static_cast<int>(f.size()) != columns)
         throw InputError(where(l.first), l.second,
-                         "has " + std::to_string(f.size()) + " fields, expected " + std::to_string(columns));
+                         "has " + std::to_string(f.size()) + " fields, expected " +
+                             std::to_string(columns));
     std::vector<double> v(columns);
     for (int i = 0; i < columns; ++i) {
-        const std::string name = i == timeCol ? "time" : header.channels[std::find(channelCols.begin(), channelCols.end(), i) - channelCols.begin()].name;
+        const std::string name =
+            i == timeCol ? "time"
+                         : header
+                               .channels[std::find(channelCols.begin(), channelCols.end(), i) -
+                                         channelCols.begin()]
+                               .name;
         v[i] = csv::toDouble(f[i], where(l.first) + " column " + name);
     }
     if (timeCol >= 0) v[timeCol] *= timeScale;
@@ -257,11 +279,13 @@ std::string baseName(const std::string& path) {
 }
 }  // namespace
 
-TimeHistoryCsvReader::TimeHistoryCsvReader(const std::string& path, const TimeHistoryCsvOptions& options)
+TimeHistoryCsvReader::TimeHistoryCsvReader(const std::string& path,
+                                           const TimeHistoryCsvOptions& options)
     : TimeHistoryCsvReader(openFile(path), baseName(path), options, fileSize(path)) {}
 
 TimeHistoryCsvReader::TimeHistoryCsvReader(std::unique_ptr<std::istream> in, std::string sourceName,
-                                           const TimeHistoryCsvOptions& options, std::uint64_t totalBytes)
+                                           const TimeHistoryCsvOptions& options,
+                                           std::uint64_t totalBytes)
     : impl_(std::make_unique<Impl>()) {
     impl_->in = std::move(in);
     impl_->source = std::move(sourceName);
@@ -279,7 +303,8 @@ bool TimeHistoryCsvReader::sampleRateStated() const { return impl_->rateStated; 
 
 double TimeHistoryCsvReader::fractionRead() const {
     if (impl_->totalBytes == 0) return -1.0;
-    return std::min(1.0, static_cast<double>(impl_->bytesRead) / static_cast<double>(impl_->totalBytes));
+    return std::min(1.0,
+                    static_cast<double>(impl_->bytesRead) / static_cast<double>(impl_->totalBytes));
 }
 
 double TimeHistoryCsvReader::fittedSampleRateHz() const {
@@ -288,7 +313,8 @@ double TimeHistoryCsvReader::fittedSampleRateHz() const {
     return m.m2I / m.cIT;  // 1 / slope of t against the row index
 }
 
-std::size_t TimeHistoryCsvReader::readChunk(std::size_t maxFrames, std::vector<std::vector<double>>& out) {
+std::size_t TimeHistoryCsvReader::readChunk(std::size_t maxFrames,
+                                            std::vector<std::vector<double>>& out) {
     Impl& m = *impl_;
     const std::size_t nch = m.channelCols.size();
     out.resize(nch);
@@ -302,9 +328,10 @@ std::size_t TimeHistoryCsvReader::readChunk(std::size_t maxFrames, std::vector<s
             if (m.frames == 0) m.t0 = t;
             const double expected = m.t0 + i * m.dt;
             if (!(std::fabs(t - expected) <= 0.5 * m.dt))
-                throw InputError(m.where(l.first) + " time", InputError::str(t),
-                                 "is off the uniform sampling grid t0 + i/fs = " + InputError::str(expected) +
-                                     " (missing, repeated or out-of-order samples?)");
+                throw InputError(
+                    m.where(l.first) + " time", InputError::str(t),
+                    "is off the uniform sampling grid t0 + i/fs = " + InputError::str(expected) +
+                        " (missing, repeated or out-of-order samples?)");
             // Welford update of the (row index, time - t0) covariance.
             const double n = i + 1.0, x = i, y = t - m.t0;
             const double dx = x - m.meanI;
@@ -321,8 +348,8 @@ std::size_t TimeHistoryCsvReader::readChunk(std::size_t maxFrames, std::vector<s
 }
 
 namespace {
-TimeHistory importAll(TimeHistoryCsvReader& r, const TimeHistoryCsvOptions& opt, const ProgressCallback& progress,
-                      const std::string& source) {
+TimeHistory importAll(TimeHistoryCsvReader& r, const TimeHistoryCsvOptions& opt,
+                      const ProgressCallback& progress, const std::string& source) {
     TimeHistory h = r.header();
     std::vector<std::vector<double>> data;
     std::size_t n = 0;
@@ -336,7 +363,8 @@ TimeHistory importAll(TimeHistoryCsvReader& r, const TimeHistoryCsvOptions& opt,
     if (r.framesRead() == 0) throw InputError(source, "no rows", "has no samples");
     for (std::size_t c = 0; c < h.channels.size(); ++c) h.channels[c].samples = std::move(data[c]);
     if (!r.sampleRateStated()) h.sampleRateHz = r.fittedSampleRateHz();
-    if (progress && !progress(1.0, "read " + std::to_string(r.framesRead()) + " samples")) throw Cancelled();
+    if (progress && !progress(1.0, "read " + std::to_string(r.framesRead()) + " samples"))
+        throw Cancelled();
     return h;
 }
 }  // namespace
@@ -349,15 +377,19 @@ TimeHistory readTimeHistoryCsv(const std::string& path, const TimeHistoryCsvOpti
 
 TimeHistory parseTimeHistoryCsv(const std::string& text, const TimeHistoryCsvOptions& options,
                                 const ProgressCallback& progress) {
-    TimeHistoryCsvReader r(std::make_unique<std::istringstream>(text), "time history CSV", options, text.size());
+    TimeHistoryCsvReader r(std::make_unique<std::istringstream>(text), "time history CSV", options,
+                           text.size());
     return importAll(r, options, progress, "time history CSV");
 }
 
 std::string formatTimeHistoryCsv(const TimeHistory& h) {
     h.validate();
     for (const auto& c : h.channels)
-        if (isTimeName(c.name) || c.name.find_first_of(",\"\r\n") != std::string::npos || c.name[0] == '#')
-            throw InputError("channel name", c.name, "cannot be written to a time-history CSV (time name, comma, quote or leading #)");
+        if (isTimeName(c.name) || c.name.find_first_of(",\"\r\n") != std::string::npos ||
+            c.name[0] == '#')
+            throw InputError(
+                "channel name", c.name,
+                "cannot be written to a time-history CSV (time name, comma, quote or leading #)");
     std::ostringstream os;
     os.precision(17);
     for (const auto& n : h.notes) os << "# " << n << "\n";

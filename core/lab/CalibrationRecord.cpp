@@ -9,9 +9,11 @@
 namespace flutter::calibration {
 namespace {
 
-lab::Calibration record(const ChannelCalibration& ch, lab::GaugeChannel which, const StaticReadings& test, bool bending) {
+lab::Calibration record(const ChannelCalibration& ch, lab::GaugeChannel which,
+                        const StaticReadings& test, bool bending) {
     const LineFit& f = ch.line;
-    if (f.slope == 0) throw InputError(ch.outputQuantity + " slope", "0", "must not be zero to invert");
+    if (f.slope == 0)
+        throw InputError(ch.outputQuantity + " slope", "0", "must not be zero to invert");
     lab::Calibration c;
     c.specimenCode = test.specimenCode;
     c.channel = which;
@@ -19,20 +21,23 @@ lab::Calibration record(const ChannelCalibration& ch, lab::GaugeChannel which, c
     c.slope = 1 / b;
     c.intercept = -a / b;
     c.slopeStdError = f.slopeSE / (b * b);
-    const double var = f.interceptSE * f.interceptSE / (b * b) + a * a * f.slopeSE * f.slopeSE / (b * b * b * b) -
+    const double var = f.interceptSE * f.interceptSE / (b * b) +
+                       a * a * f.slopeSE * f.slopeSE / (b * b * b * b) -
                        2 * a * f.slopeInterceptCov / (b * b * b);
     c.interceptStdError = std::sqrt(std::max(0.0, var));
     c.rSquared = std::clamp(f.rSquared, 0.0, 1.0);
     c.residualStdError = f.residualSE / std::abs(b);
     c.n = f.n;
     for (const auto& p : test.points)
-        c.points.emplace_back(bending ? p.bendingOutput : p.torsionOutput, bending ? p.tipDeflectionM : p.tipTwistRad);
+        c.points.emplace_back(bending ? p.bendingOutput : p.torsionOutput,
+                              bending ? p.tipDeflectionM : p.tipTwistRad);
     return c;
 }
 
 ChannelCalibration refit(const lab::Calibration& c, const char* phys, const char* out, double thr) {
     if (c.points.size() < 3)
-        throw InputError("calibration " + std::to_string(c.id) + " points", std::to_string(c.points.size()),
+        throw InputError("calibration " + std::to_string(c.id) + " points",
+                         std::to_string(c.points.size()),
                          "need at least 3 stored points to reconstruct the fit");
     std::vector<double> x, y;
     for (const auto& [output, physical] : c.points) {
@@ -54,15 +59,17 @@ ChannelCalibration refit(const lab::Calibration& c, const char* phys, const char
 CalibrationRecords toCalibrationRecords(const CalibrationFit& fit, const StaticReadings& test) {
     if (static_cast<int>(test.points.size()) != fit.bending.line.n)
         throw InputError("static test points", std::to_string(test.points.size()),
-                         "must be the " + std::to_string(fit.bending.line.n) + " points of the fit");
+                         "must be the " + std::to_string(fit.bending.line.n) +
+                             " points of the fit");
     return {record(fit.bending, lab::GaugeChannel::Bending, test, true),
             record(fit.torsion, lab::GaugeChannel::Torsion, test, false)};
 }
 
-CalibrationFit fitFromRecords(const lab::Calibration& b, const lab::Calibration& t, const std::string& unit,
-                              double thr) {
+CalibrationFit fitFromRecords(const lab::Calibration& b, const lab::Calibration& t,
+                              const std::string& unit, double thr) {
     if (b.channel != lab::GaugeChannel::Bending || t.channel != lab::GaugeChannel::Torsion)
-        throw InputError("calibration channels", lab::toString(b.channel) + "/" + lab::toString(t.channel),
+        throw InputError("calibration channels",
+                         lab::toString(b.channel) + "/" + lab::toString(t.channel),
                          "must be bending then torsion");
     CalibrationFit f;
     f.specimenCode = b.specimenCode;

@@ -21,26 +21,32 @@ void StrainGauge::validate() const {
     requirePositive(p + "amplifier gain", amplifierGain);
     requireFinite(p + "spanwise position", spanwisePosition);
     if (spanwisePosition < 0)
-        throw InputError(p + "spanwise position", InputError::str(spanwisePosition), "must not be negative");
+        throw InputError(p + "spanwise position", InputError::str(spanwisePosition),
+                         "must not be negative");
     requireTimeOrEmpty(p + "calibration due", calibrationDue);
 }
 
 void Calibration::validate() const {
     const std::string p = "calibration of specimen " + specimenCode + " " + toString(channel) + " ";
     requireNonEmpty("calibration specimen", specimenCode);
-    for (auto [name, v] : {std::pair<const char*, double>{"slope", slope}, {"intercept", intercept},
-                           {"slope std error", slopeStdError}, {"intercept std error", interceptStdError},
-                           {"residual std error", residualStdError}, {"R^2", rSquared}})
+    for (auto [name, v] : {std::pair<const char*, double>{"slope", slope},
+                           {"intercept", intercept},
+                           {"slope std error", slopeStdError},
+                           {"intercept std error", interceptStdError},
+                           {"residual std error", residualStdError},
+                           {"R^2", rSquared}})
         requireFinite(p + name, v);
     if (slope == 0) throw InputError(p + "slope", "0", "must not be zero");
     if (slopeStdError < 0 || interceptStdError < 0 || residualStdError < 0)
-        throw InputError(p + "std errors", InputError::str(std::min(slopeStdError, interceptStdError)),
+        throw InputError(p + "std errors",
+                         InputError::str(std::min(slopeStdError, interceptStdError)),
                          "must not be negative");
     if (!(rSquared >= 0 && rSquared <= 1))
         throw InputError(p + "R^2", InputError::str(rSquared), "must lie in [0, 1]");
     if (n < 2) throw InputError(p + "n", std::to_string(n), "must be at least 2");
     if (!points.empty() && static_cast<int>(points.size()) != n)
-        throw InputError(p + "points", std::to_string(points.size()), "must number n = " + std::to_string(n));
+        throw InputError(p + "points", std::to_string(points.size()),
+                         "must number n = " + std::to_string(n));
     for (const auto& [x, y] : points) {
         requireFinite(p + "point x", x);
         requireFinite(p + "point y", y);

@@ -16,11 +16,11 @@ struct StrainGauge {
     std::string model, serial;
     double gaugeFactor = 2.0;
     BridgeType bridge = BridgeType::Full;
-    double excitation = 5.0;     // bridge excitation [V]
-    double amplifierGain = 1.0;  // [-]
-    double spanwisePosition = 0; // from the clamp [m]
-    std::string location;        // free text ("root, upper surface")
-    std::string calibrationDue;  // ISO date or empty
+    double excitation = 5.0;      // bridge excitation [V]
+    double amplifierGain = 1.0;   // [-]
+    double spanwisePosition = 0;  // from the clamp [m]
+    std::string location;         // free text ("root, upper surface")
+    std::string calibrationDue;   // ISO date or empty
     void validate() const;
 };
 

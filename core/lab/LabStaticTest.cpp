@@ -16,7 +16,8 @@ StaticReadings toStaticReadings(const lab::StaticTest& t, double c) {
     out.outputUnit = lab::toString(t.outputUnit);
     const bool couple = staticLoadKind(t) == StaticLoadKind::Couple;
     for (const auto& p : t.points) {
-        const std::string f = "static test '" + t.label + "' point " + std::to_string(p.sequence) + " ";
+        const std::string f =
+            "static test '" + t.label + "' point " + std::to_string(p.sequence) + " ";
         if (!p.load && !p.weights) throw InputError(f + "load", "", "needs a load or weights");
         const double F = p.load ? *p.load : units::kStandardGravity * *p.weights;
         StaticReading q;
@@ -26,10 +27,13 @@ StaticReadings toStaticReadings(const lab::StaticTest& t, double c) {
             q.tipDeflectionM = *p.deflection;
             q.tipTwistRad = *p.twist;
         } else if (p.pointerLeading && p.pointerTrailing) {
-            q.tipDeflectionM = p.deflection ? *p.deflection : 0.5 * (*p.pointerLeading + *p.pointerTrailing);
-            q.tipTwistRad = p.twist ? *p.twist : std::atan((*p.pointerLeading - *p.pointerTrailing) / c);
+            q.tipDeflectionM =
+                p.deflection ? *p.deflection : 0.5 * (*p.pointerLeading + *p.pointerTrailing);
+            q.tipTwistRad =
+                p.twist ? *p.twist : std::atan((*p.pointerLeading - *p.pointerTrailing) / c);
         } else {
-            throw InputError(f + "deflection", "", "needs the derived deflection and twist or both pointer readings");
+            throw InputError(f + "deflection", "",
+                             "needs the derived deflection and twist or both pointer readings");
         }
         q.bendingOutput = p.bendingOutput;
         q.torsionOutput = p.torsionOutput;
@@ -47,7 +51,8 @@ StaticReadings toStaticReadings(const std::vector<lab::StaticTest>& tests, doubl
             out.specimenCode = one.specimenCode;
             out.outputUnit = one.outputUnit;
         } else if (one.specimenCode != out.specimenCode || one.outputUnit != out.outputUnit) {
-            throw InputError("static test '" + t.label + "'", one.specimenCode + " " + one.outputUnit,
+            throw InputError("static test '" + t.label + "'",
+                             one.specimenCode + " " + one.outputUnit,
                              "must be of the same specimen and output unit as the others");
         }
         out.points.insert(out.points.end(), one.points.begin(), one.points.end());

@@ -7,8 +7,9 @@
 //   couple (moment) test: equal and opposite thread forces ±F at the leading and trailing
 //     edges: no net force, M = F c.
 // The kind is the record's loadKind (lab::StaticLoadKind; databases of schema 2 had no such
-// field: migration 2 → 3 takes a test whose label or notes say "moment" or "couple" for one). Deflection and twist: the derived values when stored, else from the
-// pointers at the leading and trailing edges, w = (p_L + p_T)/2, θ = atan((p_L − p_T)/c).
+// field: migration 2 → 3 takes a test whose label or notes say "moment" or "couple" for one).
+// Deflection and twist: the derived values when stored, else from the pointers at the leading and
+// trailing edges, w = (p_L + p_T)/2, θ = atan((p_L − p_T)/c).
 #include "core/calibration/StaticReadings.h"
 #include "core/lab/LabRecords.h"
 

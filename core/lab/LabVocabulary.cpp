@@ -1,8 +1,8 @@
 #include "core/lab/LabVocabulary.h"
 
 #include "core/common/Error.h"
-#include "core/io/Json.h"
 #include "core/common/Units.h"
+#include "core/io/Json.h"
 
 #include <algorithm>
 #include <chrono>
@@ -136,7 +136,8 @@ std::string nowIso() {
     using namespace std::chrono;
     const auto now = system_clock::now();
     const std::time_t tt = system_clock::to_time_t(now);
-    const long ms = static_cast<long>(duration_cast<milliseconds>(now.time_since_epoch()).count() % 1000);
+    const long ms =
+        static_cast<long>(duration_cast<milliseconds>(now.time_since_epoch()).count() % 1000);
     std::tm tm{};
     gmtime_r(&tt, &tm);
     char buf[64];

@@ -24,17 +24,19 @@ std::string toString(GaugeChannel);     // "bending" | "torsion"
 std::string toString(BridgeType);       // "quarter" | "half" | "full"
 std::string toString(OutputUnit);       // "mV/V" | "V"
 std::string toString(VibrationMethod);  // "sweep" | "pluck"
-std::string toString(SeriesKind);       // "constant_velocity" | "constant_root_angle" | "airfoil_frames"
-std::string toString(RunStatus);        // "running" | "complete" | "aborted"
-std::string toString(StaticLoadKind);   // "force" | "couple"
+std::string toString(SeriesKind);  // "constant_velocity" | "constant_root_angle" | "airfoil_frames"
+std::string toString(RunStatus);   // "running" | "complete" | "aborted"
+std::string toString(StaticLoadKind);  // "force" | "couple"
 // Parsers; throw InputError naming `field` for an unknown word.
 GaugeChannel gaugeChannelFromString(const std::string& s, const std::string& field = "channel");
 BridgeType bridgeTypeFromString(const std::string& s, const std::string& field = "bridge type");
 OutputUnit outputUnitFromString(const std::string& s, const std::string& field = "output unit");
-VibrationMethod vibrationMethodFromString(const std::string& s, const std::string& field = "method");
+VibrationMethod vibrationMethodFromString(const std::string& s,
+                                          const std::string& field = "method");
 SeriesKind seriesKindFromString(const std::string& s, const std::string& field = "series kind");
 RunStatus runStatusFromString(const std::string& s, const std::string& field = "status");
-StaticLoadKind staticLoadKindFromString(const std::string& s, const std::string& field = "load kind");
+StaticLoadKind staticLoadKindFromString(const std::string& s,
+                                        const std::string& field = "load kind");
 
 // ISO 8601 UTC time stamps "YYYY-MM-DDTHH:MM:SS[.fff][Z]" (or a date "YYYY-MM-DD") to seconds
 // since 1970; throws InputError naming `field` when malformed.

@@ -19,14 +19,17 @@ void TestSeries::validate() const {
     try {
         o = Json::parse(modelOptionsJson);
     } catch (const InputError& e) {
-        throw InputError(p + "model options", modelOptionsJson, std::string("must be JSON: ") + e.what());
+        throw InputError(p + "model options", modelOptionsJson,
+                         std::string("must be JSON: ") + e.what());
     }
-    if (!o.isObject()) throw InputError(p + "model options", modelOptionsJson, "must be a JSON object");
+    if (!o.isObject())
+        throw InputError(p + "model options", modelOptionsJson, "must be a JSON object");
 }
 
 void WindTunnelRun::validate() const {
     const std::string p = "run " + std::to_string(sequence) + " ";
-    if (sequence < 0) throw InputError(p + "sequence", std::to_string(sequence), "must not be negative");
+    if (sequence < 0)
+        throw InputError(p + "sequence", std::to_string(sequence), "must not be negative");
     requireNonEmpty(p + "started at", startedAt);
     const double t0 = isoTimeToSeconds(startedAt, p + "started at");
     if (!endedAt.empty() && isoTimeToSeconds(endedAt, p + "ended at") < t0)
@@ -36,20 +39,27 @@ void WindTunnelRun::validate() const {
     if (status == RunStatus::Aborted && abortReason.empty())
         throw InputError(p + "abort reason", "", "an aborted run needs a reason");
     requireFinite(p + "velocity", velocity);
-    if (velocity < 0) throw InputError(p + "velocity", InputError::str(velocity), "must not be negative");
+    if (velocity < 0)
+        throw InputError(p + "velocity", InputError::str(velocity), "must not be negative");
     requireFiniteOpt(p + "manometer reading", manometerReading);
     requirePositiveOpt(p + "air temperature", airTemperature);
     requirePositiveOpt(p + "air pressure", airPressure);
     requirePositiveOpt(p + "air density", airDensity);
     requireAngle(p + "root angle", rootAngle);
-    for (auto [name, v] : {std::pair<const char*, const std::optional<double>*>{"zero bending before", &zeroBendingBefore},
-                           {"zero torsion before", &zeroTorsionBefore}, {"zero bending after", &zeroBendingAfter},
-                           {"zero torsion after", &zeroTorsionAfter}, {"mean bending", &meanBending},
-                           {"mean torsion", &meanTorsion}, {"tip deflection mean", &tipDeflectionMean}})
+    for (auto [name, v] : {std::pair<const char*, const std::optional<double>*>{
+                               "zero bending before", &zeroBendingBefore},
+                           {"zero torsion before", &zeroTorsionBefore},
+                           {"zero bending after", &zeroBendingAfter},
+                           {"zero torsion after", &zeroTorsionAfter},
+                           {"mean bending", &meanBending},
+                           {"mean torsion", &meanTorsion},
+                           {"tip deflection mean", &tipDeflectionMean}})
         requireFiniteOpt(p + name, *v);
-    for (auto [name, v] : {std::pair<const char*, const std::optional<double>*>{"oscillatory bending", &oscBending},
-                           {"oscillatory torsion", &oscTorsion}, {"tip deflection amplitude", &tipDeflectionAmplitude},
-                           {"tip twist amplitude", &tipTwistAmplitude}})
+    for (auto [name, v] :
+         {std::pair<const char*, const std::optional<double>*>{"oscillatory bending", &oscBending},
+          {"oscillatory torsion", &oscTorsion},
+          {"tip deflection amplitude", &tipDeflectionAmplitude},
+          {"tip twist amplitude", &tipTwistAmplitude}})
         if (*v && !(std::isfinite(**v) && **v >= 0))
             throw InputError(p + name, InputError::str(**v), "must be finite and >= 0");
     if (tipTwistMean) requireAngle(p + "tip twist mean", *tipTwistMean);
@@ -68,8 +78,8 @@ void validateRunSequence(const std::vector<WindTunnelRun>& runs) {
         const auto& r = *rp;
         r.validate();
         if (!seen.insert(r.sequence).second)
-            throw InputError("run " + std::to_string(r.sequence) + " sequence", std::to_string(r.sequence),
-                             "must be unique in the series");
+            throw InputError("run " + std::to_string(r.sequence) + " sequence",
+                             std::to_string(r.sequence), "must be unique in the series");
         if (prev && r.sequence > prev->sequence &&
             isoTimeToSeconds(r.startedAt, "") < isoTimeToSeconds(prev->startedAt, ""))
             throw InputError("run " + std::to_string(r.sequence) + " started at", r.startedAt,
@@ -85,7 +95,8 @@ void TimeHistory::validate() const {
     requirePositive(p + "sample rate", sampleRate);
     for (size_t i = 0; i < samples.size(); ++i)
         if (!std::isfinite(samples[i]))
-            throw InputError(p + "sample " + std::to_string(i), InputError::str(samples[i]), "must be finite");
+            throw InputError(p + "sample " + std::to_string(i), InputError::str(samples[i]),
+                             "must be finite");
 }
 
 }  // namespace flutter::lab

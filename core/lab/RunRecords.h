@@ -32,12 +32,12 @@ struct WindTunnelRun {
     std::optional<double> manometerReading;
     std::string manometerUnit;  // as read ("inH2O", "mmH2O", "Pa")
     std::optional<double> airTemperature, airPressure, airDensity;  // [K], [Pa], [kg/m^3]
-    double rootAngle = 0;  // [rad]
+    double rootAngle = 0;                                           // [rad]
     OutputUnit outputUnit = OutputUnit::MilliVoltPerVolt;
     std::optional<double> zeroBendingBefore, zeroTorsionBefore, zeroBendingAfter, zeroTorsionAfter;
     std::optional<double> meanBending, meanTorsion, oscBending, oscTorsion;  // raw bridge outputs
-    std::optional<double> tipDeflectionMean, tipDeflectionAmplitude;  // [m]
-    std::optional<double> tipTwistMean, tipTwistAmplitude;            // [rad]
+    std::optional<double> tipDeflectionMean, tipDeflectionAmplitude;         // [m]
+    std::optional<double> tipTwistMean, tipTwistAmplitude;                   // [rad]
     bool flutterObserved = false;
     bool divergenceObserved = false;  // the wing diverged statically during the run
     std::optional<double> frequency;  // [Hz]
@@ -53,8 +53,8 @@ void validateRunSequence(const std::vector<WindTunnelRun>& runs);
 struct TimeHistory {
     std::int64_t id = 0;
     std::int64_t runId = 0;
-    std::string channel;  // "bending", "torsion", "velocity", ...
-    std::string unit;     // unit of the samples ("mV/V", "V", "m", "rad")
+    std::string channel;    // "bending", "torsion", "velocity", ...
+    std::string unit;       // unit of the samples ("mV/V", "V", "m", "rad")
     double sampleRate = 0;  // [Hz]
     std::vector<double> samples;
     void validate() const;

@@ -22,11 +22,13 @@ void StaticTest::validate() const {
     for (const auto& pt : points) {
         const std::string q = p + "point " + std::to_string(pt.sequence) + " ";
         if (!seen.insert(pt.sequence).second)
-            throw InputError(q + "sequence", std::to_string(pt.sequence), "must be unique in the test");
+            throw InputError(q + "sequence", std::to_string(pt.sequence),
+                             "must be unique in the test");
         if (!pt.load && !pt.weights) throw InputError(q + "load", "", "needs a load or weights");
         requireFiniteOpt(q + "load", pt.load);
         if (pt.weights && !(std::isfinite(*pt.weights) && *pt.weights >= 0))
-            throw InputError(q + "weights", InputError::str(*pt.weights), "must be finite and >= 0");
+            throw InputError(q + "weights", InputError::str(*pt.weights),
+                             "must be finite and >= 0");
         requireFiniteOpt(q + "pointer leading", pt.pointerLeading);
         requireFiniteOpt(q + "pointer trailing", pt.pointerTrailing);
         requireFinite(q + "bending output", pt.bendingOutput);
@@ -44,8 +46,10 @@ void VibrationTest::validate() const {
         const std::string q = p + "mode '" + m.label + "' ";
         requireNonEmpty(p + "mode label", m.label);
         requirePositive(q + "frequency", m.frequency);
-        if (m.dampingRatio && !(std::isfinite(*m.dampingRatio) && *m.dampingRatio >= 0 && *m.dampingRatio < 1))
-            throw InputError(q + "damping ratio", InputError::str(*m.dampingRatio), "must lie in [0, 1)");
+        if (m.dampingRatio &&
+            !(std::isfinite(*m.dampingRatio) && *m.dampingRatio >= 0 && *m.dampingRatio < 1))
+            throw InputError(q + "damping ratio", InputError::str(*m.dampingRatio),
+                             "must lie in [0, 1)");
         for (const auto& n : m.nodeLine) {
             requireFinite(q + "node-line spanwise", n.spanwise);
             requireFinite(q + "node-line chordwise", n.chordwise);

@@ -15,9 +15,9 @@ struct StaticTestPoint {
     std::optional<double> load;     // applied tip load [N]
     std::optional<double> weights;  // or the mass hung [kg] (weight = g * mass)
     std::optional<double> pointerLeading, pointerTrailing;  // pointer readings [m]
-    double bendingOutput = 0, torsionOutput = 0;             // bridge outputs in the test's unit
-    std::optional<double> deflection;  // derived tip deflection [m]
-    std::optional<double> twist;       // derived tip twist [rad]
+    double bendingOutput = 0, torsionOutput = 0;            // bridge outputs in the test's unit
+    std::optional<double> deflection;                       // derived tip deflection [m]
+    std::optional<double> twist;                            // derived tip twist [rad]
 };
 
 struct StaticTest {
@@ -47,7 +47,7 @@ struct ModeShapePoint {
 };
 
 struct VibrationMode {
-    std::string label;  // "1B", "1T", "2B", ...
+    std::string label;     // "1B", "1T", "2B", ...
     double frequency = 0;  // [Hz]
     std::optional<double> dampingRatio;
     std::vector<NodeLinePoint> nodeLine;

@@ -11,8 +11,9 @@ ReducedStiffness reducedStiffness(const PlyMaterial& ply) {
     // (2-1): ν_TL = ν_LT E_T/E_L, Q11 = E_L/(1-ν_LT ν_TL), Q12 = ν_LT E_T/(1-..), Q22 = E_T/(1-..)
     const double nuTL = ply.nu_LT * ply.E_T / ply.E_L;
     const double den = 1.0 - ply.nu_LT * nuTL;
-    if (!(den > 0)) throw InputError("ply " + ply.name + " nu_LT", InputError::str(ply.nu_LT),
-                                     "gives 1 - nu_LT nu_TL <= 0 (not positive definite)");
+    if (!(den > 0))
+        throw InputError("ply " + ply.name + " nu_LT", InputError::str(ply.nu_LT),
+                         "gives 1 - nu_LT nu_TL <= 0 (not positive definite)");
     return {ply.E_L / den, ply.E_T / den, ply.nu_LT * ply.E_T / den, ply.G_LT};
 }
 
@@ -30,7 +31,8 @@ Invariants invariants(const ReducedStiffness& q) {
 
 Eigen::Matrix3d rotatedStiffness(const ReducedStiffness& q, double t) {
     const Invariants v = invariants(q);  // (2-2), (2-3)
-    const double c2 = std::cos(2 * t), c4 = std::cos(4 * t), s2 = std::sin(2 * t), s4 = std::sin(4 * t);
+    const double c2 = std::cos(2 * t), c4 = std::cos(4 * t), s2 = std::sin(2 * t),
+                 s4 = std::sin(4 * t);
     Eigen::Matrix3d Q;
     Q(0, 0) = v.I1 + v.I2 + v.R1 * c2 + v.R2 * c4;
     Q(1, 1) = v.I1 + v.I2 - v.R1 * c2 + v.R2 * c4;
@@ -41,7 +43,8 @@ Eigen::Matrix3d rotatedStiffness(const ReducedStiffness& q, double t) {
     return Q;
 }
 
-LaminateStiffness laminateStiffness(const Layup& layup, const PlyMaterial& ply, double plyThickness) {
+LaminateStiffness laminateStiffness(const Layup& layup, const PlyMaterial& ply,
+                                    double plyThickness) {
     if (layup.angles.empty()) throw InputError("layup", layup.notation, "has no plies");
     const ReducedStiffness q = reducedStiffness(ply);
     const double tp = plyThickness > 0 ? plyThickness : ply.plyThickness;
@@ -53,7 +56,8 @@ LaminateStiffness laminateStiffness(const Layup& layup, const PlyMaterial& ply, 
     for (int k = 0; k < n; ++k) {
         const double a = layup.angles[k];
         if (!(std::abs(a) <= 90.0))
-            throw InputError("ply angle " + std::to_string(k + 1), InputError::str(a), "must lie in [-90, 90] degrees");
+            throw InputError("ply angle " + std::to_string(k + 1), InputError::str(a),
+                             "must lie in [-90, 90] degrees");
         const double zl = -L.thickness / 2 + k * tp, zu = zl + tp;  // (2-4)
         const Eigen::Matrix3d Q = rotatedStiffness(q, units::degToRad(a));
         L.A += Q * (zu - zl);

@@ -10,8 +10,9 @@ namespace flutter::laminate {
 struct ReducedStiffness {
     double Q11 = 0, Q22 = 0, Q12 = 0, Q66 = 0;
 };
-ReducedStiffness reducedStiffness(const PlyMaterial& ply);            // (2-1)
-ReducedStiffness reducedStiffness(const IsotropicMaterial& material); // Q11 = Q22 = E/(1-ν²), Q66 = G
+ReducedStiffness reducedStiffness(const PlyMaterial& ply);  // (2-1)
+ReducedStiffness
+reducedStiffness(const IsotropicMaterial& material);  // Q11 = Q22 = E/(1-ν²), Q66 = G
 
 // Tsai–Pagano invariants (2-2): I1 = (Q11+Q22+2Q12)/4, I2 = (Q11+Q22-2Q12+4Q66)/8,
 // R1 = (Q11-Q22)/2, R2 = (Q11+Q22-2Q12-4Q66)/8.
@@ -32,13 +33,14 @@ struct LaminateStiffness {
     Eigen::Matrix3d A = Eigen::Matrix3d::Zero();  // N/m
     Eigen::Matrix3d B = Eigen::Matrix3d::Zero();  // N
     Eigen::Matrix3d D = Eigen::Matrix3d::Zero();  // N·m
-    double thickness = 0;      // m
-    double massPerArea = 0;    // kg/m²
+    double thickness = 0;                         // m
+    double massPerArea = 0;                       // kg/m²
     bool unsymmetric = false;  // B ≠ 0: the plate model ignores the extension–bending coupling
     std::string warning;       // non-empty when unsymmetric
 };
 
 // plyThickness > 0 overrides the material's (e.g. a measured laminate thickness / plies).
-LaminateStiffness laminateStiffness(const Layup& layup, const PlyMaterial& ply, double plyThickness = 0);
+LaminateStiffness laminateStiffness(const Layup& layup, const PlyMaterial& ply,
+                                    double plyThickness = 0);
 
 }  // namespace flutter::laminate

@@ -21,11 +21,15 @@ std::vector<char32_t> decodeUtf8(const std::string& s) {
         const unsigned char c = static_cast<unsigned char>(s[i]);
         int len = 1;
         char32_t cp = c;
-        if (c >= 0xF0) len = 4, cp = c & 0x07;
-        else if (c >= 0xE0) len = 3, cp = c & 0x0F;
-        else if (c >= 0xC0) len = 2, cp = c & 0x1F;
+        if (c >= 0xF0)
+            len = 4, cp = c & 0x07;
+        else if (c >= 0xE0)
+            len = 3, cp = c & 0x0F;
+        else if (c >= 0xC0)
+            len = 2, cp = c & 0x1F;
         if (i + len > s.size()) len = 1, cp = 0xFFFD;
-        for (int k = 1; k < len; ++k) cp = (cp << 6) | (static_cast<unsigned char>(s[i + k]) & 0x3F);
+        for (int k = 1; k < len; ++k)
+            cp = (cp << 6) | (static_cast<unsigned char>(s[i + k]) & 0x3F);
         out.push_back(cp);
         i += len;
     }
@@ -48,8 +52,14 @@ public:
             group(body);
             skipSpaces();
             if (atEnd()) fail("missing ']'");
-            if (peek() == '/') { ++pos_; continue; }
-            if (peek() == ']') { ++pos_; break; }
+            if (peek() == '/') {
+                ++pos_;
+                continue;
+            }
+            if (peek() == ']') {
+                ++pos_;
+                break;
+            }
             fail(std::string("unexpected character '") + shown() + "': expected '/' or ']'");
         }
         skipSpaces();
@@ -59,9 +69,11 @@ public:
         bool mirror = false;
         if (!atEnd()) {
             const char32_t s = peek();
-            if (s == 's' || s == 'S') mirror = true;
+            if (s == 's' || s == 'S')
+                mirror = true;
             else if (s != 't' && s != 'T')
-                fail(std::string("unexpected character '") + shown() + "': expected 's', 'T' or the end");
+                fail(std::string("unexpected character '") + shown() +
+                     "': expected 's', 'T' or the end");
             ++pos_;
         }
         skipSpaces();
@@ -81,18 +93,29 @@ private:
         int sign = 1;
         bool pair = false, pairMinusFirst = false;
         const char32_t s = peek();
-        if (s == kPlusMinus) { pair = true; ++pos_; }
-        else if (s == kMinusPlus) { pair = pairMinusFirst = true; ++pos_; }
-        else if (s == '+' || s == '-' || s == kMinusSign) {
+        if (s == kPlusMinus) {
+            pair = true;
             ++pos_;
-            if (!atEnd() && s == '+' && (peek() == '-' || peek() == kMinusSign)) { pair = true; ++pos_; }
-            else if (!atEnd() && s != '+' && peek() == '+') { pair = pairMinusFirst = true; ++pos_; }
-            else if (s != '+') sign = -1;
+        } else if (s == kMinusPlus) {
+            pair = pairMinusFirst = true;
+            ++pos_;
+        } else if (s == '+' || s == '-' || s == kMinusSign) {
+            ++pos_;
+            if (!atEnd() && s == '+' && (peek() == '-' || peek() == kMinusSign)) {
+                pair = true;
+                ++pos_;
+            } else if (!atEnd() && s != '+' && peek() == '+') {
+                pair = pairMinusFirst = true;
+                ++pos_;
+            } else if (s != '+')
+                sign = -1;
         }
         skipSpaces();
         const int angleColumn = column();
         if (atEnd() || !(isDigit(peek()) || peek() == '.'))
-            fail(atEnd() ? "missing ply angle" : std::string("unexpected character '") + shown() + "': expected a ply angle");
+            fail(atEnd()
+                     ? "missing ply angle"
+                     : std::string("unexpected character '") + shown() + "': expected a ply angle");
         std::string num;
         while (!atEnd() && (isDigit(peek()) || peek() == '.')) num += static_cast<char>(c_[pos_++]);
         char* end = nullptr;
@@ -134,7 +157,8 @@ private:
     }
 
     void expect(char32_t ch, const std::string& rule) {
-        if (atEnd() || peek() != ch) fail(atEnd() ? rule : std::string("unexpected character '") + shown() + "': " + rule);
+        if (atEnd() || peek() != ch)
+            fail(atEnd() ? rule : std::string("unexpected character '") + shown() + "': " + rule);
         ++pos_;
     }
     void skipSpaces() {
@@ -147,16 +171,22 @@ private:
     std::string shown() const {  // the current character re-encoded as UTF-8
         const char32_t ch = c_[pos_];
         std::string s;
-        if (ch < 0x80) s += static_cast<char>(ch);
-        else if (ch < 0x800) s += static_cast<char>(0xC0 | (ch >> 6)), s += static_cast<char>(0x80 | (ch & 0x3F));
+        if (ch < 0x80)
+            s += static_cast<char>(ch);
+        else if (ch < 0x800)
+            s += static_cast<char>(0xC0 | (ch >> 6)), s += static_cast<char>(0x80 | (ch & 0x3F));
         else if (ch < 0x10000)
-            s += static_cast<char>(0xE0 | (ch >> 12)), s += static_cast<char>(0x80 | ((ch >> 6) & 0x3F)),
+            s += static_cast<char>(0xE0 | (ch >> 12)),
+                s += static_cast<char>(0x80 | ((ch >> 6) & 0x3F)),
                 s += static_cast<char>(0x80 | (ch & 0x3F));
-        else s = "?";
+        else
+            s = "?";
         return s;
     }
     [[noreturn]] void fail(const std::string& rule) const { failAt(column(), rule); }
-    [[noreturn]] void failAt(int col, const std::string& rule) const { throw LayupParseError(text_, col, rule); }
+    [[noreturn]] void failAt(int col, const std::string& rule) const {
+        throw LayupParseError(text_, col, rule);
+    }
 
     std::string text_;
     std::vector<char32_t> c_;

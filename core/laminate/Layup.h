@@ -13,7 +13,7 @@ struct Layup {
     std::vector<double> angles;  // deg, bottom -> top
 
     int plies() const { return static_cast<int>(angles.size()); }
-    bool isSymmetric() const;    // angles read the same from both ends
+    bool isSymmetric() const;  // angles read the same from both ends
 };
 
 // A malformed layup string. column() is 1-based and counts characters (a UTF-8 '±' is one).

@@ -1,8 +1,8 @@
 #include "core/laminate/Material.h"
 
+#include "core/common/Error.h"
 #include "core/io/BundledResources.h"
 #include "core/io/Csv.h"
-#include "core/common/Error.h"
 
 #include <algorithm>
 #include <cctype>
@@ -48,7 +48,8 @@ void IsotropicMaterial::validate() const {
     requirePositive(p + "E", E);
     requirePositive(p + "G", G);
     requirePositive(p + "density", density);
-    if (!(nu > -1.0 && nu < 0.5)) throw InputError(p + "nu", InputError::str(nu), "must lie in (-1, 0.5)");
+    if (!(nu > -1.0 && nu < 0.5))
+        throw InputError(p + "nu", InputError::str(nu), "must lie in (-1, 0.5)");
 }
 
 const PlyMaterial* MaterialLibrary::findPly(const std::string& name) const {

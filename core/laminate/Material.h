@@ -7,8 +7,9 @@ namespace flutter::laminate {
 
 // How much a material's numbers can be trusted; shown wherever its predictions are shown.
 enum class MaterialStatus { Nominal, Measured, Assumed };
-std::string toString(MaterialStatus s);           // "nominal", "measured", "assumed"
-MaterialStatus materialStatusFromString(const std::string& s);  // accepts "literature nominal", "assumed placeholder", ...
+std::string toString(MaterialStatus s);  // "nominal", "measured", "assumed"
+MaterialStatus materialStatusFromString(
+    const std::string& s);  // accepts "literature nominal", "assumed placeholder", ...
 
 // An orthotropic unidirectional ply (SI: Pa, kg/m^3, m).
 struct PlyMaterial {
@@ -37,8 +38,8 @@ struct MaterialLibrary {
     std::vector<PlyMaterial> plies;
     std::vector<IsotropicMaterial> isotropic;
 
-    const PlyMaterial& ply(const std::string& name) const;            // throws InputError if unknown
-    const IsotropicMaterial& foam(const std::string& name) const;     // throws InputError if unknown
+    const PlyMaterial& ply(const std::string& name) const;         // throws InputError if unknown
+    const IsotropicMaterial& foam(const std::string& name) const;  // throws InputError if unknown
     const PlyMaterial* findPly(const std::string& name) const;
     const IsotropicMaterial* findIsotropic(const std::string& name) const;
 

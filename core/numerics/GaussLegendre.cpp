@@ -8,7 +8,8 @@
 namespace flutter {
 
 GaussRule gaussLegendre(int n, double a, double b) {
-    if (n < 1 || n > 200) throw InputError("Gauss points", std::to_string(n), "must lie in [1, 200]");
+    if (n < 1 || n > 200)
+        throw InputError("Gauss points", std::to_string(n), "must lie in [1, 200]");
     GaussRule r;
     r.x.resize(n);
     r.w.resize(n);

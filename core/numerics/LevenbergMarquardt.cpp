@@ -10,9 +10,12 @@
 namespace flutter {
 namespace {
 
-Eigen::VectorXd project(const LmProblem& p, Eigen::VectorXd x) { return x.cwiseMax(p.lower).cwiseMin(p.upper); }
+Eigen::VectorXd project(const LmProblem& p, Eigen::VectorXd x) {
+    return x.cwiseMax(p.lower).cwiseMin(p.upper);
+}
 
-Eigen::MatrixXd jacobian(const LmProblem& p, const Eigen::VectorXd& x, const Eigen::VectorXd& r, double rel) {
+Eigen::MatrixXd jacobian(const LmProblem& p, const Eigen::VectorXd& x, const Eigen::VectorXd& r,
+                         double rel) {
     Eigen::MatrixXd J(r.size(), x.size());
     for (Eigen::Index i = 0; i < x.size(); ++i) {
         double h = rel * std::max(1.0, std::abs(x[i]));
@@ -86,21 +89,25 @@ Run solveFrom(const LmProblem& p, Eigen::VectorXd x, const LmOptions& o) {
 LmResult levenbergMarquardt(const LmProblem& p, const Eigen::VectorXd& x0, const LmOptions& o) {
     const Eigen::Index n = x0.size();
     if (p.lower.size() != n || p.upper.size() != n)
-        throw InputError("bounds", std::to_string(p.lower.size()) + "/" + std::to_string(p.upper.size()),
-                         "need as many lower and upper bounds as parameters (" + std::to_string(n) + ")");
+        throw InputError(
+            "bounds", std::to_string(p.lower.size()) + "/" + std::to_string(p.upper.size()),
+            "need as many lower and upper bounds as parameters (" + std::to_string(n) + ")");
     for (Eigen::Index i = 0; i < n; ++i)
-        if (!(p.lower[i] <= p.upper[i])) throw InputError("bounds[" + std::to_string(i) + "]", "", "lower must be <= upper");
+        if (!(p.lower[i] <= p.upper[i]))
+            throw InputError("bounds[" + std::to_string(i) + "]", "", "lower must be <= upper");
     if (o.starts < 1) throw InputError("starts", std::to_string(o.starts), "must be >= 1");
     LmResult res;
     const Eigen::VectorXd r0 = p.residuals(project(p, x0));
     res.residualCount = int(r0.size());
-    if (r0.size() < n) throw InputError("residuals", std::to_string(r0.size()), "fewer residuals than parameters");
+    if (r0.size() < n)
+        throw InputError("residuals", std::to_string(r0.size()), "fewer residuals than parameters");
     res.initialRms = r0.norm() / std::sqrt(double(r0.size()));
     std::mt19937 rng(o.seed);
     Run best;
     best.cost = std::numeric_limits<double>::infinity();
     for (int s = 0; s < o.starts; ++s) {
-        if (o.progress && !o.progress(double(s) / o.starts, "start " + std::to_string(s + 1))) throw Cancelled();
+        if (o.progress && !o.progress(double(s) / o.starts, "start " + std::to_string(s + 1)))
+            throw Cancelled();
         Eigen::VectorXd xs = x0;
         if (s > 0)
             for (Eigen::Index i = 0; i < n; ++i)
@@ -131,8 +138,10 @@ LmResult levenbergMarquardt(const LmProblem& p, const Eigen::VectorXd& x0, const
         Eigen::MatrixXd Jf(r.size(), nf);
         for (Eigen::Index j = 0; j < nf; ++j) Jf.col(j) = J.col(freeIdx[std::size_t(j)]);
         const double s2 = r.squaredNorm() / double(r.size() - nf);
-        const Eigen::MatrixXd cov = s2 * (Jf.transpose() * Jf).completeOrthogonalDecomposition().pseudoInverse();
-        for (Eigen::Index j = 0; j < nf; ++j) res.standardErrors[freeIdx[std::size_t(j)]] = std::sqrt(std::max(0.0, cov(j, j)));
+        const Eigen::MatrixXd cov =
+            s2 * (Jf.transpose() * Jf).completeOrthogonalDecomposition().pseudoInverse();
+        for (Eigen::Index j = 0; j < nf; ++j)
+            res.standardErrors[freeIdx[std::size_t(j)]] = std::sqrt(std::max(0.0, cov(j, j)));
     }
     if (o.progress) o.progress(1.0, "done");
     return res;

@@ -20,22 +20,24 @@ struct LmProblem {
 
 struct LmOptions {
     int maxIterations = 60;
-    double costTolerance = 1e-9;  // stop when the relative cost decrease of an accepted step is below this
+    double costTolerance =
+        1e-9;  // stop when the relative cost decrease of an accepted step is below this
     double stepTolerance = 1e-9;  // or when the scaled step ‖δ‖/(1 + ‖x‖) is below this
     double fdStep = 1e-6;         // relative finite-difference step
-    int starts = 1;               // the first start is x0; the others are uniform within finite bounds
+    int starts = 1;  // the first start is x0; the others are uniform within finite bounds
     unsigned seed = 1;
-    ProgressCallback progress;    // fraction over all starts
+    ProgressCallback progress;  // fraction over all starts
 };
 
 struct LmResult {
     Eigen::VectorXd x, standardErrors;  // standard error NaN for a parameter at a bound
     std::vector<bool> atBound;
-    double initialRms = 0, rms = 0;     // ‖r‖/√m at x0 and at the optimum
+    double initialRms = 0, rms = 0;  // ‖r‖/√m at x0 and at the optimum
     int residualCount = 0, bestStart = 0;
     SolverStatus status;
 };
 
-LmResult levenbergMarquardt(const LmProblem& p, const Eigen::VectorXd& x0, const LmOptions& opt = {});
+LmResult levenbergMarquardt(const LmProblem& p, const Eigen::VectorXd& x0,
+                            const LmOptions& opt = {});
 
 }  // namespace flutter

@@ -9,12 +9,15 @@
 namespace flutter::numerics {
 
 void NewtonOptions::validate() const {
-    if (maxIterations < 1) throw InputError("max_iterations", std::to_string(maxIterations), "must be >= 1");
+    if (maxIterations < 1)
+        throw InputError("max_iterations", std::to_string(maxIterations), "must be >= 1");
     requirePositive("residual_tolerance", residualTolerance);
     requirePositive("step_tolerance", stepTolerance);
-    if (!(relaxation > 0 && relaxation <= 1)) throw InputError("relaxation", InputError::str(relaxation), "must be in (0, 1]");
+    if (!(relaxation > 0 && relaxation <= 1))
+        throw InputError("relaxation", InputError::str(relaxation), "must be in (0, 1]");
     if (!(minRelaxation > 0 && minRelaxation <= relaxation))
-        throw InputError("min_relaxation", InputError::str(minRelaxation), "must be in (0, relaxation]");
+        throw InputError("min_relaxation", InputError::str(minRelaxation),
+                         "must be in (0, relaxation]");
     if (!(maxStep > 0)) throw InputError("max_step", InputError::str(maxStep), "must be > 0");
 }
 

@@ -22,7 +22,8 @@ NewtonStopRule NewtonStopRule::residualOrStepAtFloor(double tolerance, double fl
 }
 
 bool NewtonStopRule::converged(double residual, double step) const {
-    if (form == Form::ResidualAndStep) return residual <= residualTolerance && step <= stepTolerance;
+    if (form == Form::ResidualAndStep)
+        return residual <= residualTolerance && step <= stepTolerance;
     return residual <= residualTolerance ||
            (step <= stepTolerance && residual <= floorFactor * residualTolerance);
 }

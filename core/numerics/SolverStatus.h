@@ -1,7 +1,7 @@
 #pragma once
 #include <functional>
-#include <utility>
 #include <string>
+#include <utility>
 
 namespace flutter {
 

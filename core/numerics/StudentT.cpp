@@ -45,10 +45,11 @@ double betaContinuedFraction(double a, double b, double x) {
 double incompleteBeta(double a, double b, double x) {
     requirePositive("incomplete beta a", a);
     requirePositive("incomplete beta b", b);
-    if (!(x >= 0.0 && x <= 1.0)) throw InputError("incomplete beta x", InputError::str(x), "must lie in [0, 1]");
+    if (!(x >= 0.0 && x <= 1.0))
+        throw InputError("incomplete beta x", InputError::str(x), "must lie in [0, 1]");
     if (x == 0.0 || x == 1.0) return x;
-    const double lnFront = std::lgamma(a + b) - std::lgamma(a) - std::lgamma(b) + a * std::log(x) +
-                           b * std::log1p(-x);
+    const double lnFront =
+        std::lgamma(a + b) - std::lgamma(a) - std::lgamma(b) + a * std::log(x) + b * std::log1p(-x);
     const double front = std::exp(lnFront);
     // The continued fraction converges fast for x < (a+1)/(a+b+2); use symmetry otherwise.
     if (x < (a + 1.0) / (a + b + 2.0)) return front * betaContinuedFraction(a, b, x) / a;
@@ -65,7 +66,8 @@ double studentTCdf(double t, double nu) {
 
 double studentTQuantile(double p, double nu) {
     requirePositive("degrees of freedom", nu);
-    if (!(p > 0.0 && p < 1.0)) throw InputError("probability", InputError::str(p), "must lie in (0, 1)");
+    if (!(p > 0.0 && p < 1.0))
+        throw InputError("probability", InputError::str(p), "must lie in (0, 1)");
     if (p == 0.5) return 0.0;
     if (p < 0.5) return -studentTQuantile(1.0 - p, nu);
     // Bracket [lo, hi] with F(lo) < p <= F(hi), then bisect (robust; ~60 steps at most).
@@ -78,11 +80,15 @@ double studentTQuantile(double p, double nu) {
     // Safeguarded Newton on F(t) - p with the density
     //   f(t) = Gamma((nu+1)/2) / (sqrt(nu pi) Gamma(nu/2)) (1 + t^2/nu)^(-(nu+1)/2),
     // falling back to bisection whenever a step leaves the bracket.
-    const double lnC = std::lgamma(0.5 * (nu + 1)) - std::lgamma(0.5 * nu) - 0.5 * std::log(nu * units::kPi);
+    const double lnC =
+        std::lgamma(0.5 * (nu + 1)) - std::lgamma(0.5 * nu) - 0.5 * std::log(nu * units::kPi);
     double t = 0.5 * (lo + hi);
     for (int i = 0; i < 200; ++i) {
         const double F = studentTCdf(t, nu);
-        if (F < p) lo = t; else hi = t;
+        if (F < p)
+            lo = t;
+        else
+            hi = t;
         const double f = std::exp(lnC - 0.5 * (nu + 1) * std::log1p(t * t / nu));
         double next = t - (F - p) / f;
         if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);

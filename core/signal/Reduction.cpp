@@ -31,14 +31,20 @@ RunReduction reduceTimeHistory(const TimeHistory& h, const ReductionOptions& o) 
         throw InputError("amplitude threshold", InputError::str(o.amplitudeThreshold),
                          "must be stated (a finite value >= 0, in the channels' units)");
     for (const auto& [name, v] : o.channelThresholds) {
-        if (h.channelIndex(name) < 0) throw InputError("amplitude threshold channel", name, "is not in the record");
-        if (!(v >= 0) || !std::isfinite(v)) throw InputError("amplitude threshold " + name, InputError::str(v), "must be finite and >= 0");
+        if (h.channelIndex(name) < 0)
+            throw InputError("amplitude threshold channel", name, "is not in the record");
+        if (!(v >= 0) || !std::isfinite(v))
+            throw InputError("amplitude threshold " + name, InputError::str(v),
+                             "must be finite and >= 0");
     }
     for (const auto& [name, v] : o.windOffZeros) {
-        if (h.channelIndex(name) < 0) throw InputError("wind-off zero channel", name, "is not in the record");
+        if (h.channelIndex(name) < 0)
+            throw InputError("wind-off zero channel", name, "is not in the record");
         requireFinite("wind-off zero " + name, v);
     }
-    if (h.frames() < 16) throw InputError("time history length", InputError::str(h.frames()), "needs at least 16 samples");
+    if (h.frames() < 16)
+        throw InputError("time history length", InputError::str(h.frames()),
+                         "needs at least 16 samples");
     const int ref = o.referenceChannel.empty() ? 0 : h.channelIndex(o.referenceChannel);
     if (ref < 0) throw InputError("reference channel", o.referenceChannel, "is not in the record");
 
@@ -51,7 +57,8 @@ RunReduction reduceTimeHistory(const TimeHistory& h, const ReductionOptions& o) 
 
     // Common frequency from the reference channel.
     const auto& yref = h.channels[ref].samples;
-    const SpectralPeak peak = findSpectralPeak(yref, fs, o.window, o.minFrequencyHz, o.maxFrequencyHz);
+    const SpectralPeak peak =
+        findSpectralPeak(yref, fs, o.window, o.minFrequencyHz, o.maxFrequencyHz);
     SineFit refFit = fitSine(yref, fs, peak.frequencyHz, so);
     r.fitStatus = refFit.status;
     // A fit that wandered more than two bins from the peak found a different minimum: keep the
@@ -59,7 +66,9 @@ RunReduction reduceTimeHistory(const TimeHistory& h, const ReductionOptions& o) 
     const double bin = fs / yref.size();
     if (!refFit.status.converged || std::fabs(refFit.frequencyHz - peak.frequencyHz) > 2 * bin) {
         r.fitStatus.converged = false;
-        if (refFit.status.converged) r.fitStatus.stop(SolverReason::WrongBranch, "sine fit moved more than two bins from the FFT peak");
+        if (refFit.status.converged)
+            r.fitStatus.stop(SolverReason::WrongBranch,
+                             "sine fit moved more than two bins from the FFT peak");
         refFit = fitSineAtFrequency(yref, fs, peak.frequencyHz, so);
         r.frequencyHz = peak.frequencyHz;
         r.frequencySE = bin;  // resolution-limited
@@ -68,7 +77,8 @@ RunReduction reduceTimeHistory(const TimeHistory& h, const ReductionOptions& o) 
         r.frequencySE = refFit.frequencySE;
     }
     r.cycles = r.frequencyHz * r.durationS;
-    if (r.cycles < 2 && r.fitStatus.converged) r.fitStatus.reason += "; fewer than two cycles in the record";
+    if (r.cycles < 2 && r.fitStatus.converged)
+        r.fitStatus.reason += "; fewer than two cycles in the record";
 
     double refPhase = 0;
     for (std::size_t c = 0; c < h.channels.size(); ++c) {
@@ -85,8 +95,12 @@ RunReduction reduceTimeHistory(const TimeHistory& h, const ReductionOptions& o) 
         auto z = o.windOffZeros.find(ch.name);
         cr.zero = z == o.windOffZeros.end() ? 0.0 : z->second;
         cr.zeroedMean = cr.mean - cr.zero;
-        cr.peakFrequencyHz = findSpectralPeak(ch.samples, fs, o.window, o.minFrequencyHz, o.maxFrequencyHz).frequencyHz;
-        const SineFit f = static_cast<int>(c) == ref ? refFit : fitSineAtFrequency(ch.samples, fs, r.frequencyHz, so);
+        cr.peakFrequencyHz =
+            findSpectralPeak(ch.samples, fs, o.window, o.minFrequencyHz, o.maxFrequencyHz)
+                .frequencyHz;
+        const SineFit f = static_cast<int>(c) == ref
+                              ? refFit
+                              : fitSineAtFrequency(ch.samples, fs, r.frequencyHz, so);
         cr.amplitude = f.amplitude;
         cr.amplitudeSE = f.amplitudeSE;
         cr.phaseRad = f.phaseRad;
@@ -102,7 +116,8 @@ RunReduction reduceTimeHistory(const TimeHistory& h, const ReductionOptions& o) 
     const double refAmplitude = r.channels[ref].amplitude;
     for (auto& cr : r.channels) {
         cr.relativePhaseRad = wrapPhase(cr.phaseRad - refPhase);
-        cr.amplitudeRatio = refAmplitude > 0 ? cr.amplitude / refAmplitude : std::numeric_limits<double>::quiet_NaN();
+        cr.amplitudeRatio = refAmplitude > 0 ? cr.amplitude / refAmplitude
+                                             : std::numeric_limits<double>::quiet_NaN();
     }
     return r;
 }

@@ -18,8 +18,8 @@
 namespace flutter::signal {
 
 struct ReductionOptions {
-    std::string referenceChannel;                     // "" = the first channel
-    double amplitudeThreshold = -1;                   // required: oscillation threshold (channel units)
+    std::string referenceChannel;    // "" = the first channel
+    double amplitudeThreshold = -1;  // required: oscillation threshold (channel units)
     std::map<std::string, double> channelThresholds;  // per-channel overrides
     std::map<std::string, double> windOffZeros;       // per-channel zero subtracted from the mean
     Window window = Window::Hann;
@@ -30,11 +30,11 @@ struct ReductionOptions {
 
 struct ChannelReduction {
     std::string name, unit;
-    double mean = 0;           // record mean
-    double zero = 0;           // wind-off zero subtracted
-    double zeroedMean = 0;     // mean - zero
-    double rms = 0;            // RMS about the mean
-    double peakFrequencyHz = 0;  // this channel's own interpolated FFT peak
+    double mean = 0;                        // record mean
+    double zero = 0;                        // wind-off zero subtracted
+    double zeroedMean = 0;                  // mean - zero
+    double rms = 0;                         // RMS about the mean
+    double peakFrequencyHz = 0;             // this channel's own interpolated FFT peak
     double amplitude = 0, amplitudeSE = 0;  // at the common frequency: y ~ R sin(omega t + phi)
     double phaseRad = 0, phaseSE = 0;       // phi at the record's first sample
     double relativePhaseRad = 0;            // phi - phi_ref, in (-pi, pi]: > 0 leads the reference
@@ -49,8 +49,8 @@ struct RunReduction {
     int referenceChannel = 0;
     bool steady = true;
     double durationS = 0;
-    double cycles = 0;          // frequency * duration
-    SolverStatus fitStatus;     // of the reference channel's nonlinear sine fit
+    double cycles = 0;       // frequency * duration
+    SolverStatus fitStatus;  // of the reference channel's nonlinear sine fit
     std::vector<ChannelReduction> channels;
     const ChannelReduction* channel(const std::string& name) const;
 };

@@ -27,11 +27,13 @@ namespace {
 class SteadyClock : public ReplayClock {
 public:
     double now() override {
-        return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+        return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+            .count();
     }
     bool waitUntil(double t, CancelToken& token) override {
         const auto deadline = std::chrono::steady_clock::time_point(
-            std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(t)));
+            std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                std::chrono::duration<double>(t)));
         return token.waitUntil(deadline);
     }
 };
@@ -57,7 +59,8 @@ void ReplaySource::start() {
 bool ReplaySource::readChunk(std::size_t maxFrames, SampleChunk& out) {
     out.firstFrame = next_;
     out.channels.assign(channels().size(), {});
-    if (!started_) throw InputError("sample source", description(), "must be started before reading");
+    if (!started_)
+        throw InputError("sample source", description(), "must be started before reading");
     if (maxFrames == 0) throw InputError("chunk frames", "0", "must be positive");
     if (token_.cancelled()) return false;
     const std::size_t n = fetch(maxFrames, out.channels);
@@ -75,13 +78,17 @@ bool ReplaySource::readChunk(std::size_t maxFrames, SampleChunk& out) {
     return true;
 }
 
-FileReplaySource::FileReplaySource(std::string path, ReplayPacing pacing, TimeHistoryCsvOptions options,
+FileReplaySource::FileReplaySource(std::string path, ReplayPacing pacing,
+                                   TimeHistoryCsvOptions options,
                                    std::shared_ptr<ReplayClock> clock)
     : ReplaySource(pacing, std::move(clock)), path_(std::move(path)), options_(std::move(options)) {
-    reader_ = std::make_unique<TimeHistoryCsvReader>(path_, options_);  // header: channels and rate now
+    reader_ =
+        std::make_unique<TimeHistoryCsvReader>(path_, options_);  // header: channels and rate now
 }
 
-std::string FileReplaySource::description() const { return "file replay of " + path_ + " (" + pacingName() + ")"; }
+std::string FileReplaySource::description() const {
+    return "file replay of " + path_ + " (" + pacingName() + ")";
+}
 
 std::vector<ChannelInfo> FileReplaySource::channels() const {
     std::vector<ChannelInfo> c;
@@ -93,20 +100,23 @@ double FileReplaySource::sampleRateHz() const { return reader_->header().sampleR
 bool FileReplaySource::simulated() const { return reader_->header().simulated; }
 
 void FileReplaySource::rewind() {
-    if (reader_->framesRead() > 0) reader_ = std::make_unique<TimeHistoryCsvReader>(path_, options_);
+    if (reader_->framesRead() > 0)
+        reader_ = std::make_unique<TimeHistoryCsvReader>(path_, options_);
 }
 
 std::size_t FileReplaySource::fetch(std::size_t maxFrames, std::vector<std::vector<double>>& out) {
     return reader_->readChunk(maxFrames, out);
 }
 
-MemoryReplaySource::MemoryReplaySource(TimeHistory record, ReplayPacing pacing, std::shared_ptr<ReplayClock> clock)
+MemoryReplaySource::MemoryReplaySource(TimeHistory record, ReplayPacing pacing,
+                                       std::shared_ptr<ReplayClock> clock)
     : ReplaySource(pacing, std::move(clock)), record_(std::move(record)) {
     record_.validate();
 }
 
 std::string MemoryReplaySource::description() const {
-    return std::string(record_.simulated ? "simulated record" : "record") + " replay (" + pacingName() + ")";
+    return std::string(record_.simulated ? "simulated record" : "record") + " replay (" +
+           pacingName() + ")";
 }
 
 std::vector<ChannelInfo> MemoryReplaySource::channels() const {
@@ -115,7 +125,8 @@ std::vector<ChannelInfo> MemoryReplaySource::channels() const {
     return c;
 }
 
-std::size_t MemoryReplaySource::fetch(std::size_t maxFrames, std::vector<std::vector<double>>& out) {
+std::size_t MemoryReplaySource::fetch(std::size_t maxFrames,
+                                      std::vector<std::vector<double>>& out) {
     const std::size_t n = std::min(maxFrames, record_.frames() - pos_);
     for (std::size_t c = 0; c < record_.channels.size(); ++c) {
         const auto& s = record_.channels[c].samples;

@@ -3,8 +3,8 @@
 // loaded whole) or from memory (e.g. a simulated-rig record), either as fast as possible or
 // paced in real time (a chunk ending at frame k is delivered at start + k/fs, as a digitiser
 // would deliver it). The clock is injectable so that pacing is tested without timing.
-#include "core/signal/SampleSource.h"
 #include "core/io/TimeHistoryCsv.h"
+#include "core/signal/SampleSource.h"
 
 #include <atomic>
 #include <condition_variable>
@@ -67,8 +67,10 @@ private:
 
 class FileReplaySource : public ReplaySource {
 public:
-    explicit FileReplaySource(std::string path, ReplayPacing pacing = ReplayPacing::AsFastAsPossible,
-                              TimeHistoryCsvOptions options = {}, std::shared_ptr<ReplayClock> clock = nullptr);
+    explicit FileReplaySource(std::string path,
+                              ReplayPacing pacing = ReplayPacing::AsFastAsPossible,
+                              TimeHistoryCsvOptions options = {},
+                              std::shared_ptr<ReplayClock> clock = nullptr);
     std::string description() const override;
     std::vector<ChannelInfo> channels() const override;
     double sampleRateHz() const override;
@@ -86,7 +88,8 @@ private:
 
 class MemoryReplaySource : public ReplaySource {
 public:
-    explicit MemoryReplaySource(TimeHistory record, ReplayPacing pacing = ReplayPacing::AsFastAsPossible,
+    explicit MemoryReplaySource(TimeHistory record,
+                                ReplayPacing pacing = ReplayPacing::AsFastAsPossible,
                                 std::shared_ptr<ReplayClock> clock = nullptr);
     std::string description() const override;
     std::vector<ChannelInfo> channels() const override;

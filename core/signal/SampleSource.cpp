@@ -15,7 +15,8 @@ TimeHistory recordFromSource(SampleSource& src, std::size_t maxFrames, std::size
     h.simulated = src.simulated();
     h.notes.push_back("acquired from " + src.description());
     for (const auto& c : src.channels()) h.channels.push_back({c.name, c.unit, {}});
-    if (h.channels.empty()) throw InputError("source channels", "none", "need at least one channel");
+    if (h.channels.empty())
+        throw InputError("source channels", "none", "need at least one channel");
     src.start();
     SampleChunk chunk;
     std::size_t total = 0;
@@ -28,12 +29,15 @@ TimeHistory recordFromSource(SampleSource& src, std::size_t maxFrames, std::size
         }
         if (chunk.channels.size() != h.channels.size())
             throw InputError("source chunk channels", InputError::str(chunk.channels.size()),
-                             "must equal the source's channel count " + InputError::str(h.channels.size()));
+                             "must equal the source's channel count " +
+                                 InputError::str(h.channels.size()));
         const std::size_t n = chunk.frames();
         for (std::size_t c = 0; c < h.channels.size(); ++c) {
             if (chunk.channels[c].size() != n)
-                throw InputError("source chunk", h.channels[c].name, "channels must have equal lengths");
-            h.channels[c].samples.insert(h.channels[c].samples.end(), chunk.channels[c].begin(), chunk.channels[c].end());
+                throw InputError("source chunk", h.channels[c].name,
+                                 "channels must have equal lengths");
+            h.channels[c].samples.insert(h.channels[c].samples.end(), chunk.channels[c].begin(),
+                                         chunk.channels[c].end());
         }
         total += n;
         if (progress && !progress(maxFrames ? double(total) / maxFrames : 0.0,

@@ -19,7 +19,7 @@ struct ChannelInfo {
 };
 
 struct SampleChunk {
-    std::size_t firstFrame = 0;                // index of the chunk's first frame since start()
+    std::size_t firstFrame = 0;                 // index of the chunk's first frame since start()
     std::vector<std::vector<double>> channels;  // channels[c][i], all the same length
     std::size_t frames() const { return channels.empty() ? 0 : channels.front().size(); }
 };
@@ -45,7 +45,8 @@ public:
 // maxFrames (0 = no limit), chunkFrames at a time. progress(fraction, message) after each
 // chunk (fraction = frames/maxFrames, or 0 when unlimited); throws Cancelled when it returns
 // false or when the source was cancelled before its end.
-TimeHistory recordFromSource(SampleSource& source, std::size_t maxFrames = 0, std::size_t chunkFrames = 1024,
+TimeHistory recordFromSource(SampleSource& source, std::size_t maxFrames = 0,
+                             std::size_t chunkFrames = 1024,
                              const ProgressCallback& progress = nullptr);
 
 }  // namespace flutter::signal

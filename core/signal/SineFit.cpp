@@ -51,7 +51,8 @@ double sse(const Problem& p, const Eigen::VectorXd& q) {  // q = (C, [D], A, B, 
     double s = 0;
     for (std::size_t n = 0; n < p.y.size(); ++n) {
         const double t = p.tc(n);
-        const double model = q(0) + (p.drift ? q(1) * t : 0.0) + q(m - 2) * std::cos(w * t) + q(m - 1) * std::sin(w * t);
+        const double model = q(0) + (p.drift ? q(1) * t : 0.0) + q(m - 2) * std::cos(w * t) +
+                             q(m - 1) * std::sin(w * t);
         s += (p.y[n] - model) * (p.y[n] - model);
     }
     return s;
@@ -113,14 +114,17 @@ void finish(const Problem& p, const Eigen::VectorXd& q, bool withOmega, SineFit&
 Problem makeProblem(const std::vector<double>& y, double fs, const SineFitOptions& o) {
     requirePositive("sample rate [Hz]", fs);
     const std::size_t minN = o.fitDrift ? 8 : 6;
-    if (y.size() < minN) throw InputError("signal length", InputError::str(y.size()), "needs at least " + std::to_string(minN) + " samples");
+    if (y.size() < minN)
+        throw InputError("signal length", InputError::str(y.size()),
+                         "needs at least " + std::to_string(minN) + " samples");
     for (double v : y) requireFinite("signal sample", v);
     return Problem{y, fs, o.fitDrift, 0.5 * (y.size() - 1) / fs};
 }
 
 }  // namespace
 
-SineFit fitSineAtFrequency(const std::vector<double>& y, double fs, double fHz, const SineFitOptions& o) {
+SineFit fitSineAtFrequency(const std::vector<double>& y, double fs, double fHz,
+                           const SineFitOptions& o) {
     const Problem p = makeProblem(y, fs, o);
     requirePositive("frequency [Hz]", fHz);
     const int m = p.drift ? 4 : 3;
@@ -137,7 +141,9 @@ SineFit fitSineAtFrequency(const std::vector<double>& y, double fs, double fHz, 
 SineFit fitSine(const std::vector<double>& y, double fs, double f0, const SineFitOptions& o) {
     const Problem p = makeProblem(y, fs, o);
     requirePositive("initial frequency [Hz]", f0);
-    if (f0 >= 0.5 * fs) throw InputError("initial frequency [Hz]", InputError::str(f0), "must be below the Nyquist frequency");
+    if (f0 >= 0.5 * fs)
+        throw InputError("initial frequency [Hz]", InputError::str(f0),
+                         "must be below the Nyquist frequency");
     const int m = p.drift ? 4 : 3;
     Eigen::VectorXd lin, q(m + 1);
     linearFit(p, units::hzToRadPerS(f0), lin);
@@ -152,14 +158,16 @@ SineFit fitSine(const std::vector<double>& y, double fs, double f0, const SineFi
         // With no oscillation the frequency is not identifiable (the omega column of J is
         // proportional to the amplitude); column scaling would hide that, so test it here.
         if (std::hypot(q(m - 2), q(m - 1)) <= 1e-12 * yMax) {
-            f.status.stop(SolverReason::NoSolution, "no oscillation in the record (amplitude at rounding level)");
+            f.status.stop(SolverReason::NoSolution,
+                          "no oscillation in the record (amplitude at rounding level)");
             break;
         }
         const Eigen::MatrixXd J = jacobian(p, q, true);
         Eigen::VectorXd r(p.y.size());
         for (std::size_t n = 0; n < p.y.size(); ++n) {
             const double t = p.tc(n);
-            r(n) = p.y[n] - (q(0) + (p.drift ? q(1) * t : 0.0) + q(m - 2) * std::cos(q(m) * t) + q(m - 1) * std::sin(q(m) * t));
+            r(n) = p.y[n] - (q(0) + (p.drift ? q(1) * t : 0.0) + q(m - 2) * std::cos(q(m) * t) +
+                             q(m - 1) * std::sin(q(m) * t));
         }
         // Column-scaled QR solve of J dq = r.
         Eigen::VectorXd sc = J.colwise().norm().transpose();

@@ -24,7 +24,7 @@ struct SineFit {
     double frequencyHz = 0, amplitude = 0, phaseRad = 0;  // R and phi of R sin(omega t + phi)
     double offset = 0, drift = 0;                         // C (value at mid-record) and D [unit/s]
     double frequencySE = 0, amplitudeSE = 0, phaseSE = 0;
-    double residualRms = 0;                               // sqrt(SSE / N)
+    double residualRms = 0;  // sqrt(SSE / N)
     SolverStatus status;
 };
 

@@ -20,7 +20,8 @@ Window windowFromString(const std::string& s) {
 std::vector<double> windowCoefficients(Window w, std::size_t n) {
     std::vector<double> c(n, 1.0);
     if (w == Window::Hann && n > 1)
-        for (std::size_t i = 0; i < n; ++i) c[i] = 0.5 - 0.5 * std::cos(2.0 * units::kPi * i / (n - 1));
+        for (std::size_t i = 0; i < n; ++i)
+            c[i] = 0.5 - 0.5 * std::cos(2.0 * units::kPi * i / (n - 1));
     return c;
 }
 
@@ -42,10 +43,13 @@ void detrend(std::vector<double>& x) {
     for (std::size_t i = 0; i < n; ++i) x[i] -= my + b * (i - mi);
 }
 
-AmplitudeSpectrum amplitudeSpectrum(std::vector<double> x, double fs, Window w, int zeroPad, bool removeTrend) {
+AmplitudeSpectrum amplitudeSpectrum(std::vector<double> x, double fs, Window w, int zeroPad,
+                                    bool removeTrend) {
     requirePositive("sample rate [Hz]", fs);
-    if (zeroPad < 1) throw InputError("zero padding factor", InputError::str(zeroPad), "must be at least 1");
-    if (x.size() < 2) throw InputError("signal length", InputError::str(x.size()), "needs at least 2 samples");
+    if (zeroPad < 1)
+        throw InputError("zero padding factor", InputError::str(zeroPad), "must be at least 1");
+    if (x.size() < 2)
+        throw InputError("signal length", InputError::str(x.size()), "needs at least 2 samples");
     const std::size_t n = x.size();
     if (removeTrend) detrend(x);
     const std::vector<double> win = windowCoefficients(w, n);
@@ -62,19 +66,24 @@ AmplitudeSpectrum amplitudeSpectrum(std::vector<double> x, double fs, Window w, 
     AmplitudeSpectrum s;
     s.binHz = fs / nfft;
     s.amplitude.resize(nfft / 2 + 1);
-    for (std::size_t k = 0; k <= nfft / 2; ++k) s.amplitude[k] = (k == 0 ? 1.0 : 2.0) * std::abs(X[k]) / gain;
+    for (std::size_t k = 0; k <= nfft / 2; ++k)
+        s.amplitude[k] = (k == 0 ? 1.0 : 2.0) * std::abs(X[k]) / gain;
     return s;
 }
 
-SpectralPeak findSpectralPeak(const std::vector<double>& x, double fs, Window w, double minHz, double maxHz,
-                              int zeroPad) {
-    if (x.size() < 8) throw InputError("signal length", InputError::str(x.size()), "needs at least 8 samples");
+SpectralPeak findSpectralPeak(const std::vector<double>& x, double fs, Window w, double minHz,
+                              double maxHz, int zeroPad) {
+    if (x.size() < 8)
+        throw InputError("signal length", InputError::str(x.size()), "needs at least 8 samples");
     const AmplitudeSpectrum s = amplitudeSpectrum(x, fs, w, zeroPad);
     const std::size_t last = s.amplitude.size() - 1;  // Nyquist bin, excluded
     std::size_t k0 = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(minHz / s.binHz)));
-    std::size_t k1 = maxHz > 0 ? std::min(last - 1, static_cast<std::size_t>(std::floor(maxHz / s.binHz))) : last - 1;
+    std::size_t k1 = maxHz > 0
+                         ? std::min(last - 1, static_cast<std::size_t>(std::floor(maxHz / s.binHz)))
+                         : last - 1;
     if (k0 > k1)
-        throw InputError("frequency band [Hz]", InputError::str(minHz) + " to " + InputError::str(maxHz),
+        throw InputError("frequency band [Hz]",
+                         InputError::str(minHz) + " to " + InputError::str(maxHz),
                          "holds no spectral bin");
     std::size_t kp = k0;
     for (std::size_t k = k0; k <= k1; ++k)

@@ -23,13 +23,14 @@ std::vector<double> windowCoefficients(Window w, std::size_t n);
 void detrend(std::vector<double>& x);
 
 struct AmplitudeSpectrum {
-    double binHz = 0;                // fs / N_fft
-    std::vector<double> amplitude;   // bins 0 .. N_fft/2
+    double binHz = 0;               // fs / N_fft
+    std::vector<double> amplitude;  // bins 0 .. N_fft/2
 };
 
 // zeroPad >= 1: the FFT length is zeroPad * x.size() (finer bins to interpolate on).
-AmplitudeSpectrum amplitudeSpectrum(std::vector<double> x, double sampleRateHz, Window w = Window::Hann,
-                                    int zeroPad = 1, bool removeTrend = true);
+AmplitudeSpectrum amplitudeSpectrum(std::vector<double> x, double sampleRateHz,
+                                    Window w = Window::Hann, int zeroPad = 1,
+                                    bool removeTrend = true);
 
 struct SpectralPeak {
     double frequencyHz = 0;  // interpolated
@@ -39,7 +40,8 @@ struct SpectralPeak {
 
 // Peak of the amplitude spectrum in [minHz, maxHz] (maxHz <= 0: Nyquist), bins 0 and N/2
 // excluded. InputError for fewer than 8 samples or an empty band.
-SpectralPeak findSpectralPeak(const std::vector<double>& x, double sampleRateHz, Window w = Window::Hann,
-                              double minHz = 0.0, double maxHz = 0.0, int zeroPad = 2);
+SpectralPeak findSpectralPeak(const std::vector<double>& x, double sampleRateHz,
+                              Window w = Window::Hann, double minHz = 0.0, double maxHz = 0.0,
+                              int zeroPad = 2);
 
 }  // namespace flutter::signal

@@ -24,7 +24,9 @@ struct TimeHistory {
 
     std::size_t frames() const { return channels.empty() ? 0 : channels.front().samples.size(); }
     double durationS() const { return sampleRateHz > 0 ? frames() / sampleRateHz : 0.0; }
-    double timeOf(std::size_t i) const { return startTimeS + static_cast<double>(i) / sampleRateHz; }
+    double timeOf(std::size_t i) const {
+        return startTimeS + static_cast<double>(i) / sampleRateHz;
+    }
     // Index of the channel with this name, or -1.
     int channelIndex(const std::string& name) const;
     // Throws InputError unless the rate is positive, there is at least one channel, names are

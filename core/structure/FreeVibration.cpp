@@ -38,15 +38,20 @@ VibrationModes freeVibration(const StructuralModel& m) {
 NonlinearMode amplitudeDependentMode(const StructuralModel& m, int fixed, double amplitude,
                                      const NonlinearModeOptions& o) {
     const int n = m.size(), t = m.torsionIndex;
-    if (fixed < 0 || fixed >= n) throw InputError("fixed mode", std::to_string(fixed), "must lie in 0.." + std::to_string(n - 1));
+    if (fixed < 0 || fixed >= n)
+        throw InputError("fixed mode", std::to_string(fixed),
+                         "must lie in 0.." + std::to_string(n - 1));
     requireFinite("amplitude", amplitude);
-    if (amplitude == 0) throw InputError("amplitude", "0", "must be non-zero (it sets the mode's level)");
-    if (o.maxIterations < 1) throw InputError("iteration limit", std::to_string(o.maxIterations), "must be at least 1");
+    if (amplitude == 0)
+        throw InputError("amplitude", "0", "must be non-zero (it sets the mode's level)");
+    if (o.maxIterations < 1)
+        throw InputError("iteration limit", std::to_string(o.maxIterations), "must be at least 1");
     const double kc = t >= 0 ? 0.75 * m.cubicTorsion : 0.0;  // first harmonic of q³: (3/4) A³
     NonlinearMode r;
     r.q = o.qGuess.size() == n ? o.qGuess : Eigen::VectorXd::Unit(n, fixed) * amplitude;
     r.q(fixed) = amplitude;
-    double w2 = o.omega2Guess > 0 ? o.omega2Guess : m.K(fixed, fixed) / m.M(fixed, fixed);  // (2-26)
+    double w2 =
+        o.omega2Guess > 0 ? o.omega2Guess : m.K(fixed, fixed) / m.M(fixed, fixed);  // (2-26)
     auto residual = [&](const Eigen::VectorXd& q, double om2) {
         Eigen::VectorXd R = (m.K - om2 * m.M) * q;
         if (kc != 0) R(t) += kc * q(t) * q(t) * q(t);
@@ -73,7 +78,9 @@ NonlinearMode amplitudeDependentMode(const StructuralModel& m, int fixed, double
         w2 += dw2;
         const double res = residual(r.q, w2).norm() / scale;
         const double step = std::sqrt(dq.squaredNorm() / r.q.squaredNorm() + dw2 * dw2 / (w2 * w2));
-        if (numerics::NewtonStopRule::residualOrStepAtFloor(o.tolerance).shouldStop(r.status, it, res, step)) break;
+        if (numerics::NewtonStopRule::residualOrStepAtFloor(o.tolerance)
+                .shouldStop(r.status, it, res, step))
+            break;
     }
     if (!r.status.converged && r.status.reason.empty())
         r.status.stop(SolverReason::MaxIterations, "iteration limit");

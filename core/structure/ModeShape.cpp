@@ -9,10 +9,13 @@
 namespace flutter::structure {
 
 ModeGrid sampleModeShape(const StructuralModel& m, const Eigen::VectorXd& q, int nx, int ny) {
-    if (nx < 2 || nx > 2000) throw InputError("grid points along the span", std::to_string(nx), "must lie in 2..2000");
-    if (ny < 2 || ny > 2000) throw InputError("grid points along the chord", std::to_string(ny), "must lie in 2..2000");
+    if (nx < 2 || nx > 2000)
+        throw InputError("grid points along the span", std::to_string(nx), "must lie in 2..2000");
+    if (ny < 2 || ny > 2000)
+        throw InputError("grid points along the chord", std::to_string(ny), "must lie in 2..2000");
     if (q.size() != m.size())
-        throw InputError("modal amplitudes", std::to_string(q.size()) + " values", "must have one per mode");
+        throw InputError("modal amplitudes", std::to_string(q.size()) + " values",
+                         "must have one per mode");
     ModeGrid g;
     g.w.resize(ny, nx);
     g.clampedFirstColumn = true;
@@ -39,7 +42,8 @@ struct Crossings {
     long add(long id, int i0, int j0, int i1, int j1) {
         if (!points.count(id)) {
             const double a = w(i0, j0), b = w(i1, j1), t = a / (a - b);
-            points[id] = Eigen::Vector2d(g.x[i0] + t * (g.x[i1] - g.x[i0]), g.y[j0] + t * (g.y[j1] - g.y[j0]));
+            points[id] = Eigen::Vector2d(g.x[i0] + t * (g.x[i1] - g.x[i0]),
+                                         g.y[j0] + t * (g.y[j1] - g.y[j0]));
         }
         return id;
     }
@@ -56,7 +60,8 @@ std::vector<Polyline> nodeLines(const ModeGrid& g) {
     std::vector<std::array<long, 2>> segs;
     for (int j = 0; j + 1 < ny; ++j) {
         for (int i = 0; i + 1 < nx; ++i) {
-            const bool p00 = c.pos(i, j), p10 = c.pos(i + 1, j), p11 = c.pos(i + 1, j + 1), p01 = c.pos(i, j + 1);
+            const bool p00 = c.pos(i, j), p10 = c.pos(i + 1, j), p11 = c.pos(i + 1, j + 1),
+                       p01 = c.pos(i, j + 1);
             std::vector<long> e;  // crossings in the order bottom, right, top, left
             if (p00 != p10) e.push_back(c.hEdge(i, j));
             if (p10 != p11) e.push_back(c.vEdge(i + 1, j));
@@ -65,7 +70,8 @@ std::vector<Polyline> nodeLines(const ModeGrid& g) {
             if (e.size() == 2) {
                 segs.push_back({e[0], e[1]});
             } else if (e.size() == 4) {  // saddle: bottom, right, top, left all crossed
-                const bool centre = 0.25 * (c.w(i, j) + c.w(i + 1, j) + c.w(i + 1, j + 1) + c.w(i, j + 1)) >= 0;
+                const bool centre =
+                    0.25 * (c.w(i, j) + c.w(i + 1, j) + c.w(i + 1, j + 1) + c.w(i, j + 1)) >= 0;
                 // if the centre has the sign of corner 00, corner 00's region connects to 11's:
                 // separate the corners 10 and 01 instead
                 if (centre == p00) {
@@ -112,7 +118,8 @@ double mac(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
 
 double mac(const Eigen::VectorXd& a, const Eigen::VectorXd& b, const Eigen::MatrixXd& W) {
     if (a.size() != b.size() || W.rows() != a.size() || W.cols() != a.size())
-        throw InputError("MAC vectors", std::to_string(a.size()) + " and " + std::to_string(b.size()),
+        throw InputError("MAC vectors",
+                         std::to_string(a.size()) + " and " + std::to_string(b.size()),
                          "must have the same length (and match the weight matrix)");
     const double ab = a.dot(W * b), aa = a.dot(W * a), bb = b.dot(W * b);
     if (!(aa > 0 && bb > 0)) throw InputError("MAC vectors", "zero", "must be non-zero");

@@ -16,7 +16,8 @@ struct ModeGrid {
     // condition (model.md §3). The clamp itself is not a node line of interest.
     bool clampedFirstColumn = false;
 };
-ModeGrid sampleModeShape(const StructuralModel& model, const Eigen::VectorXd& q, int nx = 61, int ny = 21);
+ModeGrid sampleModeShape(const StructuralModel& model, const Eigen::VectorXd& q, int nx = 61,
+                         int ny = 21);
 
 // Node lines: the zero set of w by marching squares (linear interpolation on the cell edges,
 // saddle cells resolved by the cell-centre average), segments joined into polylines [m].
@@ -24,9 +25,9 @@ ModeGrid sampleModeShape(const StructuralModel& model, const Eigen::VectorXd& q,
 // On a clamped grid the clamped edge is excluded: w vanishes identically there, and next to it
 // w ≈ ξ a(η) + ξ² b(η) where a comes only from the seed's chordwise function ξ(1 − ξ), which
 // violates the root-slope condition (RitzModes.h), so the sign of w changes across the chord in
-// a boundary layer of width ~|a/b| at the clamp (up to 3.4e-3 l for P-0290's 1st bending, q4/q0 = −0.018)
-// — an artefact of the kinematically inadmissible function, not a node line. The clamp column
-// therefore takes the signs and values of the first interior column x[1]: node lines are
+// a boundary layer of width ~|a/b| at the clamp (up to 3.4e-3 l for P-0290's 1st bending, q4/q0 =
+// −0.018) — an artefact of the kinematically inadmissible function, not a node line. The clamp
+// column therefore takes the signs and values of the first interior column x[1]: node lines are
 // resolved at grid scale off the clamp, and a line that reaches the clamp (1st torsion's
 // mid-chord line) is continued straight to x = 0; nothing is reported along the clamp itself.
 using Polyline = std::vector<Eigen::Vector2d>;

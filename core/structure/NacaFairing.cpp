@@ -10,7 +10,8 @@ namespace {
 // z_s / t_max as a function of s = √u.
 double halfThicknessRatio(double s) {
     const double u = s * s;
-    return 5.0 * (0.2969 * s - 0.1260 * u - 0.3516 * u * u + 0.2843 * u * u * u - 0.1015 * u * u * u * u);
+    return 5.0 *
+           (0.2969 * s - 0.1260 * u - 0.3516 * u * u + 0.2843 * u * u * u - 0.1015 * u * u * u * u);
 }
 
 // s in [lo, hi] where halfThicknessRatio(s) = target, by bisection (monotone on each side of the
@@ -19,8 +20,10 @@ double solveS(double lo, double hi, double target, bool increasing) {
     for (int it = 0; it < 200; ++it) {
         const double mid = 0.5 * (lo + hi);
         const bool above = halfThicknessRatio(mid) > target;
-        if (above == increasing) hi = mid;
-        else lo = mid;
+        if (above == increasing)
+            hi = mid;
+        else
+            lo = mid;
     }
     return 0.5 * (lo + hi);
 }
@@ -36,7 +39,8 @@ NacaFairing::NacaFairing(double tMax, double plateThickness) : tMax_(tMax), tGe_
         const double target = tGe_ / 2 / tMax_, sMax = std::sqrt(0.3);
         const double sLe = solveS(0.0, sMax, target, true);
         // at the trailing edge z_s(u = 1) = 5·0.00210 t_max > 0: the plate may be thinner
-        const double sTe = halfThicknessRatio(1.0) >= target ? 1.0 : solveS(sMax, 1.0, target, false);
+        const double sTe =
+            halfThicknessRatio(1.0) >= target ? 1.0 : solveS(sMax, 1.0, target, false);
         etaLe_ = 0.5 - sLe * sLe;
         etaTe_ = 0.5 - sTe * sTe;
     }

@@ -50,7 +50,8 @@ double RitzModeSet::epsilon(int n) { return beamRoot(n).eps; }
 double RitzModeSet::alpha(int n) { return beamRoot(n).alpha; }
 
 RitzModeSet::RitzModeSet(int count, double beta) : count_(count), beta_(beta) {
-    if (count < 1 || count > 5) throw InputError("modes", std::to_string(count), "must lie in 1..5");
+    if (count < 1 || count > 5)
+        throw InputError("modes", std::to_string(count), "must lie in 1..5");
     requirePositive("torsion parameter beta", beta);
     torsion1_ = TorsionMode::solve(beta, 1);
     torsion2_ = TorsionMode::solve(beta, 2);
@@ -58,7 +59,8 @@ RitzModeSet::RitzModeSet(int count, double beta) : count_(count), beta_(beta) {
 
 void RitzModeSet::check(int i) const {
     if (i < 0 || i >= count_)
-        throw InputError("mode index", std::to_string(i), "must lie in 0.." + std::to_string(count_ - 1));
+        throw InputError("mode index", std::to_string(i),
+                         "must lie in 0.." + std::to_string(count_ - 1));
 }
 
 RitzModeSet::Kind RitzModeSet::kind(int i) const {
@@ -68,11 +70,11 @@ RitzModeSet::Kind RitzModeSet::kind(int i) const {
 
 std::string RitzModeSet::name(Kind k) {
     switch (k) {
-        case Kind::FirstBending: return "1st bending";
-        case Kind::FirstTorsion: return "1st torsion";
-        case Kind::SecondBending: return "2nd bending";
-        case Kind::SecondTorsion: return "2nd torsion";
-        case Kind::Chordwise: return "chordwise bending";
+    case Kind::FirstBending: return "1st bending";
+    case Kind::FirstTorsion: return "1st torsion";
+    case Kind::SecondBending: return "2nd bending";
+    case Kind::SecondTorsion: return "2nd torsion";
+    case Kind::Chordwise: return "chordwise bending";
     }
     return "?";
 }
@@ -80,11 +82,11 @@ std::string RitzModeSet::name(Kind k) {
 double RitzModeSet::phi(int i, double xi, int d) const {
     check(i);
     switch (i) {
-        case 0: return beamShape(1, xi, d);
-        case 1: return torsion1_.value(xi, d);
-        case 2: return beamShape(2, xi, d);
-        case 3: return torsion2_.value(xi, d);
-        default: return d == 0 ? xi * (1 - xi) : d == 1 ? 1 - 2 * xi : d == 2 ? -2.0 : 0.0;
+    case 0: return beamShape(1, xi, d);
+    case 1: return torsion1_.value(xi, d);
+    case 2: return beamShape(2, xi, d);
+    case 3: return torsion2_.value(xi, d);
+    default: return d == 0 ? xi * (1 - xi) : d == 1 ? 1 - 2 * xi : d == 2 ? -2.0 : 0.0;
     }
 }
 

@@ -1,8 +1,8 @@
 #include "core/structure/Specimen.h"
 
+#include "core/common/Error.h"
 #include "core/io/BundledResources.h"
 #include "core/io/Csv.h"
-#include "core/common/Error.h"
 
 #include <cmath>
 #include <cstdlib>
@@ -29,12 +29,16 @@ void Specimen::validate() const {
     if (cubicTorsionStiffness) requireFinite(p + "K22^C", *cubicTorsionStiffness);
     if (hasFairing()) {
         if (fairing.rfind("NACA00", 0) != 0 || fairing.size() != 8)
-            throw InputError(p + "fairing", fairing, "must be 'none' or a symmetric NACA 00tt section");
+            throw InputError(p + "fairing", fairing,
+                             "must be 'none' or a symmetric NACA 00tt section");
         if (!(fairingStart >= 0.0 && fairingStart < 1.0))
-            throw InputError(p + "fairing start", InputError::str(fairingStart), "must lie in [0, 1)");
+            throw InputError(p + "fairing start", InputError::str(fairingStart),
+                             "must lie in [0, 1)");
         if (!(thicknessRatio > 0.0 && thicknessRatio < 0.5))
-            throw InputError(p + "thickness ratio", InputError::str(thicknessRatio), "must lie in (0, 0.5)");
-        if (fairingMaterial.empty()) throw InputError(p + "fairing material", "", "must not be empty");
+            throw InputError(p + "thickness ratio", InputError::str(thicknessRatio),
+                             "must lie in (0, 0.5)");
+        if (fairingMaterial.empty())
+            throw InputError(p + "fairing material", "", "must not be empty");
     }
     if (plyMaterial.empty()) throw InputError(p + "ply material", "", "must not be empty");
 }
@@ -65,7 +69,8 @@ std::vector<Specimen> specimensFromCsv(const std::string& text) {
         s.plies = static_cast<int>(csv::toDouble(row[cP], where + "plies"));
         s.fairing = row[cF].empty() ? "none" : row[cF];
         if (s.hasFairing()) {
-            if (!row[cFs].empty()) s.fairingStart = csv::toDouble(row[cFs], where + "fairing_start_fraction");
+            if (!row[cFs].empty())
+                s.fairingStart = csv::toDouble(row[cFs], where + "fairing_start_fraction");
             if (s.fairing.size() == 8) s.thicknessRatio = std::atoi(s.fairing.c_str() + 6) / 100.0;
         }
         s.notes = row[cN];

@@ -11,19 +11,19 @@ SpecimenKind specimenKindFromString(const std::string& s);
 
 // A cantilevered test specimen as the lab describes it (SI inside: m, kg).
 struct Specimen {
-    std::string code;                 // "P-0290", "W+1520", ...
-    std::string layup;                // lab notation, e.g. "[0_2/90]s"
+    std::string code;   // "P-0290", "W+1520", ...
+    std::string layup;  // lab notation, e.g. "[0_2/90]s"
     SpecimenKind kind = SpecimenKind::Plate;
-    double freeLength = 0;            // clamp to tip [m]
-    double chord = 0;                 // [m]
-    int plies = 0;                    // number of plies the layup should expand to (0 = unchecked)
+    double freeLength = 0;  // clamp to tip [m]
+    double chord = 0;       // [m]
+    int plies = 0;          // number of plies the layup should expand to (0 = unchecked)
     std::string plyMaterial = "AS4/3501-6 (flexural)";
-    std::string fairing = "none";     // "none" or "NACA00tt"
+    std::string fairing = "none";  // "none" or "NACA00tt"
     std::string fairingMaterial = "Styrofoam HD-300";
-    double fairingStart = 1.0 / 6.0;  // fraction of span where the fairing begins
-    double thicknessRatio = 0.0;      // t/c of the fairing (0.12 for NACA0012)
-    std::optional<double> measuredThickness;  // laminate thickness [m]
-    std::optional<double> measuredMass;       // [kg]
+    double fairingStart = 1.0 / 6.0;              // fraction of span where the fairing begins
+    double thicknessRatio = 0.0;                  // t/c of the fairing (0.12 for NACA0012)
+    std::optional<double> measuredThickness;      // laminate thickness [m]
+    std::optional<double> measuredMass;           // [kg]
     std::optional<double> cubicTorsionStiffness;  // fitted K22^C (2-13), generalised units
     std::string cubicTorsionProvenance;           // how K22^C was obtained
     std::string notes;

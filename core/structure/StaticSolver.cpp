@@ -22,7 +22,8 @@ Eigen::VectorXd tipLoadVector(const StructuralModel& m, const TipLoad& load) {
 
 StaticResult solveStatic(const StructuralModel& m, const TipLoad& load, const StaticOptions& o,
                          const Eigen::VectorXd& guess) {
-    if (o.maxIterations < 1) throw InputError("iteration limit", std::to_string(o.maxIterations), "must be at least 1");
+    if (o.maxIterations < 1)
+        throw InputError("iteration limit", std::to_string(o.maxIterations), "must be at least 1");
     requirePositive("tolerance", o.tolerance);
     const int n = m.size(), t = m.torsionIndex;
     const double kc = m.cubicTorsion;
@@ -54,11 +55,14 @@ StaticResult solveStatic(const StructuralModel& m, const TipLoad& load, const St
             }
             const Eigen::VectorXd dq = ldlt.solve(-R);
             r.q += dq;
-            const double res = residual(r.q).norm() / qNorm, step = dq.norm() / std::max(r.q.norm(), 1e-300);
-            if (numerics::NewtonStopRule::residualOrStepAtFloor(o.tolerance).shouldStop(r.status, it, res, step)) break;
+            const double res = residual(r.q).norm() / qNorm,
+                         step = dq.norm() / std::max(r.q.norm(), 1e-300);
+            if (numerics::NewtonStopRule::residualOrStepAtFloor(o.tolerance)
+                    .shouldStop(r.status, it, res, step))
+                break;
         }
         if (!r.status.converged && r.status.reason.empty())
-        r.status.stop(SolverReason::MaxIterations, "iteration limit");
+            r.status.stop(SolverReason::MaxIterations, "iteration limit");
     }
     r.tipDeflection = tipDeflection(m, r.q);
     r.tipTwist = tipTwist(m, r.q, o.exactAngle);
@@ -70,7 +74,8 @@ std::vector<StaticResult> loadSweep(const StructuralModel& m, const std::vector<
     std::vector<StaticResult> out;
     Eigen::VectorXd guess;
     for (size_t k = 0; k < loads.size(); ++k) {
-        if (progress && !progress(double(k) / loads.size(), "static load " + std::to_string(k + 1))) throw Cancelled();
+        if (progress && !progress(double(k) / loads.size(), "static load " + std::to_string(k + 1)))
+            throw Cancelled();
         out.push_back(solveStatic(m, loads[k], o, guess));
         if (out.back().status.converged) guess = out.back().q;
     }

@@ -10,7 +10,8 @@
 namespace flutter::structure {
 
 void StructuralOptions::validate() const {
-    if (modes < 1 || modes > 5) throw InputError("modes", std::to_string(modes), "must lie in 1..5");
+    if (modes < 1 || modes > 5)
+        throw InputError("modes", std::to_string(modes), "must lie in 1..5");
     if (gaussPoints < 2 || gaussPoints > 64)
         throw InputError("Gauss points", std::to_string(gaussPoints), "must lie in 2..64");
     auto factor = [](const char* n, double v) {
@@ -20,7 +21,8 @@ void StructuralOptions::validate() const {
     factor("fairing torsion knock-down", fairingTorsionKnockdown);
     if (cubicTorsion) {
         requireFinite("K22^C", *cubicTorsion);
-        if (*cubicTorsion < 0) throw InputError("K22^C", InputError::str(*cubicTorsion), "must not be negative");
+        if (*cubicTorsion < 0)
+            throw InputError("K22^C", InputError::str(*cubicTorsion), "must not be negative");
     }
 }
 
@@ -29,7 +31,8 @@ namespace {
 // Adds ∬ over [xi0, xi1] × chord rule of (κ_i^T D κ_j, m γ_i γ_j) with κ = (γ,xx, γ,yy, 2γ,xy)
 // (2-7), (2-8). D(η) and m(η) do not vary along a segment.
 template <class Layer>
-void addLayer(StructuralModel& s, double xi0, double xi1, int nx, const GaussRule& chord, const Layer& layer) {
+void addLayer(StructuralModel& s, double xi0, double xi1, int nx, const GaussRule& chord,
+              const Layer& layer) {
     const int n = s.size();
     const double l = s.length, c = s.chord;
     const GaussRule gx = gaussLegendre(nx, xi0, xi1);
@@ -43,8 +46,10 @@ void addLayer(StructuralModel& s, double xi0, double xi1, int nx, const GaussRul
         for (size_t a = 0; a < gx.x.size(); ++a) {
             const double xi = gx.x[a], w = gx.w[a] * chord.w[b] * l * c;  // dA = l c dξ dη
             for (int i = 0; i < n; ++i) {
-                const double p0 = s.modes.phi(i, xi, 0), p1 = s.modes.phi(i, xi, 1), p2 = s.modes.phi(i, xi, 2);
-                const double q0 = s.modes.psi(i, eta, 0), q1 = s.modes.psi(i, eta, 1), q2 = s.modes.psi(i, eta, 2);
+                const double p0 = s.modes.phi(i, xi, 0), p1 = s.modes.phi(i, xi, 1),
+                             p2 = s.modes.phi(i, xi, 2);
+                const double q0 = s.modes.psi(i, eta, 0), q1 = s.modes.psi(i, eta, 1),
+                             q2 = s.modes.psi(i, eta, 2);
                 kap(0, i) = p2 * q0 / (l * l);
                 kap(1, i) = p0 * q2 / (c * c);
                 kap(2, i) = 2 * p1 * q1 / (l * c);
@@ -69,14 +74,15 @@ StructuralModel buildStructuralModel(const Specimen& sp, const laminate::Materia
     const laminate::Layup layup = laminate::parseLayup(sp.layup);
     if (sp.plies > 0 && layup.plies() != sp.plies)
         throw InputError("specimen " + sp.code + " layup", sp.layup,
-                         "expands to " + std::to_string(layup.plies()) + " plies, the specimen has " +
-                             std::to_string(sp.plies));
+                         "expands to " + std::to_string(layup.plies()) +
+                             " plies, the specimen has " + std::to_string(sp.plies));
     const laminate::PlyMaterial& ply = lib.ply(sp.plyMaterial);
     const double tPly = sp.measuredThickness ? *sp.measuredThickness / layup.plies() : 0.0;
     s.laminate = laminate::laminateStiffness(layup, ply, tPly);
     if (s.laminate.unsymmetric) s.warnings.push_back(s.laminate.warning);
     if (ply.status == laminate::MaterialStatus::Assumed)
-        s.warnings.push_back("ply material '" + ply.name + "' has assumed (not measured) properties");
+        s.warnings.push_back("ply material '" + ply.name +
+                             "' has assumed (not measured) properties");
     const Eigen::Matrix3d& D = s.laminate.D;
     s.beta = D(0, 0) * s.chord * s.chord / (48 * D(2, 2) * s.length * s.length);  // (2-15)
     s.modes = RitzModeSet(opt.modes, s.beta);
@@ -107,12 +113,14 @@ StructuralModel buildStructuralModel(const Specimen& sp, const laminate::Materia
     if (xs > 0) cuts.push_back(xs);
     if (layerWidth > 0 && 1.0 - layerWidth > xs + 0.05) cuts.push_back(1.0 - layerWidth);
     cuts.push_back(1.0);
-    for (size_t k = 0; k + 1 < cuts.size(); ++k) addLayer(s, cuts[k], cuts[k + 1], ng, plateChord, plate);
+    for (size_t k = 0; k + 1 < cuts.size(); ++k)
+        addLayer(s, cuts[k], cuts[k + 1], ng, plateChord, plate);
 
     if (s.hasFairing) {
         const laminate::IsotropicMaterial& foam = lib.foam(sp.fairingMaterial);
         if (foam.status == laminate::MaterialStatus::Assumed)
-            s.warnings.push_back("fairing material '" + foam.name + "' has assumed (not measured) properties");
+            s.warnings.push_back("fairing material '" + foam.name +
+                                 "' has assumed (not measured) properties");
         const laminate::ReducedStiffness qs = laminate::reducedStiffness(foam);
         Eigen::Matrix3d Qs = laminate::rotatedStiffness(qs, 0.0);
         Qs(0, 0) *= opt.fairingBendingKnockdown;
@@ -136,9 +144,13 @@ StructuralModel buildStructuralModel(const Specimen& sp, const laminate::Materia
     s.M = 0.5 * (s.M + s.M.transpose()).eval();
 
     if (opt.cubicStiffening) {
-        if (s.torsionIndex < 0) throw InputError("modes", std::to_string(n), "cubic stiffening needs the 1st torsion mode (modes >= 2)");
-        if (opt.cubicTorsion) s.cubicTorsion = *opt.cubicTorsion;
-        else if (sp.cubicTorsionStiffness) s.cubicTorsion = *sp.cubicTorsionStiffness;
+        if (s.torsionIndex < 0)
+            throw InputError("modes", std::to_string(n),
+                             "cubic stiffening needs the 1st torsion mode (modes >= 2)");
+        if (opt.cubicTorsion)
+            s.cubicTorsion = *opt.cubicTorsion;
+        else if (sp.cubicTorsionStiffness)
+            s.cubicTorsion = *sp.cubicTorsionStiffness;
         else
             throw InputError("specimen " + sp.code + " K22^C", "(none)",
                              "cubic stiffening needs a fitted K22^C; give one explicitly");

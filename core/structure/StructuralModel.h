@@ -12,8 +12,8 @@
 namespace flutter::structure {
 
 struct StructuralOptions {
-    int modes = 5;          // 1..5, the seed's order (RitzModeSet)
-    int gaussPoints = 12;   // per direction and per span segment
+    int modes = 5;                       // 1..5, the seed's order (RitzModeSet)
+    int gaussPoints = 12;                // per direction and per span segment
     double fairingBendingKnockdown = 1;  // multiplies the foam's D11 and D12 (chordwise slits)
     double fairingTorsionKnockdown = 1;  // multiplies the foam's D66
     bool cubicStiffening = false;        // use K22^C (2-13)
@@ -25,14 +25,14 @@ struct StructuralOptions {
 struct StructuralModel {
     std::string specimenCode;
     RitzModeSet modes;
-    Eigen::MatrixXd K, M;       // (2-7), (2-8): N/m and kg
+    Eigen::MatrixXd K, M;  // (2-7), (2-8): N/m and kg
     double length = 0, chord = 0;
-    double cubicTorsion = 0;    // K22^C [N/m³], generalised, acts on the 1st torsion coordinate
-    int torsionIndex = -1;      // index of the 1st torsion coordinate (1), -1 if modes < 2
+    double cubicTorsion = 0;  // K22^C [N/m³], generalised, acts on the 1st torsion coordinate
+    int torsionIndex = -1;    // index of the 1st torsion coordinate (1), -1 if modes < 2
     laminate::LaminateStiffness laminate;  // the plate alone
-    double beta = 0;            // (2-15), from the plate's D11, D66
+    double beta = 0;                       // (2-15), from the plate's D11, D66
     bool hasFairing = false;
-    double fairingStart = 1.0 / 6.0;  // ξ where the fairing begins (span split point)
+    double fairingStart = 1.0 / 6.0;    // ξ where the fairing begins (span split point)
     std::vector<std::string> warnings;  // e.g. unsymmetric laminate, assumed material data
 
     int size() const { return modes.size(); }
@@ -46,7 +46,9 @@ struct StructuralModel {
     double pitch(const Eigen::VectorXd& q, double x, double y) const;
     // Strip-theory quantities: h = w(x, +c/4), θ = ∂w/∂y at (x, +c/4) (model.md §1).
     double heave(const Eigen::VectorXd& q, double x) const { return deflection(q, x, chord / 4); }
-    double pitchAtQuarterChord(const Eigen::VectorXd& q, double x) const { return pitch(q, x, chord / 4); }
+    double pitchAtQuarterChord(const Eigen::VectorXd& q, double x) const {
+        return pitch(q, x, chord / 4);
+    }
 };
 
 // Builds K and M (model.md §4): plate D and m over the whole planform, plus the NACA fairing
@@ -58,7 +60,8 @@ struct StructuralModel {
 //
 // For strip theory: h_i(ξ) = shape(ξ, 0.25)(i), θ_i(ξ) = slopeShape(ξ, 0.25)(i), so that
 // h = Σ h_i q_i and θ = Σ θ_i q_i at any Gauss station.
-StructuralModel buildStructuralModel(const Specimen& specimen, const laminate::MaterialLibrary& materials,
+StructuralModel buildStructuralModel(const Specimen& specimen,
+                                     const laminate::MaterialLibrary& materials,
                                      const StructuralOptions& options = {});
 
 // Tip outputs (model.md §5): mid-chord deflection Σ q_i φ_i(1) ψ_i(0) [m] and twist

@@ -13,9 +13,9 @@ Eigen::Matrix4d boundaryRows(double beta, double g, double& f) {
     f = std::sqrt(g * g + 1.0 / beta);  // (2-16)
     const double e = std::exp(-f), cg = std::cos(g), sg = std::sin(g), r = g / f;
     Eigen::Matrix4d A;
-    A << 1, 0, 1, e,                       //
-        0, r, -1, e,                       //
-        -r * r * cg, -r * r * sg, e, 1,    //
+    A << 1, 0, 1, e,                     //
+        0, r, -1, e,                     //
+        -r * r * cg, -r * r * sg, e, 1,  //
         -sg, cg, r * e, -r;
     return A;
 }
@@ -40,7 +40,8 @@ double TorsionMode::value(double xi, int d) const {
 
 TorsionMode TorsionMode::solve(double beta, int n) {
     requirePositive("torsion parameter beta", beta);
-    if (n != 1 && n != 2) throw InputError("torsion mode number", std::to_string(n), "must be 1 or 2");
+    if (n != 1 && n != 2)
+        throw InputError("torsion mode number", std::to_string(n), "must be 1 or 2");
     // g_1 runs from π/2 (β → 0) through a maximum ≈ 1.94 (β ≈ 0.1) to ε_1 = 1.875 (β → ∞), g_2
     // from 3π/2 through ≈ 5.05 to ε_2 = 4.694; a scan of g over (0, 3π) with steps much smaller
     // than the root spacing (≈ π) brackets both.
@@ -66,8 +67,10 @@ TorsionMode TorsionMode::solve(double beta, int n) {
     double lo = gLo, hi = gLo + step;
     for (int it = 0; it < 200 && hi - lo > 4e-16 * hi; ++it) {
         const double mid = 0.5 * (lo + hi), dm = boundaryDeterminant(beta, mid);
-        if ((dm < 0) == (dLo < 0)) lo = mid, dLo = dm;
-        else hi = mid;
+        if ((dm < 0) == (dLo < 0))
+            lo = mid, dLo = dm;
+        else
+            hi = mid;
     }
     TorsionMode m;
     m.n = n;

@@ -29,12 +29,13 @@ TEST(AcquisitionCli, SimulateCalibrateAndCorrelate) {
     ASSERT_EQ(r.code, 0) << r.err;
     auto s = clitest::jsonObject(r.out);
     EXPECT_TRUE(s["simulated"].toBool());
-    const QString force = QString::number(s["force_test_id"].toDouble()), moment = QString::number(s["moment_test_id"].toDouble());
+    const QString force = QString::number(s["force_test_id"].toDouble()),
+                  moment = QString::number(s["moment_test_id"].toDouble());
     const double kRig = s["rig_cubic_torsion_n_per_m3"].toDouble();
     EXPECT_NEAR(s["force_points"].toArray()[1].toObject()["weights_kg"].toDouble(), 0.005, 1e-15);
 
-    r = runCli({"calibrate", "--db", d.path, "--specimen", "W-0290", "--static-test", force.toStdString(),
-                "--static-test", moment.toStdString(), "--json"});
+    r = runCli({"calibrate", "--db", d.path, "--specimen", "W-0290", "--static-test",
+                force.toStdString(), "--static-test", moment.toStdString(), "--json"});
     ASSERT_EQ(r.code, 0) << r.err;
     auto c = clitest::jsonObject(r.out);
     EXPECT_TRUE(c["bending"].toObject()["superseded_id"].isNull());
@@ -42,14 +43,18 @@ TEST(AcquisitionCli, SimulateCalibrateAndCorrelate) {
     // The rig's "true" K22^C is found within 3 SE by the fit on the same 5-mode model.
     const auto st = c["stiffness"].toObject();
     ASSERT_FALSE(st.isEmpty()) << c["stiffness_note"].toString().toStdString();
-    EXPECT_NEAR(st["cubic_torsion_n_per_m3"].toDouble(), kRig, 3 * st["cubic_torsion_std_error"].toDouble());
+    EXPECT_NEAR(st["cubic_torsion_n_per_m3"].toDouble(), kRig,
+                3 * st["cubic_torsion_std_error"].toDouble());
     // Rulers with 0.3 mm noise: the linear bending stiffness is the model's within a few %.
-    EXPECT_LT(std::abs(st["bending_n_per_m"].toObject()["percent_difference_linear"].toDouble()), 5.0);
+    EXPECT_LT(std::abs(st["bending_n_per_m"].toObject()["percent_difference_linear"].toDouble()),
+              5.0);
     const double firstBending = c["bending"].toObject()["calibration_id"].toDouble();
 
-    r = runCli({"calibrate", "--db", d.path, "--specimen", "W-0290", "--static-test", force.toStdString(), "--json"});
+    r = runCli({"calibrate", "--db", d.path, "--specimen", "W-0290", "--static-test",
+                force.toStdString(), "--json"});
     ASSERT_EQ(r.code, 0) << r.err;
-    EXPECT_EQ(clitest::jsonObject(r.out)["bending"].toObject()["superseded_id"].toDouble(), firstBending);
+    EXPECT_EQ(clitest::jsonObject(r.out)["bending"].toObject()["superseded_id"].toDouble(),
+              firstBending);
 
     r = runCli({"calibrate", "--db", d.path, "--specimen", "W-0290"});
     EXPECT_EQ(r.code, 2);
@@ -61,7 +66,8 @@ TEST(AcquisitionCli, SimulateCalibrateAndCorrelate) {
 TEST(AcquisitionCli, ImportSignalReducesARunThroughTheCalibration) {
     TempDb d("sig");
     fill(d);
-    auto s = clitest::jsonObject(runCli({"simulate", "static", "--db", d.path, "--specimen", "W-0290", "--json"}).out);
+    auto s = clitest::jsonObject(
+        runCli({"simulate", "static", "--db", d.path, "--specimen", "W-0290", "--json"}).out);
     ASSERT_EQ(runCli({"calibrate", "--db", d.path, "--specimen", "W-0290", "--static-test",
                       QString::number(s["force_test_id"].toDouble()).toStdString(), "--static-test",
                       QString::number(s["moment_test_id"].toDouble()).toStdString()})
@@ -71,27 +77,31 @@ TEST(AcquisitionCli, ImportSignalReducesARunThroughTheCalibration) {
     ASSERT_EQ(v.code, 0) << v.err;
     EXPECT_GE(clitest::jsonObject(v.out)["modes"].toArray().size(), 2);
     // A short simulated series, then a hand-made record replacing run 1's.
-    auto r = runCli({"simulate", "series", "--db", d.path, "--specimen", "W-0290", "--velocities", "20",
-                     "--duration", "0.4", "--sample-rate", "200", "--settle", "0.2", "--json"});
+    auto r =
+        runCli({"simulate", "series", "--db", d.path, "--specimen", "W-0290", "--velocities", "20",
+                "--duration", "0.4", "--sample-rate", "200", "--settle", "0.2", "--json"});
     ASSERT_EQ(r.code, 0) << r.err;
     auto ser = clitest::jsonObject(r.out);
     EXPECT_TRUE(ser["reduced"].toBool());
     EXPECT_NE(ser["response_model"].toString().indexOf("aeroelastic time marching"), -1);
     const QString run = QString::number(ser["runs"].toArray()[0].toObject()["run_id"].toDouble());
     // Bending constant at its no-load output (the zeros), torsion 50 mV peak at 25 Hz about it.
-    const auto cal = clitest::jsonObject(runCli({"calibrate", "--db", d.path, "--specimen", "W-0290", "--static-test",
-                                  QString::number(s["force_test_id"].toDouble()).toStdString(), "--static-test",
-                                  QString::number(s["moment_test_id"].toDouble()).toStdString(), "--json"})
-                              .out);
+    const auto cal = clitest::jsonObject(
+        runCli({"calibrate", "--db", d.path, "--specimen", "W-0290", "--static-test",
+                QString::number(s["force_test_id"].toDouble()).toStdString(), "--static-test",
+                QString::number(s["moment_test_id"].toDouble()).toStdString(), "--json"})
+            .out);
     const double tSlope = cal["torsion"].toObject()["output_per_unit"].toDouble();
     const std::string csv = "/tmp/flutterlab_cliacq_" + std::to_string(getpid()) + ".csv";
     {
         std::ofstream f(csv);
         f << "# sample_rate_hz: 500\n# units: time=s, bending=V, torsion=V\ntime,bending,torsion\n";
         for (int i = 0; i < 1000; ++i)
-            f << i / 500.0 << ",0.012," << -0.007 + 0.05 * std::sin(2 * M_PI * 25 * i / 500.0) << "\n";
+            f << i / 500.0 << ",0.012," << -0.007 + 0.05 * std::sin(2 * M_PI * 25 * i / 500.0)
+              << "\n";
     }
-    r = runCli({"import", "signal", "--db", d.path, "--run", run.toStdString(), "--threshold", "0.004", csv, "--json"});
+    r = runCli({"import", "signal", "--db", d.path, "--run", run.toStdString(), "--threshold",
+                "0.004", csv, "--json"});
     std::remove(csv.c_str());
     ASSERT_EQ(r.code, 0) << r.err;
     auto o = clitest::jsonObject(r.out);
@@ -99,7 +109,8 @@ TEST(AcquisitionCli, ImportSignalReducesARunThroughTheCalibration) {
     EXPECT_NEAR(o["frequency_hz"].toDouble(), 25.0, 0.025);
     EXPECT_NEAR(o["tip_twist_amplitude_deg"].toDouble(), 0.05 / std::abs(tSlope) * 180 / M_PI,
                 0.01 * 0.05 / std::abs(tSlope) * 180 / M_PI);
-    EXPECT_EQ(o["torsion_calibration_id"].toDouble(), cal["torsion"].toObject()["calibration_id"].toDouble());
+    EXPECT_EQ(o["torsion_calibration_id"].toDouble(),
+              cal["torsion"].toObject()["calibration_id"].toDouble());
 }
 
 TEST(AcquisitionCli, ImportVibrationAndAliases) {
@@ -108,7 +119,8 @@ TEST(AcquisitionCli, ImportVibrationAndAliases) {
     const std::string csv = "/tmp/flutterlab_cliacq_vib_" + std::to_string(getpid()) + ".csv";
     {
         std::ofstream f(csv);
-        f << "specimen,date,method,mode,frequency_hz,damping_ratio,notes\nW-0290,2026-02-01,sweep,1B,10.4,,\n";
+        f << "specimen,date,method,mode,frequency_hz,damping_ratio,notes\nW-0290,2026-02-01,sweep,"
+             "1B,10.4,,\n";
     }
     auto r = runCli({"import", "vibration", "--db", d.path, csv, "--json"});
     std::remove(csv.c_str());
@@ -133,7 +145,9 @@ TEST(AcquisitionCli, SimulatedVibrationShapesAndImportModeShapes) {
     const std::string id = QString::number(s["vibration_test_id"].toDouble()).toStdString();
     // A lab's measured shape for mode 1 replaces the simulated one.
     const std::string csv = "/tmp/flutterlab_cliacq_" + std::to_string(getpid()) + "_shapes.csv";
-    std::ofstream(csv) << "test,mode,x_mm,y_mm,amplitude\n" << id << ",1,100,0,0.4\n" << id << ",1,200,0,1\n";
+    std::ofstream(csv) << "test,mode,x_mm,y_mm,amplitude\n"
+                       << id << ",1,100,0,0.4\n"
+                       << id << ",1,200,0,1\n";
     r = runCli({"import", "mode-shapes", "--db", d.path, csv, "--json"});
     ASSERT_EQ(r.code, 0) << r.err;
     auto o = clitest::jsonObject(r.out);
@@ -161,5 +175,6 @@ TEST(AcquisitionCli, SimulatedVibrationShapesAndImportModeShapes) {
     }
     EXPECT_EQ(mode1, 2);
     EXPECT_EQ(rows, 2 + 15 * (modes.size() - 1));
-    if (std::system(("rm -rf '" + out + "'").c_str()) != 0) ADD_FAILURE() << "cannot remove " << out;
+    if (std::system(("rm -rf '" + out + "'").c_str()) != 0)
+        ADD_FAILURE() << "cannot remove " << out;
 }

@@ -20,17 +20,23 @@ std::string frame(const char* n) { return testpaths::framePath(n); }
 }  // namespace
 
 TEST(AeroCli, FourierMatchesTheCoreClosedForms) {
-    auto r = runCli({"analyze", "fourier", "--curve", "appendix-c-wing", "--alpha0-deg", "15", "--alphav-deg", "10", "--json"});
+    auto r = runCli({"analyze", "fourier", "--curve", "appendix-c-wing", "--alpha0-deg", "15",
+                     "--alphav-deg", "10", "--json"});
     ASSERT_EQ(r.code, 0) << r.err;
     const auto o = clitest::jsonObject(r.out);
-    const auto h = phaseHarmonics(stallPieces(appendixCWing().lift), flutter::units::degToRad(15), flutter::units::degToRad(10));
+    const auto h = phaseHarmonics(stallPieces(appendixCWing().lift), flutter::units::degToRad(15),
+                                  flutter::units::degToRad(10));
     EXPECT_NEAR(o["lift_deviation"].toObject()["mean"].toDouble(), h.mean, 1e-14);
     EXPECT_NEAR(o["lift_deviation"].toObject()["first"].toDouble(), h.first, 1e-14);
     EXPECT_NEAR(o["lift_deviation"].toObject()["second"].toDouble(), h.second, 1e-14);
-    for (const char* k : {"moment_deviation", "profile_drag", "curve", "alpha0_deg", "alphav_deg"}) EXPECT_TRUE(o.contains(k)) << k;
+    for (const char* k : {"moment_deviation", "profile_drag", "curve", "alpha0_deg", "alphav_deg"})
+        EXPECT_TRUE(o.contains(k)) << k;
     EXPECT_EQ(runCli({"analyze", "fourier", "--alpha0-deg", "15"}).code, 2);
     EXPECT_EQ(runCli({"analyze", "fourier", "--alpha0-deg", "15", "--alphav-deg", "-1"}).code, 1);
-    EXPECT_EQ(runCli({"analyze", "fourier", "--curve", "nope", "--alpha0-deg", "1", "--alphav-deg", "1"}).code, 1);
+    EXPECT_EQ(
+        runCli({"analyze", "fourier", "--curve", "nope", "--alpha0-deg", "1", "--alphav-deg", "1"})
+            .code,
+        1);
 }
 
 TEST(AeroCli, LoopReportsTheLoopAndItsError) {
@@ -54,8 +60,9 @@ TEST(AeroCli, LoopReportsTheLoopAndItsError) {
 TEST(AeroCli, IdentifyWritesAUsableSet) {
     REQUIRE_FRAMES();
     const std::string out = "/tmp/flutterlab_aero_cli_" + std::to_string(getpid()) + ".json";
-    auto r = runCli({"identify", "onera", "--frames", frame("8019"), "--static", frame("13205"), frame("13217"), "--out", out,
-                     "--starts", "1", "--max-iterations", "2", "--json"});
+    auto r =
+        runCli({"identify", "onera", "--frames", frame("8019"), "--static", frame("13205"),
+                frame("13217"), "--out", out, "--starts", "1", "--max-iterations", "2", "--json"});
     ASSERT_EQ(r.code, 0) << r.err;
     const auto o = clitest::jsonObject(r.out);
     const auto fit = o["fit"].toObject();
@@ -66,9 +73,11 @@ TEST(AeroCli, IdentifyWritesAUsableSet) {
     EXPECT_EQ(o["static_fit"].toObject()["frames"].toArray().size(), 2);
     EXPECT_EQ(fit["parameters"].toArray().size(), 20);
     // The stored set is usable by the analyses and reproduces the reported error.
-    auto l = runCli({"analyze", "loop", "--frame", frame("8019"), "--curve", out, "--coefficients", out, "--cycles", "4", "--json"});
+    auto l = runCli({"analyze", "loop", "--frame", frame("8019"), "--curve", out, "--coefficients",
+                     out, "--cycles", "4", "--json"});
     ASSERT_EQ(l.code, 0) << l.err;
-    EXPECT_NEAR(clitest::jsonObject(l.out)["error"].toObject()["cl"].toObject()["rms"].toDouble(), after, 1e-9);
+    EXPECT_NEAR(clitest::jsonObject(l.out)["error"].toObject()["cl"].toObject()["rms"].toDouble(),
+                after, 1e-9);
     std::remove(out.c_str());
     EXPECT_EQ(runCli({"identify", "onera", "--out", out}).code, 2);
     EXPECT_EQ(runCli({"identify", "onera", "--frames", frame("8019")}).code, 2);

@@ -18,8 +18,9 @@ TEST(AnalyzeStructureCli, LaminateKeysAndValues) {
     ASSERT_EQ(r.code, 0) << r.err;
     const QJsonObject o = clitest::jsonObject(r);
     for (const char* k : {"D", "A", "B", "thickness_m"}) EXPECT_TRUE(o.contains(k)) << k;
-    const auto L = laminate::laminateStiffness(laminate::parseLayup("[+15_2/0]s"),
-                                               laminate::MaterialLibrary::bundled().ply("AS4/3501-6 (flexural)"));
+    const auto L = laminate::laminateStiffness(
+        laminate::parseLayup("[+15_2/0]s"),
+        laminate::MaterialLibrary::bundled().ply("AS4/3501-6 (flexural)"));
     EXPECT_NEAR(o["D"].toArray()[0].toArray()[2].toDouble(), L.D(0, 2), 1e-12 * L.D(0, 0));
     EXPECT_GT(o["D"].toArray()[0].toArray()[2].toDouble(), 0);
     EXPECT_NEAR(o["thickness_m"].toDouble(), 6 * 0.134e-3, 1e-15);
@@ -42,17 +43,20 @@ TEST(AnalyzeStructureCli, ModesKeysAndValues) {
     const auto r = runCli({"analyze", "modes", "--specimen", "P-0290", "--modes", "5", "--json"});
     ASSERT_EQ(r.code, 0) << r.err;
     const QJsonObject o = clitest::jsonObject(r);
-    for (const char* k : {"frequencies_hz", "beta", "torsion_g", "torsion_f", "K", "M"}) EXPECT_TRUE(o.contains(k)) << k;
+    for (const char* k : {"frequencies_hz", "beta", "torsion_g", "torsion_f", "K", "M"})
+        EXPECT_TRUE(o.contains(k)) << k;
     const auto m = structure::buildStructuralModel(structure::bundledSpecimen("P-0290"),
                                                    laminate::MaterialLibrary::bundled());
     const auto v = structure::freeVibration(m);
     const QJsonArray f = o["frequencies_hz"].toArray();
     ASSERT_EQ(f.size(), 5);
-    for (int k = 0; k < 5; ++k) EXPECT_NEAR(f[k].toDouble(), v.frequenciesHz(k), 1e-9 * v.frequenciesHz(k));
+    for (int k = 0; k < 5; ++k)
+        EXPECT_NEAR(f[k].toDouble(), v.frequenciesHz(k), 1e-9 * v.frequenciesHz(k));
     EXPECT_NEAR(o["beta"].toDouble(), m.beta, 1e-15);
     EXPECT_EQ(o["torsion_g"].toArray().size(), 2);
     EXPECT_EQ(o["K"].toArray().size(), 5);
-    EXPECT_EQ(runCli({"analyze", "modes", "--specimen", "P-0290", "--modes", "2", "--json"}).code, 0);
+    EXPECT_EQ(runCli({"analyze", "modes", "--specimen", "P-0290", "--modes", "2", "--json"}).code,
+              0);
     auto bad = runCli({"analyze", "modes", "--specimen", "X-9999"});
     EXPECT_EQ(bad.code, 1);
     EXPECT_NE(bad.err.find("X-9999"), std::string::npos) << bad.err;
@@ -65,7 +69,8 @@ TEST(AnalyzeStructureCli, StaticKeysSignsAndCubic) {
     auto r = runCli({"analyze", "static", "--specimen", "P+1520", "--tip-force", "0.5", "--json"});
     ASSERT_EQ(r.code, 0) << r.err;
     QJsonObject o = clitest::jsonObject(r);
-    for (const char* k : {"tip_deflection_m", "tip_twist_rad", "converged", "iterations"}) EXPECT_TRUE(o.contains(k)) << k;
+    for (const char* k : {"tip_deflection_m", "tip_twist_rad", "converged", "iterations"})
+        EXPECT_TRUE(o.contains(k)) << k;
     const auto m = structure::buildStructuralModel(structure::bundledSpecimen("P+1520"),
                                                    laminate::MaterialLibrary::bundled());
     const auto s = structure::solveStatic(m, {0.5, 0.0});
@@ -77,7 +82,8 @@ TEST(AnalyzeStructureCli, StaticKeysSignsAndCubic) {
     r = runCli({"analyze", "static", "--specimen", "P+1520", "--tip-moment", "0.1", "--cubic"});
     EXPECT_EQ(r.code, 1);
     EXPECT_NE(r.err.find("K22^C"), std::string::npos) << r.err;
-    r = runCli({"analyze", "static", "--specimen", "P+1520", "--tip-moment", "0.1", "--cubic", "--k22c", "1e5", "--json"});
+    r = runCli({"analyze", "static", "--specimen", "P+1520", "--tip-moment", "0.1", "--cubic",
+                "--k22c", "1e5", "--json"});
     ASSERT_EQ(r.code, 0) << r.err;
     const double cubicTwist = clitest::jsonObject(r)["tip_twist_rad"].toDouble();
     r = runCli({"analyze", "static", "--specimen", "P+1520", "--tip-moment", "0.1", "--json"});
@@ -93,7 +99,8 @@ TEST(AnalyzeStructureCli, StaticKeysSignsAndCubic) {
 }
 
 TEST(AnalyzeStructureCli, NodeLinesInMetres) {
-    const auto r = runCli({"analyze", "nodelines", "--specimen", "P-0290", "--mode", "2", "--json"});
+    const auto r =
+        runCli({"analyze", "nodelines", "--specimen", "P-0290", "--mode", "2", "--json"});
     ASSERT_EQ(r.code, 0) << r.err;
     const QJsonObject o = clitest::jsonObject(r);
     const QJsonArray lines = o["polylines"].toArray();

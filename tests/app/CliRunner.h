@@ -6,8 +6,8 @@
 #include <QJsonObject>
 #include <cstdio>
 #include <cstdlib>
-#include <gtest/gtest.h>
 #include <fstream>
+#include <gtest/gtest.h>
 #include <sstream>
 #include <string>
 #include <sys/wait.h>
@@ -24,8 +24,10 @@ struct CliResult {
 inline std::string shellQuote(const std::string& s) {
     std::string q = "'";
     for (char c : s) {
-        if (c == '\'') q += "'\\''";
-        else q += c;
+        if (c == '\'')
+            q += "'\\''";
+        else
+            q += c;
     }
     return q + "'";
 }
@@ -39,8 +41,10 @@ inline std::string slurp(const std::string& path) {
 
 inline CliResult runCli(const std::vector<std::string>& args, const std::string& env = "") {
     static int counter = 0;
-    const std::string base = "/tmp/flutterlab_cli_" + std::to_string(getpid()) + "_" + std::to_string(counter++);
-    // Every run gets the test tree's own demo database (never the user's), unless env says otherwise.
+    const std::string base =
+        "/tmp/flutterlab_cli_" + std::to_string(getpid()) + "_" + std::to_string(counter++);
+    // Every run gets the test tree's own demo database (never the user's), unless env says
+    // otherwise.
     std::string cmd = "FLUTTERLAB_DEMO_DB=" + shellQuote(FLUTTERLAB_TEST_DEMO_DB) + " ";
     if (!env.empty()) cmd += env + " ";
     cmd += shellQuote(FLUTTERLAB_BINARY);

@@ -33,7 +33,8 @@ TEST(DbCli, ImportCheckExportAndReimport) {
     const std::string dir = "/tmp/flutterlab_cliexp_" + std::to_string(getpid());
     r = runCli({"db", "export", "--db", d.path, "--out", dir, "--json"});
     ASSERT_EQ(r.code, 0) << r.err;
-    EXPECT_EQ(clitest::jsonObject(r.out)["files"].toArray().size(), 6 + 10);  // 6 entity CSVs (mode-shapes too) + 10 specimen JSONs
+    EXPECT_EQ(clitest::jsonObject(r.out)["files"].toArray().size(),
+              6 + 10);  // 6 entity CSVs (mode-shapes too) + 10 specimen JSONs
     // The exports import into a fresh database.
     ASSERT_EQ(runCli({"import", "materials", "--db", e.path, dir + "/materials.csv"}).code, 0);
     ASSERT_EQ(runCli({"import", "specimens", "--db", e.path, dir + "/specimens.csv"}).code, 0);
@@ -55,7 +56,8 @@ TEST(DbCli, RefusalsAndUsageErrors) {
     EXPECT_EQ(r.code, 2);
     r = runCli({"import", "gauges", "--db", d.path});
     EXPECT_EQ(r.code, 2);
-    r = runCli({"import", "specimens", "--db", d.path, kRes + "specimens.csv"});  // materials missing
+    r = runCli(
+        {"import", "specimens", "--db", d.path, kRes + "specimens.csv"});  // materials missing
     EXPECT_EQ(r.code, 1);
     EXPECT_NE(r.err.find("ply material"), std::string::npos) << r.err;
     r = runCli({"db", "migrate", "--db", d.path, "--json"});
@@ -65,7 +67,8 @@ TEST(DbCli, RefusalsAndUsageErrors) {
 
 TEST(DbCli, DemoDatabaseNotesMissingFrames) {
     TempDb d("demo");
-    auto r = runCli({"db", "demo", "--db", d.path, "--frames-dir", "/nonexistent/frames", "--json"});
+    auto r =
+        runCli({"db", "demo", "--db", d.path, "--frames-dir", "/nonexistent/frames", "--json"});
     ASSERT_EQ(r.code, 0) << r.err;
     const auto notes = clitest::jsonObject(r.out)["notes"].toArray();
     bool leftOut = false;

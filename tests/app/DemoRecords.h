@@ -25,8 +25,8 @@ struct CsvTable {
     std::vector<std::string> headers;
     std::vector<std::vector<std::string>> rows;
     bool isComparison() const {
-        return headers.size() >= 5 && headers[1].rfind("Predicted", 0) == 0 && headers[2].rfind("Measured", 0) == 0 &&
-               headers[4] == "Difference [%]";
+        return headers.size() >= 5 && headers[1].rfind("Predicted", 0) == 0 &&
+               headers[2].rfind("Measured", 0) == 0 && headers[4] == "Difference [%]";
     }
 };
 
@@ -38,7 +38,8 @@ struct Report {
     const CsvTable* find(const std::string& slug) const {
         for (const auto& t : tables) {
             const auto dash = t.file.find('-', t.file.find('-') + 1);  // after "r-NN-"
-            if (dash != std::string::npos && t.file.compare(dash + 1, slug.size(), slug) == 0) return &t;
+            if (dash != std::string::npos && t.file.compare(dash + 1, slug.size(), slug) == 0)
+                return &t;
         }
         return nullptr;
     }
@@ -85,8 +86,10 @@ inline int expectConsistentDifferences(const CsvTable& t) {
         EXPECT_NEAR(number(row[3]), p - m, e + halfUlp(row[3]) + 1e-9) << t.file << ": " << row[0];
         if (m != 0) {
             // |d(100 (p − m)/|m|)| ≤ 100 (e/|m| + |p − m| e/m²), plus the cell's own rounding.
-            const double ePct = 100 * (e / std::abs(m) + std::abs(p - m) * e / (m * m)) + halfUlp(row[4]) + 1e-9;
-            EXPECT_NEAR(number(row[4]), 100 * (p - m) / std::abs(m), ePct) << t.file << ": " << row[0];
+            const double ePct =
+                100 * (e / std::abs(m) + std::abs(p - m) * e / (m * m)) + halfUlp(row[4]) + 1e-9;
+            EXPECT_NEAR(number(row[4]), 100 * (p - m) / std::abs(m), ePct)
+                << t.file << ": " << row[0];
         }
         ++n;
     }
@@ -94,27 +97,33 @@ inline int expectConsistentDifferences(const CsvTable& t) {
 }
 
 // `flutterlab db export --specimen CODE` of a database: the specimen's JSON document.
-inline QJsonObject exportSpecimen(const std::string& db, const std::string& code, const QString& dir) {
+inline QJsonObject exportSpecimen(const std::string& db, const std::string& code,
+                                  const QString& dir) {
     const QString out = dir + "/export-" + QString::fromStdString(code);
-    const auto r = clitest::runCli({"db", "export", "--db", db, "--specimen", code, "--out", out.toStdString()});
+    const auto r = clitest::runCli(
+        {"db", "export", "--db", db, "--specimen", code, "--out", out.toStdString()});
     EXPECT_EQ(r.code, 0) << r.err;
-    const std::string text = clitest::slurp((out + "/specimen_" + QString::fromStdString(code) + ".json").toStdString());
+    const std::string text =
+        clitest::slurp((out + "/specimen_" + QString::fromStdString(code) + ".json").toStdString());
     return QJsonDocument::fromJson(QByteArray::fromStdString(text)).object();
 }
 
 // `flutterlab report --format csv` of one selection into dir (created), read back.
-inline Report writeCsvReport(const std::string& db, const std::string& scopeOption, const std::string& name,
-                             const QString& dir, const std::string& env = "") {
+inline Report writeCsvReport(const std::string& db, const std::string& scopeOption,
+                             const std::string& name, const QString& dir,
+                             const std::string& env = "") {
     Report rep;
     QDir().mkpath(dir);
-    const auto r = clitest::runCli({"report", "--db", db, scopeOption, name, "--format", "csv", "--out",
-                                    (dir + "/r.csv").toStdString(), "--date", "2024-06-01", "--json"},
-                                   env);
+    const auto r =
+        clitest::runCli({"report", "--db", db, scopeOption, name, "--format", "csv", "--out",
+                         (dir + "/r.csv").toStdString(), "--date", "2024-06-01", "--json"},
+                        env);
     if (r.code != 0) {
         rep.error = r.err;
         return rep;
     }
-    const auto files = QJsonDocument::fromJson(QByteArray::fromStdString(r.out)).object()["files"].toArray();
+    const auto files =
+        QJsonDocument::fromJson(QByteArray::fromStdString(r.out)).object()["files"].toArray();
     for (const auto& f : files) {
         const std::string path = f.toString().toStdString();
         const std::string bytes = clitest::slurp(path);
@@ -142,7 +151,8 @@ inline std::vector<std::pair<double, double>> staticPoints(const QJsonObject& te
     for (const auto& x : test["points"].toArray()) {
         const auto p = x.toObject();
         const double load = pointLoadN(p);
-        if (std::isfinite(load) && p["deflection_m"].isDouble()) v.emplace_back(load, p["deflection_m"].toDouble());
+        if (std::isfinite(load) && p["deflection_m"].isDouble())
+            v.emplace_back(load, p["deflection_m"].toDouble());
     }
     return v;
 }
@@ -153,7 +163,8 @@ inline std::vector<std::pair<double, double>> couplePoints(const QJsonObject& te
     for (const auto& x : test["points"].toArray()) {
         const auto p = x.toObject();
         const double load = pointLoadN(p);
-        if (std::isfinite(load) && p["twist_rad"].isDouble()) v.emplace_back(load * chord, p["twist_rad"].toDouble());
+        if (std::isfinite(load) && p["twist_rad"].isDouble())
+            v.emplace_back(load * chord, p["twist_rad"].toDouble());
     }
     return v;
 }

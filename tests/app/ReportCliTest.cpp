@@ -18,7 +18,8 @@ QByteArray readAll(const QString& p) {
 }
 std::string pdfText(const QString& p) {
     const std::string txt = p.toStdString() + ".txt";
-    const std::string cmd = "pdftotext -raw " + clitest::shellQuote(p.toStdString()) + " " + clitest::shellQuote(txt);
+    const std::string cmd =
+        "pdftotext -raw " + clitest::shellQuote(p.toStdString()) + " " + clitest::shellQuote(txt);
     if (std::system(cmd.c_str()) != 0) return {};
     return clitest::slurp(txt);
 }
@@ -44,8 +45,9 @@ TEST_F(ReportCli, SpecimenReportIsReproducibleHeadless) {
     std::vector<QStringList> csv;
     for (const char* sub : {"a", "b"}) {
         const std::string out = dir_.filePath(QString(sub) + "/r.csv").toStdString();
-        auto r = runCli({"report", "--db", db_, "--specimen", "W-0290", "--format", "csv", "--out", out, "--date",
-                         "2024-06-01", "--json"}, env);
+        auto r = runCli({"report", "--db", db_, "--specimen", "W-0290", "--format", "csv", "--out",
+                         out, "--date", "2024-06-01", "--json"},
+                        env);
         ASSERT_EQ(r.code, 0) << r.err;
         const auto o = clitest::jsonObject(r.out);
         EXPECT_EQ(o["scope"].toString(), "specimen");
@@ -57,13 +59,15 @@ TEST_F(ReportCli, SpecimenReportIsReproducibleHeadless) {
         csv.push_back(files);
     }
     ASSERT_EQ(csv[0].size(), csv[1].size());
-    for (int i = 0; i < csv[0].size(); ++i) EXPECT_EQ(readAll(csv[0][i]), readAll(csv[1][i])) << csv[0][i].toStdString();
+    for (int i = 0; i < csv[0].size(); ++i)
+        EXPECT_EQ(readAll(csv[0][i]), readAll(csv[1][i])) << csv[0][i].toStdString();
 
     std::vector<std::string> texts;
     for (const char* name : {"1.pdf", "2.pdf"}) {
         const QString out = dir_.filePath(name);
-        auto r = runCli({"report", "--db", db_, "--specimen", "W-0290", "--out", out.toStdString(), "--date",
-                         "2024-06-01"}, env);
+        auto r = runCli({"report", "--db", db_, "--specimen", "W-0290", "--out", out.toStdString(),
+                         "--date", "2024-06-01"},
+                        env);
         ASSERT_EQ(r.code, 0) << r.err;
         EXPECT_EQ(r.out, out.toStdString() + "\n");
         texts.push_back(pdfText(out));
@@ -82,12 +86,20 @@ TEST_F(ReportCli, UsageAndDataErrors) {
     const std::string out = dir_.filePath("x.pdf").toStdString();
     EXPECT_EQ(runCli({"report", "--specimen", "W-0290", "--out", out}).code, 2);
     EXPECT_EQ(runCli({"report", "--db", db_, "--out", out}).code, 2);
-    EXPECT_EQ(runCli({"report", "--db", db_, "--specimen", "W-0290", "--series", "s", "--out", out}).code, 2);
-    EXPECT_EQ(runCli({"report", "--db", db_, "--specimen", "W-0290", "--format", "docx", "--out", out}).code, 2);
+    EXPECT_EQ(
+        runCli({"report", "--db", db_, "--specimen", "W-0290", "--series", "s", "--out", out}).code,
+        2);
+    EXPECT_EQ(
+        runCli({"report", "--db", db_, "--specimen", "W-0290", "--format", "docx", "--out", out})
+            .code,
+        2);
     auto r = runCli({"report", "--db", db_, "--specimen", "NOPE", "--out", out});
     EXPECT_EQ(r.code, 1);
     EXPECT_NE(r.err.find("NOPE"), std::string::npos) << r.err;
-    EXPECT_EQ(runCli({"report", "--db", dir_.filePath("none.flab").toStdString(), "--specimen", "W-0290", "--out", out}).code, 1);
+    EXPECT_EQ(runCli({"report", "--db", dir_.filePath("none.flab").toStdString(), "--specimen",
+                      "W-0290", "--out", out})
+                  .code,
+              1);
     EXPECT_FALSE(QFile::exists(QString::fromStdString(out)));
 }
 
@@ -96,7 +108,8 @@ TEST(DemoCli, WritesTheDemoDatabaseAndItsReports) {
     const QString frames = FLUTTERLAB_SHARED_DIR "/data/mcalister";
     const bool haveFrames = QDir(frames).exists();
     auto r = runCli({"demo", "--out", dir.path().toStdString(), "--frames-dir",
-                     haveFrames ? frames.toStdString() : "/nonexistent", "--date", "2024-06-01", "--json"},
+                     haveFrames ? frames.toStdString() : "/nonexistent", "--date", "2024-06-01",
+                     "--json"},
                     "env -u DISPLAY -u WAYLAND_DISPLAY -u QT_QPA_PLATFORM");
     ASSERT_EQ(r.code, 0) << r.err;
     const auto o = clitest::jsonObject(r.out);
@@ -107,6 +120,7 @@ TEST(DemoCli, WritesTheDemoDatabaseAndItsReports) {
     for (const auto& f : files) EXPECT_TRUE(QFile::exists(f)) << f.toStdString();
     if (haveFrames) {
         EXPECT_TRUE(files.contains(dir.filePath("reports/series-McAlister_frames.pdf")));
-        EXPECT_NE(pdfText(dir.filePath("reports/series-McAlister_frames.pdf")).find("8019"), std::string::npos);
+        EXPECT_NE(pdfText(dir.filePath("reports/series-McAlister_frames.pdf")).find("8019"),
+                  std::string::npos);
     }
 }

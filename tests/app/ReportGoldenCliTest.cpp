@@ -65,8 +65,10 @@ protected:
         const std::string key = scopeOption + " " + name;
         auto it = reports_->find(key);
         if (it == reports_->end())
-            it = reports_->emplace(key, writeCsvReport(FLUTTERLAB_TEST_DEMO_DB, scopeOption, name,
-                                                       dir_->filePath(QString::number(reports_->size()))))
+            it = reports_
+                     ->emplace(key,
+                               writeCsvReport(FLUTTERLAB_TEST_DEMO_DB, scopeOption, name,
+                                              dir_->filePath(QString::number(reports_->size()))))
                      .first;
         return it->second;
     }
@@ -79,7 +81,8 @@ protected:
     static void expectGolden(const Report& r, const std::string& goldenName) {
         ASSERT_FALSE(r.tables.empty()) << r.error;
         const QString path = QString(kGoldenDir) + QString::fromStdString(goldenName);
-        if (qEnvironmentVariableIsSet("FLUTTERLAB_UPDATE_GOLDEN")) {  // review the diff before committing
+        if (qEnvironmentVariableIsSet(
+                "FLUTTERLAB_UPDATE_GOLDEN")) {  // review the diff before committing
             QFile f(path);
             ASSERT_TRUE(f.open(QIODevice::WriteOnly));
             f.write(QByteArray::fromStdString(r.goldenText));
@@ -98,7 +101,8 @@ std::map<std::string, Report>* DemoReportGolden::reports_ = nullptr;
 std::string DemoReportGolden::seriesName_;
 
 structure::StructuralModel w0290Structure() {
-    return structure::buildStructuralModel(structure::bundledSpecimen("W-0290"), laminate::MaterialLibrary::bundled(),
+    return structure::buildStructuralModel(structure::bundledSpecimen("W-0290"),
+                                           laminate::MaterialLibrary::bundled(),
                                            structure::StructuralOptions{});
 }
 
@@ -109,9 +113,13 @@ TEST_F(DemoReportGolden, SeriesReportTablesMatchGoldenText) {
     expectGolden(seriesReport(), "demo_series_W-0290_tables.csv");
 }
 
-TEST_F(DemoReportGolden, W0290SpecimenReportTablesMatchGoldenText) { expectGolden(w0290(), "demo_specimen_W-0290_tables.csv"); }
+TEST_F(DemoReportGolden, W0290SpecimenReportTablesMatchGoldenText) {
+    expectGolden(w0290(), "demo_specimen_W-0290_tables.csv");
+}
 
-TEST_F(DemoReportGolden, P0290SpecimenReportTablesMatchGoldenText) { expectGolden(p0290(), "demo_specimen_P-0290_tables.csv"); }
+TEST_F(DemoReportGolden, P0290SpecimenReportTablesMatchGoldenText) {
+    expectGolden(p0290(), "demo_specimen_P-0290_tables.csv");
+}
 
 TEST_F(DemoReportGolden, EveryDifferenceIsRecomputedFromItsTwoColumns) {
     int checked = 0;
@@ -138,8 +146,10 @@ TEST_F(DemoReportGolden, StaticStiffnessAgainstTheStaticPointsAndADirectSolve) {
                 // K q = Q(0, c) solved directly; measured = 1 / least-squares slope of (F c, θ).
                 EXPECT_EQ(row[1], "n/a — couple test: no tip force");
                 const auto& trow = tors->rows[static_cast<size_t>(i)];
-                const Eigen::VectorXd q = model.K.ldlt().solve(structure::tipLoadVector(model, {0.0, model.chord}));
-                EXPECT_NEAR(number(trow[1]), model.chord / model.pitch(q, model.length, 0), 0.0005 + 1e-9);
+                const Eigen::VectorXd q =
+                    model.K.ldlt().solve(structure::tipLoadVector(model, {0.0, model.chord}));
+                EXPECT_NEAR(number(trow[1]), model.chord / model.pitch(q, model.length, 0),
+                            0.0005 + 1e-9);
                 const auto pts = couplePoints(t, model.chord);
                 ASSERT_GE(pts.size(), 3u);
                 EXPECT_NEAR(number(trow[2]), 1.0 / lsSlope(pts, false), 0.0005 + 1e-9);
@@ -148,7 +158,8 @@ TEST_F(DemoReportGolden, StaticStiffnessAgainstTheStaticPointsAndADirectSolve) {
             const double a = t["load_chord_fraction"].toDouble(0.25);
             const double arm = model.chord * (0.5 - a);
             // Predicted: K q = Q for a unit tip force at arm, solved directly (linear model).
-            const Eigen::VectorXd q = model.K.ldlt().solve(structure::tipLoadVector(model, {1.0, arm}));
+            const Eigen::VectorXd q =
+                model.K.ldlt().solve(structure::tipLoadVector(model, {1.0, arm}));
             EXPECT_NEAR(number(row[1]), 1.0 / model.deflection(q, model.length, 0), 0.05 + 1e-9);
             // Measured: the reciprocal least-squares slope of the exported points (with intercept).
             const auto pts = staticPoints(t);
@@ -157,7 +168,8 @@ TEST_F(DemoReportGolden, StaticStiffnessAgainstTheStaticPointsAndADirectSolve) {
             }
             if (std::abs(arm) > 1e-12 && isNumber(tors->rows[static_cast<size_t>(i)][1])) {
                 const double theta = model.pitch(q, model.length, 0);
-                EXPECT_NEAR(number(tors->rows[static_cast<size_t>(i)][1]), arm / theta, 0.0005 + 1e-9);
+                EXPECT_NEAR(number(tors->rows[static_cast<size_t>(i)][1]), arm / theta,
+                            0.0005 + 1e-9);
             }
         }
     }
@@ -168,11 +180,13 @@ TEST_F(DemoReportGolden, PredictedFrequenciesAreTheGeneralisedEigenvaluesAndMeas
     Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> eig(model.K, model.M);
     ASSERT_EQ(eig.info(), Eigen::Success);
     std::vector<double> hz;
-    for (int i = 0; i < eig.eigenvalues().size(); ++i) hz.push_back(std::sqrt(eig.eigenvalues()(i)) / (2 * units::kPi));
+    for (int i = 0; i < eig.eigenvalues().size(); ++i)
+        hz.push_back(std::sqrt(eig.eigenvalues()(i)) / (2 * units::kPi));
     // freeVibration (the report's path) agrees with the direct solve to rounding.
     const auto fv = structure::freeVibration(model);
     ASSERT_EQ(fv.frequenciesHz.size(), static_cast<long>(hz.size()));
-    for (size_t i = 0; i < hz.size(); ++i) EXPECT_NEAR(fv.frequenciesHz(static_cast<long>(i)), hz[i], 1e-9 * hz[i]);
+    for (size_t i = 0; i < hz.size(); ++i)
+        EXPECT_NEAR(fv.frequenciesHz(static_cast<long>(i)), hz[i], 1e-9 * hz[i]);
     const QJsonArray tests = records("vibration_tests");
     ASSERT_EQ(tests.size(), 1);
     const QJsonArray modes = tests[0].toObject()["modes"].toArray();
@@ -200,12 +214,16 @@ TEST_F(DemoReportGolden, PredictedFrequenciesAreTheGeneralisedEigenvaluesAndMeas
             ASSERT_TRUE(isNumber(row[6])) << row[6];
             long k = 0;
             for (long j = 0; j < static_cast<long>(hz.size()); ++j)
-                if (std::abs(hz[static_cast<size_t>(j)] - number(row[1])) < std::abs(hz[static_cast<size_t>(k)] - number(row[1]))) k = j;
+                if (std::abs(hz[static_cast<size_t>(j)] - number(row[1])) <
+                    std::abs(hz[static_cast<size_t>(k)] - number(row[1])))
+                    k = j;
             const Eigen::VectorXd q = eig.eigenvectors().col(k);
             double ab = 0, aa = 0, bb = 0;
             for (const auto& x : pts) {
                 const auto p = x.toArray();
-                const double a = p[2].toDouble(), b = model.deflection(q, p[0].toDouble(), model.chord / 2 - p[1].toDouble());
+                const double a = p[2].toDouble(),
+                             b = model.deflection(q, p[0].toDouble(),
+                                                  model.chord / 2 - p[1].toDouble());
                 ab += a * b, aa += a * a, bb += b * b;
             }
             EXPECT_NEAR(number(row[6]), ab * ab / (aa * bb), 0.0005 + 1e-9) << row[0];
@@ -225,12 +243,15 @@ TEST_F(DemoReportGolden, MeasuredDivergenceIsTheLowestRunThatDiverged) {
     int run = 0;
     for (const auto& x : runs()) {
         const auto r = x.toObject();
-        if (r["divergence_observed"].toBool() && (!lowest || r["velocity_mps"].toDouble() < *lowest))
+        if (r["divergence_observed"].toBool() &&
+            (!lowest || r["velocity_mps"].toDouble() < *lowest))
             lowest = r["velocity_mps"].toDouble(), run = r["sequence"].toInt();
     }
     ASSERT_TRUE(lowest) << "the demo campaign's wing diverges";
     EXPECT_NEAR(number(dt->rows[0][2]), *lowest, 0.005 + 1e-9);
-    EXPECT_EQ(dt->rows[0][0].rfind("U-g divergence (run " + std::to_string(run) + " diverged; measured bracket ", 0), 0u)
+    EXPECT_EQ(dt->rows[0][0].rfind(
+                  "U-g divergence (run " + std::to_string(run) + " diverged; measured bracket ", 0),
+              0u)
         << dt->rows[0][0];
 }
 
@@ -255,7 +276,8 @@ TEST_F(DemoReportGolden, RunsOnsetLcoAndCalibrationsAreTheRecords) {
             const double u = run["velocity_mps"].toDouble();
             if (!onset || u < *onset) onset = u;
             if (run.contains("tip_twist_amplitude_rad") && !run["tip_twist_amplitude_rad"].isNull())
-                twistDeg[run["sequence"].toInt()] = units::radToDeg(run["tip_twist_amplitude_rad"].toDouble());
+                twistDeg[run["sequence"].toInt()] =
+                    units::radToDeg(run["tip_twist_amplitude_rad"].toDouble());
         }
     }
     // The measured onset: the lowest-velocity complete run with flutter.
@@ -270,7 +292,8 @@ TEST_F(DemoReportGolden, RunsOnsetLcoAndCalibrationsAreTheRecords) {
     ASSERT_EQ(lt->rows.size(), twistDeg.size());
     size_t i = 0;
     for (const auto& [seq, deg] : twistDeg) {
-        EXPECT_EQ(lt->rows[i][0].rfind("run " + std::to_string(seq) + " ", 0), 0u) << lt->rows[i][0];
+        EXPECT_EQ(lt->rows[i][0].rfind("run " + std::to_string(seq) + " ", 0), 0u)
+            << lt->rows[i][0];
         EXPECT_NEAR(number(lt->rows[i][2]), deg, 0.005 + 1e-9);
         ++i;
     }
@@ -289,7 +312,8 @@ TEST_F(DemoReportGolden, RunsOnsetLcoAndCalibrationsAreTheRecords) {
         for (const auto& c : records("calibrations"))
             if (c.toObject()["id"].toInt() == std::stoi(row[0])) {
                 found = true;
-                EXPECT_NEAR(std::stod(row[2]), c.toObject()["slope"].toDouble(), 1e-5 * std::abs(c.toObject()["slope"].toDouble()));
+                EXPECT_NEAR(std::stod(row[2]), c.toObject()["slope"].toDouble(),
+                            1e-5 * std::abs(c.toObject()["slope"].toDouble()));
             }
         EXPECT_TRUE(found) << row[0];
     }
@@ -304,12 +328,13 @@ TEST_F(DemoReportGolden, DivergenceSpeedIsTheRootOfTheSteadyDeterminant) {
     double rho = 0;
     int n = 0;
     for (const auto& x : runs())
-        if (x.toObject().contains("air_density_kg_m3") && !x.toObject()["air_density_kg_m3"].isNull())
+        if (x.toObject().contains("air_density_kg_m3") &&
+            !x.toObject()["air_density_kg_m3"].isNull())
             rho += x.toObject()["air_density_kg_m3"].toDouble(), ++n;
     aeroelastic::AeroelasticConfig config;
     if (n > 0) config.airDensity = rho / n;
-    const aeroelastic::AeroelasticModel model(structure::bundledSpecimen("W-0290"), laminate::MaterialLibrary::bundled(),
-                                              config);
+    const aeroelastic::AeroelasticModel model(structure::bundledSpecimen("W-0290"),
+                                              laminate::MaterialLibrary::bundled(), config);
     const Eigen::MatrixXd a0 = aeroelastic::linearOperator(model, 0).real();
     const Eigen::MatrixXd& k = model.structure().K;
     auto det = [&](double u) { return (k - 0.5 * config.airDensity * u * u * a0).determinant(); };

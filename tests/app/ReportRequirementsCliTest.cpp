@@ -24,13 +24,17 @@ const std::string kHeadless = "env -u DISPLAY -u WAYLAND_DISPLAY -u QT_QPA_PLATF
 
 std::string pdfText(const std::string& pdf) {
     const std::string txt = pdf + ".txt";
-    if (std::system(("pdftotext -raw " + clitest::shellQuote(pdf) + " " + clitest::shellQuote(txt)).c_str()) != 0)
+    if (std::system(("pdftotext -raw " + clitest::shellQuote(pdf) + " " + clitest::shellQuote(txt))
+                        .c_str()) != 0)
         return {};
     return clitest::slurp(txt);
 }
 int pdfPages(const std::string& pdf) {
     const std::string info = pdf + ".info";
-    if (std::system(("pdfinfo " + clitest::shellQuote(pdf) + " >" + clitest::shellQuote(info)).c_str()) != 0) return -1;
+    if (std::system(
+            ("pdfinfo " + clitest::shellQuote(pdf) + " >" + clitest::shellQuote(info)).c_str()) !=
+        0)
+        return -1;
     const std::string s = clitest::slurp(info);
     const auto at = s.find("Pages:");
     return at == std::string::npos ? -1 : std::stoi(s.substr(at + 6));
@@ -63,11 +67,14 @@ protected:
         ASSERT_EQ(r.code, 0) << r.err;
     }
     static void TearDownTestSuite() { delete dir_; }
-    static std::string path(const std::string& name) { return dir_->filePath(QString::fromStdString(name)).toStdString(); }
-    static std::string write(const std::string& scope, const std::string& name, const std::string& format,
-                             const std::string& out) {
-        const auto r = runCli({"report", "--db", db_, scope, name, "--format", format, "--out", out, "--date",
-                               "2024-06-01"}, kHeadless);
+    static std::string path(const std::string& name) {
+        return dir_->filePath(QString::fromStdString(name)).toStdString();
+    }
+    static std::string write(const std::string& scope, const std::string& name,
+                             const std::string& format, const std::string& out) {
+        const auto r = runCli({"report", "--db", db_, scope, name, "--format", format, "--out", out,
+                               "--date", "2024-06-01"},
+                              kHeadless);
         EXPECT_EQ(r.code, 0) << r.err;
         return out;
     }
@@ -80,7 +87,8 @@ std::string ReportRequirements::db_;
 }  // namespace
 
 TEST_F(ReportRequirements, NastySpecimenNameAppearsLiterallyInHtmlAndPdf) {
-    const std::string html = clitest::slurp(write("--specimen", kNasty, "html", path("nasty.html")));
+    const std::string html =
+        clitest::slurp(write("--specimen", kNasty, "html", path("nasty.html")));
     // Escaped once (& < > " '), so that a browser shows the name literally.
     EXPECT_NE(html.find("&lt;b&gt;&quot;O&#39;Brien&quot; &amp; co&lt;/b&gt;"), std::string::npos);
     EXPECT_EQ(html.find(kNasty), std::string::npos);
@@ -93,15 +101,19 @@ TEST_F(ReportRequirements, NastySpecimenNameAppearsLiterallyInHtmlAndPdf) {
 
 TEST_F(ReportRequirements, SeriesWithNoRunsSaysSo) {
     const std::string text = pdfText(write("--series", "nasty empty", "pdf", path("empty.pdf")));
-    EXPECT_NE(text.find("Series nasty empty has no runs: there is no wind-tunnel data to correlate."),
-              std::string::npos) << text;
+    EXPECT_NE(
+        text.find("Series nasty empty has no runs: there is no wind-tunnel data to correlate."),
+        std::string::npos)
+        << text;
     EXPECT_NE(text.find("This series has no runs."), std::string::npos);
-    EXPECT_NE(text.find("Series 'nasty empty' has no runs: nothing to correlate"), std::string::npos);
+    EXPECT_NE(text.find("Series 'nasty empty' has no runs: nothing to correlate"),
+              std::string::npos);
     EXPECT_EQ(text.find("Flutter speed per root angle"), std::string::npos);
 }
 
 TEST_F(ReportRequirements, NonConvergedPredictionIsReportedAsSuchNeverAsANumber) {
-    const auto rep = writeCsvReport(db_, "--series", "nasty no boundary", QString::fromStdString(path("nc")), kHeadless);
+    const auto rep = writeCsvReport(db_, "--series", "nasty no boundary",
+                                    QString::fromStdString(path("nc")), kHeadless);
     ASSERT_TRUE(rep.error.empty()) << rep.error;
     for (const char* slug : {"flutter-speed-per-root-angle", "flutter-frequency-per-root-angle"}) {
         const auto* t = rep.find(slug);
@@ -117,8 +129,11 @@ TEST_F(ReportRequirements, NonConvergedPredictionIsReportedAsSuchNeverAsANumber)
     for (const auto& t : rep.tables)
         if (t.isComparison()) expectConsistentDifferences(t);
     const std::string text = pdfText(write("--series", "nasty no boundary", "pdf", path("nc.pdf")));
-    EXPECT_NE(text.find("Did not converge: series 'nasty no boundary': flutter boundary"), std::string::npos) << text;
-    EXPECT_NE(text.find("Root angle Predicted [m/s] Measured [m/s] Difference [m/s] Difference [%]\n2.00° n/a — not"),
+    EXPECT_NE(text.find("Did not converge: series 'nasty no boundary': flutter boundary"),
+              std::string::npos)
+        << text;
+    EXPECT_NE(text.find("Root angle Predicted [m/s] Measured [m/s] Difference [m/s] Difference "
+                        "[%]\n2.00° n/a — not"),
               std::string::npos);
 }
 
@@ -128,24 +143,31 @@ TEST_F(ReportRequirements, PdftoppmRendersEveryPage) {
     ASSERT_GE(pages, 3);
     QDir().mkpath(QString::fromStdString(path("png")));
     const std::string err = path("pdftoppm.err");
-    const int code = std::system(("pdftoppm -r 20 -png " + clitest::shellQuote(pdf) + " " +
-                                  clitest::shellQuote(path("png/page")) + " 2>" + clitest::shellQuote(err)).c_str());
+    const int code =
+        std::system(("pdftoppm -r 20 -png " + clitest::shellQuote(pdf) + " " +
+                     clitest::shellQuote(path("png/page")) + " 2>" + clitest::shellQuote(err))
+                        .c_str());
     EXPECT_EQ(code, 0);
     EXPECT_EQ(clitest::slurp(err), "");
     EXPECT_EQ(QDir(QString::fromStdString(path("png"))).entryList({"page*.png"}).size(), pages);
     // The demo campaign's records carry simulated = true (schema 3): notes and title block say so.
     const std::string text = pdfText(pdf);
-    EXPECT_NE(text.find("Data SIMULATED (simulated rig, not measured): 2 static tests, 1 vibration test, 1 series"),
-              std::string::npos) << text;
-    EXPECT_NE(text.find("Simulated data: series 'SIMULATED W-0290 root angle 2 deg' is simulated"), std::string::npos);
-    EXPECT_NE(text.find("Simulated data: calibration version 1 (bending) is simulated"), std::string::npos);
+    EXPECT_NE(text.find("Data SIMULATED (simulated rig, not measured): 2 static tests, 1 vibration "
+                        "test, 1 series"),
+              std::string::npos)
+        << text;
+    EXPECT_NE(text.find("Simulated data: series 'SIMULATED W-0290 root angle 2 deg' is simulated"),
+              std::string::npos);
+    EXPECT_NE(text.find("Simulated data: calibration version 1 (bending) is simulated"),
+              std::string::npos);
     EXPECT_NE(text.find("Simulated data: static test"), std::string::npos);
     EXPECT_NE(text.find("Simulated data: vibration test"), std::string::npos);
 }
 
 TEST_F(ReportRequirements, SameDatabaseGivesIdenticalHtmlAndPdfBytesAcrossRuns) {
-    // (Byte-identical CSV and identical PDF text across two runs: ReportCli.SpecimenReportIsReproducibleHeadless.)
-    // Two processes: the PDF engine's font order no longer follows the per-process hash seed.
+    // (Byte-identical CSV and identical PDF text across two runs:
+    // ReportCli.SpecimenReportIsReproducibleHeadless.) Two processes: the PDF engine's font order
+    // no longer follows the per-process hash seed.
     EXPECT_EQ(clitest::slurp(write("--specimen", "P-0290", "html", path("1.html"))),
               clitest::slurp(write("--specimen", "P-0290", "html", path("2.html"))));
     const std::string p1 = clitest::slurp(write("--specimen", "P-0290", "pdf", path("1.pdf")));
@@ -162,13 +184,17 @@ TEST_F(ReportRequirements, RebuiltDemoDatabaseGivesTheGoldenTablesAndTheSameData
         const auto r = runCli({"db", "demo", "--db", db, "--frames-dir", "/nonexistent/frames"});
         ASSERT_EQ(r.code, 0) << r.err;
     }
-    const auto rep = writeCsvReport(rebuilt, "--specimen", "W-0290", QString::fromStdString(path("tb")));
+    const auto rep =
+        writeCsvReport(rebuilt, "--specimen", "W-0290", QString::fromStdString(path("tb")));
     ASSERT_FALSE(rep.tables.empty()) << rep.error;
-    EXPECT_EQ(rep.goldenText, clitest::slurp(FLUTTERLAB_SOURCE_DIR "/tests/ui/golden/demo_specimen_W-0290_tables.csv"));
+    EXPECT_EQ(rep.goldenText, clitest::slurp(FLUTTERLAB_SOURCE_DIR
+                                             "/tests/ui/golden/demo_specimen_W-0290_tables.csv"));
     auto sha = [](const std::string& db) {
-        const auto x = runCli({"report", "--db", db, "--specimen", "P-0290", "--format", "csv", "--out", db + ".csv", "--json",
-                               "--date", "2024-06-01"});
-        return QJsonDocument::fromJson(QByteArray::fromStdString(x.out)).object()["database_sha256"].toString();
+        const auto x = runCli({"report", "--db", db, "--specimen", "P-0290", "--format", "csv",
+                               "--out", db + ".csv", "--json", "--date", "2024-06-01"});
+        return QJsonDocument::fromJson(QByteArray::fromStdString(x.out))
+            .object()["database_sha256"]
+            .toString();
     };
     const QString a = sha(rebuilt), b = sha(again);
     EXPECT_EQ(a.size(), 64);

@@ -2,15 +2,14 @@
 #include "CliRunner.h"
 
 #include <QJsonDocument>
-#include <fstream>
-#include <unistd.h>
 #include <QJsonObject>
+#include <fstream>
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 using clitest::runCli;
 
-namespace {
-}  // namespace
+namespace {}  // namespace
 
 TEST(SpecimenLookupCli, DemoDatabaseByDefaultAndExplicitDbGiveTheSameModes) {
     const char* demo = FLUTTERLAB_TEST_DEMO_DB;  // what CliRunner passes as FLUTTERLAB_DEMO_DB
@@ -25,7 +24,8 @@ TEST(SpecimenLookupCli, UnknownSpecimenAndMissingDbAreClearErrors) {
     auto a = runCli({"analyze", "modes", "--specimen", "X-9999", "--json"});
     EXPECT_EQ(a.code, 1);
     EXPECT_NE(a.err.find("X-9999"), std::string::npos) << a.err;
-    auto b = runCli({"analyze", "ug", "--specimen", "P-0290", "--db", "/nonexistent/lab.flab", "--json"});
+    auto b = runCli(
+        {"analyze", "ug", "--specimen", "P-0290", "--db", "/nonexistent/lab.flab", "--json"});
     EXPECT_EQ(b.code, 1);
     EXPECT_NE(b.err.find("/nonexistent/lab.flab"), std::string::npos) << b.err;
 }

@@ -14,7 +14,8 @@ static void BM_AeroLoopTimeMarching720x6(benchmark::State& s) {
     const auto on = appendixD();
     const auto m = pitchMotion(degToRad(10), degToRad(9.9), 0.25);
     OneraStationModel model{&curves, &on, 5e5, true, StallCoefficients::Instantaneous};
-    for (auto _ : s) benchmark::DoNotOptimize(marchHarmonicLoop(m, 0.104, model, {720, 6}).lift.mean);
+    for (auto _ : s)
+        benchmark::DoNotOptimize(marchHarmonicLoop(m, 0.104, model, {720, 6}).lift.mean);
 }
 BENCHMARK(BM_AeroLoopTimeMarching720x6)->Unit(benchmark::kMillisecond);
 
@@ -35,6 +36,7 @@ static void BM_AeroSectionHarmonicsOnly(benchmark::State& s) {
     const PreparedCurves pc(curves);
     const auto on = appendixD();
     const auto m = pitchMotion(degToRad(10), degToRad(9.9), 0.25);
-    for (auto _ : s) benchmark::DoNotOptimize(sectionHarmonics(m, 0.104, pc, on, {true, true, 5e5}).lift.s);
+    for (auto _ : s)
+        benchmark::DoNotOptimize(sectionHarmonics(m, 0.104, pc, on, {true, true, 5e5}).lift.s);
 }
 BENCHMARK(BM_AeroSectionHarmonicsOnly)->Unit(benchmark::kMicrosecond);

@@ -13,12 +13,12 @@
 #include "core/aeroelastic/HarmonicBalanceSolver.h"
 #include "core/aeroelastic/LcoContinuation.h"
 #include "core/aeroelastic/LcoVerification.h"
-#include "core/numerics/NewtonSolver.h"
 #include "core/aeroelastic/SteadyDeflection.h"
 #include "core/aeroelastic/TimeMarching.h"
 #include "core/aeroelastic/UgFlutter.h"
 #include "core/common/Error.h"
 #include "core/common/Units.h"
+#include "core/numerics/NewtonSolver.h"
 
 #include <benchmark/benchmark.h>
 
@@ -42,8 +42,10 @@ const AeroelasticModel& plate() {
 const std::vector<LcoPoint>& line() {
     static const std::vector<LcoPoint> pts = [] {
         const std::vector<double> amps{degToRad(0.05), degToRad(1), degToRad(1.9), kAmp};
-        const LcoLineResult r = lcoLine(plate(), AmplitudeParameter::TipTwist, LcoLine::ConstantRootAngle, kRoot, amps);
-        if (!r.status.converged) throw std::runtime_error("HB line did not converge: " + r.status.reason);
+        const LcoLineResult r =
+            lcoLine(plate(), AmplitudeParameter::TipTwist, LcoLine::ConstantRootAngle, kRoot, amps);
+        if (!r.status.converged)
+            throw std::runtime_error("HB line did not converge: " + r.status.reason);
         return r.points;
     }();
     return pts;
@@ -69,14 +71,17 @@ const MarchToCycle& marchToCycle() {
         const SteadyPoint st = solveSteady(plate(), p.state.velocity, p.state.rootAngle);
         MarchToCycle out;
         out.start = sys.steadyState(st.q);
-        out.start[plate().torsionIndex()] += 0.01 * p.state.q.sin[plate().torsionIndex()];  // 1% of the cycle's torsion
+        out.start[plate().torsionIndex()] +=
+            0.01 * p.state.q.sin[plate().torsionIndex()];  // 1% of the cycle's torsion
         const double T = 1 / p.frequencyHz, hbAmp = p.tipTwist.amplitude();
         const TimeMarchResult h = timeMarch(sys, out.start, 400 * T);
-        if (!h.status.converged) throw std::runtime_error("TM from the steady state failed: " + h.status.reason);
+        if (!h.status.converged)
+            throw std::runtime_error("TM from the steady state failed: " + h.status.reason);
         // First time the last three periods' amplitude is within 2% of the HB's.
         const std::size_t perT = std::size_t(T / (h.time[1] - h.time[0]));
         for (std::size_t end = 4 * perT; end < h.time.size(); end += perT / 2) {
-            const std::vector<double> t(h.time.begin(), h.time.begin() + long(end)), y(h.tipTwist.begin(), h.tipTwist.begin() + long(end));
+            const std::vector<double> t(h.time.begin(), h.time.begin() + long(end)),
+                y(h.tipTwist.begin(), h.tipTwist.begin() + long(end));
             const CycleMeasures c = measureTail(t, y, 3 * T);
             if (std::abs(c.amplitude / hbAmp - 1) < 0.02) {
                 out.duration = t.back();
@@ -84,7 +89,8 @@ const MarchToCycle& marchToCycle() {
                 return out;
             }
         }
-        throw std::runtime_error("TM from the steady state did not reach the HB cycle in 400 periods");
+        throw std::runtime_error(
+            "TM from the steady state did not reach the HB cycle in 400 periods");
     }();
     return r;
 }
@@ -102,8 +108,8 @@ BENCHMARK(BM_UgSweep160k)->Unit(benchmark::kMillisecond);
 // One HB point at 2° from the converged cycle at 1.9° (arg 19) or 1° (arg 10) on the same line.
 static void BM_HbPointFromNeighbour(benchmark::State& s) {
     const LcoPoint& from = s.range(0) == 19 ? line()[2] : line()[1];
-    HarmonicBalanceProblem pb(plate(), AmplitudeParameter::TipTwist, kAmp, LcoLine::ConstantRootAngle, kRoot,
-                              from.state.velocity);
+    HarmonicBalanceProblem pb(plate(), AmplitudeParameter::TipTwist, kAmp,
+                              LcoLine::ConstantRootAngle, kRoot, from.state.velocity);
     LcoPoint p;
     for (auto _ : s) {
         p = solveLco(pb, from.state);
@@ -119,8 +125,8 @@ BENCHMARK(BM_HbPointFromNeighbour)->Arg(19)->Arg(10)->Unit(benchmark::kMicroseco
 // The same HB point (from the 1.9° cycle) with the central-difference Jacobian in Newton.
 static void BM_HbPointFromNeighbourFdJacobian(benchmark::State& s) {
     const LcoPoint& from = line()[2];
-    HarmonicBalanceProblem pb(plate(), AmplitudeParameter::TipTwist, kAmp, LcoLine::ConstantRootAngle, kRoot,
-                              from.state.velocity);
+    HarmonicBalanceProblem pb(plate(), AmplitudeParameter::TipTwist, kAmp,
+                              LcoLine::ConstantRootAngle, kRoot, from.state.velocity);
     NewtonOptions o;
     o.jacobian = JacobianMethod::CentralDifference;
     LcoPoint p;
@@ -194,21 +200,25 @@ static void BM_JacobianSteadyAnalytic(benchmark::State& s) {
     for (auto _ : s) benchmark::DoNotOptimize(steadyJacobian(wing(), q, 18, degToRad(12))(0, 0));
     const Eigen::MatrixXd J = steadyJacobian(wing(), q, 18, degToRad(12));
     const Eigen::MatrixXd Jfd = centralDifferenceJacobian(
-        [&](const Eigen::VectorXd& x) { return steadyResidual(wing(), x, 18, degToRad(12)); }, q, Eigen::VectorXd::Constant(2, 1e-7));
+        [&](const Eigen::VectorXd& x) { return steadyResidual(wing(), x, 18, degToRad(12)); }, q,
+        Eigen::VectorXd::Constant(2, 1e-7));
     s.counters["rel_diff_vs_fd"] = (J - Jfd).norm() / J.norm();
 }
 BENCHMARK(BM_JacobianSteadyAnalytic)->Unit(benchmark::kMicrosecond);
 
 static void BM_JacobianSteadyCentralDifference(benchmark::State& s) {
     const Eigen::VectorXd q = wingState(), h = Eigen::VectorXd::Constant(2, 1e-7);
-    const ResidualFunction R = [&](const Eigen::VectorXd& x) { return steadyResidual(wing(), x, 18, degToRad(12)); };
+    const ResidualFunction R = [&](const Eigen::VectorXd& x) {
+        return steadyResidual(wing(), x, 18, degToRad(12));
+    };
     for (auto _ : s) benchmark::DoNotOptimize(centralDifferenceJacobian(R, q, h)(0, 0));
 }
 BENCHMARK(BM_JacobianSteadyCentralDifference)->Unit(benchmark::kMicrosecond);
 
 static void BM_HbResidual(benchmark::State& s) {
     const LcoPoint& p = cycle();
-    HarmonicBalanceProblem pb(plate(), AmplitudeParameter::TipTwist, kAmp, LcoLine::ConstantRootAngle, kRoot, p.state.velocity);
+    HarmonicBalanceProblem pb(plate(), AmplitudeParameter::TipTwist, kAmp,
+                              LcoLine::ConstantRootAngle, kRoot, p.state.velocity);
     const Eigen::VectorXd x = pb.pack(p.state);
     for (auto _ : s) benchmark::DoNotOptimize(pb.residual(x)[0]);
 }
@@ -218,20 +228,24 @@ BENCHMARK(BM_HbResidual)->Unit(benchmark::kMicrosecond);
 // at the same converged cycle; rel_diff_vs_fd = ‖J_AD − J_FD‖_F / ‖J_AD‖_F.
 static void BM_HbJacobianAutoDiff(benchmark::State& s) {
     const LcoPoint& p = cycle();
-    HarmonicBalanceProblem pb(plate(), AmplitudeParameter::TipTwist, kAmp, LcoLine::ConstantRootAngle, kRoot, p.state.velocity);
+    HarmonicBalanceProblem pb(plate(), AmplitudeParameter::TipTwist, kAmp,
+                              LcoLine::ConstantRootAngle, kRoot, p.state.velocity);
     const Eigen::VectorXd x = pb.pack(p.state);
     for (auto _ : s) benchmark::DoNotOptimize(pb.jacobian(x, JacobianMethod::AutoDiff)(0, 0));
     const Eigen::MatrixXd J = pb.jacobian(x, JacobianMethod::AutoDiff);
-    s.counters["rel_diff_vs_fd"] = (J - pb.jacobian(x, JacobianMethod::CentralDifference)).norm() / J.norm();
+    s.counters["rel_diff_vs_fd"] =
+        (J - pb.jacobian(x, JacobianMethod::CentralDifference)).norm() / J.norm();
     s.counters["unknowns"] = pb.unknowns();
 }
 BENCHMARK(BM_HbJacobianAutoDiff)->Unit(benchmark::kMicrosecond);
 
 static void BM_HbJacobianCentralDifference(benchmark::State& s) {
     const LcoPoint& p = cycle();
-    HarmonicBalanceProblem pb(plate(), AmplitudeParameter::TipTwist, kAmp, LcoLine::ConstantRootAngle, kRoot, p.state.velocity);
+    HarmonicBalanceProblem pb(plate(), AmplitudeParameter::TipTwist, kAmp,
+                              LcoLine::ConstantRootAngle, kRoot, p.state.velocity);
     const Eigen::VectorXd x = pb.pack(p.state);
-    for (auto _ : s) benchmark::DoNotOptimize(pb.jacobian(x, JacobianMethod::CentralDifference)(0, 0));
+    for (auto _ : s)
+        benchmark::DoNotOptimize(pb.jacobian(x, JacobianMethod::CentralDifference)(0, 0));
     s.counters["unknowns"] = pb.unknowns();
 }
 BENCHMARK(BM_HbJacobianCentralDifference)->Unit(benchmark::kMicrosecond);

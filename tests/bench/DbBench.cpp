@@ -3,9 +3,9 @@
 // tmpfs (/dev/shm) when there is one (tests/db/TestDb.h), so the figures are the program's,
 // not the shared disk's fsync; BENCHMARKS.md says so.
 #include "db/Database.h"
-#include "db/TimeHistoryRepository.h"
 #include "db/Fixtures.h"
 #include "db/TestDb.h"
+#include "db/TimeHistoryRepository.h"
 
 #include <benchmark/benchmark.h>
 

@@ -25,7 +25,8 @@ const double kAlpha0 = degToRad(15), kAlphaV = degToRad(9.9);
 PhaseHarmonics byFft(const StaticCurve& c, int n, Eigen::FFT<double>& fft, std::vector<double>& x,
                      std::vector<std::complex<double>>& X) {
     x.resize(std::size_t(n));
-    for (int i = 0; i < n; ++i) x[std::size_t(i)] = c.stallDeviation(kAlpha0 + kAlphaV * std::sin(2 * M_PI * i / n));
+    for (int i = 0; i < n; ++i)
+        x[std::size_t(i)] = c.stallDeviation(kAlpha0 + kAlphaV * std::sin(2 * M_PI * i / n));
     fft.fwd(X, x);
     return {X[0].real() / n, -2 * X[1].imag() / n, 2 * X[2].real() / n};
 }
@@ -57,7 +58,13 @@ static void BM_FourierFftOfSampledCurve(benchmark::State& s) {
         h = byFft(c, n, fft, x, X);
         benchmark::DoNotOptimize(std::as_const(h.first));  // see BenchMain.cpp
     }
-    s.counters["max_abs_error"] = std::max({std::abs(h.mean - exact.mean), std::abs(h.first - exact.first),
-                                            std::abs(h.second - exact.second)});
+    s.counters["max_abs_error"] =
+        std::max({std::abs(h.mean - exact.mean), std::abs(h.first - exact.first),
+                  std::abs(h.second - exact.second)});
 }
-BENCHMARK(BM_FourierFftOfSampledCurve)->Arg(64)->Arg(256)->Arg(1024)->Arg(4096)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_FourierFftOfSampledCurve)
+    ->Arg(64)
+    ->Arg(256)
+    ->Arg(1024)
+    ->Arg(4096)
+    ->Unit(benchmark::kMicrosecond);

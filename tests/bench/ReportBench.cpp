@@ -3,11 +3,11 @@
 // PDF and to self-contained HTML, and the small sample report of the renderer tests. Needs the
 // QApplication of BenchMain.cpp and QT_QPA_PLATFORM=offscreen (scripts/bench sets it).
 #ifdef FLUTTERLAB_BENCH_UI
+#include "ui/SamplePlots.h"
+#include "ui/SampleReport.h"
 #include "ui/report/Comparison.h"
 #include "ui/report/ReportHtml.h"
 #include "ui/report/ReportPdf.h"
-#include "ui/SamplePlots.h"
-#include "ui/SampleReport.h"
 
 #include <benchmark/benchmark.h>
 
@@ -24,7 +24,9 @@ ReportDocument fullReport() {
     ReportTable t;
     t.caption = "Tip twist per run";
     t.headers = comparisonHeaders("Run", "deg");
-    for (int i = 0; i < 120; ++i) t.rows.push_back(comparisonRow(QString("run %1").arg(i), 1.0 + 0.01 * i, 1.02 + 0.01 * i, 2));
+    for (int i = 0; i < 120; ++i)
+        t.rows.push_back(
+            comparisonRow(QString("run %1").arg(i), 1.0 + 0.01 * i, 1.02 + 0.01 * i, 2));
     doc.addSection("Runs").paragraph("Synthetic numbers for the benchmark.").table(t);
     doc.notes << "Synthetic document: not measured data.";
     return doc;

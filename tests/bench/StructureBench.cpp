@@ -29,8 +29,10 @@ static void BM_StructureAssembleKM5Modes(benchmark::State& s, const char* code) 
     o.modes = 5;
     for (auto _ : s) benchmark::DoNotOptimize(buildStructuralModel(spec, lib, o).K(0, 0));
 }
-BENCHMARK_CAPTURE(BM_StructureAssembleKM5Modes, plate_P_0290, "P-0290")->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_StructureAssembleKM5Modes, wing_W_0290, "W-0290")->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_StructureAssembleKM5Modes, plate_P_0290, "P-0290")
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_StructureAssembleKM5Modes, wing_W_0290, "W-0290")
+    ->Unit(benchmark::kMicrosecond);
 
 static void BM_StructureEigen5Modes(benchmark::State& s) {
     const StructuralModel m = model("P+1520");

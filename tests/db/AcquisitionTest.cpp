@@ -17,11 +17,11 @@
 #include "db/SimulatedCampaign.h"
 #include "db/StaticTestRepository.h"
 #include "db/TimeHistoryRepository.h"
-#include "db/VibrationRepository.h"
 #include "db/VibrationCsv.h"
+#include "db/VibrationRepository.h"
 
-#include <gtest/gtest.h>
 #include <cmath>
+#include <gtest/gtest.h>
 
 using namespace flutter;
 using namespace flutter::db;
@@ -36,11 +36,13 @@ TEST(Acquisition, CalibrationIsStoredAsNewVersionsSupersedingTheOld) {
     auto& c = d.connection();
     dbtest::fillBundled(c);
     const auto s1 = simulateStaticTests(c, kCode, 1, 1);
-    const auto v1 = calibrateFromStaticTests(c, kCode, {s1.forceTestId, s1.momentTestId}, "op", "2026-01-02");
+    const auto v1 =
+        calibrateFromStaticTests(c, kCode, {s1.forceTestId, s1.momentTestId}, "op", "2026-01-02");
     EXPECT_EQ(v1.supersededBending, 0);
     EXPECT_EQ(v1.bending.staticTestId, s1.forceTestId);
     const auto s2 = simulateStaticTests(c, kCode, 9, 2);
-    const auto v2 = calibrateFromStaticTests(c, kCode, {s2.forceTestId, s2.momentTestId}, "op", "2026-01-03");
+    const auto v2 =
+        calibrateFromStaticTests(c, kCode, {s2.forceTestId, s2.momentTestId}, "op", "2026-01-03");
     EXPECT_EQ(v2.supersededBending, v1.bending.id);
     EXPECT_EQ(v2.supersededTorsion, v1.torsion.id);
     CalibrationRepository repo(c);
@@ -66,13 +68,14 @@ TEST(Acquisition, RunsAreReducedThroughTheVersionInForceAndKeepReferringToIt) {
     const auto s1 = simulateStaticTests(c, kCode, 1, 1);
     const auto v1 = calibrateFromStaticTests(c, kCode, {s1.forceTestId, s1.momentTestId});
     // Known tip motion (no physics): 4 mm / 2 deg at 21.3 Hz about 10 mm / 3 deg.
-    const double w0 = 0.010, th0 = units::degToRad(3), aw = 0.004, ath = units::degToRad(2), fq = 21.3;
+    const double w0 = 0.010, th0 = units::degToRad(3), aw = 0.004, ath = units::degToRad(2),
+                 fq = 21.3;
     SeriesRigOptions o;
     o.velocities = {30, 32};
     o.durationS = 1.5;
     o.sampleRateHz = 400;
-    const auto series =
-        simulateSeries(c, kCode, o, calibration::sinusoidalResponse(w0, th0, aw, ath, fq, units::degToRad(-30)));
+    const auto series = simulateSeries(
+        c, kCode, o, calibration::sinusoidalResponse(w0, th0, aw, ath, fq, units::degToRad(-30)));
     ASSERT_EQ(series.reduced.size(), 2u);
     EXPECT_NE(series.responseModel.find("synthetic sinusoid"), std::string::npos);
     RunRepository runs(c);
@@ -113,7 +116,8 @@ TEST(Acquisition, ReductionNeedsACalibrationInForce) {
     dbtest::fillBundled(c);
     SeriesRigOptions o;
     o.velocities = {25};
-    const auto s = simulateSeries(c, kCode, o, calibration::sinusoidalResponse(0.01, 0.02, 0, 0, 10, 0));
+    const auto s =
+        simulateSeries(c, kCode, o, calibration::sinusoidalResponse(0.01, 0.02, 0, 0, 10, 0));
     EXPECT_TRUE(s.reduced.empty());  // stored unreduced
     RunReductionSettings rs;
     rs.amplitudeThreshold = 0.004;
@@ -126,13 +130,14 @@ TEST(Acquisition, VibrationCsvImportsAllOrNothing) {
     Database d(f.path);
     auto& c = d.connection();
     dbtest::fillBundled(c);
-    const std::string ok =
-        "specimen,date,method,mode,frequency_hz,damping_ratio,notes\n"
-        "W-0290,2026-02-01,sweep,1B,10.4,0.012,\nW-0290,2026-02-01,sweep,1T,47.9,,\nP-0290,2026-02-02,pluck,1B,11,,\n";
+    const std::string ok = "specimen,date,method,mode,frequency_hz,damping_ratio,notes\n"
+                           "W-0290,2026-02-01,sweep,1B,10.4,0.012,\nW-0290,2026-02-01,sweep,1T,47."
+                           "9,,\nP-0290,2026-02-02,pluck,1B,11,,\n";
     EXPECT_EQ(importVibrationCsv(c, ok).size(), 2u);
     ASSERT_EQ(VibrationRepository(c).forSpecimen("W-0290").size(), 1u);
     EXPECT_EQ(VibrationRepository(c).forSpecimen("W-0290")[0].modes.size(), 2u);
-    const std::string bad = "specimen,date,method,mode,frequency_hz\nW-0290,2026-02-03,sweep,1B,10\nW-0290,2026-02-03,sweep,1T,abc\n";
+    const std::string bad = "specimen,date,method,mode,frequency_hz\nW-0290,2026-02-03,sweep,1B,"
+                            "10\nW-0290,2026-02-03,sweep,1T,abc\n";
     EXPECT_THROW(importVibrationCsv(c, bad), InputError);
     EXPECT_EQ(VibrationRepository(c).forSpecimen("W-0290").size(), 1u);
 }
@@ -158,8 +163,10 @@ TEST(Acquisition, DemoDatabaseHoldsTheSimulatedCampaignEndToEnd) {
     // The calibration finds the rig's instrument (exactly linear half/full bridges).
     const auto rig = rigSetup(c, kCode);
     const auto& bb = rig.instrument.bendingBridge;
-    const double bTrue = bb.amplifierGain * bb.excitationV * bb.gaugeFactor / 2 * rig.instrument.bendingStrainPerM;
-    EXPECT_NEAR(cal->fit.bending.line.slope / bTrue, 1, 0.01 + 4 * cal->fit.bending.line.slopeSE / bTrue);
+    const double bTrue =
+        bb.amplifierGain * bb.excitationV * bb.gaugeFactor / 2 * rig.instrument.bendingStrainPerM;
+    EXPECT_NEAR(cal->fit.bending.line.slope / bTrue, 1,
+                0.01 + 4 * cal->fit.bending.line.slopeSE / bTrue);
     // Vibration test.
     const auto vib = VibrationRepository(c).forSpecimen(kCode);
     ASSERT_EQ(vib.size(), 1u);
@@ -207,7 +214,8 @@ TEST(Acquisition, DemoDatabaseHoldsTheSimulatedCampaignEndToEnd) {
             EXPECT_LT(*r.frequency, 60.0);
         } else {
             ++steady;
-            EXPECT_FALSE(sawUnsteady) << "steady run at " << r.velocity << " m/s after an unsteady one";
+            EXPECT_FALSE(sawUnsteady)
+                << "steady run at " << r.velocity << " m/s after an unsteady one";
             EXPECT_LT(*r.tipTwistAmplitude, units::degToRad(0.1));
         }
         // The steady mean twist grows with speed (aeroelastic amplification) on the steady runs.

@@ -13,11 +13,13 @@ TEST(Connection, OpensWalWithForeignKeys) {
     {
         Connection c(path);
         sqlite3_stmt* st = nullptr;
-        ASSERT_EQ(sqlite3_prepare_v2(c.handle(), "PRAGMA journal_mode", -1, &st, nullptr), SQLITE_OK);
+        ASSERT_EQ(sqlite3_prepare_v2(c.handle(), "PRAGMA journal_mode", -1, &st, nullptr),
+                  SQLITE_OK);
         ASSERT_EQ(sqlite3_step(st), SQLITE_ROW);
         EXPECT_STREQ(reinterpret_cast<const char*>(sqlite3_column_text(st, 0)), "wal");
         sqlite3_finalize(st);
-        ASSERT_EQ(sqlite3_prepare_v2(c.handle(), "PRAGMA foreign_keys", -1, &st, nullptr), SQLITE_OK);
+        ASSERT_EQ(sqlite3_prepare_v2(c.handle(), "PRAGMA foreign_keys", -1, &st, nullptr),
+                  SQLITE_OK);
         ASSERT_EQ(sqlite3_step(st), SQLITE_ROW);
         EXPECT_EQ(sqlite3_column_int(st, 0), 1);
         sqlite3_finalize(st);

@@ -1,7 +1,7 @@
 #include "Fixtures.h"
 #include "TestDb.h"
-#include "core/io/Csv.h"
 #include "core/common/Error.h"
+#include "core/io/Csv.h"
 #include "db/AirfoilRepository.h"
 #include "db/Database.h"
 #include "db/LabCsv.h"
@@ -17,30 +17,37 @@ using dbtest::TempFile;
 
 namespace {
 std::string sampleGauges() {
-    return "specimen,channel,model,serial,gauge_factor,bridge_type,excitation_V,amplifier_gain,spanwise_position_mm,"
+    return "specimen,channel,model,serial,gauge_factor,bridge_type,excitation_V,amplifier_gain,"
+           "spanwise_position_mm,"
            "location,calibration_due\n"
-           "P-0290,bending,CEA-06,G1,2.09,half,5,100,12.5,\"root, upper \"\"skin\"\"\nsecond line <script>x</script> µ\","
+           "P-0290,bending,CEA-06,G1,2.09,half,5,100,12.5,\"root, upper \"\"skin\"\"\nsecond line "
+           "<script>x</script> µ\","
            "2027-01-31\n"
            "P-0290,torsion,CEA-06,G2,2.1,full,5,250,12.5,root 45°,\n";
 }
 std::string sampleStaticPoints() {
-    return "specimen,test,date,operator,load_chord_fraction,output_unit,point,load_N,weights_g,pointer_leading_mm,"
+    return "specimen,test,date,operator,load_chord_fraction,output_unit,point,load_N,weights_g,"
+           "pointer_leading_mm,"
            "pointer_trailing_mm,bending_output,torsion_output,deflection_mm,twist_deg\n"
            "P-0290,bend 1,2026-02-01,Ann,0.25,mV/V,0,,0,0,0,0,0,0,0\n"
            "P-0290,bend 1,2026-02-01,Ann,0.25,mV/V,1,,50,1.2,1.3,0.12,-0.01,1.25,0.2\n"
            "P-0290,bend 1,2026-02-01,Ann,0.25,mV/V,2,0.981,,2.4,2.6,0.24,-0.02,2.5,0.4\n";
 }
 std::string runsCsv(int n, const std::string& series = "V sweep", int firstSeq = 0) {
-    std::string s = "series,specimen,series_kind,tunnel,series_date,operator,sequence,started_at,ended_at,status,"
-                    "abort_reason,velocity_m_s,manometer_reading,manometer_unit,air_temperature_C,air_pressure_kPa,"
-                    "air_density_kg_m3,root_angle_deg,output_unit,mean_bending,osc_bending,tip_deflection_mean_mm,"
+    std::string s = "series,specimen,series_kind,tunnel,series_date,operator,sequence,started_at,"
+                    "ended_at,status,"
+                    "abort_reason,velocity_m_s,manometer_reading,manometer_unit,air_temperature_C,"
+                    "air_pressure_kPa,"
+                    "air_density_kg_m3,root_angle_deg,output_unit,mean_bending,osc_bending,tip_"
+                    "deflection_mean_mm,"
                     "tip_twist_amplitude_deg,flutter_observed,frequency_Hz,simulated,notes\n";
     for (int i = firstSeq; i < firstSeq + n; ++i) {
         char t[40];
         std::snprintf(t, sizeof t, "2026-03-01T%02d:%02d:%02dZ", 8 + i / 3600, i / 60 % 60, i % 60);
-        s += series + ",W-0290,constant_root_angle,MIT,2026-03-01,Ann," + std::to_string(i) + "," + t + "," + t +
-             ",complete,," + std::to_string(10 + 0.1 * i) + ",1.25,inH2O,21.5,101.3,1.2,5,mV/V,0.5,0.01,3.2,0.5," +
-             (i % 2 ? "1,6.5" : "0,") + ",0,\"note, " + std::to_string(i) + "\"\n";
+        s += series + ",W-0290,constant_root_angle,MIT,2026-03-01,Ann," + std::to_string(i) + "," +
+             t + "," + t + ",complete,," + std::to_string(10 + 0.1 * i) +
+             ",1.25,inH2O,21.5,101.3,1.2,5,mV/V,0.5,0.01,3.2,0.5," + (i % 2 ? "1,6.5" : "0,") +
+             ",0,\"note, " + std::to_string(i) + "\"\n";
     }
     return s;
 }
@@ -56,9 +63,13 @@ TEST(CsvImport, EveryEntityRoundTripsThroughExportExactly) {
     Database da(a.path), dbb(b.path);
     auto& c = da.connection();
     // Bundled resources formats are accepted for materials and specimens.
-    importCsv(c, CsvEntity::Materials, dbtest::slurp(std::string(FLUTTERLAB_SOURCE_DIR) + "/resources/materials.csv"));
-    EXPECT_EQ(importCsv(c, CsvEntity::Specimens,
-                        dbtest::slurp(std::string(FLUTTERLAB_SOURCE_DIR) + "/resources/specimens.csv")).records, 10);
+    importCsv(c, CsvEntity::Materials,
+              dbtest::slurp(std::string(FLUTTERLAB_SOURCE_DIR) + "/resources/materials.csv"));
+    EXPECT_EQ(
+        importCsv(c, CsvEntity::Specimens,
+                  dbtest::slurp(std::string(FLUTTERLAB_SOURCE_DIR) + "/resources/specimens.csv"))
+            .records,
+        10);
     EXPECT_EQ(importCsv(c, CsvEntity::Gauges, sampleGauges()).records, 2);
     EXPECT_EQ(importCsv(c, CsvEntity::StaticPoints, sampleStaticPoints()).records, 3);
     EXPECT_EQ(importCsv(c, CsvEntity::Runs, runsCsv(30)).records, 30);
@@ -79,8 +90,8 @@ TEST(CsvImport, EveryEntityRoundTripsThroughExportExactly) {
     EXPECT_EQ(r.notes, "note, 3");
 
     // Export → import elsewhere → export again: the same text.
-    for (auto e : {CsvEntity::Materials, CsvEntity::Specimens, CsvEntity::Gauges, CsvEntity::StaticPoints,
-                   CsvEntity::Runs}) {
+    for (auto e : {CsvEntity::Materials, CsvEntity::Specimens, CsvEntity::Gauges,
+                   CsvEntity::StaticPoints, CsvEntity::Runs}) {
         const std::string first = exportCsv(c, e);
         importCsv(dbb.connection(), e, first);
         EXPECT_EQ(exportCsv(dbb.connection(), e), first) << toString(e);
@@ -170,18 +181,27 @@ TEST(CsvImport, ValidationErrorsNameRecordFieldValueRuleAndWriteNothing) {
     };
     std::string gauges = sampleGauges();
     const std::vector<Case> cases = {
-        {CsvEntity::Gauges, std::string(gauges).replace(gauges.find("2.1,full"), 3, "11."), "gauge factor = 11"},
-        {CsvEntity::Gauges, std::string(gauges).replace(gauges.find("half"), 4, "semi"), "bridge_type = semi"},
+        {CsvEntity::Gauges, std::string(gauges).replace(gauges.find("2.1,full"), 3, "11."),
+         "gauge factor = 11"},
+        {CsvEntity::Gauges, std::string(gauges).replace(gauges.find("half"), 4, "semi"),
+         "bridge_type = semi"},
         {CsvEntity::Gauges, std::string(gauges).replace(gauges.find("12.5,root 45"), 4, "abcd"),
          "line 4 spanwise_position_mm = abcd"},
-        {CsvEntity::Gauges, "specimen,channel,serial,gauge_factor,bridge_type,excitation_V,amplifier_gain,span_m\n",
+        {CsvEntity::Gauges,
+         "specimen,channel,serial,gauge_factor,bridge_type,excitation_V,amplifier_gain,span_m\n",
          "span_m: is not a known column"},
-        {CsvEntity::Runs, runsCsv(3).replace(runsCsv(3).find(",5,mV/V"), 7, ",95,mV/V"), "root angle = 95 deg"},
-        {CsvEntity::Runs, runsCsv(3) + runsCsv(1, "V sweep", 0).substr(runsCsv(1).find('\n') + 1), "unique"},
-        {CsvEntity::Runs, runsCsv(3).replace(runsCsv(3).find("T08:00:02Z"), 10, "T07:00:02Z"), "monotone"},
-        {CsvEntity::StaticPoints, std::string(sampleStaticPoints()).replace(sampleStaticPoints().find(",0.4\n"), 5, ",inf\n"),
+        {CsvEntity::Runs, runsCsv(3).replace(runsCsv(3).find(",5,mV/V"), 7, ",95,mV/V"),
+         "root angle = 95 deg"},
+        {CsvEntity::Runs, runsCsv(3) + runsCsv(1, "V sweep", 0).substr(runsCsv(1).find('\n') + 1),
+         "unique"},
+        {CsvEntity::Runs, runsCsv(3).replace(runsCsv(3).find("T08:00:02Z"), 10, "T07:00:02Z"),
+         "monotone"},
+        {CsvEntity::StaticPoints,
+         std::string(sampleStaticPoints())
+             .replace(sampleStaticPoints().find(",0.4\n"), 5, ",inf\n"),
          "twist_deg = inf"},
-        {CsvEntity::Specimens, "code,layup,kind,free_length_mm,chord_mm\nP-9,[0]s,plate,-3,76\n", "free length = -0.003"},
+        {CsvEntity::Specimens, "code,layup,kind,free_length_mm,chord_mm\nP-9,[0]s,plate,-3,76\n",
+         "free length = -0.003"},
     };
     for (const auto& k : cases) {
         const auto before = exportCsv(c, k.e == CsvEntity::Frame ? CsvEntity::Materials : k.e);
@@ -207,10 +227,12 @@ TEST(CsvImport, FrameCsvRoundTripsThroughTheDatabase) {
     const auto stored = AirfoilRepository(d.connection()).frame("8019");
     ASSERT_TRUE(stored);
     ASSERT_EQ(stored->cl.size(), original.cl.size());
-    for (size_t i = 0; i < original.cl.size(); ++i) EXPECT_EQ(stored->cl[i].value, original.cl[i].value);
+    for (size_t i = 0; i < original.cl.size(); ++i)
+        EXPECT_EQ(stored->cl[i].value, original.cl[i].value);
     EXPECT_EQ(stored->source, original.source);
     EXPECT_EQ(exportFrameCsv(d.connection(), "8019"), aero::formatAirfoilFrame(original));
-    EXPECT_THROW(importCsv(d.connection(), CsvEntity::Frame, text, "frame_8019.csv"), InputError);  // exists
+    EXPECT_THROW(importCsv(d.connection(), CsvEntity::Frame, text, "frame_8019.csv"),
+                 InputError);  // exists
 }
 
 // Randomly damaged CSV for every importer: either a clean import or InputError/DbError, never
@@ -220,18 +242,20 @@ TEST(CsvImport, FuzzedInputNeverCrashesOrWritesPartially) {
     Database d(a.path);
     auto& c = d.connection();
     dbtest::fillBundled(c);
-    const std::string frame =
-        "# frame\n# chord_m=0.61 mach=0.3 reduced_frequency=0.1 alpha_mean_deg=10 alpha_amplitude_deg=10\n"
-        "quantity,alpha_deg,value\ncl,1,0.1\ncl,2,0.2\ncm,1,-0.01\n";
+    const std::string frame = "# frame\n# chord_m=0.61 mach=0.3 reduced_frequency=0.1 "
+                              "alpha_mean_deg=10 alpha_amplitude_deg=10\n"
+                              "quantity,alpha_deg,value\ncl,1,0.1\ncl,2,0.2\ncm,1,-0.01\n";
     const std::vector<std::pair<CsvEntity, std::string>> seeds = {
-        {CsvEntity::Materials, dbtest::slurp(std::string(FLUTTERLAB_SOURCE_DIR) + "/resources/materials.csv")},
+        {CsvEntity::Materials,
+         dbtest::slurp(std::string(FLUTTERLAB_SOURCE_DIR) + "/resources/materials.csv")},
         {CsvEntity::Specimens, exportCsv(c, CsvEntity::Specimens)},
         {CsvEntity::Gauges, sampleGauges()},
         {CsvEntity::StaticPoints, sampleStaticPoints()},
         {CsvEntity::Runs, runsCsv(4)},
         {CsvEntity::Frame, frame}};
-    const char* tables[] = {"materials", "specimens", "strain_gauges", "static_tests", "static_points",
-                            "test_series", "runs", "airfoil_frames", "airfoil_loop_points"};
+    const char* tables[] = {"materials",    "specimens",      "strain_gauges",
+                            "static_tests", "static_points",  "test_series",
+                            "runs",         "airfoil_frames", "airfoil_loop_points"};
     auto snapshot = [&] {
         std::vector<std::int64_t> v;
         for (const char* t : tables) v.push_back(rows(c, t));
@@ -267,7 +291,8 @@ TEST(CsvImport, FuzzedInputNeverCrashesOrWritesPartially) {
         }
     }
     EXPECT_GT(refused, 0);
-    EXPECT_GT(accepted, 0);  // some damage is harmless (e.g. a changed digit): both paths are exercised
+    EXPECT_GT(accepted,
+              0);  // some damage is harmless (e.g. a changed digit): both paths are exercised
     EXPECT_EQ(accepted + refused, 360);
     EXPECT_EQ(checkDatabase(a.path).integrity, "ok");
 }

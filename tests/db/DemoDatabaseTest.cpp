@@ -1,10 +1,10 @@
+#include "db/DemoDatabase.h"
 #include "TestDb.h"
+#include "core/common/Error.h"
 #include "db/AirfoilRepository.h"
 #include "db/Database.h"
-#include "db/DemoDatabase.h"
-#include "db/RepoSupport.h"
-#include "core/common/Error.h"
 #include "db/MaterialRepository.h"
+#include "db/RepoSupport.h"
 #include "db/SeriesRepository.h"
 #include "db/SpecimenRepository.h"
 
@@ -23,7 +23,8 @@ TEST(DemoDatabase, BuildsFromBundledDataAndFramesWhenPresent) {
     EXPECT_EQ(SpecimenRepository(db.connection()).all().size(), 10u);
     EXPECT_EQ(MaterialRepository(db.connection()).library().plies.size(), 1u);
     const auto names = AirfoilRepository(db.connection()).frameNames();
-    if (dbtest::slurp(frames + "/frame_8019.csv").empty()) GTEST_SKIP() << "no frames at " << frames;
+    if (dbtest::slurp(frames + "/frame_8019.csv").empty())
+        GTEST_SKIP() << "no frames at " << frames;
     EXPECT_EQ(names.size(), 6u);
     EXPECT_TRUE(SeriesRepository(db.connection()).find("McAlister frames"));
 }

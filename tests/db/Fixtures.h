@@ -1,7 +1,7 @@
 #pragma once
 // Sample records of every kind, for the repository, JSON and migration tests.
-#include "core/lab/LabRecords.h"
 #include "core/common/Units.h"
+#include "core/lab/LabRecords.h"
 #include "core/laminate/Material.h"
 #include "core/structure/Specimen.h"
 #include "db/CalibrationRepository.h"
@@ -16,7 +16,8 @@
 namespace dbtest {
 
 // Awkward text that must survive every round trip byte for byte.
-inline const std::string kNasty = "He said \"flutter\", then left;\nline 2, <script>alert('x')</script> µm 翼 Ωé";
+inline const std::string kNasty =
+    "He said \"flutter\", then left;\nline 2, <script>alert('x')</script> µm 翼 Ωé";
 
 inline void fillBundled(flutter::db::Connection& c) {
     flutter::db::MaterialRepository mr(c);
@@ -84,7 +85,8 @@ inline flutter::lab::VibrationTest vibration(const std::string& code) {
     v.specimenCode = code;
     v.method = flutter::lab::VibrationMethod::Pluck;
     v.date = "2026-02-03";
-    v.modes = {{"1B", 4.5, 0.012, {}}, {"1T", 37.2, std::nullopt, {{0.1, 0.02}, {0.2, 0.025}, {0.3, 0.03}}}};
+    v.modes = {{"1B", 4.5, 0.012, {}},
+               {"1T", 37.2, std::nullopt, {{0.1, 0.02}, {0.2, 0.025}, {0.3, 0.03}}}};
     return v;
 }
 
@@ -119,7 +121,8 @@ inline flutter::lab::WindTunnelRun run(std::int64_t seriesId, int seq) {
     r.rootAngle = flutter::units::degToRad(8);
     r.zeroBendingBefore = 0.001, r.zeroTorsionBefore = -0.002, r.zeroBendingAfter = 0.0012;
     r.meanBending = 0.5, r.meanTorsion = 0.1, r.oscBending = 0.05, r.oscTorsion = 0.02;
-    r.tipDeflectionMean = 0.01, r.tipDeflectionAmplitude = 0.002, r.tipTwistMean = 0.03, r.tipTwistAmplitude = 0.01;
+    r.tipDeflectionMean = 0.01, r.tipDeflectionAmplitude = 0.002, r.tipTwistMean = 0.03,
+    r.tipTwistAmplitude = 0.01;
     r.flutterObserved = seq % 2 == 1;
     r.frequency = seq % 2 ? std::optional<double>(6.5) : std::nullopt;
     r.notes = seq == 1 ? kNasty : "";

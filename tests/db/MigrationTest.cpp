@@ -23,33 +23,47 @@ void buildVersion1(const std::string& path) {
     ASSERT_EQ(c.userVersion(), 1);
     Transaction t(c);
     auto ins = [&](const char* sql) { Statement(c, sql).run(); };
-    ins("INSERT INTO materials(name, kind, e_l_pa, e_t_pa, nu_lt, g_lt_pa, density_kg_m3, ply_thickness_m, status,"
-        " source, sw_version, written_at) VALUES ('AS4', 'ply', 98e9, 7.9e9, 0.28, 5.6e9, 1520, 1.34e-4,"
+    ins("INSERT INTO materials(name, kind, e_l_pa, e_t_pa, nu_lt, g_lt_pa, density_kg_m3, "
+        "ply_thickness_m, status,"
+        " source, sw_version, written_at) VALUES ('AS4', 'ply', 98e9, 7.9e9, 0.28, 5.6e9, 1520, "
+        "1.34e-4,"
         " 'nominal', 'v1', '0.0.1', '2025-01-01T00:00:00Z')");
-    ins("INSERT INTO specimens(code, layup, kind, free_length_m, chord_m, plies, ply_material_id, fairing,"
-        " fairing_start, thickness_ratio, sw_version, written_at) VALUES ('P-0290', '[0_2/90]s', 'plate', 0.305,"
+    ins("INSERT INTO specimens(code, layup, kind, free_length_m, chord_m, plies, ply_material_id, "
+        "fairing,"
+        " fairing_start, thickness_ratio, sw_version, written_at) VALUES ('P-0290', '[0_2/90]s', "
+        "'plate', 0.305,"
         " 0.076, 6, 1, 'none', 0.1667, 0, '0.0.1', '2025-01-01T00:00:00Z')");
-    ins("INSERT INTO strain_gauges(specimen_id, channel, serial, gauge_factor, bridge_type, excitation_v,"
-        " amplifier_gain, spanwise_position_m, sw_version, written_at) VALUES (1, 'bending', 'G1', 2.1, 'full',"
+    ins("INSERT INTO strain_gauges(specimen_id, channel, serial, gauge_factor, bridge_type, "
+        "excitation_v,"
+        " amplifier_gain, spanwise_position_m, sw_version, written_at) VALUES (1, 'bending', 'G1', "
+        "2.1, 'full',"
         " 5, 100, 0.01, '0.0.1', '2025-01-01T00:00:00Z')");
-    ins("INSERT INTO calibrations(specimen_id, channel, slope, intercept, slope_std_error, intercept_std_error,"
-        " r_squared, n, residual_std_error, points_json, sw_version, written_at) VALUES (1, 'bending', 0.01, 0,"
+    ins("INSERT INTO calibrations(specimen_id, channel, slope, intercept, slope_std_error, "
+        "intercept_std_error,"
+        " r_squared, n, residual_std_error, points_json, sw_version, written_at) VALUES (1, "
+        "'bending', 0.01, 0,"
         " 1e-4, 1e-6, 0.999, 2, 1e-6, '[[0,0],[1,0.01]]', '0.0.1', '2025-01-01T00:00:00Z')");
     ins("INSERT INTO test_series(name, specimen_id, kind, sw_version, written_at) VALUES ('s', 1,"
         " 'constant_velocity', '0.0.1', '2025-01-01T00:00:00Z')");
     for (int i = 0; i < 5; ++i) {
-        Statement st(c, "INSERT INTO runs(series_id, sequence, started_at, ended_at, status, velocity_mps,"
-                        " root_angle_rad, output_unit, bending_calibration_id, sw_version, written_at)"
-                        " VALUES (1, ?, ?, ?, 'complete', ?, 0.1, 'mV/V', 1, '0.0.1', '2025-01-01T00:00:00Z')");
+        Statement st(
+            c,
+            "INSERT INTO runs(series_id, sequence, started_at, ended_at, status, velocity_mps,"
+            " root_angle_rad, output_unit, bending_calibration_id, sw_version, written_at)"
+            " VALUES (1, ?, ?, ?, 'complete', ?, 0.1, 'mV/V', 1, '0.0.1', '2025-01-01T00:00:00Z')");
         const std::string t0 = "2025-01-01T10:0" + std::to_string(i) + ":00Z";
         st.bindAll(i, t0, t0, 10.0 + i).run();
     }
-    Statement th(c, "INSERT INTO time_histories(run_id, channel, sample_rate_hz, sample_count, samples, sw_version,"
-                    " written_at) VALUES (1, 'bending', 100, 2, ?, '0.0.1', '2025-01-01T00:00:00Z')");
+    Statement th(c,
+                 "INSERT INTO time_histories(run_id, channel, sample_rate_hz, sample_count, "
+                 "samples, sw_version,"
+                 " written_at) VALUES (1, 'bending', 100, 2, ?, '0.0.1', '2025-01-01T00:00:00Z')");
     const double s[2] = {1.0, 2.0};
     th.bindBlob(1, s, sizeof s).run();
-    ins("INSERT INTO airfoil_frames(name, chord_m, mach, reduced_frequency, alpha_mean_deg, alpha_amplitude_deg,"
-        " sw_version, written_at) VALUES ('8019', 0.61, 0.3, 0.1, 10, 10, '0.0.1', '2025-01-01T00:00:00Z')");
+    ins("INSERT INTO airfoil_frames(name, chord_m, mach, reduced_frequency, alpha_mean_deg, "
+        "alpha_amplitude_deg,"
+        " sw_version, written_at) VALUES ('8019', 0.61, 0.3, 0.1, 10, 10, '0.0.1', "
+        "'2025-01-01T00:00:00Z')");
     t.commit();
 }
 }  // namespace
@@ -113,8 +127,10 @@ TEST(Migrations, RefusesNewerForeignAndDamagedFilesLeavingThemUntouched) {
         Database db(good.path);
         Transaction t(db.connection());
         for (int i = 0; i < 300; ++i) {
-            Statement st(db.connection(), "INSERT INTO metadata(entity, entity_id, key, value_json, sw_version,"
-                                          " written_at) VALUES ('x', ?, 'k', '\"padding padding padding\"', 'v', 't')");
+            Statement st(
+                db.connection(),
+                "INSERT INTO metadata(entity, entity_id, key, value_json, sw_version,"
+                " written_at) VALUES ('x', ?, 'k', '\"padding padding padding\"', 'v', 't')");
             st.bind(1, i).run();
         }
         t.commit();
@@ -162,7 +178,8 @@ TEST(Migrations, RefusesNewerForeignAndDamagedFilesLeavingThemUntouched) {
     TempFile truncated("truncated");
     dbtest::spit(truncated.path, bytes.substr(0, bytes.size() / 2 + 100));
     expectRefusedUntouched(truncated.path, "truncated");
-    // The truncation is caught from the header alone, also where quick_check is skipped (large files).
+    // The truncation is caught from the header alone, also where quick_check is skipped (large
+    // files).
     OpenOptions big;
     big.quickCheckLimitBytes = 0;
     EXPECT_THROW(Database(truncated.path, big), DbError);

@@ -20,13 +20,16 @@ using dbtest::TempFile;
 
 namespace {
 std::string bigRunsCsv(const std::string& series, int n) {
-    std::string s = "series,specimen,series_kind,sequence,started_at,ended_at,status,velocity_m_s,root_angle_deg,"
+    std::string s = "series,specimen,series_kind,sequence,started_at,ended_at,status,velocity_m_s,"
+                    "root_angle_deg,"
                     "output_unit,mean_bending,notes\n";
     for (int i = 0; i < n; ++i) {
         char t[32];
-        std::snprintf(t, sizeof t, "2026-03-01T%02d:%02d:%02dZ", i / 3600 % 24, i / 60 % 60, i % 60);
-        s += series + ",P-0290,constant_velocity," + std::to_string(i) + "," + t + "," + t + ",complete," +
-             std::to_string(5 + i % 30) + ",2,mV/V,0.5,\"run, " + std::to_string(i) + "\"\n";
+        std::snprintf(t, sizeof t, "2026-03-01T%02d:%02d:%02dZ", i / 3600 % 24, i / 60 % 60,
+                      i % 60);
+        s += series + ",P-0290,constant_velocity," + std::to_string(i) + "," + t + "," + t +
+             ",complete," + std::to_string(5 + i % 30) + ",2,mV/V,0.5,\"run, " + std::to_string(i) +
+             "\"\n";
     }
     return s;
 }
@@ -78,7 +81,8 @@ TEST(Reliability, SigkillMidImportLeavesAllOrNothingAt20KillPoints) {
     }
     int st = 0;
     ::waitpid(probe, &st, 0);
-    const auto whole = std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now() - t0);
+    const auto whole = std::chrono::duration_cast<std::chrono::microseconds>(
+        std::chrono::steady_clock::now() - t0);
     ASSERT_TRUE(WIFEXITED(st) && WEXITSTATUS(st) == 0);
 
     // Kill points adapt around the moment the import commits (a kill that left nothing moves

@@ -1,12 +1,12 @@
 #include "Fixtures.h"
 #include "TestDb.h"
 #include "core/common/Error.h"
-#include "flutterlab/Version.h"
 #include "db/AirfoilRepository.h"
 #include "db/Database.h"
 #include "db/MetadataRepository.h"
 #include "db/PredictionCache.h"
 #include "db/TimeHistoryRepository.h"
+#include "flutterlab/Version.h"
 
 #include <cmath>
 #include <gtest/gtest.h>
@@ -67,8 +67,10 @@ TEST(Repositories, GaugesStaticTestsVibrationRoundTrip) {
     EXPECT_EQ(g[0].location, dbtest::kNasty);
     EXPECT_EQ(g[0].bridge, lab::BridgeType::Half);
     EXPECT_EQ(g[0].gaugeFactor, 2.09);
-    EXPECT_THROW(GaugeRepository(c).insert(dbtest::gauge("P-0290", "A1")), InputError);  // duplicate serial
-    EXPECT_THROW(GaugeRepository(c).insert(dbtest::gauge("X-0000", "A2")), InputError);  // unknown specimen
+    EXPECT_THROW(GaugeRepository(c).insert(dbtest::gauge("P-0290", "A1")),
+                 InputError);  // duplicate serial
+    EXPECT_THROW(GaugeRepository(c).insert(dbtest::gauge("X-0000", "A2")),
+                 InputError);  // unknown specimen
 
     StaticTestRepository(c).insert(dbtest::staticTest("P-0290"));
     auto t = StaticTestRepository(c).forSpecimen("P-0290");
@@ -99,12 +101,14 @@ TEST(Repositories, CalibrationVersionsAreImmutableAndRunsReferToThem) {
     EXPECT_EQ(cr.find(v1)->supersededBy, v2);
     EXPECT_EQ(cr.current("P-0290", lab::GaugeChannel::Bending)->id, v2);
     EXPECT_EQ(cr.find(v1)->points, dbtest::calibration("P-0290", 0.01).points);
-    EXPECT_THROW(cr.supersede(v1, dbtest::calibration("P-0290", 0.012)), InputError);  // already superseded
+    EXPECT_THROW(cr.supersede(v1, dbtest::calibration("P-0290", 0.012)),
+                 InputError);  // already superseded
     // The database itself refuses edits, and deletes of versions in use, whoever tries: v2
     // supersedes v1 (a delete of v2 alone), and below a run uses v1.
     EXPECT_THROW(Statement(c, "UPDATE calibrations SET slope = 2 WHERE id = 2").run(), DbError);
     EXPECT_THROW(Statement(c, "DELETE FROM calibrations WHERE id = 2").run(), DbError);
-    EXPECT_THROW(Statement(c, "UPDATE calibrations SET superseded_by = NULL WHERE id = 1").run(), DbError);
+    EXPECT_THROW(Statement(c, "UPDATE calibrations SET superseded_by = NULL WHERE id = 1").run(),
+                 DbError);
     EXPECT_EQ(cr.find(v2)->slope, 0.011);
 
     const auto sid = SeriesRepository(c).insert(dbtest::series("P-0290", "alpha sweep"));
@@ -127,7 +131,8 @@ TEST(Repositories, RunsRoundTripEveryFieldAndInterruptedRunsAreAborted) {
         auto& c = db.connection();
         dbtest::fillBundled(c);
         const auto sid = SeriesRepository(c).insert(dbtest::series("W-0290", "s1"));
-        EXPECT_EQ(SeriesRepository(c).find("s1")->modelOptionsJson, R"({"aero":"onera","modes":3})");
+        EXPECT_EQ(SeriesRepository(c).find("s1")->modelOptionsJson,
+                  R"({"aero":"onera","modes":3})");
         RunRepository rr(c);
         const auto r1 = dbtest::run(sid, 1);
         rr.insert(r1);
@@ -173,7 +178,8 @@ TEST(Repositories, RunsRoundTripEveryFieldAndInterruptedRunsAreAborted) {
         // ... until its owner is a process that has died (as after a crash).
         Statement own(c, "UPDATE runs SET owner = ? WHERE id = ?");
         const std::string self = processOwner();
-        own.bindAll(self.substr(0, self.rfind(':') + 1) + std::to_string(dbtest::deadPid()), rid).run();
+        own.bindAll(self.substr(0, self.rfind(':') + 1) + std::to_string(dbtest::deadPid()), rid)
+            .run();
     }
     Database db(f.path);
     EXPECT_EQ(db.interruptedRuns(), 1);
@@ -221,7 +227,8 @@ TEST(Repositories, FramesCoefficientsPredictionsMetadata) {
     aero::AirfoilFrame fr;
     fr.name = "8019";
     fr.description = dbtest::kNasty;
-    fr.chord = 0.61, fr.mach = 0.3, fr.reducedFrequency = 0.1, fr.alphaMeanDeg = 10, fr.alphaAmplitudeDeg = 10;
+    fr.chord = 0.61, fr.mach = 0.3, fr.reducedFrequency = 0.1, fr.alphaMeanDeg = 10,
+    fr.alphaAmplitudeDeg = 10;
     fr.cl = {{0, 0.1}, {5, 0.6}};
     fr.cd = {{1, 0.01}};
     AirfoilRepository ar(c);
@@ -300,7 +307,8 @@ TEST(Connection, TransactionRollsBackOnExceptionAndNests) {
         MaterialRepository(c).insert(laminate::MaterialLibrary::bundled().plies[0]);
         try {
             Transaction inner(c);
-            MaterialRepository(c).insert(laminate::MaterialLibrary::bundled().plies[0]);  // duplicate
+            MaterialRepository(c).insert(
+                laminate::MaterialLibrary::bundled().plies[0]);  // duplicate
             inner.commit();
         } catch (const InputError&) {
         }

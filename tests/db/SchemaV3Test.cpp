@@ -5,8 +5,8 @@
 #include "core/common/Error.h"
 #include "db/Database.h"
 #include "db/GaugeRepository.h"
-#include "db/Migrations.h"
 #include "db/LabCsv.h"
+#include "db/Migrations.h"
 #include "db/RepoSupport.h"
 #include "db/SpecimenJson.h"
 #include "db/TimeHistoryRepository.h"
@@ -47,35 +47,53 @@ void buildVersion2(const std::string& path) {
     ASSERT_EQ(c.userVersion(), 2);
     Transaction t(c);
     auto ins = [&](const char* sql) { Statement(c, sql).run(); };
-    ins("INSERT INTO materials(name, kind, e_l_pa, e_t_pa, nu_lt, g_lt_pa, density_kg_m3, ply_thickness_m, status,"
-        " sw_version, written_at) VALUES ('AS4', 'ply', 98e9, 7.9e9, 0.28, 5.6e9, 1520, 1.34e-4, 'nominal', 'v2', 'x')");
-    ins("INSERT INTO specimens(code, layup, kind, free_length_m, chord_m, plies, ply_material_id, fairing,"
-        " fairing_start, thickness_ratio, sw_version, written_at) VALUES ('P-0290', '[0_2/90]s', 'plate', 0.305,"
+    ins("INSERT INTO materials(name, kind, e_l_pa, e_t_pa, nu_lt, g_lt_pa, density_kg_m3, "
+        "ply_thickness_m, status,"
+        " sw_version, written_at) VALUES ('AS4', 'ply', 98e9, 7.9e9, 0.28, 5.6e9, 1520, 1.34e-4, "
+        "'nominal', 'v2', 'x')");
+    ins("INSERT INTO specimens(code, layup, kind, free_length_m, chord_m, plies, ply_material_id, "
+        "fairing,"
+        " fairing_start, thickness_ratio, sw_version, written_at) VALUES ('P-0290', '[0_2/90]s', "
+        "'plate', 0.305,"
         " 0.076, 6, 1, 'none', 0.1667, 0, 'v2', 'x')");
     // static tests 1 (SIMULATED label), 2 (notes only), 3 (operator only), 4 (real)
-    ins("INSERT INTO static_tests(specimen_id, label, operator, load_chord_position, output_unit, notes, sw_version,"
-        " written_at) VALUES (1, 'SIMULATED force 1', 'simulated rig', 0.5, 'V', 'simulated = true. rig', 'v2', 'x'),"
+    ins("INSERT INTO static_tests(specimen_id, label, operator, load_chord_position, output_unit, "
+        "notes, sw_version,"
+        " written_at) VALUES (1, 'SIMULATED force 1', 'simulated rig', 0.5, 'V', 'simulated = "
+        "true. rig', 'v2', 'x'),"
         " (1, 'moment A', '', 0.5, 'V', 'simulated = true. Simulated rig (never data)', 'v2', 'x'),"
         " (1, 'moment B', 'Simulated Rig', 0.5, 'V', '', 'v2', 'x'),"
         " (1, 'bending 1', 'J. Dunn', 0.25, 'mV/V', 'a real test; not simulated', 'v2', 'x')");
-    ins("INSERT INTO calibrations(specimen_id, channel, static_test_id, slope, intercept, slope_std_error,"
-        " intercept_std_error, r_squared, n, residual_std_error, points_json, operator, sw_version, written_at)"
-        " VALUES (1, 'bending', 1, 0.01, 0, 1e-4, 1e-6, 0.999, 2, 1e-6, '[[0,0],[1,0.01]]', 'simulated rig', 'v2', 'x'),"
-        " (1, 'torsion', 2, 0.02, 0, 1e-4, 1e-6, 0.999, 2, 1e-6, '[[0,0],[1,0.02]]', '', 'v2', 'x'),"
-        " (1, 'bending', 4, 0.03, 0, 1e-4, 1e-6, 0.999, 2, 1e-6, '[[0,0],[1,0.03]]', 'K. D.', 'v2', 'x')");
-    ins("INSERT INTO vibration_tests(specimen_id, method, operator, notes, sw_version, written_at) VALUES"
+    ins("INSERT INTO calibrations(specimen_id, channel, static_test_id, slope, intercept, "
+        "slope_std_error,"
+        " intercept_std_error, r_squared, n, residual_std_error, points_json, operator, "
+        "sw_version, written_at)"
+        " VALUES (1, 'bending', 1, 0.01, 0, 1e-4, 1e-6, 0.999, 2, 1e-6, '[[0,0],[1,0.01]]', "
+        "'simulated rig', 'v2', 'x'),"
+        " (1, 'torsion', 2, 0.02, 0, 1e-4, 1e-6, 0.999, 2, 1e-6, '[[0,0],[1,0.02]]', '', 'v2', "
+        "'x'),"
+        " (1, 'bending', 4, 0.03, 0, 1e-4, 1e-6, 0.999, 2, 1e-6, '[[0,0],[1,0.03]]', 'K. D.', "
+        "'v2', 'x')");
+    ins("INSERT INTO vibration_tests(specimen_id, method, operator, notes, sw_version, written_at) "
+        "VALUES"
         " (1, 'sweep', 'simulated rig', 'simulated = true. SIMULATED vibration test', 'v2', 'x'),"
         " (1, 'pluck', 'J. Dunn', '', 'v2', 'x')");
-    ins("INSERT INTO vibration_modes(vibration_test_id, sequence, label, frequency_hz, sw_version, written_at)"
+    ins("INSERT INTO vibration_modes(vibration_test_id, sequence, label, frequency_hz, sw_version, "
+        "written_at)"
         " VALUES (1, 0, 'mode 1', 4.1, 'v2', 'x'), (2, 0, '1B', 4.3, 'v2', 'x')");
-    ins("INSERT INTO test_series(name, specimen_id, kind, operator, notes, sw_version, written_at) VALUES"
-        " ('SIMULATED P-0290 root angle 2 deg', 1, 'constant_root_angle', 'simulated rig', 'simulated = true.', 'v2', 'x'),"
+    ins("INSERT INTO test_series(name, specimen_id, kind, operator, notes, sw_version, written_at) "
+        "VALUES"
+        " ('SIMULATED P-0290 root angle 2 deg', 1, 'constant_root_angle', 'simulated rig', "
+        "'simulated = true.', 'v2', 'x'),"
         " ('real sweep', 1, 'constant_velocity', 'J. Dunn', '', 'v2', 'x')");
-    ins("INSERT INTO runs(series_id, sequence, started_at, ended_at, status, abort_reason, velocity_mps,"
+    ins("INSERT INTO runs(series_id, sequence, started_at, ended_at, status, abort_reason, "
+        "velocity_mps,"
         " root_angle_rad, output_unit, simulated, sw_version, written_at) VALUES"
-        " (1, 1, '2026-01-01T10:00:00Z', '2026-01-01T10:00:00Z', 'complete', '', 30, 0.03, 'V', 1, 'v2', 'x'),"
+        " (1, 1, '2026-01-01T10:00:00Z', '2026-01-01T10:00:00Z', 'complete', '', 30, 0.03, 'V', 1, "
+        "'v2', 'x'),"
         " (1, 2, '2026-01-01T10:10:00Z', '2026-01-01T10:10:00Z', 'aborted',"
-        "  'simulated: tip twist beyond 30 deg at t = 1.2 s (the simulated wing diverged)', 37, 0.03, 'V', 1, 'v2', 'x'),"
+        "  'simulated: tip twist beyond 30 deg at t = 1.2 s (the simulated wing diverged)', 37, "
+        "0.03, 'V', 1, 'v2', 'x'),"
         " (2, 1, '2026-01-02T10:00:00Z', '', 'running', '', 20, 0, 'mV/V', 0, 'v2', 'x')");
     t.commit();
 }
@@ -100,7 +118,8 @@ TEST(SchemaV3, Version2FileMigratesAndBackFillsTheSimulatedColumns) {
     for (const auto& t : statics) EXPECT_EQ(t.simulated, t.label != "bending 1") << t.label;
     // Load kind back-filled from the words version 2's calibration went by ("moment", "couple").
     for (const auto& t : statics)
-        EXPECT_EQ(t.loadKind, t.label.rfind("moment", 0) == 0 ? lab::StaticLoadKind::Couple : lab::StaticLoadKind::Force)
+        EXPECT_EQ(t.loadKind, t.label.rfind("moment", 0) == 0 ? lab::StaticLoadKind::Couple
+                                                              : lab::StaticLoadKind::Force)
             << t.label;
     auto cals = CalibrationRepository(c).all();
     ASSERT_EQ(cals.size(), 3u);
@@ -122,9 +141,14 @@ TEST(SchemaV3, Version2FileMigratesAndBackFillsTheSimulatedColumns) {
     EXPECT_EQ(db.interruptedRuns(), 1);
     EXPECT_EQ(RunRepository(c).forSeries(2).at(0).status, lab::RunStatus::Aborted);
     // Calibrations stay immutable after the trigger was recreated, simulated included.
-    EXPECT_THROW(Statement(c, "UPDATE calibrations SET superseded_by = 3, simulated = 0 WHERE id = 1").run(), DbError);
-    EXPECT_THROW(Statement(c, "UPDATE calibrations SET superseded_by = 3, slope = 1 WHERE id = 1").run(), DbError);
-    Statement(c, "UPDATE calibrations SET superseded_by = 3 WHERE id = 1").run();  // the one change allowed
+    EXPECT_THROW(
+        Statement(c, "UPDATE calibrations SET superseded_by = 3, simulated = 0 WHERE id = 1").run(),
+        DbError);
+    EXPECT_THROW(
+        Statement(c, "UPDATE calibrations SET superseded_by = 3, slope = 1 WHERE id = 1").run(),
+        DbError);
+    Statement(c, "UPDATE calibrations SET superseded_by = 3 WHERE id = 1")
+        .run();  // the one change allowed
     EXPECT_EQ(CalibrationRepository(c).find(1)->supersededBy, 3);
     EXPECT_TRUE(CalibrationRepository(c).find(1)->simulated);
     EXPECT_EQ(checkDatabase(f.path).integrity, "ok");
@@ -197,7 +221,8 @@ TEST(SchemaV3, SaveCopyIsACompleteConsistentFileAndAtomic) {
         EXPECT_EQ(rep.schemaVersion, kLatestSchemaVersion);
         EXPECT_EQ(rep.rowCounts, checkDatabase(f.path).rowCounts);
         Database other(copy.path);
-        const auto a = RunRepository(c).forSeries(sid), b = RunRepository(other.connection()).forSeries(sid);
+        const auto a = RunRepository(c).forSeries(sid),
+                   b = RunRepository(other.connection()).forSeries(sid);
         ASSERT_EQ(a.size(), b.size());
         for (size_t i = 0; i < a.size(); ++i) {
             EXPECT_EQ(a[i].startedAt, b[i].startedAt);
@@ -220,7 +245,8 @@ TEST(SchemaV3, SaveCopyIsACompleteConsistentFileAndAtomic) {
     EXPECT_FALSE(exists(nowhere));
     EXPECT_FALSE(exists(nowhere + ".tmp-" + std::to_string(::getpid())));
     // A destination that cannot be written (a directory) leaves the directory as it was.
-    const std::string dir = dbtest::tempDir() + "/flutterlab_copy_dir_" + std::to_string(::getpid());
+    const std::string dir =
+        dbtest::tempDir() + "/flutterlab_copy_dir_" + std::to_string(::getpid());
     ::mkdir(dir.c_str(), 0700);
     EXPECT_THROW(saveCopy(db, dir), DbError);
     struct stat st {};
@@ -352,7 +378,8 @@ TEST(SchemaV3, RemoveRefusesWithDependentsAndNamesThem) {
     auto r = dbtest::run(sid, 7);
     r.bendingCalibrationId = k2;
     const auto rid = RunRepository(c).insert(r);
-    Statement(c, "INSERT INTO time_histories(run_id, channel, sample_rate_hz, sample_count, samples, sw_version,"
+    Statement(c, "INSERT INTO time_histories(run_id, channel, sample_rate_hz, sample_count, "
+                 "samples, sw_version,"
                  " written_at) VALUES (1, 'bending', 100, 0, x'', 'v', 'w')")
         .run();
 
@@ -505,9 +532,14 @@ TEST(SchemaV3, CsvAndSpecimenJsonCarryTheNewFieldsAndModeShapesImport) {
     const auto vid = VibrationRepository(c).insert(dbtest::vibration("W-0290"));
     // Mode shapes by CSV: mode by number and by label, mm, the test's specimen checked.
     const std::string shapes = "specimen,test,mode,x_mm,y_mm,amplitude\n"
-                               "W-0290," + std::to_string(vid) + ",1,100,0,0.5\n"
-                               "," + std::to_string(vid) + ",1T,200,38,-1\n"
-                               "W-0290," + std::to_string(vid) + ",1T,200,76,1\n";
+                               "W-0290," +
+                               std::to_string(vid) +
+                               ",1,100,0,0.5\n"
+                               "," +
+                               std::to_string(vid) +
+                               ",1T,200,38,-1\n"
+                               "W-0290," +
+                               std::to_string(vid) + ",1T,200,76,1\n";
     EXPECT_EQ(importCsv(c, CsvEntity::ModeShapes, shapes).records, 3);
     auto v = VibrationRepository(c).find(vid);
     ASSERT_EQ(v->modes[0].shapePoints.size(), 1u);
@@ -519,23 +551,31 @@ TEST(SchemaV3, CsvAndSpecimenJsonCarryTheNewFieldsAndModeShapesImport) {
     const std::vector<std::string> bads = {"9999,1,0,0,1", std::to_string(vid) + ",3,0,0,1",
                                            std::to_string(vid) + ",1,0,0,x"};
     for (const auto& bad : bads) {
-        EXPECT_THROW(importCsv(c, CsvEntity::ModeShapes, "test,mode,x_mm,y_mm,amplitude\n" + bad + "\n"), InputError) << bad;
+        EXPECT_THROW(
+            importCsv(c, CsvEntity::ModeShapes, "test,mode,x_mm,y_mm,amplitude\n" + bad + "\n"),
+            InputError)
+            << bad;
     }
-    EXPECT_THROW(importCsv(c, CsvEntity::ModeShapes, "specimen,test,mode,x_mm,y_mm,amplitude\nP-0290," +
-                                                         std::to_string(vid) + ",1,0,0,1\n"),
+    EXPECT_THROW(importCsv(c, CsvEntity::ModeShapes,
+                           "specimen,test,mode,x_mm,y_mm,amplitude\nP-0290," + std::to_string(vid) +
+                               ",1,0,0,1\n"),
                  InputError);
     EXPECT_EQ(VibrationRepository(c).find(vid)->modes[0].shapePoints.size(), 1u);
     // CSV export -> import into a second database carries the flags.
-    const auto sp = importCsv(dbb.connection(), CsvEntity::StaticPoints, exportCsv(c, CsvEntity::StaticPoints));
+    const auto sp =
+        importCsv(dbb.connection(), CsvEntity::StaticPoints, exportCsv(c, CsvEntity::StaticPoints));
     EXPECT_EQ(sp.simulated, 4);
     const auto rr = importCsv(dbb.connection(), CsvEntity::Runs, exportCsv(c, CsvEntity::Runs));
     EXPECT_EQ(rr.simulated, 1);
     EXPECT_TRUE(StaticTestRepository(dbb.connection()).all().at(0).simulated);
-    EXPECT_EQ(StaticTestRepository(dbb.connection()).all().at(0).loadKind, lab::StaticLoadKind::Couple);
+    EXPECT_EQ(StaticTestRepository(dbb.connection()).all().at(0).loadKind,
+              lab::StaticLoadKind::Couple);
     {  // an unknown load kind is refused, naming the column
         std::string bad = exportCsv(c, CsvEntity::StaticPoints);
-        for (size_t at; (at = bad.find(",couple")) != std::string::npos;) bad.replace(at, 7, ",torque");
-        for (size_t at; (at = bad.find(t.label)) != std::string::npos;) bad.replace(at, t.label.size(), "other label");
+        for (size_t at; (at = bad.find(",couple")) != std::string::npos;)
+            bad.replace(at, 7, ",torque");
+        for (size_t at; (at = bad.find(t.label)) != std::string::npos;)
+            bad.replace(at, t.label.size(), "other label");
         try {
             importCsv(dbb.connection(), CsvEntity::StaticPoints, bad);
             ADD_FAILURE() << "load kind 'torque' accepted";
@@ -550,7 +590,8 @@ TEST(SchemaV3, CsvAndSpecimenJsonCarryTheNewFieldsAndModeShapesImport) {
     EXPECT_TRUE(r2.simulated);
     EXPECT_TRUE(r2.divergenceObserved);
     const std::string exported = exportCsv(c, CsvEntity::ModeShapes);
-    EXPECT_NE(exported.find("W-0290," + std::to_string(vid) + ",2,200,76,1"), std::string::npos) << exported;
+    EXPECT_NE(exported.find("W-0290," + std::to_string(vid) + ",2,200,76,1"), std::string::npos)
+        << exported;
     // Specimen JSON (format version 2) round-trips flags and shape points.
     auto k = dbtest::calibration("W-0290", 0.01);
     k.simulated = true;
@@ -599,7 +640,9 @@ TEST(SchemaV3, StrainGaugesUpdateAndRemoveLikeTheOtherEntities) {
         gauges.remove(a);
         ADD_FAILURE() << "a gauge in use was removed";
     } catch (const InputError& e) {
-        EXPECT_NE(std::string(e.what()).find("calibration versions " + std::to_string(kid)), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("calibration versions " + std::to_string(kid)),
+                  std::string::npos)
+            << e.what();
     }
     EXPECT_TRUE(gauges.find(a));
     gauges.remove(b);

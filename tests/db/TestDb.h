@@ -18,7 +18,8 @@ inline std::string tempDir() {
 
 inline std::string tempPath(const std::string& tag) {
     static int n = 0;
-    return tempDir() + "/flutterlab_dbtest_" + std::to_string(::getpid()) + "_" + std::to_string(n++) + "_" + tag + ".flab";
+    return tempDir() + "/flutterlab_dbtest_" + std::to_string(::getpid()) + "_" +
+           std::to_string(n++) + "_" + tag + ".flab";
 }
 
 struct TempFile {

@@ -71,7 +71,8 @@ TEST_F(Background, EntityViewsShowComputingFirstThenThePrediction) {
     auto* vib = window().openEditor(EditorKind::VibrationTest, code);
     fill(*vib, "modes", "1B, 7.9\n2B, 50\n1T, 60");
     ASSERT_TRUE(vib->save()) << vib->generalError().toStdString();
-    QWidget* w = window().openEntity(NodeKind::VibrationTest, db::VibrationRepository(conn()).forSpecimen(code).at(0).id);
+    QWidget* w = window().openEntity(NodeKind::VibrationTest,
+                                     db::VibrationRepository(conn()).forSpecimen(code).at(0).id);
     ASSERT_NE(w, nullptr);
     auto* table = w->findChild<QTableWidget*>("FrequencyTable");
     ASSERT_NE(table, nullptr);
@@ -98,7 +99,8 @@ TEST_F(Background, EntityViewsShowComputingFirstThenThePrediction) {
     EXPECT_FALSE(plot->spec().predictions.empty());
     EXPECT_FALSE(computing(plot->spec()));
 
-    if (!window().projectModel().find(NodeKind::AirfoilFrame, 1).isValid()) GTEST_SKIP() << "no frames in the demo";
+    if (!window().projectModel().find(NodeKind::AirfoilFrame, 1).isValid())
+        GTEST_SKIP() << "no frames in the demo";
     auto* frame = qobject_cast<PlotView*>(window().openEntity(NodeKind::AirfoilFrame, 1));
     ASSERT_NE(frame, nullptr);
     EXPECT_FALSE(frame->spec().experiments.empty());
@@ -130,7 +132,8 @@ TEST_F(Background, LcoPlotsOverlayTheHarmonicBalancePredictionOnTheDemoSeries) {
             EXPECT_EQ(c.style, LineStyle::Dotted);
             ASSERT_EQ(c.parts.size(), 1u);
             ASSERT_GE(c.parts[0].size(), 2u);
-            for (const auto& p : c.parts[0]) EXPECT_TRUE(std::isfinite(p.x) && std::isfinite(p.y) && p.x > 0);
+            for (const auto& p : c.parts[0])
+                EXPECT_TRUE(std::isfinite(p.x) && std::isfinite(p.y) && p.x > 0);
         }
     }
     // Amplitude continuation from 0.25° of tip twist: the first cycle sits near the
@@ -141,7 +144,8 @@ TEST_F(Background, LcoPlotsOverlayTheHarmonicBalancePredictionOnTheDemoSeries) {
     ASSERT_FALSE(fb.empty());
     double onset = 0, best = 1e9;
     for (const auto& p : fb.front().parts.at(0))
-        if (std::abs(p.x - 2.0) < best) best = std::abs(p.x - 2.0), onset = p.y;  // x [deg], y [m/s]
+        if (std::abs(p.x - 2.0) < best)
+            best = std::abs(p.x - 2.0), onset = p.y;  // x [deg], y [m/s]
     ASSERT_LT(best, 0.6);
     // Tolerance from the branch itself: the boundary is the cycle of a_fb = 0.05° (Boundary
     // options' amplitude), the first plotted one has a0 = 0.25°, the next a1. Along a branch
@@ -161,7 +165,8 @@ TEST_F(Background, LcoPlotsOverlayTheHarmonicBalancePredictionOnTheDemoSeries) {
 
 TEST_F(Background, ExportReportWritesTheDemoSeriesAsPdfAndHtmlInTheBackground) {
     const auto series = demoSeries();
-    window().projectTree().setCurrentIndex(window().projectModel().find(NodeKind::TestSeries, series.id));
+    window().projectTree().setCurrentIndex(
+        window().projectModel().find(NodeKind::TestSeries, series.id));
     const auto sel = window().selectedReportSelection();
     ASSERT_TRUE(sel.has_value());
     EXPECT_EQ(sel->scope, ReportScope::Series);
@@ -173,8 +178,9 @@ TEST_F(Background, ExportReportWritesTheDemoSeriesAsPdfAndHtmlInTheBackground) {
 
     bool lastOk = false;
     QStringList lastFiles;
-    QObject::connect(&window().reportJob(), &ReportExportJob::finished,
-                     [&](bool ok, const QStringList& files, const QString&) { lastOk = ok, lastFiles = files; });
+    QObject::connect(
+        &window().reportJob(), &ReportExportJob::finished,
+        [&](bool ok, const QStringList& files, const QString&) { lastOk = ok, lastFiles = files; });
     // Cancelled at once: nothing is written.
     const QString cancelled = dir_.filePath("cancelled.pdf");
     ASSERT_TRUE(window().exportReport(*sel, ReportFormat::Pdf, cancelled));
@@ -197,7 +203,8 @@ TEST_F(Background, ExportReportWritesTheDemoSeriesAsPdfAndHtmlInTheBackground) {
         QProcess p;
         p.start("pdftotext", {"-raw", pdf, "-"});
         ASSERT_TRUE(p.waitForFinished(20000));
-        EXPECT_TRUE(QString::fromUtf8(p.readAllStandardOutput()).contains(QString::fromStdString(series.name)));
+        EXPECT_TRUE(QString::fromUtf8(p.readAllStandardOutput())
+                        .contains(QString::fromStdString(series.name)));
     }
     ASSERT_TRUE(window().exportReport(*sel, ReportFormat::Html, html));
     window().reportJob().waitForIdle();

@@ -33,7 +33,9 @@ class LabEdit : public test::LabFixture {
 protected:
     db::Connection& conn() { return window().session().database().connection(); }
     QUndoStack& undo() { return window().undoStack(); }
-    std::int64_t specimenId(const std::string& code) { return db::SpecimenRepository(conn()).idOf(code); }
+    std::int64_t specimenId(const std::string& code) {
+        return db::SpecimenRepository(conn()).idOf(code);
+    }
     std::int64_t newStaticTest(const std::string& code) {
         auto* st = window().openEditor(EditorKind::StaticTest, code);
         fill(*st, "label", "edit me");
@@ -61,7 +63,8 @@ TEST_F(LabEdit, SaveCopyOpensAndHoldsTheNewEntities) {
     const auto s = db::SpecimenRepository(d.connection()).find("C-0001");
     ASSERT_TRUE(s.has_value());
     EXPECT_NEAR(s->chord, 0.080, 1e-12);
-    EXPECT_EQ(db::SpecimenRepository(d.connection()).all().size(), db::SpecimenRepository(conn()).all().size());
+    EXPECT_EQ(db::SpecimenRepository(d.connection()).all().size(),
+              db::SpecimenRepository(conn()).all().size());
     // Onto the open file itself: refused, said, nothing broken.
     EXPECT_FALSE(window().saveCopy(window().session().path(), &error));
     EXPECT_FALSE(error.isEmpty());
@@ -119,7 +122,8 @@ TEST_F(LabEdit, UndoThatDbRefusesIsSaidAndKeepsTheEntity) {
         GTEST_SKIP() << "calibration not accepted: " << e.what();
     }
     QString said;
-    QObject::connect(&window().session(), &DatabaseSession::failed, [&](const QString& m) { said = m; });
+    QObject::connect(&window().session(), &DatabaseSession::failed,
+                     [&](const QString& m) { said = m; });
     undo().undo();
     EXPECT_TRUE(db::StaticTestRepository(conn()).find(id).has_value());
     EXPECT_FALSE(said.isEmpty());
@@ -136,18 +140,21 @@ TEST_F(LabEdit, EditorsEditStoredEntitiesWithUndoRedoAndRejectInvalidEdits) {
     fill(*sp, "chord", "-5");
     EXPECT_FALSE(sp->save());
     EXPECT_FALSE(sp->errorText("chord").isEmpty()) << sp->generalError().toStdString();
-    EXPECT_DOUBLE_EQ(db::SpecimenRepository(c).find("P-0290")->chord, before.chord) << "nothing written";
+    EXPECT_DOUBLE_EQ(db::SpecimenRepository(c).find("P-0290")->chord, before.chord)
+        << "nothing written";
     fill(*sp, "chord", "80");
     ASSERT_TRUE(sp->save()) << sp->generalError().toStdString();
     EXPECT_NEAR(db::SpecimenRepository(c).find("P-0290")->chord, 0.080, 1e-12);
-    EXPECT_EQ(db::SpecimenRepository(c).find("P-0290")->layup, before.layup) << "the other fields kept";
+    EXPECT_EQ(db::SpecimenRepository(c).find("P-0290")->layup, before.layup)
+        << "the other fields kept";
     undo().undo();
     EXPECT_DOUBLE_EQ(db::SpecimenRepository(c).find("P-0290")->chord, before.chord);
     undo().redo();
     EXPECT_NEAR(db::SpecimenRepository(c).find("P-0290")->chord, 0.080, 1e-12);
 
     // Lab > Edit selected (Ctrl+E) opens the same editor for the node selected in the tree.
-    window().projectTree().setCurrentIndex(window().projectModel().find(NodeKind::Specimen, specimenId("P-0290")));
+    window().projectTree().setCurrentIndex(
+        window().projectModel().find(NodeKind::Specimen, specimenId("P-0290")));
     auto* action = window().findChild<QAction*>("EditSelected");
     ASSERT_NE(action, nullptr);
     action->trigger();
@@ -261,7 +268,8 @@ TEST_F(LabEdit, SimulatedRecordsAreFlaggedFromTheirFields) {
     };
     for (const auto& sp : db::SpecimenRepository(c).all()) {
         for (const auto& t : db::StaticTestRepository(c).forSpecimen(sp.code)) {
-            EXPECT_EQ(label(NodeKind::StaticTest, t.id).contains("[simulated]"), t.simulated) << t.label;
+            EXPECT_EQ(label(NodeKind::StaticTest, t.id).contains("[simulated]"), t.simulated)
+                << t.label;
             flagged += t.simulated;
             if (t.simulated) {
                 const auto p = staticTestPlots(window().session().database(), t.id);

@@ -16,7 +16,8 @@ QString demoDatabaseCopy(QTemporaryDir& dir) {
         built = master.filePath("demo-master.flab");
         const QString frames = QString(FLUTTERLAB_SHARED_DIR) + "/data/mcalister";
         std::vector<std::string> notes;
-        db::buildDemoDatabase(built.toStdString(), QDir(frames).exists() ? frames.toStdString() : "", &notes);
+        db::buildDemoDatabase(built.toStdString(),
+                              QDir(frames).exists() ? frames.toStdString() : "", &notes);
     }
     const QString copy = dir.filePath("demo.flab");
     QFile::remove(copy);

@@ -70,8 +70,9 @@ TEST_F(Lab, OpensTheDemoDatabaseOnFirstStart) {
     EXPECT_EQ(specimens.data().toString(), "Specimens (10)");
     EXPECT_TRUE(window().saveCopyAction()->isEnabled());
     // The assumed fairing material is flagged in the tree.
-    const auto hits = window().projectModel().match(window().projectModel().index(0, 0), Qt::DisplayRole,
-                                                    "Styrofoam HD-300 [assumed]", 1, Qt::MatchExactly | Qt::MatchRecursive);
+    const auto hits = window().projectModel().match(window().projectModel().index(0, 0),
+                                                    Qt::DisplayRole, "Styrofoam HD-300 [assumed]",
+                                                    1, Qt::MatchExactly | Qt::MatchRecursive);
     EXPECT_EQ(hits.size(), 1);
 }
 
@@ -163,8 +164,12 @@ TEST_F(Lab, EveryEditorRejectsAnInvalidValueAndWritesNothing) {
 
     auto* m = window().openEditor(EditorKind::Material);
     fill(*m, "name", "bad ply");
-    for (auto [k, v] : {std::pair{"E_L", "140"}, {"E_T", "-10"}, {"nu_LT", "0.3"}, {"G_LT", "6"},
-                        {"plyThickness", "0.13"}, {"density", "1600"}})
+    for (auto [k, v] : {std::pair{"E_L", "140"},
+                        {"E_T", "-10"},
+                        {"nu_LT", "0.3"},
+                        {"G_LT", "6"},
+                        {"plyThickness", "0.13"},
+                        {"density", "1600"}})
         fill(*m, k, v);
     EXPECT_FALSE(m->save());
     EXPECT_FALSE(m->errorText("E_T").isEmpty());
@@ -265,7 +270,8 @@ TEST_F(Lab, EntityViewsShowExperimentAndTheory) {
     window().undoStack().undo();
     EXPECT_FALSE(window().projectModel().find(NodeKind::VibrationTest, vts[0].id).isValid());
 
-    if (!window().projectModel().find(NodeKind::AirfoilFrame, 1).isValid()) GTEST_SKIP() << "no frames in the demo";
+    if (!window().projectModel().find(NodeKind::AirfoilFrame, 1).isValid())
+        GTEST_SKIP() << "no frames in the demo";
     auto* frame = qobject_cast<PlotView*>(window().openEntity(NodeKind::AirfoilFrame, 1));
     ASSERT_NE(frame, nullptr);
     window().runner().waitForIdle();
@@ -281,11 +287,13 @@ TEST(AnalysisRunner, CancelStopsTheJobAndCacheHitsSkipIt) {
     QString failure;
     int finished = 0;
     bool lastFromCache = false;
-    QObject::connect(&runner, &AnalysisRunner::failed, [&](const QString&, const QString& m) { failure = m; });
-    QObject::connect(&runner, &AnalysisRunner::finished, [&](const QString&, const Json&, bool cached) {
-        ++finished;
-        lastFromCache = cached;
-    });
+    QObject::connect(&runner, &AnalysisRunner::failed,
+                     [&](const QString&, const QString& m) { failure = m; });
+    QObject::connect(&runner, &AnalysisRunner::finished,
+                     [&](const QString&, const Json&, bool cached) {
+                         ++finished;
+                         lastFromCache = cached;
+                     });
     Json inputs{Json::Object{}};
     inputs["n"] = Json(3);
     // A job that would run forever unless cancelled.
@@ -304,7 +312,8 @@ TEST(AnalysisRunner, CancelStopsTheJobAndCacheHitsSkipIt) {
     runner.waitForIdle();
     EXPECT_EQ(finished, 1);
     EXPECT_FALSE(lastFromCache);
-    runner.start("t", "test_job", inputs, [](const ProgressCallback&) -> Json { throw std::runtime_error("not cached"); });
+    runner.start("t", "test_job", inputs,
+                 [](const ProgressCallback&) -> Json { throw std::runtime_error("not cached"); });
     EXPECT_FALSE(runner.isRunning());
     EXPECT_EQ(finished, 2);
     EXPECT_TRUE(lastFromCache);
@@ -325,7 +334,8 @@ TEST_F(Lab, SeriesPlotExportsAreTheReportDrawingAndLogAxesToggle) {
     QFile f(svg);
     ASSERT_TRUE(f.open(QIODevice::ReadOnly));
     // The report path renders the spec with PlotBuilder afresh: the same bytes.
-    EXPECT_EQ(f.readAll(), renderPlot(*PlotBuilder::build(view->plotViews()[3]->spec()), PlotFormat::Svg));
+    EXPECT_EQ(f.readAll(),
+              renderPlot(*PlotBuilder::build(view->plotViews()[3]->spec()), PlotFormat::Svg));
     EXPECT_FALSE(window().currentPlot()->spec().y.logarithmic);
     window().toggleLogAxis(false);
     EXPECT_TRUE(window().currentPlot()->spec().y.logarithmic);
@@ -336,7 +346,8 @@ TEST_F(Lab, AttachedTimeHistoryIsReducedOnTheSpotAndSimulatedRunsAreFlagged) {
     SeriesView* view = window().openSeries(seriesId);
     ASSERT_NE(view, nullptr);
     view->optionsPanel().findChild<QCheckBox*>("flutterBoundary")->setChecked(false);
-    // A simulated record: bending 0.2 + 0.05 sin(2π 9 t), torsion 0.01 sin(2π 9 t + 0.5), 2 kHz, 4 s.
+    // A simulated record: bending 0.2 + 0.05 sin(2π 9 t), torsion 0.01 sin(2π 9 t + 0.5), 2 kHz, 4
+    // s.
     signal::TimeHistory h;
     h.sampleRateHz = 2000;
     h.simulated = true;
@@ -369,7 +380,12 @@ TEST_F(Lab, AttachedTimeHistoryIsReducedOnTheSpotAndSimulatedRunsAreFlagged) {
     EXPECT_NEAR(*r->frequency, 9.0, 1e-6);
     EXPECT_TRUE(r->simulated);
     // Flagged in the tree and on the plot.
-    EXPECT_TRUE(window().projectModel().find(NodeKind::Run, r->id).data().toString().endsWith("[simulated]"));
+    EXPECT_TRUE(window()
+                    .projectModel()
+                    .find(NodeKind::Run, r->id)
+                    .data()
+                    .toString()
+                    .endsWith("[simulated]"));
     EXPECT_TRUE(view->steadyPlot().spec().hasSimulatedPoints());
     EXPECT_TRUE(view->steadyPlot().spec().effectiveBadges().join(" ").contains("simulated"));
     window().runner().waitForIdle();
@@ -383,7 +399,8 @@ TEST_F(Lab, OpeningAnotherDatabaseClosesTheViewsOfThePreviousOne) {
     EXPECT_GT(window().tabs().count(), 0);
     EXPECT_GT(window().undoStack().count(), 0);
     QString error;
-    ASSERT_TRUE(window().openDatabase(dir_.filePath("fresh.flab"), true, &error)) << error.toStdString();
+    ASSERT_TRUE(window().openDatabase(dir_.filePath("fresh.flab"), true, &error))
+        << error.toStdString();
     EXPECT_EQ(window().tabs().count(), 0);
     EXPECT_EQ(window().undoStack().count(), 0);
     EXPECT_EQ(window().projectModel().index(1, 0).data().toString(), "Specimens (0)");

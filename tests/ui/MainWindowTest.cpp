@@ -1,6 +1,6 @@
+#include "ui/MainWindow.h"
 #include "SamplePlots.h"
 #include "SampleSnapshot.h"
-#include "ui/MainWindow.h"
 #include "ui/plots/PlotBuilder.h"
 #include "ui/plots/PlotView.h"
 #include "ui/project/PropertiesPanel.h"
@@ -123,13 +123,15 @@ TEST(MainWindow, RecentDatabasesPersistAndReopenWithoutDialog) {
     // A new window (as after a restart) lists the database from the settings.
     MainWindow w;
     ASSERT_EQ(w.recentDatabases(), QStringList{"/tmp/flutterlab-test/demo.flab"});
-    EXPECT_TRUE(QSettings().fileName().contains("FlutterLabTest")) << QSettings().fileName().toStdString();
+    EXPECT_TRUE(QSettings().fileName().contains("FlutterLabTest"))
+        << QSettings().fileName().toStdString();
     QSignalSpy spy(&w, &MainWindow::openDatabaseRequested);
     ASSERT_EQ(w.recentMenu()->actions().size(), 1);
     w.recentMenu()->actions().first()->trigger();
     ASSERT_EQ(spy.count(), 1);
     EXPECT_EQ(spy.first().first().toString(), "/tmp/flutterlab-test/demo.flab");
-    for (int i = 0; i < RecentDatabases::kMax + 3; ++i) RecentDatabases::add(QString("/tmp/db%1.flab").arg(i));
+    for (int i = 0; i < RecentDatabases::kMax + 3; ++i)
+        RecentDatabases::add(QString("/tmp/db%1.flab").arg(i));
     const QStringList list = RecentDatabases::load();
     EXPECT_EQ(list.size(), RecentDatabases::kMax);
     EXPECT_EQ(list.first(), QString("/tmp/db%1.flab").arg(RecentDatabases::kMax + 2));

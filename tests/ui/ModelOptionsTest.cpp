@@ -1,10 +1,10 @@
 // The GUI's model options of a series live in the series' model_options_json, the object the
 // report reads: what the options panel stores is what the report predicts with.
+#include "ui/analysis/ModelOptions.h"
 #include "ReportTestDatabase.h"
 #include "db/Database.h"
 #include "db/MetadataRepository.h"
 #include "db/SeriesRepository.h"
-#include "ui/analysis/ModelOptions.h"
 #include "ui/report/ReportComposer.h"
 
 #include <QTemporaryDir>
@@ -27,7 +27,8 @@ TEST(ModelOptions, StoredInTheSeriesRowMergedWithKeysTheGuiDoesNotShowAndUsedByT
     test::buildReportTestDatabase(path);
     db::Database database(path.toStdString());
     auto& c = database.connection();
-    const auto series = db::SeriesRepository(c).find("P-0290 no boundary");  // {"newton_max_iterations": 1}
+    const auto series =
+        db::SeriesRepository(c).find("P-0290 no boundary");  // {"newton_max_iterations": 1}
     ASSERT_TRUE(series);
 
     ModelOptions o = loadModelOptions(c, series->id);
@@ -40,7 +41,7 @@ TEST(ModelOptions, StoredInTheSeriesRowMergedWithKeysTheGuiDoesNotShowAndUsedByT
     const Json stored = Json::parse(db::SeriesRepository(c).find(series->id)->modelOptionsJson);
     EXPECT_EQ(stored.at("newton_max_iterations").asNumber(), 1);  // kept
     EXPECT_EQ(stored.at("modes").asNumber(), 3);
-    EXPECT_FALSE(stored.at("spanwise_lift_drop").asBool());        // the report's key
+    EXPECT_FALSE(stored.at("spanwise_lift_drop").asBool());  // the report's key
     EXPECT_FALSE(stored.contains("spanwise_drop"));
     EXPECT_FALSE(db::MetadataRepository(c).get("test_series", series->id, "model_options"));
     const ModelOptions back = loadModelOptions(c, series->id);
@@ -48,7 +49,8 @@ TEST(ModelOptions, StoredInTheSeriesRowMergedWithKeysTheGuiDoesNotShowAndUsedByT
     EXPECT_FALSE(back.spanwiseDrop);
     EXPECT_TRUE(back.exactAngle);
 
-    const auto doc = composeReport(database, {ReportScope::Series, "P-0290 no boundary"}, {"2024-06-01", "lab.flab", {}});
+    const auto doc = composeReport(database, {ReportScope::Series, "P-0290 no boundary"},
+                                   {"2024-06-01", "lab.flab", {}});
     const QString model = titleValue(doc, "Model options");
     EXPECT_TRUE(model.contains("3 modes")) << model.toStdString();
     EXPECT_TRUE(model.contains("spanwise lift drop off")) << model.toStdString();

@@ -1,5 +1,5 @@
-#include "SamplePlots.h"
 #include "ui/plots/PlotBuilder.h"
+#include "SamplePlots.h"
 #include "ui/plots/PlotKinds.h"
 #include "ui/plots/ValuePicker.h"
 
@@ -17,13 +17,15 @@ namespace {
 
 std::vector<QwtPlotCurve*> curves(const QwtPlot& plot) {
     std::vector<QwtPlotCurve*> out;
-    for (auto* item : plot.itemList(QwtPlotItem::Rtti_PlotCurve)) out.push_back(static_cast<QwtPlotCurve*>(item));
+    for (auto* item : plot.itemList(QwtPlotItem::Rtti_PlotCurve))
+        out.push_back(static_cast<QwtPlotCurve*>(item));
     return out;
 }
 
 QString labelText(const QwtPlot& plot, const QString& title) {
     for (auto* item : plot.itemList(QwtPlotItem::Rtti_PlotTextLabel))
-        if (item->title().text() == title) return static_cast<QwtPlotTextLabel*>(item)->text().text();
+        if (item->title().text() == title)
+            return static_cast<QwtPlotTextLabel*>(item)->text().text();
     return {};
 }
 
@@ -62,18 +64,20 @@ TEST(PlotBuilder, AxesCarryTitlesAndUnitsAndLogFlag) {
 TEST(PlotBuilder, SteadyHollowUnsteadyFilledAndOneLegendEntryPerPrediction) {
     PlotSpec spec;
     spec.experiments.push_back(measured("runs", {{1, 1, false}, {2, 2, true}, {3, 3, true}}));
-    spec.predictions.push_back(predicted("node lines", {{{0, 0}, {1, 1}}, {{2, 2}, {3, 3}}}, LineStyle::Dashed));
+    spec.predictions.push_back(
+        predicted("node lines", {{{0, 0}, {1, 1}}, {{2, 2}, {3, 3}}}, LineStyle::Dashed));
     auto plot = PlotBuilder::build(spec);
     auto cs = curves(*plot);  // z order: prediction parts (z 10) below symbols (z 20)
     ASSERT_EQ(cs.size(), 4u);
-    std::rotate(cs.begin(), cs.begin() + 2, cs.end());  // steady symbols, unsteady symbols, two prediction parts
+    std::rotate(cs.begin(), cs.begin() + 2,
+                cs.end());  // steady symbols, unsteady symbols, two prediction parts
     const auto* steady = cs[0]->symbol();
     const auto* unsteady = cs[1]->symbol();
     ASSERT_TRUE(steady && unsteady);
     EXPECT_EQ(cs[0]->dataSize(), 1u);
     EXPECT_EQ(cs[1]->dataSize(), 2u);
-    EXPECT_EQ(steady->brush().color(), QColor(Qt::white));                 // hollow
-    EXPECT_EQ(unsteady->brush().color(), unsteady->pen().color());         // filled
+    EXPECT_EQ(steady->brush().color(), QColor(Qt::white));          // hollow
+    EXPECT_EQ(unsteady->brush().color(), unsteady->pen().color());  // filled
     EXPECT_TRUE(cs[0]->title().text().contains("steady"));
     EXPECT_TRUE(cs[1]->title().text().contains("flutter"));
     EXPECT_EQ(cs[2]->pen().style(), Qt::DashLine);
@@ -159,7 +163,8 @@ TEST(PlotKinds, NodeLinePlotDrawsOutlineAndModesInMillimetres) {
     NodeLineData d;
     d.lengthM = 0.3;
     d.chordM = 0.08;
-    d.modes.push_back({"1st torsion", 48.0, std::nullopt, {{0.1, 0.04}}, {{{0.0, 0.04}, {0.3, 0.04}}}});
+    d.modes.push_back(
+        {"1st torsion", 48.0, std::nullopt, {{0.1, 0.04}}, {{{0.0, 0.04}, {0.3, 0.04}}}});
     const auto spec = nodeLinePlot(d);
     ASSERT_EQ(spec.predictions.size(), 2u);
     EXPECT_DOUBLE_EQ(spec.predictions[0].parts[0][2].x, 300.0);

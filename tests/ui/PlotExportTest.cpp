@@ -73,7 +73,8 @@ TEST(PlotExport, WritesPngSvgPdfThatAreNotBlank) {
     EXPECT_TRUE(text.contains("Cubic stiffening"));
     EXPECT_TRUE(text.contains("assumed material: Styrofoam HD-300"));
     EXPECT_EQ(test::pdfPageCount(dir.filePath("plot.pdf")), 1);
-    const auto r = test::runTool("pdftoppm", {"-r", "50", "-png", dir.filePath("plot.pdf"), dir.filePath("page")});
+    const auto r = test::runTool(
+        "pdftoppm", {"-r", "50", "-png", dir.filePath("plot.pdf"), dir.filePath("page")});
     EXPECT_EQ(r.exitCode, 0) << r.err.toStdString();
     QImage page(dir.filePath("page-1.png"));
     ASSERT_FALSE(page.isNull());

@@ -1,10 +1,10 @@
 // Reports composed from a database built through the repositories (ReportTestDatabase).
+#include "ui/report/ReportComposer.h"
 #include "ReportTestDatabase.h"
 #include "SampleReport.h"
 #include "TestSupport.h"
 #include "db/Database.h"
 #include "ui/report/Comparison.h"
-#include "ui/report/ReportComposer.h"
 #include "ui/report/ReportCsv.h"
 #include "ui/report/ReportHtml.h"
 
@@ -43,7 +43,8 @@ protected:
         db::Database database(dbPath().toStdString());
         QStringList files;
         QString error;
-        EXPECT_TRUE(writeReport(database, {scope, name}, f, out, context(), {}, &files, &error)) << error.toStdString();
+        EXPECT_TRUE(writeReport(database, {scope, name}, f, out, context(), {}, &files, &error))
+            << error.toStdString();
         return files;
     }
     static const ReportTable* table(const ReportDocument& doc, const QString& captionStart) {
@@ -88,14 +89,16 @@ TEST_F(ReportComposer, SeriesTablesMatchGoldenText) {
         ASSERT_TRUE(f.open(QIODevice::WriteOnly));
         f.write(text);
     }
-    EXPECT_EQ(QString::fromUtf8(text).toStdString(), QString::fromUtf8(readAll(golden)).toStdString());
+    EXPECT_EQ(QString::fromUtf8(text).toStdString(),
+              QString::fromUtf8(readAll(golden)).toStdString());
 }
 
 TEST_F(ReportComposer, MeasuredCellsAreTheDatabasesAndDifferencesAreConsistent) {
     const auto doc = compose(ReportScope::Series, "P-0290 root 2 deg");
     const auto* bend = table(doc, "Bending stiffness");
     ASSERT_TRUE(bend && bend->rows.size() == 1);
-    EXPECT_EQ(bend->rows[0][2], formatNumber(test::kBendingStiffness, 1));  // the offset does not bias the slope
+    EXPECT_EQ(bend->rows[0][2],
+              formatNumber(test::kBendingStiffness, 1));  // the offset does not bias the slope
     expectConsistentRow(bend->rows[0], 0.1);
     const auto* tors = table(doc, "Torsional stiffness");
     ASSERT_TRUE(tors && tors->rows.size() == 1);
@@ -123,12 +126,13 @@ TEST_F(ReportComposer, MeasuredCellsAreTheDatabasesAndDifferencesAreConsistent) 
     const auto* cal = table(doc, "Calibration versions used");
     ASSERT_TRUE(cal && cal->rows.size() == 1);
     EXPECT_EQ(cal->rows[0].back(), "4");
-    EXPECT_TRUE(doc.notes.join("\n").contains("Simulated data: 4 of 4 runs of series 'P-0290 root 2 deg'"));
+    EXPECT_TRUE(
+        doc.notes.join("\n").contains("Simulated data: 4 of 4 runs of series 'P-0290 root 2 deg'"));
     // Title block: the database and its hash, the software, the date passed in.
     QStringList keys;
     for (const auto& [k, v] : doc.titleBlock) keys << k;
-    for (const char* k : {"Specimen", "Layup", "Dimensions", "Ply material", "Database", "Database SHA-256",
-                          "Software", "Model options", "Date"})
+    for (const char* k : {"Specimen", "Layup", "Dimensions", "Ply material", "Database",
+                          "Database SHA-256", "Software", "Model options", "Date"})
         EXPECT_TRUE(keys.contains(k)) << k;
     EXPECT_EQ(doc.titleBlock.back().second, "2024-06-01");
 }
@@ -139,19 +143,22 @@ TEST_F(ReportComposer, Sha256IsTheFilesHash) {
     ASSERT_TRUE(f.open(QIODevice::WriteOnly));
     f.write("abc");
     f.close();
-    EXPECT_EQ(sha256OfFile(path("abc.txt")), "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
+    EXPECT_EQ(sha256OfFile(path("abc.txt")),
+              "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
     EXPECT_TRUE(sha256OfFile(path("missing")).isEmpty());
 }
 
 TEST_F(ReportComposer, NastySpecimenNameAppearsLiterallyInHtmlAndPdf) {
-    const QString html = QString::fromUtf8(readAll(write(ReportScope::Specimen, test::kNastySpecimen,
-                                                         ReportFormat::Html, path("nasty.html")).value(0)));
+    const QString html = QString::fromUtf8(readAll(
+        write(ReportScope::Specimen, test::kNastySpecimen, ReportFormat::Html, path("nasty.html"))
+            .value(0)));
     EXPECT_TRUE(html.contains(htmlEscape(test::kNastySpecimen)));
     EXPECT_FALSE(html.contains("O'Brien"));
     QTextDocument rendered;
     rendered.setHtml(html);
     EXPECT_TRUE(rendered.toPlainText().contains("Correlation report: " + test::kNastySpecimen));
-    const auto pdf = write(ReportScope::Specimen, test::kNastySpecimen, ReportFormat::Pdf, path("nasty.pdf"));
+    const auto pdf =
+        write(ReportScope::Specimen, test::kNastySpecimen, ReportFormat::Pdf, path("nasty.pdf"));
     const QString text = test::runTool("pdftotext", {"-raw", pdf.value(0), "-"}).out;
     EXPECT_TRUE(text.contains("Correlation report: " + test::kNastySpecimen)) << text.toStdString();
     EXPECT_TRUE(text.contains("Specimen " + test::kNastySpecimen));
@@ -165,16 +172,19 @@ TEST_F(ReportComposer, SeriesWithNoRunsSaysSo) {
     EXPECT_TRUE(runs->rows.empty());
     EXPECT_TRUE(doc.notes.contains("Series 'P-0290 empty' has no runs: nothing to correlate"));
     EXPECT_EQ(table(doc, "Flutter speed per root angle"), nullptr);
-    const auto pdf = write(ReportScope::Series, "P-0290 empty", ReportFormat::Pdf, path("empty.pdf"));
+    const auto pdf =
+        write(ReportScope::Series, "P-0290 empty", ReportFormat::Pdf, path("empty.pdf"));
     const QString text = test::runTool("pdftotext", {"-raw", pdf.value(0), "-"}).out;
-    EXPECT_TRUE(text.contains("Series P-0290 empty has no runs: there is no wind-tunnel data to correlate."))
+    EXPECT_TRUE(text.contains(
+        "Series P-0290 empty has no runs: there is no wind-tunnel data to correlate."))
         << text.toStdString();
     EXPECT_TRUE(text.contains("This series has no runs."));
 }
 
 TEST_F(ReportComposer, NonConvergedPredictionIsReportedAsSuchNeverAsANumber) {
     const auto doc = compose(ReportScope::Series, "P-0290 no boundary");
-    for (const char* caption : {"Flutter speed per root angle", "Flutter frequency per root angle"}) {
+    for (const char* caption :
+         {"Flutter speed per root angle", "Flutter frequency per root angle"}) {
         const auto* t = table(doc, caption);
         ASSERT_TRUE(t && t->rows.size() == 1) << caption;
         const auto& row = t->rows[0];
@@ -186,18 +196,22 @@ TEST_F(ReportComposer, NonConvergedPredictionIsReportedAsSuchNeverAsANumber) {
             EXPECT_FALSE(isNumber);
         }
     }
-    EXPECT_TRUE(doc.notes.join("\n").contains("Did not converge: series 'P-0290 no boundary': flutter boundary"))
+    EXPECT_TRUE(doc.notes.join("\n").contains(
+        "Did not converge: series 'P-0290 no boundary': flutter boundary"))
         << doc.notes.join("\n").toStdString();
-    const auto pdf = write(ReportScope::Series, "P-0290 no boundary", ReportFormat::Pdf, path("nc.pdf"));
+    const auto pdf =
+        write(ReportScope::Series, "P-0290 no boundary", ReportFormat::Pdf, path("nc.pdf"));
     const QString text = test::runTool("pdftotext", {"-raw", pdf.value(0), "-"}).out;
     // The table cell (wrapped by the layout) starts with the text, not a number.
-    EXPECT_TRUE(text.contains("Root angle Predicted [m/s] Measured [m/s] Difference [m/s] Difference [%]\n"
-                              "2.00° n/a — not"))
+    EXPECT_TRUE(
+        text.contains("Root angle Predicted [m/s] Measured [m/s] Difference [m/s] Difference [%]\n"
+                      "2.00° n/a — not"))
         << text.toStdString();
 }
 
 TEST_F(ReportComposer, PdfPagesRenderWithPdftoppm) {
-    const QString pdf = write(ReportScope::Specimen, "P-0290", ReportFormat::Pdf, path("spec.pdf")).value(0);
+    const QString pdf =
+        write(ReportScope::Specimen, "P-0290", ReportFormat::Pdf, path("spec.pdf")).value(0);
     const int pages = test::pdfPageCount(pdf);
     ASSERT_GE(pages, 3);
     QDir().mkpath(path("png"));
@@ -214,7 +228,8 @@ TEST_F(ReportComposer, SameDatabaseGivesByteIdenticalCsvAndIdenticalPdfText) {
     const auto b = write(ReportScope::Specimen, "P-0290", ReportFormat::Csv, path("b/r.csv"));
     ASSERT_EQ(a.size(), b.size());
     ASSERT_GE(a.size(), 8);
-    for (int i = 0; i < a.size(); ++i) EXPECT_EQ(readAll(a[i]), readAll(b[i])) << a[i].toStdString();
+    for (int i = 0; i < a.size(); ++i)
+        EXPECT_EQ(readAll(a[i]), readAll(b[i])) << a[i].toStdString();
     const auto p1 = write(ReportScope::Specimen, "P-0290", ReportFormat::Pdf, path("1.pdf"));
     const auto p2 = write(ReportScope::Specimen, "P-0290", ReportFormat::Pdf, path("2.pdf"));
     EXPECT_EQ(test::runTool("pdftotext", {"-raw", p1.value(0), "-"}).out,
@@ -226,18 +241,24 @@ TEST_F(ReportComposer, ProgressAdvancesAndErrorsNameTheSelection) {
     db::Database database(dbPath().toStdString());
     std::vector<double> seen;
     QString error;
-    ASSERT_TRUE(writeReport(database, {ReportScope::Series, "P-0290 root 2 deg"}, ReportFormat::Html, path("p.html"),
-                            context(), [&](double f, const std::string&) { seen.push_back(f); return true; }, nullptr,
-                            &error));
+    ASSERT_TRUE(writeReport(
+        database, {ReportScope::Series, "P-0290 root 2 deg"}, ReportFormat::Html, path("p.html"),
+        context(),
+        [&](double f, const std::string&) {
+            seen.push_back(f);
+            return true;
+        },
+        nullptr, &error));
     ASSERT_GE(seen.size(), 3u);
     EXPECT_TRUE(std::is_sorted(seen.begin(), seen.end()));
     EXPECT_DOUBLE_EQ(seen.back(), 1.0);
-    EXPECT_FALSE(writeReport(database, {ReportScope::Series, "no such"}, ReportFormat::Pdf, path("x.pdf"), context(),
-                             {}, nullptr, &error));
+    EXPECT_FALSE(writeReport(database, {ReportScope::Series, "no such"}, ReportFormat::Pdf,
+                             path("x.pdf"), context(), {}, nullptr, &error));
     EXPECT_TRUE(error.contains("series") && error.contains("no such")) << error.toStdString();
     EXPECT_FALSE(QFile::exists(path("x.pdf")));
-    EXPECT_FALSE(writeReport(database, {ReportScope::Specimen, "P-0290"}, ReportFormat::Pdf, path("c.pdf"), context(),
-                             [](double, const std::string&) { return false; }, nullptr, &error));
+    EXPECT_FALSE(writeReport(
+        database, {ReportScope::Specimen, "P-0290"}, ReportFormat::Pdf, path("c.pdf"), context(),
+        [](double, const std::string&) { return false; }, nullptr, &error));
     EXPECT_TRUE(error.contains("cancelled"));
     EXPECT_FALSE(QFile::exists(path("c.pdf")));
 }

@@ -1,6 +1,6 @@
+#include "ui/report/ReportCsv.h"
 #include "SampleReport.h"
 #include "core/io/Csv.h"
-#include "ui/report/ReportCsv.h"
 
 #include <QFile>
 #include <QFileInfo>
@@ -19,7 +19,8 @@ TEST(ReportCsv, EveryTableRoundTripsThroughTheCsvParser) {
         ASSERT_EQ(parsed.rows.size(), t->rows.size());
         for (std::size_t r = 0; r < t->rows.size(); ++r)
             for (int c = 0; c < t->rows[r].size(); ++c)
-                EXPECT_EQ(QString::fromStdString(parsed.rows[r][static_cast<std::size_t>(c)]), t->rows[r][c]);
+                EXPECT_EQ(QString::fromStdString(parsed.rows[r][static_cast<std::size_t>(c)]),
+                          t->rows[r][c]);
     }
 }
 
@@ -27,7 +28,8 @@ TEST(ReportCsv, QuotesUserStrings) {
     ReportTable t;
     t.headers = QStringList{"Specimen", "Value"};
     t.rows.push_back(QStringList{test::kNastySpecimen, "1.0"});
-    EXPECT_EQ(tableToCsv(t), QByteArray("Specimen,Value\r\n\"<b>\"\"O'Brien\"\" & co</b>\",1.0\r\n"));
+    EXPECT_EQ(tableToCsv(t),
+              QByteArray("Specimen,Value\r\n\"<b>\"\"O'Brien\"\" & co</b>\",1.0\r\n"));
 }
 
 TEST(ReportCsv, WritesOneFilePerTableByteIdentically) {
@@ -52,7 +54,8 @@ TEST(ReportCsv, EmptyTableHasItsHeaderAndNoTableIsAnError) {
     const auto doc = test::emptySeriesReport();
     ASSERT_EQ(doc.tables().size(), 1u);
     EXPECT_EQ(tableToCsv(*doc.tables()[0]),
-              QByteArray("Root angle,Predicted [m/s],Measured [m/s],Difference [m/s],Difference [%]\r\n"));
+              QByteArray(
+                  "Root angle,Predicted [m/s],Measured [m/s],Difference [m/s],Difference [%]\r\n"));
     QString error;
     EXPECT_TRUE(writeReportCsv(ReportDocument{}, "/tmp/x.csv", &error).isEmpty());
     EXPECT_TRUE(error.contains("no table"));

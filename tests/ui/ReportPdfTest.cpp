@@ -1,6 +1,6 @@
+#include "ui/report/ReportPdf.h"
 #include "SampleReport.h"
 #include "TestSupport.h"
-#include "ui/report/ReportPdf.h"
 
 #include <QDir>
 #include <QFile>
@@ -38,7 +38,8 @@ protected:
 
 TEST_F(ReportPdf, TablesMatchGoldenText) {
     const QString text = rawPdfText(write(test::sampleReport(), "sample.pdf"));
-    const QString golden = readText(FLUTTERLAB_SOURCE_DIR "/tests/ui/golden/sample_report_tables.txt");
+    const QString golden =
+        readText(FLUTTERLAB_SOURCE_DIR "/tests/ui/golden/sample_report_tables.txt");
     ASSERT_FALSE(golden.isEmpty());
     // The golden block (the two comparison tables with their captions) appears verbatim.
     EXPECT_TRUE(text.contains(golden)) << "pdftotext -raw gave:\n" << text.toStdString();
@@ -55,9 +56,11 @@ TEST_F(ReportPdf, UserStringsAppearLiterallyAndTheTitleBlockIsComplete) {
 
 TEST_F(ReportPdf, MissingPredictionIsNotConvergedNeverANumber) {
     const QString text = rawPdfText(write(test::sampleReport(), "sample.pdf"));
-    const auto line = QRegularExpression("^2nd bending (.*)$", QRegularExpression::MultilineOption).match(text);
+    const auto line =
+        QRegularExpression("^2nd bending (.*)$", QRegularExpression::MultilineOption).match(text);
     ASSERT_TRUE(line.hasMatch());
-    EXPECT_EQ(line.captured(1), "n/a — not converged 63.00 n/a — not converged n/a — not converged");
+    EXPECT_EQ(line.captured(1),
+              "n/a — not converged 63.00 n/a — not converged n/a — not converged");
 }
 
 TEST_F(ReportPdf, PlotsAreVectorAndPagesRender) {
@@ -87,7 +90,8 @@ TEST_F(ReportPdf, EmptySeriesSaysSo) {
     EXPECT_TRUE(text.contains("This series has no runs.")) << text.toStdString();
     EXPECT_GE(text.count("No runs in this series."), 2);  // empty table row and empty plot
     EXPECT_EQ(test::pdfPageCount(path), 1);
-    EXPECT_EQ(test::runTool("pdftoppm", {"-r", "30", "-png", path, dir_.filePath("e")}).exitCode, 0);
+    EXPECT_EQ(test::runTool("pdftoppm", {"-r", "30", "-png", path, dir_.filePath("e")}).exitCode,
+              0);
 }
 
 TEST_F(ReportPdf, SameDocumentSameBytesAndGivenDate) {
@@ -108,7 +112,9 @@ TEST_F(ReportPdf, LongTableBreaksAcrossPagesRepeatingItsHeader) {
     ReportTable t;
     t.caption = "Runs";
     t.headers = QStringList{"Run", "Velocity [m/s]"};
-    for (int i = 1; i <= 120; ++i) t.rows.push_back(QStringList{QString("Run %1").arg(i), QString::number(10 + 0.1 * i, 'f', 1)});
+    for (int i = 1; i <= 120; ++i)
+        t.rows.push_back(
+            QStringList{QString("Run %1").arg(i), QString::number(10 + 0.1 * i, 'f', 1)});
     doc.addSection("Series").table(t);
     const QString path = write(doc, "long.pdf");
     const int pages = test::pdfPageCount(path);
@@ -116,7 +122,8 @@ TEST_F(ReportPdf, LongTableBreaksAcrossPagesRepeatingItsHeader) {
     const QString text = rawPdfText(path);
     EXPECT_EQ(text.count("Run Velocity [m/s]"), pages) << text.toStdString();
     EXPECT_TRUE(text.contains("Run 120 22.0"));
-    EXPECT_EQ(text.count(QRegularExpression("^Run \\d+ ", QRegularExpression::MultilineOption)), 120);
+    EXPECT_EQ(text.count(QRegularExpression("^Run \\d+ ", QRegularExpression::MultilineOption)),
+              120);
 }
 
 TEST_F(ReportPdf, UnwritablePathFailsWithMessage) {

@@ -103,7 +103,8 @@ void buildReportTestDatabase(const QString& path, const QString& nastyCode) {
 
     addRuns(c, addSeries(c, "P-0290 root 2 deg", code), calId, true);
     addSeries(c, "P-0290 empty", code);
-    addRuns(c, addSeries(c, "P-0290 no boundary", code, R"({"newton_max_iterations": 1})"), calId, false);
+    addRuns(c, addSeries(c, "P-0290 no boundary", code, R"({"newton_max_iterations": 1})"), calId,
+            false);
 
     if (!nastyCode.isEmpty()) {
         auto s = structure::bundledSpecimen(code);

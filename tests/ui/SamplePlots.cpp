@@ -16,9 +16,9 @@ std::vector<XY> sampled(double x0, double x1, int n, double (*f)(double)) {
     return out;
 }
 
-double linearDefl(double p) { return p / 1000.0; }                      // 1000 N/m
+double linearDefl(double p) { return p / 1000.0; }  // 1000 N/m
 double cubicDefl(double p) { return p / 1000.0 * (1.0 - 0.3 * std::pow(p / 40.0, 2)); }
-double linearTwist(double m) { return m / 2.0; }                        // 2 N·m/rad
+double linearTwist(double m) { return m / 2.0; }  // 2 N·m/rad
 double cubicTwist(double m) { return m / 2.0 * (1.0 - 0.35 * std::pow(m / 0.5, 2)); }
 
 CorrelationData withPoints(double (*f)(double), double x1, int n, bool unsteadyAbove = false) {
@@ -27,7 +27,8 @@ CorrelationData withPoints(double (*f)(double), double x1, int n, bool unsteadyA
     m.name = "Measured";
     for (int i = 0; i < n; ++i) {
         const double x = x1 * (i + 0.5) / n;
-        m.points.push_back({x, f(x) * (1.0 + 0.04 * std::sin(3.0 * i)), unsteadyAbove && i > n / 2, false});
+        m.points.push_back(
+            {x, f(x) * (1.0 + 0.04 * std::sin(3.0 * i)), unsteadyAbove && i > n / 2, false});
     }
     d.measured.push_back(m);
     return d;
@@ -50,16 +51,19 @@ std::vector<std::pair<QString, PlotSpec>> samplePlotKinds() {
 
     auto mt = withPoints(cubicTwist, 0.5, 7);
     mt.predicted.push_back({"Linear", sampled(0, 0.5, 30, linearTwist), LineStyle::Solid});
-    mt.predicted.push_back({"Cubic stiffening", sampled(0, 0.5, 30, cubicTwist), LineStyle::Dashed});
+    mt.predicted.push_back(
+        {"Cubic stiffening", sampled(0, 0.5, 30, cubicTwist), LineStyle::Dashed});
     out.emplace_back("fig15_moment_twist", momentTwistPlot(mt));
 
     NodeLineData nl;
     nl.lengthM = 0.305;
     nl.chordM = 0.076;
     ModeNodeLines t1{"1st torsion", 48.2, 50.1, {}, {{{0.05, 0.040}, {0.305, 0.036}}}};
-    for (int i = 0; i < 5; ++i) t1.measuredNodePoints.push_back({0.07 + 0.05 * i, 0.041 - 0.001 * i});
+    for (int i = 0; i < 5; ++i)
+        t1.measuredNodePoints.push_back({0.07 + 0.05 * i, 0.041 - 0.001 * i});
     ModeNodeLines b2{"2nd bending", 63.0, 66.4, {}, {{{0.232, 0.0}, {0.236, 0.076}}}};
-    for (int i = 0; i < 4; ++i) b2.measuredNodePoints.push_back({0.229 + 0.002 * i, 0.01 + 0.018 * i});
+    for (int i = 0; i < 4; ++i)
+        b2.measuredNodePoints.push_back({0.229 + 0.002 * i, 0.01 + 0.018 * i});
     nl.modes = {t1, b2};
     out.emplace_back("fig16_node_lines", nodeLinePlot(nl));
 
@@ -105,8 +109,10 @@ std::vector<std::pair<QString, PlotSpec>> samplePlotKinds() {
         fB.push_back({u, 8.5 + 0.01 * u});
         fT.push_back({u, 48.0 - 0.25 * u});
     }
-    vg.predicted = {{"Bending branch", gB, LineStyle::Solid}, {"Torsion branch", gT, LineStyle::Dashed}};
-    vf.predicted = {{"Bending branch", fB, LineStyle::Solid}, {"Torsion branch", fT, LineStyle::Dashed}};
+    vg.predicted = {{"Bending branch", gB, LineStyle::Solid},
+                    {"Torsion branch", gT, LineStyle::Dashed}};
+    vf.predicted = {{"Bending branch", fB, LineStyle::Solid},
+                    {"Torsion branch", fT, LineStyle::Dashed}};
     out.emplace_back("fig19_vg", vgPlot(vg));
     out.emplace_back("fig19_vf", vfPlot(vf));
 
@@ -129,7 +135,8 @@ std::vector<std::pair<QString, PlotSpec>> samplePlotKinds() {
     fb.predicted = {{"Linear", bl, LineStyle::Dashed}, {"Nonlinear", bn, LineStyle::Solid}};
     out.emplace_back("fig20_flutter_boundary", flutterBoundaryPlot(fb));
     MeasuredSet fm{"Measured", {}, SymbolShape::Circle};
-    for (int i = 0; i <= 7; ++i) fm.points.push_back({degToRad(2.0 * i), 31.0 + 0.7 * i, true, false});
+    for (int i = 0; i <= 7; ++i)
+        fm.points.push_back({degToRad(2.0 * i), 31.0 + 0.7 * i, true, false});
     ff.measured = {fm};
     ff.predicted = {{"Nonlinear", fl, LineStyle::Solid}};
     out.emplace_back("fig20_flutter_frequency", flutterFrequencyPlot(ff));
@@ -145,7 +152,8 @@ std::vector<std::pair<QString, PlotSpec>> samplePlotKinds() {
         std::vector<XY> steady, lcoBranch;
         for (int i = 0; i <= 10; ++i) {
             const double u = 12.0 + 1.5 * i;
-            const double v = (u < 22.0 ? 0.0005 * u : 0.011 + 0.002 * (u - 22.0)) * 0.01 * (1 + 0.05 * std::sin(i));
+            const double v = (u < 22.0 ? 0.0005 * u : 0.011 + 0.002 * (u - 22.0)) * 0.01 *
+                             (1 + 0.05 * std::sin(i));
             m.points.push_back({u, v, u >= 22.0, false});
         }
         for (int i = 0; i <= 30; ++i) {
@@ -154,7 +162,8 @@ std::vector<std::pair<QString, PlotSpec>> samplePlotKinds() {
             if (u >= 22.0) lcoBranch.push_back({u, (0.011 + 0.002 * (u - 22.0)) * 0.01});
         }
         d.measured = {m};
-        d.predicted = {{"Steady analysis", steady, LineStyle::Dashed}, {"Nonlinear flutter analysis", lcoBranch, LineStyle::Solid}};
+        d.predicted = {{"Steady analysis", steady, LineStyle::Dashed},
+                       {"Nonlinear flutter analysis", lcoBranch, LineStyle::Solid}};
         out.emplace_back(name, lcoPlot(q, d));
     }
     return out;

@@ -17,7 +17,8 @@ ProjectSnapshot sampleSnapshot() {
     TestSeriesItem ts;
     ts.id = 50;
     ts.label = "Flutter sweep A";
-    ts.runs = {{60, "Run 1: 18 m/s, 2°", "", {}}, {61, "Run 2: 20 m/s, 2°", "", {}},
+    ts.runs = {{60, "Run 1: 18 m/s, 2°", "", {}},
+               {61, "Run 2: 20 m/s, 2°", "", {}},
                {62, "Run 3: 22 m/s, 2°", "simulated", {}}};
     sp.testSeries.push_back(ts);
     s.specimens.push_back(sp);

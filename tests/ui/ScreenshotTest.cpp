@@ -7,16 +7,16 @@
 #include "SamplePlots.h"
 #include "SampleSnapshot.h"
 #include "TestSupport.h"
-#include "ui/MainWindow.h"
-#include "ui/LabWindow.h"
-#include "ui/plots/PlotView.h"
+#include "db/SeriesRepository.h"
 #include "db/StaticTestRepository.h"
 #include "db/VibrationRepository.h"
-#include "db/SeriesRepository.h"
+#include "ui/LabWindow.h"
+#include "ui/MainWindow.h"
 #include "ui/analysis/AnalysisRunner.h"
 #include "ui/data/DatabaseSession.h"
 #include "ui/editors/Editors.h"
 #include "ui/editors/RunLogForm.h"
+#include "ui/plots/PlotView.h"
 #include "ui/views/ModelOptionsPanel.h"
 #include "ui/views/ReportExportPanel.h"
 #include "ui/views/SeriesView.h"
@@ -43,7 +43,8 @@ namespace {
 constexpr int kMinDataPixels = 150;
 
 bool haveDisplay() {
-    return QGuiApplication::platformName() != "offscreen" && QGuiApplication::platformName() != "minimal";
+    return QGuiApplication::platformName() != "offscreen" &&
+           QGuiApplication::platformName() != "minimal";
 }
 
 class Screenshot : public ::testing::Test {
@@ -51,10 +52,12 @@ protected:
     void SetUp() override {
         if (!haveDisplay()) {
             if (!qEnvironmentVariableIsEmpty("FLUTTERLAB_REQUIRE_DISPLAY"))
-                FAIL() << "no display (platform " << QGuiApplication::platformName().toStdString() << ")";
+                FAIL() << "no display (platform " << QGuiApplication::platformName().toStdString()
+                       << ")";
             GTEST_SKIP() << "needs a display (run through the xvfb ctest entry)";
         }
-        dir_ = qEnvironmentVariable("FLUTTERLAB_SCREENSHOT_DIR", QDir::current().filePath("screenshots"));
+        dir_ = qEnvironmentVariable("FLUTTERLAB_SCREENSHOT_DIR",
+                                    QDir::current().filePath("screenshots"));
         ASSERT_TRUE(QDir().mkpath(dir_));
         QCursor::setPos(0, 0);  // keep the value picker's cross hair out of the pictures
     }
@@ -147,7 +150,8 @@ TEST_F(Screenshot, ApplicationViews) {
     shoot("app_main_window", {});
 
     auto* st = w.openEditor(EditorKind::StaticTest, code);
-    st->setValue("points", "0, 0, 0, 0, 0\n100, 0.1, 0.01, 1.1, 0.12\n200, 0.2, 0.02, 2.3, 0.25\n300, 0.3, 0.03, 3.3, 0.36");
+    st->setValue("points", "0, 0, 0, 0, 0\n100, 0.1, 0.01, 1.1, 0.12\n200, 0.2, 0.02, 2.3, "
+                           "0.25\n300, 0.3, 0.03, 3.3, 0.36");
     ASSERT_TRUE(st->save()) << st->generalError().toStdString();
     shoot("app_editor_static_test", {});
     const auto tests = db::StaticTestRepository(conn).forSpecimen(code);
@@ -160,7 +164,9 @@ TEST_F(Screenshot, ApplicationViews) {
     auto* vib = w.openEditor(EditorKind::VibrationTest, code);
     vib->setValue("modes", "1B, 7.6\n1T, 39\n2B, 48");
     ASSERT_TRUE(vib->save());
-    ASSERT_NE(w.openEntity(NodeKind::VibrationTest, db::VibrationRepository(conn).forSpecimen(code)[0].id), nullptr);
+    ASSERT_NE(w.openEntity(NodeKind::VibrationTest,
+                           db::VibrationRepository(conn).forSpecimen(code)[0].id),
+              nullptr);
     w.runner().waitForIdle();
     minPixels = 12;
     shoot("app_vibration_node_lines", {w.currentPlot()});
@@ -176,13 +182,19 @@ TEST_F(Screenshot, ApplicationViews) {
     auto* se = w.openEditor(EditorKind::TestSeries, code);
     se->setValue("name", "P-0290 screenshot series");
     ASSERT_TRUE(se->save());
-    SeriesView* view = w.openSeries(db::SeriesRepository(conn).find("P-0290 screenshot series")->id);
+    SeriesView* view =
+        w.openSeries(db::SeriesRepository(conn).find("P-0290 screenshot series")->id);
     ASSERT_NE(view, nullptr);
     view->optionsPanel().findChild<QCheckBox*>("flutterBoundary")->setChecked(false);
     // The oscillating runs give both amplitudes: each of the four LCO plots has symbols.
-    struct R { const char *u, *a, *d, *t, *amp, *damp; bool flutter; };
-    for (const R& r : {R{"15", "2", "2.0", "0.3", "", "", false}, R{"15", "5", "4.8", "0.8", "", "", false},
-                       R{"15", "8", "7.0", "1.4", "2.5", "6", true}, R{"20", "4", "6.5", "1.2", "3.0", "8", true}}) {
+    struct R {
+        const char *u, *a, *d, *t, *amp, *damp;
+        bool flutter;
+    };
+    for (const R& r :
+         {R{"15", "2", "2.0", "0.3", "", "", false}, R{"15", "5", "4.8", "0.8", "", "", false},
+          R{"15", "8", "7.0", "1.4", "2.5", "6", true},
+          R{"20", "4", "6.5", "1.2", "3.0", "8", true}}) {
         auto& f = view->runForm();
         f.setValue("velocity", r.u);
         f.setValue("rootAngle", r.a);
@@ -197,9 +209,14 @@ TEST_F(Screenshot, ApplicationViews) {
     }
     w.runner().waitForIdle();
     ASSERT_TRUE(view->hasPrediction());
-    const QStringList stems = {"app_series_steady_deflection", "app_series_steady_twist", "app_series_ug",
-                               "app_series_uf", "app_series_flutter_boundary", "app_series_lco_mean_deflection",
-                               "app_series_lco_total_tip_angle", "app_series_lco_deflection_amplitude",
+    const QStringList stems = {"app_series_steady_deflection",
+                               "app_series_steady_twist",
+                               "app_series_ug",
+                               "app_series_uf",
+                               "app_series_flutter_boundary",
+                               "app_series_lco_mean_deflection",
+                               "app_series_lco_total_tip_angle",
+                               "app_series_lco_deflection_amplitude",
                                "app_series_lco_twist_amplitude"};
     for (int i = 0; i < view->plotTabs().count(); ++i) {
         view->plotTabs().setCurrentIndex(i);

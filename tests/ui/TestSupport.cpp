@@ -1,10 +1,10 @@
 #include "TestSupport.h"
 
 #include <QColor>
-#include <algorithm>
-#include <cstdlib>
 #include <QProcess>
 #include <QRegularExpression>
+#include <algorithm>
+#include <cstdlib>
 
 namespace flutter::ui::test {
 
@@ -59,9 +59,13 @@ int pixelsNear(const QImage& source, const std::vector<QColor>& colours, int tol
             const QRgb p = line[x];
             if (p == 0xffffffffu) continue;  // background
             for (const auto& c : colours) {
-                const int d = std::max({std::abs(qRed(p) - c.red()), std::abs(qGreen(p) - c.green()),
-                                        std::abs(qBlue(p) - c.blue())});
-                if (d <= tolerance) { ++count; break; }
+                const int d =
+                    std::max({std::abs(qRed(p) - c.red()), std::abs(qGreen(p) - c.green()),
+                              std::abs(qBlue(p) - c.blue())});
+                if (d <= tolerance) {
+                    ++count;
+                    break;
+                }
             }
         }
     }

@@ -1,9 +1,9 @@
 #pragma once
 // Helpers for the UI tests: run poppler tools, measure images.
+#include <QColor>
 #include <QImage>
 #include <QString>
 #include <QStringList>
-#include <QColor>
 #include <vector>
 
 namespace flutter::ui::test {

@@ -11,7 +11,8 @@
 
 namespace flutter::ui {
 
-AnalysisRunner::AnalysisRunner(DatabaseSession& session, QObject* parent) : QObject(parent), session_(session) {
+AnalysisRunner::AnalysisRunner(DatabaseSession& session, QObject* parent)
+    : QObject(parent), session_(session) {
     qRegisterMetaType<flutter::Json>("flutter::Json");
 }
 
@@ -35,14 +36,16 @@ void AnalysisRunner::abandon(Running& r) {
     if (w->isFinished()) w->deleteLater();
 }
 
-void AnalysisRunner::start(const QString& owner, const std::string& kind, const Json& inputs, Job job) {
+void AnalysisRunner::start(const QString& owner, const std::string& kind, const Json& inputs,
+                           Job job) {
     if (auto it = running_.find(owner); it != running_.end()) {
         abandon(*it->second);
         running_.erase(it);
     }
     if (session_.isOpen()) {
         try {
-            if (auto hit = db::PredictionCache(session_.database().connection()).get(kind, inputs)) {
+            if (auto hit =
+                    db::PredictionCache(session_.database().connection()).get(kind, inputs)) {
                 ++hits_;
                 emit finished(owner, *hit, true);
                 return;
@@ -57,7 +60,8 @@ void AnalysisRunner::start(const QString& owner, const std::string& kind, const 
     r->error = std::make_shared<std::string>();
     r->watcher = new QFutureWatcher<Json>(this);
     auto* watcher = r->watcher;
-    connect(watcher, &QFutureWatcher<Json>::finished, this, [this, owner, watcher] { onDone(owner, watcher); });
+    connect(watcher, &QFutureWatcher<Json>::finished, this,
+            [this, owner, watcher] { onDone(owner, watcher); });
     auto cancelFlag = r->cancel;
     auto error = r->error;
     running_[owner] = std::move(r);

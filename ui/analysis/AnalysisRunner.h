@@ -26,10 +26,11 @@ public:
     explicit AnalysisRunner(DatabaseSession& session, QObject* parent = nullptr);
     ~AnalysisRunner() override;
 
-    // Starts `job` unless the cache holds (kind, inputs); the owner's running job is cancelled first.
+    // Starts `job` unless the cache holds (kind, inputs); the owner's running job is cancelled
+    // first.
     void start(const QString& owner, const std::string& kind, const Json& inputs, Job job);
-    void cancel();                       // every job
-    void cancel(const QString& owner);   // that owner's job
+    void cancel();                      // every job
+    void cancel(const QString& owner);  // that owner's job
     bool isRunning() const;
     bool isRunning(const QString& owner) const;
     int cacheHits() const { return hits_; }

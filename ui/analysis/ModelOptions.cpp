@@ -23,7 +23,9 @@ Json ModelOptions::toJson() const {
 ModelOptions ModelOptions::fromJson(const Json& j) {
     ModelOptions o;
     if (!j.isObject()) return o;
-    auto b = [&](const char* k, bool& v) { if (j.contains(k)) v = j.at(k).asBool(k); };
+    auto b = [&](const char* k, bool& v) {
+        if (j.contains(k)) v = j.at(k).asBool(k);
+    };
     if (j.contains("modes")) o.modes = static_cast<int>(j.at("modes").asNumber("modes"));
     b("cubic_stiffening", o.cubicStiffening);
     b("nonlinear_aerodynamics", o.nonlinearAerodynamics);
@@ -61,11 +63,12 @@ ModelOptions loadModelOptions(db::Connection& c, std::int64_t seriesId) {
 void storeModelOptions(db::Connection& c, std::int64_t seriesId, const ModelOptions& o) {
     db::SeriesRepository repo(c);
     auto s = repo.find(seriesId);
-    if (!s) throw InputError("series id", std::to_string(seriesId), "is not a series in the database");
+    if (!s)
+        throw InputError("series id", std::to_string(seriesId), "is not a series in the database");
     const Json old = Json::parse(s->modelOptionsJson.empty() ? "{}" : s->modelOptionsJson);
     Json::Object merged = old.isObject() ? old.asObject("model options") : Json::Object{};
     merged.erase("spanwise_drop");  // session 1's name of spanwise_lift_drop
-    const Json gui = o.toJson();  // named: a range-for over a temporary's member would dangle
+    const Json gui = o.toJson();    // named: a range-for over a temporary's member would dangle
     for (const auto& [key, value] : gui.asObject("model options")) merged[key] = value;
     s->modelOptionsJson = Json(merged).dump();
     repo.update(*s);

@@ -17,9 +17,12 @@ ProgressCallback queuedProgress(Receiver* receiver, std::shared_ptr<std::atomic<
     QPointer<Receiver> self(receiver);
     return [cancel, self](double f, const std::string& m) {
         if (self)
-            QMetaObject::invokeMethod(self, [self, f, msg = QString::fromStdString(m)] {
-                if (self) emit self->progress(f, msg);
-            }, Qt::QueuedConnection);
+            QMetaObject::invokeMethod(
+                self,
+                [self, f, msg = QString::fromStdString(m)] {
+                    if (self) emit self->progress(f, msg);
+                },
+                Qt::QueuedConnection);
         return !cancel->load();
     };
 }

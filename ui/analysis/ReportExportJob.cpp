@@ -21,8 +21,9 @@ ReportExportJob::~ReportExportJob() {
     }
 }
 
-bool ReportExportJob::start(const QString& databasePath, const ReportSelection& selection, ReportFormat format,
-                            const QString& path, const ReportContext& context, QString* error) {
+bool ReportExportJob::start(const QString& databasePath, const ReportSelection& selection,
+                            ReportFormat format, const QString& path, const ReportContext& context,
+                            QString* error) {
     if (watcher_) {
         if (error) *error = tr("a report is already being written");
         return false;
@@ -34,7 +35,8 @@ bool ReportExportJob::start(const QString& databasePath, const ReportSelection& 
     const ProgressCallback cb = queuedProgress(this, cancelFlag);
     emit started(tr("%1 report of %2").arg(toString(format).toUpper(), selection.name));
     const std::string dbPath = databasePath.toStdString();
-    watcher_->setFuture(QtConcurrent::run([dbPath, selection, format, path, context, cb]() -> Outcome {
+    watcher_->setFuture(QtConcurrent::run([dbPath, selection, format, path, context,
+                                           cb]() -> Outcome {
         Outcome o;
         try {
             db::OpenOptions opts;

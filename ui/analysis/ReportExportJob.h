@@ -21,8 +21,8 @@ public:
     ~ReportExportJob() override;
 
     // False (and error) when an export is already running; otherwise started.
-    bool start(const QString& databasePath, const ReportSelection& selection, ReportFormat format, const QString& path,
-               const ReportContext& context, QString* error = nullptr);
+    bool start(const QString& databasePath, const ReportSelection& selection, ReportFormat format,
+               const QString& path, const ReportContext& context, QString* error = nullptr);
     void cancel();
     bool isRunning() const { return watcher_ != nullptr; }
     void waitForIdle();  // tests: blocks until the export ends (the event loop keeps turning)

@@ -35,18 +35,21 @@ std::string degText(double rad) {
 
 // Tip-twist amplitudes 0.25° to 8° by 0.25° (as the report's LCO correlation), continued from
 // the flutter boundary at θ_R; only converged cycles on the near branch are kept.
-LcoPrediction lcoPrediction(const aeroelastic::AeroelasticModel& model, double rootAngle, const ProgressCallback& p) {
+LcoPrediction lcoPrediction(const aeroelastic::AeroelasticModel& model, double rootAngle,
+                            const ProgressCallback& p) {
     std::vector<double> amps;
     for (int i = 1; i <= 32; ++i) amps.push_back(0.25 * i * M_PI / 180);
     LcoPrediction out;
     out.rootAngle = rootAngle;
-    const auto line = aeroelastic::lcoLine(model, aeroelastic::AmplitudeParameter::TipTwist,
-                                           aeroelastic::LcoLine::ConstantRootAngle, rootAngle, amps, {}, p);
+    const auto line =
+        aeroelastic::lcoLine(model, aeroelastic::AmplitudeParameter::TipTwist,
+                             aeroelastic::LcoLine::ConstantRootAngle, rootAngle, amps, {}, p);
     for (const auto& c : line.points) {
         if (!c.status.converged || c.farBranch) continue;
         out.velocity.push_back(c.state.velocity);
         out.meanTipDeflection.push_back(c.tipDeflection.mean);
-        out.totalTipAngle.push_back(rootAngle + c.tipTwist.mean);  // thesis §5: root angle + tip twist
+        out.totalTipAngle.push_back(rootAngle +
+                                    c.tipTwist.mean);  // thesis §5: root angle + tip twist
         out.deflectionAmplitude.push_back(c.tipDeflection.amplitude());
         out.twistAmplitude.push_back(c.tipTwist.amplitude());
     }
@@ -117,32 +120,37 @@ Json SeriesPrediction::toJson() const {
 SeriesPrediction SeriesPrediction::fromJson(const Json& j) {
     SeriesPrediction p;
     for (const auto& o : j.get("steady").isArray() ? j.at("steady").asArray() : Json::Array{})
-        p.steady.push_back({o.at("velocity").asNumber(), vec(o.get("root_angle")), vec(o.get("tip_deflection")),
-                            vec(o.get("tip_twist"))});
+        p.steady.push_back({o.at("velocity").asNumber(), vec(o.get("root_angle")),
+                            vec(o.get("tip_deflection")), vec(o.get("tip_twist"))});
     for (const auto& o : j.get("ug").isArray() ? j.at("ug").asArray() : Json::Array{})
-        p.ug.push_back({o.at("name").asString(), vec(o.get("velocity")), vec(o.get("damping")), vec(o.get("frequency_hz"))});
+        p.ug.push_back({o.at("name").asString(), vec(o.get("velocity")), vec(o.get("damping")),
+                        vec(o.get("frequency_hz"))});
     p.boundaryAngle = vec(j.get("boundary_angle"));
     p.boundaryVelocity = vec(j.get("boundary_velocity"));
     p.boundaryFrequencyHz = vec(j.get("boundary_frequency_hz"));
     for (const auto& o : j.get("lco").isArray() ? j.at("lco").asArray() : Json::Array{})
-        p.lco.push_back({o.at("root_angle").asNumber(), vec(o.get("velocity")), vec(o.get("mean_tip_deflection")),
-                         vec(o.get("total_tip_angle")), vec(o.get("deflection_amplitude")),
-                         vec(o.get("twist_amplitude")), o.get("note").isString() ? o.at("note").asString() : ""});
+        p.lco.push_back({o.at("root_angle").asNumber(), vec(o.get("velocity")),
+                         vec(o.get("mean_tip_deflection")), vec(o.get("total_tip_angle")),
+                         vec(o.get("deflection_amplitude")), vec(o.get("twist_amplitude")),
+                         o.get("note").isString() ? o.at("note").asString() : ""});
     if (j.get("notes").isArray())
         for (const auto& n : j.at("notes").asArray()) p.notes.push_back(n.asString());
     return p;
 }
 
-SeriesPrediction computeSeriesPrediction(const SeriesAnalysisInputs& in, const ProgressCallback& progress) {
+SeriesPrediction computeSeriesPrediction(const SeriesAnalysisInputs& in,
+                                         const ProgressCallback& progress) {
     SeriesPrediction out;
     const auto config = in.options.config();
     config.validate();
     const aeroelastic::AeroelasticModel model(in.specimen, in.materials, config);
     const double nLines = std::max<double>(1.0, static_cast<double>(in.velocities.size()));
-    const double steadyShare = in.options.flutterBoundary && in.options.nonlinearAerodynamics ? 0.3 : 0.8;
+    const double steadyShare =
+        in.options.flutterBoundary && in.options.nonlinearAerodynamics ? 0.3 : 0.8;
     for (std::size_t i = 0; i < in.velocities.size(); ++i) {
         const double U = in.velocities[i];
-        step(progress, steadyShare * i / nLines, "steady deflection at " + std::to_string(int(std::lround(U))) + " m/s");
+        step(progress, steadyShare * i / nLines,
+             "steady deflection at " + std::to_string(int(std::lround(U))) + " m/s");
         SteadyLine line;
         line.velocity = U;
         if (in.options.nonlinearAerodynamics) {
@@ -156,14 +164,16 @@ SeriesPrediction computeSeriesPrediction(const SeriesAnalysisInputs& in, const P
                     line.tipTwist.push_back(p.tipTwist);
                 }
             if (pts.size() != line.rootAngle.size())
-                out.notes.push_back("steady: " + std::to_string(pts.size() - line.rootAngle.size()) +
-                                    " points did not converge at " + std::to_string(U) + " m/s");
+                out.notes.push_back(
+                    "steady: " + std::to_string(pts.size() - line.rootAngle.size()) +
+                    " points did not converge at " + std::to_string(U) + " m/s");
         } else {
             for (double a : in.rootAngles) {
                 const auto q = aeroelastic::linearStaticSolution(model, U, a);
                 line.rootAngle.push_back(a);
                 line.tipDeflection.push_back(structure::tipDeflection(model.structure(), q));
-                line.tipTwist.push_back(structure::tipTwist(model.structure(), q, in.options.exactAngle));
+                line.tipTwist.push_back(
+                    structure::tipTwist(model.structure(), q, in.options.exactAngle));
             }
         }
         out.steady.push_back(line);
@@ -201,7 +211,8 @@ SeriesPrediction computeSeriesPrediction(const SeriesAnalysisInputs& in, const P
         out.notes.push_back("flutter boundary not computed (model options)");
     }
     for (std::size_t i = 0; i < in.lcoRootAngles.size(); ++i) {
-        const double f0 = 0.9 + 0.1 * i / in.lcoRootAngles.size(), f1 = 0.9 + 0.1 * (i + 1) / in.lcoRootAngles.size();
+        const double f0 = 0.9 + 0.1 * i / in.lcoRootAngles.size(),
+                     f1 = 0.9 + 0.1 * (i + 1) / in.lcoRootAngles.size();
         ProgressCallback sub = [&](double f, const std::string& m) {
             return !progress || progress(f0 + (f1 - f0) * f, "LCO: " + m);
         };

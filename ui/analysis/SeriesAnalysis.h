@@ -6,10 +6,11 @@
 // the U-g/U-f branches (analyzeUg) and the harmonic-balance flutter boundary
 // (flutterBoundary) and, for a constant-root-angle series, the harmonic-balance limit cycles
 // on each of its root angles (lcoLine, Figures 21-24: mean tip deflection, total tip angle =
-// root angle + mean tip twist, amplitudes against U). Results go through JSON so that db::PredictionCache can keep them.
+// root angle + mean tip twist, amplitudes against U). Results go through JSON so that
+// db::PredictionCache can keep them.
 #include "core/io/Json.h"
-#include "core/numerics/SolverStatus.h"
 #include "core/laminate/Material.h"
+#include "core/numerics/SolverStatus.h"
 #include "core/structure/Specimen.h"
 #include "ui/analysis/ModelOptions.h"
 
@@ -24,10 +25,11 @@ struct SeriesAnalysisInputs {
     ModelOptions options;
     std::vector<double> velocities;  // velocity lines [m/s]
     std::vector<double> rootAngles;  // [rad], ascending from 0
-    std::vector<double> lcoRootAngles;  // [rad], lines of constant root angle for the LCO; empty: none
-    Json specimenJson;               // the specimen as stored (cache key)
+    std::vector<double>
+        lcoRootAngles;  // [rad], lines of constant root angle for the LCO; empty: none
+    Json specimenJson;  // the specimen as stored (cache key)
 
-    Json cacheKey() const;           // what the prediction depends on
+    Json cacheKey() const;  // what the prediction depends on
 };
 
 struct SteadyLine {
@@ -42,8 +44,9 @@ struct Branch {
 // in amplitude order; none (and `note` says why) when the continuation found none.
 struct LcoPrediction {
     double rootAngle = 0;  // [rad]
-    std::vector<double> velocity, meanTipDeflection, totalTipAngle, deflectionAmplitude, twistAmplitude;  // SI
-    std::string note;  // why cycles are missing (empty when the whole line converged)
+    std::vector<double> velocity, meanTipDeflection, totalTipAngle, deflectionAmplitude,
+        twistAmplitude;  // SI
+    std::string note;    // why cycles are missing (empty when the whole line converged)
 };
 struct SeriesPrediction {
     std::vector<SteadyLine> steady;
@@ -57,6 +60,7 @@ struct SeriesPrediction {
 };
 
 // Throws Cancelled when progress returns false, InputError on bad inputs.
-SeriesPrediction computeSeriesPrediction(const SeriesAnalysisInputs& in, const ProgressCallback& progress);
+SeriesPrediction computeSeriesPrediction(const SeriesAnalysisInputs& in,
+                                         const ProgressCallback& progress);
 
 }  // namespace flutter::ui

@@ -3,8 +3,7 @@
 namespace flutter::ui {
 namespace {
 // Runs write(connection) in a transaction; false and DatabaseSession::failed on an error.
-template <class F>
-bool inTransaction(DatabaseSession& s, const QString& what, F write) {
+template <class F> bool inTransaction(DatabaseSession& s, const QString& what, F write) {
     if (!s.isOpen()) return false;
     try {
         auto& c = s.database().connection();
@@ -19,8 +18,8 @@ bool inTransaction(DatabaseSession& s, const QString& what, F write) {
     return true;
 }
 const char* table(const EntityRecord& r) {
-    static const char* names[] = {"materials", "materials", "specimens", "strain_gauges", "static_tests",
-                                  "vibration_tests", "test_series", "runs"};
+    static const char* names[] = {"materials",    "materials",       "specimens",   "strain_gauges",
+                                  "static_tests", "vibration_tests", "test_series", "runs"};
     return names[r.index()];
 }
 }  // namespace
@@ -45,10 +44,12 @@ void CreateCommand::redo() {
 void CreateCommand::undo() {
     EntityRecord now = record_;
     setRecordId(now, session_.currentId(table(record_), recordId(record_)));
-    inTransaction(session_, QObject::tr("undo %1").arg(text()), [&](db::Connection& c) { removeRecord(c, now); });
+    inTransaction(session_, QObject::tr("undo %1").arg(text()),
+                  [&](db::Connection& c) { removeRecord(c, now); });
 }
 
-UpdateCommand::UpdateCommand(DatabaseSession& session, EntityRecord before, EntityRecord after, const QString& text)
+UpdateCommand::UpdateCommand(DatabaseSession& session, EntityRecord before, EntityRecord after,
+                             const QString& text)
     : session_(session), before_(std::move(before)), after_(std::move(after)) {
     setText(text);
 }

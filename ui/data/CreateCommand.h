@@ -29,7 +29,8 @@ private:
 
 class UpdateCommand : public QUndoCommand {
 public:
-    UpdateCommand(DatabaseSession& session, EntityRecord before, EntityRecord after, const QString& text);
+    UpdateCommand(DatabaseSession& session, EntityRecord before, EntityRecord after,
+                  const QString& text);
     void redo() override;
     void undo() override;
 

@@ -10,11 +10,14 @@ namespace flutter::ui {
 DatabaseSession::DatabaseSession(QObject* parent) : QObject(parent) {}
 DatabaseSession::~DatabaseSession() = default;
 
-QString DatabaseSession::path() const { return db_ ? QString::fromStdString(db_->path()) : QString(); }
+QString DatabaseSession::path() const {
+    return db_ ? QString::fromStdString(db_->path()) : QString();
+}
 
 bool DatabaseSession::open(const QString& path, bool create, QString* error) {
     try {
-        if (!create && !QFileInfo::exists(path)) throw db::DbError(path.toStdString() + ": no such file");
+        if (!create && !QFileInfo::exists(path))
+            throw db::DbError(path.toStdString() + ": no such file");
         db::OpenOptions o;
         o.create = create;
         auto next = std::make_unique<db::Database>(path.toStdString(), o);

@@ -42,7 +42,8 @@ public:
     }
     std::int64_t currentId(const std::string& table, std::int64_t id) const {
         std::size_t steps = 0;  // bounded: a chain is never longer than the map
-        for (auto it = renumbered_.find({table, id}); it != renumbered_.end() && steps++ <= renumbered_.size();
+        for (auto it = renumbered_.find({table, id});
+             it != renumbered_.end() && steps++ <= renumbered_.size();
              it = renumbered_.find({table, id}))
             id = it->second;
         return id;

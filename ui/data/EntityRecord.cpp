@@ -1,5 +1,6 @@
 #include "ui/data/EntityRecord.h"
 
+#include "core/common/Error.h"
 #include "db/GaugeRepository.h"
 #include "db/MaterialRepository.h"
 #include "db/RunRepository.h"
@@ -7,22 +8,21 @@
 #include "db/SpecimenRepository.h"
 #include "db/StaticTestRepository.h"
 #include "db/VibrationRepository.h"
-#include "core/common/Error.h"
 
 namespace flutter::ui {
 namespace {
-template <class... F>
-struct Overload : F... {
-    using F::operator()...;
-};
-template <class... F>
-Overload(F...) -> Overload<F...>;
+template <class... F> struct Overload : F... { using F::operator()...; };
+template <class... F> Overload(F...) -> Overload<F...>;
 }  // namespace
 
 std::int64_t insertRecord(db::Connection& c, const EntityRecord& r) {
     return std::visit(
-        Overload{[&](const laminate::PlyMaterial& m) -> std::int64_t { return db::MaterialRepository(c).insert(m), 0; },
-                 [&](const laminate::IsotropicMaterial& m) -> std::int64_t { return db::MaterialRepository(c).insert(m), 0; },
+        Overload{[&](const laminate::PlyMaterial& m) -> std::int64_t {
+                     return db::MaterialRepository(c).insert(m), 0;
+                 },
+                 [&](const laminate::IsotropicMaterial& m) -> std::int64_t {
+                     return db::MaterialRepository(c).insert(m), 0;
+                 },
                  [&](const structure::Specimen& s) { return db::SpecimenRepository(c).insert(s); },
                  [&](const lab::StrainGauge& g) { return db::GaugeRepository(c).insert(g); },
                  [&](const lab::StaticTest& t) { return db::StaticTestRepository(c).insert(t); },
@@ -33,27 +33,30 @@ std::int64_t insertRecord(db::Connection& c, const EntityRecord& r) {
 }
 
 void updateRecord(db::Connection& c, const EntityRecord& r) {
-    std::visit(Overload{[&](const laminate::PlyMaterial& m) { db::MaterialRepository(c).update(m); },
-                        [&](const laminate::IsotropicMaterial& m) { db::MaterialRepository(c).update(m); },
-                        [&](const structure::Specimen& s) { db::SpecimenRepository(c).update(s); },
-                        [&](const lab::StrainGauge& g) { db::GaugeRepository(c).update(g); },
-                        [&](const lab::StaticTest& t) { db::StaticTestRepository(c).update(t); },
-                        [&](const lab::VibrationTest& t) { db::VibrationRepository(c).update(t); },
-                        [&](const lab::TestSeries& s) { db::SeriesRepository(c).update(s); },
-                        [&](const lab::WindTunnelRun& x) { db::RunRepository(c).update(x); }},
-               r);
+    std::visit(
+        Overload{[&](const laminate::PlyMaterial& m) { db::MaterialRepository(c).update(m); },
+                 [&](const laminate::IsotropicMaterial& m) { db::MaterialRepository(c).update(m); },
+                 [&](const structure::Specimen& s) { db::SpecimenRepository(c).update(s); },
+                 [&](const lab::StrainGauge& g) { db::GaugeRepository(c).update(g); },
+                 [&](const lab::StaticTest& t) { db::StaticTestRepository(c).update(t); },
+                 [&](const lab::VibrationTest& t) { db::VibrationRepository(c).update(t); },
+                 [&](const lab::TestSeries& s) { db::SeriesRepository(c).update(s); },
+                 [&](const lab::WindTunnelRun& x) { db::RunRepository(c).update(x); }},
+        r);
 }
 
 void removeRecord(db::Connection& c, const EntityRecord& r) {
-    std::visit(Overload{[&](const laminate::PlyMaterial& m) { db::MaterialRepository(c).remove(m.name); },
-                        [&](const laminate::IsotropicMaterial& m) { db::MaterialRepository(c).remove(m.name); },
-                        [&](const structure::Specimen& s) { db::SpecimenRepository(c).remove(s.code); },
-                        [&](const lab::StrainGauge& g) { db::GaugeRepository(c).remove(g.id); },
-                        [&](const lab::StaticTest& t) { db::StaticTestRepository(c).remove(t.id); },
-                        [&](const lab::VibrationTest& t) { db::VibrationRepository(c).remove(t.id); },
-                        [&](const lab::TestSeries& s) { db::SeriesRepository(c).remove(s.id); },
-                        [&](const lab::WindTunnelRun& x) { db::RunRepository(c).remove(x.id); }},
-               r);
+    std::visit(
+        Overload{
+            [&](const laminate::PlyMaterial& m) { db::MaterialRepository(c).remove(m.name); },
+            [&](const laminate::IsotropicMaterial& m) { db::MaterialRepository(c).remove(m.name); },
+            [&](const structure::Specimen& s) { db::SpecimenRepository(c).remove(s.code); },
+            [&](const lab::StrainGauge& g) { db::GaugeRepository(c).remove(g.id); },
+            [&](const lab::StaticTest& t) { db::StaticTestRepository(c).remove(t.id); },
+            [&](const lab::VibrationTest& t) { db::VibrationRepository(c).remove(t.id); },
+            [&](const lab::TestSeries& s) { db::SeriesRepository(c).remove(s.id); },
+            [&](const lab::WindTunnelRun& x) { db::RunRepository(c).remove(x.id); }},
+        r);
 }
 
 std::int64_t recordId(const EntityRecord& r) {
@@ -65,8 +68,8 @@ std::int64_t recordId(const EntityRecord& r) {
 }
 
 void setRecordId(EntityRecord& r, std::int64_t id) {
-    std::visit(Overload{[](laminate::PlyMaterial&) {}, [](laminate::IsotropicMaterial&) {}, [](structure::Specimen&) {},
-                        [id](auto& x) { x.id = id; }},
+    std::visit(Overload{[](laminate::PlyMaterial&) {}, [](laminate::IsotropicMaterial&) {},
+                        [](structure::Specimen&) {}, [id](auto& x) { x.id = id; }},
                r);
 }
 

@@ -12,9 +12,9 @@
 
 namespace flutter::ui {
 
-using EntityRecord = std::variant<laminate::PlyMaterial, laminate::IsotropicMaterial, structure::Specimen,
-                                  lab::StrainGauge, lab::StaticTest, lab::VibrationTest, lab::TestSeries,
-                                  lab::WindTunnelRun>;
+using EntityRecord = std::variant<laminate::PlyMaterial, laminate::IsotropicMaterial,
+                                  structure::Specimen, lab::StrainGauge, lab::StaticTest,
+                                  lab::VibrationTest, lab::TestSeries, lab::WindTunnelRun>;
 
 // Inserts the record; returns its new id (0 for materials, which are keyed by name).
 std::int64_t insertRecord(db::Connection& c, const EntityRecord& r);

@@ -21,7 +21,8 @@ std::string num(double v, int decimals = 3) {
     std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
     return buf;
 }
-std::string opt(const std::optional<double>& v, double scale, int decimals, const std::string& unit) {
+std::string opt(const std::optional<double>& v, double scale, int decimals,
+                const std::string& unit) {
     return v ? num(*v * scale, decimals) + " " + unit : "—";
 }
 
@@ -53,7 +54,8 @@ ProjectSnapshot loadSnapshot(db::Database& d) {
     std::int64_t mid = 0;
     for (const auto& p : lib.plies) {
         ++mid;
-        SnapshotItem m{mid, p.name, p.status == laminate::MaterialStatus::Assumed ? "assumed" : "", {}};
+        SnapshotItem m{
+            mid, p.name, p.status == laminate::MaterialStatus::Assumed ? "assumed" : "", {}};
         m.properties = {{"Kind", "ply"},
                         {"E_L", num(p.E_L / 1e9, 2) + " GPa"},
                         {"E_T", num(p.E_T / 1e9, 2) + " GPa"},
@@ -67,7 +69,8 @@ ProjectSnapshot loadSnapshot(db::Database& d) {
     }
     for (const auto& f : lib.isotropic) {
         ++mid;
-        SnapshotItem m{mid, f.name, f.status == laminate::MaterialStatus::Assumed ? "assumed" : "", {}};
+        SnapshotItem m{
+            mid, f.name, f.status == laminate::MaterialStatus::Assumed ? "assumed" : "", {}};
         m.properties = {{"Kind", "isotropic"},
                         {"E", num(f.E / 1e6, 2) + " MPa"},
                         {"nu", num(f.nu, 3)},
@@ -99,47 +102,65 @@ ProjectSnapshot loadSnapshot(db::Database& d) {
                            {"Ply material", sp.plyMaterial},
                            {"Fairing", sp.fairing},
                            {"Measured mass", opt(sp.measuredMass, 1e3, 2, "g")},
-                           {"K22^C", sp.cubicTorsionStiffness ? num(*sp.cubicTorsionStiffness, 1) + " N/m³" : "none"},
+                           {"K22^C", sp.cubicTorsionStiffness
+                                         ? num(*sp.cubicTorsionStiffness, 1) + " N/m³"
+                                         : "none"},
                            {"Notes", sp.notes}};
         for (const auto& t : db::StaticTestRepository(c).forSpecimen(sp.code)) {
-            item.staticTests.push_back({t.id, t.label, t.simulated ? "simulated" : "",
-                                        {{"Date", t.date}, {"Operator", t.operatorName},
+            item.staticTests.push_back({t.id,
+                                        t.label,
+                                        t.simulated ? "simulated" : "",
+                                        {{"Date", t.date},
+                                         {"Operator", t.operatorName},
                                          {"Points", std::to_string(t.points.size())},
                                          {"Output unit", lab::toString(t.outputUnit)},
                                          {"Simulated", t.simulated ? "yes" : "no"}}});
         }
         for (const auto& cal : db::CalibrationRepository(c).forSpecimen(sp.code))
-            item.calibrations.push_back({cal.id, lab::toString(cal.channel) + " v" + std::to_string(cal.id) +
-                                                     (cal.supersededBy ? " (superseded)" : ""),
+            item.calibrations.push_back({cal.id,
+                                         lab::toString(cal.channel) + " v" +
+                                             std::to_string(cal.id) +
+                                             (cal.supersededBy ? " (superseded)" : ""),
                                          cal.simulated ? "simulated" : "",
-                                         {{"Slope", num(cal.slope, 6)}, {"Intercept", num(cal.intercept, 6)},
-                                          {"R²", num(cal.rSquared, 4)}, {"n", std::to_string(cal.n)},
+                                         {{"Slope", num(cal.slope, 6)},
+                                          {"Intercept", num(cal.intercept, 6)},
+                                          {"R²", num(cal.rSquared, 4)},
+                                          {"n", std::to_string(cal.n)},
                                           {"Simulated", cal.simulated ? "yes" : "no"}}});
         for (const auto& v : db::VibrationRepository(c).forSpecimen(sp.code)) {
-            SnapshotItem vi{v.id, lab::toString(v.method) + " " + v.date, v.simulated ? "simulated" : "",
-                            {{"Operator", v.operatorName}, {"Simulated", v.simulated ? "yes" : "no"}}};
-            for (const auto& m : v.modes) vi.properties.push_back({"Mode " + m.label, num(m.frequency, 2) + " Hz"});
+            SnapshotItem vi{
+                v.id,
+                lab::toString(v.method) + " " + v.date,
+                v.simulated ? "simulated" : "",
+                {{"Operator", v.operatorName}, {"Simulated", v.simulated ? "yes" : "no"}}};
+            for (const auto& m : v.modes)
+                vi.properties.push_back({"Mode " + m.label, num(m.frequency, 2) + " Hz"});
             item.vibrationTests.push_back(vi);
         }
         for (const auto& ts : series.forSpecimen(sp.code)) {
             TestSeriesItem si;
             si.id = ts.id;
             si.label = ts.name;
-            si.properties = {{"Kind", lab::toString(ts.kind)}, {"Tunnel", ts.tunnel}, {"Date", ts.date},
-                             {"Model options", ts.modelOptionsJson}, {"Simulated", ts.simulated ? "yes" : "no"}};
+            si.properties = {{"Kind", lab::toString(ts.kind)},
+                             {"Tunnel", ts.tunnel},
+                             {"Date", ts.date},
+                             {"Model options", ts.modelOptionsJson},
+                             {"Simulated", ts.simulated ? "yes" : "no"}};
             bool simulated = ts.simulated;
             for (const auto& r : runs.forSeries(ts.id)) {
-                SnapshotItem ri{r.id,
-                                "Run " + std::to_string(r.sequence) + ": " + num(r.velocity, 1) + " m/s, " +
-                                    num(units::radToDeg(r.rootAngle), 1) + "° (" + lab::toString(r.status) + ")",
-                                r.simulated ? "simulated" : "",
-                                {{"Status", lab::toString(r.status)},
-                                 {"Velocity", num(r.velocity, 2) + " m/s"},
-                                 {"Root angle", num(units::radToDeg(r.rootAngle), 2) + " deg"},
-                                 {"Tip deflection mean", opt(r.tipDeflectionMean, 1e3, 2, "mm")},
-                                 {"Tip twist mean", opt(r.tipTwistMean, 180.0 / units::kPi, 2, "deg")},
-                                 {"Flutter observed", r.flutterObserved ? "yes" : "no"},
-                                 {"Notes", r.notes}}};
+                SnapshotItem ri{
+                    r.id,
+                    "Run " + std::to_string(r.sequence) + ": " + num(r.velocity, 1) + " m/s, " +
+                        num(units::radToDeg(r.rootAngle), 1) + "° (" + lab::toString(r.status) +
+                        ")",
+                    r.simulated ? "simulated" : "",
+                    {{"Status", lab::toString(r.status)},
+                     {"Velocity", num(r.velocity, 2) + " m/s"},
+                     {"Root angle", num(units::radToDeg(r.rootAngle), 2) + " deg"},
+                     {"Tip deflection mean", opt(r.tipDeflectionMean, 1e3, 2, "mm")},
+                     {"Tip twist mean", opt(r.tipTwistMean, 180.0 / units::kPi, 2, "deg")},
+                     {"Flutter observed", r.flutterObserved ? "yes" : "no"},
+                     {"Notes", r.notes}}};
                 simulated |= r.simulated;
                 si.runs.push_back(ri);
             }
@@ -147,10 +168,15 @@ ProjectSnapshot loadSnapshot(db::Database& d) {
             item.testSeries.push_back(si);
         }
         for (const auto& g : db::GaugeRepository(c).forSpecimen(sp.code)) {
-            item.gauges.push_back({g.id, lab::toString(g.channel) + " " + g.serial, "",
-                                   {{"Model", g.model}, {"Gauge factor", num(g.gaugeFactor, 3)},
-                                    {"Bridge", lab::toString(g.bridge)}, {"Excitation", num(g.excitation, 2) + " V"},
-                                    {"Position", num(units::mToMm(g.spanwisePosition), 1) + " mm"}}});
+            item.gauges.push_back(
+                {g.id,
+                 lab::toString(g.channel) + " " + g.serial,
+                 "",
+                 {{"Model", g.model},
+                  {"Gauge factor", num(g.gaugeFactor, 3)},
+                  {"Bridge", lab::toString(g.bridge)},
+                  {"Excitation", num(g.excitation, 2) + " V"},
+                  {"Position", num(units::mToMm(g.spanwisePosition), 1) + " mm"}}});
         }
         s.specimens.push_back(std::move(item));
     }

@@ -1,8 +1,8 @@
 #pragma once
 // The editors of every entity the project tree shows (issue 8 §2), made by makeEditor: an
 // EntityEditor with the kind's fields, its builder and its shower — a new entity, or a stored
-// one after EntityEditor::edit(record) (not strain gauges: db/ cannot update them). Each one takes lab units
-// (mm, g, deg, GPa/MPa for moduli) and stores SI via core/common/Units.h; the records'
+// one after EntityEditor::edit(record) (not strain gauges: db/ cannot update them). Each one takes
+// lab units (mm, g, deg, GPa/MPa for moduli) and stores SI via core/common/Units.h; the records'
 // validate() and the repositories decide what is valid (the same rules as db/).
 //   Material: ply or isotropic.  Specimen.  StrainGauge, StaticTest (points one per line:
 //   "load_g, bending, torsion[, deflection_mm, twist_deg]", the load as the mass hung in grams),
@@ -18,15 +18,17 @@ enum class EditorKind { Material, Specimen, StrainGauge, StaticTest, VibrationTe
 
 bool editorNeedsSpecimen(EditorKind kind);
 QString editorTitle(EditorKind kind, const std::string& specimenCode);
-EntityEditor* makeEditor(EditorKind kind, DatabaseSession& session, QUndoStack& undo, const std::string& specimenCode,
-                         QWidget* parent = nullptr);
+EntityEditor* makeEditor(EditorKind kind, DatabaseSession& session, QUndoStack& undo,
+                         const std::string& specimenCode, QWidget* parent = nullptr);
 
 // Rows of comma-separated numbers (blank lines skipped); InputError(field, line, rule) otherwise.
-std::vector<std::vector<double>> parseNumberRows(const QString& text, const std::string& field, int minColumns);
+std::vector<std::vector<double>> parseNumberRows(const QString& text, const std::string& field,
+                                                 int minColumns);
 
-namespace detail {  // the material and specimen side (MaterialEditors.cpp); makeEditor is in TestEditors.cpp
-EntityEditor* makeMaterialSideEditor(EditorKind kind, DatabaseSession& s, QUndoStack& u, const std::string& code,
-                                     QWidget* parent);
+namespace detail {  // the material and specimen side (MaterialEditors.cpp); makeEditor is in
+                    // TestEditors.cpp
+EntityEditor* makeMaterialSideEditor(EditorKind kind, DatabaseSession& s, QUndoStack& u,
+                                     const std::string& code, QWidget* parent);
 }
 
 }  // namespace flutter::ui

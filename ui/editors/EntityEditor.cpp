@@ -7,7 +7,8 @@
 
 namespace flutter::ui {
 
-EntityEditor::EntityEditor(const QString& title, DatabaseSession& session, QUndoStack& undo, QWidget* parent)
+EntityEditor::EntityEditor(const QString& title, DatabaseSession& session, QUndoStack& undo,
+                           QWidget* parent)
     : EntityForm(title, parent), session_(session), undo_(undo) {}
 
 bool EntityEditor::edit(const EntityRecord& record) {

@@ -25,9 +25,11 @@ public:
     // Builds the record from the form over `base` (the stored record when editing, else null).
     using Builder = std::function<EntityRecord(const EntityRecord* base)>;
     using Shower = std::function<void(const EntityRecord&)>;  // record -> form fields
-    using Describer = std::function<QString(const EntityRecord&)>;  // "material AS4" for the undo text
+    using Describer =
+        std::function<QString(const EntityRecord&)>;  // "material AS4" for the undo text
 
-    EntityEditor(const QString& title, DatabaseSession& session, QUndoStack& undo, QWidget* parent = nullptr);
+    EntityEditor(const QString& title, DatabaseSession& session, QUndoStack& undo,
+                 QWidget* parent = nullptr);
     void setBuilder(Builder b, Shower s, Describer d) {
         build_ = std::move(b), show_ = std::move(s), describe_ = std::move(d);
     }

@@ -32,8 +32,8 @@ EntityForm::EntityForm(const QString& title, QWidget* parent) : QWidget(parent) 
     outer->addStretch();
 }
 
-void EntityForm::addRow(const QString& key, const QString& label, QWidget* input, const QString& unit,
-                        const QString& match) {
+void EntityForm::addRow(const QString& key, const QString& label, QWidget* input,
+                        const QString& unit, const QString& match) {
     input->setObjectName(key);
     auto* box = new QWidget();
     auto* v = new QVBoxLayout(box);
@@ -54,26 +54,31 @@ void EntityForm::addRow(const QString& key, const QString& label, QWidget* input
     order_ << key;
 }
 
-void EntityForm::addText(const QString& key, const QString& label, const QString& value, const QString& match) {
+void EntityForm::addText(const QString& key, const QString& label, const QString& value,
+                         const QString& match) {
     addRow(key, label, new QLineEdit(value), {}, match);
 }
 
-void EntityForm::addNumber(const QString& key, const QString& label, const QString& unit, const QString& value,
-                           const QString& match) {
+void EntityForm::addNumber(const QString& key, const QString& label, const QString& unit,
+                           const QString& value, const QString& match) {
     auto* e = new QLineEdit(value);
     e->setAlignment(Qt::AlignRight);
     addRow(key, label, e, unit, match);
 }
 
-void EntityForm::addChoice(const QString& key, const QString& label, const QStringList& choices, const QString& match) {
+void EntityForm::addChoice(const QString& key, const QString& label, const QStringList& choices,
+                           const QString& match) {
     auto* c = new QComboBox();
     c->addItems(choices);
     addRow(key, label, c, {}, match);
 }
 
-void EntityForm::addCheck(const QString& key, const QString& label) { addRow(key, label, new QCheckBox(), {}, {}); }
+void EntityForm::addCheck(const QString& key, const QString& label) {
+    addRow(key, label, new QCheckBox(), {}, {});
+}
 
-void EntityForm::addLines(const QString& key, const QString& label, const QString& placeholder, const QString& match) {
+void EntityForm::addLines(const QString& key, const QString& label, const QString& placeholder,
+                          const QString& match) {
     auto* e = new QPlainTextEdit();
     e->setPlaceholderText(placeholder);
     e->setTabChangesFocus(true);
@@ -108,7 +113,9 @@ std::optional<double> EntityForm::optNumber(const QString& key) const {
     if (t.isEmpty()) return std::nullopt;
     bool ok = false;
     const double v = QString(t).replace(',', '.').toDouble(&ok);
-    if (!ok || !std::isfinite(v)) throw InputError(fields_.value(key).match.toStdString(), t.toStdString(), "must be a number");
+    if (!ok || !std::isfinite(v))
+        throw InputError(fields_.value(key).match.toStdString(), t.toStdString(),
+                         "must be a number");
     return v;
 }
 
@@ -119,10 +126,14 @@ bool EntityForm::checked(const QString& key) const {
 
 void EntityForm::setValue(const QString& key, const QString& value) {
     QWidget* w = field(key);
-    if (auto* e = qobject_cast<QLineEdit*>(w)) e->setText(value);
-    else if (auto* c = qobject_cast<QComboBox*>(w)) c->setCurrentText(value);
-    else if (auto* p = qobject_cast<QPlainTextEdit*>(w)) p->setPlainText(value);
-    else if (auto* b = qobject_cast<QCheckBox*>(w)) b->setChecked(value == "1" || value == "true" || value == "yes");
+    if (auto* e = qobject_cast<QLineEdit*>(w))
+        e->setText(value);
+    else if (auto* c = qobject_cast<QComboBox*>(w))
+        c->setCurrentText(value);
+    else if (auto* p = qobject_cast<QPlainTextEdit*>(w))
+        p->setPlainText(value);
+    else if (auto* b = qobject_cast<QCheckBox*>(w))
+        b->setChecked(value == "1" || value == "true" || value == "yes");
 }
 
 void EntityForm::clearErrors() {
@@ -139,10 +150,12 @@ void EntityForm::showError(const InputError& e) {
     QString best;
     int bestLen = 0;
     for (auto it = fields_.cbegin(); it != fields_.cend(); ++it)
-        if (where.endsWith(it->match) && it->match.size() > bestLen) best = it.key(), bestLen = int(it->match.size());
+        if (where.endsWith(it->match) && it->match.size() > bestLen)
+            best = it.key(), bestLen = int(it->match.size());
     if (best.isEmpty())  // the field named inside the message ("point 2 load")
         for (auto it = fields_.cbegin(); it != fields_.cend(); ++it)
-            if (where.contains(it->match) && it->match.size() > bestLen) best = it.key(), bestLen = int(it->match.size());
+            if (where.contains(it->match) && it->match.size() > bestLen)
+                best = it.key(), bestLen = int(it->match.size());
     const QString message = QString::fromStdString(e.what());
     if (best.isEmpty()) return showGeneralError(message);
     fields_[best].error->setText(message);

@@ -26,15 +26,18 @@ public:
 
     // `match`: the words the records' InputError field ends with ("free length"); default
     // the label in lower case.
-    void addText(const QString& key, const QString& label, const QString& value = {}, const QString& match = {});
-    void addNumber(const QString& key, const QString& label, const QString& unit, const QString& value = {},
+    void addText(const QString& key, const QString& label, const QString& value = {},
+                 const QString& match = {});
+    void addNumber(const QString& key, const QString& label, const QString& unit,
+                   const QString& value = {}, const QString& match = {});
+    void addChoice(const QString& key, const QString& label, const QStringList& choices,
                    const QString& match = {});
-    void addChoice(const QString& key, const QString& label, const QStringList& choices, const QString& match = {});
     void addCheck(const QString& key, const QString& label);
-    void addLines(const QString& key, const QString& label, const QString& placeholder, const QString& match = {});
+    void addLines(const QString& key, const QString& label, const QString& placeholder,
+                  const QString& match = {});
     QPushButton* addButton(const QString& text);  // a row of buttons under the fields
 
-    QString text(const QString& key) const;          // trimmed
+    QString text(const QString& key) const;  // trimmed
     // A required number: InputError(label, text, "must be a number") when empty or not a number.
     double number(const QString& key) const;
     std::optional<double> optNumber(const QString& key) const;  // empty -> nullopt
@@ -56,7 +59,8 @@ private:
         QWidget* input = nullptr;
         QLabel* error = nullptr;
     };
-    void addRow(const QString& key, const QString& label, QWidget* input, const QString& unit, const QString& match);
+    void addRow(const QString& key, const QString& label, QWidget* input, const QString& unit,
+                const QString& match);
 
     QFormLayout* form_ = nullptr;
     QVBoxLayout* buttons_ = nullptr;

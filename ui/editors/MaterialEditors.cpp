@@ -29,13 +29,15 @@ EntityEditor* materialEditor(DatabaseSession& ses, QUndoStack& u, QWidget* paren
     e->addNumber("density", EntityEditor::tr("Density"), "kg/m³", {}, "density");
     e->addChoice("status", EntityEditor::tr("Status"), {"nominal", "measured", "assumed"});
     e->addText("source", EntityEditor::tr("Source"));
-    QObject::connect(e->addButton(EntityEditor::tr("Save material")), &QPushButton::clicked, e, [e] { e->save(); });
+    QObject::connect(e->addButton(EntityEditor::tr("Save material")), &QPushButton::clicked, e,
+                     [e] { e->save(); });
     e->setBuilder(
         [e](const EntityRecord* base) -> EntityRecord {
             const auto status = laminate::materialStatusFromString(s(e->text("status")));
             if (e->text("kind") == "ply") {
-                auto m = base && std::holds_alternative<laminate::PlyMaterial>(*base) ? std::get<laminate::PlyMaterial>(*base)
-                                                                                     : laminate::PlyMaterial{};
+                auto m = base && std::holds_alternative<laminate::PlyMaterial>(*base)
+                             ? std::get<laminate::PlyMaterial>(*base)
+                             : laminate::PlyMaterial{};
                 m.name = s(e->text("name"));
                 m.E_L = gpaToPa(e->number("E_L"));
                 m.E_T = gpaToPa(e->number("E_T"));
@@ -88,7 +90,8 @@ EntityEditor* materialEditor(DatabaseSession& ses, QUndoStack& u, QWidget* paren
         },
         [](const EntityRecord& r) {
             const auto* p = std::get_if<laminate::PlyMaterial>(&r);
-            return EntityEditor::tr("material %1").arg(q(p ? p->name : std::get<laminate::IsotropicMaterial>(r).name));
+            return EntityEditor::tr("material %1")
+                .arg(q(p ? p->name : std::get<laminate::IsotropicMaterial>(r).name));
         });
     return e;
 }
@@ -101,16 +104,20 @@ EntityEditor* specimenEditor(DatabaseSession& ses, QUndoStack& u, QWidget* paren
     e->addNumber("freeLength", EntityEditor::tr("Free length"), "mm", "305", "free length");
     e->addNumber("chord", EntityEditor::tr("Chord"), "mm", "76", "chord");
     e->addNumber("plies", EntityEditor::tr("Plies"), "", "6", "plies");
-    e->addText("plyMaterial", EntityEditor::tr("Ply material"), "AS4/3501-6 (flexural)", "ply material");
+    e->addText("plyMaterial", EntityEditor::tr("Ply material"), "AS4/3501-6 (flexural)",
+               "ply material");
     e->addText("fairing", EntityEditor::tr("Fairing"), "none", "fairing");
-    e->addText("fairingMaterial", EntityEditor::tr("Fairing material"), "Styrofoam HD-300", "fairing material");
+    e->addText("fairingMaterial", EntityEditor::tr("Fairing material"), "Styrofoam HD-300",
+               "fairing material");
     e->addNumber("thickness", EntityEditor::tr("Measured thickness"), "mm", {}, "thickness");
     e->addNumber("mass", EntityEditor::tr("Measured mass"), "g", {}, "mass");
     e->addText("notes", EntityEditor::tr("Notes"));
-    QObject::connect(e->addButton(EntityEditor::tr("Save specimen")), &QPushButton::clicked, e, [e] { e->save(); });
+    QObject::connect(e->addButton(EntityEditor::tr("Save specimen")), &QPushButton::clicked, e,
+                     [e] { e->save(); });
     e->setBuilder(
         [e](const EntityRecord* base) -> EntityRecord {
-            structure::Specimen sp = base ? std::get<structure::Specimen>(*base) : structure::Specimen{};
+            structure::Specimen sp =
+                base ? std::get<structure::Specimen>(*base) : structure::Specimen{};
             sp.code = s(e->text("code"));
             sp.layup = s(e->text("layup"));
             sp.kind = structure::specimenKindFromString(s(e->text("kind")));
@@ -143,16 +150,22 @@ EntityEditor* specimenEditor(DatabaseSession& ses, QUndoStack& u, QWidget* paren
             e->setValue("plyMaterial", q(sp.plyMaterial));
             e->setValue("fairing", q(sp.fairing));
             e->setValue("fairingMaterial", q(sp.fairingMaterial));
-            e->setValue("thickness", sp.measuredThickness ? num(units::mToMm(*sp.measuredThickness)) : QString());
+            e->setValue("thickness", sp.measuredThickness ? num(units::mToMm(*sp.measuredThickness))
+                                                          : QString());
             e->setValue("mass", sp.measuredMass ? num(*sp.measuredMass * 1e3) : QString());
             e->setValue("notes", q(sp.notes));
         },
-        [](const EntityRecord& r) { return EntityEditor::tr("specimen %1").arg(q(std::get<structure::Specimen>(r).code)); });
+        [](const EntityRecord& r) {
+            return EntityEditor::tr("specimen %1").arg(q(std::get<structure::Specimen>(r).code));
+        });
     return e;
 }
 
-EntityEditor* gaugeEditor(DatabaseSession& ses, QUndoStack& u, const std::string& code, QWidget* parent) {
-    auto* e = new EntityEditor(EntityEditor::tr("New strain gauge on %1").arg(QString::fromStdString(code)), ses, u, parent);
+EntityEditor* gaugeEditor(DatabaseSession& ses, QUndoStack& u, const std::string& code,
+                          QWidget* parent) {
+    auto* e = new EntityEditor(
+        EntityEditor::tr("New strain gauge on %1").arg(QString::fromStdString(code)), ses, u,
+        parent);
     e->addChoice("channel", EntityEditor::tr("Channel"), {"bending", "torsion"}, "channel");
     e->addText("model", EntityEditor::tr("Model"), {}, "model");
     e->addText("serial", EntityEditor::tr("Serial"), {}, "serial");
@@ -163,7 +176,8 @@ EntityEditor* gaugeEditor(DatabaseSession& ses, QUndoStack& u, const std::string
     e->addNumber("position", EntityEditor::tr("Spanwise position"), "mm", "0", "spanwise position");
     e->addText("location", EntityEditor::tr("Location"));
     e->addText("calibrationDue", EntityEditor::tr("Calibration due"), {}, "calibration due");
-    QObject::connect(e->addButton(EntityEditor::tr("Save gauge")), &QPushButton::clicked, e, [e] { e->save(); });
+    QObject::connect(e->addButton(EntityEditor::tr("Save gauge")), &QPushButton::clicked, e,
+                     [e] { e->save(); });
     e->setBuilder(
         [e, code](const EntityRecord* base) -> EntityRecord {
             lab::StrainGauge g = base ? std::get<lab::StrainGauge>(*base) : lab::StrainGauge{};
@@ -195,20 +209,22 @@ EntityEditor* gaugeEditor(DatabaseSession& ses, QUndoStack& u, const std::string
             e->setValue("location", q(g.location));
             e->setValue("calibrationDue", q(g.calibrationDue));
         },
-        [](const EntityRecord& r) { return EntityEditor::tr("gauge %1").arg(q(std::get<lab::StrainGauge>(r).serial)); });
+        [](const EntityRecord& r) {
+            return EntityEditor::tr("gauge %1").arg(q(std::get<lab::StrainGauge>(r).serial));
+        });
     return e;
 }
 
 }  // namespace
 
 namespace detail {
-EntityEditor* makeMaterialSideEditor(EditorKind kind, DatabaseSession& s, QUndoStack& u, const std::string& code,
-                                     QWidget* parent) {
+EntityEditor* makeMaterialSideEditor(EditorKind kind, DatabaseSession& s, QUndoStack& u,
+                                     const std::string& code, QWidget* parent) {
     switch (kind) {
-        case EditorKind::Material: return materialEditor(s, u, parent);
-        case EditorKind::Specimen: return specimenEditor(s, u, parent);
-        case EditorKind::StrainGauge: return gaugeEditor(s, u, code, parent);
-        default: return nullptr;
+    case EditorKind::Material: return materialEditor(s, u, parent);
+    case EditorKind::Specimen: return specimenEditor(s, u, parent);
+    case EditorKind::StrainGauge: return gaugeEditor(s, u, code, parent);
+    default: return nullptr;
     }
 }
 }  // namespace detail

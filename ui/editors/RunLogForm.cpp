@@ -2,8 +2,8 @@
 
 #include "core/calibration/Manometer.h"
 #include "core/common/Units.h"
-#include "core/signal/Reduction.h"
 #include "core/io/TimeHistoryCsv.h"
+#include "core/signal/Reduction.h"
 #include "db/CalibrationRepository.h"
 #include "db/RunRepository.h"
 #include "db/SeriesRepository.h"
@@ -16,7 +16,8 @@
 
 namespace flutter::ui {
 
-RunLogForm::RunLogForm(DatabaseSession& session, QUndoStack& undo, std::int64_t seriesId, QWidget* parent)
+RunLogForm::RunLogForm(DatabaseSession& session, QUndoStack& undo, std::int64_t seriesId,
+                       QWidget* parent)
     : EntityForm(tr("Log a run"), parent), session_(session), undo_(undo), seriesId_(seriesId) {
     addNumber("velocity", tr("Velocity"), "m/s", {}, "velocity");
     addNumber("manometer", tr("or manometer (alcohol)"), "in", {}, "manometer reading");
@@ -29,7 +30,8 @@ RunLogForm::RunLogForm(DatabaseSession& session, QUndoStack& undo, std::int64_t 
     addNumber("oscTorsion", tr("Oscillation torsion"), "bridge", {}, "oscillatory torsion");
     addNumber("tipDeflection", tr("or tip deflection (mean)"), "mm", {}, "deflection");
     addNumber("tipTwist", tr("or tip twist (mean)"), "deg", {}, "twist");
-    addNumber("deflectionAmplitude", tr("Tip deflection amplitude"), "mm", {}, "deflection amplitude");
+    addNumber("deflectionAmplitude", tr("Tip deflection amplitude"), "mm", {},
+              "deflection amplitude");
     addNumber("twistAmplitude", tr("Tip twist amplitude"), "deg", {}, "twist amplitude");
     addText("timeHistory", tr("or time-history CSV"), {}, "time history");
     addNumber("frequency", tr("Frequency"), "Hz", {}, "frequency");
@@ -81,8 +83,10 @@ lab::WindTunnelRun RunLogForm::readRun() const {
         signal::ReductionOptions o;
         o.amplitudeThreshold = 0.0;
         const auto red = signal::reduceTimeHistory(h, o);
-        if (const auto* b = red.channel("bending")) r.meanBending = b->zeroedMean, r.oscBending = b->amplitude;
-        if (const auto* t = red.channel("torsion")) r.meanTorsion = t->zeroedMean, r.oscTorsion = t->amplitude;
+        if (const auto* b = red.channel("bending"))
+            r.meanBending = b->zeroedMean, r.oscBending = b->amplitude;
+        if (const auto* t = red.channel("torsion"))
+            r.meanTorsion = t->zeroedMean, r.oscTorsion = t->amplitude;
         if (!red.steady) r.frequency = red.frequencyHz;
         r.simulated = h.simulated;
     }
@@ -115,13 +119,17 @@ bool RunLogForm::saveRunning() {
         if (series && !series->specimenCode.empty()) {
             db::CalibrationRepository cals(c);
             if (auto cal = cals.current(series->specimenCode, lab::GaugeChannel::Bending)) {
-                if (r.meanBending && !r.tipDeflectionMean) r.tipDeflectionMean = cal->slope * *r.meanBending + cal->intercept;
-                if (r.oscBending && !r.tipDeflectionAmplitude) r.tipDeflectionAmplitude = std::abs(cal->slope * *r.oscBending);
+                if (r.meanBending && !r.tipDeflectionMean)
+                    r.tipDeflectionMean = cal->slope * *r.meanBending + cal->intercept;
+                if (r.oscBending && !r.tipDeflectionAmplitude)
+                    r.tipDeflectionAmplitude = std::abs(cal->slope * *r.oscBending);
                 r.bendingCalibrationId = cal->id;
             }
             if (auto cal = cals.current(series->specimenCode, lab::GaugeChannel::Torsion)) {
-                if (r.meanTorsion && !r.tipTwistMean) r.tipTwistMean = cal->slope * *r.meanTorsion + cal->intercept;
-                if (r.oscTorsion && !r.tipTwistAmplitude) r.tipTwistAmplitude = std::abs(cal->slope * *r.oscTorsion);
+                if (r.meanTorsion && !r.tipTwistMean)
+                    r.tipTwistMean = cal->slope * *r.meanTorsion + cal->intercept;
+                if (r.oscTorsion && !r.tipTwistAmplitude)
+                    r.tipTwistAmplitude = std::abs(cal->slope * *r.oscTorsion);
                 r.torsionCalibrationId = cal->id;
             }
         }
@@ -149,7 +157,8 @@ bool RunLogForm::saveRunning() {
 
 bool RunLogForm::finish(lab::RunStatus status, const QString& reason) {
     clearErrors();
-    if (!session_.isOpen() || current_ == 0) return showGeneralError(tr("No run to finish.")), false;
+    if (!session_.isOpen() || current_ == 0)
+        return showGeneralError(tr("No run to finish.")), false;
     try {
         auto& c = session_.database().connection();
         db::RunRepository runs(c);
@@ -163,8 +172,11 @@ bool RunLogForm::finish(lab::RunStatus status, const QString& reason) {
         db::Transaction t(c);
         runs.update(after);
         t.commit();
-        undo_.push(new RunUpdateCommand(session_, *before, after,
-                                        tr("%1 run %2").arg(status == lab::RunStatus::Complete ? "complete" : "abort").arg(current_)));
+        undo_.push(
+            new RunUpdateCommand(session_, *before, after,
+                                 tr("%1 run %2")
+                                     .arg(status == lab::RunStatus::Complete ? "complete" : "abort")
+                                     .arg(current_)));
     } catch (const InputError& e) {
         showError(e);
         return false;

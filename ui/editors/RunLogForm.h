@@ -21,13 +21,14 @@ class DatabaseSession;
 class RunLogForm : public EntityForm {
     Q_OBJECT
 public:
-    RunLogForm(DatabaseSession& session, QUndoStack& undo, std::int64_t seriesId, QWidget* parent = nullptr);
+    RunLogForm(DatabaseSession& session, QUndoStack& undo, std::int64_t seriesId,
+               QWidget* parent = nullptr);
 
     std::int64_t seriesId() const { return seriesId_; }
     std::int64_t currentRunId() const { return current_; }  // the run saved last (0: none)
 
-    bool saveRunning();              // a new run, status running; false (and messages) when invalid
-    bool complete();                 // the current run -> complete
+    bool saveRunning();  // a new run, status running; false (and messages) when invalid
+    bool complete();     // the current run -> complete
     bool abort(const QString& reason);
     // Reads the form into a run record (SI); throws InputError.
     lab::WindTunnelRun readRun() const;

@@ -19,7 +19,8 @@
 namespace flutter::ui {
 
 QFont withoutLigatures(QFont font) {
-    // Qt's shaper turns ligatures off when letter spacing is non-zero (stored as 26.6 fixed point, so at least 1/64 px); 0.05 px is invisible.
+    // Qt's shaper turns ligatures off when letter spacing is non-zero (stored as 26.6 fixed point,
+    // so at least 1/64 px); 0.05 px is invisible.
     font.setLetterSpacing(QFont::AbsoluteSpacing, 0.05);
     return font;
 }
@@ -30,21 +31,21 @@ constexpr int kAxes[] = {QwtPlot::xBottom, QwtPlot::yLeft};
 
 QwtSymbol::Style qwtShape(SymbolShape s) {
     switch (s) {
-        case SymbolShape::Square: return QwtSymbol::Rect;
-        case SymbolShape::Triangle: return QwtSymbol::Triangle;
-        case SymbolShape::Diamond: return QwtSymbol::Diamond;
-        case SymbolShape::Cross: return QwtSymbol::XCross;
-        case SymbolShape::Circle: break;
+    case SymbolShape::Square: return QwtSymbol::Rect;
+    case SymbolShape::Triangle: return QwtSymbol::Triangle;
+    case SymbolShape::Diamond: return QwtSymbol::Diamond;
+    case SymbolShape::Cross: return QwtSymbol::XCross;
+    case SymbolShape::Circle: break;
     }
     return QwtSymbol::Ellipse;
 }
 
 Qt::PenStyle qtStyle(LineStyle s) {
     switch (s) {
-        case LineStyle::Dashed: return Qt::DashLine;
-        case LineStyle::Dotted: return Qt::DotLine;
-        case LineStyle::DashDot: return Qt::DashDotLine;
-        case LineStyle::Solid: break;
+    case LineStyle::Dashed: return Qt::DashLine;
+    case LineStyle::Dotted: return Qt::DotLine;
+    case LineStyle::DashDot: return Qt::DashDotLine;
+    case LineStyle::Solid: break;
     }
     return Qt::SolidLine;
 }
@@ -68,8 +69,9 @@ QwtPlotCurve* symbolCurve(QwtPlot& plot, const QString& title, const QVector<QPo
                           QwtSymbol::Style shape, const QColor& c, double size, bool filled) {
     auto* curve = new QwtPlotCurve(title);
     curve->setStyle(QwtPlotCurve::NoCurve);
-    auto* sym = new QwtSymbol(shape, filled ? QBrush(c) : QBrush(Qt::white), solidPen(c, 1.5),
-                              QSize(static_cast<int>(std::lround(size)), static_cast<int>(std::lround(size))));
+    auto* sym = new QwtSymbol(
+        shape, filled ? QBrush(c) : QBrush(Qt::white), solidPen(c, 1.5),
+        QSize(static_cast<int>(std::lround(size)), static_cast<int>(std::lround(size))));
     curve->setSymbol(sym);
     curve->setRenderHint(QwtPlotItem::RenderAntialiased, true);
     curve->setLegendAttribute(QwtPlotCurve::LegendShowSymbol, true);
@@ -83,16 +85,21 @@ void addExperiment(QwtPlot& plot, const PlotSpec& spec, const ExperimentSeries& 
                    int& skipped, bool& simulatedLegendShown) {
     QVector<QPointF> steady, unsteady, simulated;
     for (const auto& p : s.points) {
-        if (!drawable(p.x, p.y, spec)) { ++skipped; continue; }
+        if (!drawable(p.x, p.y, spec)) {
+            ++skipped;
+            continue;
+        }
         (p.unsteady ? unsteady : steady).push_back(QPointF(p.x, p.y));
         if (p.simulated) simulated.push_back(QPointF(p.x, p.y));
     }
     const auto shape = qwtShape(s.shape);
     const bool both = !steady.isEmpty() && !unsteady.isEmpty();
     if (!steady.isEmpty() || unsteady.isEmpty())
-        symbolCurve(plot, both ? s.name + " (steady)" : s.name, steady, shape, c, s.symbolSize, false);
+        symbolCurve(plot, both ? s.name + " (steady)" : s.name, steady, shape, c, s.symbolSize,
+                    false);
     if (!unsteady.isEmpty())
-        symbolCurve(plot, both ? s.name + " (flutter)" : s.name, unsteady, shape, c, s.symbolSize, true);
+        symbolCurve(plot, both ? s.name + " (flutter)" : s.name, unsteady, shape, c, s.symbolSize,
+                    true);
     if (!simulated.isEmpty()) {
         auto* overlay = symbolCurve(plot, PlotBuilder::simulatedItemTitle(), simulated,
                                     QwtSymbol::XCross, QColor(90, 90, 90), s.symbolSize + 4, false);
@@ -108,8 +115,10 @@ void addPrediction(QwtPlot& plot, const PlotSpec& spec, const PredictionSeries& 
     for (const auto& part : s.parts) {
         QVector<QPointF> pts;
         for (const auto& p : part) {
-            if (drawable(p.x, p.y, spec)) pts.push_back(QPointF(p.x, p.y));
-            else ++skipped;
+            if (drawable(p.x, p.y, spec))
+                pts.push_back(QPointF(p.x, p.y));
+            else
+                ++skipped;
         }
         auto* curve = new QwtPlotCurve(s.name);
         curve->setStyle(QwtPlotCurve::Lines);
@@ -192,10 +201,14 @@ void configureAxis(QwtPlot& plot, int axis, const PlotAxis& a) {
     f.setPointSizeF(10.0);
     title.setFont(f);
     plot.setAxisTitle(axis, title);
-    if (a.logarithmic) plot.setAxisScaleEngine(axis, new QwtLogScaleEngine());
-    else plot.setAxisScaleEngine(axis, new QwtLinearScaleEngine());
-    if (a.min && a.max) plot.setAxisScale(axis, *a.min, *a.max);
-    else plot.setAxisAutoScale(axis, true);
+    if (a.logarithmic)
+        plot.setAxisScaleEngine(axis, new QwtLogScaleEngine());
+    else
+        plot.setAxisScaleEngine(axis, new QwtLinearScaleEngine());
+    if (a.min && a.max)
+        plot.setAxisScale(axis, *a.min, *a.max);
+    else
+        plot.setAxisAutoScale(axis, true);
     plot.axisScaleDraw(axis)->setPenWidth(1);
 }
 
@@ -246,12 +259,14 @@ void PlotBuilder::populate(QwtPlot& plot, const PlotSpec& spec) {
     bool simulatedLegendShown = false;
     const std::vector<QColor> colours = spec.seriesColors();
     std::size_t colour = 0;
-    for (const auto& s : spec.experiments) addExperiment(plot, spec, s, colours[colour++], skipped, simulatedLegendShown);
+    for (const auto& s : spec.experiments)
+        addExperiment(plot, spec, s, colours[colour++], skipped, simulatedLegendShown);
     for (const auto& s : spec.predictions) addPrediction(plot, spec, s, colours[colour++], skipped);
 
     QStringList badges = spec.effectiveBadges();
     if (skipped > 0)
-        badges << QString("%1 point(s) not shown (non-finite or not positive on a log axis)").arg(skipped);
+        badges << QString("%1 point(s) not shown (non-finite or not positive on a log axis)")
+                      .arg(skipped);
     // Padded with spaces: the box is sized with screen metrics and must still hold the text when
     // the plot is drawn on a printer/PDF device, whose glyph advances differ slightly.
     for (auto& b : badges) b = QString(" %1  ").arg(b);
@@ -259,7 +274,8 @@ void PlotBuilder::populate(QwtPlot& plot, const PlotSpec& spec) {
         addLabel(plot, badgeItemTitle(), badges.join('\n'), Qt::AlignLeft | Qt::AlignTop,
                  QColor(150, 30, 0), true);
     if (spec.isEmpty()) {
-        addLabel(plot, emptyItemTitle(), spec.emptyText, Qt::AlignCenter, QColor(110, 110, 110), false);
+        addLabel(plot, emptyItemTitle(), spec.emptyText, Qt::AlignCenter, QColor(110, 110, 110),
+                 false);
         for (int axis : kAxes) {
             const PlotAxis& a = axis == QwtPlot::xBottom ? spec.x : spec.y;
             if (!(a.min && a.max)) plot.setAxisScale(axis, a.logarithmic ? 1.0 : 0.0, 10.0);
@@ -272,8 +288,6 @@ void PlotBuilder::populate(QwtPlot& plot, const PlotSpec& spec) {
     plot.replot();
 }
 
-int curveCount(const QwtPlot& plot) {
-    return plot.itemList(QwtPlotItem::Rtti_PlotCurve).size();
-}
+int curveCount(const QwtPlot& plot) { return plot.itemList(QwtPlotItem::Rtti_PlotCurve).size(); }
 
 }  // namespace flutter::ui

@@ -130,14 +130,15 @@ void renderPlotSized(QwtPlot& plot, QPainter& painter, const QRectF& rect, const
 QByteArray renderPlot(QwtPlot& plot, PlotFormat format, const PlotExportOptions& options) {
     SizedForRendering sized(plot, options.sizeMm);
     switch (format) {
-        case PlotFormat::Png: return renderPng(plot, options);
-        case PlotFormat::Svg: return renderSvg(plot, options);
-        case PlotFormat::Pdf: return renderPdf(plot, options);
+    case PlotFormat::Png: return renderPng(plot, options);
+    case PlotFormat::Svg: return renderSvg(plot, options);
+    case PlotFormat::Pdf: return renderPdf(plot, options);
     }
     return {};
 }
 
-bool exportPlot(QwtPlot& plot, const QString& path, const PlotExportOptions& options, QString* error) {
+bool exportPlot(QwtPlot& plot, const QString& path, const PlotExportOptions& options,
+                QString* error) {
     const auto format = plotFormatForPath(path);
     if (!format) {
         if (error) *error = QString("%1: unknown plot format (use .png, .svg or .pdf)").arg(path);

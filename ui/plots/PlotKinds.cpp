@@ -40,7 +40,8 @@ PlotSpec correlation(const QString& defaultTitle, PlotAxis x, PlotAxis y, Conver
     spec.x = std::move(x);
     spec.y = std::move(y);
     spec.badges = data.badges;
-    for (const auto& m : data.measured) spec.experiments.push_back(experiment(m.name, m.points, cx, cy, m.shape));
+    for (const auto& m : data.measured)
+        spec.experiments.push_back(experiment(m.name, m.points, cx, cy, m.shape));
     for (const auto& p : data.predicted) {
         PredictionSeries s;
         s.name = p.name;
@@ -69,7 +70,8 @@ PlotSpec momentTwistPlot(const CorrelationData& data) {
 
 PlotSpec nodeLinePlot(const NodeLineData& data) {
     PlotSpec spec;
-    spec.title = data.title.isEmpty() ? QStringLiteral("Node lines: measured vs predicted") : data.title;
+    spec.title =
+        data.title.isEmpty() ? QStringLiteral("Node lines: measured vs predicted") : data.title;
     spec.x = {"Span from root", "mm"};
     spec.y = {"Chord from leading edge", "mm"};
     spec.badges = data.badges;
@@ -113,7 +115,7 @@ PlotSpec steadyTipPlot(TipQuantity quantity, const std::vector<VelocityLine>& li
     PlotSpec spec;
     spec.title = !title.isEmpty() ? title
                  : twist          ? QStringLiteral("Steady tip twist, lines of constant velocity")
-                                  : QStringLiteral("Steady tip deflection, lines of constant velocity");
+                         : QStringLiteral("Steady tip deflection, lines of constant velocity");
     spec.x = {"Root angle of attack", "deg"};
     spec.y = twist ? PlotAxis{"Tip twist", "deg"} : PlotAxis{"Midchord tip deflection", "mm"};
     spec.badges = badges;
@@ -144,30 +146,30 @@ PlotSpec vfPlot(const CorrelationData& data) {
 }
 
 PlotSpec flutterBoundaryPlot(const CorrelationData& data) {
-    return correlation("Flutter boundary", {"Root angle of attack", "deg"}, {"Flutter velocity", "m/s"},
-                       toDeg, same, data);
+    return correlation("Flutter boundary", {"Root angle of attack", "deg"},
+                       {"Flutter velocity", "m/s"}, toDeg, same, data);
 }
 
 PlotSpec flutterFrequencyPlot(const CorrelationData& data) {
-    return correlation("Flutter frequency", {"Root angle of attack", "deg"}, {"Flutter frequency", "Hz"},
-                       toDeg, same, data);
+    return correlation("Flutter frequency", {"Root angle of attack", "deg"},
+                       {"Flutter frequency", "Hz"}, toDeg, same, data);
 }
 
 PlotSpec lcoPlot(LcoQuantity quantity, const CorrelationData& data) {
     switch (quantity) {
-        case LcoQuantity::MeanTipDeflection:
-            return correlation("Averaged midchord tip deflection", {"Velocity", "m/s"},
-                               {"Mean tip deflection", "mm"}, same, toMm, data);
-        case LcoQuantity::TotalTipAngle:
-            return correlation("Averaged total tip angle", {"Velocity", "m/s"}, {"Total tip angle", "deg"},
-                               same, toDeg, data);
-        case LcoQuantity::DeflectionAmplitude:
-            return correlation("Deflection oscillation amplitude", {"Velocity", "m/s"},
-                               {"Tip deflection amplitude", "mm"}, same, toMm, data);
-        case LcoQuantity::TwistAmplitude: break;
+    case LcoQuantity::MeanTipDeflection:
+        return correlation("Averaged midchord tip deflection", {"Velocity", "m/s"},
+                           {"Mean tip deflection", "mm"}, same, toMm, data);
+    case LcoQuantity::TotalTipAngle:
+        return correlation("Averaged total tip angle", {"Velocity", "m/s"},
+                           {"Total tip angle", "deg"}, same, toDeg, data);
+    case LcoQuantity::DeflectionAmplitude:
+        return correlation("Deflection oscillation amplitude", {"Velocity", "m/s"},
+                           {"Tip deflection amplitude", "mm"}, same, toMm, data);
+    case LcoQuantity::TwistAmplitude: break;
     }
-    return correlation("Twist oscillation amplitude", {"Velocity", "m/s"}, {"Tip twist amplitude", "deg"},
-                       same, toDeg, data);
+    return correlation("Twist oscillation amplitude", {"Velocity", "m/s"},
+                       {"Tip twist amplitude", "deg"}, same, toDeg, data);
 }
 
 }  // namespace flutter::ui

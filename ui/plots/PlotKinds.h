@@ -57,8 +57,8 @@ PlotSpec airfoilLoopPlot(const QString& coefficient, const CorrelationData& data
 // Figure 18: steady tip response against root angle on lines of constant velocity.
 enum class TipQuantity { Deflection, Twist };
 struct VelocityLine {
-    double velocity = 0.0;          // m/s, labels the line
-    std::vector<PlotPoint> measured;// x root angle [rad], y deflection [m] or twist [rad]
+    double velocity = 0.0;            // m/s, labels the line
+    std::vector<PlotPoint> measured;  // x root angle [rad], y deflection [m] or twist [rad]
     std::vector<XY> predicted;
 };
 PlotSpec steadyTipPlot(TipQuantity quantity, const std::vector<VelocityLine>& lines,

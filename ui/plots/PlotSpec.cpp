@@ -37,8 +37,8 @@ std::vector<QColor> PlotSpec::seriesColors() const {
 
 QColor paletteColor(int index) {
     static const std::array<QColor, 7> colours = {
-        QColor(0, 114, 178),   QColor(213, 94, 0),  QColor(0, 158, 115), QColor(204, 121, 167),
-        QColor(230, 159, 0),   QColor(86, 180, 233), QColor(0, 0, 0)};
+        QColor(0, 114, 178), QColor(213, 94, 0),   QColor(0, 158, 115), QColor(204, 121, 167),
+        QColor(230, 159, 0), QColor(86, 180, 233), QColor(0, 0, 0)};
     const int n = static_cast<int>(colours.size());
     return colours[static_cast<std::size_t>(((index % n) + n) % n)];
 }

@@ -22,10 +22,10 @@ struct PlotAxis {
     PlotAxis(QString title_, QString unit_ = {}, bool logarithmic_ = false)
         : title(std::move(title_)), unit(std::move(unit_)), logarithmic(logarithmic_) {}
 
-    QString title;                 // e.g. "Tip deflection"
-    QString unit;                  // e.g. "mm"; empty for dimensionless quantities
+    QString title;  // e.g. "Tip deflection"
+    QString unit;   // e.g. "mm"; empty for dimensionless quantities
     bool logarithmic = false;
-    std::optional<double> min;     // fixed range when both are set; autoscale otherwise
+    std::optional<double> min;  // fixed range when both are set; autoscale otherwise
     std::optional<double> max;
     QString label() const { return unit.isEmpty() ? title : QString("%1 [%2]").arg(title, unit); }
 };
@@ -70,11 +70,11 @@ struct PlotSpec {
     PlotAxis y;
     std::vector<ExperimentSeries> experiments;
     std::vector<PredictionSeries> predictions;
-    QStringList badges;           // provenance, e.g. "assumed material: Styrofoam HD-300"
-    QString emptyText = "no data";// shown on the canvas when there is nothing to draw
+    QStringList badges;             // provenance, e.g. "assumed material: Styrofoam HD-300"
+    QString emptyText = "no data";  // shown on the canvas when there is nothing to draw
 
     bool hasSimulatedPoints() const;
-    bool isEmpty() const;          // no point in any series
+    bool isEmpty() const;  // no point in any series
     // Badges as drawn: the given ones plus "simulated data" when a point is simulated.
     QStringList effectiveBadges() const;
     // The colour each series is drawn in: experiments first, then predictions (explicit colour

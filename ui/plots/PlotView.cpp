@@ -1,8 +1,8 @@
 #include "ui/plots/PlotView.h"
 
+#include "ui/common/AtomicFile.h"
 #include "ui/plots/PlotBuilder.h"
 #include "ui/plots/ValuePicker.h"
-#include "ui/common/AtomicFile.h"
 
 #include <QVBoxLayout>
 #include <qwt_plot.h>

@@ -24,8 +24,8 @@ public:
     void setSpec(const PlotSpec& spec);  // redraw in place (e.g. a run was added to the series)
     QwtPlot& plot() { return *plot_; }
     ValuePicker& picker() { return *picker_; }
-    void resetZoom();                    // back to the spec's scales
-    void zoomTo(const QRectF& rect);     // as a rubber band over rect (plot coordinates) does
+    void resetZoom();                 // back to the spec's scales
+    void zoomTo(const QRectF& rect);  // as a rubber band over rect (plot coordinates) does
     bool isZoomed() const;
 
     // The plot as exported: a plot built afresh from spec() by PlotBuilder (exactly what the
@@ -33,7 +33,8 @@ public:
     // never depend on the window's geometry or state.
     QByteArray render(PlotFormat format, const PlotExportOptions& options = {}) const;
     // Writes render() to path (.png/.svg/.pdf) atomically. No dialog.
-    bool exportTo(const QString& path, const PlotExportOptions& options = {}, QString* error = nullptr);
+    bool exportTo(const QString& path, const PlotExportOptions& options = {},
+                  QString* error = nullptr);
 
 private:
     void rebaseZoom();

@@ -16,7 +16,8 @@ ValuePicker::ValuePicker(QWidget* canvas)
 QString ValuePicker::textAt(const QPointF& p) const {
     auto axisText = [&](int axis, double v) {
         const QString title = plot() ? plot()->axisTitle(axis).text() : QString();
-        return QString("%1 = %2").arg(title.isEmpty() ? (axis == QwtPlot::xBottom ? "x" : "y") : title)
+        return QString("%1 = %2")
+            .arg(title.isEmpty() ? (axis == QwtPlot::xBottom ? "x" : "y") : title)
             .arg(v, 0, 'g', 4);
     };
     return axisText(QwtPlot::xBottom, p.x()) + ", " + axisText(QwtPlot::yLeft, p.y());

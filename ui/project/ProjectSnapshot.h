@@ -9,9 +9,10 @@
 namespace flutter::ui {
 
 struct SnapshotItem {
-    std::int64_t id = 0;   // database row id of the entity
-    std::string label;     // e.g. "SP-01 [0_2/90]_s"
-    std::string provenance;  // "" (measured), "assumed" (material) or "simulated" (run): flagged in the tree
+    std::int64_t id = 0;     // database row id of the entity
+    std::string label;       // e.g. "SP-01 [0_2/90]_s"
+    std::string provenance;  // "" (measured), "assumed" (material) or "simulated" (run): flagged in
+                             // the tree
     std::vector<std::pair<std::string, std::string>> properties;  // shown in the properties dock
 };
 

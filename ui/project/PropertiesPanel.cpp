@@ -19,15 +19,18 @@ void PropertiesPanel::showNode(const QModelIndex& index) {
     setRowCount(0);
     if (!index.isValid()) return;
     QList<QStringList> rows{{tr("Name"), ProjectTreeModel::name(index)}};
-    for (const auto& v : index.data(ProjectTreeModel::PropertiesRole).toList()) rows << v.toStringList();
+    for (const auto& v : index.data(ProjectTreeModel::PropertiesRole).toList())
+        rows << v.toStringList();
     setRowCount(rows.size());
     for (int r = 0; r < rows.size(); ++r)
-        for (int c = 0; c < 2 && c < rows[r].size(); ++c) setItem(r, c, new QTableWidgetItem(rows[r][c]));
+        for (int c = 0; c < 2 && c < rows[r].size(); ++c)
+            setItem(r, c, new QTableWidgetItem(rows[r][c]));
 }
 
 QString PropertiesPanel::valueOf(const QString& name) const {
     for (int r = 0; r < rowCount(); ++r)
-        if (item(r, 0) && item(r, 0)->text() == name) return item(r, 1) ? item(r, 1)->text() : QString();
+        if (item(r, 0) && item(r, 0)->text() == name)
+            return item(r, 1) ? item(r, 1)->text() : QString();
     return {};
 }
 

@@ -8,7 +8,7 @@ class PropertiesPanel : public QTableWidget {
     Q_OBJECT
 public:
     explicit PropertiesPanel(QWidget* parent = nullptr);
-    void showNode(const QModelIndex& index);  // invalid index clears the panel
+    void showNode(const QModelIndex& index);     // invalid index clears the panel
     QString valueOf(const QString& name) const;  // "" when absent
 };
 

@@ -3,7 +3,8 @@
 namespace flutter::ui {
 
 RenameCommand::RenameCommand(ProjectTreeModel& model, const QModelIndex& index, QString newName)
-    : model_(model), index_(index), oldName_(ProjectTreeModel::name(index)), newName_(std::move(newName)) {
+    : model_(model), index_(index), oldName_(ProjectTreeModel::name(index)),
+      newName_(std::move(newName)) {
     setText(QObject::tr("Rename \"%1\" to \"%2\"").arg(oldName_, newName_));
 }
 

@@ -6,7 +6,8 @@ namespace flutter::ui {
 
 QByteArray withFixedPdfDates(QByteArray pdf, const QString& date) {
     static const QRegularExpression digits14("^[0-9]{14}$");
-    const QByteArray fixed = digits14.match(date).hasMatch() ? date.toLatin1() : QByteArray("20000101000000");
+    const QByteArray fixed =
+        digits14.match(date).hasMatch() ? date.toLatin1() : QByteArray("20000101000000");
     // Info dictionary dates: "/CreationDate (D:YYYYMMDDHHmmSS<tz>)", tz "Z" or "+HH'mm'".
     for (const QByteArray& key : {QByteArray("/CreationDate (D:"), QByteArray("/ModDate (D:")}) {
         int at = 0;
@@ -14,8 +15,10 @@ QByteArray withFixedPdfDates(QByteArray pdf, const QString& date) {
             int i = at + key.size();
             int n = 0;
             for (; i < pdf.size() && pdf[i] != ')'; ++i)
-                if (pdf[i] >= '0' && pdf[i] <= '9') pdf[i] = n < fixed.size() ? fixed[n++] : '0';
-                else if (pdf[i] == '-') pdf[i] = '+';  // a negative zero offset reads oddly
+                if (pdf[i] >= '0' && pdf[i] <= '9')
+                    pdf[i] = n < fixed.size() ? fixed[n++] : '0';
+                else if (pdf[i] == '-')
+                    pdf[i] = '+';  // a negative zero offset reads oddly
             at = i;
         }
     }

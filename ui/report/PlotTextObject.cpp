@@ -36,7 +36,8 @@ void PlotTextObject::drawObject(QPainter* painter, const QRectF& rect, QTextDocu
     // The report paints page by page with a clip; a plot laid out on another page is not drawn
     // here (clipped drawing would still put its text into the PDF).
     // (1 px tolerance: the layout's page positions carry rounding.)
-    if (painter->hasClipping() && painter->clipBoundingRect().intersected(rect).height() < 1.0) return;
+    if (painter->hasClipping() && painter->clipBoundingRect().intersected(rect).height() < 1.0)
+        return;
     painter->save();
     renderPlotSized(*plots_[static_cast<std::size_t>(index)], *painter, rect, sizeMm_);
     painter->restore();

@@ -2,10 +2,9 @@
 
 #include "core/aeroelastic/AeroelasticModel.h"
 #include "core/common/Error.h"
-#include "core/io/Json.h"
 #include "core/common/Units.h"
-#include "flutterlab/Version.h"
 #include "core/correlation/CorrelationNotes.h"
+#include "core/io/Json.h"
 #include "db/AirfoilRepository.h"
 #include "db/CalibrationRepository.h"
 #include "db/Database.h"
@@ -15,6 +14,7 @@
 #include "db/SpecimenRepository.h"
 #include "db/StaticTestRepository.h"
 #include "db/VibrationRepository.h"
+#include "flutterlab/Version.h"
 #include "ui/plots/PlotKinds.h"
 #include "ui/report/Comparison.h"
 #include "ui/report/ReportSections.h"
@@ -32,44 +32,62 @@ QString q(const std::string& s) { return QString::fromStdString(s); }
 
 // Model options of a series (a JSON object, docs/cli/report.md) on top of model.md §6's
 // defaults; air density from the runs' mean when the options do not give one.
-aeroelastic::AeroelasticConfig configFor(const lab::TestSeries& series, const std::vector<lab::WindTunnelRun>& runs,
+aeroelastic::AeroelasticConfig configFor(const lab::TestSeries& series,
+                                         const std::vector<lab::WindTunnelRun>& runs,
                                          correlation::CorrelationNotes& notes,
                                          correlation::AeroelasticCorrelationOptions& solver) {
     aeroelastic::AeroelasticConfig c;
     const Json o = Json::parse(series.modelOptionsJson.empty() ? "{}" : series.modelOptionsJson);
     const std::string f = "series '" + series.name + "' model options ";
     for (const auto& [key, v] : o.asObject(f)) {
-        if (key == "modes") c.modes = static_cast<int>(v.asNumber(f + key));
-        else if (key == "cubic_stiffening") c.cubicStiffening = v.asBool(f + key);
-        else if (key == "air_density") c.airDensity = v.asNumber(f + key);
-        else if (key == "curve_set") c.curveSet = v.asString(f + key);
-        else if (key == "onera_set") c.oneraSet = v.asString(f + key);
-        else if (key == "spanwise_lift_drop") c.spanwiseLiftDrop = v.asBool(f + key);
-        else if (key == "finite_span_reduction") c.finiteSpanReduction = v.asBool(f + key);
-        else if (key == "drag") c.drag = v.asBool(f + key);
-        else if (key == "exact_angle") c.exactAngle = v.asBool(f + key);
-        else if (key == "spanwise_drop") c.spanwiseLiftDrop = v.asBool(f + key);  // session 1's GUI name
+        if (key == "modes")
+            c.modes = static_cast<int>(v.asNumber(f + key));
+        else if (key == "cubic_stiffening")
+            c.cubicStiffening = v.asBool(f + key);
+        else if (key == "air_density")
+            c.airDensity = v.asNumber(f + key);
+        else if (key == "curve_set")
+            c.curveSet = v.asString(f + key);
+        else if (key == "onera_set")
+            c.oneraSet = v.asString(f + key);
+        else if (key == "spanwise_lift_drop")
+            c.spanwiseLiftDrop = v.asBool(f + key);
+        else if (key == "finite_span_reduction")
+            c.finiteSpanReduction = v.asBool(f + key);
+        else if (key == "drag")
+            c.drag = v.asBool(f + key);
+        else if (key == "exact_angle")
+            c.exactAngle = v.asBool(f + key);
+        else if (key == "spanwise_drop")
+            c.spanwiseLiftDrop = v.asBool(f + key);  // session 1's GUI name
         else if (key == "nonlinear_aerodynamics" || key == "flutter_boundary") {
             // GUI view choices (ui/analysis/ModelOptions.h): the report always computes the
             // nonlinear predictions and the harmonic-balance boundary; say so when they differ.
             if (!v.asBool(f + key))
-                notes.add("Series '" + series.name + "' has '" + key +
-                          "' off in the GUI; the report computes it (nonlinear aerodynamics and the "
-                          "harmonic-balance flutter boundary)");
-        }
-        else if (key == "newton_max_iterations") solver.boundary.newton.maxIterations = static_cast<int>(v.asNumber(f + key));
-        else if (key == "ug_k_min") solver.boundary.ug.kMin = v.asNumber(f + key);
-        else if (key == "ug_k_max") solver.boundary.ug.kMax = v.asNumber(f + key);
-        else notes.add("Model option '" + key + "' of series '" + series.name + "' is not known and was ignored");
+                notes.add(
+                    "Series '" + series.name + "' has '" + key +
+                    "' off in the GUI; the report computes it (nonlinear aerodynamics and the "
+                    "harmonic-balance flutter boundary)");
+        } else if (key == "newton_max_iterations")
+            solver.boundary.newton.maxIterations = static_cast<int>(v.asNumber(f + key));
+        else if (key == "ug_k_min")
+            solver.boundary.ug.kMin = v.asNumber(f + key);
+        else if (key == "ug_k_max")
+            solver.boundary.ug.kMax = v.asNumber(f + key);
+        else
+            notes.add("Model option '" + key + "' of series '" + series.name +
+                      "' is not known and was ignored");
     }
     if (!o.contains("air_density")) {
         double sum = 0;
         int n = 0;
         for (const auto& r : runs)
             if (r.airDensity) sum += *r.airDensity, ++n;
-        if (n > 0) c.airDensity = sum / n;
-        else notes.add("Assumed air density " + InputError::str(c.airDensity) + " kg/m³ for series '" + series.name +
-                       "' (no run records it)");
+        if (n > 0)
+            c.airDensity = sum / n;
+        else
+            notes.add("Assumed air density " + InputError::str(c.airDensity) +
+                      " kg/m³ for series '" + series.name + "' (no run records it)");
     }
     c.validate();
     solver.boundary.validate();
@@ -77,30 +95,38 @@ aeroelastic::AeroelasticConfig configFor(const lab::TestSeries& series, const st
 }
 
 QString describe(const aeroelastic::AeroelasticConfig& c) {
-    return QString("%1 modes, curves %2, ONERA %3, spanwise lift drop %4, finite-span reduction %5, drag %6, "
+    return QString("%1 modes, curves %2, ONERA %3, spanwise lift drop %4, finite-span reduction "
+                   "%5, drag %6, "
                    "cubic stiffening %7, air density %8 kg/m³")
         .arg(c.modes)
-        .arg(q(c.curveSet), q(c.oneraSet), c.spanwiseLiftDrop ? "on" : "off", c.finiteSpanReduction ? "on" : "off",
-             c.drag ? "on" : "off", c.cubicStiffening ? "on" : "off", formatNumber(c.airDensity, 4));
+        .arg(q(c.curveSet), q(c.oneraSet), c.spanwiseLiftDrop ? "on" : "off",
+             c.finiteSpanReduction ? "on" : "off", c.drag ? "on" : "off",
+             c.cubicStiffening ? "on" : "off", formatNumber(c.airDensity, 4));
 }
 
 QString materialText(const std::string& name, const laminate::MaterialLibrary& lib) {
-    if (const auto* p = lib.findPly(name)) return q(name) + " (" + q(laminate::toString(p->status)) + ")";
-    if (const auto* f = lib.findIsotropic(name)) return q(name) + " (" + q(laminate::toString(f->status)) + ")";
+    if (const auto* p = lib.findPly(name))
+        return q(name) + " (" + q(laminate::toString(p->status)) + ")";
+    if (const auto* f = lib.findIsotropic(name))
+        return q(name) + " (" + q(laminate::toString(f->status)) + ")";
     return q(name) + " (not in the database)";
 }
 
-void titleBlock(ReportDocument& doc, const structure::Specimen& s, const laminate::MaterialLibrary& lib,
-                const QString& dbLabel, const QString& sha, const QString& date) {
+void titleBlock(ReportDocument& doc, const structure::Specimen& s,
+                const laminate::MaterialLibrary& lib, const QString& dbLabel, const QString& sha,
+                const QString& date) {
     auto& t = doc.titleBlock;
     t.push_back({"Specimen", q(s.code)});
     t.push_back({"Layup", q(s.layup)});
     t.push_back({"Kind", q(structure::toString(s.kind))});
-    QString dims = QString("free length %1 mm, chord %2 mm").arg(formatNumber(units::mToMm(s.freeLength), 1),
-                                                                 formatNumber(units::mToMm(s.chord), 1));
-    if (s.measuredThickness) dims += ", thickness " + formatNumber(units::mToMm(*s.measuredThickness), 3) + " mm";
+    QString dims = QString("free length %1 mm, chord %2 mm")
+                       .arg(formatNumber(units::mToMm(s.freeLength), 1),
+                            formatNumber(units::mToMm(s.chord), 1));
+    if (s.measuredThickness)
+        dims += ", thickness " + formatNumber(units::mToMm(*s.measuredThickness), 3) + " mm";
     if (s.hasFairing())
-        dims += QString(", fairing %1 from %2 % span").arg(q(s.fairing), formatNumber(100 * s.fairingStart, 1));
+        dims += QString(", fairing %1 from %2 % span")
+                    .arg(q(s.fairing), formatNumber(100 * s.fairingStart, 1));
     t.push_back({"Dimensions", dims});
     t.push_back({"Ply material", materialText(s.plyMaterial, lib)});
     if (s.hasFairing()) t.push_back({"Fairing material", materialText(s.fairingMaterial, lib)});
@@ -112,17 +138,19 @@ void titleBlock(ReportDocument& doc, const structure::Specimen& s, const laminat
 
 }  // namespace
 
-ReportDocument composeReport(db::Database& database, const ReportSelection& sel, const ReportContext& ctx,
-                             const ProgressCallback& progress) {
+ReportDocument composeReport(db::Database& database, const ReportSelection& sel,
+                             const ReportContext& ctx, const ProgressCallback& progress) {
     using namespace reportsections;
-    if (ctx.date.isEmpty()) throw InputError("report date", "", "must be given (the report never reads the clock)");
+    if (ctx.date.isEmpty())
+        throw InputError("report date", "", "must be given (the report never reads the clock)");
     auto& c = database.connection();
     db::SeriesRepository seriesRepo(c);
     std::vector<lab::TestSeries> series;
     std::string code;
     if (sel.scope == ReportScope::Series) {
         const auto s = seriesRepo.find(sel.name.toStdString());
-        if (!s) throw InputError("series", sel.name.toStdString(), "must be a series in the database");
+        if (!s)
+            throw InputError("series", sel.name.toStdString(), "must be a series in the database");
         series.push_back(*s);
         code = s->specimenCode;
     } else {
@@ -132,39 +160,50 @@ ReportDocument composeReport(db::Database& database, const ReportSelection& sel,
         series = seriesRepo.forSpecimen(code);
     }
     const QString dbLabel = ctx.databaseLabel.isEmpty() ? q(database.path()) : ctx.databaseLabel;
-    const QString sha = ctx.databaseSha256.isEmpty() ? sha256OfFile(q(database.path())) : ctx.databaseSha256;
+    const QString sha =
+        ctx.databaseSha256.isEmpty() ? sha256OfFile(q(database.path())) : ctx.databaseSha256;
     ReportDocument doc;
     correlation::CorrelationNotes notes;
     if (code.empty()) {  // a series of 2-D airfoil frames: no specimen
         const auto& s = series.front();
         doc.title = "Correlation report: series " + q(s.name);
-        doc.titleBlock = {{"Series", q(s.name)}, {"Kind", q(lab::toString(s.kind))}, {"Database", dbLabel},
+        doc.titleBlock = {{"Series", q(s.name)},
+                          {"Kind", q(lab::toString(s.kind))},
+                          {"Database", dbLabel},
                           {"Database SHA-256", sha},
                           {"Software", QString("flutterlab %1 (git %2)").arg(kVersion, kGitHash)},
                           {"Date", ctx.date}};
         db::AirfoilRepository air(c);
         std::vector<PlotSpec> loops;
-        ReportTable t{"Airfoil frames", {"Frame", "Mach", "Reduced frequency", "Mean angle [deg]",
-                                         "Amplitude [deg]", "C_L points", "Source"}, {}};
+        ReportTable t{"Airfoil frames",
+                      {"Frame", "Mach", "Reduced frequency", "Mean angle [deg]", "Amplitude [deg]",
+                       "C_L points", "Source"},
+                      {}};
         for (const auto& name : air.frameNames()) {
             const auto f = air.frame(name);
             if (!f) continue;
-            t.rows.push_back({q(f->name), formatNumber(f->mach, 3), formatNumber(f->reducedFrequency, 3),
-                              formatNumber(f->alphaMeanDeg, 2), formatNumber(f->alphaAmplitudeDeg, 2),
-                              QString::number(f->cl.size()), q(f->source)});
+            t.rows.push_back(
+                {q(f->name), formatNumber(f->mach, 3), formatNumber(f->reducedFrequency, 3),
+                 formatNumber(f->alphaMeanDeg, 2), formatNumber(f->alphaAmplitudeDeg, 2),
+                 QString::number(f->cl.size()), q(f->source)});
             MeasuredSet m{"frame " + q(f->name), {}};
-            for (const auto& p : f->cl) m.points.push_back({units::degToRad(p.alphaDeg), p.value, !f->quasiStatic()});
+            for (const auto& p : f->cl)
+                m.points.push_back({units::degToRad(p.alphaDeg), p.value, !f->quasiStatic()});
             CorrelationData d;
             d.title = "Lift loop, frame " + q(f->name);
             d.measured.push_back(m);
             loops.push_back(airfoilLoopPlot("C_L", d));
         }
-        doc.addSection("Measured 2-D frames").paragraph(
-            "A series of 2-D airfoil frames has no specimen: there is no structural or aeroelastic prediction "
-            "to correlate. The frames stored in the database are listed.").table(t);
+        doc.addSection("Measured 2-D frames")
+            .paragraph("A series of 2-D airfoil frames has no specimen: there is no structural or "
+                       "aeroelastic prediction "
+                       "to correlate. The frames stored in the database are listed.")
+            .table(t);
         auto& plots = doc.addSection("Measured lift loops");
-        for (const auto& spec : loops) plots.plot(spec, spec.title + ": measured (filled: unsteady).");
-        notes.add("Series '" + s.name + "' holds 2-D airfoil frames: no correlation with a specimen");
+        for (const auto& spec : loops)
+            plots.plot(spec, spec.title + ": measured (filled: unsteady).");
+        notes.add("Series '" + s.name +
+                  "' holds 2-D airfoil frames: no correlation with a specimen");
         for (const auto& n : notes.lines()) doc.notes << q(n);
         return doc;
     }
@@ -176,8 +215,9 @@ ReportDocument composeReport(db::Database& database, const ReportSelection& sel,
     titleBlock(doc, specimen, lib, dbLabel, sha, ctx.date);
     notes.addMaterials(specimen, lib);
     QStringList badges;  // provenance on every plot: materials that are not measured
-    for (const auto& [name, isPly] : {std::pair<std::string, bool>{specimen.plyMaterial, true},
-                                      {specimen.hasFairing() ? specimen.fairingMaterial : "", false}}) {
+    for (const auto& [name, isPly] :
+         {std::pair<std::string, bool>{specimen.plyMaterial, true},
+          {specimen.hasFairing() ? specimen.fairingMaterial : "", false}}) {
         if (name.empty()) continue;
         const auto* p = isPly ? lib.findPly(name) : nullptr;
         const auto* f = isPly ? nullptr : lib.findIsotropic(name);
@@ -196,7 +236,8 @@ ReportDocument composeReport(db::Database& database, const ReportSelection& sel,
     for (const auto& w : structural.warnings) notes.add("Structural model: " + w);
     // Simulated records (their `simulated` fields, schema 3): notes and the title block.
     struct {
-        int staticTests = 0, vibrationTests = 0, series = 0, calibrations = 0, runs = 0, allRuns = 0;
+        int staticTests = 0, vibrationTests = 0, series = 0, calibrations = 0, runs = 0,
+            allRuns = 0;
     } simulated;
     std::vector<correlation::StaticCorrelation> statics;
     for (const auto& t : db::StaticTestRepository(c).forSpecimen(code)) {
@@ -209,10 +250,12 @@ ReportDocument composeReport(db::Database& database, const ReportSelection& sel,
     addStaticSection(doc, statics, badges);
     std::vector<VibrationTestRows> vib;
     for (const auto& t : db::VibrationRepository(c).forSpecimen(code)) {
-        vib.push_back({q(lab::toString(t.method) + " " + t.date), correlation::correlateModes(structural, t), t.modes});
+        vib.push_back({q(lab::toString(t.method) + " " + t.date),
+                       correlation::correlateModes(structural, t), t.modes});
         if (t.simulated) {
             ++simulated.vibrationTests;
-            notes.add("Simulated data: vibration test of " + t.date + " is simulated, not measured");
+            notes.add("Simulated data: vibration test of " + t.date +
+                      " is simulated, not measured");
         }
     }
     addVibrationSection(doc, structural, vib, badges);
@@ -242,18 +285,21 @@ ReportDocument composeReport(db::Database& database, const ReportSelection& sel,
         options << name + ": " + describe(config);
         const aeroelastic::AeroelasticModel model(specimen, lib, config);
         const double f0 = 0.1 + 0.85 * i / series.size(), df = 0.85 / series.size();
-        const auto corr = correlation::correlateAeroelastic(model, runs, solver, [&](double f, const std::string& m) {
-            step(f0 + df * f, s.name + ": " + m);
-            return true;
-        });
+        const auto corr = correlation::correlateAeroelastic(
+            model, runs, solver, [&](double f, const std::string& m) {
+                step(f0 + df * f, s.name + ": " + m);
+                return true;
+            });
         for (const auto& n : corr.notConverged) notes.addNotConverged("series '" + s.name + "'", n);
         for (const auto& r : corr.flutter)
             if (r.farBranch)
                 notes.add("Series '" + s.name + "': the predicted boundary at root angle " +
-                          formatNumber(units::radToDeg(r.rootAngle), 2).toStdString() + " deg is on the far branch");
+                          formatNumber(units::radToDeg(r.rootAngle), 2).toStdString() +
+                          " deg is on the far branch");
         addAeroelasticSections(doc, name, corr, badges);
     }
-    if (series.empty()) notes.add("Specimen " + code + " has no test series: no wind-tunnel data to correlate");
+    if (series.empty())
+        notes.add("Specimen " + code + " has no test series: no wind-tunnel data to correlate");
     std::vector<lab::Calibration> cals;
     db::CalibrationRepository calRepo(c);
     if (sel.scope == ReportScope::Specimen) {
@@ -282,13 +328,16 @@ ReportDocument composeReport(db::Database& database, const ReportSelection& sel,
     count(simulated.vibrationTests, "vibration test", "vibration tests");
     count(simulated.series, "series", "series");
     count(simulated.calibrations, "calibration version", "calibration versions");
-    if (simulated.runs > 0) sim << QString("%1 of %2 runs").arg(simulated.runs).arg(simulated.allRuns);
-    doc.titleBlock.insert(doc.titleBlock.end() - 1,
-                          {"Data", sim.isEmpty() ? QString("measured (no record is marked simulated)")
-                                                 : "SIMULATED (simulated rig, not measured): " + sim.join(", ")});
-    doc.titleBlock.insert(doc.titleBlock.end() - 1,
-                          {"Model options", "structure: 5 Ritz modes, linear statics and free vibration" +
-                                                (options.isEmpty() ? QString() : "; " + options.join("; "))});
+    if (simulated.runs > 0)
+        sim << QString("%1 of %2 runs").arg(simulated.runs).arg(simulated.allRuns);
+    doc.titleBlock.insert(
+        doc.titleBlock.end() - 1,
+        {"Data", sim.isEmpty() ? QString("measured (no record is marked simulated)")
+                               : "SIMULATED (simulated rig, not measured): " + sim.join(", ")});
+    doc.titleBlock.insert(
+        doc.titleBlock.end() - 1,
+        {"Model options", "structure: 5 Ritz modes, linear statics and free vibration" +
+                              (options.isEmpty() ? QString() : "; " + options.join("; "))});
     for (const auto& n : notes.lines()) doc.notes << q(n);
     step(1.0, "composed");
     return doc;

@@ -35,8 +35,8 @@ struct ReportContext {
 
 // The document for selection. Throws InputError when the series/specimen is not in the
 // database (field "series" / "specimen") or the date is empty; Cancelled when progress asks.
-ReportDocument composeReport(db::Database& db, const ReportSelection& selection, const ReportContext& context,
-                             const ProgressCallback& progress = {});
+ReportDocument composeReport(db::Database& db, const ReportSelection& selection,
+                             const ReportContext& context, const ProgressCallback& progress = {});
 
 enum class ReportFormat { Pdf, Html, Csv };
 std::optional<ReportFormat> reportFormatFromString(const QString& text);  // "pdf" | "html" | "csv"
@@ -46,8 +46,9 @@ QString toString(ReportFormat format);
 // see writeReportCsv). The GUI's Export ▸ Report calls this in a background thread with its
 // own Database connection (one per thread) and a progress callback. Returns false with error
 // set on failure (also for bad input or cancellation); files receives the paths written.
-bool writeReport(db::Database& db, const ReportSelection& selection, ReportFormat format, const QString& path,
-                 const ReportContext& context, const ProgressCallback& progress = {}, QStringList* files = nullptr,
+bool writeReport(db::Database& db, const ReportSelection& selection, ReportFormat format,
+                 const QString& path, const ReportContext& context,
+                 const ProgressCallback& progress = {}, QStringList* files = nullptr,
                  QString* error = nullptr);
 
 // Lower-case hex SHA-256 of a file's bytes (QCryptographicHash); empty when unreadable.

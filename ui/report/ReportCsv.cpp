@@ -31,8 +31,10 @@ QString csvPathForTable(const QString& base, int index, const ReportTable& table
     slug.remove(QRegularExpression("^-+|-+$"));
     if (slug.isEmpty()) slug = "table";
     const QFileInfo info(base);
-    const QString stem = info.suffix().toLower() == "csv" ? info.completeBaseName() : info.fileName();
-    return info.dir().filePath(QString("%1-%2-%3.csv").arg(stem).arg(index, 2, 10, QChar('0')).arg(slug.left(48)));
+    const QString stem =
+        info.suffix().toLower() == "csv" ? info.completeBaseName() : info.fileName();
+    return info.dir().filePath(
+        QString("%1-%2-%3.csv").arg(stem).arg(index, 2, 10, QChar('0')).arg(slug.left(48)));
 }
 
 QStringList writeReportCsv(const ReportDocument& doc, const QString& base, QString* error) {

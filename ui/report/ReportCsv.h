@@ -15,6 +15,7 @@ QString csvPathForTable(const QString& base, int index, const ReportTable& table
 
 // Writes every table atomically; returns the paths written (empty with error set on failure, or
 // when the document has no table).
-QStringList writeReportCsv(const ReportDocument& doc, const QString& base, QString* error = nullptr);
+QStringList writeReportCsv(const ReportDocument& doc, const QString& base,
+                           QString* error = nullptr);
 
 }  // namespace flutter::ui

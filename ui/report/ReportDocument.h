@@ -42,7 +42,8 @@ struct ReportSection {
 
 struct ReportDocument {
     QString title;
-    std::vector<std::pair<QString, QString>> titleBlock;  // key, value in order (pass the date here)
+    std::vector<std::pair<QString, QString>>
+        titleBlock;  // key, value in order (pass the date here)
     std::vector<ReportSection> sections;
     QStringList notes;  // assumed data, simulated data, analyses that did not converge
 

@@ -59,12 +59,12 @@ QString htmlEscape(const QString& text) {
     out.reserve(text.size() + text.size() / 8);
     for (const QChar c : text) {
         switch (c.unicode()) {
-            case '&': out += "&amp;"; break;
-            case '<': out += "&lt;"; break;
-            case '>': out += "&gt;"; break;
-            case '"': out += "&quot;"; break;
-            case '\'': out += "&#39;"; break;
-            default: out += c;
+        case '&': out += "&amp;"; break;
+        case '<': out += "&lt;"; break;
+        case '>': out += "&gt;"; break;
+        case '"': out += "&quot;"; break;
+        case '\'': out += "&#39;"; break;
+        default: out += c;
         }
     }
     return out;
@@ -72,28 +72,35 @@ QString htmlEscape(const QString& text) {
 
 QByteArray renderReportHtml(const ReportDocument& doc, const PlotExportOptions& plotOptions) {
     QString h = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" +
-                htmlEscape(doc.title) + "</title>\n<style>" + kStyle + "</style>\n</head>\n<body>\n";
+                htmlEscape(doc.title) + "</title>\n<style>" + kStyle +
+                "</style>\n</head>\n<body>\n";
     h += "<h1>" + htmlEscape(doc.title) + "</h1>\n";
     if (!doc.titleBlock.empty()) {
         h += "<table class=\"titleblock\">\n";
-        for (const auto& [k, v] : doc.titleBlock) h += "<tr>" + cell("td", k) + cell("td", v) + "</tr>\n";
+        for (const auto& [k, v] : doc.titleBlock)
+            h += "<tr>" + cell("td", k) + cell("td", v) + "</tr>\n";
         h += "</table>\n";
     }
     for (const auto& s : doc.sections) {
         h += "<h2>" + htmlEscape(s.heading) + "</h2>\n";
         for (const auto& b : s.blocks) {
-            if (const auto* p = std::get_if<ReportParagraph>(&b)) h += "<p>" + htmlEscape(p->text) + "</p>\n";
-            else if (const auto* t = std::get_if<ReportTable>(&b)) h += table(*t);
+            if (const auto* p = std::get_if<ReportParagraph>(&b))
+                h += "<p>" + htmlEscape(p->text) + "</p>\n";
+            else if (const auto* t = std::get_if<ReportTable>(&b))
+                h += table(*t);
             else if (const auto* pl = std::get_if<ReportPlot>(&b)) {
                 h += "<figure>\n" + inlineSvg(pl->spec, plotOptions) + "\n";
-                if (pl->spec.isEmpty()) h += "<p class=\"missing\">" + htmlEscape(pl->spec.emptyText) + "</p>\n";
-                if (!pl->caption.isEmpty()) h += "<figcaption>" + htmlEscape(pl->caption) + "</figcaption>\n";
+                if (pl->spec.isEmpty())
+                    h += "<p class=\"missing\">" + htmlEscape(pl->spec.emptyText) + "</p>\n";
+                if (!pl->caption.isEmpty())
+                    h += "<figcaption>" + htmlEscape(pl->caption) + "</figcaption>\n";
                 h += "</figure>\n";
             }
         }
     }
     h += "<h2>Notes</h2>\n";
-    if (doc.notes.isEmpty()) h += "<p>None.</p>\n";
+    if (doc.notes.isEmpty())
+        h += "<p>None.</p>\n";
     else {
         h += "<ul>\n";
         for (const auto& n : doc.notes) h += "<li>" + htmlEscape(n) + "</li>\n";

@@ -47,7 +47,8 @@ public:
         : cursor_(&doc), plots_(plots), pxPerMm_(pxPerMm) {}
 
     void block(const QString& text, const QTextCharFormat& f, const QTextBlockFormat& b) {
-        if (!first_) cursor_.insertBlock(b, f);
+        if (!first_)
+            cursor_.insertBlock(b, f);
         else {
             cursor_.setBlockFormat(b);
             cursor_.setBlockCharFormat(f);
@@ -56,12 +57,13 @@ public:
         cursor_.insertText(text, f);
     }
 
-    void table(const QStringList& headers, const std::vector<QStringList>& rows, const QString& empty,
-               bool headerRow) {
+    void table(const QStringList& headers, const std::vector<QStringList>& rows,
+               const QString& empty, bool headerRow) {
         block(QString(), textFormat(4), blockFormat(0, 0, pxPerMm_));
         int cols = std::max(1, static_cast<int>(headers.size()));
         for (const auto& row : rows) cols = std::max(cols, static_cast<int>(row.size()));
-        const int nRows = static_cast<int>(rows.size()) + (headerRow ? 1 : 0) + (rows.empty() ? 1 : 0);
+        const int nRows =
+            static_cast<int>(rows.size()) + (headerRow ? 1 : 0) + (rows.empty() ? 1 : 0);
         QTextTableFormat tf;
         tf.setBorder(0.2 * pxPerMm_);
         tf.setBorderCollapse(true);
@@ -87,8 +89,9 @@ public:
         }
         for (const auto& row : rows) {
             for (int c = 0; c < row.size() && c < cols; ++c)
-                put(r, c, row[c], row[c].startsWith("n/a") ? textFormat(8.5, false, true, QColor(160, 32, 0))
-                                                           : textFormat(8.5));
+                put(r, c, row[c],
+                    row[c].startsWith("n/a") ? textFormat(8.5, false, true, QColor(160, 32, 0))
+                                             : textFormat(8.5));
             ++r;
         }
         cursor_.movePosition(QTextCursor::End);
@@ -132,7 +135,8 @@ void compose(Writer& w, const ReportDocument& doc, double pxPerMm) {
             if (const auto* p = std::get_if<ReportParagraph>(&b)) {
                 w.block(p->text, textFormat(10), blockFormat(1, 1, pxPerMm));
             } else if (const auto* t = std::get_if<ReportTable>(&b)) {
-                if (!t->caption.isEmpty()) w.block(t->caption, textFormat(10, true), blockFormat(3, 1, pxPerMm));
+                if (!t->caption.isEmpty())
+                    w.block(t->caption, textFormat(10, true), blockFormat(3, 1, pxPerMm));
                 w.table(t->headers, t->rows, t->emptyText, true);
             } else if (const auto* pl = std::get_if<ReportPlot>(&b)) {
                 w.plot(pl->spec);
@@ -140,7 +144,8 @@ void compose(Writer& w, const ReportDocument& doc, double pxPerMm) {
                     w.block(pl->spec.emptyText, textFormat(9, false, true, QColor(160, 32, 0)),
                             blockFormat(0, 1, pxPerMm, Qt::AlignHCenter));
                 if (!pl->caption.isEmpty())
-                    w.block(pl->caption, textFormat(9, false, true), blockFormat(0, 2, pxPerMm, Qt::AlignHCenter));
+                    w.block(pl->caption, textFormat(9, false, true),
+                            blockFormat(0, 2, pxPerMm, Qt::AlignHCenter));
             }
         }
     }
@@ -201,14 +206,16 @@ QByteArray renderReportPdf(const ReportDocument& doc, const ReportPdfOptions& o)
             painter.restore();
             painter.setFont(footer.font());
             painter.setPen(QPen(footer.foreground().color(), 0.25 * pxPerMm));
-            painter.drawText(QRectF(0, bodyHeight, width, kFooterMm * pxPerMm), Qt::AlignRight | Qt::AlignBottom,
+            painter.drawText(QRectF(0, bodyHeight, width, kFooterMm * pxPerMm),
+                             Qt::AlignRight | Qt::AlignBottom,
                              QString("%1 — page %2 of %3").arg(doc.title).arg(i + 1).arg(pages));
         }
     }
     return withFixedPdfDates(bytes, o.creationDate);
 }
 
-bool writeReportPdf(const ReportDocument& doc, const QString& path, QString* error, const ReportPdfOptions& o) {
+bool writeReportPdf(const ReportDocument& doc, const QString& path, QString* error,
+                    const ReportPdfOptions& o) {
     return writeFileAtomically(path, renderReportPdf(doc, o), error);
 }
 

@@ -12,9 +12,9 @@ namespace flutter::ui {
 
 struct ReportPdfOptions {
     QSizeF plotSizeMm{160.0, 100.0};
-    int dpi = 300;                              // device resolution of the layout
+    int dpi = 300;  // device resolution of the layout
     double marginMm = 20.0;
-    QString creationDate = "20000101000000";    // yyyyMMddHHmmss written into the PDF Info
+    QString creationDate = "20000101000000";  // yyyyMMddHHmmss written into the PDF Info
 };
 
 QByteArray renderReportPdf(const ReportDocument& doc, const ReportPdfOptions& options = {});

@@ -12,7 +12,9 @@ namespace flutter::ui::reportsections {
 namespace {
 
 QString q(const std::string& s) { return QString::fromStdString(s); }
-QString deg(double rad, int decimals = 2) { return formatNumber(units::radToDeg(rad), decimals) + "°"; }
+QString deg(double rad, int decimals = 2) {
+    return formatNumber(units::radToDeg(rad), decimals) + "°";
+}
 std::optional<double> scaled(const std::optional<double>& v, double factor) {
     return v ? std::optional<double>(*v * factor) : std::nullopt;
 }
@@ -28,11 +30,16 @@ void addStaticSection(ReportDocument& doc, const std::vector<correlation::Static
                       const QStringList& badges) {
     auto& s = doc.addSection("Static stiffness");
     if (tests.empty()) s.paragraph("No static test of this specimen is in the database.");
-    s.paragraph("Measured: reciprocal least-squares slopes of tip deflection against tip load and of tip "
-                "twist against tip moment (M = F c (1/2 − a), a the load's chord fraction from the leading "
-                "edge). Predicted: the linear Rayleigh–Ritz solution for the same tip load.");
-    ReportTable bend{"Bending stiffness (tip load / tip deflection)", comparisonHeaders("Static test", "N/m"), {}};
-    ReportTable tors{"Torsional stiffness (tip moment / tip twist)", comparisonHeaders("Static test", "N·m/rad"), {}};
+    s.paragraph(
+        "Measured: reciprocal least-squares slopes of tip deflection against tip load and of tip "
+        "twist against tip moment (M = F c (1/2 − a), a the load's chord fraction from the leading "
+        "edge). Predicted: the linear Rayleigh–Ritz solution for the same tip load.");
+    ReportTable bend{"Bending stiffness (tip load / tip deflection)",
+                     comparisonHeaders("Static test", "N/m"),
+                     {}};
+    ReportTable tors{"Torsional stiffness (tip moment / tip twist)",
+                     comparisonHeaders("Static test", "N·m/rad"),
+                     {}};
     CorrelationData ld, mt;
     ld.badges = mt.badges = badges;
     for (const auto& t : tests) {
@@ -53,8 +60,10 @@ void addStaticSection(ReportDocument& doc, const std::vector<correlation::Static
         if (!pb.points.empty()) mt.predicted.push_back(pb);
     }
     s.table(bend).table(tors);
-    s.plot(loadDeflectionPlot(ld), "Tip deflection against tip load: measured (symbols), predicted (lines).");
-    s.plot(momentTwistPlot(mt), "Tip twist against tip moment: measured (symbols), predicted (lines).");
+    s.plot(loadDeflectionPlot(ld),
+           "Tip deflection against tip load: measured (symbols), predicted (lines).");
+    s.plot(momentTwistPlot(mt),
+           "Tip twist against tip moment: measured (symbols), predicted (lines).");
 }
 
 void addVibrationSection(ReportDocument& doc, const structure::StructuralModel& model,
@@ -64,7 +73,8 @@ void addVibrationSection(ReportDocument& doc, const structure::StructuralModel& 
     const auto predicted = correlation::predictedModes(model);
     for (const auto& t : tests) {
         QStringList headers = comparisonHeaders("Mode", "Hz");
-        headers << "Predicted mode" << "MAC";
+        headers << "Predicted mode"
+                << "MAC";
         ReportTable table{"Natural frequencies: " + t.title, headers, {}};
         NodeLineData nl;
         nl.title = "Node lines: " + t.title;
@@ -73,7 +83,8 @@ void addVibrationSection(ReportDocument& doc, const structure::StructuralModel& 
         nl.badges = badges;
         for (size_t i = 0; i < t.modes.size(); ++i) {
             const auto& m = t.modes[i];
-            QStringList row = comparisonRow(q(m.label), m.predictedHz, m.measuredHz, 2, missingText(m.missingReason));
+            QStringList row = comparisonRow(q(m.label), m.predictedHz, m.measuredHz, 2,
+                                            missingText(m.missingReason));
             row << (m.predictedMode.empty() ? QString("—") : q(m.predictedMode))
                 << (m.mac ? formatNumber(*m.mac, 3) : missingText(m.missingReason));
             table.rows.push_back(row);
@@ -82,10 +93,12 @@ void addVibrationSection(ReportDocument& doc, const structure::StructuralModel& 
             mode.measuredHz = m.measuredHz;
             mode.predictedHz = m.predictedHz;
             if (i < t.measured.size())
-                for (const auto& p : t.measured[i].nodeLine) mode.measuredNodePoints.push_back({p.spanwise, p.chordwise});
+                for (const auto& p : t.measured[i].nodeLine)
+                    mode.measuredNodePoints.push_back({p.spanwise, p.chordwise});
             for (const auto& pm : predicted) {
                 if (pm.name != m.predictedMode) continue;
-                for (const auto& line : structure::nodeLines(structure::sampleModeShape(model, pm.shape))) {
+                for (const auto& line :
+                     structure::nodeLines(structure::sampleModeShape(model, pm.shape))) {
                     std::vector<XY> xy;
                     for (const auto& v : line) xy.push_back({v.x(), model.chord / 2 - v.y()});
                     mode.predictedLines.push_back(xy);
@@ -98,7 +111,8 @@ void addVibrationSection(ReportDocument& doc, const structure::StructuralModel& 
     }
 }
 
-void addAeroelasticSections(ReportDocument& doc, const QString& series, const correlation::AeroelasticCorrelation& c,
+void addAeroelasticSections(ReportDocument& doc, const QString& series,
+                            const correlation::AeroelasticCorrelation& c,
                             const QStringList& badges) {
     auto& s = doc.addSection("Divergence and flutter: " + series);
     // Measured (runs' divergenceObserved): the lowest velocity of a run that diverged; the row
@@ -107,20 +121,25 @@ void addAeroelasticSections(ReportDocument& doc, const QString& series, const co
     const auto& md = c.measuredDivergence;
     QString divLabel = "U-g divergence";
     if (md.velocity)
-        divLabel += QString(" (run %1 diverged; measured bracket %2)")
-                        .arg(md.run)
-                        .arg(md.lastSteadyVelocity > 0
-                                 ? formatNumber(md.lastSteadyVelocity, 2) + "–" + formatNumber(*md.velocity, 2) + " m/s"
-                                 : "below " + formatNumber(*md.velocity, 2) + " m/s");
-    div.rows.push_back(comparisonRow(divLabel, c.predictedDivergence, md.velocity, 2, "n/a — no divergence predicted"));
-    ReportTable ug{"Linear flutter (U-g, zero root angle): " + series, comparisonHeaders("Quantity", ""), {}};
+        divLabel +=
+            QString(" (run %1 diverged; measured bracket %2)")
+                .arg(md.run)
+                .arg(md.lastSteadyVelocity > 0 ? formatNumber(md.lastSteadyVelocity, 2) + "–" +
+                                                     formatNumber(*md.velocity, 2) + " m/s"
+                                               : "below " + formatNumber(*md.velocity, 2) + " m/s");
+    div.rows.push_back(comparisonRow(divLabel, c.predictedDivergence, md.velocity, 2,
+                                     "n/a — no divergence predicted"));
+    ReportTable ug{
+        "Linear flutter (U-g, zero root angle): " + series, comparisonHeaders("Quantity", ""), {}};
     std::optional<double> u0, f0;
     for (const auto& r : c.flutter)
         if (std::abs(r.rootAngle) < 1e-9) u0 = r.measuredVelocity, f0 = r.measuredFrequency;
     ug.rows.push_back(comparisonRow("Flutter speed [m/s]", c.ugFlutterVelocity, u0, 2));
     ug.rows.push_back(comparisonRow("Flutter frequency [Hz]", c.ugFlutterFrequency, f0, 2));
-    ReportTable fu{"Flutter speed per root angle: " + series, comparisonHeaders("Root angle", "m/s"), {}};
-    ReportTable ff{"Flutter frequency per root angle: " + series, comparisonHeaders("Root angle", "Hz"), {}};
+    ReportTable fu{
+        "Flutter speed per root angle: " + series, comparisonHeaders("Root angle", "m/s"), {}};
+    ReportTable ff{
+        "Flutter frequency per root angle: " + series, comparisonHeaders("Root angle", "Hz"), {}};
     fu.emptyText = ff.emptyText = "No data: the series has no complete runs.";
     for (const auto& r : c.flutter) {
         const QString label = deg(r.rootAngle);
@@ -128,7 +147,8 @@ void addAeroelasticSections(ReportDocument& doc, const QString& series, const co
         QStringList a = comparisonRow(label, r.predictedVelocity, r.measuredVelocity, 2, miss);
         QStringList b = comparisonRow(label, r.predictedFrequency, r.measuredFrequency, 2, miss);
         if (!r.measuredVelocity) {
-            a[2] = b[2] = "no flutter observed up to " + formatNumber(r.highestSteadyVelocity, 2) + " m/s";
+            a[2] = b[2] =
+                "no flutter observed up to " + formatNumber(r.highestSteadyVelocity, 2) + " m/s";
         }
         fu.rows.push_back(a);
         ff.rows.push_back(b);
@@ -148,16 +168,20 @@ void addAeroelasticSections(ReportDocument& doc, const QString& series, const co
         vf.predicted.push_back(f);
     }
     PredictedCurve bu{"harmonic balance boundary", {}}, bf{"harmonic balance boundary", {}};
-    for (const auto& p : c.boundary) bu.points.push_back({p.rootAngle, p.velocity}), bf.points.push_back({p.rootAngle, p.frequencyHz});
+    for (const auto& p : c.boundary)
+        bu.points.push_back({p.rootAngle, p.velocity}),
+            bf.points.push_back({p.rootAngle, p.frequencyHz});
     fb.predicted.push_back(bu);
     fq.predicted.push_back(bf);
     MeasuredSet onset{"measured onset", {}}, freq{"measured onset", {}};
     for (const auto& r : c.flutter) {
         if (!r.measuredVelocity) continue;
         onset.points.push_back({r.rootAngle, *r.measuredVelocity, true, r.measuredSimulated});
-        if (r.measuredFrequency) freq.points.push_back({r.rootAngle, *r.measuredFrequency, true, r.measuredSimulated});
+        if (r.measuredFrequency)
+            freq.points.push_back({r.rootAngle, *r.measuredFrequency, true, r.measuredSimulated});
         if (std::abs(r.rootAngle) < 1e-9 && r.measuredFrequency) {
-            MeasuredSet m{"measured onset", {{*r.measuredVelocity, *r.measuredFrequency, true, r.measuredSimulated}}};
+            MeasuredSet m{"measured onset",
+                          {{*r.measuredVelocity, *r.measuredFrequency, true, r.measuredSimulated}}};
             vf.measured.push_back(m);
         }
     }
@@ -165,8 +189,10 @@ void addAeroelasticSections(ReportDocument& doc, const QString& series, const co
     fq.measured.push_back(freq);
     s.plot(vgPlot(vg), "U-g: damping of each branch against velocity (zero root angle).");
     s.plot(vfPlot(vf), "U-f: frequency of each branch against velocity (zero root angle).");
-    s.plot(flutterBoundaryPlot(fb), "Flutter boundary: measured onset (filled), harmonic balance (line).");
-    s.plot(flutterFrequencyPlot(fq), "Flutter frequency: measured onset (filled), harmonic balance (line).");
+    s.plot(flutterBoundaryPlot(fb),
+           "Flutter boundary: measured onset (filled), harmonic balance (line).");
+    s.plot(flutterFrequencyPlot(fq),
+           "Flutter frequency: measured onset (filled), harmonic balance (line).");
 
     auto& l = doc.addSection("Limit-cycle amplitudes: " + series);
     ReportTable lt{"LCO tip-twist amplitude: " + series, comparisonHeaders("Run", "deg"), {}};
@@ -176,7 +202,9 @@ void addAeroelasticSections(ReportDocument& doc, const QString& series, const co
     tw.badges = badges;
     MeasuredSet meas{"measured", {}};
     for (const auto& r : c.lco) {
-        const QString label = QString("run %1 (θ_R %2, U %3 m/s)").arg(r.run).arg(deg(r.rootAngle), formatNumber(r.velocity, 2));
+        const QString label = QString("run %1 (θ_R %2, U %3 m/s)")
+                                  .arg(r.run)
+                                  .arg(deg(r.rootAngle), formatNumber(r.velocity, 2));
         const QString miss = missingText(r.missingReason);
         lt.rows.push_back(comparisonRow(label, scaled(r.predictedTwistAmplitude, kRadToDeg),
                                         scaled(r.measuredTwistAmplitude, kRadToDeg), 2, miss));
@@ -188,27 +216,35 @@ void addAeroelasticSections(ReportDocument& doc, const QString& series, const co
     tw.measured.push_back(meas);
     for (const auto& curve : c.lcoCurves) {
         PredictedCurve p{"harmonic balance, θ_R " + deg(curve.rootAngle), {}};
-        for (const auto& pt : curve.points) p.points.push_back({pt.state.velocity, pt.tipTwist.amplitude()});
+        for (const auto& pt : curve.points)
+            p.points.push_back({pt.state.velocity, pt.tipTwist.amplitude()});
         tw.predicted.push_back(p);
     }
     if (!c.lco.empty())
-        l.plot(lcoPlot(LcoQuantity::TwistAmplitude, tw), "Tip-twist amplitude of the limit cycles against velocity.");
+        l.plot(lcoPlot(LcoQuantity::TwistAmplitude, tw),
+               "Tip-twist amplitude of the limit cycles against velocity.");
 }
 
-void addRunsSection(ReportDocument& doc, const QString& series, const std::vector<lab::WindTunnelRun>& runs) {
+void addRunsSection(ReportDocument& doc, const QString& series,
+                    const std::vector<lab::WindTunnelRun>& runs) {
     auto& s = doc.addSection("Runs: " + series);
-    if (runs.empty()) s.paragraph("Series " + series + " has no runs: there is no wind-tunnel data to correlate.");
+    if (runs.empty())
+        s.paragraph("Series " + series +
+                    " has no runs: there is no wind-tunnel data to correlate.");
     ReportTable t{"Runs: " + series,
                   {"Run", "Status", "U [m/s]", "Root angle [deg]", "Flutter", "Frequency [Hz]",
                    "Tip-twist amplitude [deg]", "Tip-deflection amplitude [mm]", "Data"},
                   {}};
     t.emptyText = "This series has no runs.";
-    auto opt = [](const std::optional<double>& v, double f) { return v ? formatNumber(*v * f, 2) : QString("—"); };
+    auto opt = [](const std::optional<double>& v, double f) {
+        return v ? formatNumber(*v * f, 2) : QString("—");
+    };
     for (const auto& r : runs)
-        t.rows.push_back({QString::number(r.sequence), q(lab::toString(r.status)), formatNumber(r.velocity, 2),
-                          formatNumber(units::radToDeg(r.rootAngle), 2), r.flutterObserved ? "yes" : "no",
-                          opt(r.frequency, 1), opt(r.tipTwistAmplitude, kRadToDeg), opt(r.tipDeflectionAmplitude, 1e3),
-                          r.simulated ? "simulated" : "measured"});
+        t.rows.push_back(
+            {QString::number(r.sequence), q(lab::toString(r.status)), formatNumber(r.velocity, 2),
+             formatNumber(units::radToDeg(r.rootAngle), 2), r.flutterObserved ? "yes" : "no",
+             opt(r.frequency, 1), opt(r.tipTwistAmplitude, kRadToDeg),
+             opt(r.tipDeflectionAmplitude, 1e3), r.simulated ? "simulated" : "measured"});
     s.table(t);
 }
 
@@ -216,17 +252,22 @@ void addCalibrationSection(ReportDocument& doc, const std::vector<lab::Calibrati
                            const std::vector<lab::WindTunnelRun>& runs) {
     auto& s = doc.addSection("Calibration versions");
     ReportTable t{"Calibration versions used",
-                  {"Version", "Channel", "Slope", "Intercept", "R²", "Points", "Date", "Status", "Runs using it"},
+                  {"Version", "Channel", "Slope", "Intercept", "R²", "Points", "Date", "Status",
+                   "Runs using it"},
                   {}};
     t.emptyText = "No calibration version is recorded.";
     for (const auto& c : cals) {
         int used = 0;
-        for (const auto& r : runs) used += (r.bendingCalibrationId == c.id || r.torsionCalibrationId == c.id);
-        const QString unit = c.channel == lab::GaugeChannel::Bending ? " m per output unit" : " rad per output unit";
-        t.rows.push_back({QString::number(c.id), q(lab::toString(c.channel)), QString::number(c.slope, 'g', 6) + unit,
-                          QString::number(c.intercept, 'g', 6), formatNumber(c.rSquared, 5), QString::number(c.n),
-                          q(c.date), c.supersededBy ? QString("superseded by %1").arg(c.supersededBy) : "current",
-                          QString::number(used)});
+        for (const auto& r : runs)
+            used += (r.bendingCalibrationId == c.id || r.torsionCalibrationId == c.id);
+        const QString unit =
+            c.channel == lab::GaugeChannel::Bending ? " m per output unit" : " rad per output unit";
+        t.rows.push_back(
+            {QString::number(c.id), q(lab::toString(c.channel)),
+             QString::number(c.slope, 'g', 6) + unit, QString::number(c.intercept, 'g', 6),
+             formatNumber(c.rSquared, 5), QString::number(c.n), q(c.date),
+             c.supersededBy ? QString("superseded by %1").arg(c.supersededBy) : "current",
+             QString::number(used)});
     }
     s.table(t);
 }

@@ -1,10 +1,10 @@
 #pragma once
 // The sections of a correlation report, from correlation results (internal to ReportComposer;
 // exposed for its tests). Numbers are SI in, lab units out (mm, deg, Hz, m/s, N/m, N·m/rad).
-#include "core/lab/LabRecords.h"
 #include "core/correlation/AeroelasticCorrelation.h"
 #include "core/correlation/ModeCorrelation.h"
 #include "core/correlation/StaticStiffness.h"
+#include "core/lab/LabRecords.h"
 #include "core/structure/StructuralModel.h"
 #include "ui/report/ReportDocument.h"
 
@@ -27,10 +27,12 @@ void addVibrationSection(ReportDocument& doc, const structure::StructuralModel& 
                          const std::vector<VibrationTestRows>& tests, const QStringList& badges);
 
 // Divergence, flutter per root angle, LCO amplitudes and their plots for one series.
-void addAeroelasticSections(ReportDocument& doc, const QString& series, const correlation::AeroelasticCorrelation& c,
+void addAeroelasticSections(ReportDocument& doc, const QString& series,
+                            const correlation::AeroelasticCorrelation& c,
                             const QStringList& badges);
 
-void addRunsSection(ReportDocument& doc, const QString& series, const std::vector<lab::WindTunnelRun>& runs);
+void addRunsSection(ReportDocument& doc, const QString& series,
+                    const std::vector<lab::WindTunnelRun>& runs);
 
 // Calibration versions (all given), with the number of the runs that used each.
 void addCalibrationSection(ReportDocument& doc, const std::vector<lab::Calibration>& calibrations,

@@ -21,21 +21,27 @@ QString q(const std::string& s) { return QString::fromStdString(s); }
 QStringList provenanceBadges(db::Database& d, const structure::Specimen& s) {
     QStringList badges;
     const auto lib = db::MaterialRepository(d.connection()).library();
-    if (const auto* p = lib.findPly(s.plyMaterial); p && p->status == laminate::MaterialStatus::Assumed)
+    if (const auto* p = lib.findPly(s.plyMaterial);
+        p && p->status == laminate::MaterialStatus::Assumed)
         badges << QString("assumed material: %1").arg(q(p->name));
     if (s.hasFairing())
-        if (const auto* f = lib.findIsotropic(s.fairingMaterial); f && f->status == laminate::MaterialStatus::Assumed)
+        if (const auto* f = lib.findIsotropic(s.fairingMaterial);
+            f && f->status == laminate::MaterialStatus::Assumed)
             badges << QString("assumed material: %1").arg(q(f->name));
     return badges;
 }
 
-StaticPlots staticTestPlots(db::Database& d, std::int64_t id, const Json* prediction, const QString& state) {
+StaticPlots staticTestPlots(db::Database& d, std::int64_t id, const Json* prediction,
+                            const QString& state) {
     const auto all = db::StaticTestRepository(d.connection()).all();
-    const auto it = std::find_if(all.begin(), all.end(), [&](const lab::StaticTest& t) { return t.id == id; });
-    if (it == all.end()) throw InputError("static test", std::to_string(id), "is not in the database");
+    const auto it =
+        std::find_if(all.begin(), all.end(), [&](const lab::StaticTest& t) { return t.id == id; });
+    if (it == all.end())
+        throw InputError("static test", std::to_string(id), "is not in the database");
     const auto spec = storedSpecimen(d, it->specimenCode);
     const double arm = spec.chord * (0.5 - it->loadChordPosition);  // nose-up arm about mid-chord
-    MeasuredSet defl{q(it->label), {}, SymbolShape::Circle}, twist{q(it->label), {}, SymbolShape::Square};
+    MeasuredSet defl{q(it->label), {}, SymbolShape::Circle},
+        twist{q(it->label), {}, SymbolShape::Square};
     for (const auto& p : it->points) {
         const double F = p.load ? *p.load : p.weights.value_or(0.0) * units::kStandardGravity;
         if (p.deflection) defl.points.push_back({F, *p.deflection, false, it->simulated});
@@ -62,7 +68,8 @@ StaticPlots staticTestPlots(db::Database& d, std::int64_t id, const Json* predic
     return {loadDeflectionPlot(cd), momentTwistPlot(ct)};
 }
 
-VibrationPlots vibrationTestPlots(db::Database& d, std::int64_t id, const Json* prediction, const QString& state) {
+VibrationPlots vibrationTestPlots(db::Database& d, std::int64_t id, const Json* prediction,
+                                  const QString& state) {
     for (const auto& spec : db::SpecimenRepository(d.connection()).all())
         for (const auto& v : db::VibrationRepository(d.connection()).forSpecimen(spec.code)) {
             if (v.id != id) continue;
@@ -74,27 +81,38 @@ VibrationPlots vibrationTestPlots(db::Database& d, std::int64_t id, const Json* 
             if (v.simulated) nd.badges << "simulated vibration test";
             if (!prediction) nd.badges << QString("prediction: %1").arg(state);
             const Json::Array none;
-            const auto& predicted = prediction && prediction->get("modes").isArray() ? prediction->at("modes").asArray() : none;
+            const auto& predicted = prediction && prediction->get("modes").isArray()
+                                        ? prediction->at("modes").asArray()
+                                        : none;
             VibrationPlots out;
-            const int n = std::max<int>(static_cast<int>(v.modes.size()), std::min<int>(3, int(predicted.size())));
+            const int n = std::max<int>(static_cast<int>(v.modes.size()),
+                                        std::min<int>(3, int(predicted.size())));
             for (int k = 0; k < n; ++k) {
                 ModeNodeLines m;
-                m.name = k < int(v.modes.size()) ? q(v.modes[k].label) : QString("mode %1").arg(k + 1);
+                m.name =
+                    k < int(v.modes.size()) ? q(v.modes[k].label) : QString("mode %1").arg(k + 1);
                 if (k < int(v.modes.size())) {
                     m.measuredHz = v.modes[k].frequency;
-                    for (const auto& p : v.modes[k].nodeLine) m.measuredNodePoints.push_back({p.spanwise, p.chordwise, false, v.simulated});
+                    for (const auto& p : v.modes[k].nodeLine)
+                        m.measuredNodePoints.push_back(
+                            {p.spanwise, p.chordwise, false, v.simulated});
                 }
                 if (k < int(predicted.size())) {
                     m.predictedHz = predicted[k].at("hz").asNumber();
-                    for (const auto& line : predicted[k].get("lines").isArray() ? predicted[k].at("lines").asArray() : none) {
+                    for (const auto& line : predicted[k].get("lines").isArray()
+                                                ? predicted[k].at("lines").asArray()
+                                                : none) {
                         std::vector<XY> pts;
-                        for (const auto& p : line.asArray()) pts.push_back({p.asArray().at(0).asNumber(), p.asArray().at(1).asNumber()});
+                        for (const auto& p : line.asArray())
+                            pts.push_back(
+                                {p.asArray().at(0).asNumber(), p.asArray().at(1).asNumber()});
                         m.predictedLines.push_back(pts);
                     }
                 }
-                out.frequencyRows.push_back({m.name, m.measuredHz ? QString::number(*m.measuredHz, 'f', 2) : "—",
-                                             m.predictedHz ? QString::number(*m.predictedHz, 'f', 2)
-                                                           : (prediction ? QString("—") : state)});
+                out.frequencyRows.push_back(
+                    {m.name, m.measuredHz ? QString::number(*m.measuredHz, 'f', 2) : "—",
+                     m.predictedHz ? QString::number(*m.predictedHz, 'f', 2)
+                                   : (prediction ? QString("—") : state)});
                 nd.modes.push_back(m);
             }
             out.nodeLines = nodeLinePlot(nd);
@@ -103,16 +121,20 @@ VibrationPlots vibrationTestPlots(db::Database& d, std::int64_t id, const Json* 
     throw InputError("vibration test", std::to_string(id), "is not in the database");
 }
 
-PlotSpec airfoilFramePlot(db::Database& d, const std::string& name, const Json* prediction, const QString& state) {
+PlotSpec airfoilFramePlot(db::Database& d, const std::string& name, const Json* prediction,
+                          const QString& state) {
     const auto f = db::AirfoilRepository(d.connection()).frame(name);
     if (!f) throw InputError("airfoil frame", name, "is not in the database");
     CorrelationData cd;
     cd.title = QString("Frame %1: C_L loop").arg(q(name));
     MeasuredSet m{QString("measured %1").arg(q(name)), {}, SymbolShape::Circle};
-    for (const auto& p : f->cl) m.points.push_back({units::degToRad(p.alphaDeg), p.value, !f->quasiStatic(), false});
+    for (const auto& p : f->cl)
+        m.points.push_back({units::degToRad(p.alphaDeg), p.value, !f->quasiStatic(), false});
     cd.measured.push_back(m);
-    if (prediction) cd.predicted = curvesFromJson(prediction->get("loop"));
-    else cd.badges << QString("prediction: %1").arg(state);
+    if (prediction)
+        cd.predicted = curvesFromJson(prediction->get("loop"));
+    else
+        cd.badges << QString("prediction: %1").arg(state);
     return airfoilLoopPlot("C_L", cd);
 }
 

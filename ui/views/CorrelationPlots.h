@@ -24,8 +24,8 @@ QStringList provenanceBadges(db::Database& d, const structure::Specimen& s);
 struct StaticPlots {
     PlotSpec loadDeflection, momentTwist;
 };
-StaticPlots staticTestPlots(db::Database& d, std::int64_t staticTestId, const Json* prediction = nullptr,
-                            const QString& state = "computing…");
+StaticPlots staticTestPlots(db::Database& d, std::int64_t staticTestId,
+                            const Json* prediction = nullptr, const QString& state = "computing…");
 
 // Table 1 and Figure 16: measured against predicted frequencies (rows: mode, measured Hz,
 // predicted Hz) and node lines (free vibration with 5 modes + ModeShape::nodeLines).
@@ -33,13 +33,14 @@ struct VibrationPlots {
     PlotSpec nodeLines;
     std::vector<QStringList> frequencyRows;
 };
-VibrationPlots vibrationTestPlots(db::Database& d, std::int64_t vibrationTestId, const Json* prediction = nullptr,
+VibrationPlots vibrationTestPlots(db::Database& d, std::int64_t vibrationTestId,
+                                  const Json* prediction = nullptr,
                                   const QString& state = "computing…");
 
 // Figure 17: a measured 2-D frame's C_L loop against the ONERA model (time marching of the
 // frame's own motion; McAlister static curves, Appendix D coefficients).
-PlotSpec airfoilFramePlot(db::Database& d, const std::string& frameName, const Json* prediction = nullptr,
-                          const QString& state = "computing…");
+PlotSpec airfoilFramePlot(db::Database& d, const std::string& frameName,
+                          const Json* prediction = nullptr, const QString& state = "computing…");
 
 // Figures 18-20 and 21-24: the series' runs (measured) over the predictions; `prediction` null
 // while it is being computed (a badge says so). LCO (SeriesPlots.cpp): mean tip deflection,
@@ -48,7 +49,8 @@ PlotSpec airfoilFramePlot(db::Database& d, const std::string& frameName, const J
 // found no cycle is absent and its note is a badge.
 struct SeriesPlots {
     PlotSpec steadyDeflection, steadyTwist, vg, vf, flutterBoundary;
-    PlotSpec lco[4];  // LcoQuantity order: mean deflection, total tip angle, deflection and twist amplitudes
+    PlotSpec lco[4];  // LcoQuantity order: mean deflection, total tip angle, deflection and twist
+                      // amplitudes
 };
 SeriesPlots seriesPlots(db::Database& d, std::int64_t seriesId, const SeriesPrediction* prediction,
                         const QString& predictionState);

@@ -81,14 +81,18 @@ std::vector<PredictedCurve> curvesFromJson(const Json& j) {
 
 PredictionRequest staticTestPrediction(db::Database& d, std::int64_t id) {
     const auto all = db::StaticTestRepository(d.connection()).all();
-    const auto t = std::find_if(all.begin(), all.end(), [&](const lab::StaticTest& x) { return x.id == id; });
-    if (t == all.end()) throw InputError("static test", std::to_string(id), "is not in the database");
+    const auto t =
+        std::find_if(all.begin(), all.end(), [&](const lab::StaticTest& x) { return x.id == id; });
+    if (t == all.end())
+        throw InputError("static test", std::to_string(id), "is not in the database");
     const auto spec = storedSpecimen(d, t->specimenCode);
     const auto lib = db::MaterialRepository(d.connection()).library();
     const double arm = spec.chord * (0.5 - t->loadChordPosition);  // nose-up arm about mid-chord
     double maxLoad = 0;
     for (const auto& p : t->points)
-        maxLoad = std::max(maxLoad, std::abs(p.load ? *p.load : p.weights.value_or(0.0) * units::kStandardGravity));
+        maxLoad =
+            std::max(maxLoad, std::abs(p.load ? *p.load
+                                              : p.weights.value_or(0.0) * units::kStandardGravity));
     if (maxLoad <= 0) maxLoad = 1.0;
     Json key{Json::Object{}};
     key["specimen"] = specimenModelJson(d, spec.code);
@@ -97,7 +101,8 @@ PredictionRequest staticTestPrediction(db::Database& d, std::int64_t id) {
     PredictionRequest r{"static_prediction_v1", key, {}};
     r.job = [spec, lib, arm, maxLoad](const ProgressCallback& progress) {
         std::vector<structure::TipLoad> loads;
-        for (int i = 0; i <= 20; ++i) loads.push_back({maxLoad * i / 20.0, maxLoad * arm * i / 20.0});
+        for (int i = 0; i <= 20; ++i)
+            loads.push_back({maxLoad * i / 20.0, maxLoad * arm * i / 20.0});
         std::vector<PredictedCurve> deflection, twist;
         for (bool cubic : {false, true}) {
             if (cubic && !spec.cubicTorsionStiffness) break;
@@ -105,7 +110,9 @@ PredictionRequest staticTestPrediction(db::Database& d, std::int64_t id) {
             structure::StructuralOptions o;
             o.cubicStiffening = cubic;
             const auto model = structure::buildStructuralModel(spec, lib, o);
-            PredictedCurve pd{cubic ? "cubic stiffening" : "linear", {}, cubic ? LineStyle::Dashed : LineStyle::Solid};
+            PredictedCurve pd{cubic ? "cubic stiffening" : "linear",
+                              {},
+                              cubic ? LineStyle::Dashed : LineStyle::Solid};
             PredictedCurve pt = pd;
             for (const auto& s : structure::loadSweep(model, loads)) {
                 pd.points.push_back({s.load.force, s.tipDeflection});
@@ -146,7 +153,8 @@ PredictionRequest vibrationTestPrediction(db::Database& d, std::int64_t id) {
                     const auto grid = structure::sampleModeShape(model, fv.shapes.col(k));
                     for (const auto& line : structure::nodeLines(grid)) {
                         std::vector<XY> pts;
-                        for (const auto& p : line) pts.push_back({p.x(), spec.chord / 2 - p.y()});  // y from the LE
+                        for (const auto& p : line)
+                            pts.push_back({p.x(), spec.chord / 2 - p.y()});  // y from the LE
                         lines.push_back(xyArray(pts));
                     }
                     m["lines"] = Json(lines);
@@ -172,10 +180,12 @@ PredictionRequest airfoilFramePrediction(db::Database& d, const std::string& nam
     PredictionRequest r{"frame_prediction_v1", key, {}};
     r.job = [frame = *f](const ProgressCallback& progress) {
         step(progress, 0.0, "ONERA loop");
-        const auto loop = aero::predictFrameLoop(frame, aero::resolveCurveSet("naca0012-mcalister-static"),
-                                                 aero::resolveOnera("appendix-d"));
+        const auto loop =
+            aero::predictFrameLoop(frame, aero::resolveCurveSet("naca0012-mcalister-static"),
+                                   aero::resolveOnera("appendix-d"));
         PredictedCurve pc{"ONERA (appendix-d)", {}, LineStyle::Solid};
-        for (std::size_t i = 0; i < loop.alpha.size(); ++i) pc.points.push_back({loop.alpha[i], loop.cl[i]});
+        for (std::size_t i = 0; i < loop.alpha.size(); ++i)
+            pc.points.push_back({loop.alpha[i], loop.cl[i]});
         if (!pc.points.empty()) pc.points.push_back(pc.points.front());  // close the loop
         Json out{Json::Object{}};
         out["loop"] = curvesToJson({pc});

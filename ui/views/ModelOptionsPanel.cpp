@@ -17,7 +17,9 @@ ModelOptionsPanel::ModelOptionsPanel(QWidget* parent) : QWidget(parent) {
         auto* c = new QCheckBox(text);
         c->setObjectName(name);
         f->addRow(c);
-        connect(c, &QCheckBox::toggled, this, [this] { if (!updating_) emit optionsChanged(); });
+        connect(c, &QCheckBox::toggled, this, [this] {
+            if (!updating_) emit optionsChanged();
+        });
         return c;
     };
     cubic_ = check(tr("Cubic stiffening (K22^C)"), "cubicStiffening");
@@ -36,9 +38,13 @@ ModelOptionsPanel::ModelOptionsPanel(QWidget* parent) : QWidget(parent) {
     onera_->setEditable(true);
     onera_->addItems({"appendix-d", "appendix-d-low-re"});
     f->addRow(tr("ONERA set"), onera_);
-    connect(modes_, QOverload<int>::of(&QSpinBox::valueChanged), this, [this] { if (!updating_) emit optionsChanged(); });
+    connect(modes_, QOverload<int>::of(&QSpinBox::valueChanged), this, [this] {
+        if (!updating_) emit optionsChanged();
+    });
     for (auto* c : {curves_, onera_})
-        connect(c, &QComboBox::currentTextChanged, this, [this] { if (!updating_) emit optionsChanged(); });
+        connect(c, &QComboBox::currentTextChanged, this, [this] {
+            if (!updating_) emit optionsChanged();
+        });
     setOptions({});
 }
 

@@ -42,9 +42,11 @@ ReportExportPanel::ReportExportPanel(QWidget* parent) : QWidget(parent) {
     result_->setTextInteractionFlags(Qt::TextSelectableByMouse);
     form->addRow(result_);
     connect(browse, &QPushButton::clicked, this, &ReportExportPanel::browse);
-    connect(format_, QOverload<int>::of(&QComboBox::currentIndexChanged), this, [this] { suggestPath(); });
+    connect(format_, QOverload<int>::of(&QComboBox::currentIndexChanged), this,
+            [this] { suggestPath(); });
     connect(export_, &QPushButton::clicked, this, [this] {
-        if (!selection_) return setResult(tr("Select a test series or a specimen in the project tree first"));
+        if (!selection_)
+            return setResult(tr("Select a test series or a specimen in the project tree first"));
         if (path().isEmpty()) return setResult(tr("Choose the output file first"));
         emit exportRequested(*selection_, format(), path());
     });
@@ -56,7 +58,8 @@ void ReportExportPanel::setSelection(const std::optional<ReportSelection>& selec
     if (!selection) {
         what_->setText(tr("Select a test series or a specimen in the project tree"));
     } else {
-        what_->setText((selection->scope == ReportScope::Series ? tr("series %1") : tr("specimen %1 (all its tests)"))
+        what_->setText((selection->scope == ReportScope::Series ? tr("series %1")
+                                                                : tr("specimen %1 (all its tests)"))
                            .arg(selection->name));
         suggestPath();
     }
@@ -66,7 +69,9 @@ ReportFormat ReportExportPanel::format() const {
     return reportFormatFromString(format_->currentData().toString()).value_or(ReportFormat::Pdf);
 }
 
-void ReportExportPanel::setFormat(ReportFormat f) { format_->setCurrentIndex(format_->findData(toString(f))); }
+void ReportExportPanel::setFormat(ReportFormat f) {
+    format_->setCurrentIndex(format_->findData(toString(f)));
+}
 QString ReportExportPanel::path() const { return path_->text().trimmed(); }
 void ReportExportPanel::setPath(const QString& p) { path_->setText(p); }
 void ReportExportPanel::setBusy(bool busy) { export_->setEnabled(!busy); }

@@ -27,12 +27,12 @@ public:
     void setFormat(ReportFormat format);
     QString path() const;
     void setPath(const QString& path);
-    void setBusy(bool busy);         // Export disabled while a report is being written
+    void setBusy(bool busy);  // Export disabled while a report is being written
     void setResult(const QString& text);
 
 signals:
-    void exportRequested(const flutter::ui::ReportSelection& selection, flutter::ui::ReportFormat format,
-                         const QString& path);
+    void exportRequested(const flutter::ui::ReportSelection& selection,
+                         flutter::ui::ReportFormat format, const QString& path);
 
 private:
     void browse();

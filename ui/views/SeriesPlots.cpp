@@ -19,7 +19,8 @@ namespace {
 QString q(const std::string& s) { return QString::fromStdString(s); }
 
 std::vector<lab::WindTunnelRun> liveRuns(db::Database& d, std::int64_t seriesId) {
-    return db::RunRepository(d.connection()).forSeries(seriesId);  // an undone run is removed (db/ remove)
+    return db::RunRepository(d.connection())
+        .forSeries(seriesId);  // an undone run is removed (db/ remove)
 }
 
 double velocityBin(double u) { return std::round(u * 2.0) / 2.0; }
@@ -29,7 +30,8 @@ double velocityBin(double u) { return std::round(u * 2.0) / 2.0; }
 SeriesAnalysisInputs seriesAnalysisInputs(db::Database& d, std::int64_t seriesId) {
     auto& c = d.connection();
     const auto series = db::SeriesRepository(c).find(seriesId);
-    if (!series || series->specimenCode.empty()) throw InputError("test series", std::to_string(seriesId), "has no specimen");
+    if (!series || series->specimenCode.empty())
+        throw InputError("test series", std::to_string(seriesId), "has no specimen");
     SeriesAnalysisInputs in;
     in.specimen = storedSpecimen(d, series->specimenCode);
     in.materials = db::MaterialRepository(c).library();
@@ -37,8 +39,8 @@ SeriesAnalysisInputs seriesAnalysisInputs(db::Database& d, std::int64_t seriesId
     in.specimenJson = specimenModelJson(d, series->specimenCode);
     std::vector<double> vs;
     double maxAngle = units::degToRad(10.0);
-    const bool lco = series->kind == lab::SeriesKind::ConstantRootAngle && in.options.nonlinearAerodynamics &&
-                     in.options.flutterBoundary;
+    const bool lco = series->kind == lab::SeriesKind::ConstantRootAngle &&
+                     in.options.nonlinearAerodynamics && in.options.flutterBoundary;
     for (const auto& r : liveRuns(d, seriesId)) {
         const double b = velocityBin(r.velocity);
         if (b > 0 && std::find(vs.begin(), vs.end(), b) == vs.end()) vs.push_back(b);
@@ -46,7 +48,8 @@ SeriesAnalysisInputs seriesAnalysisInputs(db::Database& d, std::int64_t seriesId
         // LCO lines: the series' root angles, to 0.01° (as the report groups them)
         const double a = units::degToRad(std::round(units::radToDeg(r.rootAngle) * 100) / 100);
         if (lco && r.status != lab::RunStatus::Aborted &&
-            std::find(in.lcoRootAngles.begin(), in.lcoRootAngles.end(), a) == in.lcoRootAngles.end())
+            std::find(in.lcoRootAngles.begin(), in.lcoRootAngles.end(), a) ==
+                in.lcoRootAngles.end())
             in.lcoRootAngles.push_back(a);
     }
     std::sort(in.lcoRootAngles.begin(), in.lcoRootAngles.end());
@@ -58,16 +61,20 @@ SeriesAnalysisInputs seriesAnalysisInputs(db::Database& d, std::int64_t seriesId
     return in;
 }
 
-SeriesPlots seriesPlots(db::Database& d, std::int64_t seriesId, const SeriesPrediction* pred, const QString& state) {
+SeriesPlots seriesPlots(db::Database& d, std::int64_t seriesId, const SeriesPrediction* pred,
+                        const QString& state) {
     auto& c = d.connection();
     const auto series = db::SeriesRepository(c).find(seriesId);
-    if (!series) throw InputError("test series", std::to_string(seriesId), "is not in the database");
+    if (!series)
+        throw InputError("test series", std::to_string(seriesId), "is not in the database");
     QStringList badges;
-    if (!series->specimenCode.empty()) badges = provenanceBadges(d, storedSpecimen(d, series->specimenCode));
+    if (!series->specimenCode.empty())
+        badges = provenanceBadges(d, storedSpecimen(d, series->specimenCode));
     if (!pred) badges << QString("prediction: %1").arg(state);
     if (series->simulated) badges << "simulated series";
     auto runs = liveRuns(d, seriesId);
-    for (auto& r : runs) r.simulated = r.simulated || series->simulated;  // a simulated series' runs are flagged
+    for (auto& r : runs)
+        r.simulated = r.simulated || series->simulated;  // a simulated series' runs are flagged
 
     std::map<double, VelocityLine> lines;
     CorrelationData vg, vf, fb, lco[4];
@@ -81,15 +88,20 @@ SeriesPlots seriesPlots(db::Database& d, std::int64_t seriesId, const SeriesPred
         if (r.status == lab::RunStatus::Aborted) continue;
         auto& line = lines[velocityBin(r.velocity)];
         line.velocity = velocityBin(r.velocity);
-        if (r.tipDeflectionMean || r.tipTwistMean) line.measured.push_back({r.rootAngle, 0, r.flutterObserved, r.simulated});
+        if (r.tipDeflectionMean || r.tipTwistMean)
+            line.measured.push_back({r.rootAngle, 0, r.flutterObserved, r.simulated});
         if (r.flutterObserved) flutterAtZero.points.push_back({r.velocity, 0.0, true, r.simulated});
-        if (r.frequency) freq.points.push_back({r.velocity, *r.frequency, r.flutterObserved, r.simulated});
+        if (r.frequency)
+            freq.points.push_back({r.velocity, *r.frequency, r.flutterObserved, r.simulated});
         boundary.points.push_back({r.rootAngle, r.velocity, r.flutterObserved, r.simulated});
         const std::optional<double> lcoValues[4] = {
-            r.tipDeflectionMean, r.tipTwistMean ? std::optional<double>(r.rootAngle + *r.tipTwistMean) : std::nullopt,
+            r.tipDeflectionMean,
+            r.tipTwistMean ? std::optional<double>(r.rootAngle + *r.tipTwistMean) : std::nullopt,
             r.tipDeflectionAmplitude, r.tipTwistAmplitude};
         for (int k = 0; k < 4; ++k)
-            if (lcoValues[k]) lcoRuns[k].points.push_back({r.velocity, *lcoValues[k], r.flutterObserved, r.simulated});
+            if (lcoValues[k])
+                lcoRuns[k].points.push_back(
+                    {r.velocity, *lcoValues[k], r.flutterObserved, r.simulated});
     }
     // Deflection and twist use the same lines with different y values.
     std::map<double, VelocityLine> twistLines = lines;
@@ -98,8 +110,12 @@ SeriesPlots seriesPlots(db::Database& d, std::int64_t seriesId, const SeriesPred
         twistLines[v].measured.clear();
         for (const auto& r : runs)
             if (r.status != lab::RunStatus::Aborted && velocityBin(r.velocity) == v) {
-                if (r.tipDeflectionMean) line.measured.push_back({r.rootAngle, *r.tipDeflectionMean, r.flutterObserved, r.simulated});
-                if (r.tipTwistMean) twistLines[v].measured.push_back({r.rootAngle, *r.tipTwistMean, r.flutterObserved, r.simulated});
+                if (r.tipDeflectionMean)
+                    line.measured.push_back(
+                        {r.rootAngle, *r.tipDeflectionMean, r.flutterObserved, r.simulated});
+                if (r.tipTwistMean)
+                    twistLines[v].measured.push_back(
+                        {r.rootAngle, *r.tipTwistMean, r.flutterObserved, r.simulated});
             }
     }
     if (pred) {
@@ -131,21 +147,24 @@ SeriesPlots seriesPlots(db::Database& d, std::int64_t seriesId, const SeriesPred
         }
         for (const auto& n : pred->notes) vg.badges << q(n);
         for (const auto& l : pred->lco) {
-            const QString name = QString("harmonic balance, root angle %1°").arg(units::radToDeg(l.rootAngle), 0, 'f', 1);
-            const std::vector<double>* ys[4] = {&l.meanTipDeflection, &l.totalTipAngle, &l.deflectionAmplitude,
-                                                &l.twistAmplitude};
+            const QString name = QString("harmonic balance, root angle %1°")
+                                     .arg(units::radToDeg(l.rootAngle), 0, 'f', 1);
+            const std::vector<double>* ys[4] = {&l.meanTipDeflection, &l.totalTipAngle,
+                                                &l.deflectionAmplitude, &l.twistAmplitude};
             for (int k = 0; k < 4; ++k) {
                 if (!l.note.empty()) lco[k].badges << q(l.note);
                 if (l.velocity.empty()) continue;  // not converged: absent, the note says so
                 PredictedCurve c{name, {}, LineStyle::Dotted};
-                for (std::size_t i = 0; i < l.velocity.size(); ++i) c.points.push_back({l.velocity[i], (*ys[k])[i]});
+                for (std::size_t i = 0; i < l.velocity.size(); ++i)
+                    c.points.push_back({l.velocity[i], (*ys[k])[i]});
                 lco[k].predicted.push_back(c);
             }
         }
         if (pred->lco.empty())
             for (auto& l : lco)
                 l.badges << (series->kind == lab::SeriesKind::ConstantRootAngle
-                                 ? "LCO prediction not computed (model options: nonlinear aerodynamics and HB boundary)"
+                                 ? "LCO prediction not computed (model options: nonlinear "
+                                   "aerodynamics and HB boundary)"
                                  : "LCO prediction: computed for constant-root-angle series only");
     }
     auto toVector = [](const std::map<double, VelocityLine>& m) {
@@ -164,13 +183,15 @@ SeriesPlots seriesPlots(db::Database& d, std::int64_t seriesId, const SeriesPred
         }
     const QString name = q(series->name);
     SeriesPlots out;
-    out.steadyDeflection = steadyTipPlot(TipQuantity::Deflection, toVector(lines), name + ": steady tip deflection", badges);
-    out.steadyTwist = steadyTipPlot(TipQuantity::Twist, toVector(twistLines), name + ": steady tip twist", badges);
+    out.steadyDeflection = steadyTipPlot(TipQuantity::Deflection, toVector(lines),
+                                         name + ": steady tip deflection", badges);
+    out.steadyTwist = steadyTipPlot(TipQuantity::Twist, toVector(twistLines),
+                                    name + ": steady tip twist", badges);
     vg.title = name + ": U-g";
     vf.title = name + ": U-f";
     fb.title = name + ": flutter boundary";
-    const char* lcoTitles[4] = {": LCO mean tip deflection", ": LCO total tip angle", ": LCO deflection amplitude",
-                                ": LCO twist amplitude"};
+    const char* lcoTitles[4] = {": LCO mean tip deflection", ": LCO total tip angle",
+                                ": LCO deflection amplitude", ": LCO twist amplitude"};
     for (int k = 0; k < 4; ++k) lco[k].title = name + lcoTitles[k];
     out.vg = vgPlot(vg);
     out.vf = vfPlot(vf);

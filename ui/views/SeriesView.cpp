@@ -21,8 +21,8 @@ namespace {
 const char* kKind = "series_prediction_v2";  // v2: with the LCO lines
 }
 
-SeriesView::SeriesView(DatabaseSession& session, QUndoStack& undo, AnalysisRunner& runner, std::int64_t seriesId,
-                       QWidget* parent)
+SeriesView::SeriesView(DatabaseSession& session, QUndoStack& undo, AnalysisRunner& runner,
+                       std::int64_t seriesId, QWidget* parent)
     : QWidget(parent), session_(session), runner_(runner), seriesId_(seriesId),
       owner_(QString("series:%1").arg(seriesId)) {
     setObjectName("SeriesView");
@@ -52,8 +52,8 @@ SeriesView::SeriesView(DatabaseSession& session, QUndoStack& undo, AnalysisRunne
     vg_ = add(tr("U-g"));
     vf_ = add(tr("U-f"));
     boundary_ = add(tr("Flutter boundary"));
-    const QString lcoTabs[4] = {tr("LCO mean deflection"), tr("LCO total tip angle"), tr("LCO deflection amplitude"),
-                                tr("LCO twist amplitude")};
+    const QString lcoTabs[4] = {tr("LCO mean deflection"), tr("LCO total tip angle"),
+                                tr("LCO deflection amplitude"), tr("LCO twist amplitude")};
     for (int k = 0; k < 4; ++k) lco_[k] = add(lcoTabs[k]);
     split->addWidget(plots_);
     split->setStretchFactor(1, 1);
@@ -62,32 +62,36 @@ SeriesView::SeriesView(DatabaseSession& session, QUndoStack& undo, AnalysisRunne
     h->setContentsMargins(0, 0, 0, 0);
     h->addWidget(split);
 
-    if (session_.isOpen()) options_->setOptions(loadModelOptions(session_.database().connection(), seriesId_));
+    if (session_.isOpen())
+        options_->setOptions(loadModelOptions(session_.database().connection(), seriesId_));
     connect(options_, &ModelOptionsPanel::optionsChanged, this, [this] {
         if (!session_.isOpen()) return;
         storeModelOptions(session_.database().connection(), seriesId_, options_->options());
         refresh();
     });
     connect(&session_, &DatabaseSession::changed, this, &SeriesView::refresh);
-    connect(&runner_, &AnalysisRunner::finished, this, [this](const QString& owner, const Json& result, bool) {
-        if (owner != owner_) return;
-        prediction_ = SeriesPrediction::fromJson(result);
-        state_ = "ready";
-        refresh();
-    });
-    connect(&runner_, &AnalysisRunner::failed, this, [this](const QString& owner, const QString& message) {
-        if (owner != owner_) return;
-        state_ = "not available: " + message;
-        prediction_.reset();
-        refresh();
-    });
+    connect(&runner_, &AnalysisRunner::finished, this,
+            [this](const QString& owner, const Json& result, bool) {
+                if (owner != owner_) return;
+                prediction_ = SeriesPrediction::fromJson(result);
+                state_ = "ready";
+                refresh();
+            });
+    connect(&runner_, &AnalysisRunner::failed, this,
+            [this](const QString& owner, const QString& message) {
+                if (owner != owner_) return;
+                state_ = "not available: " + message;
+                prediction_.reset();
+                refresh();
+            });
     refresh();
 }
 
 SeriesView::~SeriesView() = default;
 
 std::vector<PlotView*> SeriesView::plotViews() const {
-    return {steadyDeflection_, steadyTwist_, vg_, vf_, boundary_, lco_[0], lco_[1], lco_[2], lco_[3]};
+    return {steadyDeflection_, steadyTwist_, vg_,     vf_,    boundary_,
+            lco_[0],           lco_[1],      lco_[2], lco_[3]};
 }
 
 void SeriesView::requestPrediction() {
@@ -115,7 +119,8 @@ void SeriesView::refresh() {
         state_ = QString("not available: %1").arg(e.what());
     }
     try {
-        const auto p = seriesPlots(session_.database(), seriesId_, prediction_ ? &*prediction_ : nullptr, state_);
+        const auto p = seriesPlots(session_.database(), seriesId_,
+                                   prediction_ ? &*prediction_ : nullptr, state_);
         steadyDeflection_->setSpec(p.steadyDeflection);
         steadyTwist_->setSpec(p.steadyTwist);
         vg_->setSpec(p.vg);

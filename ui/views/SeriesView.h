@@ -1,9 +1,9 @@
 #pragma once
 // A test series at work (issue 8 §3-5): the run log form and the model options on the left,
 // the series' plots on the right (steady tip deflection and twist against root angle, U-g,
-// U-f, flutter boundary, LCO mean deflection, total tip angle and amplitudes). Every save reloads the measured runs at once; the
-// predictions are computed in the background (AnalysisRunner, cached by input hash) and
-// overlaid when they arrive; until then a badge says they are pending.
+// U-f, flutter boundary, LCO mean deflection, total tip angle and amplitudes). Every save reloads
+// the measured runs at once; the predictions are computed in the background (AnalysisRunner, cached
+// by input hash) and overlaid when they arrive; until then a badge says they are pending.
 #include "ui/analysis/SeriesAnalysis.h"
 
 #include <QWidget>
@@ -24,8 +24,8 @@ class RunLogForm;
 class SeriesView : public QWidget {
     Q_OBJECT
 public:
-    SeriesView(DatabaseSession& session, QUndoStack& undo, AnalysisRunner& runner, std::int64_t seriesId,
-               QWidget* parent = nullptr);
+    SeriesView(DatabaseSession& session, QUndoStack& undo, AnalysisRunner& runner,
+               std::int64_t seriesId, QWidget* parent = nullptr);
     ~SeriesView() override;
 
     std::int64_t seriesId() const { return seriesId_; }

@@ -40,7 +40,8 @@ TEST(AirfoilFrame, RoundTripsThroughItsOwnFormat) {
 }
 
 TEST(AirfoilFrame, MalformedFilesNameLineAndReason) {
-    const std::string head = "# x\n# chord_m=0.61 mach=0.03 reduced_frequency=0.1 alpha_mean_deg=10 alpha_amplitude_deg=10\n";
+    const std::string head = "# x\n# chord_m=0.61 mach=0.03 reduced_frequency=0.1 "
+                             "alpha_mean_deg=10 alpha_amplitude_deg=10\n";
     auto expectErr = [](const std::string& text, const std::string& needle) {
         try {
             aero::parseAirfoilFrame(text, "t");

@@ -29,8 +29,7 @@ StaticCurve curvedCurve() {
 AdScalar var(double v, int i) { return adVariable(v, i); }
 
 // Central difference with step h of a scalar function of three variables.
-template <class F>
-std::array<double, 3> fd(F f, std::array<double, 3> x, double h) {
+template <class F> std::array<double, 3> fd(F f, std::array<double, 3> x, double h) {
     std::array<double, 3> g{};
     for (int i = 0; i < 3; ++i) {
         auto p = x, m = x;
@@ -49,22 +48,28 @@ TEST(AutoDiff, StallHarmonicsDerivativesMatchCentralDifferences) {
     const StaticCurve curve = curvedCurve();
     const auto pieces = stallPieces(curve);
     const std::array<std::array<double, 3>, 4> states{{{degToRad(12), degToRad(3), degToRad(1)},
-                                                        {degToRad(11), degToRad(-4), degToRad(6)},
-                                                        {degToRad(2), degToRad(12), degToRad(5)},
-                                                        {degToRad(-14), degToRad(2), degToRad(-7)}}};
+                                                       {degToRad(11), degToRad(-4), degToRad(6)},
+                                                       {degToRad(2), degToRad(12), degToRad(5)},
+                                                       {degToRad(-14), degToRad(2), degToRad(-7)}}};
     for (const auto& x : states) {
-        const StallHarmonicsT<AdScalar> a = stallHarmonics(pieces, var(x[0], 0), var(x[1], 1), var(x[2], 2));
+        const StallHarmonicsT<AdScalar> a =
+            stallHarmonics(pieces, var(x[0], 0), var(x[1], 1), var(x[2], 2));
         for (int comp = 0; comp < 6; ++comp) {
             auto pick = [&](const auto& h) {
                 const std::array<decltype(h.mean), 6> v{h.mean, h.v, h.s, h.c, h.s2, h.c2};
                 return v[std::size_t(comp)];
             };
-            const auto g = fd([&](std::array<double, 3> z) { return pick(stallHarmonics(pieces, z[0], z[1], z[2])); }, x, 1e-6);
+            const auto g = fd(
+                [&](std::array<double, 3> z) {
+                    return pick(stallHarmonics(pieces, z[0], z[1], z[2]));
+                },
+                x, 1e-6);
             const AdScalar ad = pick(a);
             EXPECT_NEAR(ad.value(), pick(stallHarmonics(pieces, x[0], x[1], x[2])), 1e-15);
             for (int i = 0; i < 3; ++i)
                 EXPECT_NEAR(ad.derivatives()[i], g[i], 1e-6 * std::max(1.0, std::abs(g[i])))
-                    << "component " << comp << " variable " << i << " at " << x[0] << " " << x[1] << " " << x[2];
+                    << "component " << comp << " variable " << i << " at " << x[0] << " " << x[1]
+                    << " " << x[2];
         }
     }
 }
@@ -105,12 +110,16 @@ TEST(AutoDiff, SectionHarmonicsDerivativesMatchCentralDifferences) {
         for (int comp = 0; comp < 10; ++comp) {
             auto pick = [&](const auto& r) {
                 using T = std::decay_t<decltype(r.lift.mean)>;
-                const std::array<T, 10> v{r.lift.mean, r.lift.s, r.lift.c, r.lift.s2, r.lift.c2,
-                                          r.moment.mean, r.moment.s, r.moment.c, r.moment.s2, r.moment.c2};
+                const std::array<T, 10> v{r.lift.mean, r.lift.s,      r.lift.c,   r.lift.s2,
+                                          r.lift.c2,   r.moment.mean, r.moment.s, r.moment.c,
+                                          r.moment.s2, r.moment.c2};
                 return v[std::size_t(comp)];
             };
-            const auto g = fd([&](std::array<double, 3> z) { return pick(sectionHarmonics(motion(z[0], z[1]), z[2], pc, on, so)); },
-                              x, 1e-6);
+            const auto g = fd(
+                [&](std::array<double, 3> z) {
+                    return pick(sectionHarmonics(motion(z[0], z[1]), z[2], pc, on, so));
+                },
+                x, 1e-6);
             for (int i = 0; i < 3; ++i)
                 EXPECT_NEAR(pick(a).derivatives()[i], g[i], 1e-6 * std::max(1.0, std::abs(g[i])))
                     << cs.name << " component " << comp << " variable " << i;

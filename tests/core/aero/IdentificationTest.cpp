@@ -14,7 +14,8 @@ using flutter::units::radToDeg;
 namespace {
 
 // Synthetic "measured" points: the model's own loop at 97 phases (not the loop's samples).
-AirfoilFrame syntheticFrame(const StaticCurveSet& c, const OneraCoefficients& o, double meanDeg, double ampDeg, double k) {
+AirfoilFrame syntheticFrame(const StaticCurveSet& c, const OneraCoefficients& o, double meanDeg,
+                            double ampDeg, double k) {
     AirfoilFrame f;
     f.name = "synthetic";
     f.chord = 0.61;
@@ -38,7 +39,8 @@ TEST(Identification, StaticFitRecoversAKnownCurveOfItsFamily) {
     const double a0 = 6.2, br = degToRad(9);
     std::vector<std::pair<double, double>> pts{{br, a0 * br}};
     const double vals[] = {1.0, 0.7, 0.6, 0.65, 0.8, 0.95};
-    for (std::size_t k = 0; k < opt.knotsDeg.size(); ++k) pts.push_back({degToRad(opt.knotsDeg[k]), vals[k]});
+    for (std::size_t k = 0; k < opt.knotsDeg.size(); ++k)
+        pts.push_back({degToRad(opt.knotsDeg[k]), vals[k]});
     const auto truth = StaticCurve::fromTable(a0, pts);
     AirfoilFrame f;
     f.name = "synthetic-qs";
@@ -57,7 +59,8 @@ TEST(Identification, StaticFitRecoversAKnownCurveOfItsFamily) {
 
 TEST(Identification, StaticFitOfQuasiStaticFramesReproducesTheBuiltinSet) {
     REQUIRE_FRAMES();
-    const std::vector<AirfoilFrame> qs{readAirfoilFrame(testpaths::framePath("13205")), readAirfoilFrame(testpaths::framePath("13217"))};
+    const std::vector<AirfoilFrame> qs{readAirfoilFrame(testpaths::framePath("13205")),
+                                       readAirfoilFrame(testpaths::framePath("13217"))};
     const auto r = fitStaticCurves(qs, naca0012TwoD());
     EXPECT_TRUE(r.liftStatus.converged) << r.liftStatus.reason;
     EXPECT_LT(r.liftAfter.rms, r.liftBefore.rms);

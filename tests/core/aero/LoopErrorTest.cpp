@@ -30,7 +30,8 @@ TEST(LoopError, PointsOnTheLoopHaveOnlyTheInterpolationError) {
     std::vector<LoopPoint> pts;
     for (int i = 0; i < 50; ++i) {
         const double p = 0.1 + 2 * M_PI * i / 50.3;
-        pts.push_back({radToDeg(a0 + A * std::sin(p)), 1.0 + 0.8 * std::sin(p) + 0.3 * std::cos(p)});
+        pts.push_back(
+            {radToDeg(a0 + A * std::sin(p)), 1.0 + 0.8 * std::sin(p) + 0.3 * std::cos(p)});
     }
     const auto r = loopResiduals(L.alpha, L.cl, pts);
     // Chord error of a linear interpolation of a curve with ~unit curvature on steps of
@@ -43,7 +44,8 @@ TEST(LoopError, DistanceIsToTheNearestBranch) {
     const auto L = ellipse(720, a0, A, 1.0, 0.8, 0.3);
     // At α = α0 the branches are at C = 1 ± 0.3 (cos φ = ±1). A point at 1.1 is 0.2 from the
     // upper branch (φ = 0) and 0.4 from the lower one.
-    const auto r = loopResiduals(L.alpha, L.cl, {{radToDeg(a0), 1.1}, {radToDeg(a0), 0.6}, {radToDeg(a0 + 2 * A), 1.0}});
+    const auto r = loopResiduals(
+        L.alpha, L.cl, {{radToDeg(a0), 1.1}, {radToDeg(a0), 0.6}, {radToDeg(a0 + 2 * A), 1.0}});
     EXPECT_NEAR(r[0], 1.1 - 1.3, 1e-12);
     EXPECT_NEAR(r[1], 0.6 - 0.7, 1e-12);
     // Beyond the swing: compared with the predicted value at the swing's end (C = 1.8).

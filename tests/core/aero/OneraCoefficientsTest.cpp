@@ -1,5 +1,5 @@
-#include "core/aero/AeroSetJson.h"
 #include "core/aero/OneraCoefficients.h"
+#include "core/aero/AeroSetJson.h"
 #include "core/common/Error.h"
 
 #include <gtest/gtest.h>

@@ -18,19 +18,20 @@ struct ScanHB {
 ScanHB scanFormulas(const OneraLinear& z, double a0, double sigma, const SectionMotion& m, double k,
                     const StallHarmonics& d, const StallState& st) {
     const double lam = z.lambda, al = z.alpha;
-    const double F = (lam * lam + al * k * k) / (lam * lam + k * k);  // (2-64a)
-    const double G = -lam * k * (1 - al) / (lam * lam + k * k);      // (2-64b)
+    const double F = (lam * lam + al * k * k) / (lam * lam + k * k);      // (2-64a)
+    const double G = -lam * k * (1 - al) / (lam * lam + k * k);           // (2-64b)
     const double Ls = a0 * (m.thetaS + k * m.hC) - sigma * k * m.thetaC;  // (2-64c)
     const double Lc = a0 * (m.thetaC - k * m.hS) + sigma * k * m.thetaS;  // (2-64d)
-    const double gs = F * Ls - G * Lc, gc = G * Ls + F * Lc;             // (2-63b,c)
+    const double gs = F * Ls - G * Lc, gc = G * Ls + F * Lc;              // (2-63b,c)
     ScanHB r;
     r.lin_s = gs - z.s * (k * m.thetaC - k * k * m.hS) - z.kv * k * k * m.thetaS;  // (2-65b)
     r.lin_c = gc + z.s * (k * m.thetaS + k * k * m.hC) - z.kv * k * k * m.thetaC;  // (2-65c)
-    const double K1 = 1 + st.d * st.d - std::pow(k / st.w, 2), K2 = 2 * st.d * k / st.w;  // (2-68a,b)
+    const double K1 = 1 + st.d * st.d - std::pow(k / st.w, 2),
+                 K2 = 2 * st.d * k / st.w;                          // (2-68a,b)
     const double K3 = -(1 + st.d * st.d) * (d.s - st.e * k * d.c);  // (2-68c)
     const double K4 = -(1 + st.d * st.d) * (d.c + st.e * k * d.s);  // (2-68d)
-    r.st_s = (K1 * K3 + K2 * K4) / (K1 * K1 + K2 * K2);  // (2-67b)
-    r.st_c = (K1 * K4 - K2 * K3) / (K1 * K1 + K2 * K2);  // (2-67c)
+    r.st_s = (K1 * K3 + K2 * K4) / (K1 * K1 + K2 * K2);             // (2-67b)
+    r.st_c = (K1 * K4 - K2 * K3) / (K1 * K1 + K2 * K2);             // (2-67c)
     return r;
 }
 }  // namespace
@@ -45,7 +46,8 @@ TEST(SectionHarmonicBalance, MatchesTheThesisComponentFormulas) {
             m.hC += 0.03;
             const auto r = sectionHarmonics(m, k, curves, on, {true, true, 2e5});
             const auto L = scanFormulas(on.lift, 5.9, 5.9, m, k, r.dCL, r.liftStall);
-            const auto M = scanFormulas(on.moment, 0.0, on.moment.sigma, m, k, r.dCM, r.momentStall);
+            const auto M =
+                scanFormulas(on.moment, 0.0, on.moment.sigma, m, k, r.dCM, r.momentStall);
             EXPECT_NEAR(r.liftLinear.s, L.lin_s, 1e-13);
             EXPECT_NEAR(r.liftLinear.c, L.lin_c, 1e-13);
             EXPECT_NEAR(r.lift.s - r.liftLinear.s, L.st_s, 1e-13);
@@ -96,7 +98,8 @@ TEST(SectionHarmonicBalance, PivotKinematicsAndLinearTheory) {
     const auto r = sectionHarmonics(m, k, attached, lin, {false});
     const std::complex<double> ik(0, k), Th(0, -th), A = Th - ik * (Th / 2.0);
     const std::complex<double> C = (0.15 + 0.55 * ik) / (0.15 + ik);
-    const std::complex<double> CL = M_PI * ik * A + M_PI / 2 * (ik * ik) * Th + C * 2.0 * M_PI * (A + ik * Th);
+    const std::complex<double> CL =
+        M_PI * ik * A + M_PI / 2 * (ik * ik) * Th + C * 2.0 * M_PI * (A + ik * Th);
     EXPECT_NEAR(r.lift.s, -CL.imag(), 1e-14);
     EXPECT_NEAR(r.lift.c, CL.real(), 1e-14);
     EXPECT_EQ(r.lift.s2, 0.0);
@@ -114,8 +117,9 @@ TEST(SectionHarmonicBalance, ReconstructedLoopEvaluatesTheHarmonics) {
     for (int i : {0, 100, 359, 500}) {
         const double tau = 2 * M_PI * i / 720 / k;
         EXPECT_NEAR(L.alpha[std::size_t(i)], m.theta0 + m.thetaS * std::sin(k * tau), 1e-15);
-        EXPECT_NEAR(L.cl[std::size_t(i)], r.lift.mean + r.lift.s * std::sin(k * tau) + r.lift.c * std::cos(k * tau) +
-                                              r.lift.s2 * std::sin(2 * k * tau) + r.lift.c2 * std::cos(2 * k * tau),
+        EXPECT_NEAR(L.cl[std::size_t(i)],
+                    r.lift.mean + r.lift.s * std::sin(k * tau) + r.lift.c * std::cos(k * tau) +
+                        r.lift.s2 * std::sin(2 * k * tau) + r.lift.c2 * std::cos(2 * k * tau),
                     1e-13);
     }
     // The stall term opens a loop: the up- and down-strokes differ at the mean angle.

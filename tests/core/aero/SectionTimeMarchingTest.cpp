@@ -1,5 +1,5 @@
-#include "core/aero/SectionHarmonicBalance.h"
 #include "core/aero/SectionTimeMarching.h"
+#include "core/aero/SectionHarmonicBalance.h"
 #include "core/common/Error.h"
 #include "core/common/Units.h"
 
@@ -27,8 +27,9 @@ TEST(SectionTimeMarching, AttachedFlowSteadyStateIsTheLagFunctionResponse) {
     const auto on = appendixD();
     OneraStationModel m{&attached, &on, 2e5, false};
     for (double k : {0.05, 0.1, 0.4})
-        for (const SectionMotion& mo : {pitchMotion(degToRad(3), degToRad(5), 0.25), pitchMotion(0.0, degToRad(4), -0.2),
-                                        plungeMotion(0.1, 0.2, degToRad(2))}) {
+        for (const SectionMotion& mo :
+             {pitchMotion(degToRad(3), degToRad(5), 0.25), pitchMotion(0.0, degToRad(4), -0.2),
+              plungeMotion(0.1, 0.2, degToRad(2))}) {
             const auto hb = sectionHarmonics(mo, k, attached, on, {false});
             const auto tm = marchHarmonicLoop(mo, k, m, {720, 12});
             expectHarmonicsNear(tm.lift, hb.lift, 1e-6, "lift");
@@ -43,7 +44,8 @@ TEST(SectionTimeMarching, FrozenStallCoefficientsAgreeWithHarmonicBalance) {
     // of ΔC(α(τ)), which the closed forms give. Agreement to 1e-5.
     const auto on = appendixD();
     for (const auto& curves : {naca0012TwoD(), appendixCWing()})
-        for (auto [a0, av, k] : std::vector<std::array<double, 3>>{{10, 9.9, 0.104}, {15, 9.9, 0.1}, {18, 4, 0.3}}) {
+        for (auto [a0, av, k] :
+             std::vector<std::array<double, 3>>{{10, 9.9, 0.104}, {15, 9.9, 0.1}, {18, 4, 0.3}}) {
             const SectionMotion mo = pitchMotion(degToRad(a0), degToRad(av), 0.25);
             const auto hb = sectionHarmonics(mo, k, curves, on, {true, true, 2e5});
             OneraStationModel m{&curves, &on, 2e5, true, StallCoefficients::Frozen, hb.dCL.mean};
@@ -64,10 +66,11 @@ TEST(SectionTimeMarching, InstantaneousStallCoefficientsReportTheirDifference) {
     const auto hb = sectionHarmonics(mo, k, curves, on, {true, true, 2e5});
     OneraStationModel m{&curves, &on, 2e5, true, StallCoefficients::Instantaneous};
     const auto tm = marchHarmonicLoop(mo, k, m);
-    const double d = std::max({std::abs(tm.lift.mean - hb.lift.mean), std::abs(tm.lift.s - hb.lift.s),
-                               std::abs(tm.lift.c - hb.lift.c)});
+    const double d = std::max({std::abs(tm.lift.mean - hb.lift.mean),
+                               std::abs(tm.lift.s - hb.lift.s), std::abs(tm.lift.c - hb.lift.c)});
     RecordProperty("max_first_harmonic_difference_cl", std::to_string(d));
-    std::printf("instantaneous vs frozen-at-mean stall coefficients: max |Δ| of cl mean/s/c = %.4g\n", d);
+    std::printf(
+        "instantaneous vs frozen-at-mean stall coefficients: max |Δ| of cl mean/s/c = %.4g\n", d);
     EXPECT_GT(d, 1e-6);  // the coefficients do vary with ΔC_L(τ)
     EXPECT_LT(d, 0.3);   // but the two are the same model near the mean
 }
@@ -96,5 +99,6 @@ TEST(SectionTimeMarching, RightHandSideAgreesWithTheSteadyState) {
         EXPECT_NEAR(f.cl, curves.lift.value(a), 1e-15);
         EXPECT_NEAR(f.cm, curves.moment.value(a), 1e-15);
     }
-    EXPECT_THROW(marchSection(harmonicMotion(pitchMotion(0, 0.1, 0.25), 0.1), 10, 0.0, m), flutter::InputError);
+    EXPECT_THROW(marchSection(harmonicMotion(pitchMotion(0, 0.1, 0.25), 0.1), 10, 0.0, m),
+                 flutter::InputError);
 }

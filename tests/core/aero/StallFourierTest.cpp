@@ -35,8 +35,10 @@ PhaseHarmonics byQuadrature(const StaticCurve& c, double a0, double av) {
         if (hi - lo < 1e-15) continue;
         auto f = [&](double p) { return c.stallDeviation(a0 + av * std::sin(p)); };
         h.mean += aerotest::integrate(f, lo, hi) / M_PI;
-        h.first += 2 / M_PI * aerotest::integrate([&](double p) { return f(p) * std::sin(p); }, lo, hi);
-        h.second += 2 / M_PI * aerotest::integrate([&](double p) { return f(p) * std::cos(2 * p); }, lo, hi);
+        h.first +=
+            2 / M_PI * aerotest::integrate([&](double p) { return f(p) * std::sin(p); }, lo, hi);
+        h.second += 2 / M_PI *
+                    aerotest::integrate([&](double p) { return f(p) * std::cos(2 * p); }, lo, hi);
     }
     return h;
 }
@@ -48,13 +50,17 @@ TEST(StallFourier, AppendixEOneBreak) {
     for (double a0deg : {0.0, 5.0, 10.0, 14.0, 25.0})
         for (double avdeg : {2.0, 8.0, 10.0}) {
             const double a0 = degToRad(a0deg), av = degToRad(avdeg);
-            if (a0 - av < -ad) continue;  // (E-5) ignores the negative break
+            if (a0 - av < -ad) continue;                      // (E-5) ignores the negative break
             const double x = (ad - a0) / av, p = phiClip(x);  // (E-4)
-            double mean = a11 * av / M_PI * (-std::sin(p) * (M_PI / 2 - p) + std::cos(p));  // (E-5a)
-            double v = a11 * av / M_PI * (-std::sin(p) * std::cos(p) + M_PI / 2 - p);      // (E-5b)
+            double mean =
+                a11 * av / M_PI * (-std::sin(p) * (M_PI / 2 - p) + std::cos(p));       // (E-5a)
+            double v = a11 * av / M_PI * (-std::sin(p) * std::cos(p) + M_PI / 2 - p);  // (E-5b)
             // (E-5) substitutes sin φ_Δ = (α_Δ − α0)/α_v, which fails once φ_Δ is clipped
             // (E-4b): a swing wholly above the break sees the linear ΔC, mean a11(α0 − α_Δ).
-            if (x <= -1) { mean = a11 * (a0 - ad); v = a11 * av; }
+            if (x <= -1) {
+                mean = a11 * (a0 - ad);
+                v = a11 * av;
+            }
             const auto h = phaseHarmonics(stallPieces(c), a0, av);
             EXPECT_NEAR(h.mean, mean, 1e-14) << a0deg << " " << avdeg;
             EXPECT_NEAR(h.first, v, 1e-14);
@@ -69,13 +75,19 @@ TEST(StallFourier, AppendixETwoBreaks) {
             const double a0 = degToRad(a0deg), av = degToRad(avdeg);
             const double p = phiClip((ad - a0) / av), q = phiClip((-ad - a0) / av);  // (E-4), (E-7)
             const double k = a11 * av / M_PI;
-            double m1 = k * (-std::sin(p) * (M_PI / 2 - p) + std::cos(p));   // (E-6a), first term
-            double m2 = k * (-std::sin(q) * (M_PI / 2 + q) - std::cos(q));   // (E-6a), second term
-            double v1 = k * (-std::sin(p) * std::cos(p) + M_PI / 2 - p);     // (E-6b)
+            double m1 = k * (-std::sin(p) * (M_PI / 2 - p) + std::cos(p));  // (E-6a), first term
+            double m2 = k * (-std::sin(q) * (M_PI / 2 + q) - std::cos(q));  // (E-6a), second term
+            double v1 = k * (-std::sin(p) * std::cos(p) + M_PI / 2 - p);    // (E-6b)
             double v2 = k * (std::sin(q) * std::cos(q) + M_PI / 2 + q);
             // As in (E-5): wholly beyond a break, the terms are the linear ΔC's.
-            if ((ad - a0) / av <= -1) { m1 = a11 * (a0 - ad); v1 = a11 * av; }
-            if ((-ad - a0) / av >= 1) { m2 = a11 * (a0 + ad); v2 = a11 * av; }
+            if ((ad - a0) / av <= -1) {
+                m1 = a11 * (a0 - ad);
+                v1 = a11 * av;
+            }
+            if ((-ad - a0) / av >= 1) {
+                m2 = a11 * (a0 + ad);
+                v2 = a11 * av;
+            }
             const double mean = m1 + m2, v = v1 + v2;
             const auto h = phaseHarmonics(stallPieces(c), a0, av);
             EXPECT_NEAR(h.mean, mean, 1e-14) << a0deg << " " << avdeg;
@@ -91,7 +103,8 @@ TEST(StallFourier, RandomCurvesAgainstSplitGaussLegendre) {
         // 1–4 regions of order 0–20 with random breaks in (0.05, 0.7) rad.
         const int nreg = 1 + curve % 4;
         std::vector<double> starts;
-        for (int i = 0; i < nreg; ++i) starts.push_back(0.05 + 0.65 * (i + 0.5 + 0.4 * u(rng)) / nreg);
+        for (int i = 0; i < nreg; ++i)
+            starts.push_back(0.05 + 0.65 * (i + 0.5 + 0.4 * u(rng)) / nreg);
         std::vector<StallRegion> regs;
         for (int i = 0; i < nreg; ++i) {
             const int order = (curve * 7 + i * 5) % 21;
@@ -118,10 +131,12 @@ TEST(StallFourier, AppendixCCurvesAgainstFft) {
     Eigen::FFT<double> fft;
     const auto set = appendixCWing();
     for (const StaticCurve* c : {&set.lift, &set.moment})
-        for (auto [a0deg, avdeg] : std::vector<std::pair<double, double>>{{10, 10}, {15, 9.9}, {-5, 30}, {25, 5}, {0, 45}}) {
+        for (auto [a0deg, avdeg] : std::vector<std::pair<double, double>>{
+                 {10, 10}, {15, 9.9}, {-5, 30}, {25, 5}, {0, 45}}) {
             const double a0 = degToRad(a0deg), av = degToRad(avdeg);
             std::vector<double> x(N);
-            for (int n = 0; n < N; ++n) x[std::size_t(n)] = c->stallDeviation(a0 + av * std::sin(2 * M_PI * n / N));
+            for (int n = 0; n < N; ++n)
+                x[std::size_t(n)] = c->stallDeviation(a0 + av * std::sin(2 * M_PI * n / N));
             std::vector<std::complex<double>> X;
             fft.fwd(X, x);
             const auto h = phaseHarmonics(stallPieces(*c), a0, av);
@@ -164,10 +179,11 @@ TEST(StallFourier, ZeroAmplitudeAndDragPieces) {
     EXPECT_DOUBLE_EQ(h0.mean, set.lift.stallDeviation(0.3));
     EXPECT_EQ(h0.first, 0.0);
     const auto hd = phaseHarmonics(dragPieces(set.drag), 0.05, 0.2);
-    const auto ref = aerotest::integrate([&](double p) { return set.drag.profile(0.05 + 0.2 * std::sin(p)); }, -M_PI / 2,
-                                         std::asin(-0.25), 48) +
-                     aerotest::integrate([&](double p) { return set.drag.profile(0.05 + 0.2 * std::sin(p)); },
-                                         std::asin(-0.25), M_PI / 2, 48);
+    const auto ref =
+        aerotest::integrate([&](double p) { return set.drag.profile(0.05 + 0.2 * std::sin(p)); },
+                            -M_PI / 2, std::asin(-0.25), 48) +
+        aerotest::integrate([&](double p) { return set.drag.profile(0.05 + 0.2 * std::sin(p)); },
+                            std::asin(-0.25), M_PI / 2, 48);
     EXPECT_NEAR(hd.mean, ref / M_PI, 1e-13);
     EXPECT_THROW(phaseHarmonics(stallPieces(set.lift), 0.3, -0.1), flutter::InputError);
 }

@@ -16,7 +16,7 @@ TEST(StaticCurve, AppendixCWingLiftMatchesItsDefinition) {
     EXPECT_NEAR(s.lift.value(degToRad(5)), a0 * degToRad(5), 1e-15);
     EXPECT_NEAR(s.lift.value(degToRad(15)), 0.5 * (c10 + 0.75), 1e-12);  // linear 10°..20°
     EXPECT_NEAR(s.lift.value(degToRad(20)), 0.75, 1e-12);
-    EXPECT_NEAR(s.lift.value(degToRad(35)), 0.75, 1e-12);  // constant after 20°
+    EXPECT_NEAR(s.lift.value(degToRad(35)), 0.75, 1e-12);                  // constant after 20°
     EXPECT_NEAR(s.lift.value(degToRad(-15)), -0.5 * (c10 + 0.75), 1e-12);  // odd
     EXPECT_NEAR(s.moment.value(degToRad(15)), -0.054, 1e-12);
     EXPECT_NEAR(s.moment.value(degToRad(28.75)), -0.129, 1e-12);
@@ -28,7 +28,8 @@ TEST(StaticCurve, DeviationIsZeroBelowStallAndContinuousAtBreaks) {
     for (const auto& s : {appendixCWing(), naca0012TwoD()}) {
         for (const StaticCurve* c : {&s.lift, &s.moment}) {
             EXPECT_LT(c->continuityDefect(), 1e-15);
-            for (double a = -c->stallAngle() + 1e-9; a < c->stallAngle(); a += 1e-3) EXPECT_EQ(c->stallDeviation(a), 0.0);
+            for (double a = -c->stallAngle() + 1e-9; a < c->stallAngle(); a += 1e-3)
+                EXPECT_EQ(c->stallDeviation(a), 0.0);
             for (const auto& r : c->regions()) {
                 const double eps = 1e-9;
                 EXPECT_NEAR(c->value(r.start - eps), c->value(r.start + eps), 1e-7);
@@ -39,11 +40,13 @@ TEST(StaticCurve, DeviationIsZeroBelowStallAndContinuousAtBreaks) {
 }
 
 TEST(StaticCurve, DerivativeMatchesCentralDifferencesAwayFromBreaks) {
-    StaticCurve c(5.0, {{0.2, {0.0, 0.5, 3.0, -2.0}}, {0.4, {0.2 * 0.5 + 0.04 * 3 - 0.008 * 2, 1.0, 0.0, 7.0}}});
+    StaticCurve c(5.0, {{0.2, {0.0, 0.5, 3.0, -2.0}},
+                        {0.4, {0.2 * 0.5 + 0.04 * 3 - 0.008 * 2, 1.0, 0.0, 7.0}}});
     for (double a : {-0.7, -0.3, 0.1, 0.25, 0.33, 0.55, 0.9}) {
         const double h = 1e-6;
         EXPECT_NEAR(c.derivative(a), (c.value(a + h) - c.value(a - h)) / (2 * h), 1e-7) << a;
-        EXPECT_NEAR(c.stallDeviationDerivative(a), (c.stallDeviation(a + h) - c.stallDeviation(a - h)) / (2 * h), 1e-7);
+        EXPECT_NEAR(c.stallDeviationDerivative(a),
+                    (c.stallDeviation(a + h) - c.stallDeviation(a - h)) / (2 * h), 1e-7);
         EXPECT_DOUBLE_EQ(c.stallDeviation(-a), -c.stallDeviation(a));
     }
     EXPECT_NEAR(c.continuityDefect(), 0.0, 1e-15);
@@ -57,7 +60,8 @@ TEST(StaticCurve, TableCurveInterpolatesItsPoints) {
     EXPECT_NEAR(c.value(0.2), 1.0, 1e-14);
     EXPECT_NEAR(c.value(0.4), 0.8, 1e-14);
     EXPECT_NEAR(c.value(0.5), 0.8 - 2.0 * 0.1, 1e-14);  // last slope continues
-    EXPECT_THROW(StaticCurve::fromTable(a0, {{0.15, 0.5}, {0.25, 1.1}}), flutter::InputError);  // ΔC(α1) ≠ 0
+    EXPECT_THROW(StaticCurve::fromTable(a0, {{0.15, 0.5}, {0.25, 1.1}}),
+                 flutter::InputError);  // ΔC(α1) ≠ 0
     EXPECT_THROW(StaticCurve::fromTable(a0, {{0.15, 0.9}, {0.1, 1.1}}), flutter::InputError);
     EXPECT_THROW(StaticCurve::fromTable(a0, {{0.15, 0.9}}), flutter::InputError);
     EXPECT_THROW(StaticCurve(1.0, {{-0.1, {0.0}}}), flutter::InputError);
@@ -82,6 +86,8 @@ TEST(StaticCurve, DragAndFiniteSpanCorrections) {
 TEST(StaticCurve, TwoDSetIsTheWingSetWithoutTheSpanFactor) {
     const auto w = appendixCWing(), t = naca0012TwoD();
     EXPECT_DOUBLE_EQ(t.lift.a0(), 5.9);
-    for (double deg : {3.0, 12.0, 17.0, 25.0}) EXPECT_NEAR(t.lift.value(degToRad(deg)), w.lift.value(degToRad(deg)) / 0.8, 1e-12);
-    for (double deg : {3.0, 12.0, 27.0, 45.0}) EXPECT_DOUBLE_EQ(t.moment.value(degToRad(deg)), w.moment.value(degToRad(deg)));
+    for (double deg : {3.0, 12.0, 17.0, 25.0})
+        EXPECT_NEAR(t.lift.value(degToRad(deg)), w.lift.value(degToRad(deg)) / 0.8, 1e-12);
+    for (double deg : {3.0, 12.0, 27.0, 45.0})
+        EXPECT_DOUBLE_EQ(t.moment.value(degToRad(deg)), w.moment.value(degToRad(deg)));
 }

@@ -19,12 +19,15 @@ using namespace flutter::aeroelastic;
 TEST(FlutterBoundaryBranch, CubicStiffenedWingNeverReportsAMeanOnTheWrongBranch) {
     AeroelasticConfig c;
     c.gaussPoints = 6;
-    const AeroelasticModel lin(structure::bundledSpecimen("W-0290"), laminate::MaterialLibrary::bundled(), c);
+    const AeroelasticModel lin(structure::bundledSpecimen("W-0290"),
+                               laminate::MaterialLibrary::bundled(), c);
     const int t = lin.torsionIndex();
-    const double qt = units::degToRad(20) / lin.tipTwistShape()[t];  // K22^C doubles K22 at 20° tip twist
+    const double qt =
+        units::degToRad(20) / lin.tipTwistShape()[t];  // K22^C doubles K22 at 20° tip twist
     c.cubicStiffening = true;
     c.cubicTorsion = lin.structure().K(t, t) / (qt * qt);
-    const AeroelasticModel m(structure::bundledSpecimen("W-0290"), laminate::MaterialLibrary::bundled(), c);
+    const AeroelasticModel m(structure::bundledSpecimen("W-0290"),
+                             laminate::MaterialLibrary::bundled(), c);
     const std::vector<double> angles = {0.0, units::degToRad(1), units::degToRad(2)};
     const auto r = flutterBoundary(m, angles);
     if (!r.status.converged) {
@@ -38,10 +41,12 @@ TEST(FlutterBoundaryBranch, CubicStiffenedWingNeverReportsAMeanOnTheWrongBranch)
         const auto line = steadyOverVelocity(m, p.rootAngle, vs);
         const double mean = m.tipTwistShape().dot(p.lco.state.q.mean);
         EXPECT_GT(line.front().tipTwist, 0);  // nose-up at low speed for a positive root angle
-        EXPECT_GT(mean, 0) << "boundary at " << units::radToDeg(p.rootAngle) << " deg, U " << p.velocity
-                           << " m/s: mean tip twist " << units::radToDeg(mean) << " deg";
+        EXPECT_GT(mean, 0) << "boundary at " << units::radToDeg(p.rootAngle) << " deg, U "
+                           << p.velocity << " m/s: mean tip twist " << units::radToDeg(mean)
+                           << " deg";
         if (line.back().status.converged) {
-            EXPECT_NEAR(mean, line.back().tipTwist, std::max(units::degToRad(1), 0.25 * line.back().tipTwist));
+            EXPECT_NEAR(mean, line.back().tipTwist,
+                        std::max(units::degToRad(1), 0.25 * line.back().tipTwist));
         }
     }
 }
@@ -51,7 +56,8 @@ TEST(FlutterBoundaryBranch, LinearStiffnessWingBoundaryIsUnchangedAndOnTheBranch
     // 9.3° and 8.6°) is on the branch connected to rest: the check must not reject it.
     AeroelasticConfig c;
     c.gaussPoints = 6;
-    const AeroelasticModel m(structure::bundledSpecimen("W-0290"), laminate::MaterialLibrary::bundled(), c);
+    const AeroelasticModel m(structure::bundledSpecimen("W-0290"),
+                             laminate::MaterialLibrary::bundled(), c);
     const auto r = flutterBoundary(m, {0.0, units::degToRad(1), units::degToRad(2)});
     ASSERT_TRUE(r.status.converged) << r.status.reason;
     ASSERT_EQ(r.points.size(), 3u);
@@ -61,7 +67,8 @@ TEST(FlutterBoundaryBranch, LinearStiffnessWingBoundaryIsUnchangedAndOnTheBranch
         for (int j = 1; j <= 40; ++j) vs.push_back(p.velocity * j / 40.0);
         const auto line = steadyOverVelocity(m, p.rootAngle, vs);
         ASSERT_TRUE(line.back().status.converged);
-        EXPECT_NEAR(m.tipTwistShape().dot(p.lco.state.q.mean), line.back().tipTwist, units::degToRad(1));
+        EXPECT_NEAR(m.tipTwistShape().dot(p.lco.state.q.mean), line.back().tipTwist,
+                    units::degToRad(1));
     }
     EXPECT_LT(r.points[2].velocity, r.points[1].velocity);  // falls with root angle
 }

@@ -21,7 +21,8 @@ AeroelasticModel model(const char* code, AeroelasticConfig c = {}) {
 
 // Smallest distance [rad] of any station's swing extreme α0 ± α_v from a curve break (lift,
 // moment, and the profile drag's |α| kink at 0): the residual is smooth only away from these.
-double kinkDistance(const AeroelasticModel& m, const HarmonicState& s, int* stalled, int* unstalled) {
+double kinkDistance(const AeroelasticModel& m, const HarmonicState& s, int* stalled,
+                    int* unstalled) {
     std::vector<StationLoads> st;
     modalForces(m, s.q, s.k, s.velocity, s.rootAngle, {}, &st);
     std::vector<double> breaks{0.0};
@@ -31,7 +32,8 @@ double kinkDistance(const AeroelasticModel& m, const HarmonicState& s, int* stal
     *stalled = *unstalled = 0;
     for (const auto& L : st) {
         const double av = std::hypot(L.alphaS, L.alphaC);
-        for (double b : breaks) d = std::min({d, std::abs(L.alpha0 + av - b), std::abs(L.alpha0 - av - b)});
+        for (double b : breaks)
+            d = std::min({d, std::abs(L.alpha0 + av - b), std::abs(L.alpha0 - av - b)});
         ++*(L.stalled ? stalled : unstalled);
     }
     return d;
@@ -52,16 +54,19 @@ Eigen::MatrixXd curvatureStepFd(const HarmonicBalanceProblem& pb, const Eigen::V
             return Eigen::VectorXd(pb.residual(z));
         };
         const double H = 1e-4 * (1 + std::abs(x[j]));
-        const Eigen::VectorXd r3 = (at(2 * H) - 2 * at(H) + 2 * at(-H) - at(-2 * H)) / (2 * H * H * H);
+        const Eigen::VectorXd r3 =
+            (at(2 * H) - 2 * at(H) + 2 * at(-H) - at(-2 * H)) / (2 * H * H * H);
         const double third = std::max(r3.lpNorm<Eigen::Infinity>(), 1e-300);
-        const double h = std::clamp(std::cbrt(3 * eps * std::max(r0.lpNorm<Eigen::Infinity>(), 1.0) / third),
-                                    1e-9 * (1 + std::abs(x[j])), H);
+        const double h =
+            std::clamp(std::cbrt(3 * eps * std::max(r0.lpNorm<Eigen::Infinity>(), 1.0) / third),
+                       1e-9 * (1 + std::abs(x[j])), H);
         J.col(j) = (at(h) - at(-h)) / (2 * h);
     }
     return J;
 }
 
-HarmonicState randomState(const AeroelasticModel& m, std::mt19937& g, AmplitudeParameter par, double amp) {
+HarmonicState randomState(const AeroelasticModel& m, std::mt19937& g, AmplitudeParameter par,
+                          double amp) {
     std::uniform_real_distribution<double> u(0, 1);
     const int n = m.size(), t = m.torsionIndex();
     const Eigen::VectorXd ts = m.tipTwistShape(), ds = m.tipDeflectionShape();
@@ -91,12 +96,16 @@ void expectAdMatchesFd(const AeroelasticModel& m, const char* what) {
     for (AmplitudeParameter par : {AmplitudeParameter::TipTwist, AmplitudeParameter::TipDeflection})
         for (LcoLine line : {LcoLine::ConstantRootAngle, LcoLine::ConstantVelocity})
             for (int trial = 0; trial < 3;) {
-                const double amp = par == AmplitudeParameter::TipTwist ? units::degToRad(1.5) : 0.004;
+                const double amp =
+                    par == AmplitudeParameter::TipTwist ? units::degToRad(1.5) : 0.004;
                 const HarmonicState s = randomState(m, g, par, amp);
-                ASSERT_LT(++draws, 500) << what << ": no state away from the kinks with stalled and unstalled stations";
+                ASSERT_LT(++draws, 500)
+                    << what << ": no state away from the kinks with stalled and unstalled stations";
                 int ns = 0, nu = 0;
-                // Redraw states too close to a kink, and states without both stalled and unstalled stations.
-                if (kinkDistance(m, s, &ns, &nu) < units::degToRad(0.05) || ns == 0 || nu == 0) continue;
+                // Redraw states too close to a kink, and states without both stalled and unstalled
+                // stations.
+                if (kinkDistance(m, s, &ns, &nu) < units::degToRad(0.05) || ns == 0 || nu == 0)
+                    continue;
                 ++trial;
                 const double fixed = line == LcoLine::ConstantRootAngle ? s.rootAngle : s.velocity;
                 const HarmonicBalanceProblem pb(m, par, amp, line, fixed, 20.0);
@@ -108,12 +117,15 @@ void expectAdMatchesFd(const AeroelasticModel& m, const char* what) {
                     const double scale = Jad.col(j).lpNorm<Eigen::Infinity>();
                     ASSERT_GT(scale, 0) << what << " column " << j;
                     EXPECT_LT((Jad.col(j) - Jfd.col(j)).lpNorm<Eigen::Infinity>(), 1e-6 * scale)
-                        << what << " par " << int(par) << " line " << int(line) << " column " << j << "\nAD\n"
-                        << Jad << "\nFD\n" << Jfd;
+                        << what << " par " << int(par) << " line " << int(line) << " column " << j
+                        << "\nAD\n"
+                        << Jad << "\nFD\n"
+                        << Jfd;
                 }
                 // The AD residual value is the double residual.
-                EXPECT_LT((pb.residual(x) - pb.residual<aero::AdScalar>(x.cast<aero::AdScalar>()).unaryExpr(
-                                                [](const aero::AdScalar& a) { return a.value(); }))
+                EXPECT_LT((pb.residual(x) -
+                           pb.residual<aero::AdScalar>(x.cast<aero::AdScalar>())
+                               .unaryExpr([](const aero::AdScalar& a) { return a.value(); }))
                               .lpNorm<Eigen::Infinity>(),
                           1e-14 * std::max(1.0, pb.residual(x).lpNorm<Eigen::Infinity>()));
                 ++checked;
@@ -124,7 +136,9 @@ void expectAdMatchesFd(const AeroelasticModel& m, const char* what) {
 
 // Random states on both lines and both amplitude parameters, stall and drag on (default
 // configuration), the [0_2/90]s plate, 2 modes.
-TEST(HarmonicBalanceJacobian, AutoDiffMatchesCentralDifferencesPlate) { expectAdMatchesFd(model("P-0290"), "P-0290"); }
+TEST(HarmonicBalanceJacobian, AutoDiffMatchesCentralDifferencesPlate) {
+    expectAdMatchesFd(model("P-0290"), "P-0290");
+}
 
 // The same with 3 modes and cubic stiffening (2-13) on the wash-in wing: K22^C chosen so the
 // cubic term equals the linear torsion stiffness at a 5° tip twist.
@@ -149,15 +163,16 @@ TEST(HarmonicBalanceJacobian, AutoDiffMatchesCentralDifferencesWingCubicThreeMod
 TEST(HarmonicBalanceJacobian, NewtonWithAutoDiffConvergesQuadratically) {
     const AeroelasticModel m = model("P-0290");
     const double th = units::degToRad(6);
-    const LcoLineResult line = lcoLine(m, AmplitudeParameter::TipTwist, LcoLine::ConstantRootAngle, th,
-                                       {units::degToRad(0.5), units::degToRad(1), units::degToRad(2)});
+    const LcoLineResult line =
+        lcoLine(m, AmplitudeParameter::TipTwist, LcoLine::ConstantRootAngle, th,
+                {units::degToRad(0.5), units::degToRad(1), units::degToRad(2)});
     ASSERT_TRUE(line.status.converged) << line.status.reason;
     const LcoPoint& sol = line.points.back();
     int ns = 0, nu = 0;
     ASSERT_GT(kinkDistance(m, sol.state, &ns, &nu), units::degToRad(0.2));
     ASSERT_GT(ns, 0);
-    const HarmonicBalanceProblem pb(m, AmplitudeParameter::TipTwist, units::degToRad(2), LcoLine::ConstantRootAngle, th,
-                                    sol.state.velocity);
+    const HarmonicBalanceProblem pb(m, AmplitudeParameter::TipTwist, units::degToRad(2),
+                                    LcoLine::ConstantRootAngle, th, sol.state.velocity);
     Eigen::VectorXd x = pb.pack(sol.state);
     x.array() += 1e-3;
     std::vector<double> r{pb.residual(x).norm()};
@@ -171,7 +186,8 @@ TEST(HarmonicBalanceJacobian, NewtonWithAutoDiffConvergesQuadratically) {
     for (std::size_t i = 0; i + 1 < r.size(); ++i)
         if (r[i + 1] > 1e-12) ratio.push_back(r[i + 1] / (r[i] * r[i]));
     ASSERT_GE(ratio.size(), 2u);
-    for (double q : ratio) EXPECT_LT(q, 10 * ratio.front()) << "residuals " << ::testing::PrintToString(r);
+    for (double q : ratio)
+        EXPECT_LT(q, 10 * ratio.front()) << "residuals " << ::testing::PrintToString(r);
     // And the order estimate log(r2/r1)/log(r1/r0) ≈ 2 on the first steps.
     const double order = std::log(r[2] / r[1]) / std::log(r[1] / r[0]);
     EXPECT_GT(order, 1.7) << ::testing::PrintToString(r);
@@ -184,7 +200,8 @@ TEST(HarmonicBalanceJacobian, AutoDiffAndCentralDifferenceSolvesAgree) {
     ASSERT_FALSE(ug.flutter.empty());
     const FlutterPoint& f = ug.flutter.front();
     const double amp = units::degToRad(0.05);
-    const HarmonicBalanceProblem pb(m, AmplitudeParameter::TipTwist, amp, LcoLine::ConstantRootAngle, 0.0, f.velocity);
+    const HarmonicBalanceProblem pb(m, AmplitudeParameter::TipTwist, amp,
+                                    LcoLine::ConstantRootAngle, 0.0, f.velocity);
     const HarmonicState g = guessFromUg(m, f, AmplitudeParameter::TipTwist, amp, 0.0);
     NewtonOptions ad, fd;
     fd.jacobian = JacobianMethod::CentralDifference;

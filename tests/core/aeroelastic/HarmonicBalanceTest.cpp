@@ -29,7 +29,8 @@ TEST(HarmonicBalance, VanishingAmplitudeReproducesUgFlutter) {
         ASSERT_FALSE(ug.flutter.empty()) << code;
         const FlutterPoint& f = ug.flutter.front();
         const double amp = units::degToRad(0.05);
-        HarmonicBalanceProblem pb(m, AmplitudeParameter::TipTwist, amp, LcoLine::ConstantRootAngle, 0.0, f.velocity);
+        HarmonicBalanceProblem pb(m, AmplitudeParameter::TipTwist, amp, LcoLine::ConstantRootAngle,
+                                  0.0, f.velocity);
         HarmonicState g;
         g.q = ModalHarmonics::zero(2);
         g.q.sin[1] = amp / m.tipTwistShape()[1];
@@ -62,14 +63,16 @@ TEST(HarmonicBalance, QuasiStaticFirstHarmonicEqualsSteadySlope) {
     const ModalHarmonics Q = modalForces(m, q, 1e-7, U, th);
     const double s = 0.5 * m.rho() * U * U * m.chord() * m.length();
     const Eigen::VectorXd lin = -(steadyJacobian(m, q.mean, U, th) * s - m.structure().K) * q.sin;
-    EXPECT_LT((Q.sin - lin).norm(), 1e-4 * lin.norm()) << Q.sin.transpose() << " vs " << lin.transpose();
+    EXPECT_LT((Q.sin - lin).norm(), 1e-4 * lin.norm())
+        << Q.sin.transpose() << " vs " << lin.transpose();
     EXPECT_LT(Q.cos.norm(), 1e-4 * lin.norm());
 }
 
 // The result says why it did not converge.
 TEST(HarmonicBalance, ReportsNonConvergence) {
     const AeroelasticModel m = model("P-0290");
-    HarmonicBalanceProblem pb(m, AmplitudeParameter::TipTwist, 0.01, LcoLine::ConstantRootAngle, 0.0, 20.0);
+    HarmonicBalanceProblem pb(m, AmplitudeParameter::TipTwist, 0.01, LcoLine::ConstantRootAngle,
+                              0.0, 20.0);
     HarmonicState g;
     g.q = ModalHarmonics::zero(2);
     g.k = 0.6;
@@ -84,17 +87,21 @@ TEST(HarmonicBalance, ReportsNonConvergence) {
 
 TEST(HarmonicBalance, RejectsBadInput) {
     const AeroelasticModel m = model("P-0290");
-    EXPECT_THROW(HarmonicBalanceProblem(m, AmplitudeParameter::TipTwist, 0.0, LcoLine::ConstantRootAngle, 0.0, 20.0),
+    EXPECT_THROW(HarmonicBalanceProblem(m, AmplitudeParameter::TipTwist, 0.0,
+                                        LcoLine::ConstantRootAngle, 0.0, 20.0),
                  InputError);
-    EXPECT_THROW(HarmonicBalanceProblem(m, AmplitudeParameter::TipDeflection, 0.01, LcoLine::ConstantVelocity, -5.0, 20.0),
+    EXPECT_THROW(HarmonicBalanceProblem(m, AmplitudeParameter::TipDeflection, 0.01,
+                                        LcoLine::ConstantVelocity, -5.0, 20.0),
                  InputError);
     AeroelasticConfig c;
     c.modes = 1;
     const AeroelasticModel m1 = model("P-0290", c);
-    EXPECT_THROW(HarmonicBalanceProblem(m1, AmplitudeParameter::TipTwist, 0.01, LcoLine::ConstantRootAngle, 0.0, 20.0),
+    EXPECT_THROW(HarmonicBalanceProblem(m1, AmplitudeParameter::TipTwist, 0.01,
+                                        LcoLine::ConstantRootAngle, 0.0, 20.0),
                  InputError);
     EXPECT_THROW(flutterBoundary(m, {units::degToRad(91)}), InputError);
-    EXPECT_THROW(lcoLine(m, AmplitudeParameter::TipTwist, LcoLine::ConstantRootAngle, 0.0, {0.0}), InputError);
+    EXPECT_THROW(lcoLine(m, AmplitudeParameter::TipTwist, LcoLine::ConstantRootAngle, 0.0, {0.0}),
+                 InputError);
 }
 
 // The far-branch check compares with the U-g flutter points.
@@ -119,13 +126,14 @@ TEST(HarmonicBalance, AmplitudeContinuationGivesRootsOfTheFullResidual) {
     const AeroelasticModel m = model("P-0290");
     std::vector<double> amps;
     for (double d : {0.05, 0.5, 1.0, 2.0, 3.0}) amps.push_back(units::degToRad(d));
-    const LcoLineResult r = lcoLine(m, AmplitudeParameter::TipTwist, LcoLine::ConstantRootAngle, units::degToRad(2), amps);
+    const LcoLineResult r = lcoLine(m, AmplitudeParameter::TipTwist, LcoLine::ConstantRootAngle,
+                                    units::degToRad(2), amps);
     ASSERT_TRUE(r.status.converged) << r.status.reason;
     ASSERT_EQ(r.points.size(), amps.size());
     for (size_t i = 0; i < amps.size(); ++i) {
         const LcoPoint& p = r.points[i];
-        HarmonicBalanceProblem pb(m, AmplitudeParameter::TipTwist, amps[i], LcoLine::ConstantRootAngle, p.state.rootAngle,
-                                  p.state.velocity);
+        HarmonicBalanceProblem pb(m, AmplitudeParameter::TipTwist, amps[i],
+                                  LcoLine::ConstantRootAngle, p.state.rootAngle, p.state.velocity);
         EXPECT_LT(pb.stateResidual(p.state).lpNorm<Eigen::Infinity>(), 1e-9);
         EXPECT_NEAR(p.tipTwist.sin, amps[i], 1e-14);
         EXPECT_NEAR(p.state.rootAngle, units::degToRad(2), 1e-15);
@@ -145,6 +153,7 @@ TEST(HarmonicBalance, FlutterBoundaryEqualsOnsetOfSteadyInstability) {
         const SteadyOnset o = steadyInstabilityOnset(m, b.rootAngle, vs);
         ASSERT_TRUE(o.found);
         EXPECT_NEAR(o.velocity, b.velocity, 0.005 * b.velocity) << units::radToDeg(b.rootAngle);
-        EXPECT_NEAR(o.frequencyHz, b.frequencyHz, 0.015 * b.frequencyHz) << units::radToDeg(b.rootAngle);
+        EXPECT_NEAR(o.frequencyHz, b.frequencyHz, 0.015 * b.frequencyHz)
+            << units::radToDeg(b.rootAngle);
     }
 }

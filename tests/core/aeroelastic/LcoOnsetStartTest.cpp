@@ -1,7 +1,7 @@
 // The limit cycle started at the steady-branch onset (LcoOnsetStart.h) on the W-1520 wing,
 // where the plain Newton start stops at the kinked describing function ("no descent").
-#include "core/aeroelastic/LcoContinuation.h"
 #include "core/aeroelastic/LcoOnsetStart.h"
+#include "core/aeroelastic/LcoContinuation.h"
 #include "core/aeroelastic/LcoVerification.h"
 #include "core/aeroelastic/TimeMarching.h"
 #include "core/common/Error.h"
@@ -38,16 +38,20 @@ TEST(LcoOnsetStart, WingBendingCycleFromTheOnsetConvergesAndIsAPeriodicOrbit) {
     FlutterBoundaryOptions o;
     o.start = LcoStart::SteadyOnset;
     const double th = units::degToRad(1);
-    const LcoLineResult r = lcoLine(m, AmplitudeParameter::TipDeflection, LcoLine::ConstantRootAngle, th, {1e-4, 1e-3}, o);
+    const LcoLineResult r = lcoLine(m, AmplitudeParameter::TipDeflection,
+                                    LcoLine::ConstantRootAngle, th, {1e-4, 1e-3}, o);
     ASSERT_TRUE(r.status.converged) << r.status.reason;
     EXPECT_NE(r.start.find("steady-branch onset"), std::string::npos) << r.start;
     const LcoPoint& p = r.points.front();
     EXPECT_NEAR(p.tipDeflection.sin, 1e-4, 1e-15);
 
-    HarmonicBalanceProblem pb(m, AmplitudeParameter::TipDeflection, 1e-4, LcoLine::ConstantRootAngle, th, p.state.velocity);
-    EXPECT_LT(pb.stateResidual(p.state).lpNorm<Eigen::Infinity>(), NewtonOptions{}.residualTolerance);
+    HarmonicBalanceProblem pb(m, AmplitudeParameter::TipDeflection, 1e-4,
+                              LcoLine::ConstantRootAngle, th, p.state.velocity);
+    EXPECT_LT(pb.stateResidual(p.state).lpNorm<Eigen::Infinity>(),
+              NewtonOptions{}.residualTolerance);
 
-    const OnsetStart os = lcoAtSteadyOnset(m, AmplitudeParameter::TipDeflection, th, 1e-4, analyzeUg(m));
+    const OnsetStart os =
+        lcoAtSteadyOnset(m, AmplitudeParameter::TipDeflection, th, 1e-4, analyzeUg(m));
     ASSERT_TRUE(os.onset.found);
     EXPECT_NEAR(p.state.velocity, os.onset.velocity, 0.02 * os.onset.velocity);
 
@@ -70,12 +74,16 @@ TEST(LcoOnsetStart, WingBendingCycleFromTheOnsetConvergesAndIsAPeriodicOrbit) {
 // and the homotopy starts above the requested amplitude.
 TEST(LcoOnsetStart, WingNeedsTheAmplitudeHomotopyPlateDoesNot) {
     const double th = units::degToRad(1);
-    const OnsetStart w = lcoAtSteadyOnset(wing(), AmplitudeParameter::TipDeflection, th, 1e-4, analyzeUg(wing()));
+    const OnsetStart w =
+        lcoAtSteadyOnset(wing(), AmplitudeParameter::TipDeflection, th, 1e-4, analyzeUg(wing()));
     ASSERT_TRUE(w.point.status.converged) << w.point.status.reason;
     EXPECT_EQ(w.route.rfind("amplitude homotopy from", 0), 0u) << w.route;
     const AeroelasticModel plate(structure::bundledSpecimen("P-1520"), {});
-    const OnsetStart p = lcoAtSteadyOnset(plate, AmplitudeParameter::TipDeflection, th, 1e-4, analyzeUg(plate));
+    const OnsetStart p =
+        lcoAtSteadyOnset(plate, AmplitudeParameter::TipDeflection, th, 1e-4, analyzeUg(plate));
     ASSERT_TRUE(p.point.status.converged) << p.point.status.reason;
     EXPECT_EQ(p.route, "direct");
-    EXPECT_THROW(lcoAtSteadyOnset(plate, AmplitudeParameter::TipDeflection, th, 0.0, analyzeUg(plate)), InputError);
+    EXPECT_THROW(
+        lcoAtSteadyOnset(plate, AmplitudeParameter::TipDeflection, th, 0.0, analyzeUg(plate)),
+        InputError);
 }

@@ -28,7 +28,9 @@ TEST(SimplifiedDivergence, RootsSatisfyTheQuadratureEquilibrium) {
             const double aR = aRdeg * M_PI / 180;
             const auto roots = simplifiedDivergenceRoots(Q, aR, as);
             ASSERT_FALSE(roots.empty()) << aRdeg << " " << Q;
-            for (const auto& r : roots) EXPECT_NEAR(equilibrium(r.q2, Q, aR, as), 0.0, 1e-8) << aRdeg << " " << Q << " " << r.q2;
+            for (const auto& r : roots)
+                EXPECT_NEAR(equilibrium(r.q2, Q, aR, as), 0.0, 1e-8)
+                    << aRdeg << " " << Q << " " << r.q2;
         }
 }
 

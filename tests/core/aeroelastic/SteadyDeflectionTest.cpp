@@ -35,7 +35,8 @@ TEST(SteadyDeflection, SmallRootAngleEqualsLinearStaticSolution) {
         // With the cos θ_R on the elastic part too, the linear system is exact.
         const double qd = 0.5 * m.rho() * U * U;
         const Eigen::MatrixXd A0 = linearOperator(m, 0.0).real();
-        const Eigen::VectorXd qc = (m.structure().K - qd * std::cos(th) * A0).lu().solve(qd * rootAngleForce(m, th));
+        const Eigen::VectorXd qc =
+            (m.structure().K - qd * std::cos(th) * A0).lu().solve(qd * rootAngleForce(m, th));
         EXPECT_LT((p.q - qc).norm(), 1e-9 * qc.norm()) << code;
         EXPECT_LT(p.stallStartXi, 0);
     }
@@ -76,7 +77,8 @@ TEST(SteadyDeflection, AnalyticJacobianMatchesCentralDifferences) {
     const double U = 18, th = units::degToRad(12);
     const Eigen::MatrixXd J = steadyJacobian(m, q, U, th);
     Eigen::VectorXd h = Eigen::VectorXd::Constant(2, 1e-7);
-    const Eigen::MatrixXd Jfd = centralDifferenceJacobian([&](const Eigen::VectorXd& x) { return steadyResidual(m, x, U, th); }, q, h);
+    const Eigen::MatrixXd Jfd = centralDifferenceJacobian(
+        [&](const Eigen::VectorXd& x) { return steadyResidual(m, x, U, th); }, q, h);
     EXPECT_LT((J - Jfd).norm(), 1e-6 * J.norm()) << J << "\n\n" << Jfd;
 }
 

@@ -1,6 +1,6 @@
 // Strip aerodynamics: the operators against independent quadratures of the strip integrals.
-#include "core/aero/StaticCurve.h"
 #include "core/aeroelastic/StripAerodynamics.h"
+#include "core/aero/StaticCurve.h"
 #include "core/common/Error.h"
 #include "core/common/Units.h"
 
@@ -39,10 +39,12 @@ TEST(StripAerodynamics, SteadyOperatorMatchesSimpsonQuadrature) {
         for (int i = 0; i < 3; ++i)
             for (int j = 0; j < 3; ++j) {
                 const double ref = l * simpson([&](double xi) {
-                    return aero::spanwiseLiftFactor(xi) * a0 * c * md.phi(i, xi) * md.psi(i, 0.25) * md.phi(j, xi) *
-                           md.psi(j, 0.25, 1) / c;
-                });
-                EXPECT_NEAR(A(i, j).real(), ref, 1e-8 * (std::abs(ref) + A.cwiseAbs().maxCoeff())) << code << i << j;
+                                       return aero::spanwiseLiftFactor(xi) * a0 * c *
+                                              md.phi(i, xi) * md.psi(i, 0.25) * md.phi(j, xi) *
+                                              md.psi(j, 0.25, 1) / c;
+                                   });
+                EXPECT_NEAR(A(i, j).real(), ref, 1e-8 * (std::abs(ref) + A.cwiseAbs().maxCoeff()))
+                    << code << i << j;
                 EXPECT_EQ(A(i, j).imag(), 0.0);
             }
     }
@@ -59,7 +61,8 @@ TEST(StripAerodynamics, OperatorReproducesModalForcesOfGeneralMotion) {
     StripOptions off;
     off.stall = false;
     const ModalHarmonics Q = modalForces(m, q, k, U, 0.0, off);
-    const Eigen::VectorXcd X = q.cos.cast<std::complex<double>>() - std::complex<double>(0, 1) * q.sin;
+    const Eigen::VectorXcd X =
+        q.cos.cast<std::complex<double>>() - std::complex<double>(0, 1) * q.sin;
     const Eigen::VectorXcd QX = 0.5 * m.rho() * U * U * linearOperator(m, k) * X;
     for (int i = 0; i < 3; ++i) {
         EXPECT_NEAR(QX[i].real(), Q.cos[i], 1e-12 * Q.cos.norm());
@@ -82,7 +85,8 @@ TEST(StripAerodynamics, StallTermVanishesBelowTheBreak) {
     EXPECT_LT((on.sin - of.sin).norm(), 1e-12 * of.sin.norm());
     // ... and above it (θ_R = 15°) the stall term lowers the lift on the bending row.
     const ModalHarmonics st = modalForces(m, ModalHarmonics::zero(2), 0.0, 15, units::degToRad(15));
-    const ModalHarmonics lin = modalForces(m, ModalHarmonics::zero(2), 0.0, 15, units::degToRad(15), off);
+    const ModalHarmonics lin =
+        modalForces(m, ModalHarmonics::zero(2), 0.0, 15, units::degToRad(15), off);
     EXPECT_LT(st.mean[0], 0.8 * lin.mean[0]);
 }
 
@@ -90,16 +94,20 @@ TEST(StripAerodynamics, StallTermVanishesBelowTheBreak) {
 // (F a0 θ_R)²/(π AR)) sin θ_R] heave_i dξ (moment zero: a0M = 0).
 TEST(StripAerodynamics, RootAngleForceWithDragMatchesQuadrature) {
     const AeroelasticModel m = model("W-9002");
-    const double th = units::degToRad(6), U = 12, c = m.chord(), l = m.length(), a0 = m.curves().lift.a0();
+    const double th = units::degToRad(6), U = 12, c = m.chord(), l = m.length(),
+                 a0 = m.curves().lift.a0();
     const double ar = 2 * l / c;
     const auto& md = m.structure().modes;
     const ModalHarmonics Q = modalForces(m, ModalHarmonics::zero(2), 0.0, U, th);
-    const double cd0 = 4.923 * th * th * th + 0.1473 * th * th + 0.042 * th + 0.014;  // Appendix C (C-1)
+    const double cd0 =
+        4.923 * th * th * th + 0.1473 * th * th + 0.042 * th + 0.014;  // Appendix C (C-1)
     for (int i = 0; i < 2; ++i) {
-        const double ref = 0.5 * m.rho() * U * U * l * simpson([&](double xi) {
-            const double cl = aero::spanwiseLiftFactor(xi) * a0 * th;
-            return c * (cl * std::cos(th) + (cd0 + cl * cl / (M_PI * ar)) * std::sin(th)) * md.phi(i, xi) * md.psi(i, 0.25);
-        });
+        const double ref =
+            0.5 * m.rho() * U * U * l * simpson([&](double xi) {
+                const double cl = aero::spanwiseLiftFactor(xi) * a0 * th;
+                return c * (cl * std::cos(th) + (cd0 + cl * cl / (M_PI * ar)) * std::sin(th)) *
+                       md.phi(i, xi) * md.psi(i, 0.25);
+            });
         EXPECT_NEAR(Q.mean[i], ref, 1e-8 * std::abs(Q.mean[0]));
     }
 }

@@ -96,14 +96,17 @@ TEST(ThesisTrends, FlutterSpeedFallsWithRootAngleNinetyZeroLayup) {
 // deflection at ~3 U_D, a statically diverged equilibrium — not the physical onset
 // (docs/validation-aeroelastic.md, table of boundary speed versus root angle).
 TEST(ThesisTrends, WashInFlutterSpeedFallsWithRootAngle) {
-    for (const char* code : {"P-1520", "W-1520", "P-3020"}) {  // W-3020 behaves as P-3020 (doc table)
+    for (const char* code :
+         {"P-1520", "W-1520", "P-3020"}) {  // W-3020 behaves as P-3020 (doc table)
         const AeroelasticModel m(structure::bundledSpecimen(code), {});
         const UgResult ug = analyzeUg(m);
         double lastOnset = 1e300, lastCycle = 1e300;
         for (double deg : {1.0, 2.0, 5.0}) {
-            const OnsetStart s = lcoAtSteadyOnset(m, AmplitudeParameter::TipDeflection, units::degToRad(deg), 1e-4, ug);
+            const OnsetStart s = lcoAtSteadyOnset(m, AmplitudeParameter::TipDeflection,
+                                                  units::degToRad(deg), 1e-4, ug);
             ASSERT_TRUE(s.onset.found) << code << " " << deg;
-            ASSERT_TRUE(s.point.status.converged) << code << " " << deg << ": " << s.point.status.reason;
+            ASSERT_TRUE(s.point.status.converged)
+                << code << " " << deg << ": " << s.point.status.reason;
             EXPECT_LT(s.onset.velocity, lastOnset) << code << " " << deg;
             EXPECT_LT(s.point.state.velocity, lastCycle) << code << " " << deg;
             lastOnset = s.onset.velocity;
@@ -119,7 +122,8 @@ TEST(ThesisTrends, WashInFlutterSpeedFallsWithRootAngle) {
 TEST(ThesisTrends, WashOutFlutterSpeedFlatUntilTheRootAngleStalls) {
     for (const char* code : {"P+1520", "W+1520"}) {
         const AeroelasticModel m(structure::bundledSpecimen(code), {});
-        const auto r = flutterBoundary(m, {0.0, units::degToRad(5), units::degToRad(10), units::degToRad(15)});
+        const auto r =
+            flutterBoundary(m, {0.0, units::degToRad(5), units::degToRad(10), units::degToRad(15)});
         ASSERT_EQ(r.points.size(), 4u) << code << ": " << r.status.reason;
         const double u0 = r.points[0].velocity;
         EXPECT_NEAR(r.points[1].velocity, u0, 0.005 * u0) << code;
@@ -144,9 +148,12 @@ TEST(ThesisTrends, WashInLayupHasLowFrequencyFlutterNearDivergence) {
         const SteadyOnset o = steadyInstabilityOnset(m, units::degToRad(1), vs);
         ASSERT_TRUE(o.found) << code;
         EXPECT_NEAR(o.velocity, *l.divergence, 0.10 * *l.divergence) << code;
-        Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(m.structure().K, m.structure().M);
-        const double fb = std::sqrt(es.eigenvalues()[0]) / (2 * M_PI), ft = std::sqrt(es.eigenvalues()[1]) / (2 * M_PI);
-        EXPECT_LT(std::abs(o.frequencyHz - fb), std::abs(o.frequencyHz - ft)) << code << ": " << o.frequencyHz << " Hz";
+        Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(m.structure().K,
+                                                                     m.structure().M);
+        const double fb = std::sqrt(es.eigenvalues()[0]) / (2 * M_PI),
+                     ft = std::sqrt(es.eigenvalues()[1]) / (2 * M_PI);
+        EXPECT_LT(std::abs(o.frequencyHz - fb), std::abs(o.frequencyHz - ft))
+            << code << ": " << o.frequencyHz << " Hz";
         EXPECT_LT(o.frequencyHz, 0.5 * l.frequency) << code;
     }
 }
@@ -161,12 +168,14 @@ TEST(ThesisTrends, WashInBendingLcoFromTheSteadyOnset) {
         const Linear l = linear(code);
         FlutterBoundaryOptions o;
         o.start = LcoStart::SteadyOnset;
-        const auto r = lcoLine(m, AmplitudeParameter::TipDeflection, LcoLine::ConstantRootAngle, units::degToRad(1), {1e-4, 1e-3}, o);
+        const auto r = lcoLine(m, AmplitudeParameter::TipDeflection, LcoLine::ConstantRootAngle,
+                               units::degToRad(1), {1e-4, 1e-3}, o);
         ASSERT_TRUE(r.status.converged) << code << ": " << r.status.reason;
         for (const auto& p : r.points) {
             EXPECT_NEAR(p.state.velocity, *l.divergence, 0.10 * *l.divergence) << code;
             EXPECT_LT(p.frequencyHz, 0.5 * l.frequency) << code;
-            EXPECT_GT(p.tipDeflection.amplitude() / m.semiChord(), 0.5 * p.tipTwist.amplitude()) << code;  // bending-dominated
+            EXPECT_GT(p.tipDeflection.amplitude() / m.semiChord(), 0.5 * p.tipTwist.amplitude())
+                << code;  // bending-dominated
             EXPECT_FALSE(p.farBranch) << code;
         }
     }

@@ -21,7 +21,8 @@ const AeroelasticModel& plate() {
 LcoPoint lcoAt(double rootDeg, double ampDeg) {
     std::vector<double> amps{units::degToRad(0.05)};
     for (double a = 1; a <= ampDeg + 1e-9; a += 1) amps.push_back(units::degToRad(a));
-    const LcoLineResult r = lcoLine(plate(), AmplitudeParameter::TipTwist, LcoLine::ConstantRootAngle, units::degToRad(rootDeg), amps);
+    const LcoLineResult r = lcoLine(plate(), AmplitudeParameter::TipTwist,
+                                    LcoLine::ConstantRootAngle, units::degToRad(rootDeg), amps);
     EXPECT_TRUE(r.status.converged) << r.status.reason;
     return r.points.back();
 }
@@ -49,13 +50,17 @@ TEST(TimeMarching, SmallDisturbanceDecaysBelowAndGrowsAboveFlutter) {
         AeroelasticTimeSystem sys(m, r * uf, 0.0);
         Eigen::VectorXd x = Eigen::VectorXd::Zero(sys.size());
         x[1] = 1e-5;
-        const TimeMarchResult h = timeMarch(sys, x, 0.15);  // ~4 cycles, before stall limits the growth
+        const TimeMarchResult h =
+            timeMarch(sys, x, 0.15);  // ~4 cycles, before stall limits the growth
         ASSERT_TRUE(h.status.converged) << r << ": " << h.status.reason;
-        const CycleMeasures early = measureTail(std::vector<double>(h.time.begin(), h.time.begin() + h.time.size() / 4),
-                                                std::vector<double>(h.tipTwist.begin(), h.tipTwist.begin() + h.time.size() / 4), 0.035);
+        const CycleMeasures early = measureTail(
+            std::vector<double>(h.time.begin(), h.time.begin() + h.time.size() / 4),
+            std::vector<double>(h.tipTwist.begin(), h.tipTwist.begin() + h.time.size() / 4), 0.035);
         const CycleMeasures late = measureTail(h.time, h.tipTwist, 0.035);
-        if (r < 1) EXPECT_LT(late.amplitude, 0.5 * early.amplitude);
-        else EXPECT_GT(late.amplitude, 2 * early.amplitude);
+        if (r < 1)
+            EXPECT_LT(late.amplitude, 0.5 * early.amplitude);
+        else
+            EXPECT_GT(late.amplitude, 2 * early.amplitude);
     }
 }
 
@@ -83,7 +88,8 @@ TEST(TimeMarching, UnstableHbCycleIsLeftAndFloquetAgrees) {
     EXPECT_FALSE(v.stayed);
     EXPECT_FALSE(v.stable.value_or(true));
     AeroelasticTimeSystem sys(plate(), p.state.velocity, p.state.rootAngle);
-    const FloquetResult f = floquetMultipliers(sys, sys.stateOnCycle(p.state), 1 / p.frequencyHz, 200);
+    const FloquetResult f =
+        floquetMultipliers(sys, sys.stateOnCycle(p.state), 1 / p.frequencyHz, 200);
     EXPECT_FALSE(f.stable);
     EXPECT_GT(f.largestNonTrivial, 1.05);
 }

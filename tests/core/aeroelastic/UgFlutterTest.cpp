@@ -1,6 +1,6 @@
 // U-g flutter and divergence against independent determinant computations and limit cases.
-#include "core/aeroelastic/StripAerodynamics.h"
 #include "core/aeroelastic/UgFlutter.h"
+#include "core/aeroelastic/StripAerodynamics.h"
 #include "core/common/Error.h"
 
 #include <Eigen/Eigenvalues>
@@ -40,7 +40,8 @@ TEST(UgFlutter, TwoModeFlutterPointIsARootOfTheClosedFormDeterminant) {
         ASSERT_FALSE(r.flutter.empty()) << code;
         const FlutterPoint& f = r.flutter.front();
         const double b = m.semiChord();
-        const Eigen::Matrix2cd B = m.structure().M.cast<cd>() + m.rho() * b * b / (2 * f.k * f.k) * linearOperator(m, f.k);
+        const Eigen::Matrix2cd B =
+            m.structure().M.cast<cd>() + m.rho() * b * b / (2 * f.k * f.k) * linearOperator(m, f.k);
         const auto [z1, z2] = twoModeRoots(B, m.structure().K);
         const cd z = std::abs(z1.imag() / z1.real()) < std::abs(z2.imag() / z2.real()) ? z1 : z2;
         EXPECT_LT(std::abs(z.imag() / z.real()), 1e-8) << code;
@@ -74,7 +75,9 @@ TEST(UgFlutter, DivergenceMatchesClosedFormDeterminant) {
     for (const char* code : {"P-0290", "W-1520"}) {
         const AeroelasticModel m = model(code);
         const Eigen::Matrix2d K = m.structure().K, A = linearOperator(m, 0.0).real();
-        const double a = A.determinant(), b = -(K(0, 0) * A(1, 1) + K(1, 1) * A(0, 0) - K(0, 1) * A(1, 0) - K(1, 0) * A(0, 1)),
+        const double a = A.determinant(),
+                     b = -(K(0, 0) * A(1, 1) + K(1, 1) * A(0, 0) - K(0, 1) * A(1, 0) -
+                           K(1, 0) * A(0, 1)),
                      c = K.determinant();
         // A(0)'s bending column is zero (heave gives no angle at k = 0), so det A(0) = 0 and the
         // quadratic degenerates to b λ + c = 0 — the classical torsional divergence with the
@@ -110,7 +113,8 @@ TEST(UgFlutter, BranchesAreContinuousAcrossTheSweep) {
         for (size_t i = 1; i < br.points.size(); ++i) {
             const auto &a = br.points[i - 1], &b = br.points[i];
             if (!std::isfinite(a.frequencyHz) || !std::isfinite(b.frequencyHz)) continue;
-            EXPECT_LT(std::abs(b.frequencyHz - a.frequencyHz), 0.1 * a.frequencyHz) << br.startMode << " at k = " << b.k;
+            EXPECT_LT(std::abs(b.frequencyHz - a.frequencyHz), 0.1 * a.frequencyHz)
+                << br.startMode << " at k = " << b.k;
         }
 }
 
@@ -126,7 +130,8 @@ TEST(UgFlutter, StructuralDampingRaisesTheFlutterSpeed) {
     EXPECT_GT(r1.flutter.front().velocity, r0.flutter.front().velocity);
     const UgEigen e = ugEigen(m, r1.flutter.front().k);
     double best = 1e9;
-    for (int j = 0; j < e.Z.size(); ++j) best = std::min(best, std::abs(e.Z[j].imag() / e.Z[j].real() - 0.03));
+    for (int j = 0; j < e.Z.size(); ++j)
+        best = std::min(best, std::abs(e.Z[j].imag() / e.Z[j].real() - 0.03));
     EXPECT_LT(best, 1e-8);
 }
 
@@ -140,5 +145,6 @@ TEST(UgFlutter, RejectsBadOptions) {
     o.kPoints = 1;
     EXPECT_THROW(analyzeUg(m, o), InputError);
     bool called = false;
-    EXPECT_THROW(analyzeUg(m, {}, [&](double, const std::string&) { return called = true, false; }), Cancelled);
+    EXPECT_THROW(analyzeUg(m, {}, [&](double, const std::string&) { return called = true, false; }),
+                 Cancelled);
 }

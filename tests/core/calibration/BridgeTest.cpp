@@ -26,14 +26,16 @@ TEST(Bridge, HandValuesAtOneThousandMicrostrain) {
     const double eps = 1000e-6;
     EXPECT_NEAR(ratioFromStrain(eps, config(BridgeType::Full)) * 1e3, 2.0, 1e-12);
     EXPECT_NEAR(ratioFromStrain(eps, config(BridgeType::Half)) * 1e3, 1.0, 1e-12);
-    EXPECT_NEAR(ratioFromStrain(eps, config(BridgeType::Quarter)) * 1e3, 0.002 / 4.004 * 1e3, 1e-12);
+    EXPECT_NEAR(ratioFromStrain(eps, config(BridgeType::Quarter)) * 1e3, 0.002 / 4.004 * 1e3,
+                1e-12);
     // and back: 2 mV/V from a full bridge at GF 2 is 1000 microstrain.
     EXPECT_NEAR(strainFromRatio(2e-3, config(BridgeType::Full)), 1000e-6, 1e-15);
     EXPECT_NEAR(strainFromRatio(1e-3, config(BridgeType::Half)), 1000e-6, 1e-15);
 }
 
 // Amplifier output: V_r = V_out/(G V_ex). The thesis' bending bridge (two-arm, GF 2.055): at
-// 5 V excitation and gain 500, 1.0275 V out is 0.411 mV/V, i.e. eps = 2 * 0.411e-3 / 2.055 = 400e-6.
+// 5 V excitation and gain 500, 1.0275 V out is 0.411 mV/V, i.e. eps = 2 * 0.411e-3 / 2.055 =
+// 400e-6.
 TEST(Bridge, VoltsThroughGainAndExcitation) {
     BridgeConfig c = config(BridgeType::Half, 2.055, 5.0, 500.0);
     EXPECT_NEAR(bridgeMvPerV(1.0275, c), 0.411, 1e-12);

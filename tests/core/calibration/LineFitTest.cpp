@@ -40,12 +40,14 @@ TEST(LineFit, HandComputedSmallDataset) {
 
 // NIST StRD "Norris" (calibration of ozone monitors), certified values to 15 digits.
 TEST(LineFit, NistNorrisCertifiedValues) {
-    const std::vector<double> y = {0.1, 338.8, 118.1, 888.0, 9.2, 228.1, 668.5, 998.5, 449.1, 778.9, 559.2, 0.3,
-                                   0.1, 778.1, 668.8, 339.3, 448.9, 10.8, 557.7, 228.3, 998.0, 888.8, 119.6, 0.3,
-                                   0.6, 557.6, 339.3, 888.0, 998.5, 778.9, 10.2, 117.6, 228.9, 668.4, 449.2, 0.2};
-    const std::vector<double> x = {0.2, 337.4, 118.2, 884.6, 10.1, 226.5, 666.3, 996.3, 448.6, 777.0, 558.2, 0.4,
-                                   0.6, 775.5, 666.9, 338.0, 447.5, 11.6, 556.0, 228.1, 995.8, 887.6, 120.2, 0.3,
-                                   0.3, 556.8, 339.1, 887.2, 999.0, 779.0, 11.1, 118.3, 229.2, 669.1, 448.9, 0.5};
+    const std::vector<double> y = {0.1,   338.8, 118.1, 888.0, 9.2,   228.1, 668.5, 998.5, 449.1,
+                                   778.9, 559.2, 0.3,   0.1,   778.1, 668.8, 339.3, 448.9, 10.8,
+                                   557.7, 228.3, 998.0, 888.8, 119.6, 0.3,   0.6,   557.6, 339.3,
+                                   888.0, 998.5, 778.9, 10.2,  117.6, 228.9, 668.4, 449.2, 0.2};
+    const std::vector<double> x = {0.2,   337.4, 118.2, 884.6, 10.1,  226.5, 666.3, 996.3, 448.6,
+                                   777.0, 558.2, 0.4,   0.6,   775.5, 666.9, 338.0, 447.5, 11.6,
+                                   556.0, 228.1, 995.8, 887.6, 120.2, 0.3,   0.3,   556.8, 339.1,
+                                   887.2, 999.0, 779.0, 11.1,  118.3, 229.2, 669.1, 448.9, 0.5};
     LineFit f = fitLine(x, y);
     EXPECT_NEAR(f.intercept, -0.262323073774029, 1e-12);
     EXPECT_NEAR(f.slope, 1.00211681802045, 1e-13);
@@ -56,7 +58,8 @@ TEST(LineFit, NistNorrisCertifiedValues) {
 }
 
 // Externally studentised residuals by a second method: refit without point i and divide the
-// deleted prediction error by its own standard error s_(i) sqrt(1 + 1/(n-1) + (x_i - x_bar_(i))^2/Sxx_(i)).
+// deleted prediction error by its own standard error s_(i) sqrt(1 + 1/(n-1) + (x_i -
+// x_bar_(i))^2/Sxx_(i)).
 TEST(LineFit, StudentizedResidualsEqualDeletedPredictionErrors) {
     std::vector<double> x = {0, 1, 2, 3, 4, 5, 6, 7, 8};
     std::vector<double> y = {0.1, 1.9, 4.2, 5.8, 8.3, 9.9, 12.1, 14.2, 15.7};
@@ -101,12 +104,14 @@ TEST(LineFit, CalibrationIntervalEndpointsSolveTheDefiningEquation) {
         const double t = stats::studentTQuantile(0.975, f.n - 2);
         for (double x : {iv.lower, iv.upper}) {
             const double dx = x - f.meanX;
-            EXPECT_NEAR(std::fabs(y0 - f.predict(x)), t * f.residualSE * std::sqrt(1.0 / m + 1.0 / f.n + dx * dx / f.sxx), 1e-10);
+            EXPECT_NEAR(std::fabs(y0 - f.predict(x)),
+                        t * f.residualSE * std::sqrt(1.0 / m + 1.0 / f.n + dx * dx / f.sxx), 1e-10);
         }
         EXPECT_LT(iv.lower, iv.estimate);
         EXPECT_GT(iv.upper, iv.estimate);
         const double dx = iv.estimate - f.meanX;
-        const double approx = t * f.residualSE / f.slope * std::sqrt(1.0 / m + 1.0 / f.n + dx * dx / f.sxx);
+        const double approx =
+            t * f.residualSE / f.slope * std::sqrt(1.0 / m + 1.0 / f.n + dx * dx / f.sxx);
         EXPECT_NEAR(iv.upper - iv.lower, 2 * approx, 0.02 * approx);
     }
 }
@@ -146,7 +151,7 @@ TEST(LineFit, MonteCarloStandardErrorsAndCoverage) {
     const double meanB = sumB / trials, varB = sumB2 / trials - meanB * meanB;
     const double trueVar = sigma * sigma / f_sxx(x);
     EXPECT_NEAR(meanB, b, 4 * std::sqrt(trueVar / trials));
-    EXPECT_NEAR(varB / trueVar, 1.0, 0.07);             // sd of a variance estimate: sqrt(2/4000) = 0.022
+    EXPECT_NEAR(varB / trueVar, 1.0, 0.07);  // sd of a variance estimate: sqrt(2/4000) = 0.022
     EXPECT_NEAR(sumSE2 / trials / trueVar, 1.0, 0.02);  // E[s^2] = sigma^2
     EXPECT_NEAR(coverSlope / double(trials), 0.95, 0.010);
     EXPECT_NEAR(coverPred / double(trials), 0.95, 0.010);

@@ -55,7 +55,8 @@ TEST(Manometer, HandCalculationMillimetresStatedDensity) {
 TEST(Manometer, ReadingForVelocityInvertsTheReading) {
     ManometerSettings s;
     AirState air;
-    for (double r : {0.0, 0.37, 1.0, 3.9}) EXPECT_NEAR(manometerReadingForVelocity(tunnelVelocity(r, s, air), s, air), r, 1e-12);
+    for (double r : {0.0, 0.37, 1.0, 3.9})
+        EXPECT_NEAR(manometerReadingForVelocity(tunnelVelocity(r, s, air), s, air), r, 1e-12);
     // Velocity scales as the square root of the reading.
     EXPECT_NEAR(tunnelVelocity(4.0, s, air), 2.0 * tunnelVelocity(1.0, s, air), 1e-12);
 }

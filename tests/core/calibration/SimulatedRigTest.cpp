@@ -1,20 +1,20 @@
 // The simulated rig (issue 7 item 6) against the instrument it inverts, and the path
 // simulated static test -> calibration -> run record -> reduction -> run fields.
-#include "core/lab/CalibrationRecord.h"
-#include "core/lab/LabStaticTest.h"
-#include "core/calibration/RunConversion.h"
 #include "core/calibration/SimulatedRig.h"
+#include "core/calibration/RunConversion.h"
 #include "core/calibration/StaticCalibration.h"
 #include "core/common/Error.h"
 #include "core/common/Units.h"
+#include "core/lab/CalibrationRecord.h"
+#include "core/lab/LabStaticTest.h"
 #include "core/laminate/Material.h"
 #include "core/signal/Reduction.h"
 #include "core/structure/FreeVibration.h"
 #include "core/structure/Specimen.h"
 
-#include <gtest/gtest.h>
 #include <algorithm>
 #include <cmath>
+#include <gtest/gtest.h>
 #include <random>
 
 using namespace flutter;
@@ -24,12 +24,14 @@ namespace {
 structure::StructuralModel model() {
     structure::StructuralOptions o;
     o.modes = 5;
-    return structure::buildStructuralModel(structure::bundledSpecimen("W-0290"), laminate::MaterialLibrary::bundled(), o);
+    return structure::buildStructuralModel(structure::bundledSpecimen("W-0290"),
+                                           laminate::MaterialLibrary::bundled(), o);
 }
 SimulatedInstrument instrument(const structure::StructuralModel& m) {
     return defaultInstrument(m.length, m.laminate.thickness);
 }
-StaticReadings pooled(const structure::StructuralModel& m, const SimulatedInstrument& ins, unsigned seed) {
+StaticReadings pooled(const structure::StructuralModel& m, const SimulatedInstrument& ins,
+                      unsigned seed) {
     StaticRigOptions o;
     o.seed = seed;
     o.stepsEachWay = 10;
@@ -45,7 +47,7 @@ TEST(SimulatedRig, StaticTestLoadsAreFiveGramStepsAndMarkedSimulated) {
     const auto c = simulateMomentTest(m, instrument(m), o);
     ASSERT_EQ(f.points.size(), 9u);
     EXPECT_NE(f.label.find("SIMULATED"), std::string::npos);  // for people
-    EXPECT_TRUE(f.simulated);                                  // for programs
+    EXPECT_TRUE(f.simulated);                                 // for programs
     EXPECT_TRUE(c.simulated);
     EXPECT_EQ(staticLoadKind(f), StaticLoadKind::Force);
     EXPECT_EQ(staticLoadKind(c), StaticLoadKind::Couple);
@@ -79,7 +81,8 @@ TEST(SimulatedRig, CalibrationRecoversTheInstrumentSensitivity) {
     // sqrt(2) sd / c), plus the output noise: s = sqrt(b^2 2 sd^2 / c^2 + sd_out^2), within 30%
     // (n = 42: the SD of s is ~11%).
     const double sd = StaticRigOptions{}.pointerNoiseM;
-    const double sT = std::sqrt(tTrue * tTrue * 2 * sd * sd / (m.chord * m.chord) + ins.outputNoiseV * ins.outputNoiseV);
+    const double sT = std::sqrt(tTrue * tTrue * 2 * sd * sd / (m.chord * m.chord) +
+                                ins.outputNoiseV * ins.outputNoiseV);
     EXPECT_NEAR(fit.torsion.line.residualSE / sT, 1.0, 0.3);
 }
 
@@ -107,7 +110,9 @@ TEST(SimulatedRig, StoredInterceptStandardErrorMatchesMonteCarloScatter) {
     for (int k = 0; k < N; ++k) {
         StaticReadings t;
         t.specimenCode = "X";
-        for (double xi : x) t.points.push_back({0, 0, xi, xi, 0.5 + 2 * xi + 0.2 * n01(rng), 1 + xi + 0.1 * n01(rng)});
+        for (double xi : x)
+            t.points.push_back(
+                {0, 0, xi, xi, 0.5 + 2 * xi + 0.2 * n01(rng), 1 + xi + 0.1 * n01(rng)});
         const auto rec = toCalibrationRecords(fitStaticCalibration(t), t);
         s1 += rec.bending.intercept;
         s2 += rec.bending.intercept * rec.bending.intercept;
@@ -124,7 +129,8 @@ TEST(SimulatedRig, VibrationFrequenciesScatterAboutTheModel) {
     const auto t = simulateVibrationTest(m, o);
     const auto v = structure::freeVibration(m);
     ASSERT_EQ(t.modes.size(), size_t(v.frequenciesHz.size()));
-    for (size_t k = 0; k < t.modes.size(); ++k) EXPECT_NEAR(t.modes[k].frequency / v.frequenciesHz(k), 1.0, 0.05);
+    for (size_t k = 0; k < t.modes.size(); ++k)
+        EXPECT_NEAR(t.modes[k].frequency / v.frequenciesHz(k), 1.0, 0.05);
     EXPECT_TRUE(t.simulated);
     o.relativeScatter = 0;
     EXPECT_DOUBLE_EQ(simulateVibrationTest(m, o).modes[0].frequency, v.frequenciesHz(0));
@@ -147,10 +153,12 @@ TEST(SimulatedRig, ModeShapesAreA3By5GridOfThePredictedModeWithTheStatedNoise) {
             EXPECT_LE(p.x, m.length * (1 + 1e-12));
             EXPECT_GE(p.y, -1e-15);
             EXPECT_LE(p.y, m.chord * (1 + 1e-12));
-            peak = std::max(peak, std::abs(m.deflection(v.shapes.col(k), p.x, 0.5 * m.chord - p.y)));
+            peak =
+                std::max(peak, std::abs(m.deflection(v.shapes.col(k), p.x, 0.5 * m.chord - p.y)));
         }
         for (const auto& p : pts)
-            EXPECT_NEAR(p.amplitude, m.deflection(v.shapes.col(k), p.x, 0.5 * m.chord - p.y) / peak, 1e-9);
+            EXPECT_NEAR(p.amplitude, m.deflection(v.shapes.col(k), p.x, 0.5 * m.chord - p.y) / peak,
+                        1e-9);
     }
     // The first mode of the plate is first bending: one sign everywhere, growing to the tip.
     const auto& b = clean.modes[0].shapePoints;
@@ -164,7 +172,9 @@ TEST(SimulatedRig, ModeShapesAreA3By5GridOfThePredictedModeWithTheStatedNoise) {
     int n = 0;
     for (size_t k = 0; k < noisy.modes.size(); ++k)
         for (size_t i = 0; i < noisy.modes[k].shapePoints.size(); ++i, ++n)
-            ss += std::pow(noisy.modes[k].shapePoints[i].amplitude - clean.modes[k].shapePoints[i].amplitude, 2);
+            ss += std::pow(noisy.modes[k].shapePoints[i].amplitude -
+                               clean.modes[k].shapePoints[i].amplitude,
+                           2);
     const double sd = std::sqrt(ss / n);
     EXPECT_NEAR(sd / 0.02, 1.0, 4.0 / std::sqrt(2.0 * n));
     o.shapeNoise = -1;
@@ -176,13 +186,15 @@ TEST(SimulatedRig, RunThroughCalibrationAndReductionRecoversTheTipMotion) {
     const auto m = model();
     const auto ins = instrument(m);
     const auto fit = fitStaticCalibration(pooled(m, ins, 7));
-    const double w0 = 0.012, th0 = units::degToRad(3), aw = 0.004, ath = units::degToRad(2), f = 23.7;
+    const double w0 = 0.012, th0 = units::degToRad(3), aw = 0.004, ath = units::degToRad(2),
+                 f = 23.7;
     RunRigOptions ro;
     ro.velocity = 30;
     ro.rootAngle = units::degToRad(2);
     ro.durationS = 2.0;
     ro.sampleRateHz = 500;
-    const auto sim = simulateRun(sinusoidalResponse(w0, th0, aw, ath, f, units::degToRad(-40)), ins, ro);
+    const auto sim =
+        simulateRun(sinusoidalResponse(w0, th0, aw, ath, f, units::degToRad(-40)), ins, ro);
     EXPECT_TRUE(sim.run.simulated);
     EXPECT_TRUE(sim.history.simulated);
     EXPECT_NE(sim.run.notes.find("synthetic sinusoid"), std::string::npos);
@@ -230,5 +242,6 @@ TEST(SimulatedRig, RejectsBadSettings) {
     ins.bendingStrainPerM = -1;
     EXPECT_THROW(simulateForceTest(m, ins, {}), InputError);
     RunRigOptions ro;
-    EXPECT_THROW(simulateRun(sinusoidalResponse(0, 0, 0, 0, 1, 0), instrument(m), ro), InputError);  // velocity 0
+    EXPECT_THROW(simulateRun(sinusoidalResponse(0, 0, 0, 0, 1, 0), instrument(m), ro),
+                 InputError);  // velocity 0
 }

@@ -13,7 +13,8 @@ using namespace flutter::calibration;
 namespace {
 // A static test: bending loads (w varied, theta ~ 0) then torsion moments (theta varied),
 // outputs y = offset + S x (+ noise).
-StaticReadings makeTest(const Eigen::Matrix2d& S, const Eigen::Vector2d& off, double sigma, unsigned seed) {
+StaticReadings makeTest(const Eigen::Matrix2d& S, const Eigen::Vector2d& off, double sigma,
+                        unsigned seed) {
     std::mt19937 rng(seed);
     std::normal_distribution<double> noise(0, sigma);
     StaticReadings t;
@@ -82,7 +83,8 @@ TEST(StaticCalibration, CoupledMatrixRemovesCrossTalkBias) {
     const Eigen::Vector2d x(0.0, 0.05);  // pure twist
     const Eigen::Vector2d y = S * x;
     EXPECT_NEAR(convertReading(f, y(0), y(1)).tipDeflectionM.estimate, 0.0, 1e-5);
-    EXPECT_GT(std::fabs(convertReading(f, y(0), y(1), 0.95, 1, false).tipDeflectionM.estimate), 1e-3);
+    EXPECT_GT(std::fabs(convertReading(f, y(0), y(1), 0.95, 1, false).tipDeflectionM.estimate),
+              1e-3);
 }
 
 // Second method for the coupled interval: when the design's twist column is orthogonal to the
@@ -111,7 +113,8 @@ TEST(StaticCalibration, CoupledIntervalReducesToLineIntervalForOrthogonalDesign)
     const double mw = 0.015, sww = 4 * 0.0001 * (2.25 + 0.25 + 0.25 + 2.25) / 2, stt = 8 * 0.0004;
     const double lever = 1.0 / 8 + (x0 - mw) * (x0 - mw) / sww + th0 * th0 / stt;
     // S is not exactly diagonal (noise), so compare with the first-order expression to 1%.
-    const double hw = tq * c.residualSE(0) / std::fabs(c.sensitivity(0, 0)) * std::sqrt(0.5 + lever);
+    const double hw =
+        tq * c.residualSE(0) / std::fabs(c.sensitivity(0, 0)) * std::sqrt(0.5 + lever);
     EXPECT_NEAR(r.tipDeflectionM.upper - x0, hw, 0.01 * hw);
     EXPECT_NEAR(c.designInverse(1, 1), 1.0 / sww, 1e-9 / sww);
 }
@@ -126,7 +129,8 @@ TEST(StaticCalibration, OscillationPhasorsConvertBack) {
     using C = std::complex<double>;
     const C w = std::polar(0.005, 0.0), th = std::polar(0.02, M_PI / 3);
     const C yb = S(0, 0) * w + S(0, 1) * th, yt = S(1, 0) * w + S(1, 1) * th;
-    PhysicalOscillation o = convertOscillation(f, std::abs(yb), std::arg(yb), std::abs(yt), std::arg(yt));
+    PhysicalOscillation o =
+        convertOscillation(f, std::abs(yb), std::arg(yb), std::abs(yt), std::arg(yt));
     EXPECT_NEAR(o.tipDeflectionAmplitudeM, 0.005, 1e-12);
     EXPECT_NEAR(o.tipDeflectionPhaseRad, 0.0, 1e-9);
     EXPECT_NEAR(o.tipTwistAmplitudeRad, 0.02, 1e-12);

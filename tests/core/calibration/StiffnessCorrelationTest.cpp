@@ -6,8 +6,8 @@
 #include "core/laminate/Material.h"
 #include "core/structure/Specimen.h"
 
-#include <gtest/gtest.h>
 #include <cmath>
+#include <gtest/gtest.h>
 #include <random>
 
 using namespace flutter;
@@ -18,7 +18,8 @@ namespace {
 structure::StructuralModel wingModel() {
     structure::StructuralOptions o;
     o.modes = 5;
-    return structure::buildStructuralModel(structure::bundledSpecimen("W-0290"), laminate::MaterialLibrary::bundled(), o);
+    return structure::buildStructuralModel(structure::bundledSpecimen("W-0290"),
+                                           laminate::MaterialLibrary::bundled(), o);
 }
 
 // K22^C that doubles the torsional stiffness at 10 deg of tip twist.
@@ -30,9 +31,9 @@ double stiffeningFor10Deg(const structure::StructuralModel& m) {
 }
 
 // Moment test points to ~12 deg (couple) plus force points, from the model with K, plus noise.
-std::vector<StaticReading> modelPoints(const structure::StructuralModel& m, double K, double twistNoise,
-                                         double deflNoise, unsigned seed, double scaleDeflection = 1,
-                                         double scaleTwist = 1) {
+std::vector<StaticReading> modelPoints(const structure::StructuralModel& m, double K,
+                                       double twistNoise, double deflNoise, unsigned seed,
+                                       double scaleDeflection = 1, double scaleTwist = 1) {
     std::mt19937_64 rng(seed);
     std::normal_distribution<double> n01(0, 1);
     // Linear moment per degree, for a load range reaching ~12 deg linear twist.

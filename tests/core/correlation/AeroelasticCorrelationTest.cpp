@@ -26,8 +26,10 @@ const aeroelastic::AeroelasticModel& model() {
 
 TEST(AeroelasticCorrelation, MeasuredOnsetIsTheLowestFlutteringRunPerRootAngle) {
     const std::vector<lab::WindTunnelRun> runs{
-        run(1, 20, 2, false), run(2, 26, 2, true, 30), run(3, 24, 2.004, true, 28), run(4, 22, 2, false),
-        run(5, 15, 5, false), run(6, 18, 5, true, 31, lab::RunStatus::Aborted), run(7, 30, -1, true, 25)};
+        run(1, 20, 2, false),        run(2, 26, 2, true, 30),
+        run(3, 24, 2.004, true, 28), run(4, 22, 2, false),
+        run(5, 15, 5, false),        run(6, 18, 5, true, 31, lab::RunStatus::Aborted),
+        run(7, 30, -1, true, 25)};
     const auto rows = correlation::measuredFlutterOnsets(runs, units::degToRad(0.01));
     ASSERT_EQ(rows.size(), 3u);
     EXPECT_NEAR(units::radToDeg(rows[0].rootAngle), -1, 1e-12);
@@ -46,7 +48,8 @@ TEST(AeroelasticCorrelation, BoundaryAtZeroRootAngleAgreesWithUg) {
     ASSERT_EQ(c.flutter.size(), 1u);
     ASSERT_TRUE(c.flutter[0].predictedVelocity && c.ugFlutterVelocity);
     EXPECT_NEAR(*c.flutter[0].predictedVelocity, *c.ugFlutterVelocity, 5e-3 * *c.ugFlutterVelocity);
-    EXPECT_NEAR(*c.flutter[0].predictedFrequency, *c.ugFlutterFrequency, 5e-3 * *c.ugFlutterFrequency);
+    EXPECT_NEAR(*c.flutter[0].predictedFrequency, *c.ugFlutterFrequency,
+                5e-3 * *c.ugFlutterFrequency);
     EXPECT_TRUE(c.predictedDivergence);
     EXPECT_TRUE(c.notConverged.empty());
 }
@@ -58,7 +61,8 @@ TEST(AeroelasticCorrelation, NonConvergedBoundaryLeavesThePredictionAbsentWithTh
     ASSERT_EQ(c.flutter.size(), 1u);
     EXPECT_FALSE(c.flutter[0].predictedVelocity);
     EXPECT_FALSE(c.flutter[0].predictedFrequency);
-    EXPECT_EQ(c.flutter[0].missingReason.rfind("not converged", 0), 0u) << c.flutter[0].missingReason;
+    EXPECT_EQ(c.flutter[0].missingReason.rfind("not converged", 0), 0u)
+        << c.flutter[0].missingReason;
     ASSERT_FALSE(c.notConverged.empty());
     EXPECT_NE(c.notConverged[0].find("flutter boundary"), std::string::npos);
 }

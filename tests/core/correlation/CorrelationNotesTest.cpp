@@ -12,7 +12,8 @@ TEST(CorrelationNotes, AssumedMaterialsSimulatedRunsAndNonConvergenceOnceEach) {
     n.addMaterials(wing, lib);
     const auto* foam = lib.findIsotropic(wing.fairingMaterial);
     ASSERT_TRUE(foam);
-    ASSERT_EQ(foam->status, laminate::MaterialStatus::Assumed);  // the bundled foam is a placeholder
+    ASSERT_EQ(foam->status,
+              laminate::MaterialStatus::Assumed);  // the bundled foam is a placeholder
     const std::string assumed = "Assumed material: " + foam->name;
     int found = 0;
     for (const auto& l : n.lines()) found += l.rfind(assumed, 0) == 0;
@@ -23,7 +24,9 @@ TEST(CorrelationNotes, AssumedMaterialsSimulatedRunsAndNonConvergenceOnceEach) {
     n.addSimulatedRuns("T", std::vector<lab::WindTunnelRun>(2));
     n.addNotConverged("flutter boundary", "iteration limit");
     const auto& l = n.lines();
-    EXPECT_NE(std::find(l.begin(), l.end(), "Simulated data: 1 of 3 runs of series 'S' are simulated, not measured"), l.end());
+    EXPECT_NE(std::find(l.begin(), l.end(),
+                        "Simulated data: 1 of 3 runs of series 'S' are simulated, not measured"),
+              l.end());
     EXPECT_EQ(l.back(), "Did not converge: flutter boundary: iteration limit");
     for (const auto& x : l) EXPECT_EQ(x.find("series 'T'"), std::string::npos);
 }

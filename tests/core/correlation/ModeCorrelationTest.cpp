@@ -10,7 +10,8 @@ using namespace flutter;
 
 namespace {
 structure::StructuralModel plate() {
-    return structure::buildStructuralModel(structure::bundledSpecimen("P-0290"), laminate::MaterialLibrary::bundled());
+    return structure::buildStructuralModel(structure::bundledSpecimen("P-0290"),
+                                           laminate::MaterialLibrary::bundled());
 }
 lab::VibrationTest test(std::vector<std::pair<std::string, double>> modes) {
     lab::VibrationTest t;
@@ -27,7 +28,9 @@ TEST(ModeCorrelation, FirstBendingIsTheCantileverBeamFrequency) {
     ASSERT_GE(modes.size(), 2u);
     EXPECT_EQ(modes[0].label, "1B");
     const double eps = 1.8751040687;
-    const double f = eps * eps / (2 * M_PI) * std::sqrt(m.laminate.D(0, 0) / (m.laminate.massPerArea * std::pow(m.length, 4)));
+    const double f =
+        eps * eps / (2 * M_PI) *
+        std::sqrt(m.laminate.D(0, 0) / (m.laminate.massPerArea * std::pow(m.length, 4)));
     // The chordwise mode can only soften it, by at most the anticlastic factor in stiffness.
     const auto& D = m.laminate.D;
     const double soft = D(0, 1) * D(0, 1) / (D(0, 0) * D(1, 1));
@@ -40,7 +43,8 @@ TEST(ModeCorrelation, PairsByLabelThenByFrequencyOrder) {
     const auto m = plate();
     const auto pred = correlation::predictedModes(m);
     // Labels out of order, one unlabelled mode: 1T and 1B by label, "mode 3" to the lowest left.
-    const auto rows = correlation::correlateModes(m, test({{"1T", 40}, {"mode 3", 70}, {"1B", 11}}));
+    const auto rows =
+        correlation::correlateModes(m, test({{"1T", 40}, {"mode 3", 70}, {"1B", 11}}));
     ASSERT_EQ(rows.size(), 3u);
     EXPECT_EQ(rows[0].predictedMode, "1st torsion");
     EXPECT_EQ(rows[2].predictedMode, "1st bending");
@@ -54,7 +58,8 @@ TEST(ModeCorrelation, PairsByLabelThenByFrequencyOrder) {
 TEST(ModeCorrelation, MacOfAGivenShape) {
     const auto m = plate();
     const auto pred = correlation::predictedModes(m);
-    std::map<std::string, Eigen::VectorXd> shapes{{"1B", -2.0 * pred[0].shape}, {"1T", pred[0].shape}};
+    std::map<std::string, Eigen::VectorXd> shapes{{"1B", -2.0 * pred[0].shape},
+                                                  {"1T", pred[0].shape}};
     const auto rows = correlation::correlateModes(m, test({{"1B", 11}, {"1T", 40}}), shapes);
     EXPECT_NEAR(*rows[0].mac, 1.0, 1e-12);  // scale and sign do not matter
     // Uncoupled plate (D16 = D26 = 0, no bending–torsion mass coupling): the 1B shape has no
@@ -74,7 +79,8 @@ TEST(ModeCorrelation, MoreMeasuredModesThanPredictedLeavesTheRestUnpaired) {
 
 namespace {
 // A 3 (chord) × 5 (span) grid of points, as the simulated rig measures (y from the leading edge).
-std::vector<lab::ModeShapePoint> grid(const structure::StructuralModel& m, const Eigen::VectorXd& q, double scale = 1) {
+std::vector<lab::ModeShapePoint> grid(const structure::StructuralModel& m, const Eigen::VectorXd& q,
+                                      double scale = 1) {
     std::vector<lab::ModeShapePoint> pts;
     for (int i = 1; i <= 5; ++i)
         for (int j = 0; j < 3; ++j) {
@@ -88,7 +94,9 @@ std::vector<lab::ModeShapePoint> grid(const structure::StructuralModel& m, const
 TEST(ModeCorrelation, MacOfAPredictedModeAgainstItselfAtThePointsIsOne) {
     const auto m = plate();
     const auto pred = correlation::predictedModes(m);
-    for (const auto& p : pred) EXPECT_NEAR(correlation::shapeMac(m, p.shape, grid(m, p.shape, -3.5)), 1.0, 1e-12) << p.name;
+    for (const auto& p : pred)
+        EXPECT_NEAR(correlation::shapeMac(m, p.shape, grid(m, p.shape, -3.5)), 1.0, 1e-12)
+            << p.name;
     // The sampling is w(x, c/2 − y): at the leading edge (y = 0) the model's +c/2.
     const Eigen::VectorXd w = correlation::sampleAtPoints(m, pred[1].shape, {{m.length, 0, 0}});
     EXPECT_DOUBLE_EQ(w(0), m.deflection(pred[1].shape, m.length, m.chord / 2));

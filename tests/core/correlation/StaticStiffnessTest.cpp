@@ -9,7 +9,8 @@ using namespace flutter;
 
 namespace {
 structure::StructuralModel plate(const std::string& code = "P-0290") {
-    return structure::buildStructuralModel(structure::bundledSpecimen(code), laminate::MaterialLibrary::bundled());
+    return structure::buildStructuralModel(structure::bundledSpecimen(code),
+                                           laminate::MaterialLibrary::bundled());
 }
 lab::StaticTest syntheticTest(double kb, double kt, double position, double chord) {
     lab::StaticTest t;
@@ -19,8 +20,10 @@ lab::StaticTest syntheticTest(double kb, double kt, double position, double chor
     for (int i = 0; i < 6; ++i) {
         lab::StaticTestPoint p;
         p.sequence = i + 1;
-        if (i % 2) p.load = 0.4 * i;
-        else p.weights = 0.4 * i / 9.80665;  // hung masses, converted with g
+        if (i % 2)
+            p.load = 0.4 * i;
+        else
+            p.weights = 0.4 * i / 9.80665;   // hung masses, converted with g
         p.deflection = 0.4 * i / kb - 2e-4;  // pointer zero offset
         p.twist = 0.4 * i * arm / kt + 1e-3;
         t.points.push_back(p);
@@ -49,7 +52,8 @@ TEST(StaticStiffness, PredictedBendingStiffnessIsTheCantileverBeamsForAnUncouple
     ASSERT_TRUE(r.bending.predicted);
     const double beam = 3 * m.laminate.D(0, 0) * m.chord / std::pow(m.length, 3);
     const auto& D = m.laminate.D;
-    EXPECT_GE(*r.bending.predicted, beam * (1 - D(0, 1) * D(0, 1) / (D(0, 0) * D(1, 1))) * (1 - 1e-6));
+    EXPECT_GE(*r.bending.predicted,
+              beam * (1 - D(0, 1) * D(0, 1) / (D(0, 0) * D(1, 1))) * (1 - 1e-6));
     EXPECT_LT(*r.bending.predicted, beam * 1.01);
     EXPECT_FALSE(r.torsion.predicted);  // no moment arm
     EXPECT_FALSE(r.torsion.measured);

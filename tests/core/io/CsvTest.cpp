@@ -6,8 +6,8 @@
 using namespace flutter;
 
 TEST(Csv, QuotesCommasNewlinesAndCommentsRoundTrip) {
-    const std::vector<std::string> fields = {"plain", "a,b", "say \"hi\"", "two\nlines",
-                                             "<script>", "Dugundji — ü"};
+    const std::vector<std::string> fields = {"plain",      "a,b",      "say \"hi\"",
+                                             "two\nlines", "<script>", "Dugundji — ü"};
     const std::string text = "# comment one\nh1,h2,h3,h4,h5,h6\n" + csv::joinRow(fields) + "\r\n";
     csv::Table t = csv::parse(text);
     ASSERT_EQ(t.comments.size(), 1u);

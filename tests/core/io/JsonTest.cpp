@@ -1,5 +1,5 @@
-#include "core/common/Error.h"
 #include "core/io/Json.h"
+#include "core/common/Error.h"
 
 #include <cmath>
 #include <gtest/gtest.h>
@@ -34,8 +34,8 @@ TEST(Json, DecodesEscapesAndSurrogatePairs) {
 }
 
 TEST(Json, RefusesMalformedTextNamingTheOffset) {
-    for (const char* bad : {"", "{", "[1,]", "{\"a\" 1}", "\"abc", "tru", "1 2", "{\"a\":1,}", "\"\\ud800\"",
-                            "nan", "-", "[1e999]", "\"\x01\""}) {
+    for (const char* bad : {"", "{", "[1,]", "{\"a\" 1}", "\"abc", "tru", "1 2", "{\"a\":1,}",
+                            "\"\\ud800\"", "nan", "-", "[1e999]", "\"\x01\""}) {
         try {
             Json::parse(bad);
             ADD_FAILURE() << "accepted: " << bad;

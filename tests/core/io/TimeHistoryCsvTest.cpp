@@ -1,5 +1,5 @@
-#include "core/common/Error.h"
 #include "core/io/TimeHistoryCsv.h"
+#include "core/common/Error.h"
 
 #include <gtest/gtest.h>
 
@@ -24,15 +24,14 @@ std::string expectInputError(const std::string& text, const TimeHistoryCsvOption
 }  // namespace
 
 TEST(TimeHistoryCsv, HeadedFileWithSettings) {
-    const std::string text =
-        "# Run 12, W-0290, alpha_R = 5 deg\n"
-        "# sample_rate_hz: 1000\n"
-        "# units: time=ms, bending=V, torsion=mV/V\n"
-        "time,bending,torsion\r\n"
-        "10.0,0.5,-1\n"
-        "11.0,0.25,-2\n"
-        "\n"
-        "12.0,0.125,-3\n";
+    const std::string text = "# Run 12, W-0290, alpha_R = 5 deg\n"
+                             "# sample_rate_hz: 1000\n"
+                             "# units: time=ms, bending=V, torsion=mV/V\n"
+                             "time,bending,torsion\r\n"
+                             "10.0,0.5,-1\n"
+                             "11.0,0.25,-2\n"
+                             "\n"
+                             "12.0,0.125,-3\n";
     TimeHistory h = parseTimeHistoryCsv(text);
     EXPECT_EQ(h.sampleRateHz, 1000.0);
     EXPECT_NEAR(h.startTimeS, 0.010, 1e-15);
@@ -50,7 +49,8 @@ TEST(TimeHistoryCsv, HeadedFileWithSettings) {
 // over all rows, which beats the first step's rounding).
 TEST(TimeHistoryCsv, BareTwoColumnFileInfersTheRate) {
     std::ostringstream os;
-    for (int i = 0; i < 300; ++i) os << (0.5 + i / 3.0e3) << "," << i * 0.01 << "\n";  // 6 significant digits
+    for (int i = 0; i < 300; ++i)
+        os << (0.5 + i / 3.0e3) << "," << i * 0.01 << "\n";  // 6 significant digits
     TimeHistory h = parseTimeHistoryCsv(os.str());
     ASSERT_EQ(h.channels.size(), 1u);
     EXPECT_EQ(h.channels[0].name, "signal");
@@ -63,7 +63,8 @@ TEST(TimeHistoryCsv, BareTwoColumnFileInfersTheRate) {
 }
 
 TEST(TimeHistoryCsv, NoTimeColumnNeedsTheRate) {
-    EXPECT_NE(expectInputError("bending,torsion\n1,2\n3,4\n").find("sample_rate_hz"), std::string::npos);
+    EXPECT_NE(expectInputError("bending,torsion\n1,2\n3,4\n").find("sample_rate_hz"),
+              std::string::npos);
     TimeHistory h = parseTimeHistoryCsv("# sample_rate: 250\nbending,torsion\n1,2\n3,4\n");
     EXPECT_EQ(h.sampleRateHz, 250.0);
     EXPECT_EQ(h.frames(), 2u);
@@ -139,7 +140,9 @@ TEST(TimeHistoryCsv, StreamsInChunksWithProgressAndCancel) {
     EXPECT_GT(fractions.front(), 0.0);
     EXPECT_LT(fractions.front(), 0.5);
     int calls = 0;
-    EXPECT_THROW(readTimeHistoryCsv(path, o, [&](double, const std::string&) { return ++calls < 2; }), Cancelled);
+    EXPECT_THROW(
+        readTimeHistoryCsv(path, o, [&](double, const std::string&) { return ++calls < 2; }),
+        Cancelled);
     EXPECT_EQ(calls, 2);
 
     TimeHistoryCsvReader r(path, o);

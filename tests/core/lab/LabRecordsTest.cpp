@@ -1,5 +1,5 @@
-#include "core/common/Error.h"
 #include "core/lab/LabRecords.h"
+#include "core/common/Error.h"
 #include "core/common/Units.h"
 
 #include <cmath>
@@ -35,7 +35,8 @@ TEST(LabRecords, IsoTimesParseToEpochSeconds) {
     // 2000-03-01 is 11017 days after 1970-01-01 (30 years incl. 7 leap days + Jan + Feb 2000 leap).
     EXPECT_DOUBLE_EQ(isoTimeToSeconds("2000-03-01", "t"), 11017 * 86400.0);
     EXPECT_DOUBLE_EQ(isoTimeToSeconds("1970-01-01T00:00:01.25Z", "t"), 1.25);
-    for (const char* bad : {"2026-13-01", "2026-1-01", "yesterday", "2026-01-01T25:00:00", "2026-01-01T10:00:00+02"})
+    for (const char* bad :
+         {"2026-13-01", "2026-1-01", "yesterday", "2026-01-01T25:00:00", "2026-01-01T10:00:00+02"})
         EXPECT_THROW(isoTimeToSeconds(bad, "t"), InputError) << bad;
     EXPECT_NO_THROW(isoTimeToSeconds(nowIso(), "now"));
 }

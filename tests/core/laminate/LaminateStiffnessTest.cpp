@@ -49,7 +49,8 @@ TEST(LaminateStiffness, RotationMatchesTensorTransformation) {
 TEST(LaminateStiffness, InvariantIdentities) {
     const ReducedStiffness q = reducedStiffness(as4());
     const Invariants v = invariants(q);
-    // (2-2) inverted: Q11 = I1 + I2 + R1 + R2, Q22 = I1 + I2 - R1 + R2, Q12 = I1 - I2 - R2, Q66 = I2 - R2.
+    // (2-2) inverted: Q11 = I1 + I2 + R1 + R2, Q22 = I1 + I2 - R1 + R2, Q12 = I1 - I2 - R2, Q66 =
+    // I2 - R2.
     EXPECT_LT(rel(v.I1 + v.I2 + v.R1 + v.R2, q.Q11), 1e-14);
     EXPECT_LT(rel(v.I1 + v.I2 - v.R1 + v.R2, q.Q22), 1e-14);
     EXPECT_LT(rel(v.I1 - v.I2 - v.R2, q.Q12), 1e-14);

@@ -27,7 +27,8 @@ static int errorColumn(const std::string& s) {
         parseLayup(s);
     } catch (const LayupParseError& e) {
         EXPECT_NE(std::string(e.what()).find("layup"), std::string::npos) << e.what();
-        EXPECT_NE(std::string(e.what()).find(s.empty() ? "(empty)" : s), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find(s.empty() ? "(empty)" : s), std::string::npos)
+            << e.what();
         return e.column();
     }
     ADD_FAILURE() << "no error for '" << s << "'";
@@ -36,17 +37,17 @@ static int errorColumn(const std::string& s) {
 
 TEST(Layup, ErrorsNameTheColumn) {
     EXPECT_EQ(errorColumn(""), 1);
-    EXPECT_EQ(errorColumn("0/90"), 1);          // no '['
-    EXPECT_EQ(errorColumn("[0/90"), 6);         // missing ']'
-    EXPECT_EQ(errorColumn("[0/x]s"), 4);        // unknown token
-    EXPECT_EQ(errorColumn("[0//90]s"), 4);      // empty group
-    EXPECT_EQ(errorColumn("[]"), 2);            // empty stack
-    EXPECT_EQ(errorColumn("[0/95]s"), 4);       // angle outside ±90
+    EXPECT_EQ(errorColumn("0/90"), 1);      // no '['
+    EXPECT_EQ(errorColumn("[0/90"), 6);     // missing ']'
+    EXPECT_EQ(errorColumn("[0/x]s"), 4);    // unknown token
+    EXPECT_EQ(errorColumn("[0//90]s"), 4);  // empty group
+    EXPECT_EQ(errorColumn("[]"), 2);        // empty stack
+    EXPECT_EQ(errorColumn("[0/95]s"), 4);   // angle outside ±90
     EXPECT_EQ(errorColumn("[0/-91]s"), 5);
-    EXPECT_EQ(errorColumn("[0_0/90]s"), 4);     // zero count
-    EXPECT_EQ(errorColumn("[0/90]sx"), 8);      // trailing junk
-    EXPECT_EQ(errorColumn("[±45/x]s"), 6);      // columns count '±' as one character
+    EXPECT_EQ(errorColumn("[0_0/90]s"), 4);  // zero count
+    EXPECT_EQ(errorColumn("[0/90]sx"), 8);   // trailing junk
+    EXPECT_EQ(errorColumn("[±45/x]s"), 6);   // columns count '±' as one character
     EXPECT_EQ(errorColumn("[0/90]q"), 7);
-    EXPECT_EQ(errorColumn("[0.1.2]"), 2);       // malformed number
+    EXPECT_EQ(errorColumn("[0.1.2]"), 2);  // malformed number
     EXPECT_THROW(parseLayup("[0/90"), flutter::InputError);
 }

@@ -1,13 +1,13 @@
-#include "core/common/Error.h"
 #include "core/numerics/LevenbergMarquardt.h"
+#include "core/common/Error.h"
 
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
 #include <cmath>
 
-using flutter::LmProblem;
 using flutter::levenbergMarquardt;
+using flutter::LmProblem;
 
 namespace {
 const double kInf = std::numeric_limits<double>::infinity();
@@ -40,8 +40,8 @@ TEST(LevenbergMarquardt, LinearRegressionStandardErrorsMatchTheClosedForm) {
         X(i, 1) = x;
         y[i] = 2 + 0.5 * x + 0.1 * std::sin(7.3 * i);
     }
-    LmProblem p{[&](const Eigen::VectorXd& b) { return Eigen::VectorXd(y - X * b); }, Eigen::Vector2d(-kInf, -kInf),
-                Eigen::Vector2d(kInf, kInf)};
+    LmProblem p{[&](const Eigen::VectorXd& b) { return Eigen::VectorXd(y - X * b); },
+                Eigen::Vector2d(-kInf, -kInf), Eigen::Vector2d(kInf, kInf)};
     const auto r = levenbergMarquardt(p, Eigen::Vector2d(0, 0));
     const Eigen::VectorXd b = (X.transpose() * X).ldlt().solve(X.transpose() * y);
     const double s2 = (y - X * b).squaredNorm() / (m - 2);
@@ -69,7 +69,8 @@ TEST(LevenbergMarquardt, BoundsAreHonouredAndReported) {
 }
 
 TEST(LevenbergMarquardt, MultipleStartsEscapeALocalMinimum) {
-    // r(x) = (x² − 1)² + 0.3 (x − 1)... written as a residual with minima near −1 (local) and +1 (global).
+    // r(x) = (x² − 1)² + 0.3 (x − 1)... written as a residual with minima near −1 (local) and +1
+    // (global).
     LmProblem p{[](const Eigen::VectorXd& x) {
                     Eigen::VectorXd r(2);
                     r << x[0] * x[0] - 1, 0.3 * (x[0] - 1);

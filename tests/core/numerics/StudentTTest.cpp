@@ -1,5 +1,5 @@
-#include "core/common/Error.h"
 #include "core/numerics/StudentT.h"
+#include "core/common/Error.h"
 
 #include <gtest/gtest.h>
 
@@ -28,7 +28,8 @@ TEST(StudentT, QuantilesMatchTables) {
 
 TEST(StudentT, QuantileInvertsCdf) {
     for (double nu : {1.5, 3.0, 34.0})
-        for (double p : {0.6, 0.9, 0.999}) EXPECT_NEAR(stats::studentTCdf(stats::studentTQuantile(p, nu), nu), p, 1e-12);
+        for (double p : {0.6, 0.9, 0.999})
+            EXPECT_NEAR(stats::studentTCdf(stats::studentTQuantile(p, nu), nu), p, 1e-12);
 }
 
 TEST(StudentT, RejectsBadArguments) {

@@ -1,6 +1,6 @@
-#include "core/common/Error.h"
 #include "core/signal/Reduction.h"
 #include "SignalTestSupport.h"
+#include "core/common/Error.h"
 
 #include <gtest/gtest.h>
 
@@ -8,12 +8,13 @@ using namespace flutter;
 using namespace flutter::signal;
 
 namespace {
-TimeHistory twoChannels(double fs, std::size_t n, double f, const test::SineSpec& b, const test::SineSpec& t,
-                        unsigned seed) {
+TimeHistory twoChannels(double fs, std::size_t n, double f, const test::SineSpec& b,
+                        const test::SineSpec& t, unsigned seed) {
     std::mt19937 rng(seed);
     TimeHistory h;
     h.sampleRateHz = fs;
-    h.channels = {{"bending", "V", test::synthSine(n, fs, f, b, rng)}, {"torsion", "V", test::synthSine(n, fs, f, t, rng)}};
+    h.channels = {{"bending", "V", test::synthSine(n, fs, f, b, rng)},
+                  {"torsion", "V", test::synthSine(n, fs, f, t, rng)}};
     return h;
 }
 }  // namespace
@@ -53,10 +54,12 @@ TEST(Reduction, SyntheticFlutterRecordsWithNoiseAndDrift) {
 // zeroed mean is the static reading.
 TEST(Reduction, SteadyRecordMeansLessWindOffZeros) {
     std::mt19937 rng(5);
-    TimeHistory off = twoChannels(200, 1000, 5.0, {0.0, 0, 0.11, 0, 0.01}, {0.0, 0, -0.04, 0, 0.01}, 3);
+    TimeHistory off =
+        twoChannels(200, 1000, 5.0, {0.0, 0, 0.11, 0, 0.01}, {0.0, 0, -0.04, 0, 0.01}, 3);
     const auto zeros = windOffZeros(off);
     EXPECT_NEAR(zeros.at("bending"), 0.11, 3 * 0.01 / std::sqrt(1000.0));
-    TimeHistory run = twoChannels(200, 1000, 5.0, {0.002, 0, 0.61, 0, 0.01}, {0.001, 0, 0.16, 0, 0.01}, 4);
+    TimeHistory run =
+        twoChannels(200, 1000, 5.0, {0.002, 0, 0.61, 0, 0.01}, {0.001, 0, 0.16, 0, 0.01}, 4);
     ReductionOptions o;
     o.amplitudeThreshold = 0.01;
     o.windOffZeros = zeros;
@@ -107,7 +110,8 @@ TEST(Reduction, BadOptionsAreInputErrors) {
 TEST(Reduction, DeadChannelIsSteadyAndSaysTheFitFailed) {
     TimeHistory h;
     h.sampleRateHz = 100;
-    h.channels = {{"bending", "V", std::vector<double>(500, 0.25)}, {"torsion", "V", std::vector<double>(500, -0.1)}};
+    h.channels = {{"bending", "V", std::vector<double>(500, 0.25)},
+                  {"torsion", "V", std::vector<double>(500, -0.1)}};
     ReductionOptions o;
     o.amplitudeThreshold = 1e-3;
     RunReduction r = reduceTimeHistory(h, o);

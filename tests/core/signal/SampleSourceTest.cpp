@@ -1,7 +1,7 @@
-#include "core/common/Error.h"
-#include "core/signal/ReplaySource.h"
-#include "core/signal/Reduction.h"
 #include "SignalTestSupport.h"
+#include "core/common/Error.h"
+#include "core/signal/Reduction.h"
+#include "core/signal/ReplaySource.h"
 
 #include <gtest/gtest.h>
 
@@ -155,10 +155,11 @@ TEST(SampleSource, WallClockReplayAndCancelFromAnotherThread) {
 TEST(SampleSource, ProgressCallbackCancelsTheAcquisition) {
     MemoryReplaySource src(record(1000, 200.0));
     int calls = 0;
-    EXPECT_THROW(recordFromSource(src, 1000, 100, [&](double f, const std::string&) {
-                     EXPECT_NEAR(f, 0.1 * (calls + 1), 1e-12);
-                     return ++calls < 3;
-                 }),
+    EXPECT_THROW(recordFromSource(src, 1000, 100,
+                                  [&](double f, const std::string&) {
+                                      EXPECT_NEAR(f, 0.1 * (calls + 1), 1e-12);
+                                      return ++calls < 3;
+                                  }),
                  Cancelled);
     EXPECT_EQ(calls, 3);
     EXPECT_TRUE(src.cancelled());

@@ -12,7 +12,8 @@ struct SineSpec {
 };
 
 // y(t) = offset + drift t + amplitude sin(2 pi f t + phase) + N(0, sigma), t = n / fs.
-inline std::vector<double> synthSine(std::size_t n, double fs, double f, const SineSpec& s, std::mt19937& rng) {
+inline std::vector<double> synthSine(std::size_t n, double fs, double f, const SineSpec& s,
+                                     std::mt19937& rng) {
     std::normal_distribution<double> noise(0, s.noiseSigma > 0 ? s.noiseSigma : 1.0);
     std::vector<double> y(n);
     for (std::size_t i = 0; i < n; ++i) {

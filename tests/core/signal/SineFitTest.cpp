@@ -1,7 +1,7 @@
-#include "core/common/Error.h"
 #include "core/signal/SineFit.h"
-#include "core/signal/Spectrum.h"
 #include "SignalTestSupport.h"
+#include "core/common/Error.h"
+#include "core/signal/Spectrum.h"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
-#include "core/common/Error.h"
 #include "core/signal/Spectrum.h"
 #include "SignalTestSupport.h"
+#include "core/common/Error.h"
 
 #include <gtest/gtest.h>
 
@@ -22,7 +22,8 @@ TEST(Spectrum, FftMatchesDirectFourierSums) {
     ASSERT_EQ(s.amplitude.size(), 101u);
     for (std::size_t k : {0u, 1u, 13u, 29u, 30u, 100u}) {
         std::complex<double> X = 0;
-        for (std::size_t n = 0; n < x.size(); ++n) X += w[n] * x[n] * std::polar(1.0, -2 * M_PI * k * n / 200.0);
+        for (std::size_t n = 0; n < x.size(); ++n)
+            X += w[n] * x[n] * std::polar(1.0, -2 * M_PI * k * n / 200.0);
         EXPECT_NEAR(s.amplitude[k], (k == 0 ? 1 : 2) * std::abs(X) / gain, 1e-12) << k;
     }
     EXPECT_NEAR(s.binHz, 0.25, 1e-15);
@@ -56,7 +57,8 @@ TEST(Spectrum, InterpolatedPeakIsWithinAFractionOfABin) {
 
 TEST(Spectrum, BandLimitsThePeakSearch) {
     std::mt19937 rng(3);
-    std::vector<double> a = test::synthSine(512, 256, 10, {1.0}, rng), b = test::synthSine(512, 256, 40, {3.0}, rng);
+    std::vector<double> a = test::synthSine(512, 256, 10, {1.0}, rng),
+                        b = test::synthSine(512, 256, 40, {3.0}, rng);
     for (size_t i = 0; i < a.size(); ++i) a[i] += b[i];
     EXPECT_NEAR(findSpectralPeak(a, 256).frequencyHz, 40, 0.05);
     EXPECT_NEAR(findSpectralPeak(a, 256, Window::Hann, 0, 20).frequencyHz, 10, 0.05);

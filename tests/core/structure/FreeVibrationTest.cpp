@@ -25,7 +25,8 @@ StructuralModel bundled(const char* code, double kc = 0) {
 TEST(FreeVibration, EigenvectorsAreMassNormalisedAndMatchClosedForms) {
     StructuralOptions o;
     o.modes = 4;
-    const StructuralModel m = buildStructuralModel(structtest::isotropicPlate(), structtest::isotropicLibrary(), o);
+    const StructuralModel m =
+        buildStructuralModel(structtest::isotropicPlate(), structtest::isotropicLibrary(), o);
     const VibrationModes v = freeVibration(m);
     ASSERT_TRUE(v.status.converged);
     const Eigen::MatrixXd I = v.shapes.transpose() * m.M * v.shapes;
@@ -34,7 +35,8 @@ TEST(FreeVibration, EigenvectorsAreMassNormalisedAndMatchClosedForms) {
     EXPECT_LT((W - Eigen::MatrixXd(v.omega2.asDiagonal())).norm(), 1e-9 * v.omega2.maxCoeff());
     // first bending: f = ε1²/(2π l²) √(D11/m)
     const double e = RitzModeSet::epsilon(1);
-    const double f1 = e * e / (2 * units::kPi * m.length * m.length) * std::sqrt(m.laminate.D(0, 0) / m.laminate.massPerArea);
+    const double f1 = e * e / (2 * units::kPi * m.length * m.length) *
+                      std::sqrt(m.laminate.D(0, 0) / m.laminate.massPerArea);
     EXPECT_NEAR(v.frequenciesHz(0), f1, 1e-6 * f1);
 }
 
@@ -53,10 +55,12 @@ TEST(FreeVibration, NewtonSchemeReproducesTheEigenproblem) {
             Eigen::Index k;
             (v.frequenciesHz.array() - r.frequencyHz).abs().minCoeff(&k);
             hit[k] = true;
-            EXPECT_NEAR(r.frequencyHz, v.frequenciesHz(k), 1e-9 * v.frequenciesHz(k)) << code << " " << i;
+            EXPECT_NEAR(r.frequencyHz, v.frequenciesHz(k), 1e-9 * v.frequenciesHz(k))
+                << code << " " << i;
             EXPECT_NEAR(mac(r.q, v.shapes.col(k)), 1.0, 1e-10) << code << " " << i;
         }
-        for (int k = 0; k < m.size(); ++k) EXPECT_TRUE(hit[k]) << code << " eigenpair " << k << " not reached";
+        for (int k = 0; k < m.size(); ++k)
+            EXPECT_TRUE(hit[k]) << code << " eigenpair " << k << " not reached";
     }
 }
 
@@ -76,7 +80,8 @@ TEST(FreeVibration, TorsionFrequencyRisesWithAmplitudeAsTheHarmonicBalanceSays) 
     }
     // coupled plate: amplitude raises the torsion-dominated frequency too
     const StructuralModel c = bundled("P+1520", kc);
-    const NonlinearMode small = amplitudeDependentMode(c, 1, 1e-5), big = amplitudeDependentMode(c, 1, 2e-2);
+    const NonlinearMode small = amplitudeDependentMode(c, 1, 1e-5),
+                        big = amplitudeDependentMode(c, 1, 2e-2);
     ASSERT_TRUE(small.status.converged && big.status.converged);
     EXPECT_NEAR(small.frequencyHz, freeVibration(c).frequenciesHz(1), 1e-6 * small.frequencyHz);
     EXPECT_GT(big.frequencyHz, small.frequencyHz * 1.01);

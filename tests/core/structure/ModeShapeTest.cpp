@@ -55,11 +55,14 @@ TEST(ModeShape, MarchingSquaresClosedLoopAndSaddle) {
     ASSERT_EQ(circle.size(), 1u);
     EXPECT_LT((circle[0].front() - circle[0].back()).norm(), 1e-15);  // closed
     for (const auto& p : circle[0]) EXPECT_NEAR((p - Eigen::Vector2d(0.5, 0.5)).norm(), 0.3, 1e-4);
-    // Two crossing lines x = 0.505 and y = 0.505 (saddle cell in the middle): every point lies on one.
-    const auto cross = nodeLines(synthetic(21, [](double x, double y) { return (x - 0.505) * (y - 0.505); }));
+    // Two crossing lines x = 0.505 and y = 0.505 (saddle cell in the middle): every point lies on
+    // one.
+    const auto cross =
+        nodeLines(synthetic(21, [](double x, double y) { return (x - 0.505) * (y - 0.505); }));
     EXPECT_EQ(cross.size(), 2u);
     for (const auto& l : cross)
-        for (const auto& p : l) EXPECT_LT(std::min(std::abs(p.x() - 0.505), std::abs(p.y() - 0.505)), 1e-12);
+        for (const auto& p : l)
+            EXPECT_LT(std::min(std::abs(p.x() - 0.505), std::abs(p.y() - 0.505)), 1e-12);
 }
 
 TEST(ModeShape, Mac) {
@@ -68,7 +71,8 @@ TEST(ModeShape, Mac) {
     EXPECT_NEAR(mac(a, -a), 1.0, 1e-15);
     EXPECT_NEAR(mac(a, b), 0.0, 1e-15);
     EXPECT_NEAR(mac(a, a + b), 14.0 * 14.0 / (14.0 * 19.0), 1e-15);
-    const StructuralModel m = buildStructuralModel(bundledSpecimen("P+1520"), laminate::MaterialLibrary::bundled());
+    const StructuralModel m =
+        buildStructuralModel(bundledSpecimen("P+1520"), laminate::MaterialLibrary::bundled());
     const VibrationModes v = freeVibration(m);
     EXPECT_NEAR(mac(v.shapes.col(0), v.shapes.col(1), m.M), 0.0, 1e-20 + 1e-12);  // M-orthogonal
     EXPECT_THROW(mac(a, Eigen::Vector2d(1, 2)), InputError);
@@ -80,7 +84,8 @@ namespace {
 // P-0290 with the default 5 modes; the natural mode whose Ritz vector is dominated by the
 // Ritz function `ritz` (0 = 1st bending, 2 = 2nd bending).
 struct P0290 {
-    StructuralModel m = buildStructuralModel(bundledSpecimen("P-0290"), laminate::MaterialLibrary::bundled());
+    StructuralModel m =
+        buildStructuralModel(bundledSpecimen("P-0290"), laminate::MaterialLibrary::bundled());
     VibrationModes v = freeVibration(m);
     Eigen::VectorXd modeDominatedBy(int ritz) const {
         for (int k = 0; k < v.shapes.cols(); ++k) {
@@ -108,9 +113,10 @@ TEST(ModeShape, FirstBendingOfP0290HasNoNodeLine) {
 // 2nd bending of P-0290: one line across the chord near the cantilever beam's node 0.7834 l
 // (Blevins, Table 8-1). The plate mode mixes in the chordwise Ritz function (q4/q2 ≈ 0.12 on
 // P-0290), which bends the line by a few 1e-3 l (0.7827–0.7851 l measured): it must cross the
-// whole chord, stay within 0.01 l of the beam node, and agree with an independent root of w(x, y) along the span found by bisection
-// on the model's deflection at the chord stations the line crosses (marching squares
-// interpolates linearly within a cell h = l/60: error ≈ h²/8·|w''/w'| ≲ 1e-3 l).
+// whole chord, stay within 0.01 l of the beam node, and agree with an independent root of w(x, y)
+// along the span found by bisection on the model's deflection at the chord stations the line
+// crosses (marching squares interpolates linearly within a cell h = l/60: error ≈ h²/8·|w''/w'| ≲
+// 1e-3 l).
 TEST(ModeShape, SecondBendingOfP0290HasOneSpanwiseCrossingLine) {
     const P0290 p;
     const Eigen::VectorXd q = p.modeDominatedBy(2);
@@ -125,7 +131,10 @@ TEST(ModeShape, SecondBendingOfP0290HasOneSpanwiseCrossingLine) {
         ASSERT_LT(wa * p.m.deflection(q, b, pt.y()), 0);
         for (int it = 0; it < 60; ++it) {
             const double c = 0.5 * (a + b);
-            if ((p.m.deflection(q, c, pt.y()) < 0) == (wa < 0)) a = c; else b = c;
+            if ((p.m.deflection(q, c, pt.y()) < 0) == (wa < 0))
+                a = c;
+            else
+                b = c;
         }
         EXPECT_NEAR(pt.x(), 0.5 * (a + b), 1e-3 * p.m.length);
     }

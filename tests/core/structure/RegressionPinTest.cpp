@@ -23,14 +23,16 @@ void expectRel(double actual, double pinned, const char* what) {
 TEST(RegressionPin, PlateP0290FiveModeFrequencies) {
     // issue 3 expects about 11.0, 39.7, 69.2 and 133 Hz with the literature AS4/3501-6 data.
     const VibrationModes v = freeVibration(bundled("P-0290"));
-    const double pinned[5] = {11.042514924, 39.6460921858, 69.193615458, 133.362635296, 492.681332932};
+    const double pinned[5] = {11.042514924, 39.6460921858, 69.193615458, 133.362635296,
+                              492.681332932};
     for (int k = 0; k < 5; ++k) expectRel(v.frequenciesHz(k), pinned[k], "P-0290 frequency");
 }
 
 TEST(RegressionPin, WingW0290FiveModeFrequencies) {
     // uses the assumed HD-300 foam placeholder: pins the implementation, not the physics
     const VibrationModes v = freeVibration(bundled("W-0290"));
-    const double pinned[5] = {10.5132524265, 48.4277083292, 67.1176460914, 159.149972642, 689.873943022};
+    const double pinned[5] = {10.5132524265, 48.4277083292, 67.1176460914, 159.149972642,
+                              689.873943022};
     for (int k = 0; k < 5; ++k) expectRel(v.frequenciesHz(k), pinned[k], "W-0290 frequency");
 }
 

@@ -31,8 +31,10 @@ TEST(TorsionMode, BoundaryConditionsAcrossBeta) {
             EXPECT_NEAR(m.B3(), -m.B1, 1e-12 * std::max(1.0, std::abs(m.B1)));
             // The ODE θ'''' - θ''/β = g²f² θ holds inside the span.
             for (double xi : {0.1, 0.5, 0.9, 0.99}) {
-                const double d4 = m.value(xi, 4), d2 = m.value(xi, 2) / beta, d0 = m.g * m.g * f * f * m.value(xi);
-                EXPECT_LT(std::abs(d4 - d2 - d0), 1e-10 * (std::abs(d4) + std::abs(d2) + std::abs(d0)) + 1e-12)
+                const double d4 = m.value(xi, 4), d2 = m.value(xi, 2) / beta,
+                             d0 = m.g * m.g * f * f * m.value(xi);
+                EXPECT_LT(std::abs(d4 - d2 - d0),
+                          1e-10 * (std::abs(d4) + std::abs(d2) + std::abs(d0)) + 1e-12)
                     << "beta " << beta << " xi " << xi;
             }
             // the n-th root: mode n has n - 1 interior zeros
@@ -49,7 +51,8 @@ TEST(TorsionMode, LimitsOfBeta) {
     // β → 0: g → (2n-1)π/2 with a correction that shrinks like √β.
     for (int n : {1, 2}) {
         const double g0 = (2 * n - 1) * pi / 2;
-        const double d6 = TorsionMode::solve(1e-6, n).g - g0, d8 = TorsionMode::solve(1e-8, n).g - g0;
+        const double d6 = TorsionMode::solve(1e-6, n).g - g0,
+                     d8 = TorsionMode::solve(1e-8, n).g - g0;
         EXPECT_GT(d8, 0);
         EXPECT_LT(d8, 2e-3 * n);
         EXPECT_NEAR(d8 / d6, 0.1, 0.01);
@@ -65,7 +68,8 @@ TEST(RitzModes, BeamConstantsAndBoundaryConditions) {
     EXPECT_NEAR(RitzModeSet::epsilon(1), 1.875104, 5e-7);
     EXPECT_NEAR(RitzModeSet::alpha(1), 0.734096, 5e-7);
     EXPECT_NEAR(RitzModeSet::epsilon(2), 4.694091, 5e-7);
-    EXPECT_NEAR(RitzModeSet::alpha(2), 1.018466, 2e-6);  // printed 1.3e-6 low (1.0184673 to 8 figures)
+    EXPECT_NEAR(RitzModeSet::alpha(2), 1.018466,
+                2e-6);  // printed 1.3e-6 low (1.0184673 to 8 figures)
     const RitzModeSet s(5, 0.02);
     for (int i : {0, 2}) {
         const double e = RitzModeSet::epsilon(i == 0 ? 1 : 2);
@@ -73,7 +77,8 @@ TEST(RitzModes, BeamConstantsAndBoundaryConditions) {
         EXPECT_NEAR(s.phi(i, 0, 1), 0, 1e-13);
         EXPECT_NEAR(s.phi(i, 1, 2) / (e * e), 0, 1e-12);
         EXPECT_NEAR(s.phi(i, 1, 3) / (e * e * e), 0, 1e-12);
-        EXPECT_NEAR(std::abs(s.phi(i, 1, 0)), 2.0, 1e-12);  // free-end value of the normalised beam mode
+        EXPECT_NEAR(std::abs(s.phi(i, 1, 0)), 2.0,
+                    1e-12);  // free-end value of the normalised beam mode
     }
     EXPECT_DOUBLE_EQ(s.phi(4, 0.5), 0.25);  // ξ(1-ξ) as printed
     EXPECT_DOUBLE_EQ(s.psi(4, 0.5), 2.0 / 3.0);
@@ -87,7 +92,8 @@ TEST(RitzModes, DerivativesMatchFiniteDifferences) {
         for (int d = 0; d < 3; ++d) {
             for (double xi : {0.2, 0.55, 0.93}) {
                 const double fd = (s.phi(i, xi + h, d) - s.phi(i, xi - h, d)) / (2 * h);
-                EXPECT_NEAR(s.phi(i, xi, d + 1), fd, 1e-6 * (1 + std::abs(fd))) << i << " " << d << " " << xi;
+                EXPECT_NEAR(s.phi(i, xi, d + 1), fd, 1e-6 * (1 + std::abs(fd)))
+                    << i << " " << d << " " << xi;
             }
             for (double eta : {-0.4, 0.1, 0.3}) {
                 const double fd = (s.psi(i, eta + h, d) - s.psi(i, eta - h, d)) / (2 * h);

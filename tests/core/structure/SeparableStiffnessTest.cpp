@@ -15,9 +15,9 @@ namespace {
 
 // ψ_i as polynomial coefficients in η (c0 + c1 η + c2 η²), and its derivatives.
 std::vector<double> psiPoly(int i, int d) {
-    std::vector<double> c = i == 0 || i == 2 ? std::vector<double>{1, 0, 0}
-                          : i == 1 || i == 3 ? std::vector<double>{0, 1, 0}
-                                             : std::vector<double>{-1.0 / 3.0, 0, 4};
+    std::vector<double> c = i == 0 || i == 2   ? std::vector<double>{1, 0, 0}
+                            : i == 1 || i == 3 ? std::vector<double>{0, 1, 0}
+                                               : std::vector<double>{-1.0 / 3.0, 0, 4};
     for (int k = 0; k < d; ++k) c = {c[1], 2 * c[2], 0};
     return c;
 }
@@ -37,7 +37,8 @@ double yIntegral(int i, int di, int j, int dj) {
 double xIntegral(const RitzModeSet& s, int i, int di, int j, int dj) {
     const GaussRule g = gaussLegendre(48, 0.0, 1.0);
     double v = 0;
-    for (size_t k = 0; k < g.x.size(); ++k) v += g.w[k] * s.phi(i, g.x[k], di) * s.phi(j, g.x[k], dj);
+    for (size_t k = 0; k < g.x.size(); ++k)
+        v += g.w[k] * s.phi(i, g.x[k], di) * s.phi(j, g.x[k], dj);
     return v;
 }
 
@@ -45,15 +46,26 @@ double xIntegral(const RitzModeSet& s, int i, int di, int j, int dj) {
 
 TEST(SeparableStiffness, CoupledPlateMatchesProductsOf1DIntegrals) {
     for (const char* code : {"P+1520", "P-3020", "P-0290"}) {
-        const StructuralModel m = buildStructuralModel(bundledSpecimen(code), laminate::MaterialLibrary::bundled());
+        const StructuralModel m =
+            buildStructuralModel(bundledSpecimen(code), laminate::MaterialLibrary::bundled());
         const Eigen::Matrix3d& D = m.laminate.D;
         const double l = m.length, c = m.chord, mass = m.laminate.massPerArea;
         const RitzModeSet& s = m.modes;
         for (int i = 0; i < m.size(); ++i) {
             for (int j = 0; j < m.size(); ++j) {
-                auto XY = [&](int di, int dj) { return xIntegral(s, i, di, j, dj) * yIntegral(i, di == 2 ? 0 : di == 1 ? 1 : 2, j, dj == 2 ? 0 : dj == 1 ? 1 : 2); };
+                auto XY = [&](int di, int dj) {
+                    return xIntegral(s, i, di, j, dj) * yIntegral(i,
+                                                                  di == 2   ? 0
+                                                                  : di == 1 ? 1
+                                                                            : 2,
+                                                                  j,
+                                                                  dj == 2   ? 0
+                                                                  : dj == 1 ? 1
+                                                                            : 2);
+                };
                 // (2-7) with γ,xx = φ''ψ/l², γ,yy = φψ''/c², γ,xy = φ'ψ'/(lc); dA = l c dξ dη
-                const double k = l * c *
+                const double k =
+                    l * c *
                     (D(0, 0) * XY(2, 2) / std::pow(l, 4) + D(1, 1) * XY(0, 0) / std::pow(c, 4) +
                      4 * D(2, 2) * XY(1, 1) / (l * l * c * c) +
                      D(0, 1) * (XY(2, 0) + XY(0, 2)) / (l * l * c * c) +
@@ -64,7 +76,8 @@ TEST(SeparableStiffness, CoupledPlateMatchesProductsOf1DIntegrals) {
                 // 2nd torsion) to ~1e-9
                 EXPECT_NEAR(m.K(i, j), k, 1e-8 * scale) << code << " K" << i << j;
                 const double mm = mass * l * c * xIntegral(s, i, 0, j, 0) * yIntegral(i, 0, j, 0);
-                EXPECT_NEAR(m.M(i, j), mm, 1e-10 * std::sqrt(m.M(i, i) * m.M(j, j))) << code << " M" << i << j;
+                EXPECT_NEAR(m.M(i, j), mm, 1e-10 * std::sqrt(m.M(i, i) * m.M(j, j)))
+                    << code << " M" << i << j;
             }
         }
         // the normalised cantilever modes have ∫φ² dξ = 1, so M11 = M33 = m l c

@@ -55,7 +55,8 @@ TEST(StaticSolver, MaxwellBettiReciprocity) {
     // and the moment's conjugate displacement [w(c/2) - w(-c/2)]/c is the twist for these ψ).
     for (const char* code : {"P+1520", "P-3020", "W+1520"}) {
         const StructuralModel m = plate(code);
-        const double a = solveStatic(m, {1.0, 0.0}).tipTwist, b = solveStatic(m, {0.0, 1.0}).tipDeflection;
+        const double a = solveStatic(m, {1.0, 0.0}).tipTwist,
+                     b = solveStatic(m, {0.0, 1.0}).tipDeflection;
         EXPECT_NEAR(a, b, 1e-10 * std::abs(a)) << code;
     }
 }
@@ -105,11 +106,13 @@ TEST(StaticSolver, LoadSweepContinuesAndCancels) {
         EXPECT_GT(sweep[k].tipTwist, sweep[k - 1].tipTwist);
         // stiffening: each increment of twist is smaller than the previous one
         if (k >= 2) {
-            EXPECT_LT(sweep[k].tipTwist - sweep[k - 1].tipTwist, sweep[k - 1].tipTwist - sweep[k - 2].tipTwist);
+            EXPECT_LT(sweep[k].tipTwist - sweep[k - 1].tipTwist,
+                      sweep[k - 1].tipTwist - sweep[k - 2].tipTwist);
         }
         EXPECT_NEAR(sweep[k].tipTwist, solveStatic(m, loads[k]).tipTwist, 1e-12);
     }
-    EXPECT_THROW(loadSweep(m, loads, {}, [](double f, const std::string&) { return f < 0.5; }), Cancelled);
+    EXPECT_THROW(loadSweep(m, loads, {}, [](double f, const std::string&) { return f < 0.5; }),
+                 Cancelled);
 }
 
 TEST(StaticSolver, BadInput) {

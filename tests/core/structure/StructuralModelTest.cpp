@@ -1,8 +1,8 @@
 #include "core/structure/StructuralModel.h"
 
 #include "core/common/Error.h"
-#include "core/numerics/GaussLegendre.h"
 #include "core/common/Units.h"
+#include "core/numerics/GaussLegendre.h"
 #include "core/structure/NacaFairing.h"
 #include "core/structure/TestSpecimens.h"
 
@@ -48,10 +48,9 @@ TEST(StructuralModel, IsotropicPlateMatchesBeamAndTorsionClosedForms) {
     const StructuralModel m = buildStructuralModel(structtest::isotropicPlate(), lib, withModes(4));
     const double D11 = m.laminate.D(0, 0), mass = m.laminate.massPerArea, l = m.length;
     const double w0 = std::sqrt(D11 / mass) / (l * l) / (2 * units::kPi);
-    std::vector<double> expected = {RitzModeSet::epsilon(1) * RitzModeSet::epsilon(1) * w0,
-                                    m.modes.g(1) * m.modes.f(1) * w0,
-                                    RitzModeSet::epsilon(2) * RitzModeSet::epsilon(2) * w0,
-                                    m.modes.g(2) * m.modes.f(2) * w0};
+    std::vector<double> expected = {
+        RitzModeSet::epsilon(1) * RitzModeSet::epsilon(1) * w0, m.modes.g(1) * m.modes.f(1) * w0,
+        RitzModeSet::epsilon(2) * RitzModeSet::epsilon(2) * w0, m.modes.g(2) * m.modes.f(2) * w0};
     std::sort(expected.begin(), expected.end());
     const Eigen::VectorXd f = frequenciesHz(m);
     for (int i = 0; i < 4; ++i) EXPECT_LT(rel(f(i), expected[i]), 1e-6) << i;
@@ -63,18 +62,20 @@ TEST(StructuralModel, IsotropicTipDeflectionBoundsAndAnticlasticSoftening) {
     const auto lib = structtest::isotropicLibrary();
     const double F = 1.0;
     auto tip = [&](int modes) {
-        const StructuralModel m = buildStructuralModel(structtest::isotropicPlate(), lib, withModes(modes));
+        const StructuralModel m =
+            buildStructuralModel(structtest::isotropicPlate(), lib, withModes(modes));
         Eigen::VectorXd Q(modes);
-        for (int i = 0; i < modes; ++i) Q(i) = F * m.modes.phi(i, 1.0) * m.modes.psi(i, 0.0);  // (2-22)
+        for (int i = 0; i < modes; ++i)
+            Q(i) = F * m.modes.phi(i, 1.0) * m.modes.psi(i, 0.0);  // (2-22)
         return tipDeflection(m, m.K.ldlt().solve(Q));
     };
     const StructuralModel m = buildStructuralModel(structtest::isotropicPlate(), lib, withModes(4));
     const double D11 = m.laminate.D(0, 0), l = m.length, c = m.chord, nu = 0.3;
     const double plate = F * l * l * l / (3 * D11 * c);  // the beam with D11 c as bending stiffness
     const double d4 = tip(4), d5 = tip(5);
-    EXPECT_LT(d4, plate);              // Ritz is stiffer than the exact solution
-    EXPECT_GT(d4, 0.99 * plate);       // two beam modes capture 99% of it
-    EXPECT_GT(d5, d4 * (1 + 1e-4));    // the chordwise mode lets the anticlastic curvature soften it
+    EXPECT_LT(d4, plate);            // Ritz is stiffer than the exact solution
+    EXPECT_GT(d4, 0.99 * plate);     // two beam modes capture 99% of it
+    EXPECT_GT(d5, d4 * (1 + 1e-4));  // the chordwise mode lets the anticlastic curvature soften it
     EXPECT_LT(d5, plate / (1 - nu * nu));  // ... toward, but not beyond, the ν-free beam E h³ c/12
 }
 
@@ -95,7 +96,8 @@ TEST(NacaFairing, SeedChordIntegrals) {
     EXPECT_NEAR(c, 0.0545, 0.00005);  // positive: the centroid lies ahead of mid-chord
     EXPECT_NEAR(std::cbrt(d), 0.779, 0.0005);
     // and ∫ t du exactly: 10 [0.2969·2/3 - 0.1260/2 - 0.3516/3 + 0.2843/4 - 0.1015/5]
-    EXPECT_NEAR(a, 10 * (0.2969 * 2 / 3 - 0.1260 / 2 - 0.3516 / 3 + 0.2843 / 4 - 0.1015 / 5), 1e-13);
+    EXPECT_NEAR(a, 10 * (0.2969 * 2 / 3 - 0.1260 / 2 - 0.3516 / 3 + 0.2843 / 4 - 0.1015 / 5),
+                1e-13);
     // NACA 0012 maximum thickness at 30% chord: 2 z_s = t_max to the formula's 4 figures.
     EXPECT_NEAR(bare.thickness(0.5 - 0.3), 1.0, 5e-4);
     // With a plate inside, the foam ends where the section is as thick as the plate.
@@ -138,7 +140,8 @@ TEST(StructuralModel, WingFairingMatchesSeedClosedForms) {
                 foam.density * c * tGe * 0.5 * bare * std::abs(phi12));
     // (2-21a): K11^s = 2c Q11^s [(0.779 t_max/2)³ - (t_GE/2)³]/3 ∫ φ1,xx² dx
     const double q11 = laminate::reducedStiffness(foam).Q11;
-    const double k11 = 2 * c * q11 * (std::pow(0.779088 * tMax / 2, 3) - std::pow(tGe / 2, 3)) / 3 * dd11;
+    const double k11 =
+        2 * c * q11 * (std::pow(0.779088 * tMax / 2, 3) - std::pow(tGe / 2, 3)) / 3 * dd11;
     EXPECT_LT(rel(wing.K(0, 0) - plate.K(0, 0), k11), 2e-3);
     // Knock-downs: bending 0 removes the foam's D11, D12 (K11 has nothing else), torsion 0 its D66.
     StructuralOptions o;
@@ -168,7 +171,8 @@ TEST(StructuralModel, QuadratureConvergedAtTheDefault) {
 }
 
 TEST(StructuralModel, FieldsAndTipOutputs) {
-    const StructuralModel m = buildStructuralModel(bundledSpecimen("P+1520"), laminate::MaterialLibrary::bundled());
+    const StructuralModel m =
+        buildStructuralModel(bundledSpecimen("P+1520"), laminate::MaterialLibrary::bundled());
     ASSERT_EQ(m.size(), 5);
     EXPECT_EQ(m.torsionIndex, 1);
     Eigen::VectorXd q = Eigen::VectorXd::Zero(5);
@@ -186,8 +190,8 @@ TEST(StructuralModel, FieldsAndTipOutputs) {
 
 TEST(StructuralModel, BundledPlateFrequenciesNearTheSeed) {
     // issue 3: P-0290 with the literature AS4/3501-6 data, about 11.0, 39.7, 69.2 and 133 Hz.
-    const Eigen::VectorXd f =
-        frequenciesHz(buildStructuralModel(bundledSpecimen("P-0290"), laminate::MaterialLibrary::bundled()));
+    const Eigen::VectorXd f = frequenciesHz(
+        buildStructuralModel(bundledSpecimen("P-0290"), laminate::MaterialLibrary::bundled()));
     EXPECT_NEAR(f(0), 11.0, 0.1);
     EXPECT_NEAR(f(1), 39.7, 0.1);
     EXPECT_NEAR(f(2), 69.2, 0.1);
