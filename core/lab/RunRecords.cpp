@@ -2,6 +2,7 @@
 
 #include "core/common/Error.h"
 #include "core/common/Units.h"
+#include "core/io/Json.h"
 #include "core/lab/FieldRules.h"
 
 #include <algorithm>

@@ -28,6 +28,7 @@
 
 using namespace flutter;
 using namespace flutter::aeroelastic;
+using namespace flutter::numerics;
 using flutter::units::degToRad;
 
 namespace {

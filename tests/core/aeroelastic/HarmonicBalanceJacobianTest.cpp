@@ -3,6 +3,7 @@
 #include "core/aeroelastic/HarmonicBalanceSolver.h"
 #include "core/aeroelastic/LcoContinuation.h"
 #include "core/common/Units.h"
+#include "core/numerics/NewtonSolver.h"
 
 #include <Eigen/LU>
 #include <gtest/gtest.h>
@@ -13,6 +14,7 @@
 
 using namespace flutter;
 using namespace flutter::aeroelastic;
+using namespace flutter::numerics;
 
 namespace {
 AeroelasticModel model(const char* code, AeroelasticConfig c = {}) {

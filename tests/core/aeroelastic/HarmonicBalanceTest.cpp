@@ -6,6 +6,7 @@
 #include "core/aeroelastic/SteadyStability.h"
 #include "core/common/Error.h"
 #include "core/common/Units.h"
+#include "core/numerics/NewtonSolver.h"
 
 #include <gtest/gtest.h>
 
@@ -13,6 +14,7 @@
 
 using namespace flutter;
 using namespace flutter::aeroelastic;
+using namespace flutter::numerics;
 
 namespace {
 AeroelasticModel model(const char* code, AeroelasticConfig c = {}) {

@@ -4,6 +4,7 @@
 #include "core/aeroelastic/UgFlutter.h"
 #include "core/common/Error.h"
 #include "core/common/Units.h"
+#include "core/numerics/NewtonSolver.h"
 
 #include <Eigen/LU>
 #include <gtest/gtest.h>
@@ -12,6 +13,7 @@
 
 using namespace flutter;
 using namespace flutter::aeroelastic;
+using namespace flutter::numerics;
 
 namespace {
 AeroelasticModel model(const char* code, AeroelasticConfig c = {}) {
