@@ -1,5 +1,5 @@
 #!/bin/sh
-# Reproduces the figures of docs/validation-aero.md (issue 4 targets).
+# Reproduces the figures of docs/validation-aero.md (the identification targets stated there).
 # Usage: scripts/validate-aero.sh [BUILD_DIR] [FRAMES_DIR] [OUT_DIR]
 set -eu
 B=${1:-build}/bin/flutterlab
