@@ -130,4 +130,58 @@ double toDouble(const std::string& text, const std::string& field) {
     return v;
 }
 
+std::string trim(const std::string& s) {
+    const size_t b = s.find_first_not_of(" \t\r");
+    if (b == std::string::npos) return "";
+    const size_t e = s.find_last_not_of(" \t\r");
+    return s.substr(b, e - b + 1);
+}
+
+namespace {
+
+// Reads the quoted field whose opening quote is at line[i]; returns its text and leaves i just
+// past the closing quote.
+std::string quotedField(const std::string& line, size_t& i, const std::string& where) {
+    std::string field;
+    for (++i;; ++i) {
+        if (i >= line.size()) throw InputError(where, line, "has an unterminated quoted field");
+        if (line[i] != '"') {
+            field += line[i];
+        } else if (i + 1 < line.size() && line[i + 1] == '"') {
+            field += '"';
+            ++i;
+        } else {
+            ++i;
+            return field;
+        }
+    }
+}
+
+}  // namespace
+
+std::vector<std::string> splitLine(const std::string& line, const std::string& where) {
+    std::vector<std::string> out;
+    size_t i = 0;
+    for (;;) {
+        const size_t b = line.find_first_not_of(" \t\r", i);
+        if (b != std::string::npos && line[b] == '"') {
+            i = b;
+            out.push_back(quotedField(line, i, where));
+            const size_t next = line.find_first_not_of(" \t\r", i);
+            if (next == std::string::npos) break;
+            if (line[next] != ',')
+                throw InputError(where, line,
+                                 "has text after the closing quote of field " +
+                                     std::to_string(out.size()) + " (quote the whole field)");
+            i = next + 1;
+            continue;
+        }
+        const size_t e = line.find(',', i);
+        out.push_back(trim(line.substr(i, e == std::string::npos ? std::string::npos : e - i)));
+        if (e == std::string::npos) break;
+        i = e + 1;
+    }
+    return out;
+}
+
 }  // namespace flutter::csv

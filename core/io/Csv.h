@@ -25,8 +25,19 @@ Table parse(const std::string& text, bool hasHeader = true);
 std::string escape(const std::string& field);
 std::string joinRow(const std::vector<std::string>& fields);
 
-// Parses a double strictly (whole string, finite unless allowNonFinite); throws InputError
-// naming `field` otherwise.
+// Parses a double strictly: the whole string (surrounding blanks aside) must be one finite
+// number; throws InputError naming `field` otherwise.
 double toDouble(const std::string& text, const std::string& field);
+
+// The text without leading and trailing blanks (space, tab, CR); "" when it is all blanks.
+std::string trim(const std::string& s);
+
+// Splits one line (no line break in it) into its fields for line-oriented readers (time-history
+// files, airfoil frames). Quote-aware: a field whose first non-blank character is " is quoted,
+// its text runs to the closing quote, a doubled quote inside stands for one quote, and commas
+// inside are part of the field; the quoted text is kept exactly. Unquoted fields are trimmed.
+// Blanks around a quoted field are dropped. An empty line is one empty field. Throws InputError
+// naming `where` on an unterminated quote or on text after a closing quote.
+std::vector<std::string> splitLine(const std::string& line, const std::string& where = "CSV line");
 
 }  // namespace flutter::csv
