@@ -17,28 +17,9 @@ namespace flutter::signal {
 
 namespace {
 
-std::string trim(const std::string& s) {
-    size_t b = s.find_first_not_of(" \t\r");
-    if (b == std::string::npos) return "";
-    size_t e = s.find_last_not_of(" \t\r");
-    return s.substr(b, e - b + 1);
-}
-
 std::string lower(std::string s) {
     std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
     return s;
-}
-
-std::vector<std::string> splitFields(const std::string& line) {
-    std::vector<std::string> out;
-    size_t b = 0;
-    for (;;) {
-        size_t e = line.find(',', b);
-        out.push_back(trim(line.substr(b, e == std::string::npos ? std::string::npos : e - b)));
-        if (e == std::string::npos) break;
-        b = e + 1;
-    }
-    return out;
 }
 
 bool isNumber(const std::string& s) {
@@ -48,6 +29,12 @@ bool isNumber(const std::string& s) {
     } catch (const InputError&) {
         return false;
     }
+}
+
+// Neither blank nor a comment/settings line.
+bool isDataLine(const std::string& line) {
+    const std::string t = csv::trim(line);
+    return !t.empty() && t[0] != '#';
 }
 
 bool isTimeName(const std::string& n) {
@@ -93,7 +80,7 @@ struct TimeHistoryCsvReader::Impl {
             return true;
         }
         while (rawLine(out))
-            if (!trim(out.second).empty() && trim(out.second)[0] != '#') return true;
+            if (isDataLine(out.second)) return true;
         return false;
     }
     bool peekDataLine(std::size_t k, std::pair<int, std::string>& out) {
@@ -101,7 +88,7 @@ struct TimeHistoryCsvReader::Impl {
         while (pending.size() <= k) {
             bool got = false;
             while (rawLine(l))
-                if (!trim(l.second).empty() && trim(l.second)[0] != '#') {
+                if (isDataLine(l.second)) {
                     got = true;
                     break;
                 }
@@ -113,74 +100,74 @@ struct TimeHistoryCsvReader::Impl {
     }
 
     void readHeader();
+    // The steps of readHeader, in order.
+    void readSetting(int line, const std::string& comment,
+                     std::map<std::string, std::string>& unitOf);
+    void nameBareColumns(const std::pair<int, std::string>& l, std::vector<std::string>& names);
+    void assignColumns(const std::pair<int, std::string>& l, const std::vector<std::string>& names,
+                       const std::map<std::string, std::string>& unitOf);
+    void setTimeScale(const std::vector<std::string>& names,
+                      const std::map<std::string, std::string>& unitOf);
+    void setSampling();
     std::vector<double> parseRow(const std::pair<int, std::string>& l) const;
 };
 
-void TimeHistoryCsvReader::Impl::readHeader() {
-    std::map<std::string, std::string> unitOf;
-    std::pair<int, std::string> l;
-    std::vector<std::string> names;
-    bool bare = false;
-    for (;;) {
-        if (!rawLine(l)) throw InputError(source, "empty", "has no header row and no data");
-        const std::string t = trim(l.second);
-        if (t.empty()) continue;
-        if (t[0] == '#') {
-            const std::string c = trim(t.substr(1));
-            const size_t sep = c.find_first_of(":=");
-            const std::string key = sep == std::string::npos ? "" : lower(trim(c.substr(0, sep)));
-            const std::string val = sep == std::string::npos ? "" : trim(c.substr(sep + 1));
-            if (key == "sample_rate_hz" || key == "sample_rate") {
-                header.sampleRateHz = csv::toDouble(val, where(l.first) + " sample_rate_hz");
-                requirePositive(where(l.first) + " sample_rate_hz", header.sampleRateHz);
-                rateStated = true;
-            } else if (key == "start_time_s") {
-                header.startTimeS = csv::toDouble(val, where(l.first) + " start_time_s");
-            } else if (key == "simulated") {
-                const std::string v = lower(val);
-                if (v != "true" && v != "false")
-                    throw InputError(where(l.first) + " simulated", val, "must be true or false");
-                header.simulated = v == "true";
-            } else if (key == "units") {
-                for (const std::string& pair : splitFields(val)) {
-                    const size_t eq = pair.find('=');
-                    if (eq == std::string::npos)
-                        throw InputError(where(l.first) + " units", pair,
-                                         "must be written name=unit");
-                    unitOf[trim(pair.substr(0, eq))] = trim(pair.substr(eq + 1));
-                }
-            } else {
-                header.notes.push_back(c);
-            }
-            continue;
+// A "# key: value" (or "# key = value") settings line; any other comment is a free note.
+void TimeHistoryCsvReader::Impl::readSetting(int line, const std::string& c,
+                                             std::map<std::string, std::string>& unitOf) {
+    const size_t sep = c.find_first_of(":=");
+    const std::string key = sep == std::string::npos ? "" : lower(csv::trim(c.substr(0, sep)));
+    const std::string val = sep == std::string::npos ? "" : csv::trim(c.substr(sep + 1));
+    if (key == "sample_rate_hz" || key == "sample_rate") {
+        header.sampleRateHz = csv::toDouble(val, where(line) + " sample_rate_hz");
+        requirePositive(where(line) + " sample_rate_hz", header.sampleRateHz);
+        rateStated = true;
+    } else if (key == "start_time_s") {
+        header.startTimeS = csv::toDouble(val, where(line) + " start_time_s");
+    } else if (key == "simulated") {
+        const std::string v = lower(val);
+        if (v != "true" && v != "false")
+            throw InputError(where(line) + " simulated", val, "must be true or false");
+        header.simulated = v == "true";
+    } else if (key == "units") {
+        for (const std::string& pair : csv::splitLine(val, where(line) + " units")) {
+            const size_t eq = pair.find('=');
+            if (eq == std::string::npos)
+                throw InputError(where(line) + " units", pair, "must be written name=unit");
+            unitOf[csv::trim(pair.substr(0, eq))] = csv::trim(pair.substr(eq + 1));
         }
-        names = splitFields(t);
-        if (isNumber(names[0])) {
-            bare = true;
-            pending.push_back(l);
-        }
-        break;
+    } else {
+        header.notes.push_back(c);
     }
-    columns = static_cast<int>(names.size());
-    if (bare) {
-        if (columns < 2)
-            throw InputError(where(l.first), l.second,
-                             "a bare file needs a time column and at least one value column");
-        timeCol = 0;
-        std::vector<std::string> ch = opt.bareChannelNames;
-        if (ch.empty()) {
-            if (columns == 2)
-                ch = {"signal"};
-            else
-                for (int i = 1; i < columns; ++i) ch.push_back("channel" + std::to_string(i));
-        }
-        if (static_cast<int>(ch.size()) != columns - 1)
-            throw InputError(where(l.first), InputError::str(columns) + " columns",
-                             "bare file needs time plus " + InputError::str(ch.size()) +
-                                 " value columns");
-        names = {"time"};
-        names.insert(names.end(), ch.begin(), ch.end());
+}
+
+// A bare file's first row holds numbers: the first column is the time, the others are named by
+// the options (two columns: "signal"; more: channel1, channel2, ...).
+void TimeHistoryCsvReader::Impl::nameBareColumns(const std::pair<int, std::string>& l,
+                                                 std::vector<std::string>& names) {
+    if (columns < 2)
+        throw InputError(where(l.first), l.second,
+                         "a bare file needs a time column and at least one value column");
+    timeCol = 0;
+    std::vector<std::string> ch = opt.bareChannelNames;
+    if (ch.empty()) {
+        if (columns == 2)
+            ch = {"signal"};
+        else
+            for (int i = 1; i < columns; ++i) ch.push_back("channel" + std::to_string(i));
     }
+    if (static_cast<int>(ch.size()) != columns - 1)
+        throw InputError(where(l.first), InputError::str(columns) + " columns",
+                         "bare file needs time plus " + InputError::str(ch.size()) +
+                             " value columns");
+    names = {"time"};
+    names.insert(names.end(), ch.begin(), ch.end());
+}
+
+// The time column (at most one) and the value channels with their units.
+void TimeHistoryCsvReader::Impl::assignColumns(const std::pair<int, std::string>& l,
+                                               const std::vector<std::string>& names,
+                                               const std::map<std::string, std::string>& unitOf) {
     for (int i = 0; i < columns; ++i) {
         if (names[i].empty())
             throw InputError(where(l.first) + " column " + std::to_string(i + 1), "",
@@ -199,20 +186,30 @@ void TimeHistoryCsvReader::Impl::readHeader() {
         channelCols.push_back(i);
         Channel c;
         c.name = names[i];
-        c.unit = unitOf.count(names[i]) ? unitOf[names[i]] : "";
+        const auto u = unitOf.find(names[i]);
+        c.unit = u != unitOf.end() ? u->second : "";
         header.channels.push_back(c);
     }
     if (channelCols.empty())
         throw InputError(where(l.first), l.second, "needs at least one value column");
-    if (timeCol >= 0) {
-        std::string tu = unitOf.count(names[timeCol])
-                             ? unitOf[names[timeCol]]
-                             : (lower(names[timeCol]) == "time_ms" ? "ms" : "s");
-        if (tu == "ms")
-            timeScale = units::msToS(1.0);
-        else if (tu != "s")
-            throw InputError(source + " time unit", tu, "must be s or ms");
-    }
+}
+
+// Times in s, or in ms (the units setting, or a column called time_ms) scaled to s.
+void TimeHistoryCsvReader::Impl::setTimeScale(const std::vector<std::string>& names,
+                                              const std::map<std::string, std::string>& unitOf) {
+    if (timeCol < 0) return;
+    const auto u = unitOf.find(names[timeCol]);
+    const std::string tu =
+        u != unitOf.end() ? u->second : (lower(names[timeCol]) == "time_ms" ? "ms" : "s");
+    if (tu == "ms")
+        timeScale = units::msToS(1.0);
+    else if (tu != "s")
+        throw InputError(source + " time unit", tu, "must be s or ms");
+}
+
+// The sampling step: 1/rate when the rate is stated (options first, then the file), else the
+// first step of the time column; the start time from the first row.
+void TimeHistoryCsvReader::Impl::setSampling() {
     if (opt.sampleRateHz > 0) {
         header.sampleRateHz = opt.sampleRateHz;
         rateStated = true;
@@ -242,9 +239,38 @@ void TimeHistoryCsvReader::Impl::readHeader() {
     header.sampleRateHz = 1.0 / dt;
 }
 
+// Settings and notes up to the header row (or a bare file's first data row), then the columns
+// and the sampling.
+void TimeHistoryCsvReader::Impl::readHeader() {
+    std::map<std::string, std::string> unitOf;
+    std::pair<int, std::string> l;
+    std::vector<std::string> names;
+    bool bare = false;
+    for (;;) {
+        if (!rawLine(l)) throw InputError(source, "empty", "has no header row and no data");
+        const std::string t = csv::trim(l.second);
+        if (t.empty()) continue;
+        if (t[0] == '#') {
+            readSetting(l.first, csv::trim(t.substr(1)), unitOf);
+            continue;
+        }
+        names = csv::splitLine(t, where(l.first));
+        if (isNumber(names[0])) {
+            bare = true;
+            pending.push_back(l);
+        }
+        break;
+    }
+    columns = static_cast<int>(names.size());
+    if (bare) nameBareColumns(l, names);
+    assignColumns(l, names, unitOf);
+    setTimeScale(names, unitOf);
+    setSampling();
+}
+
 std::vector<double>
 TimeHistoryCsvReader::Impl::parseRow(const std::pair<int, std::string>& l) const {
-    const std::vector<std::string> f = splitFields(l.second);
+    const std::vector<std::string> f = csv::splitLine(l.second, where(l.first));
     if (static_cast<int>(f.size()) != columns)
         throw InputError(where(l.first), l.second,
                          "has " + std::to_string(f.size()) + " fields, expected " +

@@ -1,5 +1,5 @@
 #pragma once
-// Time-history CSV files (docs/calibration.md, "Time-history files"):
+// Time-history CSV files (docs/calibration.md §4, "Time histories"):
 //
 //   # Run 12, W-0290, alpha_R = 5 deg          <- free note
 //   # sample_rate_hz: 1000                     <- settings: "# key: value" or "# key = value"
@@ -11,6 +11,8 @@
 // Settings: sample_rate_hz (or sample_rate), units (name=unit pairs; time in s or ms),
 // start_time_s, simulated (true/false). A header row names the columns; a column called
 // time (or t, time_s, time_ms) is the time. Without a time column, sample_rate_hz is required.
+// Each record is one line; its fields are split by csv::splitLine (core/io/Csv.h): blanks around a
+// field are dropped, and a field may be quoted ("bending, left"), a doubled quote standing for one.
 // "Bare" files have no header row: the first line already holds numbers; the first column is
 // the time and the others are channels named by the options (two-column default: "signal").
 // Sampling must be uniform: each time must lie within half a step of t0 + i dt, where dt is
