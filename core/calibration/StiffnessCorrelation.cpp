@@ -24,17 +24,10 @@ std::optional<LineFit> lineOf(const std::vector<double>& load, const std::vector
     return fitLine(load, resp);
 }
 
-}  // namespace
-
-structure::StaticResult predictStaticPoint(const structure::StructuralModel& m, double k,
-                                           const StaticReading& p,
-                                           const structure::StaticOptions& o) {
-    return structure::solveStatic(withCubic(m, k), {p.tipForceN, p.tipMomentNm}, o);
-}
-
-StiffnessCorrelation correlateStiffness(const structure::StructuralModel& lin,
-                                        const std::vector<StaticReading>& pts,
-                                        const StiffnessCorrelationOptions& o) {
+// Bad input: a model without a torsion mode, a non-finite start or reading.
+void checkStiffnessInput(const structure::StructuralModel& lin,
+                         const std::vector<StaticReading>& pts,
+                         const StiffnessCorrelationOptions& o) {
     if (lin.torsionIndex < 0)
         throw InputError("structural model modes", std::to_string(lin.size()),
                          "needs a torsion mode (at least 2 modes)");
@@ -46,6 +39,52 @@ StiffnessCorrelation correlateStiffness(const structure::StructuralModel& lin,
         requireFinite(f + "tip deflection", pts[i].tipDeflectionM);
         requireFinite(f + "tip twist", pts[i].tipTwistRad);
     }
+}
+
+// Bending (pure-force points, F against w) or torsion (pure-moment points, M against θ)
+// stiffness: 1/slope of the measured points against those of the linear and of the fitted
+// model at the same loads; nullopt when any of the three lines cannot be had.
+std::optional<StiffnessComparison>
+compareStiffness(bool bending, const structure::StructuralModel& fitted,
+                 const std::vector<StaticReading>& pts,
+                 const std::vector<structure::StaticResult>& linear,
+                 const structure::StaticOptions& staticOptions) {
+    std::vector<double> load, meas, predLin, predFit;
+    for (size_t i = 0; i < pts.size(); ++i) {
+        const auto& p = pts[i];
+        if (bending ? p.tipMomentNm != 0 : p.tipForceN != 0) continue;
+        load.push_back(bending ? p.tipForceN : p.tipMomentNm);
+        meas.push_back(bending ? p.tipDeflectionM : p.tipTwistRad);
+        predLin.push_back(bending ? linear[i].tipDeflection : linear[i].tipTwist);
+        const auto s = structure::solveStatic(fitted, {p.tipForceN, p.tipMomentNm}, staticOptions,
+                                              linear[i].q);
+        predFit.push_back(bending ? s.tipDeflection : s.tipTwist);
+    }
+    const auto m = lineOf(load, meas), l = lineOf(load, predLin), f = lineOf(load, predFit);
+    if (!m || !l || !f || m->slope == 0 || l->slope == 0 || f->slope == 0) return std::nullopt;
+    StiffnessComparison c;
+    c.n = static_cast<int>(load.size());
+    c.measured = 1 / m->slope;
+    c.measuredSE = m->slopeSE / (m->slope * m->slope);
+    c.predictedLinear = 1 / l->slope;
+    c.predictedFitted = 1 / f->slope;
+    c.percentDifferenceLinear = 100 * (c.measured - c.predictedLinear) / c.predictedLinear;
+    c.percentDifferenceFitted = 100 * (c.measured - c.predictedFitted) / c.predictedFitted;
+    return c;
+}
+
+}  // namespace
+
+structure::StaticResult predictStaticPoint(const structure::StructuralModel& m, double k,
+                                           const StaticReading& p,
+                                           const structure::StaticOptions& o) {
+    return structure::solveStatic(withCubic(m, k), {p.tipForceN, p.tipMomentNm}, o);
+}
+
+StiffnessCorrelation correlateStiffness(const structure::StructuralModel& lin,
+                                        const std::vector<StaticReading>& pts,
+                                        const StiffnessCorrelationOptions& o) {
+    checkStiffnessInput(lin, pts, o);
     const int t = lin.torsionIndex;
     // Linear predictions and the scale K_ref.
     std::vector<structure::StaticResult> linear;
@@ -99,32 +138,8 @@ StiffnessCorrelation correlateStiffness(const structure::StructuralModel& lin,
 
     // Stiffness lines.
     const structure::StructuralModel fitted = withCubic(lin, r.cubicTorsion);
-    auto compare = [&](bool bending) -> std::optional<StiffnessComparison> {
-        std::vector<double> load, meas, predLin, predFit;
-        for (size_t i = 0; i < pts.size(); ++i) {
-            const auto& p = pts[i];
-            if (bending ? p.tipMomentNm != 0 : p.tipForceN != 0) continue;
-            load.push_back(bending ? p.tipForceN : p.tipMomentNm);
-            meas.push_back(bending ? p.tipDeflectionM : p.tipTwistRad);
-            predLin.push_back(bending ? linear[i].tipDeflection : linear[i].tipTwist);
-            const auto s = structure::solveStatic(fitted, {p.tipForceN, p.tipMomentNm},
-                                                  o.staticOptions, linear[i].q);
-            predFit.push_back(bending ? s.tipDeflection : s.tipTwist);
-        }
-        const auto m = lineOf(load, meas), l = lineOf(load, predLin), f = lineOf(load, predFit);
-        if (!m || !l || !f || m->slope == 0 || l->slope == 0 || f->slope == 0) return std::nullopt;
-        StiffnessComparison c;
-        c.n = static_cast<int>(load.size());
-        c.measured = 1 / m->slope;
-        c.measuredSE = m->slopeSE / (m->slope * m->slope);
-        c.predictedLinear = 1 / l->slope;
-        c.predictedFitted = 1 / f->slope;
-        c.percentDifferenceLinear = 100 * (c.measured - c.predictedLinear) / c.predictedLinear;
-        c.percentDifferenceFitted = 100 * (c.measured - c.predictedFitted) / c.predictedFitted;
-        return c;
-    };
-    r.bending = compare(true);
-    r.torsion = compare(false);
+    r.bending = compareStiffness(true, fitted, pts, linear, o.staticOptions);
+    r.torsion = compareStiffness(false, fitted, pts, linear, o.staticOptions);
     return r;
 }
 

@@ -80,18 +80,18 @@ std::optional<LcoAmplitudes> lcoAtVelocity(const std::vector<aeroelastic::LcoPoi
     return std::nullopt;
 }
 
-AeroelasticCorrelation correlateAeroelastic(const aeroelastic::AeroelasticModel& model,
-                                            const std::vector<lab::WindTunnelRun>& runs,
-                                            const AeroelasticCorrelationOptions& o,
-                                            const ProgressCallback& progress) {
-    AeroelasticCorrelation res;
-    auto report = [&](double f, const std::string& what) {
-        if (progress && !progress(f, what)) throw Cancelled();
-    };
-    report(0, "U-g analysis");
+namespace {
+
+// Calls progress(f, what); throws Cancelled when it returns false.
+void report(const ProgressCallback& progress, double f, const std::string& what) {
+    if (progress && !progress(f, what)) throw Cancelled();
+}
+
+// Step 1: the U-g analysis (model.md §8), its divergence and lowest flutter crossing.
+void ugStep(const aeroelastic::AeroelasticModel& model, const AeroelasticCorrelationOptions& o,
+            AeroelasticCorrelation& res) {
     res.ug = aeroelastic::analyzeUg(model, o.boundary.ug);
     res.predictedDivergence = res.ug.divergenceVelocity;
-    res.measuredDivergence = measuredDivergence(runs);
     if (const auto* f = res.ug.lowestFlutter()) {
         res.ugFlutterVelocity = f->velocity;
         res.ugFlutterFrequency = f->frequencyHz;
@@ -100,9 +100,13 @@ AeroelasticCorrelation correlateAeroelastic(const aeroelastic::AeroelasticModel&
             "U-g: no flutter crossing for k in [" + std::to_string(o.boundary.ug.kMin) + ", " +
             std::to_string(o.boundary.ug.kMax) + "] (" + res.ug.status.reason + ")");
     }
+}
 
-    res.flutter = measuredFlutterOnsets(runs, o.angleTolerance);
-    // Predicted boundary: positive (with 0) and negative angles on separate paths from 0.
+// Step 2: the predicted flutter boundary at the measured root angles (model.md §9), positive
+// (with 0) and negative angles on separate paths from 0, matched to the measured onsets.
+void boundaryStep(const aeroelastic::AeroelasticModel& model,
+                  const AeroelasticCorrelationOptions& o, const ProgressCallback& progress,
+                  AeroelasticCorrelation& res) {
     std::vector<double> pos, neg;
     for (const auto& c : res.flutter) (c.rootAngle >= 0 ? pos : neg).push_back(c.rootAngle);
     std::sort(neg.begin(), neg.end(), [](double a, double b) { return a > b; });
@@ -112,7 +116,7 @@ AeroelasticCorrelation correlateAeroelastic(const aeroelastic::AeroelasticModel&
     int pathIndex = 0;
     for (const auto* angles : {&pos, &neg}) {
         if (angles->empty()) continue;
-        report(0.1 + 0.3 * pathIndex++, "flutter boundary");
+        report(progress, 0.1 + 0.3 * pathIndex++, "flutter boundary");
         paths.push_back(aeroelastic::flutterBoundary(model, *angles, o.boundary));
         const auto& fb = paths.back();
         if (!fb.status.converged)
@@ -139,8 +143,30 @@ AeroelasticCorrelation correlateAeroelastic(const aeroelastic::AeroelasticModel&
                                                      : std::string());
         }
     }
+}
 
-    // LCO amplitudes on lines of constant root angle.
+// The near-branch converged cycles on the line of constant root angle through one run.
+AeroelasticCorrelation::LcoCurve lcoCurveAt(const aeroelastic::AeroelasticModel& model,
+                                            double rootAngle, const std::vector<double>& amps,
+                                            const AeroelasticCorrelationOptions& o,
+                                            AeroelasticCorrelation& res) {
+    const auto line =
+        aeroelastic::lcoLine(model, aeroelastic::AmplitudeParameter::TipTwist,
+                             aeroelastic::LcoLine::ConstantRootAngle, rootAngle, amps, o.boundary);
+    AeroelasticCorrelation::LcoCurve curve{rootAngle, {}};
+    for (const auto& p : line.points)
+        if (p.status.converged && !p.farBranch) curve.points.push_back(p);
+    if (!line.status.converged)
+        res.notConverged.push_back("LCO line at root angle " + degText(rootAngle) +
+                                   " deg: " + line.status.reason);
+    return curve;
+}
+
+// Step 3: LCO amplitudes of the fluttering runs with a measured tip twist, on lines of constant
+// root angle (one line per root angle within the grouping tolerance).
+void lcoStep(const aeroelastic::AeroelasticModel& model,
+             const std::vector<lab::WindTunnelRun>& runs, const AeroelasticCorrelationOptions& o,
+             const ProgressCallback& progress, AeroelasticCorrelation& res) {
     std::vector<double> amps = o.lcoAmplitudes;
     if (amps.empty())
         for (int i = 1; i <= 32; ++i) amps.push_back(units::degToRad(0.25 * i));
@@ -162,17 +188,9 @@ AeroelasticCorrelation correlateAeroelastic(const aeroelastic::AeroelasticModel&
         for (const auto& [angle, i] : curveOf)
             if (std::abs(angle - r.rootAngle) <= o.angleTolerance) idx = i;
         if (idx == res.lcoCurves.size()) {
-            report(0.7 + 0.3 * done / std::max(1, lcoRuns),
+            report(progress, 0.7 + 0.3 * done / std::max(1, lcoRuns),
                    "LCO at root angle " + degText(r.rootAngle) + " deg");
-            const auto line = aeroelastic::lcoLine(model, aeroelastic::AmplitudeParameter::TipTwist,
-                                                   aeroelastic::LcoLine::ConstantRootAngle,
-                                                   r.rootAngle, amps, o.boundary);
-            AeroelasticCorrelation::LcoCurve curve{r.rootAngle, {}};
-            for (const auto& p : line.points)
-                if (p.status.converged && !p.farBranch) curve.points.push_back(p);
-            if (!line.status.converged)
-                res.notConverged.push_back("LCO line at root angle " + degText(r.rootAngle) +
-                                           " deg: " + line.status.reason);
+            AeroelasticCorrelation::LcoCurve curve = lcoCurveAt(model, r.rootAngle, amps, o, res);
             curveOf[r.rootAngle] = idx;
             res.lcoCurves.push_back(std::move(curve));
         }
@@ -188,7 +206,22 @@ AeroelasticCorrelation correlateAeroelastic(const aeroelastic::AeroelasticModel&
         }
         res.lco.push_back(std::move(c));
     }
-    report(1, "done");
+}
+
+}  // namespace
+
+AeroelasticCorrelation correlateAeroelastic(const aeroelastic::AeroelasticModel& model,
+                                            const std::vector<lab::WindTunnelRun>& runs,
+                                            const AeroelasticCorrelationOptions& o,
+                                            const ProgressCallback& progress) {
+    AeroelasticCorrelation res;
+    report(progress, 0, "U-g analysis");
+    ugStep(model, o, res);
+    res.measuredDivergence = measuredDivergence(runs);
+    res.flutter = measuredFlutterOnsets(runs, o.angleTolerance);
+    boundaryStep(model, o, progress, res);
+    lcoStep(model, runs, o, progress, res);
+    report(progress, 1, "done");
     return res;
 }
 

@@ -25,8 +25,10 @@ std::map<std::string, double> windOffZeros(const TimeHistory& h) {
     return z;
 }
 
-RunReduction reduceTimeHistory(const TimeHistory& h, const ReductionOptions& o) {
-    h.validate();
+namespace {
+
+// Checks the options against the record; returns the reference channel's index.
+int checkReductionInput(const TimeHistory& h, const ReductionOptions& o) {
     if (!(o.amplitudeThreshold >= 0) || !std::isfinite(o.amplitudeThreshold))
         throw InputError("amplitude threshold", InputError::str(o.amplitudeThreshold),
                          "must be stated (a finite value >= 0, in the channels' units)");
@@ -47,16 +49,16 @@ RunReduction reduceTimeHistory(const TimeHistory& h, const ReductionOptions& o) 
                          "needs at least 16 samples");
     const int ref = o.referenceChannel.empty() ? 0 : h.channelIndex(o.referenceChannel);
     if (ref < 0) throw InputError("reference channel", o.referenceChannel, "is not in the record");
+    return ref;
+}
 
-    RunReduction r;
-    r.referenceChannel = ref;
-    r.durationS = h.durationS();
+// The common frequency from the reference channel: the sine fit started at the FFT peak, or the
+// peak itself (resolution-limited) when the fit fails or moves away from it. Returns the
+// reference channel's fit at that frequency.
+SineFit fitReferenceFrequency(const TimeHistory& h, const ReductionOptions& o,
+                              const SineFitOptions& so, RunReduction& r) {
     const double fs = h.sampleRateHz;
-    SineFitOptions so;
-    so.fitDrift = o.fitDrift;
-
-    // Common frequency from the reference channel.
-    const auto& yref = h.channels[ref].samples;
+    const auto& yref = h.channels[r.referenceChannel].samples;
     const SpectralPeak peak =
         findSpectralPeak(yref, fs, o.window, o.minFrequencyHz, o.maxFrequencyHz);
     SineFit refFit = fitSine(yref, fs, peak.frequencyHz, so);
@@ -76,43 +78,65 @@ RunReduction reduceTimeHistory(const TimeHistory& h, const ReductionOptions& o) 
         r.frequencyHz = refFit.frequencyHz;
         r.frequencySE = refFit.frequencySE;
     }
+    return refFit;
+}
+
+// One channel: mean, RMS, wind-off zero, own spectral peak, and the sine fit f at the common
+// frequency against its amplitude threshold.
+ChannelReduction reduceChannel(const Channel& ch, double fs, const SineFit& f,
+                               const ReductionOptions& o) {
+    ChannelReduction cr;
+    cr.name = ch.name;
+    cr.unit = ch.unit;
+    double s = 0;
+    for (double v : ch.samples) s += v;
+    cr.mean = s / ch.samples.size();
+    double ss = 0;
+    for (double v : ch.samples) ss += (v - cr.mean) * (v - cr.mean);
+    cr.rms = std::sqrt(ss / ch.samples.size());
+    auto z = o.windOffZeros.find(ch.name);
+    cr.zero = z == o.windOffZeros.end() ? 0.0 : z->second;
+    cr.zeroedMean = cr.mean - cr.zero;
+    cr.peakFrequencyHz =
+        findSpectralPeak(ch.samples, fs, o.window, o.minFrequencyHz, o.maxFrequencyHz).frequencyHz;
+    cr.amplitude = f.amplitude;
+    cr.amplitudeSE = f.amplitudeSE;
+    cr.phaseRad = f.phaseRad;
+    cr.phaseSE = f.phaseSE;
+    cr.residualRms = f.residualRms;
+    auto t = o.channelThresholds.find(ch.name);
+    cr.threshold = t == o.channelThresholds.end() ? o.amplitudeThreshold : t->second;
+    cr.oscillating = cr.amplitude > cr.threshold;
+    return cr;
+}
+
+}  // namespace
+
+RunReduction reduceTimeHistory(const TimeHistory& h, const ReductionOptions& o) {
+    h.validate();
+    const int ref = checkReductionInput(h, o);
+
+    RunReduction r;
+    r.referenceChannel = ref;
+    r.durationS = h.durationS();
+    const double fs = h.sampleRateHz;
+    SineFitOptions so;
+    so.fitDrift = o.fitDrift;
+
+    const SineFit refFit = fitReferenceFrequency(h, o, so, r);
     r.cycles = r.frequencyHz * r.durationS;
     if (r.cycles < 2 && r.fitStatus.converged)
         r.fitStatus.reason += "; fewer than two cycles in the record";
 
-    double refPhase = 0;
     for (std::size_t c = 0; c < h.channels.size(); ++c) {
         const Channel& ch = h.channels[c];
-        ChannelReduction cr;
-        cr.name = ch.name;
-        cr.unit = ch.unit;
-        double s = 0;
-        for (double v : ch.samples) s += v;
-        cr.mean = s / ch.samples.size();
-        double ss = 0;
-        for (double v : ch.samples) ss += (v - cr.mean) * (v - cr.mean);
-        cr.rms = std::sqrt(ss / ch.samples.size());
-        auto z = o.windOffZeros.find(ch.name);
-        cr.zero = z == o.windOffZeros.end() ? 0.0 : z->second;
-        cr.zeroedMean = cr.mean - cr.zero;
-        cr.peakFrequencyHz =
-            findSpectralPeak(ch.samples, fs, o.window, o.minFrequencyHz, o.maxFrequencyHz)
-                .frequencyHz;
         const SineFit f = static_cast<int>(c) == ref
                               ? refFit
                               : fitSineAtFrequency(ch.samples, fs, r.frequencyHz, so);
-        cr.amplitude = f.amplitude;
-        cr.amplitudeSE = f.amplitudeSE;
-        cr.phaseRad = f.phaseRad;
-        cr.phaseSE = f.phaseSE;
-        cr.residualRms = f.residualRms;
-        auto t = o.channelThresholds.find(ch.name);
-        cr.threshold = t == o.channelThresholds.end() ? o.amplitudeThreshold : t->second;
-        cr.oscillating = cr.amplitude > cr.threshold;
-        if (cr.oscillating) r.steady = false;
-        if (static_cast<int>(c) == ref) refPhase = cr.phaseRad;
-        r.channels.push_back(cr);
+        r.channels.push_back(reduceChannel(ch, fs, f, o));
+        if (r.channels.back().oscillating) r.steady = false;
     }
+    const double refPhase = r.channels[ref].phaseRad;
     const double refAmplitude = r.channels[ref].amplitude;
     for (auto& cr : r.channels) {
         cr.relativePhaseRad = wrapPhase(cr.phaseRad - refPhase);

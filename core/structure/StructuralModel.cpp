@@ -61,6 +61,65 @@ void addLayer(StructuralModel& s, double xi0, double xi1, int nx, const GaussRul
     }
 }
 
+// Span segments: [0, ξs], [ξs, 1], and, when the torsion modes' boundary layers e^{-fξ}
+// (root) and e^{-f(1-ξ)} (tip) are thin (f > 40, β ≲ 6e-4), further splits at 10/f and
+// 1 - 10/f so that each layer gets its own Gauss points (β = 1e-4 has f ≈ 100). The
+// bundled specimens (f ≤ 17) keep the two segments.
+std::vector<double> spanCuts(const StructuralModel& s) {
+    const int n = s.size();
+    const double xs = s.fairingStart;
+    const double fMax = n >= 4 ? s.modes.f(2) : n >= 2 ? s.modes.f(1) : 0.0;
+    const double layerWidth = fMax > 40 ? 10.0 / fMax : 0.0;
+    std::vector<double> cuts = {0.0};
+    if (layerWidth > 0 && layerWidth < (xs > 0 ? xs : 1.0) - 0.05) cuts.push_back(layerWidth);
+    if (xs > 0) cuts.push_back(xs);
+    if (layerWidth > 0 && 1.0 - layerWidth > xs + 0.05) cuts.push_back(1.0 - layerWidth);
+    cuts.push_back(1.0);
+    return cuts;
+}
+
+// Adds the foam fairing over the segments from ξs on (model.md §4), its stiffness knocked
+// down by the options.
+void addFairing(StructuralModel& s, const Specimen& sp, const laminate::MaterialLibrary& lib,
+                const StructuralOptions& opt, const std::vector<double>& cuts) {
+    const laminate::IsotropicMaterial& foam = lib.foam(sp.fairingMaterial);
+    if (foam.status == laminate::MaterialStatus::Assumed)
+        s.warnings.push_back("fairing material '" + foam.name +
+                             "' has assumed (not measured) properties");
+    const laminate::ReducedStiffness qs = laminate::reducedStiffness(foam);
+    Eigen::Matrix3d Qs = laminate::rotatedStiffness(qs, 0.0);
+    Qs(0, 0) *= opt.fairingBendingKnockdown;
+    Qs(0, 1) *= opt.fairingBendingKnockdown;
+    Qs(1, 0) *= opt.fairingBendingKnockdown;
+    Qs(2, 2) *= opt.fairingTorsionKnockdown;
+    const double tGe = s.laminate.thickness;
+    const NacaFairing section(sp.thicknessRatio * sp.chord, tGe);
+    auto layer = [&](double eta, Eigen::Matrix3d& Dl, double& m) {
+        // model.md §4: m = ρ_s (t - t_GE), D = Q^s · 2[z_s³ - (t_GE/2)³]/3 (zero where no foam)
+        const double zs = std::max(section.halfThickness(eta), tGe / 2);
+        Dl = Qs * (2.0 * (zs * zs * zs - tGe * tGe * tGe / 8) / 3.0);
+        m = foam.density * section.foamThickness(eta);
+    };
+    const GaussRule foamChord = section.chordRule(opt.gaussPoints);
+    for (size_t k = 0; k + 1 < cuts.size(); ++k)
+        if (cuts[k] >= s.fairingStart)
+            addLayer(s, cuts[k], cuts[k + 1], opt.gaussPoints, foamChord, layer);
+}
+
+// K22^C of the cubic torsional stiffening (2-13): the options' value, else the specimen's.
+void setCubicTorsion(StructuralModel& s, const Specimen& sp, const StructuralOptions& opt) {
+    if (s.torsionIndex < 0)
+        throw InputError("modes", std::to_string(s.size()),
+                         "cubic stiffening needs the 1st torsion mode (modes >= 2)");
+    if (opt.cubicTorsion)
+        s.cubicTorsion = *opt.cubicTorsion;
+    else if (sp.cubicTorsionStiffness)
+        s.cubicTorsion = *sp.cubicTorsionStiffness;
+    else
+        throw InputError("specimen " + sp.code + " K22^C", "(none)",
+                         "cubic stiffening needs a fitted K22^C; give one explicitly");
+}
+
 }  // namespace
 
 StructuralModel buildStructuralModel(const Specimen& sp, const laminate::MaterialLibrary& lib,
@@ -101,60 +160,14 @@ StructuralModel buildStructuralModel(const Specimen& sp, const laminate::Materia
         Dl = D;
         m = mPlate;
     };
-    // Span segments: [0, ξs], [ξs, 1], and, when the torsion modes' boundary layers e^{-fξ}
-    // (root) and e^{-f(1-ξ)} (tip) are thin (f > 40, β ≲ 6e-4), further splits at 10/f and
-    // 1 - 10/f so that each layer gets its own Gauss points (β = 1e-4 has f ≈ 100). The
-    // bundled specimens (f ≤ 17) keep the two segments.
-    const double xs = s.fairingStart;
-    const double fMax = n >= 4 ? s.modes.f(2) : n >= 2 ? s.modes.f(1) : 0.0;
-    const double layerWidth = fMax > 40 ? 10.0 / fMax : 0.0;
-    std::vector<double> cuts = {0.0};
-    if (layerWidth > 0 && layerWidth < (xs > 0 ? xs : 1.0) - 0.05) cuts.push_back(layerWidth);
-    if (xs > 0) cuts.push_back(xs);
-    if (layerWidth > 0 && 1.0 - layerWidth > xs + 0.05) cuts.push_back(1.0 - layerWidth);
-    cuts.push_back(1.0);
+    const std::vector<double> cuts = spanCuts(s);
     for (size_t k = 0; k + 1 < cuts.size(); ++k)
         addLayer(s, cuts[k], cuts[k + 1], ng, plateChord, plate);
-
-    if (s.hasFairing) {
-        const laminate::IsotropicMaterial& foam = lib.foam(sp.fairingMaterial);
-        if (foam.status == laminate::MaterialStatus::Assumed)
-            s.warnings.push_back("fairing material '" + foam.name +
-                                 "' has assumed (not measured) properties");
-        const laminate::ReducedStiffness qs = laminate::reducedStiffness(foam);
-        Eigen::Matrix3d Qs = laminate::rotatedStiffness(qs, 0.0);
-        Qs(0, 0) *= opt.fairingBendingKnockdown;
-        Qs(0, 1) *= opt.fairingBendingKnockdown;
-        Qs(1, 0) *= opt.fairingBendingKnockdown;
-        Qs(2, 2) *= opt.fairingTorsionKnockdown;
-        const double tGe = s.laminate.thickness;
-        const NacaFairing section(sp.thicknessRatio * sp.chord, tGe);
-        auto layer = [&](double eta, Eigen::Matrix3d& Dl, double& m) {
-            // model.md §4: m = ρ_s (t - t_GE), D = Q^s · 2[z_s³ - (t_GE/2)³]/3 (zero where no foam)
-            const double zs = std::max(section.halfThickness(eta), tGe / 2);
-            Dl = Qs * (2.0 * (zs * zs * zs - tGe * tGe * tGe / 8) / 3.0);
-            m = foam.density * section.foamThickness(eta);
-        };
-        const GaussRule foamChord = section.chordRule(ng);
-        for (size_t k = 0; k + 1 < cuts.size(); ++k)
-            if (cuts[k] >= xs) addLayer(s, cuts[k], cuts[k + 1], ng, foamChord, layer);
-    }
+    if (s.hasFairing) addFairing(s, sp, lib, opt, cuts);
     // symmetrise against round-off
     s.K = 0.5 * (s.K + s.K.transpose()).eval();
     s.M = 0.5 * (s.M + s.M.transpose()).eval();
-
-    if (opt.cubicStiffening) {
-        if (s.torsionIndex < 0)
-            throw InputError("modes", std::to_string(n),
-                             "cubic stiffening needs the 1st torsion mode (modes >= 2)");
-        if (opt.cubicTorsion)
-            s.cubicTorsion = *opt.cubicTorsion;
-        else if (sp.cubicTorsionStiffness)
-            s.cubicTorsion = *sp.cubicTorsionStiffness;
-        else
-            throw InputError("specimen " + sp.code + " K22^C", "(none)",
-                             "cubic stiffening needs a fitted K22^C; give one explicitly");
-    }
+    if (opt.cubicStiffening) setCubicTorsion(s, sp, opt);
     return s;
 }
 
