@@ -1,6 +1,7 @@
 #include "core/calibration/Bridge.h"
 
 #include "core/common/Error.h"
+#include "core/common/Units.h"
 
 #include <cmath>
 
@@ -40,7 +41,9 @@ double bridgeRatio(double v, const BridgeConfig& cfg) {
     return v / (cfg.amplifierGain * cfg.excitationV);
 }
 
-double bridgeMvPerV(double v, const BridgeConfig& cfg) { return 1e3 * bridgeRatio(v, cfg); }
+double bridgeMvPerV(double v, const BridgeConfig& cfg) {
+    return units::ratioToMvPerV(bridgeRatio(v, cfg));
+}
 
 double strainFromRatio(double vr, const BridgeConfig& cfg) {
     cfg.validate();

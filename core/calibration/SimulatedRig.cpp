@@ -237,7 +237,7 @@ ResponseModel sinusoidalResponse(double w0, double th0, double aw, double ath, d
         r.model = "synthetic sinusoid (no physics)";
         const size_t n = static_cast<size_t>(std::llround(duration * fs));
         for (size_t i = 0; i < n; ++i) {
-            const double t = i / fs, a = 2 * units::kPi * f * t;
+            const double t = i / fs, a = units::hzToRadPerS(f) * t;
             r.tipDeflectionM.push_back(w0 + aw * std::sin(a));
             r.tipTwistRad.push_back(th0 + ath * std::sin(a + ph));
         }

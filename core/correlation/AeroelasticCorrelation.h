@@ -1,6 +1,7 @@
 #pragma once
-// Wind-tunnel runs against the aeroelastic predictions (issue 9 §1; thesis Figures 19-26):
-// divergence speed, flutter speed and frequency per root angle, LCO amplitudes.
+// Wind-tunnel runs against the aeroelastic predictions (the correlation report,
+// docs/cli/report.md, "What a report contains"; thesis Figures 19-26): divergence speed, flutter
+// speed and frequency per root angle, LCO amplitudes.
 //
 // Measured: runs are grouped by root angle (to 0.01°); the measured flutter onset at an angle
 // is the lowest-velocity complete run there with flutter observed (its frequency the run's);
@@ -13,6 +14,7 @@
 // interpolation in U between the first pair of converged, near-branch cycles bracketing it.
 // A prediction that cannot be had is absent with the reason (never a number).
 #include "core/aeroelastic/LcoContinuation.h"
+#include "core/common/Units.h"
 #include "core/lab/LabRecords.h"
 #include "core/numerics/SolverStatus.h"
 
@@ -77,7 +79,7 @@ struct AeroelasticCorrelation {
 struct AeroelasticCorrelationOptions {
     aeroelastic::FlutterBoundaryOptions boundary;
     std::vector<double> lcoAmplitudes;  // tip-twist amplitudes [rad]; empty: 0.25° to 8° by 0.25°
-    double angleTolerance = 0.01 * 3.14159265358979323846 / 180;  // grouping of root angles [rad]
+    double angleTolerance = units::degToRad(0.01);  // grouping of root angles [rad]
 };
 
 // The measured onsets only (no model): one row per root angle, ascending.

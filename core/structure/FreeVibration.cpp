@@ -24,7 +24,8 @@ VibrationModes freeVibration(const StructuralModel& m) {
         v.shapes.col(k).cwiseAbs().maxCoeff(&imax);
         if (v.shapes(imax, k) < 0) v.shapes.col(k) *= -1;
     }
-    v.frequenciesHz = v.omega2.array().max(0.0).sqrt() / (2 * units::kPi);
+    v.frequenciesHz =
+        v.omega2.array().max(0.0).sqrt().unaryExpr([](double w) { return units::radPerSToHz(w); });
     const bool positive = v.omega2.minCoeff() > 0;
     v.status.converged = positive;
     v.status.iterations = 1;
@@ -85,7 +86,7 @@ NonlinearMode amplitudeDependentMode(const StructuralModel& m, int fixed, double
     if (!r.status.converged && r.status.reason.empty())
         r.status.stop(SolverReason::MaxIterations, "iteration limit");
     r.omega2 = w2;
-    r.frequencyHz = w2 > 0 ? std::sqrt(w2) / (2 * units::kPi) : 0.0;
+    r.frequencyHz = w2 > 0 ? units::radPerSToHz(std::sqrt(w2)) : 0.0;
     if (w2 <= 0 && r.status.converged) {
         r.status.converged = false;
         r.status.stop(SolverReason::WrongBranch, "converged to a non-positive omega^2");
