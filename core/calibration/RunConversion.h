@@ -1,6 +1,6 @@
 #pragma once
 // A reduced wind-tunnel run (signal/Reduction.h) converted through a calibration into the run's
-// fields (lab::WindTunnelRun, issue 7 item 5):
+// fields (lab::WindTunnelRun; docs/calibration.md §8):
 //   wind-off zero of each channel = mean of the run's zero readings before and after (either
 //     alone when only one was taken), subtracted from the record mean;
 //   meanBending/meanTorsion = record means, oscBending/oscTorsion = amplitudes (raw outputs);

@@ -1,6 +1,6 @@
 #pragma once
-// The simulated test rig (issue 7 item 6): for training, demos and end-to-end tests, NEVER data.
-// Everything it makes carries simulated = true (static and vibration tests, runs, time
+// The simulated test rig (docs/calibration.md §9): for training, demos and end-to-end tests,
+// NEVER data. Everything it makes carries simulated = true (static and vibration tests, runs, time
 // histories; the db layer sets it on the series and calibrations it makes from them), and its
 // human-facing names say "SIMULATED" too.
 //

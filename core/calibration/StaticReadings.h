@@ -1,8 +1,10 @@
 #pragma once
-// One point of a static test (thesis §3.2: weights in 5 g steps over pulleys at the tip,
-// deflections read off millimetre rulers, bridge outputs read at the same time). SI inside.
-// The static calibration (StaticCalibration.h) uses the deflection/twist and the outputs; the
-// stiffness correlation (K22^C fit, issue 7 item 3) uses the loads and the deflection/twist.
+// The readings of a static test, one StaticReading per load step (thesis §3.2: weights in 5 g
+// steps over pulleys at the tip, deflections read off millimetre rulers, bridge outputs read at
+// the same time). SI inside. The lab's record (lab::StaticTest, core/lab/TestRecords.h) becomes
+// these through core/lab/LabStaticTest.h. The static calibration (StaticCalibration.h) uses the
+// deflection/twist and the outputs; the stiffness correlation (K22^C fit,
+// StiffnessCorrelation.h) uses the loads and the deflection/twist.
 #include <string>
 #include <vector>
 

@@ -1,8 +1,8 @@
 #pragma once
-// Stiffness correlation (issue 7 item 3; thesis §2.2, §3.2, §4.2): the empirical cubic torsional
-// stiffening K22^C of (2-13), K22 = K22^L + K22^C q_t², fitted to a specimen's static test points
-// by nonlinear least squares on the Ritz static model, and measured versus predicted bending and
-// torsion stiffness.
+// Stiffness correlation (docs/calibration.md §7; thesis §2.2, §3.2, §4.2): the empirical cubic
+// torsional stiffening K22^C of (2-13), K22 = K22^L + K22^C q_t², fitted to a specimen's static
+// test points by nonlinear least squares on the Ritz static model, and measured versus predicted
+// bending and torsion stiffness.
 //
 // Fit. For each point i with tip load (F_i, M_i) the model's tip twist θ_i(K) comes from
 // solveStatic (Newton–Raphson on K q + K22^C q_t³ e_t = Q, (2-22)-(2-23)) on a copy of the linear

@@ -1,6 +1,7 @@
 #pragma once
-// The notes section of a correlation report (issue 9 §1): assumed data, simulated data and
-// analyses that did not converge, each said once, in the order first met.
+// The notes section of a correlation report (docs/cli/report.md, "What a report contains"):
+// assumed data, simulated data and analyses that did not converge, each said once, in the order
+// first met.
 #include "core/lab/LabRecords.h"
 #include "core/laminate/Material.h"
 #include "core/structure/Specimen.h"

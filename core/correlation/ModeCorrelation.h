@@ -1,6 +1,7 @@
 #pragma once
 // Natural frequencies of a vibration test against the free vibration of the structural model
-// (issue 9 §1, core/structure FreeVibration, (2-25)).
+// (the correlation report, docs/cli/report.md, "What a report contains"; core/structure
+// FreeVibration, (2-25)).
 //
 // Measured shapes: a measured mode may carry shape points (x spanwise from the clamp, y
 // chordwise from the leading edge, amplitude at any scale). A predicted mode q is sampled at

@@ -1,7 +1,8 @@
 #pragma once
-// Static stiffnesses of a static test against the structural model (issue 9 §1, thesis
-// Figures 14-15): the slopes of the measured load–deflection and moment–twist points against
-// the linear Ritz solution for the same tip load (core/structure, model.md §5).
+// Static stiffnesses of a static test against the structural model (the correlation report,
+// docs/cli/report.md, "What a report contains"; thesis Figures 14-15): the slopes of the
+// measured load–deflection and moment–twist points against the linear Ritz solution for the
+// same tip load (core/structure, model.md §5).
 //
 // A tip load F applied at the chord fraction a from the leading edge acts at y = c(1/2 − a)
 // (y from mid-chord, positive toward the leading edge), i.e. a force F at mid-chord plus the

@@ -1,7 +1,7 @@
 #pragma once
-// A CalibrationFit as the lab's stored calibration versions (core/lab/LabRecords.h,
-// lab::Calibration: one record per channel, y = slope x + intercept with x the bridge output and
-// y the tip deflection [m] or twist [rad]) and back.
+// A CalibrationFit as the lab's stored calibration versions (lab::Calibration,
+// core/lab/GaugeRecords.h: one record per channel, y = slope x + intercept with x the bridge
+// output and y the tip deflection [m] or twist [rad]) and back.
 //
 // The fit is output = a + b·physical (StaticCalibration.h). Its classical inverse is stored:
 //   slope = 1/b, intercept = −a/b,
@@ -23,7 +23,8 @@ struct CalibrationRecords {
     lab::Calibration bending, torsion;
 };
 
-// Records of a fit from a StaticReadings's points (in the fit's point order). The caller sets ids.
+// Records of a fit from the static readings it was fitted to (points in the fit's order). The
+// caller sets ids.
 CalibrationRecords toCalibrationRecords(const CalibrationFit& fit, const StaticReadings& test);
 
 // The per-channel fit refitted from the stored points (single-line fits; the coupled matrix is

@@ -1,12 +1,10 @@
 #include "core/lab/GaugeRecords.h"
 
 #include "core/common/Error.h"
-#include "core/common/Units.h"
 #include "core/lab/FieldRules.h"
 
 #include <algorithm>
-#include <cmath>
-#include <set>
+#include <utility>
 
 namespace flutter::lab {
 

@@ -3,8 +3,6 @@
 #include "core/common/Error.h"
 #include "core/common/Units.h"
 
-#include <algorithm>
-#include <cctype>
 #include <cmath>
 
 namespace flutter::calibration {

@@ -1,6 +1,7 @@
 #pragma once
-// From the lab's static-test record (core/lab/LabRecords.h) to the fit's loads and
-// deflections (StaticTest.h). Loads at the tip (thesis §3.2, model.md §5):
+// From the lab's static-test record (lab::StaticTest, core/lab/TestRecords.h) to the fit's loads
+// and deflections (calibration::StaticReadings, core/calibration/StaticReadings.h). Loads at the
+// tip (thesis §3.2, model.md §5):
 //   force test: each point's load F (signed `load` [N], else g·`weights`) acts at the record's
 //     loadChordPosition p (fraction of chord from the leading edge): tip force F and moment
 //     about mid-chord M = F c (1/2 − p) (nose-up positive, the leading edge at η = +1/2);

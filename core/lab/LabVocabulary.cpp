@@ -1,15 +1,10 @@
 #include "core/lab/LabVocabulary.h"
 
 #include "core/common/Error.h"
-#include "core/common/Units.h"
-#include "core/io/Json.h"
 
-#include <algorithm>
 #include <chrono>
-#include <cmath>
 #include <cstdio>
 #include <ctime>
-#include <set>
 
 namespace flutter::lab {
 

@@ -1,7 +1,6 @@
 #include "core/lab/RunRecords.h"
 
 #include "core/common/Error.h"
-#include "core/common/Units.h"
 #include "core/io/Json.h"
 #include "core/lab/FieldRules.h"
 

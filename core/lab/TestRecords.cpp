@@ -1,10 +1,8 @@
 #include "core/lab/TestRecords.h"
 
 #include "core/common/Error.h"
-#include "core/common/Units.h"
 #include "core/lab/FieldRules.h"
 
-#include <algorithm>
 #include <cmath>
 #include <set>
 

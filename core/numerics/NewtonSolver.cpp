@@ -4,7 +4,6 @@
 #include "core/numerics/NewtonStopRule.h"
 
 #include <Eigen/LU>
-#include <cmath>
 
 namespace flutter::numerics {
 
