@@ -1,6 +1,7 @@
 #include "core/aeroelastic/HarmonicBalanceResidual.h"
 
 #include "core/common/Error.h"
+#include "core/common/Units.h"
 #include "core/numerics/NewtonSolver.h"
 
 #include <cmath>
@@ -118,7 +119,7 @@ HarmonicBalanceProblem::residual(const Eigen::Matrix<T, Eigen::Dynamic, 1>& x) c
     const HarmonicStateT<T> s = unpack<T>(x);
     using aero::valueOf;
     if (!(valueOf(s.k) > 0) || !(valueOf(s.velocity) > 0) ||
-        !(std::abs(valueOf(s.rootAngle)) < M_PI / 2))
+        !(std::abs(valueOf(s.rootAngle)) < units::kPi / 2))
         return Eigen::Matrix<T, Eigen::Dynamic, 1>::Constant(
             3 * n_, T(std::numeric_limits<double>::quiet_NaN()));
     return stateResidual<T>(s);

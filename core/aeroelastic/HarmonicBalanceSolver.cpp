@@ -2,6 +2,7 @@
 
 #include "core/aeroelastic/SteadyDeflection.h"
 #include "core/common/Error.h"
+#include "core/common/Units.h"
 
 #include <cmath>
 #include <sstream>
@@ -15,7 +16,7 @@ void fillTipOutputs(const AeroelasticModel& m, LcoPoint& p) {
     const auto& q = p.state.q;
     p.tipDeflection = {d.dot(q.mean), d.dot(q.sin), d.dot(q.cos)};
     p.tipTwist = {t.dot(q.mean), t.dot(q.sin), t.dot(q.cos)};
-    p.frequencyHz = p.state.k * p.state.velocity / m.semiChord() / (2 * M_PI);
+    p.frequencyHz = units::radPerSToHz(p.state.k * p.state.velocity / m.semiChord());
 }
 
 LcoPoint solveLco(const HarmonicBalanceProblem& pb, const HarmonicState& guess,
@@ -45,7 +46,7 @@ HarmonicState guessFromUg(const AeroelasticModel& m, const FlutterPoint& f, Ampl
         if (e.Z[j].real() <= 0) continue;
         const double w = 1 / std::sqrt(e.Z[j].real());
         const double score = std::abs(e.Z[j].imag() / e.Z[j].real()) +
-                             std::abs(w / (2 * M_PI) - f.frequencyHz) / f.frequencyHz;
+                             std::abs(units::radPerSToHz(w) - f.frequencyHz) / f.frequencyHz;
         if (score < bg) {
             bg = score;
             best = j;

@@ -1,6 +1,7 @@
 #include "core/aeroelastic/LcoOnsetStart.h"
 
 #include "core/common/Error.h"
+#include "core/common/Units.h"
 
 #include <cmath>
 #include <complex>
@@ -15,6 +16,137 @@ std::string num(double v) {
     os << v;
     return os.str();
 }
+
+// The onset search of LcoOnsetStart.h: a coarse sweep (0.05 ref) to the first unstable point,
+// then the bracket again at 0.01 ref continued from the last stable coarse point's steady
+// solution; when the coarse sweep finds none (it can miss a narrow onset, the steady solve
+// failing near U_D), the whole range at 0.01 ref.
+SteadyOnset locateOnset(const AeroelasticModel& m, double th, double ref) {
+    std::vector<double> vs;
+    for (double r = 0.3; r <= 1.8 + 1e-9; r += 0.05) vs.push_back(r * ref);
+    SteadyOnset onset = steadyInstabilityOnset(m, th, vs, true);
+    if (onset.found && onset.points.size() >= 2) {
+        const SteadyStabilityPoint& a = onset.points[onset.points.size() - 2];
+        const double u1 = onset.points.back().velocity;
+        std::vector<double> fine;
+        for (double u = a.velocity; u <= u1 + 1e-9 * ref; u += 0.01 * ref) fine.push_back(u);
+        const SteadyOnset f = steadyInstabilityOnset(m, th, fine, true, a.steady.q);
+        if (f.found) onset = f;
+    }
+    if (!onset.found) {
+        vs.clear();
+        for (double r = 0.3; r <= 1.8 + 1e-9; r += 0.01) vs.push_back(r * ref);
+        onset = steadyInstabilityOnset(m, th, vs, true);
+    }
+    return onset;
+}
+
+// The routes of LcoOnsetStart.h from one onset, over the shapes (onset eigenvector, then the
+// U-g flutter vector); each records its result in res and says whether it converged.
+class OnsetRoutes {
+public:
+    OnsetRoutes(const AeroelasticModel& m, AmplitudeParameter par, double th, double amp,
+                const std::vector<Eigen::VectorXcd>& shapes, const numerics::NewtonOptions& newton,
+                OnsetStart& res)
+        : m_(m), par_(par), th_(th), amp_(amp), shapes_(shapes), newton_(newton), res_(res),
+          k1_(units::hzToRadPerS(res.onset.frequencyHz) * m.semiChord() / res.onset.velocity),
+          pb_(m, par, amp, LcoLine::ConstantRootAngle, th, res.onset.velocity) {}
+
+    bool direct();
+    bool homotopyFromAbove();
+    bool steadyMeanBothSides();
+    const LcoPoint& firstFailure() const { return first_; }
+
+private:
+    LcoPoint solveAt(double a, const HarmonicState& g) {
+        pb_.setAmplitude(a);
+        ++res_.attempts;
+        return solveLco(pb_, g, newton_);
+    }
+    HarmonicState guess(const Eigen::VectorXcd& shape, double velocity, double a) const {
+        return guessFromShape(m_, shape, k1_, velocity, par_, a, th_);
+    }
+    bool downTo(LcoPoint& p, double big);
+    bool accept(const LcoPoint& p, std::string route) {
+        res_.point = p;
+        res_.route = std::move(route);
+        return true;
+    }
+
+    const AeroelasticModel& m_;
+    AmplitudeParameter par_;
+    double th_, amp_;
+    const std::vector<Eigen::VectorXcd>& shapes_;
+    const numerics::NewtonOptions& newton_;
+    OnsetStart& res_;
+    double k1_;
+    HarmonicBalanceProblem pb_;
+    LcoPoint first_;
+};
+
+// 1. direct: the onset guess at the requested amplitude.
+bool OnsetRoutes::direct() {
+    const double U = res_.onset.velocity;
+    for (const auto& s : shapes_) {
+        LcoPoint p = solveAt(amp_, guess(s, U, amp_));
+        if (p.status.converged) return accept(p, "direct");
+        if (first_.status.reason.empty()) first_ = p;
+    }
+    return false;
+}
+
+// Continuation down the amplitude from the converged cycle p at `big` to the requested one
+// (ratio 2, reduced to √ratio on a failed step, down to 1.01).
+bool OnsetRoutes::downTo(LcoPoint& p, double big) {
+    double cur = big, ratio = 2;
+    while (p.status.converged && std::abs(cur) > std::abs(amp_)) {
+        const double next = std::abs(cur) / ratio > std::abs(amp_) ? cur / ratio : amp_;
+        LcoPoint q = solveAt(next, p.state);
+        if (q.status.converged) {
+            p = q;
+            cur = next;
+            ratio = std::min(2.0, ratio * ratio);
+        } else if (ratio > 1.01) {
+            ratio = std::sqrt(ratio);
+        } else {
+            p.status.converged = false;
+        }
+    }
+    return p.status.converged;
+}
+
+// 2. amplitude homotopy from above: the guess at A·2^j up to the cap (0.25 c of tip deflection
+// or 5° of tip twist) until one converges, then down to A.
+bool OnsetRoutes::homotopyFromAbove() {
+    const double cap =
+        par_ == AmplitudeParameter::TipDeflection ? 0.25 * m_.chord() : units::degToRad(5.0);
+    const double U = res_.onset.velocity;
+    for (const auto& s : shapes_) {
+        for (double a = 2 * std::abs(amp_); a <= cap * (1 + 1e-12); a *= 2) {
+            const double big = std::copysign(a, amp_);
+            LcoPoint p = solveAt(big, guess(s, U, big));
+            if (!p.status.converged) continue;
+            if (downTo(p, big))
+                return accept(p, "amplitude homotopy from " + num(big) +
+                                     (par_ == AmplitudeParameter::TipDeflection ? " m" : " rad"));
+            break;  // the big start converged but the way down did not: try the next route
+        }
+    }
+    return false;
+}
+
+// 3. the steady mean on both sides of the break: the steady solution at U·(1 ± δ) as the mean.
+bool OnsetRoutes::steadyMeanBothSides() {
+    const double U = res_.onset.velocity;
+    for (double d : {0.01, 0.02, 0.04})
+        for (double r : {1 + d, 1 - d}) {
+            HarmonicState g = guess(shapes_.front(), U * r, amp_);
+            g.velocity = U;
+            LcoPoint p = solveAt(amp_, g);
+            if (p.status.converged) return accept(p, "steady mean at U x " + num(r));
+        }
+    return false;
+}
 }  // namespace
 
 OnsetStart lcoAtSteadyOnset(const AeroelasticModel& m, AmplitudeParameter par, double th,
@@ -26,25 +158,7 @@ OnsetStart lcoAtSteadyOnset(const AeroelasticModel& m, AmplitudeParameter par, d
     const double ref = ug0.divergenceVelocity
                            ? *ug0.divergenceVelocity
                            : (ug0.flutter.empty() ? 20.0 : ug0.flutter.front().velocity);
-    // Coarse sweep (0.05 ref) to the first unstable point, then the bracket again at 0.01 ref,
-    // continued from the last stable coarse point's steady solution.
-    std::vector<double> vs;
-    for (double r = 0.3; r <= 1.8 + 1e-9; r += 0.05) vs.push_back(r * ref);
-    res.onset = steadyInstabilityOnset(m, th, vs, true);
-    if (res.onset.found && res.onset.points.size() >= 2) {
-        const SteadyStabilityPoint& a = res.onset.points[res.onset.points.size() - 2];
-        const double u1 = res.onset.points.back().velocity;
-        std::vector<double> fine;
-        for (double u = a.velocity; u <= u1 + 1e-9 * ref; u += 0.01 * ref) fine.push_back(u);
-        const SteadyOnset f = steadyInstabilityOnset(m, th, fine, true, a.steady.q);
-        if (f.found) res.onset = f;
-    }
-    if (!res.onset
-             .found) {  // the coarse sweep can miss a narrow onset (steady solve failing near U_D)
-        vs.clear();
-        for (double r = 0.3; r <= 1.8 + 1e-9; r += 0.01) vs.push_back(r * ref);
-        res.onset = steadyInstabilityOnset(m, th, vs, true);
-    }
+    res.onset = locateOnset(m, th, ref);
     const SteadyOnset& on = res.onset;
     if (!on.found || on.mode.size() != m.size()) {
         res.point.status.stop(SolverReason::NoSolution,
@@ -52,75 +166,15 @@ OnsetStart lcoAtSteadyOnset(const AeroelasticModel& m, AmplitudeParameter par, d
                                   num(ref) + " m/s");
         return res;
     }
-    const double k1 = 2 * M_PI * on.frequencyHz * m.semiChord() / on.velocity;
     std::vector<Eigen::VectorXcd> shapes{on.mode};
     if (!ug0.flutter.empty()) {
         const HarmonicState u = guessFromUg(m, ug0.flutter.front(), par, amp, 0.0);
         shapes.push_back(u.q.cos.cast<std::complex<double>>() -
                          std::complex<double>(0, 1) * u.q.sin.cast<std::complex<double>>());
     }
-    HarmonicBalanceProblem pb(m, par, amp, LcoLine::ConstantRootAngle, th, on.velocity);
-    auto solveAt = [&](double a, const HarmonicState& g) {
-        pb.setAmplitude(a);
-        ++res.attempts;
-        return solveLco(pb, g, newton);
-    };
-    LcoPoint first;
-    // 1. direct
-    for (const auto& s : shapes) {
-        LcoPoint p = solveAt(amp, guessFromShape(m, s, k1, on.velocity, par, amp, th));
-        if (p.status.converged) {
-            res.point = p;
-            res.route = "direct";
-            return res;
-        }
-        if (first.status.reason.empty()) first = p;
-    }
-    // 2. amplitude homotopy from above
-    const double cap =
-        par == AmplitudeParameter::TipDeflection ? 0.25 * m.chord() : 5.0 * M_PI / 180;
-    for (const auto& s : shapes) {
-        for (double a = 2 * std::abs(amp); a <= cap * (1 + 1e-12); a *= 2) {
-            const double big = std::copysign(a, amp);
-            LcoPoint p = solveAt(big, guessFromShape(m, s, k1, on.velocity, par, big, th));
-            if (!p.status.converged) continue;
-            // continue down to the requested amplitude
-            double cur = big, ratio = 2;
-            while (p.status.converged && std::abs(cur) > std::abs(amp)) {
-                const double next = std::abs(cur) / ratio > std::abs(amp) ? cur / ratio : amp;
-                LcoPoint q = solveAt(next, p.state);
-                if (q.status.converged) {
-                    p = q;
-                    cur = next;
-                    ratio = std::min(2.0, ratio * ratio);
-                } else if (ratio > 1.01) {
-                    ratio = std::sqrt(ratio);
-                } else {
-                    p.status.converged = false;
-                }
-            }
-            if (p.status.converged) {
-                res.point = p;
-                res.route = "amplitude homotopy from " + num(big) +
-                            (par == AmplitudeParameter::TipDeflection ? " m" : " rad");
-                return res;
-            }
-            break;  // the big start converged but the way down did not: try the next route
-        }
-    }
-    // 3. the steady mean on both sides of the break
-    for (double d : {0.01, 0.02, 0.04})
-        for (double r : {1 + d, 1 - d}) {
-            HarmonicState g = guessFromShape(m, shapes.front(), k1, on.velocity * r, par, amp, th);
-            g.velocity = on.velocity;
-            LcoPoint p = solveAt(amp, g);
-            if (p.status.converged) {
-                res.point = p;
-                res.route = "steady mean at U x " + num(r);
-                return res;
-            }
-        }
-    res.point = first;
+    OnsetRoutes routes(m, par, th, amp, shapes, newton, res);
+    if (routes.direct() || routes.homotopyFromAbove() || routes.steadyMeanBothSides()) return res;
+    res.point = routes.firstFailure();
     return res;
 }
 

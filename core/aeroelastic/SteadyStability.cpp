@@ -1,6 +1,7 @@
 #include "core/aeroelastic/SteadyStability.h"
 
 #include "core/aeroelastic/TimeMarching.h"
+#include "core/common/Units.h"
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
@@ -39,8 +40,9 @@ SteadyStabilityPoint steadyStability(const AeroelasticModel& m, double U, double
     }
     if (bi >= 0) p.mode = es.eigenvectors().col(bi).head(m.size());
     const double scale = U / m.semiChord();
+    p.eigenvalues = es.eigenvalues() * scale;
     p.growthRate = best * scale;
-    p.frequencyHz = freq * scale / (2 * M_PI);
+    p.frequencyHz = units::radPerSToHz(freq * scale);
     p.stable = best < 0;
     return p;
 }

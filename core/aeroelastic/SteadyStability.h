@@ -21,6 +21,7 @@ struct SteadyStabilityPoint {
     // Modal part q of that eigenvector as a phasor (X = q_c − i q_s, model.md §1), for an
     // HB start; the eigenvalue of positive frequency is taken.
     Eigen::VectorXcd mode;
+    Eigen::VectorXcd eigenvalues;  // every eigenvalue of the linearisation, s·U/b [1/s]
 };
 
 SteadyStabilityPoint steadyStability(const AeroelasticModel& model, double velocity,

@@ -3,6 +3,7 @@
 #include "core/aero/AutoDiff.h"
 #include "core/aero/StallFourier.h"
 #include "core/common/Error.h"
+#include "core/common/Units.h"
 
 #include <cmath>
 #include <type_traits>
@@ -64,7 +65,7 @@ ModalHarmonicsT<T> modalForcesImpl(const AeroelasticModel& m, const ModalHarmoni
             Ds = d.s;
             Dc = d.c;
             if (ar > 0) {
-                const double pa = M_PI * ar;
+                const double pa = units::kPi * ar;
                 D0 += (L0 * L0 + 0.5 * (Ls * Ls + Lc * Lc)) / pa;
                 Ds += 2 * L0 * Ls / pa;
                 Dc += 2 * L0 * Lc / pa;

@@ -2,6 +2,7 @@
 
 #include "core/aeroelastic/StripAerodynamics.h"
 #include "core/common/Error.h"
+#include "core/common/Units.h"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
@@ -17,7 +18,7 @@ AeroelasticTimeSystem::AeroelasticTimeSystem(const AeroelasticModel& m, double U
     : model_(&m), U_(U), thetaR_(thetaR), n_(m.size()), mode_(mode),
       frozen_(m.stations().size(), 0.0) {
     requirePositive("velocity_mps", U);
-    if (!(std::abs(thetaR) < M_PI / 2))
+    if (!(std::abs(thetaR) < units::kPi / 2))
         throw InputError("root_angle", InputError::str(thetaR), "|root angle| must be < 90 deg");
     const double b = m.semiChord(), c = m.chord(), f = m.angleFactor(), qd = 0.5 * m.rho() * U * U;
     const auto& on = m.onera();
@@ -60,7 +61,7 @@ Eigen::VectorXd AeroelasticTimeSystem::derivative(const Eigen::VectorXd& x) cons
         double cd = 0;
         if (drag) {
             cd = m.curves().drag.profile(alpha[s]);
-            if (ar > 0) cd += cl * cl / (M_PI * ar);
+            if (ar > 0) cd += cl * cl / (units::kPi * ar);
         }
         rhs += qd * st.weight * (c * (cosR * cl + sinR * cd) * st.heave + c * c * cm * st.pitch);
     }
@@ -161,7 +162,7 @@ TimeMarchResult timeMarch(const AeroelasticTimeSystem& sys, const Eigen::VectorX
     if (sps == 0) {
         Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(m.structure().K,
                                                                      m.structure().M);
-        sps = 256 * std::sqrt(es.eigenvalues().maxCoeff()) / (2 * M_PI);
+        sps = 256 * std::sqrt(es.eigenvalues().maxCoeff()) / (2 * units::kPi);
     }
     const long steps = std::max(1L, long(std::ceil(duration * sps)));
     const double dt = duration / steps, dtau = dt * sys.velocity() / m.semiChord();

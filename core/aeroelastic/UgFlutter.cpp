@@ -2,6 +2,7 @@
 
 #include "core/aeroelastic/StripAerodynamics.h"
 #include "core/common/Error.h"
+#include "core/common/Units.h"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
@@ -44,7 +45,7 @@ UgPoint pointFrom(cd Z, double k, double b) {
     if (Z.real() > 0) {
         const double w = 1 / std::sqrt(Z.real());
         p.velocity = w * b / k;
-        p.frequencyHz = w / (2 * M_PI);
+        p.frequencyHz = units::radPerSToHz(w);
         p.damping = Z.imag() / Z.real();
     } else {
         p.velocity = p.frequencyHz = nan;

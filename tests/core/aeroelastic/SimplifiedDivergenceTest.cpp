@@ -1,6 +1,7 @@
 // Simplified nonlinear divergence against a direct quadrature of the equilibrium (2-75).
 #include "core/aeroelastic/SimplifiedDivergence.h"
 #include "core/common/Error.h"
+#include "core/common/Units.h"
 
 #include <gtest/gtest.h>
 
@@ -19,13 +20,13 @@ double equilibrium(double q, double Q, double aR, double as) {
     for (int i = 1; i < n; ++i) s += (i % 2 ? 4 : 2) * f(double(i) / n);
     return q - 3 * Q * s / (3.0 * n);
 }
-const double as = 8 * M_PI / 180;  // Figure 5's stall angle
+const double as = units::degToRad(8);  // Figure 5's stall angle
 }  // namespace
 
 TEST(SimplifiedDivergence, RootsSatisfyTheQuadratureEquilibrium) {
     for (double aRdeg : {0.0, 1.0, 4.0, -2.0})
         for (double Q : {0.3, 0.9, 1.2, 2.5}) {
-            const double aR = aRdeg * M_PI / 180;
+            const double aR = units::degToRad(aRdeg);
             const auto roots = simplifiedDivergenceRoots(Q, aR, as);
             ASSERT_FALSE(roots.empty()) << aRdeg << " " << Q;
             for (const auto& r : roots)
@@ -51,7 +52,7 @@ TEST(SimplifiedDivergence, ZeroRootAngleHasThreeRootsAboveClassicalDivergence) {
 // A positive root angle: one stable stalled root above Q̃ = 1 on its own side, with the
 // asymptote q2 → (3/2) Q̃ α_s (2-80); the three-root region needs the negative side.
 TEST(SimplifiedDivergence, AsymptoteAndLinearBranch) {
-    const double aR = 2 * M_PI / 180;
+    const double aR = units::degToRad(2);
     const auto small = simplifiedDivergenceRoots(0.2, aR, as);
     ASSERT_EQ(small.size(), 1u);
     EXPECT_NEAR(small[0].q2, 1.5 * 0.2 * aR / 0.8, 1e-15);

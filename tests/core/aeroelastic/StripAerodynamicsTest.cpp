@@ -1,6 +1,7 @@
 // Strip aerodynamics: the operators against independent quadratures of the strip integrals.
 #include "core/aeroelastic/StripAerodynamics.h"
 #include "core/aero/StaticCurve.h"
+#include "core/aeroelastic/SteadyDeflection.h"
 #include "core/common/Error.h"
 #include "core/common/Units.h"
 
@@ -105,24 +106,36 @@ TEST(StripAerodynamics, RootAngleForceWithDragMatchesQuadrature) {
         const double ref =
             0.5 * m.rho() * U * U * l * simpson([&](double xi) {
                 const double cl = aero::spanwiseLiftFactor(xi) * a0 * th;
-                return c * (cl * std::cos(th) + (cd0 + cl * cl / (M_PI * ar)) * std::sin(th)) *
+                return c *
+                       (cl * std::cos(th) + (cd0 + cl * cl / (units::kPi * ar)) * std::sin(th)) *
                        md.phi(i, xi) * md.psi(i, 0.25);
             });
         EXPECT_NEAR(Q.mean[i], ref, 1e-8 * std::abs(Q.mean[0]));
     }
 }
 
-TEST(StripAerodynamics, ConfigRejectsBadInput) {
+// Quasi-static limit (k → 0) of the nonlinear modal forces: a small oscillation about a
+// stalled mean has the first harmonic J·q_s, J the steady Jacobian built from the static
+// curves' slopes — an independent check of the Fourier stall harmonics inside the strip sum
+// (the ONERA transfers tend to C(0) = 1, H(0) = −1). Errors: O(k) from the lags, O(a) from the
+// curvature of ΔC (here zero: the Appendix C pieces are linear between breaks).
+TEST(StripAerodynamics, QuasiStaticFirstHarmonicEqualsSteadySlope) {
     AeroelasticConfig c;
-    c.modes = 6;
-    EXPECT_THROW(c.validate(), InputError);
-    c.modes = 0;
-    EXPECT_THROW(AeroelasticModel(structure::bundledSpecimen("P-0290"), c), InputError);
-    c = {};
-    c.airDensity = -1;
-    EXPECT_THROW(c.validate(), InputError);
-    c = {};
-    c.curveSet = "no-such-curves";
-    EXPECT_THROW(AeroelasticModel(structure::bundledSpecimen("P-0290"), c), InputError);
+    c.drag = false;
+    const AeroelasticModel m(structure::bundledSpecimen("W-0290"), c);
+    const double U = 16, th = units::degToRad(13);
+    ModalHarmonics q = ModalHarmonics::zero(2);
+    q.mean << 0.002, 0.0015;
+    q.sin << 1e-7, 2e-7;
+    const ModalHarmonics Q = modalForces(m, q, 1e-7, U, th);
+    const double s = 0.5 * m.rho() * U * U * m.chord() * m.length();
+    const Eigen::VectorXd lin = -(steadyJacobian(m, q.mean, U, th) * s - m.structure().K) * q.sin;
+    EXPECT_LT((Q.sin - lin).norm(), 1e-4 * lin.norm())
+        << Q.sin.transpose() << " vs " << lin.transpose();
+    EXPECT_LT(Q.cos.norm(), 1e-4 * lin.norm());
+}
+
+TEST(StripAerodynamics, RejectsANegativeReducedFrequency) {
     EXPECT_THROW(linearOperator(model("P-0290"), -0.1), InputError);
+    EXPECT_THROW(linearOperator(model("P-0290"), NAN), InputError);
 }

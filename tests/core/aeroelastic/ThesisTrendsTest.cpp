@@ -150,8 +150,8 @@ TEST(ThesisTrends, WashInLayupHasLowFrequencyFlutterNearDivergence) {
         EXPECT_NEAR(o.velocity, *l.divergence, 0.10 * *l.divergence) << code;
         Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(m.structure().K,
                                                                      m.structure().M);
-        const double fb = std::sqrt(es.eigenvalues()[0]) / (2 * M_PI),
-                     ft = std::sqrt(es.eigenvalues()[1]) / (2 * M_PI);
+        const double fb = units::radPerSToHz(std::sqrt(es.eigenvalues()[0])),
+                     ft = units::radPerSToHz(std::sqrt(es.eigenvalues()[1]));
         EXPECT_LT(std::abs(o.frequencyHz - fb), std::abs(o.frequencyHz - ft))
             << code << ": " << o.frequencyHz << " Hz";
         EXPECT_LT(o.frequencyHz, 0.5 * l.frequency) << code;

@@ -2,6 +2,7 @@
 #include "core/aeroelastic/UgFlutter.h"
 #include "core/aeroelastic/StripAerodynamics.h"
 #include "core/common/Error.h"
+#include "core/common/Units.h"
 
 #include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
@@ -46,7 +47,7 @@ TEST(UgFlutter, TwoModeFlutterPointIsARootOfTheClosedFormDeterminant) {
         const cd z = std::abs(z1.imag() / z1.real()) < std::abs(z2.imag() / z2.real()) ? z1 : z2;
         EXPECT_LT(std::abs(z.imag() / z.real()), 1e-8) << code;
         const double w = 1 / std::sqrt(z.real());
-        EXPECT_NEAR(w / (2 * M_PI), f.frequencyHz, 1e-7 * f.frequencyHz) << code;
+        EXPECT_NEAR(units::radPerSToHz(w), f.frequencyHz, 1e-7 * f.frequencyHz) << code;
         EXPECT_NEAR(w * b / f.k, f.velocity, 1e-7 * f.velocity) << code;
     }
 }
@@ -60,7 +61,7 @@ TEST(UgFlutter, VacuumBranchesAreTheNaturalFrequencies) {
     const UgResult r = analyzeUg(m, o);
     ASSERT_EQ(r.branches.size(), 3u);
     for (int a = 0; a < 3; ++a) {
-        const double fn = std::sqrt(es.eigenvalues()[a]) / (2 * M_PI);
+        const double fn = units::radPerSToHz(std::sqrt(es.eigenvalues()[a]));
         for (const auto& p : r.branches[a].points) {
             EXPECT_NEAR(p.frequencyHz, fn, 1e-6 * fn);
             EXPECT_NEAR(p.damping, 0.0, 1e-9);

@@ -1,7 +1,11 @@
-// The harmonic-balance Jacobian by forward-mode automatic differentiation against central
-// finite differences (issue 5 item 4), and the Newton iteration's quadratic convergence with it.
+// The harmonic-balance residual (2-73): it vanishes on the U-g flutter solution in the linear
+// limit, its cubic terms are the harmonics of the cubed motion, its Jacobian by forward-mode
+// automatic differentiation agrees with central finite differences, and Newton converges
+// quadratically with it.
+#include "core/aeroelastic/HarmonicBalanceResidual.h"
 #include "core/aeroelastic/HarmonicBalanceSolver.h"
 #include "core/aeroelastic/LcoContinuation.h"
+#include "core/common/Error.h"
 #include "core/common/Units.h"
 #include "core/numerics/NewtonSolver.h"
 
@@ -138,13 +142,13 @@ void expectAdMatchesFd(const AeroelasticModel& m, const char* what) {
 
 // Random states on both lines and both amplitude parameters, stall and drag on (default
 // configuration), the [0_2/90]s plate, 2 modes.
-TEST(HarmonicBalanceJacobian, AutoDiffMatchesCentralDifferencesPlate) {
+TEST(HarmonicBalanceResidual, AutoDiffMatchesCentralDifferencesPlate) {
     expectAdMatchesFd(model("P-0290"), "P-0290");
 }
 
 // The same with 3 modes and cubic stiffening (2-13) on the wash-in wing: K22^C chosen so the
 // cubic term equals the linear torsion stiffness at a 5° tip twist.
-TEST(HarmonicBalanceJacobian, AutoDiffMatchesCentralDifferencesWingCubicThreeModes) {
+TEST(HarmonicBalanceResidual, AutoDiffMatchesCentralDifferencesWingCubicThreeModes) {
     AeroelasticConfig c;
     c.modes = 3;
     const AeroelasticModel lin = model("W-1520", c);
@@ -162,7 +166,7 @@ TEST(HarmonicBalanceJacobian, AutoDiffMatchesCentralDifferencesWingCubicThreeMod
 // full Newton steps give r_{i+1} ≤ C r_i² with one C while r_i is above the round-off floor
 // (the ratio r_{i+1}/r_i² stays bounded as r_i falls by orders of magnitude: linear convergence
 // would make it grow like 1/r_i).
-TEST(HarmonicBalanceJacobian, NewtonWithAutoDiffConvergesQuadratically) {
+TEST(HarmonicBalanceResidual, NewtonWithAutoDiffConvergesQuadratically) {
     const AeroelasticModel m = model("P-0290");
     const double th = units::degToRad(6);
     const LcoLineResult line =
@@ -195,21 +199,95 @@ TEST(HarmonicBalanceJacobian, NewtonWithAutoDiffConvergesQuadratically) {
     EXPECT_GT(order, 1.7) << ::testing::PrintToString(r);
 }
 
-// Both Jacobians land on the same root (vanishing-amplitude flutter point of P-0290).
-TEST(HarmonicBalanceJacobian, AutoDiffAndCentralDifferenceSolvesAgree) {
+// In the linear limit (θ_R = 0: no drag; 1e-4° of tip twist: no station reaches the stall
+// break) the residual is (K − ω²M) X − ½ρU² A(k) X on the phasors: zero on the U-g flutter
+// eigenvector at its k and U, where [M + ρb²A/(2k²)] X = K X/ω² (model.md §8). The U-g point is
+// located by bisection in k to ~1e-10 in g, so the residual is that small relative to the
+// structural term alone.
+TEST(HarmonicBalanceResidual, VanishesOnTheUgFlutterEigenvectorInTheLinearLimit) {
+    for (const char* code : {"P-0290", "W+1520"}) {
+        const AeroelasticModel m = model(code);
+        const UgResult ug = analyzeUg(m);
+        ASSERT_FALSE(ug.flutter.empty()) << code;
+        const FlutterPoint& f = ug.flutter.front();
+        const double amp = units::degToRad(1e-4);
+        const HarmonicBalanceProblem pb(m, AmplitudeParameter::TipTwist, amp,
+                                        LcoLine::ConstantRootAngle, 0.0, f.velocity);
+        const HarmonicState s = guessFromUg(m, f, AmplitudeParameter::TipTwist, amp, 0.0);
+        const Eigen::VectorXd r = pb.stateResidual(s);
+        const double w2 = std::pow(f.k * f.velocity / m.semiChord(), 2);
+        const double scale = 0.5 * m.rho() * f.velocity * f.velocity * m.chord() * m.length();
+        const double structural = (m.structure().K * s.q.sin).norm() / scale +
+                                  w2 * (m.structure().M * s.q.sin).norm() / scale;
+        EXPECT_LT(r.lpNorm<Eigen::Infinity>(), 1e-6 * structural) << code << "\n" << r;
+        EXPECT_LT(r.head(m.size()).lpNorm<Eigen::Infinity>(), 1e-12 * structural) << code;
+    }
+}
+
+// The cubic torsion terms (2-13) of the residual against the harmonics of K22^C q_t(τ)³ by the
+// rectangle rule over one period (exact for trigonometric polynomials of degree < 64): mean
+// K22^C (q_o² + 1.5 (q_s² + q_c²)) q_o, first harmonic K22^C (3 q_o² + 0.75 (q_s² + q_c²)) q_{s,c}.
+TEST(HarmonicBalanceResidual, CubicTermsAreTheHarmonicsOfTheCubedMotion) {
+    AeroelasticConfig c;
+    const AeroelasticModel lin = model("W-0290", c);
+    c.cubicStiffening = true;
+    c.cubicTorsion = 3e6;
+    const AeroelasticModel cub = model("W-0290", c);
+    HarmonicState s;
+    s.q = ModalHarmonics::zero(2);
+    s.q.mean << 1e-3, 2.5e-3;
+    s.q.sin << 4e-4, 1.5e-3;
+    s.q.cos << -2e-4, -7e-4;
+    s.k = 0.2;
+    s.velocity = 18;
+    s.rootAngle = units::degToRad(4);
+    const int t = cub.torsionIndex();
+    const auto residualOf = [&](const AeroelasticModel& m) {
+        return HarmonicBalanceProblem(m, AmplitudeParameter::TipTwist, 0.01,
+                                      LcoLine::ConstantRootAngle, s.rootAngle, 18.0)
+            .stateResidual(s);
+    };
+    const double scale = 0.5 * lin.rho() * 18 * 18 * lin.chord() * lin.length();
+    const Eigen::VectorXd d = (residualOf(cub) - residualOf(lin)) * scale;
+    double mean = 0, sn = 0, cs = 0;
+    const int N = 64;
+    for (int i = 0; i < N; ++i) {
+        const double p = 2 * units::kPi * i / N;
+        const double q = s.q.mean[t] + s.q.sin[t] * std::sin(p) + s.q.cos[t] * std::cos(p);
+        const double f = 3e6 * q * q * q;
+        mean += f / N;
+        sn += 2 * f * std::sin(p) / N;
+        cs += 2 * f * std::cos(p) / N;
+    }
+    EXPECT_NEAR(d[t], mean, 1e-9 * std::abs(mean));
+    EXPECT_NEAR(d[2 + t], sn, 1e-9 * std::abs(sn));
+    EXPECT_NEAR(d[4 + t], cs, 1e-9 * std::abs(cs));
+    for (int i = 0; i < 6; ++i) {
+        if (i % 2 != t) {
+            EXPECT_EQ(d[i], 0.0) << i;  // only the torsion rows
+        }
+    }
+}
+
+TEST(HarmonicBalanceResidual, RejectsBadInput) {
     const AeroelasticModel m = model("P-0290");
-    const UgResult ug = analyzeUg(m);
-    ASSERT_FALSE(ug.flutter.empty());
-    const FlutterPoint& f = ug.flutter.front();
-    const double amp = units::degToRad(0.05);
-    const HarmonicBalanceProblem pb(m, AmplitudeParameter::TipTwist, amp,
-                                    LcoLine::ConstantRootAngle, 0.0, f.velocity);
-    const HarmonicState g = guessFromUg(m, f, AmplitudeParameter::TipTwist, amp, 0.0);
-    NewtonOptions ad, fd;
-    fd.jacobian = JacobianMethod::CentralDifference;
-    const LcoPoint a = solveLco(pb, g, ad), b = solveLco(pb, g, fd);
-    ASSERT_TRUE(a.status.converged) << a.status.reason;
-    ASSERT_TRUE(b.status.converged) << b.status.reason;
-    EXPECT_NEAR(a.state.velocity, b.state.velocity, 1e-8 * f.velocity);
-    EXPECT_NEAR(a.state.k, b.state.k, 1e-9);
+    EXPECT_THROW(HarmonicBalanceProblem(m, AmplitudeParameter::TipTwist, 0.0,
+                                        LcoLine::ConstantRootAngle, 0.0, 20.0),
+                 InputError);
+    EXPECT_THROW(HarmonicBalanceProblem(m, AmplitudeParameter::TipDeflection, 0.01,
+                                        LcoLine::ConstantVelocity, -5.0, 20.0),
+                 InputError);
+    EXPECT_THROW(HarmonicBalanceProblem(m, AmplitudeParameter::TipTwist, 0.01,
+                                        LcoLine::ConstantRootAngle, 0.0, 0.0),
+                 InputError);
+    AeroelasticConfig c;
+    c.modes = 1;
+    const AeroelasticModel m1 = model("P-0290", c);
+    EXPECT_THROW(HarmonicBalanceProblem(m1, AmplitudeParameter::TipTwist, 0.01,
+                                        LcoLine::ConstantRootAngle, 0.0, 20.0),
+                 InputError);
+    HarmonicBalanceProblem pb(m, AmplitudeParameter::TipTwist, 0.01, LcoLine::ConstantRootAngle,
+                              0.0, 20.0);
+    EXPECT_THROW(pb.setAmplitude(0.0), InputError);
+    EXPECT_THROW(pb.setAmplitude(NAN), InputError);
 }
