@@ -1,5 +1,6 @@
 #pragma once
-// The loop error metric (issue 4, used everywhere measured and predicted loops are compared).
+// The loop error metric: the one measure of a predicted loop against a measured frame, used
+// wherever the two are compared (docs/cli/aero.md, "Loop error").
 //
 // Definition. The predicted loop is one closed cycle sampled at n ≥ 720 points. It is cut
 // into branches: maximal runs along which α is monotone (the up- and down-stroke for a sine,

@@ -54,7 +54,8 @@ OneraCoefficients appendixD() {
     OneraCoefficients c;
     c.name = "appendix-d";
     c.description = "Dunn (1989) Appendix D (Petot; low-Re corrections), model.md section 6";
-    c.lift = {0.09 * 180.0 / kPi, kPi / 2.0, 0.15, 0.55, 5.9};
+    // s_L = 0.09 per degree of α' (Appendix D), per radian.
+    c.lift = {0.09 / units::degToRad(1.0), kPi / 2.0, 0.15, 0.55, 5.9};
     c.moment = {-kPi / 4.0, -3.0 * kPi / 16.0, 0.0, 1.0, -kPi / 4.0};
     c.liftLowRe = {0.25, 0.4, 0.2, 0.23, 0.0, -2.7};
     c.liftHighRe = {0.25, 0.1, 0.2, 0.10, 0.0, -0.6};

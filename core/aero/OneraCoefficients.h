@@ -49,9 +49,9 @@ struct OneraCoefficients {
     StallState stallState(double dCL, double reynolds, Coefficient z = Coefficient::Lift) const;
 };
 
-// Dunn (1989) Appendix D / model.md §6: s_L = 0.09·180/π, k_vL = π/2, λ_L = 0.15, α_L = 0.55,
-// σ_L = a0L; s_M = −π/4, k_vM = −3π/16, λ_M = 0, α_M = 1, σ_M = −π/4; laws low Re
-// (0.25, 0.4; 0.2, 0.23; 0, −2.7), high Re (0.25, 0.1; 0.2, 0.10; 0, −0.6).
+// Dunn (1989) Appendix D / model.md §6: s_L = 0.09 /deg (in /rad), k_vL = π/2, λ_L = 0.15, α_L =
+// 0.55, σ_L = a0L; s_M = −π/4, k_vM = −3π/16, λ_M = 0, α_M = 1, σ_M = −π/4; laws low Re (0.25, 0.4;
+// 0.2, 0.23; 0, −2.7), high Re (0.25, 0.1; 0.2, 0.10; 0, −0.6).
 OneraCoefficients appendixD();
 
 }  // namespace flutter::aero

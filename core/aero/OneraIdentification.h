@@ -1,9 +1,9 @@
 #pragma once
-// Identification of model coefficients from measured frames (issue 4 item 7, model.md §11):
-// first the static curves from quasi-static frames, then the ONERA coefficients from dynamic
-// frames, by bounded Levenberg–Marquardt (core/numerics/LevenbergMarquardt.h) with multiple
-// starts; residuals are the loop-error residuals (LoopError.h), so "error after" is exactly
-// what the fit minimised.
+// Identification of model coefficients from measured frames (model.md §11, parameter
+// identification): first the static curves from quasi-static frames, then the ONERA
+// coefficients from dynamic frames, by bounded Levenberg–Marquardt
+// (core/numerics/LevenbergMarquardt.h) with multiple starts; residuals are the loop-error
+// residuals (LoopError.h), so "error after" is exactly what the fit minimised.
 #include "core/aero/AirfoilFrame.h"
 #include "core/aero/FrameLoop.h"
 #include "core/aero/LoopError.h"

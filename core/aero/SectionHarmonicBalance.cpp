@@ -1,10 +1,13 @@
 #include "core/aero/SectionHarmonicBalance.h"
 
 #include "core/common/Error.h"
+#include "core/common/Units.h"
 
 #include <cmath>
 
 namespace flutter::aero {
+
+using units::kPi;
 
 using cd = std::complex<double>;
 
@@ -138,7 +141,7 @@ LoopSamples reconstructLoop(const SectionMotion& m, double k, const SectionHarmo
     LoopSamples L;
     const double as = m.alphaS(k), ac = m.alphaC(k);
     for (int i = 0; i < n; ++i) {
-        const double ph = 2 * M_PI * i / n;
+        const double ph = 2 * kPi * i / n;
         L.alpha.push_back(m.alpha0() + as * std::sin(ph) + ac * std::cos(ph));
         L.cl.push_back(r.lift.atPhase(ph));
         L.cm.push_back(r.moment.atPhase(ph));

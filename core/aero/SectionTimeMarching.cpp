@@ -1,12 +1,15 @@
 #include "core/aero/SectionTimeMarching.h"
 
 #include "core/common/Error.h"
+#include "core/common/Units.h"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 
 namespace flutter::aero {
+
+using units::kPi;
 namespace {
 void check(const OneraStationModel& m) {
     if (!m.curves || !m.onera)
@@ -164,7 +167,7 @@ Harmonics harmonicsOfCycle(const std::vector<double>& y) {
     Harmonics hm;
     const double n = double(y.size());
     for (std::size_t i = 0; i < y.size(); ++i) {
-        const double p = 2 * M_PI * double(i) / n;
+        const double p = 2 * kPi * double(i) / n;
         hm.mean += y[i] / n;
         hm.s += 2 * y[i] * std::sin(p) / n;
         hm.c += 2 * y[i] * std::cos(p) / n;
@@ -180,7 +183,7 @@ LoopMarchResult marchHarmonicLoop(const SectionMotion& motion, double k, const O
     if (opt.stepsPerCycle < 8)
         throw InputError("steps_per_cycle", std::to_string(opt.stepsPerCycle), "must be >= 8");
     if (opt.cycles < 1) throw InputError("cycles", std::to_string(opt.cycles), "must be >= 1");
-    const double period = 2 * M_PI / k;
+    const double period = 2 * kPi / k;
     const int N = opt.stepsPerCycle;
     const auto th = marchSection(harmonicMotion(motion, k), period * opt.cycles, period / N, m);
     LoopMarchResult r;

@@ -1,12 +1,15 @@
 #include "core/aero/StallFourier.h"
 
 #include "core/common/Error.h"
+#include "core/common/Units.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
 namespace flutter::aero {
+
+using units::kPi;
 
 std::vector<PolynomialPiece> stallPieces(const StaticCurve& curve) {
     std::vector<PolynomialPiece> out;
@@ -36,11 +39,11 @@ template <class T> T breakPhase(double alphaBreak, const T& alpha0, const T& alp
     // (2-44b), clipped to ±π/2 when the break is outside the swing (2-44c); a clipped phase is
     // a constant (zero derivative).
     using std::asin;
-    if (alphaBreak == std::numeric_limits<double>::infinity()) return T(M_PI / 2);
-    if (alphaBreak == -std::numeric_limits<double>::infinity()) return T(-M_PI / 2);
+    if (alphaBreak == std::numeric_limits<double>::infinity()) return T(kPi / 2);
+    if (alphaBreak == -std::numeric_limits<double>::infinity()) return T(-kPi / 2);
     const T x = (alphaBreak - alpha0) / alphaV;
-    if (valueOf(x) >= 1.0) return T(M_PI / 2);
-    if (valueOf(x) <= -1.0) return T(-M_PI / 2);
+    if (valueOf(x) >= 1.0) return T(kPi / 2);
+    if (valueOf(x) <= -1.0) return T(-kPi / 2);
     return asin(x);
 }
 
@@ -101,9 +104,9 @@ PhaseHarmonicsT<T> phaseHarmonics(const std::vector<PolynomialPiece>& pieces, co
         }
         for (int m = 0; m <= J; ++m) {
             const T& bm = b[std::size_t(m)];
-            h.mean += bm * I[std::size_t(m)] / M_PI;
-            h.first += 2.0 * bm * I[std::size_t(m + 1)] / M_PI;
-            h.second += 2.0 * bm * (I[std::size_t(m)] - 2.0 * I[std::size_t(m + 2)]) / M_PI;
+            h.mean += bm * I[std::size_t(m)] / kPi;
+            h.first += 2.0 * bm * I[std::size_t(m + 1)] / kPi;
+            h.second += 2.0 * bm * (I[std::size_t(m)] - 2.0 * I[std::size_t(m + 2)]) / kPi;
         }
     }
     return h;

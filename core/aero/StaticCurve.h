@@ -72,7 +72,7 @@ StaticCurveSet naca0012TwoD();
 // NACA 0012 static curves fitted to the quasi-static NASA TM-84245 frames 13205 and 13217
 // (M 0.036, Re ≈ 5.1e5) by `flutterlab identify static` / fitStaticCurves with its default
 // knots (12.5, 13.5, 15, 20, 25, 30°), stored here as its result (a pinned copy; the test
-// IdentificationTest.StaticFitOfQuasiStaticFramesReproducesTheBuiltinSet refits it). Beyond
+// OneraIdentification.StaticFitOfQuasiStaticFramesReproducesTheBuiltinSet refits it). Beyond
 // 30° it extrapolates the last segment. The default curve set for 2-D analyses of frames.
 StaticCurveSet naca0012McAlisterStatic();
 

@@ -1,5 +1,7 @@
 #pragma once
 // Gauss–Legendre nodes/weights by Newton on P_n (test-only helper, independent of core).
+#include "core/common/Units.h"
+
 #include <cmath>
 #include <utility>
 #include <vector>
@@ -8,7 +10,7 @@ namespace aerotest {
 inline std::vector<std::pair<double, double>> gaussLegendre(int n) {
     std::vector<std::pair<double, double>> nw;
     for (int i = 1; i <= n; ++i) {
-        double x = std::cos(M_PI * (i - 0.25) / (n + 0.5)), dp = 0;
+        double x = std::cos(flutter::units::kPi * (i - 0.25) / (n + 0.5)), dp = 0;
         for (int it = 0; it < 100; ++it) {
             double p0 = 1, p1 = x;
             for (int k = 2; k <= n; ++k) {

@@ -8,6 +8,7 @@
 
 using namespace flutter::aero;
 using flutter::units::degToRad;
+using flutter::units::kPi;
 using flutter::units::radToDeg;
 
 namespace {
@@ -15,7 +16,7 @@ namespace {
 LoopSamples ellipse(int n, double a0, double A, double c0, double B, double D) {
     LoopSamples L;
     for (int i = 0; i < n; ++i) {
-        const double p = 2 * M_PI * i / n;
+        const double p = 2 * kPi * i / n;
         L.alpha.push_back(a0 + A * std::sin(p));
         L.cl.push_back(c0 + B * std::sin(p) + D * std::cos(p));
         L.cm.push_back(0.0);
@@ -29,7 +30,7 @@ TEST(LoopError, PointsOnTheLoopHaveOnlyTheInterpolationError) {
     const auto L = ellipse(720, a0, A, 1.0, 0.8, 0.3);
     std::vector<LoopPoint> pts;
     for (int i = 0; i < 50; ++i) {
-        const double p = 0.1 + 2 * M_PI * i / 50.3;
+        const double p = 0.1 + 2 * kPi * i / 50.3;
         pts.push_back(
             {radToDeg(a0 + A * std::sin(p)), 1.0 + 0.8 * std::sin(p) + 0.3 * std::cos(p)});
     }

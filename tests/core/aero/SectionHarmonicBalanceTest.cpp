@@ -8,6 +8,7 @@
 
 using namespace flutter::aero;
 using flutter::units::degToRad;
+using flutter::units::kPi;
 
 namespace {
 // The thesis' component formulas (2-63)–(2-68), transcribed literally (with K2 = 2 d k/w),
@@ -70,7 +71,7 @@ TEST(SectionHarmonicBalance, QuasiStaticLimitIsTheStaticCurve) {
     const int N = 20000;
     double mean = 0, s = 0, c2 = 0;
     for (int i = 0; i < N; ++i) {
-        const double p = 2 * M_PI * (i + 0.5) / N;
+        const double p = 2 * kPi * (i + 0.5) / N;
         const double v = curves.lift.value(m.theta0 + m.thetaS * std::sin(p));
         mean += v / N;
         s += 2 * v * std::sin(p) / N;
@@ -87,10 +88,10 @@ TEST(SectionHarmonicBalance, PivotKinematicsAndLinearTheory) {
     // (a0 = σ = 2π, s = π, k_v = π/2, Appendix D's C(k)) the lift is
     // C_L = π α' + (π/2) θ'' + C(k)·2π(α + θ') in phasors (2-27b,c), computed here directly.
     OneraCoefficients lin = appendixD();
-    lin.lift = {M_PI, M_PI / 2, 0.15, 0.55, 2 * M_PI};
+    lin.lift = {kPi, kPi / 2, 0.15, 0.55, 2 * kPi};
     lin.sigmaLiftFollowsA0 = false;
     StaticCurveSet attached;
-    attached.lift = StaticCurve(2 * M_PI, {});
+    attached.lift = StaticCurve(2 * kPi, {});
     attached.moment = StaticCurve(0.0, {});
     const double k = 0.3, th = 0.02;
     const SectionMotion m = pitchMotion(0.0, th, 0.0);
@@ -99,7 +100,7 @@ TEST(SectionHarmonicBalance, PivotKinematicsAndLinearTheory) {
     const std::complex<double> ik(0, k), Th(0, -th), A = Th - ik * (Th / 2.0);
     const std::complex<double> C = (0.15 + 0.55 * ik) / (0.15 + ik);
     const std::complex<double> CL =
-        M_PI * ik * A + M_PI / 2 * (ik * ik) * Th + C * 2.0 * M_PI * (A + ik * Th);
+        kPi * ik * A + kPi / 2 * (ik * ik) * Th + C * 2.0 * kPi * (A + ik * Th);
     EXPECT_NEAR(r.lift.s, -CL.imag(), 1e-14);
     EXPECT_NEAR(r.lift.c, CL.real(), 1e-14);
     EXPECT_EQ(r.lift.s2, 0.0);
@@ -115,7 +116,7 @@ TEST(SectionHarmonicBalance, ReconstructedLoopEvaluatesTheHarmonics) {
     const auto L = reconstructLoop(m, k, r, 720);
     ASSERT_EQ(L.alpha.size(), 720u);
     for (int i : {0, 100, 359, 500}) {
-        const double tau = 2 * M_PI * i / 720 / k;
+        const double tau = 2 * kPi * i / 720 / k;
         EXPECT_NEAR(L.alpha[std::size_t(i)], m.theta0 + m.thetaS * std::sin(k * tau), 1e-15);
         EXPECT_NEAR(L.cl[std::size_t(i)],
                     r.lift.mean + r.lift.s * std::sin(k * tau) + r.lift.c * std::cos(k * tau) +

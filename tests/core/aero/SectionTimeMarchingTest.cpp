@@ -9,6 +9,7 @@
 
 using namespace flutter::aero;
 using flutter::units::degToRad;
+using flutter::units::kPi;
 
 namespace {
 void expectHarmonicsNear(const Harmonics& a, const Harmonics& b, double tol, const char* what) {
@@ -80,7 +81,7 @@ TEST(SectionTimeMarching, Rk4WithBreakAlignedStepsIsFourthOrder) {
     const auto curves = naca0012TwoD();
     const SectionMotion mo = pitchMotion(degToRad(12), degToRad(10), 0.25);
     OneraStationModel m{&curves, &on, 2e5, true, StallCoefficients::Instantaneous};
-    const double k = 0.1, T = 2 * M_PI / k;
+    const double k = 0.1, T = 2 * kPi / k;
     auto at = [&](int n) { return marchSection(harmonicMotion(mo, k), 2 * T, T / n, m).cl.back(); };
     const double ref = at(2880), e1 = std::abs(at(180) - ref), e2 = std::abs(at(360) - ref);
     EXPECT_GT(e1 / e2, 10.0) << e1 << " " << e2;  // 2^4 = 16 for a fourth-order method

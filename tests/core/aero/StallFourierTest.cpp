@@ -14,15 +14,16 @@
 
 using namespace flutter::aero;
 using flutter::units::degToRad;
+using flutter::units::kPi;
 
 namespace {
 // Appendix E, one break at α_Δ: ΔC = a11(α − α_Δ) above it (E-2); (E-4), (E-5).
-double phiClip(double x) { return x >= 1 ? M_PI / 2 : x <= -1 ? -M_PI / 2 : std::asin(x); }
+double phiClip(double x) { return x >= 1 ? kPi / 2 : x <= -1 ? -kPi / 2 : std::asin(x); }
 
 // Reference harmonics by Gauss–Legendre quadrature over φ ∈ [−π/2, π/2], split at every
 // break phase, using only curve.stallDeviation (an independent route).
 PhaseHarmonics byQuadrature(const StaticCurve& c, double a0, double av) {
-    std::vector<double> cuts{-M_PI / 2, M_PI / 2};
+    std::vector<double> cuts{-kPi / 2, kPi / 2};
     for (const auto& r : c.regions())
         for (double b : {r.start, -r.start}) {
             const double x = (b - a0) / av;
@@ -34,11 +35,11 @@ PhaseHarmonics byQuadrature(const StaticCurve& c, double a0, double av) {
         const double lo = cuts[i], hi = cuts[i + 1];
         if (hi - lo < 1e-15) continue;
         auto f = [&](double p) { return c.stallDeviation(a0 + av * std::sin(p)); };
-        h.mean += aerotest::integrate(f, lo, hi) / M_PI;
+        h.mean += aerotest::integrate(f, lo, hi) / kPi;
         h.first +=
-            2 / M_PI * aerotest::integrate([&](double p) { return f(p) * std::sin(p); }, lo, hi);
-        h.second += 2 / M_PI *
-                    aerotest::integrate([&](double p) { return f(p) * std::cos(2 * p); }, lo, hi);
+            2 / kPi * aerotest::integrate([&](double p) { return f(p) * std::sin(p); }, lo, hi);
+        h.second +=
+            2 / kPi * aerotest::integrate([&](double p) { return f(p) * std::cos(2 * p); }, lo, hi);
     }
     return h;
 }
@@ -52,9 +53,8 @@ TEST(StallFourier, AppendixEOneBreak) {
             const double a0 = degToRad(a0deg), av = degToRad(avdeg);
             if (a0 - av < -ad) continue;                      // (E-5) ignores the negative break
             const double x = (ad - a0) / av, p = phiClip(x);  // (E-4)
-            double mean =
-                a11 * av / M_PI * (-std::sin(p) * (M_PI / 2 - p) + std::cos(p));       // (E-5a)
-            double v = a11 * av / M_PI * (-std::sin(p) * std::cos(p) + M_PI / 2 - p);  // (E-5b)
+            double mean = a11 * av / kPi * (-std::sin(p) * (kPi / 2 - p) + std::cos(p));  // (E-5a)
+            double v = a11 * av / kPi * (-std::sin(p) * std::cos(p) + kPi / 2 - p);       // (E-5b)
             // (E-5) substitutes sin φ_Δ = (α_Δ − α0)/α_v, which fails once φ_Δ is clipped
             // (E-4b): a swing wholly above the break sees the linear ΔC, mean a11(α0 − α_Δ).
             if (x <= -1) {
@@ -74,11 +74,11 @@ TEST(StallFourier, AppendixETwoBreaks) {
         for (double avdeg : {1.0, 10.0, 20.0, 40.0}) {
             const double a0 = degToRad(a0deg), av = degToRad(avdeg);
             const double p = phiClip((ad - a0) / av), q = phiClip((-ad - a0) / av);  // (E-4), (E-7)
-            const double k = a11 * av / M_PI;
-            double m1 = k * (-std::sin(p) * (M_PI / 2 - p) + std::cos(p));  // (E-6a), first term
-            double m2 = k * (-std::sin(q) * (M_PI / 2 + q) - std::cos(q));  // (E-6a), second term
-            double v1 = k * (-std::sin(p) * std::cos(p) + M_PI / 2 - p);    // (E-6b)
-            double v2 = k * (std::sin(q) * std::cos(q) + M_PI / 2 + q);
+            const double k = a11 * av / kPi;
+            double m1 = k * (-std::sin(p) * (kPi / 2 - p) + std::cos(p));  // (E-6a), first term
+            double m2 = k * (-std::sin(q) * (kPi / 2 + q) - std::cos(q));  // (E-6a), second term
+            double v1 = k * (-std::sin(p) * std::cos(p) + kPi / 2 - p);    // (E-6b)
+            double v2 = k * (std::sin(q) * std::cos(q) + kPi / 2 + q);
             // As in (E-5): wholly beyond a break, the terms are the linear ΔC's.
             if ((ad - a0) / av <= -1) {
                 m1 = a11 * (a0 - ad);
@@ -136,7 +136,7 @@ TEST(StallFourier, AppendixCCurvesAgainstFft) {
             const double a0 = degToRad(a0deg), av = degToRad(avdeg);
             std::vector<double> x(N);
             for (int n = 0; n < N; ++n)
-                x[std::size_t(n)] = c->stallDeviation(a0 + av * std::sin(2 * M_PI * n / N));
+                x[std::size_t(n)] = c->stallDeviation(a0 + av * std::sin(2 * kPi * n / N));
             std::vector<std::complex<double>> X;
             fft.fwd(X, x);
             const auto h = phaseHarmonics(stallPieces(*c), a0, av);
@@ -157,7 +157,7 @@ TEST(StallFourier, TimeFormRotatesWithThePhase) {
     Eigen::FFT<double> fft;
     std::vector<double> x(N);
     for (int n = 0; n < N; ++n) {
-        const double p = 2 * M_PI * n / N;
+        const double p = 2 * kPi * n / N;
         x[std::size_t(n)] = c.stallDeviation(a0 + as * std::sin(p) + ac * std::cos(p));
     }
     std::vector<std::complex<double>> X;
@@ -181,9 +181,9 @@ TEST(StallFourier, ZeroAmplitudeAndDragPieces) {
     const auto hd = phaseHarmonics(dragPieces(set.drag), 0.05, 0.2);
     const auto ref =
         aerotest::integrate([&](double p) { return set.drag.profile(0.05 + 0.2 * std::sin(p)); },
-                            -M_PI / 2, std::asin(-0.25), 48) +
+                            -kPi / 2, std::asin(-0.25), 48) +
         aerotest::integrate([&](double p) { return set.drag.profile(0.05 + 0.2 * std::sin(p)); },
-                            std::asin(-0.25), M_PI / 2, 48);
-    EXPECT_NEAR(hd.mean, ref / M_PI, 1e-13);
+                            std::asin(-0.25), kPi / 2, 48);
+    EXPECT_NEAR(hd.mean, ref / kPi, 1e-13);
     EXPECT_THROW(phaseHarmonics(stallPieces(set.lift), 0.3, -0.1), flutter::InputError);
 }

@@ -8,6 +8,7 @@
 
 using namespace flutter::aero;
 using flutter::units::degToRad;
+using flutter::units::kPi;
 
 TEST(StaticCurve, AppendixCWingLiftMatchesItsDefinition) {
     const auto s = appendixCWing();
@@ -75,12 +76,12 @@ TEST(StaticCurve, DragAndFiniteSpanCorrections) {
     const double cd0 = 4.923 * a * a * a + 0.1473 * a * a + 0.042 * a + 0.014;  // (C-1)
     EXPECT_NEAR(s.drag.profile(a), cd0, 1e-15);
     EXPECT_NEAR(s.drag.profile(-a), cd0, 1e-15);
-    EXPECT_NEAR(s.drag.total(a, 0.9), cd0 + 0.81 / (M_PI * 8.0), 1e-15);  // (C-4)
+    EXPECT_NEAR(s.drag.total(a, 0.9), cd0 + 0.81 / (kPi * 8.0), 1e-15);  // (C-4)
     EXPECT_NEAR(naca0012TwoD().drag.total(a, 0.9), cd0, 1e-15);
     EXPECT_DOUBLE_EQ(spanwiseLiftFactor(0.0), 1.11);
     EXPECT_DOUBLE_EQ(spanwiseLiftFactor(1.0), 0.0);
-    EXPECT_NEAR(finiteSpanAngle(0.1, 2 * M_PI, 2.0), 0.1 / 2.0, 1e-15);  // 2π/(2π) = 1
-    EXPECT_THROW(finiteSpanAngle(0.1, 2 * M_PI, 0.0), flutter::InputError);
+    EXPECT_NEAR(finiteSpanAngle(0.1, 2 * kPi, 2.0), 0.1 / 2.0, 1e-15);  // 2π/(2π) = 1
+    EXPECT_THROW(finiteSpanAngle(0.1, 2 * kPi, 0.0), flutter::InputError);
 }
 
 TEST(StaticCurve, TwoDSetIsTheWingSetWithoutTheSpanFactor) {

@@ -1,5 +1,5 @@
-#include "TestPaths.h"
 #include "core/aero/OneraIdentification.h"
+#include "TestPaths.h"
 #include "core/common/Error.h"
 #include "core/common/Units.h"
 
@@ -32,7 +32,7 @@ AirfoilFrame syntheticFrame(const StaticCurveSet& c, const OneraCoefficients& o,
 }
 }  // namespace
 
-TEST(Identification, StaticFitRecoversAKnownCurveOfItsFamily) {
+TEST(OneraIdentification, StaticFitRecoversAKnownCurveOfItsFamily) {
     // Points generated from the model family itself (break 9°, knots as the defaults): the fit
     // must return the generating parameters and a zero residual.
     StaticFitOptions opt;
@@ -57,12 +57,12 @@ TEST(Identification, StaticFitRecoversAKnownCurveOfItsFamily) {
     EXPECT_GT(r.liftBefore.rms, 0.01);
 }
 
-TEST(Identification, StaticFitOfQuasiStaticFramesReproducesTheBuiltinSet) {
+TEST(OneraIdentification, StaticFitOfQuasiStaticFramesReproducesTheBuiltinSet) {
     REQUIRE_FRAMES();
     const std::vector<AirfoilFrame> qs{readAirfoilFrame(testpaths::framePath("13205")),
                                        readAirfoilFrame(testpaths::framePath("13217"))};
     const auto r = fitStaticCurves(qs, naca0012TwoD());
-    EXPECT_TRUE(r.liftStatus.converged) << r.liftStatus.reason;
+    EXPECT_EQ(r.liftStatus.code, flutter::SolverReason::Converged) << r.liftStatus.reason;
     EXPECT_LT(r.liftAfter.rms, r.liftBefore.rms);
     EXPECT_LT(r.momentAfter.rms, r.momentBefore.rms);
     // Regression pin (in addition to the recovery test above): the built-in set is this fit.
@@ -74,7 +74,7 @@ TEST(Identification, StaticFitOfQuasiStaticFramesReproducesTheBuiltinSet) {
     for (const auto& p : r.lift) EXPECT_TRUE(p.atBound || p.standardError > 0) << p.name;
 }
 
-TEST(Identification, OneraFitReducesTheLoopErrorOfASyntheticFrameToZero) {
+TEST(OneraIdentification, OneraFitReducesTheLoopErrorOfASyntheticFrameToZero) {
     // A frame generated with known lift coefficients (perturbed from Appendix D); the fit of
     // the lift parameters from Appendix D must drive the loop error to the interpolation level.
     const auto curves = naca0012McAlisterStatic();
