@@ -2,6 +2,7 @@
 #include "core/common/Error.h"
 #include "core/common/Units.h"
 #include "core/io/Csv.h"
+#include "core/io/NumberText.h"
 #include "db/AirfoilRepository.h"
 #include "db/GaugeRepository.h"
 #include "db/LabCsv.h"
@@ -140,16 +141,9 @@ std::vector<std::string> csvHeader(CsvEntity e) {
     return {};
 }
 
-std::string formatExact(double v) {
-    char b[40];
-    std::snprintf(b, sizeof b, "%.17g", v);
-    return b;
-}
-std::string formatLab(double v) {
-    char b[40];
-    std::snprintf(b, sizeof b, "%.15g", v);
-    return b;
-}
+// docs/database.md, "Numbers": as printf("%.17g") / ("%.15g") in the C locale, in any locale.
+std::string formatExact(double v) { return numtext::significant(v, 17); }
+std::string formatLab(double v) { return numtext::significant(v, 15); }
 
 namespace {
 std::string opt(const std::optional<double>& v) { return v ? formatExact(*v) : std::string(); }

@@ -1,5 +1,7 @@
 #include "core/io/Csv.h"
 
+#include "core/io/NumberText.h"
+
 #include "core/common/Error.h"
 
 #include <cerrno>
@@ -121,13 +123,18 @@ double toDouble(const std::string& text, const std::string& field) {
     size_t e = text.find_last_not_of(" \t\r");
     if (b == std::string::npos) throw InputError(field, text, "must be a number");
     std::string s = text.substr(b, e - b + 1);
-    errno = 0;
-    char* end = nullptr;
-    double v = std::strtod(s.c_str(), &end);
-    if (end != s.c_str() + s.size() || errno == ERANGE)
-        throw InputError(field, text, "must be a number");
-    if (!std::isfinite(v)) throw InputError(field, text, "must be a finite number");
-    return v;
+    // A leading '+' is how the lab writes a positive angle; NumberText takes the rest.
+    if (s.size() > 1 && s[0] == '+' && s[1] != '-' && s[1] != '+') s.erase(0, 1);
+    std::string why;
+    const auto v = numtext::parseDouble(s, &why);
+    if (!v) {
+        if (why.find("finite") != std::string::npos)
+            throw InputError(field, text, "must be a finite number");
+        throw InputError(field, text,
+                         "must be a number (decimal, '.' as the decimal point: no hex, no "
+                         "decimal comma, no thousands separator)");
+    }
+    return *v;
 }
 
 std::string trim(const std::string& s) {

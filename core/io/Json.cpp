@@ -1,5 +1,7 @@
 #include "core/io/Json.h"
 
+#include "core/io/NumberText.h"
+
 #include "core/common/Error.h"
 
 #include <cmath>
@@ -154,12 +156,9 @@ void Json::dumpTo(std::string& out, int indent, int depth) const {
     case Type::Null: out += "null"; break;
     case Type::Bool: out += bool_ ? "true" : "false"; break;
     case Type::Number: {
-        char buf[40];
-        if (number_ == std::floor(number_) && std::fabs(number_) < 1e15)
-            std::snprintf(buf, sizeof buf, "%.0f", number_);
-        else
-            std::snprintf(buf, sizeof buf, "%.17g", number_);
-        out += buf;
+        // 17 significant digits, as printf("%.17g") in the C locale wrote them (an integer below
+        // 1e15 prints as its digits), whatever the process locale: stored JSON keeps its bytes.
+        out += numtext::significant(number_, 17);
         break;
     }
     case Type::String: quote(out, string_); break;
@@ -366,13 +365,12 @@ struct Parser {
             while (i < s.size() && std::string("0123456789.eE+-").find(s[i]) != std::string::npos)
                 ++i;
             std::string num = s.substr(b, i - b);
-            char* end = nullptr;
-            double d = std::strtod(num.c_str(), &end);
-            if (end != num.c_str() + num.size() || !std::isfinite(d)) {
+            const auto d = numtext::parseDouble(num);  // '.' decimal point in any locale
+            if (!d) {
                 i = b;
                 fail("bad number");
             }
-            v = Json(d);
+            v = Json(*d);
         } else {
             fail("unexpected character");
         }

@@ -1,5 +1,7 @@
 #include "core/io/TimeHistoryCsv.h"
 
+#include "core/io/NumberText.h"
+
 #include "core/common/Error.h"
 #include "core/common/Units.h"
 #include "core/io/Csv.h"
@@ -429,14 +431,10 @@ std::string formatTimeHistoryCsv(const TimeHistory& h) {
     std::vector<std::string> head = {"time"};
     for (const auto& c : h.channels) head.push_back(c.name);
     os << csv::joinRow(head) << "\n";
-    char buf[40];
+    // 17 significant digits as printf("%.17g") in the C locale, in any process locale.
     for (std::size_t i = 0; i < h.frames(); ++i) {
-        std::snprintf(buf, sizeof buf, "%.17g", h.timeOf(i));
-        os << buf;
-        for (const auto& c : h.channels) {
-            std::snprintf(buf, sizeof buf, "%.17g", c.samples[i]);
-            os << ',' << buf;
-        }
+        os << numtext::significant(h.timeOf(i), 17);
+        for (const auto& c : h.channels) os << ',' << numtext::significant(c.samples[i], 17);
         os << "\n";
     }
     return os.str();

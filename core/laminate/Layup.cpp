@@ -1,5 +1,7 @@
 #include "core/laminate/Layup.h"
 
+#include "core/io/NumberText.h"
+
 #include <cmath>
 #include <cstdlib>
 
@@ -118,9 +120,9 @@ private:
                      : std::string("unexpected character '") + shown() + "': expected a ply angle");
         std::string num;
         while (!atEnd() && (isDigit(peek()) || peek() == '.')) num += static_cast<char>(c_[pos_++]);
-        char* end = nullptr;
-        const double a = std::strtod(num.c_str(), &end);
-        if (*end != '\0') failAt(angleColumn, "malformed number '" + num + "'");
+        const auto parsed = numtext::parseDouble(num);  // '.' decimal point in any locale
+        if (!parsed) failAt(angleColumn, "malformed number '" + num + "'");
+        const double a = *parsed;
         if (a > 90.0) failAt(angleColumn, "ply angle " + num + " lies outside [-90, 90] degrees");
         skipSpaces();
         int n = 1;
