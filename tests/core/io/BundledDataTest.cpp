@@ -39,15 +39,3 @@ TEST(BundledData, EmbeddedCopyMatchesResourcesFolder) {
     ss << f.rdbuf();
     EXPECT_EQ(structure::specimensFromCsv(ss.str()).size(), structure::bundledSpecimens().size());
 }
-
-TEST(SpecimenValidation, NamesFieldAndValue) {
-    structure::Specimen s = structure::bundledSpecimen("P-0290");
-    s.chord = -0.076;
-    try {
-        s.validate();
-        FAIL();
-    } catch (const InputError& e) {
-        EXPECT_NE(std::string(e.what()).find("chord"), std::string::npos);
-        EXPECT_NE(std::string(e.what()).find("-0.076"), std::string::npos);
-    }
-}

@@ -21,7 +21,7 @@ void expectRel(double actual, double pinned, const char* what) {
 }  // namespace
 
 TEST(RegressionPin, PlateP0290FiveModeFrequencies) {
-    // issue 3 expects about 11.0, 39.7, 69.2 and 133 Hz with the literature AS4/3501-6 data.
+    // expected: about 11.0, 39.7, 69.2 and 133 Hz with the literature AS4/3501-6 data.
     const VibrationModes v = freeVibration(bundled("P-0290"));
     const double pinned[5] = {11.042514924, 39.6460921858, 69.193615458, 133.362635296,
                               492.681332932};

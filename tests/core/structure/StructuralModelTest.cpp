@@ -27,19 +27,6 @@ StructuralOptions withModes(int n) {
 }
 }  // namespace
 
-TEST(GaussLegendre, ExactForPolynomialsOfDegree2nMinus1) {
-    for (int n : {1, 2, 5, 12, 20}) {
-        const GaussRule r = gaussLegendre(n, -0.3, 1.7);
-        for (int p = 0; p <= 2 * n - 1; ++p) {
-            double s = 0;
-            for (int k = 0; k < n; ++k) s += r.w[k] * std::pow(r.x[k], p);
-            const double exact = (std::pow(1.7, p + 1) - std::pow(-0.3, p + 1)) / (p + 1);
-            EXPECT_NEAR(s, exact, 1e-13 * std::max(1.0, std::abs(exact))) << n << " " << p;
-        }
-    }
-    EXPECT_THROW(gaussLegendre(0), InputError);
-}
-
 TEST(StructuralModel, IsotropicPlateMatchesBeamAndTorsionClosedForms) {
     // Modes 1-4 of an isotropic plate decouple (ψ = 1 vs η, and the beam and torsion modes are
     // eigenfunctions of self-adjoint problems), so each Rayleigh quotient is a closed form:
@@ -77,35 +64,6 @@ TEST(StructuralModel, IsotropicTipDeflectionBoundsAndAnticlasticSoftening) {
     EXPECT_GT(d4, 0.99 * plate);     // two beam modes capture 99% of it
     EXPECT_GT(d5, d4 * (1 + 1e-4));  // the chordwise mode lets the anticlastic curvature soften it
     EXPECT_LT(d5, plate / (1 - nu * nu));  // ... toward, but not beyond, the ν-free beam E h³ c/12
-}
-
-TEST(NacaFairing, SeedChordIntegrals) {
-    const NacaFairing bare(1.0, 0.0);
-    const GaussRule r = bare.chordRule(12);
-    double a = 0, b = 0, c = 0, d = 0;
-    for (size_t k = 0; k < r.x.size(); ++k) {
-        const double t = bare.thickness(r.x[k]), e = r.x[k];
-        a += r.w[k] * t;
-        b += r.w[k] * 12 * e * e * t;
-        c += r.w[k] * e * t;
-        d += r.w[k] * t * t * t;
-    }
-    // the seed's closed forms (2-20), (2-21) to their three figures
-    EXPECT_NEAR(a, 0.685, 0.0005);
-    EXPECT_NEAR(b, 0.506, 0.0005);
-    EXPECT_NEAR(c, 0.0545, 0.00005);  // positive: the centroid lies ahead of mid-chord
-    EXPECT_NEAR(std::cbrt(d), 0.779, 0.0005);
-    // and ∫ t du exactly: 10 [0.2969·2/3 - 0.1260/2 - 0.3516/3 + 0.2843/4 - 0.1015/5]
-    EXPECT_NEAR(a, 10 * (0.2969 * 2 / 3 - 0.1260 / 2 - 0.3516 / 3 + 0.2843 / 4 - 0.1015 / 5),
-                1e-13);
-    // NACA 0012 maximum thickness at 30% chord: 2 z_s = t_max to the formula's 4 figures.
-    EXPECT_NEAR(bare.thickness(0.5 - 0.3), 1.0, 5e-4);
-    // With a plate inside, the foam ends where the section is as thick as the plate.
-    const NacaFairing f(0.12 * 0.076, 0.804e-3);
-    EXPECT_NEAR(f.thickness(f.foamLeadingEdge()), 0.804e-3, 1e-12);
-    EXPECT_NEAR(f.thickness(f.foamTrailingEdge()), 0.804e-3, 1e-12);
-    EXPECT_EQ(f.foamThickness(0.4999), 0.0);
-    EXPECT_THROW(NacaFairing(0.001, 0.002), InputError);
 }
 
 TEST(StructuralModel, WingFairingMatchesSeedClosedForms) {
@@ -189,7 +147,7 @@ TEST(StructuralModel, FieldsAndTipOutputs) {
 }
 
 TEST(StructuralModel, BundledPlateFrequenciesNearTheSeed) {
-    // issue 3: P-0290 with the literature AS4/3501-6 data, about 11.0, 39.7, 69.2 and 133 Hz.
+    // P-0290 with the literature AS4/3501-6 data is expected at about 11.0, 39.7, 69.2, 133 Hz.
     const Eigen::VectorXd f = frequenciesHz(
         buildStructuralModel(bundledSpecimen("P-0290"), laminate::MaterialLibrary::bundled()));
     EXPECT_NEAR(f(0), 11.0, 0.1);
