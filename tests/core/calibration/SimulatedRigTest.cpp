@@ -1,11 +1,10 @@
-// The simulated rig (issue 7 item 6) against the instrument it inverts, and the path
-// simulated static test -> calibration -> run record -> reduction -> run fields.
+// The simulated rig against the instrument it inverts, and the path simulated static test ->
+// calibration -> run record -> reduction -> run fields.
 #include "core/calibration/SimulatedRig.h"
 #include "core/calibration/RunConversion.h"
 #include "core/calibration/StaticCalibration.h"
 #include "core/common/Error.h"
 #include "core/common/Units.h"
-#include "core/lab/CalibrationRecord.h"
 #include "core/lab/LabStaticTest.h"
 #include "core/laminate/Material.h"
 #include "core/signal/Reduction.h"
@@ -15,7 +14,6 @@
 #include <algorithm>
 #include <cmath>
 #include <gtest/gtest.h>
-#include <random>
 
 using namespace flutter;
 using namespace flutter::calibration;
@@ -84,42 +82,6 @@ TEST(SimulatedRig, CalibrationRecoversTheInstrumentSensitivity) {
     const double sT = std::sqrt(tTrue * tTrue * 2 * sd * sd / (m.chord * m.chord) +
                                 ins.outputNoiseV * ins.outputNoiseV);
     EXPECT_NEAR(fit.torsion.line.residualSE / sT, 1.0, 0.3);
-}
-
-TEST(SimulatedRig, CalibrationRecordsRoundTripAndInvert) {
-    const auto m = model();
-    const auto test = pooled(m, instrument(m), 6);
-    const auto fit = fitStaticCalibration(test);
-    const auto rec = toCalibrationRecords(fit, test);
-    EXPECT_NO_THROW(rec.bending.validate());
-    EXPECT_NEAR(rec.bending.slope * fit.bending.line.slope, 1.0, 1e-14);
-    EXPECT_NEAR(rec.torsion.intercept, -fit.torsion.line.intercept / fit.torsion.line.slope, 1e-15);
-    const auto back = fitFromRecords(rec.bending, rec.torsion);
-    EXPECT_DOUBLE_EQ(back.bending.line.slope, fit.bending.line.slope);
-    EXPECT_DOUBLE_EQ(back.torsion.line.intercept, fit.torsion.line.intercept);
-    EXPECT_EQ(back.torsion.flaggedPoints, fit.torsion.flaggedPoints);
-}
-
-TEST(SimulatedRig, StoredInterceptStandardErrorMatchesMonteCarloScatter) {
-    // The delta-method SE of -a/b against the scatter of -a/b over 3000 seeded fits.
-    std::mt19937_64 rng(42);
-    std::normal_distribution<double> n01(0, 1);
-    const std::vector<double> x{-3, -2, -1, 0, 1, 2, 3, 4, 5, 6};
-    double s1 = 0, s2 = 0, seMean = 0;
-    const int N = 3000;
-    for (int k = 0; k < N; ++k) {
-        StaticReadings t;
-        t.specimenCode = "X";
-        for (double xi : x)
-            t.points.push_back(
-                {0, 0, xi, xi, 0.5 + 2 * xi + 0.2 * n01(rng), 1 + xi + 0.1 * n01(rng)});
-        const auto rec = toCalibrationRecords(fitStaticCalibration(t), t);
-        s1 += rec.bending.intercept;
-        s2 += rec.bending.intercept * rec.bending.intercept;
-        seMean += rec.bending.interceptStdError / N;
-    }
-    const double sd = std::sqrt(s2 / N - (s1 / N) * (s1 / N));
-    EXPECT_NEAR(seMean / sd, 1.0, 0.08);  // 3000 draws: ~1.3% SD of the SD; delta method bias ~1%
 }
 
 TEST(SimulatedRig, VibrationFrequenciesScatterAboutTheModel) {

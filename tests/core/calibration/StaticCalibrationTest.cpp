@@ -1,5 +1,6 @@
 #include "core/calibration/StaticCalibration.h"
 #include "core/common/Error.h"
+#include "core/common/Units.h"
 #include "core/numerics/StudentT.h"
 
 #include <gtest/gtest.h>
@@ -127,20 +128,20 @@ TEST(StaticCalibration, OscillationPhasorsConvertBack) {
     CalibrationFit f = fitStaticCalibration(makeTest(S, Eigen::Vector2d::Zero(), 0.0, 1), opt);
     // tip motion: w = 5 mm at phase 0, theta = 0.02 rad leading by 60 degrees
     using C = std::complex<double>;
-    const C w = std::polar(0.005, 0.0), th = std::polar(0.02, M_PI / 3);
+    const C w = std::polar(0.005, 0.0), th = std::polar(0.02, units::kPi / 3);
     const C yb = S(0, 0) * w + S(0, 1) * th, yt = S(1, 0) * w + S(1, 1) * th;
     PhysicalOscillation o =
         convertOscillation(f, std::abs(yb), std::arg(yb), std::abs(yt), std::arg(yt));
     EXPECT_NEAR(o.tipDeflectionAmplitudeM, 0.005, 1e-12);
     EXPECT_NEAR(o.tipDeflectionPhaseRad, 0.0, 1e-9);
     EXPECT_NEAR(o.tipTwistAmplitudeRad, 0.02, 1e-12);
-    EXPECT_NEAR(o.tipTwistPhaseRad, M_PI / 3, 1e-9);
+    EXPECT_NEAR(o.tipTwistPhaseRad, units::kPi / 3, 1e-9);
     // Uncoupled with a negative slope: the phase turns by 180 degrees.
     CalibrationFit g = f;
     g.torsion.line.slope = -10.0;
     PhysicalOscillation u = convertOscillation(g, 1.0, 0.0, 1.0, 0.0, false);
     EXPECT_NEAR(u.tipTwistAmplitudeRad, 0.1, 1e-15);
-    EXPECT_NEAR(std::fabs(u.tipTwistPhaseRad), M_PI, 1e-12);
+    EXPECT_NEAR(std::fabs(u.tipTwistPhaseRad), units::kPi, 1e-12);
 }
 
 TEST(StaticCalibration, FlagsPointsAndRejectsDegenerateCoupledDesign) {

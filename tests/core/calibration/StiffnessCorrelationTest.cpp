@@ -1,4 +1,4 @@
-// K22^C fit (issue 7 item 3): recovery of a known K22^C from points made by the model with
+// K22^C fit from static tests: recovery of a known K22^C from points made by the model with
 // seeded noise, zero for a linear specimen, and the stiffness comparison against a closed form.
 #include "core/calibration/StiffnessCorrelation.h"
 #include "core/common/Error.h"
