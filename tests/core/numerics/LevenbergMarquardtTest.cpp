@@ -25,8 +25,33 @@ TEST(LevenbergMarquardt, SolvesRosenbrock) {
     o.costTolerance = 1e-14;
     const auto r = levenbergMarquardt(p, Eigen::Vector2d(-1.2, 1.0), o);
     EXPECT_TRUE(r.status.converged) << r.status.reason;
+    EXPECT_EQ(r.status.code, flutter::SolverReason::Converged) << r.status.reason;
     EXPECT_NEAR(r.x[0], 1.0, 1e-5);
     EXPECT_NEAR(r.x[1], 1.0, 1e-5);
+}
+
+// Cut short by its iteration limit in Rosenbrock's curved valley (from (-1.2, 1) the minimum
+// at (1, 1) takes tens of iterations), the fit says so with its code and is not converged; a
+// start at the minimum stops at once as converged (no step lowers a zero cost).
+TEST(LevenbergMarquardt, IterationLimitIsReportedAsItsCode) {
+    LmProblem p{[](const Eigen::VectorXd& x) {
+                    Eigen::VectorXd r(2);
+                    r << 10 * (x[1] - x[0] * x[0]), 1 - x[0];
+                    return r;
+                },
+                Eigen::Vector2d(-kInf, -kInf), Eigen::Vector2d(kInf, kInf)};
+    flutter::LmOptions o;
+    o.maxIterations = 3;
+    o.costTolerance = 1e-14;
+    const auto cut = levenbergMarquardt(p, Eigen::Vector2d(-1.2, 1.0), o);
+    EXPECT_FALSE(cut.status.converged);
+    EXPECT_EQ(cut.status.code, flutter::SolverReason::MaxIterations) << cut.status.reason;
+    EXPECT_EQ(cut.status.iterations, 3);
+    EXPECT_GT(std::hypot(cut.x[0] - 1, cut.x[1] - 1), 0.1);  // still far from the minimum
+    const auto at = levenbergMarquardt(p, Eigen::Vector2d(1.0, 1.0), o);
+    EXPECT_TRUE(at.status.converged);
+    EXPECT_EQ(at.status.code, flutter::SolverReason::Converged) << at.status.reason;
+    EXPECT_EQ(at.status.iterations, 1);
 }
 
 TEST(LevenbergMarquardt, LinearRegressionStandardErrorsMatchTheClosedForm) {

@@ -1,6 +1,7 @@
 #include "core/signal/Reduction.h"
 #include "SignalTestSupport.h"
 #include "core/common/Error.h"
+#include "core/common/Units.h"
 
 #include <gtest/gtest.h>
 
@@ -30,19 +31,21 @@ TEST(Reduction, SyntheticFlutterRecordsWithNoiseAndDrift) {
         for (double lag : {-150.0, -35.0, 10.0, 95.0}) {
             const double ab = 0.8, at = 0.25;
             const test::SineSpec b{ab, 0.3, 0.12, 0.02, 0.08};
-            const test::SineSpec t{at, 0.3 + lag * M_PI / 180, -0.05, -0.01, 0.03};
+            const test::SineSpec t{at, 0.3 + units::degToRad(lag), -0.05, -0.01, 0.03};
             TimeHistory h = twoChannels(fs, n, f, b, t, ++seed);
             ReductionOptions o;
             o.amplitudeThreshold = 0.05;
             RunReduction r = reduceTimeHistory(h, o);
             EXPECT_TRUE(r.fitStatus.converged) << r.fitStatus.reason;
+            EXPECT_EQ(r.fitStatus.code, SolverReason::Converged) << r.fitStatus.reason;
             EXPECT_NEAR(r.frequencyHz, f, 1e-3 * f) << f;
             EXPECT_NEAR(r.channels[0].amplitude, ab, 0.01 * ab) << f << " " << lag;
             EXPECT_NEAR(r.channels[1].amplitude, at, 0.01 * at) << f << " " << lag;
-            EXPECT_NEAR(r.channels[1].relativePhaseRad * 180 / M_PI, lag, 1.0) << f << " " << lag;
+            EXPECT_NEAR(units::radToDeg(r.channels[1].relativePhaseRad), lag, 1.0)
+                << f << " " << lag;
             EXPECT_NEAR(r.channels[0].relativePhaseRad, 0.0, 1e-15);
             EXPECT_NEAR(r.channels[1].amplitudeRatio, at / ab, 0.02 * at / ab);
-            EXPECT_NEAR(r.channels[0].phaseRad, 0.3, 1 * M_PI / 180);
+            EXPECT_NEAR(r.channels[0].phaseRad, 0.3, units::degToRad(1));
             EXPECT_FALSE(r.steady);
             EXPECT_TRUE(r.channels[1].oscillating);
             // reported standard errors are consistent with the errors seen (within 5 sigma)
@@ -85,7 +88,7 @@ TEST(Reduction, ReferenceChannelChoice) {
     o.referenceChannel = "torsion";
     RunReduction r = reduceTimeHistory(h, o);
     EXPECT_EQ(r.referenceChannel, 1);
-    EXPECT_NEAR(r.channel("bending")->relativePhaseRad, -0.5, 1 * M_PI / 180);
+    EXPECT_NEAR(r.channel("bending")->relativePhaseRad, -0.5, units::degToRad(1));
     EXPECT_NEAR(r.channel("bending")->peakFrequencyHz, 8.0, 0.05);
     EXPECT_NEAR(r.cycles, 8.0 * 5.0, 0.01);
 }
@@ -106,7 +109,7 @@ TEST(Reduction, BadOptionsAreInputErrors) {
 }
 
 // A dead (constant) reference channel: nothing to fit. The reduction must not crash, must
-// call the run steady and must say that the frequency fit did not converge.
+// call the run steady and must say, as a code, that the record has no oscillation to fit.
 TEST(Reduction, DeadChannelIsSteadyAndSaysTheFitFailed) {
     TimeHistory h;
     h.sampleRateHz = 100;
@@ -117,7 +120,7 @@ TEST(Reduction, DeadChannelIsSteadyAndSaysTheFitFailed) {
     RunReduction r = reduceTimeHistory(h, o);
     EXPECT_TRUE(r.steady);
     EXPECT_FALSE(r.fitStatus.converged);
-    EXPECT_FALSE(r.fitStatus.reason.empty());
+    EXPECT_EQ(r.fitStatus.code, SolverReason::NoSolution) << r.fitStatus.reason;
     EXPECT_NEAR(r.channels[0].mean, 0.25, 1e-15);
     EXPECT_NEAR(r.channels[1].amplitude, 0.0, 1e-12);
 }

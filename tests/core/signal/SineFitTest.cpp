@@ -1,6 +1,7 @@
 #include "core/signal/SineFit.h"
 #include "SignalTestSupport.h"
 #include "core/common/Error.h"
+#include "core/common/Units.h"
 #include "core/signal/Spectrum.h"
 
 #include <gtest/gtest.h>
@@ -15,6 +16,7 @@ TEST(SineFit, ExactRecordIsRecoveredExactly) {
     std::vector<double> y = test::synthSine(2000, fs, f, {0.9, -2.0, 0.3, 0.05}, rng);
     SineFit s = fitSine(y, fs, f + 0.4 * fs / 2000);
     EXPECT_TRUE(s.status.converged) << s.status.reason;
+    EXPECT_EQ(s.status.code, SolverReason::Converged) << s.status.reason;
     EXPECT_NEAR(s.frequencyHz, f, 1e-9);
     EXPECT_NEAR(s.amplitude, 0.9, 1e-9);
     EXPECT_NEAR(s.phaseRad, -2.0, 1e-8);
@@ -47,7 +49,7 @@ TEST(SineFit, StandardErrorsMatchScatterAndCramerRao) {
     EXPECT_NEAR(seA / sdA, 1.0, 0.2);
     EXPECT_NEAR(seA, sigma * std::sqrt(2.0 / N), 0.05 * sigma * std::sqrt(2.0 / N));
     const double crbOmega = sigma * std::sqrt(24.0) / (R * std::pow(double(N), 1.5) / fs);
-    EXPECT_NEAR(seF, crbOmega / (2 * M_PI), 0.1 * crbOmega / (2 * M_PI));
+    EXPECT_NEAR(seF, units::radPerSToHz(crbOmega), 0.1 * units::radPerSToHz(crbOmega));
 }
 
 TEST(SineFit, FixedFrequencyFitIsLinearAndPhaseWraps) {
@@ -56,8 +58,8 @@ TEST(SineFit, FixedFrequencyFitIsLinearAndPhaseWraps) {
     SineFit s = fitSineAtFrequency(y, 100, 5);
     EXPECT_NEAR(s.amplitude, 2.0, 1e-10);
     EXPECT_NEAR(s.phaseRad, wrapPhase(3.0), 1e-10);
-    EXPECT_NEAR(wrapPhase(3 * M_PI), M_PI, 1e-12);
-    EXPECT_NEAR(wrapPhase(-M_PI), M_PI, 1e-12);
+    EXPECT_NEAR(wrapPhase(3 * units::kPi), units::kPi, 1e-12);
+    EXPECT_NEAR(wrapPhase(-units::kPi), units::kPi, 1e-12);
     EXPECT_THROW(fitSine(y, 100, 60), InputError);
     EXPECT_THROW(fitSine({1, 2, 3}, 100, 5), InputError);
 }
@@ -69,4 +71,27 @@ TEST(SineFit, FlatRecordIsNotReportedAsConverged) {
     SineFit s = fitSine(y, 100, 5);
     EXPECT_FALSE(s.status.converged && s.amplitude > 1e-9) << s.status.reason;
     EXPECT_NEAR(s.amplitude, 0.0, 1e-9);
+    EXPECT_FALSE(s.status.converged);
+    EXPECT_EQ(s.status.code, SolverReason::NoSolution) << s.status.reason;
+}
+
+// The codes of the other outcomes: a fit cut short by its iteration limit says so (its
+// frequency is still moving at the first iteration, by much more than the tolerance), and the
+// fixed-frequency fit is linear, converged by construction.
+TEST(SineFit, StopsWithTheReasonCode) {
+    std::mt19937 rng(3);
+    const double fs = 500, f = 7.31;
+    const std::vector<double> y = test::synthSine(2000, fs, f, {0.9, -2.0, 0.3, 0.05}, rng);
+    SineFitOptions o;
+    o.maxIterations = 1;
+    const SineFit cut = fitSine(y, fs, f + 0.4 * fs / 2000, o);
+    EXPECT_FALSE(cut.status.converged);
+    EXPECT_EQ(cut.status.code, SolverReason::MaxIterations) << cut.status.reason;
+    EXPECT_EQ(cut.status.iterations, 1);
+    const SineFit full = fitSine(y, fs, f + 0.4 * fs / 2000);
+    EXPECT_EQ(full.status.code, SolverReason::Converged) << full.status.reason;
+    EXPECT_GT(full.status.iterations, 1);
+    const SineFit fixed = fitSineAtFrequency(y, fs, f);
+    EXPECT_TRUE(fixed.status.converged);
+    EXPECT_EQ(fixed.status.code, SolverReason::Converged);
 }

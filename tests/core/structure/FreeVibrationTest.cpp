@@ -93,3 +93,42 @@ TEST(FreeVibration, BadInput) {
     EXPECT_THROW(amplitudeDependentMode(m, 0, 0.0), InputError);
     EXPECT_THROW(amplitudeDependentMode(m, 0, std::nan("")), InputError);
 }
+
+// The reason codes of the free-vibration solvers when they do not converge, on constructed
+// cases: each is a model that cannot vibrate as the solver assumes.
+TEST(FreeVibration, NonConvergedSolutionsCarryTheirReasonCode) {
+    const StructuralModel good = bundled("P+1520", 1e5);
+    EXPECT_EQ(freeVibration(good).status.code, SolverReason::Converged);
+    // wrong_branch: a stiffness with a negative eigenvalue (a plate past its buckling load) has
+    // a "frequency" with ω² < 0, which is no vibration.
+    StructuralModel unstable = good;
+    unstable.K(0, 0) = -unstable.K(0, 0);
+    const VibrationModes v = freeVibration(unstable);
+    EXPECT_FALSE(v.status.converged);
+    EXPECT_EQ(v.status.code, SolverReason::WrongBranch) << v.status.reason;
+    EXPECT_LT(v.omega2(0), 0.0);
+    // The seed's Newton scheme: converged, cut short, and on an all-negative stiffness
+    // converged to ω² < 0 (the same equations, the wrong branch).
+    const NonlinearMode ok = amplitudeDependentMode(good, 1, 2e-2);
+    EXPECT_EQ(ok.status.code, SolverReason::Converged) << ok.status.reason;
+    NonlinearModeOptions once;
+    once.maxIterations = 1;
+    const NonlinearMode cut = amplitudeDependentMode(good, 1, 2e-2, once);
+    EXPECT_FALSE(cut.status.converged);
+    EXPECT_EQ(cut.status.code, SolverReason::MaxIterations) << cut.status.reason;
+    StructuralModel negative = bundled("P-0290");
+    negative.K = -negative.K;
+    const NonlinearMode wrong = amplitudeDependentMode(negative, 0, 1e-3);
+    EXPECT_FALSE(wrong.status.converged);
+    EXPECT_EQ(wrong.status.code, SolverReason::WrongBranch) << wrong.status.reason;
+    EXPECT_LT(wrong.omega2, 0.0);
+    // singular_jacobian: without mass ∂R/∂ω² = −M q vanishes and ω² is not identifiable.
+    StructuralModel massless = bundled("P-0290");
+    massless.M.setZero();
+    NonlinearModeOptions guess;
+    guess.omega2Guess = 1.0;
+    const NonlinearMode none = amplitudeDependentMode(massless, 0, 1e-3, guess);
+    EXPECT_FALSE(none.status.converged);
+    EXPECT_EQ(none.status.code, SolverReason::SingularJacobian) << none.status.reason;
+    EXPECT_EQ(none.status.iterations, 1);
+}

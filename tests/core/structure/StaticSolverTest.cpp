@@ -12,6 +12,10 @@ using namespace flutter::structure;
 
 namespace {
 const laminate::MaterialLibrary& lib() { return laminate::MaterialLibrary::bundled(); }
+// q2 of the linear solution under a tip moment (P-0290: mode 2 couples with no other).
+double m2Twist(const StructuralModel& m, double moment) {
+    return tipLoadVector(m, {0.0, moment})(1) / m.K(1, 1);
+}
 StructuralModel plate(const char* code, double kc = 0) {
     StructuralOptions o;
     if (kc > 0) {
@@ -123,5 +127,29 @@ TEST(StaticSolver, BadInput) {
     EXPECT_THROW(solveStatic(m, {1.0, 0.0}, o), InputError);
     const StaticResult zero = solveStatic(m, {0.0, 0.0});
     EXPECT_TRUE(zero.status.converged);
+    EXPECT_EQ(zero.status.code, SolverReason::Converged);
     EXPECT_EQ(zero.tipDeflection, 0.0);
+}
+
+// The reason codes of a static solution that does not converge, on constructed cases.
+TEST(StaticSolver, NonConvergedSolutionsCarryTheirReasonCode) {
+    // max_iterations: with K22^C the first Newton step from zero is the linear solution, which
+    // overshoots the stiffened twist; one iteration cannot meet the 1e-12 tolerance.
+    const StructuralModel cubic = plate("P-0290", 1e5);
+    StaticOptions one;
+    one.maxIterations = 1;
+    const StaticResult cut = solveStatic(cubic, {0.0, 0.4}, one);
+    EXPECT_FALSE(cut.status.converged);
+    EXPECT_EQ(cut.status.code, SolverReason::MaxIterations) << cut.status.reason;
+    EXPECT_EQ(cut.status.iterations, 1);
+    EXPECT_EQ(solveStatic(cubic, {0.0, 0.4}).status.code, SolverReason::Converged);
+    // singular_jacobian: a softening cubic (K22^C < 0) past its limit point: the linear first
+    // step lands where K22 + 3 K22^C q² < 0, the tangent stiffness is indefinite.
+    StructuralModel soft = plate("P-0290");
+    const double q2 = m2Twist(soft, 0.4);
+    soft.cubicTorsion = -soft.K(1, 1) / (q2 * q2);  // 3 K22^C q² = −3 K22 at the first step
+    const StaticResult limit = solveStatic(soft, {0.0, 0.4});
+    EXPECT_FALSE(limit.status.converged);
+    EXPECT_EQ(limit.status.code, SolverReason::SingularJacobian) << limit.status.reason;
+    EXPECT_EQ(limit.status.iterations, 2);
 }
