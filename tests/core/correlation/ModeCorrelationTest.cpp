@@ -1,5 +1,6 @@
 #include "core/correlation/ModeCorrelation.h"
 #include "core/common/Error.h"
+#include "core/common/Units.h"
 #include "core/laminate/Material.h"
 #include "core/structure/Specimen.h"
 
@@ -29,7 +30,7 @@ TEST(ModeCorrelation, FirstBendingIsTheCantileverBeamFrequency) {
     EXPECT_EQ(modes[0].label, "1B");
     const double eps = 1.8751040687;
     const double f =
-        eps * eps / (2 * M_PI) *
+        eps * eps / (2 * units::kPi) *
         std::sqrt(m.laminate.D(0, 0) / (m.laminate.massPerArea * std::pow(m.length, 4)));
     // The chordwise mode can only soften it, by at most the anticlastic factor in stiffness.
     const auto& D = m.laminate.D;

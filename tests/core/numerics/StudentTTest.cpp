@@ -1,5 +1,6 @@
 #include "core/numerics/StudentT.h"
 #include "core/common/Error.h"
+#include "core/common/Units.h"
 
 #include <gtest/gtest.h>
 
@@ -10,7 +11,7 @@ using namespace flutter;
 // Closed forms: nu = 1 is the Cauchy distribution, nu = 2 has F = 1/2 + t / (2 sqrt(2 + t^2)).
 TEST(StudentT, CdfMatchesClosedFormsForOneAndTwoDegrees) {
     for (double t : {-30.0, -3.0, -0.7, 0.0, 0.3, 1.0, 4.5, 100.0}) {
-        EXPECT_NEAR(stats::studentTCdf(t, 1), 0.5 + std::atan(t) / M_PI, 1e-13) << t;
+        EXPECT_NEAR(stats::studentTCdf(t, 1), 0.5 + std::atan(t) / units::kPi, 1e-13) << t;
         EXPECT_NEAR(stats::studentTCdf(t, 2), 0.5 + t / (2 * std::sqrt(2 + t * t)), 1e-13) << t;
     }
 }

@@ -1,6 +1,7 @@
 #include "core/signal/Spectrum.h"
 #include "SignalTestSupport.h"
 #include "core/common/Error.h"
+#include "core/common/Units.h"
 
 #include <gtest/gtest.h>
 
@@ -23,7 +24,7 @@ TEST(Spectrum, FftMatchesDirectFourierSums) {
     for (std::size_t k : {0u, 1u, 13u, 29u, 30u, 100u}) {
         std::complex<double> X = 0;
         for (std::size_t n = 0; n < x.size(); ++n)
-            X += w[n] * x[n] * std::polar(1.0, -2 * M_PI * k * n / 200.0);
+            X += w[n] * x[n] * std::polar(1.0, -2 * units::kPi * k * n / 200.0);
         EXPECT_NEAR(s.amplitude[k], (k == 0 ? 1 : 2) * std::abs(X) / gain, 1e-12) << k;
     }
     EXPECT_NEAR(s.binHz, 0.25, 1e-15);
