@@ -49,6 +49,21 @@ set(FLUTTERLAB_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" CACHE PATH
 
 add_subdirectory(core)
 add_subdirectory(db)
+# Live acquisition (daq/, library flutter_daq): libsigrok's C API, found through pkg-config.
+# Built by default when libsigrok is installed; core/ never depends on it.
+find_package(PkgConfig QUIET)
+if(PkgConfig_FOUND)
+  pkg_check_modules(LIBSIGROK QUIET IMPORTED_TARGET libsigrok>=0.5)
+endif()
+option(FLUTTERLAB_BUILD_DAQ "Build the live-acquisition library flutter_daq (needs libsigrok)"
+       ${LIBSIGROK_FOUND})
+if(FLUTTERLAB_BUILD_DAQ)
+  if(NOT LIBSIGROK_FOUND)
+    message(FATAL_ERROR "FLUTTERLAB_BUILD_DAQ is ON but pkg-config finds no libsigrok >= 0.5 "
+                        "(Debian: libsigrok-dev)")
+  endif()
+  add_subdirectory(daq)
+endif()
 if(FLUTTERLAB_BUILD_UI)
   find_package(Qt5 5.15 REQUIRED COMPONENTS Core Gui Widgets Svg PrintSupport Concurrent Test)
   find_package(Qwt 6.1 REQUIRED)

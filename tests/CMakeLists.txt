@@ -23,6 +23,14 @@ if(FLUTTERLAB_BUILD_TESTS)
   target_link_libraries(flutter_db_tests PRIVATE flutter_db GTest::gtest GTest::gtest_main)
   gtest_discover_tests(flutter_db_tests DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60)
 
+  if(TARGET flutter_daq)
+    # Against libsigrok's demo device (a real device of the real library; no hardware).
+    flutterlab_test(flutter_daq_tests daq)
+    target_link_libraries(flutter_daq_tests PRIVATE flutter_daq PkgConfig::LIBSIGROK
+                          GTest::gtest GTest::gtest_main)
+    gtest_discover_tests(flutter_daq_tests DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60)
+  endif()
+
   if(FLUTTERLAB_BUILD_UI)
     set(CMAKE_AUTOMOC ON)
     flutterlab_test(flutter_ui_tests ui)
