@@ -82,8 +82,11 @@ struct SigrokSource::Impl {
     void applyChannelSettings();
     void applyDeviceSettings();
     void applyRate();
+    double deviceRate() const;
+    std::string readBack() const;
     void applyLimit();
     void run();
+    void endOfStream(const LogCapture& capture);
     void onPacket(const sr_datafeed_packet& p);
     void onAnalog(const sr_datafeed_analog& a);
     void pushFrames();
@@ -255,6 +258,27 @@ void SigrokSource::Impl::applyDeviceSettings() {
     }
 }
 
+double SigrokSource::Impl::deviceRate() const {
+    GVariant* v = nullptr;
+    LogCapture capture;
+    const int rc = sr_config_get(driver, sdi, nullptr, SR_CONF_SAMPLERATE, &v);
+    if (rc != SR_OK || !v)
+        throw SigrokError("reading the sample rate of " + opt.device,
+                          capture.words(rc) + " (FlutterLab records uniformly sampled channels "
+                                              "only: a multimeter has no sample rate)");
+    const double hz = static_cast<double>(g_variant_get_uint64(v));
+    g_variant_unref(v);
+    return hz;
+}
+
+std::string SigrokSource::Impl::readBack() const {
+    try {
+        return "it reads back " + detail::rateWords(uint64_t(deviceRate()));
+    } catch (const SigrokError&) {
+        return "it reports none";
+    }
+}
+
 void SigrokSource::Impl::applyRate() {
     const std::string what = "sample rate [Hz]";
     if (opt.sampleRateHz != 0) {
@@ -264,20 +288,18 @@ void SigrokSource::Impl::applyRate() {
         if (!(std::isfinite(r) && r > 0 && r == std::floor(r)))
             throw InputError(what, text, "must be a positive whole number of Hz");
         const auto hz = static_cast<uint64_t>(r);
+        if (!(sr_dev_config_capabilities_list(sdi, nullptr, SR_CONF_SAMPLERATE) & SR_CONF_SET))
+            throw InputError(what, text,
+                             "the " + info.driver + " driver does not set a sample rate (" +
+                                 readBack() +
+                                 "; a scope derives it from its timebase): leave the rate unset "
+                                 "(0) and set timebase instead");
         const detail::RateList rates = detail::listRates(driver, sdi);
         if (!rates.offers(hz))
             throw InputError(what, text, "the " + info.driver + " driver offers " + rates.words());
         setOption(nullptr, SR_CONF_SAMPLERATE, g_variant_new_uint64(hz), what, text, "the device");
     }
-    GVariant* v = nullptr;
-    LogCapture capture;
-    const int rc = sr_config_get(driver, sdi, nullptr, SR_CONF_SAMPLERATE, &v);
-    if (rc != SR_OK || !v)
-        throw SigrokError("reading the sample rate of " + opt.device,
-                          capture.words(rc) + " (FlutterLab records uniformly sampled channels "
-                                              "only: a multimeter has no sample rate)");
-    rate = static_cast<double>(g_variant_get_uint64(v));
-    g_variant_unref(v);
+    rate = deviceRate();
     if (opt.sampleRateHz != 0 && rate != opt.sampleRateHz)
         throw InputError(what, InputError::str(opt.sampleRateHz),
                          "the " + info.driver + " driver set " + detail::rateWords(uint64_t(rate)) +
@@ -350,10 +372,27 @@ void SigrokSource::Impl::run() {
     } else {
         if (cancelRequested) sr_session_stop(session);
         sr_session_run(session);
-        ring->finish();
+        endOfStream(capture);
     }
     g_main_context_pop_thread_default(mc);
     g_main_context_unref(mc);
+}
+
+// The session has stopped: asked to (cancel, the duration reached), or on the device's own
+// account. A device that ends the stream short of the duration, or at all when none was set
+// (unless its own frame limit was), has failed, and says why in its log lines.
+void SigrokSource::Impl::endOfStream(const LogCapture& capture) {
+    const std::uint64_t seen = ring->framesSeen();
+    const bool ownLimit = opt.deviceSettings.count("limit_frames") > 0;
+    if (cancelRequested || limitReached || (ownLimit && frameLimit == 0)) {
+        ring->finish();
+        return;
+    }
+    std::string words = "the device ended the stream after " + std::to_string(seen) +
+                        (frameLimit ? " of " + std::to_string(frameLimit) : std::string()) +
+                        " frames";
+    if (!capture.lines().empty()) words += " (" + capture.words(SR_OK) + ")";
+    ring->fail(std::make_exception_ptr(SigrokError("recording " + opt.device, words)));
 }
 
 void SigrokSource::Impl::scheduleStop() {
@@ -389,7 +428,6 @@ void SigrokSource::Impl::onPacket(const sr_datafeed_packet& p) {
             }
             break;
         }
-        case SR_DF_END: ring->finish(); break;
         default: break;
         }
     } catch (...) {
@@ -453,8 +491,10 @@ std::string SigrokSource::description() const {
     for (std::size_t c = 0; c < impl_->mapped.size(); ++c)
         ch += (c ? ", " : "") + impl_->opt.channels[c].name + "=" + impl_->mapped[c]->name;
     const SigrokDeviceInfo& d = impl_->info;
-    return "sigrok " + impl_->opt.device + " (" + d.vendor + (d.model.empty() ? "" : " ") +
-           d.model + ") " + ch + " at " + detail::rateWords(uint64_t(impl_->rate));
+    std::string who = d.vendor;
+    if (!d.model.empty()) who += (who.empty() ? "" : " ") + d.model;
+    return "sigrok " + impl_->opt.device + (who.empty() ? "" : " (" + who + ")") + " " + ch +
+           " at " + detail::rateWords(uint64_t(impl_->rate));
 }
 
 std::vector<signal::ChannelInfo> SigrokSource::channels() const {

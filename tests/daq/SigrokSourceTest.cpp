@@ -100,6 +100,9 @@ TEST(SigrokSource, ChannelsFollowTheMapNotTheDeviceOrder) {
     SigrokSourceOptions o = demoOptions({{"bending", "A2"}, {"torsion", "A0"}}, rate, 0.2);
     o.channelSettings["A2"].settings = {{"pattern", "sine"}};  // A0 stays the square wave
     SigrokSource src(o);
+    EXPECT_NE(src.description().find("(Demo device) bending=A2, torsion=A0 at 1 kHz"),
+              std::string::npos)
+        << src.description();
     const auto ch = src.channels();
     ASSERT_EQ(ch.size(), 2u);
     EXPECT_EQ(ch[0].name, "bending");
@@ -226,4 +229,32 @@ TEST(SigrokSource, TwoChannelsAt20kHzLoseNoSample) {
         ASSERT_NEAR(s[i], 0.0, demo::kFloatResolutionV) << i;
         ASSERT_NEAR(t[i], 0.0, demo::kFloatResolutionV) << i;
     }
+}
+
+// A scope records one acquisition (a frame) at a time; the demo driver makes frames of 1000
+// samples when asked (protocol.c, SAMPLES_PER_FRAME).
+TEST(SigrokSource, DeviceFrameLimitEndsTheStreamAfterOneFrame) {
+    SigrokSourceOptions o = demoOptions({{"bending", "A1"}}, 5000, 0);
+    o.deviceSettings = {{"limit_frames", "1"}};
+    SigrokSource src(o);
+    const signal::TimeHistory h = signal::recordFromSource(src);
+    EXPECT_EQ(h.frames(), 1000u);
+    EXPECT_EQ(src.stats().deviceFrames, 1u);
+}
+
+// A device that stops before the duration is a failure (with the frames it did deliver).
+TEST(SigrokSource, StreamEndingShortOfTheDurationIsAnError) {
+    SigrokSourceOptions o = demoOptions({{"bending", "A1"}}, 5000, 0.5);  // 2500 frames
+    o.deviceSettings = {{"limit_frames", "1"}};                           // ends at 1000
+    SigrokSource src(o);
+    src.start();
+    signal::SampleChunk c;
+    std::size_t n = 0;
+    try {
+        while (src.readChunk(4096, c)) n += c.frames();
+        FAIL() << "no error after " << n << " frames";
+    } catch (const SigrokError& e) {
+        EXPECT_NE(e.driverWords().find("after 1000 of 2500 frames"), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(n, 1000u);
 }
