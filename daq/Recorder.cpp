@@ -20,6 +20,7 @@ Recording record(signal::SampleSource& src, const RecordOptions& o) {
     if (h.channels.empty()) throw InputError("source channels", "none", "need at least one");
     const auto t0 = std::chrono::steady_clock::now();
     src.start();
+    if (o.onStarted) o.onStarted();
     signal::SampleChunk chunk;
     std::uint64_t expected = 0;
     while (o.maxFrames == 0 || r.frames < o.maxFrames) {
@@ -84,6 +85,11 @@ void LiveRecorder::start() {
     thread_ = std::thread([this] {
         RecordOptions o = options_;
         auto sink = o.onChunk;
+        auto started = o.onStarted;
+        o.onStarted = [this, started] {
+            if (stopRequested_) source_->cancel();
+            if (started) started();
+        };
         o.onChunk = [this, sink](const signal::SampleChunk& c) {
             append(c);
             if (sink) sink(c);
@@ -102,6 +108,7 @@ void LiveRecorder::start() {
 }
 
 void LiveRecorder::stop() {
+    stopRequested_ = true;
     if (running_) source_->cancel();
 }
 

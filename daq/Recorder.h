@@ -24,8 +24,13 @@ namespace flutter::daq {
 struct RecordOptions {
     std::size_t maxFrames = 0;  // 0: until the source ends or is cancelled
     std::size_t chunkFrames = 4096;
-    std::function<void(const signal::SampleChunk&)> onChunk;  // may throw: aborts the recording
+    // Each chunk as it arrives (the storage writes it, the scope shows it); an exception
+    // from it ends the recording and propagates.
+    std::function<void(const signal::SampleChunk&)> onChunk = nullptr;
     bool keepHistory = true;  // false: chunks go to onChunk only (history keeps no samples)
+    // Called right after source.start(): start() clears an earlier cancel(), so a stop asked
+    // for before it (Ctrl+C, the Stop button) must be asked again here.
+    std::function<void()> onStarted = nullptr;
 };
 
 struct Recording {
@@ -72,7 +77,7 @@ private:
     RecordOptions options_;
     std::size_t windowFrames_;
     std::thread thread_;
-    std::atomic<bool> running_{false}, finished_{false};
+    std::atomic<bool> running_{false}, finished_{false}, stopRequested_{false};
     mutable std::mutex m_;
     std::vector<std::vector<double>> window_;  // circular, windowFrames_ long per channel
     std::uint64_t frames_ = 0, missing_ = 0, nextFrame_ = 0;

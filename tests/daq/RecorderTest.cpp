@@ -122,3 +122,18 @@ TEST(LiveRecorder, ScopeWindowWhileRecordingTheDemoThenStop) {
     for (std::size_t i = 0; i < 500; ++i)
         ASSERT_EQ(w.samples[1][i], r.history.channels[1].samples[w.firstFrame + i]) << i;
 }
+
+// Stop right after start: the stop must not be lost to the source's start() (which clears an
+// earlier cancel), or the recording would run to its end (here 5 s; without a duration, for
+// ever).
+TEST(LiveRecorder, StopImmediatelyAfterStartEndsTheRecording) {
+    for (int i = 0; i < 10; ++i) {
+        auto src = std::make_unique<RealTimeSource>(ramp(500, 100.0), "ramp");  // 5 s
+        LiveRecorder live(std::move(src), {}, 1.0);
+        live.start();
+        live.stop();
+        const Recording r = live.result();
+        ASSERT_TRUE(r.interrupted) << i;
+        EXPECT_LT(r.wallSeconds, 1.0);
+    }
+}
