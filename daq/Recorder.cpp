@@ -60,7 +60,8 @@ LiveRecorder::LiveRecorder(std::unique_ptr<signal::SampleSource> source, RecordO
     requirePositive("scope window [s]", windowSeconds);
     windowFrames_ = std::max<std::size_t>(
         1, static_cast<std::size_t>(std::ceil(windowSeconds * source_->sampleRateHz())));
-    window_.assign(source_->channels().size(), std::vector<double>(windowFrames_, 0.0));
+    channels_ = source_->channels();
+    window_.assign(channels_.size(), std::vector<double>(windowFrames_, 0.0));
 }
 
 LiveRecorder::~LiveRecorder() {
@@ -127,6 +128,22 @@ ScopeWindow LiveRecorder::window() const {
         for (std::size_t c = 0; c < window_.size(); ++c) w.samples[c][i] = window_[c][slot];
     }
     return w;
+}
+
+signal::TimeHistory LiveRecorder::recent(double seconds) const {
+    requirePositive("readout window [s]", seconds);
+    ScopeWindow w = window();
+    signal::TimeHistory h;
+    h.sampleRateHz = w.sampleRateHz;
+    h.simulated = source_->simulated();
+    h.startTimeS = double(w.firstFrame) / w.sampleRateHz;
+    const std::size_t have = w.samples.empty() ? 0 : w.samples[0].size();
+    const std::size_t n = std::min<std::size_t>(have, std::llround(seconds * w.sampleRateHz));
+    for (std::size_t c = 0; c < channels_.size(); ++c)
+        h.channels.push_back({channels_[c].name, channels_[c].unit,
+                              std::vector<double>(w.samples[c].end() - n, w.samples[c].end())});
+    h.startTimeS += double(have - n) / w.sampleRateHz;
+    return h;
 }
 
 Recording LiveRecorder::result() {

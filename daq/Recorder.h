@@ -66,6 +66,10 @@ public:
     bool running() const { return running_; }
     bool finished() const { return finished_; }
     ScopeWindow window() const;
+    // The newest `seconds` (at most the window) as a time history with the source's channel
+    // names, units and simulated flag: what the live readouts reduce about once a second
+    // (signal::reduceTimeHistory).
+    signal::TimeHistory recent(double seconds) const;
     // After the end (waits for it): the recording, or rethrows the error that ended it.
     Recording result();
     signal::SampleSource& source() { return *source_; }
@@ -74,6 +78,7 @@ private:
     void append(const signal::SampleChunk& chunk);
 
     std::unique_ptr<signal::SampleSource> source_;
+    std::vector<signal::ChannelInfo> channels_;
     RecordOptions options_;
     std::size_t windowFrames_;
     std::thread thread_;

@@ -78,7 +78,7 @@ struct SigrokSource::Impl {
     void openDevice();
     void mapChannels();
     void setOption(const sr_channel_group* cg, uint32_t key, GVariant* value,
-                   const std::string& what, const std::string& text, const std::string& target);
+                   const std::string& what, const std::string& text, const std::string& where);
     void applyChannelSettings();
     void applyDeviceSettings();
     void applyRate();
@@ -92,9 +92,6 @@ struct SigrokSource::Impl {
     void pushFrames();
     void scheduleStop();
     void stopAndJoin();
-    std::string target(const sr_channel_group* cg) const {
-        return cg ? "channel group " + std::string(cg->name) : "the device";
-    }
 };
 
 void SigrokSource::Impl::openDevice() {
@@ -161,6 +158,7 @@ void SigrokSource::Impl::mapChannels() {
                              std::string("the driver refused to ") + (on ? "enable" : "disable") +
                                  " it: " + capture.words(rc));
     }
+    info = detail::describeDevice(sdi, opt.device);  // with the channels as now enabled
 }
 
 // Sets one libsigrok option; value is floating (libsigrok sinks it). A driver that lacks the

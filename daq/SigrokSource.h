@@ -79,7 +79,7 @@ public:
     void cancel() override;
     bool cancelled() const override;
 
-    const SigrokDeviceInfo& device() const;
+    const SigrokDeviceInfo& device() const;  // channels enabled as recorded (mapped ones only)
     std::uint64_t droppedFrames() const;
     SigrokStats stats() const;
     std::uint64_t frameLimit() const;  // 0 = none

@@ -1,6 +1,7 @@
 // record() and LiveRecorder: what the CLI and the Live panel do with a source.
 #include "daq/Recorder.h"
 #include "core/common/Error.h"
+#include "core/signal/Reduction.h"
 #include "daq/RealTimeSource.h"
 #include "daq/SigrokSource.h"
 
@@ -108,6 +109,15 @@ TEST(LiveRecorder, ScopeWindowWhileRecordingTheDemoThenStop) {
         w = live.window();
     }
     ASSERT_GE(w.frames, 1000u);
+    // The live readout: the newest 0.08 s reduce to A1's sine, 5 kHz / 20 = 250 Hz, 10 V.
+    signal::ReductionOptions ro;
+    ro.amplitudeThreshold = 0.01;
+    const signal::TimeHistory recent = live.recent(0.08);
+    EXPECT_EQ(recent.frames(), 400u);
+    EXPECT_TRUE(recent.simulated);
+    const auto red = signal::reduceTimeHistory(recent, ro);
+    EXPECT_NEAR(red.frequencyHz, 250.0, 1e-6 * 250);
+    EXPECT_NEAR(red.channels[0].amplitude, 10.0, 1e-5);
     EXPECT_EQ(w.samples.size(), 2u);
     EXPECT_EQ(w.samples[0].size(), 500u);  // 0.1 s at 5 kHz: the newest 500 frames
     EXPECT_EQ(w.firstFrame, w.frames - 500);

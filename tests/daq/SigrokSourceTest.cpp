@@ -103,6 +103,8 @@ TEST(SigrokSource, ChannelsFollowTheMapNotTheDeviceOrder) {
     EXPECT_NE(src.description().find("(Demo device) bending=A2, torsion=A0 at 1 kHz"),
               std::string::npos)
         << src.description();
+    for (const auto& c : src.device().channels)  // exactly the mapped ones are enabled
+        EXPECT_EQ(c.enabled, c.name == "A2" || c.name == "A0") << c.name;
     const auto ch = src.channels();
     ASSERT_EQ(ch.size(), 2u);
     EXPECT_EQ(ch[0].name, "bending");
