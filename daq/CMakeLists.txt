@@ -7,3 +7,5 @@ file(GLOB_RECURSE FLUTTER_DAQ_SOURCES CONFIGURE_DEPENDS
 add_library(flutter_daq STATIC ${FLUTTER_DAQ_SOURCES})
 target_link_libraries(flutter_daq PUBLIC flutter_core Threads::Threads
                       PRIVATE PkgConfig::LIBSIGROK)
+# For app/ and ui/ code that also builds without libsigrok (e.g. --version says whether it is in).
+target_compile_definitions(flutter_daq PUBLIC FLUTTERLAB_HAVE_DAQ=1)
