@@ -12,6 +12,8 @@ void CommandRegistry::add(CommandSpec spec) { commands_.push_back(std::move(spec
 const CommandSpec* CommandRegistry::find(const QString& group, const QString& name) const {
     for (const auto& c : commands_)
         if (c.group == group && c.name == name) return &c;
+    for (const auto& a : commandAliases())
+        if (group == a.group && name == a.alias) return find(group, a.canonical);
     return nullptr;
 }
 
@@ -19,6 +21,23 @@ std::vector<const CommandSpec*> CommandRegistry::inGroup(const QString& group) c
     std::vector<const CommandSpec*> out;
     for (const auto& c : commands_)
         if (c.group == group) out.push_back(&c);
+    return out;
+}
+
+const std::vector<CommandAlias>& commandAliases() {
+    // The static-points and runs CSVs (docs/database.md) were importable under two names each:
+    // one command each now, the other name an alias.
+    static const std::vector<CommandAlias> a = {
+        {"import", "static-points", "static"},
+        {"import", "run", "runs"},
+    };
+    return a;
+}
+
+QStringList aliasesOf(const CommandSpec& spec) {
+    QStringList out;
+    for (const auto& a : commandAliases())
+        if (spec.group == a.group && spec.name == a.canonical) out << a.alias;
     return out;
 }
 

@@ -20,10 +20,23 @@ struct CommandSpec {
     Handler run;
 };
 
+// Another spelling of a subcommand, kept so that existing scripts keep working: `flutterlab
+// GROUP ALIAS` runs `flutterlab GROUP CANONICAL` (docs/cli.md, "Aliases").
+struct CommandAlias {
+    const char* group;
+    const char* alias;
+    const char* canonical;
+};
+// The one table of aliases.
+const std::vector<CommandAlias>& commandAliases();
+// The aliases of a registered command (empty when it has none).
+QStringList aliasesOf(const CommandSpec& spec);
+
 class CommandRegistry {
 public:
     static CommandRegistry& instance();
     void add(CommandSpec spec);
+    // The command named `name` in `group`, an alias resolved to its canonical command.
     const CommandSpec* find(const QString& group, const QString& name) const;
     std::vector<const CommandSpec*> inGroup(const QString& group) const;
     const std::vector<CommandSpec>& all() const { return commands_; }

@@ -1,7 +1,7 @@
 // flutterlab: without arguments the desktop application; otherwise a subcommand
 // (see docs/cli.md). Subcommands never need a display: one that renders plots selects the
 // offscreen platform before the application object exists.
-#include "app/CliSupport.h"
+#include "app/CliOptions.h"
 #include "app/CommandRegistry.h"
 #include "flutterlab/Version.h"
 #include "ui/LabWindow.h"
@@ -18,6 +18,12 @@ using namespace flutter::app;
 
 namespace {
 
+// A command's one-line summary, with its aliases (CommandRegistry's table) noted.
+QString summaryLine(const CommandSpec& c) {
+    const QStringList aliases = aliasesOf(c);
+    return aliases.isEmpty() ? c.summary : c.summary + " (alias: " + aliases.join(", ") + ")";
+}
+
 void printTopHelp() {
     QTextStream out(stdout);
     out << "Usage: flutterlab [COMMAND [SUBCOMMAND]] [OPTIONS]\n\n"
@@ -28,7 +34,7 @@ void printTopHelp() {
         out << "  " << QString(g.name).leftJustified(11) << g.summary << "\n";
         for (const auto* c : CommandRegistry::instance().inGroup(g.name))
             if (!c->name.isEmpty())
-                out << "      " << QString(c->name).leftJustified(18) << c->summary << "\n";
+                out << "      " << QString(c->name).leftJustified(18) << summaryLine(*c) << "\n";
     }
     out << "\nOptions:\n  --help       this text (COMMAND --help for a command's options)\n"
            "  --version    version and git hash (--json for JSON)\n\n"
@@ -39,7 +45,7 @@ void printGroupHelp(const QString& group) {
     QTextStream out(stdout);
     out << "Usage: flutterlab " << group << " SUBCOMMAND [OPTIONS]\n\nSubcommands:\n";
     for (const auto* c : CommandRegistry::instance().inGroup(group))
-        out << "  " << QString(c->name).leftJustified(18) << c->summary << "\n";
+        out << "  " << QString(c->name).leftJustified(18) << summaryLine(*c) << "\n";
     out << "\nflutterlab " << group << " SUBCOMMAND --help shows a subcommand's options.\n";
 }
 

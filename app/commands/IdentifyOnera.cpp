@@ -1,9 +1,9 @@
 // flutterlab identify onera --frames F1.csv F2.csv ... [--static Q1.csv Q2.csv] --out SET.json
 // Fits the static curves (from quasi-static frames, if given) and the ONERA coefficients
 // (from dynamic frames) by bounded Levenberg–Marquardt; writes the named set (docs/cli/aero.md).
-#include "app/CliSupport.h"
+#include "app/CliOptions.h"
 #include "app/CommandRegistry.h"
-#include "app/commands/AeroCliSupport.h"
+#include "app/commands/AeroJson.h"
 
 #include "core/aero/AeroSetJson.h"
 #include "core/aero/OneraIdentification.h"
@@ -34,12 +34,17 @@ Json statusJson(const SolverStatus& s) {
     v["converged"] = s.converged;
     v["iterations"] = s.iterations;
     v["reason"] = s.reason;
+    v["reason_code"] = toString(s.code);
     return v;
 }
 
-int runIdentify(const QStringList& rawArgs) {
-    const QStringList args = aerocli::expandMultiValued(rawArgs, {"frames", "static"});
-    QCommandLineParser p;
+Json frameNames(const std::vector<aero::AirfoilFrame>& frames) {
+    Json names = Json(Json::Array{});
+    for (const auto& f : frames) names.push(f.name);
+    return names;
+}
+
+void addOptions(QCommandLineParser& p) {
     p.addOption({"frames", "Dynamic frame CSVs to fit (one or more).", "FILE.csv"});
     p.addOption({"static", "Quasi-static frame CSVs: fit the static curves first.", "FILE.csv"});
     p.addOption({"curve", "Static curves when --static is not given.", "NAME|FILE.json",
@@ -53,92 +58,113 @@ int runIdentify(const QStringList& rawArgs) {
          "3"});
     p.addOption({"max-iterations", "Iteration limit per start.", "N", "40"});
     p.addOption({"fit", "lift, moment or both.", "WHICH", "both"});
-    if (!parseArgs(p, args,
-                   "Identify ONERA coefficients (and static curves) from measured frames."))
-        return 0;
-    const QStringList frameFiles = p.values("frames");
-    if (frameFiles.isEmpty()) throw UsageError("--frames needs at least one file");
+}
+
+// The fit's options from the command line; UsageError when they do not make sense.
+aero::OneraFitOptions fitOptions(const QCommandLineParser& p) {
+    if (p.values("frames").isEmpty()) throw UsageError("--frames needs at least one file");
     if (!p.isSet("out")) throw UsageError("--out is required");
     const QString which = p.value("fit");
     if (which != "lift" && which != "moment" && which != "both")
         throw UsageError("--fit must be lift, moment or both");
-    const int starts = optionalInt(p, "starts", 3), maxIt = optionalInt(p, "max-iterations", 40);
-    if (starts < 1 || maxIt < 1) throw UsageError("--starts and --max-iterations must be >= 1");
-
-    std::vector<aero::AirfoilFrame> frames, qs;
-    for (const auto& f : frameFiles) frames.push_back(aero::readAirfoilFrame(f.toStdString()));
-    for (const auto& f : p.values("static")) qs.push_back(aero::readAirfoilFrame(f.toStdString()));
-
-    Json out = Json(Json::Object{});
-    aero::StaticCurveSet curves;
-    if (!qs.empty()) {
-        aero::StaticFitOptions so;
-        so.name = p.value("name").toStdString() + "-static";
-        const auto sf = aero::fitStaticCurves(qs, aero::naca0012TwoD(), so);
-        curves = sf.curves;
-        Json s = Json(Json::Object{});
-        Json fr = Json(Json::Array{});
-        for (const auto& f : qs) fr.push(f.name);
-        s["frames"] = fr;
-        s["lift_parameters"] = paramsJson(sf.lift);
-        s["moment_parameters"] = paramsJson(sf.moment);
-        Json before = Json(Json::Object{}), after = Json(Json::Object{});
-        before["cl"] = aerocli::statsJson(sf.liftBefore);
-        before["cm"] = aerocli::statsJson(sf.momentBefore);
-        after["cl"] = aerocli::statsJson(sf.liftAfter);
-        after["cm"] = aerocli::statsJson(sf.momentAfter);
-        s["error_before"] = before;
-        s["error_after"] = after;
-        s["lift_status"] = statusJson(sf.liftStatus);
-        s["moment_status"] = statusJson(sf.momentStatus);
-        out["static_fit"] = s;
-    } else {
-        curves = aero::resolveCurveSet(p.value("curve").toStdString());
-    }
-    const auto initial = aero::resolveOnera(p.value("coefficients").toStdString());
     aero::OneraFitOptions fo;
     fo.fitLift = which != "moment";
     fo.fitMoment = which != "lift";
-    fo.starts = starts;
-    fo.maxIterations = maxIt;
+    fo.starts = optionalInt(p, "starts", 3);
+    fo.maxIterations = optionalInt(p, "max-iterations", 40);
+    if (fo.starts < 1 || fo.maxIterations < 1)
+        throw UsageError("--starts and --max-iterations must be >= 1");
     fo.name = p.value("name").toStdString();
-    const auto r = aero::fitOnera(frames, curves, initial, fo);
+    return fo;
+}
 
-    out["name"] = r.set.name;
-    out["curves"] = aero::toJson(curves);
-    out["onera"] = aero::toJson(r.set);
+// Step 1 (with --static): the static curves fitted to the quasi-static frames, their report
+// under "static_fit" in out. Without --static: the curves named by --curve.
+aero::StaticCurveSet staticCurves(const QCommandLineParser& p, Json& out) {
+    std::vector<aero::AirfoilFrame> qs;
+    for (const auto& f : p.values("static")) qs.push_back(aero::readAirfoilFrame(f.toStdString()));
+    if (qs.empty()) return aero::resolveCurveSet(p.value("curve").toStdString());
+    aero::StaticFitOptions so;
+    so.name = p.value("name").toStdString() + "-static";
+    const auto sf = aero::fitStaticCurves(qs, aero::naca0012TwoD(), so);
+    Json s = Json(Json::Object{});
+    s["frames"] = frameNames(qs);
+    s["lift_parameters"] = paramsJson(sf.lift);
+    s["moment_parameters"] = paramsJson(sf.moment);
+    Json before = Json(Json::Object{}), after = Json(Json::Object{});
+    before["cl"] = statsJson(sf.liftBefore);
+    before["cm"] = statsJson(sf.momentBefore);
+    after["cl"] = statsJson(sf.liftAfter);
+    after["cm"] = statsJson(sf.momentAfter);
+    s["error_before"] = before;
+    s["error_after"] = after;
+    s["lift_status"] = statusJson(sf.liftStatus);
+    s["moment_status"] = statusJson(sf.momentStatus);
+    out["static_fit"] = s;
+    return sf.curves;
+}
+
+// Step 2's report: the fitted frames' loop errors before and after, the parameters and the
+// Levenberg-Marquardt status of each fitted coefficient.
+Json fitJson(const std::vector<aero::AirfoilFrame>& frames, const aero::OneraFitResult& r,
+             const aero::OneraFitOptions& fo) {
     Json fit = Json(Json::Object{});
-    Json names = Json(Json::Array{});
-    for (const auto& f : frames) names.push(f.name);
-    fit["frames"] = names;
-    fit["error_before"] = aerocli::errorJson(r.before);
-    fit["error_after"] = aerocli::errorJson(r.after);
+    fit["frames"] = frameNames(frames);
+    fit["error_before"] = errorJson(r.before);
+    fit["error_after"] = errorJson(r.after);
     Json per = Json(Json::Array{});
     for (const auto& fe : r.frames) {
         Json v = Json(Json::Object{});
         v["frame"] = fe.frame;
-        v["error_before"] = aerocli::errorJson(fe.before);
-        v["error_after"] = aerocli::errorJson(fe.after);
+        v["error_before"] = errorJson(fe.before);
+        v["error_after"] = errorJson(fe.after);
         per.push(v);
     }
     fit["per_frame"] = per;
     fit["parameters"] = paramsJson(r.parameters);
     if (fo.fitLift) fit["lift_status"] = statusJson(r.liftStatus);
     if (fo.fitMoment) fit["moment_status"] = statusJson(r.momentStatus);
-    out["fit"] = fit;
-    aero::writeTextFile(p.value("out").toStdString(), out.dump(2) + "\n");
+    return fit;
+}
 
+// A fit stopped before convergence still gives the best point reached: a warning, exit 0.
+void warnUnlessConverged(const aero::OneraFitResult& r, const aero::OneraFitOptions& fo) {
     const bool converged =
         (!fo.fitLift || r.liftStatus.converged) && (!fo.fitMoment || r.momentStatus.converged);
-    if (!converged)
-        std::fprintf(
-            stderr,
-            "warning: Levenberg-Marquardt stopped before convergence (%s); the set is the best "
-            "point reached\n",
-            (fo.fitLift && !r.liftStatus.converged ? r.liftStatus.reason : r.momentStatus.reason)
-                .c_str());
+    if (converged) return;
+    std::fprintf(
+        stderr,
+        "warning: Levenberg-Marquardt stopped before convergence (%s); the set is the best "
+        "point reached\n",
+        (fo.fitLift && !r.liftStatus.converged ? r.liftStatus.reason : r.momentStatus.reason)
+            .c_str());
+}
+
+int runIdentify(const QStringList& rawArgs) {
+    const QStringList args = expandMultiValued(rawArgs, {"frames", "static"});
+    QCommandLineParser p;
+    addOptions(p);
+    if (!parseArgs(p, args,
+                   "Identify ONERA coefficients (and static curves) from measured frames."))
+        return 0;
+    const aero::OneraFitOptions fo = fitOptions(p);
+    std::vector<aero::AirfoilFrame> frames;
+    for (const auto& f : p.values("frames"))
+        frames.push_back(aero::readAirfoilFrame(f.toStdString()));
+
+    Json out = Json(Json::Object{});
+    const aero::StaticCurveSet curves = staticCurves(p, out);
+    const auto initial = aero::resolveOnera(p.value("coefficients").toStdString());
+    const auto r = aero::fitOnera(frames, curves, initial, fo);
+    out["name"] = r.set.name;
+    out["curves"] = aero::toJson(curves);
+    out["onera"] = aero::toJson(r.set);
+    out["fit"] = fitJson(frames, r, fo);
+    aero::writeTextFile(p.value("out").toStdString(), out.dump(2) + "\n");
+
+    warnUnlessConverged(r, fo);
     if (p.isSet("json")) {
-        printJson(aerocli::toQt(out));
+        printJson(toQtJson(out).toObject());
     } else {
         QTextStream s(stdout);
         s << "wrote " << p.value("out") << "\n"

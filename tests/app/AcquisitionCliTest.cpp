@@ -1,5 +1,7 @@
-// flutterlab simulate / calibrate / import signal|vibration|static|run (docs/cli/acquisition.md).
+// flutterlab simulate / calibrate / import signal|vibration|static|runs (docs/cli/acquisition.md).
 #include "CliRunner.h"
+
+#include "core/common/Units.h"
 
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -9,6 +11,8 @@
 #include <cstdlib>
 #include <fstream>
 #include <gtest/gtest.h>
+#include <string>
+#include <utility>
 
 using clitest::runCli;
 using clitest::TempDb;
@@ -43,6 +47,8 @@ TEST(AcquisitionCli, SimulateCalibrateAndCorrelate) {
     // The rig's "true" K22^C is found within 3 SE by the fit on the same 5-mode model.
     const auto st = c["stiffness"].toObject();
     ASSERT_FALSE(st.isEmpty()) << c["stiffness_note"].toString().toStdString();
+    EXPECT_TRUE(st["converged"].toBool());
+    EXPECT_EQ(st["reason_code"].toString(), "converged");
     EXPECT_NEAR(st["cubic_torsion_n_per_m3"].toDouble(), kRig,
                 3 * st["cubic_torsion_std_error"].toDouble());
     // Rulers with 0.3 mm noise: the linear bending stiffness is the model's within a few %.
@@ -97,8 +103,8 @@ TEST(AcquisitionCli, ImportSignalReducesARunThroughTheCalibration) {
         std::ofstream f(csv);
         f << "# sample_rate_hz: 500\n# units: time=s, bending=V, torsion=V\ntime,bending,torsion\n";
         for (int i = 0; i < 1000; ++i)
-            f << i / 500.0 << ",0.012," << -0.007 + 0.05 * std::sin(2 * M_PI * 25 * i / 500.0)
-              << "\n";
+            f << i / 500.0 << ",0.012,"
+              << -0.007 + 0.05 * std::sin(2 * flutter::units::kPi * 25 * i / 500.0) << "\n";
     }
     r = runCli({"import", "signal", "--db", d.path, "--run", run.toStdString(), "--threshold",
                 "0.004", csv, "--json"});
@@ -107,8 +113,9 @@ TEST(AcquisitionCli, ImportSignalReducesARunThroughTheCalibration) {
     auto o = clitest::jsonObject(r.out);
     EXPECT_FALSE(o["steady"].toBool());
     EXPECT_NEAR(o["frequency_hz"].toDouble(), 25.0, 0.025);
-    EXPECT_NEAR(o["tip_twist_amplitude_deg"].toDouble(), 0.05 / std::abs(tSlope) * 180 / M_PI,
-                0.01 * 0.05 / std::abs(tSlope) * 180 / M_PI);
+    const double twistAmplitudeDeg = flutter::units::radToDeg(0.05 / std::abs(tSlope));
+    EXPECT_NEAR(o["tip_twist_amplitude_deg"].toDouble(), twistAmplitudeDeg,
+                0.01 * twistAmplitudeDeg);
     EXPECT_EQ(o["torsion_calibration_id"].toDouble(),
               cal["torsion"].toObject()["calibration_id"].toDouble());
 }
@@ -130,6 +137,67 @@ TEST(AcquisitionCli, ImportVibrationAndAliases) {
     EXPECT_EQ(r.code, 1);
     r = runCli({"import", "run", "--db", d.path});
     EXPECT_EQ(r.code, 2);
+}
+
+// Both spellings of `import static` / `import static-points` and `import runs` / `import run`
+// (docs/cli.md, "Aliases") store the same records: the same JSON apart from the database, and
+// byte-identical exports of what each database holds.
+TEST(AcquisitionCli, AliasesImportTheSameRecords) {
+    const std::string base = "/tmp/flutterlab_cliacq_alias_" + std::to_string(getpid());
+    const std::string points = base + "_static.csv", runs = base + "_runs.csv";
+    std::ofstream(points)
+        << "specimen,test,date,operator,load_chord_fraction,output_unit,point,load_N,weights_g,"
+           "pointer_leading_mm,pointer_trailing_mm,bending_output,torsion_output,deflection_mm,"
+           "twist_deg,simulated,load_kind\n"
+           "W-0290,1,2026-02-01,ann,0.5,V,1,0,,,,0.010,0.001,0,0,0,force\n"
+           "W-0290,1,2026-02-01,ann,0.5,V,2,0.05,,,,0.012,0.001,1.5,0.1,0,force\n"
+           "W-0290,1,2026-02-01,ann,0.5,V,3,0.10,,,,0.014,0.001,3.0,0.2,0,force\n";
+    std::ofstream(runs)
+        << "series,specimen,series_kind,tunnel,series_date,operator,model_options_json,"
+           "series_simulated,sequence,started_at,ended_at,status,abort_reason,velocity_m_s,"
+           "manometer_reading,manometer_unit,air_temperature_C,air_pressure_kPa,"
+           "air_density_kg_m3,root_angle_deg,output_unit,zero_bending_before,"
+           "zero_torsion_before,zero_bending_after,zero_torsion_after,mean_bending,mean_torsion,"
+           "osc_bending,osc_torsion,tip_deflection_mean_mm,tip_deflection_amplitude_mm,"
+           "tip_twist_mean_deg,tip_twist_amplitude_deg,flutter_observed,divergence_observed,"
+           "frequency_Hz,simulated,bending_calibration_id,torsion_calibration_id,notes\n"
+           "alias check,W-0290,constant_root_angle,MIT 1x1,2026-02-02,ann,,0,1,"
+           "2026-02-02T10:00:00,2026-02-02T10:05:00,complete,,12,,,,,,2,V,,,,,,,,,,,,,0,0,,0,,,\n"
+           "alias check,W-0290,constant_root_angle,MIT 1x1,2026-02-02,ann,,0,2,"
+           "2026-02-02T10:10:00,2026-02-02T10:15:00,complete,,14,,,,,,2,V,,,,,,,,,,,,,0,0,,0,,,\n";
+    TempDb canonical("alias_c"), alias("alias_a");
+    fill(canonical);
+    fill(alias);
+    const std::pair<const char*, const char*> spellings[] = {{"static", "static-points"},
+                                                             {"runs", "run"}};
+    for (const auto& [name, other] : spellings) {
+        const std::string& csv = std::string(name) == "static" ? points : runs;
+        const auto c = runCli({"import", name, "--db", canonical.path, csv, "--json"});
+        const auto a = runCli({"import", other, "--db", alias.path, csv, "--json"});
+        ASSERT_EQ(c.code, 0) << name << c.err;
+        ASSERT_EQ(a.code, 0) << other << a.err;
+        QJsonObject jc = clitest::jsonObject(c), ja = clitest::jsonObject(a);
+        EXPECT_EQ(jc["records"].toInt(), std::string(name) == "static" ? 3 : 2) << name;
+        EXPECT_EQ(jc["entity"].toString(),
+                  std::string(name) == "static" ? "static-points" : "runs");
+        jc.remove("db");
+        ja.remove("db");
+        EXPECT_EQ(jc, ja) << name << " / " << other;
+    }
+    std::remove(points.c_str());
+    std::remove(runs.c_str());
+    for (const char* tag : {"c", "a"}) {
+        const TempDb& d = std::string(tag) == "c" ? canonical : alias;
+        ASSERT_EQ(runCli({"db", "export", "--db", d.path, "--out", base + "_" + tag}).code, 0);
+    }
+    for (const char* file : {"/static-points.csv", "/runs.csv"}) {
+        const std::string c = clitest::slurp(base + "_c" + file),
+                          a = clitest::slurp(base + "_a" + file);
+        EXPECT_FALSE(c.empty()) << file;
+        EXPECT_EQ(c, a) << file;
+    }
+    if (std::system(("rm -rf '" + base + "_c' '" + base + "_a'").c_str()) != 0)
+        ADD_FAILURE() << "cannot remove the exports under " << base;
 }
 
 TEST(AcquisitionCli, SimulatedVibrationShapesAndImportModeShapes) {

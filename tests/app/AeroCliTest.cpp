@@ -72,6 +72,17 @@ TEST(AeroCli, IdentifyWritesAUsableSet) {
     EXPECT_LT(after, before);
     EXPECT_EQ(o["static_fit"].toObject()["frames"].toArray().size(), 2);
     EXPECT_EQ(fit["parameters"].toArray().size(), 20);
+    // Two Levenberg-Marquardt iterations (--max-iterations 2) cannot meet the criteria: the fit
+    // stops on the limit, says so by its code, and still exits 0 with the best point reached.
+    for (const char* c : {"lift_status", "moment_status"}) {
+        const auto st = fit[c].toObject();
+        EXPECT_FALSE(st["converged"].toBool()) << c;
+        EXPECT_EQ(st["reason_code"].toString(), "max_iterations") << c;
+        EXPECT_EQ(st["iterations"].toInt(), 2) << c;
+    }
+    // The static fit is not limited by --max-iterations; it converges.
+    EXPECT_EQ(o["static_fit"].toObject()["lift_status"].toObject()["reason_code"].toString(),
+              "converged");
     // The stored set is usable by the analyses and reproduces the reported error.
     auto l = runCli({"analyze", "loop", "--frame", frame("8019"), "--curve", out, "--coefficients",
                      out, "--cycles", "4", "--json"});

@@ -4,7 +4,9 @@
 
 #include "core/aeroelastic/LcoContinuation.h"
 #include "core/aeroelastic/SimplifiedDivergence.h"
+#include "core/aeroelastic/SteadyDeflection.h"
 #include "core/aeroelastic/UgFlutter.h"
+#include "core/common/Units.h"
 
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -14,6 +16,8 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <string>
+#include <vector>
 
 using clitest::runCli;
 using namespace flutter;
@@ -37,6 +41,7 @@ TEST(AeroelasticCli, UgKeysAndValuesAgreeWithTheCore) {
     EXPECT_NEAR(o["divergence_mps"].toDouble(), *core.divergenceVelocity,
                 1e-9 * *core.divergenceVelocity);
     EXPECT_EQ(o["branches"].toArray().size(), 2);
+    EXPECT_EQ(o["reason_code"].toString(), "converged");
     // Wash-out: divergence null.
     const QJsonObject w =
         clitest::jsonObject(runCli({"analyze", "ug", "--specimen", "P+1520", "--json"}));
@@ -65,7 +70,8 @@ TEST(AeroelasticCli, BadInputIsAnErrorNamingTheField) {
     EXPECT_EQ(r.code, 2) << r.err;  // usage: no amplitude
 }
 
-// Issue 5's bad-input rules on every command that takes the input (the test above covers
+// The aeroelastic commands' bad-input rules (velocity > 0, |root angle| < 90 deg, amplitude
+// non-zero, 1..5 modes) on every command that takes the input (the test above covers
 // steady's velocity and root angle, lco's twist amplitude, ug's --modes 6): each is exit 1 with
 // an InputError naming the field.
 TEST(AeroelasticCli, BadInputRulesOnEveryCommand) {
@@ -125,6 +131,7 @@ TEST(AeroelasticCli, SteadyLineAndLcoPoint) {
     ASSERT_EQ(pts.size(), 4);
     for (const auto& p : pts) {
         EXPECT_TRUE(p.toObject()["converged"].toBool());
+        EXPECT_EQ(p.toObject()["reason_code"].toString(), "converged");
         EXPECT_TRUE(p.toObject().contains("tip_twist_rad"));
     }
     EXPECT_GT(pts[3].toObject()["tip_deflection_m"].toDouble(),
@@ -136,11 +143,13 @@ TEST(AeroelasticCli, SteadyLineAndLcoPoint) {
     for (const char* k : {"velocity_mps", "root_angle_deg", "frequency_hz", "k", "tip_deflection_m",
                           "tip_twist_rad", "converged"})
         EXPECT_TRUE(p.contains(k)) << k;
+    EXPECT_EQ(p["reason_code"].toString(), "converged");
+    EXPECT_EQ(clitest::jsonObject(r)["reason_code"].toString(), "converged");
     const aeroelastic::AeroelasticModel m(structure::bundledSpecimen("P-0290"), {});
     const auto ug = aeroelastic::analyzeUg(m);
     EXPECT_NEAR(p["velocity_mps"].toDouble(), ug.flutter[0].velocity,
                 0.005 * ug.flutter[0].velocity);
-    EXPECT_NEAR(p["tip_twist_rad"].toObject()["sin"].toDouble(), 0.05 * M_PI / 180, 1e-12);
+    EXPECT_NEAR(p["tip_twist_rad"].toObject()["sin"].toDouble(), units::degToRad(0.05), 1e-12);
     // time marching from it (short) as CSV
     const std::string file = "/tmp/flutterlab_lco_" + std::to_string(getpid()) + ".json";
     std::ofstream(file) << r.out;
@@ -165,9 +174,9 @@ TEST(AeroelasticCli, WashInWingLcoFromTheOnset) {
     const aeroelastic::AeroelasticModel m(structure::bundledSpecimen("W-1520"), {});
     aeroelastic::FlutterBoundaryOptions fo;
     fo.start = aeroelastic::LcoStart::SteadyOnset;
-    const auto core =
-        aeroelastic::lcoLine(m, aeroelastic::AmplitudeParameter::TipDeflection,
-                             aeroelastic::LcoLine::ConstantRootAngle, M_PI / 180, {1e-4}, fo);
+    const auto core = aeroelastic::lcoLine(m, aeroelastic::AmplitudeParameter::TipDeflection,
+                                           aeroelastic::LcoLine::ConstantRootAngle,
+                                           units::degToRad(1), {1e-4}, fo);
     ASSERT_TRUE(core.status.converged);
     const QJsonObject p = o["points"].toArray()[0].toObject();
     EXPECT_NEAR(p["velocity_mps"].toDouble(), core.points[0].state.velocity,
@@ -178,17 +187,133 @@ TEST(AeroelasticCli, WashInWingLcoFromTheOnset) {
 
 TEST(AeroelasticCli, NonConvergenceIsExitOneWithTheReason) {
     // The flutter boundary (27 m/s at zero root angle, falling) never reaches 200 m/s: the
-    // constant-velocity line cannot start.
+    // constant-velocity line cannot start, for want of a solution (not of iterations).
     const auto r = runCli({"analyze", "lco", "--specimen", "P-0290", "--velocity", "200",
-                           "--twist-amplitude-deg", "1"});
+                           "--twist-amplitude-deg", "1", "--json"});
     EXPECT_EQ(r.code, 1);
     EXPECT_NE(r.err.find("did not converge"), std::string::npos) << r.err;
+    const QJsonObject o = clitest::jsonObject(r);
+    EXPECT_FALSE(o["converged"].toBool());
+    EXPECT_EQ(o["reason_code"].toString(), "no_solution") << r.out;
+    EXPECT_TRUE(o["points"].toArray().isEmpty());
+}
+
+// One Ritz mode (1st bending) has nothing to couple with: no U-g branch crosses g = 0, and no
+// torsion to diverge. The sweep finds no solution, which is an answer (exit 0), not a failure;
+// the flutter boundary has no U-g point to start from (exit 1).
+TEST(AeroelasticCli, OneModeHasNoFlutterCrossing) {
+    auto r = runCli({"analyze", "ug", "--specimen", "P-0290", "--modes", "1", "--json"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    QJsonObject o = clitest::jsonObject(r);
+    EXPECT_TRUE(o["flutter"].toArray().isEmpty());
+    EXPECT_TRUE(o["divergence_mps"].isNull());
+    EXPECT_EQ(o["reason_code"].toString(), "no_solution") << r.out;
+    r = runCli({"analyze", "flutter-boundary", "--specimen", "P-0290", "--modes", "1",
+                "--root-angles-deg", "0:1:1", "--json"});
+    EXPECT_EQ(r.code, 1) << r.err;
+    o = clitest::jsonObject(r);
+    EXPECT_FALSE(o["converged"].toBool());
+    EXPECT_EQ(o["reason_code"].toString(), "no_solution") << r.out;
+    EXPECT_TRUE(o["points"].toArray().isEmpty());
+}
+
+// P-1520 (wash-in) diverges statically far below its U-g flutter speed: at the flutter speed
+// there is no steady branch connected to rest, so the boundary's continuation stops where it
+// starts (exit 1, the points reached so far: none beyond zero root angle).
+TEST(AeroelasticCli, FlutterBoundaryThatStopsIsPartial) {
+    const QJsonObject ug =
+        clitest::jsonObject(runCli({"analyze", "ug", "--specimen", "P-1520", "--json"}));
+    ASSERT_FALSE(ug["flutter"].toArray().isEmpty());
+    ASSERT_FALSE(ug["divergence_mps"].isNull());
+    EXPECT_LT(ug["divergence_mps"].toDouble(),
+              ug["flutter"].toArray()[0].toObject()["velocity_mps"].toDouble());
+    EXPECT_EQ(ug["reason_code"].toString(), "converged");
+    const auto r = runCli({"analyze", "flutter-boundary", "--specimen", "P-1520",
+                           "--root-angles-deg", "0:4:1", "--json"});
+    EXPECT_EQ(r.code, 1) << r.err;
+    const QJsonObject o = clitest::jsonObject(r);
+    EXPECT_FALSE(o["converged"].toBool());
+    EXPECT_EQ(o["reason_code"].toString(), "partial") << r.out;
+    EXPECT_LT(o["points"].toArray().size(), 5);
+}
+
+// A constant-root-angle line whose larger amplitudes (tip deflections of half and all of the
+// 0.305 m span) the harmonic balance cannot reach: the line is partial, each point has its own
+// code, converged exactly where it says so.
+TEST(AeroelasticCli, LcoLineWithFailedPointsIsPartial) {
+    const auto r = runCli({"analyze", "lco", "--specimen", "P-0290", "--root-angle-deg", "0",
+                           "--bending-amplitude-m", "0.001:0.301:0.15", "--json"});
+    EXPECT_EQ(r.code, 1) << r.err;
+    const QJsonObject o = clitest::jsonObject(r);
+    EXPECT_FALSE(o["converged"].toBool());
+    EXPECT_EQ(o["reason_code"].toString(), "partial") << r.out;
+    const QJsonArray pts = o["points"].toArray();
+    ASSERT_EQ(pts.size(), 3);
+    EXPECT_TRUE(pts[0].toObject()["converged"].toBool());
+    int failed = 0;
+    for (const auto& v : pts) {
+        const QJsonObject p = v.toObject();
+        const std::string code = p["reason_code"].toString().toStdString();
+        if (p["converged"].toBool()) {
+            EXPECT_EQ(code, "converged");
+            continue;
+        }
+        ++failed;
+        // What a Newton iteration stops on short of convergence (core/numerics/SolverStatus.h).
+        const std::vector<std::string> newtonStops{"max_iterations", "singular_jacobian",
+                                                   "no_descent", "diverged", "wrong_branch"};
+        EXPECT_NE(std::find(newtonStops.begin(), newtonStops.end(), code), newtonStops.end())
+            << code;
+    }
+    EXPECT_GE(failed, 1);
+}
+
+// 100 m/s is more than three times P-0290's divergence speed (27.8 m/s) and above its flutter
+// speed: the linearised system grows without bound and the march leaves the finite numbers
+// well before the end (exit 1).
+TEST(AeroelasticCli, TimeMarchThatBlowsUpIsDiverged) {
+    const auto r = runCli({"analyze", "timemarch", "--specimen", "P-0290", "--velocity", "100",
+                           "--root-angle-deg", "2", "--duration", "0.2", "--json"});
+    EXPECT_EQ(r.code, 1) << r.err;
+    const QJsonObject o = clitest::jsonObject(r);
+    EXPECT_FALSE(o["converged"].toBool());
+    EXPECT_EQ(o["reason_code"].toString(), "diverged") << r.out;
+    const QJsonArray t = o["time_s"].toArray();
+    ASSERT_FALSE(t.isEmpty());
+    EXPECT_LT(t.last().toDouble(), 0.2);
+    // A march that stays finite to the end converges.
+    const auto ok = runCli({"analyze", "timemarch", "--specimen", "P-0290", "--velocity", "20",
+                            "--root-angle-deg", "2", "--duration", "0.05", "--json"});
+    ASSERT_EQ(ok.code, 0) << ok.err;
+    EXPECT_EQ(clitest::jsonObject(ok)["reason_code"].toString(), "converged");
+}
+
+// Just past P-0290's divergence speed (27.8 m/s) at 5 deg the steady Newton iteration from the
+// branch continued from rest runs out of iterations: the point says so with its code, as the
+// core does, and the command exits 1.
+TEST(AeroelasticCli, SteadyPointThatFailsCarriesItsCode) {
+    const auto r = runCli({"analyze", "steady", "--specimen", "P-0290", "--velocity", "30",
+                           "--root-angle-deg", "5", "--json"});
+    EXPECT_EQ(r.code, 1) << r.err;
+    const QJsonObject o = clitest::jsonObject(r);
+    EXPECT_FALSE(o["converged"].toBool());
+    const QJsonArray pts = o["points"].toArray();
+    ASSERT_EQ(pts.size(), 1);
+    const aeroelastic::AeroelasticModel m(structure::bundledSpecimen("P-0290"), {});
+    const auto core = aeroelastic::steadyOverRootAngle(m, 30, {units::degToRad(5)});
+    ASSERT_EQ(core.size(), 1u);
+    ASSERT_FALSE(core[0].status.converged);
+    EXPECT_FALSE(pts[0].toObject()["converged"].toBool());
+    EXPECT_EQ(pts[0].toObject()["reason_code"].toString().toStdString(),
+              toString(core[0].status.code));
+    EXPECT_EQ(pts[0].toObject()["reason_code"].toString(), "max_iterations");
 }
 
 TEST(AeroelasticCli, FlutterBoundaryAndFigure5) {
     auto r = runCli({"analyze", "flutter-boundary", "--specimen", "P-0290", "--root-angles-deg",
                      "0:2:1", "--json"});
     ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(clitest::jsonObject(r)["reason_code"].toString(), "converged");
     const QJsonArray pts = clitest::jsonObject(r)["points"].toArray();
     ASSERT_EQ(pts.size(), 3);
     for (const char* k : {"root_angle_deg", "velocity_mps", "frequency_hz"})
@@ -203,6 +328,6 @@ TEST(AeroelasticCli, FlutterBoundaryAndFigure5) {
     const QJsonArray last =
         cs[0].toObject()["points"].toArray()[4].toObject()["roots"].toArray();  // Q~ = 3, α_R = 0
     EXPECT_EQ(last.size(), 3);
-    const auto core = aeroelastic::simplifiedDivergenceRoots(3.0, 0.0, 8 * M_PI / 180);
+    const auto core = aeroelastic::simplifiedDivergenceRoots(3.0, 0.0, units::degToRad(8));
     EXPECT_NEAR(last[2].toObject()["tip_twist_rad"].toDouble(), core[2].q2, 1e-12);
 }

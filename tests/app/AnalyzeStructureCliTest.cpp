@@ -78,6 +78,7 @@ TEST(AnalyzeStructureCli, StaticKeysSignsAndCubic) {
     EXPECT_NEAR(o["tip_twist_rad"].toDouble(), s.tipTwist, 1e-12);
     EXPECT_LT(o["tip_twist_rad"].toDouble(), 0);  // wash-out
     EXPECT_TRUE(o["converged"].toBool());
+    EXPECT_EQ(o["reason_code"].toString(), "converged");
     // cubic stiffening needs a K22^C; the bundled specimens have none fitted
     r = runCli({"analyze", "static", "--specimen", "P+1520", "--tip-moment", "0.1", "--cubic"});
     EXPECT_EQ(r.code, 1);
@@ -96,6 +97,28 @@ TEST(AnalyzeStructureCli, StaticKeysSignsAndCubic) {
     EXPECT_EQ(clitest::jsonObject(r)["sweep"].toArray().size(), 5);
     EXPECT_EQ(runCli({"analyze", "static", "--specimen", "P-0290"}).code, 2);
     EXPECT_EQ(runCli({"analyze", "static", "--specimen", "P-0290", "--tip-force", "abc"}).code, 2);
+}
+
+// A very stiff cubic term under a large moment: Newton's first step is the linear solution,
+// q2 = M / K22, far beyond the cubic one, (M / K22^C)^(1/3); from there each step only takes a
+// third off (the cubic's tangent overshoots by 3/2), so it needs log(q_lin / q) / log(3/2)
+// steps: 43 at K22^C = 1e15, M = 1e4 N m, about 20 more at 1e21 and 1e7 (q_lin / q grows
+// 10^4-fold), and the iteration limit (50, StaticOptions) comes first.
+TEST(AnalyzeStructureCli, StaticIterationLimitIsMaxIterations) {
+    const auto r = runCli({"analyze", "static", "--specimen", "P+1520", "--tip-moment", "1e7",
+                           "--cubic", "--k22c", "1e21", "--json"});
+    EXPECT_EQ(r.code, 1) << r.err;
+    const QJsonObject o = clitest::jsonObject(r);
+    EXPECT_FALSE(o["converged"].toBool());
+    EXPECT_EQ(o["reason_code"].toString(), "max_iterations") << r.out;
+    EXPECT_EQ(o["iterations"].toInt(), structure::StaticOptions{}.maxIterations);
+    // Within the limit the same iteration converges.
+    const QJsonObject within =
+        clitest::jsonObject(runCli({"analyze", "static", "--specimen", "P+1520", "--tip-moment",
+                                    "1e4", "--cubic", "--k22c", "1e15", "--json"}));
+    EXPECT_TRUE(within["converged"].toBool());
+    EXPECT_EQ(within["reason_code"].toString(), "converged");
+    EXPECT_LT(within["iterations"].toInt(), structure::StaticOptions{}.maxIterations);
 }
 
 TEST(AnalyzeStructureCli, NodeLinesInMetres) {

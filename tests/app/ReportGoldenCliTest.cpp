@@ -1,4 +1,4 @@
-// Golden text of the demo database's report tables (issue 9, Tests): the CSV of every table of
+// Golden text of the demo database's report tables: the CSV of every table of
 // the W-0290 simulated-campaign series report, the W-0290 specimen report and the P-0290
 // (reference, no tests) specimen report, written by `flutterlab report --format csv` from the
 // test tree's demo database (FLUTTERLAB_TEST_DEMO_DB, built by the ctest fixture

@@ -1,5 +1,5 @@
-// Issue 9's report requirements end to end through the CLI (docs/cli/report.md), on a copy of
-// the test tree's demo database into which `flutterlab import specimen` adds a specimen named
+// The correlation report's requirements end to end through the CLI (docs/cli/report.md), on a copy
+// of the test tree's demo database into which `flutterlab import specimen` adds a specimen named
 // <b>"O'Brien" & co</b> (W-0290's exported records under that code) with a series without
 // runs and a series of W-0290's runs whose model options let the harmonic balance take one
 // Newton iteration only (it cannot converge).

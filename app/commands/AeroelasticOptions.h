@@ -1,0 +1,29 @@
+#pragma once
+// Options and JSON pieces shared by the `analyze ug|steady|lco|flutter-boundary|timemarch`
+// commands (docs/cli/aeroelastic.md). JSON keys are stable.
+#include "core/aeroelastic/AeroelasticModel.h"
+#include "core/aeroelastic/HarmonicBalanceSolver.h"
+
+#include <QCommandLineParser>
+#include <QJsonObject>
+
+namespace flutter::app {
+
+// --specimen, --modes (default 2), --gauss, --curves, --onera, --no-spanwise-drop,
+// --finite-span, --no-drag, --exact-angle, --cubic, --k22c, --rho, --mu.
+void addAeroelasticOptions(QCommandLineParser& p);
+aeroelastic::AeroelasticModel aeroelasticModelFromOptions(const QCommandLineParser& p);
+
+// Degrees from an option (A or A:B:STEP) to radians.
+std::vector<double> anglesFromOption(const QCommandLineParser& p, const QString& option);
+
+QJsonObject harmonicJson(const aeroelastic::Harmonic3& h);
+// One LCO point, with its full harmonic state under "state" (what `timemarch --initial` reads).
+QJsonObject lcoPointJson(const aeroelastic::LcoPoint& p);
+// Reads a state written by lcoPointJson (a point object, or an object with "points": the first).
+aeroelastic::HarmonicState harmonicStateFromJsonFile(const QString& path, int modes);
+
+// Prints the first non-converged reason on stderr and returns 1 (0 when all converged).
+int convergenceExit(bool allConverged, const std::string& what, const std::string& reason);
+
+}  // namespace flutter::app
