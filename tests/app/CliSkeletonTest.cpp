@@ -39,17 +39,42 @@ TEST(Cli, GuiWithoutDisplayRefusesCleanly) {
     EXPECT_NE(r.err.find("no display"), std::string::npos);
 }
 
+namespace {
+// The subcommand lines of the import group: in `flutterlab --help` those indented under
+// "  import", in `flutterlab import --help` those after "Subcommands:".
+std::vector<std::string> importLines(const std::string& help, bool topLevel) {
+    std::istringstream lines(help);
+    std::string line;
+    std::vector<std::string> out;
+    bool in = false;
+    while (std::getline(lines, line)) {
+        if (topLevel) {
+            const bool group = line.size() > 2 && line.rfind("  ", 0) == 0 && line[2] != ' ';
+            if (group) in = line.rfind("  import ", 0) == 0;
+            if (in && !group && line.rfind("      ", 0) == 0) out.push_back(line);
+        } else {
+            if (line == "Subcommands:")
+                in = true;
+            else if (in && line.empty())
+                in = false;
+            else if (in)
+                out.push_back(line);
+        }
+    }
+    return out;
+}
+}  // namespace
+
 // The alias table (app/CommandRegistry.cpp, docs/cli.md "Aliases"): --help lists the canonical
 // name once, with its alias noted, and never the alias as a command of its own.
 TEST(Cli, HelpListsCanonicalNamesAndNotesTheirAliases) {
-    for (const std::vector<std::string>& args :
-         {std::vector<std::string>{"--help"}, std::vector<std::string>{"import", "--help"}}) {
-        const auto r = runCli(args);
+    for (const bool topLevel : {true, false}) {
+        const auto r = topLevel ? runCli({"--help"}) : runCli({"import", "--help"});
         ASSERT_EQ(r.code, 0) << r.err;
-        std::istringstream lines(r.out);
-        std::string line;
+        const auto lines = importLines(r.out, topLevel);
+        EXPECT_GE(lines.size(), 10u) << r.out;  // materials ... vibration
         int staticLines = 0, runsLines = 0;
-        while (std::getline(lines, line)) {
+        for (const auto& line : lines) {
             std::istringstream words(line);
             std::string first;
             words >> first;
@@ -69,7 +94,7 @@ TEST(Cli, HelpListsCanonicalNamesAndNotesTheirAliases) {
     }
 }
 
-// An alias runs the canonical command: the same options, the same help under the canonical name.
+// An alias runs the canonical command: the same options and help, the same usage errors.
 TEST(Cli, AliasRunsTheCanonicalCommand) {
     const std::pair<const char*, const char*> aliases[] = {{"static-points", "static"},
                                                            {"run", "runs"}};
@@ -78,11 +103,11 @@ TEST(Cli, AliasRunsTheCanonicalCommand) {
         const auto c = runCli({"import", canonical, "--help"});
         ASSERT_EQ(a.code, 0) << alias << a.err;
         ASSERT_EQ(c.code, 0) << canonical << c.err;
+        EXPECT_NE(a.out.find("--db"), std::string::npos) << a.out;
         EXPECT_EQ(a.out, c.out) << alias;
-        EXPECT_NE(a.out.find(std::string("flutterlab import ") + canonical + " "),
-                  std::string::npos)
-            << a.out;
         // Missing FILE: the canonical command's usage error.
-        EXPECT_EQ(runCli({"import", alias, "--db", "/tmp/unused.flab"}).code, 2) << alias;
+        const auto missing = runCli({"import", alias, "--db", "/tmp/unused.flab"});
+        EXPECT_EQ(missing.code, 2) << alias;
+        EXPECT_EQ(missing.err, runCli({"import", canonical, "--db", "/tmp/unused.flab"}).err);
     }
 }
