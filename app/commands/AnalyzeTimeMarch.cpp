@@ -66,7 +66,10 @@ int runTimeMarch(const QStringList& args) {
     }
     TimeMarchOptions o;
     Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(m.structure().K, m.structure().M);
-    const double sps = 256 * std::sqrt(es.eigenvalues().maxCoeff()) / (2 * units::kPi);
+    // The march's own step rate (TimeMarchOptions: 256 steps per period of the highest in-vacuo
+    // mode, K q = w^2 M q); record every step of a short march, every n-th of a long one, so that
+    // about 5000 samples are written.
+    const double sps = 256 * units::radPerSToHz(std::sqrt(es.eigenvalues().maxCoeff()));
     o.recordEvery = std::max(1, int(duration * sps / 5000));
     const TimeMarchResult r = timeMarch(sys, x0, duration, o);
     const CycleMeasures tail = measureTail(r.time, r.tipTwist, std::min(duration / 4, duration));
