@@ -1,5 +1,5 @@
 #pragma once
-// The acquisition workflow on a database (issue 7 items 2 and 5): static calibration stored as
+// The acquisition workflow on a database (docs/calibration.md §7–9): static calibration stored as
 // immutable calibration versions, and runs reduced and converted through the version in force.
 #include "core/calibration/CalibrationFit.h"
 #include "core/calibration/StaticReadings.h"

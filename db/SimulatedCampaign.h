@@ -1,7 +1,7 @@
 #pragma once
-// The simulated test rig on a database (issue 7 item 6): a specimen's static tests, calibration,
-// vibration test and a constant-root-angle series of wind-tunnel runs, every record marked
-// simulated (the `simulated` column of every record it writes: static and vibration tests,
+// The simulated test rig on a database (docs/calibration.md §7–9): a specimen's static tests,
+// calibration, vibration test and a constant-root-angle series of wind-tunnel runs, every record
+// marked simulated (the `simulated` column of every record it writes: static and vibration tests,
 // calibrations fitted to them, series, runs and time histories; people see "SIMULATED" in
 // labels and names and operator "simulated rig"). Measured mode shapes: 3 x 5 points per mode.
 #include "core/calibration/SimulatedRig.h"

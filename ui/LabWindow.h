@@ -1,19 +1,17 @@
 #pragma once
-// The desktop application (issue 8): MainWindow wired to a database session. File > New /
-// Open / Open recent open databases (no modal message: failures go to the status bar), Lab >
-// New ... opens the editors as tabs, activating a tree node opens its view (static test plots,
-// frequencies table and node lines, 2-D loop, series view with run logging). Background
-// analyses show a progress bar and a Cancel button in the status bar. The predictions of every
-// view (static test, vibration test, airfoil frame, series) run on the AnalysisRunner: a view
-// opens at once with its measured data and a "prediction: computing…" badge, and gets its
-// curves when the runner finishes (at once on a cache hit).
+// The desktop application (docs/ui/application.md): MainWindow wired to a database session.
+// File > New / Open / Open recent open databases (no modal message: failures go to the status
+// bar), File > Save copy writes a copy of the open database (db::saveCopy) and keeps working on
+// the open one, Lab > New ... opens the editors as tabs, activating a tree node opens its view
+// (static test plots, frequencies table and node lines, 2-D loop, series view with run
+// logging). Background analyses show a progress bar and a Cancel button in the status bar. The
+// predictions of every view (static test, vibration test, airfoil frame, series) run on the
+// AnalysisRunner: a view opens at once with its measured data and a "prediction: computing…"
+// badge, and gets its curves when the runner finishes (at once on a cache hit).
 //
 // File ▸ Export ▸ Report shows the ReportExportPanel dock (no modal dialog); exportReport()
 // writes the report of a series or specimen in the background (ReportExportJob, its own
 // database connection) with a second progress bar and Cancel in the status bar.
-//
-// Save copy needs SQLite's backup API (or VACUUM INTO) behind db/, which db/ does not offer
-// yet; without SQL outside db/ the action stays disabled with a tooltip saying so.
 #include "core/io/Json.h"
 #include "ui/MainWindow.h"
 #include "ui/editors/Editors.h"
@@ -54,8 +52,9 @@ public:
     // Editors of child entities need a specimen: `specimenCode`, else the one selected in the tree.
     EntityEditor* openEditor(EditorKind kind, const std::string& specimenCode = {});
     QWidget* openEntity(NodeKind kind, qint64 id);
-    // The stored material / specimen / static test / vibration test / series of the tree node
-    // in its editor (save = update, undoable); nullptr (reason in the status bar) otherwise.
+    // The stored material / specimen / strain gauge / static test / vibration test / series of
+    // the tree node in its editor (save = update, undoable); nullptr (reason in the status bar)
+    // otherwise.
     EntityEditor* editEntity(NodeKind kind, qint64 id);
     SeriesView* openSeries(qint64 seriesId);
     std::string selectedSpecimenCode() const;

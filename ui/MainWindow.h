@@ -1,7 +1,7 @@
 #pragma once
-// The FlutterLab main window (issue 8 §1): project tree dock, central tab area of plots,
-// properties dock, status bar, File / Edit / View menus, recent databases and window state
-// persisted with QSettings, a QUndoStack behind Edit > Undo/Redo.
+// The FlutterLab main window (docs/ui/plots-and-reports.md, Main window): project tree dock,
+// central tab area of plots, properties dock, status bar, File / Edit / View menus, recent
+// databases and window state persisted with QSettings, a QUndoStack behind Edit > Undo/Redo.
 //
 // Database actions are signals: the window knows no database. Dialogs open only from the menu
 // actions a user triggers (File > Open..., Save copy..., Export > Plot...); every slot below runs

@@ -1,5 +1,6 @@
-// Issue 4 targets: a 2-D loop (720 steps x 6 cycles) by time marching in < 5 ms, the harmonic
-// version in < 50 us. Frame 8019's motion (10 +- 9.9 deg, k = 0.104) on the fitted 2-D curves.
+// Speed targets of the 2-D aerodynamics: a loop (720 steps x 6 cycles) by time marching in
+// < 5 ms, the harmonic version in < 50 us. Frame 8019's motion (10 +- 9.9 deg, k = 0.104) on
+// the fitted 2-D curves.
 #include "core/aero/SectionHarmonicBalance.h"
 #include "core/aero/SectionTimeMarching.h"
 #include "core/common/Units.h"

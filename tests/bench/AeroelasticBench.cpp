@@ -1,4 +1,4 @@
-// Aeroelastic (issue 5 targets): U-g sweep, one harmonic-balance (HB) point from a neighbouring
+// Aeroelastic speed targets: U-g sweep, one harmonic-balance (HB) point from a neighbouring
 // solution, the 41-point flutter boundary (θ_R = 0:0.5:20°), time marching (TM) of the same
 // limit cycle, and the analytic Jacobian against central differences.
 //

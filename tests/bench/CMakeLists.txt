@@ -1,12 +1,13 @@
-# flutterlab_bench: Google Benchmark (Debian's libbenchmark-dev). Speed targets of the issues
-# are measured here, never asserted in tests. Results and machine: BENCHMARKS.md.
+# flutterlab_bench: Google Benchmark (Debian's libbenchmark-dev). The speed targets of the lab
+# (loop marching, U-g sweep, database and report throughput) are measured here, never asserted
+# in tests. Results and machine: BENCHMARKS.md.
 # Own main() (BenchMain.cpp), not benchmark_main: the report renderers need a QApplication.
 find_package(benchmark REQUIRED)
 file(GLOB FLUTTERLAB_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 if(FLUTTERLAB_BUILD_UI)
   # The synthetic plots and report of the UI tests (synthetic numbers, not data).
-  list(APPEND FLUTTERLAB_BENCH_SOURCES ${PROJECT_SOURCE_DIR}/tests/ui/SamplePlots.cpp
-       ${PROJECT_SOURCE_DIR}/tests/ui/SampleReport.cpp)
+  list(APPEND FLUTTERLAB_BENCH_SOURCES ${PROJECT_SOURCE_DIR}/tests/ui/support/SamplePlots.cpp
+       ${PROJECT_SOURCE_DIR}/tests/ui/support/SampleReport.cpp)
 endif()
 add_executable(flutterlab_bench ${FLUTTERLAB_BENCH_SOURCES})
 target_include_directories(flutterlab_bench PRIVATE ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)

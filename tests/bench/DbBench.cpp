@@ -1,4 +1,4 @@
-// Database (issue 6 targets): storing a 1 000 000-sample time history (one float64 BLOB, one
+// Database speed targets: storing a 1 000 000-sample time history (one float64 BLOB, one
 // transaction) and loading a series of 200 runs with the calibrations they refer to. Files on
 // tmpfs (/dev/shm) when there is one (tests/db/TestDb.h), so the figures are the program's,
 // not the shared disk's fsync; BENCHMARKS.md says so.

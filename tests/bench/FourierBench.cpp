@@ -18,6 +18,7 @@
 
 using namespace flutter::aero;
 using flutter::units::degToRad;
+using flutter::units::kPi;
 
 namespace {
 const double kAlpha0 = degToRad(15), kAlphaV = degToRad(9.9);
@@ -26,7 +27,7 @@ PhaseHarmonics byFft(const StaticCurve& c, int n, Eigen::FFT<double>& fft, std::
                      std::vector<std::complex<double>>& X) {
     x.resize(std::size_t(n));
     for (int i = 0; i < n; ++i)
-        x[std::size_t(i)] = c.stallDeviation(kAlpha0 + kAlphaV * std::sin(2 * M_PI * i / n));
+        x[std::size_t(i)] = c.stallDeviation(kAlpha0 + kAlphaV * std::sin(2 * kPi * i / n));
     fft.fwd(X, x);
     return {X[0].real() / n, -2 * X[1].imag() / n, 2 * X[2].real() / n};
 }

@@ -1,13 +1,13 @@
-// Report rendering (ui/report): a synthetic ReportDocument (tests/ui/SamplePlots.cpp: one plot
-// of every kind, 13 plots, plus a 120-row comparison table — synthetic numbers, not data) to
-// PDF and to self-contained HTML, and the small sample report of the renderer tests. Needs the
-// QApplication of BenchMain.cpp and QT_QPA_PLATFORM=offscreen (scripts/bench sets it).
+// Report rendering (ui/report): a synthetic ReportDocument (tests/ui/support/SamplePlots.cpp:
+// one plot of every kind, 13 plots, plus a 120-row comparison table — synthetic numbers, not
+// data) to PDF and to self-contained HTML, and the small sample report of the renderer tests.
+// Needs the QApplication of BenchMain.cpp and QT_QPA_PLATFORM=offscreen (scripts/bench sets it).
 #ifdef FLUTTERLAB_BENCH_UI
-#include "ui/SamplePlots.h"
-#include "ui/SampleReport.h"
 #include "ui/report/Comparison.h"
 #include "ui/report/ReportHtml.h"
 #include "ui/report/ReportPdf.h"
+#include "ui/support/SamplePlots.h"
+#include "ui/support/SampleReport.h"
 
 #include <benchmark/benchmark.h>
 

@@ -1,4 +1,4 @@
-// The acquisition workflow on a database (issue 7 items 2, 5, 6): calibration versions stored
+// The acquisition workflow on a database (docs/calibration.md §7–9): calibration versions stored
 // and superseded, runs reduced through the version in force and referring to it, the
 // simulated rig's records marked simulated, and the demo database's simulated campaign
 // (calibration -> reduction -> run, end to end).

@@ -1,9 +1,8 @@
-// The window's background work (issue 8 §5, issue 9 §5), offscreen on a copy of the demo
+// The window's background work (analyses and Export ▸ Report), offscreen on a copy of the demo
 // database: every view opens with its measured data and a "computing" badge and gets its
 // prediction from the AnalysisRunner; the LCO plots of the demo's constant-root-angle series
 // overlay the harmonic-balance cycles on the measured runs; File > Export > Report writes the
 // demo W-0290 series as PDF and HTML from a background thread with its own connection.
-#include "LabFixture.h"
 #include "db/SeriesRepository.h"
 #include "db/StaticTestRepository.h"
 #include "db/VibrationRepository.h"
@@ -12,6 +11,7 @@
 #include "ui/data/DatabaseSession.h"
 #include "ui/editors/EntityEditor.h"
 #include "ui/plots/PlotView.h"
+#include "ui/support/LabFixture.h"
 #include "ui/views/ReportExportPanel.h"
 #include "ui/views/SeriesView.h"
 

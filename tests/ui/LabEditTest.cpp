@@ -1,8 +1,7 @@
-// The window on the db7 API (issue 8 §1-2, §6): File > Save copy through db::saveCopy, undo
+// The window on the database's repositories: File > Save copy through db::saveCopy, undo
 // of a creation removes the entity through its repository (redo inserts it again), editors
 // edit stored entities (update through the repository, undo/redo, field messages and nothing
 // written on invalid input), and the simulated flags of the records are on screen.
-#include "LabFixture.h"
 #include "core/common/Units.h"
 #include "db/CalibrationRepository.h"
 #include "db/GaugeRepository.h"
@@ -14,6 +13,7 @@
 #include "ui/data/DatabaseSession.h"
 #include "ui/editors/Editors.h"
 #include "ui/plots/PlotView.h"
+#include "ui/support/LabFixture.h"
 #include "ui/views/CorrelationPlots.h"
 #include "ui/views/SeriesView.h"
 
@@ -36,12 +36,19 @@ protected:
     std::int64_t specimenId(const std::string& code) {
         return db::SpecimenRepository(conn()).idOf(code);
     }
+    // A static test made through its editor; 0 (and a failure) when it was not stored.
     std::int64_t newStaticTest(const std::string& code) {
         auto* st = window().openEditor(EditorKind::StaticTest, code);
+        if (!st) {
+            ADD_FAILURE() << "no static-test editor for " << code;
+            return 0;
+        }
         fill(*st, "label", "edit me");
         fill(*st, "points", "0, 0, 0, 0, 0\n100, 0.1, 0.01, 1.2, 0.1");
-        EXPECT_TRUE(st->save()) << st->generalError().toStdString();
-        return db::StaticTestRepository(conn()).forSpecimen(code).back().id;
+        const bool saved = st->save();
+        EXPECT_TRUE(saved) << st->generalError().toStdString();
+        const auto tests = db::StaticTestRepository(conn()).forSpecimen(code);
+        return saved && !tests.empty() ? tests.back().id : 0;
     }
 };
 
@@ -73,6 +80,7 @@ TEST_F(LabEdit, SaveCopyOpensAndHoldsTheNewEntities) {
 
 TEST_F(LabEdit, UndoOfACreationRemovesItAndRedoInsertsItAgain) {
     const auto id = newStaticTest("P-0290");
+    ASSERT_NE(id, 0);
     ASSERT_TRUE(window().projectModel().find(NodeKind::StaticTest, id).isValid());
     undo().undo();
     EXPECT_FALSE(db::StaticTestRepository(conn()).find(id).has_value());
@@ -107,6 +115,7 @@ TEST_F(LabEdit, UndoThatDbRefusesIsSaidAndKeepsTheEntity) {
     // A static test created, then (outside the stack) something refers to its specimen's test:
     // a calibration fitted on it. Undoing the creation is refused by db/ and said.
     const auto id = newStaticTest("P-0290");
+    ASSERT_NE(id, 0);
     lab::Calibration cal;
     cal.specimenCode = "P-0290";
     cal.channel = lab::GaugeChannel::Bending;
@@ -116,10 +125,12 @@ TEST_F(LabEdit, UndoThatDbRefusesIsSaidAndKeepsTheEntity) {
     cal.n = 3;
     cal.rSquared = 1;
     cal.date = "2026-01-01";
+    // The fixture's own calibration must be stored: without it there is nothing for db/ to
+    // refuse, and the test would prove nothing.
     try {
         db::CalibrationRepository(conn()).insert(cal);
     } catch (const std::exception& e) {
-        GTEST_SKIP() << "calibration not accepted: " << e.what();
+        FAIL() << "the fixture's calibration was not stored: " << e.what();
     }
     QString said;
     QObject::connect(&window().session(), &DatabaseSession::failed,
@@ -178,6 +189,7 @@ TEST_F(LabEdit, EditorsEditStoredEntitiesWithUndoRedoAndRejectInvalidEdits) {
 
     // Static test: the label and a point.
     const auto sid = newStaticTest("P-0290");
+    ASSERT_NE(sid, 0);
     auto* st = window().editEntity(NodeKind::StaticTest, sid);
     ASSERT_NE(st, nullptr);
     fill(*st, "points", "0, 0, 0\nfifty, 0.1, 0.01");

@@ -1,8 +1,7 @@
-// The desktop application driven as a user would (issue 8 tests): the demo database opens
+// The desktop application driven as a user would: the demo database opens
 // on first start, a specimen and a series are created in the editors, three runs are logged,
 // the series plot gains curves, undo and redo take them away and back (and the database
 // agrees), and every editor rejects an invalid value with a message and writes nothing.
-#include "LabFixture.h"
 #include "core/io/TimeHistoryCsv.h"
 #include "db/GaugeRepository.h"
 #include "db/MaterialRepository.h"
@@ -18,6 +17,7 @@
 #include "ui/plots/PlotBuilder.h"
 #include "ui/plots/PlotExporter.h"
 #include "ui/plots/PlotView.h"
+#include "ui/support/LabFixture.h"
 #include "ui/views/ModelOptionsPanel.h"
 #include "ui/views/SeriesView.h"
 
@@ -27,7 +27,6 @@
 #include <QCheckBox>
 #include <QFile>
 #include <QTabWidget>
-#include <QThread>
 #include <QTreeView>
 #include <QUndoStack>
 #include <cmath>
@@ -277,47 +276,6 @@ TEST_F(Lab, EntityViewsShowExperimentAndTheory) {
     window().runner().waitForIdle();
     EXPECT_FALSE(frame->spec().experiments.empty());
     EXPECT_FALSE(frame->spec().predictions.empty());
-}
-
-TEST(AnalysisRunner, CancelStopsTheJobAndCacheHitsSkipIt) {
-    QTemporaryDir dir;
-    DatabaseSession session;
-    ASSERT_TRUE(session.open(dir.filePath("c.flab"), true));
-    AnalysisRunner runner(session);
-    QString failure;
-    int finished = 0;
-    bool lastFromCache = false;
-    QObject::connect(&runner, &AnalysisRunner::failed,
-                     [&](const QString&, const QString& m) { failure = m; });
-    QObject::connect(&runner, &AnalysisRunner::finished,
-                     [&](const QString&, const Json&, bool cached) {
-                         ++finished;
-                         lastFromCache = cached;
-                     });
-    Json inputs{Json::Object{}};
-    inputs["n"] = Json(3);
-    // A job that would run forever unless cancelled.
-    runner.start("t", "test_job", inputs, [](const ProgressCallback& p) -> Json {
-        for (;;) {
-            if (!p(0.5, "spinning")) throw Cancelled();
-            QThread::msleep(1);
-        }
-    });
-    EXPECT_TRUE(runner.isRunning());
-    runner.cancel();
-    runner.waitForIdle();
-    EXPECT_EQ(failure, "cancelled by the user");
-    EXPECT_EQ(finished, 0);
-    runner.start("t", "test_job", inputs, [](const ProgressCallback&) { return Json(42); });
-    runner.waitForIdle();
-    EXPECT_EQ(finished, 1);
-    EXPECT_FALSE(lastFromCache);
-    runner.start("t", "test_job", inputs,
-                 [](const ProgressCallback&) -> Json { throw std::runtime_error("not cached"); });
-    EXPECT_FALSE(runner.isRunning());
-    EXPECT_EQ(finished, 2);
-    EXPECT_TRUE(lastFromCache);
-    EXPECT_EQ(runner.cacheHits(), 1);
 }
 
 TEST_F(Lab, SeriesPlotExportsAreTheReportDrawingAndLogAxesToggle) {

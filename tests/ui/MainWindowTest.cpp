@@ -1,10 +1,10 @@
 #include "ui/MainWindow.h"
-#include "SamplePlots.h"
-#include "SampleSnapshot.h"
 #include "ui/plots/PlotBuilder.h"
 #include "ui/plots/PlotView.h"
 #include "ui/project/PropertiesPanel.h"
 #include "ui/project/RecentDatabases.h"
+#include "ui/support/SamplePlots.h"
+#include "ui/support/SampleSnapshot.h"
 
 #include <QAction>
 #include <QFileInfo>

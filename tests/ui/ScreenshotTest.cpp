@@ -3,10 +3,6 @@
 // xvfb-run). Skipped on the offscreen platform (no display) unless FLUTTERLAB_REQUIRE_DISPLAY is
 // set, in which case a missing display is a failure. A plot whose canvas shows none of its
 // series' colours counts as rendered empty and fails the test.
-#include "LabFixture.h"
-#include "SamplePlots.h"
-#include "SampleSnapshot.h"
-#include "TestSupport.h"
 #include "db/SeriesRepository.h"
 #include "db/StaticTestRepository.h"
 #include "db/VibrationRepository.h"
@@ -17,6 +13,10 @@
 #include "ui/editors/Editors.h"
 #include "ui/editors/RunLogForm.h"
 #include "ui/plots/PlotView.h"
+#include "ui/support/LabFixture.h"
+#include "ui/support/SamplePlots.h"
+#include "ui/support/SampleSnapshot.h"
+#include "ui/support/TestSupport.h"
 #include "ui/views/ModelOptionsPanel.h"
 #include "ui/views/ReportExportPanel.h"
 #include "ui/views/SeriesView.h"

@@ -1,10 +1,10 @@
 #pragma once
-// Runs analyses in the background (issue 8 §5): QtConcurrent::run on the global pool with a
-// ProgressCallback that reports through queued signals (the GUI thread never waits) and
-// returns false once cancel() was asked, so the core throws Cancelled. One job per owner (a
-// view): starting a job for an owner cancels that owner's previous job, other owners' jobs
-// keep running. Results are cached by input hash in db::PredictionCache on the GUI thread
-// (the db connection never leaves it): a cache hit finishes at once, without a thread.
+// Runs analyses in the background (docs/ui/application.md, Analyses): QtConcurrent::run on the
+// global pool with a ProgressCallback that reports through queued signals (the GUI thread never
+// waits) and returns false once cancel() was asked, so the core throws Cancelled. One job per owner
+// (a view): starting a job for an owner cancels that owner's previous job, other owners' jobs keep
+// running. Results are cached by input hash in db::PredictionCache on the GUI thread (the db
+// connection never leaves it): a cache hit finishes at once, without a thread.
 #include "core/io/Json.h"
 #include "core/numerics/SolverStatus.h"
 

@@ -1,8 +1,8 @@
 #pragma once
-// The model options of a test series' predictions (issue 8 §5): modes, cubic stiffening,
-// nonlinear aerodynamics (static stall curves + ONERA; off = linear strip theory for the steady
-// lines and no harmonic-balance boundary), spanwise lift drop (C-2), finite-span reduction
-// (C-3), exact angle, curve and ONERA sets. Kept in the series' own `model_options_json`
+// The model options of a test series' predictions (docs/ui/application.md, Analyses): modes, cubic
+// stiffening, nonlinear aerodynamics (static stall curves + ONERA; off = linear strip theory for
+// the steady lines and no harmonic-balance boundary), spanwise lift drop (C-2), finite-span
+// reduction (C-3), exact angle, curve and ONERA sets. Kept in the series' own `model_options_json`
 // (SeriesRepository), the object the report reads too (ReportComposer's configFor, keys in
 // docs/cli/report.md), so the GUI and the report predict with the same options. Storing
 // merges: keys the GUI does not show (air_density, ug_k_min, ...) are kept. Databases whose

@@ -1,5 +1,5 @@
 #pragma once
-// File ▸ Export ▸ Report in the background (issue 9 §5): ui::writeReport runs on a
+// File ▸ Export ▸ Report in the background: ui::writeReport runs on a
 // QtConcurrent worker that opens its OWN db::Database on the file (connections are per thread;
 // no creation, no migration, no recovery of running runs: the GUI's connection owns those),
 // with a ProgressCallback that reports through queued signals and returns false once cancel()

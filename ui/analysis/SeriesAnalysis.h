@@ -1,5 +1,5 @@
 #pragma once
-// The predictions a test series' plots overlay on its runs (issue 8 §4, thesis Figures
+// The predictions a test series' plots overlay on its runs (thesis Figures
 // 18-20), computed from plain inputs so that it runs on a worker thread (no db, no Qt):
 // steady tip deflection/twist against root angle on each velocity line (core/aeroelastic
 // steadyOverRootAngle, or the linear strip-theory solution when nonlinear aerodynamics is off),

@@ -1,5 +1,5 @@
 #pragma once
-// The undoable writes of the editors (issue 8 §2), each in one db::Transaction through the
+// The undoable writes of the editors, each in one db::Transaction through the
 // repositories (EntityRecord.h), each emitting the session's changed() so the tree and the
 // plots reload. The first redo() is the write the editor already did.
 //   CreateCommand: undo() removes the entity (the repository refuses, naming the dependents,

@@ -1,5 +1,5 @@
 #pragma once
-// The open database of the desktop application (issue 8 §1): one db::Database on the GUI
+// The open database of the desktop application: one db::Database on the GUI
 // thread (db connections are thread-affine; background analyses get plain inputs, never the
 // connection). Emits changed() after every write so views reload their data.
 #include "db/Database.h"

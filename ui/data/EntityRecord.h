@@ -1,5 +1,5 @@
 #pragma once
-// One stored entity of the lab database as the undo commands keep it (issue 8 §2): the core
+// One stored entity of the lab database as the undo commands keep it: the core
 // record with its id (or its name / code for materials and specimens). insert / update /
 // remove go through the entity's repository (db/ validates and names what depends on an
 // entity it refuses to remove).

@@ -1,9 +1,9 @@
 #pragma once
-// Fills the project tree's ProjectSnapshot from an open database (issue 8 §1), through the
+// Fills the project tree's ProjectSnapshot from an open database, through the
 // repositories only.
 // Numbers are shown in lab units (mm, g, deg, m/s) via core/common/Units.h; a material whose
-// status is `assumed` and a run marked `simulated` carry that provenance (issue 8 §6), and a
-// specimen built from an assumed material carries "assumed" too.
+// status is `assumed` and a record marked `simulated` carry that provenance (flagged in the
+// tree), and a specimen built from an assumed material carries "assumed" too.
 //
 // Ids: specimens, tests, series, runs, gauges, calibrations: their row ids. Materials and
 // airfoil frames have no id in the repositories' API: their position (1-based) in the

@@ -1,9 +1,10 @@
 #pragma once
-// The editors of every entity the project tree shows (issue 8 §2), made by makeEditor: an
-// EntityEditor with the kind's fields, its builder and its shower — a new entity, or a stored
-// one after EntityEditor::edit(record) (not strain gauges: db/ cannot update them). Each one takes
-// lab units (mm, g, deg, GPa/MPa for moduli) and stores SI via core/common/Units.h; the records'
-// validate() and the repositories decide what is valid (the same rules as db/).
+// The editors of every entity the project tree shows (docs/ui/application.md, Editors and
+// undo), made by makeEditor: an EntityEditor with the kind's fields, its builder and its
+// shower — a new entity, or a stored one after EntityEditor::edit(record), strain gauges
+// included (GaugeRepository::update). Each one takes lab units (mm, g, deg, GPa/MPa for
+// moduli) and stores SI via core/common/Units.h; the records' validate() and the repositories
+// decide what is valid (the same rules as db/).
 //   Material: ply or isotropic.  Specimen.  StrainGauge, StaticTest (points one per line:
 //   "load_g, bending, torsion[, deflection_mm, twist_deg]", the load as the mass hung in grams),
 //   VibrationTest (modes one per line: "label, frequency_Hz[, damping_ratio]"), TestSeries:

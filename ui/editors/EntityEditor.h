@@ -1,11 +1,11 @@
 #pragma once
-// Base of the entity editors (issue 8 §2). A new entity: save() builds the record from the
-// form (lab units -> SI), inserts it through its repository in one db::Transaction and pushes
-// a CreateCommand (undo removes it). An existing one (edit(record): the form shows it): save()
-// builds the record over the stored one (fields the form does not show are kept), updates it
-// through the repository and pushes an UpdateCommand (undo writes the previous record back).
-// The records' validate() and the repositories judge; on an InputError nothing is written
-// and the message is shown next to the field it names.
+// Base of the entity editors (docs/ui/application.md, Editors and undo). A new entity: save()
+// builds the record from the form (lab units -> SI), inserts it through its repository in one
+// db::Transaction and pushes a CreateCommand (undo removes it). An existing one (edit(record): the
+// form shows it): save() builds the record over the stored one (fields the form does not show are
+// kept), updates it through the repository and pushes an UpdateCommand (undo writes the previous
+// record back). The records' validate() and the repositories judge; on an InputError nothing is
+// written and the message is shown next to the field it names.
 #include "db/Connection.h"
 #include "ui/data/EntityRecord.h"
 #include "ui/editors/EntityForm.h"

@@ -1,5 +1,5 @@
 #pragma once
-// A form of labelled fields, each with its validation message right under it (issue 8 §2).
+// A form of labelled fields, each with its validation message right under it.
 // Numbers are typed in lab units (the unit is shown after the field) and read back in SI by
 // the editor through core/common/Units.h. showError(InputError) puts the record's validate()
 // message next to the field the error names (matched on the field's `match` words, the

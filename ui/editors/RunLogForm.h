@@ -1,11 +1,11 @@
 #pragma once
-// Run logging for a tunnel session (issue 8 §3). A run in a few keystrokes: velocity [m/s] or
-// the alcohol manometer reading [in] (core/calibration/Manometer.h, air at the stated
-// temperature and pressure), root angle [deg], mean and oscillation bridge readings (converted
-// with the specimen's current calibrations when there are any) or tip values typed in mm/deg
-// directly, or a time-history CSV reduced on the spot (core/signal Reduction: bending/torsion
-// channels), flutter observed, notes. Ctrl+Return saves it at once as `running`; Complete and
-// Abort (with a reason) finish it explicitly. Every write is undoable (CreateCommand,
+// Run logging for a tunnel session (docs/ui/application.md, Run logging). A run in a few
+// keystrokes: velocity [m/s] or the alcohol manometer reading [in] (core/calibration/Manometer.h,
+// air at the stated temperature and pressure), root angle [deg], mean and oscillation bridge
+// readings (converted with the specimen's current calibrations when there are any) or tip values
+// typed in mm/deg directly, or a time-history CSV reduced on the spot (core/signal Reduction:
+// bending/torsion channels), flutter observed, notes. Ctrl+Return saves it at once as `running`;
+// Complete and Abort (with a reason) finish it explicitly. Every write is undoable (CreateCommand,
 // RunUpdateCommand) and the session's changed() makes the series plot redraw.
 #include "core/lab/LabRecords.h"
 #include "ui/editors/EntityForm.h"

@@ -1,7 +1,8 @@
 #pragma once
-// The one plot builder (issue 8 §4): a PlotSpec becomes a configured QwtPlot. The screen
-// (PlotView) and the report renderer (ui/report) both go through build()/populate(), so a plot
-// exported from the screen and one drawn in a report are the same drawing.
+// The one plot builder (docs/ui/plots-and-reports.md, Plots): a PlotSpec becomes a configured
+// QwtPlot. The screen (PlotView) and the report renderer (ui/report) both go through
+// build()/populate(), so a plot exported from the screen and one drawn in a report are the same
+// drawing.
 #include "ui/plots/PlotSpec.h"
 
 #include <QFont>

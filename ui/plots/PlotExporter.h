@@ -1,8 +1,8 @@
 #pragma once
-// Export of a QwtPlot to PNG, SVG or PDF (issue 8 §4, issue 9 §2). The plot is resized to the
-// requested size before rendering (layout as on paper, not as on screen), rendered through
-// QwtPlotRenderer, and the file written atomically. Pens are set explicitly by PlotBuilder
-// (never cosmetic) so vector output scales consistently.
+// Export of a QwtPlot to PNG, SVG or PDF (File ▸ Export ▸ Plot, and the reports' drawings). The
+// plot is resized to the requested size before rendering (layout as on paper, not as on screen),
+// rendered through QwtPlotRenderer, and the file written atomically. Pens are set explicitly by
+// PlotBuilder (never cosmetic) so vector output scales consistently.
 #include <QByteArray>
 #include <QSizeF>
 #include <QString>

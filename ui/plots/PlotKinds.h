@@ -1,5 +1,5 @@
 #pragma once
-// PlotSpec factories, one per correlation plot kind of issue 8 §4 (the thesis' Figures 14-26).
+// PlotSpec factories, one per correlation plot kind (the thesis' Figures 14-26).
 // Inputs are plain vectors in SI units (m, rad, N, N·m, m/s, Hz); the factories convert to the
 // lab units the axes show (mm, deg) through core/common/Units.h and set titles, axes and styles.
 #include "ui/plots/PlotSpec.h"

@@ -1,5 +1,5 @@
 #pragma once
-// A plain description of one correlation plot (issue 8 §4): experiment as symbols, predictions as
+// A plain description of one correlation plot: experiment as symbols, predictions as
 // lines, provenance badges. No Qwt here: PlotBuilder turns a PlotSpec into a QwtPlot, both for the
 // screen and for the report renderer, so the two are the same drawing by construction.
 //

@@ -1,7 +1,7 @@
 #pragma once
-// The project tree (issue 8 §1): materials; specimens -> static tests, calibrations, vibration
+// The project tree: materials; specimens -> static tests, calibrations, vibration
 // tests, test series -> runs; airfoil frames. Built from a ProjectSnapshot; entities flagged
-// "assumed" or "simulated" carry the flag in their label, tooltip and colour (issue 8 §6).
+// "assumed" or "simulated" carry the flag in their label, tooltip and colour.
 #include "ui/project/ProjectSnapshot.h"
 
 #include <QStandardItemModel>

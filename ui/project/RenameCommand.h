@@ -1,6 +1,6 @@
 #pragma once
 // Undoable edit of an entity's name in the project tree (the first of the editors' QUndoStack
-// commands; issue 8 §2). Undo restores the previous name. The index is persistent, so the
+// commands). Undo restores the previous name. The index is persistent, so the
 // command survives rows being added elsewhere in the tree.
 #include "ui/project/ProjectTreeModel.h"
 

@@ -1,5 +1,5 @@
 #pragma once
-// Predicted against measured, as report table rows (issue 9 §1). A missing prediction (the
+// Predicted against measured, as report table rows. A missing prediction (the
 // analysis did not converge) is written as text, never as a number.
 #include <QString>
 #include <QStringList>

@@ -1,8 +1,8 @@
 #pragma once
-// Correlation reports composed from the lab database (issue 9 §1): one per test series or per
-// specimen (all its tests). Reads the specimen, its materials, static tests, calibration
-// versions, vibration tests and series with their runs through the db repositories, runs the
-// predictions (core/structure, core/aeroelastic through core/correlation) and fills a
+// Correlation reports composed from the lab database (docs/ui/plots-and-reports.md): one per test
+// series or per specimen (all its tests). Reads the specimen, its materials, static tests,
+// calibration versions, vibration tests and series with their runs through the db repositories,
+// runs the predictions (core/structure, core/aeroelastic through core/correlation) and fills a
 // ReportDocument; the renderers (ReportPdf, ReportHtml, ReportCsv) turn it into files.
 //
 // Reproducible: nothing comes from the clock or the environment. The date is passed in

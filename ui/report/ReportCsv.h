@@ -1,5 +1,5 @@
 #pragma once
-// CSV of every report table (issue 9 §2): one RFC-4180 file per table, header row first, CRLF
+// CSV of every report table: one RFC-4180 file per table, header row first, CRLF
 // line ends, UTF-8 without BOM. Byte-identical for the same document.
 #include "ui/report/ReportDocument.h"
 

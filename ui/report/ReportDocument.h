@@ -1,5 +1,5 @@
 #pragma once
-// A plain description of a correlation report (issue 9): title block, sections of paragraphs,
+// A plain description of a correlation report: title block, sections of paragraphs,
 // tables and plots, and a notes list. Renderers (ReportPdf, ReportHtml, ReportCsv) turn it into
 // files; none of them adds anything not in the document (no clock, no environment), so the same
 // document always gives the same output.

@@ -1,5 +1,5 @@
 #pragma once
-// Self-contained HTML of a report (issue 9 §2): one file, CSS inline, plots as inline SVG drawn
+// Self-contained HTML of a report: one file, CSS inline, plots as inline SVG drawn
 // by the same PlotBuilder/PlotExporter as the screen, every user string escaped.
 #include "ui/plots/PlotExporter.h"
 #include "ui/report/ReportDocument.h"

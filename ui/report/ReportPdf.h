@@ -1,5 +1,5 @@
 #pragma once
-// PDF of a report (issue 9 §2): QPdfWriter + QTextDocument laid out on A4 pages, plots drawn as
+// PDF of a report: QPdfWriter + QTextDocument laid out on A4 pages, plots drawn as
 // vector graphics by QwtPlotRenderer (through PlotTextObject), text selectable, "page i of n"
 // footers. Deterministic: the PDF's creation date is the one given (default 2000-01-01), never
 // the clock, so the same document gives the same bytes.

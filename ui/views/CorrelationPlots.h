@@ -1,7 +1,7 @@
 #pragma once
-// Experiment against theory for the entities of the tree (issue 8 §4): builds the PlotSpecs
-// through the plot factories of PlotKinds.h from the database (repositories) and the cores.
-// Provenance (issue 8 §6): a specimen built from an `assumed` material gets a badge on every
+// Experiment against theory for the entities of the tree (docs/ui/application.md, Plots): builds
+// the PlotSpecs through the plot factories of PlotKinds.h from the database (repositories) and the
+// cores. Provenance (issue 8 §6): a specimen built from an `assumed` material gets a badge on every
 // plot of its numbers; simulated runs are PlotPoint::simulated (PlotBuilder badges them).
 #include "db/Database.h"
 #include "ui/analysis/SeriesAnalysis.h"

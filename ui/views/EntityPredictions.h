@@ -1,10 +1,10 @@
 #pragma once
-// The predictions the static-test, vibration-test and airfoil-frame views overlay (issue 8
-// §4-5), split so that they run on the AnalysisRunner: a PredictionRequest is read from the
-// database on the GUI thread (inputs copied into the job, cache key = what the result depends
-// on) and its job runs on a worker with no db and no Qt widgets. Results travel as JSON (so
-// db::PredictionCache can keep them) and are turned back into curves by the plot functions
-// of CorrelationPlots.h.
+// The predictions the static-test, vibration-test and airfoil-frame views overlay
+// (docs/ui/application.md, Plots and Analyses), split so that they run on the AnalysisRunner: a
+// PredictionRequest is read from the database on the GUI thread (inputs copied into the job, cache
+// key = what the result depends on) and its job runs on a worker with no db and no Qt widgets.
+// Results travel as JSON (so db::PredictionCache can keep them) and are turned back into curves by
+// the plot functions of CorrelationPlots.h.
 #include "core/structure/Specimen.h"
 #include "db/Database.h"
 #include "ui/analysis/AnalysisRunner.h"

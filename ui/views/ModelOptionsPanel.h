@@ -1,6 +1,6 @@
 #pragma once
-// The model options of one test series (issue 8 §5): edits a ModelOptions and emits
-// optionsChanged() after each change (the series view stores them and recomputes).
+// The model options of one test series (docs/ui/application.md, Analyses): edits a ModelOptions and
+// emits optionsChanged() after each change (the series view stores them and recomputes).
 #include "ui/analysis/ModelOptions.h"
 
 #include <QWidget>

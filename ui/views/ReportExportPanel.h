@@ -1,9 +1,9 @@
 #pragma once
-// The Export ▸ Report panel (issue 9 §5), a dock of the main window and never a modal dialog:
-// what is selected in the project tree (a series, or a specimen: all its tests), the format
-// (PDF, HTML, CSV) and the output path (typed, or chosen with a non-modal QFileDialog that
-// opens only when the panel is on screen), and Export. The window runs the export in the
-// background (ReportExportJob) and shows progress, Cancel and the result in the status bar.
+// The Export ▸ Report panel (docs/ui/application.md, Export ▸ Report), a dock of the main window
+// and never a modal dialog: what is selected in the project tree (a series, or a specimen: all its
+// tests), the format (PDF, HTML, CSV) and the output path (typed, or chosen with a non-modal
+// QFileDialog that opens only when the panel is on screen), and Export. The window runs the export
+// in the background (ReportExportJob) and shows progress, Cancel and the result in the status bar.
 #include "ui/report/ReportComposer.h"
 
 #include <QWidget>

@@ -1,9 +1,10 @@
 #pragma once
-// A test series at work (issue 8 §3-5): the run log form and the model options on the left,
-// the series' plots on the right (steady tip deflection and twist against root angle, U-g,
-// U-f, flutter boundary, LCO mean deflection, total tip angle and amplitudes). Every save reloads
-// the measured runs at once; the predictions are computed in the background (AnalysisRunner, cached
-// by input hash) and overlaid when they arrive; until then a badge says they are pending.
+// A test series at work (docs/ui/application.md, Run logging to Analyses): the run log form and the
+// model options on the left, the series' plots on the right (steady tip deflection and twist
+// against root angle, U-g, U-f, flutter boundary, LCO mean deflection, total tip angle and
+// amplitudes). Every save reloads the measured runs at once; the predictions are computed in the
+// background (AnalysisRunner, cached by input hash) and overlaid when they arrive; until then a
+// badge says they are pending.
 #include "ui/analysis/SeriesAnalysis.h"
 
 #include <QWidget>

@@ -1,8 +1,8 @@
-#include "SamplePlots.h"
-#include "TestSupport.h"
 #include "ui/plots/PlotBuilder.h"
 #include "ui/plots/PlotExporter.h"
 #include "ui/plots/PlotView.h"
+#include "ui/support/SamplePlots.h"
+#include "ui/support/TestSupport.h"
 
 #include <QFile>
 #include <QFileInfo>

@@ -1,12 +1,12 @@
 // Reports composed from a database built through the repositories (ReportTestDatabase).
 #include "ui/report/ReportComposer.h"
-#include "ReportTestDatabase.h"
-#include "SampleReport.h"
-#include "TestSupport.h"
 #include "db/Database.h"
 #include "ui/report/Comparison.h"
 #include "ui/report/ReportCsv.h"
 #include "ui/report/ReportHtml.h"
+#include "ui/support/ReportTestDatabase.h"
+#include "ui/support/SampleReport.h"
+#include "ui/support/TestSupport.h"
 
 #include <QDir>
 #include <QFile>

@@ -1,4 +1,4 @@
-#include "LabFixture.h"
+#include "ui/support/LabFixture.h"
 
 #include "db/DemoDatabase.h"
 #include "ui/editors/EntityForm.h"

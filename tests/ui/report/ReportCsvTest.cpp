@@ -1,6 +1,6 @@
 #include "ui/report/ReportCsv.h"
-#include "SampleReport.h"
 #include "core/io/Csv.h"
+#include "ui/support/SampleReport.h"
 
 #include <QFile>
 #include <QFileInfo>

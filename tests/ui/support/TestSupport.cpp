@@ -1,4 +1,4 @@
-#include "TestSupport.h"
+#include "ui/support/TestSupport.h"
 
 #include <QColor>
 #include <QProcess>

@@ -1,5 +1,5 @@
 #include "ui/report/ReportHtml.h"
-#include "SampleReport.h"
+#include "ui/support/SampleReport.h"
 
 #include <QFile>
 #include <QTemporaryDir>

@@ -1,7 +1,7 @@
-#include "SampleReport.h"
+#include "ui/support/SampleReport.h"
 
-#include "SamplePlots.h"
 #include "ui/report/Comparison.h"
+#include "ui/support/SamplePlots.h"
 
 #include <optional>
 

@@ -1,7 +1,7 @@
 #include "ui/plots/PlotBuilder.h"
-#include "SamplePlots.h"
 #include "ui/plots/PlotKinds.h"
 #include "ui/plots/ValuePicker.h"
+#include "ui/support/SamplePlots.h"
 
 #include <algorithm>
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-#include "ReportTestDatabase.h"
+#include "ui/support/ReportTestDatabase.h"
 
 #include "core/common/Units.h"
 #include "core/laminate/Material.h"

@@ -8,7 +8,7 @@
 
 namespace flutter::ui::test {
 
-// (file-name stem, spec) for each plot kind of issue 8 §4.
+// (file-name stem, spec) for each correlation plot kind of PlotKinds.h.
 std::vector<std::pair<QString, PlotSpec>> samplePlotKinds();
 
 // A load-deflection plot with measured points, a linear and a cubic-stiffening prediction.

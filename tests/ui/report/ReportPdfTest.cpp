@@ -1,6 +1,6 @@
 #include "ui/report/ReportPdf.h"
-#include "SampleReport.h"
-#include "TestSupport.h"
+#include "ui/support/SampleReport.h"
+#include "ui/support/TestSupport.h"
 
 #include <QDir>
 #include <QFile>

@@ -1,4 +1,4 @@
-#include "SamplePlots.h"
+#include "ui/support/SamplePlots.h"
 
 #include "core/common/Units.h"
 

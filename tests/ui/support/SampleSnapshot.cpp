@@ -1,4 +1,4 @@
-#include "SampleSnapshot.h"
+#include "ui/support/SampleSnapshot.h"
 
 namespace flutter::ui::test {
 

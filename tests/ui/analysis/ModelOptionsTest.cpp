@@ -1,11 +1,11 @@
 // The GUI's model options of a series live in the series' model_options_json, the object the
 // report reads: what the options panel stores is what the report predicts with.
 #include "ui/analysis/ModelOptions.h"
-#include "ReportTestDatabase.h"
 #include "db/Database.h"
 #include "db/MetadataRepository.h"
 #include "db/SeriesRepository.h"
 #include "ui/report/ReportComposer.h"
+#include "ui/support/ReportTestDatabase.h"
 
 #include <QTemporaryDir>
 #include <gtest/gtest.h>
