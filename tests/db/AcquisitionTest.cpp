@@ -142,6 +142,68 @@ TEST(Acquisition, VibrationCsvImportsAllOrNothing) {
     EXPECT_EQ(VibrationRepository(c).forSpecimen("W-0290").size(), 1u);
 }
 
+namespace {
+
+// The demo campaign's runs: every one simulated at the velocities of demoCampaignSeries(),
+// reduced through the calibration versions in force (the rig's output noise sets the
+// amplitude threshold), steady below the flutter onset and oscillating above it, at most the
+// last one aborted (diverged), and each one reduced again from its stored time histories.
+void checkDemoRuns(Connection& c, const std::vector<lab::WindTunnelRun>& runs,
+                   std::int64_t bendingCalibrationId, std::int64_t torsionCalibrationId,
+                   double outputNoiseV) {
+    const auto expected = demoCampaignSeries();
+    int steady = 0, unsteady = 0, aborted = 0;
+    bool sawUnsteady = false;
+    RunReductionSettings rs;
+    rs.amplitudeThreshold = 20 * outputNoiseV;
+    for (size_t i = 0; i < runs.size(); ++i) {
+        const auto& r = runs[i];
+        EXPECT_TRUE(r.simulated);
+        EXPECT_DOUBLE_EQ(r.velocity, expected.velocities[i]);
+        EXPECT_NE(r.notes.find("aeroelastic time marching"), std::string::npos) << r.notes;
+        if (r.status == lab::RunStatus::Aborted) {
+            // A diverged simulation stops the series: it can only be the last run.
+            ++aborted;
+            EXPECT_EQ(i + 1, runs.size());
+            EXPECT_NE(r.abortReason.find("simulated"), std::string::npos);
+            EXPECT_EQ(r.divergenceObserved, r.abortReason.find("diverged") != std::string::npos);
+            continue;
+        }
+        EXPECT_EQ(r.status, lab::RunStatus::Complete);
+        EXPECT_FALSE(r.divergenceObserved);
+        EXPECT_EQ(r.bendingCalibrationId, bendingCalibrationId);
+        EXPECT_EQ(r.torsionCalibrationId, torsionCalibrationId);
+        ASSERT_TRUE(r.tipTwistMean && r.tipTwistAmplitude);
+        // Steady below, unsteady above: once a run oscillates, the faster ones do too.
+        if (r.flutterObserved) {
+            ++unsteady;
+            sawUnsteady = true;
+            ASSERT_TRUE(r.frequency);
+            // Between the in-vacuo bending and torsion frequencies' range of a flutter mode.
+            EXPECT_GT(*r.frequency, 10.0);
+            EXPECT_LT(*r.frequency, 60.0);
+        } else {
+            ++steady;
+            EXPECT_FALSE(sawUnsteady)
+                << "steady run at " << r.velocity << " m/s after an unsteady one";
+            EXPECT_LT(*r.tipTwistAmplitude, units::degToRad(0.1));
+        }
+        // The steady mean twist grows with speed (aeroelastic amplification) on the steady runs.
+        if (i > 0 && !r.flutterObserved) {
+            EXPECT_GT(*r.tipTwistMean, *runs[i - 1].tipTwistMean);
+        }
+        // End to end from the stored time histories through the version in force.
+        const auto again = reduceStoredRun(c, r.id, rs);
+        EXPECT_NEAR(*again.run.tipTwistMean, *r.tipTwistMean, 1e-12);
+        EXPECT_EQ(again.run.flutterObserved, r.flutterObserved);
+    }
+    EXPECT_LE(aborted, 1);
+    EXPECT_GT(steady, 0);
+    EXPECT_GT(unsteady, 0);
+}
+
+}  // namespace
+
 TEST(Acquisition, DemoDatabaseHoldsTheSimulatedCampaignEndToEnd) {
     dbtest::TempFile f("acq_demo");
     std::vector<std::string> notes;
@@ -182,54 +244,8 @@ TEST(Acquisition, DemoDatabaseHoldsTheSimulatedCampaignEndToEnd) {
     const auto expected = demoCampaignSeries();
     ASSERT_GE(runs.size(), 3u);
     ASSERT_LE(runs.size(), expected.velocities.size());
-    int steady = 0, unsteady = 0, aborted = 0;
-    bool sawUnsteady = false;
-    RunReductionSettings rs;
-    rs.amplitudeThreshold = 20 * rig.instrument.outputNoiseV;
-    for (size_t i = 0; i < runs.size(); ++i) {
-        const auto& r = runs[i];
-        EXPECT_TRUE(r.simulated);
-        EXPECT_DOUBLE_EQ(r.velocity, expected.velocities[i]);
-        EXPECT_NE(r.notes.find("aeroelastic time marching"), std::string::npos) << r.notes;
-        if (r.status == lab::RunStatus::Aborted) {
-            // A diverged simulation stops the series: it can only be the last run.
-            ++aborted;
-            EXPECT_EQ(i + 1, runs.size());
-            EXPECT_NE(r.abortReason.find("simulated"), std::string::npos);
-            EXPECT_EQ(r.divergenceObserved, r.abortReason.find("diverged") != std::string::npos);
-            continue;
-        }
-        EXPECT_EQ(r.status, lab::RunStatus::Complete);
-        EXPECT_FALSE(r.divergenceObserved);
-        EXPECT_EQ(r.bendingCalibrationId, cal->bending.id);
-        EXPECT_EQ(r.torsionCalibrationId, cal->torsion.id);
-        ASSERT_TRUE(r.tipTwistMean && r.tipTwistAmplitude);
-        // Steady below, unsteady above: once a run oscillates, the faster ones do too.
-        if (r.flutterObserved) {
-            ++unsteady;
-            sawUnsteady = true;
-            ASSERT_TRUE(r.frequency);
-            // Between the in-vacuo bending and torsion frequencies' range of a flutter mode.
-            EXPECT_GT(*r.frequency, 10.0);
-            EXPECT_LT(*r.frequency, 60.0);
-        } else {
-            ++steady;
-            EXPECT_FALSE(sawUnsteady)
-                << "steady run at " << r.velocity << " m/s after an unsteady one";
-            EXPECT_LT(*r.tipTwistAmplitude, units::degToRad(0.1));
-        }
-        // The steady mean twist grows with speed (aeroelastic amplification) on the steady runs.
-        if (i > 0 && !r.flutterObserved) {
-            EXPECT_GT(*r.tipTwistMean, *runs[i - 1].tipTwistMean);
-        }
-        // End to end from the stored time histories through the version in force.
-        const auto again = reduceStoredRun(c, r.id, rs);
-        EXPECT_NEAR(*again.run.tipTwistMean, *r.tipTwistMean, 1e-12);
-        EXPECT_EQ(again.run.flutterObserved, r.flutterObserved);
-    }
-    EXPECT_LE(aborted, 1);
-    EXPECT_GT(steady, 0);
-    EXPECT_GT(unsteady, 0);
+    ASSERT_NO_FATAL_FAILURE(
+        checkDemoRuns(c, runs, cal->bending.id, cal->torsion.id, rig.instrument.outputNoiseV));
     bool noted = false;
     for (const auto& n : notes) noted |= n.find("SIMULATED campaign") != std::string::npos;
     EXPECT_TRUE(noted);

@@ -255,12 +255,10 @@ TEST(SchemaV3, SaveCopyIsACompleteConsistentFileAndAtomic) {
     ::rmdir(dir.c_str());
 }
 
-TEST(SchemaV3, UpdatesRoundTripAndInvalidUpdatesWriteNothing) {
-    TempFile f("upd");
-    Database db(f.path);
-    auto& c = db.connection();
-    dbtest::fillBundled(c);
-    // Material by name.
+namespace {
+
+// Materials update by name.
+void updateMaterials(Connection& c) {
     MaterialRepository mr(c);
     auto ply = mr.library().plies.at(0);
     ply.E_L *= 1.05;
@@ -282,7 +280,10 @@ TEST(SchemaV3, UpdatesRoundTripAndInvalidUpdatesWriteNothing) {
     iso.density *= 1.1;
     mr.update(iso);
     EXPECT_EQ(mr.findIsotropic(iso.name)->density, iso.density);
-    // Specimen by code.
+}
+
+// Specimens update by code.
+void updateSpecimen(Connection& c) {
     SpecimenRepository sr(c);
     auto sp = *sr.find("W-0290");
     sp.measuredMass = 0.123;
@@ -297,7 +298,10 @@ TEST(SchemaV3, UpdatesRoundTripAndInvalidUpdatesWriteNothing) {
     auto noMat = sp;
     noMat.plyMaterial = "unobtainium";
     EXPECT_THROW(sr.update(noMat), InputError);
-    // Static test by id, points replaced.
+}
+
+// Static tests update by id, points replaced.
+void updateStaticTests(Connection& c) {
     StaticTestRepository tr(c);
     auto t = dbtest::staticTest("W-0290");
     t.id = tr.insert(t);
@@ -327,7 +331,10 @@ TEST(SchemaV3, UpdatesRoundTripAndInvalidUpdatesWriteNothing) {
     EXPECT_THROW(tr.update(clash), InputError);
     EXPECT_EQ(tr.find(t2.id)->points.size(), 4u);
     EXPECT_EQ(tr.find(t2.id)->label, "bending 2");
-    // Vibration test by id: modes, node lines and shape points replaced.
+}
+
+// Vibration test by id: modes, node lines and shape points replaced.
+void updateVibrationTest(Connection& c) {
     VibrationRepository vr(c);
     auto v = dbtest::vibration("W-0290");
     v.id = vr.insert(v);
@@ -342,7 +349,10 @@ TEST(SchemaV3, UpdatesRoundTripAndInvalidUpdatesWriteNothing) {
     badV.modes[0].frequency = -3;
     EXPECT_THROW(vr.update(badV), InputError);
     EXPECT_EQ(vr.find(v.id)->modes[0].frequency, 4.5);
-    // Series by id.
+}
+
+// Series update by id.
+void updateSeries(Connection& c) {
     SeriesRepository ser(c);
     auto s = dbtest::series("W-0290", "s1");
     s.id = ser.insert(s);
@@ -358,6 +368,20 @@ TEST(SchemaV3, UpdatesRoundTripAndInvalidUpdatesWriteNothing) {
     badS.name = "s2";  // taken
     EXPECT_THROW(ser.update(badS), InputError);
     EXPECT_EQ(ser.find(s.id)->name, "s1 renamed");
+}
+
+}  // namespace
+
+TEST(SchemaV3, UpdatesRoundTripAndInvalidUpdatesWriteNothing) {
+    TempFile f("upd");
+    Database db(f.path);
+    auto& c = db.connection();
+    dbtest::fillBundled(c);
+    ASSERT_NO_FATAL_FAILURE(updateMaterials(c));
+    ASSERT_NO_FATAL_FAILURE(updateSpecimen(c));
+    ASSERT_NO_FATAL_FAILURE(updateStaticTests(c));
+    ASSERT_NO_FATAL_FAILURE(updateVibrationTest(c));
+    ASSERT_NO_FATAL_FAILURE(updateSeries(c));
 }
 
 TEST(SchemaV3, RemoveRefusesWithDependentsAndNamesThem) {
@@ -511,26 +535,10 @@ TEST(SchemaV3, StaticTestLoadChordPositionMustLieInTheChord) {
     EXPECT_TRUE(StaticTestRepository(db.connection()).all().empty());
 }
 
-TEST(SchemaV3, CsvAndSpecimenJsonCarryTheNewFieldsAndModeShapesImport) {
-    TempFile a("csva"), b("csvb");
-    Database da(a.path), dbb(b.path);
-    auto& c = da.connection();
-    dbtest::fillBundled(c);
-    dbtest::fillBundled(dbb.connection());
-    auto t = dbtest::staticTest("W-0290");
-    t.simulated = true;
-    t.loadKind = lab::StaticLoadKind::Couple;
-    StaticTestRepository(c).insert(t);
-    auto s = dbtest::series("W-0290", "sim series");
-    s.simulated = true;
-    const auto sid = SeriesRepository(c).insert(s);
-    auto r = dbtest::run(sid, 1);
-    r.simulated = r.divergenceObserved = true;
-    r.status = lab::RunStatus::Aborted;
-    r.abortReason = "the wing diverged";
-    RunRepository(c).insert(r);
-    const auto vid = VibrationRepository(c).insert(dbtest::vibration("W-0290"));
-    // Mode shapes by CSV: mode by number and by label, mm, the test's specimen checked.
+namespace {
+
+// Mode shapes by CSV: mode by number and by label, mm, the test's specimen checked.
+void modeShapesImportByCsv(Connection& c, std::int64_t vid) {
     const std::string shapes = "specimen,test,mode,x_mm,y_mm,amplitude\n"
                                "W-0290," +
                                std::to_string(vid) +
@@ -561,15 +569,18 @@ TEST(SchemaV3, CsvAndSpecimenJsonCarryTheNewFieldsAndModeShapesImport) {
                                ",1,0,0,1\n"),
                  InputError);
     EXPECT_EQ(VibrationRepository(c).find(vid)->modes[0].shapePoints.size(), 1u);
-    // CSV export -> import into a second database carries the flags.
+}
+
+// CSV export -> import into a second database carries the flags.
+void csvCarriesTheFlags(Connection& c, Connection& other, const lab::StaticTest& t,
+                        std::int64_t vid) {
     const auto sp =
-        importCsv(dbb.connection(), CsvEntity::StaticPoints, exportCsv(c, CsvEntity::StaticPoints));
+        importCsv(other, CsvEntity::StaticPoints, exportCsv(c, CsvEntity::StaticPoints));
     EXPECT_EQ(sp.simulated, 4);
-    const auto rr = importCsv(dbb.connection(), CsvEntity::Runs, exportCsv(c, CsvEntity::Runs));
+    const auto rr = importCsv(other, CsvEntity::Runs, exportCsv(c, CsvEntity::Runs));
     EXPECT_EQ(rr.simulated, 1);
-    EXPECT_TRUE(StaticTestRepository(dbb.connection()).all().at(0).simulated);
-    EXPECT_EQ(StaticTestRepository(dbb.connection()).all().at(0).loadKind,
-              lab::StaticLoadKind::Couple);
+    EXPECT_TRUE(StaticTestRepository(other).all().at(0).simulated);
+    EXPECT_EQ(StaticTestRepository(other).all().at(0).loadKind, lab::StaticLoadKind::Couple);
     {  // an unknown load kind is refused, naming the column
         std::string bad = exportCsv(c, CsvEntity::StaticPoints);
         for (size_t at; (at = bad.find(",couple")) != std::string::npos;)
@@ -577,22 +588,25 @@ TEST(SchemaV3, CsvAndSpecimenJsonCarryTheNewFieldsAndModeShapesImport) {
         for (size_t at; (at = bad.find(t.label)) != std::string::npos;)
             bad.replace(at, t.label.size(), "other label");
         try {
-            importCsv(dbb.connection(), CsvEntity::StaticPoints, bad);
+            importCsv(other, CsvEntity::StaticPoints, bad);
             ADD_FAILURE() << "load kind 'torque' accepted";
         } catch (const InputError& e) {
             EXPECT_NE(std::string(e.what()).find("load_kind"), std::string::npos) << e.what();
         }
     }
-    const auto s2 = SeriesRepository(dbb.connection()).find("sim series");
+    const auto s2 = SeriesRepository(other).find("sim series");
     ASSERT_TRUE(s2);
     EXPECT_TRUE(s2->simulated);
-    const auto r2 = RunRepository(dbb.connection()).forSeries(s2->id).at(0);
+    const auto r2 = RunRepository(other).forSeries(s2->id).at(0);
     EXPECT_TRUE(r2.simulated);
     EXPECT_TRUE(r2.divergenceObserved);
     const std::string exported = exportCsv(c, CsvEntity::ModeShapes);
     EXPECT_NE(exported.find("W-0290," + std::to_string(vid) + ",2,200,76,1"), std::string::npos)
         << exported;
-    // Specimen JSON (format version 2) round-trips flags and shape points.
+}
+
+// Specimen JSON (format version 2) round-trips flags and shape points.
+void specimenJsonCarriesTheFlags(Connection& c) {
     auto k = dbtest::calibration("W-0290", 0.01);
     k.simulated = true;
     CalibrationRepository(c).insert(k);
@@ -604,6 +618,32 @@ TEST(SchemaV3, CsvAndSpecimenJsonCarryTheNewFieldsAndModeShapesImport) {
     EXPECT_EQ(exportSpecimenJson(cj, "W-0290"), doc);
     EXPECT_TRUE(CalibrationRepository(cj).all().at(0).simulated);
     EXPECT_EQ(VibrationRepository(cj).forSpecimen("W-0290").at(0).modes[1].shapePoints.size(), 2u);
+}
+
+}  // namespace
+
+TEST(SchemaV3, CsvAndSpecimenJsonCarryTheNewFieldsAndModeShapesImport) {
+    TempFile a("csva"), b("csvb");
+    Database da(a.path), dbb(b.path);
+    auto& c = da.connection();
+    dbtest::fillBundled(c);
+    dbtest::fillBundled(dbb.connection());
+    auto t = dbtest::staticTest("W-0290");
+    t.simulated = true;
+    t.loadKind = lab::StaticLoadKind::Couple;
+    StaticTestRepository(c).insert(t);
+    auto s = dbtest::series("W-0290", "sim series");
+    s.simulated = true;
+    const auto sid = SeriesRepository(c).insert(s);
+    auto r = dbtest::run(sid, 1);
+    r.simulated = r.divergenceObserved = true;
+    r.status = lab::RunStatus::Aborted;
+    r.abortReason = "the wing diverged";
+    RunRepository(c).insert(r);
+    const auto vid = VibrationRepository(c).insert(dbtest::vibration("W-0290"));
+    ASSERT_NO_FATAL_FAILURE(modeShapesImportByCsv(c, vid));
+    ASSERT_NO_FATAL_FAILURE(csvCarriesTheFlags(c, dbb.connection(), t, vid));
+    ASSERT_NO_FATAL_FAILURE(specimenJsonCarriesTheFlags(c));
 }
 
 TEST(SchemaV3, StrainGaugesUpdateAndRemoveLikeTheOtherEntities) {

@@ -50,6 +50,155 @@ protected:
         const auto tests = db::StaticTestRepository(conn()).forSpecimen(code);
         return saved && !tests.empty() ? tests.back().id : 0;
     }
+
+    // The steps of the editors test, one entity each: an invalid value is refused next to its
+    // field and writes nothing, a valid one is stored, undo writes the previous record back and
+    // redo the edited one (the mode-shape step checks what an edit keeps).
+
+    // Specimen: the chord; then Lab > Edit selected opens that same editor.
+    void editSpecimen() {
+        auto& c = conn();
+        const auto before = *db::SpecimenRepository(c).find("P-0290");
+        auto* sp = window().editEntity(NodeKind::Specimen, specimenId("P-0290"));
+        ASSERT_NE(sp, nullptr);
+        EXPECT_TRUE(sp->isEditing());
+        EXPECT_NEAR(sp->number("chord"), units::mToMm(before.chord), 1e-9);
+        fill(*sp, "chord", "-5");
+        EXPECT_FALSE(sp->save());
+        EXPECT_FALSE(sp->errorText("chord").isEmpty()) << sp->generalError().toStdString();
+        EXPECT_DOUBLE_EQ(db::SpecimenRepository(c).find("P-0290")->chord, before.chord)
+            << "nothing written";
+        fill(*sp, "chord", "80");
+        ASSERT_TRUE(sp->save()) << sp->generalError().toStdString();
+        EXPECT_NEAR(db::SpecimenRepository(c).find("P-0290")->chord, 0.080, 1e-12);
+        EXPECT_EQ(db::SpecimenRepository(c).find("P-0290")->layup, before.layup)
+            << "the other fields kept";
+        undo().undo();
+        EXPECT_DOUBLE_EQ(db::SpecimenRepository(c).find("P-0290")->chord, before.chord);
+        undo().redo();
+        EXPECT_NEAR(db::SpecimenRepository(c).find("P-0290")->chord, 0.080, 1e-12);
+
+        // Lab > Edit selected (Ctrl+E) opens the same editor for the node selected in the tree.
+        window().projectTree().setCurrentIndex(
+            window().projectModel().find(NodeKind::Specimen, specimenId("P-0290")));
+        auto* action = window().findChild<QAction*>("EditSelected");
+        ASSERT_NE(action, nullptr);
+        action->trigger();
+        EXPECT_EQ(window().tabs().currentWidget(), sp);
+    }
+
+    // Material: the first ply material's E_T.
+    void editPlyMaterial() {
+        auto& c = conn();
+        const auto ply = db::MaterialRepository(c).library().plies.at(0);
+        auto* m = window().editEntity(NodeKind::Material, 1);
+        ASSERT_NE(m, nullptr);
+        fill(*m, "E_T", "-1");
+        EXPECT_FALSE(m->save());
+        EXPECT_FALSE(m->errorText("E_T").isEmpty()) << m->generalError().toStdString();
+        EXPECT_DOUBLE_EQ(db::MaterialRepository(c).findPly(ply.name)->E_T, ply.E_T);
+        fill(*m, "E_T", "11");
+        ASSERT_TRUE(m->save()) << m->generalError().toStdString();
+        EXPECT_NEAR(db::MaterialRepository(c).findPly(ply.name)->E_T, 11e9, 1);
+        undo().undo();
+        EXPECT_DOUBLE_EQ(db::MaterialRepository(c).findPly(ply.name)->E_T, ply.E_T);
+        undo().redo();
+        EXPECT_NEAR(db::MaterialRepository(c).findPly(ply.name)->E_T, 11e9, 1);
+    }
+
+    // Static test: the label and a point.
+    void editStaticTest() {
+        auto& c = conn();
+        const auto sid = newStaticTest("P-0290");
+        ASSERT_NE(sid, 0);
+        auto* st = window().editEntity(NodeKind::StaticTest, sid);
+        ASSERT_NE(st, nullptr);
+        fill(*st, "points", "0, 0, 0\nfifty, 0.1, 0.01");
+        EXPECT_FALSE(st->save());
+        EXPECT_FALSE(st->errorText("points").isEmpty());
+        EXPECT_EQ(db::StaticTestRepository(c).find(sid)->points.size(), 2u);
+        fill(*st, "points", "0, 0, 0\n100, 0.1, 0.01\n200, 0.2, 0.02");
+        fill(*st, "label", "edited");
+        ASSERT_TRUE(st->save()) << st->generalError().toStdString();
+        EXPECT_EQ(db::StaticTestRepository(c).find(sid)->label, "edited");
+        EXPECT_EQ(db::StaticTestRepository(c).find(sid)->points.size(), 3u);
+        undo().undo();
+        EXPECT_EQ(db::StaticTestRepository(c).find(sid)->label, "edit me");
+        EXPECT_EQ(db::StaticTestRepository(c).find(sid)->points.size(), 2u);
+        undo().redo();
+        EXPECT_EQ(db::StaticTestRepository(c).find(sid)->label, "edited");
+    }
+
+    // Vibration test: a frequency.
+    void editVibrationTest() {
+        auto& c = conn();
+        auto* vn = window().openEditor(EditorKind::VibrationTest, "P-0290");
+        fill(*vn, "modes", "1B, 7.9\n1T, 40");
+        ASSERT_TRUE(vn->save()) << vn->generalError().toStdString();
+        const auto vid = db::VibrationRepository(c).forSpecimen("P-0290").back().id;
+        auto* v = window().editEntity(NodeKind::VibrationTest, vid);
+        ASSERT_NE(v, nullptr);
+        fill(*v, "modes", "1B, -7.9\n1T, 40");
+        EXPECT_FALSE(v->save());
+        EXPECT_FALSE(v->errorText("modes").isEmpty()) << v->generalError().toStdString();
+        EXPECT_DOUBLE_EQ(db::VibrationRepository(c).find(vid)->modes.at(0).frequency, 7.9);
+        fill(*v, "modes", "1B, 8.1\n1T, 40");
+        ASSERT_TRUE(v->save()) << v->generalError().toStdString();
+        EXPECT_DOUBLE_EQ(db::VibrationRepository(c).find(vid)->modes.at(0).frequency, 8.1);
+        undo().undo();
+        EXPECT_DOUBLE_EQ(db::VibrationRepository(c).find(vid)->modes.at(0).frequency, 7.9);
+        undo().redo();
+        EXPECT_DOUBLE_EQ(db::VibrationRepository(c).find(vid)->modes.at(0).frequency, 8.1);
+    }
+
+    // A stored vibration test with measured node lines and mode shapes (the demo's simulated
+    // campaign): editing a frequency keeps them, and its simulated flag.
+    void editStoredModeShapes() {
+        auto& c = conn();
+        for (const auto& sp : db::SpecimenRepository(c).all())
+            for (const auto& stored : db::VibrationRepository(c).forSpecimen(sp.code)) {
+                if (stored.modes.empty() || stored.modes[0].shapePoints.empty()) continue;
+                auto* ve = window().editEntity(NodeKind::VibrationTest, stored.id);
+                ASSERT_NE(ve, nullptr);
+                QStringList lines = ve->text("modes").split('\n');
+                lines[0] = QString::fromStdString(stored.modes[0].label) + ", 12.5";
+                fill(*ve, "modes", lines.join('\n'));
+                ASSERT_TRUE(ve->save()) << ve->generalError().toStdString();
+                const auto after = *db::VibrationRepository(c).find(stored.id);
+                EXPECT_DOUBLE_EQ(after.modes[0].frequency, 12.5);
+                ASSERT_EQ(after.modes.size(), stored.modes.size());
+                for (std::size_t k = 0; k < after.modes.size(); ++k) {
+                    EXPECT_EQ(after.modes[k].shapePoints.size(),
+                              stored.modes[k].shapePoints.size());
+                    EXPECT_EQ(after.modes[k].nodeLine.size(), stored.modes[k].nodeLine.size());
+                }
+                EXPECT_EQ(after.simulated, stored.simulated);
+                return;
+            }
+        ADD_FAILURE() << "the demo has no vibration test with mode shapes";
+    }
+
+    // Series: the name (model options and the other fields the form does not show are kept).
+    void editSeries() {
+        auto& c = conn();
+        const auto series = db::SeriesRepository(c).forSpecimen("W-0290").at(0);
+        auto* se = window().editEntity(NodeKind::TestSeries, series.id);
+        ASSERT_NE(se, nullptr);
+        fill(*se, "name", "");
+        EXPECT_FALSE(se->save());
+        EXPECT_FALSE(se->errorText("name").isEmpty()) << se->generalError().toStdString();
+        EXPECT_EQ(db::SeriesRepository(c).find(series.id)->name, series.name);
+        fill(*se, "name", "renamed series");
+        ASSERT_TRUE(se->save()) << se->generalError().toStdString();
+        const auto renamed = *db::SeriesRepository(c).find(series.id);
+        EXPECT_EQ(renamed.name, "renamed series");
+        EXPECT_EQ(renamed.modelOptionsJson, series.modelOptionsJson);
+        EXPECT_EQ(renamed.simulated, series.simulated);
+        undo().undo();
+        EXPECT_EQ(db::SeriesRepository(c).find(series.id)->name, series.name);
+        undo().redo();
+        EXPECT_EQ(db::SeriesRepository(c).find(series.id)->name, "renamed series");
+    }
 };
 
 }  // namespace
@@ -141,133 +290,12 @@ TEST_F(LabEdit, UndoThatDbRefusesIsSaidAndKeepsTheEntity) {
 }
 
 TEST_F(LabEdit, EditorsEditStoredEntitiesWithUndoRedoAndRejectInvalidEdits) {
-    auto& c = conn();
-    // Specimen: the chord.
-    const auto before = *db::SpecimenRepository(c).find("P-0290");
-    auto* sp = window().editEntity(NodeKind::Specimen, specimenId("P-0290"));
-    ASSERT_NE(sp, nullptr);
-    EXPECT_TRUE(sp->isEditing());
-    EXPECT_NEAR(sp->number("chord"), units::mToMm(before.chord), 1e-9);
-    fill(*sp, "chord", "-5");
-    EXPECT_FALSE(sp->save());
-    EXPECT_FALSE(sp->errorText("chord").isEmpty()) << sp->generalError().toStdString();
-    EXPECT_DOUBLE_EQ(db::SpecimenRepository(c).find("P-0290")->chord, before.chord)
-        << "nothing written";
-    fill(*sp, "chord", "80");
-    ASSERT_TRUE(sp->save()) << sp->generalError().toStdString();
-    EXPECT_NEAR(db::SpecimenRepository(c).find("P-0290")->chord, 0.080, 1e-12);
-    EXPECT_EQ(db::SpecimenRepository(c).find("P-0290")->layup, before.layup)
-        << "the other fields kept";
-    undo().undo();
-    EXPECT_DOUBLE_EQ(db::SpecimenRepository(c).find("P-0290")->chord, before.chord);
-    undo().redo();
-    EXPECT_NEAR(db::SpecimenRepository(c).find("P-0290")->chord, 0.080, 1e-12);
-
-    // Lab > Edit selected (Ctrl+E) opens the same editor for the node selected in the tree.
-    window().projectTree().setCurrentIndex(
-        window().projectModel().find(NodeKind::Specimen, specimenId("P-0290")));
-    auto* action = window().findChild<QAction*>("EditSelected");
-    ASSERT_NE(action, nullptr);
-    action->trigger();
-    EXPECT_EQ(window().tabs().currentWidget(), sp);
-
-    // Material: the first ply material's E_T.
-    const auto ply = db::MaterialRepository(c).library().plies.at(0);
-    auto* m = window().editEntity(NodeKind::Material, 1);
-    ASSERT_NE(m, nullptr);
-    fill(*m, "E_T", "-1");
-    EXPECT_FALSE(m->save());
-    EXPECT_FALSE(m->errorText("E_T").isEmpty()) << m->generalError().toStdString();
-    EXPECT_DOUBLE_EQ(db::MaterialRepository(c).findPly(ply.name)->E_T, ply.E_T);
-    fill(*m, "E_T", "11");
-    ASSERT_TRUE(m->save()) << m->generalError().toStdString();
-    EXPECT_NEAR(db::MaterialRepository(c).findPly(ply.name)->E_T, 11e9, 1);
-    undo().undo();
-    EXPECT_DOUBLE_EQ(db::MaterialRepository(c).findPly(ply.name)->E_T, ply.E_T);
-    undo().redo();
-    EXPECT_NEAR(db::MaterialRepository(c).findPly(ply.name)->E_T, 11e9, 1);
-
-    // Static test: the label and a point.
-    const auto sid = newStaticTest("P-0290");
-    ASSERT_NE(sid, 0);
-    auto* st = window().editEntity(NodeKind::StaticTest, sid);
-    ASSERT_NE(st, nullptr);
-    fill(*st, "points", "0, 0, 0\nfifty, 0.1, 0.01");
-    EXPECT_FALSE(st->save());
-    EXPECT_FALSE(st->errorText("points").isEmpty());
-    EXPECT_EQ(db::StaticTestRepository(c).find(sid)->points.size(), 2u);
-    fill(*st, "points", "0, 0, 0\n100, 0.1, 0.01\n200, 0.2, 0.02");
-    fill(*st, "label", "edited");
-    ASSERT_TRUE(st->save()) << st->generalError().toStdString();
-    EXPECT_EQ(db::StaticTestRepository(c).find(sid)->label, "edited");
-    EXPECT_EQ(db::StaticTestRepository(c).find(sid)->points.size(), 3u);
-    undo().undo();
-    EXPECT_EQ(db::StaticTestRepository(c).find(sid)->label, "edit me");
-    EXPECT_EQ(db::StaticTestRepository(c).find(sid)->points.size(), 2u);
-    undo().redo();
-    EXPECT_EQ(db::StaticTestRepository(c).find(sid)->label, "edited");
-
-    // Vibration test: a frequency.
-    auto* vn = window().openEditor(EditorKind::VibrationTest, "P-0290");
-    fill(*vn, "modes", "1B, 7.9\n1T, 40");
-    ASSERT_TRUE(vn->save()) << vn->generalError().toStdString();
-    const auto vid = db::VibrationRepository(c).forSpecimen("P-0290").back().id;
-    auto* v = window().editEntity(NodeKind::VibrationTest, vid);
-    ASSERT_NE(v, nullptr);
-    fill(*v, "modes", "1B, -7.9\n1T, 40");
-    EXPECT_FALSE(v->save());
-    EXPECT_FALSE(v->errorText("modes").isEmpty()) << v->generalError().toStdString();
-    EXPECT_DOUBLE_EQ(db::VibrationRepository(c).find(vid)->modes.at(0).frequency, 7.9);
-    fill(*v, "modes", "1B, 8.1\n1T, 40");
-    ASSERT_TRUE(v->save()) << v->generalError().toStdString();
-    EXPECT_DOUBLE_EQ(db::VibrationRepository(c).find(vid)->modes.at(0).frequency, 8.1);
-    undo().undo();
-    EXPECT_DOUBLE_EQ(db::VibrationRepository(c).find(vid)->modes.at(0).frequency, 7.9);
-    undo().redo();
-    EXPECT_DOUBLE_EQ(db::VibrationRepository(c).find(vid)->modes.at(0).frequency, 8.1);
-
-    // A stored vibration test with measured node lines and mode shapes (the demo's simulated
-    // campaign): editing a frequency keeps them, and its simulated flag.
-    for (const auto& sp : db::SpecimenRepository(c).all())
-        for (const auto& stored : db::VibrationRepository(c).forSpecimen(sp.code)) {
-            if (stored.modes.empty() || stored.modes[0].shapePoints.empty()) continue;
-            auto* ve = window().editEntity(NodeKind::VibrationTest, stored.id);
-            ASSERT_NE(ve, nullptr);
-            QStringList lines = ve->text("modes").split('\n');
-            lines[0] = QString::fromStdString(stored.modes[0].label) + ", 12.5";
-            fill(*ve, "modes", lines.join('\n'));
-            ASSERT_TRUE(ve->save()) << ve->generalError().toStdString();
-            const auto after = *db::VibrationRepository(c).find(stored.id);
-            EXPECT_DOUBLE_EQ(after.modes[0].frequency, 12.5);
-            ASSERT_EQ(after.modes.size(), stored.modes.size());
-            for (std::size_t k = 0; k < after.modes.size(); ++k) {
-                EXPECT_EQ(after.modes[k].shapePoints.size(), stored.modes[k].shapePoints.size());
-                EXPECT_EQ(after.modes[k].nodeLine.size(), stored.modes[k].nodeLine.size());
-            }
-            EXPECT_EQ(after.simulated, stored.simulated);
-            goto shapesChecked;
-        }
-    ADD_FAILURE() << "the demo has no vibration test with mode shapes";
-shapesChecked:
-
-    // Series: the name (model options and the other fields the form does not show are kept).
-    const auto series = db::SeriesRepository(c).forSpecimen("W-0290").at(0);
-    auto* se = window().editEntity(NodeKind::TestSeries, series.id);
-    ASSERT_NE(se, nullptr);
-    fill(*se, "name", "");
-    EXPECT_FALSE(se->save());
-    EXPECT_FALSE(se->errorText("name").isEmpty()) << se->generalError().toStdString();
-    EXPECT_EQ(db::SeriesRepository(c).find(series.id)->name, series.name);
-    fill(*se, "name", "renamed series");
-    ASSERT_TRUE(se->save()) << se->generalError().toStdString();
-    const auto renamed = *db::SeriesRepository(c).find(series.id);
-    EXPECT_EQ(renamed.name, "renamed series");
-    EXPECT_EQ(renamed.modelOptionsJson, series.modelOptionsJson);
-    EXPECT_EQ(renamed.simulated, series.simulated);
-    undo().undo();
-    EXPECT_EQ(db::SeriesRepository(c).find(series.id)->name, series.name);
-    undo().redo();
-    EXPECT_EQ(db::SeriesRepository(c).find(series.id)->name, "renamed series");
+    ASSERT_NO_FATAL_FAILURE(editSpecimen());
+    ASSERT_NO_FATAL_FAILURE(editPlyMaterial());
+    ASSERT_NO_FATAL_FAILURE(editStaticTest());
+    ASSERT_NO_FATAL_FAILURE(editVibrationTest());
+    ASSERT_NO_FATAL_FAILURE(editStoredModeShapes());
+    ASSERT_NO_FATAL_FAILURE(editSeries());
 }
 
 TEST_F(LabEdit, SimulatedRecordsAreFlaggedFromTheirFields) {

@@ -70,6 +70,125 @@ protected:
     }
 
     QString dir_;
+
+    // ApplicationViews: the window its steps shoot (1280x800), and the data pixels each plot
+    // in the picture must have. Node lines are thin dashed polylines: fewer coloured pixels
+    // than symbols, still far more than the 0-5 stray pixels of an empty canvas.
+    LabWindow* app_ = nullptr;
+    int minPixels_ = kMinDataPixels / 2;
+    db::Connection& conn() { return app_->session().database().connection(); }
+    void shoot(const QString& stem, const std::vector<PlotView*>& views) {
+        QTest::qWait(30);
+        const QImage shot = app_->grab().toImage();
+        EXPECT_EQ(shot.size(), QSize(1280, 800));
+        EXPECT_TRUE(shot.save(path(stem)));
+        for (auto* v : views) {
+            SCOPED_TRACE(v->spec().title.toStdString());
+            EXPECT_GT(dataPixels(*v), minPixels_) << "plot rendered empty";
+        }
+    }
+    // A static test typed in its editor, then its load-deflection plot.
+    void shootStaticTest(const std::string& code) {
+        auto* st = app_->openEditor(EditorKind::StaticTest, code);
+        st->setValue("points", "0, 0, 0, 0, 0\n100, 0.1, 0.01, 1.1, 0.12\n200, 0.2, 0.02, 2.3, "
+                               "0.25\n300, 0.3, 0.03, 3.3, 0.36");
+        ASSERT_TRUE(st->save()) << st->generalError().toStdString();
+        shoot("app_editor_static_test", {});
+        const auto tests = db::StaticTestRepository(conn()).forSpecimen(code);
+        ASSERT_EQ(tests.size(), 1u);
+        auto* ld = qobject_cast<PlotView*>(app_->openEntity(NodeKind::StaticTest, tests[0].id));
+        ASSERT_NE(ld, nullptr);
+        app_->runner().waitForIdle();
+        shoot("app_static_load_deflection", {ld});
+    }
+    // A vibration test typed in its editor, then its node lines.
+    void shootVibrationTest(const std::string& code) {
+        auto* vib = app_->openEditor(EditorKind::VibrationTest, code);
+        vib->setValue("modes", "1B, 7.6\n1T, 39\n2B, 48");
+        ASSERT_TRUE(vib->save());
+        ASSERT_NE(app_->openEntity(NodeKind::VibrationTest,
+                                   db::VibrationRepository(conn()).forSpecimen(code)[0].id),
+                  nullptr);
+        app_->runner().waitForIdle();
+        minPixels_ = 12;
+        shoot("app_vibration_node_lines", {app_->currentPlot()});
+        minPixels_ = kMinDataPixels / 2;
+    }
+    // The first 2-D frame's lift loop, when the demo has frames.
+    void shootAirfoilLoop() {
+        if (!app_->projectModel().find(NodeKind::AirfoilFrame, 1).isValid()) return;
+        auto* loop = qobject_cast<PlotView*>(app_->openEntity(NodeKind::AirfoilFrame, 1));
+        ASSERT_NE(loop, nullptr);
+        app_->runner().waitForIdle();
+        shoot("app_airfoil_loop", {loop});
+    }
+    // A new series with four logged runs: every plot of its view with the prediction.
+    void shootNewSeries(const std::string& code) {
+        auto* se = app_->openEditor(EditorKind::TestSeries, code);
+        se->setValue("name", "P-0290 screenshot series");
+        ASSERT_TRUE(se->save());
+        SeriesView* view =
+            app_->openSeries(db::SeriesRepository(conn()).find("P-0290 screenshot series")->id);
+        ASSERT_NE(view, nullptr);
+        view->optionsPanel().findChild<QCheckBox*>("flutterBoundary")->setChecked(false);
+        // The oscillating runs give both amplitudes: each of the four LCO plots has symbols.
+        struct R {
+            const char *u, *a, *d, *t, *amp, *damp;
+            bool flutter;
+        };
+        for (const R& r :
+             {R{"15", "2", "2.0", "0.3", "", "", false}, R{"15", "5", "4.8", "0.8", "", "", false},
+              R{"15", "8", "7.0", "1.4", "2.5", "6", true},
+              R{"20", "4", "6.5", "1.2", "3.0", "8", true}}) {
+            auto& f = view->runForm();
+            f.setValue("velocity", r.u);
+            f.setValue("rootAngle", r.a);
+            f.setValue("tipDeflection", r.d);
+            f.setValue("tipTwist", r.t);
+            f.setValue("twistAmplitude", r.amp);
+            f.setValue("deflectionAmplitude", r.damp);
+            f.setValue("frequency", r.flutter ? "9.5" : "");
+            f.setValue("flutter", r.flutter ? "1" : "0");
+            ASSERT_TRUE(f.saveRunning()) << f.generalError().toStdString();
+            ASSERT_TRUE(f.complete());
+        }
+        app_->runner().waitForIdle();
+        ASSERT_TRUE(view->hasPrediction());
+        const QStringList stems = {"app_series_steady_deflection",
+                                   "app_series_steady_twist",
+                                   "app_series_ug",
+                                   "app_series_uf",
+                                   "app_series_flutter_boundary",
+                                   "app_series_lco_mean_deflection",
+                                   "app_series_lco_total_tip_angle",
+                                   "app_series_lco_deflection_amplitude",
+                                   "app_series_lco_twist_amplitude"};
+        for (int i = 0; i < view->plotTabs().count(); ++i) {
+            view->plotTabs().setCurrentIndex(i);
+            shoot(stems.value(i, QString("app_series_%1").arg(i)), {view->plotViews()[i]});
+        }
+    }
+    // The demo's constant-root-angle series: LCO with the harmonic-balance prediction, then
+    // File > Export > Report: the panel docked beside the plots.
+    void shootDemoLcoSeries(QTemporaryDir& tmp) {
+        for (const auto& s : db::SeriesRepository(conn()).forSpecimen("W-0290")) {
+            if (s.kind != flutter::lab::SeriesKind::ConstantRootAngle) continue;
+            SeriesView* demo = app_->openSeries(s.id);
+            ASSERT_NE(demo, nullptr);
+            app_->runner().waitForIdle();
+            demo->plotTabs().setCurrentIndex(8);  // LCO twist amplitude
+            EXPECT_FALSE(demo->lcoPlot(3).spec().predictions.empty());
+            shoot("app_series_lco_with_prediction", {&demo->lcoPlot(3)});
+            demo->plotTabs().setCurrentIndex(5);
+            shoot("app_series_lco_mean_deflection_with_prediction", {&demo->lcoPlot(0)});
+            app_->projectTree().setCurrentIndex(
+                app_->projectModel().find(NodeKind::TestSeries, s.id));
+            emit app_->exportReportRequested();
+            app_->reportPanel().setPath(tmp.filePath("report.pdf"));
+            shoot("app_report_export_panel", {});
+            break;
+        }
+    }
 };
 
 }  // namespace
@@ -132,113 +251,11 @@ TEST_F(Screenshot, ApplicationViews) {
     w.show();
     ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
     ASSERT_TRUE(w.openInitialDatabase());
-    auto& conn = w.session().database().connection();
-    const std::string code = "P-0290";
-    // Node lines are thin dashed polylines: fewer coloured pixels than symbols, still far
-    // more than the 0-5 stray pixels of an empty canvas.
-    int minPixels = kMinDataPixels / 2;
-    auto shoot = [&](const QString& stem, const std::vector<PlotView*>& views) {
-        QTest::qWait(30);
-        const QImage shot = w.grab().toImage();
-        EXPECT_EQ(shot.size(), QSize(1280, 800));
-        EXPECT_TRUE(shot.save(path(stem)));
-        for (auto* v : views) {
-            SCOPED_TRACE(v->spec().title.toStdString());
-            EXPECT_GT(dataPixels(*v), minPixels) << "plot rendered empty";
-        }
-    };
+    app_ = &w;
     shoot("app_main_window", {});
-
-    auto* st = w.openEditor(EditorKind::StaticTest, code);
-    st->setValue("points", "0, 0, 0, 0, 0\n100, 0.1, 0.01, 1.1, 0.12\n200, 0.2, 0.02, 2.3, "
-                           "0.25\n300, 0.3, 0.03, 3.3, 0.36");
-    ASSERT_TRUE(st->save()) << st->generalError().toStdString();
-    shoot("app_editor_static_test", {});
-    const auto tests = db::StaticTestRepository(conn).forSpecimen(code);
-    ASSERT_EQ(tests.size(), 1u);
-    auto* ld = qobject_cast<PlotView*>(w.openEntity(NodeKind::StaticTest, tests[0].id));
-    ASSERT_NE(ld, nullptr);
-    w.runner().waitForIdle();
-    shoot("app_static_load_deflection", {ld});
-
-    auto* vib = w.openEditor(EditorKind::VibrationTest, code);
-    vib->setValue("modes", "1B, 7.6\n1T, 39\n2B, 48");
-    ASSERT_TRUE(vib->save());
-    ASSERT_NE(w.openEntity(NodeKind::VibrationTest,
-                           db::VibrationRepository(conn).forSpecimen(code)[0].id),
-              nullptr);
-    w.runner().waitForIdle();
-    minPixels = 12;
-    shoot("app_vibration_node_lines", {w.currentPlot()});
-    minPixels = kMinDataPixels / 2;
-
-    if (w.projectModel().find(NodeKind::AirfoilFrame, 1).isValid()) {
-        auto* loop = qobject_cast<PlotView*>(w.openEntity(NodeKind::AirfoilFrame, 1));
-        ASSERT_NE(loop, nullptr);
-        w.runner().waitForIdle();
-        shoot("app_airfoil_loop", {loop});
-    }
-
-    auto* se = w.openEditor(EditorKind::TestSeries, code);
-    se->setValue("name", "P-0290 screenshot series");
-    ASSERT_TRUE(se->save());
-    SeriesView* view =
-        w.openSeries(db::SeriesRepository(conn).find("P-0290 screenshot series")->id);
-    ASSERT_NE(view, nullptr);
-    view->optionsPanel().findChild<QCheckBox*>("flutterBoundary")->setChecked(false);
-    // The oscillating runs give both amplitudes: each of the four LCO plots has symbols.
-    struct R {
-        const char *u, *a, *d, *t, *amp, *damp;
-        bool flutter;
-    };
-    for (const R& r :
-         {R{"15", "2", "2.0", "0.3", "", "", false}, R{"15", "5", "4.8", "0.8", "", "", false},
-          R{"15", "8", "7.0", "1.4", "2.5", "6", true},
-          R{"20", "4", "6.5", "1.2", "3.0", "8", true}}) {
-        auto& f = view->runForm();
-        f.setValue("velocity", r.u);
-        f.setValue("rootAngle", r.a);
-        f.setValue("tipDeflection", r.d);
-        f.setValue("tipTwist", r.t);
-        f.setValue("twistAmplitude", r.amp);
-        f.setValue("deflectionAmplitude", r.damp);
-        f.setValue("frequency", r.flutter ? "9.5" : "");
-        f.setValue("flutter", r.flutter ? "1" : "0");
-        ASSERT_TRUE(f.saveRunning()) << f.generalError().toStdString();
-        ASSERT_TRUE(f.complete());
-    }
-    w.runner().waitForIdle();
-    ASSERT_TRUE(view->hasPrediction());
-    const QStringList stems = {"app_series_steady_deflection",
-                               "app_series_steady_twist",
-                               "app_series_ug",
-                               "app_series_uf",
-                               "app_series_flutter_boundary",
-                               "app_series_lco_mean_deflection",
-                               "app_series_lco_total_tip_angle",
-                               "app_series_lco_deflection_amplitude",
-                               "app_series_lco_twist_amplitude"};
-    for (int i = 0; i < view->plotTabs().count(); ++i) {
-        view->plotTabs().setCurrentIndex(i);
-        shoot(stems.value(i, QString("app_series_%1").arg(i)), {view->plotViews()[i]});
-    }
-
-    // The demo's constant-root-angle series: LCO with the harmonic-balance prediction.
-    for (const auto& s : db::SeriesRepository(conn).forSpecimen("W-0290")) {
-        if (s.kind != flutter::lab::SeriesKind::ConstantRootAngle) continue;
-        SeriesView* demo = w.openSeries(s.id);
-        ASSERT_NE(demo, nullptr);
-        w.runner().waitForIdle();
-        demo->plotTabs().setCurrentIndex(8);  // LCO twist amplitude
-        EXPECT_FALSE(demo->lcoPlot(3).spec().predictions.empty());
-        shoot("app_series_lco_with_prediction", {&demo->lcoPlot(3)});
-        demo->plotTabs().setCurrentIndex(5);
-        shoot("app_series_lco_mean_deflection_with_prediction", {&demo->lcoPlot(0)});
-        // File > Export > Report: the panel docked beside the plots.
-        w.projectTree().setCurrentIndex(w.projectModel().find(NodeKind::TestSeries, s.id));
-        emit w.exportReportRequested();
-        w.reportPanel().setPath(tmp.filePath("report.pdf"));
-        shoot("app_report_export_panel", {});
-        break;
-    }
+    ASSERT_NO_FATAL_FAILURE(shootStaticTest("P-0290"));
+    ASSERT_NO_FATAL_FAILURE(shootVibrationTest("P-0290"));
+    ASSERT_NO_FATAL_FAILURE(shootAirfoilLoop());
+    ASSERT_NO_FATAL_FAILURE(shootNewSeries("P-0290"));
+    ASSERT_NO_FATAL_FAILURE(shootDemoLcoSeries(tmp));
 }

@@ -44,17 +44,17 @@ PlotSpec sampleLoadDeflection() {
     return loadDeflectionPlot(d);
 }
 
-std::vector<std::pair<QString, PlotSpec>> samplePlotKinds() {
-    using units::degToRad;
-    std::vector<std::pair<QString, PlotSpec>> out;
-    out.emplace_back("fig14_load_deflection", sampleLoadDeflection());
+namespace {
 
+PlotSpec sampleMomentTwist() {
     auto mt = withPoints(cubicTwist, 0.5, 7);
     mt.predicted.push_back({"Linear", sampled(0, 0.5, 30, linearTwist), LineStyle::Solid});
     mt.predicted.push_back(
         {"Cubic stiffening", sampled(0, 0.5, 30, cubicTwist), LineStyle::Dashed});
-    out.emplace_back("fig15_moment_twist", momentTwistPlot(mt));
+    return momentTwistPlot(mt);
+}
 
+PlotSpec sampleNodeLines() {
     NodeLineData nl;
     nl.lengthM = 0.305;
     nl.chordM = 0.076;
@@ -65,8 +65,11 @@ std::vector<std::pair<QString, PlotSpec>> samplePlotKinds() {
     for (int i = 0; i < 4; ++i)
         b2.measuredNodePoints.push_back({0.229 + 0.002 * i, 0.01 + 0.018 * i});
     nl.modes = {t1, b2};
-    out.emplace_back("fig16_node_lines", nodeLinePlot(nl));
+    return nodeLinePlot(nl);
+}
 
+PlotSpec sampleAirfoilLoop() {
+    using units::degToRad;
     CorrelationData loop;
     MeasuredSet ml{"Measured (frame 1)", {}, SymbolShape::Circle};
     std::vector<XY> onera;
@@ -82,8 +85,11 @@ std::vector<std::pair<QString, PlotSpec>> samplePlotKinds() {
     }
     loop.measured.push_back(ml);
     loop.predicted.push_back({"ONERA", onera, LineStyle::Solid});
-    out.emplace_back("fig17_airfoil_loop", airfoilLoopPlot("C_L", loop));
+    return airfoilLoopPlot("C_L", loop);
+}
 
+PlotSpec sampleSteadyTipDeflection() {
+    using units::degToRad;
     std::vector<VelocityLine> lines;
     for (double u : {10.0, 15.0, 20.0}) {
         VelocityLine l;
@@ -98,8 +104,11 @@ std::vector<std::pair<QString, PlotSpec>> samplePlotKinds() {
         }
         lines.push_back(l);
     }
-    out.emplace_back("fig18_steady_tip_deflection", steadyTipPlot(TipQuantity::Deflection, lines));
+    return steadyTipPlot(TipQuantity::Deflection, lines);
+}
 
+// U-g and U-f of the same two branches.
+void addSampleUgUf(std::vector<std::pair<QString, PlotSpec>>& out) {
     CorrelationData vg, vf;
     std::vector<XY> gB, gT, fB, fT;
     for (int i = 0; i <= 40; ++i) {
@@ -115,7 +124,11 @@ std::vector<std::pair<QString, PlotSpec>> samplePlotKinds() {
                     {"Torsion branch", fT, LineStyle::Dashed}};
     out.emplace_back("fig19_vg", vgPlot(vg));
     out.emplace_back("fig19_vf", vfPlot(vf));
+}
 
+// The flutter boundary and its frequency.
+void addSampleFlutterBoundary(std::vector<std::pair<QString, PlotSpec>>& out) {
+    using units::degToRad;
     CorrelationData fb, ff;
     MeasuredSet onset{"Flutter onset", {}, SymbolShape::Square};
     MeasuredSet none{"No flutter", {}, SymbolShape::Square};
@@ -140,7 +153,10 @@ std::vector<std::pair<QString, PlotSpec>> samplePlotKinds() {
     ff.measured = {fm};
     ff.predicted = {{"Nonlinear", fl, LineStyle::Solid}};
     out.emplace_back("fig20_flutter_frequency", flutterFrequencyPlot(ff));
+}
 
+// The four LCO quantities against velocity.
+void addSampleLco(std::vector<std::pair<QString, PlotSpec>>& out) {
     const std::pair<LcoQuantity, const char*> lco[] = {
         {LcoQuantity::MeanTipDeflection, "fig21_lco_mean_deflection"},
         {LcoQuantity::TotalTipAngle, "fig21_lco_total_tip_angle"},
@@ -166,6 +182,20 @@ std::vector<std::pair<QString, PlotSpec>> samplePlotKinds() {
                        {"Nonlinear flutter analysis", lcoBranch, LineStyle::Solid}};
         out.emplace_back(name, lcoPlot(q, d));
     }
+}
+
+}  // namespace
+
+std::vector<std::pair<QString, PlotSpec>> samplePlotKinds() {
+    std::vector<std::pair<QString, PlotSpec>> out;
+    out.emplace_back("fig14_load_deflection", sampleLoadDeflection());
+    out.emplace_back("fig15_moment_twist", sampleMomentTwist());
+    out.emplace_back("fig16_node_lines", sampleNodeLines());
+    out.emplace_back("fig17_airfoil_loop", sampleAirfoilLoop());
+    out.emplace_back("fig18_steady_tip_deflection", sampleSteadyTipDeflection());
+    addSampleUgUf(out);
+    addSampleFlutterBoundary(out);
+    addSampleLco(out);
     return out;
 }
 
