@@ -48,92 +48,113 @@ CsvEntity csvEntityFromString(const std::string& s) {
     throw InputError("entity", s, "must be one of " + all);
 }
 
+namespace {
+using Header = std::vector<std::string>;
+// Both kinds in one table: an isotropic material writes E as E_L and E_T, G as G_LT, nu as
+// nu_LT, and no ply thickness.
+Header materialsHeader() {
+    return {"name",    "kind",          "E_L_Pa",          "E_T_Pa", "nu_LT",
+            "G_LT_Pa", "density_kg_m3", "ply_thickness_m", "status", "source"};
+}
+// Lengths in mm, the measured mass in g.
+Header specimensHeader() {
+    return {"code",
+            "layup",
+            "kind",
+            "free_length_mm",
+            "chord_mm",
+            "plies",
+            "ply_material",
+            "fairing",
+            "fairing_material",
+            "fairing_start_fraction",
+            "thickness_ratio",
+            "measured_thickness_mm",
+            "measured_mass_g",
+            "k22c",
+            "k22c_provenance",
+            "notes"};
+}
+Header gaugesHeader() {
+    return {"specimen",     "channel",        "model",
+            "serial",       "gauge_factor",   "bridge_type",
+            "excitation_V", "amplifier_gain", "spanwise_position_mm",
+            "location",     "calibration_due"};
+}
+// One row per point, the test's fields repeated; loads as N or as the mass hung
+// in g.
+Header staticPointsHeader() {
+    return {"specimen",
+            "test",
+            "date",
+            "operator",
+            "load_chord_fraction",
+            "output_unit",
+            "point",
+            "load_N",
+            "weights_g",
+            "pointer_leading_mm",
+            "pointer_trailing_mm",
+            "bending_output",
+            "torsion_output",
+            "deflection_mm",
+            "twist_deg",
+            "simulated",
+            "load_kind"};
+}
+// One row per run, its series' fields repeated; angles in degrees, tip
+// deflections in mm.
+Header runsHeader() {
+    return {"series",
+            "specimen",
+            "series_kind",
+            "tunnel",
+            "series_date",
+            "operator",
+            "model_options_json",
+            "series_simulated",
+            "sequence",
+            "started_at",
+            "ended_at",
+            "status",
+            "abort_reason",
+            "velocity_m_s",
+            "manometer_reading",
+            "manometer_unit",
+            "air_temperature_C",
+            "air_pressure_kPa",
+            "air_density_kg_m3",
+            "root_angle_deg",
+            "output_unit",
+            "zero_bending_before",
+            "zero_torsion_before",
+            "zero_bending_after",
+            "zero_torsion_after",
+            "mean_bending",
+            "mean_torsion",
+            "osc_bending",
+            "osc_torsion",
+            "tip_deflection_mean_mm",
+            "tip_deflection_amplitude_mm",
+            "tip_twist_mean_deg",
+            "tip_twist_amplitude_deg",
+            "flutter_observed",
+            "divergence_observed",
+            "frequency_Hz",
+            "simulated",
+            "bending_calibration_id",
+            "torsion_calibration_id",
+            "notes"};
+}
+}  // namespace
+
 std::vector<std::string> csvHeader(CsvEntity e) {
     switch (e) {
-    case CsvEntity::Materials:
-        return {"name",    "kind",          "E_L_Pa",          "E_T_Pa", "nu_LT",
-                "G_LT_Pa", "density_kg_m3", "ply_thickness_m", "status", "source"};
-    case CsvEntity::Specimens:
-        return {"code",
-                "layup",
-                "kind",
-                "free_length_mm",
-                "chord_mm",
-                "plies",
-                "ply_material",
-                "fairing",
-                "fairing_material",
-                "fairing_start_fraction",
-                "thickness_ratio",
-                "measured_thickness_mm",
-                "measured_mass_g",
-                "k22c",
-                "k22c_provenance",
-                "notes"};
-    case CsvEntity::Gauges:
-        return {"specimen",     "channel",        "model",
-                "serial",       "gauge_factor",   "bridge_type",
-                "excitation_V", "amplifier_gain", "spanwise_position_mm",
-                "location",     "calibration_due"};
-    case CsvEntity::StaticPoints:
-        return {"specimen",
-                "test",
-                "date",
-                "operator",
-                "load_chord_fraction",
-                "output_unit",
-                "point",
-                "load_N",
-                "weights_g",
-                "pointer_leading_mm",
-                "pointer_trailing_mm",
-                "bending_output",
-                "torsion_output",
-                "deflection_mm",
-                "twist_deg",
-                "simulated",
-                "load_kind"};
-    case CsvEntity::Runs:
-        return {"series",
-                "specimen",
-                "series_kind",
-                "tunnel",
-                "series_date",
-                "operator",
-                "model_options_json",
-                "series_simulated",
-                "sequence",
-                "started_at",
-                "ended_at",
-                "status",
-                "abort_reason",
-                "velocity_m_s",
-                "manometer_reading",
-                "manometer_unit",
-                "air_temperature_C",
-                "air_pressure_kPa",
-                "air_density_kg_m3",
-                "root_angle_deg",
-                "output_unit",
-                "zero_bending_before",
-                "zero_torsion_before",
-                "zero_bending_after",
-                "zero_torsion_after",
-                "mean_bending",
-                "mean_torsion",
-                "osc_bending",
-                "osc_torsion",
-                "tip_deflection_mean_mm",
-                "tip_deflection_amplitude_mm",
-                "tip_twist_mean_deg",
-                "tip_twist_amplitude_deg",
-                "flutter_observed",
-                "divergence_observed",
-                "frequency_Hz",
-                "simulated",
-                "bending_calibration_id",
-                "torsion_calibration_id",
-                "notes"};
+    case CsvEntity::Materials: return materialsHeader();
+    case CsvEntity::Specimens: return specimensHeader();
+    case CsvEntity::Gauges: return gaugesHeader();
+    case CsvEntity::StaticPoints: return staticPointsHeader();
+    case CsvEntity::Runs: return runsHeader();
     case CsvEntity::Frame: return {"quantity", "alpha_deg", "value"};
     case CsvEntity::ModeShapes: return {"specimen", "test", "mode", "x_mm", "y_mm", "amplitude"};
     }
@@ -166,103 +187,118 @@ struct Writer {
 };
 }  // namespace
 
+namespace {
+void materialRows(Connection& c, Writer& w) {
+    const auto lib = MaterialRepository(c).library();
+    for (const auto& m : lib.plies)
+        w.row({m.name, "ply", formatExact(m.E_L), formatExact(m.E_T), formatExact(m.nu_LT),
+               formatExact(m.G_LT), formatExact(m.density), formatExact(m.plyThickness),
+               laminate::toString(m.status), m.source});
+    for (const auto& m : lib.isotropic)
+        w.row({m.name, "isotropic", formatExact(m.E), formatExact(m.E), formatExact(m.nu),
+               formatExact(m.G), formatExact(m.density), "", laminate::toString(m.status),
+               m.source});
+}
+
+void specimenRows(Connection& c, Writer& w) {
+    for (const auto& s : SpecimenRepository(c).all())
+        w.row({s.code, s.layup, structure::toString(s.kind), formatLab(u::mToMm(s.freeLength)),
+               formatLab(u::mToMm(s.chord)), std::to_string(s.plies), s.plyMaterial, s.fairing,
+               s.fairingMaterial, formatExact(s.fairingStart), formatExact(s.thicknessRatio),
+               optLab(s.measuredThickness, u::mToMm), optLab(s.measuredMass, u::kgToG),
+               opt(s.cubicTorsionStiffness), s.cubicTorsionProvenance, s.notes});
+}
+
+void gaugeRows(Connection& c, Writer& w) {
+    for (const auto& g : GaugeRepository(c).all())
+        w.row({g.specimenCode, lab::toString(g.channel), g.model, g.serial,
+               formatExact(g.gaugeFactor), lab::toString(g.bridge), formatExact(g.excitation),
+               formatExact(g.amplifierGain), formatLab(u::mToMm(g.spanwisePosition)), g.location,
+               g.calibrationDue});
+}
+
+void staticPointRows(Connection& c, Writer& w) {
+    for (const auto& t : StaticTestRepository(c).all())
+        for (const auto& p : t.points)
+            w.row({t.specimenCode, t.label, t.date, t.operatorName,
+                   formatExact(t.loadChordPosition), lab::toString(t.outputUnit),
+                   std::to_string(p.sequence), opt(p.load), optLab(p.weights, u::kgToG),
+                   optLab(p.pointerLeading, u::mToMm), optLab(p.pointerTrailing, u::mToMm),
+                   formatExact(p.bendingOutput), formatExact(p.torsionOutput),
+                   optLab(p.deflection, u::mToMm), optLab(p.twist, u::radToDeg), flag(t.simulated),
+                   lab::toString(t.loadKind)});
+}
+
+std::vector<std::string> runRow(const lab::TestSeries& s, const lab::WindTunnelRun& r) {
+    return {s.name,
+            s.specimenCode,
+            lab::toString(s.kind),
+            s.tunnel,
+            s.date,
+            s.operatorName,
+            s.modelOptionsJson,
+            flag(s.simulated),
+            std::to_string(r.sequence),
+            r.startedAt,
+            r.endedAt,
+            lab::toString(r.status),
+            r.abortReason,
+            formatExact(r.velocity),
+            opt(r.manometerReading),
+            r.manometerUnit,
+            optLab(r.airTemperature, u::kelvinToCelsius),
+            optLab(r.airPressure, u::paToKpa),
+            opt(r.airDensity),
+            formatLab(u::radToDeg(r.rootAngle)),
+            lab::toString(r.outputUnit),
+            opt(r.zeroBendingBefore),
+            opt(r.zeroTorsionBefore),
+            opt(r.zeroBendingAfter),
+            opt(r.zeroTorsionAfter),
+            opt(r.meanBending),
+            opt(r.meanTorsion),
+            opt(r.oscBending),
+            opt(r.oscTorsion),
+            optLab(r.tipDeflectionMean, u::mToMm),
+            optLab(r.tipDeflectionAmplitude, u::mToMm),
+            optLab(r.tipTwistMean, u::radToDeg),
+            optLab(r.tipTwistAmplitude, u::radToDeg),
+            flag(r.flutterObserved),
+            flag(r.divergenceObserved),
+            opt(r.frequency),
+            flag(r.simulated),
+            idText(r.bendingCalibrationId),
+            idText(r.torsionCalibrationId),
+            r.notes};
+}
+
+void runRows(Connection& c, Writer& w) {
+    RunRepository rr(c);
+    for (const auto& s : SeriesRepository(c).all())
+        for (const auto& r : rr.forSeries(s.id)) w.row(runRow(s, r));
+}
+
+void modeShapeRows(Connection& c, Writer& w) {
+    for (const auto& t : VibrationRepository(c).all())
+        for (size_t k = 0; k < t.modes.size(); ++k)
+            for (const auto& p : t.modes[k].shapePoints)
+                w.row({t.specimenCode, std::to_string(t.id), std::to_string(k + 1),
+                       formatLab(u::mToMm(p.x)), formatLab(u::mToMm(p.y)),
+                       formatExact(p.amplitude)});
+}
+}  // namespace
+
 std::string exportCsv(Connection& c, CsvEntity e) {
     Writer w(e);
     switch (e) {
-    case CsvEntity::Materials: {
-        const auto lib = MaterialRepository(c).library();
-        for (const auto& m : lib.plies)
-            w.row({m.name, "ply", formatExact(m.E_L), formatExact(m.E_T), formatExact(m.nu_LT),
-                   formatExact(m.G_LT), formatExact(m.density), formatExact(m.plyThickness),
-                   laminate::toString(m.status), m.source});
-        for (const auto& m : lib.isotropic)
-            w.row({m.name, "isotropic", formatExact(m.E), formatExact(m.E), formatExact(m.nu),
-                   formatExact(m.G), formatExact(m.density), "", laminate::toString(m.status),
-                   m.source});
-        break;
-    }
-    case CsvEntity::Specimens:
-        for (const auto& s : SpecimenRepository(c).all())
-            w.row({s.code, s.layup, structure::toString(s.kind), formatLab(u::mToMm(s.freeLength)),
-                   formatLab(u::mToMm(s.chord)), std::to_string(s.plies), s.plyMaterial, s.fairing,
-                   s.fairingMaterial, formatExact(s.fairingStart), formatExact(s.thicknessRatio),
-                   optLab(s.measuredThickness, u::mToMm), optLab(s.measuredMass, u::kgToG),
-                   opt(s.cubicTorsionStiffness), s.cubicTorsionProvenance, s.notes});
-        break;
-    case CsvEntity::Gauges:
-        for (const auto& g : GaugeRepository(c).all())
-            w.row({g.specimenCode, lab::toString(g.channel), g.model, g.serial,
-                   formatExact(g.gaugeFactor), lab::toString(g.bridge), formatExact(g.excitation),
-                   formatExact(g.amplifierGain), formatLab(u::mToMm(g.spanwisePosition)),
-                   g.location, g.calibrationDue});
-        break;
-    case CsvEntity::StaticPoints:
-        for (const auto& t : StaticTestRepository(c).all())
-            for (const auto& p : t.points)
-                w.row({t.specimenCode, t.label, t.date, t.operatorName,
-                       formatExact(t.loadChordPosition), lab::toString(t.outputUnit),
-                       std::to_string(p.sequence), opt(p.load), optLab(p.weights, u::kgToG),
-                       optLab(p.pointerLeading, u::mToMm), optLab(p.pointerTrailing, u::mToMm),
-                       formatExact(p.bendingOutput), formatExact(p.torsionOutput),
-                       optLab(p.deflection, u::mToMm), optLab(p.twist, u::radToDeg),
-                       flag(t.simulated), lab::toString(t.loadKind)});
-        break;
-    case CsvEntity::Runs: {
-        RunRepository rr(c);
-        for (const auto& s : SeriesRepository(c).all())
-            for (const auto& r : rr.forSeries(s.id))
-                w.row({s.name,
-                       s.specimenCode,
-                       lab::toString(s.kind),
-                       s.tunnel,
-                       s.date,
-                       s.operatorName,
-                       s.modelOptionsJson,
-                       flag(s.simulated),
-                       std::to_string(r.sequence),
-                       r.startedAt,
-                       r.endedAt,
-                       lab::toString(r.status),
-                       r.abortReason,
-                       formatExact(r.velocity),
-                       opt(r.manometerReading),
-                       r.manometerUnit,
-                       optLab(r.airTemperature, u::kelvinToCelsius),
-                       optLab(r.airPressure, u::paToKpa),
-                       opt(r.airDensity),
-                       formatLab(u::radToDeg(r.rootAngle)),
-                       lab::toString(r.outputUnit),
-                       opt(r.zeroBendingBefore),
-                       opt(r.zeroTorsionBefore),
-                       opt(r.zeroBendingAfter),
-                       opt(r.zeroTorsionAfter),
-                       opt(r.meanBending),
-                       opt(r.meanTorsion),
-                       opt(r.oscBending),
-                       opt(r.oscTorsion),
-                       optLab(r.tipDeflectionMean, u::mToMm),
-                       optLab(r.tipDeflectionAmplitude, u::mToMm),
-                       optLab(r.tipTwistMean, u::radToDeg),
-                       optLab(r.tipTwistAmplitude, u::radToDeg),
-                       flag(r.flutterObserved),
-                       flag(r.divergenceObserved),
-                       opt(r.frequency),
-                       flag(r.simulated),
-                       idText(r.bendingCalibrationId),
-                       idText(r.torsionCalibrationId),
-                       r.notes});
-        break;
-    }
+    case CsvEntity::Materials: materialRows(c, w); break;
+    case CsvEntity::Specimens: specimenRows(c, w); break;
+    case CsvEntity::Gauges: gaugeRows(c, w); break;
+    case CsvEntity::StaticPoints: staticPointRows(c, w); break;
+    case CsvEntity::Runs: runRows(c, w); break;
     case CsvEntity::Frame:
         throw InputError("entity", "frame", "is exported one frame at a time (exportFrameCsv)");
-    case CsvEntity::ModeShapes:
-        for (const auto& t : VibrationRepository(c).all())
-            for (size_t k = 0; k < t.modes.size(); ++k)
-                for (const auto& p : t.modes[k].shapePoints)
-                    w.row({t.specimenCode, std::to_string(t.id), std::to_string(k + 1),
-                           formatLab(u::mToMm(p.x)), formatLab(u::mToMm(p.y)),
-                           formatExact(p.amplitude)});
-        break;
+    case CsvEntity::ModeShapes: modeShapeRows(c, w); break;
     }
     return w.out;
 }

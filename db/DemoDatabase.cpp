@@ -1,6 +1,7 @@
 #include "db/DemoDatabase.h"
 
 #include "core/aero/AirfoilFrame.h"
+#include "core/common/Units.h"
 #include "core/lab/LabRecords.h"
 #include "core/laminate/Material.h"
 #include "core/structure/Specimen.h"
@@ -50,7 +51,7 @@ void mkdirs(const std::string& dir) {
 
 SeriesRigOptions demoCampaignSeries() {
     SeriesRigOptions o;
-    o.rootAngleRad = 2 * 3.14159265358979323846 / 180;  // 2 deg
+    o.rootAngleRad = units::degToRad(2.0);
     // Through flutter: steady to 34 m/s, oscillating at 35-36, the simulated wing diverges at 37
     // (that run is stored aborted and the series stops there).
     o.velocities = {20, 24, 28, 32, 34, 35, 36, 37, 38};

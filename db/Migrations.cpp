@@ -1,5 +1,6 @@
 #include "db/Migrations.h"
 
+#include <iterator>
 #include <string>
 
 namespace flutter::db {
@@ -304,14 +305,21 @@ void migrate1to2(Connection& c) {
 
 void migrate2to3(Connection& c) { step(c, 3, kSchemaV3); }
 
+namespace {
+// The migration table: kSteps[N] takes a database from schema N to N + 1, so there is one
+// step per version up to the one this program writes.
+using Step = void (*)(Connection&);
+constexpr Step kSteps[] = {&migrate0to1, &migrate1to2, &migrate2to3};
+static_assert(std::size(kSteps) == kLatestSchemaVersion,
+              "one migration step per schema version: kSteps must end at kLatestSchemaVersion");
+}  // namespace
+
 int migrateTo(Connection& c, int target) {
     const int from = c.userVersion();
     if (target > kLatestSchemaVersion || target < from)
         throw DbError("cannot migrate '" + c.path() + "' from schema " + std::to_string(from) +
                       " to " + std::to_string(target));
-    using Step = void (*)(Connection&);
-    static const Step steps[] = {&migrate0to1, &migrate1to2, &migrate2to3};
-    for (int v = from; v < target; ++v) steps[v](c);
+    for (int v = from; v < target; ++v) kSteps[v](c);
     return from;
 }
 

@@ -81,11 +81,11 @@ TEST(CsvImport, EveryEntityRoundTripsThroughExportExactly) {
     EXPECT_EQ(g[0].location, "root, upper \"skin\"\nsecond line <script>x</script> µ");
     auto t = StaticTestRepository(c).forSpecimen("P-0290").at(0);
     EXPECT_DOUBLE_EQ(*t.points[1].weights, 0.05);
-    EXPECT_DOUBLE_EQ(*t.points[2].twist, 0.4 * units::kPi / 180);
+    EXPECT_DOUBLE_EQ(*t.points[2].twist, units::degToRad(0.4));
     auto r = RunRepository(c).forSeries(SeriesRepository(c).find("V sweep")->id).at(3);
     EXPECT_DOUBLE_EQ(*r.airTemperature, 294.65);
     EXPECT_DOUBLE_EQ(*r.airPressure, 101300);
-    EXPECT_DOUBLE_EQ(r.rootAngle, 5 * units::kPi / 180);
+    EXPECT_DOUBLE_EQ(r.rootAngle, units::degToRad(5.0));
     EXPECT_DOUBLE_EQ(*r.tipDeflectionMean, 0.0032);
     EXPECT_EQ(r.notes, "note, 3");
 

@@ -311,7 +311,7 @@ TEST_F(Lab, AttachedTimeHistoryIsReducedOnTheSpotAndSimulatedRunsAreFlagged) {
     h.simulated = true;
     h.channels = {{"bending", "mV/V", {}}, {"torsion", "mV/V", {}}};
     for (int i = 0; i < 8000; ++i) {
-        const double t = i / h.sampleRateHz, w = 2 * units::kPi * 9.0;
+        const double t = i / h.sampleRateHz, w = units::hzToRadPerS(9.0);
         h.channels[0].samples.push_back(0.2 + 0.05 * std::sin(w * t));
         h.channels[1].samples.push_back(0.01 * std::sin(w * t + 0.5));
     }

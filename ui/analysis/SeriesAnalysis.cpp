@@ -3,6 +3,7 @@
 #include "core/aeroelastic/LcoContinuation.h"
 #include "core/aeroelastic/SteadyDeflection.h"
 #include "core/aeroelastic/UgFlutter.h"
+#include "core/common/Units.h"
 #include "core/structure/StructuralModel.h"
 
 #include <cmath>
@@ -29,7 +30,7 @@ bool step(const ProgressCallback& p, double f, const std::string& m) {
 
 std::string degText(double rad) {
     char b[32];
-    std::snprintf(b, sizeof b, "%.2f", rad * 180 / M_PI);
+    std::snprintf(b, sizeof b, "%.2f", units::radToDeg(rad));
     return b;
 }
 
@@ -38,7 +39,7 @@ std::string degText(double rad) {
 LcoPrediction lcoPrediction(const aeroelastic::AeroelasticModel& model, double rootAngle,
                             const ProgressCallback& p) {
     std::vector<double> amps;
-    for (int i = 1; i <= 32; ++i) amps.push_back(0.25 * i * M_PI / 180);
+    for (int i = 1; i <= 32; ++i) amps.push_back(units::degToRad(0.25 * i));
     LcoPrediction out;
     out.rootAngle = rootAngle;
     const auto line =

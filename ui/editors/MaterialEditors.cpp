@@ -152,7 +152,7 @@ EntityEditor* specimenEditor(DatabaseSession& ses, QUndoStack& u, QWidget* paren
             e->setValue("fairingMaterial", q(sp.fairingMaterial));
             e->setValue("thickness", sp.measuredThickness ? num(units::mToMm(*sp.measuredThickness))
                                                           : QString());
-            e->setValue("mass", sp.measuredMass ? num(*sp.measuredMass * 1e3) : QString());
+            e->setValue("mass", sp.measuredMass ? num(units::kgToG(*sp.measuredMass)) : QString());
             e->setValue("notes", q(sp.notes));
         },
         [](const EntityRecord& r) {

@@ -99,7 +99,8 @@ EntityEditor* staticTestEditor(DatabaseSession& ses, QUndoStack& u, const std::s
             for (const auto& p : t.points) {
                 const double kg =
                     p.weights ? *p.weights : p.load.value_or(0.0) / units::kStandardGravity;
-                QStringList cells{num(kg * 1e3), num(p.bendingOutput), num(p.torsionOutput)};
+                QStringList cells{num(units::kgToG(kg)), num(p.bendingOutput),
+                                  num(p.torsionOutput)};
                 if (p.deflection || p.twist) cells << num(units::mToMm(p.deflection.value_or(0.0)));
                 if (p.twist) cells << num(units::radToDeg(*p.twist));
                 lines << cells.join(", ");

@@ -15,6 +15,7 @@
 #include "db/StaticTestRepository.h"
 #include "db/VibrationRepository.h"
 #include "flutterlab/Version.h"
+#include "ui/common/Provenance.h"
 #include "ui/plots/PlotKinds.h"
 #include "ui/report/Comparison.h"
 #include "ui/report/ReportSections.h"
@@ -136,177 +137,187 @@ void titleBlock(ReportDocument& doc, const structure::Specimen& s,
     t.push_back({"Date", date});
 }
 
-}  // namespace
-
-ReportDocument composeReport(db::Database& database, const ReportSelection& sel,
-                             const ReportContext& ctx, const ProgressCallback& progress) {
-    using namespace reportsections;
-    if (ctx.date.isEmpty())
-        throw InputError("report date", "", "must be given (the report never reads the clock)");
-    auto& c = database.connection();
+// The series the selection names (its specimen's code in `code`, empty for a series of 2-D
+// frames), or every series of the selected specimen.
+std::vector<lab::TestSeries> selectedSeries(db::Connection& c, const ReportSelection& sel,
+                                            std::string& code) {
     db::SeriesRepository seriesRepo(c);
-    std::vector<lab::TestSeries> series;
-    std::string code;
     if (sel.scope == ReportScope::Series) {
         const auto s = seriesRepo.find(sel.name.toStdString());
         if (!s)
             throw InputError("series", sel.name.toStdString(), "must be a series in the database");
-        series.push_back(*s);
         code = s->specimenCode;
-    } else {
-        code = sel.name.toStdString();
-        if (!db::SpecimenRepository(c).find(code))
-            throw InputError("specimen", code, "must be a specimen in the database");
-        series = seriesRepo.forSpecimen(code);
+        return {*s};
     }
-    const QString dbLabel = ctx.databaseLabel.isEmpty() ? q(database.path()) : ctx.databaseLabel;
-    const QString sha =
-        ctx.databaseSha256.isEmpty() ? sha256OfFile(q(database.path())) : ctx.databaseSha256;
+    code = sel.name.toStdString();
+    if (!db::SpecimenRepository(c).find(code))
+        throw InputError("specimen", code, "must be a specimen in the database");
+    return seriesRepo.forSpecimen(code);
+}
+
+// A series of 2-D airfoil frames has no specimen: the report lists the stored frames and
+// plots their measured lift loops, with nothing to correlate.
+ReportDocument airfoilFramesReport(db::Connection& c, const lab::TestSeries& s,
+                                   const QString& dbLabel, const QString& sha,
+                                   const QString& date) {
     ReportDocument doc;
+    doc.title = "Correlation report: series " + q(s.name);
+    doc.titleBlock = {{"Series", q(s.name)},
+                      {"Kind", q(lab::toString(s.kind))},
+                      {"Database", dbLabel},
+                      {"Database SHA-256", sha},
+                      {"Software", QString("flutterlab %1 (git %2)").arg(kVersion, kGitHash)},
+                      {"Date", date}};
+    db::AirfoilRepository air(c);
+    std::vector<PlotSpec> loops;
+    ReportTable t{"Airfoil frames",
+                  {"Frame", "Mach", "Reduced frequency", "Mean angle [deg]", "Amplitude [deg]",
+                   "C_L points", "Source"},
+                  {}};
+    for (const auto& name : air.frameNames()) {
+        const auto f = air.frame(name);
+        if (!f) continue;
+        t.rows.push_back({q(f->name), formatNumber(f->mach, 3),
+                          formatNumber(f->reducedFrequency, 3), formatNumber(f->alphaMeanDeg, 2),
+                          formatNumber(f->alphaAmplitudeDeg, 2), QString::number(f->cl.size()),
+                          q(f->source)});
+        MeasuredSet m{"frame " + q(f->name), {}};
+        for (const auto& p : f->cl)
+            m.points.push_back({units::degToRad(p.alphaDeg), p.value, !f->quasiStatic()});
+        CorrelationData d;
+        d.title = "Lift loop, frame " + q(f->name);
+        d.measured.push_back(m);
+        loops.push_back(airfoilLoopPlot("C_L", d));
+    }
+    doc.addSection("Measured 2-D frames")
+        .paragraph("A series of 2-D airfoil frames has no specimen: there is no structural or "
+                   "aeroelastic prediction "
+                   "to correlate. The frames stored in the database are listed.")
+        .table(t);
+    auto& plots = doc.addSection("Measured lift loops");
+    for (const auto& spec : loops) plots.plot(spec, spec.title + ": measured (filled: unsteady).");
     correlation::CorrelationNotes notes;
-    if (code.empty()) {  // a series of 2-D airfoil frames: no specimen
-        const auto& s = series.front();
-        doc.title = "Correlation report: series " + q(s.name);
-        doc.titleBlock = {{"Series", q(s.name)},
-                          {"Kind", q(lab::toString(s.kind))},
-                          {"Database", dbLabel},
-                          {"Database SHA-256", sha},
-                          {"Software", QString("flutterlab %1 (git %2)").arg(kVersion, kGitHash)},
-                          {"Date", ctx.date}};
-        db::AirfoilRepository air(c);
-        std::vector<PlotSpec> loops;
-        ReportTable t{"Airfoil frames",
-                      {"Frame", "Mach", "Reduced frequency", "Mean angle [deg]", "Amplitude [deg]",
-                       "C_L points", "Source"},
-                      {}};
-        for (const auto& name : air.frameNames()) {
-            const auto f = air.frame(name);
-            if (!f) continue;
-            t.rows.push_back(
-                {q(f->name), formatNumber(f->mach, 3), formatNumber(f->reducedFrequency, 3),
-                 formatNumber(f->alphaMeanDeg, 2), formatNumber(f->alphaAmplitudeDeg, 2),
-                 QString::number(f->cl.size()), q(f->source)});
-            MeasuredSet m{"frame " + q(f->name), {}};
-            for (const auto& p : f->cl)
-                m.points.push_back({units::degToRad(p.alphaDeg), p.value, !f->quasiStatic()});
-            CorrelationData d;
-            d.title = "Lift loop, frame " + q(f->name);
-            d.measured.push_back(m);
-            loops.push_back(airfoilLoopPlot("C_L", d));
-        }
-        doc.addSection("Measured 2-D frames")
-            .paragraph("A series of 2-D airfoil frames has no specimen: there is no structural or "
-                       "aeroelastic prediction "
-                       "to correlate. The frames stored in the database are listed.")
-            .table(t);
-        auto& plots = doc.addSection("Measured lift loops");
-        for (const auto& spec : loops)
-            plots.plot(spec, spec.title + ": measured (filled: unsteady).");
-        notes.add("Series '" + s.name +
-                  "' holds 2-D airfoil frames: no correlation with a specimen");
-        for (const auto& n : notes.lines()) doc.notes << q(n);
-        return doc;
-    }
+    notes.add("Series '" + s.name + "' holds 2-D airfoil frames: no correlation with a specimen");
+    for (const auto& n : notes.lines()) doc.notes << q(n);
+    return doc;
+}
 
-    const auto specimen = *db::SpecimenRepository(c).find(code);
-    const auto lib = db::MaterialRepository(c).library();
-    doc.title = sel.scope == ReportScope::Series ? "Correlation report: series " + sel.name
-                                                 : "Correlation report: " + q(code);
-    titleBlock(doc, specimen, lib, dbLabel, sha, ctx.date);
-    notes.addMaterials(specimen, lib);
-    QStringList badges;  // provenance on every plot: materials that are not measured
-    for (const auto& [name, isPly] :
-         {std::pair<std::string, bool>{specimen.plyMaterial, true},
-          {specimen.hasFairing() ? specimen.fairingMaterial : "", false}}) {
-        if (name.empty()) continue;
-        const auto* p = isPly ? lib.findPly(name) : nullptr;
-        const auto* f = isPly ? nullptr : lib.findIsotropic(name);
-        const auto status = p ? p->status : f ? f->status : laminate::MaterialStatus::Assumed;
-        if (status != laminate::MaterialStatus::Measured)
-            badges << q(laminate::toString(status)) + " material: " + q(name);
-    }
-    auto step = [&](double f, const std::string& m) {
-        if (progress && !progress(f, m)) throw Cancelled();
-    };
+// What the sections of a specimen's report share while they are built: the specimen and its
+// materials, the provenance badges of every plot, the notes, the records marked simulated
+// (the title block's "Data") and each series' model options (its "Model options").
+struct Composition {
+    Composition(db::Connection& connection, ReportScope reportScope,
+                const std::string& specimenCode, const ProgressCallback& progressCallback)
+        : c(connection), scope(reportScope), code(specimenCode),
+          specimen(*db::SpecimenRepository(connection).find(specimenCode)),
+          lib(db::MaterialRepository(connection).library()), progress(progressCallback) {}
 
-    // Structure: 5 Ritz modes, linear (model.md §4-5).
-    step(0.02, "structural model");
-    structure::StructuralOptions so;
-    const auto structural = structure::buildStructuralModel(specimen, lib, so);
-    for (const auto& w : structural.warnings) notes.add("Structural model: " + w);
-    // Simulated records (their `simulated` fields, schema 3): notes and the title block.
+    db::Connection& c;
+    ReportScope scope;
+    std::string code;
+    structure::Specimen specimen;
+    laminate::MaterialLibrary lib;
+    QStringList badges;
+    correlation::CorrelationNotes notes;
     struct {
         int staticTests = 0, vibrationTests = 0, series = 0, calibrations = 0, runs = 0,
             allRuns = 0;
     } simulated;
+    QStringList options;
+    std::vector<lab::WindTunnelRun> allRuns;  // of every series reported
+    ProgressCallback progress;
+
+    void step(double fraction, const std::string& what) const {
+        if (progress && !progress(fraction, what)) throw Cancelled();
+    }
+};
+
+void addStaticTests(ReportDocument& doc, Composition& k,
+                    const structure::StructuralModel& structural) {
     std::vector<correlation::StaticCorrelation> statics;
-    for (const auto& t : db::StaticTestRepository(c).forSpecimen(code)) {
+    for (const auto& t : db::StaticTestRepository(k.c).forSpecimen(k.code)) {
         statics.push_back(correlation::correlateStaticTest(structural, t));
         if (t.simulated) {
-            ++simulated.staticTests;
-            notes.add("Simulated data: static test '" + t.label + "' is simulated, not measured");
+            ++k.simulated.staticTests;
+            k.notes.add("Simulated data: static test '" + t.label + "' is simulated, not measured");
         }
     }
-    addStaticSection(doc, statics, badges);
-    std::vector<VibrationTestRows> vib;
-    for (const auto& t : db::VibrationRepository(c).forSpecimen(code)) {
+    reportsections::addStaticSection(doc, statics, k.badges);
+}
+
+void addVibrationTests(ReportDocument& doc, Composition& k,
+                       const structure::StructuralModel& structural) {
+    std::vector<reportsections::VibrationTestRows> vib;
+    for (const auto& t : db::VibrationRepository(k.c).forSpecimen(k.code)) {
         vib.push_back({q(lab::toString(t.method) + " " + t.date),
                        correlation::correlateModes(structural, t), t.modes});
         if (t.simulated) {
-            ++simulated.vibrationTests;
-            notes.add("Simulated data: vibration test of " + t.date +
-                      " is simulated, not measured");
+            ++k.simulated.vibrationTests;
+            k.notes.add("Simulated data: vibration test of " + t.date +
+                        " is simulated, not measured");
         }
     }
-    addVibrationSection(doc, structural, vib, badges);
+    reportsections::addVibrationSection(doc, structural, vib, k.badges);
+}
 
-    std::vector<lab::WindTunnelRun> allRuns;
-    db::RunRepository runRepo(c);
-    QStringList options;
+// The divergence, flutter and LCO correlation of one series with runs; its progress runs
+// from `f0` to `f0 + df`.
+void addSeriesCorrelation(ReportDocument& doc, Composition& k, const lab::TestSeries& s,
+                          const std::vector<lab::WindTunnelRun>& runs, double f0, double df) {
+    const QString name = q(s.name);
+    correlation::AeroelasticCorrelationOptions solver;
+    const auto config = configFor(s, runs, k.notes, solver);
+    k.options << name + ": " + describe(config);
+    const aeroelastic::AeroelasticModel model(k.specimen, k.lib, config);
+    const auto corr =
+        correlation::correlateAeroelastic(model, runs, solver, [&](double f, const std::string& m) {
+            k.step(f0 + df * f, s.name + ": " + m);
+            return true;
+        });
+    for (const auto& n : corr.notConverged) k.notes.addNotConverged("series '" + s.name + "'", n);
+    for (const auto& r : corr.flutter)
+        if (r.farBranch)
+            k.notes.add("Series '" + s.name + "': the predicted boundary at root angle " +
+                        formatNumber(units::radToDeg(r.rootAngle), 2).toStdString() +
+                        " deg is on the far branch");
+    reportsections::addAeroelasticSections(doc, name, corr, k.badges);
+}
+
+// Every series: its runs, then (a wind-tunnel series with runs) its correlation.
+void addSeries(ReportDocument& doc, Composition& k, const std::vector<lab::TestSeries>& series) {
+    db::RunRepository runRepo(k.c);
     for (size_t i = 0; i < series.size(); ++i) {
         const auto& s = series[i];
         const auto runs = runRepo.forSeries(s.id);
-        allRuns.insert(allRuns.end(), runs.begin(), runs.end());
-        const QString name = q(s.name);
-        addRunsSection(doc, name, runs);
+        k.allRuns.insert(k.allRuns.end(), runs.begin(), runs.end());
+        reportsections::addRunsSection(doc, q(s.name), runs);
         if (s.simulated) {
-            ++simulated.series;
-            notes.add("Simulated data: series '" + s.name + "' is simulated, not measured");
+            ++k.simulated.series;
+            k.notes.add("Simulated data: series '" + s.name + "' is simulated, not measured");
         }
-        notes.addSimulatedRuns(s.name, runs);
-        for (const auto& r : runs) simulated.runs += r.simulated, ++simulated.allRuns;
+        k.notes.addSimulatedRuns(s.name, runs);
+        for (const auto& r : runs) k.simulated.runs += r.simulated, ++k.simulated.allRuns;
         if (s.kind == lab::SeriesKind::AirfoilFrames) continue;
         if (runs.empty()) {
-            notes.add("Series '" + s.name + "' has no runs: nothing to correlate");
+            k.notes.add("Series '" + s.name + "' has no runs: nothing to correlate");
             continue;
         }
-        correlation::AeroelasticCorrelationOptions solver;
-        const auto config = configFor(s, runs, notes, solver);
-        options << name + ": " + describe(config);
-        const aeroelastic::AeroelasticModel model(specimen, lib, config);
         const double f0 = 0.1 + 0.85 * i / series.size(), df = 0.85 / series.size();
-        const auto corr = correlation::correlateAeroelastic(
-            model, runs, solver, [&](double f, const std::string& m) {
-                step(f0 + df * f, s.name + ": " + m);
-                return true;
-            });
-        for (const auto& n : corr.notConverged) notes.addNotConverged("series '" + s.name + "'", n);
-        for (const auto& r : corr.flutter)
-            if (r.farBranch)
-                notes.add("Series '" + s.name + "': the predicted boundary at root angle " +
-                          formatNumber(units::radToDeg(r.rootAngle), 2).toStdString() +
-                          " deg is on the far branch");
-        addAeroelasticSections(doc, name, corr, badges);
+        addSeriesCorrelation(doc, k, s, runs, f0, df);
     }
     if (series.empty())
-        notes.add("Specimen " + code + " has no test series: no wind-tunnel data to correlate");
+        k.notes.add("Specimen " + k.code + " has no test series: no wind-tunnel data to correlate");
+}
+
+// The specimen's calibration versions (specimen scope), or those the reported runs used.
+void addCalibrations(ReportDocument& doc, Composition& k) {
     std::vector<lab::Calibration> cals;
-    db::CalibrationRepository calRepo(c);
-    if (sel.scope == ReportScope::Specimen) {
-        cals = calRepo.forSpecimen(code);
+    db::CalibrationRepository calRepo(k.c);
+    if (k.scope == ReportScope::Specimen) {
+        cals = calRepo.forSpecimen(k.code);
     } else {
         std::set<std::int64_t> ids;
-        for (const auto& r : allRuns) {
+        for (const auto& r : k.allRuns) {
             if (r.bendingCalibrationId) ids.insert(r.bendingCalibrationId);
             if (r.torsionCalibrationId) ids.insert(r.torsionCalibrationId);
         }
@@ -315,21 +326,25 @@ ReportDocument composeReport(db::Database& database, const ReportSelection& sel,
     }
     for (const auto& cal : cals)
         if (cal.simulated) {
-            ++simulated.calibrations;
-            notes.add("Simulated data: calibration version " + std::to_string(cal.id) + " (" +
-                      lab::toString(cal.channel) + ") is simulated, not measured");
+            ++k.simulated.calibrations;
+            k.notes.add("Simulated data: calibration version " + std::to_string(cal.id) + " (" +
+                        lab::toString(cal.channel) + ") is simulated, not measured");
         }
-    addCalibrationSection(doc, cals, allRuns);
+    reportsections::addCalibrationSection(doc, cals, k.allRuns);
+}
+
+// The title block's "Data" (what is simulated) and "Model options", before its date.
+void addDataAndModelOptions(ReportDocument& doc, const Composition& k) {
     QStringList sim;
     auto count = [&](int n, const char* one, const char* many) {
         if (n > 0) sim << QString("%1 %2").arg(n).arg(n == 1 ? one : many);
     };
-    count(simulated.staticTests, "static test", "static tests");
-    count(simulated.vibrationTests, "vibration test", "vibration tests");
-    count(simulated.series, "series", "series");
-    count(simulated.calibrations, "calibration version", "calibration versions");
-    if (simulated.runs > 0)
-        sim << QString("%1 of %2 runs").arg(simulated.runs).arg(simulated.allRuns);
+    count(k.simulated.staticTests, "static test", "static tests");
+    count(k.simulated.vibrationTests, "vibration test", "vibration tests");
+    count(k.simulated.series, "series", "series");
+    count(k.simulated.calibrations, "calibration version", "calibration versions");
+    if (k.simulated.runs > 0)
+        sim << QString("%1 of %2 runs").arg(k.simulated.runs).arg(k.simulated.allRuns);
     doc.titleBlock.insert(
         doc.titleBlock.end() - 1,
         {"Data", sim.isEmpty() ? QString("measured (no record is marked simulated)")
@@ -337,9 +352,44 @@ ReportDocument composeReport(db::Database& database, const ReportSelection& sel,
     doc.titleBlock.insert(
         doc.titleBlock.end() - 1,
         {"Model options", "structure: 5 Ritz modes, linear statics and free vibration" +
-                              (options.isEmpty() ? QString() : "; " + options.join("; "))});
-    for (const auto& n : notes.lines()) doc.notes << q(n);
-    step(1.0, "composed");
+                              (k.options.isEmpty() ? QString() : "; " + k.options.join("; "))});
+}
+
+}  // namespace
+
+ReportDocument composeReport(db::Database& database, const ReportSelection& sel,
+                             const ReportContext& ctx, const ProgressCallback& progress) {
+    if (ctx.date.isEmpty())
+        throw InputError("report date", "", "must be given (the report never reads the clock)");
+    auto& c = database.connection();
+    std::string code;
+    const auto series = selectedSeries(c, sel, code);
+    const QString dbLabel = ctx.databaseLabel.isEmpty() ? q(database.path()) : ctx.databaseLabel;
+    const QString sha =
+        ctx.databaseSha256.isEmpty() ? sha256OfFile(q(database.path())) : ctx.databaseSha256;
+    if (code.empty()) return airfoilFramesReport(c, series.front(), dbLabel, sha, ctx.date);
+
+    Composition k(c, sel.scope, code, progress);
+    ReportDocument doc;
+    doc.title = sel.scope == ReportScope::Series ? "Correlation report: series " + sel.name
+                                                 : "Correlation report: " + q(code);
+    titleBlock(doc, k.specimen, k.lib, dbLabel, sha, ctx.date);
+    k.notes.addMaterials(k.specimen, k.lib);
+    k.badges = provenanceBadges(k.specimen, k.lib);  // on every plot
+
+    // Structure: 5 Ritz modes, linear (model.md §4-5).
+    k.step(0.02, "structural model");
+    structure::StructuralOptions so;
+    const auto structural = structure::buildStructuralModel(k.specimen, k.lib, so);
+    for (const auto& w : structural.warnings) k.notes.add("Structural model: " + w);
+    // Simulated records (their `simulated` fields, schema 3): notes and the title block.
+    addStaticTests(doc, k, structural);
+    addVibrationTests(doc, k, structural);
+    addSeries(doc, k, series);
+    addCalibrations(doc, k);
+    addDataAndModelOptions(doc, k);
+    for (const auto& n : k.notes.lines()) doc.notes << q(n);
+    k.step(1.0, "composed");
     return doc;
 }
 

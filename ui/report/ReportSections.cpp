@@ -15,10 +15,13 @@ QString q(const std::string& s) { return QString::fromStdString(s); }
 QString deg(double rad, int decimals = 2) {
     return formatNumber(units::radToDeg(rad), decimals) + "°";
 }
-std::optional<double> scaled(const std::optional<double>& v, double factor) {
-    return v ? std::optional<double>(*v * factor) : std::nullopt;
+// A missing value stays missing; a value is converted to the lab unit (core/common/Units.h).
+std::optional<double> inDegrees(const std::optional<double>& rad) {
+    return rad ? std::optional<double>(units::radToDeg(*rad)) : std::nullopt;
 }
-const double kRadToDeg = 180.0 / units::kPi;
+std::optional<double> inMillimetres(const std::optional<double>& m) {
+    return m ? std::optional<double>(units::mToMm(*m)) : std::nullopt;
+}
 
 }  // namespace
 
@@ -111,12 +114,13 @@ void addVibrationSection(ReportDocument& doc, const structure::StructuralModel& 
     }
 }
 
-void addAeroelasticSections(ReportDocument& doc, const QString& series,
-                            const correlation::AeroelasticCorrelation& c,
-                            const QStringList& badges) {
-    auto& s = doc.addSection("Divergence and flutter: " + series);
-    // Measured (runs' divergenceObserved): the lowest velocity of a run that diverged; the row
-    // names that run and the bracket from the highest velocity below it without divergence.
+namespace {
+
+// The tables of the divergence and flutter section. Measured divergence (runs'
+// divergenceObserved): the lowest velocity of a run that diverged; the row names that run and
+// the bracket from the highest velocity below it without divergence.
+void addFlutterTables(ReportSection& s, const QString& series,
+                      const correlation::AeroelasticCorrelation& c) {
     ReportTable div{"Divergence speed: " + series, comparisonHeaders("Analysis", "m/s"), {}};
     const auto& md = c.measuredDivergence;
     QString divLabel = "U-g divergence";
@@ -154,7 +158,12 @@ void addAeroelasticSections(ReportDocument& doc, const QString& series,
         ff.rows.push_back(b);
     }
     s.table(div).table(ug).table(fu).table(ff);
+}
 
+// The plots of the divergence and flutter section: U-g and U-f branches (zero root angle),
+// the flutter boundary and its frequency against the measured onsets.
+void addFlutterPlots(ReportSection& s, const correlation::AeroelasticCorrelation& c,
+                     const QStringList& badges) {
     CorrelationData vg, vf, fb, fq;
     vg.badges = vf.badges = fb.badges = fq.badges = badges;
     for (const auto& br : c.ug.branches) {
@@ -193,7 +202,11 @@ void addAeroelasticSections(ReportDocument& doc, const QString& series,
            "Flutter boundary: measured onset (filled), harmonic balance (line).");
     s.plot(flutterFrequencyPlot(fq),
            "Flutter frequency: measured onset (filled), harmonic balance (line).");
+}
 
+// Limit-cycle amplitudes of the runs against the harmonic-balance cycles of each root angle.
+void addLcoSection(ReportDocument& doc, const QString& series,
+                   const correlation::AeroelasticCorrelation& c, const QStringList& badges) {
     auto& l = doc.addSection("Limit-cycle amplitudes: " + series);
     ReportTable lt{"LCO tip-twist amplitude: " + series, comparisonHeaders("Run", "deg"), {}};
     ReportTable ld{"LCO tip-deflection amplitude: " + series, comparisonHeaders("Run", "mm"), {}};
@@ -206,10 +219,10 @@ void addAeroelasticSections(ReportDocument& doc, const QString& series,
                                   .arg(r.run)
                                   .arg(deg(r.rootAngle), formatNumber(r.velocity, 2));
         const QString miss = missingText(r.missingReason);
-        lt.rows.push_back(comparisonRow(label, scaled(r.predictedTwistAmplitude, kRadToDeg),
-                                        scaled(r.measuredTwistAmplitude, kRadToDeg), 2, miss));
-        ld.rows.push_back(comparisonRow(label, scaled(r.predictedDeflectionAmplitude, 1e3),
-                                        scaled(r.measuredDeflectionAmplitude, 1e3), 2, miss));
+        lt.rows.push_back(comparisonRow(label, inDegrees(r.predictedTwistAmplitude),
+                                        inDegrees(r.measuredTwistAmplitude), 2, miss));
+        ld.rows.push_back(comparisonRow(label, inMillimetres(r.predictedDeflectionAmplitude),
+                                        inMillimetres(r.measuredDeflectionAmplitude), 2, miss));
         meas.points.push_back({r.velocity, *r.measuredTwistAmplitude, true, r.simulated});
     }
     l.table(lt).table(ld);
@@ -225,6 +238,17 @@ void addAeroelasticSections(ReportDocument& doc, const QString& series,
                "Tip-twist amplitude of the limit cycles against velocity.");
 }
 
+}  // namespace
+
+void addAeroelasticSections(ReportDocument& doc, const QString& series,
+                            const correlation::AeroelasticCorrelation& c,
+                            const QStringList& badges) {
+    auto& s = doc.addSection("Divergence and flutter: " + series);
+    addFlutterTables(s, series, c);
+    addFlutterPlots(s, c, badges);
+    addLcoSection(doc, series, c, badges);
+}
+
 void addRunsSection(ReportDocument& doc, const QString& series,
                     const std::vector<lab::WindTunnelRun>& runs) {
     auto& s = doc.addSection("Runs: " + series);
@@ -236,15 +260,15 @@ void addRunsSection(ReportDocument& doc, const QString& series,
                    "Tip-twist amplitude [deg]", "Tip-deflection amplitude [mm]", "Data"},
                   {}};
     t.emptyText = "This series has no runs.";
-    auto opt = [](const std::optional<double>& v, double f) {
-        return v ? formatNumber(*v * f, 2) : QString("—");
+    auto opt = [](const std::optional<double>& v) {
+        return v ? formatNumber(*v, 2) : QString("—");
     };
     for (const auto& r : runs)
         t.rows.push_back(
             {QString::number(r.sequence), q(lab::toString(r.status)), formatNumber(r.velocity, 2),
              formatNumber(units::radToDeg(r.rootAngle), 2), r.flutterObserved ? "yes" : "no",
-             opt(r.frequency, 1), opt(r.tipTwistAmplitude, kRadToDeg),
-             opt(r.tipDeflectionAmplitude, 1e3), r.simulated ? "simulated" : "measured"});
+             opt(r.frequency), opt(inDegrees(r.tipTwistAmplitude)),
+             opt(inMillimetres(r.tipDeflectionAmplitude)), r.simulated ? "simulated" : "measured"});
     s.table(t);
 }
 

@@ -7,6 +7,7 @@
 #include "db/SpecimenRepository.h"
 #include "db/StaticTestRepository.h"
 #include "db/VibrationRepository.h"
+#include "ui/common/Provenance.h"
 #include "ui/views/EntityPredictions.h"
 
 #include <algorithm>
@@ -17,19 +18,6 @@ namespace {
 QString q(const std::string& s) { return QString::fromStdString(s); }
 
 }  // namespace
-
-QStringList provenanceBadges(db::Database& d, const structure::Specimen& s) {
-    QStringList badges;
-    const auto lib = db::MaterialRepository(d.connection()).library();
-    if (const auto* p = lib.findPly(s.plyMaterial);
-        p && p->status == laminate::MaterialStatus::Assumed)
-        badges << QString("assumed material: %1").arg(q(p->name));
-    if (s.hasFairing())
-        if (const auto* f = lib.findIsotropic(s.fairingMaterial);
-            f && f->status == laminate::MaterialStatus::Assumed)
-            badges << QString("assumed material: %1").arg(q(f->name));
-    return badges;
-}
 
 StaticPlots staticTestPlots(db::Database& d, std::int64_t id, const Json* prediction,
                             const QString& state) {
@@ -50,7 +38,8 @@ StaticPlots staticTestPlots(db::Database& d, std::int64_t id, const Json* predic
     CorrelationData cd, ct;
     cd.title = QString("Load–deflection %1 %2").arg(q(spec.code), q(it->label));
     ct.title = QString("Moment–twist %1 %2").arg(q(spec.code), q(it->label));
-    cd.badges = ct.badges = provenanceBadges(d, spec);
+    cd.badges = ct.badges =
+        provenanceBadges(spec, db::MaterialRepository(d.connection()).library());
     if (it->simulated) cd.badges << "simulated static test", ct.badges << "simulated static test";
     if (!defl.points.empty()) cd.measured.push_back(defl);
     if (!twist.points.empty()) ct.measured.push_back(twist);
@@ -77,7 +66,7 @@ VibrationPlots vibrationTestPlots(db::Database& d, std::int64_t id, const Json* 
             nd.title = QString("Node lines %1").arg(q(spec.code));
             nd.lengthM = spec.freeLength;
             nd.chordM = spec.chord;
-            nd.badges = provenanceBadges(d, spec);
+            nd.badges = provenanceBadges(spec, db::MaterialRepository(d.connection()).library());
             if (v.simulated) nd.badges << "simulated vibration test";
             if (!prediction) nd.badges << QString("prediction: %1").arg(state);
             const Json::Array none;

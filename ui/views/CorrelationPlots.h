@@ -1,8 +1,9 @@
 #pragma once
 // Experiment against theory for the entities of the tree (docs/ui/application.md, Plots): builds
 // the PlotSpecs through the plot factories of PlotKinds.h from the database (repositories) and the
-// cores. Provenance (issue 8 §6): a specimen built from an `assumed` material gets a badge on every
-// plot of its numbers; simulated runs are PlotPoint::simulated (PlotBuilder badges them).
+// cores. Provenance: a specimen built from a material that is not measured gets a badge on every
+// plot of its numbers (provenanceBadges, ui/common/Provenance.h, the same as in the reports);
+// simulated records' points are PlotPoint::simulated (PlotBuilder badges them).
 #include "db/Database.h"
 #include "ui/analysis/SeriesAnalysis.h"
 #include "ui/plots/PlotKinds.h"
@@ -10,9 +11,6 @@
 #include <QStringList>
 
 namespace flutter::ui {
-
-// "assumed material: NAME" for each assumed material the specimen uses.
-QStringList provenanceBadges(db::Database& d, const structure::Specimen& s);
 
 // The plots of one entity, measured (read from the database) over its prediction: the JSON
 // result of the entity's PredictionRequest (EntityPredictions.h) computed in the background;

@@ -7,6 +7,7 @@
 #include "db/SeriesRepository.h"
 #include "db/SpecimenJson.h"
 #include "db/SpecimenRepository.h"
+#include "ui/common/Provenance.h"
 #include "ui/views/EntityPredictions.h"
 
 #include <algorithm>
@@ -61,6 +62,144 @@ SeriesAnalysisInputs seriesAnalysisInputs(db::Database& d, std::int64_t seriesId
     return in;
 }
 
+namespace {
+
+// A series' plots while they are filled: the measured runs first, then the prediction over
+// them. Steady tip lines per velocity bin; the LCO arrays in LcoQuantity order.
+struct SeriesCurves {
+    std::map<double, VelocityLine> deflectionLines, twistLines;
+    CorrelationData vg, vf, fb, lco[4];
+    MeasuredSet flutterAtZero{"measured flutter onset", {}, SymbolShape::Diamond};
+    MeasuredSet freq{"measured", {}, SymbolShape::Circle};
+    MeasuredSet boundary{"runs", {}, SymbolShape::Circle};
+    MeasuredSet lcoRuns[4];
+};
+
+// Every run but the aborted ones: its steady tip deflection and twist on its velocity line
+// (0.5 m/s bins), flutter onsets (U-g), frequencies (U-f), the runs on the boundary plot, and
+// the LCO quantities (the total tip angle is root angle + mean tip twist, thesis §5).
+void addMeasuredRuns(SeriesCurves& d, const std::vector<lab::WindTunnelRun>& runs) {
+    for (const auto& r : runs) {
+        if (r.status == lab::RunStatus::Aborted) continue;
+        const double bin = velocityBin(r.velocity);
+        auto& dl = d.deflectionLines[bin];
+        auto& tl = d.twistLines[bin];
+        dl.velocity = tl.velocity = bin;
+        if (r.tipDeflectionMean)
+            dl.measured.push_back(
+                {r.rootAngle, *r.tipDeflectionMean, r.flutterObserved, r.simulated});
+        if (r.tipTwistMean)
+            tl.measured.push_back({r.rootAngle, *r.tipTwistMean, r.flutterObserved, r.simulated});
+        if (r.flutterObserved)
+            d.flutterAtZero.points.push_back({r.velocity, 0.0, true, r.simulated});
+        if (r.frequency)
+            d.freq.points.push_back({r.velocity, *r.frequency, r.flutterObserved, r.simulated});
+        d.boundary.points.push_back({r.rootAngle, r.velocity, r.flutterObserved, r.simulated});
+        const std::optional<double> lcoValues[4] = {
+            r.tipDeflectionMean,
+            r.tipTwistMean ? std::optional<double>(r.rootAngle + *r.tipTwistMean) : std::nullopt,
+            r.tipDeflectionAmplitude, r.tipTwistAmplitude};
+        for (int k = 0; k < 4; ++k)
+            if (lcoValues[k])
+                d.lcoRuns[k].points.push_back(
+                    {r.velocity, *lcoValues[k], r.flutterObserved, r.simulated});
+    }
+}
+
+// The steady lines, the U-g/U-f branches and the harmonic-balance boundary of the prediction.
+void addSteadyAndFlutterPrediction(SeriesCurves& d, const SeriesPrediction& pred) {
+    for (const auto& s : pred.steady) {
+        auto& dl = d.deflectionLines[s.velocity];
+        auto& tl = d.twistLines[s.velocity];
+        dl.velocity = tl.velocity = s.velocity;
+        for (std::size_t i = 0; i < s.rootAngle.size(); ++i) {
+            dl.predicted.push_back({s.rootAngle[i], s.tipDeflection[i]});
+            tl.predicted.push_back({s.rootAngle[i], s.tipTwist[i]});
+        }
+    }
+    for (const auto& b : pred.ug) {
+        PredictedCurve g{q(b.name), {}, LineStyle::Solid}, f = g;
+        for (std::size_t i = 0; i < b.velocity.size(); ++i) {
+            g.points.push_back({b.velocity[i], b.damping[i]});
+            f.points.push_back({b.velocity[i], b.frequencyHz[i]});
+        }
+        d.vg.predicted.push_back(g);
+        d.vf.predicted.push_back(f);
+    }
+    if (!pred.boundaryAngle.empty()) {
+        PredictedCurve p{"harmonic balance", {}, LineStyle::Solid};
+        for (std::size_t i = 0; i < pred.boundaryAngle.size(); ++i)
+            p.points.push_back({pred.boundaryAngle[i], pred.boundaryVelocity[i]});
+        d.fb.predicted.push_back(p);
+    } else {
+        d.fb.badges << "flutter boundary prediction not available (see model options)";
+    }
+    for (const auto& n : pred.notes) d.vg.badges << q(n);
+}
+
+// The harmonic-balance limit cycles of each root angle, dotted; a line that did not converge
+// is absent and its note is a badge.
+void addLcoPrediction(SeriesCurves& d, const SeriesPrediction& pred, lab::SeriesKind kind) {
+    for (const auto& l : pred.lco) {
+        const QString name = QString("harmonic balance, root angle %1°")
+                                 .arg(units::radToDeg(l.rootAngle), 0, 'f', 1);
+        const std::vector<double>* ys[4] = {&l.meanTipDeflection, &l.totalTipAngle,
+                                            &l.deflectionAmplitude, &l.twistAmplitude};
+        for (int k = 0; k < 4; ++k) {
+            if (!l.note.empty()) d.lco[k].badges << q(l.note);
+            if (l.velocity.empty()) continue;  // not converged: absent, the note says so
+            PredictedCurve c{name, {}, LineStyle::Dotted};
+            for (std::size_t i = 0; i < l.velocity.size(); ++i)
+                c.points.push_back({l.velocity[i], (*ys[k])[i]});
+            d.lco[k].predicted.push_back(c);
+        }
+    }
+    if (pred.lco.empty())
+        for (auto& l : d.lco)
+            l.badges << (kind == lab::SeriesKind::ConstantRootAngle
+                             ? "LCO prediction not computed (model options: nonlinear "
+                               "aerodynamics and HB boundary)"
+                             : "LCO prediction: computed for constant-root-angle series only");
+}
+
+std::vector<VelocityLine> nonEmptyLines(const std::map<double, VelocityLine>& m) {
+    std::vector<VelocityLine> v;
+    for (const auto& [k, l] : m)
+        if (!l.measured.empty() || !l.predicted.empty()) v.push_back(l);
+    return v;
+}
+
+SeriesPlots buildPlots(SeriesCurves& d, const QString& name, const QStringList& badges) {
+    if (!d.flutterAtZero.points.empty()) d.vg.measured.push_back(d.flutterAtZero);
+    if (!d.freq.points.empty()) d.vf.measured.push_back(d.freq);
+    if (!d.boundary.points.empty()) d.fb.measured.push_back(d.boundary);
+    for (int k = 0; k < 4; ++k)
+        if (!d.lcoRuns[k].points.empty()) {
+            d.lcoRuns[k].name = "measured";
+            d.lco[k].measured.push_back(d.lcoRuns[k]);
+        }
+    SeriesPlots out;
+    out.steadyDeflection = steadyTipPlot(TipQuantity::Deflection, nonEmptyLines(d.deflectionLines),
+                                         name + ": steady tip deflection", badges);
+    out.steadyTwist = steadyTipPlot(TipQuantity::Twist, nonEmptyLines(d.twistLines),
+                                    name + ": steady tip twist", badges);
+    d.vg.title = name + ": U-g";
+    d.vf.title = name + ": U-f";
+    d.fb.title = name + ": flutter boundary";
+    const char* lcoTitles[4] = {": LCO mean tip deflection", ": LCO total tip angle",
+                                ": LCO deflection amplitude", ": LCO twist amplitude"};
+    for (int k = 0; k < 4; ++k) d.lco[k].title = name + lcoTitles[k];
+    out.vg = vgPlot(d.vg);
+    out.vf = vfPlot(d.vf);
+    out.flutterBoundary = flutterBoundaryPlot(d.fb);
+    const LcoQuantity kinds[4] = {LcoQuantity::MeanTipDeflection, LcoQuantity::TotalTipAngle,
+                                  LcoQuantity::DeflectionAmplitude, LcoQuantity::TwistAmplitude};
+    for (int k = 0; k < 4; ++k) out.lco[k] = lcoPlot(kinds[k], d.lco[k]);
+    return out;
+}
+
+}  // namespace
+
 SeriesPlots seriesPlots(db::Database& d, std::int64_t seriesId, const SeriesPrediction* pred,
                         const QString& state) {
     auto& c = d.connection();
@@ -69,137 +208,23 @@ SeriesPlots seriesPlots(db::Database& d, std::int64_t seriesId, const SeriesPred
         throw InputError("test series", std::to_string(seriesId), "is not in the database");
     QStringList badges;
     if (!series->specimenCode.empty())
-        badges = provenanceBadges(d, storedSpecimen(d, series->specimenCode));
+        badges = provenanceBadges(storedSpecimen(d, series->specimenCode),
+                                  db::MaterialRepository(c).library());
     if (!pred) badges << QString("prediction: %1").arg(state);
     if (series->simulated) badges << "simulated series";
     auto runs = liveRuns(d, seriesId);
     for (auto& r : runs)
         r.simulated = r.simulated || series->simulated;  // a simulated series' runs are flagged
 
-    std::map<double, VelocityLine> lines;
-    CorrelationData vg, vf, fb, lco[4];
-    vg.badges = vf.badges = fb.badges = badges;
-    for (auto& l : lco) l.badges = badges;
-    MeasuredSet flutterAtZero{"measured flutter onset", {}, SymbolShape::Diamond};
-    MeasuredSet freq{"measured", {}, SymbolShape::Circle};
-    MeasuredSet boundary{"runs", {}, SymbolShape::Circle};
-    MeasuredSet lcoRuns[4];  // LcoQuantity order
-    for (const auto& r : runs) {
-        if (r.status == lab::RunStatus::Aborted) continue;
-        auto& line = lines[velocityBin(r.velocity)];
-        line.velocity = velocityBin(r.velocity);
-        if (r.tipDeflectionMean || r.tipTwistMean)
-            line.measured.push_back({r.rootAngle, 0, r.flutterObserved, r.simulated});
-        if (r.flutterObserved) flutterAtZero.points.push_back({r.velocity, 0.0, true, r.simulated});
-        if (r.frequency)
-            freq.points.push_back({r.velocity, *r.frequency, r.flutterObserved, r.simulated});
-        boundary.points.push_back({r.rootAngle, r.velocity, r.flutterObserved, r.simulated});
-        const std::optional<double> lcoValues[4] = {
-            r.tipDeflectionMean,
-            r.tipTwistMean ? std::optional<double>(r.rootAngle + *r.tipTwistMean) : std::nullopt,
-            r.tipDeflectionAmplitude, r.tipTwistAmplitude};
-        for (int k = 0; k < 4; ++k)
-            if (lcoValues[k])
-                lcoRuns[k].points.push_back(
-                    {r.velocity, *lcoValues[k], r.flutterObserved, r.simulated});
-    }
-    // Deflection and twist use the same lines with different y values.
-    std::map<double, VelocityLine> twistLines = lines;
-    for (auto& [v, line] : lines) {
-        line.measured.clear();
-        twistLines[v].measured.clear();
-        for (const auto& r : runs)
-            if (r.status != lab::RunStatus::Aborted && velocityBin(r.velocity) == v) {
-                if (r.tipDeflectionMean)
-                    line.measured.push_back(
-                        {r.rootAngle, *r.tipDeflectionMean, r.flutterObserved, r.simulated});
-                if (r.tipTwistMean)
-                    twistLines[v].measured.push_back(
-                        {r.rootAngle, *r.tipTwistMean, r.flutterObserved, r.simulated});
-            }
-    }
+    SeriesCurves curves;
+    curves.vg.badges = curves.vf.badges = curves.fb.badges = badges;
+    for (auto& l : curves.lco) l.badges = badges;
+    addMeasuredRuns(curves, runs);
     if (pred) {
-        for (const auto& s : pred->steady) {
-            auto& dl = lines[s.velocity];
-            auto& tl = twistLines[s.velocity];
-            dl.velocity = tl.velocity = s.velocity;
-            for (std::size_t i = 0; i < s.rootAngle.size(); ++i) {
-                dl.predicted.push_back({s.rootAngle[i], s.tipDeflection[i]});
-                tl.predicted.push_back({s.rootAngle[i], s.tipTwist[i]});
-            }
-        }
-        for (const auto& b : pred->ug) {
-            PredictedCurve g{q(b.name), {}, LineStyle::Solid}, f = g;
-            for (std::size_t i = 0; i < b.velocity.size(); ++i) {
-                g.points.push_back({b.velocity[i], b.damping[i]});
-                f.points.push_back({b.velocity[i], b.frequencyHz[i]});
-            }
-            vg.predicted.push_back(g);
-            vf.predicted.push_back(f);
-        }
-        if (!pred->boundaryAngle.empty()) {
-            PredictedCurve p{"harmonic balance", {}, LineStyle::Solid};
-            for (std::size_t i = 0; i < pred->boundaryAngle.size(); ++i)
-                p.points.push_back({pred->boundaryAngle[i], pred->boundaryVelocity[i]});
-            fb.predicted.push_back(p);
-        } else {
-            fb.badges << "flutter boundary prediction not available (see model options)";
-        }
-        for (const auto& n : pred->notes) vg.badges << q(n);
-        for (const auto& l : pred->lco) {
-            const QString name = QString("harmonic balance, root angle %1°")
-                                     .arg(units::radToDeg(l.rootAngle), 0, 'f', 1);
-            const std::vector<double>* ys[4] = {&l.meanTipDeflection, &l.totalTipAngle,
-                                                &l.deflectionAmplitude, &l.twistAmplitude};
-            for (int k = 0; k < 4; ++k) {
-                if (!l.note.empty()) lco[k].badges << q(l.note);
-                if (l.velocity.empty()) continue;  // not converged: absent, the note says so
-                PredictedCurve c{name, {}, LineStyle::Dotted};
-                for (std::size_t i = 0; i < l.velocity.size(); ++i)
-                    c.points.push_back({l.velocity[i], (*ys[k])[i]});
-                lco[k].predicted.push_back(c);
-            }
-        }
-        if (pred->lco.empty())
-            for (auto& l : lco)
-                l.badges << (series->kind == lab::SeriesKind::ConstantRootAngle
-                                 ? "LCO prediction not computed (model options: nonlinear "
-                                   "aerodynamics and HB boundary)"
-                                 : "LCO prediction: computed for constant-root-angle series only");
+        addSteadyAndFlutterPrediction(curves, *pred);
+        addLcoPrediction(curves, *pred, series->kind);
     }
-    auto toVector = [](const std::map<double, VelocityLine>& m) {
-        std::vector<VelocityLine> v;
-        for (const auto& [k, l] : m)
-            if (!l.measured.empty() || !l.predicted.empty()) v.push_back(l);
-        return v;
-    };
-    if (!flutterAtZero.points.empty()) vg.measured.push_back(flutterAtZero);
-    if (!freq.points.empty()) vf.measured.push_back(freq);
-    if (!boundary.points.empty()) fb.measured.push_back(boundary);
-    for (int k = 0; k < 4; ++k)
-        if (!lcoRuns[k].points.empty()) {
-            lcoRuns[k].name = "measured";
-            lco[k].measured.push_back(lcoRuns[k]);
-        }
-    const QString name = q(series->name);
-    SeriesPlots out;
-    out.steadyDeflection = steadyTipPlot(TipQuantity::Deflection, toVector(lines),
-                                         name + ": steady tip deflection", badges);
-    out.steadyTwist = steadyTipPlot(TipQuantity::Twist, toVector(twistLines),
-                                    name + ": steady tip twist", badges);
-    vg.title = name + ": U-g";
-    vf.title = name + ": U-f";
-    fb.title = name + ": flutter boundary";
-    const char* lcoTitles[4] = {": LCO mean tip deflection", ": LCO total tip angle",
-                                ": LCO deflection amplitude", ": LCO twist amplitude"};
-    for (int k = 0; k < 4; ++k) lco[k].title = name + lcoTitles[k];
-    out.vg = vgPlot(vg);
-    out.vf = vfPlot(vf);
-    out.flutterBoundary = flutterBoundaryPlot(fb);
-    const LcoQuantity kinds[4] = {LcoQuantity::MeanTipDeflection, LcoQuantity::TotalTipAngle,
-                                  LcoQuantity::DeflectionAmplitude, LcoQuantity::TwistAmplitude};
-    for (int k = 0; k < 4; ++k) out.lco[k] = lcoPlot(kinds[k], lco[k]);
-    return out;
+    return buildPlots(curves, q(series->name), badges);
 }
 
 }  // namespace flutter::ui
