@@ -9,10 +9,11 @@
 namespace flutter::ui {
 
 struct SnapshotItem {
-    std::int64_t id = 0;     // database row id of the entity
-    std::string label;       // e.g. "SP-01 [0_2/90]_s"
-    std::string provenance;  // "" (measured), "assumed" (material) or "simulated" (run): flagged in
-                             // the tree
+    std::int64_t id = 0;  // database row id of the entity
+    std::string label;    // e.g. "SP-01 [0_2/90]_s"
+    // "" (measured), "assumed" (a material, or a specimen built from one) or "simulated" (a
+    // test, calibration, series or run marked simulated): flagged in the tree.
+    std::string provenance;
     std::vector<std::pair<std::string, std::string>> properties;  // shown in the properties dock
 };
 

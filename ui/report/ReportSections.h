@@ -1,6 +1,7 @@
 #pragma once
-// The sections of a correlation report, from correlation results (internal to ReportComposer;
-// exposed for its tests). Numbers are SI in, lab units out (mm, deg, Hz, m/s, N/m, N·m/rad).
+// The sections of a correlation report, one builder per section, from correlation results
+// (ReportComposer reads the database and calls them). Numbers are SI in, lab units out (mm,
+// deg, Hz, m/s, N/m, N·m/rad), converted through core/common/Units.h.
 #include "core/correlation/AeroelasticCorrelation.h"
 #include "core/correlation/ModeCorrelation.h"
 #include "core/correlation/StaticStiffness.h"
