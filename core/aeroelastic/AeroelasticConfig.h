@@ -12,7 +12,7 @@ struct AeroelasticConfig {
     bool spanwiseLiftDrop = true;              // (C-2) C_L3D = 1.11 (1 − ξ⁹) C_L2D
     bool finiteSpanReduction = false;          // (C-3) every angle × 1/(1 + a0L/(π AR))
     bool drag = true;                          // drag in the modal forces (2-72)
-    bool inducedDrag = true;  // C_L²/(π AR), AR = 2l/c, when the curve set has no AR of its own
+    bool inducedDrag = true;  // C_Ls²/(π AR), AR = 2l/c, when the curve set has no AR of its own
     bool exactAngle = false;  // tip twist reported as atan
     bool cubicStiffening = false;        // K22^C (2-13), needs a fitted or given value
     std::optional<double> cubicTorsion;  // K22^C override [N/m³]

@@ -1,7 +1,9 @@
 #include "core/aeroelastic/AeroelasticModel.h"
 
 #include "core/aero/AeroSetJson.h"
+#include "core/aero/StallFourier.h"
 #include "core/common/Error.h"
+#include "core/common/Units.h"
 #include "core/laminate/Material.h"
 #include "core/numerics/GaussLegendre.h"
 
@@ -10,6 +12,53 @@
 namespace flutter::aeroelastic {
 
 namespace {
+using Poly = std::vector<double>;  // Σ c_j t^j
+
+Poly multiply(const Poly& a, const Poly& b) {
+    Poly r(a.size() + b.size() - 1, 0.0);
+    for (size_t i = 0; i < a.size(); ++i)
+        for (size_t j = 0; j < b.size(); ++j) r[i + j] += a[i] * b[j];
+    return r;
+}
+
+void addTo(Poly& a, const Poly& b, double w = 1) {
+    if (a.size() < b.size()) a.resize(b.size(), 0.0);
+    for (size_t j = 0; j < b.size(); ++j) a[j] += w * b[j];
+}
+
+// Σ c_j x^j with x = sign (anchor + t), as a polynomial in t.
+Poly substitute(const Poly& c, double sign, double anchor) {
+    Poly r{0.0}, power{1.0};
+    const Poly x{sign * anchor, sign};
+    for (size_t j = 0; j < c.size(); ++j) {
+        addTo(r, power, c[j]);
+        power = multiply(power, x);
+    }
+    return r;
+}
+
+// The static polar as pieces (AeroelasticModel::dragPieces): on each piece of the lift curve —
+// attached on [−α_1, 0] and [0, α_1] (anchor 0, C_Ls = a0 α), each stall region and its odd
+// image (anchor ±α_i, C_Ls = a0 α − ΔC(α) with ΔC's piece from aero::stallPieces) — C_Ls² /(π AR)
+// plus the profile drag Σ c_j |α|^j re-expanded about the piece's anchor (|α| = ±(anchor + t)).
+std::vector<aero::PolynomialPiece> dragPolarPieces(const aero::StaticCurve& lift,
+                                                   const aero::DragModel& drag) {
+    const double a1 = lift.stallAngle();  // +∞ without a stall region
+    std::vector<aero::PolynomialPiece> ds = aero::stallPieces(lift);
+    ds.push_back({0.0, a1, 0.0, {0.0}});
+    ds.push_back({-a1, 0.0, 0.0, {0.0}});
+    std::vector<aero::PolynomialPiece> out;
+    for (const aero::PolynomialPiece& d : ds) {
+        Poly cl{lift.a0() * d.anchor, lift.a0()};
+        addTo(cl, d.coeffs, -1.0);
+        const double sign = d.lo >= 0 ? 1.0 : -1.0;
+        Poly cd = substitute(drag.coeffs, sign, d.anchor);
+        if (drag.aspectRatio > 0) addTo(cd, multiply(cl, cl), 1 / (units::kPi * drag.aspectRatio));
+        out.push_back({d.lo, d.hi, d.anchor, cd});
+    }
+    return out;
+}
+
 structure::StructuralModel buildFor(const structure::Specimen& s,
                                     const laminate::MaterialLibrary& lib,
                                     const AeroelasticConfig& c) {
@@ -49,7 +98,7 @@ void AeroelasticModel::init() {
         curves_->drag.aspectRatio = aspectRatio();
     if (!config_.inducedDrag) curves_->drag.aspectRatio = 0;
     prepared_ = std::make_shared<aero::PreparedCurves>(*curves_);
-    dragPieces_ = aero::dragPieces(curves_->drag);
+    dragPieces_ = dragPolarPieces(curves_->lift, curves_->drag);
     onera_ = aero::resolveOnera(config_.oneraSet);
     angleFactor_ = config_.finiteSpanReduction
                        ? aero::finiteSpanAngle(1.0, curves_->lift.a0(), aspectRatio())

@@ -38,6 +38,10 @@ public:
     const AeroelasticConfig& config() const { return config_; }
     const aero::StaticCurveSet& curves() const { return *curves_; }
     const aero::PreparedCurves& preparedCurves() const { return *prepared_; }
+    // The static drag polar C_D(α) = C_D0(α) + C_Ls(α)²/(π AR) (C-1), (C-4) as polynomial pieces
+    // over the α axis, C_Ls the static curve's lift before the spanwise drop (model.md §11:
+    // drag has no lag, in every analysis); the induced part is left out when the curve set
+    // has no aspect ratio and config.inducedDrag is off.
     const std::vector<aero::PolynomialPiece>& dragPieces() const { return dragPieces_; }
     const aero::OneraCoefficients& onera() const { return onera_; }
     const std::vector<StripStation>& stations() const { return stations_; }

@@ -18,48 +18,17 @@ FloquetResult floquetMultipliers(const AeroelasticTimeSystem& sys, const Eigen::
         for (int i = 0; i < steps; ++i) sys.step(x, dtau);
         return x;
     };
-    // With λ_M = 0 the moment lag is a pure integrator: y = C_Mγ − α_M (a0M α + σ_M θ') is
-    // conserved per station (a multiplier exactly 1 each, neutral, not a motion). The
-    // monodromy is taken on the other states at fixed y: each perturbation moves C_Mγ with
-    // α and θ' so that y stays put, and the C_Mγ rows are dropped.
-    const AeroelasticModel& m = sys.model();
-    const auto& on = m.onera();
-    const int n = m.size(), ns = int(m.stations().size());
-    const bool integrator = on.moment.lambda == 0;
-    std::vector<int> keep;
-    for (int j = 0; j < N; ++j) {
-        const bool cmGamma = j >= 2 * n && (j - 2 * n) % aero::kOneraStates == aero::kCmGamma;
-        if (!(integrator && cmGamma)) keep.push_back(j);
-    }
-    const double b = m.semiChord(), f = m.angleFactor();
-    auto holdInvariant = [&](Eigen::VectorXd& x, const Eigen::VectorXd& ref) {
-        if (!integrator) return;
-        const Eigen::VectorXd dq = x.head(n) - ref.head(n),
-                              dv = x.segment(n, n) - ref.segment(n, n);
-        for (int s = 0; s < ns; ++s) {
-            const auto& st = m.stations()[s];
-            const double dThetaDot = f * st.pitch.dot(dv);
-            const double dAlpha = f * st.pitch.dot(dq) - f * st.heave.dot(dv) / b;
-            x[2 * n + aero::kOneraStates * s + aero::kCmGamma] +=
-                on.moment.alpha * (m.curves().moment.a0() * dAlpha + on.moment.sigma * dThetaDot);
-        }
-    };
     const double scale = std::max(1e-12, x0.cwiseAbs().maxCoeff());
-    const int K = int(keep.size());
-    Eigen::MatrixXd Phi(K, K);
-    for (int jj = 0; jj < K; ++jj) {
-        const int j = keep[jj];
+    Eigen::MatrixXd Phi(N, N);
+    for (int j = 0; j < N; ++j) {
         const double h = 1e-6 * std::max(std::abs(x0[j]), 1e-3 * scale);
         Eigen::VectorXd xp = x0, xm = x0;
         xp[j] += h;
         xm[j] -= h;
-        holdInvariant(xp, x0);
-        holdInvariant(xm, x0);
-        const Eigen::VectorXd d = (flow(xp) - flow(xm)) / (2 * h);
-        for (int ii = 0; ii < K; ++ii) Phi(ii, jj) = d[keep[ii]];
-        if (progress && !progress(double(jj + 1) / K, "Floquet multipliers")) throw Cancelled();
+        Phi.col(j) = (flow(xp) - flow(xm)) / (2 * h);
+        if (progress && !progress(double(j + 1) / N, "Floquet multipliers")) throw Cancelled();
     }
-    const int Nr = K;
+    const int Nr = N;
     FloquetResult r;
     if (!Phi.allFinite()) {
         r.status.stop(SolverReason::Diverged, "non-finite monodromy matrix");

@@ -5,7 +5,9 @@
 // 1e-6 of the state's scale). The autonomous system always has one multiplier near 1 (the
 // phase along the cycle); the cycle is stable when every other multiplier lies inside the unit
 // circle. The point should be on the time-marched cycle (march the transients off first), and
-// T its period; then the trivial multiplier is 1 to the accuracy of T.
+// T its period; then the trivial multiplier is 1 to the accuracy of T. The states are those of
+// the time-marched system, which carries a lag with λ_z = 0 algebraically (TimeMarching.h), so
+// no neutral multiplier of a conserved lag integrator appears.
 #include "core/aeroelastic/TimeMarching.h"
 
 #include <Eigen/Core>

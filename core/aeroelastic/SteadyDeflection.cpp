@@ -61,7 +61,7 @@ Eigen::MatrixXd steadyJacobian(const AeroelasticModel& m, const Eigen::VectorXd&
         if (drag) {
             const double h = 1e-7 * std::max(1.0, std::abs(a));  // profile drag: polynomial in |α|
             cdp = (cs.drag.profile(a + h) - cs.drag.profile(a - h)) / (2 * h);
-            if (ar > 0) cdp += 2 * F * cs.lift.value(a) * clp / (units::kPi * ar);
+            if (ar > 0) cdp += 2 * cs.lift.value(a) * cs.lift.derivative(a) / (units::kPi * ar);
         }
         const double zlift = cosR * clp + (drag ? sinR * cdp : 0.0);
         dQ +=

@@ -3,9 +3,9 @@
 // Figure 18): K q + K22^C q_t³ e_t = Q_o(q; θ_R, U), solved by Newton–Raphson with the
 // analytic Jacobian. At k = 0 the section sees α = f(θ_R + pitch·q) (f from (C-3)), so
 //   C_L = F(ξ)·C_Ls(α), C_M = C_Ms(α) (+ the λ_M = 0 convention α_M a0M α of the aero core),
-//   C_D = C_D0(α) + C_L²/(π AR),
+//   C_D = C_D0(α) + C_Ls(α)²/(π AR) (the static polar with the lift before the drop, §11),
 //   ∂Q_i/∂q_j = ½ρU² Σ w f [c (cos θ_R F C_Ls' + sin θ_R C_D') heave_i + c² C_M' pitch_i] pitch_j,
-//   C_D' = C_D0' + 2 C_L F C_Ls'/(π AR).
+//   C_D' = C_D0' + 2 C_Ls C_Ls'/(π AR).
 // The residual is divided by ½ρU²cl (the HB's scaling). Lines of constant velocity over root
 // angle and of constant root angle over velocity are continued point to point (previous
 // solution, then the secant through the last two, as the guess).

@@ -31,7 +31,7 @@ SteadyStabilityPoint steadyStability(const AeroelasticModel& m, double U, double
     int bi = -1;
     for (int i = 0; i < N; ++i) {
         const auto s = es.eigenvalues()[i];
-        if (std::abs(s) < 1e-9 || s.imag() < 0) continue;
+        if (s.imag() < 0) continue;
         if (s.real() > best) {
             best = s.real();
             freq = std::abs(s.imag());

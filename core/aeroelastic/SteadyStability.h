@@ -4,8 +4,9 @@
 // flutter onset is where the system linearised about the stalled steady branch loses
 // stability). The Jacobian ∂ẋ/∂x of AeroelasticTimeSystem::derivative is taken by central
 // differences; an eigenvalue s (per unit τ) gives the growth rate Re s·U/b [1/s] and the
-// frequency |Im s|·U/(2πb) [Hz]. The λ_M = 0 moment-lag integrators give zero eigenvalues,
-// which are neutral and skipped (|s| < 1e-9).
+// frequency |Im s|·U/(2πb) [Hz]. Every state is a motion: a lag with λ_z = 0 is carried
+// algebraically by the time-marching system (TimeMarching.h), so no neutral zero eigenvalue of
+// a lag integrator appears.
 #include "core/aeroelastic/SteadyDeflection.h"
 
 #include <vector>

@@ -41,7 +41,6 @@ ModalHarmonicsT<T> modalForcesImpl(const AeroelasticModel& m, const ModalHarmoni
     so.reynolds = m.reynolds(valueOf(U));
     const T cosR = cos(thetaR), sinR = sin(thetaR);
     const bool drag = m.config().drag && (valueOf(sinR) != 0 || carriesDerivatives(thetaR));
-    const double ar = m.curves().drag.aspectRatio;
     const double stallAngle = m.curves().lift.stallAngle();
     ModalHarmonicsT<T> Q = ModalHarmonicsT<T>::zero(n);
     if (detail) detail->clear();
@@ -60,16 +59,11 @@ ModalHarmonicsT<T> modalForcesImpl(const AeroelasticModel& m, const ModalHarmoni
         T D0 = 0, Ds = 0, Dc = 0;
         const T a0 = sm.alpha0(), as = sm.alphaS(k), ac = sm.alphaC(k);
         if (drag || detail) {
+            // The static polar at the effective angle (model.md §11: drag has no lag).
             const aero::StallHarmonicsT<T> d = aero::stallHarmonics(m.dragPieces(), a0, as, ac);
             D0 = d.mean;
             Ds = d.s;
             Dc = d.c;
-            if (ar > 0) {
-                const double pa = units::kPi * ar;
-                D0 += (L0 * L0 + 0.5 * (Ls * Ls + Lc * Lc)) / pa;
-                Ds += 2 * L0 * Ls / pa;
-                Dc += 2 * L0 * Lc / pa;
-            }
         }
         const T dragWeight = drag ? sinR : T(0.0);
         const T fz0 = L0 * cosR + D0 * dragWeight, fzs = Ls * cosR + Ds * dragWeight,

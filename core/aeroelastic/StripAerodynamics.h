@@ -8,9 +8,9 @@
 //   C_L × 1.11 (1 − ξ⁹) when the spanwise drop (C-2) is on (the whole lift: circulatory,
 //   apparent mass and stall parts alike); with (C-3) every angle (θ and h̄) is scaled by
 //   1/(1 + a0L/(π AR)) before it enters the section.
-//   Drag (no lag): profile C_D0(α) by the same Fourier route as the stall term
-//   (aero::stallHarmonics on the drag pieces) plus the induced C_L²/(π AR) with
-//   C_L² ≈ L0² + (Ls² + Lc²)/2 + 2 L0 Ls sin kτ + 2 L0 Lc cos kτ (first-harmonic truncation).
+//   Drag (no lag, model.md §11): the static polar C_D(α) = C_D0(α) + C_Ls(α)²/(π AR), C_Ls the
+//   static curve's lift before the spanwise drop, at the effective angle α(τ), by the same
+//   Fourier route as the stall term (aero::stallHarmonics on AeroelasticModel::dragPieces).
 // Modal forces (2-72), ψ_{i,y} = ψ_i'(η)/c:
 //   Q_i = ½ρU² Σ_st w_st {c [C_L cos θ_R + C_D sin θ_R] ψ_i(1/4) + c² C_M ψ_i'(1/4)/c} φ_i(ξ_st)
 // for the mean, sine and cosine parts alike.
@@ -55,8 +55,8 @@ ModalHarmonics modalForces(const AeroelasticModel& model, const ModalHarmonics& 
                            std::vector<StationLoads>* detail = nullptr);
 // The same, differentiable (T = double or aero::AdScalar): every step above
 // in the scalar T — modal amplitudes → station motion (2-60), (2-61) → section harmonics
-// (2-62)–(2-70) → drag (profile by the Fourier route, induced with its first-harmonic
-// truncation) → (2-72) with cos θ_R, sin θ_R and ½ρU². The Reynolds number only selects the
+// (2-62)–(2-70) → drag (the static polar by the Fourier route) → (2-72) with cos θ_R, sin θ_R
+// and ½ρU². The Reynolds number only selects the
 // stall law (piecewise constant in U: zero derivative). Drag terms are evaluated whenever θ_R
 // carries derivatives, even at θ_R = 0 where their value vanishes but their θ_R-derivative
 // (C_D cos θ_R) does not.

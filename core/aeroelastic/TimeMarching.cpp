@@ -11,8 +11,6 @@
 
 namespace flutter::aeroelastic {
 
-using aero::OneraState;
-
 AeroelasticTimeSystem::AeroelasticTimeSystem(const AeroelasticModel& m, double U, double thetaR,
                                              aero::StallCoefficients mode)
     : model_(&m), U_(U), thetaR_(thetaR), n_(m.size()), mode_(mode),
@@ -31,6 +29,51 @@ AeroelasticTimeSystem::AeroelasticTimeSystem(const AeroelasticModel& m, double U
                      c * c * st.pitch * aM.transpose());
     }
     massInverse_ = massTau_.inverse();
+    int k = 0;
+    for (int i = 0; i < aero::kOneraStates; ++i) {
+        const bool algebraic = (i == aero::kClGamma && on.lift.lambda == 0) ||
+                               (i == aero::kCmGamma && on.moment.lambda == 0);
+        slot_[i] = algebraic ? -1 : k++;
+    }
+    perStation_ = k;
+}
+
+AeroelasticTimeSystem::StationMotion AeroelasticTimeSystem::motion(const Eigen::VectorXd& x,
+                                                                   int s) const {
+    const AeroelasticModel& m = *model_;
+    const StripStation& st = m.stations()[s];
+    const double f = m.angleFactor(), b = m.semiChord();
+    const auto q = x.head(n_), qd1 = x.segment(n_, n_);
+    StationMotion k;
+    k.thetaDot = f * st.pitch.dot(qd1);
+    k.alpha = f * (thetaR_ + st.pitch.dot(q)) - f * st.heave.dot(qd1) / b;
+    return k;
+}
+
+aero::OneraState AeroelasticTimeSystem::fullState(const Eigen::VectorXd& x, int s,
+                                                  const StationMotion& k) const {
+    const AeroelasticModel& m = *model_;
+    const auto& on = m.onera();
+    const int o = 2 * n_ + perStation_ * s;
+    aero::OneraState xs;
+    for (int i = 0; i < aero::kOneraStates; ++i) xs[i] = slot_[i] >= 0 ? x[o + slot_[i]] : 0.0;
+    if (slot_[aero::kClGamma] < 0)
+        xs[aero::kClGamma] = on.lift.alpha * (m.curves().lift.a0() * k.alpha +
+                                              on.sigmaLift(m.curves().lift.a0()) * k.thetaDot);
+    if (slot_[aero::kCmGamma] < 0)
+        xs[aero::kCmGamma] =
+            on.moment.alpha * (m.curves().moment.a0() * k.alpha + on.moment.sigma * k.thetaDot);
+    return xs;
+}
+
+aero::OneraState AeroelasticTimeSystem::oneraState(const Eigen::VectorXd& x, int s) const {
+    return fullState(x, s, motion(x, s));
+}
+
+void AeroelasticTimeSystem::pack(Eigen::VectorXd& x, int s, const aero::OneraState& full) const {
+    const int o = 2 * n_ + perStation_ * s;
+    for (int i = 0; i < aero::kOneraStates; ++i)
+        if (slot_[i] >= 0) x[o + slot_[i]] = full[i];
 }
 
 Eigen::VectorXd AeroelasticTimeSystem::derivative(const Eigen::VectorXd& x) const {
@@ -39,47 +82,41 @@ Eigen::VectorXd AeroelasticTimeSystem::derivative(const Eigen::VectorXd& x) cons
                  qd = 0.5 * m.rho() * U_ * U_;
     const double cosR = std::cos(thetaR_), sinR = std::sin(thetaR_);
     const bool drag = m.config().drag && sinR != 0;
-    const double ar = m.curves().drag.aspectRatio;
+    const auto& cs = m.curves();
     const auto& on = m.onera();
-    const Eigen::VectorXd q = x.head(n_), qd1 = x.segment(n_, n_);
+    const Eigen::VectorXd q = x.head(n_);
     Eigen::VectorXd rhs = -m.structure().K * q;
     const int t = m.torsionIndex();
     if (m.cubicTorsion() != 0 && t >= 0) rhs[t] -= m.cubicTorsion() * q[t] * q[t] * q[t];
     const auto& S = m.stations();
     aero::OneraStationModel om{&m.curves(), &m.onera(), m.reynolds(U_), true, mode_, 0.0};
-    std::vector<double> alpha(S.size()), thetaDot(S.size()), hDot(S.size());
+    std::vector<StationMotion> kin(S.size());
+    std::vector<aero::OneraState> xs(S.size());
     for (size_t s = 0; s < S.size(); ++s) {
         const StripStation& st = S[s];
-        const auto xs = x.segment<aero::kOneraStates>(2 * n_ + aero::kOneraStates * int(s));
-        const double th = f * (thetaR_ + st.pitch.dot(q));
-        thetaDot[s] = f * st.pitch.dot(qd1);
-        hDot[s] = f * st.heave.dot(qd1) / b;
-        alpha[s] = th - hDot[s];
+        kin[s] = motion(x, int(s));
+        xs[s] = fullState(x, int(s), kin[s]);
+        const double thetaDot = kin[s].thetaDot;
         const double cl =
-            st.liftFactor * (on.lift.s * thetaDot[s] + xs[aero::kClGamma] + xs[aero::kCl2]);
-        const double cm = on.moment.s * thetaDot[s] + xs[aero::kCmGamma] + xs[aero::kCm2];
-        double cd = 0;
-        if (drag) {
-            cd = m.curves().drag.profile(alpha[s]);
-            if (ar > 0) cd += cl * cl / (units::kPi * ar);
-        }
+            st.liftFactor * (on.lift.s * thetaDot + xs[s][aero::kClGamma] + xs[s][aero::kCl2]);
+        const double cm = on.moment.s * thetaDot + xs[s][aero::kCmGamma] + xs[s][aero::kCm2];
+        // The static polar at the instantaneous angle (no lag, 2-D static lift).
+        const double cd = drag ? cs.drag.total(kin[s].alpha, cs.lift.value(kin[s].alpha)) : 0.0;
         rhs += qd * st.weight * (c * (cosR * cl + sinR * cd) * st.heave + c * c * cm * st.pitch);
     }
     const Eigen::VectorXd qdd = massInverse_ * rhs;
     Eigen::VectorXd dx(x.size());
-    dx.head(n_) = qd1;
+    dx.head(n_) = x.segment(n_, n_);
     dx.segment(n_, n_) = qdd;
     for (size_t s = 0; s < S.size(); ++s) {
         const StripStation& st = S[s];
-        const int o = 2 * n_ + aero::kOneraStates * int(s);
-        aero::StationKinematics kin;
-        kin.alpha = alpha[s];
-        kin.thetaDot = thetaDot[s];
-        kin.thetaDDot = f * st.pitch.dot(qdd);
-        kin.alphaDot = kin.thetaDot - f * st.heave.dot(qdd) / b;
+        aero::StationKinematics k;
+        k.alpha = kin[s].alpha;
+        k.thetaDot = kin[s].thetaDot;
+        k.thetaDDot = f * st.pitch.dot(qdd);
+        k.alphaDot = k.thetaDot - f * st.heave.dot(qdd) / b;
         om.frozenDCL = frozen_[s];
-        dx.segment<aero::kOneraStates>(o) =
-            aero::oneraStateDerivative(x.segment<aero::kOneraStates>(o), kin, om);
+        pack(dx, int(s), aero::oneraStateDerivative(xs[s], k, om));
     }
     return dx;
 }
@@ -107,16 +144,17 @@ Eigen::VectorXd AeroelasticTimeSystem::stateOnCycle(const HarmonicState& hs) {
     for (size_t s = 0; s < d.size(); ++s) {
         const aero::SectionMotion& sm = d[s].motion;
         const auto r = aero::sectionHarmonics(sm, k, m.preparedCurves(), on, so);
-        const int o = 2 * n_ + aero::kOneraStates * int(s);
         const double alphaDot0 = k * sm.alphaS(k), thetaDDot0 = -k * k * sm.thetaC;
-        x[o + aero::kClGamma] =
+        aero::OneraState xs;
+        xs[aero::kClGamma] =
             r.liftLinear.mean + r.liftLinear.c - on.lift.s * alphaDot0 - on.lift.kv * thetaDDot0;
-        x[o + aero::kCmGamma] = r.momentLinear.mean + r.momentLinear.c - on.moment.s * alphaDot0 -
-                                on.moment.kv * thetaDDot0;
-        x[o + aero::kCl2] = (r.lift.mean - r.liftLinear.mean) + (r.lift.c - r.liftLinear.c);
-        x[o + aero::kCl2Dot] = k * (r.lift.s - r.liftLinear.s);
-        x[o + aero::kCm2] = (r.moment.mean - r.momentLinear.mean) + (r.moment.c - r.momentLinear.c);
-        x[o + aero::kCm2Dot] = k * (r.moment.s - r.momentLinear.s);
+        xs[aero::kCmGamma] = r.momentLinear.mean + r.momentLinear.c - on.moment.s * alphaDot0 -
+                             on.moment.kv * thetaDDot0;
+        xs[aero::kCl2] = (r.lift.mean - r.liftLinear.mean) + (r.lift.c - r.liftLinear.c);
+        xs[aero::kCl2Dot] = k * (r.lift.s - r.liftLinear.s);
+        xs[aero::kCm2] = (r.moment.mean - r.momentLinear.mean) + (r.moment.c - r.momentLinear.c);
+        xs[aero::kCm2Dot] = k * (r.moment.s - r.momentLinear.s);
+        pack(x, int(s), xs);
         frozen_[s] = r.dCL.mean;
     }
     return x;
@@ -129,8 +167,7 @@ Eigen::VectorXd AeroelasticTimeSystem::steadyState(const Eigen::VectorXd& q) con
     aero::OneraStationModel om{&m.curves(), &m.onera(), m.reynolds(U_), true, mode_, 0.0};
     for (size_t s = 0; s < m.stations().size(); ++s) {
         const double a = m.angleFactor() * (thetaR_ + m.stations()[s].pitch.dot(q));
-        x.segment<aero::kOneraStates>(2 * n_ + aero::kOneraStates * int(s)) =
-            aero::oneraSteadyState(a, om);
+        pack(x, int(s), aero::oneraSteadyState(a, om));
     }
     return x;
 }

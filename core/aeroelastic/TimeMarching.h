@@ -1,24 +1,33 @@
 #pragma once
 // Time marching of the full aeroelastic system (model.md §11) in τ = Ut/b:
-//   states x = [q (n), q' (n), per station (C_Lγ, C_Mγ, C_L2, C_L2', C_M2, C_M2')],
+//   states x = [q (n), q' (n), per station the ONERA lag and stall states],
 //   (U/b)² M q'' + K q + K22^C q_t³ e_t = Q(τ),  the ONERA equations per station (aero core,
 //   oneraStateDerivative) driven by α = θ − h̄', α' = θ' − h̄'', θ', θ'' of the station.
+// Per station the states are C_Lγ, C_Mγ, C_L2, C_L2', C_M2, C_M2' — except a lag with λ_z = 0
+// (Appendix D: the moment's): C_zγ' = α_z (a0z α' + σ_z θ'') integrates to the algebraic
+// C_zγ = α_z (a0z α + σ_z θ'), carried as that term and not as a state (model.md §11
+// "Clarifications of the time domain": a state would add a neutral eigenvalue with a free
+// constant to the linearised system and a multiplier 1 to the monodromy).
 // The apparent-mass parts of C_L, C_M (s α' + k_v θ'' contain q'') move to the left:
 //   [(U/b)² M − ½ρU² Σ w (c cos θ_R F heave a_Lᵀ + c² pitch a_Mᵀ)] q'' = −K q − cubic
 //     + ½ρU² Σ w [c (cos θ_R F (s_L θ' + C_Lγ + C_L2) + sin θ_R C_D) heave + c² (s_M θ' + C_Mγ +
 //     C_M2) pitch],
 //   a_z = f (k_vz pitch − s_z heave/b)   (f from (C-3), F from (C-2), as in StripAerodynamics).
-// Drag has no lag: C_D = C_D0(α) + C_L²/(π AR) with the C_L without its apparent-mass part
-// (keeping it would make the left side nonlinear in q''; the neglected part is of the order
-// sin θ_R · C_L ΔC_L,app/(π AR), a fraction of a per cent of the lift). Integration: classical
-// RK4 with a fixed step. The stall coefficients a, r, e follow ΔC_L(α(τ)) instantaneously
-// (Instantaneous) or are frozen at each station's mean ΔC_L (Frozen, the HB's assumption).
+// The stall equations see α' = θ' − h̄'' with the q'' of that balance: e dΔC/dτ = e ΔC'(α) α'
+// carries the plunge and pitch accelerations (the stall equation's own apparent-mass terms).
+// Drag has no lag: the static polar C_D(α) = C_D0(α) + C_Ls(α)²/(π AR) at the station's
+// instantaneous angle, C_Ls the static curve's lift before the spanwise drop (model.md §11),
+// never the unsteady ONERA lift. There is no structural damping (the thesis' model has none).
+// Integration: classical RK4 with a fixed step. The stall coefficients a, r, e follow
+// ΔC_L(α(τ)) instantaneously (Instantaneous, the default and model.md §11's rule) or are frozen
+// at each station's mean ΔC_L (Frozen, the HB's approximation).
 #include "core/aero/SectionTimeMarching.h"
 #include "core/aeroelastic/AeroelasticModel.h"
 #include "core/aeroelastic/HarmonicBalanceResidual.h"
 #include "core/numerics/SolverStatus.h"
 
 #include <Eigen/Core>
+#include <array>
 #include <vector>
 
 namespace flutter::aeroelastic {
@@ -27,7 +36,12 @@ class AeroelasticTimeSystem {
 public:
     AeroelasticTimeSystem(const AeroelasticModel& model, double velocity, double rootAngle,
                           aero::StallCoefficients mode = aero::StallCoefficients::Instantaneous);
-    int size() const { return 2 * n_ + aero::kOneraStates * int(model_->stations().size()); }
+    int size() const { return 2 * n_ + perStation_ * int(model_->stations().size()); }
+    // ONERA states carried per station (6, one less for each lag with λ_z = 0).
+    int stationStates() const { return perStation_; }
+    // The full ONERA state of a station (aero::OneraStateIndex order) at x, the algebraic lags
+    // C_zγ = α_z (a0z α + σ_z θ') filled in from the station's motion.
+    aero::OneraState oneraState(const Eigen::VectorXd& x, int station) const;
     double velocity() const { return U_; }
     double rootAngle() const { return thetaR_; }
     const AeroelasticModel& model() const { return *model_; }
@@ -45,6 +59,12 @@ public:
     double tipTwist(const Eigen::VectorXd& x) const;
 
 private:
+    struct StationMotion {
+        double alpha = 0, thetaDot = 0;
+    };
+    StationMotion motion(const Eigen::VectorXd& x, int station) const;
+    aero::OneraState fullState(const Eigen::VectorXd& x, int station, const StationMotion& k) const;
+    void pack(Eigen::VectorXd& x, int station, const aero::OneraState& full) const;
     const AeroelasticModel* model_;
     double U_, thetaR_;
     int n_;
@@ -52,6 +72,9 @@ private:
     std::vector<double> frozen_;
     Eigen::MatrixXd massTau_;  // left-hand matrix (constant)
     Eigen::MatrixXd massInverse_;
+    // Position of each ONERA state in a station's block, −1 for an algebraic lag.
+    std::array<int, aero::kOneraStates> slot_{};
+    int perStation_ = aero::kOneraStates;
 };
 
 struct TimeMarchOptions {

@@ -1,6 +1,7 @@
 // The aeroelastic model's strip stations and tip functionals against independent quadrature
 // and finite differences of the Ritz mode shapes (model.md §1, §4–§6).
 #include "core/aeroelastic/AeroelasticModel.h"
+#include "core/aero/StallFourier.h"
 #include "core/common/Error.h"
 #include "core/common/Units.h"
 #include "core/laminate/Material.h"
@@ -83,6 +84,33 @@ TEST(AeroelasticModel, SpanwiseDropFiniteSpanFactorAndReynoldsFollowTheirClosedF
     const AeroelasticModel flat = model("P-0290", c);
     EXPECT_EQ(flat.angleFactor(), 1.0);
     for (const auto& st : flat.stations()) EXPECT_EQ(st.liftFactor, 1.0);
+}
+
+// The drag pieces are the static polar C_D0(α) + C_Ls(α)²/(π AR) of (C-1), (C-4): the profile
+// polynomial in |α| and the square of the static lift before the spanwise drop, on both sides
+// of every break (each piece checked at points inside it) and without the induced part when it
+// is off.
+TEST(AeroelasticModel, DragPiecesAreTheStaticPolar) {
+    for (bool induced : {true, false}) {
+        AeroelasticConfig c;
+        c.inducedDrag = induced;
+        const AeroelasticModel m = model("P-0290", c);
+        const auto& cs = m.curves();
+        const double ar = induced ? 2 * m.length() / m.chord() : 0;
+        int checked = 0;
+        for (const aero::PolynomialPiece& p : m.dragPieces())
+            for (double t : {0.1, 0.5, 0.9}) {
+                const double lo = std::max(p.lo, -1.2), hi = std::min(p.hi, 1.2);
+                const double a = lo + t * (hi - lo);
+                double v = 0;
+                for (size_t j = p.coeffs.size(); j-- > 0;) v = v * (a - p.anchor) + p.coeffs[j];
+                const double cl = cs.lift.value(a);
+                const double ref = cs.drag.profile(a) + (ar > 0 ? cl * cl / (units::kPi * ar) : 0);
+                EXPECT_NEAR(v, ref, 1e-12 * std::max(1.0, ref)) << a;
+                ++checked;
+            }
+        EXPECT_GE(checked, 3 * 2 * (2 + 1));  // attached and each region, both signs
+    }
 }
 
 // A model from a given structural model takes its number of modes; cubic stiffening needs a

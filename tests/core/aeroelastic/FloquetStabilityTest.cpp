@@ -19,8 +19,8 @@ using namespace flutter::aeroelastic;
 // ΔC terms vanish and at θ_R = 0 there is no drag, so the time-marching system is linear there.
 // Its Jacobian by central differences of the right-hand side, the eigenvalues λ [per unit τ];
 // the multipliers over T = 1/f_F must be exp(λ T_τ) (T_τ = T U/b), to the RK4 error of 400 steps
-// per period (≈ (λh)⁴ per period with |λh| ≤ 0.02: < 1e-6). The λ_M = 0 moment-lag integrators
-// (λ = 0, conserved C_Mγ − σ_M θ') are not motions; FloquetStability leaves them out.
+// per period (≈ (λh)⁴ per period with |λh| ≤ 0.02: < 1e-6). Every state is a motion (the
+// λ_M = 0 moment lag is algebraic, TimeMarching.h): one multiplier per eigenvalue.
 TEST(FloquetStability, MultipliersOfTheLinearSystemAreExpOfItsEigenvalues) {
     const AeroelasticModel m(structure::bundledSpecimen("P+1520"), {});
     const FlutterPoint f = analyzeUg(m).flutter.front();
@@ -38,8 +38,7 @@ TEST(FloquetStability, MultipliersOfTheLinearSystemAreExpOfItsEigenvalues) {
     const Eigen::VectorXcd lambda = Eigen::EigenSolver<Eigen::MatrixXd>(J, false).eigenvalues();
     const double Ttau = T * U / m.semiChord();
     std::vector<std::complex<double>> expected;
-    for (int i = 0; i < N; ++i)
-        if (std::abs(lambda[i]) > 1e-8) expected.push_back(std::exp(lambda[i] * Ttau));
+    for (int i = 0; i < N; ++i) expected.push_back(std::exp(lambda[i] * Ttau));
     const FloquetResult r = floquetMultipliers(sys, x0, T, 400);
     ASSERT_TRUE(r.status.converged);
     ASSERT_EQ(size_t(r.multipliers.size()), expected.size());

@@ -40,16 +40,18 @@ TEST(SteadyStability, VacuumLimitGivesNaturalFrequenciesAndOneraLags) {
         const double w = std::sqrt(es.eigenvalues()[i]);
         EXPECT_LT(nearest(ev, {0, w}), 1e-6 * w) << "mode " << i;
         EXPECT_LT(nearest(ev, {0, -w}), 1e-6 * w) << "mode " << i;
+        EXPECT_EQ(p.eigenvalues.size(), 2 * m.size() + 5 * int(m.stations().size()));
     }
     EXPECT_LT(nearest(ev, -0.15 * ub), 1e-9 * ub);
     const double a = 0.25, r = 0.2 * 0.2;
     const std::complex<double> osc = (-a + std::sqrt(std::complex<double>(a * a - 4 * r))) / 2.0;
     EXPECT_LT(nearest(ev, osc * ub), 1e-9 * ub);
     EXPECT_LT(nearest(ev, std::conj(osc) * ub), 1e-9 * ub);
-    // Nothing else: every eigenvalue is one of these (or the λ_M = 0 moment-lag integrator, 0).
+    // Nothing else: every eigenvalue is one of these (the λ_M = 0 moment lag is algebraic and
+    // adds none; there is no structural damping: the structural ones are on the axis).
     for (int i = 0; i < ev.size(); ++i) {
         double d = std::min({std::abs(ev[i] + 0.15 * ub), std::abs(ev[i] - osc * ub),
-                             std::abs(ev[i] - std::conj(osc) * ub), std::abs(ev[i])});
+                             std::abs(ev[i] - std::conj(osc) * ub)});
         for (int j = 0; j < m.size(); ++j) {
             const double w = std::sqrt(es.eigenvalues()[j]);
             d = std::min({d, std::abs(ev[i] - std::complex<double>(0, w)),

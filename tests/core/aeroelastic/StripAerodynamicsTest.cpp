@@ -92,7 +92,8 @@ TEST(StripAerodynamics, StallTermVanishesBelowTheBreak) {
 }
 
 // Root angle alone, q = 0, below stall: Q_i = ½ρU² l ∫ c [F a0 θ_R cos θ_R + (C_D0(θ_R) +
-// (F a0 θ_R)²/(π AR)) sin θ_R] heave_i dξ (moment zero: a0M = 0).
+// (a0 θ_R)²/(π AR)) sin θ_R] heave_i dξ (moment zero: a0M = 0). The drag is the static polar
+// (C-1), (C-4) of the 2-D static lift, before the spanwise drop F (model.md §11).
 TEST(StripAerodynamics, RootAngleForceWithDragMatchesQuadrature) {
     const AeroelasticModel m = model("W-9002");
     const double th = units::degToRad(6), U = 12, c = m.chord(), l = m.length(),
@@ -102,16 +103,50 @@ TEST(StripAerodynamics, RootAngleForceWithDragMatchesQuadrature) {
     const ModalHarmonics Q = modalForces(m, ModalHarmonics::zero(2), 0.0, U, th);
     const double cd0 =
         4.923 * th * th * th + 0.1473 * th * th + 0.042 * th + 0.014;  // Appendix C (C-1)
+    const double cd = cd0 + (a0 * th) * (a0 * th) / (units::kPi * ar);
     for (int i = 0; i < 2; ++i) {
-        const double ref =
-            0.5 * m.rho() * U * U * l * simpson([&](double xi) {
-                const double cl = aero::spanwiseLiftFactor(xi) * a0 * th;
-                return c *
-                       (cl * std::cos(th) + (cd0 + cl * cl / (units::kPi * ar)) * std::sin(th)) *
-                       md.phi(i, xi) * md.psi(i, 0.25);
-            });
+        const double ref = 0.5 * m.rho() * U * U * l * simpson([&](double xi) {
+                               const double cl = aero::spanwiseLiftFactor(xi) * a0 * th;
+                               return c * (cl * std::cos(th) + cd * std::sin(th)) * md.phi(i, xi) *
+                                      md.psi(i, 0.25);
+                           });
         EXPECT_NEAR(Q.mean[i], ref, 1e-8 * std::abs(Q.mean[0]));
     }
+}
+
+// The drag harmonics of an oscillation that swings through the stall breaks are the Fourier
+// coefficients of the static polar C_D(α(τ)) = C_D0(α) + C_Ls(α)²/(π AR) at the effective angle
+// α(τ) = α0 + α_s sin kτ + α_c cos kτ, by a 20000-point rectangle rule over one period (the
+// kinks limit it to ~1e-8) — not the induced drag of the unsteady lift.
+TEST(StripAerodynamics, DragHarmonicsAreThoseOfTheStaticPolar) {
+    const AeroelasticModel m = model("P-0290");
+    ModalHarmonics q = ModalHarmonics::zero(2);
+    q.mean << 2e-3, 4e-3;
+    q.sin << 1e-3, 3e-3;
+    q.cos << -5e-4, 1e-3;
+    std::vector<StationLoads> detail;
+    modalForces(m, q, 0.25, 18, units::degToRad(8), {}, &detail);
+    const auto& cs = m.curves();
+    int stalledSwings = 0;
+    for (const StationLoads& L : detail) {
+        const int N = 20000;
+        double mean = 0, sn = 0, cn = 0;
+        for (int i = 0; i < N; ++i) {
+            const double p = 2 * units::kPi * (i + 0.5) / N;
+            const double a = L.alpha0 + L.alphaS * std::sin(p) + L.alphaC * std::cos(p);
+            const double cd = cs.drag.profile(a) +
+                              std::pow(cs.lift.value(a), 2) / (units::kPi * cs.drag.aspectRatio);
+            mean += cd / N;
+            sn += 2 * cd * std::sin(p) / N;
+            cn += 2 * cd * std::cos(p) / N;
+        }
+        EXPECT_NEAR(L.cdMean, mean, 1e-7) << L.xi;
+        EXPECT_NEAR(L.cdS, sn, 1e-7) << L.xi;
+        EXPECT_NEAR(L.cdC, cn, 1e-7) << L.xi;
+        stalledSwings += L.stalled;
+    }
+    EXPECT_GT(stalledSwings, 0);  // some swings cross the 10° break
+    EXPECT_GT(cs.drag.aspectRatio, 0);
 }
 
 // Quasi-static limit (k → 0) of the nonlinear modal forces: a small oscillation about a
