@@ -3,9 +3,11 @@
 #include "core/common/Error.h"
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <limits>
 #include <sstream>
+#include <tuple>
 
 namespace flutter::aero {
 
@@ -91,6 +93,41 @@ StallLaw lawFrom(const Json& v, const std::string& p) {
 }
 }  // namespace
 
+namespace {
+Json rangeJson(double lo, double hi) { return Json::numbers(std::vector<double>{lo, hi}); }
+std::pair<double, double> rangeFrom(const Json& v, const std::string& p) {
+    const auto x = v.asNumbers(p);
+    if (x.size() != 2 || !(x[0] >= 0) || !(x[0] <= x[1]))
+        throw InputError(p, v.dump(), "a range is [low, high] with 0 <= low <= high");
+    return {x[0], x[1]};
+}
+Json provenanceJson(const OneraProvenance& p) {
+    Json v = Json(Json::Object{});
+    Json fr = Json(Json::Array{});
+    for (const auto& f : p.frames) fr.push(f);
+    v["frames"] = fr;
+    v["mach_range"] = rangeJson(p.machMin, p.machMax);
+    v["reduced_frequency_range"] = rangeJson(p.kMin, p.kMax);
+    return v;
+}
+OneraProvenance provenanceFrom(const Json& v) {
+    const std::string p = "onera.provenance";
+    OneraProvenance out;
+    out.known = true;
+    for (const auto& f : v.at("frames", p).asArray(p + ".frames"))
+        out.frames.push_back(f.asString(p + ".frames[]"));
+    std::tie(out.machMin, out.machMax) = rangeFrom(v.at("mach_range", p), p + ".mach_range");
+    std::tie(out.kMin, out.kMax) =
+        rangeFrom(v.at("reduced_frequency_range", p), p + ".reduced_frequency_range");
+    return out;
+}
+// NaN (a flow condition not stated) as JSON null and back.
+Json optionalNumber(double x) { return std::isfinite(x) ? Json(x) : Json(); }
+double optionalNumberFrom(const Json& v, const std::string& p) {
+    return v.isNull() ? std::numeric_limits<double>::quiet_NaN() : v.asNumber(p);
+}
+}  // namespace
+
 Json toJson(const OneraCoefficients& c) {
     Json v = Json(Json::Object{});
     v["kind"] = "onera_coefficients";
@@ -107,6 +144,7 @@ Json toJson(const OneraCoefficients& c) {
     laws["moment_low_re"] = lawJson(c.momentLowRe);
     laws["moment_high_re"] = lawJson(c.momentHighRe);
     v["stall_laws"] = laws;
+    if (c.provenance.known) v["provenance"] = provenanceJson(c.provenance);
     return v;
 }
 
@@ -129,7 +167,52 @@ OneraCoefficients oneraFromJson(const Json& v) {
         lawFrom(L.at("moment_low_re", "onera.stall_laws"), "onera.stall_laws.moment_low_re");
     c.momentHighRe =
         lawFrom(L.at("moment_high_re", "onera.stall_laws"), "onera.stall_laws.moment_high_re");
+    if (v.contains("provenance")) c.provenance = provenanceFrom(v.at("provenance"));
     return c;
+}
+
+Json toJson(const StaticCurveFamily& f) {
+    Json v = Json(Json::Object{});
+    v["kind"] = "static_curve_family";
+    v["name"] = f.name;
+    v["description"] = f.description;
+    Json members = Json(Json::Array{});
+    for (const auto& m : f.members) {
+        Json o = Json(Json::Object{});
+        o["mach"] = optionalNumber(m.mach);
+        o["reynolds"] = optionalNumber(m.reynolds);
+        Json fr = Json(Json::Array{});
+        for (const auto& n : m.frames) fr.push(n);
+        o["frames"] = fr;
+        o["curves"] = toJson(m.curves);
+        members.push(o);
+    }
+    v["members"] = members;
+    return v;
+}
+
+StaticCurveFamily curveFamilyFromJson(const Json& v) {
+    StaticCurveFamily f;
+    f.name = v.at("name", "curve_family").asString("curve_family.name");
+    if (v.contains("description"))
+        f.description = v.at("description").asString("curve_family.description");
+    const auto& items = v.at("members", "curve_family").asArray("curve_family.members");
+    if (items.empty())
+        throw InputError("curve_family.members", "[]", "a family needs at least one member");
+    for (std::size_t i = 0; i < items.size(); ++i) {
+        const std::string p = "curve_family.members[" + std::to_string(i) + "]";
+        MachCurves m;
+        m.mach = optionalNumberFrom(items[i].at("mach", p), p + ".mach");
+        m.reynolds = optionalNumberFrom(items[i].at("reynolds", p), p + ".reynolds");
+        for (const auto& n : items[i].at("frames", p).asArray(p + ".frames"))
+            m.frames.push_back(n.asString(p + ".frames[]"));
+        m.curves = curveSetFromJson(items[i].at("curves", p));
+        if (!f.members.empty() && !(m.mach > f.members.back().mach))
+            throw InputError(p + ".mach", InputError::str(m.mach),
+                             "members must be sorted by increasing Mach number");
+        f.members.push_back(std::move(m));
+    }
+    return f;
 }
 
 std::vector<std::string> builtinCurveSetNames() {
@@ -178,6 +261,17 @@ OneraCoefficients resolveOnera(const std::string& s) {
             "unknown coefficient set: use appendix-d, appendix-d-low-re or a .json file");
     const Json v = Json::parse(readTextFile(s), s);
     return oneraFromJson(v.contains("onera") ? v.at("onera") : v);
+}
+
+StaticCurveFamily resolveCurveFamily(const std::string& s) {
+    if (s.size() < 5 || s.substr(s.size() - 5) != ".json")
+        return singleSetFamily(resolveCurveSet(s));
+    const Json v = Json::parse(readTextFile(s), s);
+    if (v.contains("curve_family")) return curveFamilyFromJson(v.at("curve_family"));
+    if (v.contains("kind") && v.at("kind").isString() &&
+        v.at("kind").asString() == "static_curve_family")
+        return curveFamilyFromJson(v);
+    return singleSetFamily(curveSetFromJson(v.contains("curves") ? v.at("curves") : v));
 }
 
 }  // namespace flutter::aero

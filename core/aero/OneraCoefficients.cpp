@@ -65,4 +65,35 @@ OneraCoefficients appendixD() {
     return c;
 }
 
+ProvenanceCheck checkProvenance(const OneraCoefficients& c, double mach, double k, double margin) {
+    requireFinite("mach", mach);
+    requireFinite("reduced_frequency", k);
+    if (!(margin >= 0) || !std::isfinite(margin))
+        throw InputError("relative_margin", InputError::str(margin), "must be finite and >= 0");
+    ProvenanceCheck r;
+    const OneraProvenance& p = c.provenance;
+    r.known = p.known;
+    if (!p.known) return r;
+    auto range = [](double lo, double hi) {
+        return "[" + InputError::str(lo) + ", " + InputError::str(hi) + "]";
+    };
+    r.machOutside = mach < p.machMin * (1 - margin) || mach > p.machMax * (1 + margin);
+    r.kOutside = k < p.kMin * (1 - margin) || k > p.kMax * (1 + margin);
+    if (r.machOutside)
+        r.message = "Mach number " + InputError::str(mach) + " lies outside the range " +
+                    range(p.machMin, p.machMax) + " of the frames";
+    if (r.kOutside)
+        r.message +=
+            std::string(r.message.empty() ? "reduced frequency " : "; reduced frequency ") +
+            InputError::str(k) + " lies outside the range " + range(p.kMin, p.kMax) +
+            " of the frames";
+    if (r.outside()) {
+        std::string frames;
+        for (const auto& f : p.frames) frames += (frames.empty() ? "" : " ") + f;
+        r.message = "coefficient set " + c.name + ": " + r.message + " it was identified from (" +
+                    frames + ")";
+    }
+    return r;
+}
+
 }  // namespace flutter::aero

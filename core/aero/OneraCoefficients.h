@@ -2,6 +2,7 @@
 #include "core/aero/AutoDiff.h"
 
 #include <string>
+#include <vector>
 
 namespace flutter::aero {
 
@@ -28,6 +29,15 @@ using StallState = StallStateT<double>;
 StallState stallStateFrom(const StallLaw& law, double dCL);
 template <class T> StallStateT<T> stallStateFrom(const StallLaw& law, const T& dCL);
 
+// Where an identified coefficient set comes from: the frames it was fitted to and the flow
+// conditions they span (reduced frequency k = ωb/U). Built-in sets state none (known = false).
+struct OneraProvenance {
+    bool known = false;
+    std::vector<std::string> frames;
+    double machMin = 0, machMax = 0;
+    double kMin = 0, kMax = 0;
+};
+
 struct OneraCoefficients {
     std::string name;
     std::string description;
@@ -39,6 +49,7 @@ struct OneraCoefficients {
     // If > 0, σ_L follows the static curve's a0L (Appendix D: σ_L = a0L); callers use
     // `sigmaLift(a0L)`. An identified set stores σ_L itself (sigmaLiftFollowsA0 = false).
     bool sigmaLiftFollowsA0 = true;
+    OneraProvenance provenance;  // the frames an identified set was fitted to
 
     const OneraLinear& linear(Coefficient z) const {
         return z == Coefficient::Lift ? lift : moment;
@@ -49,9 +60,23 @@ struct OneraCoefficients {
     StallState stallState(double dCL, double reynolds, Coefficient z = Coefficient::Lift) const;
 };
 
-// Dunn (1989) Appendix D / model.md §6: s_L = 0.09 /deg (in /rad), k_vL = π/2, λ_L = 0.15, α_L =
-// 0.55, σ_L = a0L; s_M = −π/4, k_vM = −3π/16, λ_M = 0, α_M = 1, σ_M = −π/4; laws low Re (0.25, 0.4;
-// 0.2, 0.23; 0, −2.7), high Re (0.25, 0.1; 0.2, 0.10; 0, −0.6).
+// Dunn (1989) Appendix D / model.md §6: s_L = 0.09 /deg (in /rad), k_vL = π/2, λ_L = 0.15,
+// α_L = 0.55, σ_L = a0L; s_M = −π/4, k_vM = −3π/16, λ_M = 0, α_M = 1, σ_M = −π/4; laws low Re
+// (0.25, 0.4; 0.2, 0.23; 0, −2.7), high Re (0.25, 0.1; 0.2, 0.10; 0, −0.6). No provenance.
 OneraCoefficients appendixD();
+
+// Whether a flow condition (M, k) lies within the conditions a set was identified from: inside
+// when machMin (1 − margin) ≤ M ≤ machMax (1 + margin), and the same for k. The default margin
+// of 5% covers the rounding of one nominal tunnel setting in the frames' stated values (k =
+// 0.099–0.104 for a nominal 0.1). A set without provenance is never reported outside (nothing
+// is known about it; `known` says so).
+struct ProvenanceCheck {
+    bool known = false;
+    bool machOutside = false, kOutside = false;
+    bool outside() const { return machOutside || kOutside; }
+    std::string message;  // empty unless outside: names the set, the value and the range
+};
+ProvenanceCheck checkProvenance(const OneraCoefficients& set, double mach, double k,
+                                double relativeMargin = 0.05);
 
 }  // namespace flutter::aero

@@ -34,3 +34,31 @@ TEST(OneraCoefficients, AppendixDLawsAndIdentities) {
     EXPECT_DOUBLE_EQ(c.sigmaLift(4.72), 4.72);
     EXPECT_THROW(c.stallState(NAN, 1e5), flutter::InputError);
 }
+
+TEST(OneraCoefficients, ProvenanceTellsWhetherAFlowConditionWasCovered) {
+    OneraCoefficients c = appendixD();
+    c.name = "fitted";
+    // Appendix D states no provenance: nothing is reported outside.
+    EXPECT_FALSE(checkProvenance(c, 0.5, 1.0).known);
+    EXPECT_FALSE(checkProvenance(c, 0.5, 1.0).outside());
+    c.provenance = {true, {"8019", "8210"}, 0.035, 0.109, 0.099, 0.25};
+    for (auto [m, k] : std::vector<std::pair<double, double>>{
+             {0.05, 0.15}, {0.035, 0.25}, {0.109 * 1.04, 0.099 * 0.96}}) {
+        const auto in = checkProvenance(c, m, k);
+        EXPECT_TRUE(in.known);
+        EXPECT_FALSE(in.outside()) << m << " " << k << ": " << in.message;
+        EXPECT_TRUE(in.message.empty());
+    }
+    const auto highK = checkProvenance(c, 0.05, 0.3);  // 0.3 > 0.25 · 1.05
+    EXPECT_TRUE(highK.kOutside);
+    EXPECT_FALSE(highK.machOutside);
+    for (const char* part : {"fitted", "reduced frequency 0.3", "[0.099, 0.25]", "8019 8210"})
+        EXPECT_NE(highK.message.find(part), std::string::npos) << highK.message;
+    const auto both = checkProvenance(c, 0.3, 0.05);
+    EXPECT_TRUE(both.machOutside);
+    EXPECT_TRUE(both.kOutside);
+    EXPECT_NE(both.message.find("Mach number 0.3"), std::string::npos) << both.message;
+    EXPECT_TRUE(checkProvenance(c, 0.109 * 1.01, 0.1, 0.0).machOutside);  // no margin
+    EXPECT_THROW(checkProvenance(c, NAN, 0.1), flutter::InputError);
+    EXPECT_THROW(checkProvenance(c, 0.1, 0.1, -0.1), flutter::InputError);
+}
