@@ -8,9 +8,43 @@ namespace flutter::db {
 
 using lab::Calibration;
 
+namespace {
+// The rules of a calibration version that need the database (docs/database.md, "Validation"):
+// the gauge and the static test it names, if any, exist and are of its specimen (and the gauge
+// of its channel).
+void checkForeign(Connection& c, const Calibration& cal, std::int64_t specimenId) {
+    const std::string p =
+        "calibration of specimen " + cal.specimenCode + " " + lab::toString(cal.channel) + " ";
+    if (cal.gaugeId) {
+        Statement st(c, "SELECT specimen_id, channel FROM strain_gauges WHERE id = ?");
+        st.bind(1, cal.gaugeId);
+        if (!st.step())
+            throw InputError(p + "gauge id", std::to_string(cal.gaugeId),
+                             "is not a strain gauge in the database");
+        if (st.getInt(0) != specimenId)
+            throw InputError(p + "gauge id", std::to_string(cal.gaugeId),
+                             "is a gauge of specimen " + specimenCodeOf(c, st.getInt(0)));
+        if (st.getText(1) != lab::toString(cal.channel))
+            throw InputError(p + "gauge id", std::to_string(cal.gaugeId),
+                             "is a " + st.getText(1) + " gauge");
+    }
+    if (cal.staticTestId) {
+        Statement st(c, "SELECT specimen_id FROM static_tests WHERE id = ?");
+        st.bind(1, cal.staticTestId);
+        if (!st.step())
+            throw InputError(p + "static test id", std::to_string(cal.staticTestId),
+                             "is not a static test in the database");
+        if (st.getInt(0) != specimenId)
+            throw InputError(p + "static test id", std::to_string(cal.staticTestId),
+                             "is a static test of specimen " + specimenCodeOf(c, st.getInt(0)));
+    }
+}
+}  // namespace
+
 std::int64_t CalibrationRepository::insert(const Calibration& cal) {
     cal.validate();
     const std::int64_t sid = specimenIdOf(c_, cal.specimenCode, "calibration specimen");
+    checkForeign(c_, cal, sid);
     Json pts = Json::Array{};
     for (const auto& [x, y] : cal.points) pts.push(Json::Array{x, y});
     Statement st(

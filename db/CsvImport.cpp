@@ -259,8 +259,16 @@ int importRuns(Connection& c, const std::string& text, const std::string& what, 
         if (!runs.count(s.name)) {
             s.validate();
             series.push_back(s);
+        } else {  // every row of a series names the series' specimen
+            const auto first = std::find_if(series.begin(), series.end(),
+                                            [&](const auto& x) { return x.name == s.name; });
+            if (first->specimenCode != s.specimenCode)
+                throw InputError(rows.where("specimen"), s.specimenCode,
+                                 "must be the specimen of series '" + s.name +
+                                     "' on its first row (" + first->specimenCode + ")");
         }
         lab::WindTunnelRun w;
+        w.specimenCode = s.specimenCode;
         w.sequence = rows.integer("sequence", -1);
         if (w.sequence < 0)
             throw InputError(rows.where("sequence"), rows.text("sequence"), "is required, >= 0");

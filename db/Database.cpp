@@ -1,6 +1,7 @@
 #include "db/Database.h"
 
 #include "db/Migrations.h"
+#include "db/RecordCheck.h"
 #include "db/RunRepository.h"
 
 #include "core/common/Error.h"
@@ -203,7 +204,9 @@ CheckReport checkDatabase(const std::string& path) {
         cnt.step();
         r.rowCounts.emplace_back(t, cnt.getInt(0));
     }
-    r.ok = r.integrity == "ok" && r.foreignKeyViolations == 0;
+    if (r.integrity == "ok" && r.schemaVersion == r.latestVersion)
+        for (const auto& p : checkRecords(c)) r.invalidRecords.emplace_back(p.record, p.rule);
+    r.ok = r.integrity == "ok" && r.foreignKeyViolations == 0 && r.invalidRecords.empty();
     return r;
 }
 

@@ -58,6 +58,9 @@ struct CheckReport {
     std::string integrity;  // "ok" or the first problems PRAGMA integrity_check reported
     int foreignKeyViolations = 0;
     std::vector<std::pair<std::string, std::int64_t>> rowCounts;  // table → rows
+    // Stored records that break a rule of today (db/RecordCheck.h: record, message); checked
+    // when the schema is the latest.
+    std::vector<std::pair<std::string, std::string>> invalidRecords;
 };
 // Full check (integrity_check, foreign_key_check, row counts); never writes or migrates.
 // Throws DbError for files refused as above (except an older schema, which is reported).

@@ -39,10 +39,21 @@ std::int64_t GaugeRepository::insert(const StrainGauge& g) {
 }
 
 void GaugeRepository::update(const StrainGauge& g) {
-    g.validate();
-    if (!find(g.id))
+    const auto old = find(g.id);
+    if (!old)
         throw InputError("strain gauge '" + g.serial + "' id", std::to_string(g.id),
                          "is not a strain gauge in the database");
+    checkUpdate(c_, "strain gauge " + std::to_string(g.id), old, g,
+                [](const StrainGauge& x) { x.validate(); });
+    if (old->specimenCode != g.specimenCode || old->channel != g.channel) {
+        Statement st(c_, "SELECT count(*) FROM calibrations WHERE gauge_id = ?");
+        st.bind(1, g.id);
+        st.step();
+        if (st.getInt(0) > 0)  // a calibration version is of its gauge's specimen and channel
+            throw InputError("strain gauge '" + g.serial + "' specimen/channel",
+                             g.specimenCode + "/" + lab::toString(g.channel),
+                             "cannot change while calibration versions name the gauge");
+    }
     const std::int64_t sid =
         specimenIdOf(c_, g.specimenCode, "strain gauge '" + g.serial + "' specimen");
     Transaction tx(c_);

@@ -95,10 +95,11 @@ std::int64_t MaterialRepository::insert(const IsotropicMaterial& m) {
 }
 
 void MaterialRepository::update(const PlyMaterial& m) {
-    m.validate();
     if (kindOf(c_, m.name) != "ply")
         throw InputError("material name", m.name,
                          "is an isotropic material; update it as isotropic");
+    checkUpdate(c_, "material " + m.name, findPly(m.name), m,
+                [](const PlyMaterial& x) { x.validate(); });
     Statement st(c_, kUpdate);
     bindPly(st, m);
     st.bind(16, m.name);
@@ -106,9 +107,10 @@ void MaterialRepository::update(const PlyMaterial& m) {
 }
 
 void MaterialRepository::update(const IsotropicMaterial& m) {
-    m.validate();
     if (kindOf(c_, m.name) != "isotropic")
         throw InputError("material name", m.name, "is a ply material; update it as a ply");
+    checkUpdate(c_, "material " + m.name, findIsotropic(m.name), m,
+                [](const IsotropicMaterial& x) { x.validate(); });
     Statement st(c_, kUpdate);
     bindIso(st, m);
     st.bind(16, m.name);

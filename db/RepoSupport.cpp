@@ -1,6 +1,12 @@
 #include "db/RepoSupport.h"
 
 #include "core/common/Error.h"
+#include "core/io/NumberText.h"
+
+#include <map>
+#include <mutex>
+#include <set>
+#include <sqlite3.h>
 
 namespace flutter::db {
 
@@ -65,6 +71,119 @@ std::string dependentsOf(Connection& c, std::int64_t id,
         if (n) out += (out.empty() ? "" : "; ") + label + " " + names;
     }
     return out;
+}
+
+namespace {
+// Builds a fingerprint: each field as its length and exact text, so that no two different
+// records give the same text.
+class Print {
+public:
+    Print& operator<<(const std::string& v) {
+        s_ += std::to_string(v.size()) + ':' + v + ';';
+        return *this;
+    }
+    Print& operator<<(const char* v) { return *this << std::string(v); }
+    Print& operator<<(double v) { return *this << numtext::shortest(v); }
+    Print& operator<<(const std::optional<double>& v) { return v ? *this << *v : *this << "null"; }
+    Print& operator<<(std::int64_t v) { return *this << numtext::integer(v); }
+    Print& operator<<(int v) { return *this << static_cast<std::int64_t>(v); }
+    Print& operator<<(bool v) { return *this << (v ? "1" : "0"); }
+    std::string str() const { return s_; }
+
+private:
+    std::string s_;
+};
+
+std::mutex replacedMutex;
+// (connection handle and file, record) -> the versions an update replaced while invalid.
+std::map<std::pair<std::string, std::string>, std::set<std::string>> replaced;
+
+std::pair<std::string, std::string> replacedKey(Connection& c, const std::string& record) {
+    const char* file = sqlite3_db_filename(c.handle(), "main");
+    return {std::to_string(reinterpret_cast<std::uintptr_t>(c.handle())) + "|" + (file ? file : ""),
+            record};
+}
+}  // namespace
+
+std::string fingerprint(const structure::Specimen& s) {
+    Print p;
+    p << s.code << s.layup << structure::toString(s.kind) << s.freeLength << s.chord << s.plies
+      << s.plyMaterial << s.fairing << s.fairingMaterial << s.fairingStart << s.thicknessRatio
+      << s.measuredThickness << s.measuredMass << s.cubicTorsionStiffness
+      << s.cubicTorsionProvenance << s.notes;
+    return p.str();
+}
+std::string fingerprint(const laminate::PlyMaterial& m) {
+    Print p;
+    p << m.name << m.E_L << m.E_T << m.nu_LT << m.G_LT << m.density << m.plyThickness
+      << laminate::toString(m.status) << m.source;
+    return p.str();
+}
+std::string fingerprint(const laminate::IsotropicMaterial& m) {
+    Print p;
+    p << m.name << m.E << m.nu << m.G << m.density << laminate::toString(m.status) << m.source;
+    return p.str();
+}
+std::string fingerprint(const lab::StrainGauge& g) {
+    Print p;
+    p << g.id << g.specimenCode << lab::toString(g.channel) << g.model << g.serial << g.gaugeFactor
+      << lab::toString(g.bridge) << g.excitation << g.amplifierGain << g.spanwisePosition
+      << g.location << g.calibrationDue;
+    return p.str();
+}
+std::string fingerprint(const lab::StaticTest& t) {
+    Print p;
+    p << t.id << t.specimenCode << t.label << t.date << t.operatorName << lab::toString(t.loadKind)
+      << t.loadChordPosition << lab::toString(t.outputUnit) << t.notes << t.simulated
+      << static_cast<std::int64_t>(t.points.size());
+    for (const auto& q : t.points)
+        p << q.sequence << q.load << q.weights << q.pointerLeading << q.pointerTrailing
+          << q.bendingOutput << q.torsionOutput << q.deflection << q.twist;
+    return p.str();
+}
+std::string fingerprint(const lab::VibrationTest& t) {
+    Print p;
+    p << t.id << t.specimenCode << lab::toString(t.method) << t.date << t.operatorName << t.notes
+      << t.simulated << static_cast<std::int64_t>(t.modes.size());
+    for (const auto& m : t.modes) {
+        p << m.label << m.frequency << m.dampingRatio
+          << static_cast<std::int64_t>(m.nodeLine.size());
+        for (const auto& n : m.nodeLine) p << n.spanwise << n.chordwise;
+        p << static_cast<std::int64_t>(m.shapePoints.size());
+        for (const auto& sp : m.shapePoints) p << sp.x << sp.y << sp.amplitude;
+    }
+    return p.str();
+}
+std::string fingerprint(const lab::TestSeries& s) {
+    Print p;
+    p << s.id << s.name << s.specimenCode << lab::toString(s.kind) << s.tunnel << s.date
+      << s.operatorName << s.modelOptionsJson << s.notes << s.simulated;
+    return p.str();
+}
+std::string fingerprint(const lab::WindTunnelRun& r) {
+    Print p;
+    p << r.id << r.seriesId << r.sequence << r.startedAt << r.endedAt << lab::toString(r.status)
+      << r.abortReason << r.velocity << r.manometerReading << r.manometerUnit << r.airTemperature
+      << r.airPressure << r.airDensity << r.rootAngle << lab::toString(r.outputUnit);
+    for (const auto* v :
+         {&r.zeroBendingBefore, &r.zeroTorsionBefore, &r.zeroBendingAfter, &r.zeroTorsionAfter,
+          &r.meanBending, &r.meanTorsion, &r.oscBending, &r.oscTorsion, &r.tipDeflectionMean,
+          &r.tipDeflectionAmplitude, &r.tipTwistMean, &r.tipTwistAmplitude})
+        p << *v;
+    p << r.flutterObserved << r.divergenceObserved << r.frequency << r.simulated
+      << r.bendingCalibrationId << r.torsionCalibrationId << r.notes;
+    return p.str();
+}
+
+bool isReplacedVersion(Connection& c, const std::string& record, const std::string& print) {
+    std::lock_guard<std::mutex> lock(replacedMutex);
+    const auto it = replaced.find(replacedKey(c, record));
+    return it != replaced.end() && it->second.count(print) > 0;
+}
+
+void rememberReplacedVersion(Connection& c, const std::string& record, const std::string& print) {
+    std::lock_guard<std::mutex> lock(replacedMutex);
+    replaced[replacedKey(c, record)].insert(print);
 }
 
 void rethrowConstraint(const DbError& e, const std::string& field, const std::string& value) {

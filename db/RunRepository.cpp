@@ -139,6 +139,44 @@ WindTunnelRun readRun(const Statement& st) {
     return r;
 }
 
+// The rules of a run that need the database (docs/database.md, "Validation"): its series
+// exists; the specimen its source names, if any, is the series' specimen; each calibration
+// version it names exists, is of its channel and of the series' specimen.
+void checkForeign(Connection& c, const WindTunnelRun& r) {
+    const std::string p = "run " + std::to_string(r.sequence) + " ";
+    Statement se(c, "SELECT t.name, coalesce(s.code, '') FROM test_series t"
+                    " LEFT JOIN specimens s ON s.id = t.specimen_id WHERE t.id = ?");
+    se.bind(1, r.seriesId);
+    if (!se.step())
+        throw InputError(p + "series id", std::to_string(r.seriesId),
+                         "is not a series in the database");
+    const std::string series = se.getText(0), code = se.getText(1);
+    const std::string q = p + "of series '" + series + "' ";
+    if (!r.specimenCode.empty() && r.specimenCode != code)
+        throw InputError(q + "specimen", r.specimenCode,
+                         "must be the series' specimen (" + (code.empty() ? "none" : code) + ")");
+    for (auto [ch, id] : {std::pair<lab::GaugeChannel, std::int64_t>{lab::GaugeChannel::Bending,
+                                                                     r.bendingCalibrationId},
+                          {lab::GaugeChannel::Torsion, r.torsionCalibrationId}}) {
+        if (id == 0) continue;
+        const std::string f = q + lab::toString(ch) + " calibration id";
+        Statement st(c, "SELECT s.code, c.channel FROM calibrations c"
+                        " JOIN specimens s ON s.id = c.specimen_id WHERE c.id = ?");
+        st.bind(1, id);
+        if (!st.step())
+            throw InputError(f, std::to_string(id), "is not a calibration in the database");
+        if (st.getText(1) != lab::toString(ch))
+            throw InputError(f, std::to_string(id),
+                             "is a " + st.getText(1) + " calibration, not a " + lab::toString(ch) +
+                                 " one");
+        if (st.getText(0) != code)
+            throw InputError(f, std::to_string(id),
+                             "is a calibration of specimen " + st.getText(0) +
+                                 ", not of the series' specimen " +
+                                 (code.empty() ? "(none)" : code));
+    }
+}
+
 std::string joined(const char* sep, bool assign) {
     std::string s;
     for (int k = 0; k < kNCols; ++k)
@@ -151,6 +189,8 @@ RunRepository::RunRepository(Connection& c) : c_(c) {}
 RunRepository::~RunRepository() = default;
 
 std::int64_t RunRepository::insert(const WindTunnelRun& r, bool checkSequence) {
+    Transaction tx(c_);
+    checkForeign(c_, r);
     if (checkSequence) {
         auto runs = forSeries(r.seriesId);
         runs.push_back(r);
@@ -177,24 +217,36 @@ std::int64_t RunRepository::insert(const WindTunnelRun& r, bool checkSequence) {
             e, "run " + std::to_string(r.sequence) + " of series id " + std::to_string(r.seriesId),
             std::to_string(r.sequence));
     }
-    return c_.lastInsertId();
+    const std::int64_t id = c_.lastInsertId();
+    tx.commit();
+    return id;
 }
 
 void RunRepository::update(const WindTunnelRun& r) {
-    auto runs = forSeries(r.seriesId);
-    bool found = false;
-    for (auto& x : runs)
-        if (x.id == r.id) x = r, found = true;
-    if (!found)
+    Transaction tx(c_);
+    const auto runs = forSeries(r.seriesId);
+    std::optional<WindTunnelRun> old;
+    for (const auto& x : runs)
+        if (x.id == r.id) old = x;
+    if (!old)
         throw InputError("run id", std::to_string(r.id),
                          "is not a run of series id " + std::to_string(r.seriesId));
-    lab::validateRunSequence(runs);
+    checkUpdate(c_, "run " + std::to_string(r.id), old, r, [&](const WindTunnelRun& version) {
+        checkForeign(c_, version);
+        auto all = runs;
+        for (auto& x : all)
+            if (x.id == version.id) x = version;
+        lab::validateRunSequence(all);
+    });
     static const std::string sql = "UPDATE runs SET " + joined(", ", true) + " WHERE id = ?";
     Statement st(c_, sql.c_str());
     bindRun(st, 1, r);
     st.bind(kNCols + 1, r.id);
     st.run();
+    tx.commit();
 }
+
+void RunRepository::checkRules(const WindTunnelRun& r) { checkForeign(c_, r); }
 
 std::vector<WindTunnelRun> RunRepository::query(const char* where, std::int64_t arg) {
     std::string sql = "SELECT id, series_id, sequence, " + joined(", ", false) + " FROM runs " +

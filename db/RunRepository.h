@@ -25,6 +25,10 @@ public:
     std::int64_t insert(const lab::WindTunnelRun& r, bool checkSequence = true);
     // Finishes a running run: status complete or aborted (with reason), end time and results.
     void update(const lab::WindTunnelRun& r);  // by r.id; validates
+    // The run's rules that need the database (insert and update check them): its series
+    // exists; the specimen it names, if any, is the series'; its calibration versions exist,
+    // are of their channel and of the series' specimen. InputError naming the field.
+    void checkRules(const lab::WindTunnelRun& r);
     std::optional<lab::WindTunnelRun> find(std::int64_t id);
     std::vector<lab::WindTunnelRun> forSeries(std::int64_t seriesId);  // by sequence
     // Removes a run with its time histories (and metadata); InputError when the id is unknown.

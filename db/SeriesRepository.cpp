@@ -8,11 +8,10 @@ namespace flutter::db {
 using lab::TestSeries;
 
 namespace {
-// Validates, then binds (name, specimen_id, kind, tunnel, date, operator, model_options_json,
+// Binds (name, specimen_id, kind, tunnel, date, operator, model_options_json,
 // notes, simulated, sw_version, written_at) from parameter 1, shared by INSERT and UPDATE, and
 // runs.
 void bindAndRun(Connection& c, Statement& st, const TestSeries& s) {
-    s.validate();
     const std::int64_t sid =
         s.specimenCode.empty()
             ? 0
@@ -32,15 +31,27 @@ std::int64_t SeriesRepository::insert(const TestSeries& s) {
     Statement st(c_, "INSERT INTO test_series(name, specimen_id, kind, tunnel, date, operator, "
                      "model_options_json,"
                      " notes, simulated, sw_version, written_at) VALUES (?,?,?,?,?,?,?,?,?,?,?)");
+    s.validate();
     bindAndRun(c_, st, s);
     return c_.lastInsertId();
 }
 
 void SeriesRepository::update(const TestSeries& s) {
-    s.validate();
-    if (!find(s.id))
+    const auto old = find(s.id);
+    if (!old)
         throw InputError("series '" + s.name + "' id", std::to_string(s.id),
                          "is not a series in the database");
+    checkUpdate(c_, "series " + std::to_string(s.id), old, s,
+                [](const TestSeries& x) { x.validate(); });
+    if (old->specimenCode != s.specimenCode) {  // its runs were recorded on the old specimen
+        Statement st(c_, "SELECT count(*) FROM runs WHERE series_id = ?");
+        st.bind(1, s.id);
+        st.step();
+        if (st.getInt(0) > 0)
+            throw InputError("series '" + s.name + "' specimen", s.specimenCode,
+                             "cannot change while the series has runs (recorded on specimen " +
+                                 (old->specimenCode.empty() ? "(none)" : old->specimenCode) + ")");
+    }
     Statement st(c_, "UPDATE test_series SET name = ?, specimen_id = ?, kind = ?, tunnel = ?, date "
                      "= ?, operator = ?,"
                      " model_options_json = ?, notes = ?, simulated = ?, sw_version = ?, "

@@ -38,10 +38,9 @@ Specimen from(const Statement& st) {
 }  // namespace
 
 namespace {
-// Validates, resolves the material names and binds the 18 columns (code ... written_at) of
-// INSERT / UPDATE from parameter 1.
+// Resolves the material names and binds the 18 columns (code ... written_at) of INSERT /
+// UPDATE from parameter 1.
 void bindSpecimen(Connection& c, Statement& st, const Specimen& s) {
-    s.validate();
     const std::string p = "specimen " + s.code + " ";
     const std::int64_t ply = materialIdOf(c, s.plyMaterial, p + "ply material");
     std::int64_t foam = 0;
@@ -75,6 +74,7 @@ std::int64_t SpecimenRepository::insert(const Specimen& s) {
         " fairing, fairing_material_id, fairing_start, thickness_ratio, measured_thickness_m,"
         " measured_mass_kg, k22c, k22c_provenance, notes, sw_version, written_at)"
         " VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
+    s.validate();
     bindSpecimen(c_, st, s);
     run(st, s);
     return c_.lastInsertId();
@@ -82,6 +82,7 @@ std::int64_t SpecimenRepository::insert(const Specimen& s) {
 
 void SpecimenRepository::update(const Specimen& s) {
     specimenIdOf(c_, s.code, "specimen code");
+    checkUpdate(c_, "specimen " + s.code, find(s.code), s, [](const Specimen& x) { x.validate(); });
     Statement st(
         c_,
         "UPDATE specimens SET code = ?, layup = ?, kind = ?, free_length_m = ?, chord_m = ?, plies "

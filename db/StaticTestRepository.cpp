@@ -72,10 +72,20 @@ void StaticTestRepository::addPoints(std::int64_t testId,
 }
 
 void StaticTestRepository::update(const StaticTest& t) {
-    t.validate();
-    if (!find(t.id))
+    const auto old = find(t.id);
+    if (!old)
         throw InputError(what(t) + " id", std::to_string(t.id),
                          "is not a static test in the database");
+    checkUpdate(c_, "static test " + std::to_string(t.id), old, t,
+                [](const StaticTest& x) { x.validate(); });
+    if (old->specimenCode != t.specimenCode) {
+        Statement st(c_, "SELECT count(*) FROM calibrations WHERE static_test_id = ?");
+        st.bind(1, t.id);
+        st.step();
+        if (st.getInt(0) > 0)  // a calibration version is of its static test's specimen
+            throw InputError(what(t) + " specimen", t.specimenCode,
+                             "cannot change while calibration versions name the test");
+    }
     const std::int64_t sid = specimenIdOf(c_, t.specimenCode, what(t) + " specimen");
     Transaction tx(c_);
     Statement st(

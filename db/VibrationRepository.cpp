@@ -56,8 +56,10 @@ std::int64_t VibrationRepository::insert(const VibrationTest& t) {
 }
 
 void VibrationRepository::update(const VibrationTest& t) {
-    t.validate();
-    if (!find(t.id))
+    const auto old = find(t.id);
+    checkUpdate(c_, "vibration test " + std::to_string(t.id), old, t,
+                [](const VibrationTest& x) { x.validate(); });
+    if (!old)
         throw InputError(what(t) + " id", std::to_string(t.id),
                          "is not a vibration test in the database");
     const std::int64_t sid = specimenIdOf(c_, t.specimenCode, what(t) + " specimen");

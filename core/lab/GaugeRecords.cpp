@@ -11,7 +11,10 @@ namespace flutter::lab {
 void StrainGauge::validate() const {
     const std::string p = "strain gauge '" + serial + "' of specimen " + specimenCode + " ";
     requireNonEmpty("strain gauge specimen", specimenCode);
-    requireNonEmpty(p + "serial", serial);
+    requireName(p + "specimen", specimenCode);
+    requireName(p + "serial", serial);
+    requireName(p + "model", model, false);
+    requireNotes(p + "location", location);
     requireFinite(p + "gauge factor", gaugeFactor);
     if (!(gaugeFactor > 0 && gaugeFactor <= 10))
         throw InputError(p + "gauge factor", InputError::str(gaugeFactor), "must lie in (0, 10]");
@@ -27,6 +30,8 @@ void StrainGauge::validate() const {
 void Calibration::validate() const {
     const std::string p = "calibration of specimen " + specimenCode + " " + toString(channel) + " ";
     requireNonEmpty("calibration specimen", specimenCode);
+    requireName(p + "specimen", specimenCode);
+    requireName(p + "operator", operatorName, false);
     for (auto [name, v] : {std::pair<const char*, double>{"slope", slope},
                            {"intercept", intercept},
                            {"slope std error", slopeStdError},

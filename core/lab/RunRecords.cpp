@@ -13,7 +13,12 @@ namespace flutter::lab {
 void TestSeries::validate() const {
     const std::string p = "series '" + name + "' ";
     requireNonEmpty("series name", name);
+    requireName("series name", name);
     if (kind != SeriesKind::AirfoilFrames) requireNonEmpty(p + "specimen", specimenCode);
+    requireName(p + "specimen", specimenCode, false);
+    requireName(p + "tunnel", tunnel, false);
+    requireName(p + "operator", operatorName, false);
+    requireNotes(p + "notes", notes);
     requireTimeOrEmpty(p + "date", date);
     Json o;
     try {
@@ -38,6 +43,10 @@ void WindTunnelRun::validate() const {
         throw InputError(p + "ended at", "", "a complete run needs an end time");
     if (status == RunStatus::Aborted && abortReason.empty())
         throw InputError(p + "abort reason", "", "an aborted run needs a reason");
+    requireNotes(p + "abort reason", abortReason);
+    requireName(p + "specimen", specimenCode, false);
+    requireName(p + "manometer unit", manometerUnit, false);
+    requireNotes(p + "notes", notes);
     requireFinite(p + "velocity", velocity);
     if (velocity < 0)
         throw InputError(p + "velocity", InputError::str(velocity), "must not be negative");
@@ -92,6 +101,8 @@ void validateRunSequence(const std::vector<WindTunnelRun>& runs) {
 void TimeHistory::validate() const {
     const std::string p = "time history '" + channel + "' of run id " + std::to_string(runId) + " ";
     requireNonEmpty("time history channel", channel);
+    requireName("time history channel", channel);
+    requireName(p + "unit", unit, false);
     requirePositive(p + "sample rate", sampleRate);
     for (size_t i = 0; i < samples.size(); ++i)
         if (!std::isfinite(samples[i]))

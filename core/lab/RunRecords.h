@@ -24,6 +24,10 @@ struct TestSeries {
 struct WindTunnelRun {
     std::int64_t id = 0;
     std::int64_t seriesId = 0;
+    // The specimen the run's source names (a CSV row's `specimen`); empty: not stated. Never
+    // stored: the run's specimen is its series'. When stated, the repository refuses a run
+    // whose series belongs to another specimen.
+    std::string specimenCode;
     int sequence = 0;
     std::string startedAt, endedAt;  // ISO; endedAt empty while running
     RunStatus status = RunStatus::Running;

@@ -11,7 +11,10 @@ namespace flutter::lab {
 void StaticTest::validate() const {
     const std::string p = "static test '" + label + "' of specimen " + specimenCode + " ";
     requireNonEmpty("static test specimen", specimenCode);
-    requireNonEmpty(p + "label", label);
+    requireName(p + "specimen", specimenCode);
+    requireName(p + "label", label);
+    requireName(p + "operator", operatorName, false);
+    requireNotes(p + "notes", notes);
     requireTimeOrEmpty(p + "date", date);
     if (!(loadChordPosition >= 0 && loadChordPosition <= 1))  // also rejects NaN
         throw InputError(p + "load chord position", InputError::str(loadChordPosition),
@@ -39,10 +42,14 @@ void StaticTest::validate() const {
 void VibrationTest::validate() const {
     const std::string p = "vibration test of specimen " + specimenCode + " ";
     requireNonEmpty("vibration test specimen", specimenCode);
+    requireName(p + "specimen", specimenCode);
+    requireName(p + "operator", operatorName, false);
+    requireNotes(p + "notes", notes);
     requireTimeOrEmpty(p + "date", date);
     for (const auto& m : modes) {
         const std::string q = p + "mode '" + m.label + "' ";
         requireNonEmpty(p + "mode label", m.label);
+        requireName(p + "mode label", m.label);
         requirePositive(q + "frequency", m.frequency);
         if (m.dampingRatio &&
             !(std::isfinite(*m.dampingRatio) && *m.dampingRatio >= 0 && *m.dampingRatio < 1))

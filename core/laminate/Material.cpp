@@ -3,6 +3,7 @@
 #include "core/common/Error.h"
 #include "core/io/BundledResources.h"
 #include "core/io/Csv.h"
+#include "core/lab/FieldRules.h"
 
 #include <algorithm>
 #include <cctype>
@@ -29,7 +30,8 @@ MaterialStatus materialStatusFromString(const std::string& s) {
 
 void PlyMaterial::validate() const {
     const std::string p = "material '" + name + "' ";
-    if (name.empty()) throw InputError("material name", "", "must not be empty");
+    lab::requireName("material name", name);
+    lab::requireNotes(p + "source", source);
     requirePositive(p + "E_L", E_L);
     requirePositive(p + "E_T", E_T);
     requirePositive(p + "G_LT", G_LT);
@@ -44,7 +46,8 @@ void PlyMaterial::validate() const {
 
 void IsotropicMaterial::validate() const {
     const std::string p = "material '" + name + "' ";
-    if (name.empty()) throw InputError("material name", "", "must not be empty");
+    lab::requireName("material name", name);
+    lab::requireNotes(p + "source", source);
     requirePositive(p + "E", E);
     requirePositive(p + "G", G);
     requirePositive(p + "density", density);

@@ -3,6 +3,8 @@
 #include "core/common/Error.h"
 #include "core/io/BundledResources.h"
 #include "core/io/Csv.h"
+#include "core/lab/FieldRules.h"
+#include "core/laminate/Layup.h"
 
 #include <cmath>
 #include <cstdlib>
@@ -18,12 +20,23 @@ SpecimenKind specimenKindFromString(const std::string& s) {
 }
 
 void Specimen::validate() const {
-    if (code.empty()) throw InputError("specimen code", "", "must not be empty");
+    lab::requireCode("specimen code", code);
     const std::string p = "specimen " + code + " ";
     if (layup.empty()) throw InputError(p + "layup", "", "must not be empty");
+    lab::requireName(p + "layup", layup);
+    int layupPlies = 0;
+    try {
+        layupPlies = laminate::parseLayup(layup).plies();
+    } catch (const laminate::LayupParseError& e) {
+        throw InputError(p + "layup", layup, e.rule());
+    }
     requirePositive(p + "free length", freeLength);
     requirePositive(p + "chord", chord);
     if (plies < 0) throw InputError(p + "plies", std::to_string(plies), "must not be negative");
+    if (plies != 0 && plies != layupPlies)
+        throw InputError(p + "plies", std::to_string(plies),
+                         "must equal the " + std::to_string(layupPlies) + " plies of layup " +
+                             layup + " (or be 0, not stated)");
     if (measuredThickness) requirePositive(p + "measured thickness", *measuredThickness);
     if (measuredMass) requirePositive(p + "measured mass", *measuredMass);
     if (cubicTorsionStiffness) requireFinite(p + "K22^C", *cubicTorsionStiffness);
@@ -41,6 +54,13 @@ void Specimen::validate() const {
             throw InputError(p + "fairing material", "", "must not be empty");
     }
     if (plyMaterial.empty()) throw InputError(p + "ply material", "", "must not be empty");
+    lab::requireName(p + "ply material", plyMaterial);
+    lab::requireName(p + "fairing", fairing, false);
+    lab::requireName(p + "fairing material", fairingMaterial, false);
+    requireFinite(p + "fairing start", fairingStart);
+    requireFinite(p + "thickness ratio", thicknessRatio);
+    lab::requireNotes(p + "K22^C provenance", cubicTorsionProvenance);
+    lab::requireNotes(p + "notes", notes);
 }
 
 std::vector<Specimen> specimensFromCsv(const std::string& text) {
