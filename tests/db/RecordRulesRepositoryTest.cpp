@@ -8,6 +8,7 @@
 #include "db/Database.h"
 #include "db/DemoDatabase.h"
 #include "db/LabCsv.h"
+#include "db/Migrations.h"
 #include "db/RecordCheck.h"
 
 #include <gtest/gtest.h>
@@ -249,4 +250,46 @@ TEST(RecordRulesRepository, TheDemoDatabaseBreaksNoRule) {
     for (const auto& [record, rule] : report.invalidRecords)
         ADD_FAILURE() << record << ": " << rule;
     EXPECT_TRUE(report.ok);
+}
+
+TEST(RecordRulesRepository, AVersion1FileBreakingTodaysRulesMigratesAndIsListed) {
+    TempFile f("rules_v1");
+    {
+        Connection c(f.path);
+        migrateTo(c, 1);
+        Transaction t(c);
+        auto ins = [&](const char* sql) { Statement(c, sql).run(); };
+        ins("INSERT INTO materials(name, kind, e_l_pa, e_t_pa, nu_lt, g_lt_pa, density_kg_m3,"
+            " ply_thickness_m, status, source, sw_version, written_at) VALUES ('AS4', 'ply',"
+            " 98e9, 7.9e9, 0.28, 5.6e9, 1520, 1.34e-4, 'nominal', 'v1', '0.0.1', '2025-01-01')");
+        for (const char* sp : {"'P-1', '[0/q]s'", "'W-1', '[0_2/90]s'"})
+            ins((std::string("INSERT INTO specimens(code, layup, kind, free_length_m, chord_m,"
+                             " plies, ply_material_id, fairing, fairing_start, thickness_ratio,"
+                             " sw_version, written_at) VALUES (") +
+                 sp + ", 'plate', 0.305, 0.076, 0, 1, 'none', 0.1667, 0, '0.0.1', '2025-01-01')")
+                    .c_str());
+        ins("INSERT INTO calibrations(specimen_id, channel, slope, intercept, slope_std_error,"
+            " intercept_std_error, r_squared, n, residual_std_error, points_json, sw_version,"
+            " written_at) VALUES (2, 'bending', 0.01, 0, 1e-4, 1e-6, 0.999, 2, 1e-6,"
+            " '[[0,0],[1,0.01]]', '0.0.1', '2025-01-01')");
+        ins("INSERT INTO test_series(name, specimen_id, kind, sw_version, written_at) VALUES"
+            " ('s', 1, 'constant_velocity', '0.0.1', '2025-01-01')");
+        ins("INSERT INTO runs(series_id, sequence, started_at, ended_at, status, velocity_mps,"
+            " root_angle_rad, output_unit, bending_calibration_id, sw_version, written_at)"
+            " VALUES (1, 0, '2025-01-01T10:00:00Z', '2025-01-01T10:00:00Z', 'complete', 10,"
+            " 0.1, 'mV/V', 1, '0.0.1', '2025-01-01')");
+        t.commit();
+    }
+    {
+        Database db(f.path);  // migrates: the old rows are not held to today's rules
+        EXPECT_EQ(db.migratedFrom(), 1);
+        EXPECT_EQ(SpecimenRepository(db.connection()).find("P-1")->layup, "[0/q]s");
+        EXPECT_EQ(RunRepository(db.connection()).forSeries(1).at(0).bendingCalibrationId, 1);
+    }
+    const auto report = checkDatabase(f.path);
+    ASSERT_EQ(report.invalidRecords.size(), 2u);
+    EXPECT_EQ(report.invalidRecords[0].first, "specimen P-1");
+    EXPECT_EQ(report.invalidRecords[1].second,
+              "run 0 of series 's' bending calibration id = 1: is a calibration of specimen W-1,"
+              " not of the series' specimen P-1");
 }
