@@ -1,4 +1,5 @@
-// flutterlab: without arguments the desktop application; otherwise a subcommand
+// flutterlab: without arguments the desktop application; `flutterlab FILE.flab` or
+// `flutterlab --db FILE.flab` the desktop application on that database; otherwise a subcommand
 // (see docs/cli.md). Subcommands never need a display: one that renders plots selects the
 // offscreen platform before the application object exists.
 #include "app/CliSupport.h"
@@ -8,6 +9,7 @@
 
 #include <QApplication>
 #include <QCoreApplication>
+#include <QFileInfo>
 #include <QJsonObject>
 #include <QTextStream>
 #include <cstdio>
@@ -30,7 +32,9 @@ void printTopHelp() {
             if (!c->name.isEmpty())
                 out << "      " << QString(c->name).leftJustified(18) << c->summary << "\n";
     }
-    out << "\nOptions:\n  --help       this text (COMMAND --help for a command's options)\n"
+    out << "\nflutterlab FILE.flab (or --db FILE.flab) opens that database in the desktop "
+           "application.\n"
+           "\nOptions:\n  --help       this text (COMMAND --help for a command's options)\n"
            "  --version    version and git hash (--json for JSON)\n\n"
            "Exit codes: 0 ok, 1 analysis did not converge or data invalid, 2 usage error.\n";
 }
@@ -49,7 +53,8 @@ bool hasDisplay() {
            !qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM");
 }
 
-int runGui(int argc, char** argv) {
+// The GUI on `database` (empty: the last database, else the demo one, built on first start).
+int runGui(int argc, char** argv, const QString& database = {}) {
     if (!hasDisplay()) {
         std::fprintf(stderr, "flutterlab: no display (DISPLAY unset). Use a subcommand, e.g. "
                              "`flutterlab demo --out DIR`, or ./scripts/run --headless.\n");
@@ -59,9 +64,34 @@ int runGui(int argc, char** argv) {
     QApplication::setOrganizationName("FlutterLab");
     QApplication::setApplicationName("FlutterLab");
     flutter::ui::LabWindow w;
+    if (database.isEmpty()) {
+        w.show();
+        w.openInitialDatabase();  // the last database, else the demo one (built on first start)
+        return app.exec();
+    }
+    QString error;
+    if (!w.openDatabase(database, false, &error)) {  // no window on a file that is no database
+        std::fprintf(stderr, "flutterlab: cannot open the database '%s': %s\n",
+                     qPrintable(database), qPrintable(error));
+        return 2;
+    }
     w.show();
-    w.openInitialDatabase();  // the last database, else the demo one (built on first start)
     return app.exec();
+}
+
+// A database named on the command line must exist: the GUI never creates one from a typo.
+int refuseMissingDatabase(const QString& path) {
+    std::fprintf(stderr,
+                 "flutterlab: no database file '%s'. Create one with File > New database... in "
+                 "the application, or build the demo database there with `flutterlab db demo "
+                 "--db %s`.\n",
+                 qPrintable(path), qPrintable(path));
+    return 2;
+}
+
+// Words that name a file rather than a command: a path separator or a file suffix.
+bool looksLikePath(const QString& arg) {
+    return arg.contains('/') || arg.contains('\\') || !QFileInfo(arg).suffix().isEmpty();
 }
 
 }  // namespace
@@ -84,8 +114,19 @@ int main(int argc, char** argv) {
                                 << flutter::kGitHash << ")\n";
         return 0;
     }
+    if (first == "--db") {  // flutterlab --db FILE: the GUI on FILE
+        if (argc < 3) {
+            std::fprintf(stderr, "flutterlab --db: expected one database file, e.g. "
+                                 "`flutterlab --db lab.flab`\n");
+            return 2;
+        }
+        const QString path = QString::fromLocal8Bit(argv[2]);
+        return QFileInfo(path).isFile() ? runGui(argc, argv, path) : refuseMissingDatabase(path);
+    }
     bool knownGroup = false;
     for (const auto& g : commandGroups()) knownGroup |= (first == g.name);
+    if (!knownGroup && QFileInfo(first).isFile()) return runGui(argc, argv, first);
+    if (!knownGroup && looksLikePath(first)) return refuseMissingDatabase(first);
     if (!knownGroup) {
         std::fprintf(stderr, "flutterlab: unknown command '%s' (flutterlab --help lists them)\n",
                      argv[1]);

@@ -27,6 +27,10 @@ if(FLUTTERLAB_BUILD_TESTS)
     set(CMAKE_AUTOMOC ON)
     flutterlab_test(flutter_ui_tests ui)
     target_link_libraries(flutter_ui_tests PRIVATE flutter_ui GTest::gtest Qt5::Test)
+    # Opening from the command line is tested on the built executable (QProcess).
+    set_source_files_properties(ui/LabOpeningTest.cpp PROPERTIES
+                                COMPILE_DEFINITIONS FLUTTERLAB_BINARY="$<TARGET_FILE:flutterlab>")
+    add_dependencies(flutter_ui_tests flutterlab)
     gtest_discover_tests(flutter_ui_tests DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
                          PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
     # Screenshots under a virtual X server (the discovered Screenshot.* entries skip offscreen).

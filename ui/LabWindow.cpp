@@ -240,7 +240,13 @@ bool LabWindow::openDatabase(const QString& path, bool create, QString* error) {
     return ok;
 }
 
-bool LabWindow::saveCopy(const QString& path, QString* error) {
+QString withDatabaseSuffix(const QString& path) {
+    const QString suffix = QFileInfo(path).suffix().toLower();
+    return suffix == "flab" || suffix == "sqlite" ? path : path + ".flab";
+}
+
+bool LabWindow::saveCopy(const QString& typed, QString* error) {
+    const QString path = withDatabaseSuffix(typed);
     QString e;
     if (!session_->isOpen())
         e = tr("no database is open");

@@ -12,8 +12,8 @@
 // writes the report of a series or specimen in the background (ReportExportJob, its own
 // database connection) with a second progress bar and Cancel in the status bar.
 //
-// Save copy needs SQLite's backup API (or VACUUM INTO) behind db/, which db/ does not offer
-// yet; without SQL outside db/ the action stays disabled with a tooltip saying so.
+// The title bar names the open database. `flutterlab FILE.flab` / `flutterlab --db FILE.flab`
+// open the window on FILE (app/main.cpp, docs/cli.md).
 #include "core/io/Json.h"
 #include "ui/MainWindow.h"
 #include "ui/editors/Editors.h"
@@ -38,6 +38,10 @@ class ReportExportPanel;
 class SeriesView;
 struct PredictionRequest;
 
+// The name a database file gets: path as typed when it ends in .flab or .sqlite (any case),
+// else path + ".flab".
+QString withDatabaseSuffix(const QString& path);
+
 class LabWindow : public MainWindow {
     Q_OBJECT
 public:
@@ -60,9 +64,9 @@ public:
     SeriesView* openSeries(qint64 seriesId);
     std::string selectedSpecimenCode() const;
 
-    // File ▸ Save copy: db::saveCopy (SQLite online backup to a temporary file renamed into
-    // place); the open database stays the working one. false and the reason (status bar) on
-    // failure.
+    // File ▸ Save copy (Ctrl+Shift+S): db::saveCopy (SQLite online backup to a temporary file
+    // renamed into place) to withDatabaseSuffix(path); the open database stays the working one.
+    // false and the reason (status bar) on failure.
     bool saveCopy(const QString& path, QString* error = nullptr);
 
     QProgressBar& progressBar() { return *progress_; }

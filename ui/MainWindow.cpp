@@ -10,6 +10,7 @@
 #include <QCloseEvent>
 #include <QDockWidget>
 #include <QFileDialog>
+#include <QFileInfo>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
@@ -98,13 +99,16 @@ void MainWindow::buildMenus() {
         QKeySequence::Open);
     recentMenu_ = file->addMenu(tr("Open &recent"));
     recentMenu_->setObjectName("RecentMenu");
+    // Ctrl+Shift+S bound explicitly: QKeySequence::SaveAs is empty on plain X11.
     saveCopy_ = file->addAction(
         tr("&Save copy as…"), this,
         [this] {
-            const QString p = QFileDialog::getSaveFileName(this, tr("Save a copy of the database"));
+            const QString p = QFileDialog::getSaveFileName(this, tr("Save a copy of the database"),
+                                                           {}, tr("FlutterLab database (*.flab)"));
             if (!p.isEmpty()) emit saveCopyRequested(p);
         },
-        QKeySequence::SaveAs);
+        QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S));
+    saveCopy_->setObjectName("SaveCopy");
     auto* exportMenu = file->addMenu(tr("&Export"));
     exportMenu->addAction(tr("&Plot…"), this, [this] {
         if (!currentPlot()) return;
@@ -161,6 +165,13 @@ void MainWindow::showStatus() {
     const QString db = snapshot_.databasePath.empty()
                            ? tr("no database")
                            : QString::fromStdString(snapshot_.databasePath);
+    // The title bar names the open database (its file name; the full path is in the status bar).
+    setWindowTitle(
+        snapshot_.databasePath.empty()
+            ? QString("FlutterLab %1").arg(kVersion)
+            : QString("%1 — FlutterLab %2")
+                  .arg(QFileInfo(QString::fromStdString(snapshot_.databasePath)).fileName(),
+                       kVersion));
     databaseLabel_->setText(tr("%1 — %2 specimens, %3 runs")
                                 .arg(db)
                                 .arg(snapshot_.specimens.size())
