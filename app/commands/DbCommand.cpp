@@ -39,7 +39,12 @@ int runCheck(const QStringList& args) {
         QJsonObject tables;
         for (const auto& [name, n] : r.rowCounts)
             tables[QString::fromStdString(name)] = static_cast<double>(n);
+        QJsonArray invalid;
+        for (const auto& [record, rule] : r.invalidRecords)
+            invalid.append(QJsonObject{{"record", QString::fromStdString(record)},
+                                       {"rule", QString::fromStdString(rule)}});
         printJson(QJsonObject{{"ok", r.ok},
+                              {"invalid_records", invalid},
                               {"schema_version", r.schemaVersion},
                               {"latest_schema_version", r.latestVersion},
                               {"integrity", QString::fromStdString(r.integrity)},
@@ -52,6 +57,12 @@ int runCheck(const QStringList& args) {
           << r.foreignKeyViolations << " foreign-key violations\n";
         for (const auto& [name, n] : r.rowCounts)
             o << "  " << QString::fromStdString(name).leftJustified(22) << n << "\n";
+        if (!r.invalidRecords.empty())
+            o << r.invalidRecords.size() << " stored records break a rule (docs/database.md,"
+              << " \"Validation\"); an edit must make them valid:\n";
+        for (const auto& [record, rule] : r.invalidRecords)
+            o << "  " << QString::fromStdString(record) << ": " << QString::fromStdString(rule)
+              << "\n";
         if (r.schemaVersion < r.latestVersion)
             o << "run `flutterlab db migrate --db FILE` to upgrade\n";
     }

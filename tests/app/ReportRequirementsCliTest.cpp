@@ -1,6 +1,6 @@
 // Issue 9's report requirements end to end through the CLI (docs/cli/report.md), on a copy of
 // the test tree's demo database into which `flutterlab import specimen` adds a specimen named
-// <b>"O'Brien" & co</b> (W-0290's exported records under that code) with a series without
+// <b>"O'Brien" & co<b> (W-0290's exported records under that code) with a series without
 // runs and a series of W-0290's runs whose model options let the harmonic balance take one
 // Newton iteration only (it cannot converge).
 #include "CliRunner.h"
@@ -19,7 +19,8 @@ using clitest::runCli;
 
 namespace {
 
-const std::string kNasty = "<b>\"O'Brien\" & co</b>";
+// Markup, quotes and an ampersand; no '/', which a specimen code may not hold (it names files).
+const std::string kNasty = "<b>\"O'Brien\" & co<b>";
 const std::string kHeadless = "env -u DISPLAY -u WAYLAND_DISPLAY -u QT_QPA_PLATFORM";
 
 std::string pdfText(const std::string& pdf) {
@@ -90,7 +91,7 @@ TEST_F(ReportRequirements, NastySpecimenNameAppearsLiterallyInHtmlAndPdf) {
     const std::string html =
         clitest::slurp(write("--specimen", kNasty, "html", path("nasty.html")));
     // Escaped once (& < > " '), so that a browser shows the name literally.
-    EXPECT_NE(html.find("&lt;b&gt;&quot;O&#39;Brien&quot; &amp; co&lt;/b&gt;"), std::string::npos);
+    EXPECT_NE(html.find("&lt;b&gt;&quot;O&#39;Brien&quot; &amp; co&lt;b&gt;"), std::string::npos);
     EXPECT_EQ(html.find(kNasty), std::string::npos);
     EXPECT_EQ(html.find("&amp;amp;"), std::string::npos);  // not escaped twice
     const std::string text = pdfText(write("--specimen", kNasty, "pdf", path("nasty.pdf")));
