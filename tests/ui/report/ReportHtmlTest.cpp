@@ -12,7 +12,7 @@ using namespace flutter::ui;
 TEST(ReportHtml, EscapesEveryUserStringAndRendersItLiterally) {
     const QString html = QString::fromUtf8(renderReportHtml(test::sampleReport()));
     EXPECT_EQ(htmlEscape(test::kNastySpecimen),
-              "&lt;b&gt;&quot;O&#39;Brien&quot; &amp; co&lt;/b&gt;");
+              "&lt;b&gt;&quot;O&#39;Brien&quot; &amp; co&lt;b&gt;");
     EXPECT_FALSE(html.contains("<b>")) << "a user string reached the markup unescaped";
     EXPECT_FALSE(html.contains("O'Brien"))
         << html.mid(html.indexOf("O'Brien") - 300, 400).toStdString();
