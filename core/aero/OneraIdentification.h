@@ -103,7 +103,10 @@ OneraParameterRanges physicalOneraRanges();
 // ONERA parameters fitted per coefficient (the moment equations do not involve the lift's
 // ONERA parameters, so the two fits are independent), those of `ranges` that are fitted.
 // The law fitted is the one for the frames' Reynolds regime (all frames must lie on the same
-// side of criticalReynolds); the other is kept.
+// side of criticalReynolds); the other is kept. A parameter that ends on a bound is held there
+// and the others are refitted from that point (an active set: the projected
+// Levenberg–Marquardt steps alone crawl when the optimum lies on a bound); it is reported with
+// atBound and no standard error.
 struct OneraFitOptions {
     bool fitLift = true, fitMoment = true;
     int starts = 3;
