@@ -71,14 +71,19 @@ TEST(AeroCli, IdentifyWritesAUsableSet) {
     const double after = fit["error_after"].toObject()["cl"].toObject()["rms"].toDouble();
     EXPECT_LT(after, before);
     EXPECT_EQ(o["static_fit"].toObject()["frames"].toArray().size(), 2);
-    EXPECT_EQ(fit["parameters"].toArray().size(), 20);
+    // 17 parameters: the moment's lag (lambda_M, alpha_M) and s_M are held
+    // (docs/validation-aero.md).
+    EXPECT_EQ(fit["parameters"].toArray().size(), 17);
     // Two Levenberg-Marquardt iterations (--max-iterations 2) cannot meet the criteria: the fit
     // stops on the limit, says so by its code, and still exits 0 with the best point reached.
+    // A parameter that ends on its bound is held there and the others refitted, each pass with
+    // the same limit, so the count is a multiple of it.
     for (const char* c : {"lift_status", "moment_status"}) {
         const auto st = fit[c].toObject();
         EXPECT_FALSE(st["converged"].toBool()) << c;
         EXPECT_EQ(st["reason_code"].toString(), "max_iterations") << c;
-        EXPECT_EQ(st["iterations"].toInt(), 2) << c;
+        EXPECT_GE(st["iterations"].toInt(), 2) << c;
+        EXPECT_EQ(st["iterations"].toInt() % 2, 0) << c;
     }
     // The static fit is not limited by --max-iterations; it converges.
     EXPECT_EQ(o["static_fit"].toObject()["lift_status"].toObject()["reason_code"].toString(),

@@ -233,7 +233,8 @@ TEST(AeroelasticCli, FlutterBoundaryThatStopsIsPartial) {
     EXPECT_EQ(r.code, 1) << r.err;
     const QJsonObject o = clitest::jsonObject(r);
     EXPECT_FALSE(o["converged"].toBool());
-    EXPECT_EQ(o["reason_code"].toString(), "partial") << r.out;
+    // The continuation stops at its first point: no steady branch connected to rest there.
+    EXPECT_EQ(o["reason_code"].toString(), "wrong_branch") << r.out;
     EXPECT_LT(o["points"].toArray().size(), 5);
 }
 
