@@ -174,8 +174,10 @@ std::optional<std::pair<double, double>> dataRange(const PlotSpec& spec, bool xA
 }
 
 // Autoscaled axes get a 4 % margin so symbols are not cut by the frame (in log space on a log
-// axis); a single value gets +-1 (or a factor 2 on a log axis).
-void padAutoscaledAxis(QwtPlot& plot, int axis, const PlotSpec& spec) {
+// axis); a single value gets +-1 (or a factor 2 on a log axis). The y axis also gets headroom
+// for the badge box drawn at the top left (about 9 % of the range per line of text), so that
+// the box never hides a measured point.
+void padAutoscaledAxis(QwtPlot& plot, int axis, const PlotSpec& spec, int badgeLines = 0) {
     const PlotAxis& a = axis == QwtPlot::xBottom ? spec.x : spec.y;
     if (a.min && a.max) return;
     const auto range = dataRange(spec, axis == QwtPlot::xBottom);
@@ -186,8 +188,9 @@ void padAutoscaledAxis(QwtPlot& plot, int axis, const PlotSpec& spec) {
         hi = std::log10(hi);
     }
     const double pad = hi > lo ? 0.04 * (hi - lo) : (a.logarithmic ? std::log10(2.0) : 1.0);
+    const double headroom = axis == QwtPlot::yLeft && hi > lo ? 0.09 * badgeLines * (hi - lo) : 0.0;
     lo = a.min ? *a.min : lo - pad;
-    hi = a.max ? *a.max : hi + pad;
+    hi = a.max ? *a.max : hi + pad + headroom;
     if (a.logarithmic) {
         if (!a.min) lo = std::pow(10.0, lo);
         if (!a.max) hi = std::pow(10.0, hi);
@@ -282,7 +285,7 @@ void PlotBuilder::populate(QwtPlot& plot, const PlotSpec& spec) {
         }
     } else {
         padAutoscaledAxis(plot, QwtPlot::xBottom, spec);
-        padAutoscaledAxis(plot, QwtPlot::yLeft, spec);
+        padAutoscaledAxis(plot, QwtPlot::yLeft, spec, static_cast<int>(badges.size()));
     }
     plot.updateAxes();
     plot.replot();
