@@ -173,9 +173,17 @@ std::optional<std::pair<double, double>> dataRange(const PlotSpec& spec, bool xA
     return std::make_pair(lo, hi);
 }
 
+// The badge box is drawn over the top-left corner of the canvas. So that it never hides a
+// point or a curve, an autoscaled y axis leaves room above the data: for each line of the box
+// kBadgeLineShare of the canvas height, and kBadgeFrameShare for its margin and frame. Sized
+// for the smallest canvas drawn, the report's 160 mm x 100 mm drawing (about 280 px high at
+// 96 dpi; 8.5 pt lines 14 px apart, a 6 px margin); a larger canvas has more room than needed.
+constexpr double kBadgeLineShare = 0.055, kBadgeFrameShare = 0.03;
+
 // Autoscaled axes get a 4 % margin so symbols are not cut by the frame (in log space on a log
-// axis); a single value gets +-1 (or a factor 2 on a log axis).
-void padAutoscaledAxis(QwtPlot& plot, int axis, const PlotSpec& spec) {
+// axis); a single value gets +-1 (or a factor 2 on a log axis). An autoscaled y axis also
+// keeps the top of the canvas free for badgeLines lines of badges.
+void padAutoscaledAxis(QwtPlot& plot, int axis, const PlotSpec& spec, int badgeLines) {
     const PlotAxis& a = axis == QwtPlot::xBottom ? spec.x : spec.y;
     if (a.min && a.max) return;
     const auto range = dataRange(spec, axis == QwtPlot::xBottom);
@@ -188,6 +196,11 @@ void padAutoscaledAxis(QwtPlot& plot, int axis, const PlotSpec& spec) {
     const double pad = hi > lo ? 0.04 * (hi - lo) : (a.logarithmic ? std::log10(2.0) : 1.0);
     lo = a.min ? *a.min : lo - pad;
     hi = a.max ? *a.max : hi + pad;
+    if (axis == QwtPlot::yLeft && !a.max && badgeLines > 0) {
+        const double free = std::min(0.5, kBadgeFrameShare + kBadgeLineShare * badgeLines);
+        const double bottom = a.min && a.logarithmic ? std::log10(*a.min) : lo;
+        hi = bottom + (hi - bottom) / (1.0 - free);
+    }
     if (a.logarithmic) {
         if (!a.min) lo = std::pow(10.0, lo);
         if (!a.max) hi = std::pow(10.0, hi);
@@ -270,6 +283,7 @@ void PlotBuilder::populate(QwtPlot& plot, const PlotSpec& spec) {
     // Padded with spaces: the box is sized with screen metrics and must still hold the text when
     // the plot is drawn on a printer/PDF device, whose glyph advances differ slightly.
     for (auto& b : badges) b = QString(" %1  ").arg(b);
+    const int badgeLines = badges.isEmpty() ? 0 : badges.join('\n').count('\n') + 1;
     if (!badges.isEmpty())
         addLabel(plot, badgeItemTitle(), badges.join('\n'), Qt::AlignLeft | Qt::AlignTop,
                  QColor(150, 30, 0), true);
@@ -281,8 +295,8 @@ void PlotBuilder::populate(QwtPlot& plot, const PlotSpec& spec) {
             if (!(a.min && a.max)) plot.setAxisScale(axis, a.logarithmic ? 1.0 : 0.0, 10.0);
         }
     } else {
-        padAutoscaledAxis(plot, QwtPlot::xBottom, spec);
-        padAutoscaledAxis(plot, QwtPlot::yLeft, spec);
+        padAutoscaledAxis(plot, QwtPlot::xBottom, spec, badgeLines);
+        padAutoscaledAxis(plot, QwtPlot::yLeft, spec, badgeLines);
     }
     plot.updateAxes();
     plot.replot();

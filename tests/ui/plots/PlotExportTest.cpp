@@ -11,6 +11,7 @@
 #include <QSvgRenderer>
 #include <QTemporaryDir>
 #include <QXmlStreamReader>
+#include <cstdlib>
 #include <gtest/gtest.h>
 #include <qwt_plot.h>
 
@@ -121,4 +122,52 @@ TEST(PlotExport, UnknownSuffixAndUnwritablePathFailWithMessage) {
     EXPECT_TRUE(error.contains("unknown plot format"));
     EXPECT_FALSE(exportPlot(*plot, "/nonexistent-dir/plot.svg", {}, &error));
     EXPECT_TRUE(error.contains("/nonexistent-dir/plot.svg"));
+}
+
+// The badge box is drawn over the top-left corner of the canvas. The highest point of the
+// data, at the left edge, must still be seen at the report's drawing size (160 mm x 100 mm, the
+// smallest canvas drawn), however many lines of badges there are: the rendered image (96 dpi,
+// the layout's own pixels) is looked at where the plot's scale maps put that point.
+TEST(PlotExport, BadgesNeverHideTheDataUnderThem) {
+    for (int lines : {1, 2, 3, 5}) {
+        SCOPED_TRACE(lines);
+        PlotSpec spec;
+        spec.title = "Badges over the data";
+        spec.x = PlotAxis("Velocity", "m/s");
+        spec.y = PlotAxis("Tip twist amplitude", "deg");
+        ExperimentSeries s;
+        s.name = "measured";
+        s.points = {{15.0, 3.0, true, false}, {17.5, 2.0, true, false}, {20.0, 1.0, true, false}};
+        spec.experiments = {s};
+        for (int i = 0; i < lines; ++i)
+            spec.badges << QString("badge %1: a provenance note long enough to cross the canvas "
+                                   "from its left edge to beyond its right edge")
+                               .arg(i + 1);
+        auto plot = PlotBuilder::build(spec);
+        const PlotExportOptions report{{160.0, 100.0}, 96};
+        const QImage image = QImage::fromData(renderPlot(*plot, PlotFormat::Png, report));
+        ASSERT_FALSE(image.isNull());
+        // Where the highest point is drawn: the same layout as the rendering's (at 96 dpi).
+        plot->resize(image.size());
+        plot->updateLayout();
+        plot->replot();
+        const QRect canvas = plot->canvas()->geometry();
+        const QPoint at(canvas.x() + qRound(plot->canvasMap(QwtPlot::xBottom).transform(15.0)),
+                        canvas.y() + qRound(plot->canvasMap(QwtPlot::yLeft).transform(3.0)));
+        const QColor box(255, 244, 214), point = spec.seriesColors().at(0);
+        int boxPixels = 0, pointPixels = 0;
+        for (int y = 0; y < image.height(); ++y)
+            for (int x = 0; x < image.width(); ++x) boxPixels += image.pixelColor(x, y) == box;
+        // The 8 px symbol, within the few pixels by which the renderer's layout may differ.
+        for (int dy = -4; dy <= 4; ++dy)
+            for (int dx = -4; dx <= 4; ++dx) {
+                const QColor c = image.pixelColor(at + QPoint(dx, dy));
+                pointPixels += std::abs(c.red() - point.red()) < 30 &&
+                               std::abs(c.green() - point.green()) < 30 &&
+                               std::abs(c.blue() - point.blue()) < 30;
+            }
+        EXPECT_GT(boxPixels, 100) << "no badge box drawn";
+        EXPECT_GE(pointPixels, 20) << "the highest point, at (" << at.x() << ", " << at.y()
+                                   << "), is hidden under the badge box";
+    }
 }
