@@ -23,10 +23,22 @@ if(FLUTTERLAB_BUILD_TESTS)
   target_link_libraries(flutter_db_tests PRIVATE flutter_db GTest::gtest GTest::gtest_main)
   gtest_discover_tests(flutter_db_tests DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60)
 
+  if(TARGET flutter_daq)
+    # Against libsigrok's demo device (a real device of the real library; no hardware).
+    flutterlab_test(flutter_daq_tests daq)
+    target_link_libraries(flutter_daq_tests PRIVATE flutter_daq PkgConfig::LIBSIGROK
+                          GTest::gtest GTest::gtest_main)
+    gtest_discover_tests(flutter_daq_tests DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60)
+  endif()
+
   if(FLUTTERLAB_BUILD_UI)
     set(CMAKE_AUTOMOC ON)
     flutterlab_test(flutter_ui_tests ui)
     target_link_libraries(flutter_ui_tests PRIVATE flutter_ui GTest::gtest Qt5::Test)
+    # Opening from the command line is tested on the built executable (QProcess).
+    set_source_files_properties(ui/LabOpeningTest.cpp PROPERTIES
+                                COMPILE_DEFINITIONS FLUTTERLAB_BINARY="$<TARGET_FILE:flutterlab>")
+    add_dependencies(flutter_ui_tests flutterlab)
     gtest_discover_tests(flutter_ui_tests DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
                          PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
     # Screenshots under a virtual X server (the discovered Screenshot.* entries skip offscreen).

@@ -54,7 +54,8 @@ OneraCoefficients appendixD() {
     OneraCoefficients c;
     c.name = "appendix-d";
     c.description = "Dunn (1989) Appendix D (Petot; low-Re corrections), model.md section 6";
-    c.lift = {0.09 * 180.0 / kPi, kPi / 2.0, 0.15, 0.55, 5.9};
+    // s_L = 0.09 per degree of α' (Appendix D), per radian.
+    c.lift = {0.09 / units::degToRad(1.0), kPi / 2.0, 0.15, 0.55, 5.9};
     c.moment = {-kPi / 4.0, -3.0 * kPi / 16.0, 0.0, 1.0, -kPi / 4.0};
     c.liftLowRe = {0.25, 0.4, 0.2, 0.23, 0.0, -2.7};
     c.liftHighRe = {0.25, 0.1, 0.2, 0.10, 0.0, -0.6};
@@ -62,6 +63,37 @@ OneraCoefficients appendixD() {
     c.momentHighRe = c.liftHighRe;
     c.sigmaLiftFollowsA0 = true;
     return c;
+}
+
+ProvenanceCheck checkProvenance(const OneraCoefficients& c, double mach, double k, double margin) {
+    requireFinite("mach", mach);
+    requireFinite("reduced_frequency", k);
+    if (!(margin >= 0) || !std::isfinite(margin))
+        throw InputError("relative_margin", InputError::str(margin), "must be finite and >= 0");
+    ProvenanceCheck r;
+    const OneraProvenance& p = c.provenance;
+    r.known = p.known;
+    if (!p.known) return r;
+    auto range = [](double lo, double hi) {
+        return "[" + InputError::str(lo) + ", " + InputError::str(hi) + "]";
+    };
+    r.machOutside = mach < p.machMin * (1 - margin) || mach > p.machMax * (1 + margin);
+    r.kOutside = k < p.kMin * (1 - margin) || k > p.kMax * (1 + margin);
+    if (r.machOutside)
+        r.message = "Mach number " + InputError::str(mach) + " lies outside the range " +
+                    range(p.machMin, p.machMax) + " of the frames";
+    if (r.kOutside)
+        r.message +=
+            std::string(r.message.empty() ? "reduced frequency " : "; reduced frequency ") +
+            InputError::str(k) + " lies outside the range " + range(p.kMin, p.kMax) +
+            " of the frames";
+    if (r.outside()) {
+        std::string frames;
+        for (const auto& f : p.frames) frames += (frames.empty() ? "" : " ") + f;
+        r.message = "coefficient set " + c.name + ": " + r.message + " it was identified from (" +
+                    frames + ")";
+    }
+    return r;
 }
 
 }  // namespace flutter::aero

@@ -1,6 +1,7 @@
 #include "core/aeroelastic/SteadyStability.h"
 
 #include "core/aeroelastic/TimeMarching.h"
+#include "core/common/Units.h"
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
@@ -30,7 +31,7 @@ SteadyStabilityPoint steadyStability(const AeroelasticModel& m, double U, double
     int bi = -1;
     for (int i = 0; i < N; ++i) {
         const auto s = es.eigenvalues()[i];
-        if (std::abs(s) < 1e-9 || s.imag() < 0) continue;
+        if (s.imag() < 0) continue;
         if (s.real() > best) {
             best = s.real();
             freq = std::abs(s.imag());
@@ -39,8 +40,9 @@ SteadyStabilityPoint steadyStability(const AeroelasticModel& m, double U, double
     }
     if (bi >= 0) p.mode = es.eigenvectors().col(bi).head(m.size());
     const double scale = U / m.semiChord();
+    p.eigenvalues = es.eigenvalues() * scale;
     p.growthRate = best * scale;
-    p.frequencyHz = freq * scale / (2 * M_PI);
+    p.frequencyHz = units::radPerSToHz(freq * scale);
     p.stable = best < 0;
     return p;
 }

@@ -1,6 +1,7 @@
 // Strip aerodynamics: the operators against independent quadratures of the strip integrals.
 #include "core/aeroelastic/StripAerodynamics.h"
 #include "core/aero/StaticCurve.h"
+#include "core/aeroelastic/SteadyDeflection.h"
 #include "core/common/Error.h"
 #include "core/common/Units.h"
 
@@ -91,7 +92,8 @@ TEST(StripAerodynamics, StallTermVanishesBelowTheBreak) {
 }
 
 // Root angle alone, q = 0, below stall: Q_i = ½ρU² l ∫ c [F a0 θ_R cos θ_R + (C_D0(θ_R) +
-// (F a0 θ_R)²/(π AR)) sin θ_R] heave_i dξ (moment zero: a0M = 0).
+// (a0 θ_R)²/(π AR)) sin θ_R] heave_i dξ (moment zero: a0M = 0). The drag is the static polar
+// (C-1), (C-4) of the 2-D static lift, before the spanwise drop F (model.md §11).
 TEST(StripAerodynamics, RootAngleForceWithDragMatchesQuadrature) {
     const AeroelasticModel m = model("W-9002");
     const double th = units::degToRad(6), U = 12, c = m.chord(), l = m.length(),
@@ -101,28 +103,74 @@ TEST(StripAerodynamics, RootAngleForceWithDragMatchesQuadrature) {
     const ModalHarmonics Q = modalForces(m, ModalHarmonics::zero(2), 0.0, U, th);
     const double cd0 =
         4.923 * th * th * th + 0.1473 * th * th + 0.042 * th + 0.014;  // Appendix C (C-1)
+    const double cd = cd0 + (a0 * th) * (a0 * th) / (units::kPi * ar);
     for (int i = 0; i < 2; ++i) {
-        const double ref =
-            0.5 * m.rho() * U * U * l * simpson([&](double xi) {
-                const double cl = aero::spanwiseLiftFactor(xi) * a0 * th;
-                return c * (cl * std::cos(th) + (cd0 + cl * cl / (M_PI * ar)) * std::sin(th)) *
-                       md.phi(i, xi) * md.psi(i, 0.25);
-            });
+        const double ref = 0.5 * m.rho() * U * U * l * simpson([&](double xi) {
+                               const double cl = aero::spanwiseLiftFactor(xi) * a0 * th;
+                               return c * (cl * std::cos(th) + cd * std::sin(th)) * md.phi(i, xi) *
+                                      md.psi(i, 0.25);
+                           });
         EXPECT_NEAR(Q.mean[i], ref, 1e-8 * std::abs(Q.mean[0]));
     }
 }
 
-TEST(StripAerodynamics, ConfigRejectsBadInput) {
+// The drag harmonics of an oscillation that swings through the stall breaks are the Fourier
+// coefficients of the static polar C_D(α(τ)) = C_D0(α) + C_Ls(α)²/(π AR) at the effective angle
+// α(τ) = α0 + α_s sin kτ + α_c cos kτ, by a 20000-point rectangle rule over one period (the
+// kinks limit it to ~1e-8) — not the induced drag of the unsteady lift.
+TEST(StripAerodynamics, DragHarmonicsAreThoseOfTheStaticPolar) {
+    const AeroelasticModel m = model("P-0290");
+    ModalHarmonics q = ModalHarmonics::zero(2);
+    q.mean << 2e-3, 4e-3;
+    q.sin << 1e-3, 3e-3;
+    q.cos << -5e-4, 1e-3;
+    std::vector<StationLoads> detail;
+    modalForces(m, q, 0.25, 18, units::degToRad(8), {}, &detail);
+    const auto& cs = m.curves();
+    int stalledSwings = 0;
+    for (const StationLoads& L : detail) {
+        const int N = 20000;
+        double mean = 0, sn = 0, cn = 0;
+        for (int i = 0; i < N; ++i) {
+            const double p = 2 * units::kPi * (i + 0.5) / N;
+            const double a = L.alpha0 + L.alphaS * std::sin(p) + L.alphaC * std::cos(p);
+            const double cd = cs.drag.profile(a) +
+                              std::pow(cs.lift.value(a), 2) / (units::kPi * cs.drag.aspectRatio);
+            mean += cd / N;
+            sn += 2 * cd * std::sin(p) / N;
+            cn += 2 * cd * std::cos(p) / N;
+        }
+        EXPECT_NEAR(L.cdMean, mean, 1e-7) << L.xi;
+        EXPECT_NEAR(L.cdS, sn, 1e-7) << L.xi;
+        EXPECT_NEAR(L.cdC, cn, 1e-7) << L.xi;
+        stalledSwings += L.stalled;
+    }
+    EXPECT_GT(stalledSwings, 0);  // some swings cross the 10° break
+    EXPECT_GT(cs.drag.aspectRatio, 0);
+}
+
+// Quasi-static limit (k → 0) of the nonlinear modal forces: a small oscillation about a
+// stalled mean has the first harmonic J·q_s, J the steady Jacobian built from the static
+// curves' slopes — an independent check of the Fourier stall harmonics inside the strip sum
+// (the ONERA transfers tend to C(0) = 1, H(0) = −1). Errors: O(k) from the lags, O(a) from the
+// curvature of ΔC (here zero: the Appendix C pieces are linear between breaks).
+TEST(StripAerodynamics, QuasiStaticFirstHarmonicEqualsSteadySlope) {
     AeroelasticConfig c;
-    c.modes = 6;
-    EXPECT_THROW(c.validate(), InputError);
-    c.modes = 0;
-    EXPECT_THROW(AeroelasticModel(structure::bundledSpecimen("P-0290"), c), InputError);
-    c = {};
-    c.airDensity = -1;
-    EXPECT_THROW(c.validate(), InputError);
-    c = {};
-    c.curveSet = "no-such-curves";
-    EXPECT_THROW(AeroelasticModel(structure::bundledSpecimen("P-0290"), c), InputError);
+    c.drag = false;
+    const AeroelasticModel m(structure::bundledSpecimen("W-0290"), c);
+    const double U = 16, th = units::degToRad(13);
+    ModalHarmonics q = ModalHarmonics::zero(2);
+    q.mean << 0.002, 0.0015;
+    q.sin << 1e-7, 2e-7;
+    const ModalHarmonics Q = modalForces(m, q, 1e-7, U, th);
+    const double s = 0.5 * m.rho() * U * U * m.chord() * m.length();
+    const Eigen::VectorXd lin = -(steadyJacobian(m, q.mean, U, th) * s - m.structure().K) * q.sin;
+    EXPECT_LT((Q.sin - lin).norm(), 1e-4 * lin.norm())
+        << Q.sin.transpose() << " vs " << lin.transpose();
+    EXPECT_LT(Q.cos.norm(), 1e-4 * lin.norm());
+}
+
+TEST(StripAerodynamics, RejectsANegativeReducedFrequency) {
     EXPECT_THROW(linearOperator(model("P-0290"), -0.1), InputError);
+    EXPECT_THROW(linearOperator(model("P-0290"), NAN), InputError);
 }

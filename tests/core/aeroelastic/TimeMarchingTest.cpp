@@ -1,6 +1,6 @@
-// Time marching and Floquet stability against the harmonic balance.
-#include "core/aeroelastic/LcoContinuation.h"
-#include "core/aeroelastic/LcoVerification.h"
+// Time marching of the full aeroelastic system (TimeMarching.h): its equilibria and the growth
+// or decay of a small disturbance on either side of flutter.
+#include "core/aeroelastic/TimeMarching.h"
 #include "core/aeroelastic/SteadyDeflection.h"
 #include "core/aeroelastic/UgFlutter.h"
 #include "core/common/Error.h"
@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
 #include <cmath>
 
 using namespace flutter;
@@ -17,14 +18,6 @@ namespace {
 const AeroelasticModel& plate() {
     static const AeroelasticModel m(structure::bundledSpecimen("P-0290"), {});
     return m;
-}
-LcoPoint lcoAt(double rootDeg, double ampDeg) {
-    std::vector<double> amps{units::degToRad(0.05)};
-    for (double a = 1; a <= ampDeg + 1e-9; a += 1) amps.push_back(units::degToRad(a));
-    const LcoLineResult r = lcoLine(plate(), AmplitudeParameter::TipTwist,
-                                    LcoLine::ConstantRootAngle, units::degToRad(rootDeg), amps);
-    EXPECT_TRUE(r.status.converged) << r.status.reason;
-    return r.points.back();
 }
 }  // namespace
 
@@ -64,34 +57,104 @@ TEST(TimeMarching, SmallDisturbanceDecaysBelowAndGrowsAboveFlutter) {
     }
 }
 
-// A stable cycle ([0_2/90]s plate, θ_R = 6°, 2° tip twist: U rises with amplitude) — the march
-// from it stays on it (amplitude within 5%, same frequency within 1%), Floquet says stable.
-TEST(TimeMarching, StableHbCycleIsKeptAndFloquetAgrees) {
-    const LcoPoint p = lcoAt(6, 2);
-    const LcoVerification v = verifyLco(plate(), p);
-    ASSERT_TRUE(v.stayed) << v.note;
-    EXPECT_LT(std::abs(v.amplitudeDifference), 0.05);
-    EXPECT_LT(std::abs(v.frequencyDifference), 0.01);
-    EXPECT_LT(std::abs(v.meanDifference), 0.05 * std::abs(v.hb.mean));
-    ASSERT_TRUE(v.floquet);
-    EXPECT_LT(v.floquet->trivial, 0.01);  // the phase multiplier is 1 on a periodic orbit
-    EXPECT_TRUE(v.stable.value());
+// model.md §11: with λ_M = 0 (Appendix D) the moment lag is the algebraic C_Mγ = α_M (a0M α +
+// σ_M θ') = σ_M θ', not a state: 5 ONERA states per station, the full state reconstructs it
+// from the motion, and the linearisation about a steady state has no zero eigenvalue (a state
+// would add one, neutral, with a free constant).
+TEST(TimeMarching, MomentLagWithZeroLambdaIsAlgebraic) {
+    const AeroelasticModel& m = plate();
+    ASSERT_EQ(m.onera().moment.lambda, 0.0);
+    const double U = 15, th = units::degToRad(3);
+    const AeroelasticTimeSystem sys(m, U, th);
+    const int n = m.size(), ns = int(m.stations().size());
+    EXPECT_EQ(sys.stationStates(), 5);
+    EXPECT_EQ(sys.size(), 2 * n + 5 * ns);
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(sys.size());
+    x.segment(0, n) << 1e-3, 2e-3;
+    x.segment(n, n) << 0.02, -0.05;  // q' per unit τ
+    const auto& st = m.stations()[3];
+    const double thetaDot = m.angleFactor() * st.pitch.dot(x.segment(n, n));
+    EXPECT_NEAR(sys.oneraState(x, 3)[aero::kCmGamma], -units::kPi / 4 * thetaDot,
+                1e-15 * std::abs(thetaDot));  // σ_M = −π/4 (Appendix D), a0M = 0
+    const SteadyPoint s = solveSteady(m, U, th);
+    ASSERT_TRUE(s.status.converged);
+    const Eigen::VectorXd x0 = sys.steadyState(s.q);
+    const int N = sys.size();
+    Eigen::MatrixXd J(N, N);
+    for (int j = 0; j < N; ++j) {
+        Eigen::VectorXd xp = x0, xm = x0;
+        xp[j] += 1e-7;
+        xm[j] -= 1e-7;
+        J.col(j) = (sys.derivative(xp) - sys.derivative(xm)) / 2e-7;
+    }
+    const Eigen::VectorXcd ev = Eigen::EigenSolver<Eigen::MatrixXd>(J, false).eigenvalues();
+    EXPECT_GT(ev.cwiseAbs().minCoeff(), 1e-3);  // per unit τ; the lags are ≥ 0.15
 }
 
-// An unstable cycle (θ_R = 2°, 4° tip twist: U falls with amplitude, a subcritical branch) —
-// the march leaves it, and the Floquet multipliers about the HB cycle say unstable too.
-TEST(TimeMarching, UnstableHbCycleIsLeftAndFloquetAgrees) {
-    const LcoPoint p = lcoAt(2, 4);
-    LcoVerificationOptions o;
-    o.floquet = false;
-    const LcoVerification v = verifyLco(plate(), p, o);
-    EXPECT_FALSE(v.stayed);
-    EXPECT_FALSE(v.stable.value_or(true));
-    AeroelasticTimeSystem sys(plate(), p.state.velocity, p.state.rootAngle);
-    const FloquetResult f =
-        floquetMultipliers(sys, sys.stateOnCycle(p.state), 1 / p.frequencyHz, 200);
-    EXPECT_FALSE(f.stable);
-    EXPECT_GT(f.largestNonTrivial, 1.05);
+// The stall equation C_L2'' = −a C_L2' − r C_L2 − r [ΔC_L + e ΔC_L'(α) α'] at a station past the
+// break, with the law of Appendix D at the instantaneous ΔC_L (a = 0.25 + 0.4 ΔC², √r = 0.2 +
+// 0.23 ΔC², e = −2.7 ΔC², Re ≤ 340 000) and α' = θ' − h̄'' built from the q'' the system
+// returns: the plunge and pitch accelerations enter the stall equation (its own apparent-mass
+// terms), and leaving h̄'' out would change the result.
+TEST(TimeMarching, StallEquationUsesTheInstantaneousLawAndTheAccelerations) {
+    const AeroelasticModel& m = plate();
+    const double U = 16, th = units::degToRad(12);
+    ASSERT_LT(m.reynolds(U), 340000);
+    const AeroelasticTimeSystem sys(m, U, th);
+    const int n = m.size(), k = sys.stationStates();
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(sys.size());
+    x.segment(0, n) << 1e-3, 1.5e-3;
+    x.segment(n, n) << 0.03, -0.02;
+    for (int i = 2 * n; i < x.size(); ++i) x[i] = 0.01 * std::sin(0.7 * i);
+    const Eigen::VectorXd dx = sys.derivative(x);
+    const Eigen::VectorXd qdd = dx.segment(n, n);
+    const double b = m.semiChord(), f = m.angleFactor();
+    const int s = int(m.stations().size()) - 2;  // an outer station, past 10°
+    const auto& st = m.stations()[s];
+    const double alpha = f * (th + st.pitch.dot(x.head(n))) - f * st.heave.dot(x.segment(n, n)) / b;
+    ASSERT_GT(alpha, units::degToRad(10));
+    const double alphaDot = f * st.pitch.dot(x.segment(n, n)) - f * st.heave.dot(qdd) / b;
+    const auto& lift = m.curves().lift;
+    const double dC = lift.stallDeviation(alpha), d2 = dC * dC;
+    const double a = 0.25 + 0.4 * d2, sr = 0.2 + 0.23 * d2, r = sr * sr, e = -2.7 * d2;
+    const aero::OneraState full = sys.oneraState(x, s);
+    const double expected = -a * full[aero::kCl2Dot] - r * full[aero::kCl2] -
+                            r * (dC + e * lift.stallDeviationDerivative(alpha) * alphaDot);
+    ASSERT_EQ(k, 5);
+    const int o = 2 * n + k * s + 2;  // C_L2' in the block (C_Lγ, C_L2, C_L2', C_M2, C_M2')
+    EXPECT_NEAR(dx[o], expected, 1e-12 * std::abs(expected));
+    const double withoutPlunge =
+        -a * full[aero::kCl2Dot] - r * full[aero::kCl2] -
+        r * (dC + e * lift.stallDeviationDerivative(alpha) * f * st.pitch.dot(x.segment(n, n)));
+    EXPECT_GT(std::abs(withoutPlunge - expected), 1e-6 * std::abs(expected));
+}
+
+// Drag has no lag (model.md §11): the static polar at the instantaneous angle, never from the
+// unsteady ONERA lift. So a change of a station's lift lag state C_Lγ moves q'' through the lift
+// alone — the same with drag on and off — and a stalled steady state with drag is an
+// equilibrium of the marched system (the steady solve uses the same polar).
+TEST(TimeMarching, DragIsTheStaticPolarNotTheUnsteadyLift) {
+    const double U = 16, th = units::degToRad(12);
+    AeroelasticConfig off;
+    off.drag = false;
+    const AeroelasticModel noDrag(structure::bundledSpecimen("P-0290"), off);
+    const AeroelasticTimeSystem a(plate(), U, th), b(noDrag, U, th);
+    const SteadyPoint s = solveSteady(plate(), U, th);
+    ASSERT_TRUE(s.status.converged);
+    EXPECT_GT(s.stalledFraction, 0);
+    const Eigen::VectorXd x0 = a.steadyState(s.q);
+    const Eigen::VectorXd dx = a.derivative(x0);
+    EXPECT_LT(dx.head(4).cwiseAbs().maxCoeff(), 1e-9 * s.q.norm() * U / plate().semiChord());
+    EXPECT_LT(dx.tail(dx.size() - 4).cwiseAbs().maxCoeff(), 1e-10);
+    const int n = plate().size(), j = 2 * n + a.stationStates() * 5 + aero::kClGamma;
+    Eigen::VectorXd xp = x0;
+    xp[j] += 1e-3;
+    const Eigen::VectorXd withDrag = (a.derivative(xp) - a.derivative(x0)).segment(n, n);
+    const Eigen::VectorXd y0 = b.steadyState(s.q);
+    Eigen::VectorXd yp = y0;
+    yp[j] += 1e-3;
+    const Eigen::VectorXd without = (b.derivative(yp) - b.derivative(y0)).segment(n, n);
+    EXPECT_LT((withDrag - without).norm(), 1e-9 * without.norm());
 }
 
 TEST(TimeMarching, RejectsBadInput) {

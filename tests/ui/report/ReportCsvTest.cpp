@@ -29,7 +29,7 @@ TEST(ReportCsv, QuotesUserStrings) {
     t.headers = QStringList{"Specimen", "Value"};
     t.rows.push_back(QStringList{test::kNastySpecimen, "1.0"});
     EXPECT_EQ(tableToCsv(t),
-              QByteArray("Specimen,Value\r\n\"<b>\"\"O'Brien\"\" & co</b>\",1.0\r\n"));
+              QByteArray("Specimen,Value\r\n\"<b>\"\"O'Brien\"\" & co<b>\",1.0\r\n"));
 }
 
 TEST(ReportCsv, WritesOneFilePerTableByteIdentically) {

@@ -5,7 +5,8 @@
 
 namespace flutter::ui::test {
 
-inline const QString kNastySpecimen = QStringLiteral("<b>\"O'Brien\" & co</b>");
+inline const QString kNastySpecimen =
+    QStringLiteral("<b>\"O'Brien\" & co<b>");  // no "/": a code names files
 
 // Specimen named kNastySpecimen; frequency table with one non-converged prediction; a flutter
 // table; one plot; notes.
