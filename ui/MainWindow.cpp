@@ -1,6 +1,7 @@
 #include "ui/MainWindow.h"
 
 #include "flutterlab/Version.h"
+#include "ui/common/UndoShortcutRouter.h"
 #include "ui/plots/PlotView.h"
 #include "ui/project/PropertiesPanel.h"
 #include "ui/project/RecentDatabases.h"
@@ -77,6 +78,16 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 
 MainWindow::~MainWindow() = default;
 
+namespace {
+// The platform's keys of `standard` with `key` first (once).
+QList<QKeySequence> withKey(QKeySequence::StandardKey standard, const QKeySequence& key) {
+    QList<QKeySequence> keys = QKeySequence::keyBindings(standard);
+    keys.removeAll(key);
+    keys.prepend(key);
+    return keys;
+}
+}  // namespace
+
 void MainWindow::buildMenus() {
     auto* file = menuBar()->addMenu(tr("&File"));
     // Dialogs only here, behind actions a user triggers.
@@ -123,10 +134,15 @@ void MainWindow::buildMenus() {
     file->addAction(tr("&Quit"), this, &QWidget::close, QKeySequence::Quit);
 
     auto* edit = menuBar()->addMenu(tr("&Edit"));
+    // Ctrl+Z / Ctrl+Shift+Z bound explicitly beside the platform's keys, and routed to the
+    // stack from spin boxes, combo boxes and saved text fields (UndoShortcutRouter).
     QAction* undo = undo_->createUndoAction(this, tr("&Undo"));
-    undo->setShortcut(QKeySequence::Undo);
+    undo->setObjectName("Undo");
+    undo->setShortcuts(withKey(QKeySequence::Undo, QKeySequence(Qt::CTRL | Qt::Key_Z)));
     QAction* redo = undo_->createRedoAction(this, tr("&Redo"));
-    redo->setShortcut(QKeySequence::Redo);
+    redo->setObjectName("Redo");
+    redo->setShortcuts(withKey(QKeySequence::Redo, QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z)));
+    new UndoShortcutRouter(*this, this);
     edit->addAction(undo);
     edit->addAction(redo);
 

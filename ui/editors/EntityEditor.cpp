@@ -1,5 +1,6 @@
 #include "ui/editors/EntityEditor.h"
 
+#include "ui/common/UndoShortcutRouter.h"
 #include "ui/data/CreateCommand.h"
 #include "ui/data/DatabaseSession.h"
 
@@ -57,6 +58,7 @@ bool EntityEditor::save() {
         undo_.push(new CreateCommand(session_, *written, tr("new %1").arg(what)));
     }
     session_.notifyChanged();
+    markTextSaved(*this);
     showInfo(tr("Saved: %1").arg(what));
     emit saved(id);
     return true;

@@ -7,6 +7,7 @@
 #include "db/CalibrationRepository.h"
 #include "db/RunRepository.h"
 #include "db/SeriesRepository.h"
+#include "ui/common/UndoShortcutRouter.h"
 #include "ui/data/CreateCommand.h"
 #include "ui/data/DatabaseSession.h"
 
@@ -148,6 +149,7 @@ bool RunLogForm::saveRunning() {
     current_ = id;
     undo_.push(new CreateCommand(session_, stored, tr("log run %1").arg(id)));
     session_.notifyChanged();
+    markTextSaved(*this);
     showInfo(tr("Run %1 saved (running). Complete or abort it.").arg(id));
     completeButton_->setEnabled(true);
     abortButton_->setEnabled(true);

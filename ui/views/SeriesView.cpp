@@ -1,8 +1,10 @@
 #include "ui/views/SeriesView.h"
 
 #include "db/PredictionCache.h"
+#include "db/SeriesRepository.h"
 #include "ui/analysis/AnalysisRunner.h"
 #include "ui/data/DatabaseSession.h"
+#include "ui/data/ModelOptionsCommand.h"
 #include "ui/editors/RunLogForm.h"
 #include "ui/plots/PlotView.h"
 #include "ui/views/CorrelationPlots.h"
@@ -13,6 +15,7 @@
 #include <QScrollArea>
 #include <QSplitter>
 #include <QTabWidget>
+#include <QUndoStack>
 #include <QVBoxLayout>
 
 namespace flutter::ui {
@@ -64,11 +67,32 @@ SeriesView::SeriesView(DatabaseSession& session, QUndoStack& undo, AnalysisRunne
 
     if (session_.isOpen())
         options_->setOptions(loadModelOptions(session_.database().connection(), seriesId_));
-    connect(options_, &ModelOptionsPanel::optionsChanged, this, [this] {
+    // A change in the panel is an undoable command; undo / redo show what is stored (not
+    // while the panel already does: keeps the cursor and the typing of an editable field).
+    connect(options_, &ModelOptionsPanel::optionsChanged, this, [this, &undo] {
         if (!session_.isOpen()) return;
-        storeModelOptions(session_.database().connection(), seriesId_, options_->options());
-        refresh();
+        try {
+            auto& c = session_.database().connection();
+            const ModelOptions before = loadModelOptions(c, seriesId_);
+            const ModelOptions after = options_->options();
+            if (before.toJson() == after.toJson()) return;
+            const auto series = db::SeriesRepository(c).find(seriesId_);
+            undo.push(new ModelOptionsCommand(session_, seriesId_,
+                                              series ? QString::fromStdString(series->name)
+                                                     : QString::number(seriesId_),
+                                              before, after));
+        } catch (const std::exception& e) {
+            form_->showGeneralError(QString::fromStdString(e.what()));
+        }
     });
+    connect(&ModelOptionsNotifier::instance(), &ModelOptionsNotifier::changed, this,
+            [this](qint64 id) {
+                if (id != seriesId_ || !session_.isOpen()) return;
+                const ModelOptions stored = loadModelOptions(session_.database().connection(), id);
+                if (!(stored.toJson() == options_->options().toJson()))
+                    options_->setOptions(stored);
+                refresh();
+            });
     connect(&session_, &DatabaseSession::changed, this, &SeriesView::refresh);
     connect(&runner_, &AnalysisRunner::finished, this,
             [this](const QString& owner, const Json& result, bool) {
