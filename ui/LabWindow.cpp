@@ -2,6 +2,7 @@
 
 #include "db/GaugeRepository.h"
 #include "db/MaterialRepository.h"
+#include "db/Migrations.h"
 #include "db/SeriesRepository.h"
 #include "db/SpecimenRepository.h"
 #include "db/StaticTestRepository.h"
@@ -17,16 +18,21 @@
 #include "ui/views/ReportExportPanel.h"
 #include "ui/views/SeriesView.h"
 
+#include "flutterlab/Version.h"
+
 #include <QAction>
 #include <QDate>
 #include <QDockWidget>
 #include <QFileInfo>
 #include <QHeaderView>
+#include <QLabel>
+#include <QMenu>
 #include <QMenuBar>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSettings>
 #include <QSplitter>
+#include <QStackedWidget>
 #include <QStatusBar>
 #include <QTabWidget>
 #include <QTableWidget>
@@ -111,6 +117,109 @@ LabWindow::LabWindow(QWidget* parent) : MainWindow(parent) {
     connect(this, &MainWindow::saveCopyRequested, this, [this](const QString& p) { saveCopy(p); });
     buildLabMenu();
     buildReportExport();
+    buildRunDock();
+    buildHelpMenu();
+    // No layout saved: the default for the window's width at first start.
+    if (!restoreWindowState()) applyDefaultLayout(width());
+}
+
+void LabWindow::buildRunDock() {
+    runStack_ = new QStackedWidget();
+    auto* none = new QLabel(tr("Open a test series to log its runs."));
+    none->setAlignment(Qt::AlignCenter);
+    none->setWordWrap(true);
+    runStack_->addWidget(none);
+    runDock_ = new QDockWidget(tr("Run log"), this);
+    runDock_->setObjectName("RunLogDock");
+    runDock_->setWidget(runStack_);
+    addDockWidget(Qt::RightDockWidgetArea, runDock_);
+    if (QMenu* view = menuBar()->findChild<QMenu*>("ViewMenu"))
+        view->insertAction(view->actions().value(0), runDock_->toggleViewAction());
+    connect(&tabs(), &QTabWidget::currentChanged, this, [this] {
+        // The series tab on top shows its own run form; other tabs the placeholder.
+        const auto* series = qobject_cast<SeriesView*>(tabs().currentWidget());
+        const qlonglong id = series ? series->seriesId() : -1;
+        int shown = 0;
+        for (int i = 1; i < runStack_->count(); ++i)
+            if (runStack_->widget(i)->property("seriesId").toLongLong() == id) shown = i;
+        runStack_->setCurrentIndex(shown);
+    });
+}
+
+void LabWindow::applyDefaultLayout(int width) {
+    auto* project = findChild<QDockWidget*>("ProjectDock");
+    auto* props = findChild<QDockWidget*>("PropertiesDock");
+    if (!project || !props) return;
+    for (QDockWidget* d : {project, props, runDock_}) d->setFloating(false), d->show();
+    if (width < 1600) {
+        for (QDockWidget* d : {project, props, runDock_}) addDockWidget(Qt::LeftDockWidgetArea, d);
+        tabifyDockWidget(project, props);
+        tabifyDockWidget(props, runDock_);
+        project->raise();
+        resizeDocks({project}, {width / 4}, Qt::Horizontal);
+    } else {
+        addDockWidget(Qt::LeftDockWidgetArea, project);
+        addDockWidget(Qt::RightDockWidgetArea, props);
+        splitDockWidget(props, runDock_, Qt::Vertical);
+        resizeDocks({project, props}, {width * 3 / 20, width / 5}, Qt::Horizontal);
+    }
+}
+
+void LabWindow::buildHelpMenu() {
+    auto* help = menuBar()->addMenu(tr("&Help"));
+    auto* keys = help->addAction(tr("&Keyboard shortcuts"), this, [this] {
+        openTab(tr("Keyboard shortcuts"), [this] {
+            const auto list = keyboardShortcuts();
+            auto* table = new QTableWidget(static_cast<int>(list.size()), 2);
+            table->setObjectName("ShortcutTable");
+            table->setHorizontalHeaderLabels({tr("Key"), tr("Action")});
+            table->horizontalHeader()->setStretchLastSection(true);
+            table->verticalHeader()->hide();
+            table->setEditTriggers(QAbstractItemView::NoEditTriggers);
+            for (int r = 0; r < table->rowCount(); ++r) {
+                table->setItem(r, 0, new QTableWidgetItem(list[r].first));
+                table->setItem(r, 1, new QTableWidgetItem(list[r].second));
+            }
+            table->resizeColumnToContents(0);
+            return table;
+        });
+    });
+    keys->setObjectName("KeyboardShortcuts");
+    keys->setShortcut(QKeySequence(Qt::Key_F1));
+    help->addAction(tr("&About FlutterLab"), this, [this] {
+        openTab(tr("About FlutterLab"), [this] {
+            auto* label = new QLabel(aboutText());
+            label->setObjectName("AboutText");
+            label->setWordWrap(true);
+            label->setTextFormat(Qt::PlainText);
+            label->setAlignment(Qt::AlignTop | Qt::AlignLeft);
+            label->setTextInteractionFlags(Qt::TextSelectableByMouse);
+            label->setMargin(16);
+            return label;
+        });
+    });
+}
+
+QString LabWindow::aboutText() const {
+    const QString schema =
+        session_->isOpen() ? tr("Database: %1, schema version %2 (this program writes version %3).")
+                                 .arg(session_->path())
+                                 .arg(session_->database().schemaVersion())
+                                 .arg(db::kLatestSchemaVersion)
+                           : tr("No database open (this program writes schema version %1).")
+                                 .arg(db::kLatestSchemaVersion);
+    return tr("FlutterLab %1 (git %2)\n"
+              "Aeroelastic test lab notebook and analysis of composite wings for flutter "
+              "(the model of Dunn, MIT 1989).\n\n%3\n\n"
+              "Data provenance:\n"
+              "• Airfoil frames: NACA 0012 in pitch, McAlister, Pucci, McCroskey & Carr, NASA "
+              "TM-84245 Vol. 2 (1982), digitised by dos Santos & Marques (J. Fluids Struct. 106, "
+              "2021).\n"
+              "• Specimens: the thesis' ten specimens (chapter III). Materials: AS4/3501-6 "
+              "literature nominal values; the HD-300 foam is an assumed placeholder.\n"
+              "• The demo W-0290 campaign comes from the simulated test rig: simulated, never "
+              "data. Every record says whether it is simulated (Properties).")
+        .arg(kVersion, kGitHash, schema);
 }
 
 LabWindow::~LabWindow() = default;
@@ -411,9 +520,22 @@ SeriesView* LabWindow::openSeries(qint64 id) {
     if (!session_->isOpen()) return nullptr;
     const auto series = db::SeriesRepository(session_->database().connection()).find(id);
     if (!series) return nullptr;
-    return qobject_cast<SeriesView*>(
-        openTab(tr("Series %1").arg(QString::fromStdString(series->name)),
-                [&] { return new SeriesView(*session_, undoStack(), *runner_, id); }));
+    auto* view = qobject_cast<SeriesView*>(
+        openTab(tr("Series %1").arg(QString::fromStdString(series->name)), [&] {
+            auto* v = new SeriesView(*session_, undoStack(), *runner_, id);
+            QWidget* controls = v->detachControls();  // into the Run log dock
+            controls->setProperty("seriesId", static_cast<qlonglong>(id));
+            runStack_->addWidget(controls);
+            return v;
+        }));
+    if (view) {
+        for (int i = 1; i < runStack_->count(); ++i)
+            if (runStack_->widget(i)->property("seriesId").toLongLong() == id)
+                runStack_->setCurrentIndex(i);
+        runDock_->show();
+        runDock_->raise();
+    }
+    return view;
 }
 
 QWidget* LabWindow::openEntity(NodeKind kind, qint64 id) {

@@ -27,6 +27,7 @@
 class QDockWidget;
 class QProgressBar;
 class QPushButton;
+class QStackedWidget;
 
 namespace flutter::ui {
 
@@ -83,6 +84,17 @@ public:
     ReportExportJob& reportJob() { return *reportJob_; }
     ReportExportPanel& reportPanel() { return *reportPanel_; }
     QDockWidget& reportDock() { return *reportDock_; }
+    // The Run log dock: the run form and model options of the series tab on top.
+    QDockWidget& runDock() { return *runDock_; }
+
+    // The docks for a window `width` px wide (docs/ui/application.md "Layout"): below 1600 px
+    // Project, Properties and Run log are tabs of one left column (about a quarter of the
+    // width); from 1600 px Project is on the left, Properties over Run log on the right. Either
+    // way the central plot area gets over 60 % of the width. Used when no layout was saved.
+    void applyDefaultLayout(int width);
+    // Help ▸ About: version, git hash, the open database's schema version (and the latest
+    // this program writes), and where the reference data come from.
+    QString aboutText() const;
     QProgressBar& reportProgressBar() { return *reportProgress_; }
     QPushButton& reportCancelButton() { return *reportCancel_; }
 
@@ -91,6 +103,8 @@ private:
     void reload();
     void buildLabMenu();
     void buildReportExport();
+    void buildRunDock();
+    void buildHelpMenu();
     // Runs the request on the runner under owner; update(result or nullptr, state) when it ends.
     void predict(const QString& owner, PredictionRequest request, ViewUpdate update);
     std::map<QString, ViewUpdate> pendingViews_;
@@ -99,6 +113,8 @@ private:
     QDockWidget* reportDock_ = nullptr;
     QProgressBar* reportProgress_ = nullptr;
     QPushButton* reportCancel_ = nullptr;
+    QDockWidget* runDock_ = nullptr;
+    QStackedWidget* runStack_ = nullptr;
     DatabaseSession* session_ = nullptr;
     AnalysisRunner* runner_ = nullptr;
     QProgressBar* progress_ = nullptr;

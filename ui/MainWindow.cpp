@@ -7,6 +7,7 @@
 #include "ui/project/RecentDatabases.h"
 #include "ui/project/RenameCommand.h"
 
+#include <QAction>
 #include <QApplication>
 #include <QCloseEvent>
 #include <QDockWidget>
@@ -20,6 +21,7 @@
 #include <QTabWidget>
 #include <QTreeView>
 #include <QUndoStack>
+#include <algorithm>
 
 namespace flutter::ui {
 
@@ -49,11 +51,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     tabs_->setObjectName("CentralTabs");
     tabs_->setTabsClosable(true);
     tabs_->setDocumentMode(true);
-    connect(tabs_, &QTabWidget::tabCloseRequested, this, [this](int i) {
-        QWidget* w = tabs_->widget(i);
-        tabs_->removeTab(i);
-        delete w;
-    });
+    connect(tabs_, &QTabWidget::tabCloseRequested, this, &MainWindow::closeTab);
     setCentralWidget(tabs_);
 
     connect(
@@ -77,6 +75,31 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 }
 
 MainWindow::~MainWindow() = default;
+
+void MainWindow::closeTab(int index) {
+    QWidget* w = tabs_->widget(index);
+    if (!w) return;
+    tabs_->removeTab(index);
+    delete w;
+}
+
+std::vector<std::pair<QString, QString>> MainWindow::keyboardShortcuts() const {
+    std::vector<std::pair<QString, QString>> list;
+    for (const QAction* a : findChildren<QAction*>()) {
+        if (a->shortcuts().isEmpty()) continue;
+        // Undo / Redo carry the next command's name in their text: the list says the action.
+        QString what = a->objectName() == "Undo"   ? tr("Undo the last command")
+                       : a->objectName() == "Redo" ? tr("Redo the command undone last")
+                                                   : a->text();
+        what.remove('&').remove(QString::fromUtf8("…"));
+        for (const QKeySequence& k : a->shortcuts())
+            list.emplace_back(k.toString(QKeySequence::NativeText), what);
+    }
+    list.emplace_back(QKeySequence(Qt::CTRL | Qt::Key_Return).toString(QKeySequence::NativeText),
+                      tr("Save the run being logged as running (run form of a series)"));
+    std::sort(list.begin(), list.end());
+    return list;
+}
 
 namespace {
 // The platform's keys of `standard` with `key` first (once).
@@ -120,6 +143,10 @@ void MainWindow::buildMenus() {
         },
         QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S));
     saveCopy_->setObjectName("SaveCopy");
+    auto* closeTab = file->addAction(tr("&Close tab"), this,
+                                     [this] { MainWindow::closeTab(tabs_->currentIndex()); });
+    closeTab->setObjectName("CloseTab");
+    closeTab->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_W));  // explicit: ::Close is Ctrl+F4
     auto* exportMenu = file->addMenu(tr("&Export"));
     exportMenu->addAction(tr("&Plot…"), this, [this] {
         if (!currentPlot()) return;
@@ -147,6 +174,7 @@ void MainWindow::buildMenus() {
     edit->addAction(redo);
 
     auto* view = menuBar()->addMenu(tr("&View"));
+    view->setObjectName("ViewMenu");
     for (auto* dock : findChildren<QDockWidget*>()) view->addAction(dock->toggleViewAction());
     view->addAction(tr("Reset &zoom"), this, [this] {
         if (auto* p = currentPlot()) p->resetZoom();
@@ -268,10 +296,11 @@ void MainWindow::saveWindowState() {
     s.setValue("mainWindow/state", saveState());
 }
 
-void MainWindow::restoreWindowState() {
+bool MainWindow::restoreWindowState() {
     QSettings s;
     restoreGeometry(s.value("mainWindow/geometry").toByteArray());
-    restoreState(s.value("mainWindow/state").toByteArray());
+    const QByteArray state = s.value("mainWindow/state").toByteArray();
+    return !state.isEmpty() && restoreState(state);
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {

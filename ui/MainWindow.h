@@ -12,6 +12,8 @@
 
 #include <QMainWindow>
 #include <functional>
+#include <utility>
+#include <vector>
 
 class QTabWidget;
 class QTreeView;
@@ -45,6 +47,11 @@ public:
     QWidget* openTab(const QString& title, const std::function<QWidget*()>& make);
     QWidget* tabWidget(const QString& title) const;  // nullptr when no tab has that title
     QAction* saveCopyAction() const { return saveCopy_; }
+    void closeTab(int index);  // File ▸ Close tab (Ctrl+W) on the current one
+
+    // Help ▸ Keyboard shortcuts (F1): every action of the window with a key, in the menus'
+    // words, and the keys of forms inside tabs; (key, what) in the platform's notation.
+    std::vector<std::pair<QString, QString>> keyboardShortcuts() const;
 
     // Toggles a logarithmic x or y axis on the current plot (View menu).
     void toggleLogAxis(bool xAxis);
@@ -68,13 +75,14 @@ signals:
 
 protected:
     void closeEvent(QCloseEvent* event) override;
+    // The dock layout and geometry of the last session; false when there is none.
+    bool restoreWindowState();
 
 private:
     void buildMenus();
     void rebuildRecentMenu();
     void showStatus();
     void saveWindowState();
-    void restoreWindowState();
     void onCurrentNodeChanged(const QModelIndex& index);
 
     ProjectTreeModel* model_ = nullptr;

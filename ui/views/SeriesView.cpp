@@ -40,6 +40,7 @@ SeriesView::SeriesView(DatabaseSession& session, QUndoStack& undo, AnalysisRunne
     lv->addWidget(form_);
     lv->addWidget(optBox);
     auto* scroll = new QScrollArea();
+    controls_ = scroll;
     scroll->setWidget(left);
     scroll->setWidgetResizable(true);
     scroll->setMinimumWidth(340);
@@ -111,7 +112,13 @@ SeriesView::SeriesView(DatabaseSession& session, QUndoStack& undo, AnalysisRunne
     refresh();
 }
 
-SeriesView::~SeriesView() = default;
+SeriesView::~SeriesView() { delete controls_.data(); }
+
+QWidget* SeriesView::detachControls() {
+    controls_->setParent(nullptr);
+    controls_->setMinimumWidth(0);
+    return controls_;
+}
 
 std::vector<PlotView*> SeriesView::plotViews() const {
     return {steadyDeflection_, steadyTwist_, vg_,     vf_,    boundary_,

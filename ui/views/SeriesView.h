@@ -1,11 +1,13 @@
 #pragma once
-// A test series at work (issue 8 §3-5): the run log form and the model options on the left,
-// the series' plots on the right (steady tip deflection and twist against root angle, U-g,
-// U-f, flutter boundary, LCO mean deflection, total tip angle and amplitudes). Every save reloads
-// the measured runs at once; the predictions are computed in the background (AnalysisRunner, cached
-// by input hash) and overlaid when they arrive; until then a badge says they are pending.
+// A test series at work: the run log form and the model options (on the left, or in the
+// window's Run log dock once detachControls() gave them away), and the series' plots (steady tip
+// deflection and twist against root angle, U-g, U-f, flutter boundary, LCO mean deflection, total
+// tip angle and amplitudes). Every save reloads the measured runs at once; the predictions are
+// computed in the background (AnalysisRunner, cached by input hash) and overlaid when they arrive;
+// until then a badge says they are pending.
 #include "ui/analysis/SeriesAnalysis.h"
 
+#include <QPointer>
 #include <QWidget>
 #include <memory>
 #include <optional>
@@ -35,6 +37,9 @@ public:
     PlotView& steadyPlot() { return *steadyDeflection_; }
     PlotView& lcoPlot(int quantity) { return *lco_[quantity]; }  // LcoQuantity order
     std::vector<PlotView*> plotViews() const;
+    // The run form and the model options (left of the plots until a window docks them: then
+    // the plots fill the view). The view deletes them with itself wherever they live.
+    QWidget* detachControls();
     bool hasPrediction() const { return prediction_.has_value(); }
 
     void refresh();            // reload runs and redraw (and recompute when the inputs changed)
@@ -45,6 +50,7 @@ private:
     AnalysisRunner& runner_;
     std::int64_t seriesId_;
     QString owner_;
+    QPointer<QWidget> controls_;
     RunLogForm* form_ = nullptr;
     ModelOptionsPanel* options_ = nullptr;
     QTabWidget* plots_ = nullptr;
