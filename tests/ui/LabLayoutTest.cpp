@@ -4,13 +4,13 @@
 // actions sharing a key), Help ▸ About names the version, the git hash, the database's schema
 // version and the data provenance. A screenshot of each default layout goes to
 // $FLUTTERLAB_SCREENSHOT_DIR (default build/screenshots) — run under xvfb-run to look at it.
-#include "LabFixture.h"
 #include "db/Database.h"
 #include "db/SeriesRepository.h"
 #include "flutterlab/Version.h"
 #include "ui/analysis/AnalysisRunner.h"
 #include "ui/data/DatabaseSession.h"
 #include "ui/editors/RunLogForm.h"
+#include "ui/support/LabFixture.h"
 #include "ui/views/SeriesView.h"
 
 #include <QAction>

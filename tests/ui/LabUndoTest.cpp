@@ -3,13 +3,13 @@
 // unsaved typing undoes that typing first; model-option changes are undoable commands named in
 // the Edit menu; every command on the stack has a name. Keys are real QTest key events on the
 // shown, active window (offscreen).
-#include "LabFixture.h"
 #include "db/SeriesRepository.h"
 #include "ui/analysis/AnalysisRunner.h"
 #include "ui/analysis/ModelOptions.h"
 #include "ui/data/DatabaseSession.h"
 #include "ui/editors/EntityEditor.h"
 #include "ui/editors/RunLogForm.h"
+#include "ui/support/LabFixture.h"
 #include "ui/views/ModelOptionsPanel.h"
 #include "ui/views/SeriesView.h"
 
