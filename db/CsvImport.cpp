@@ -240,6 +240,49 @@ int importStaticPoints(Connection& c, const std::string& text, const std::string
     return n;
 }
 
+// One run of a runs CSV row (lab units converted to SI here); `specimenCode` is the row's.
+lab::WindTunnelRun runFromRow(Rows& rows, const std::string& specimenCode, int& simulated) {
+    lab::WindTunnelRun w;
+    w.specimenCode = specimenCode;
+    w.sequence = rows.integer("sequence", -1);
+    if (w.sequence < 0)
+        throw InputError(rows.where("sequence"), rows.text("sequence"), "is required, >= 0");
+    w.startedAt = rows.required("started_at");
+    w.endedAt = rows.text("ended_at");
+    w.status = lab::runStatusFromString(rows.required("status"), rows.where("status"));
+    w.abortReason = rows.text("abort_reason");
+    w.velocity = rows.num("velocity_m_s");
+    w.manometerReading = rows.opt("manometer_reading");
+    w.manometerUnit = rows.text("manometer_unit");
+    w.airTemperature = mapOpt(rows.opt("air_temperature_C"), u::celsiusToKelvin);
+    w.airPressure = mapOpt(rows.opt("air_pressure_kPa"), u::kpaToPa);
+    w.airDensity = rows.opt("air_density_kg_m3");
+    w.rootAngle = u::degToRad(rows.num("root_angle_deg"));
+    w.outputUnit =
+        lab::outputUnitFromString(rows.required("output_unit"), rows.where("output_unit"));
+    w.zeroBendingBefore = rows.opt("zero_bending_before");
+    w.zeroTorsionBefore = rows.opt("zero_torsion_before");
+    w.zeroBendingAfter = rows.opt("zero_bending_after");
+    w.zeroTorsionAfter = rows.opt("zero_torsion_after");
+    w.meanBending = rows.opt("mean_bending");
+    w.meanTorsion = rows.opt("mean_torsion");
+    w.oscBending = rows.opt("osc_bending");
+    w.oscTorsion = rows.opt("osc_torsion");
+    w.tipDeflectionMean = mapOpt(rows.opt("tip_deflection_mean_mm"), u::mmToM);
+    w.tipDeflectionAmplitude = mapOpt(rows.opt("tip_deflection_amplitude_mm"), u::mmToM);
+    w.tipTwistMean = mapOpt(rows.opt("tip_twist_mean_deg"), u::degToRad);
+    w.tipTwistAmplitude = mapOpt(rows.opt("tip_twist_amplitude_deg"), u::degToRad);
+    w.flutterObserved = rows.flag("flutter_observed");
+    w.divergenceObserved = rows.flag("divergence_observed");
+    w.frequency = rows.opt("frequency_Hz");
+    w.simulated = rows.flag("simulated");
+    if (w.simulated) ++simulated;
+    w.bendingCalibrationId = rows.id("bending_calibration_id");
+    w.torsionCalibrationId = rows.id("torsion_calibration_id");
+    w.notes = rows.text("notes");
+    return w;
+}
+
 int importRuns(Connection& c, const std::string& text, const std::string& what, int& simulated) {
     Rows rows(text, what, csvHeader(CsvEntity::Runs));
     std::vector<lab::TestSeries> series;
@@ -267,44 +310,7 @@ int importRuns(Connection& c, const std::string& text, const std::string& what, 
                                  "must be the specimen of series '" + s.name +
                                      "' on its first row (" + first->specimenCode + ")");
         }
-        lab::WindTunnelRun w;
-        w.specimenCode = s.specimenCode;
-        w.sequence = rows.integer("sequence", -1);
-        if (w.sequence < 0)
-            throw InputError(rows.where("sequence"), rows.text("sequence"), "is required, >= 0");
-        w.startedAt = rows.required("started_at");
-        w.endedAt = rows.text("ended_at");
-        w.status = lab::runStatusFromString(rows.required("status"), rows.where("status"));
-        w.abortReason = rows.text("abort_reason");
-        w.velocity = rows.num("velocity_m_s");
-        w.manometerReading = rows.opt("manometer_reading");
-        w.manometerUnit = rows.text("manometer_unit");
-        w.airTemperature = mapOpt(rows.opt("air_temperature_C"), u::celsiusToKelvin);
-        w.airPressure = mapOpt(rows.opt("air_pressure_kPa"), u::kpaToPa);
-        w.airDensity = rows.opt("air_density_kg_m3");
-        w.rootAngle = u::degToRad(rows.num("root_angle_deg"));
-        w.outputUnit =
-            lab::outputUnitFromString(rows.required("output_unit"), rows.where("output_unit"));
-        w.zeroBendingBefore = rows.opt("zero_bending_before");
-        w.zeroTorsionBefore = rows.opt("zero_torsion_before");
-        w.zeroBendingAfter = rows.opt("zero_bending_after");
-        w.zeroTorsionAfter = rows.opt("zero_torsion_after");
-        w.meanBending = rows.opt("mean_bending");
-        w.meanTorsion = rows.opt("mean_torsion");
-        w.oscBending = rows.opt("osc_bending");
-        w.oscTorsion = rows.opt("osc_torsion");
-        w.tipDeflectionMean = mapOpt(rows.opt("tip_deflection_mean_mm"), u::mmToM);
-        w.tipDeflectionAmplitude = mapOpt(rows.opt("tip_deflection_amplitude_mm"), u::mmToM);
-        w.tipTwistMean = mapOpt(rows.opt("tip_twist_mean_deg"), u::degToRad);
-        w.tipTwistAmplitude = mapOpt(rows.opt("tip_twist_amplitude_deg"), u::degToRad);
-        w.flutterObserved = rows.flag("flutter_observed");
-        w.divergenceObserved = rows.flag("divergence_observed");
-        w.frequency = rows.opt("frequency_Hz");
-        w.simulated = rows.flag("simulated");
-        if (w.simulated) ++simulated;
-        w.bendingCalibrationId = rows.id("bending_calibration_id");
-        w.torsionCalibrationId = rows.id("torsion_calibration_id");
-        w.notes = rows.text("notes");
+        lab::WindTunnelRun w = runFromRow(rows, s.specimenCode, simulated);
         w.validate();
         runs[s.name].push_back(w);
     }
