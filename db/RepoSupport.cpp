@@ -1,5 +1,7 @@
 #include "db/RepoSupport.h"
 
+#include "flutterlab/Version.h"
+
 #include "core/common/Error.h"
 #include "core/io/NumberText.h"
 
@@ -9,6 +11,8 @@
 #include <sqlite3.h>
 
 namespace flutter::db {
+
+std::string softwareVersion() { return std::string(kVersion) + "+" + kGitHash; }
 
 namespace {
 thread_local std::string fixedWriteTime;  // empty: the clock

@@ -5,7 +5,6 @@
 #include "core/laminate/Material.h"
 #include "core/structure/Specimen.h"
 #include "db/Connection.h"
-#include "flutterlab/Version.h"
 
 #include <cstdint>
 #include <optional>
@@ -15,8 +14,9 @@
 
 namespace flutter::db {
 
-// The software version stamped on every write: "0.1.0+githash".
-inline std::string softwareVersion() { return std::string(kVersion) + "+" + kGitHash; }
+// The software version stamped on every write: "0.1.0+githash". Defined in RepoSupport.cpp, the
+// one file of db/ that includes the generated version header (it changes with every commit).
+std::string softwareVersion();
 // The time stamp of every write (`written_at`): the clock, unless a ScopedWriteTime on this
 // thread fixes it (the demo database is built at the rig's date, so that rebuilding it gives
 // the same file, and the same SHA-256 in its reports' title blocks).

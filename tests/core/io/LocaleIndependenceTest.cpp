@@ -2,6 +2,7 @@
 // locale (as Qt's QCoreApplication sets it from LC_ALL) as under "C": the expected text is
 // what printf writes in the "C" locale, an independent implementation of the same rule.
 #include "core/common/Error.h"
+#include "core/io/CommaLocale.h"
 #include "core/io/Csv.h"
 #include "core/io/Json.h"
 #include "core/laminate/Layup.h"
@@ -14,24 +15,8 @@
 
 using namespace flutter;
 
-namespace {
-
-struct CommaLocale {
-    std::string previous = std::setlocale(LC_ALL, nullptr);
-    bool active = std::setlocale(LC_ALL, "de_DE.UTF-8") || std::setlocale(LC_ALL, "de_DE.utf8");
-    ~CommaLocale() { std::setlocale(LC_ALL, previous.c_str()); }
-};
-
-std::string printfC(double v) {
-    const std::string was = std::setlocale(LC_ALL, nullptr);
-    std::setlocale(LC_ALL, "C");
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.17g", v);
-    std::setlocale(LC_ALL, was.c_str());
-    return buf;
-}
-
-}  // namespace
+using testlocale::CommaLocale;
+using testlocale::printfC;
 
 TEST(LocaleIndependence, JsonWritesAndReadsWithADecimalPoint) {
     CommaLocale loc;

@@ -2,6 +2,7 @@
 // locale (an independent implementation of the same printf/strtod rules), exact round trips,
 // and the refusals of the lab's import rules.
 #include "core/io/NumberText.h"
+#include "core/io/CommaLocale.h"
 
 #include <gtest/gtest.h>
 
@@ -15,30 +16,8 @@
 
 using namespace flutter;
 
-namespace {
-
-std::string printfC(double v, int digits) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.*g", digits, v);
-    return buf;
-}
-
-// Sets a comma-decimal locale for the scope of a test, if the machine has one.
-struct CommaLocale {
-    std::string previous;
-    bool active = false;
-    CommaLocale() {
-        previous = std::setlocale(LC_ALL, nullptr);
-        for (const char* name : {"de_DE.UTF-8", "de_DE.utf8", "fr_FR.UTF-8"})
-            if (std::setlocale(LC_ALL, name)) {
-                active = true;
-                break;
-            }
-    }
-    ~CommaLocale() { std::setlocale(LC_ALL, previous.c_str()); }
-};
-
-}  // namespace
+using testlocale::CommaLocale;
+using testlocale::printfC;
 
 TEST(NumberText, ShortestReadsBackToTheSameDouble) {
     std::mt19937_64 rng(7);
