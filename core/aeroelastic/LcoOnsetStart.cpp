@@ -1,5 +1,6 @@
 #include "core/aeroelastic/LcoOnsetStart.h"
 
+#include "core/aeroelastic/SteadyDeflection.h"
 #include "core/common/Error.h"
 #include "core/common/Units.h"
 
@@ -47,8 +48,9 @@ class OnsetRoutes {
 public:
     OnsetRoutes(const AeroelasticModel& m, AmplitudeParameter par, double th, double amp,
                 const std::vector<Eigen::VectorXcd>& shapes, const numerics::NewtonOptions& newton,
-                OnsetStart& res)
+                OnsetStart& res, const Eigen::VectorXd& mean)
         : m_(m), par_(par), th_(th), amp_(amp), shapes_(shapes), newton_(newton), res_(res),
+          mean_(mean),
           k1_(units::hzToRadPerS(res.onset.frequencyHz) * m.semiChord() / res.onset.velocity),
           pb_(m, par, amp, LcoLine::ConstantRootAngle, th, res.onset.velocity) {}
 
@@ -64,7 +66,17 @@ private:
         return solveLco(pb_, g, newton_);
     }
     HarmonicState guess(const Eigen::VectorXcd& shape, double velocity, double a) const {
-        return guessFromShape(m_, shape, k1_, velocity, par_, a, th_);
+        if (mean_.size() != m_.size())
+            return guessFromShape(m_, shape, k1_, velocity, par_, a, th_);
+        // The given mean: the shape scaled at θ_R = 0 (no steady solve), then the mean set.
+        HarmonicState g = guessFromShape(m_, shape, k1_, velocity, par_, a, 0.0);
+        g.rootAngle = th_;
+        g.q.mean = mean_;
+        if (velocity != res_.onset.velocity) {
+            const SteadyPoint sp = solveSteady(m_, velocity, th_, mean_);
+            if (sp.status.converged) g.q.mean = sp.q;
+        }
+        return g;
     }
     bool downTo(LcoPoint& p, double big);
     bool accept(const LcoPoint& p, std::string route) {
@@ -79,6 +91,7 @@ private:
     const std::vector<Eigen::VectorXcd>& shapes_;
     const numerics::NewtonOptions& newton_;
     OnsetStart& res_;
+    const Eigen::VectorXd& mean_;
     double k1_;
     HarmonicBalanceProblem pb_;
     LcoPoint first_;
@@ -158,21 +171,35 @@ OnsetStart lcoAtSteadyOnset(const AeroelasticModel& m, AmplitudeParameter par, d
     const double ref = ug0.divergenceVelocity
                            ? *ug0.divergenceVelocity
                            : (ug0.flutter.empty() ? 20.0 : ug0.flutter.front().velocity);
-    res.onset = locateOnset(m, th, ref);
-    const SteadyOnset& on = res.onset;
-    if (!on.found || on.mode.size() != m.size()) {
+    const SteadyOnset onset = locateOnset(m, th, ref);
+    if (!onset.found || onset.mode.size() != m.size()) {
+        res.onset = onset;
         res.point.status.stop(SolverReason::NoSolution,
                               "the steady branch does not lose stability between 0.3 and 1.8 x " +
                                   num(ref) + " m/s");
         return res;
     }
+    return lcoFromOnset(m, par, th, amp, onset, ug0, newton);
+}
+
+OnsetStart lcoFromOnset(const AeroelasticModel& m, AmplitudeParameter par, double th, double amp,
+                        const SteadyOnset& onset, const UgResult& ug0,
+                        const numerics::NewtonOptions& newton, const Eigen::VectorXd& mean) {
+    requireFinite("amplitude", amp);
+    if (amp == 0) throw InputError("amplitude", "0", "the limit-cycle amplitude must be non-zero");
+    if (!onset.found || onset.mode.size() != m.size() || !(onset.velocity > 0))
+        throw InputError("onset", InputError::str(onset.velocity),
+                         "needs a found onset with a speed and a modal eigenvector");
+    OnsetStart res;
+    res.onset = onset;
+    const SteadyOnset& on = res.onset;
     std::vector<Eigen::VectorXcd> shapes{on.mode};
     if (!ug0.flutter.empty()) {
         const HarmonicState u = guessFromUg(m, ug0.flutter.front(), par, amp, 0.0);
         shapes.push_back(u.q.cos.cast<std::complex<double>>() -
                          std::complex<double>(0, 1) * u.q.sin.cast<std::complex<double>>());
     }
-    OnsetRoutes routes(m, par, th, amp, shapes, newton, res);
+    OnsetRoutes routes(m, par, th, amp, shapes, newton, res, mean);
     if (routes.direct() || routes.homotopyFromAbove() || routes.steadyMeanBothSides()) return res;
     res.point = routes.firstFailure();
     return res;

@@ -44,4 +44,13 @@ OnsetStart lcoAtSteadyOnset(const AeroelasticModel& model, AmplitudeParameter pa
                             double rootAngle, double amplitude, const UgResult& ug0,
                             const numerics::NewtonOptions& newton = {});
 
+// The same routes from an onset found elsewhere (FirstInstability.h): its speed, frequency and
+// eigenvector (onset.found, velocity, frequencyHz, mode). mean: the steady modal amplitudes at
+// the onset, the mean of the guesses of routes 1 and 2 and the start of route 3's steady solves
+// (empty: each steady mean solved from rest, as lcoAtSteadyOnset does).
+OnsetStart lcoFromOnset(const AeroelasticModel& model, AmplitudeParameter parameter,
+                        double rootAngle, double amplitude, const SteadyOnset& onset,
+                        const UgResult& ug0, const numerics::NewtonOptions& newton = {},
+                        const Eigen::VectorXd& mean = {});
+
 }  // namespace flutter::aeroelastic

@@ -1,6 +1,5 @@
 #include "core/aeroelastic/SteadyStability.h"
 
-#include "core/aeroelastic/TimeMarching.h"
 #include "core/common/Units.h"
 
 #include <Eigen/Eigenvalues>
@@ -8,15 +7,7 @@
 
 namespace flutter::aeroelastic {
 
-SteadyStabilityPoint steadyStability(const AeroelasticModel& m, double U, double th,
-                                     const Eigen::VectorXd& guess) {
-    SteadyStabilityPoint p;
-    p.velocity = U;
-    p.rootAngle = th;
-    p.steady = solveSteady(m, U, th, guess);
-    if (!p.steady.status.converged) return p;
-    const AeroelasticTimeSystem sys(m, U, th);
-    const Eigen::VectorXd x0 = sys.steadyState(p.steady.q);
+Eigen::MatrixXd linearisedJacobian(const AeroelasticTimeSystem& sys, const Eigen::VectorXd& x0) {
     const int N = sys.size();
     Eigen::MatrixXd J(N, N);
     for (int j = 0; j < N; ++j) {
@@ -26,7 +17,20 @@ SteadyStabilityPoint steadyStability(const AeroelasticModel& m, double U, double
         xm[j] -= h;
         J.col(j) = (sys.derivative(xp) - sys.derivative(xm)) / (2 * h);
     }
-    Eigen::EigenSolver<Eigen::MatrixXd> es(J, true);
+    return J;
+}
+
+SteadyStabilityPoint steadyStability(const AeroelasticModel& m, double U, double th,
+                                     const Eigen::VectorXd& guess) {
+    SteadyStabilityPoint p;
+    p.velocity = U;
+    p.rootAngle = th;
+    p.steady = solveSteady(m, U, th, guess);
+    if (!p.steady.status.converged) return p;
+    const AeroelasticTimeSystem sys(m, U, th);
+    const int N = sys.size();
+    Eigen::EigenSolver<Eigen::MatrixXd> es(linearisedJacobian(sys, sys.steadyState(p.steady.q)),
+                                           true);
     double best = -1e300, freq = 0;
     int bi = -1;
     for (int i = 0; i < N; ++i) {

@@ -8,6 +8,7 @@
 // algebraically by the time-marching system (TimeMarching.h), so no neutral zero eigenvalue of
 // a lag integrator appears.
 #include "core/aeroelastic/SteadyDeflection.h"
+#include "core/aeroelastic/TimeMarching.h"
 
 #include <vector>
 
@@ -27,6 +28,10 @@ struct SteadyStabilityPoint {
 
 SteadyStabilityPoint steadyStability(const AeroelasticModel& model, double velocity,
                                      double rootAngle, const Eigen::VectorXd& guess = {});
+
+// ∂ẋ/∂x of the time-marching system at x0 by central differences (step 1e-7 max(1, |x0_j|)),
+// per unit τ: the matrix whose eigenvalues steadyStability reports.
+Eigen::MatrixXd linearisedJacobian(const AeroelasticTimeSystem& system, const Eigen::VectorXd& x0);
 
 // Along a line of constant root angle (continued); the onset is the first velocity where the
 // equilibrium turns unstable, linearly interpolated in the growth rate.

@@ -91,10 +91,10 @@ TEST(ThesisTrends, FlutterSpeedFallsWithRootAngleNinetyZeroLayup) {
 // Wash-in ([−15_2/0]s, [−30_2/0]s): the flutter that occurs is the bending flutter at the
 // steady-branch onset (model.md §9), and its speed falls with the root angle, by the onset
 // (linearised time-marching system) and by the harmonic balance started there (0.1 mm).
-// The HB boundary continued from the zero-root-angle U-g point does not fall (49–52 m/s on
-// P-1520 over 0–20°): it follows the torsional branch about a mean continued from the zero
-// deflection at ~3 U_D, a statically diverged equilibrium — not the physical onset
-// (docs/validation-aeroelastic.md, table of boundary speed versus root angle).
+// The HB boundary continued from the zero-root-angle U-g point does not find it: its start, the
+// torsional U-g point at ~3 U_D, has no steady branch connected to rest under it, and the
+// continuation stops at 0° (docs/validation-aeroelastic.md); the first instability
+// (FirstInstability.h, StabilityBoundaryTest.cpp) is this onset without being asked for it.
 TEST(ThesisTrends, WashInFlutterSpeedFallsWithRootAngle) {
     for (const char* code :
          {"P-1520", "W-1520", "P-3020"}) {  // W-3020 behaves as P-3020 (doc table)
