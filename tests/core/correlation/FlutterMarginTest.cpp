@@ -2,6 +2,7 @@
 #include "TypicalSection.h"
 #include "core/common/Error.h"
 #include "core/common/Units.h"
+#include "core/signal/ModalIdentification.h"
 
 #include <gtest/gtest.h>
 
@@ -249,6 +250,45 @@ TEST(FlutterMargin, OnsetIntervalCoversTheFlutterPoint) {
     const double coverage = double(covered) / trials;
     EXPECT_GT(coverage, 0.915);
     EXPECT_LT(coverage, 0.985);
+}
+
+// Closed loop on the typical section: turbulence-driven records (120 s at 200 Hz, 5% noise) at
+// 50–90% of the flutter dynamic pressure, each identified (SSI-cov) and the pair's F fitted
+// with the identification's covariance: in every one of 8 seeded series the predicted onset
+// lies within 5% of the flutter dynamic pressure, and its 95% interval contains it in all but
+// at most one. (The bending-like mode is heavily damped here, ζ 0.15–0.26; where it is not
+// identified the run drops out, and a series needs four runs.)
+TEST(FlutterMargin, ClosedLoopOnTheTypicalSection) {
+    const test::TypicalSection t;
+    const double qf = t.flutterDynamicPressure(100, 3000);
+    signal::ModalIdentificationOptions o;
+    o.minFrequencyHz = 5;
+    o.maxFrequencyHz = 45;
+    o.maxDampingRatio = 0.4;
+    o.modes = {{"1B", 5, 16}, {"1T", 18, 40}};
+    int usable = 0, covered = 0;
+    for (unsigned seed = 0; seed < 8; ++seed) {
+        std::mt19937 rng(10 + seed);
+        std::vector<MarginPoint> pts;
+        for (double r : {0.5, 0.6, 0.7, 0.8, 0.9}) {
+            const auto id =
+                signal::identifyOutputOnly(t.turbulenceResponse(r * qf, 120, 200, 0.05, rng), o);
+            if (id.status.code != SolverReason::Converged) continue;
+            const auto& b = id.modes[0];
+            const auto& s = id.modes[1];
+            pts.push_back({r * qf,
+                           {b.frequencyHz, b.dampingRatio, b.frequencySE, b.dampingSE},
+                           {s.frequencyHz, s.dampingRatio, s.frequencySE, s.dampingSE},
+                           Eigen::Matrix4d(id.covariance)});
+        }
+        if (pts.size() < 4) continue;
+        ++usable;
+        const OnsetPrediction m = analyzeFlutterMargin(pts).fromMargin;
+        EXPECT_NEAR(m.dynamicPressurePa, qf, 0.05 * qf) << "seed " << seed;
+        if (m.lowerPa <= qf && qf <= m.upperPa) ++covered;
+    }
+    EXPECT_GE(usable, 6);
+    EXPECT_GE(covered, usable - 1);
 }
 
 TEST(FlutterMargin, DegenerateSeriesAreReportedWithACode) {

@@ -11,11 +11,15 @@
 // coefficients make the flutter-margin parameter exactly quadratic in q.
 #include "core/common/Units.h"
 
+#include "core/signal/TimeHistory.h"
+
 #include <Eigen/Dense>
 #include <Eigen/Eigenvalues>
+#include <unsupported/Eigen/MatrixFunctions>
 
 #include <cmath>
 #include <complex>
+#include <random>
 
 namespace flutter::test {
 
@@ -60,6 +64,46 @@ struct TypicalSection {
         return Eigen::EigenSolver<Eigen::Matrix4d>(stateMatrix(q), false).eigenvalues();
     }
     double largestRealPart(double q) const { return eigenvalues(q).real().maxCoeff(); }
+    // Response to a white gust angle of attack α_g (lift 2πq·2b·α_g at the quarter chord),
+    // sampled exactly: z_{k+1} = Φ z_k + w_k, Φ = e^{AΔt}, cov w = ∫₀^Δt e^{As} BBᵀ e^{Aᵀs} ds
+    // (Van Loan's block exponential), started stationary-ish after 2000 steps. Channels
+    // "bending" (h) and "torsion" (θ), each with white noise of relativeNoise × its RMS.
+    signal::TimeHistory turbulenceResponse(double q, double durationS, double rateHz,
+                                           double relativeNoise, std::mt19937& rng) const {
+        const Eigen::Matrix4d a = stateMatrix(q);
+        Eigen::Vector4d b = Eigen::Vector4d::Zero();
+        b.tail<2>() = massMatrix().inverse() * Eigen::Vector2d(-1.0, (0.5 + this->a) * this->b) *
+                      (q * 2 * this->b * 2 * units::kPi);
+        const double dt = 1 / rateHz;
+        Eigen::Matrix<double, 8, 8> m = Eigen::Matrix<double, 8, 8>::Zero();
+        m.topLeftCorner<4, 4>() = -a * dt;
+        m.topRightCorner<4, 4>() = b * b.transpose() * dt;
+        m.bottomRightCorner<4, 4>() = a.transpose() * dt;
+        const Eigen::Matrix<double, 8, 8> e = m.exp();
+        const Eigen::Matrix4d phi = e.bottomRightCorner<4, 4>().transpose();
+        Eigen::Matrix4d qd = phi * e.topRightCorner<4, 4>();
+        const Eigen::Matrix4d l = Eigen::Matrix4d(0.5 * (qd + qd.transpose())).llt().matrixL();
+        std::normal_distribution<double> g(0, 1);
+        auto step = [&](Eigen::Vector4d& z) {
+            z = phi * z + l * Eigen::Vector4d(g(rng), g(rng), g(rng), g(rng));
+        };
+        Eigen::Vector4d z = Eigen::Vector4d::Zero();
+        for (int k = 0; k < 2000; ++k) step(z);
+        const std::size_t n = std::size_t(durationS * rateHz);
+        std::vector<double> h(n), th(n);
+        for (std::size_t k = 0; k < n; ++k, step(z)) h[k] = z(0), th[k] = z(1);
+        for (auto* v : {&h, &th}) {
+            double ms = 0;
+            for (double x : *v) ms += x * x;
+            const double sigma = relativeNoise * std::sqrt(ms / double(n));
+            for (double& x : *v) x += sigma * g(rng);
+        }
+        signal::TimeHistory r;
+        r.sampleRateHz = rateHz;
+        r.simulated = true;
+        r.channels = {{"bending", "m", h}, {"torsion", "rad", th}};
+        return r;
+    }
     // Flutter dynamic pressure by bisection on the largest real part in (qLow, qHigh).
     double flutterDynamicPressure(double qLow, double qHigh) const {
         for (int k = 0; k < 200; ++k) {
