@@ -238,10 +238,11 @@ OnsetPrediction extrapolateToZero(const TrendFit& fit, double qFrom, double qTo,
     }
     const double t = quantile(coverage, fit.dof);
     auto lowerBand = [&](double x) { return fit.value(x) - t * fit.standardError(x); };
-    auto upperBand = [&](double x) { return -(fit.value(x) + t * fit.standardError(x)) + 0.0; };
+    auto upperBand = [&](double x) { return fit.value(x) + t * fit.standardError(x); };
+    // Below the onset: the first q where the band's bottom reaches zero (flutter can no longer
+    // be excluded); above it, the first q where even the band's top is ≤ 0.
     o.lowerPa = lowerBand(qFrom) <= 0 ? qFrom : firstNonPositive(lowerBand, qFrom, onset);
-    // Above the onset: the first q where even the band's top is ≤ 0.
-    o.upperPa = firstNonPositive([&](double x) { return -upperBand(x); }, onset, qTo);
+    o.upperPa = firstNonPositive(upperBand, onset, qTo);
     o.lowerVelocity = velocityFromDynamicPressure(o.lowerPa, airDensity);
     o.upperVelocity =
         std::isfinite(o.upperPa) ? velocityFromDynamicPressure(o.upperPa, airDensity) : kInf;

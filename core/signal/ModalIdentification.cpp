@@ -458,6 +458,10 @@ std::vector<IdentifiedMode*> refineOnCorrelations(ModalIdentification& r,
                 all[k]->frequencyHz = frequencyOf(lambda[k]);
                 all[k]->dampingRatio = dampingOf(lambda[k]);
             }
+            for (auto& m : r.otherModes)
+                if (std::find(all.begin(), all.end(), &m) == all.end())
+                    m.reason = "not in the least-squares fit (stable at fewer than half the "
+                               "orders): the stabilisation diagram's estimate, no uncertainty";
             return all;
         }
     }
@@ -531,13 +535,11 @@ struct OutputOnlyIdentifier::State {
     CorrelationSums sums;
     std::vector<double> out;
     std::size_t received = 0;
-    State(double fs, std::vector<std::string> names, const ModalIdentificationOptions& o,
-          const Setup& s, std::size_t segmentLength)
+    State(std::vector<std::string> names, const ModalIdentificationOptions& o, const Setup& s,
+          std::size_t segmentLength)
         : options(o), channels(std::move(names)), setup(s),
           decimator(s.decimation, channels.size()),
-          sums(channels.size(), kStartLag + 2 * s.blockRows - 2, segmentLength) {
-        (void)fs;
-    }
+          sums(channels.size(), kStartLag + 2 * s.blockRows - 2, segmentLength) {}
 };
 
 OutputOnlyIdentifier::OutputOnlyIdentifier(double sampleRateHz, std::vector<std::string> channels,
@@ -550,7 +552,7 @@ OutputOnlyIdentifier::OutputOnlyIdentifier(double sampleRateHz, std::vector<std:
     const Setup s = makeSetup(sampleRateHz, int(channels.size()), options, false);
     const double samples = std::round(segmentDurationS * s.analysisRate);
     const std::size_t segmentLength = std::size_t(std::max(1.0, samples));
-    s_ = std::make_unique<State>(sampleRateHz, std::move(channels), options, s, segmentLength);
+    s_ = std::make_unique<State>(std::move(channels), options, s, segmentLength);
 }
 
 OutputOnlyIdentifier::~OutputOnlyIdentifier() = default;

@@ -5,10 +5,12 @@
 //
 // Two methods on one pipeline:
 //  - identifyOutputOnly: a turbulence-driven (stationary) record, by covariance-driven
-//    stochastic subspace identification (SSI-cov, Peeters & De Roeck 1999; CovarianceSsi.h).
-//    Uncertainty: jackknife over the record's segments — the identification at the mode's
-//    model order repeated with each of J segments left out of the correlations in turn,
-//    var = (J−1)/J Σ (θ_j − θ̄)², on J − 1 degrees of freedom.
+//    stochastic subspace identification (SSI-cov, Peeters & De Roeck 1999; CovarianceSsi.h)
+//    for the modes, refined by a least-squares fit of damped complex exponentials to the
+//    output correlation functions (free decays of the same modes: NExT, James et al. 1993).
+//    Uncertainty: jackknife over the record's segments — the refinement repeated with each of
+//    J segments left out of the correlations in turn, var = (J−1)/J Σ (θ_j − θ̄)², on J − 1
+//    degrees of freedom.
 //  - identifyFreeDecay: a decay after a tap or release, by the Hankel matrix of the decay
 //    itself (the eigensystem realisation algorithm, Juang & Pappa 1985) for the poles, refined
 //    by a least-squares fit of damped complex exponentials (FreeDecay.h). Uncertainty: the
@@ -16,7 +18,10 @@
 // Pipeline: channels → anti-alias low-pass and decimation to fs' ≥ 4 maxFrequencyHz
 // (Decimation.h) → channels scaled to unit variance → poles for each model order → the
 // stabilisation diagram (StabilisationDiagram.h) → modes, labelled by the frequency bands
-// asked for. Natural frequency f = |λ|/2π, damping ratio ζ = −Re λ/|λ| of the pole λ.
+// asked for → least-squares refinement → uncertainty → resolution check (a mode whose
+// frequency SE is not below its half-power half-bandwidth max(|ζ|, 0.001) f, or whose damping
+// is ≤ 0 in a stationary response, is not reported). Natural frequency f = |λ|/2π, damping
+// ratio ζ = −Re λ/|λ| of the pole λ.
 //
 // Degenerate records (constant, too short, no stable mode, a mode missing) give a result with
 // status.code NoSolution or Partial and the reason in words, never an exception; malformed
@@ -75,7 +80,7 @@ struct IdentifiedMode {
     int replicates = 0;                       // jackknife replicates in which it was found
     std::vector<std::complex<double>> shape;  // per channel, channel units, largest = 1
     std::vector<int> stableOrders;            // model orders at which it is stable
-    int modelOrder = 0;  // the order of the estimate (StabilisationDiagram.h, representative)
+    int modelOrder = 0;  // order of the diagram's representative pole (the refinement's start)
     double minFrequencyHz = 0, maxFrequencyHz = 0;  // spread of its stable poles over orders
     double minDampingRatio = 0, maxDampingRatio = 0;
     // λ = β ± iω: decay rate β = −ζ 2πf [1/s] and damped frequency ω = 2πf √(1 − ζ²) [rad/s].

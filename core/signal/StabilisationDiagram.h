@@ -16,12 +16,10 @@
 //   |Δf| ≤ εf f,  |Δζ| ≤ εζ max(|ζ|, ζ_floor),  1 − MAC(φ, φ') ≤ εφ
 // (the classical criteria, 1%, 5%, 2%; the floor 0.01 keeps a mode near ζ = 0 findable).
 // Stable poles whose frequencies lie within 2 εf of each other (chained in frequency order)
-// form a cluster; a cluster stable at ≥ minStableOrders distinct orders is a mode. Its estimate
-// is one pole, the representative: the cluster's pole nearest the medians of f and ζ (in units
-// of εf f and εζ max(|ζ|, ζ_floor)), at the representative order. One order rather than the
-// medians themselves, so that the estimate is a smooth function of the data (SVD and
-// eigenvalues at a fixed order), as the jackknife of ModalIdentification.h requires: a median
-// over orders can jump between orders from one replicate to the next.
+// form a cluster; a cluster stable at ≥ minStableOrders distinct orders is a mode. Its diagram
+// estimate is one pole, the representative: the cluster's pole nearest the medians of f and ζ
+// (in units of εf f and εζ max(|ζ|, ζ_floor)) — an actual pole with its shape, which starts
+// the least-squares refinement of ModalIdentification.h.
 #include <Eigen/Core>
 #include <complex>
 #include <vector>
