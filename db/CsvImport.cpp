@@ -240,74 +240,68 @@ int importStaticPoints(Connection& c, const std::string& text, const std::string
     return n;
 }
 
-int importRuns(Connection& c, const std::string& text, const std::string& what, int& simulated) {
-    Rows rows(text, what, csvHeader(CsvEntity::Runs));
-    std::vector<lab::TestSeries> series;
-    std::map<std::string, std::vector<lab::WindTunnelRun>> runs;
-    for (size_t r = 0; r < rows.size(); ++r) {
-        rows.at(r);
-        lab::TestSeries s;
-        s.name = rows.required("series");
-        s.specimenCode = rows.text("specimen");
-        s.kind = lab::seriesKindFromString(rows.required("series_kind"), rows.where("series_kind"));
-        s.tunnel = rows.text("tunnel");
-        s.date = rows.text("series_date");
-        s.operatorName = rows.text("operator");
-        s.modelOptionsJson = rows.text("model_options_json", "{}");
-        if (s.modelOptionsJson.empty()) s.modelOptionsJson = "{}";
-        s.simulated = rows.flag("series_simulated");
-        if (!runs.count(s.name)) {
-            s.validate();
-            series.push_back(s);
-        } else {  // every row of a series names the series' specimen
-            const auto first = std::find_if(series.begin(), series.end(),
-                                            [&](const auto& x) { return x.name == s.name; });
-            if (first->specimenCode != s.specimenCode)
-                throw InputError(rows.where("specimen"), s.specimenCode,
-                                 "must be the specimen of series '" + s.name +
-                                     "' on its first row (" + first->specimenCode + ")");
-        }
-        lab::WindTunnelRun w;
-        w.specimenCode = s.specimenCode;
-        w.sequence = rows.integer("sequence", -1);
-        if (w.sequence < 0)
-            throw InputError(rows.where("sequence"), rows.text("sequence"), "is required, >= 0");
-        w.startedAt = rows.required("started_at");
-        w.endedAt = rows.text("ended_at");
-        w.status = lab::runStatusFromString(rows.required("status"), rows.where("status"));
-        w.abortReason = rows.text("abort_reason");
-        w.velocity = rows.num("velocity_m_s");
-        w.manometerReading = rows.opt("manometer_reading");
-        w.manometerUnit = rows.text("manometer_unit");
-        w.airTemperature = mapOpt(rows.opt("air_temperature_C"), u::celsiusToKelvin);
-        w.airPressure = mapOpt(rows.opt("air_pressure_kPa"), u::kpaToPa);
-        w.airDensity = rows.opt("air_density_kg_m3");
-        w.rootAngle = u::degToRad(rows.num("root_angle_deg"));
-        w.outputUnit =
-            lab::outputUnitFromString(rows.required("output_unit"), rows.where("output_unit"));
-        w.zeroBendingBefore = rows.opt("zero_bending_before");
-        w.zeroTorsionBefore = rows.opt("zero_torsion_before");
-        w.zeroBendingAfter = rows.opt("zero_bending_after");
-        w.zeroTorsionAfter = rows.opt("zero_torsion_after");
-        w.meanBending = rows.opt("mean_bending");
-        w.meanTorsion = rows.opt("mean_torsion");
-        w.oscBending = rows.opt("osc_bending");
-        w.oscTorsion = rows.opt("osc_torsion");
-        w.tipDeflectionMean = mapOpt(rows.opt("tip_deflection_mean_mm"), u::mmToM);
-        w.tipDeflectionAmplitude = mapOpt(rows.opt("tip_deflection_amplitude_mm"), u::mmToM);
-        w.tipTwistMean = mapOpt(rows.opt("tip_twist_mean_deg"), u::degToRad);
-        w.tipTwistAmplitude = mapOpt(rows.opt("tip_twist_amplitude_deg"), u::degToRad);
-        w.flutterObserved = rows.flag("flutter_observed");
-        w.divergenceObserved = rows.flag("divergence_observed");
-        w.frequency = rows.opt("frequency_Hz");
-        w.simulated = rows.flag("simulated");
-        if (w.simulated) ++simulated;
-        w.bendingCalibrationId = rows.id("bending_calibration_id");
-        w.torsionCalibrationId = rows.id("torsion_calibration_id");
-        w.notes = rows.text("notes");
-        w.validate();
-        runs[s.name].push_back(w);
-    }
+// The series fields of the current row of a runs CSV (repeated on every run of the series).
+lab::TestSeries seriesOfRow(const Rows& rows) {
+    lab::TestSeries s;
+    s.name = rows.required("series");
+    s.specimenCode = rows.text("specimen");
+    s.kind = lab::seriesKindFromString(rows.required("series_kind"), rows.where("series_kind"));
+    s.tunnel = rows.text("tunnel");
+    s.date = rows.text("series_date");
+    s.operatorName = rows.text("operator");
+    s.modelOptionsJson = rows.text("model_options_json", "{}");
+    if (s.modelOptionsJson.empty()) s.modelOptionsJson = "{}";
+    s.simulated = rows.flag("series_simulated");
+    return s;
+}
+
+// The run of the current row of a runs CSV, on the series' specimen, validated.
+lab::WindTunnelRun runOfRow(const Rows& rows, const std::string& specimenCode) {
+    lab::WindTunnelRun w;
+    w.specimenCode = specimenCode;
+    w.sequence = rows.integer("sequence", -1);
+    if (w.sequence < 0)
+        throw InputError(rows.where("sequence"), rows.text("sequence"), "is required, >= 0");
+    w.startedAt = rows.required("started_at");
+    w.endedAt = rows.text("ended_at");
+    w.status = lab::runStatusFromString(rows.required("status"), rows.where("status"));
+    w.abortReason = rows.text("abort_reason");
+    w.velocity = rows.num("velocity_m_s");
+    w.manometerReading = rows.opt("manometer_reading");
+    w.manometerUnit = rows.text("manometer_unit");
+    w.airTemperature = mapOpt(rows.opt("air_temperature_C"), u::celsiusToKelvin);
+    w.airPressure = mapOpt(rows.opt("air_pressure_kPa"), u::kpaToPa);
+    w.airDensity = rows.opt("air_density_kg_m3");
+    w.rootAngle = u::degToRad(rows.num("root_angle_deg"));
+    w.outputUnit =
+        lab::outputUnitFromString(rows.required("output_unit"), rows.where("output_unit"));
+    w.zeroBendingBefore = rows.opt("zero_bending_before");
+    w.zeroTorsionBefore = rows.opt("zero_torsion_before");
+    w.zeroBendingAfter = rows.opt("zero_bending_after");
+    w.zeroTorsionAfter = rows.opt("zero_torsion_after");
+    w.meanBending = rows.opt("mean_bending");
+    w.meanTorsion = rows.opt("mean_torsion");
+    w.oscBending = rows.opt("osc_bending");
+    w.oscTorsion = rows.opt("osc_torsion");
+    w.tipDeflectionMean = mapOpt(rows.opt("tip_deflection_mean_mm"), u::mmToM);
+    w.tipDeflectionAmplitude = mapOpt(rows.opt("tip_deflection_amplitude_mm"), u::mmToM);
+    w.tipTwistMean = mapOpt(rows.opt("tip_twist_mean_deg"), u::degToRad);
+    w.tipTwistAmplitude = mapOpt(rows.opt("tip_twist_amplitude_deg"), u::degToRad);
+    w.flutterObserved = rows.flag("flutter_observed");
+    w.divergenceObserved = rows.flag("divergence_observed");
+    w.frequency = rows.opt("frequency_Hz");
+    w.simulated = rows.flag("simulated");
+    w.bendingCalibrationId = rows.id("bending_calibration_id");
+    w.torsionCalibrationId = rows.id("torsion_calibration_id");
+    w.notes = rows.text("notes");
+    w.validate();
+    return w;
+}
+
+// Stores the series (a stored one must have the same specimen and kind) and their runs, which
+// with the runs already stored must keep a unique, monotone sequence. Returns the runs stored.
+int storeRuns(Connection& c, const std::vector<lab::TestSeries>& series,
+              std::map<std::string, std::vector<lab::WindTunnelRun>>& runs) {
     SeriesRepository sr(c);
     RunRepository rr(c);
     int n = 0;
@@ -333,6 +327,31 @@ int importRuns(Connection& c, const std::string& text, const std::string& what, 
         n += static_cast<int>(mine.size());
     }
     return n;
+}
+
+int importRuns(Connection& c, const std::string& text, const std::string& what, int& simulated) {
+    Rows rows(text, what, csvHeader(CsvEntity::Runs));
+    std::vector<lab::TestSeries> series;
+    std::map<std::string, std::vector<lab::WindTunnelRun>> runs;
+    for (size_t r = 0; r < rows.size(); ++r) {
+        rows.at(r);
+        const lab::TestSeries s = seriesOfRow(rows);
+        if (!runs.count(s.name)) {
+            s.validate();
+            series.push_back(s);
+        } else {  // every row of a series names the series' specimen
+            const auto first = std::find_if(series.begin(), series.end(),
+                                            [&](const auto& x) { return x.name == s.name; });
+            if (first->specimenCode != s.specimenCode)
+                throw InputError(rows.where("specimen"), s.specimenCode,
+                                 "must be the specimen of series '" + s.name +
+                                     "' on its first row (" + first->specimenCode + ")");
+        }
+        const lab::WindTunnelRun w = runOfRow(rows, s.specimenCode);
+        if (w.simulated) ++simulated;
+        runs[s.name].push_back(w);
+    }
+    return storeRuns(c, series, runs);
 }
 
 // Measured mode-shape points (docs/database.md): each row names a stored vibration test by id
