@@ -2,10 +2,10 @@
 // `flutterlab --db FILE.flab` start the desktop application on that file, a missing file is
 // refused (exit 2, a message on stderr saying how to create one, no window), the title bar names
 // the open database, and File ▸ Save copy (Ctrl+Shift+S) adds `.flab` to a bare name.
-#include "LabFixture.h"
 #include "db/Database.h"
 #include "db/SpecimenRepository.h"
 #include "ui/data/DatabaseSession.h"
+#include "ui/support/LabFixture.h"
 
 #include <QAction>
 #include <QFile>
