@@ -1,11 +1,13 @@
 #include "ui/MainWindow.h"
 
 #include "flutterlab/Version.h"
+#include "ui/common/UndoShortcutRouter.h"
 #include "ui/plots/PlotView.h"
 #include "ui/project/PropertiesPanel.h"
 #include "ui/project/RecentDatabases.h"
 #include "ui/project/RenameCommand.h"
 
+#include <QAction>
 #include <QApplication>
 #include <QCloseEvent>
 #include <QDockWidget>
@@ -19,6 +21,7 @@
 #include <QTabWidget>
 #include <QTreeView>
 #include <QUndoStack>
+#include <algorithm>
 
 namespace flutter::ui {
 
@@ -48,11 +51,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     tabs_->setObjectName("CentralTabs");
     tabs_->setTabsClosable(true);
     tabs_->setDocumentMode(true);
-    connect(tabs_, &QTabWidget::tabCloseRequested, this, [this](int i) {
-        QWidget* w = tabs_->widget(i);
-        tabs_->removeTab(i);
-        delete w;
-    });
+    connect(tabs_, &QTabWidget::tabCloseRequested, this, &MainWindow::closeTab);
     setCentralWidget(tabs_);
 
     connect(
@@ -76,6 +75,41 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 }
 
 MainWindow::~MainWindow() = default;
+
+void MainWindow::closeTab(int index) {
+    QWidget* w = tabs_->widget(index);
+    if (!w) return;
+    tabs_->removeTab(index);
+    delete w;
+}
+
+std::vector<std::pair<QString, QString>> MainWindow::keyboardShortcuts() const {
+    std::vector<std::pair<QString, QString>> list;
+    for (const QAction* a : findChildren<QAction*>()) {
+        if (a->shortcuts().isEmpty()) continue;
+        // Undo / Redo carry the next command's name in their text: the list says the action.
+        QString what = a->objectName() == "Undo"   ? tr("Undo the last command")
+                       : a->objectName() == "Redo" ? tr("Redo the command undone last")
+                                                   : a->text();
+        what.remove('&').remove(QString::fromUtf8("…"));
+        for (const QKeySequence& k : a->shortcuts())
+            list.emplace_back(k.toString(QKeySequence::NativeText), what);
+    }
+    list.emplace_back(QKeySequence(Qt::CTRL | Qt::Key_Return).toString(QKeySequence::NativeText),
+                      tr("Save the run being logged as running (run form of a series)"));
+    std::sort(list.begin(), list.end());
+    return list;
+}
+
+namespace {
+// The platform's keys of `standard` with `key` first (once).
+QList<QKeySequence> withKey(QKeySequence::StandardKey standard, const QKeySequence& key) {
+    QList<QKeySequence> keys = QKeySequence::keyBindings(standard);
+    keys.removeAll(key);
+    keys.prepend(key);
+    return keys;
+}
+}  // namespace
 
 void MainWindow::buildMenus() {
     auto* file = menuBar()->addMenu(tr("&File"));
@@ -109,6 +143,10 @@ void MainWindow::buildMenus() {
         },
         QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S));
     saveCopy_->setObjectName("SaveCopy");
+    auto* closeTab = file->addAction(tr("&Close tab"), this,
+                                     [this] { MainWindow::closeTab(tabs_->currentIndex()); });
+    closeTab->setObjectName("CloseTab");
+    closeTab->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_W));  // explicit: ::Close is Ctrl+F4
     auto* exportMenu = file->addMenu(tr("&Export"));
     exportMenu->addAction(tr("&Plot…"), this, [this] {
         if (!currentPlot()) return;
@@ -123,14 +161,20 @@ void MainWindow::buildMenus() {
     file->addAction(tr("&Quit"), this, &QWidget::close, QKeySequence::Quit);
 
     auto* edit = menuBar()->addMenu(tr("&Edit"));
+    // Ctrl+Z / Ctrl+Shift+Z bound explicitly beside the platform's keys, and routed to the
+    // stack from spin boxes, combo boxes and saved text fields (UndoShortcutRouter).
     QAction* undo = undo_->createUndoAction(this, tr("&Undo"));
-    undo->setShortcut(QKeySequence::Undo);
+    undo->setObjectName("Undo");
+    undo->setShortcuts(withKey(QKeySequence::Undo, QKeySequence(Qt::CTRL | Qt::Key_Z)));
     QAction* redo = undo_->createRedoAction(this, tr("&Redo"));
-    redo->setShortcut(QKeySequence::Redo);
+    redo->setObjectName("Redo");
+    redo->setShortcuts(withKey(QKeySequence::Redo, QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z)));
+    new UndoShortcutRouter(*this, this);
     edit->addAction(undo);
     edit->addAction(redo);
 
     auto* view = menuBar()->addMenu(tr("&View"));
+    view->setObjectName("ViewMenu");
     for (auto* dock : findChildren<QDockWidget*>()) view->addAction(dock->toggleViewAction());
     view->addAction(tr("Reset &zoom"), this, [this] {
         if (auto* p = currentPlot()) p->resetZoom();
@@ -252,10 +296,11 @@ void MainWindow::saveWindowState() {
     s.setValue("mainWindow/state", saveState());
 }
 
-void MainWindow::restoreWindowState() {
+bool MainWindow::restoreWindowState() {
     QSettings s;
     restoreGeometry(s.value("mainWindow/geometry").toByteArray());
-    restoreState(s.value("mainWindow/state").toByteArray());
+    const QByteArray state = s.value("mainWindow/state").toByteArray();
+    return !state.isEmpty() && restoreState(state);
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
