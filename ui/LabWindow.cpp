@@ -156,12 +156,13 @@ void LabWindow::applyDefaultLayout(int width) {
         tabifyDockWidget(project, props);
         tabifyDockWidget(props, runDock_);
         project->raise();
-        resizeDocks({project}, {width / 4}, Qt::Horizontal);
+        resizeDocks({project}, {width * 3 / 10}, Qt::Horizontal);  // the run form's units show
     } else {
         addDockWidget(Qt::LeftDockWidgetArea, project);
         addDockWidget(Qt::RightDockWidgetArea, props);
         splitDockWidget(props, runDock_, Qt::Vertical);
         resizeDocks({project, props}, {width * 3 / 20, width / 5}, Qt::Horizontal);
+        resizeDocks({props, runDock_}, {height() / 4, height() * 3 / 4}, Qt::Vertical);
     }
 }
 

@@ -90,7 +90,7 @@ public:
     QDockWidget& runDock() { return *runDock_; }
 
     // The docks for a window `width` px wide (docs/ui/application.md "Layout"): below 1600 px
-    // Project, Properties and Run log are tabs of one left column (about a quarter of the
+    // Project, Properties and Run log are tabs of one left column (three tenths of the
     // width); from 1600 px Project is on the left, Properties over Run log on the right. Either
     // way the central plot area gets over 60 % of the width. Used when no layout was saved.
     void applyDefaultLayout(int width);
