@@ -336,9 +336,14 @@ FirstInstabilityResult OnsetSearch::run(const ProgressCallback& progress) {
             ons[i + 1].eigenvalue.real() > ons[i].eigenvalue.real())
             std::swap(ons[i], ons[i + 1]);
     if (res.onsets.empty()) {
-        res.status.stop(SolverReason::NoSolution, "the steady branch stays stable up to " +
-                                                      InputError::str(prev.U) + " m/s" +
-                                                      (end.empty() ? "" : " (" + end + ")"));
+        // Stable over the whole range is an answer; a sweep that stopped short is not.
+        if (end.empty())
+            res.status.stop(SolverReason::NoSolution, "the steady branch stays stable up to " +
+                                                          InputError::str(prev.U) + " m/s");
+        else
+            res.status.stop(SolverReason::Partial,
+                            end + ", stable up to there (the sweep did not reach " +
+                                InputError::str(uMax_) + " m/s)");
         return res;
     }
     res.status.converged = true;

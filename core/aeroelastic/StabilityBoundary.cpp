@@ -146,9 +146,16 @@ StabilityBoundaryResult stabilityBoundary(const AeroelasticModel& m,
     }
     res.status.converged = all;
     res.status.iterations = int(res.points.size());
-    res.status.stop(all ? SolverReason::Converged : SolverReason::Partial,
-                    all ? "converged"
-                        : "no first instability at some root angles (see each point)");
+    const bool none = std::none_of(res.points.begin(), res.points.end(),
+                                   [](const auto& p) { return p.instability.first() != nullptr; });
+    if (all)
+        res.status.stop(SolverReason::Converged, "converged");
+    else if (none)
+        res.status.stop(SolverReason::NoSolution,
+                        "no instability of the steady branch at any root angle (see each point)");
+    else
+        res.status.stop(SolverReason::Partial,
+                        "no first instability at some root angles (see each point)");
     return res;
 }
 

@@ -102,47 +102,71 @@ void ugStep(const aeroelastic::AeroelasticModel& model, const AeroelasticCorrela
     }
 }
 
-// Step 2: the predicted flutter boundary at the measured root angles (model.md §9), positive
-// (with 0) and negative angles on separate paths from 0, matched to the measured onsets.
+// Step 2: the stability boundary at the measured root angles (model.md §11), positive (with 0)
+// and negative angles on separate paths from 0; the first instability is matched to the
+// measured onsets.
+aeroelastic::StabilityBoundaryOptions stabilityOptions(const AeroelasticCorrelationOptions& o) {
+    aeroelastic::StabilityBoundaryOptions so;
+    so.continued = o.boundary;
+    so.instability = o.instability;
+    so.instability.newton = o.boundary.newton;
+    so.instability.ug = o.boundary.ug;
+    so.twistAmplitude = o.boundary.amplitude;
+    return so;
+}
+
+void matchOnset(const aeroelastic::StabilityBoundaryPoint& p, FlutterComparison& c) {
+    const aeroelastic::StabilityBranch* f = p.first();
+    if (!f) {
+        const auto& st = p.instability.status;
+        c.missingReason = st.code == SolverReason::NoSolution
+                              ? "no instability of the steady branch: " + st.reason
+                              : "not converged: " + st.reason;
+        return;
+    }
+    // A Hopf onset whose small cycle did not converge keeps the onset's speed and frequency.
+    c.predictedVelocity = f->velocity;
+    if (f->kind != aeroelastic::InstabilityKind::Divergence) c.predictedFrequency = f->frequencyHz;
+    c.predictedKind = aeroelastic::toString(f->kind);
+    c.predictedOrigin = f->origin;
+    c.farBranch = f->lco && f->lco->farBranch;
+}
+
 void boundaryStep(const aeroelastic::AeroelasticModel& model,
                   const AeroelasticCorrelationOptions& o, const ProgressCallback& progress,
                   AeroelasticCorrelation& res) {
     std::vector<double> pos, neg;
     for (const auto& c : res.flutter) (c.rootAngle >= 0 ? pos : neg).push_back(c.rootAngle);
     std::sort(neg.begin(), neg.end(), [](double a, double b) { return a > b; });
-    std::map<double, std::pair<const aeroelastic::FlutterBoundaryPoint*, std::string>> found;
-    std::vector<aeroelastic::FlutterBoundaryResult> paths;
-    paths.reserve(2);
+    const auto so = stabilityOptions(o);
     int pathIndex = 0;
     for (const auto* angles : {&pos, &neg}) {
         if (angles->empty()) continue;
-        report(progress, 0.1 + 0.3 * pathIndex++, "flutter boundary");
-        paths.push_back(aeroelastic::flutterBoundary(model, *angles, o.boundary));
-        const auto& fb = paths.back();
-        if (!fb.status.converged)
-            res.notConverged.push_back("flutter boundary (root angles " +
-                                       std::string(angles == &pos ? ">= 0" : "< 0") +
-                                       "): " + fb.status.reason);
-        for (size_t i = 0; i < angles->size(); ++i)
-            found[(*angles)[i]] = {i < fb.points.size() ? &fb.points[i] : nullptr,
-                                   fb.status.converged ? std::string() : fb.status.reason};
-        for (const auto& p : fb.points)
-            res.boundary.push_back({p.rootAngle, p.velocity, p.frequencyHz});
-    }
-    std::sort(res.boundary.begin(), res.boundary.end(),
-              [](const auto& a, const auto& b) { return a.rootAngle < b.rootAngle; });
-    for (auto& c : res.flutter) {
-        const auto it = found.find(c.rootAngle);
-        if (it != found.end() && it->second.first) {
-            c.predictedVelocity = it->second.first->velocity;
-            c.predictedFrequency = it->second.first->frequencyHz;
-            c.farBranch = it->second.first->lco.farBranch;
-        } else {
-            c.missingReason = "not converged" + (it != found.end() && !it->second.second.empty()
-                                                     ? ": " + it->second.second
-                                                     : std::string());
+        const double f0 = 0.1 + 0.3 * pathIndex++;
+        report(progress, f0, "stability boundary");
+        const auto sb =
+            aeroelastic::stabilityBoundary(model, *angles, so, [&](double f, const std::string& m) {
+                return !progress || progress(f0 + 0.3 * f, m);
+            });
+        const std::string side = angles == &pos ? ">= 0" : "< 0";
+        if (!sb.status.converged)
+            res.notConverged.push_back("stability boundary (root angles " + side +
+                                       "): " + sb.status.reason);
+        if (so.continuedBranch && !sb.continued.status.converged)
+            res.notConverged.push_back("flutter boundary continued from the U-g point (root "
+                                       "angles " +
+                                       side + "): " + sb.continued.status.reason);
+        for (const auto& p : sb.points) {
+            for (const auto& b : p.branches)
+                res.boundary.push_back({p.rootAngle, b.velocity, b.frequencyHz,
+                                        aeroelastic::toString(b.kind), b.origin, b.first});
+            for (auto& c : res.flutter)
+                if (c.rootAngle == p.rootAngle) matchOnset(p, c);
         }
     }
+    std::stable_sort(res.boundary.begin(), res.boundary.end(), [](const auto& a, const auto& b) {
+        return a.rootAngle < b.rootAngle || (a.rootAngle == b.rootAngle && a.velocity < b.velocity);
+    });
 }
 
 // The near-branch converged cycles on the line of constant root angle through one run.

@@ -6,14 +6,17 @@
 // Measured: runs are grouped by root angle (to 0.01°); the measured flutter onset at an angle
 // is the lowest-velocity complete run there with flutter observed (its frequency the run's);
 // an angle where no run fluttered has no measured onset. Aborted and running runs are ignored.
-// Predicted: U-g divergence (model.md §8), and the harmonic-balance flutter boundary at a small
-// amplitude continued in root angle from the U-g point (model.md §9, aeroelastic::flutterBoundary;
-// positive and negative angles on separate paths from 0). LCO: for each fluttering run with a
-// measured tip-twist amplitude, the HB cycles on the line of constant root angle (tip-twist
-// amplitude as parameter) give U(A); the predicted amplitude at the run's velocity is the linear
-// interpolation in U between the first pair of converged, near-branch cycles bracketing it.
-// A prediction that cannot be had is absent with the reason (never a number).
+// Predicted: U-g divergence (model.md §8), and the stability boundary per measured root angle
+// (aeroelastic::stabilityBoundary; positive and negative angles on separate paths from 0): the
+// model's first instability (model.md §11) is the predicted onset, with its kind (torsion-like,
+// bending-like or divergence); every other branch started there (and the harmonic-balance
+// boundary continued from the U-g point, model.md §9) is kept for the plots. LCO: for each
+// fluttering run with a measured tip-twist amplitude, the HB cycles on the line of constant root
+// angle (tip-twist amplitude as parameter) give U(A); the predicted amplitude at the run's velocity
+// is the linear interpolation in U between the first pair of converged, near-branch cycles
+// bracketing it. A prediction that cannot be had is absent with the reason (never a number).
 #include "core/aeroelastic/LcoContinuation.h"
+#include "core/aeroelastic/StabilityBoundary.h"
 #include "core/common/Units.h"
 #include "core/lab/LabRecords.h"
 #include "core/numerics/SolverStatus.h"
@@ -30,8 +33,10 @@ struct FlutterComparison {
     int measuredRun = 0;                                        // sequence, 0 = none
     bool measuredSimulated = false;
     double highestSteadyVelocity = 0;  // highest velocity run without flutter at this angle
-    std::optional<double> predictedVelocity, predictedFrequency;
-    std::string missingReason;  // when the prediction is absent
+    std::optional<double> predictedVelocity, predictedFrequency;  // the first instability
+    std::string predictedKind;    // "torsion-like", "bending-like" or "divergence"
+    std::string predictedOrigin;  // "onset", "continued" or "onset, continued"
+    std::string missingReason;    // when the prediction is absent
     bool farBranch = false;
 };
 
@@ -56,8 +61,11 @@ struct LcoComparison {
     std::string missingReason;
 };
 
+// One branch of the stability boundary at one root angle (first: the first instability there).
 struct BoundaryCurvePoint {
     double rootAngle = 0, velocity = 0, frequencyHz = 0;
+    std::string kind, origin;
+    bool first = true;
 };
 
 struct AeroelasticCorrelation {
@@ -67,7 +75,7 @@ struct AeroelasticCorrelation {
     aeroelastic::UgResult ug;                  // for the U-g / U-f plots
     std::vector<FlutterComparison> flutter;    // ascending root angle
     std::vector<LcoComparison> lco;            // in run order
-    std::vector<BoundaryCurvePoint> boundary;  // predicted, for the plots
+    std::vector<BoundaryCurvePoint> boundary;  // every branch, ascending root angle and speed
     struct LcoCurve {
         double rootAngle = 0;
         std::vector<aeroelastic::LcoPoint> points;  // converged cycles, amplitude order
@@ -77,7 +85,9 @@ struct AeroelasticCorrelation {
 };
 
 struct AeroelasticCorrelationOptions {
-    aeroelastic::FlutterBoundaryOptions boundary;
+    aeroelastic::FlutterBoundaryOptions boundary;  // the continued branch and the LCO lines
+    // The first-instability search (its newton and ug are taken from `boundary`).
+    aeroelastic::FirstInstabilityOptions instability;
     std::vector<double> lcoAmplitudes;  // tip-twist amplitudes [rad]; empty: 0.25° to 8° by 0.25°
     double angleTolerance = units::degToRad(0.01);  // grouping of root angles [rad]
 };

@@ -200,7 +200,8 @@ TEST(AeroelasticCli, NonConvergenceIsExitOneWithTheReason) {
 
 // One Ritz mode (1st bending) has nothing to couple with: no U-g branch crosses g = 0, and no
 // torsion to diverge. The sweep finds no solution, which is an answer (exit 0), not a failure;
-// the flutter boundary has no U-g point to start from (exit 1).
+// the stability boundary finds no instability of the steady branch at any root angle (exit 1,
+// each point with no speed and its own code).
 TEST(AeroelasticCli, OneModeHasNoFlutterCrossing) {
     auto r = runCli({"analyze", "ug", "--specimen", "P-0290", "--modes", "1", "--json"});
     ASSERT_EQ(r.code, 0) << r.err;
@@ -214,28 +215,51 @@ TEST(AeroelasticCli, OneModeHasNoFlutterCrossing) {
     o = clitest::jsonObject(r);
     EXPECT_FALSE(o["converged"].toBool());
     EXPECT_EQ(o["reason_code"].toString(), "no_solution") << r.out;
-    EXPECT_TRUE(o["points"].toArray().isEmpty());
+    const QJsonArray pts = o["points"].toArray();
+    ASSERT_EQ(pts.size(), 2);
+    for (const auto& v : pts) {
+        EXPECT_TRUE(v.toObject()["velocity_mps"].isNull());
+        EXPECT_TRUE(v.toObject()["branches"].toArray().isEmpty());
+        EXPECT_EQ(v.toObject()["reason_code"].toString(), "no_solution");
+    }
+    EXPECT_EQ(o["continued"].toObject()["reason_code"].toString(), "no_solution");
 }
 
-// P-1520 (wash-in) diverges statically far below its U-g flutter speed: at the flutter speed
-// there is no steady branch connected to rest, so the boundary's continuation stops where it
-// starts (exit 1, the points reached so far: none beyond zero root angle).
-TEST(AeroelasticCli, FlutterBoundaryThatStopsIsPartial) {
+// P-1520 (wash-in) diverges statically far below its U-g flutter speed. The continued
+// harmonic-balance branch cannot start there (no steady branch connected to rest at the U-g
+// flutter speed: `continued` stops where it starts), but the first instability exists at every
+// root angle: at 0° the divergence (the U-g divergence speed, the same real root), above it the
+// low-frequency bending-like onset, lower than the divergence.
+TEST(AeroelasticCli, WashInBoundaryIsDivergenceThenBendingFlutter) {
     const QJsonObject ug =
         clitest::jsonObject(runCli({"analyze", "ug", "--specimen", "P-1520", "--json"}));
-    ASSERT_FALSE(ug["flutter"].toArray().isEmpty());
     ASSERT_FALSE(ug["divergence_mps"].isNull());
-    EXPECT_LT(ug["divergence_mps"].toDouble(),
-              ug["flutter"].toArray()[0].toObject()["velocity_mps"].toDouble());
-    EXPECT_EQ(ug["reason_code"].toString(), "converged");
+    const double uD = ug["divergence_mps"].toDouble();
+    EXPECT_LT(uD, ug["flutter"].toArray()[0].toObject()["velocity_mps"].toDouble());
     const auto r = runCli({"analyze", "flutter-boundary", "--specimen", "P-1520",
-                           "--root-angles-deg", "0:4:1", "--json"});
-    EXPECT_EQ(r.code, 1) << r.err;
+                           "--root-angles-deg", "0:2:1", "--json"});
+    ASSERT_EQ(r.code, 0) << r.err;
     const QJsonObject o = clitest::jsonObject(r);
-    EXPECT_FALSE(o["converged"].toBool());
-    // The continuation stops at its first point: no steady branch connected to rest there.
-    EXPECT_EQ(o["reason_code"].toString(), "wrong_branch") << r.out;
-    EXPECT_LT(o["points"].toArray().size(), 5);
+    EXPECT_EQ(o["reason_code"].toString(), "converged") << r.out;
+    const QJsonObject continued = o["continued"].toObject();
+    EXPECT_FALSE(continued["converged"].toBool());
+    EXPECT_EQ(continued["reason_code"].toString(), "wrong_branch") << r.out;
+    const QJsonArray pts = o["points"].toArray();
+    ASSERT_EQ(pts.size(), 3);
+    const QJsonObject p0 = pts[0].toObject();
+    EXPECT_EQ(p0["kind"].toString(), "divergence");
+    EXPECT_NEAR(p0["velocity_mps"].toDouble(), uD, 5e-3 * uD);  // model.md §11 at θ_R = 0
+    for (int i = 1; i < 3; ++i) {
+        const QJsonObject pi = pts[i].toObject();
+        EXPECT_EQ(pi["kind"].toString(), "bending-like") << i;
+        EXPECT_LT(pi["velocity_mps"].toDouble(), uD) << i;
+        // Low frequency: below the in-vacuo first torsion (51.4 Hz), near the first bending.
+        EXPECT_LT(pi["frequency_hz"].toDouble(), 20.0) << i;
+        const QJsonArray bs = pi["branches"].toArray();
+        ASSERT_FALSE(bs.isEmpty());
+        EXPECT_TRUE(bs[0].toObject()["first"].toBool());
+        for (int j = 1; j < bs.size(); ++j) EXPECT_FALSE(bs[j].toObject()["first"].toBool());
+    }
 }
 
 // A constant-root-angle line whose larger amplitudes (tip deflections of half and all of the
@@ -317,10 +341,19 @@ TEST(AeroelasticCli, FlutterBoundaryAndFigure5) {
     EXPECT_EQ(clitest::jsonObject(r)["reason_code"].toString(), "converged");
     const QJsonArray pts = clitest::jsonObject(r)["points"].toArray();
     ASSERT_EQ(pts.size(), 3);
-    for (const char* k : {"root_angle_deg", "velocity_mps", "frequency_hz"})
+    for (const char* k : {"root_angle_deg", "velocity_mps", "frequency_hz", "kind", "origin",
+                          "onsets", "branches", "reason_code"})
         EXPECT_TRUE(pts[0].toObject().contains(k)) << k;
     EXPECT_LT(pts[2].toObject()["velocity_mps"].toDouble(),
               pts[0].toObject()["velocity_mps"].toDouble());
+    // At 2° the first instability is the torsional flutter the continued branch describes
+    // (the same cycle: one branch, "onset, continued"), equal to within 0.5%.
+    const QJsonArray cont = clitest::jsonObject(r)["continued"].toObject()["points"].toArray();
+    ASSERT_EQ(cont.size(), 3);
+    const double uc = cont[2].toObject()["velocity_mps"].toDouble();
+    EXPECT_NEAR(pts[2].toObject()["velocity_mps"].toDouble(), uc, 5e-3 * uc);
+    EXPECT_EQ(pts[2].toObject()["kind"].toString(), "torsion-like");
+    EXPECT_EQ(pts[2].toObject()["origin"].toString(), "onset, continued");
     r = runCli(
         {"analyze", "divergence-simple", "--root-angles-deg", "0:2:2", "--points", "5", "--json"});
     ASSERT_EQ(r.code, 0) << r.err;

@@ -285,7 +285,7 @@ TEST_F(DemoReportGolden, RunsOnsetLcoAndCalibrationsAreTheRecords) {
     ASSERT_TRUE(fu && fu->rows.size() == 1);
     ASSERT_TRUE(onset) << "the demo campaign should flutter";
     EXPECT_NEAR(number(fu->rows[0][2]), *onset, 0.005 + 1e-9);
-    EXPECT_EQ(fu->rows[0][0], "2.00°");
+    EXPECT_EQ(fu->rows[0][0], "2.00° (torsion-like)");  // the first instability there
     // LCO: one row per fluttering run with an amplitude, the run's amplitude in degrees.
     const auto* lt = r.find("lco-tip-twist-amplitude");
     ASSERT_TRUE(lt);

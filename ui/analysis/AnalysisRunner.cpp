@@ -11,6 +11,17 @@
 
 namespace flutter::ui {
 
+QString analysisTitle(const std::string& kind) {
+    // The cache kind without its version, in the words of the status bar ("Computing …").
+    const std::string base = kind.substr(0, kind.rfind("_v"));
+    if (base == "series_prediction") return QObject::tr("the series' predictions");
+    if (base == "static_prediction") return QObject::tr("the static-test prediction");
+    if (base == "vibration_prediction") return QObject::tr("the vibration-test prediction");
+    if (base == "frame_prediction") return QObject::tr("the airfoil-frame prediction");
+    QString words = QString::fromStdString(base);
+    return words.replace('_', ' ');
+}
+
 AnalysisRunner::AnalysisRunner(DatabaseSession& session, QObject* parent)
     : QObject(parent), session_(session) {
     qRegisterMetaType<flutter::Json>("flutter::Json");
@@ -66,7 +77,7 @@ void AnalysisRunner::start(const QString& owner, const std::string& kind, const 
     auto error = r->error;
     running_[owner] = std::move(r);
     const ProgressCallback cb = queuedProgress(this, cancelFlag);
-    emit started(owner, QString::fromStdString(kind));
+    emit started(owner, analysisTitle(kind));
     watcher->setFuture(QtConcurrent::run([job, cb, error]() -> Json {
         try {
             return job(cb);

@@ -19,6 +19,9 @@ namespace flutter::ui {
 
 class DatabaseSession;
 
+// What a cache kind computes, for people ("the series' predictions" for series_prediction_v3).
+QString analysisTitle(const std::string& kind);
+
 class AnalysisRunner : public QObject {
     Q_OBJECT
 public:

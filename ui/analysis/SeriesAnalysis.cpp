@@ -1,6 +1,7 @@
 #include "ui/analysis/SeriesAnalysis.h"
 
 #include "core/aeroelastic/LcoContinuation.h"
+#include "core/aeroelastic/StabilityBoundary.h"
 #include "core/aeroelastic/SteadyDeflection.h"
 #include "core/aeroelastic/UgFlutter.h"
 #include "core/common/Units.h"
@@ -96,9 +97,18 @@ Json SeriesPrediction::toJson() const {
         ugs.push_back(o);
     }
     j["ug"] = Json(ugs);
-    j["boundary_angle"] = arr(boundaryAngle);
-    j["boundary_velocity"] = arr(boundaryVelocity);
-    j["boundary_frequency_hz"] = arr(boundaryFrequencyHz);
+    Json::Array bs;
+    for (const auto& b : boundary) {
+        Json o{Json::Object{}};
+        o["root_angle"] = Json(b.rootAngle);
+        o["velocity"] = Json(b.velocity);
+        o["frequency_hz"] = Json(b.frequencyHz);
+        o["kind"] = Json(b.kind);
+        o["origin"] = Json(b.origin);
+        o["first"] = Json(b.first);
+        bs.push_back(o);
+    }
+    j["boundary"] = Json(bs);
     Json::Array lc;
     for (const auto& l : lco) {
         Json o{Json::Object{}};
@@ -126,9 +136,10 @@ SeriesPrediction SeriesPrediction::fromJson(const Json& j) {
     for (const auto& o : j.get("ug").isArray() ? j.at("ug").asArray() : Json::Array{})
         p.ug.push_back({o.at("name").asString(), vec(o.get("velocity")), vec(o.get("damping")),
                         vec(o.get("frequency_hz"))});
-    p.boundaryAngle = vec(j.get("boundary_angle"));
-    p.boundaryVelocity = vec(j.get("boundary_velocity"));
-    p.boundaryFrequencyHz = vec(j.get("boundary_frequency_hz"));
+    for (const auto& o : j.get("boundary").isArray() ? j.at("boundary").asArray() : Json::Array{})
+        p.boundary.push_back({o.at("root_angle").asNumber(), o.at("velocity").asNumber(),
+                              o.at("frequency_hz").asNumber(), o.at("kind").asString(),
+                              o.at("origin").asString(), o.at("first").asBool()});
     for (const auto& o : j.get("lco").isArray() ? j.at("lco").asArray() : Json::Array{})
         p.lco.push_back({o.at("root_angle").asNumber(), vec(o.get("velocity")),
                          vec(o.get("mean_tip_deflection")), vec(o.get("total_tip_angle")),
@@ -196,18 +207,17 @@ SeriesPrediction computeSeriesPrediction(const SeriesAnalysisInputs& in,
     if (in.options.flutterBoundary && in.options.nonlinearAerodynamics) {
         const double base = steadyShare + 0.1;
         ProgressCallback sub = [&](double f, const std::string& m) {
-            return !progress || progress(base + (1 - base) * f, "flutter boundary: " + m);
+            return !progress || progress(base + (1 - base) * f, "stability boundary: " + m);
         };
-        std::vector<double> angles;
-        for (double a : in.rootAngles)
-            if (a > 0) angles.push_back(a);
-        const auto fb = aeroelastic::flutterBoundary(model, angles, {}, sub);
-        for (const auto& p : fb.points) {
-            out.boundaryAngle.push_back(p.rootAngle);
-            out.boundaryVelocity.push_back(p.velocity);
-            out.boundaryFrequencyHz.push_back(p.frequencyHz);
-        }
-        if (!fb.status.converged) out.notes.push_back("flutter boundary: " + fb.status.reason);
+        const auto sb = aeroelastic::stabilityBoundary(model, in.rootAngles, {}, sub);
+        for (const auto& p : sb.points)
+            for (const auto& b : p.branches)
+                out.boundary.push_back({p.rootAngle, b.velocity, b.frequencyHz,
+                                        aeroelastic::toString(b.kind), b.origin, b.first});
+        if (!sb.status.converged) out.notes.push_back("stability boundary: " + sb.status.reason);
+        if (!sb.continued.status.converged)
+            out.notes.push_back("flutter boundary continued from the U-g point: " +
+                                sb.continued.status.reason);
     } else {
         out.notes.push_back("flutter boundary not computed (model options)");
     }

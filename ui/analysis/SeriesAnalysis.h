@@ -3,11 +3,12 @@
 // 18-20), computed from plain inputs so that it runs on a worker thread (no db, no Qt):
 // steady tip deflection/twist against root angle on each velocity line (core/aeroelastic
 // steadyOverRootAngle, or the linear strip-theory solution when nonlinear aerodynamics is off),
-// the U-g/U-f branches (analyzeUg) and the harmonic-balance flutter boundary
-// (flutterBoundary) and, for a constant-root-angle series, the harmonic-balance limit cycles
-// on each of its root angles (lcoLine, Figures 21-24: mean tip deflection, total tip angle =
-// root angle + mean tip twist, amplitudes against U). Results go through JSON so that
-// db::PredictionCache can keep them.
+// the U-g/U-f branches (analyzeUg), the stability boundary (stabilityBoundary: the first
+// instability per root angle and every branch started there, model.md §11) and, for a
+// constant-root-angle series, the harmonic-balance limit cycles on each of its root angles
+// (lcoLine, Figures 21-24: mean tip deflection, total tip angle = root angle + mean tip twist,
+// amplitudes against U). Results go through JSON so that db::PredictionCache can keep them.
+#include "core/correlation/AeroelasticCorrelation.h"
 #include "core/io/Json.h"
 #include "core/laminate/Material.h"
 #include "core/numerics/SolverStatus.h"
@@ -51,7 +52,8 @@ struct LcoPrediction {
 struct SeriesPrediction {
     std::vector<SteadyLine> steady;
     std::vector<Branch> ug;
-    std::vector<double> boundaryAngle, boundaryVelocity, boundaryFrequencyHz;
+    // Every branch of the stability boundary per root angle, `first` on the first instability.
+    std::vector<correlation::BoundaryCurvePoint> boundary;
     std::vector<LcoPrediction> lco;
     std::vector<std::string> notes;  // what did not converge, what was left out
 

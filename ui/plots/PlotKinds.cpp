@@ -2,6 +2,10 @@
 
 #include "core/common/Units.h"
 
+#include <algorithm>
+#include <limits>
+#include <map>
+
 namespace flutter::ui {
 namespace {
 
@@ -153,6 +157,40 @@ PlotSpec flutterBoundaryPlot(const CorrelationData& data) {
 PlotSpec flutterFrequencyPlot(const CorrelationData& data) {
     return correlation("Flutter frequency", {"Root angle of attack", "deg"},
                        {"Flutter frequency", "Hz"}, toDeg, same, data);
+}
+
+std::vector<PredictedCurve>
+boundaryCurves(const std::vector<correlation::BoundaryCurvePoint>& branches, bool frequency) {
+    std::vector<correlation::BoundaryCurvePoint> sorted = branches;
+    std::stable_sort(sorted.begin(), sorted.end(), [](const auto& a, const auto& b) {
+        return a.rootAngle < b.rootAngle || (a.rootAngle == b.rootAngle && a.velocity < b.velocity);
+    });
+    PredictedCurve first{"first instability", {}, LineStyle::Solid};
+    std::vector<std::pair<std::string, PredictedCurve>> others;  // keyed "kind#j"
+    std::map<std::string, int> atAngle;                          // branches of a kind so far
+    double angle = std::numeric_limits<double>::quiet_NaN();
+    for (const auto& b : sorted) {
+        if (b.rootAngle != angle) atAngle.clear(), angle = b.rootAngle;
+        const bool divergence = b.kind == "divergence";
+        if (frequency && divergence) continue;
+        const XY xy{b.rootAngle, frequency ? b.frequencyHz : b.velocity};
+        if (b.first) first.points.push_back(xy);
+        const int j = ++atAngle[b.kind];
+        const std::string key = b.kind + "#" + std::to_string(j);
+        auto it = std::find_if(others.begin(), others.end(),
+                               [&](const auto& o) { return o.first == key; });
+        if (it == others.end()) {
+            QString name = QString::fromStdString(b.kind) + (divergence ? "" : " branch");
+            if (j > 1) name += QString(" %1").arg(j);
+            others.push_back({key, PredictedCurve{name, {}, LineStyle::Dashed}});
+            it = others.end() - 1;
+        }
+        it->second.points.push_back(xy);
+    }
+    std::vector<PredictedCurve> out;
+    if (!first.points.empty()) out.push_back(first);
+    for (auto& o : others) out.push_back(std::move(o.second));
+    return out;
 }
 
 PlotSpec lcoPlot(LcoQuantity quantity, const CorrelationData& data) {

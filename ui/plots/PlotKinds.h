@@ -2,6 +2,7 @@
 // PlotSpec factories, one per correlation plot kind (the thesis' Figures 14-26).
 // Inputs are plain vectors in SI units (m, rad, N, N·m, m/s, Hz); the factories convert to the
 // lab units the axes show (mm, deg) through core/common/Units.h and set titles, axes and styles.
+#include "core/correlation/AeroelasticCorrelation.h"
 #include "ui/plots/PlotSpec.h"
 
 namespace flutter::ui {
@@ -72,6 +73,13 @@ PlotSpec vfPlot(const CorrelationData& data);
 // frequency (y [Hz]). Measured onset points are unsteady (filled), no-flutter points steady.
 PlotSpec flutterBoundaryPlot(const CorrelationData& data);
 PlotSpec flutterFrequencyPlot(const CorrelationData& data);
+
+// The stability boundary's branches (model.md §11) as the predicted curves of those two plots:
+// "first instability" solid (the boundary), then each kind's branches dashed and named by kind
+// ("torsion-like branch", "bending-like branch", a second branch of one kind at the same root
+// angle "… branch 2", "divergence"). y: velocity, or frequency (divergence has none: left out).
+std::vector<PredictedCurve>
+boundaryCurves(const std::vector<correlation::BoundaryCurvePoint>& branches, bool frequency);
 
 // Figures 21-24 and 26: LCO quantities against velocity (x [m/s]).
 enum class LcoQuantity { MeanTipDeflection, TotalTipAngle, DeflectionAmplitude, TwistAmplitude };

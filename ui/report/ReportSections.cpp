@@ -146,7 +146,9 @@ void addFlutterTables(ReportSection& s, const QString& series,
         "Flutter frequency per root angle: " + series, comparisonHeaders("Root angle", "Hz"), {}};
     fu.emptyText = ff.emptyText = "No data: the series has no complete runs.";
     for (const auto& r : c.flutter) {
-        const QString label = deg(r.rootAngle);
+        const QString label =
+            deg(r.rootAngle) +
+            (r.predictedKind.empty() ? QString() : " (" + q(r.predictedKind) + ")");
         const QString miss = missingText(r.missingReason);
         QStringList a = comparisonRow(label, r.predictedVelocity, r.measuredVelocity, 2, miss);
         QStringList b = comparisonRow(label, r.predictedFrequency, r.measuredFrequency, 2, miss);
@@ -176,12 +178,8 @@ void addFlutterPlots(ReportSection& s, const correlation::AeroelasticCorrelation
         vg.predicted.push_back(g);
         vf.predicted.push_back(f);
     }
-    PredictedCurve bu{"harmonic balance boundary", {}}, bf{"harmonic balance boundary", {}};
-    for (const auto& p : c.boundary)
-        bu.points.push_back({p.rootAngle, p.velocity}),
-            bf.points.push_back({p.rootAngle, p.frequencyHz});
-    fb.predicted.push_back(bu);
-    fq.predicted.push_back(bf);
+    fb.predicted = boundaryCurves(c.boundary, false);
+    fq.predicted = boundaryCurves(c.boundary, true);
     MeasuredSet onset{"measured onset", {}}, freq{"measured onset", {}};
     for (const auto& r : c.flutter) {
         if (!r.measuredVelocity) continue;
@@ -199,9 +197,11 @@ void addFlutterPlots(ReportSection& s, const correlation::AeroelasticCorrelation
     s.plot(vgPlot(vg), "U-g: damping of each branch against velocity (zero root angle).");
     s.plot(vfPlot(vf), "U-f: frequency of each branch against velocity (zero root angle).");
     s.plot(flutterBoundaryPlot(fb),
-           "Flutter boundary: measured onset (filled), harmonic balance (line).");
+           "Flutter boundary: measured onset (filled); the model's first instability (solid) "
+           "and every branch of flutter started at each root angle (dashed, named by kind).");
     s.plot(flutterFrequencyPlot(fq),
-           "Flutter frequency: measured onset (filled), harmonic balance (line).");
+           "Flutter frequency: measured onset (filled); first instability (solid), other "
+           "branches (dashed).");
 }
 
 // Limit-cycle amplitudes of the runs against the harmonic-balance cycles of each root angle.

@@ -106,7 +106,7 @@ void addMeasuredRuns(SeriesCurves& d, const std::vector<lab::WindTunnelRun>& run
     }
 }
 
-// The steady lines, the U-g/U-f branches and the harmonic-balance boundary of the prediction.
+// The steady lines, the U-g/U-f branches and the stability boundary of the prediction.
 void addSteadyAndFlutterPrediction(SeriesCurves& d, const SeriesPrediction& pred) {
     for (const auto& s : pred.steady) {
         auto& dl = d.deflectionLines[s.velocity];
@@ -126,11 +126,8 @@ void addSteadyAndFlutterPrediction(SeriesCurves& d, const SeriesPrediction& pred
         d.vg.predicted.push_back(g);
         d.vf.predicted.push_back(f);
     }
-    if (!pred.boundaryAngle.empty()) {
-        PredictedCurve p{"harmonic balance", {}, LineStyle::Solid};
-        for (std::size_t i = 0; i < pred.boundaryAngle.size(); ++i)
-            p.points.push_back({pred.boundaryAngle[i], pred.boundaryVelocity[i]});
-        d.fb.predicted.push_back(p);
+    if (!pred.boundary.empty()) {
+        for (auto& c : boundaryCurves(pred.boundary, false)) d.fb.predicted.push_back(c);
     } else {
         d.fb.badges << "flutter boundary prediction not available (see model options)";
     }

@@ -21,7 +21,7 @@
 namespace flutter::ui {
 
 namespace {
-const char* kKind = "series_prediction_v2";  // v2: with the LCO lines
+const char* kKind = "series_prediction_v3";  // v2: with the LCO lines; v3: stability boundary
 }
 
 SeriesView::SeriesView(DatabaseSession& session, QUndoStack& undo, AnalysisRunner& runner,

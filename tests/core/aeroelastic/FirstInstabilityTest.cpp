@@ -222,6 +222,15 @@ TEST(FirstInstability, RejectsBadInput) {
     EXPECT_FALSE(r.status.converged);
     EXPECT_EQ(r.status.code, SolverReason::NoSolution);
     EXPECT_TRUE(r.onsets.empty());
+    // A sweep whose steady solves fail short of the range is not an answer: Partial, and the
+    // reason says where it stopped.
+    o = {};
+    o.newton.maxIterations = 1;
+    const FirstInstabilityResult shortSweep = plateAt(2, o);
+    EXPECT_FALSE(shortSweep.status.converged);
+    EXPECT_EQ(shortSweep.status.code, SolverReason::Partial) << shortSweep.status.reason;
+    EXPECT_NE(shortSweep.status.reason.find("could not be continued past"), std::string::npos)
+        << shortSweep.status.reason;
     bool called = false;
     EXPECT_THROW(firstInstability(plate(), degToRad(2), plateUg(), {},
                                   [&](double, const std::string&) { return called = true, false; }),

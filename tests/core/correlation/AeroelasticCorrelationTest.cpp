@@ -64,7 +64,7 @@ TEST(AeroelasticCorrelation, NonConvergedBoundaryLeavesThePredictionAbsentWithTh
     EXPECT_EQ(c.flutter[0].missingReason.rfind("not converged", 0), 0u)
         << c.flutter[0].missingReason;
     ASSERT_FALSE(c.notConverged.empty());
-    EXPECT_NE(c.notConverged[0].find("flutter boundary"), std::string::npos);
+    EXPECT_NE(c.notConverged[0].find("stability boundary"), std::string::npos) << c.notConverged[0];
 }
 
 TEST(AeroelasticCorrelation, LcoAmplitudeAtAComputedCycleIsThatCyclesAmplitude) {

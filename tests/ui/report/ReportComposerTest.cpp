@@ -113,8 +113,8 @@ TEST_F(ReportComposer, MeasuredCellsAreTheDatabasesAndDifferencesAreConsistent) 
     expectConsistentRow(freq->rows[1], 0.01);
     const auto* fu = table(doc, "Flutter speed per root angle");
     ASSERT_TRUE(fu && fu->rows.size() == 1);
-    EXPECT_EQ(fu->rows[0][0], "2.00°");
-    EXPECT_EQ(fu->rows[0][2], "24.00");  // the lowest run with flutter
+    EXPECT_EQ(fu->rows[0][0], "2.00° (torsion-like)");  // the first instability there
+    EXPECT_EQ(fu->rows[0][2], "24.00");                 // the lowest run with flutter
     expectConsistentRow(fu->rows[0], 0.01);
     const auto* ff = table(doc, "Flutter frequency per root angle");
     ASSERT_TRUE(ff);

@@ -1,0 +1,76 @@
+// The stability boundary's branches as plot curves (ui/plots/PlotKinds.h boundaryCurves): the
+// first instability solid across root angles, every branch dashed and named by its kind, in
+// the plot's units (deg on x).
+#include "core/common/Units.h"
+#include "ui/analysis/AnalysisRunner.h"
+#include "ui/plots/PlotKinds.h"
+
+#include <gtest/gtest.h>
+
+using namespace flutter;
+using namespace flutter::ui;
+
+namespace {
+// P-0290's boundary as the CLI prints it over 4:10:2° (docs/cli/aeroelastic.md): torsion-like
+// first at 4° and 6°, bending-like from 8°; the torsional branch continued above it.
+std::vector<correlation::BoundaryCurvePoint> plateBranches() {
+    const auto d = [](double deg) { return units::degToRad(deg); };
+    return {{d(4), 21.71, 9.63, "bending-like", "onset", false},
+            {d(4), 20.62, 30.21, "torsion-like", "onset, continued", true},
+            {d(6), 17.96, 31.75, "torsion-like", "onset, continued", true},
+            {d(6), 18.26, 9.48, "bending-like", "onset", false},
+            {d(8), 15.19, 9.32, "bending-like", "onset", true},
+            {d(8), 16.84, 32.14, "torsion-like", "onset, continued", false},
+            {d(8), 27.9, 0, "divergence", "onset", false},
+            {d(10), 14.09, 9.29, "bending-like", "onset", true},
+            {d(10), 16.41, 32.14, "torsion-like", "onset, continued", false},
+            {d(10), 16.9, 31.0, "torsion-like", "continued", false}};
+}
+const PredictedCurve* named(const std::vector<PredictedCurve>& cs, const QString& name) {
+    for (const auto& c : cs)
+        if (c.name == name) return &c;
+    return nullptr;
+}
+}  // namespace
+
+TEST(BoundaryCurves, FirstInstabilityIsTheLowestBranchAtEveryRootAngleSolid) {
+    const auto cs = boundaryCurves(plateBranches(), false);
+    ASSERT_FALSE(cs.empty());
+    EXPECT_EQ(cs[0].name, "first instability");
+    EXPECT_EQ(cs[0].style, LineStyle::Solid);
+    ASSERT_EQ(cs[0].points.size(), 4u);
+    const double expected[] = {20.62, 17.96, 15.19, 14.09};  // min over the branches per angle
+    for (size_t i = 0; i < 4; ++i) EXPECT_DOUBLE_EQ(cs[0].points[i].y, expected[i]) << i;
+    EXPECT_NEAR(cs[0].points[0].x, units::degToRad(4), 1e-15);  // SI; the plot converts
+    for (size_t i = 1; i < cs.size(); ++i) EXPECT_EQ(cs[i].style, LineStyle::Dashed) << i;
+}
+
+TEST(BoundaryCurves, BranchesAreNamedByKindAndSecondOfAKindIsNumbered) {
+    const auto cs = boundaryCurves(plateBranches(), false);
+    const auto* bending = named(cs, "bending-like branch");
+    const auto* torsion = named(cs, "torsion-like branch");
+    const auto* torsion2 = named(cs, "torsion-like branch 2");
+    const auto* divergence = named(cs, "divergence");
+    ASSERT_TRUE(bending && torsion && torsion2 && divergence);
+    EXPECT_EQ(bending->points.size(), 4u);  // every angle, first or not
+    EXPECT_EQ(torsion->points.size(), 4u);
+    ASSERT_EQ(torsion2->points.size(), 1u);
+    EXPECT_DOUBLE_EQ(torsion2->points[0].y, 16.9);  // the higher of the two at 10°
+    EXPECT_EQ(divergence->points.size(), 1u);
+}
+
+TEST(BoundaryCurves, FrequencyCurvesLeaveDivergenceOut) {
+    const auto cs = boundaryCurves(plateBranches(), true);
+    EXPECT_FALSE(named(cs, "divergence"));
+    ASSERT_EQ(cs[0].name, "first instability");
+    EXPECT_DOUBLE_EQ(cs[0].points[0].y, 30.21);
+    EXPECT_DOUBLE_EQ(cs[0].points[3].y, 9.29);
+    EXPECT_TRUE(boundaryCurves({}, false).empty());
+}
+
+// The status bar says what is computed in words, not the cache's kind.
+TEST(AnalysisTitle, CacheKindsReadAsWords) {
+    EXPECT_EQ(analysisTitle("series_prediction_v3"), "the series' predictions");
+    EXPECT_EQ(analysisTitle("vibration_prediction_v1"), "the vibration-test prediction");
+    EXPECT_EQ(analysisTitle("some_new_thing_v2"), "some new thing");
+}
