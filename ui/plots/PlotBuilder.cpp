@@ -127,6 +127,14 @@ void addPrediction(QwtPlot& plot, const PlotSpec& spec, const PredictionSeries& 
         curve->setLegendAttribute(QwtPlotCurve::LegendShowLine, true);
         curve->setItemAttribute(QwtPlotItem::Legend, first);
         curve->setLegendIconSize(QSize(28, 12));  // long enough to show dashes
+        if (pts.size() == 1) {
+            // A line through one point draws nothing: mark the predicted value with a short
+            // horizontal bar in the line's pen (a prediction at a single root angle).
+            auto* bar = new QwtSymbol(QwtSymbol::HLine);
+            bar->setSize(QSize(26, 26));
+            bar->setPen(solidPen(c, s.width + 0.5, qtStyle(s.style)));
+            curve->setSymbol(bar);
+        }
         curve->setSamples(pts);
         curve->setZ(10);
         curve->attach(&plot);

@@ -3,7 +3,15 @@
 // the plot's units (deg on x).
 #include "core/common/Units.h"
 #include "ui/analysis/AnalysisRunner.h"
+#include "ui/plots/PlotBuilder.h"
+#include "ui/plots/PlotExporter.h"
 #include "ui/plots/PlotKinds.h"
+
+#include <QImage>
+#include <QPainter>
+#include <qwt_plot.h>
+#include <qwt_plot_curve.h>
+#include <qwt_symbol.h>
 
 #include <gtest/gtest.h>
 
@@ -73,4 +81,46 @@ TEST(AnalysisTitle, CacheKindsReadAsWords) {
     EXPECT_EQ(analysisTitle("series_prediction_v3"), "the series' predictions");
     EXPECT_EQ(analysisTitle("vibration_prediction_v1"), "the vibration-test prediction");
     EXPECT_EQ(analysisTitle("some_new_thing_v2"), "some new thing");
+}
+
+// A prediction at a single root angle (a series of one angle) is a curve of one point: it is
+// drawn as a short bar in the curve's colour, not left invisible.
+TEST(BoundaryCurves, SinglePointPredictionIsDrawn) {
+    PlotSpec spec;
+    spec.x = {"Root angle of attack", "deg"};
+    spec.y = {"Flutter velocity", "m/s"};
+    spec.x.min = 1, spec.x.max = 3, spec.y.min = 30, spec.y.max = 36;
+    PredictionSeries one;
+    one.name = "first instability";
+    one.color = QColor(200, 0, 0);
+    one.parts.push_back({{2, 33}});
+    spec.predictions.push_back(one);
+    auto plot = PlotBuilder::build(spec);
+    int bars = 0;
+    for (auto* item : plot->itemList(QwtPlotItem::Rtti_PlotCurve)) {
+        const auto* c = static_cast<QwtPlotCurve*>(item);
+        if (c->title().text() == "first instability" && c->symbol() &&
+            c->symbol()->style() == QwtSymbol::HLine)
+            ++bars;
+    }
+    EXPECT_EQ(bars, 1);
+    // Red pixels with the point on the canvas, less those with it off the axes (legend only).
+    const auto redPixels = [](QwtPlot& p) {
+        QImage img(400, 300, QImage::Format_ARGB32);
+        img.fill(Qt::white);
+        {
+            QPainter painter(&img);
+            renderPlotInto(p, painter, QRectF(0, 0, 400, 300));
+        }
+        int n = 0;
+        for (int y = 0; y < img.height(); ++y)
+            for (int x = 0; x < img.width(); ++x) {
+                const QColor px = img.pixelColor(x, y);
+                n += px.red() > 150 && px.green() < 80 && px.blue() < 80;
+            }
+        return n;
+    };
+    spec.predictions[0].parts[0][0].x = 10;  // outside 1..3: not drawn
+    auto off = PlotBuilder::build(spec);
+    EXPECT_GT(redPixels(*plot) - redPixels(*off), 20);  // the bar itself is painted
 }
