@@ -130,7 +130,7 @@ protected:
         SeriesView* view =
             app_->openSeries(db::SeriesRepository(conn()).find("P-0290 screenshot series")->id);
         ASSERT_NE(view, nullptr);
-        view->optionsPanel().findChild<QCheckBox*>("flutterBoundary")->setChecked(false);
+        // The boundary stays on: the screenshot shows the first instability and its branches.
         // The oscillating runs give both amplitudes: each of the four LCO plots has symbols.
         struct R {
             const char *u, *a, *d, *t, *amp, *damp;
