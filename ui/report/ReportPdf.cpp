@@ -7,12 +7,17 @@
 
 #include <QAbstractTextDocumentLayout>
 #include <QBuffer>
+#include <QFontMetricsF>
 #include <QPageLayout>
 #include <QPageSize>
 #include <QPainter>
 #include <QPdfWriter>
+#include <QRegularExpression>
+#include <QTextBlock>
 #include <QTextCursor>
 #include <QTextDocument>
+#include <QTextFrame>
+#include <QTextLayout>
 #include <QTextList>
 #include <QTextTable>
 
@@ -41,10 +46,66 @@ QTextBlockFormat blockFormat(double topMm, double bottomMm, double pxPerMm,
     return b;
 }
 
+// Column widths from the content (the table is as wide as the text): each column at least its
+// widest word (a word is never broken across lines), the rest of the width shared in proportion
+// to how much more each column needs to hold its longest cell on one line.
+QVector<QTextLength> columnWidths(const QStringList& headers, const std::vector<QStringList>& rows,
+                                  int cols, double width, double padding, QPaintDevice* device) {
+    const QFontMetricsF body(textFormat(8.5).font(), device),
+        head(textFormat(8.5, true).font(), device);
+    std::vector<double> minW(cols, 0), prefW(cols, 0);
+    auto measure = [&](int c, const QString& text, const QFontMetricsF& fm) {
+        for (const auto& w : text.split(' ', Qt::SkipEmptyParts))
+            minW[c] = std::max(minW[c], fm.horizontalAdvance(w) + padding);
+        prefW[c] = std::max(prefW[c], fm.horizontalAdvance(text) + padding);
+    };
+    for (int c = 0; c < headers.size() && c < cols; ++c) measure(c, headers[c], head);
+    for (const auto& row : rows)
+        for (int c = 0; c < row.size() && c < cols; ++c) measure(c, row[c], body);
+    // Headers on one line where that fits ("Measured [N/m]", not "Measured [N/" over "m]").
+    std::vector<double> withHeader = minW;
+    double sumHeader = 0;
+    for (int c = 0; c < cols; ++c) {
+        if (c < headers.size())
+            withHeader[c] = std::max(minW[c], head.horizontalAdvance(headers[c]) + padding);
+        sumHeader += withHeader[c];
+    }
+    if (sumHeader <= width) minW = withHeader;
+    double sumMin = 0, sumPref = 0;
+    for (int c = 0; c < cols; ++c) sumMin += minW[c], sumPref += prefW[c];
+    QVector<QTextLength> out;
+    for (int c = 0; c < cols; ++c) {
+        double w;
+        if (sumPref <= width)  // everything fits on one line: share the spare width alike
+            w = prefW[c] + (width - sumPref) * prefW[c] / sumPref;
+        else if (sumMin <= width)
+            w = minW[c] + (width - sumMin) * (prefW[c] - minW[c]) / (sumPref - sumMin);
+        else  // even the words do not fit: scale them down (the widest words break)
+            w = minW[c] * width / sumMin;
+        out.push_back(QTextLength(QTextLength::PercentageLength, 100.0 * w / width));
+    }
+    return out;
+}
+
+// A table cell that holds a number (with sign, decimals, exponent or percent) is right-aligned.
+bool numeric(const QString& cell) {
+    static const QRegularExpression number(
+        QStringLiteral("^[-+−]?[0-9]+([.][0-9]+)?([eE][-+]?[0-9]+)?( ?%)?$"));
+    return number.match(cell.trimmed()).hasMatch();
+}
+
 class Writer {
 public:
-    Writer(QTextDocument& doc, PlotTextObject& plots, double pxPerMm)
-        : cursor_(&doc), plots_(plots), pxPerMm_(pxPerMm) {}
+    Writer(QTextDocument& doc, PlotTextObject& plots, double pxPerMm, QPaintDevice* device,
+           double width)
+        : cursor_(&doc), plots_(plots), pxPerMm_(pxPerMm), device_(device), width_(width) {}
+
+    // A heading (section title, table caption): kept on the page of what follows it.
+    void heading(const QString& text, const QTextCharFormat& f, const QTextBlockFormat& b) {
+        block(text, f, b);
+        headings_.push_back(cursor_.block().blockNumber());
+    }
+    const std::vector<int>& headings() const { return headings_; }
 
     void block(const QString& text, const QTextCharFormat& f, const QTextBlockFormat& b) {
         if (!first_)
@@ -65,18 +126,29 @@ public:
         const int nRows =
             static_cast<int>(rows.size()) + (headerRow ? 1 : 0) + (rows.empty() ? 1 : 0);
         QTextTableFormat tf;
-        tf.setBorder(0.2 * pxPerMm_);
+        // Qt scales a table's border and padding from 96 dpi to the device (as CSS px): give
+        // them in those units, so that 0.8 mm is 0.8 mm on paper.
+        const double cssPerMm = 96.0 / 25.4;
+        tf.setBorder(1.0);  // one CSS px, 0.26 mm (Qt drops a border under one px)
         tf.setBorderCollapse(true);
         tf.setBorderStyle(QTextFrameFormat::BorderStyle_Solid);
         tf.setBorderBrush(QColor(120, 120, 120));
         tf.setCellSpacing(0);
-        tf.setCellPadding(0.8 * pxPerMm_);
+        tf.setCellPadding(0.8 * cssPerMm);
         tf.setHeaderRowCount(headerRow ? 1 : 0);
         tf.setWidth(QTextLength(QTextLength::PercentageLength, 100));
+        if (!rows.empty())
+            tf.setColumnWidthConstraints(
+                columnWidths(headers, rows, cols, width_, 2.5 * pxPerMm_, device_));
         QTextTable* t = cursor_.insertTable(nRows, cols, tf);
         int r = 0;
         auto put = [&](int row, int col, const QString& text, const QTextCharFormat& f) {
             QTextCursor c = t->cellAt(row, col).firstCursorPosition();
+            if (row >= (headerRow ? 1 : 0) && numeric(text)) {
+                QTextBlockFormat right = c.blockFormat();
+                right.setAlignment(Qt::AlignRight);
+                c.setBlockFormat(right);
+            }
             c.insertText(text, f);
         };
         if (headerRow) {
@@ -118,6 +190,9 @@ private:
     QTextCursor cursor_;
     PlotTextObject& plots_;
     double pxPerMm_;
+    QPaintDevice* device_;
+    double width_;
+    std::vector<int> headings_;
     bool first_ = true;
     QTextList* list_ = nullptr;
 };
@@ -130,13 +205,13 @@ void compose(Writer& w, const ReportDocument& doc, double pxPerMm) {
         w.table({}, rows, {}, false);
     }
     for (const auto& s : doc.sections) {
-        w.block(s.heading, textFormat(13, true), blockFormat(6, 2, pxPerMm));
+        w.heading(s.heading, textFormat(13, true), blockFormat(6, 2, pxPerMm));
         for (const auto& b : s.blocks) {
             if (const auto* p = std::get_if<ReportParagraph>(&b)) {
                 w.block(p->text, textFormat(10), blockFormat(1, 1, pxPerMm));
             } else if (const auto* t = std::get_if<ReportTable>(&b)) {
                 if (!t->caption.isEmpty())
-                    w.block(t->caption, textFormat(10, true), blockFormat(3, 1, pxPerMm));
+                    w.heading(t->caption, textFormat(10, true), blockFormat(3, 1, pxPerMm));
                 w.table(t->headers, t->rows, t->emptyText, true);
             } else if (const auto* pl = std::get_if<ReportPlot>(&b)) {
                 w.plot(pl->spec);
@@ -149,10 +224,50 @@ void compose(Writer& w, const ReportDocument& doc, double pxPerMm) {
             }
         }
     }
-    w.block("Notes", textFormat(13, true), blockFormat(6, 2, pxPerMm));
+    w.heading("Notes", textFormat(13, true), blockFormat(6, 2, pxPerMm));
     if (doc.notes.isEmpty()) w.block("None.", textFormat(10), blockFormat(1, 1, pxPerMm));
     for (const auto& n : doc.notes) w.bullet(n);
     w.endList();
+}
+
+// The page a block starts on: the top of its first line (blocks inside a table frame included).
+int pageOf(const QTextBlock& b, double bodyHeight) {
+    const QTextLayout* l = b.layout();
+    QPointF origin = l ? l->position() : QPointF();
+    for (QTextFrame* f = b.document()->frameAt(b.position()); f && f->parentFrame();
+         f = f->parentFrame())
+        origin += b.document()->documentLayout()->frameBoundingRect(f).topLeft();
+    return static_cast<int>(origin.y() / bodyHeight);
+}
+
+// The first block after a heading that holds something (text, a plot, a table's first cell).
+QTextBlock follower(const QTextBlock& heading) {
+    for (QTextBlock b = heading.next(); b.isValid(); b = b.next())
+        if (!b.text().isEmpty() || QTextCursor(b).currentTable()) return b;
+    return {};
+}
+
+// A heading never ends a page alone: one that lies on an earlier page than what follows it
+// starts a new page. Repeated until no heading moves (each pass can only push content down).
+void keepHeadingsWithNext(QTextDocument& text, const std::vector<int>& headings,
+                          double bodyHeight) {
+    for (size_t pass = 0; pass <= headings.size(); ++pass) {
+        bool moved = false;
+        for (int n : headings) {
+            QTextBlock h = text.findBlockByNumber(n);
+            const QTextBlock next = follower(h);
+            if (!next.isValid() || h.blockFormat().pageBreakPolicy() != QTextFormat::PageBreak_Auto)
+                continue;
+            if (pageOf(h, bodyHeight) >= pageOf(next, bodyHeight)) continue;
+            QTextCursor c(h);
+            QTextBlockFormat f = h.blockFormat();
+            f.setPageBreakPolicy(QTextFormat::PageBreak_AlwaysBefore);
+            c.setBlockFormat(f);
+            moved = true;
+            break;  // the layout below has moved: look again from the start
+        }
+        if (!moved) return;
+    }
 }
 
 }  // namespace
@@ -186,9 +301,10 @@ QByteArray renderReportPdf(const ReportDocument& doc, const ReportPdfOptions& o)
             // (which made long tables quadratic).
             QTextCursor batch(&text);
             batch.beginEditBlock();
-            Writer w(text, plots, pxPerMm);
+            Writer w(text, plots, pxPerMm, &writer, width);
             compose(w, doc, pxPerMm);
             batch.endEditBlock();
+            keepHeadingsWithNext(text, w.headings(), bodyHeight);
         }
 
         QPainter painter(&writer);
