@@ -5,6 +5,7 @@
 #include "ui/plots/PlotExporter.h"
 #include "ui/plots/PlotSpec.h"
 
+#include <QSet>
 #include <QWidget>
 
 class QwtPlot;
@@ -24,7 +25,12 @@ public:
     void setSpec(const PlotSpec& spec);  // redraw in place (e.g. a run was added to the series)
     QwtPlot& plot() { return *plot_; }
     ValuePicker& picker() { return *picker_; }
-    void resetZoom();                 // back to the spec's scales
+    void resetZoom();  // back to the spec's scales
+    // Clicking a legend entry hides its curve (every part of a series, its symbols, and
+    // everything else with that legend title) or shows it again; the choice survives setSpec
+    // (a reload) and applies to exports.
+    void setCurveVisible(const QString& legendTitle, bool visible);
+    bool isCurveVisible(const QString& legendTitle) const;
     void zoomTo(const QRectF& rect);  // as a rubber band over rect (plot coordinates) does
     bool isZoomed() const;
 
@@ -36,13 +42,20 @@ public:
     bool exportTo(const QString& path, const PlotExportOptions& options = {},
                   QString* error = nullptr);
 
+protected:
+    bool eventFilter(QObject* watched, QEvent* event) override;
+
 private:
     void rebaseZoom();
+    void applyHidden(QwtPlot& plot, bool remove) const;  // remove: for an export
+    void refreshHidden();
+    void makeLegendCheckable();
 
     PlotSpec spec_;
     QwtPlot* plot_ = nullptr;  // owned by this widget
     QwtPlotZoomer* zoomer_ = nullptr;
     ValuePicker* picker_ = nullptr;
+    QSet<QString> hidden_;  // legend titles whose curves are hidden
 };
 
 }  // namespace flutter::ui
