@@ -26,6 +26,7 @@ endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(SQLite3 REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)  # core/io/Json.cpp reads JSON with it
 
 # Version and git hash, baked in at configure time.
 execute_process(COMMAND git rev-parse --short=12 HEAD

@@ -18,3 +18,5 @@ add_library(flutter_core STATIC ${FLUTTER_CORE_SOURCES} ${_bundled_cpp})
 target_include_directories(flutter_core PUBLIC ${PROJECT_SOURCE_DIR}
                            ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(flutter_core PUBLIC Eigen3::Eigen)
+# JSON reading (core/io/Json.cpp) by Debian's nlohmann-json3-dev (header only, not in Json.h).
+target_link_libraries(flutter_core PRIVATE nlohmann_json::nlohmann_json)

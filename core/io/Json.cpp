@@ -3,10 +3,13 @@
 #include "core/io/NumberText.h"
 
 #include "core/common/Error.h"
+#include "core/io/Csv.h"
 
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 
 namespace flutter {
 
@@ -197,195 +200,123 @@ std::string Json::dump(int indent) const {
 }
 
 namespace {
-struct Parser {
-    const std::string& s;
-    size_t i = 0;
-    int depth = 0;
 
-    [[noreturn]] void fail(const std::string& why) const {
+// Builds a Json from nlohmann's SAX events (the grammar, escapes, UTF-8 and surrogate checks are
+// the library's, RFC 8259 strictly: `01`, `-.5`, `1.`, `+1`, `0x1F` and trailing commas are
+// syntax errors). Numbers are read from their text by numtext, the one home for number text, so
+// the %.17g text the writer has always written (stored calibration points) reads back to the
+// same double. An object naming a member twice is refused: one of the two values would be lost.
+class Builder : public nlohmann::json_sax<nlohmann::json> {
+public:
+    Json root;
+
+    bool null() override { return put(Json()); }
+    bool boolean(bool v) override { return put(Json(v)); }
+    bool number_integer(number_integer_t v) override { return put(Json(double(v))); }
+    bool number_unsigned(number_unsigned_t v) override { return put(Json(double(v))); }
+    bool number_float(number_float_t, const string_t& token) override {
+        // The library hands over its token with the decimal point of the process locale (it
+        // reads it with strtod); its grammar has already been checked, so the one character
+        // that is neither a digit nor part of an exponent is the decimal point.
+        std::string text = token;
+        for (char& ch : text)
+            if (!(ch >= '0' && ch <= '9') && ch != 'e' && ch != 'E' && ch != '+' && ch != '-')
+                ch = '.';
+        std::string why;
+        const auto d = numtext::parseDouble(text, &why);
+        if (!d) throw InputError("JSON number", text, why);
+        return put(Json(*d));
+    }
+    bool string(string_t& v) override { return put(Json(std::move(v))); }
+    bool binary(binary_t&) override { return false; }  // not produced by the JSON reader
+    bool start_object(std::size_t) override { return open(Json(Json::Object{})); }
+    bool key(string_t& k) override {
+        if (open_.back().value.contains(k))
+            throw InputError("JSON object member", k, "appears twice in one object");
+        open_.back().key = std::move(k);
+        return true;
+    }
+    bool end_object() override { return close(); }
+    bool start_array(std::size_t) override { return open(Json(Json::Array{})); }
+    bool end_array() override { return close(); }
+    bool parse_error(std::size_t offset, const std::string& token,
+                     const nlohmann::detail::exception& e) override {
+        error_ = {offset, token, reason(e.what())};
+        return false;
+    }
+
+    // The library's error as InputError: where (offset, line, column), the text read, why.
+    [[noreturn]] void fail(const std::string& text) const {
+        const size_t at = std::min(error_.offset, text.size());
         size_t line = 1, col = 1;
-        for (size_t j = 0; j < i && j < s.size(); ++j) {
-            if (s[j] == '\n') {
+        for (size_t j = 0; j < at; ++j) {
+            if (text[j] == '\n') {
                 ++line;
                 col = 1;
             } else {
                 ++col;
             }
         }
-        throw InputError("JSON text at offset " + std::to_string(i) + " (line " +
+        throw InputError("JSON text at offset " + std::to_string(at) + " (line " +
                              std::to_string(line) + ", column " + std::to_string(col) + ")",
-                         s.substr(i, 20), why);
+                         error_.token.substr(0, 20), error_.why);
     }
-    void ws() {
-        while (i < s.size() && (s[i] == ' ' || s[i] == '\t' || s[i] == '\n' || s[i] == '\r')) ++i;
+
+private:
+    // Deep enough for every document FlutterLab writes; deeper text is refused rather than
+    // risking the stack when the value is destroyed.
+    static constexpr size_t kMaxDepth = 200;
+    struct Open {
+        Json value;
+        std::string key;  // the member being read, for an object
+    };
+    struct Error {
+        size_t offset = 0;
+        std::string token, why;
+    };
+    std::vector<Open> open_;
+    Error error_;
+
+    // "[json.exception.parse_error.101] parse error at line 1, column 2: syntax error while
+    // parsing value - invalid literal" → "syntax error while parsing value - invalid literal".
+    static std::string reason(const std::string& what) {
+        std::string r = what.substr(what.find(']') == std::string::npos ? 0 : what.find(']') + 1);
+        if (const size_t p = r.find("parse error"); p != std::string::npos) {
+            const size_t colon = r.find(": ", p);
+            if (colon != std::string::npos) r = r.substr(colon + 2);
+        }
+        return csv::trim(r);
     }
-    bool eat(const char* lit) {
-        size_t n = std::char_traits<char>::length(lit);
-        if (s.compare(i, n, lit) != 0) return false;
-        i += n;
+    bool put(Json v) {
+        if (open_.empty()) {
+            root = std::move(v);
+        } else if (open_.back().value.isArray()) {
+            open_.back().value.push(std::move(v));
+        } else {
+            open_.back().value[open_.back().key] = std::move(v);
+        }
         return true;
     }
-    void appendUtf8(std::string& out, unsigned cp) {
-        if (cp < 0x80) {
-            out += static_cast<char>(cp);
-        } else if (cp < 0x800) {
-            out += static_cast<char>(0xC0 | (cp >> 6));
-            out += static_cast<char>(0x80 | (cp & 0x3F));
-        } else if (cp < 0x10000) {
-            out += static_cast<char>(0xE0 | (cp >> 12));
-            out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
-            out += static_cast<char>(0x80 | (cp & 0x3F));
-        } else {
-            out += static_cast<char>(0xF0 | (cp >> 18));
-            out += static_cast<char>(0x80 | ((cp >> 12) & 0x3F));
-            out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
-            out += static_cast<char>(0x80 | (cp & 0x3F));
-        }
+    bool open(Json container) {
+        if (open_.size() >= kMaxDepth)
+            throw InputError("JSON text", "nesting deeper than " + std::to_string(kMaxDepth),
+                             "is not accepted (nesting too deep)");
+        open_.push_back({std::move(container), {}});
+        return true;
     }
-    unsigned hex4() {
-        if (i + 4 > s.size()) fail("truncated \\u escape");
-        unsigned v = 0;
-        for (int k = 0; k < 4; ++k) {
-            char c = s[i++];
-            v <<= 4;
-            if (c >= '0' && c <= '9')
-                v |= unsigned(c - '0');
-            else if (c >= 'a' && c <= 'f')
-                v |= unsigned(c - 'a' + 10);
-            else if (c >= 'A' && c <= 'F')
-                v |= unsigned(c - 'A' + 10);
-            else
-                fail("bad \\u escape");
-        }
-        return v;
-    }
-    std::string str() {
-        ++i;  // opening quote
-        std::string out;
-        while (true) {
-            if (i >= s.size()) fail("unterminated string");
-            char c = s[i++];
-            if (c == '"') return out;
-            if (static_cast<unsigned char>(c) < 0x20) fail("control character in string");
-            if (c != '\\') {
-                out += c;
-                continue;
-            }
-            if (i >= s.size()) fail("unterminated escape");
-            char e = s[i++];
-            switch (e) {
-            case '"': out += '"'; break;
-            case '\\': out += '\\'; break;
-            case '/': out += '/'; break;
-            case 'b': out += '\b'; break;
-            case 'f': out += '\f'; break;
-            case 'n': out += '\n'; break;
-            case 'r': out += '\r'; break;
-            case 't': out += '\t'; break;
-            case 'u': {
-                unsigned cp = hex4();
-                if (cp >= 0xD800 && cp < 0xDC00) {
-                    if (!eat("\\u")) fail("unpaired surrogate");
-                    unsigned lo = hex4();
-                    if (lo < 0xDC00 || lo >= 0xE000) fail("bad low surrogate");
-                    cp = 0x10000 + ((cp - 0xD800) << 10) + (lo - 0xDC00);
-                }
-                appendUtf8(out, cp);
-                break;
-            }
-            default: fail("unknown escape");
-            }
-        }
-    }
-    Json value() {
-        if (++depth > 200) fail("nesting too deep");
-        ws();
-        if (i >= s.size()) fail("unexpected end");
-        Json v;
-        char c = s[i];
-        if (c == '{') {
-            ++i;
-            v = Json(Json::Object{});
-            ws();
-            if (i < s.size() && s[i] == '}') {
-                ++i;
-            } else {
-                while (true) {
-                    ws();
-                    if (i >= s.size() || s[i] != '"') fail("expected a member name");
-                    std::string k = str();
-                    ws();
-                    if (i >= s.size() || s[i] != ':') fail("expected ':'");
-                    ++i;
-                    v[k] = value();
-                    ws();
-                    if (i < s.size() && s[i] == ',') {
-                        ++i;
-                        continue;
-                    }
-                    if (i < s.size() && s[i] == '}') {
-                        ++i;
-                        break;
-                    }
-                    fail("expected ',' or '}'");
-                }
-            }
-        } else if (c == '[') {
-            ++i;
-            v = Json(Json::Array{});
-            ws();
-            if (i < s.size() && s[i] == ']') {
-                ++i;
-            } else {
-                while (true) {
-                    v.push(value());
-                    ws();
-                    if (i < s.size() && s[i] == ',') {
-                        ++i;
-                        continue;
-                    }
-                    if (i < s.size() && s[i] == ']') {
-                        ++i;
-                        break;
-                    }
-                    fail("expected ',' or ']'");
-                }
-            }
-        } else if (c == '"') {
-            v = Json(str());
-        } else if (eat("true")) {
-            v = Json(true);
-        } else if (eat("false")) {
-            v = Json(false);
-        } else if (eat("null")) {
-            v = Json();
-        } else if (c == '-' || (c >= '0' && c <= '9')) {
-            size_t b = i;
-            if (s[i] == '-') ++i;
-            while (i < s.size() && std::string("0123456789.eE+-").find(s[i]) != std::string::npos)
-                ++i;
-            std::string num = s.substr(b, i - b);
-            const auto d = numtext::parseDouble(num);  // '.' decimal point in any locale
-            if (!d) {
-                i = b;
-                fail("bad number");
-            }
-            v = Json(*d);
-        } else {
-            fail("unexpected character");
-        }
-        --depth;
-        return v;
+    bool close() {
+        Json done = std::move(open_.back().value);
+        open_.pop_back();
+        return put(std::move(done));
     }
 };
+
 }  // namespace
 
 Json Json::parse(const std::string& text) {
-    Parser p{text};
-    Json v = p.value();
-    p.ws();
-    if (p.i != text.size()) p.fail("trailing characters after the JSON value");
-    return v;
+    Builder b;
+    if (!nlohmann::json::sax_parse(text, &b)) b.fail(text);
+    return std::move(b.root);
 }
 
 }  // namespace flutter

@@ -9,8 +9,19 @@ namespace flutter {
 // A small JSON value (RFC 8259) for metadata, model options, coefficient sets and the specimen
 // export. Objects keep their keys sorted (std::map) so that dump() is canonical: the same
 // value always gives the same text, which makes exports diffable and hashes stable.
-// Numbers are doubles written with 17 significant digits (exact round trip); non-finite
-// numbers cannot be represented in JSON and are refused (InputError).
+//
+// Reading is nlohmann::json's parser (Debian's nlohmann-json3-dev), strictly RFC 8259: `01`,
+// `-.5`, `1.`, `+1`, hex, NaN, comments and trailing commas are refused, strings must be valid
+// UTF-8, a leading UTF-8 byte-order mark is skipped; an object naming a member twice is refused.
+// Numbers are read from their text by core/io/NumberText.h in any locale.
+//
+// Writing keeps the bytes FlutterLab has always written, so that stored JSON (immutable
+// calibration points), prediction-cache keys, hashes and goldens do not change: numbers with 17
+// significant digits as printf("%.17g") in the C locale (0.1 is `0.10000000000000001`, 2 is
+// `2`; every double reads back exactly), strings with only `"`, `\\`, control characters
+// escaped and other bytes passed through. (nlohmann's serializer writes the shortest form, `2.0`
+// for 2, and escapes differently; docs/database.md, "Numbers in files".) Non-finite numbers
+// cannot be represented in JSON and are refused (InputError).
 class Json {
 public:
     enum class Type { Null, Bool, Number, String, Array, Object };
