@@ -70,9 +70,16 @@ std::optional<CalibrationInForce> calibrationInForce(Connection& c, const std::s
     return CalibrationInForce{*b, *t, calibration::fitFromRecords(*b, *t)};
 }
 
+void requireStoredRun(Connection& c, std::int64_t runId) {
+    if (!RunRepository(c).find(runId))
+        throw InputError("run id", std::to_string(runId),
+                         "run " + std::to_string(runId) + " does not exist in this database");
+}
+
 void storeRunHistory(Connection& c, std::int64_t runId, const signal::TimeHistory& h,
                      bool replace) {
     h.validate();
+    requireStoredRun(c, runId);  // a clear refusal, not SQLite's FOREIGN KEY constraint failed
     TimeHistoryRepository repo(c);
     Transaction tx(c);
     for (const auto& ch : h.channels) {
@@ -113,8 +120,8 @@ signal::TimeHistory loadRunHistory(Connection& c, std::int64_t runId) {
 ReducedRun reduceRun(Connection& c, std::int64_t runId, const signal::TimeHistory& h,
                      const RunReductionSettings& s) {
     RunRepository runs(c);
+    requireStoredRun(c, runId);
     auto run = runs.find(runId);
-    if (!run) throw InputError("run id", std::to_string(runId), "must be a stored run");
     const auto series = SeriesRepository(c).find(run->seriesId);
     if (!series || series->specimenCode.empty())
         throw InputError("run " + std::to_string(runId) + " series", "",

@@ -36,6 +36,9 @@ struct CalibrationInForce {
 };
 std::optional<CalibrationInForce> calibrationInForce(Connection& c, const std::string& code);
 
+// InputError "run id = 999: run 999 does not exist in this database" unless the run is stored.
+void requireStoredRun(Connection& c, std::int64_t runId);
+
 // Stores a record's channels as the run's time histories (one per channel, its unit); with
 // `replace` a stored channel of the same name is replaced (else a duplicate is a DbError).
 void storeRunHistory(Connection& c, std::int64_t runId, const signal::TimeHistory& h,

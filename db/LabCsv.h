@@ -1,9 +1,11 @@
 #pragma once
 // CSV import and export per entity, in lab units at the edges (headers name the unit; see
-// docs/database.md for every header). An import parses and validates every record first,
-// then writes them all in one transaction: on any error nothing is written.
+// docs/database.md for every header). An import reads, validates and stores one row at a time
+// inside one transaction: on any error nothing is written. A file with no data row (empty, or
+// only its header) is refused (docs/database.md, "CSV files").
 #include "db/Connection.h"
 
+#include <istream>
 #include <string>
 #include <vector>
 
@@ -31,7 +33,11 @@ struct ImportResult {
 // prefixes error messages. Throws InputError (bad data) or DbError; nothing written then.
 ImportResult importCsv(Connection& c, CsvEntity e, const std::string& text,
                        const std::string& sourceName = "");
-// Reads the file and imports it.
+// Reads the stream row by row and imports each row as it is read (validated, then stored in the
+// import's one transaction), so that memory does not grow with the file.
+ImportResult importCsvStream(Connection& c, CsvEntity e, std::istream& in,
+                             const std::string& sourceName = "");
+// Streams the file through importCsvStream.
 ImportResult importCsvFile(Connection& c, CsvEntity e, const std::string& path);
 
 // Exports every stored record of the entity (Frame: use exportFrameCsv).

@@ -4,6 +4,7 @@
 // one row per mode; consecutive rows with the same specimen, date and method form one test.
 // damping_ratio and notes may be empty. All tests are validated first, then written in one
 // transaction (all or nothing).
+#include "core/io/Csv.h"
 #include "db/Connection.h"
 
 #include <string>
@@ -12,8 +13,13 @@
 namespace flutter::db {
 
 std::vector<std::string> vibrationCsvHeader();
-// Returns the ids of the stored tests. InputError names the line.
+// Returns the ids of the stored tests. InputError names the line; an unknown or repeated column,
+// an empty or header-only file are refused (docs/database.md, "CSV files").
 std::vector<std::int64_t> importVibrationCsv(Connection& c, const std::string& text,
                                              const std::string& sourceName = "");
+std::vector<std::int64_t> importVibrationCsv(Connection& c, csv::Reader& in,
+                                             const std::string& sourceName = "");
+// Reads the file (a UTF-8 byte-order mark and CRLF line ends accepted) and imports it.
+std::vector<std::int64_t> importVibrationCsvFile(Connection& c, const std::string& path);
 
 }  // namespace flutter::db

@@ -63,12 +63,16 @@ int run(const QStringList& args) {
     const qlonglong runId = runIdOf(p);
     signal::TimeHistoryCsvOptions o;
     o.sampleRateHz = optionalDouble(p, "sample-rate", 0);
+    if (p.isSet("sample-rate") && !(o.sampleRateHz > 0))
+        throw UsageError("--sample-rate = '" + p.value("sample-rate").toStdString() +
+                         "': must be a positive rate in Hz");
     if (p.isSet("channels"))
         for (const auto& n : p.value("channels").split(','))
             o.bareChannelNames.push_back(n.trimmed().toStdString());
-    const auto h = signal::readTimeHistoryCsv(f.file, o);
     db::Database d(f.db);
     auto& c = d.connection();
+    db::requireStoredRun(c, runId);  // before reading a long file for a run that is not there
+    const auto h = signal::readTimeHistoryCsv(f.file, o);
     QJsonObject out{{"run_id", double(runId)},
                     {"channels", int(h.channels.size())},
                     {"frames", double(h.frames())},

@@ -8,7 +8,6 @@
 #include "db/VibrationCsv.h"
 #include "db/VibrationRepository.h"
 
-#include <QFile>
 #include <QTextStream>
 
 namespace flutter::app {
@@ -19,10 +18,8 @@ int run(const QStringList& args) {
     addImportOptions(p, "CSV: specimen,date,method,mode,frequency_hz,damping_ratio,notes.");
     if (!parseArgs(p, args, "Import vibration tests (one row per mode), all or nothing.")) return 0;
     const ImportFiles f = importFiles(p);
-    QFile in(QString::fromStdString(f.file));
-    if (!in.open(QIODevice::ReadOnly)) throw InputError("CSV file", f.file, "cannot be opened");
     db::Database d(f.db);
-    const auto ids = db::importVibrationCsv(d.connection(), in.readAll().toStdString(), f.file);
+    const auto ids = db::importVibrationCsvFile(d.connection(), f.file);
     QJsonArray a;
     bool simulated = false;
     for (auto id : ids) {

@@ -16,84 +16,127 @@ int Table::column(const std::string& name) const {
     return -1;
 }
 
-Table parse(const std::string& text, bool hasHeader) {
-    Table t;
-    size_t i = 0;
-    const size_t n = text.size();
-    int line = 1;
-    bool headerDone = !hasHeader;
-    while (i < n) {
-        // Comment or blank line at record start.
-        if (text[i] == '#') {
-            size_t e = text.find('\n', i);
-            std::string c = text.substr(i + 1, (e == std::string::npos ? n : e) - i - 1);
-            if (!c.empty() && c.back() == '\r') c.pop_back();
-            t.comments.push_back(c);
-            i = (e == std::string::npos) ? n : e + 1;
-            ++line;
-            continue;
-        }
-        if (text[i] == '\n' || (text[i] == '\r' && i + 1 < n && text[i + 1] == '\n')) {
-            i += (text[i] == '\r') ? 2 : 1;
-            ++line;
-            continue;
-        }
-        const int startLine = line;
-        std::vector<std::string> rec;
-        std::string field;
-        bool quoted = false, wasQuoted = false;
-        for (;;) {
-            if (i >= n) {
-                if (quoted)
-                    throw InputError("CSV line " + std::to_string(startLine), "",
-                                     "unterminated quoted field");
-                rec.push_back(field);
-                break;
+Reader::Reader(std::istream& in) : in_(&in) {
+    fill();
+    if (end_ - p_ >= 3 && std::string_view(p_, 3) == "\xEF\xBB\xBF") p_ += 3;  // UTF-8 BOM
+}
+
+Reader::Reader(std::string_view text) : p_(text.data()), end_(text.data() + text.size()) {
+    if (text.substr(0, 3) == "\xEF\xBB\xBF") p_ += 3;
+}
+
+bool Reader::fill() {
+    if (!in_ || !*in_) return false;
+    constexpr size_t kBlock = 64 * 1024;
+    block_.resize(kBlock);
+    in_->read(block_.data(), static_cast<std::streamsize>(kBlock));
+    block_.resize(static_cast<size_t>(in_->gcount()));
+    p_ = block_.data();
+    end_ = p_ + block_.size();
+    return !block_.empty();
+}
+
+int Reader::peek() {
+    if (p_ == end_ && !fill()) return -1;
+    return static_cast<unsigned char>(*p_);
+}
+
+int Reader::get() {
+    const int c = peek();
+    if (c >= 0) ++p_;
+    return c;
+}
+
+bool Reader::next(std::vector<std::string>& rec) {
+    rec.clear();
+    // Comment and blank lines at record start.
+    for (;;) {
+        const int c = peek();
+        if (c < 0) return false;
+        if (c == '#') {
+            get();
+            std::string comment;
+            for (int d = get(); d >= 0 && d != '\n'; d = get()) comment += static_cast<char>(d);
+            if (!comment.empty() && comment.back() == '\r') comment.pop_back();
+            comments_.push_back(std::move(comment));
+            ++lineNo_;
+        } else if (c == '\n') {
+            get();
+            ++lineNo_;
+        } else if (c == '\r') {
+            get();
+            if (peek() != '\n') {  // a lone CR ends a record of one empty field
+                recordLine_ = lineNo_++;
+                rec.emplace_back();
+                return true;
             }
-            char ch = text[i];
-            if (quoted) {
-                if (ch == '"') {
-                    if (i + 1 < n && text[i + 1] == '"') {
-                        field += '"';
-                        i += 2;
-                    } else {
-                        quoted = false;
-                        ++i;
-                    }
-                } else {
-                    if (ch == '\n') ++line;
-                    field += ch;
-                    ++i;
-                }
-                continue;
-            }
-            if (ch == '"' && field.empty() && !wasQuoted) {
-                quoted = wasQuoted = true;
-                ++i;
-            } else if (ch == ',') {
-                rec.push_back(field);
-                field.clear();
-                wasQuoted = false;
-                ++i;
-            } else if (ch == '\n' || ch == '\r') {
-                rec.push_back(field);
-                i += (ch == '\r' && i + 1 < n && text[i + 1] == '\n') ? 2 : 1;
-                ++line;
-                break;
-            } else {
-                field += ch;
-                ++i;
-            }
-        }
-        if (!headerDone) {
-            t.header = std::move(rec);
-            headerDone = true;
+            get();
+            ++lineNo_;
         } else {
-            t.rows.push_back(std::move(rec));
-            t.rowLines.push_back(startLine);
+            break;
         }
     }
+    recordLine_ = lineNo_;
+    std::string field;
+    bool quoted = false, wasQuoted = false;
+    for (;;) {
+        const int ch = get();
+        if (ch < 0) {
+            if (quoted)
+                throw InputError("CSV line " + std::to_string(recordLine_), "",
+                                 "unterminated quoted field");
+            rec.push_back(std::move(field));
+            return true;
+        }
+        if (quoted) {
+            if (ch == '"' && peek() == '"') {
+                get();
+                field += '"';
+            } else if (ch == '"') {
+                quoted = false;
+            } else {
+                if (ch == '\n') ++lineNo_;
+                field += static_cast<char>(ch);
+            }
+        } else if (ch == '"' && field.empty() && !wasQuoted) {
+            quoted = wasQuoted = true;
+        } else if (ch == ',') {
+            rec.push_back(std::move(field));
+            field.clear();
+            wasQuoted = false;
+        } else if (ch == '\n' || ch == '\r') {
+            if (ch == '\r' && peek() == '\n') get();
+            rec.push_back(std::move(field));
+            ++lineNo_;
+            return true;
+        } else {
+            field += static_cast<char>(ch);
+        }
+    }
+}
+
+Table parse(const std::string& text, bool hasHeader) {
+    Table t;
+    Reader r{std::string_view(text)};
+    std::vector<std::string> rec;
+    bool headerDone = !hasHeader;
+    while (r.next(rec)) {
+        if (!headerDone) {
+            t.header = rec;
+            headerDone = true;
+        } else {
+            t.rows.push_back(rec);
+            t.rowLines.push_back(r.line());
+        }
+    }
+    t.comments = r.comments();
     return t;
+}
+
+void throwNoDataRows(const std::string& source, bool headerSeen) {
+    throw InputError(source, headerSeen ? "header only" : "empty file",
+                     "holds no data rows: a file needs its header row and at least one data row "
+                     "(nothing was imported)");
 }
 
 std::string escape(const std::string& f) {

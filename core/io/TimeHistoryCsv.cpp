@@ -70,6 +70,7 @@ struct TimeHistoryCsvReader::Impl {
         std::string s;
         if (!std::getline(*in, s)) return false;
         bytesRead += s.size() + 1;
+        if (lineNo == 0 && s.rfind("\xEF\xBB\xBF", 0) == 0) s.erase(0, 3);  // UTF-8 BOM
         if (!s.empty() && s.back() == '\r') s.pop_back();
         out = {++lineNo, s};
         return true;
@@ -106,6 +107,8 @@ struct TimeHistoryCsvReader::Impl {
     void readSetting(int line, const std::string& comment,
                      std::map<std::string, std::string>& unitOf);
     void nameBareColumns(const std::pair<int, std::string>& l, std::vector<std::string>& names);
+    void checkNamedChannels(const std::pair<int, std::string>& l,
+                            const std::vector<std::string>& names) const;
     void assignColumns(const std::pair<int, std::string>& l, const std::vector<std::string>& names,
                        const std::map<std::string, std::string>& unitOf);
     void setTimeScale(const std::vector<std::string>& names,
@@ -164,6 +167,20 @@ void TimeHistoryCsvReader::Impl::nameBareColumns(const std::pair<int, std::strin
                              " value columns");
     names = {"time"};
     names.insert(names.end(), ch.begin(), ch.end());
+}
+
+// A file with a header row names its channels; names given for a bare file must agree with it.
+void TimeHistoryCsvReader::Impl::checkNamedChannels(const std::pair<int, std::string>& l,
+                                                    const std::vector<std::string>& names) const {
+    if (opt.bareChannelNames.empty()) return;
+    std::vector<std::string> values;
+    for (const auto& n : names)
+        if (!isTimeName(n)) values.push_back(n);
+    if (values != opt.bareChannelNames)
+        throw InputError("channel names", csv::joinRow(opt.bareChannelNames),
+                         "contradict the header row of " + source + " line " +
+                             std::to_string(l.first) + " (" + csv::joinRow(values) +
+                             "); channel names are for a bare file (no header row)");
 }
 
 // The time column (at most one) and the value channels with their units.
@@ -249,7 +266,7 @@ void TimeHistoryCsvReader::Impl::readHeader() {
     std::vector<std::string> names;
     bool bare = false;
     for (;;) {
-        if (!rawLine(l)) throw InputError(source, "empty", "has no header row and no data");
+        if (!rawLine(l)) csv::throwNoDataRows(source, false);
         const std::string t = csv::trim(l.second);
         if (t.empty()) continue;
         if (t[0] == '#') {
@@ -264,7 +281,10 @@ void TimeHistoryCsvReader::Impl::readHeader() {
         break;
     }
     columns = static_cast<int>(names.size());
-    if (bare) nameBareColumns(l, names);
+    if (bare)
+        nameBareColumns(l, names);
+    else
+        checkNamedChannels(l, names);
     assignColumns(l, names, unitOf);
     setTimeScale(names, unitOf);
     setSampling();
@@ -320,6 +340,9 @@ TimeHistoryCsvReader::TimeHistoryCsvReader(std::unique_ptr<std::istream> in, std
     impl_->opt = options;
     impl_->totalBytes = totalBytes;
     if (options.chunkFrames == 0) throw InputError("chunk frames", "0", "must be positive");
+    if (!(options.sampleRateHz >= 0) || !std::isfinite(options.sampleRateHz))
+        throw InputError("sample rate [Hz]", numtext::shortest(options.sampleRateHz),
+                         "must be positive (0: the file's)");
     impl_->readHeader();
 }
 
@@ -388,7 +411,7 @@ TimeHistory importAll(TimeHistoryCsvReader& r, const TimeHistoryCsvOptions& opt,
                 throw Cancelled();
         }
     }
-    if (r.framesRead() == 0) throw InputError(source, "no rows", "has no samples");
+    if (r.framesRead() == 0) csv::throwNoDataRows(source, true);
     for (std::size_t c = 0; c < h.channels.size(); ++c) h.channels[c].samples = std::move(data[c]);
     if (!r.sampleRateStated()) h.sampleRateHz = r.fittedSampleRateHz();
     if (progress && !progress(1.0, "read " + std::to_string(r.framesRead()) + " samples"))

@@ -191,7 +191,7 @@ TEST(CsvImport, ValidationErrorsNameRecordFieldValueRuleAndWriteNothing) {
          "specimen,channel,serial,gauge_factor,bridge_type,excitation_V,amplifier_gain,span_m\n",
          "span_m: is not a known column"},
         {CsvEntity::Runs, runsCsv(3).replace(runsCsv(3).find(",5,mV/V"), 7, ",95,mV/V"),
-         "root angle = 95 deg"},
+         "runs CSV line 2 root_angle_deg = 95: |angle| must be below 90 deg"},
         {CsvEntity::Runs, runsCsv(3) + runsCsv(1, "V sweep", 0).substr(runsCsv(1).find('\n') + 1),
          "unique"},
         {CsvEntity::Runs, runsCsv(3).replace(runsCsv(3).find("T08:00:02Z"), 10, "T07:00:02Z"),
@@ -201,7 +201,7 @@ TEST(CsvImport, ValidationErrorsNameRecordFieldValueRuleAndWriteNothing) {
              .replace(sampleStaticPoints().find(",0.4\n"), 5, ",inf\n"),
          "twist_deg = inf"},
         {CsvEntity::Specimens, "code,layup,kind,free_length_mm,chord_mm\nP-9,[0]s,plate,-3,76\n",
-         "free length = -0.003"},
+         "specimens CSV line 2 free_length_mm = -3: must be positive"},
     };
     for (const auto& k : cases) {
         const auto before = exportCsv(c, k.e == CsvEntity::Frame ? CsvEntity::Materials : k.e);
