@@ -576,10 +576,6 @@ std::string frameNameOf(const std::string& source) {
     return base;
 }
 
-}  // namespace
-
-namespace {
-
 // A frame file is one record (the NASA frame format, core/aero/AirfoilFrame.h, small): read whole,
 // its byte-order mark dropped, refused like every import when it holds no data row.
 int importFrame(Connection& c, std::istream& in, const std::string& source) {

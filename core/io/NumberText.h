@@ -5,11 +5,14 @@
 // std::from_chars, which never consult the locale.
 //
 // Writing, one rule per kind of value (docs/database.md, "Numbers in files"):
-//  - values stored as they are (SI columns, JSON, time-history samples): shortest round-trip
-//    text (the fewest digits that read back to the same double: 0.1 is "0.1");
+//  - values stored as they are (SI CSV columns, JSON, time-history samples): significant(v, 17),
+//    as printf("%.17g") in the C locale wrote them before (exact round trip; the bytes of stored
+//    JSON and of the goldens do not change);
 //  - values converted to the lab's units on the way out (mm, g, deg, °C): 15 significant
 //    digits, so that the conversion's last-bit noise does not show (0.28 m/s, not
-//    0.28000000000000003).
+//    0.28000000000000003);
+//  - shortest(v), the fewest digits that read back to the same double (0.1 is "0.1"), for
+//    text that is compared, not stored (messages, the record fingerprints of db/RepoSupport).
 // Reading: decimal text only, '.' as the decimal point, an optional exponent; no hex, no
 // inf/nan, no thousands separators, no surrounding blanks (callers trim first).
 #include <cstdint>

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <sstream>
+
 using namespace flutter;
 
 TEST(Csv, QuotesCommasNewlinesAndCommentsRoundTrip) {
@@ -40,4 +42,39 @@ TEST(Csv, StrictNumbers) {
     EXPECT_THROW(csv::toDouble("", "E"), InputError);
     EXPECT_THROW(csv::toDouble("nan", "E"), InputError);
     EXPECT_THROW(csv::toDouble("1e999", "E"), InputError);
+}
+
+// The streaming reader reads what parse() reads (the same records and lines), from a stream in
+// blocks or from text in memory; a UTF-8 byte-order mark in front is not part of the header.
+TEST(Csv, ReaderStreamsTheRecordsParseReads) {
+    std::string text = "\xEF\xBB\xBF# made by a spreadsheet\r\nname,notes\r\n\r\n";
+    for (int i = 0; i < 20000; ++i)  // well past one 64 KiB block
+        text += "r" + std::to_string(i) + ",\"two\r\nlines, \"\"quoted\"\"\"\r\n";
+    text += "last,";
+    const csv::Table t = csv::parse(text);
+    ASSERT_EQ(t.header, (std::vector<std::string>{"name", "notes"}));
+    ASSERT_EQ(t.rows.size(), 20001u);
+    EXPECT_EQ(t.comments, (std::vector<std::string>{" made by a spreadsheet"}));
+    EXPECT_EQ(t.rows[7][1], "two\r\nlines, \"quoted\"");
+    EXPECT_EQ(t.rowLines[1], 6);  // line 4 holds r0 and its quoted line break
+    EXPECT_EQ(t.rows.back(), (std::vector<std::string>{"last", ""}));
+    std::istringstream in(text);
+    csv::Reader r(in);
+    std::vector<std::string> rec;
+    ASSERT_TRUE(r.next(rec));
+    EXPECT_EQ(rec, t.header);
+    for (size_t i = 0; i < t.rows.size(); ++i) {
+        ASSERT_TRUE(r.next(rec)) << i;
+        EXPECT_EQ(rec, t.rows[i]) << i;
+        EXPECT_EQ(r.line(), t.rowLines[i]) << i;
+    }
+    EXPECT_FALSE(r.next(rec));
+    // A byte-order mark anywhere else is data, and a lone mark is an empty text.
+    EXPECT_EQ(csv::parse("a\n\xEF\xBB\xBF"
+                         "b\n")
+                  .rows.at(0)
+                  .at(0),
+              "\xEF\xBB\xBF"
+              "b");
+    EXPECT_TRUE(csv::parse("\xEF\xBB\xBF").header.empty());
 }

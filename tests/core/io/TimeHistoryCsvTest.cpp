@@ -154,3 +154,68 @@ TEST(TimeHistoryCsv, StreamsInChunksWithProgressAndCancel) {
     std::remove(path.c_str());
     EXPECT_THROW(TimeHistoryCsvReader("/nonexistent/x.csv"), InputError);
 }
+
+namespace {
+const char* const kHeaded = "# sample_rate_hz: 100\n"
+                            "# units: time=s, bending=V, torsion=V\n"
+                            "time,bending,torsion\n"
+                            "0.00,0.5,-1\n"
+                            "0.01,0.25,-2\n"
+                            "0.02,0.125,-3\n";
+std::string crlfWithBom(const std::string& lf) {
+    std::string out = "\xEF\xBB\xBF";
+    for (char ch : lf) {
+        if (ch == '\n') out += '\r';
+        out += ch;
+    }
+    return out;
+}
+}  // namespace
+
+// A file saved on Windows (byte-order mark, CRLF) reads as the LF file: its settings line
+// (the first, behind the mark) is still a setting, and every sample is the same.
+TEST(TimeHistoryCsv, ByteOrderMarkAndCrlfReadAsTheLfFile) {
+    const TimeHistory lf = parseTimeHistoryCsv(kHeaded);
+    const TimeHistory win = parseTimeHistoryCsv(crlfWithBom(kHeaded));
+    EXPECT_EQ(win.sampleRateHz, 100.0);
+    ASSERT_EQ(win.channels.size(), 2u);
+    EXPECT_EQ(win.channels[1].unit, "V");
+    for (size_t c = 0; c < 2; ++c) EXPECT_EQ(win.channels[c].samples, lf.channels[c].samples);
+    EXPECT_TRUE(win.notes.empty());
+}
+
+// Channel names given for a bare file (--channels) must not contradict a header row; the same
+// names are accepted. A rate given in the options must be positive (0 = the file's own).
+TEST(TimeHistoryCsv, OptionsThatContradictTheFileAreRefused) {
+    TimeHistoryCsvOptions o;
+    o.bareChannelNames = {"torsion", "bending"};
+    EXPECT_EQ(expectInputError(kHeaded, o),
+              "channel names = torsion,bending: contradict the header row of time history CSV "
+              "line 3 (bending,torsion); channel names are for a bare file (no header row)");
+    o.bareChannelNames = {"bending"};
+    EXPECT_EQ(expectInputError(kHeaded, o),
+              "channel names = bending: contradict the header row of time history CSV line 3 "
+              "(bending,torsion); channel names are for a bare file (no header row)");
+    o.bareChannelNames = {"bending", "torsion"};
+    EXPECT_EQ(parseTimeHistoryCsv(kHeaded, o).channels.at(1).name, "torsion");
+    for (double rate : {-5.0, -0.0 - 1e-300, std::nan("")}) {
+        TimeHistoryCsvOptions r;
+        r.sampleRateHz = rate;
+        EXPECT_NE(expectInputError(kHeaded, r).find("sample rate [Hz] = "), std::string::npos);
+    }
+    TimeHistoryCsvOptions r;
+    r.sampleRateHz = -5;
+    EXPECT_EQ(expectInputError(kHeaded, r),
+              "sample rate [Hz] = -5: must be positive (0: the file's)");
+}
+
+// The answer of every importer to a file with no data row (docs/database.md, "CSV files").
+TEST(TimeHistoryCsv, EmptyAndHeaderOnlyFilesGetTheImportersOneAnswer) {
+    const std::string rule = "holds no data rows: a file needs its header row and at least one "
+                             "data row (nothing was imported)";
+    for (const char* empty : {"", "\n\n", "# sample_rate_hz: 100\n", "\xEF\xBB\xBF"})
+        EXPECT_EQ(expectInputError(empty), "time history CSV = empty file: " + rule);
+    for (const char* headerOnly :
+         {"# sample_rate_hz: 100\ntime,bending\n", "\xEF\xBB\xBFtime,bending\r\n\r\n"})
+        EXPECT_EQ(expectInputError(headerOnly), "time history CSV = header only: " + rule);
+}
