@@ -11,6 +11,10 @@
 #include "db/StaticTestRepository.h"
 #include "db/VibrationRepository.h"
 
+#include "core/io/NumberText.h"
+
+#include <cmath>
+#include <limits>
 #include <map>
 
 namespace flutter::db {
@@ -28,7 +32,21 @@ std::optional<double> opt(const Json& j, const std::string& what) {
 }
 double num(const Json& o, const std::string& k) { return o.at(k).asNumber(k); }
 std::string str(const Json& o, const std::string& k) { return o.at(k).asString(k); }
-int integer(const Json& o, const std::string& k) { return static_cast<int>(num(o, k)); }
+// A count or sequence number: a JSON number without fraction, within int (6.7 and 1e10 are
+// refused, never truncated or overflowed).
+int integer(const Json& o, const std::string& k) {
+    const double v = num(o, k);
+    if (!(v == std::floor(v) && std::fabs(v) <= std::numeric_limits<int>::max()))
+        throw InputError(k, numtext::shortest(v), "must be an integer within ±2147483647");
+    return static_cast<int>(v);
+}
+// A document id: a whole number >= 0 that a double holds exactly (below 2^53).
+std::int64_t wholeId(const Json& v, const std::string& what) {
+    const double d = v.asNumber(what);
+    if (!(d == std::floor(d) && d >= 0 && d <= 9007199254740992.0))
+        throw InputError(what, numtext::shortest(d), "must be a whole id >= 0 (below 2^53)");
+    return static_cast<std::int64_t>(d);
+}
 // A flag added by format version 2: absent (a version-1 document) reads false.
 bool flag(const Json& o, const std::string& k) {
     const Json& v = o.get(k);
@@ -36,11 +54,11 @@ bool flag(const Json& o, const std::string& k) {
 }
 // A row id in the document: null for none (0).
 Json idJson(std::int64_t id) { return id ? Json(static_cast<double>(id)) : Json(); }
-std::int64_t documentId(const Json& o) { return static_cast<std::int64_t>(num(o, "id")); }
+std::int64_t documentId(const Json& o) { return wholeId(o.at("id"), "id"); }
 // The stored id of a document id (null: none); a dangling reference is refused.
 std::int64_t mapId(const IdMap& m, const Json& v, const char* what) {
     if (v.isNull()) return 0;
-    auto it = m.find(static_cast<std::int64_t>(v.asNumber(what)));
+    auto it = m.find(wholeId(v, what));
     if (it == m.end()) throw InputError(what, v.dump(), "refers to nothing in this document");
     return it->second;
 }

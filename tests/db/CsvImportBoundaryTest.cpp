@@ -10,6 +10,7 @@
 #include "db/Acquisition.h"
 #include "db/Database.h"
 #include "db/LabCsv.h"
+#include "db/SpecimenJson.h"
 #include "db/VibrationCsv.h"
 #include "db/VibrationRepository.h"
 
@@ -390,4 +391,27 @@ TEST(CsvImportBoundary, AMissingRunIsNamed) {
     EXPECT_EQ(refusal([&] { requireStoredRun(d.c, 999); }),
               "run id = 999: run 999 does not exist in this database");
     EXPECT_EQ(count(d.c, "time_histories"), 0);
+}
+
+// A specimen document's counts are integers too: a plies of 6.7 was truncated to 6, and
+// 1e10 overflowed int, before; now each is refused and nothing is stored.
+TEST(CsvImportBoundary, SpecimenJsonCountsAreIntegers) {
+    Db from(CsvEntity::Gauges, "json_from");
+    const std::string doc = exportSpecimenJson(from.c, "P-0290");
+    const std::string plies = "\"plies\": 6";
+    ASSERT_NE(doc.find(plies), std::string::npos) << doc;
+    for (const auto& [typed, message] : std::vector<std::pair<std::string, std::string>>{
+             {"6.7", "plies = 6.7: must be an integer within ±2147483647"},
+             {"1e10", "plies = 1e+10: must be an integer within ±2147483647"},
+             {"06", "JSON text at offset"}}) {
+        Db to(CsvEntity::Specimens, "json_to");
+        std::string bad = doc;
+        bad.replace(bad.find(plies), plies.size(), "\"plies\": " + typed);
+        EXPECT_EQ(refusal([&] { importSpecimenJson(to.c, bad); }).substr(0, message.size()),
+                  message);
+        EXPECT_EQ(count(to.c, "specimens"), 0);
+    }
+    Db to(CsvEntity::Specimens, "json_ok");
+    EXPECT_EQ(importSpecimenJson(to.c, doc), "P-0290");
+    EXPECT_EQ(SpecimenRepository(to.c).find("P-0290")->plies, 6);
 }
