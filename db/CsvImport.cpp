@@ -107,7 +107,7 @@ public:
                                  numtext::integer(hi) + "]");
         return *v;
     }
-    int count(const std::string& col, int fallback) const {
+    int intValue(const std::string& col, int fallback) const {
         return static_cast<int>(integer(col, fallback));
     }
     std::int64_t id(const std::string& col) const {
@@ -235,7 +235,7 @@ structure::Specimen resourcesSpecimen(const Rows& rows) {
     s.kind = structure::specimenKindFromString(rows.required("kind"));
     s.freeLength = rows.num("free_length_m");
     s.chord = rows.num("chord_m");
-    s.plies = rows.count("plies", 0);
+    s.plies = rows.intValue("plies", 0);
     s.fairing = rows.text("fairing", "none");
     if (s.fairing.empty()) s.fairing = "none";
     if (s.hasFairing()) {
@@ -254,7 +254,7 @@ structure::Specimen labSpecimen(const Rows& rows) {
     s.kind = structure::specimenKindFromString(rows.required("kind"));
     s.freeLength = u::mmToM(rows.num("free_length_mm"));
     s.chord = u::mmToM(rows.num("chord_mm"));
-    s.plies = rows.count("plies", 0);
+    s.plies = rows.intValue("plies", 0);
     s.plyMaterial = rows.text("ply_material", s.plyMaterial);
     s.fairing = rows.text("fairing", "none");
     if (s.fairing.empty()) s.fairing = "none";
@@ -336,7 +336,7 @@ std::pair<lab::StaticTest, lab::StaticTestPoint> staticRow(const Rows& rows, int
     if (const std::string k = rows.text("load_kind"); !k.empty())
         t.loadKind = lab::staticLoadKindFromString(k, rows.where("load_kind"));
     lab::StaticTestPoint p;
-    p.sequence = rows.count("point", nextSequence);
+    p.sequence = rows.intValue("point", nextSequence);
     p.load = rows.opt("load_N");
     p.weights = mapOpt(rows.opt("weights_g"), u::gToKg);
     p.pointerLeading = mapOpt(rows.opt("pointer_leading_mm"), u::mmToM);
@@ -403,7 +403,7 @@ int importStaticPoints(Connection& c, Rows& rows, int& simulated) {
 lab::WindTunnelRun runFromRow(const Rows& rows, const std::string& specimenCode) {
     lab::WindTunnelRun w;
     w.specimenCode = specimenCode;
-    w.sequence = rows.count("sequence", -1);
+    w.sequence = rows.intValue("sequence", -1);
     if (w.sequence < 0)
         throw InputError(rows.where("sequence"), rows.text("sequence"), "is required, >= 0");
     w.startedAt = rows.required("started_at");
@@ -552,7 +552,7 @@ int importModeShapes(Connection& c, Rows& rows) {
         for (size_t i = 0; i < t.modes.size(); ++i)
             if (t.modes[i].label == m) k = i;
         if (k == t.modes.size()) {
-            const int n = rows.count("mode", 0);
+            const int n = rows.intValue("mode", 0);
             if (n < 1 || n > static_cast<int>(t.modes.size()))
                 throw InputError(rows.where("mode"), m,
                                  "must be a mode label or number 1.." +
