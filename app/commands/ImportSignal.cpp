@@ -19,9 +19,12 @@ void addOptions(QCommandLineParser& p) {
                      "The FlutterLab database file.");
     p.addOption({"run", "Id of the stored run the record belongs to.", "ID"});
     p.addOption({"sample-rate",
-                 "Sample rate [Hz] (overrides the file's; required for files without one).", "HZ"});
-    p.addOption(
-        {"channels", "Channel names of a bare file (no header row), comma separated.", "NAMES"});
+                 "Sample rate [Hz], > 0 (overrides the file's; required for files without one).",
+                 "HZ"});
+    p.addOption({"channels",
+                 "Channel names of a bare file (no header row), comma separated; a file with a "
+                 "header row is refused when they differ from its names.",
+                 "NAMES"});
     p.addOption(
         {"threshold", "Reduce the run: steady/unsteady amplitude threshold in output units.", "V"});
 }
