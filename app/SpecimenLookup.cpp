@@ -64,8 +64,9 @@ std::string ensureDemoDatabase() {
 SpecimenSource lookupSpecimen(const QString& code, const QString& dbPath) {
     const std::string path = resolveDb(dbPath);
     db::OpenOptions opts;
-    opts.create = false;
-    opts.recoverInterrupted = false;  // a lookup must not touch runs a live session is logging
+    // Analyses only read: a read-only file or folder works, nothing is migrated, and runs a
+    // live session is logging are left alone.
+    opts.readOnly = true;
     db::Database d(path, opts);
     auto s = db::SpecimenRepository(d.connection()).find(code.toStdString());
     if (!s) throw InputError("specimen", code.toStdString(), "is not in the database " + path);
@@ -76,8 +77,9 @@ const laminate::MaterialLibrary& lookupMaterials(const QString& dbPath) {
     if (dbPath.isEmpty()) return laminate::MaterialLibrary::bundled();
     const std::string path = resolveDb(dbPath);
     db::OpenOptions opts;
-    opts.create = false;
-    opts.recoverInterrupted = false;  // a lookup must not touch runs a live session is logging
+    // Analyses only read: a read-only file or folder works, nothing is migrated, and runs a
+    // live session is logging are left alone.
+    opts.readOnly = true;
     db::Database d(path, opts);
     return libraryOf(path, d);
 }

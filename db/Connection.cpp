@@ -1,21 +1,76 @@
 #include "db/Connection.h"
 
+#include <cctype>
+#include <cstring>
+#include <unistd.h>
+
 namespace flutter::db {
+
+namespace {
+// `path` as an absolute file: URI (RFC 3986 path characters; '%', '?' and '#' escaped), so
+// that query parameters such as immutable=1 can follow it.
+std::string fileUri(const std::string& path) {
+    std::string abs = path;
+    if (abs.empty() || abs[0] != '/') {
+        char buf[4096];
+        if (::getcwd(buf, sizeof buf)) abs = std::string(buf) + "/" + path;
+    }
+    static const char hex[] = "0123456789ABCDEF";
+    std::string out = "file://";
+    for (unsigned char ch : abs) {
+        const bool plain = std::isalnum(ch) || std::strchr("/-._~!$&'()*+,;=:@", ch) != nullptr;
+        if (plain && ch != 0) {
+            out += static_cast<char>(ch);
+        } else {
+            out += '%';
+            out += hex[ch >> 4];
+            out += hex[ch & 0xF];
+        }
+    }
+    return out;
+}
+}  // namespace
 
 Connection::Connection(const std::string& path, bool create, int busyTimeoutMs, bool wal)
     : path_(path), owner_(std::this_thread::get_id()) {
-    int flags = SQLITE_OPEN_READWRITE | SQLITE_OPEN_NOMUTEX | (create ? SQLITE_OPEN_CREATE : 0);
-    if (sqlite3_open_v2(path.c_str(), &db_, flags, nullptr) != SQLITE_OK) {
+    open(path, SQLITE_OPEN_READWRITE | SQLITE_OPEN_NOMUTEX | (create ? SQLITE_OPEN_CREATE : 0),
+         busyTimeoutMs);
+    try {
+        if (wal) enableWal();
+    } catch (...) {
+        sqlite3_close(db_);
+        db_ = nullptr;
+        throw;
+    }
+}
+
+Connection::Connection(const std::string& path, Access access, int busyTimeoutMs)
+    : path_(path), owner_(std::this_thread::get_id()), access_(access) {
+    switch (access) {
+    case Access::ReadWrite:
+        open(path, SQLITE_OPEN_READWRITE | SQLITE_OPEN_NOMUTEX, busyTimeoutMs);
+        break;
+    case Access::ReadOnly:
+        open(path, SQLITE_OPEN_READONLY | SQLITE_OPEN_NOMUTEX, busyTimeoutMs);
+        break;
+    case Access::Immutable:
+        open(fileUri(path) + "?immutable=1",
+             SQLITE_OPEN_READONLY | SQLITE_OPEN_URI | SQLITE_OPEN_NOMUTEX, busyTimeoutMs);
+        break;
+    }
+}
+
+void Connection::open(const std::string& name, int flags, int busyTimeoutMs) {
+    if (sqlite3_open_v2(name.c_str(), &db_, flags, nullptr) != SQLITE_OK) {
         std::string msg = db_ ? sqlite3_errmsg(db_) : "out of memory";
         sqlite3_close(db_);
         db_ = nullptr;
-        throw DbError("cannot open database '" + path + "': " + msg);
+        throw DbError("cannot open database '" + path_ + "': " + msg);
     }
     sqlite3_extended_result_codes(db_, 1);
     sqlite3_busy_timeout(db_, busyTimeoutMs);
     try {
         exec("PRAGMA foreign_keys=ON");
-        if (wal) enableWal();
     } catch (...) {
         sqlite3_close(db_);
         db_ = nullptr;

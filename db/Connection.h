@@ -16,6 +16,15 @@ public:
     explicit DbError(const std::string& what) : std::runtime_error(what) {}
 };
 
+// How a connection may touch the file (docs/database.md, "Opening").
+enum class Access {
+    ReadWrite,  // read and write (created when the constructor's `create` says so)
+    ReadOnly,   // SQLITE_OPEN_READONLY: never writes the database file (a WAL file's readers
+                // may still create the -shm and -wal sidecars in a writable folder)
+    Immutable,  // a file: URI with immutable=1: no locks, no sidecars, the file read as it is;
+                // only for a file nobody can change (a read-only folder, no -wal holding pages)
+};
+
 // RAII owner of one sqlite3 connection. One connection per thread: every statement checks
 // that it runs on the thread that opened the connection.
 // Opens with foreign_keys=ON, a busy timeout and (unless wal=false) journal_mode=WAL.
@@ -23,6 +32,9 @@ class Connection {
 public:
     explicit Connection(const std::string& path, bool create = true, int busyTimeoutMs = 5000,
                         bool wal = true);
+    // Opens an existing file with `access`; never creates it and never changes its journal
+    // mode (Access::ReadWrite here is an existing file opened without enabling WAL).
+    Connection(const std::string& path, Access access, int busyTimeoutMs = 5000);
     ~Connection();
     Connection(const Connection&) = delete;
     Connection& operator=(const Connection&) = delete;
@@ -41,11 +53,14 @@ public:
     void checkThread() const;
     // "path: message" for the last error.
     std::string error(const std::string& context) const;
+    Access access() const { return access_; }
 
 private:
+    void open(const std::string& name, int flags, int busyTimeoutMs);
     sqlite3* db_ = nullptr;
     std::string path_;
     std::thread::id owner_;
+    Access access_ = Access::ReadWrite;
 };
 
 // A prepared statement. Parameters are bound by 1-based index; bindAll binds them in order.

@@ -4,17 +4,24 @@
 #include "core/io/Csv.h"
 #include "core/io/NumberText.h"
 #include "db/AirfoilRepository.h"
+#include "db/ExportFolder.h"
 #include "db/GaugeRepository.h"
 #include "db/LabCsv.h"
 #include "db/MaterialRepository.h"
 #include "db/RunRepository.h"
 #include "db/SeriesRepository.h"
+#include "db/SpecimenJson.h"
 #include "db/SpecimenRepository.h"
 #include "db/StaticTestRepository.h"
 #include "db/VibrationRepository.h"
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
+#include <filesystem>
 #include <optional>
+#include <set>
+#include <unistd.h>
 
 namespace flutter::db {
 
@@ -301,6 +308,152 @@ std::string exportFrameCsv(Connection& c, const std::string& name) {
     auto f = AirfoilRepository(c).frame(name);
     if (!f) throw InputError("airfoil frame", name, "is not in the database");
     return aero::formatAirfoilFrame(*f);
+}
+
+namespace {
+constexpr char kHex[] = "0123456789ABCDEF";
+bool plainByte(unsigned char ch) {
+    return (ch >= 'A' && ch <= 'Z') || (ch >= 'a' && ch <= 'z') || (ch >= '0' && ch <= '9') ||
+           ch == '-';
+}
+int hexValue(char ch) {
+    if (ch >= '0' && ch <= '9') return ch - '0';
+    if (ch >= 'A' && ch <= 'F') return ch - 'A' + 10;
+    return -1;  // lower-case hex is never written, so never read: one spelling per name
+}
+std::string fnv1a64Hex(const std::string& s) {
+    std::uint64_t h = 0xcbf29ce484222325ull;
+    for (unsigned char ch : s) h = (h ^ ch) * 0x100000001b3ull;
+    std::string out(16, '0');
+    for (int i = 15; i >= 0; --i, h >>= 4) out[static_cast<std::size_t>(i)] = kHex[h & 0xF];
+    return out;
+}
+}  // namespace
+
+std::string exportName(const std::string& name) {
+    std::string out;
+    for (unsigned char ch : name) {
+        if (plainByte(ch)) {
+            out += static_cast<char>(ch);
+        } else {
+            out += '%';
+            out += kHex[ch >> 4];
+            out += kHex[ch & 0xF];
+        }
+    }
+    if (out.size() <= kMaxExportNameBytes) return out;
+    std::size_t cut = kMaxExportNameBytes - 17;  // room for '~' and the hash
+    while (cut > 0 && (out[cut - 1] == '%' || (cut > 1 && out[cut - 2] == '%'))) --cut;
+    return out.substr(0, cut) + "~" + fnv1a64Hex(name);
+}
+
+std::optional<std::string> decodeExportName(const std::string& stem) {
+    std::string out;
+    for (std::size_t i = 0; i < stem.size(); ++i) {
+        const auto ch = static_cast<unsigned char>(stem[i]);
+        if (plainByte(ch)) {
+            out += stem[i];
+            continue;
+        }
+        if (ch != '%' || i + 2 >= stem.size()) return {};
+        const int hi = hexValue(stem[i + 1]), lo = hexValue(stem[i + 2]);
+        if (hi < 0 || lo < 0) return {};
+        const auto byte = static_cast<unsigned char>(hi * 16 + lo);
+        if (plainByte(byte)) return {};  // never encoded: not an exportName()
+        out += static_cast<char>(byte);
+        i += 2;
+    }
+    return out;
+}
+
+namespace {
+namespace fs = std::filesystem;
+
+void writeWhole(const fs::path& path, const std::string& text) {
+    std::FILE* f = std::fopen(path.c_str(), "wbx");  // x: never an existing file
+    auto fail = [&](int e) {
+        throw DbError("cannot write '" + path.string() + "': " + std::strerror(e));
+    };
+    if (!f) fail(errno);
+    const bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size() &&
+                    std::fflush(f) == 0 && ::fsync(::fileno(f)) == 0;
+    const int e = errno;
+    if (std::fclose(f) != 0 || !ok) fail(ok ? errno : e);
+}
+
+// The export folder being written: its files go into the temporary folder, each name once.
+struct PartialFolder {
+    fs::path target, tmp;
+    std::set<std::string> names;
+    std::vector<std::string> written;
+    void add(const std::string& name, const std::string& text, const std::string& record) {
+        if (!names.insert(name).second)
+            throw DbError("export: two records give the file name '" + name + "' (the last is " +
+                          record + "); nothing was exported");
+        writeWhole(tmp / name, text);
+        written.push_back((target / name).string());
+    }
+};
+
+fs::path checkedTarget(const std::string& outDir) {
+    if (outDir.empty()) throw InputError("export folder", "", "must name a folder");
+    fs::path target = fs::path(outDir).lexically_normal();
+    if (!target.has_filename()) target = target.parent_path();  // "dir/" names "dir"
+    if (target.empty() || target.filename() == "." || target.filename() == "..")
+        throw InputError("export folder", outDir, "must name a folder by its name");
+    std::error_code ec;
+    const auto st = fs::symlink_status(target, ec);
+    if (fs::exists(st)) {
+        if (!fs::is_directory(st))
+            throw InputError("export folder", outDir, "exists and is not a folder");
+        if (!fs::is_empty(target, ec))
+            throw InputError("export folder", outDir,
+                             "exists and is not empty; an export is written whole into a new or "
+                             "empty folder, never merged with other files");
+    }
+    return target;
+}
+
+void writeDocuments(Connection& c, PartialFolder& f, const std::optional<std::string>& only) {
+    if (only) {
+        f.add("specimen_" + exportName(*only) + ".json", exportSpecimenJson(c, *only),
+              "specimen " + *only);
+        return;
+    }
+    for (auto e : allCsvEntities())
+        if (e != CsvEntity::Frame) f.add(toString(e) + ".csv", exportCsv(c, e), toString(e));
+    for (const auto& name : AirfoilRepository(c).frameNames())
+        f.add("frame_" + exportName(name) + ".csv", exportFrameCsv(c, name), "frame " + name);
+    for (const auto& s : SpecimenRepository(c).all())
+        f.add("specimen_" + exportName(s.code) + ".json", exportSpecimenJson(c, s.code),
+              "specimen " + s.code);
+}
+}  // namespace
+
+std::vector<std::string> exportFolder(Connection& c, const std::string& outDir,
+                                      const std::optional<std::string>& specimen) {
+    PartialFolder f;
+    f.target = checkedTarget(outDir);
+    const fs::path parent = f.target.has_parent_path() ? f.target.parent_path() : fs::path(".");
+    std::error_code ec;
+    fs::create_directories(parent, ec);
+    if (ec) throw DbError("cannot create folder '" + parent.string() + "': " + ec.message());
+    f.tmp =
+        parent / ("." + f.target.filename().string() + ".partial-" + std::to_string(::getpid()));
+    fs::remove_all(f.tmp, ec);
+    if (!fs::create_directory(f.tmp, ec))
+        throw DbError("cannot create folder '" + f.tmp.string() + "': " + ec.message());
+    try {
+        writeDocuments(c, f, specimen);
+        // rename(2) onto an absent or empty folder: the export appears complete or not at all.
+        if (std::rename(f.tmp.c_str(), f.target.c_str()) != 0)
+            throw DbError("cannot move the export to '" + f.target.string() +
+                          "': " + std::strerror(errno));
+    } catch (...) {
+        fs::remove_all(f.tmp, ec);
+        throw;
+    }
+    return f.written;
 }
 
 }  // namespace flutter::db

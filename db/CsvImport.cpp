@@ -6,6 +6,7 @@
 #include "core/laminate/Material.h"
 #include "core/structure/Specimen.h"
 #include "db/AirfoilRepository.h"
+#include "db/ExportFolder.h"
 #include "db/GaugeRepository.h"
 #include "db/LabCsv.h"
 #include "db/MaterialRepository.h"
@@ -388,8 +389,12 @@ int importModeShapes(Connection& c, const std::string& text, const std::string& 
 
 std::string frameNameOf(const std::string& source) {
     std::string base = source.substr(source.find_last_of('/') + 1);
-    if (base.rfind("frame_", 0) == 0 && base.size() > 10 && base.substr(base.size() - 4) == ".csv")
-        return base.substr(6, base.size() - 10);
+    if (base.rfind("frame_", 0) == 0 && base.size() > 10 &&
+        base.substr(base.size() - 4) == ".csv") {
+        // `db export` writes frame_<exportName(name)>.csv (db/ExportFolder.h)
+        const std::string stem = base.substr(6, base.size() - 10);
+        return decodeExportName(stem).value_or(stem);
+    }
     if (auto dot = base.rfind('.'); dot != std::string::npos) return base.substr(0, dot);
     return base;
 }

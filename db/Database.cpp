@@ -9,7 +9,9 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <fcntl.h>
 #include <fstream>
+#include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -95,43 +97,26 @@ int refuseForeign(Connection& c, std::uint64_t fileSize, std::uint64_t quickChec
 
 }  // namespace
 
-int inspectDatabaseFile(const std::string& path, std::uint64_t quickCheckLimitBytes) {
+int inspectDatabaseFile(const std::string& path, std::uint64_t quickCheckLimitBytes,
+                        Access access) {
     if (!fileExists(path)) throw DbError("'" + path + "' does not exist");
     const std::uint64_t size = checkHeader(path);
-    Connection c(path, false, 5000, false);
+    Connection c(path, access);
     return refuseForeign(c, size, quickCheckLimitBytes);
 }
 
-// Runs before the connection exists: decides whether the file is new and refuses foreign,
-// newer or corrupt files without writing to them. An absent or 0-byte file is new.
-bool Database::preflight(const std::string& path, const OpenOptions& o) {
-    struct stat st {};
-    const bool exists = ::stat(path.c_str(), &st) == 0;
-    if (!exists || st.st_size == 0) {
-        if (!o.create)
-            throw DbError("'" + path + "' " + (exists ? "is an empty file" : "does not exist") +
-                          ", not a FlutterLab database");
-        return true;
-    }
-    const int v = inspectDatabaseFile(path, o.quickCheckLimitBytes);
-    if (v < kLatestSchemaVersion && !o.migrate)
-        throw DbError("'" + path + "' has schema version " + std::to_string(v) + " (latest " +
-                      std::to_string(kLatestSchemaVersion) + "); run `flutterlab db migrate --db " +
-                      path + "`");
-    return false;
-}
-
-Database::Database(const std::string& path, const OpenOptions& o)
-    : isNew_(preflight(path, o)), conn_(path, isNew_, o.busyTimeoutMs, false) {
-    // Large pages for a new file (settable only before the first write): time histories are
-    // BLOBs of megabytes, stored in page-sized overflow chunks.
-    if (isNew_) conn_.exec("PRAGMA page_size=32768");
-    conn_.enableWal();
-    migratedFrom_ = migrateTo(conn_);
-    if (o.recoverInterrupted) interrupted_ = RunRepository(conn_).abortInterrupted();
-}
-
 namespace {
+std::string folderOf(const std::string& path) {
+    const auto slash = path.find_last_of('/');
+    if (slash == std::string::npos) return ".";
+    return slash == 0 ? "/" : path.substr(0, slash);
+}
+
+std::uint64_t sizeOrZero(const std::string& path) {
+    struct stat st {};
+    return ::stat(path.c_str(), &st) == 0 ? static_cast<std::uint64_t>(st.st_size) : 0;
+}
+
 bool sameFile(const std::string& a, const std::string& b) {
     struct stat sa {
     }, sb{};
@@ -141,7 +126,113 @@ bool sameFile(const std::string& a, const std::string& b) {
 void removeWithSidecars(const std::string& p) {
     for (const char* ext : {"", "-wal", "-shm", "-journal"}) std::remove((p + ext).c_str());
 }
+
+// Holds an exclusive flock on a folder (the creators of a database in it take turns).
+class FolderLock {
+public:
+    FolderLock(const std::string& path, const std::string& dir, int timeoutMs)
+        : fd_(::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC)) {
+        if (fd_ < 0)
+            throw DbError("cannot create database '" + path + "': folder '" + dir +
+                          "': " + std::strerror(errno));
+        for (int waited = 0; ::flock(fd_, LOCK_EX | LOCK_NB) != 0; waited += 5) {
+            if (errno != EWOULDBLOCK && errno != EINTR) {
+                const int e = errno;
+                ::close(fd_);
+                throw DbError("cannot create database '" + path + "': locking folder '" + dir +
+                              "': " + std::strerror(e));
+            }
+            if (waited >= timeoutMs) {
+                ::close(fd_);
+                throw DbError("cannot create database '" + path +
+                              "': another process kept "
+                              "creating it for longer than the busy timeout");
+            }
+            ::usleep(5000);
+        }
+    }
+    ~FolderLock() {
+        ::flock(fd_, LOCK_UN);
+        ::close(fd_);
+    }
+    FolderLock(const FolderLock&) = delete;
+    FolderLock& operator=(const FolderLock&) = delete;
+
+private:
+    int fd_;
+};
+
+// Builds a new database at `path` atomically (docs/database.md, "Opening"): in a temporary
+// file beside it (large pages, migrated 0 → latest, WAL), renamed into place, all under the
+// folder's lock. Returns false when another process created the file meanwhile.
+bool createAtomically(const std::string& path, int busyTimeoutMs) {
+    const FolderLock lock(path, folderOf(path), busyTimeoutMs);
+    if (sizeOrZero(path) > 0) return false;  // the other creator finished first
+    static int serial = 0;
+    const std::string tmp =
+        path + ".creating-" + std::to_string(::getpid()) + "-" + std::to_string(++serial);
+    removeWithSidecars(tmp);
+    try {
+        Connection c(tmp, true, busyTimeoutMs, false);
+        // Large pages (settable only before the first write): time histories are BLOBs of
+        // megabytes, stored in page-sized overflow chunks.
+        c.exec("PRAGMA page_size=32768");
+        migrateTo(c);
+        c.enableWal();
+    } catch (...) {
+        removeWithSidecars(tmp);
+        throw;
+    }
+    if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+        const int e = errno;
+        removeWithSidecars(tmp);
+        throw DbError("cannot create database '" + path + "': " + std::strerror(e));
+    }
+    return true;
+}
 }  // namespace
+
+Access readOnlyAccess(const std::string& path) {
+    if (::access(folderOf(path).c_str(), W_OK) == 0) return Access::ReadOnly;
+    if (sizeOrZero(path + "-wal") > 0 || sizeOrZero(path + "-journal") > 0) return Access::ReadOnly;
+    return Access::Immutable;
+}
+
+Access Database::accessFor(const std::string& path, const OpenOptions& o) {
+    return o.readOnly ? readOnlyAccess(path) : Access::ReadWrite;
+}
+
+// Runs before the connection exists: creates an absent or 0-byte file (when allowed) and
+// refuses foreign, newer or corrupt files without writing to them. True when this process
+// created the file.
+bool Database::preflight(const std::string& path, const OpenOptions& o) {
+    struct stat st {};
+    const bool exists = ::stat(path.c_str(), &st) == 0;
+    if (!exists || st.st_size == 0) {
+        if (!o.create || o.readOnly)
+            throw DbError("'" + path + "' " + (exists ? "is an empty file" : "does not exist") +
+                          ", not a FlutterLab database");
+        if (createAtomically(path, o.busyTimeoutMs)) return true;
+    }
+    const int v = inspectDatabaseFile(path, o.quickCheckLimitBytes, accessFor(path, o));
+    if (v < kLatestSchemaVersion && (!o.migrate || o.readOnly))
+        throw DbError("'" + path + "' has schema version " + std::to_string(v) + " (latest " +
+                      std::to_string(kLatestSchemaVersion) + ")" +
+                      (o.readOnly ? " and is opened read-only here, which never migrates" : "") +
+                      "; run `flutterlab db migrate --db " + path + "`");
+    return false;
+}
+
+Database::Database(const std::string& path, const OpenOptions& o)
+    : created_(preflight(path, o)), conn_(path, accessFor(path, o), o.busyTimeoutMs) {
+    if (o.readOnly) {
+        migratedFrom_ = conn_.userVersion();
+        return;
+    }
+    conn_.enableWal();
+    migratedFrom_ = created_ ? 0 : migrateTo(conn_);
+    if (o.recoverInterrupted) interrupted_ = RunRepository(conn_).abortInterrupted();
+}
 
 void saveCopy(Database& db, const std::string& destination) {
     if (destination.empty()) throw InputError("copy destination", "", "must name a file");
@@ -181,8 +272,9 @@ void saveCopy(Database& db, const std::string& destination) {
 CheckReport checkDatabase(const std::string& path) {
     CheckReport r;
     r.latestVersion = kLatestSchemaVersion;
-    r.schemaVersion = inspectDatabaseFile(path);
-    Connection c(path, false, 5000, false);
+    const Access access = readOnlyAccess(path);
+    r.schemaVersion = inspectDatabaseFile(path, ~0ull, access);
+    Connection c(path, access);
     {
         Statement st(c, "PRAGMA integrity_check(20)");
         std::string all;

@@ -16,19 +16,33 @@ struct OpenOptions {
     // PRAGMA quick_check (reads every page) runs on opening files up to this size; larger
     // files get the header and schema checks only (db check always runs integrity_check).
     std::uint64_t quickCheckLimitBytes = 64ull << 20;
+    // For commands that only read (analyze, report, db check, db export): the file is opened
+    // with readOnlyAccess(path) and never written: no creation, no migration (an older schema
+    // is refused naming `flutterlab db migrate`), no recovery of interrupted runs, no change of
+    // journal mode. `create`, `migrate` and `recoverInterrupted` are then ignored.
+    bool readOnly = false;
 };
 
+// How a read-only opening reads `path`: Access::Immutable when its folder is not writable
+// and neither a -wal file holding pages nor a rollback -journal lies beside it (nobody can be
+// changing the file), else Access::ReadOnly (SQLITE_OPEN_READONLY, which sees the pages of a
+// live writer's -wal file).
+Access readOnlyAccess(const std::string& path);
+
 // An open FlutterLab database (one per thread). An absent or 0-byte file becomes a new
-// database (when create). Opening refuses, with DbError and without
-// writing to the file: a file that is not an SQLite database (empty, truncated, zero-filled,
-// random bytes), an SQLite database that is not FlutterLab's (application_id), one written by a
-// newer program (user_version > kLatestSchemaVersion), one shorter than its header's page
-// count (truncated) and one that fails PRAGMA quick_check.
+// database (when create), atomically: it is built in a temporary file beside `path` and
+// renamed into place under an exclusive lock on the folder, so that processes creating the
+// same file at once wait for each other and all open the one complete file. Opening refuses, with
+// DbError and without writing to the file: a file that is not an SQLite database (empty, truncated,
+// zero-filled, random bytes), an SQLite database that is not FlutterLab's (application_id), one
+// written by a newer program (user_version > kLatestSchemaVersion), one shorter than its header's
+// page count (truncated) and one that fails PRAGMA quick_check.
 class Database {
 public:
     explicit Database(const std::string& path, const OpenOptions& options = {});
 
     Connection& connection() { return conn_; }
+    bool readOnly() const { return conn_.access() != Access::ReadWrite; }
     const std::string& path() const { return conn_.path(); }
     int schemaVersion() { return conn_.userVersion(); }
     int migratedFrom() const { return migratedFrom_; }    // version found on opening
@@ -36,7 +50,8 @@ public:
 
 private:
     static bool preflight(const std::string& path, const OpenOptions& o);
-    bool isNew_;
+    static Access accessFor(const std::string& path, const OpenOptions& o);
+    bool created_;  // this process built the file (migrated from 0)
     Connection conn_;
     int migratedFrom_ = 0;
     int interrupted_ = 0;
@@ -62,12 +77,15 @@ struct CheckReport {
     // when the schema is the latest.
     std::vector<std::pair<std::string, std::string>> invalidRecords;
 };
-// Full check (integrity_check, foreign_key_check, row counts); never writes or migrates.
+// Full check (integrity_check, foreign_key_check, row counts); never writes or migrates (the
+// file is read with readOnlyAccess(path)).
 // Throws DbError for files refused as above (except an older schema, which is reported).
 CheckReport checkDatabase(const std::string& path);
 
 // Throws DbError unless `path` looks like a FlutterLab database that this program may open
-// (the refusal checks above, nothing written). Returns its schema version.
-int inspectDatabaseFile(const std::string& path, std::uint64_t quickCheckLimitBytes = ~0ull);
+// (the refusal checks above, nothing written), reading it with `access`. Returns its schema
+// version.
+int inspectDatabaseFile(const std::string& path, std::uint64_t quickCheckLimitBytes = ~0ull,
+                        Access access = Access::ReadWrite);
 
 }  // namespace flutter::db

@@ -20,7 +20,7 @@ namespace {
 
 int runReport(const QStringList& args) {
     QCommandLineParser p;
-    p.addOption({"db", "The database file (opened read-mostly: never created).", "FILE"});
+    p.addOption({"db", "The database file (opened read-only: never created or migrated).", "FILE"});
     p.addOption({"series", "Report on this test series.", "NAME"});
     p.addOption({"specimen", "Report on this specimen and all its tests.", "CODE"});
     p.addOption({"format", "pdf, html or csv (csv: one file per table, named from --out).",
@@ -55,7 +55,7 @@ int runReport(const QStringList& args) {
     ctx.databaseLabel = QFileInfo(path).fileName();
     ctx.databaseSha256 = ui::sha256OfFile(path);  // the file as given, before opening it
     db::OpenOptions o;
-    o.create = false;
+    o.readOnly = true;  // a report only reads: never migrates, works in a read-only folder
     db::Database database(path.toStdString(), o);
     const ui::ReportSelection sel{p.isSet("series") ? ui::ReportScope::Series
                                                     : ui::ReportScope::Specimen,
