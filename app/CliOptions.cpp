@@ -49,7 +49,20 @@ int optionalInt(const QCommandLineParser& p, const QString& option, int fallback
     return v;
 }
 
-std::vector<double> parseRange(const QString& text, const QString& option) {
+int optionalCount(const QCommandLineParser& p, const QString& option, int fallback, int min,
+                  int max) {
+    if (!p.isSet(option)) return fallback;
+    const QString text = p.value(option);
+    bool ok = false;
+    const int v = text.toInt(&ok);
+    if (!ok || v < min || v > max)  // also "1e9" or 2^40: past the cap, never parsed as work
+        throw UsageError(("--" + option + " = '" + text + "': must be an integer from " +
+                          QString::number(min) + " to " + QString::number(max) + " (the cap)")
+                             .toStdString());
+    return v;
+}
+
+std::vector<double> parseRange(const QString& text, const QString& option, long maxPoints) {
     const QStringList parts = text.split(':');
     if (parts.size() == 1) return {toNumber(parts[0], option)};
     if (parts.size() != 3)
@@ -60,10 +73,20 @@ std::vector<double> parseRange(const QString& text, const QString& option) {
     if (!(s > 0) || b < a)
         throw UsageError(
             ("--" + option + " = '" + text + "': needs STEP > 0 and B >= A").toStdString());
+    // Counted in floating point before any point is made: (B - A)/STEP may exceed every
+    // integer type (0:1e300:1), which a cast would wrap into an empty range.
+    const double count = std::floor((b - a) / s + 1e-9) + 1;
+    if (!(count <= static_cast<double>(maxPoints)))
+        throw UsageError(("--" + option + " = '" + text + "': gives " + QString::number(count) +
+                          " points, more than the cap of " + QString::number(maxPoints))
+                             .toStdString());
+    if (count > 1 && a + s == a)
+        throw UsageError(("--" + option + " = '" + text +
+                          "': STEP is too small to change A (the points would repeat)")
+                             .toStdString());
     std::vector<double> v;
-    const long n = static_cast<long>(std::floor((b - a) / s + 1e-9));
-    if (n > 100000) throw UsageError(("--" + option + ": more than 100000 points").toStdString());
-    for (long i = 0; i <= n; ++i) v.push_back(a + i * s);
+    const long n = static_cast<long>(count);
+    for (long i = 0; i < n; ++i) v.push_back(a + i * s);
     return v;
 }
 

@@ -35,8 +35,20 @@ bool parseArgs(QCommandLineParser& parser, const QStringList& args, const QStrin
 double requireDouble(const QCommandLineParser& p, const QString& option);
 double optionalDouble(const QCommandLineParser& p, const QString& option, double fallback);
 int optionalInt(const QCommandLineParser& p, const QString& option, int fallback);
+// An integer option that sizes work (grid points, steps, cycles): within [min, max], where max is
+// the option's cap (docs/cli/aeroelastic.md, "Caps"); UsageError naming the option, the value
+// and the bounds otherwise.
+int optionalCount(const QCommandLineParser& p, const QString& option, int fallback, int min,
+                  int max);
+// The cap on the points of a range option, unless a command states a smaller one (each point
+// is at least one nonlinear solve; docs/cli/aeroelastic.md, "Caps").
+inline constexpr long kMaxRangePoints = 10000;
 // "A:B:STEP" → values A, A+STEP, ... ≤ B (inclusive within 1e-9·STEP); a single number → {A}.
-std::vector<double> parseRange(const QString& text, const QString& option);
+// UsageError when the range would give more than maxPoints points (counted before any is
+// made, so `0:1e300:1` is refused, never an empty list) or when STEP is too small to change
+// A or B (points that would all be the same number).
+std::vector<double> parseRange(const QString& text, const QString& option,
+                               long maxPoints = kMaxRangePoints);
 
 // `--frames A B C --static D E` → `--frames A --frames B --frames C --static D --static E`,
 // so that QCommandLineParser sees one value per occurrence of a multi-valued option.

@@ -21,11 +21,13 @@ int runDivergenceSimple(const QStringList& args) {
                    "Simplified nonlinear divergence (thesis 2.10, (2-74)-(2-80), Figure 5)."))
         return 0;
     const double as = units::degToRad(optionalDouble(p, "stall-angle-deg", 8));
+    // Caps (docs/cli/aeroelastic.md, "Caps"): one curve per root angle, each of --points Q~.
     std::vector<double> roots = parseRange(
-        p.isSet("root-angles-deg") ? p.value("root-angles-deg") : "0:4:1", "root-angles-deg");
+        p.isSet("root-angles-deg") ? p.value("root-angles-deg") : "0:4:1", "root-angles-deg", 100);
+    const int points = optionalCount(p, "points", 61, 2, 10001);
     for (double& a : roots) a = units::degToRad(a);
-    const auto curves = aeroelastic::simplifiedDivergenceCurves(
-        roots, as, optionalDouble(p, "q-max", 3.0), optionalInt(p, "points", 61));
+    const auto curves =
+        aeroelastic::simplifiedDivergenceCurves(roots, as, optionalDouble(p, "q-max", 3.0), points);
     if (p.isSet("json")) {
         QJsonArray cs;
         for (const auto& c : curves) {

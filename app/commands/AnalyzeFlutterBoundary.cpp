@@ -21,6 +21,9 @@ int runBoundary(const QStringList& args) {
     if (!parseArgs(p, args, "Nonlinear flutter boundary versus root angle (thesis Figure 20)."))
         return 0;
     if (!p.isSet("root-angles-deg")) throw UsageError("--root-angles-deg is required");
+    // Cap (docs/cli/aeroelastic.md, "Caps"): each angle is a harmonic-balance solve, checked
+    // before the model is built.
+    parseRange(p.value("root-angles-deg"), "root-angles-deg", 1000);
     const auto m = aeroelasticModelFromOptions(p);
     aeroelastic::FlutterBoundaryOptions o;
     o.amplitude = units::degToRad(optionalDouble(p, "amplitude-deg", 0.05));

@@ -37,7 +37,8 @@ void addOptions(QCommandLineParser& p) {
 // The amplitudes of the line: tip twists [rad] (given in degrees) or tip deflections [m].
 std::vector<double> amplitudes(const QCommandLineParser& p, bool twist) {
     const QString option = twist ? "twist-amplitude-deg" : "bending-amplitude-m";
-    std::vector<double> amps = parseRange(p.value(option), option);
+    // Cap (docs/cli/aeroelastic.md, "Caps"): each amplitude is a harmonic-balance solve.
+    std::vector<double> amps = parseRange(p.value(option), option, 1000);
     for (double& a : amps) {
         if (a == 0) throw InputError(option.toStdString(), "0", "the amplitude must be non-zero");
         if (twist) a = units::degToRad(a);
@@ -97,9 +98,9 @@ int runLco(const QStringList& args) {
         throw UsageError("give exactly one of --root-angle-deg, --velocity");
     if (p.isSet("twist-amplitude-deg") == p.isSet("bending-amplitude-m"))
         throw UsageError("give exactly one of --twist-amplitude-deg, --bending-amplitude-m");
-    const auto m = aeroelasticModelFromOptions(p);
     const bool twist = p.isSet("twist-amplitude-deg");
-    const std::vector<double> amps = amplitudes(p, twist);
+    const std::vector<double> amps = amplitudes(p, twist);  // capped before the model is built
+    const auto m = aeroelasticModelFromOptions(p);
     const LcoLine line =
         p.isSet("velocity") ? LcoLine::ConstantVelocity : LcoLine::ConstantRootAngle;
     const double fixed = line == LcoLine::ConstantVelocity

@@ -29,6 +29,9 @@ int runLoop(const QStringList& args) {
     if (!parseArgs(p, args, "Predicted dynamic-stall loop of a 2-D frame and its loop error."))
         return 0;
     if (!p.isSet("frame")) throw UsageError("--frame is required");
+    // Caps (docs/cli/aeroelastic.md, "Caps"), checked before the frame is read.
+    const int steps = optionalCount(p, "points", 720, 720, 100000);
+    const int cycles = optionalCount(p, "cycles", 6, 1, 100);
     const QString method = p.value("method");
     if (method != "tm" && method != "hb") throw UsageError("--method must be tm or hb");
     const auto frame = aero::readAirfoilFrame(p.value("frame").toStdString());
@@ -36,11 +39,8 @@ int runLoop(const QStringList& args) {
     const auto onera = aero::resolveOnera(p.value("coefficients").toStdString());
     aero::FrameLoopOptions o;
     o.method = method == "tm" ? aero::LoopMethod::TimeMarching : aero::LoopMethod::HarmonicBalance;
-    o.stepsPerCycle = optionalInt(p, "points", 720);
-    o.cycles = optionalInt(p, "cycles", 6);
-    if (o.stepsPerCycle < 720)
-        throw UsageError("--points must be >= 720 (the loop error needs it)");
-    if (o.cycles < 1) throw UsageError("--cycles must be >= 1");
+    o.stepsPerCycle = steps;  // at least 720: the loop error needs it
+    o.cycles = cycles;
     const auto loop = aero::predictFrameLoop(frame, curves, onera, o);
     const auto err = aero::loopError(loop, frame);
     if (p.isSet("json")) {

@@ -19,13 +19,14 @@ int runNodeLines(const QStringList& args) {
     if (!parseArgs(p, args, "Node lines (w = 0) of a natural mode, as polylines in metres."))
         return 0;
     if (!p.isSet("mode")) throw UsageError("--mode is required");
+    // Caps (docs/cli/aeroelastic.md, "Caps"): the grid is sampled for every mode shape.
+    const int nx = optionalCount(p, "nx", 61, 2, 1001), ny = optionalCount(p, "ny", 21, 2, 1001);
     const structure::StructuralModel m = modelFromOptions(p);
     const structure::VibrationModes v = structure::freeVibration(m);
     const int k = optionalInt(p, "mode", 1);
     if (k < 1 || k > m.size())
         throw InputError("mode", std::to_string(k), "must lie in 1.." + std::to_string(m.size()));
-    const auto grid = structure::sampleModeShape(m, v.shapes.col(k - 1), optionalInt(p, "nx", 61),
-                                                 optionalInt(p, "ny", 21));
+    const auto grid = structure::sampleModeShape(m, v.shapes.col(k - 1), nx, ny);
     const auto lines = structure::nodeLines(grid);
     if (p.isSet("json")) {
         QJsonArray polylines;

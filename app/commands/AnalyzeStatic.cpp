@@ -38,8 +38,7 @@ int runStatic(const QStringList& args) {
         throw UsageError("give --tip-force and/or --tip-moment");
     if (p.isSet("k22c") && !p.isSet("cubic")) throw UsageError("--k22c needs --cubic");
     const double k22c = optionalDouble(p, "k22c", 0.0);
-    const structure::StructuralModel m =
-        modelFromOptions(p, p.isSet("cubic"), p.isSet("k22c") ? &k22c : nullptr);
+    // Capped (docs/cli/aeroelastic.md, "Caps") before the model is built.
     const std::vector<double> forces = p.isSet("tip-force")
                                            ? parseRange(p.value("tip-force"), "tip-force")
                                            : std::vector<double>{0.0};
@@ -48,6 +47,8 @@ int runStatic(const QStringList& args) {
                                             : std::vector<double>{0.0};
     if (forces.size() > 1 && moments.size() > 1)
         throw UsageError("sweep either the force or the moment, not both");
+    const structure::StructuralModel m =
+        modelFromOptions(p, p.isSet("cubic"), p.isSet("k22c") ? &k22c : nullptr);
     std::vector<structure::TipLoad> loads;
     for (double f : forces)
         for (double mt : moments) loads.push_back({f, mt});

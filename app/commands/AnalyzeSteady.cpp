@@ -29,6 +29,9 @@ int runSteady(const QStringList& args) {
     if (!vLine && !aLine && !p.isSet("root-angle-deg"))
         throw UsageError("give --root-angle-deg or --root-angles-deg");
     if (vLine && p.isSet("velocity")) throw UsageError("give --velocity or --velocities, not both");
+    // Caps (docs/cli/aeroelastic.md, "Caps"), checked before the model is built.
+    if (vLine) parseRange(p.value("velocities"), "velocities");
+    if (aLine) parseRange(p.value("root-angles-deg"), "root-angles-deg");
     const auto m = aeroelasticModelFromOptions(p);
     std::vector<aeroelastic::SteadyPoint> pts;
     if (vLine) {

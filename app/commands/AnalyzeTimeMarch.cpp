@@ -18,6 +18,28 @@ namespace {
 
 using namespace aeroelastic;
 
+// Caps (docs/cli/aeroelastic.md, "Caps"): at most ten minutes (the longest tunnel run) before
+// anything is built, and at most kMaxTimeMarchSteps steps once the model's step rate is known.
+void requireDurationCap(double duration) {
+    if (duration > 600)
+        throw UsageError("--duration = " + InputError::str(duration) +
+                         " s: more than the cap of 600 s (ten minutes, the longest tunnel run)");
+}
+
+// The march's own step rate (TimeMarchOptions: 256 steps per period of the highest in-vacuo
+// mode, K q = w^2 M q) [1/s]; UsageError when the duration needs more steps than the cap.
+double cappedStepRate(const AeroelasticModel& m, double duration) {
+    Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(m.structure().K, m.structure().M);
+    const double sps = 256 * units::radPerSToHz(std::sqrt(es.eigenvalues().maxCoeff()));
+    const double steps = std::ceil(duration * sps);
+    if (!(steps <= kMaxTimeMarchSteps))
+        throw UsageError("--duration = " + InputError::str(duration) + " s: needs " +
+                         InputError::str(steps) + " steps (" + InputError::str(sps) +
+                         " per second), more than the cap of " +
+                         std::to_string(kMaxTimeMarchSteps) + "; shorten it or use fewer --modes");
+    return sps;
+}
+
 int runTimeMarch(const QStringList& args) {
     QCommandLineParser p;
     addAeroelasticOptions(p);
@@ -38,11 +60,13 @@ int runTimeMarch(const QStringList& args) {
         return 0;
     const double duration = requireDouble(p, "duration");
     requirePositive("duration", duration);
+    requireDurationCap(duration);
     if (!p.isSet("initial") && (!p.isSet("velocity") || !p.isSet("root-angle-deg")))
         throw UsageError("--velocity and --root-angle-deg are required without --initial");
     if (p.isSet("frozen-stall") && !p.isSet("initial"))
         throw UsageError("--frozen-stall needs --initial");
     const auto m = aeroelasticModelFromOptions(p);
+    const double sps = cappedStepRate(m, duration);
     HarmonicState hs;
     if (p.isSet("initial")) hs = harmonicStateFromJsonFile(p.value("initial"), m.size());
     const double U = p.isSet("velocity") ? requireDouble(p, "velocity") : hs.velocity;
@@ -65,11 +89,8 @@ int runTimeMarch(const QStringList& args) {
         x0 = sys.steadyState(q);
     }
     TimeMarchOptions o;
-    Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(m.structure().K, m.structure().M);
-    // The march's own step rate (TimeMarchOptions: 256 steps per period of the highest in-vacuo
-    // mode, K q = w^2 M q); record every step of a short march, every n-th of a long one, so that
-    // about 5000 samples are written.
-    const double sps = 256 * units::radPerSToHz(std::sqrt(es.eigenvalues().maxCoeff()));
+    // Record every step of a short march, every n-th of a long one, so that about 5000 samples
+    // are written.
     o.recordEvery = std::max(1, int(duration * sps / 5000));
     const TimeMarchResult r = timeMarch(sys, x0, duration, o);
     const CycleMeasures tail = measureTail(r.time, r.tipTwist, std::min(duration / 4, duration));

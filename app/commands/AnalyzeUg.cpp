@@ -24,11 +24,12 @@ int runUg(const QStringList& args) {
         {"structural-damping", "Structural damping g_s: flutter where g = g_s (default 0).", "G"});
     if (!parseArgs(p, args, "Linear flutter (U-g method) and divergence (thesis 2.8, model.md 8)."))
         return 0;
-    const auto m = aeroelasticModelFromOptions(p);
     aeroelastic::UgOptions o;
+    // Cap (docs/cli/aeroelastic.md, "Caps"), the core's own, checked before the model is built.
+    o.kPoints = optionalCount(p, "k-points", o.kPoints, 3, 100000);
+    const auto m = aeroelasticModelFromOptions(p);
     o.kMin = optionalDouble(p, "k-min", o.kMin);
     o.kMax = optionalDouble(p, "k-max", o.kMax);
-    o.kPoints = optionalInt(p, "k-points", o.kPoints);
     o.structuralDamping = optionalDouble(p, "structural-damping", 0.0);
     const aeroelastic::UgResult r = aeroelastic::analyzeUg(m, o);
     if (p.isSet("json")) {

@@ -201,7 +201,14 @@ TimeMarchResult timeMarch(const AeroelasticTimeSystem& sys, const Eigen::VectorX
                                                                      m.structure().M);
         sps = 256 * std::sqrt(es.eigenvalues().maxCoeff()) / (2 * units::kPi);
     }
-    const long steps = std::max(1L, long(std::ceil(duration * sps)));
+    // Counted in floating point first: duration * sps may exceed every integer type, which a
+    // cast would wrap into one huge step reported as "diverged".
+    const double wanted = std::ceil(duration * sps);
+    if (!(wanted <= kMaxTimeMarchSteps))
+        throw InputError("duration", InputError::str(duration) + " s",
+                         "needs " + InputError::str(wanted) + " steps, more than the cap of " +
+                             std::to_string(kMaxTimeMarchSteps));
+    const long steps = std::max(1L, long(wanted));
     const double dt = duration / steps, dtau = dt * sys.velocity() / m.semiChord();
     TimeMarchResult r;
     Eigen::VectorXd x = x0;

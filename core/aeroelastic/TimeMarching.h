@@ -77,6 +77,10 @@ private:
     int perStation_ = aero::kOneraStates;
 };
 
+// The most steps one march may take (about a minute of simulated time at the step rate of
+// five Ritz modes, minutes of computing): a longer one is refused before the first step.
+inline constexpr long kMaxTimeMarchSteps = 10'000'000;
+
 struct TimeMarchOptions {
     double stepsPerSecond = 0;  // 0: 256 steps per period of the highest in-vacuo mode in use
     int recordEvery = 1;
