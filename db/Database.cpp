@@ -6,6 +6,7 @@
 
 #include "core/common/Error.h"
 
+#include <atomic>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -136,12 +137,9 @@ public:
             throw DbError("cannot create database '" + path + "': folder '" + dir +
                           "': " + std::strerror(errno));
         for (int waited = 0; ::flock(fd_, LOCK_EX | LOCK_NB) != 0; waited += 5) {
-            if (errno != EWOULDBLOCK && errno != EINTR) {
-                const int e = errno;
-                ::close(fd_);
-                throw DbError("cannot create database '" + path + "': locking folder '" + dir +
-                              "': " + std::strerror(e));
-            }
+            // A file system without flock (some network mounts): the rename alone keeps the
+            // file whole; only the waiting of concurrent creators is lost.
+            if (errno != EWOULDBLOCK && errno != EINTR) return;
             if (waited >= timeoutMs) {
                 ::close(fd_);
                 throw DbError("cannot create database '" + path +
@@ -168,7 +166,7 @@ private:
 bool createAtomically(const std::string& path, int busyTimeoutMs) {
     const FolderLock lock(path, folderOf(path), busyTimeoutMs);
     if (sizeOrZero(path) > 0) return false;  // the other creator finished first
-    static int serial = 0;
+    static std::atomic<int> serial{0};       // threads of one process each build their own file
     const std::string tmp =
         path + ".creating-" + std::to_string(::getpid()) + "-" + std::to_string(++serial);
     removeWithSidecars(tmp);
@@ -179,11 +177,26 @@ bool createAtomically(const std::string& path, int busyTimeoutMs) {
         c.exec("PRAGMA page_size=32768");
         migrateTo(c);
         c.enableWal();
+    } catch (const DbError& e) {
+        removeWithSidecars(tmp);
+        throw DbError("cannot create database '" + path + "' (built in '" + tmp +
+                      "' beside it): " + e.what());
     } catch (...) {
         removeWithSidecars(tmp);
         throw;
     }
-    if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    // An absent target is linked (never replaced: with a folder that cannot be locked, a
+    // creator that lost the race opens the winner's file); a 0-byte one is replaced.
+    const bool absent = !fileExists(path);
+    if (absent && ::link(tmp.c_str(), path.c_str()) == 0) {
+        removeWithSidecars(tmp);
+        return true;
+    }
+    if (absent && errno == EEXIST) {
+        removeWithSidecars(tmp);
+        return false;
+    }
+    if (std::rename(tmp.c_str(), path.c_str()) != 0) {  // also where links are not supported
         const int e = errno;
         removeWithSidecars(tmp);
         throw DbError("cannot create database '" + path + "': " + std::strerror(e));
