@@ -227,7 +227,21 @@ bool Database::preflight(const std::string& path, const OpenOptions& o) {
                           ", not a FlutterLab database");
         if (createAtomically(path, o.busyTimeoutMs)) return true;
     }
-    const int v = inspectDatabaseFile(path, o.quickCheckLimitBytes, accessFor(path, o));
+    int v = 0;
+    try {
+        v = inspectDatabaseFile(path, o.quickCheckLimitBytes, accessFor(path, o));
+    } catch (const DbError& e) {
+        // SQLite reads a -wal file's pages through its -shm index, which a read-only folder
+        // can neither hold nor get: say so instead of "corrupt".
+        if (o.readOnly && ::access(folderOf(path).c_str(), W_OK) != 0 &&
+            sizeOrZero(path + "-wal") > 0 && !fileExists(path + "-shm"))
+            throw DbError("'" + path + "-wal' holds pages not yet written into '" + path +
+                          "', and the read-only folder has no -shm file to read them through: "
+                          "open the database once where its folder is writable (any flutterlab "
+                          "command does), then read it here (" +
+                          e.what() + ")");
+        throw;
+    }
     if (v < kLatestSchemaVersion && (!o.migrate || o.readOnly))
         throw DbError("'" + path + "' has schema version " + std::to_string(v) + " (latest " +
                       std::to_string(kLatestSchemaVersion) + ")" +

@@ -175,6 +175,39 @@ TEST(ReadOnlyOpening, AReadOnlyFolderIsOpenedImmutableAndGetsNoSidecarFiles) {
     EXPECT_EQ(rc, 0) << "1: not immutable, 2: wrong count, 3: check failed, 99: threw";
 }
 
+TEST(ReadOnlyOpening, PagesOnlyInAWalFileOfAReadOnlyFolderAreNamedNotCalledCorrupt) {
+    Folder live("live"), copy("walcopy");
+    live.fill();
+    Database writer(live.db);
+    writer.connection().exec("PRAGMA wal_autocheckpoint=0");
+    writer.connection().exec("DELETE FROM specimens WHERE code = 'P-0290'");
+    // The file and its -wal as a crash (or a copy taken while a writer held pages) leaves them.
+    dbtest::spit(copy.db, dbtest::slurp(live.db));
+    dbtest::spit(copy.db + "-wal", dbtest::slurp(live.db + "-wal"));
+    ASSERT_GT(dbtest::slurp(copy.db + "-wal").size(), 0u);
+    copy.makeReadOnly();
+    const FileState before = stateOf(copy.db);
+    const int rc = unprivileged([&] {
+        if (readOnlyAccess(copy.db) != Access::ReadOnly) return 1;  // never immutable: stale
+        OpenOptions o;
+        o.readOnly = true;
+        try {
+            Database d(copy.db, o);
+            return specimens(d) == 9 ? 0 : 2;  // an SQLite that reads the pages without -shm
+        } catch (const DbError& e) {
+            const std::string m = e.what();
+            return m.find("-wal' holds pages not yet written into") != std::string::npos &&
+                           m.find("open the database once where its folder is writable") !=
+                               std::string::npos
+                       ? 0
+                       : 3;
+        }
+    });
+    EXPECT_TRUE(stateOf(copy.db) == before);
+    if (rc == -1) GTEST_SKIP() << "running as root and cannot drop to uid 65534";
+    EXPECT_EQ(rc, 0) << "1: chose immutable, 2: wrong count, 3: another message";
+}
+
 TEST(ConcurrentCreation, ThirtyProcessesCreatingOneFileAllSucceed) {
     dbtest::TempFile f("create");
     constexpr int kProcesses = 30;
