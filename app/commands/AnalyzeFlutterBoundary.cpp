@@ -93,6 +93,9 @@ int runBoundary(const QStringList& args) {
         return 0;
     if (!p.isSet("root-angles-deg")) throw UsageError("--root-angles-deg is required");
     const auto o = boundaryOptions(p);
+    // Cap (docs/cli/aeroelastic.md, "Caps"): each angle is a first-instability search and
+    // harmonic-balance solves, checked before the model is built.
+    parseRange(p.value("root-angles-deg"), "root-angles-deg", 1000);
     const auto m = aeroelasticModelFromOptions(p);
     const auto r = stabilityBoundary(m, anglesFromOption(p, "root-angles-deg"), o);
     if (p.isSet("json")) {
