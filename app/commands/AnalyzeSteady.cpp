@@ -6,6 +6,7 @@
 #include "app/commands/AeroelasticOptions.h"
 #include "core/aeroelastic/SteadyDeflection.h"
 #include "core/common/Units.h"
+#include "core/io/NumberText.h"
 
 #include <QJsonArray>
 #include <QTextStream>
@@ -48,8 +49,9 @@ int runSteady(const QStringList& args) {
     for (const auto& s : pts)
         if (!s.status.converged && all) {
             all = false;
-            reason = s.status.reason + " at U = " + std::to_string(s.velocity) +
-                     " m/s, root angle " + std::to_string(units::radToDeg(s.rootAngle)) + " deg";
+            reason = s.status.reason + " at U = " + numtext::shortest(s.velocity) +
+                     " m/s, root angle " + numtext::significant(units::radToDeg(s.rootAngle), 6) +
+                     " deg";
         }
     if (p.isSet("json")) {
         QJsonArray a;

@@ -2,6 +2,7 @@
 
 #include "core/common/Error.h"
 #include "core/common/Units.h"
+#include "core/io/NumberText.h"
 #include "core/numerics/LevenbergMarquardt.h"
 
 #include <algorithm>
@@ -42,11 +43,7 @@ ErrorStats statsOf(const Eigen::VectorXd& r) {
     return errorStats(std::vector<double>(r.data(), r.data() + r.size()));
 }
 
-std::string machText(double m) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.3f", m);
-    return buf;
-}
+std::string machText(double m) { return numtext::fixed(m, 3); }
 }  // namespace
 
 StaticFitResult fitStaticCurves(const std::vector<AirfoilFrame>& qs, const StaticCurveSet& initial,

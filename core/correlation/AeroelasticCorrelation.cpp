@@ -1,6 +1,7 @@
 #include "core/correlation/AeroelasticCorrelation.h"
 
 #include "core/common/Units.h"
+#include "core/io/NumberText.h"
 
 #include <algorithm>
 #include <cmath>
@@ -12,11 +13,7 @@ namespace {
 
 bool usable(const lab::WindTunnelRun& r) { return r.status == lab::RunStatus::Complete; }
 
-std::string degText(double rad) {
-    char b[32];
-    std::snprintf(b, sizeof b, "%.2f", units::radToDeg(rad));
-    return b;
-}
+std::string degText(double rad) { return numtext::fixed(units::radToDeg(rad), 2); }
 
 }  // namespace
 
@@ -97,8 +94,8 @@ void ugStep(const aeroelastic::AeroelasticModel& model, const AeroelasticCorrela
         res.ugFlutterFrequency = f->frequencyHz;
     } else {
         res.notConverged.push_back(
-            "U-g: no flutter crossing for k in [" + std::to_string(o.boundary.ug.kMin) + ", " +
-            std::to_string(o.boundary.ug.kMax) + "] (" + res.ug.status.reason + ")");
+            "U-g: no flutter crossing for k in [" + numtext::shortest(o.boundary.ug.kMin) + ", " +
+            numtext::shortest(o.boundary.ug.kMax) + "] (" + res.ug.status.reason + ")");
     }
 }
 

@@ -48,6 +48,8 @@ std::string significant(double v, int digits) {
     return toText(v, std::chars_format::general, digits);
 }
 
+std::string fixed(double v, int decimals) { return toText(v, std::chars_format::fixed, decimals); }
+
 std::string integer(std::int64_t v) {
     char buf[32];
     const auto r = std::to_chars(buf, buf + sizeof buf, v);

@@ -24,6 +24,7 @@ namespace flutter::numtext {
 
 std::string shortest(double v);                 // round-trip exact
 std::string significant(double v, int digits);  // as printf("%.*g") in the C locale
+std::string fixed(double v, int decimals);      // as printf("%.*f") in the C locale
 std::string integer(std::int64_t v);
 
 // The whole text as a finite decimal number, or nullopt (and why, when `why` is given).

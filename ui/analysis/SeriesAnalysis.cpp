@@ -5,6 +5,7 @@
 #include "core/aeroelastic/SteadyDeflection.h"
 #include "core/aeroelastic/UgFlutter.h"
 #include "core/common/Units.h"
+#include "core/io/NumberText.h"
 #include "core/structure/StructuralModel.h"
 
 #include <cmath>
@@ -29,11 +30,7 @@ bool step(const ProgressCallback& p, double f, const std::string& m) {
     return true;
 }
 
-std::string degText(double rad) {
-    char b[32];
-    std::snprintf(b, sizeof b, "%.2f", units::radToDeg(rad));
-    return b;
-}
+std::string degText(double rad) { return numtext::fixed(units::radToDeg(rad), 2); }
 
 // Tip-twist amplitudes 0.25° to 8° by 0.25° (as the report's LCO correlation), continued from
 // the flutter boundary at θ_R; only converged cycles on the near branch are kept.
@@ -178,7 +175,7 @@ SeriesPrediction computeSeriesPrediction(const SeriesAnalysisInputs& in,
             if (pts.size() != line.rootAngle.size())
                 out.notes.push_back(
                     "steady: " + std::to_string(pts.size() - line.rootAngle.size()) +
-                    " points did not converge at " + std::to_string(U) + " m/s");
+                    " points did not converge at " + numtext::shortest(U) + " m/s");
         } else {
             for (double a : in.rootAngles) {
                 const auto q = aeroelastic::linearStaticSolution(model, U, a);

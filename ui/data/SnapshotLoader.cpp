@@ -1,6 +1,7 @@
 #include "ui/data/SnapshotLoader.h"
 
 #include "core/common/Units.h"
+#include "core/io/NumberText.h"
 #include "db/AirfoilRepository.h"
 #include "db/CalibrationRepository.h"
 #include "db/GaugeRepository.h"
@@ -16,11 +17,7 @@
 namespace flutter::ui {
 namespace {
 
-std::string num(double v, int decimals = 3) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-    return buf;
-}
+std::string num(double v, int decimals = 3) { return numtext::fixed(v, decimals); }
 // A value converted to its lab unit (core/common/Units.h), or "—" when not recorded.
 std::string opt(const std::optional<double>& v, double (*toLabUnit)(double), int decimals,
                 const std::string& unit) {

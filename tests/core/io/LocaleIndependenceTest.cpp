@@ -5,6 +5,7 @@
 #include "core/io/CommaLocale.h"
 #include "core/io/Csv.h"
 #include "core/io/Json.h"
+#include "core/io/NumberText.h"
 #include "core/laminate/Layup.h"
 
 #include <gtest/gtest.h>
@@ -60,4 +61,18 @@ TEST(LocaleIndependence, LayupAnglesWithAFractionParse) {
     const auto l = laminate::parseLayup("[22.5/0]s");
     ASSERT_EQ(l.plies(), 4);
     EXPECT_EQ(l.angles[0], 22.5);
+}
+
+// Fixed decimals (messages, report cells, the GUI's snapshot) as printf("%.*f") writes them in
+// the C locale, never "2,00" under de_DE.
+TEST(LocaleIndependence, FixedDecimalsUseThePoint) {
+    CommaLocale loc;
+    if (!loc.active) GTEST_SKIP() << "de_DE.UTF-8 not installed (scripts/install-deps makes it)";
+    char comma[32];
+    std::snprintf(comma, sizeof comma, "%.2f", 2.0);
+    EXPECT_STREQ(comma, "2,00");  // the locale is active: printf would write this
+    EXPECT_EQ(numtext::fixed(2.0, 2), "2.00");
+    EXPECT_EQ(numtext::fixed(-0.000745698, 3), "-0.001");
+    EXPECT_EQ(numtext::fixed(31.4046, 1), "31.4");
+    EXPECT_EQ(numtext::fixed(1e21, 0), "1000000000000000000000");
 }
