@@ -57,9 +57,16 @@ SeriesRigOptions demoCampaignSeries() {
     o.velocities = {20, 24, 28, 32, 34, 35, 36, 37, 38};
     o.durationS = 0.6;
     o.sampleRateHz = 250;
-    o.settleS = 0.6;
-    o.gaussPoints = 6;
+    // Settled records: the 36 m/s cycle (stalled, with a slowly dying ~10 Hz bending part) needs
+    // about 3 s before its amplitude stops drifting (0.4% over the 4th second); 35 m/s about 1.6 s.
+    o.settleS = 4.0;
+    // The model's default Gauss rule (model.md §6), which the GUI and the report predict with:
+    // with 6 points the flutter onset at 2 deg moves by 0.4 m/s (34.39 against 34.76 m/s).
+    o.gaussPoints = 12;
     o.stepsPerSecond = 5000;  // ~100 RK4 steps per period of the 49 Hz torsion mode
+    // Predicted like for like with the rig: cubic stiffening with the K22^C fitted to the
+    // campaign's static tests (stored with the specimen by simulateCampaign).
+    o.modelOptionsJson = R"({"cubic_stiffening":true,"modes":2})";
     return o;
 }
 

@@ -283,6 +283,15 @@ WHEN EXISTS (SELECT 1 FROM runs WHERE bending_calibration_id = OLD.id OR torsion
   OR EXISTS (SELECT 1 FROM calibrations WHERE superseded_by = OLD.id)
 BEGIN SELECT RAISE(ABORT, 'calibration versions in use (by a run, or superseding another) cannot be removed'); END;
 )SQL";
+// Version 4: the fitted cubic torsional stiffening K22^C (2-13) is stored with the specimen
+// with what it came from (docs/calibration.md §7): its standard error, the static tests whose
+// points it was fitted to (a JSON array of their ids) and the Ritz modes of the fit's model.
+// Empty for a K22^C given by hand (k22c_provenance says where it came from).
+const char* const kSchemaV4 = R"SQL(
+ALTER TABLE specimens ADD COLUMN k22c_std_error REAL CHECK (k22c_std_error IS NULL OR k22c_std_error >= 0);
+ALTER TABLE specimens ADD COLUMN k22c_static_tests TEXT NOT NULL DEFAULT '';
+ALTER TABLE specimens ADD COLUMN k22c_modes INTEGER CHECK (k22c_modes IS NULL OR k22c_modes BETWEEN 2 AND 5);
+)SQL";
 #undef STAMP
 #undef CALIBRATION_FIELDS_CHANGED
 
@@ -305,11 +314,13 @@ void migrate1to2(Connection& c) {
 
 void migrate2to3(Connection& c) { step(c, 3, kSchemaV3); }
 
+void migrate3to4(Connection& c) { step(c, 4, kSchemaV4); }
+
 namespace {
 // The migration table: kSteps[N] takes a database from schema N to N + 1, so there is one
 // step per version up to the one this program writes.
 using Step = void (*)(Connection&);
-constexpr Step kSteps[] = {&migrate0to1, &migrate1to2, &migrate2to3};
+constexpr Step kSteps[] = {&migrate0to1, &migrate1to2, &migrate2to3, &migrate3to4};
 static_assert(std::size(kSteps) == kLatestSchemaVersion,
               "one migration step per schema version: kSteps must end at kLatestSchemaVersion");
 }  // namespace

@@ -6,7 +6,7 @@ namespace flutter::db {
 // PRAGMA application_id of every FlutterLab database: ASCII "FLab".
 inline constexpr int kApplicationId = 0x464C6162;
 // The schema version this program writes (PRAGMA user_version).
-inline constexpr int kLatestSchemaVersion = 3;
+inline constexpr int kLatestSchemaVersion = 4;
 
 // Migrates the open database from its user_version up to `target` (≤ kLatestSchemaVersion),
 // one step N → N+1 at a time, each step (DDL, data changes and the new user_version) in one
@@ -21,5 +21,7 @@ void migrate1to2(
 // simulated columns (back-filled from version 2's words), divergence_observed and owner on runs,
 // vibration_mode_points, removable unused calibration versions
 void migrate2to3(Connection& c);
+// the fitted K22^C's standard error, static tests and Ritz modes on specimens
+void migrate3to4(Connection& c);
 
 }  // namespace flutter::db

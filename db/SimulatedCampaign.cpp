@@ -24,6 +24,64 @@ structure::Specimen specimenOf(Connection& c, const std::string& code) {
     return *s;
 }
 
+// Linear interpolation of y at x along the first segment of (xs, ys) that brackets it.
+std::optional<double> along(const std::vector<double>& xs, const std::vector<double>& ys,
+                            double x) {
+    for (size_t i = 0; i + 1 < xs.size(); ++i) {
+        const double a = xs[i], b = xs[i + 1];
+        if ((x - a) * (x - b) > 0 || a == b) continue;
+        return ys[i] + (ys[i + 1] - ys[i]) * (x - a) / (b - a);
+    }
+    return std::nullopt;
+}
+
+RigPrediction predictRig(const structure::Specimen& spec, const laminate::MaterialLibrary& lib,
+                         const aeroelastic::AeroelasticConfig& cfg, double rootAngle,
+                         const std::vector<double>& amplitudes,
+                         const std::vector<lab::WindTunnelRun>& oscillating) {
+    const aeroelastic::AeroelasticModel model(spec, lib, cfg);
+    RigPrediction p;
+    p.cubicTorsion = model.structure().cubicTorsion;
+    aeroelastic::OnsetLcoOptions lo;
+    if (!amplitudes.empty()) lo.twistAmplitudes = amplitudes;
+    const auto lines = aeroelastic::lcoLinesFromOnsets(model, rootAngle, lo);
+    const auto first =
+        aeroelastic::firstInstability(model, rootAngle, aeroelastic::analyzeUg(model));
+    if (!first.first()) {
+        p.status = first.status;
+        return p;
+    }
+    p.onset = *first.first();
+    std::vector<double> u, f, a;
+    for (const auto& l : lines)
+        if (std::abs(l.onset.velocity - p.onset->velocity) <= 0.01 + 1e-9) {
+            p.line = l.points;
+            p.status = l.status;
+        }
+    for (const auto& pt : p.line)
+        if (pt.status.converged) {
+            u.push_back(pt.state.velocity);
+            f.push_back(pt.frequencyHz);
+            a.push_back(std::hypot(pt.tipTwist.sin, pt.tipTwist.cos));
+        }
+    for (const auto& r : oscillating) {
+        RigRunComparison x;
+        x.velocity = r.velocity;
+        x.rigFrequencyHz = r.frequency.value_or(0);
+        x.rigTwistAmplitudeRad = r.tipTwistAmplitude.value_or(0);
+        x.frequencyHz = along(u, f, r.velocity);
+        x.twistAmplitudeRad = along(u, a, r.velocity);
+        x.velocityAtRigAmplitude = along(a, u, x.rigTwistAmplitudeRad);
+        x.frequencyAtRigAmplitudeHz = along(a, f, x.rigTwistAmplitudeRad);
+        if (r.velocity < p.onset->velocity)
+            x.note = "predicted steady (below the predicted onset)";
+        else if (!x.twistAmplitudeRad)
+            x.note = "beyond the predicted line's largest amplitude";
+        p.runs.push_back(x);
+    }
+    return p;
+}
+
 std::string isoAt(int minutes) {  // runs 10 minutes apart from 10:00 on the rig's date
     char b[32];
     std::snprintf(b, sizeof b, "2026-01-01T%02d:%02d:00Z", 10 + minutes / 60, minutes % 60);
@@ -49,7 +107,8 @@ RigSetup rigSetup(Connection& c, const std::string& code) {
 }
 
 SimulatedStatic simulateStaticTests(Connection& c, const std::string& code, unsigned seed,
-                                    int number) {
+                                    int number, double coupleTwistDeg) {
+    requirePositive("couple test twist", coupleTwistDeg);
     const RigSetup rig = rigSetup(c, code);
     calibration::StaticRigOptions o;
     o.seed = seed;
@@ -63,7 +122,12 @@ SimulatedStatic simulateStaticTests(Connection& c, const std::string& code, unsi
     SimulatedStatic s;
     o.stepsEachWay = steps(std::abs(w1.tipDeflection), 0.15 * rig.model.length);
     s.force = calibration::simulateForceTest(rig.model, rig.instrument, o, number);
-    o.stepsEachWay = steps(std::abs(t1.tipTwist), units::degToRad(10.0));
+    // Twist per 5 g step of the linear model: the cubic stiffening only lowers it, so the
+    // largest load of the test twists the tip somewhat less than the target.
+    const double target = units::degToRad(coupleTwistDeg), perStep = std::abs(t1.tipTwist);
+    const int multiple = std::max(1, static_cast<int>(std::ceil(target / (20 * perStep))));
+    o.stepMassKg *= multiple;
+    o.stepsEachWay = steps(multiple * perStep, target);
     s.moment = calibration::simulateMomentTest(rig.model, rig.instrument, o, number);
     StaticTestRepository repo(c);
     Transaction tx(c);
@@ -123,6 +187,7 @@ SimulatedSeries simulateSeries(Connection& c, const std::string& code, const Ser
     s.operatorName = "simulated rig";
     s.simulated = true;
     s.notes = "SIMULATED series (never data): runs synthesised by the simulated rig";
+    s.modelOptionsJson = o.modelOptionsJson.empty() ? "{}" : o.modelOptionsJson;
     const bool calibrated = calibrationInForce(c, code).has_value();
     Transaction tx(c);
     out.seriesId = SeriesRepository(c).insert(s);
@@ -159,12 +224,47 @@ SimulatedSeries simulateSeries(Connection& c, const std::string& code, const Ser
     return out;
 }
 
+RigComparison compareWithRig(Connection& c, std::int64_t seriesId,
+                             const aeroelastic::AeroelasticConfig& predicted,
+                             const std::vector<double>& twistAmplitudes) {
+    const auto series = SeriesRepository(c).find(seriesId);
+    if (!series) throw InputError("series id", std::to_string(seriesId), "is not in the database");
+    if (!series->simulated)
+        throw InputError("series '" + series->name + "'", "not simulated",
+                         "the closed loop needs the simulated rig's series (its truth is known)");
+    const auto runs = RunRepository(c).forSeries(seriesId);
+    if (runs.empty()) throw InputError("series '" + series->name + "' runs", "none", "needs runs");
+    RigComparison k;
+    k.rootAngleRad = runs.front().rootAngle;
+    std::vector<lab::WindTunnelRun> oscillating;
+    for (const auto& r : runs) {
+        if (r.status != lab::RunStatus::Complete) continue;
+        if (!r.flutterObserved && oscillating.empty()) k.lastSteadyVelocity = r.velocity;
+        if (r.flutterObserved) oscillating.push_back(r);
+    }
+    if (!oscillating.empty()) k.firstOscillatingVelocity = oscillating.front().velocity;
+    const auto spec = specimenOf(c, series->specimenCode);
+    const auto lib = MaterialRepository(c).library();
+    std::vector<double> amps = twistAmplitudes;
+    if (amps.empty())
+        for (double d : {0.05, 0.25, 0.5, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0})
+            amps.push_back(units::degToRad(d));
+    k.predicted = predictRig(spec, lib, predicted, k.rootAngleRad, amps, oscillating);
+    aeroelastic::AeroelasticConfig truth = predicted;
+    truth.cubicStiffening = true;
+    truth.cubicTorsion = rigSetup(c, series->specimenCode).cubicTorsion;
+    k.rigModel = predictRig(spec, lib, truth, k.rootAngleRad, amps, oscillating);
+    return k;
+}
+
 SimulatedCampaign simulateCampaign(Connection& c, const std::string& code,
                                    const SeriesRigOptions& series) {
     SimulatedCampaign k;
     k.statics = simulateStaticTests(c, code);
     k.calibration = calibrateFromStaticTests(
         c, code, {k.statics.forceTestId, k.statics.momentTestId}, "simulated rig", "2026-01-01");
+    k.k22c = fitCubicTorsion(c, code, {k.statics.forceTestId, k.statics.momentTestId},
+                             k.calibration.points.points);
     k.vibrationTestId = simulateVibration(c, code);
     k.series = simulateSeries(c, code, series);
     return k;

@@ -4,10 +4,12 @@
 // marked simulated (the `simulated` column of every record it writes: static and vibration tests,
 // calibrations fitted to them, series, runs and time histories; people see "SIMULATED" in
 // labels and names and operator "simulated rig"). Measured mode shapes: 3 x 5 points per mode.
+#include "core/aeroelastic/StabilityBoundary.h"
 #include "core/calibration/SimulatedRig.h"
 #include "core/numerics/SolverStatus.h"
 #include "db/Acquisition.h"
 #include "db/Connection.h"
+#include "db/SpecimenRepository.h"
 
 #include <string>
 #include <vector>
@@ -29,10 +31,14 @@ struct SimulatedStatic {
     std::int64_t forceTestId = 0, momentTestId = 0;
     lab::StaticTest force, moment;
 };
-// Stores a force and a couple test (5 g steps; the number of steps so that the largest load
-// gives about 10 deg of twist / 15% of the span in deflection, 4..20 steps each way).
+// Stores a force and a couple test: 4..20 steps each way, the force test in 5 g steps to about
+// 15% of the span in deflection, the couple test to about `coupleTwistDeg` of tip twist in
+// steps of 5 g or a multiple of it (the fewest 5 g multiples that reach it in 20 steps). The
+// couple test has to reach the twists where K22^C matters — it doubles the torsional stiffness
+// at kRigStiffeningTwistDeg — for the fit to pin it down (docs/calibration.md §9).
+inline constexpr double kRigCoupleTwistDeg = 20.0;
 SimulatedStatic simulateStaticTests(Connection& c, const std::string& code, unsigned seed = 1,
-                                    int number = 1);
+                                    int number = 1, double coupleTwistDeg = kRigCoupleTwistDeg);
 
 std::int64_t simulateVibration(Connection& c, const std::string& code,
                                double relativeScatter = 0.01, unsigned seed = 2);
@@ -49,6 +55,11 @@ struct SeriesRigOptions {
     bool cubicStiffening = true;  // the rig's K22^C in the aeroelastic model too
     double stepsPerSecond = 0;    // RK4 steps of the time marching; 0 = its default
     unsigned seed = 3;
+    // The series' model options (a JSON object, keys of docs/cli/report.md): what the GUI and
+    // the report predict it with. The demo's: 2 modes with cubic stiffening, i.e. the K22^C
+    // fitted to the campaign's static tests (stored with the specimen), like for like with the
+    // rig, which marches with its own "true" K22^C.
+    std::string modelOptionsJson = "{}";
     ProgressCallback progress;
 };
 struct SimulatedSeries {
@@ -69,11 +80,49 @@ SimulatedSeries simulateSeries(Connection& c, const std::string& code, const Ser
 struct SimulatedCampaign {
     SimulatedStatic statics;
     StoredCalibration calibration;
+    CubicTorsionFit k22c;  // fitted to both static tests (5 modes), stored with the specimen
     std::int64_t vibrationTestId = 0;
     SimulatedSeries series;
 };
-// Static tests -> calibration from both -> vibration test -> series.
+// Static tests -> calibration and K22^C fit from both (K22^C stored with the specimen when the
+// fit converged) -> vibration test -> series.
 SimulatedCampaign simulateCampaign(Connection& c, const std::string& code,
                                    const SeriesRigOptions& series);
+
+// The closed loop on the simulated rig (docs/calibration.md §9, "Closed loop"): a simulated
+// series' reduced runs against the predictions of a model. `predicted` is the prediction's
+// configuration — the series' model options (the demo's: 2 modes, cubic stiffening with the
+// K22^C stored with the specimen, i.e. fitted to the campaign's static tests); the rig's own
+// model (its "true" K22^C) is compared too, as the reference a perfect calibration would give.
+// The rig's figures are those of the reduced runs (sine fit at the fundamental, converted through
+// the calibration in force); the predictions come from the first instability at the series'
+// root angle and the harmonic-balance line started there (aeroelastic::lcoLinesFromOnsets,
+// tip-twist amplitudes `twistAmplitudes`), interpolated linearly in U between its points.
+struct RigRunComparison {
+    double velocity = 0;                                  // the rig's run [m/s]
+    double rigFrequencyHz = 0, rigTwistAmplitudeRad = 0;  // its reduced record
+    // The line at the run's speed (empty below the onset or beyond the line's last point).
+    std::optional<double> frequencyHz, twistAmplitudeRad;
+    // The line at the rig's amplitude: the speed and frequency of the predicted cycle of that
+    // size (well-conditioned where the amplitude grows steeply with U, just above the onset).
+    std::optional<double> velocityAtRigAmplitude, frequencyAtRigAmplitudeHz;
+    std::string note;
+};
+struct RigPrediction {
+    double cubicTorsion = 0;                             // K22^C the model used [N/m³]
+    std::optional<aeroelastic::InstabilityOnset> onset;  // the first instability
+    std::vector<aeroelastic::LcoPoint> line;             // the HB line from it
+    std::vector<RigRunComparison> runs;                  // one per oscillating run
+    SolverStatus status;
+};
+struct RigComparison {
+    double rootAngleRad = 0;
+    double lastSteadyVelocity = 0, firstOscillatingVelocity = 0;  // the rig's bracket (0: none)
+    RigPrediction predicted;                                      // with `predicted`
+    RigPrediction rigModel;  // the same options with the rig's K22^C
+};
+RigComparison compareWithRig(Connection& c, std::int64_t seriesId,
+                             const aeroelastic::AeroelasticConfig& predicted,
+                             const std::vector<double>& twistAmplitudes = {});
 
 }  // namespace flutter::db

@@ -1,7 +1,11 @@
 #include "db/SpecimenRepository.h"
 
 #include "core/common/Error.h"
+#include "core/io/Json.h"
+#include "db/MaterialRepository.h"
 #include "db/RepoSupport.h"
+
+#include <cmath>
 
 namespace flutter::db {
 
@@ -82,7 +86,16 @@ std::int64_t SpecimenRepository::insert(const Specimen& s) {
 
 void SpecimenRepository::update(const Specimen& s) {
     specimenIdOf(c_, s.code, "specimen code");
-    checkUpdate(c_, "specimen " + s.code, find(s.code), s, [](const Specimen& x) { x.validate(); });
+    const auto old = find(s.code);
+    checkUpdate(c_, "specimen " + s.code, old, s, [](const Specimen& x) { x.validate(); });
+    Transaction tx(c_);
+    if (old && old->cubicTorsionStiffness != s.cubicTorsionStiffness) {
+        // A K22^C other than the fitted one: the stored fit no longer describes it.
+        Statement clear(c_, "UPDATE specimens SET k22c_std_error = NULL, k22c_static_tests = '',"
+                            " k22c_modes = NULL WHERE code = ?");
+        clear.bind(1, s.code);
+        clear.run();
+    }
     Statement st(
         c_,
         "UPDATE specimens SET code = ?, layup = ?, kind = ?, free_length_m = ?, chord_m = ?, plies "
@@ -94,6 +107,7 @@ void SpecimenRepository::update(const Specimen& s) {
     st.bind(19, s.code);
     bindSpecimen(c_, st, s);
     run(st, s);
+    tx.commit();
 }
 
 void SpecimenRepository::remove(const std::string& code) {
@@ -129,5 +143,71 @@ std::vector<Specimen> SpecimenRepository::all() {
 }
 
 std::int64_t SpecimenRepository::idOf(const std::string& code) { return specimenIdOf(c_, code); }
+
+void SpecimenRepository::storeCubicTorsion(const std::string& code,
+                                           const calibration::CubicTorsionRecord& r) {
+    const std::int64_t id = specimenIdOf(c_, code, "specimen code");
+    r.validate();
+    Json ids{Json::Array{}};
+    for (std::int64_t t : r.staticTests) {
+        Statement st(c_, "SELECT specimen_id FROM static_tests WHERE id = ?");
+        st.bind(1, t);
+        if (!st.step() || st.getInt(0) != id)
+            throw InputError("K22^C static test id", std::to_string(t),
+                             "is not a static test of specimen " + code);
+        ids.push(Json(static_cast<double>(t)));
+    }
+    Statement st(c_, "UPDATE specimens SET k22c = ?, k22c_provenance = ?, k22c_std_error = ?,"
+                     " k22c_static_tests = ?, k22c_modes = ?, sw_version = ?, written_at = ?"
+                     " WHERE id = ?");
+    st.bindAll(r.value, r.provenance(), r.standardError, ids.dump(), r.modes, softwareVersion(),
+               writeTime(), id);
+    st.run();
+}
+
+std::optional<calibration::CubicTorsionRecord>
+SpecimenRepository::cubicTorsionRecord(const std::string& code) {
+    const std::int64_t id = specimenIdOf(c_, code, "specimen code");
+    Statement st(c_, "SELECT k22c, k22c_std_error, k22c_static_tests, k22c_modes FROM specimens"
+                     " WHERE id = ?");
+    st.bind(1, id);
+    st.step();
+    if (st.isNull(0) || st.isNull(1) || st.getText(2).empty()) return std::nullopt;
+    calibration::CubicTorsionRecord r;
+    r.value = st.getDouble(0);
+    r.standardError = st.getDouble(1);
+    const std::string f = "specimen " + code + " k22c_static_tests";
+    for (double t : Json::parse(st.getText(2), f).asNumbers(f))
+        r.staticTests.push_back(static_cast<std::int64_t>(std::llround(t)));
+    r.modes = st.isNull(3) ? 0 : static_cast<int>(st.getInt(3));
+    // The number of points: those of the static tests now stored.
+    for (std::int64_t t : r.staticTests) {
+        Statement n(c_, "SELECT count(*) FROM static_points WHERE static_test_id = ?");
+        n.bind(1, t);
+        n.step();
+        r.points += static_cast<int>(n.getInt(0));
+    }
+    return r;
+}
+
+CubicTorsionFit fitCubicTorsion(Connection& c, const std::string& code,
+                                const std::vector<std::int64_t>& testIds,
+                                const std::vector<calibration::StaticReading>& points, int modes,
+                                bool store) {
+    SpecimenRepository repo(c);
+    const auto spec = repo.find(code);
+    if (!spec) throw InputError("specimen code", code, "is not in the database");
+    structure::StructuralOptions so;
+    so.modes = modes;
+    so.validate();
+    auto model = structure::buildStructuralModel(*spec, MaterialRepository(c).library(), so);
+    model.cubicTorsion = 0;  // the fit's model is linear (correlateStiffness ignores it anyway)
+    CubicTorsionFit f{calibration::correlateStiffness(model, points), std::nullopt};
+    if (store && f.correlation.status.converged) {
+        f.stored = calibration::cubicTorsionRecord(f.correlation, testIds, modes);
+        repo.storeCubicTorsion(code, *f.stored);
+    }
+    return f;
+}
 
 }  // namespace flutter::db

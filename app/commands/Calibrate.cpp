@@ -1,6 +1,8 @@
 // flutterlab calibrate --db FILE --specimen CODE --static-test ID [--static-test ID ...]
 // Static calibration stored as new immutable versions, and the stiffness correlation (K22^C fit,
-// measured vs predicted stiffness). Keys: docs/cli/acquisition.md.
+// measured vs predicted stiffness). The fitted K22^C is stored with the specimen (value,
+// standard error, the static tests, the modes; docs/calibration.md §7) unless --keep-k22c.
+// Keys: docs/cli/acquisition.md.
 #include "app/CliOptions.h"
 #include "app/CommandRegistry.h"
 #include "core/calibration/StiffnessCorrelation.h"
@@ -55,7 +57,10 @@ void addOptions(QCommandLineParser& p) {
                  "Static test id (repeat to pool several, e.g. a force and a moment test).", "ID"});
     p.addOption({"operator", "Operator name stored with the versions.", "NAME", ""});
     p.addOption({"date", "ISO date stored with the versions (default: now).", "ISO", ""});
-    p.addOption({"modes", "Ritz modes of the stiffness correlation's model (1..5).", "N", "5"});
+    p.addOption({"modes", "Ritz modes of the stiffness correlation's model (2..5).", "N", "5"});
+    p.addOption({"keep-k22c",
+                 "Fit and print K22^C but keep the specimen's stored K22^C (default: store the "
+                 "converged fit with the specimen)."});
 }
 
 std::vector<std::int64_t> staticTestIds(const QCommandLineParser& p) {
@@ -70,10 +75,11 @@ std::vector<std::int64_t> staticTestIds(const QCommandLineParser& p) {
     return ids;
 }
 
-QJsonValue correlationJson(const std::optional<calibration::StiffnessCorrelation>& corr,
-                           int modes) {
+QJsonValue correlationJson(const std::optional<calibration::StiffnessCorrelation>& corr, int modes,
+                           bool stored) {
     if (!corr) return QJsonValue();
     return QJsonObject{{"cubic_torsion_n_per_m3", corr->cubicTorsion},
+                       {"stored", stored},
                        {"cubic_torsion_std_error", corr->cubicTorsionSE},
                        {"converged", corr->status.converged},
                        {"message", QString::fromStdString(corr->status.reason)},
@@ -87,7 +93,7 @@ QJsonValue correlationJson(const std::optional<calibration::StiffnessCorrelation
 
 void printText(const std::string& code, const db::StoredCalibration& stored,
                const std::optional<calibration::StiffnessCorrelation>& corr,
-               const std::string& stiffNote) {
+               const std::string& stiffNote, bool stored) {
     QTextStream o(stdout);
     o << "calibration of " << QString::fromStdString(code) << " from "
       << stored.points.points.size() << " points\n";
@@ -101,7 +107,8 @@ void printText(const std::string& code, const db::StoredCalibration& stored,
         o << "  no stiffness correlation: " << QString::fromStdString(stiffNote) << "\n";
         return;
     }
-    o << "  K22^C = " << corr->cubicTorsion << " +- " << corr->cubicTorsionSE << " N/m^3\n";
+    o << "  K22^C = " << corr->cubicTorsion << " +- " << corr->cubicTorsionSE << " N/m^3"
+      << (stored ? " (stored with the specimen)" : " (not stored)") << "\n";
     if (corr->bending)
         o << "  bending stiffness measured " << corr->bending->measured << " N/m, predicted "
           << corr->bending->predictedLinear << " (" << corr->bending->percentDifferenceLinear
@@ -128,23 +135,31 @@ int runCalibrate(const QStringList& args) {
     const std::string code = p.value("specimen").toStdString();
     db::Database d(p.value("db").toStdString());
     auto& c = d.connection();
+    // The calibration versions and the K22^C with the specimen in one transaction.
+    db::Transaction tx(c);
     const auto stored = db::calibrateFromStaticTests(
         c, code, ids, p.value("operator").toStdString(), p.value("date").toStdString());
     // Stiffness correlation on the same points (needs a twisted tip).
-    structure::StructuralOptions so;
-    so.modes = optionalInt(p, "modes", 5);
-    so.validate();
-    const auto spec = db::SpecimenRepository(c).find(code);
-    auto model = structure::buildStructuralModel(*spec, db::MaterialRepository(c).library(), so);
+    const int modes = optionalInt(p, "modes", 5);
+    if (modes < 2 || modes > 5)
+        throw InputError("--modes", std::to_string(modes),
+                         "must lie in 2..5 (K22^C acts on the 1st torsion mode)");
     std::string stiffNote;
     std::optional<calibration::StiffnessCorrelation> corr;
+    bool k22cStored = false;
     try {
-        corr = calibration::correlateStiffness(model, stored.points.points);
+        const auto fit =
+            db::fitCubicTorsion(c, code, ids, stored.points.points, modes, !p.isSet("keep-k22c"));
+        corr = fit.correlation;
+        k22cStored = fit.stored.has_value();
+        if (!corr->status.converged)
+            stiffNote = "the K22^C fit did not converge: the specimen's K22^C was left as it was";
     } catch (const InputError& e) {
         stiffNote = e.what();
     }
+    tx.commit();
     if (!p.isSet("json")) {
-        printText(code, stored, corr, stiffNote);
+        printText(code, stored, corr, stiffNote, k22cStored);
         return 0;
     }
     QJsonArray idArr;
@@ -156,7 +171,7 @@ int runCalibrate(const QStringList& args) {
         {"output_unit", QString::fromStdString(stored.points.outputUnit)},
         {"bending", channelJson(stored.bending, stored.supersededBending, stored.fit.bending)},
         {"torsion", channelJson(stored.torsion, stored.supersededTorsion, stored.fit.torsion)},
-        {"stiffness", correlationJson(corr, so.modes)},
+        {"stiffness", correlationJson(corr, modes, k22cStored)},
         {"stiffness_note", QString::fromStdString(stiffNote)}});
     return 0;
 }

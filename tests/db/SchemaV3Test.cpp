@@ -104,7 +104,7 @@ TEST(SchemaV3, Version2FileMigratesAndBackFillsTheSimulatedColumns) {
     buildVersion2(f.path);
     Database db(f.path);
     EXPECT_EQ(db.migratedFrom(), 2);
-    EXPECT_EQ(db.schemaVersion(), 3);
+    EXPECT_EQ(db.schemaVersion(), kLatestSchemaVersion);  // 2 -> 3 -> 4
     auto& c = db.connection();
     // Every row kept.
     EXPECT_EQ(scalar(c, "SELECT count(*) FROM static_tests"), 4);
