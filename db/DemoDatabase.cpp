@@ -106,9 +106,12 @@ void buildDemoDatabase(const std::string& path, const std::string& framesDir,
                     std::to_string(k.statics.force.points.size() + k.statics.moment.points.size()) +
                     " static points, calibration versions " +
                     std::to_string(k.calibration.bending.id) + "/" +
-                    std::to_string(k.calibration.torsion.id) + ", a vibration test, " +
-                    std::to_string(k.series.runIds.size()) + " runs (" + std::to_string(unsteady) +
-                    " unsteady) from " + k.series.responseModel);
+                    std::to_string(k.calibration.torsion.id) + ", " +
+                    (k.k22c.stored
+                         ? "K22^C " + k.k22c.stored->provenance() + " (stored with the specimen)"
+                         : "K22^C " + k.k22c.note) +
+                    ", a vibration test, " + std::to_string(k.series.runIds.size()) + " runs (" +
+                    std::to_string(unsteady) + " unsteady) from " + k.series.responseModel);
             }
             if (isDir(framesDir)) {
                 lab::TestSeries s;

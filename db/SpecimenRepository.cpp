@@ -202,8 +202,22 @@ CubicTorsionFit fitCubicTorsion(Connection& c, const std::string& code,
     so.validate();
     auto model = structure::buildStructuralModel(*spec, MaterialRepository(c).library(), so);
     model.cubicTorsion = 0;  // the fit's model is linear (correlateStiffness ignores it anyway)
-    CubicTorsionFit f{calibration::correlateStiffness(model, points), std::nullopt};
-    if (store && f.correlation.status.converged) {
+    CubicTorsionFit f{calibration::correlateStiffness(model, points), std::nullopt, ""};
+    // K22^C is set by the twist of a couple (moment) test: a force test's coupled twist alone
+    // leaves it undetermined (a huge standard error), and is not stored.
+    bool couple = false;
+    for (std::int64_t id : testIds) {
+        Statement st(c, "SELECT load_kind FROM static_tests WHERE id = ?");
+        st.bind(1, id);
+        couple |= st.step() && st.getText(0) == "couple";
+    }
+    if (!store)
+        f.note = "not stored (asked not to)";
+    else if (!f.correlation.status.converged)
+        f.note = "not stored: the fit did not converge (" + f.correlation.status.reason + ")";
+    else if (!couple)
+        f.note = "not stored: no couple (moment) test among the static tests";
+    if (store && f.correlation.status.converged && couple) {
         f.stored = calibration::cubicTorsionRecord(f.correlation, testIds, modes);
         repo.storeCubicTorsion(code, *f.stored);
     }

@@ -44,10 +44,13 @@ private:
 // Fits K22^C to the pooled points of the specimen's static tests `testIds` (`points`, in SI, as
 // calibrateFromStaticTests returns them) on its `modes`-mode linear Ritz model
 // (calibration::correlateStiffness) and, when the fit converged and `store` is set, stores it
-// with the specimen. The correlation is returned either way; `stored` says whether it was kept.
+// with the specimen — only when the tests include a couple (moment) test, whose twist sets
+// K22^C. The correlation is returned either way; `stored` is the record kept, `note` says why
+// none was.
 struct CubicTorsionFit {
     calibration::StiffnessCorrelation correlation;
     std::optional<calibration::CubicTorsionRecord> stored;
+    std::string note;
 };
 CubicTorsionFit fitCubicTorsion(Connection& c, const std::string& code,
                                 const std::vector<std::int64_t>& testIds,

@@ -25,9 +25,9 @@ void addAeroelasticOptions(QCommandLineParser& p) {
     p.addOption({"finite-span", "Turn on the finite-span angle reduction (C-3)."});
     p.addOption({"no-drag", "Leave the drag out of the modal forces."});
     p.addOption({"exact-angle", "Report tip twists as atan(dw/dy)."});
-    p.addOption(
-        {"cubic", "Cubic torsional stiffening K22^C (the specimen's fitted value or --k22c)."});
-    p.addOption({"k22c", "K22^C [N/m^3] to use with --cubic.", "VALUE"});
+    p.addOption({"cubic", "Cubic torsional stiffening K22^C (2-13): the value stored with the "
+                          "specimen (fitted by calibrate), or --k22c."});
+    p.addOption({"k22c", "K22^C [N/m^3] to use with --cubic instead of the stored one.", "VALUE"});
     p.addOption({"rho", "Air density [kg/m^3] (default 1.226).", "RHO"});
     p.addOption({"mu", "Air viscosity [Pa s] (default 1.78e-5).", "MU"});
 }

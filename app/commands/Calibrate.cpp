@@ -93,7 +93,7 @@ QJsonValue correlationJson(const std::optional<calibration::StiffnessCorrelation
 
 void printText(const std::string& code, const db::StoredCalibration& stored,
                const std::optional<calibration::StiffnessCorrelation>& corr,
-               const std::string& stiffNote, bool stored) {
+               const std::string& stiffNote, bool k22cStored) {
     QTextStream o(stdout);
     o << "calibration of " << QString::fromStdString(code) << " from "
       << stored.points.points.size() << " points\n";
@@ -108,7 +108,8 @@ void printText(const std::string& code, const db::StoredCalibration& stored,
         return;
     }
     o << "  K22^C = " << corr->cubicTorsion << " +- " << corr->cubicTorsionSE << " N/m^3"
-      << (stored ? " (stored with the specimen)" : " (not stored)") << "\n";
+      << (k22cStored ? " (stored with the specimen)" : "") << "\n";
+    if (!k22cStored) o << "  " << QString::fromStdString(stiffNote) << "\n";
     if (corr->bending)
         o << "  bending stiffness measured " << corr->bending->measured << " N/m, predicted "
           << corr->bending->predictedLinear << " (" << corr->bending->percentDifferenceLinear
@@ -152,8 +153,7 @@ int runCalibrate(const QStringList& args) {
             db::fitCubicTorsion(c, code, ids, stored.points.points, modes, !p.isSet("keep-k22c"));
         corr = fit.correlation;
         k22cStored = fit.stored.has_value();
-        if (!corr->status.converged)
-            stiffNote = "the K22^C fit did not converge: the specimen's K22^C was left as it was";
+        if (!k22cStored) stiffNote = "K22^C " + fit.note + "; the specimen's K22^C is unchanged";
     } catch (const InputError& e) {
         stiffNote = e.what();
     }

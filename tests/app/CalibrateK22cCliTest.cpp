@@ -1,0 +1,72 @@
+// flutterlab calibrate stores the fitted K22^C with the specimen (docs/cli/acquisition.md,
+// docs/calibration.md §7): value, standard error, the static tests, the modes; `--cubic` of the
+// analyses then uses it; --keep-k22c and a test set without a couple test leave it unchanged.
+#include "CliRunner.h"
+
+#include <QJsonArray>
+#include <QJsonObject>
+#include <gtest/gtest.h>
+#include <string>
+
+using clitest::runCli;
+using clitest::TempDb;
+
+namespace {
+const std::string kRes = std::string(FLUTTERLAB_SOURCE_DIR) + "/resources/";
+
+// K22^C the structural model uses with --cubic (analyze static reports it).
+double cubicInUse(const TempDb& d) {
+    const auto r = runCli({"analyze", "static", "--db", d.path, "--specimen", "W-0290",
+                           "--tip-moment", "0.01", "--cubic", "--json"});
+    EXPECT_EQ(r.code, 0) << r.err;
+    return clitest::jsonObject(r.out)["cubic_k22c"].toDouble();
+}
+}  // namespace
+
+TEST(CalibrateK22cCli, FittedK22cIsStoredWithTheSpecimenAndUsedByCubic) {
+    TempDb d("k22c");
+    ASSERT_EQ(runCli({"import", "materials", "--db", d.path, kRes + "materials.csv"}).code, 0);
+    ASSERT_EQ(runCli({"import", "specimens", "--db", d.path, kRes + "specimens.csv"}).code, 0);
+    // No K22^C yet: --cubic says so and names the field.
+    auto r = runCli({"analyze", "static", "--db", d.path, "--specimen", "W-0290", "--tip-moment",
+                     "0.01", "--cubic", "--json"});
+    EXPECT_EQ(r.code, 1);
+    EXPECT_NE(r.err.find("K22^C"), std::string::npos) << r.err;
+
+    auto s = clitest::jsonObject(
+        runCli({"simulate", "static", "--db", d.path, "--specimen", "W-0290", "--json"}).out);
+    const std::string force = std::to_string(static_cast<long long>(s["force_test_id"].toDouble())),
+                      moment =
+                          std::to_string(static_cast<long long>(s["moment_test_id"].toDouble()));
+    const double kRig = s["rig_cubic_torsion_n_per_m3"].toDouble();
+
+    // --keep-k22c: fitted and printed, not stored.
+    r = runCli({"calibrate", "--db", d.path, "--specimen", "W-0290", "--static-test", force,
+                "--static-test", moment, "--keep-k22c", "--json"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_FALSE(clitest::jsonObject(r.out)["stiffness"].toObject()["stored"].toBool());
+    EXPECT_EQ(runCli({"analyze", "static", "--db", d.path, "--specimen", "W-0290", "--tip-moment",
+                      "0.01", "--cubic", "--json"})
+                  .code,
+              1);
+
+    // Stored: the value --cubic uses is the fit's, which lies within 3 SE of the rig's truth.
+    r = runCli({"calibrate", "--db", d.path, "--specimen", "W-0290", "--static-test", force,
+                "--static-test", moment, "--json"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    const auto st = clitest::jsonObject(r.out)["stiffness"].toObject();
+    EXPECT_TRUE(st["stored"].toBool());
+    const double fitted = st["cubic_torsion_n_per_m3"].toDouble(),
+                 se = st["cubic_torsion_std_error"].toDouble();
+    EXPECT_NEAR(fitted, kRig, 3 * se);
+    EXPECT_LT(se, 0.1 * kRig);
+    EXPECT_EQ(cubicInUse(d), fitted);
+    // A force test alone does not set K22^C: the stored one stays.
+    r = runCli(
+        {"calibrate", "--db", d.path, "--specimen", "W-0290", "--static-test", force, "--json"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    const auto c = clitest::jsonObject(r.out);
+    EXPECT_FALSE(c["stiffness"].toObject()["stored"].toBool());
+    EXPECT_NE(c["stiffness_note"].toString().indexOf("no couple (moment) test"), -1);
+    EXPECT_EQ(cubicInUse(d), fitted);
+}
