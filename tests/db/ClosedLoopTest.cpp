@@ -14,6 +14,7 @@
 #include "db/RunRepository.h"
 #include "db/SeriesRepository.h"
 #include "db/SpecimenRepository.h"
+#include "db/StaticTestRepository.h"
 
 #include <Eigen/Dense>
 #include <cmath>
@@ -106,6 +107,30 @@ TEST_F(ClosedLoop, FittedK22cRecoversTheRigsAndIsStoredWithTheSpecimen) {
     const auto s = series();
     EXPECT_EQ(Json::parse(s.modelOptionsJson),
               Json::parse(R"({"cubic_stiffening":true,"modes":2})"));
+}
+
+// The rig's records and the predictions use the same Gauss rule (the model's default, which the
+// GUI and the report use): with 6 points the rig's onset at 2 deg moved by 0.37 m/s. The couple
+// test reaches the twists where K22^C matters: steps of a multiple of 5 g, at most 20 each way,
+// the largest twist between 12 deg and the 20 deg aimed at (the stiffening lowers it).
+TEST_F(ClosedLoop, RigMatchesThePredictionsGaussRuleAndItsCoupleTestTwistsFar) {
+    EXPECT_EQ(demoCampaignSeries().gaussPoints, aeroelastic::AeroelasticConfig{}.gaussPoints);
+    int couples = 0;
+    for (const auto& t : StaticTestRepository(c_).forSpecimen(kDemoCampaignSpecimen)) {
+        if (t.loadKind != lab::StaticLoadKind::Couple) continue;
+        ++couples;
+        double step = 0, maxTwist = 0;
+        for (const auto& p : t.points) {
+            if (p.weights && *p.weights > 0 && (step == 0 || *p.weights < step)) step = *p.weights;
+            maxTwist = std::max(maxTwist, std::abs(p.twist.value_or(0)));
+        }
+        const double fives = step / 0.005;
+        EXPECT_NEAR(fives, std::round(fives), 1e-9);
+        EXPECT_LE(t.points.size(), 41u);
+        EXPECT_GT(radToDeg(maxTwist), 12.0);
+        EXPECT_LT(radToDeg(maxTwist), kRigCoupleTwistDeg);
+    }
+    EXPECT_EQ(couples, 1);
 }
 
 // Settled records: over each oscillating run's record the first and second halves give the same
