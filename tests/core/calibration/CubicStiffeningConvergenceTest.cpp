@@ -69,7 +69,10 @@ TEST(CubicStiffening, BoundaryBranchesAndLinesConvergeOnEveryBundledSpecimen) {
 // W-9002, the wash-in wings: no steady branch connected to rest at the U-g speed, or the mean
 // leaves it) and a Newton step without descent on the two plates [0_2/90]s and [90/0_2]s. Only
 // the wash-out wings (P+1520, W+1520) reach 10 deg. The first-instability boundary above does not
-// depend on it. Run with --gtest_also_run_disabled_tests.
+// depend on it. The stop depends on the first step: W-0290 with its K22^C fitted in the demo
+// campaign reaches 2 deg in one step from 0 (what the report asks for a 2 deg series) but not
+// through 1 deg (what the GUI's boundary plot asks for, angles 1, 2): its plot is then empty.
+// Run with --gtest_also_run_disabled_tests.
 TEST(CubicStiffening, DISABLED_ContinuedBoundaryReachesTenDegreesOnEveryBundledSpecimen) {
     for (const auto& sp : structure::bundledSpecimens()) {
         SCOPED_TRACE(sp.code);
