@@ -16,6 +16,24 @@
 namespace flutter::app {
 namespace {
 
+// The rig's series options from the command line.
+db::SeriesRigOptions seriesOptions(const QCommandLineParser& p) {
+    if (!p.isSet("velocities")) throw UsageError("--velocities is required");
+    db::SeriesRigOptions o;
+    o.velocities = parseRange(p.value("velocities"), "velocities");
+    o.rootAngleRad = units::degToRad(optionalDouble(p, "root-angle-deg", 2));
+    o.durationS = optionalDouble(p, "duration", 1);
+    o.sampleRateHz = optionalDouble(p, "sample-rate", 400);
+    o.settleS = optionalDouble(p, "settle", 1);
+    o.amplitudeThresholdV = optionalDouble(p, "threshold", -1);
+    o.modes = optionalInt(p, "modes", 2);
+    o.gaussPoints = optionalInt(p, "gauss", o.gaussPoints);
+    o.modelOptionsJson = p.value("model-options").toStdString();
+    o.name = p.value("name").toStdString();
+    o.seed = seedOf(p, 3);
+    return o;
+}
+
 int runSeries(const QStringList& args) {
     QCommandLineParser p;
     addSimulateOptions(p);
@@ -28,6 +46,12 @@ int runSeries(const QStringList& args) {
     p.addOption(
         {"threshold", "Steady/unsteady amplitude threshold [V] (default 20 noise SDs).", "V"});
     p.addOption({"modes", "Modes of the aeroelastic model.", "N", "2"});
+    p.addOption(
+        {"gauss", "Gauss points per direction and span segment of the rig's model.", "N", "8"});
+    p.addOption({"model-options",
+                 "The series' model options, a JSON object (docs/cli/report.md), e.g. "
+                 "{\"cubic_stiffening\":true,\"modes\":2} to predict it with the stored K22^C.",
+                 "JSON", "{}"});
     p.addOption({"name", "Series name (default 'SIMULATED CODE root angle DEG deg').", "NAME", ""});
     if (!parseArgs(p, args,
                    "Simulate a constant-root-angle series of wind-tunnel runs by aeroelastic time "
@@ -35,17 +59,7 @@ int runSeries(const QStringList& args) {
                    "through the calibration in force (if any)."))
         return 0;
     const std::string code = simulatedSpecimen(p);
-    if (!p.isSet("velocities")) throw UsageError("--velocities is required");
-    db::SeriesRigOptions o;
-    o.velocities = parseRange(p.value("velocities"), "velocities");
-    o.rootAngleRad = units::degToRad(optionalDouble(p, "root-angle-deg", 2));
-    o.durationS = optionalDouble(p, "duration", 1);
-    o.sampleRateHz = optionalDouble(p, "sample-rate", 400);
-    o.settleS = optionalDouble(p, "settle", 1);
-    o.amplitudeThresholdV = optionalDouble(p, "threshold", -1);
-    o.modes = optionalInt(p, "modes", 2);
-    o.name = p.value("name").toStdString();
-    o.seed = seedOf(p, 3);
+    const db::SeriesRigOptions o = seriesOptions(p);
     db::Database d(p.value("db").toStdString());
     const auto s = db::simulateSeries(d.connection(), code, o);
     QJsonArray runs;

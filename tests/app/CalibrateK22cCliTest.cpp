@@ -5,8 +5,10 @@
 
 #include <QJsonArray>
 #include <QJsonObject>
+#include <cstdlib>
 #include <gtest/gtest.h>
 #include <string>
+#include <vector>
 
 using clitest::runCli;
 using clitest::TempDb;
@@ -69,4 +71,31 @@ TEST(CalibrateK22cCli, FittedK22cIsStoredWithTheSpecimenAndUsedByCubic) {
     EXPECT_FALSE(c["stiffness"].toObject()["stored"].toBool());
     EXPECT_NE(c["stiffness_note"].toString().indexOf("no couple (moment) test"), -1);
     EXPECT_EQ(cubicInUse(d), fitted);
+}
+
+// simulate series --model-options: stored with the series (what the GUI and the report predict it
+// with); not a JSON object: refused naming the field, no series written.
+TEST(CalibrateK22cCli, SimulatedSeriesKeepsItsModelOptions) {
+    TempDb d("k22c-series");
+    ASSERT_EQ(runCli({"import", "materials", "--db", d.path, kRes + "materials.csv"}).code, 0);
+    ASSERT_EQ(runCli({"import", "specimens", "--db", d.path, kRes + "specimens.csv"}).code, 0);
+    const std::vector<std::string> base{"simulate",   "series", "--db",         d.path,
+                                        "--specimen", "W-0290", "--velocities", "20",
+                                        "--duration", "0.2",    "--settle",     "0.1"};
+    auto bad = base;
+    bad.insert(bad.end(), {"--name", "bad", "--model-options", "[1]"});
+    auto r = runCli(bad);
+    EXPECT_EQ(r.code, 1);
+    EXPECT_NE(r.err.find("model options"), std::string::npos) << r.err;
+    auto good = base;
+    good.insert(good.end(), {"--name", "good", "--gauss", "6", "--model-options",
+                             R"({"cubic_stiffening":true,"modes":2})", "--json"});
+    r = runCli(good);
+    ASSERT_EQ(r.code, 0) << r.err;
+    const std::string out = d.path + "-export";
+    ASSERT_EQ(runCli({"db", "export", "--db", d.path, "--out", out}).code, 0);
+    const std::string runs = clitest::slurp(out + "/runs.csv");
+    EXPECT_NE(runs.find("cubic_stiffening"), std::string::npos) << runs.substr(0, 400);
+    EXPECT_EQ(runs.find(",bad,"), std::string::npos);
+    std::system(("rm -rf '" + out + "'").c_str());
 }
