@@ -6,6 +6,7 @@
 #include "CliRunner.h"
 
 #include <QJsonArray>
+#include <QJsonObject>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -101,8 +102,14 @@ TEST(ReadOnlyCli, ADatabaseThatNeedsAMigrationIsReportedWithTheCommandNotMigrate
     ReadOnlyCopy c;
     setUserVersion(c.db, 2);
     const FileState before = stateOf(c.db);
-    const std::string expected = "flutterlab: '" + c.db +
-                                 "' has schema version 2 (latest 3) and is opened read-only here, "
+    // The latest schema as the program itself reports it (db check on the old file).
+    const std::string latest = std::to_string(clitest::jsonObject(runCli(
+        {"db", "check", "--db", c.db, "--json"}))["latest_schema_version"]
+                                                  .toInt());
+    ASSERT_NE(latest, "0");
+    const std::string expected = "flutterlab: '" + c.db + "' has schema version 2 (latest " +
+                                 latest +
+                                 ") and is opened read-only here, "
                                  "which never migrates; run `flutterlab db migrate --db " +
                                  c.db + "`\n";
     for (const auto& args : std::vector<std::vector<std::string>>{
@@ -119,7 +126,7 @@ TEST(ReadOnlyCli, ADatabaseThatNeedsAMigrationIsReportedWithTheCommandNotMigrate
     }
     // db check reports the older schema with the command, and never migrates either.
     const auto r = runCli({"db", "check", "--db", c.db});
-    EXPECT_NE(r.out.find("schema version 2 (latest 3)"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("schema version 2 (latest " + latest + ")"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("run `flutterlab db migrate --db FILE` to upgrade"), std::string::npos);
     EXPECT_TRUE(stateOf(c.db).bytes == before.bytes);
     EXPECT_FALSE(exists(c.out + "/export"));

@@ -112,9 +112,10 @@ TEST(ReadOnlyOpening, ReadsWithoutWritingTheFileAndNeverMigrates) {
         Database d(f.db, o);
         ADD_FAILURE() << "a version-2 file opened read-only";
     } catch (const DbError& e) {
-        EXPECT_NE(std::string(e.what()).find("schema version 2 (latest 3) and is opened read-only "
-                                             "here, which never migrates; run `flutterlab db "
-                                             "migrate --db " +
+        EXPECT_NE(std::string(e.what()).find("schema version 2 (latest " +
+                                             std::to_string(kLatestSchemaVersion) +
+                                             ") and is opened read-only here, which never "
+                                             "migrates; run `flutterlab db migrate --db " +
                                              f.db + "`"),
                   std::string::npos)
             << e.what();

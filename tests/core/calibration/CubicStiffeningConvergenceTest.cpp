@@ -50,9 +50,11 @@ TEST(CubicStiffening, BoundaryBranchesAndLinesConvergeOnEveryBundledSpecimen) {
             SCOPED_TRACE(std::to_string(units::radToDeg(p.rootAngle)) + " deg");
             ASSERT_TRUE(p.first());
             EXPECT_TRUE(p.instability.status.converged) << p.instability.status.reason;
-            for (const auto& br : p.branches)
-                if (br.kind != aeroelastic::InstabilityKind::Divergence)
+            for (const auto& br : p.branches) {
+                if (br.kind != aeroelastic::InstabilityKind::Divergence) {
                     EXPECT_TRUE(br.status.converged) << br.origin << ": " << br.status.reason;
+                }
+            }
             const auto lines = aeroelastic::lcoLinesFromOnsets(m, p.rootAngle);
             for (const auto& l : lines) {
                 EXPECT_TRUE(l.status.converged) << l.status.reason;
