@@ -150,7 +150,10 @@ void validateRow(const Rows& rows, const std::vector<FieldColumn>& columns, F ch
     try {
         check();
     } catch (const InputError& e) {
-        if (e.field().find(" CSV line ") != std::string::npos) throw;  // names its cell already
+        // Names its cell already, or is about the header (a column missing), not this row.
+        if (e.field().find(" CSV line ") != std::string::npos ||
+            e.field().find(" CSV header") != std::string::npos)
+            throw;
         for (const auto& fc : columns) {
             if (!endsWith(e.field(), fc.field) || !rows.has(fc.column)) continue;
             const bool offset = fc.below && e.rule() == "must be positive";

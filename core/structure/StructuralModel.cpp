@@ -116,8 +116,10 @@ void setCubicTorsion(StructuralModel& s, const Specimen& sp, const StructuralOpt
     else if (sp.cubicTorsionStiffness)
         s.cubicTorsion = *sp.cubicTorsionStiffness;
     else
-        throw InputError("specimen " + sp.code + " K22^C", "(none)",
-                         "cubic stiffening needs a fitted K22^C; give one explicitly");
+        throw InputError(
+            "specimen " + sp.code + " K22^C", "(none)",
+            "cubic stiffening needs a K22^C: none is stored with the specimen (fit one from a "
+            "couple test by calibration, or give a value)");
 }
 
 }  // namespace

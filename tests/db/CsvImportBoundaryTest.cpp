@@ -415,3 +415,13 @@ TEST(CsvImportBoundary, SpecimenJsonCountsAreIntegers) {
     EXPECT_EQ(importSpecimenJson(to.c, doc), "P-0290");
     EXPECT_EQ(SpecimenRepository(to.c).find("P-0290")->plies, 6);
 }
+
+// A required column missing is a fault of the header, said once and without a data line
+// (not "specimens CSV line 2 specimens CSV header = kind").
+TEST(CsvImportBoundary, AMissingColumnIsNamedAsTheHeadersFault) {
+    Db d(CsvEntity::Specimens, "missing");
+    const std::string before = everything(d.c);
+    EXPECT_EQ(refusal([&] { importCsv(d.c, CsvEntity::Specimens, "code,layup\r\nX,[0/90]s\r\n"); }),
+              "specimens CSV header = kind: column is missing");
+    EXPECT_EQ(everything(d.c), before);
+}
