@@ -36,14 +36,16 @@ std::string toString(CsvEntity e) {
     case CsvEntity::Runs: return "runs";
     case CsvEntity::Frame: return "frame";
     case CsvEntity::ModeShapes: return "mode-shapes";
+    case CsvEntity::CubicTorsionFits: return "k22c-fits";
     }
     return "materials";
 }
 
 const std::vector<CsvEntity>& allCsvEntities() {
-    static const std::vector<CsvEntity> v = {
-        CsvEntity::Materials, CsvEntity::Specimens, CsvEntity::Gauges,    CsvEntity::StaticPoints,
-        CsvEntity::Runs,      CsvEntity::Frame,     CsvEntity::ModeShapes};
+    static const std::vector<CsvEntity> v = {CsvEntity::Materials,  CsvEntity::Specimens,
+                                             CsvEntity::Gauges,     CsvEntity::StaticPoints,
+                                             CsvEntity::Runs,       CsvEntity::Frame,
+                                             CsvEntity::ModeShapes, CsvEntity::CubicTorsionFits};
     return v;
 }
 
@@ -165,6 +167,9 @@ std::vector<std::string> csvHeader(CsvEntity e) {
     case CsvEntity::Runs: return runsHeader();
     case CsvEntity::Frame: return {"quantity", "alpha_deg", "value"};
     case CsvEntity::ModeShapes: return {"specimen", "test", "mode", "x_mm", "y_mm", "amplitude"};
+    // One row per static test a fit used, the fit's fields repeated (docs/database.md).
+    case CsvEntity::CubicTorsionFits:
+        return {"specimen", "k22c", "k22c_std_error", "modes", "points", "static_test"};
     }
     return {};
 }
@@ -228,6 +233,23 @@ void staticPointRows(Connection& c, Writer& w) {
                    formatExact(p.bendingOutput), formatExact(p.torsionOutput),
                    optLab(p.deflection, u::mToMm), optLab(p.twist, u::radToDeg), flag(t.simulated),
                    lab::toString(t.loadKind)});
+}
+
+// The fitted K22^C of every specimen that has one; its static tests by label (the static
+// points CSV names tests so), in the order of the record.
+void cubicTorsionRows(Connection& c, Writer& w) {
+    SpecimenRepository specimens(c);
+    StaticTestRepository tests(c);
+    for (const auto& s : specimens.all()) {
+        const auto fit = specimens.cubicTorsionRecord(s.code);
+        if (!fit) continue;
+        for (std::int64_t id : fit->staticTests) {
+            const auto t = tests.find(id);
+            w.row({s.code, formatExact(fit->value), formatExact(fit->standardError),
+                   std::to_string(fit->modes), std::to_string(fit->points),
+                   t ? t->label : std::to_string(id)});
+        }
+    }
 }
 
 std::vector<std::string> runRow(const lab::TestSeries& s, const lab::WindTunnelRun& r) {
@@ -300,6 +322,7 @@ std::string exportCsv(Connection& c, CsvEntity e) {
     case CsvEntity::Frame:
         throw InputError("entity", "frame", "is exported one frame at a time (exportFrameCsv)");
     case CsvEntity::ModeShapes: modeShapeRows(c, w); break;
+    case CsvEntity::CubicTorsionFits: cubicTorsionRows(c, w); break;
     }
     return w.out;
 }

@@ -572,6 +572,54 @@ int importModeShapes(Connection& c, Rows& rows) {
     return rows.count();
 }
 
+// The fitted K22^C of each specimen (docs/database.md, "k22c-fits"): one row per static test
+// the fit used, by the test's label as the static points CSV names it (import those first);
+// the fit's fields are the same on every row of a specimen. Stored with the specimen as
+// `calibrate` stores a fit (SpecimenRepository::storeCubicTorsion, the record's validate()).
+int importCubicTorsionFits(Connection& c, Rows& rows) {
+    rows.allow(csvHeader(CsvEntity::CubicTorsionFits));
+    struct Fit {
+        calibration::CubicTorsionRecord record;
+        int line = 0;
+    };
+    std::vector<std::pair<std::string, Fit>> fits;  // in file order
+    StaticTestRepository tests(c);
+    while (rows.next()) {
+        validateRow(rows, {}, [&] {
+            const std::string code = rows.required("specimen");
+            calibration::CubicTorsionRecord r;
+            r.value = rows.num("k22c");
+            r.standardError = rows.num("k22c_std_error");
+            r.modes = static_cast<int>(rows.integer("modes", 0, 0, 1000));
+            r.points = static_cast<int>(rows.integer("points", 0, 0, 100000000));
+            const std::string label = rows.required("static_test");
+            const auto id = tests.findId(code, label);
+            if (!id)
+                throw InputError(rows.where("static_test"), label,
+                                 "is not a static test of specimen " + code +
+                                     " in this database (import the static points first)");
+            auto it = std::find_if(fits.begin(), fits.end(),
+                                   [&](const auto& f) { return f.first == code; });
+            if (it == fits.end()) {
+                r.staticTests = {*id};
+                fits.push_back({code, Fit{r, rows.line()}});
+                return;
+            }
+            const auto& first = it->second.record;
+            if (r.value != first.value || r.standardError != first.standardError ||
+                r.modes != first.modes || r.points != first.points)
+                throw InputError(rows.where("k22c"), rows.text("k22c"),
+                                 "the fit's fields must be the same on every row of specimen " +
+                                     code + " (as on line " + std::to_string(it->second.line) +
+                                     ")");
+            it->second.record.staticTests.push_back(*id);
+        });
+    }
+    SpecimenRepository specimens(c);
+    for (const auto& [code, fit] : fits) specimens.storeCubicTorsion(code, fit.record);
+    return rows.count();
+}
+
 std::string frameNameOf(const std::string& source) {
     std::string base = source.substr(source.find_last_of('/') + 1);
     if (base.rfind("frame_", 0) == 0 && base.size() > 10 &&
@@ -614,6 +662,7 @@ ImportResult importRows(Connection& c, CsvEntity e, csv::Reader& in, const std::
     case CsvEntity::StaticPoints: r.records = importStaticPoints(c, rows, r.simulated); break;
     case CsvEntity::Runs: r.records = importRuns(c, rows, r.simulated); break;
     case CsvEntity::ModeShapes: r.records = importModeShapes(c, rows); break;
+    case CsvEntity::CubicTorsionFits: r.records = importCubicTorsionFits(c, rows); break;
     case CsvEntity::Frame: break;  // importFrame
     }
     tx.commit();

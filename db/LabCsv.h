@@ -11,9 +11,19 @@
 
 namespace flutter::db {
 
-enum class CsvEntity { Materials, Specimens, Gauges, StaticPoints, Runs, Frame, ModeShapes };
+enum class CsvEntity {
+    Materials,
+    Specimens,
+    Gauges,
+    StaticPoints,
+    Runs,
+    Frame,
+    ModeShapes,
+    CubicTorsionFits  // the fitted K22^C stored with each specimen (after the static tests)
+};
 
-// "materials", "specimens", "gauges", "static-points", "runs", "frame", "mode-shapes".
+// "materials", "specimens", "gauges", "static-points", "runs", "frame", "mode-shapes",
+// "k22c-fits".
 std::string toString(CsvEntity e);
 CsvEntity csvEntityFromString(const std::string& s);  // InputError for an unknown entity
 const std::vector<CsvEntity>& allCsvEntities();

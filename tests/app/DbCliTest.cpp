@@ -34,7 +34,7 @@ TEST(DbCli, ImportCheckExportAndReimport) {
     r = runCli({"db", "export", "--db", d.path, "--out", dir, "--json"});
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_EQ(clitest::jsonObject(r.out)["files"].toArray().size(),
-              6 + 10);  // 6 entity CSVs (mode-shapes too) + 10 specimen JSONs
+              7 + 10);  // 7 entity CSVs (mode-shapes and k22c-fits too) + 10 specimen JSONs
     // The exports import into a fresh database.
     ASSERT_EQ(runCli({"import", "materials", "--db", e.path, dir + "/materials.csv"}).code, 0);
     ASSERT_EQ(runCli({"import", "specimens", "--db", e.path, dir + "/specimens.csv"}).code, 0);

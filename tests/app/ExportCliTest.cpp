@@ -48,7 +48,7 @@ TEST(ExportCli, CodesTheOldNamesFoldedTogetherEachKeepTheirDocument) {
     r = runCli({"db", "export", "--db", a.path, "--out", out, "--json"});
     ASSERT_EQ(r.code, 0) << r.err;
     const auto files = clitest::jsonObject(r.out)["files"].toArray();
-    EXPECT_EQ(files.size(), 6 + 3);
+    EXPECT_EQ(files.size(), 7 + 3);  // the seven entity CSVs, the three documents
     for (const char* name : {"specimen_A%5FB.json", "specimen_A%20B.json", "specimen_A%3AB.json"})
         EXPECT_NE(clitest::slurp(out + "/" + name).find("\"code\""), std::string::npos) << name;
 

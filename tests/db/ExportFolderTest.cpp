@@ -221,8 +221,9 @@ TEST(ExportFolder, AWriteFailingMidwayLeavesNoFolderAtAll) {
     std::signal(SIGXFSZ, oldHandler);
     EXPECT_NE(error.find("runs.csv': File too large"), std::string::npos) << error;
     EXPECT_TRUE(listing(parent.path).empty());  // neither the folder nor its temporary one
-    // Without the limit the same export is complete.
-    EXPECT_EQ(exportFolder(d.connection(), out).size(), 6u + 10u);
+    // Without the limit the same export is complete: seven tables (k22c-fits among them) and
+    // the ten specimen documents.
+    EXPECT_EQ(exportFolder(d.connection(), out).size(), 7u + 10u);
 }
 
 TEST(ExportFolder, AFolderHoldingFilesIsRefusedAndLeftAsItWas) {
@@ -232,7 +233,7 @@ TEST(ExportFolder, AFolderHoldingFilesIsRefusedAndLeftAsItWas) {
     dbtest::fillBundled(d.connection());
     ASSERT_EQ(::mkdir(dir.path.c_str(), 0755), 0);
     // An empty folder is filled.
-    EXPECT_EQ(exportFolder(d.connection(), dir.path + "/").size(), 6u + 10u);
+    EXPECT_EQ(exportFolder(d.connection(), dir.path + "/").size(), 7u + 10u);
     const std::string before = dbtest::slurp(dir.path + "/specimens.csv");
     try {
         exportFolder(d.connection(), dir.path);
@@ -241,7 +242,7 @@ TEST(ExportFolder, AFolderHoldingFilesIsRefusedAndLeftAsItWas) {
         EXPECT_NE(std::string(e.what()).find("exists and is not empty"), std::string::npos)
             << e.what();
     }
-    EXPECT_EQ(listing(dir.path).size(), 6u + 10u);
+    EXPECT_EQ(listing(dir.path).size(), 7u + 10u);
     EXPECT_EQ(dbtest::slurp(dir.path + "/specimens.csv"), before);
     // One specimen's document alone, into a new folder.
     const auto one = exportFolder(d.connection(), dir.path + "/one", std::string("P-0290"));
