@@ -52,9 +52,11 @@ void mkdirs(const std::string& dir) {
 SeriesRigOptions demoCampaignSeries() {
     SeriesRigOptions o;
     o.rootAngleRad = units::degToRad(2.0);
-    // Through flutter: steady to 34 m/s, oscillating at 35-36, the simulated wing diverges at 37
-    // (that run is stored aborted and the series stops there).
-    o.velocities = {20, 24, 28, 32, 34, 35, 36, 37, 38};
+    // Through flutter: steady to 34.5 m/s, oscillating at 35.5 and 36, the simulated wing
+    // diverges at 37 (that run is stored aborted and the series stops there). The rig's onset
+    // (34.88 m/s) lies inside the 1 m/s bracket and the oscillating runs 0.6 and 1.1 m/s above
+    // it: there the cycle is settled and large enough to compare (docs/calibration.md §9).
+    o.velocities = {20, 24, 28, 32, 34.5, 35.5, 36, 37, 38};
     o.durationS = 0.6;
     o.sampleRateHz = 250;
     // Settled records: the 36 m/s cycle (stalled, with a slowly dying ~10 Hz bending part) needs

@@ -1,8 +1,10 @@
 #include "db/SimulatedCampaign.h"
 
 #include "core/calibration/AeroelasticResponse.h"
+#include "core/calibration/StiffnessCorrelation.h"
 #include "core/common/Error.h"
 #include "core/common/Units.h"
+#include "core/lab/LabStaticTest.h"
 #include "core/structure/StaticSolver.h"
 #include "db/MaterialRepository.h"
 #include "db/RunRepository.h"
@@ -14,6 +16,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <utility>
 
 namespace flutter::db {
 namespace {
@@ -106,10 +109,13 @@ RigSetup rigSetup(Connection& c, const std::string& code) {
     return r;
 }
 
-SimulatedStatic simulateStaticTests(Connection& c, const std::string& code, unsigned seed,
-                                    int number, double coupleTwistDeg) {
+namespace {
+
+// The loads of the rig's static tests (see simulateStaticTests): the force test's and the couple
+// test's options (step mass, steps each way), with the rig's K22^C and `seed`.
+std::pair<calibration::StaticRigOptions, calibration::StaticRigOptions>
+staticTestPlan(const RigSetup& rig, unsigned seed, double coupleTwistDeg) {
     requirePositive("couple test twist", coupleTwistDeg);
-    const RigSetup rig = rigSetup(c, code);
     calibration::StaticRigOptions o;
     o.seed = seed;
     o.cubicTorsion = rig.cubicTorsion;
@@ -119,16 +125,53 @@ SimulatedStatic simulateStaticTests(Connection& c, const std::string& code, unsi
     };
     const auto w1 = structure::solveStatic(rig.model, {F1, 0});
     const auto t1 = structure::solveStatic(rig.model, {0, F1 * rig.model.chord});
-    SimulatedStatic s;
-    o.stepsEachWay = steps(std::abs(w1.tipDeflection), 0.15 * rig.model.length);
-    s.force = calibration::simulateForceTest(rig.model, rig.instrument, o, number);
+    auto force = o;
+    force.stepsEachWay = steps(std::abs(w1.tipDeflection), 0.15 * rig.model.length);
     // Twist per 5 g step of the linear model: the cubic stiffening only lowers it, so the
     // largest load of the test twists the tip somewhat less than the target.
     const double target = units::degToRad(coupleTwistDeg), perStep = std::abs(t1.tipTwist);
     const int multiple = std::max(1, static_cast<int>(std::ceil(target / (20 * perStep))));
-    o.stepMassKg *= multiple;
-    o.stepsEachWay = steps(multiple * perStep, target);
-    s.moment = calibration::simulateMomentTest(rig.model, rig.instrument, o, number);
+    auto moment = o;
+    moment.stepMassKg *= multiple;
+    moment.stepsEachWay = steps(multiple * perStep, target);
+    return {force, moment};
+}
+
+}  // namespace
+
+double rigCubicTorsion(Connection& c, const std::string& code, int modes) {
+    if (modes < 2 || modes > 5)
+        throw InputError("rig K22^C modes", std::to_string(modes),
+                         "must lie in 2..5 (K22^C acts on the 1st torsion mode)");
+    const RigSetup rig = rigSetup(c, code);
+    if (modes == rig.model.size()) return rig.cubicTorsion;
+    auto [force, moment] = staticTestPlan(rig, 1, kRigCoupleTwistDeg);
+    force.pointerNoiseM = moment.pointerNoiseM = 0;
+    auto ins = rig.instrument;
+    ins.outputNoiseV = 0;
+    const auto pts = calibration::toStaticReadings(
+        std::vector<lab::StaticTest>{calibration::simulateForceTest(rig.model, ins, force),
+                                     calibration::simulateMomentTest(rig.model, ins, moment)},
+        rig.model.chord);
+    structure::StructuralOptions so;
+    so.modes = modes;
+    auto lin =
+        structure::buildStructuralModel(specimenOf(c, code), MaterialRepository(c).library(), so);
+    lin.cubicTorsion = 0;
+    const auto f = calibration::correlateStiffness(lin, pts.points);
+    if (!f.status.converged)
+        throw InputError("rig K22^C in " + std::to_string(modes) + " modes", f.status.reason,
+                         "the noise-free fit must converge");
+    return f.cubicTorsion;
+}
+
+SimulatedStatic simulateStaticTests(Connection& c, const std::string& code, unsigned seed,
+                                    int number, double coupleTwistDeg) {
+    const RigSetup rig = rigSetup(c, code);
+    const auto [force, moment] = staticTestPlan(rig, seed, coupleTwistDeg);
+    SimulatedStatic s;
+    s.force = calibration::simulateForceTest(rig.model, rig.instrument, force, number);
+    s.moment = calibration::simulateMomentTest(rig.model, rig.instrument, moment, number);
     StaticTestRepository repo(c);
     Transaction tx(c);
     s.forceTestId = repo.insert(s.force);
@@ -150,12 +193,11 @@ std::int64_t simulateVibration(Connection& c, const std::string& code, double sc
 
 SimulatedSeries simulateSeries(Connection& c, const std::string& code, const SeriesRigOptions& o) {
     const auto spec = specimenOf(c, code);
-    const RigSetup rig = rigSetup(c, code);
     aeroelastic::AeroelasticConfig cfg;
     cfg.modes = o.modes;
     cfg.gaussPoints = o.gaussPoints;
     cfg.cubicStiffening = o.cubicStiffening;
-    if (o.cubicStiffening) cfg.cubicTorsion = rig.cubicTorsion;
+    if (o.cubicStiffening) cfg.cubicTorsion = rigCubicTorsion(c, code, o.modes);
     auto model =
         std::make_shared<aeroelastic::AeroelasticModel>(spec, MaterialRepository(c).library(), cfg);
     calibration::AeroelasticResponseOptions ao;
@@ -252,7 +294,7 @@ RigComparison compareWithRig(Connection& c, std::int64_t seriesId,
     k.predicted = predictRig(spec, lib, predicted, k.rootAngleRad, amps, oscillating);
     aeroelastic::AeroelasticConfig truth = predicted;
     truth.cubicStiffening = true;
-    truth.cubicTorsion = rigSetup(c, series->specimenCode).cubicTorsion;
+    truth.cubicTorsion = rigCubicTorsion(c, series->specimenCode, predicted.modes);
     k.rigModel = predictRig(spec, lib, truth, k.rootAngleRad, amps, oscillating);
     return k;
 }
@@ -264,7 +306,7 @@ SimulatedCampaign simulateCampaign(Connection& c, const std::string& code,
     k.calibration = calibrateFromStaticTests(
         c, code, {k.statics.forceTestId, k.statics.momentTestId}, "simulated rig", "2026-01-01");
     k.k22c = fitCubicTorsion(c, code, {k.statics.forceTestId, k.statics.momentTestId},
-                             k.calibration.points.points);
+                             k.calibration.points.points, series.modes);
     k.vibrationTestId = simulateVibration(c, code);
     k.series = simulateSeries(c, code, series);
     return k;

@@ -19,13 +19,22 @@ namespace flutter::db {
 // The rig's instrument and "true" K22^C for a specimen (deterministic: beam-theory
 // sensitivities from its length and laminate thickness; K22^C doubling the torsional
 // stiffness at a tip twist of kRigStiffeningTwistDeg in the 5-mode Ritz model).
-inline constexpr double kRigStiffeningTwistDeg = 20.0;
+inline constexpr double kRigStiffeningTwistDeg = 14.0;
 struct RigSetup {
     structure::StructuralModel model;  // linear (cubicTorsion = 0), 5 modes
     calibration::SimulatedInstrument instrument;
     double cubicTorsion = 0;
 };
 RigSetup rigSetup(Connection& c, const std::string& code);
+// The rig's "true" K22^C in the basis of a `modes`-mode Ritz model (2..5; docs/calibration.md
+// §9). K22^C multiplies the cube of the first torsion coordinate, and with more modes the second
+// torsion mode carries part of the tip twist, so one number does not stiffen every basis alike
+// (on W-0290 the 2-mode model needs half the 5-mode value for the same moment–twist curve). The
+// rig's truth is its 5-mode static model with RigSetup::cubicTorsion; in fewer modes its K22^C is
+// the value that basis needs to reproduce the rig's own static tests without noise: the fit of
+// the calibration (calibration::correlateStiffness) to the noise-free points of the loads of
+// simulateStaticTests. The rig's time marching uses it, so the rig is one specimen.
+double rigCubicTorsion(Connection& c, const std::string& code, int modes);
 
 struct SimulatedStatic {
     std::int64_t forceTestId = 0, momentTestId = 0;
@@ -52,7 +61,7 @@ struct SeriesRigOptions {
     double amplitudeThresholdV = -1;  // steady/unsteady threshold; <= 0: 20 output-noise SDs
     int modes = 2;                    // of the aeroelastic model
     int gaussPoints = 8;
-    bool cubicStiffening = true;  // the rig's K22^C in the aeroelastic model too
+    bool cubicStiffening = true;  // the rig's K22^C (rigCubicTorsion in `modes` modes) too
     double stepsPerSecond = 0;    // RK4 steps of the time marching; 0 = its default
     unsigned seed = 3;
     // The series' model options (a JSON object, keys of docs/cli/report.md): what the GUI and
@@ -80,12 +89,13 @@ SimulatedSeries simulateSeries(Connection& c, const std::string& code, const Ser
 struct SimulatedCampaign {
     SimulatedStatic statics;
     StoredCalibration calibration;
-    CubicTorsionFit k22c;  // fitted to both static tests (5 modes), stored with the specimen
+    CubicTorsionFit k22c;  // fitted to both static tests in the series' modes, stored (k22c_modes)
     std::int64_t vibrationTestId = 0;
     SimulatedSeries series;
 };
-// Static tests -> calibration and K22^C fit from both (K22^C stored with the specimen when the
-// fit converged) -> vibration test -> series.
+// Static tests -> calibration and K22^C fit from both in the series' Ritz basis (series.modes:
+// the value the series' predictions use belongs to their model; stored with the specimen when
+// the fit converged) -> vibration test -> series.
 SimulatedCampaign simulateCampaign(Connection& c, const std::string& code,
                                    const SeriesRigOptions& series);
 

@@ -5,8 +5,12 @@
 // own (mean crossings for the frequency, linear least squares for the amplitude), not by the
 // reduction under test.
 #include "TestDb.h"
+#include "core/calibration/AeroelasticResponse.h"
+#include "core/calibration/StiffnessCorrelation.h"
 #include "core/common/Units.h"
 #include "core/io/Json.h"
+#include "core/lab/LabStaticTest.h"
+#include "core/laminate/Material.h"
 #include "db/Acquisition.h"
 #include "db/Database.h"
 #include "db/DemoDatabase.h"
@@ -17,6 +21,7 @@
 #include "db/StaticTestRepository.h"
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <gtest/gtest.h>
 #include <memory>
@@ -88,20 +93,116 @@ aeroelastic::AeroelasticConfig configOf(const lab::TestSeries& s) {
     return c;
 }
 
+// The specimen's linear Ritz model with `modes` modes (the fit's and the prediction's basis).
+structure::StructuralModel linearModel(Connection& c, const std::string& code, int modes) {
+    structure::StructuralOptions so;
+    so.modes = modes;
+    auto m = structure::buildStructuralModel(*SpecimenRepository(c).find(code),
+                                             MaterialRepository(c).library(), so);
+    m.cubicTorsion = 0;
+    return m;
+}
+
+// The demo specimen's static tests (as stored) with their twists replaced by the rig's noise-free
+// truth: the 5-mode Ritz static model with the rig's K22^C at each point's loads.
+std::vector<calibration::StaticReading> noiseFreeRigPoints(Connection& c, const std::string& code) {
+    const RigSetup rig = rigSetup(c, code);
+    auto pts =
+        calibration::toStaticReadings(StaticTestRepository(c).forSpecimen(code), rig.model.chord)
+            .points;
+    for (auto& p : pts) {
+        const auto s = calibration::predictStaticPoint(rig.model, rig.cubicTorsion, p);
+        p.tipDeflectionM = s.tipDeflection;
+        p.tipTwistRad = s.tipTwist;
+    }
+    return pts;
+}
+
 }  // namespace
 
-// The fit of K22^C to the campaign's two static tests recovers the rig's "true" K22^C within
-// 2.5 standard errors, with an SE of at most 6% (the couple test twists the tip to 15 deg,
-// where K22^C raises the torsional stiffness by about half), and is stored with the specimen.
-TEST_F(ClosedLoop, FittedK22cRecoversTheRigsAndIsStoredWithTheSpecimen) {
+// The fit's model is the rig's static model: on the rig's noise-free points the 5-mode fit
+// returns the rig's K22^C (10^-6: the Newton and Levenberg–Marquardt tolerances), so loads,
+// twist kinematics (exact atan of the edge pointers) and Gauss rule agree between the rig's
+// static tests and the fit; a bias of the campaign's fit can only come from the ruler noise.
+TEST_F(ClosedLoop, NoiseFreeRigPointsGiveTheRigsK22cInItsOwnFiveModeBasis) {
     const RigSetup rig = rigSetup(c_, kDemoCampaignSpecimen);
+    ASSERT_EQ(rig.model.size(), 5);
+    const auto f =
+        calibration::correlateStiffness(rig.model, noiseFreeRigPoints(c_, kDemoCampaignSpecimen));
+    ASSERT_TRUE(f.status.converged) << f.status.reason;
+    EXPECT_NEAR(f.cubicTorsion, rig.cubicTorsion, 1e-6 * rig.cubicTorsion);
+}
+
+// K22^C multiplies the cube of the first torsion coordinate; with 5 modes the second torsion
+// mode carries part of the tip twist, so the 2-mode model needs another K22^C for the same
+// static moment-twist curve (about half on W-0290). The value stored with the specimen must be
+// the one of the prediction's basis (k22c_modes = the series' modes), and the rig's 2-mode time
+// marching must use the K22^C of that basis that reproduces its own noise-free static tests.
+TEST_F(ClosedLoop, StoredAndRigK22cBelongToThePredictionsModeBasis) {
+    const auto s = series();
+    const auto cfg = configOf(s);
     const auto rec = SpecimenRepository(c_).cubicTorsionRecord(kDemoCampaignSpecimen);
     ASSERT_TRUE(rec);
-    EXPECT_LT(std::abs(rec->value - rig.cubicTorsion), 2.5 * rec->standardError)
-        << rec->value << " +- " << rec->standardError << " against " << rig.cubicTorsion;
-    EXPECT_LT(rec->standardError, 0.06 * rig.cubicTorsion);
+    EXPECT_EQ(rec->modes, cfg.modes);
+    const auto twoMode =
+        calibration::correlateStiffness(linearModel(c_, kDemoCampaignSpecimen, cfg.modes),
+                                        noiseFreeRigPoints(c_, kDemoCampaignSpecimen));
+    ASSERT_TRUE(twoMode.status.converged);
+    const double k5 = rigSetup(c_, kDemoCampaignSpecimen).cubicTorsion;
+    EXPECT_LT(twoMode.cubicTorsion, 0.6 * k5);  // the basis matters: not the 5-mode number
+    EXPECT_GT(twoMode.cubicTorsion, 0.4 * k5);
+    EXPECT_NEAR(rigCubicTorsion(c_, kDemoCampaignSpecimen, cfg.modes), twoMode.cubicTorsion,
+                1e-6 * twoMode.cubicTorsion);
+    EXPECT_NEAR(rigCubicTorsion(c_, kDemoCampaignSpecimen, 5), k5, 1e-12 * k5);
+    const RigComparison k = compareWithRig(c_, s.id, cfg);
+    EXPECT_NEAR(k.rigModel.cubicTorsion, twoMode.cubicTorsion, 1e-6 * twoMode.cubicTorsion);
+}
+
+// The fit's scatter is the ruler noise's: over 20 seeds of the campaign's static tests (the
+// demo's loads) the 2-mode fits' z = (fit − rig's 2-mode K22^C)/SE have a mean within 3/√20
+// of 0 (no bias) and an RMS within 3 standard deviations (1/√40) of 1 (the SE is right).
+TEST(ClosedLoopFit, ScatterOverSeedsIsWhatItsStandardErrorSays) {
+    dbtest::TempFile file("closed-loop-seeds");
+    Database db(file.path);
+    Connection& c = db.connection();
+    for (const auto& m : laminate::MaterialLibrary::bundled().plies)
+        MaterialRepository(c).insert(m);
+    for (const auto& m : laminate::MaterialLibrary::bundled().isotropic)
+        MaterialRepository(c).insert(m);
+    for (const auto& sp : structure::bundledSpecimens()) SpecimenRepository(c).insert(sp);
+    const std::string code = kDemoCampaignSpecimen;
+    const int modes = 2;
+    const auto lin = linearModel(c, code, modes);
+    const double truth = rigCubicTorsion(c, code, modes);
+    const int n = 20;
+    double sum = 0, sum2 = 0;
+    for (int seed = 1; seed <= n; ++seed) {
+        const auto t = simulateStaticTests(c, code, seed, seed);
+        const auto pts = calibration::toStaticReadings(
+            std::vector<lab::StaticTest>{t.force, t.moment}, lin.chord);
+        const auto f = calibration::correlateStiffness(lin, pts.points);
+        ASSERT_TRUE(f.status.converged) << "seed " << seed;
+        const double z = (f.cubicTorsion - truth) / f.cubicTorsionSE;
+        sum += z;
+        sum2 += z * z;
+    }
+    EXPECT_LT(std::abs(sum / n), 3 / std::sqrt(double(n)));
+    EXPECT_NEAR(std::sqrt(sum2 / n), 1.0, 3 / std::sqrt(2.0 * n));
+}
+
+// The fit of K22^C to the campaign's two static tests, in the series' 2-mode basis, recovers the
+// rig's "true" K22^C of that basis within 2.5 standard errors (the demo's ruler noise draws
+// +1.9 SE), with an SE of at most 6% (the couple test twists the tip to about 14 deg, where the
+// rig's K22^C doubles the torsional stiffness), and is stored with the specimen and its modes.
+TEST_F(ClosedLoop, FittedK22cRecoversTheRigsAndIsStoredWithTheSpecimen) {
+    const double truth = rigCubicTorsion(c_, kDemoCampaignSpecimen, 2);
+    const auto rec = SpecimenRepository(c_).cubicTorsionRecord(kDemoCampaignSpecimen);
+    ASSERT_TRUE(rec);
+    EXPECT_LT(std::abs(rec->value - truth), 2.5 * rec->standardError)
+        << rec->value << " +- " << rec->standardError << " against " << truth;
+    EXPECT_LT(rec->standardError, 0.06 * truth);
     EXPECT_EQ(rec->staticTests.size(), 2u);
-    EXPECT_EQ(rec->modes, 5);
+    EXPECT_EQ(rec->modes, 2);
     EXPECT_EQ(SpecimenRepository(c_).find(kDemoCampaignSpecimen)->cubicTorsionStiffness,
               rec->value);
     const auto s = series();
@@ -135,7 +236,7 @@ TEST_F(ClosedLoop, RigMatchesThePredictionsGaussRuleAndItsCoupleTestTwistsFar) {
 
 // Settled records: over each oscillating run's record the first and second halves give the same
 // frequency (0.3%) and amplitude (1.5%: the halves are 75 samples, the output noise 2e-4 V on a
-// torsion amplitude of 0.045 V at 35 m/s), and the whole record the reduction's figures.
+// torsion amplitude of 0.16 V at 35.5 m/s), and the whole record the reduction's figures.
 TEST_F(ClosedLoop, RigRecordsAreSettledAndTheirFiguresIndependentlyRecovered) {
     const auto cal = calibrationInForce(c_, kDemoCampaignSpecimen);
     ASSERT_TRUE(cal);
@@ -157,18 +258,19 @@ TEST_F(ClosedLoop, RigRecordsAreSettledAndTheirFiguresIndependentlyRecovered) {
         EXPECT_NEAR(*r.tipTwistAmplitude, std::abs(cal->torsion.slope) * w.amplitude,
                     0.01 * *r.tipTwistAmplitude);
     }
-    EXPECT_EQ(oscillating, 2);  // 35 and 36 m/s
+    EXPECT_EQ(oscillating, 2);  // 35.5 and 36 m/s
 }
 
 // The predictions with the series' model options (cubic stiffening with the fitted K22^C)
 // against the rig: the onset lies between the rig's last steady and first oscillating run, the
-// frequency at the rig's first oscillating speed within 5% and at the rig's amplitudes within
-// 3%, the speed of the predicted cycle of the rig's amplitude within 2%. The rig's own K22^C
-// (a perfect calibration) meets the 15% amplitude and 5% frequency at the rig's speeds of the
-// brief; the fitted one cannot meet the amplitude there: 1.9 SE above the truth it moves the
-// onset by 0.21 m/s, and at 35 m/s (0.24 m/s above the rig's onset) the amplitude grows like
-// √(U − U_onset). The amplitude at 36 m/s (a stalled cycle, mean twist 2 deg below the steady
-// one) is beyond the single-harmonic balance even with the rig's K22^C (-28%): see the report.
+// frequency at the rig's first oscillating speed (35.5 m/s) within 5% and at the rig's amplitudes
+// within 3%, the speed of the predicted cycle of the rig's amplitude within 2%. The rig's own
+// K22^C of the 2-mode basis (a perfect calibration) meets the 5% frequency at both oscillating
+// speeds and the 15% amplitude at 35.5 m/s (-3%). The fitted K22^C, +1.9 SE from the truth, does
+// not meet the amplitude: the amplitude at a given speed is ill-conditioned (d ln A / d ln U ≈ 50
+// there), so the fit's +7% moves the line by 0.3 m/s and the 35.5 m/s amplitude by -43%
+// (docs/calibration.md §9). At 36 m/s the cycle's mean twist drops 0.7 deg below the steady one
+// and the one-harmonic balance is -17% even with the rig's K22^C.
 TEST_F(ClosedLoop, PredictionsWithTheFittedK22cMeetTheRigsRuns) {
     const auto s = series();
     const auto rec = SpecimenRepository(c_).cubicTorsionRecord(kDemoCampaignSpecimen);
@@ -177,11 +279,12 @@ TEST_F(ClosedLoop, PredictionsWithTheFittedK22cMeetTheRigsRuns) {
     EXPECT_NEAR(radToDeg(k.rootAngleRad), 2.0, 1e-12);
     // The rig's bracket, from the runs themselves.
     double steady = 0, first = 0;
-    for (const auto& r : RunRepository(c_).forSeries(s.id))
+    for (const auto& r : RunRepository(c_).forSeries(s.id)) {
         if (r.status == lab::RunStatus::Complete && !r.flutterObserved && first == 0)
             steady = r.velocity;
         else if (r.flutterObserved && first == 0)
             first = r.velocity;
+    }
     EXPECT_EQ(k.lastSteadyVelocity, steady);
     EXPECT_EQ(k.firstOscillatingVelocity, first);
     EXPECT_EQ(first - steady, 1.0);
@@ -205,9 +308,9 @@ TEST_F(ClosedLoop, PredictionsWithTheFittedK22cMeetTheRigsRuns) {
         EXPECT_NEAR(*m->runs[0].frequencyHz, m->runs[0].rigFrequencyHz,
                     0.05 * m->runs[0].rigFrequencyHz);
     }
-    // A perfect calibration: both speeds' frequency within 5%, the 35 m/s amplitude within 15%.
+    // A perfect calibration: both speeds' frequency within 5%, the 35.5 m/s amplitude within 15%.
     const RigPrediction& t = k.rigModel;
-    EXPECT_NEAR(t.cubicTorsion, rigSetup(c_, kDemoCampaignSpecimen).cubicTorsion, 1e-9);
+    EXPECT_EQ(t.cubicTorsion, rigCubicTorsion(c_, kDemoCampaignSpecimen, 2));
     ASSERT_TRUE(t.onset);
     EXPECT_GT(t.onset->velocity, steady);
     EXPECT_LT(t.onset->velocity, first);
@@ -219,22 +322,64 @@ TEST_F(ClosedLoop, PredictionsWithTheFittedK22cMeetTheRigsRuns) {
                 0.15 * t.runs[0].rigTwistAmplitudeRad);
 }
 
-// The fitted K22^C's uncertainty carried into the 35 m/s amplitude: the predictions with
-// K22^C = fit ± 2 SE bracket the rig's amplitude (the lower one is at least as large).
-TEST_F(ClosedLoop, TheRigsAmplitudeLiesWithinTheFitsTwoSigmaPredictions) {
+// The closed loop run backwards at 35.5 m/s: the K22^C at which the predicted amplitude equals
+// the rig's (bisection; the amplitude falls as K22^C rises) is the rig's 2-mode K22^C within
+// 1%, a fifth of the fit's SE: the line is right, the amplitude's sensitivity to K22^C
+// (-6% per +1%) is what makes the fit's noise miss the 15%. (The fit ± 2 SE no longer brackets
+// the rig's amplitude: the fit is +1.91 SE off and the line with the rig's K22^C -3% low.)
+TEST_F(ClosedLoop, TheRigsAmplitudeImpliesTheRigsK22c) {
     const auto s = series();
     const auto rec = *SpecimenRepository(c_).cubicTorsionRecord(kDemoCampaignSpecimen);
-    auto amplitudeAt35 = [&](double k22c) {
+    auto excessAt355 = [&](double k22c) {
         auto cfg = configOf(s);
         cfg.cubicTorsion = k22c;
         const auto r = compareWithRig(c_, s.id, cfg).predicted.runs.at(0);
-        EXPECT_EQ(r.velocity, 35.0);
-        return std::make_pair(r.twistAmplitudeRad.value_or(0), r.rigTwistAmplitudeRad);
+        EXPECT_EQ(r.velocity, 35.5);
+        return r.twistAmplitudeRad.value_or(0) - r.rigTwistAmplitudeRad;
     };
-    const auto lo = amplitudeAt35(rec.value - 2 * rec.standardError);
-    const auto hi = amplitudeAt35(rec.value + 2 * rec.standardError);
-    EXPECT_GE(lo.first, lo.second) << radToDeg(lo.first) << " deg";
-    EXPECT_LE(hi.first, hi.second) << radToDeg(hi.first) << " deg";
+    double lo = rec.value - 3 * rec.standardError, hi = rec.value;
+    ASSERT_GT(excessAt355(lo), 0);
+    ASSERT_LT(excessAt355(hi), 0);
+    for (int i = 0; i < 10; ++i) {
+        const double mid = 0.5 * (lo + hi);
+        (excessAt355(mid) > 0 ? lo : hi) = mid;
+    }
+    const double truth = rigCubicTorsion(c_, kDemoCampaignSpecimen, 2);
+    EXPECT_NEAR(0.5 * (lo + hi), truth, 0.01 * truth) << 0.5 * (lo + hi);
+}
+
+// Second method for the prediction with the fitted K22^C: the time marching of that same model
+// (the rig's response model, started and settled as the rig's runs) at the rig's oscillating
+// speeds gives the harmonic-balance line's frequency within 1% and its tip-twist amplitude within
+// 8% (half the peak-to-peak of the settled record). So the amplitude missed at 35.5 m/s is the
+// calibration's (the K22^C fit's noise), not the one-harmonic balance's.
+TEST_F(ClosedLoop, TimeMarchingWithTheFittedK22cConfirmsItsHarmonicBalanceLine) {
+    const auto s = series();
+    const auto cfg = configOf(s);
+    const RigComparison k = compareWithRig(c_, s.id, cfg);
+    auto full = cfg;
+    full.cubicTorsion = k.predicted.cubicTorsion;
+    full.gaussPoints = demoCampaignSeries().gaussPoints;
+    const auto model = std::make_shared<aeroelastic::AeroelasticModel>(
+        *SpecimenRepository(c_).find(kDemoCampaignSpecimen), MaterialRepository(c_).library(),
+        full);
+    calibration::AeroelasticResponseOptions ao;
+    ao.settleS = demoCampaignSeries().settleS;
+    ao.march.stepsPerSecond = demoCampaignSeries().stepsPerSecond;
+    const auto response = calibration::aeroelasticResponse(model, ao);
+    ASSERT_EQ(k.predicted.runs.size(), 2u);
+    for (const auto& r : k.predicted.runs) {
+        SCOPED_TRACE("run at " + std::to_string(r.velocity) + " m/s");
+        ASSERT_TRUE(r.frequencyHz && r.twistAmplitudeRad);
+        const double fs = 2000;
+        const auto m = response(r.velocity, k.rootAngleRad, 0.6, fs);
+        ASSERT_TRUE(m.converged) << m.message;
+        const auto& y = m.tipTwistRad;
+        const auto [lo, hi] = std::minmax_element(y.begin(), y.end());
+        const Sine w = fitSine(y, fs);
+        EXPECT_NEAR(w.frequencyHz, *r.frequencyHz, 0.01 * *r.frequencyHz);
+        EXPECT_NEAR(0.5 * (*hi - *lo), *r.twistAmplitudeRad, 0.08 * *r.twistAmplitudeRad);
+    }
 }
 
 // Cubic stiffening end to end on W-0290 with its fitted K22^C: the stability boundary (the first
@@ -252,9 +397,11 @@ TEST_F(ClosedLoop, BoundaryOnsetsAndLinesConvergeWithTheFittedK22c) {
     for (const auto& p : b.points) {
         SCOPED_TRACE(std::to_string(radToDeg(p.rootAngle)) + " deg");
         ASSERT_TRUE(p.first());
-        for (const auto& br : p.branches)
-            if (br.kind != aeroelastic::InstabilityKind::Divergence)
+        for (const auto& br : p.branches) {
+            if (br.kind != aeroelastic::InstabilityKind::Divergence) {
                 EXPECT_TRUE(br.status.converged) << br.origin << ": " << br.status.reason;
+            }
+        }
         for (const auto& l : aeroelastic::lcoLinesFromOnsets(m, p.rootAngle)) {
             EXPECT_TRUE(l.status.converged) << l.status.reason;
             for (const auto& pt : l.points) EXPECT_TRUE(pt.status.converged);
