@@ -269,8 +269,9 @@ TEST_F(ClosedLoop, RigRecordsAreSettledAndTheirFiguresIndependentlyRecovered) {
 // speeds and the 15% amplitude at 35.5 m/s (-3%). The fitted K22^C, +1.9 SE from the truth, does
 // not meet the amplitude: the amplitude at a given speed is ill-conditioned (d ln A / d ln U ≈ 50
 // there), so the fit's +7% moves the line by 0.3 m/s and the 35.5 m/s amplitude by -43%
-// (docs/calibration.md §9). At 36 m/s the cycle's mean twist drops 0.7 deg below the steady one
-// and the one-harmonic balance is -17% even with the rig's K22^C.
+// (docs/calibration.md §9). At 36 m/s the cycle's mean twist is 0.7 deg below the 35.5 m/s one
+// (the stalled cycle above it is near) and the one-harmonic balance is -17% even with the rig's
+// K22^C.
 TEST_F(ClosedLoop, PredictionsWithTheFittedK22cMeetTheRigsRuns) {
     const auto s = series();
     const auto rec = SpecimenRepository(c_).cubicTorsionRecord(kDemoCampaignSpecimen);
