@@ -59,11 +59,13 @@ SeriesRigOptions demoCampaignSeries() {
     o.velocities = {20, 24, 28, 32, 34.5, 35.5, 36, 37, 38};
     o.durationS = 0.6;
     o.sampleRateHz = 250;
-    // Settled records: the 36 m/s cycle (stalled, with a slowly dying ~10 Hz bending part) needs
-    // about 3 s before its amplitude stops drifting (0.4% over the 4th second); 35 m/s about 1.6 s.
+    // Settled records: at 35.5 and 36 m/s the record's frequency and tip-twist amplitude are the
+    // same to 4 digits after 1, 2, 3, 4 or 6 s of settling; 4 s keeps a margin. (At 35 m/s, 0.12
+    // m/s above the onset, the amplitude is 0.50, 0.48, 0.47 deg after 1, 2, 4 s; the stalled
+    // cycle at 36.5 m/s is not harmonic and its zero-crossing frequency wanders by 2 Hz.)
     o.settleS = 4.0;
     // The model's default Gauss rule (model.md §6), which the GUI and the report predict with:
-    // with 6 points the flutter onset at 2 deg moves by 0.4 m/s (34.39 against 34.76 m/s).
+    // with 6 points the flutter onset at 2 deg moves by 0.4 m/s (34.50 against 34.88 m/s).
     o.gaussPoints = 12;
     o.stepsPerSecond = 5000;  // ~100 RK4 steps per period of the 49 Hz torsion mode
     // Predicted like for like with the rig: cubic stiffening with the K22^C fitted to the
