@@ -16,7 +16,8 @@ const char* const kSelect =
     "SELECT s.code, s.layup, s.kind, s.free_length_m, s.chord_m, s.plies, pm.name, s.fairing, "
     "fm.name,"
     " s.fairing_start, s.thickness_ratio, s.measured_thickness_m, s.measured_mass_kg, s.k22c,"
-    " s.k22c_provenance, s.notes FROM specimens s JOIN materials pm ON pm.id = s.ply_material_id"
+    " s.k22c_provenance, s.notes, s.k22c_modes FROM specimens s"
+    " JOIN materials pm ON pm.id = s.ply_material_id"
     " LEFT JOIN materials fm ON fm.id = s.fairing_material_id";
 
 Specimen from(const Statement& st) {
@@ -37,6 +38,7 @@ Specimen from(const Statement& st) {
     s.cubicTorsionStiffness = st.getOptDouble(13);
     s.cubicTorsionProvenance = st.getText(14);
     s.notes = st.getText(15);
+    if (!st.isNull(16)) s.cubicTorsionModes = static_cast<int>(st.getInt(16));
     return s;
 }
 }  // namespace

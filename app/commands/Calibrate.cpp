@@ -57,7 +57,11 @@ void addOptions(QCommandLineParser& p) {
                  "Static test id (repeat to pool several, e.g. a force and a moment test).", "ID"});
     p.addOption({"operator", "Operator name stored with the versions.", "NAME", ""});
     p.addOption({"date", "ISO date stored with the versions (default: now).", "ISO", ""});
-    p.addOption({"modes", "Ritz modes of the stiffness correlation's model (2..5).", "N", "5"});
+    p.addOption({"modes",
+                 "Ritz modes of the stiffness correlation's model (2..5; default 2, the "
+                 "aeroelastic analyses' default). The stored K22^C belongs to that many modes: "
+                 "an analysis with another number refuses it.",
+                 "N", "2"});
     p.addOption({"keep-k22c",
                  "Fit and print K22^C but keep the specimen's stored K22^C (default: store the "
                  "converged fit with the specimen)."});
@@ -141,7 +145,7 @@ int runCalibrate(const QStringList& args) {
     const auto stored = db::calibrateFromStaticTests(
         c, code, ids, p.value("operator").toStdString(), p.value("date").toStdString());
     // Stiffness correlation on the same points (needs a twisted tip).
-    const int modes = optionalInt(p, "modes", 5);
+    const int modes = optionalInt(p, "modes", 2);
     if (modes < 2 || modes > 5)
         throw InputError("--modes", std::to_string(modes),
                          "must lie in 2..5 (K22^C acts on the 1st torsion mode)");

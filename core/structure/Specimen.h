@@ -26,6 +26,10 @@ struct Specimen {
     std::optional<double> measuredMass;           // [kg]
     std::optional<double> cubicTorsionStiffness;  // fitted K22^C (2-13), generalised units
     std::string cubicTorsionProvenance;           // how K22^C was obtained
+    // Ritz modes of the model K22^C was fitted in (K22^C acts on the 1st torsion coordinate of
+    // that basis: the same wing gives about half the 5-mode value in 2 modes, docs/calibration.md
+    // §7); none when it was given by hand, which any model may use.
+    std::optional<int> cubicTorsionModes;
     std::string notes;
 
     bool hasFairing() const { return fairing != "none" && !fairing.empty(); }

@@ -111,11 +111,19 @@ void setCubicTorsion(StructuralModel& s, const Specimen& sp, const StructuralOpt
     if (s.torsionIndex < 0)
         throw InputError("modes", std::to_string(s.size()),
                          "cubic stiffening needs the 1st torsion mode (modes >= 2)");
-    if (opt.cubicTorsion)
+    if (opt.cubicTorsion) {
         s.cubicTorsion = *opt.cubicTorsion;
-    else if (sp.cubicTorsionStiffness)
+    } else if (sp.cubicTorsionStiffness) {
+        // A fitted K22^C belongs to the mode basis it was fitted in (Specimen.h).
+        if (sp.cubicTorsionModes && *sp.cubicTorsionModes != s.size())
+            throw InputError("specimen " + sp.code + " K22^C",
+                             InputError::str(*sp.cubicTorsionStiffness),
+                             "was fitted in a " + std::to_string(*sp.cubicTorsionModes) +
+                                 "-mode model and this model has " + std::to_string(s.size()) +
+                                 " modes; K22^C depends on the mode basis: fit it again with " +
+                                 std::to_string(s.size()) + " modes, or give a value");
         s.cubicTorsion = *sp.cubicTorsionStiffness;
-    else
+    } else
         throw InputError(
             "specimen " + sp.code + " K22^C", "(none)",
             "cubic stiffening needs a K22^C: none is stored with the specimen (fit one from a "

@@ -39,7 +39,8 @@ TEST(AcquisitionCli, SimulateCalibrateAndCorrelate) {
     EXPECT_NEAR(s["force_points"].toArray()[1].toObject()["weights_kg"].toDouble(), 0.005, 1e-15);
 
     r = runCli({"calibrate", "--db", d.path, "--specimen", "W-0290", "--static-test",
-                force.toStdString(), "--static-test", moment.toStdString(), "--json"});
+                force.toStdString(), "--static-test", moment.toStdString(), "--modes", "5",
+                "--json"});
     ASSERT_EQ(r.code, 0) << r.err;
     auto c = clitest::jsonObject(r.out);
     EXPECT_TRUE(c["bending"].toObject()["superseded_id"].isNull());

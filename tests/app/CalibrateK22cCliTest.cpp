@@ -42,9 +42,10 @@ TEST(CalibrateK22cCli, FittedK22cIsStoredWithTheSpecimenAndUsedByCubic) {
                           std::to_string(static_cast<long long>(s["moment_test_id"].toDouble()));
     const double kRig = s["rig_cubic_torsion_n_per_m3"].toDouble();
 
-    // --keep-k22c: fitted and printed, not stored.
+    // --keep-k22c: fitted and printed, not stored. The fits here use 5 modes, the basis of the
+    // rig's reported K22^C and of analyze static's model.
     r = runCli({"calibrate", "--db", d.path, "--specimen", "W-0290", "--static-test", force,
-                "--static-test", moment, "--keep-k22c", "--json"});
+                "--static-test", moment, "--modes", "5", "--keep-k22c", "--json"});
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_FALSE(clitest::jsonObject(r.out)["stiffness"].toObject()["stored"].toBool());
     EXPECT_EQ(runCli({"analyze", "static", "--db", d.path, "--specimen", "W-0290", "--tip-moment",
@@ -54,7 +55,7 @@ TEST(CalibrateK22cCli, FittedK22cIsStoredWithTheSpecimenAndUsedByCubic) {
 
     // Stored: the value --cubic uses is the fit's, which lies within 3 SE of the rig's truth.
     r = runCli({"calibrate", "--db", d.path, "--specimen", "W-0290", "--static-test", force,
-                "--static-test", moment, "--json"});
+                "--static-test", moment, "--modes", "5", "--json"});
     ASSERT_EQ(r.code, 0) << r.err;
     const auto st = clitest::jsonObject(r.out)["stiffness"].toObject();
     EXPECT_TRUE(st["stored"].toBool());
@@ -64,13 +65,32 @@ TEST(CalibrateK22cCli, FittedK22cIsStoredWithTheSpecimenAndUsedByCubic) {
     EXPECT_LT(se, 0.1 * kRig);
     EXPECT_EQ(cubicInUse(d), fitted);
     // A force test alone does not set K22^C: the stored one stays.
-    r = runCli(
-        {"calibrate", "--db", d.path, "--specimen", "W-0290", "--static-test", force, "--json"});
+    r = runCli({"calibrate", "--db", d.path, "--specimen", "W-0290", "--static-test", force,
+                "--modes", "5", "--json"});
     ASSERT_EQ(r.code, 0) << r.err;
     const auto c = clitest::jsonObject(r.out);
     EXPECT_FALSE(c["stiffness"].toObject()["stored"].toBool());
     EXPECT_NE(c["stiffness_note"].toString().indexOf("no couple (moment) test"), -1);
     EXPECT_EQ(cubicInUse(d), fitted);
+    // The default fit is in 2 modes (the aeroelastic analyses'): a 5-mode analysis refuses it,
+    // naming both bases, and a 2-mode one uses it.
+    r = runCli({"calibrate", "--db", d.path, "--specimen", "W-0290", "--static-test", force,
+                "--static-test", moment, "--json"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    const double twoMode =
+        clitest::jsonObject(r.out)["stiffness"].toObject()["cubic_torsion_n_per_m3"].toDouble();
+    r = runCli({"analyze", "static", "--db", d.path, "--specimen", "W-0290", "--tip-moment", "0.01",
+                "--cubic", "--json"});
+    EXPECT_EQ(r.code, 1);
+    EXPECT_NE(r.err.find("was fitted in a 2-mode model and this model has 5 modes"),
+              std::string::npos)
+        << r.err;
+    r = runCli({"analyze", "static", "--db", d.path, "--specimen", "W-0290", "--tip-moment", "0.01",
+                "--cubic", "--modes", "2", "--json"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(clitest::jsonObject(r.out)["cubic_k22c"].toDouble(), twoMode);
+    // The same wing's K22^C is about half as large in 2 modes (docs/calibration.md §7).
+    EXPECT_NEAR(twoMode / fitted, 0.5, 0.1);
 }
 
 // simulate series --model-options: stored with the series (what the GUI and the report predict it

@@ -201,3 +201,32 @@ TEST(StructuralModel, BadInputNamesFieldAndValue) {
     o.cubicTorsion = 1e5;
     EXPECT_EQ(buildStructuralModel(bundledSpecimen("P-0290"), lib, o).cubicTorsion, 1e5);
 }
+
+// A fitted K22^C belongs to the mode basis of its fit: a model with that many modes uses it, a
+// model with another number refuses it naming both counts; a K22^C without a fit's modes
+// (given by hand) and an explicit value serve any model.
+TEST(StructuralModel, FittedCubicTorsionIsUsedOnlyInItsOwnModeBasis) {
+    const auto& lib = laminate::MaterialLibrary::bundled();
+    Specimen w = bundledSpecimen("W-0290");
+    w.cubicTorsionStiffness = 1.5655e5;
+    w.cubicTorsionModes = 2;
+    StructuralOptions o;
+    o.cubicStiffening = true;
+    o.modes = 2;
+    EXPECT_EQ(buildStructuralModel(w, lib, o).cubicTorsion, 1.5655e5);
+    o.modes = 5;
+    try {
+        buildStructuralModel(w, lib, o);
+        FAIL() << "a 2-mode K22^C was used in a 5-mode model";
+    } catch (const InputError& e) {
+        const std::string m = e.what();
+        EXPECT_NE(m.find("was fitted in a 2-mode model and this model has 5 modes"),
+                  std::string::npos)
+            << m;
+    }
+    o.cubicTorsion = 3.0e5;  // given for this analysis
+    EXPECT_EQ(buildStructuralModel(w, lib, o).cubicTorsion, 3.0e5);
+    o.cubicTorsion.reset();
+    w.cubicTorsionModes.reset();  // typed in by hand: no basis recorded
+    EXPECT_EQ(buildStructuralModel(w, lib, o).cubicTorsion, 1.5655e5);
+}
