@@ -65,8 +65,11 @@ bool drawable(double x, double y, const PlotSpec& spec) {
     return true;
 }
 
+// `legend`: whether the curve has a legend entry. Set before the curve is attached: turned off
+// after, the entry Qwt made on attaching stays (a legend of one "simulated" per measured set).
 QwtPlotCurve* symbolCurve(QwtPlot& plot, const QString& title, const QVector<QPointF>& pts,
-                          QwtSymbol::Style shape, const QColor& c, double size, bool filled) {
+                          QwtSymbol::Style shape, const QColor& c, double size, bool filled,
+                          bool legend = true, double z = 20) {
     auto* curve = new QwtPlotCurve(title);
     curve->setStyle(QwtPlotCurve::NoCurve);
     auto* sym = new QwtSymbol(
@@ -75,8 +78,9 @@ QwtPlotCurve* symbolCurve(QwtPlot& plot, const QString& title, const QVector<QPo
     curve->setSymbol(sym);
     curve->setRenderHint(QwtPlotItem::RenderAntialiased, true);
     curve->setLegendAttribute(QwtPlotCurve::LegendShowSymbol, true);
+    curve->setItemAttribute(QwtPlotItem::Legend, legend);
     curve->setSamples(pts);
-    curve->setZ(20);
+    curve->setZ(z);
     curve->attach(&plot);
     return curve;
 }
@@ -101,10 +105,8 @@ void addExperiment(QwtPlot& plot, const PlotSpec& spec, const ExperimentSeries& 
         symbolCurve(plot, both ? s.name + " (flutter)" : s.name, unsteady, shape, c, s.symbolSize,
                     true);
     if (!simulated.isEmpty()) {
-        auto* overlay = symbolCurve(plot, PlotBuilder::simulatedItemTitle(), simulated,
-                                    QwtSymbol::XCross, QColor(90, 90, 90), s.symbolSize + 4, false);
-        overlay->setZ(21);
-        overlay->setItemAttribute(QwtPlotItem::Legend, !simulatedLegendShown);
+        symbolCurve(plot, PlotBuilder::simulatedItemTitle(), simulated, QwtSymbol::XCross,
+                    QColor(90, 90, 90), s.symbolSize + 4, false, !simulatedLegendShown, 21);
         simulatedLegendShown = true;
     }
 }

@@ -80,3 +80,32 @@ TEST(PlotViewLegend, ClickingAnEntryHidesAndShowsItsCurve) {
     EXPECT_TRUE(view.isCurveVisible("first instability"));
     for (auto* c : curvesNamed(view.plot(), "first instability")) EXPECT_TRUE(c->isVisible());
 }
+
+// One legend entry per kind of marker: the simulated cross of several measured sets (one per
+// velocity line) is listed once, not once per line.
+TEST(PlotViewLegend, SimulatedMarkerIsListedOnce) {
+    PlotSpec spec;
+    spec.x = {"Root angle", "deg"};
+    spec.y = {"Tip deflection", "mm"};
+    for (int i = 0; i < 4; ++i) {
+        ExperimentSeries e;
+        e.name = QString("U = %1 m/s measured").arg(20 + 4 * i);
+        e.points = {{2.0, 10.0 + i, false, true}};
+        spec.experiments.push_back(e);
+    }
+    PlotView view(spec);
+    view.resize(800, 500);
+    view.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&view));
+    auto* legend = qobject_cast<QwtLegend*>(view.plot().legend());
+    ASSERT_NE(legend, nullptr);
+    int simulated = 0, measured = 0;
+    for (auto* item : view.plot().itemList(QwtPlotItem::Rtti_PlotCurve))
+        for (QWidget* w : legend->legendWidgets(view.plot().itemToInfo(item)))
+            if (auto* l = qobject_cast<QwtLegendLabel*>(w); l && l->isVisible()) {
+                if (item->title().text() == "simulated") ++simulated;
+                if (item->title().text().endsWith("measured")) ++measured;
+            }
+    EXPECT_EQ(measured, 4);
+    EXPECT_EQ(simulated, 1);
+}
