@@ -126,7 +126,7 @@ PlotSpec steadyTipPlot(TipQuantity quantity, const std::vector<VelocityLine>& li
     const Convert cy = twist ? toDeg : toMm;
     for (std::size_t i = 0; i < lines.size(); ++i) {
         const auto& l = lines[i];
-        const QColor colour = paletteColor(static_cast<int>(i));
+        const QColor colour = velocityColor(l.velocity);  // stable when a line is added
         const QString u = QString("U = %1 m/s").arg(l.velocity, 0, 'f', 1);
         ExperimentSeries e = experiment(u + " measured", l.measured, toDeg, cy);
         e.color = colour;

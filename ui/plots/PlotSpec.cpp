@@ -1,6 +1,8 @@
 #include "ui/plots/PlotSpec.h"
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 
 namespace flutter::ui {
 
@@ -33,6 +35,19 @@ std::vector<QColor> PlotSpec::seriesColors() const {
     for (const auto& s : experiments) out.push_back(s.color.value_or(paletteColor(i++)));
     for (const auto& s : predictions) out.push_back(s.color.value_or(paletteColor(i++)));
     return out;
+}
+
+QColor velocityColor(double velocity) {
+    // Anchors of the "plasma" scale between 0 and 0.85 (the yellow end is too light on white).
+    static const std::array<QColor, 5> anchors = {QColor(13, 8, 135), QColor(106, 0, 168),
+                                                  QColor(177, 42, 144), QColor(225, 100, 98),
+                                                  QColor(240, 150, 50)};
+    const double t = std::clamp(velocity / 50.0, 0.0, 1.0) * (anchors.size() - 1);
+    const std::size_t i = std::min(anchors.size() - 2, static_cast<std::size_t>(t));
+    const double f = t - static_cast<double>(i);
+    const QColor &a = anchors[i], &b = anchors[i + 1];
+    auto mix = [f](int x, int y) { return static_cast<int>(std::lround(x + f * (y - x))); };
+    return QColor(mix(a.red(), b.red()), mix(a.green(), b.green()), mix(a.blue(), b.blue()));
 }
 
 QColor paletteColor(int index) {

@@ -85,4 +85,10 @@ struct PlotSpec {
 // Stable colour for series index i (colour-blind friendly, Okabe-Ito).
 QColor paletteColor(int index);
 
+// The colour of a line of constant velocity [m/s]: a fixed sequential scale over 0-50 m/s (dark
+// blue, purple, red, orange; the light end left out so that every line shows on white), so a
+// line keeps its colour whatever other lines the plot has, two velocities never share one, and
+// the order of the colours is the order of the speeds.
+QColor velocityColor(double velocity);
+
 }  // namespace flutter::ui

@@ -124,3 +124,27 @@ TEST(BoundaryCurves, SinglePointPredictionIsDrawn) {
     auto off = PlotBuilder::build(spec);
     EXPECT_GT(redPixels(*plot) - redPixels(*off), 20);  // the bar itself is painted
 }
+
+// A velocity line keeps its colour when a line is added, and no two velocities share one
+// (today's index palette gave 20 and 36 m/s the same colour).
+TEST(VelocityColours, StableWhenALineIsAddedAndDistinct) {
+    auto colourOf = [](const std::vector<double>& speeds, double u) {
+        std::vector<VelocityLine> lines;
+        for (double v : speeds) lines.push_back({v, {{0.01, 0.001}}, {{0, 0}, {0.02, 0.002}}});
+        const PlotSpec spec = steadyTipPlot(TipQuantity::Deflection, lines);
+        for (const auto& e : spec.experiments)
+            if (e.name.startsWith(QString("U = %1 m/s").arg(u, 0, 'f', 1))) return *e.color;
+        return QColor();
+    };
+    const QColor before = colourOf({20, 24, 28, 32, 36}, 36);
+    EXPECT_EQ(colourOf({16, 20, 24, 28, 32, 36}, 36), before);  // a slower line added first
+    EXPECT_NE(colourOf({20, 36}, 20), colourOf({20, 36}, 36));
+    // Distinct over a tunnel's range at 0.5 m/s steps (the run bins), and never near-white.
+    QColor last;
+    for (double u = 5; u <= 45; u += 0.5) {
+        const QColor c = velocityColor(u);
+        EXPECT_NE(c, last) << u;
+        EXPECT_LT(c.lightness(), 200) << u;
+        last = c;
+    }
+}
