@@ -71,19 +71,41 @@ QVector<QTextLength> columnWidths(const QStringList& headers, const std::vector<
         sumHeader += withHeader[c];
     }
     if (sumHeader <= width) minW = withHeader;
-    double sumMin = 0, sumPref = 0;
-    for (int c = 0; c < cols; ++c) sumMin += minW[c], sumPref += prefW[c];
-    QVector<QTextLength> out;
-    for (int c = 0; c < cols; ++c) {
-        double w;
-        if (sumPref <= width)  // everything fits on one line: share the spare width alike
-            w = prefW[c] + (width - sumPref) * prefW[c] / sumPref;
-        else if (sumMin <= width)
-            w = minW[c] + (width - sumMin) * (prefW[c] - minW[c]) / (sumPref - sumMin);
-        else  // even the words do not fit: scale them down (the widest words break)
-            w = minW[c] * width / sumMin;
-        out.push_back(QTextLength(QTextLength::PercentageLength, 100.0 * w / width));
+    // Narrow columns first: one whose longest cell fits in a fair share of the width left gets
+    // it whole (a title block's keys stay on one line beside a long value), repeatedly.
+    std::vector<double> w(cols, -1);
+    double left = width;
+    for (bool fixedOne = true; fixedOne;) {
+        fixedOne = false;
+        int open = 0;
+        for (int c = 0; c < cols; ++c) open += w[c] < 0;
+        for (int c = 0; c < cols && open > 0; ++c)
+            if (w[c] < 0 && prefW[c] <= left / open) {
+                w[c] = prefW[c], left -= prefW[c], fixedOne = true;
+                break;
+            }
     }
+    double sumMin = 0, sumPref = 0, sumFixed = 0;
+    for (int c = 0; c < cols; ++c)
+        if (w[c] < 0)
+            sumMin += minW[c], sumPref += prefW[c];
+        else
+            sumFixed += w[c];
+    for (int c = 0; c < cols; ++c) {
+        if (w[c] >= 0) {
+            // Every column fitted whole: share the spare width alike.
+            if (sumPref == 0 && sumFixed > 0) w[c] += (width - sumFixed) * w[c] / sumFixed;
+            continue;
+        }
+        if (sumMin <= left)
+            w[c] =
+                minW[c] + (left - sumMin) * (prefW[c] - minW[c]) / std::max(1e-9, sumPref - sumMin);
+        else  // even the words do not fit: scale them down (the widest words break)
+            w[c] = minW[c] * left / sumMin;
+    }
+    QVector<QTextLength> out;
+    for (int c = 0; c < cols; ++c)
+        out.push_back(QTextLength(QTextLength::PercentageLength, 100.0 * w[c] / width));
     return out;
 }
 

@@ -106,3 +106,20 @@ TEST(ReportPdfLayout, ColumnsFitTheirWordsAndNumbersAlignRight) {
     ASSERT_GT(end2, 0);
     EXPECT_NEAR(end1, end2, 1) << layout.toStdString();
 }
+
+// A title block: short keys beside long values. The keys stay on one line (the column that fits
+// in its share gets its full width), the long values wrap.
+TEST(ReportPdfLayout, TitleBlockKeysStayOnOneLine) {
+    ReportDocument doc;
+    doc.title = "Keys";
+    const QString hash = "60ebebb49997e68be4d13b85c94809944b8b1a74382baecbed5b94892298c10c";
+    doc.titleBlock = {{"Specimen", "W-0290"},
+                      {"Database SHA-256", hash},
+                      {"Fairing material", "Styrofoam HD-300 (assumed)"},
+                      {"Model options", QString("structure: 5 Ritz modes, ").repeated(12)}};
+    QTemporaryDir dir;
+    const QString raw = test::runTool("pdftotext", {"-raw", write(doc, dir, "keys.pdf"), "-"}).out;
+    EXPECT_TRUE(raw.contains("Database SHA-256 " + hash)) << raw.toStdString();
+    EXPECT_TRUE(raw.contains("Fairing material Styrofoam HD-300 (assumed)")) << raw.toStdString();
+    EXPECT_TRUE(raw.contains("Model options structure:")) << raw.toStdString();
+}
