@@ -93,4 +93,33 @@ StaticCorrelation correlateStaticTest(const structure::StructuralModel& model,
     return r;
 }
 
+CubicTorsionStiffness cubicTorsionStiffness(const structure::StructuralModel& model,
+                                            const lab::StaticTest& test) {
+    CubicTorsionStiffness r;
+    const bool couple = test.loadKind == lab::StaticLoadKind::Couple;
+    const double arm = couple ? model.chord : model.chord * (0.5 - test.loadChordPosition);
+    if (!(std::abs(arm) > 1e-9 * model.chord)) {
+        r.missingReason = "load at mid-chord: no tip moment";
+        return r;
+    }
+    std::vector<double> loads;
+    for (const auto& p : test.points)
+        if (const auto f = pointLoad(p); f && p.twist) loads.push_back(*f);
+    std::sort(loads.begin(), loads.end());
+    Eigen::VectorXd guess;  // each solve from the previous one (the loads ascend)
+    for (double f : loads) {
+        const auto s = structure::solveStatic(model, {couple ? 0.0 : f, f * arm},
+                                              structure::StaticOptions{}, guess);
+        if (!s.status.converged) {
+            r.missingReason = "static solution with K22^C: " + s.status.reason;
+            r.momentTwist.clear();
+            return r;
+        }
+        guess = s.q;
+        r.momentTwist.emplace_back(f * arm, s.tipTwist);
+    }
+    r.predicted = reciprocalSlope(r.momentTwist, r.missingReason);
+    return r;
+}
+
 }  // namespace flutter::correlation

@@ -28,6 +28,12 @@ struct StiffnessValue {
     std::string missingReason;                  // why a value is absent ("" when both present)
 };
 
+struct CubicTorsionStiffness {
+    std::optional<double> predicted;  // [N·m/rad]
+    std::string missingReason;
+    std::vector<std::pair<double, double>> momentTwist;  // (M [N·m], θ [rad]) of the model
+};
+
 struct StaticCorrelation {
     std::string testLabel;
     double loadChordPosition = 0.25;
@@ -38,6 +44,8 @@ struct StaticCorrelation {
     std::vector<std::pair<double, double>> loadDeflection, momentTwist;
     // Predicted lines through the measured load range: (F, δ) and (M, θ).
     std::vector<std::pair<double, double>> predictedLoadDeflection, predictedMomentTwist;
+    // With the specimen's K22^C (cubicTorsionStiffness below), when the report has one.
+    std::optional<CubicTorsionStiffness> withCubic;
 };
 
 // The tip load of a point: `load`, else g · `weights`; nullopt when neither is given.
@@ -46,5 +54,13 @@ std::optional<double> pointLoad(const lab::StaticTestPoint& p);
 // Correlates one static test with the model (linear: the model's K22^C is not used).
 StaticCorrelation correlateStaticTest(const structure::StructuralModel& model,
                                       const lab::StaticTest& test);
+
+// The torsional stiffness of a model with cubic stiffening (its cubicTorsion, (2-13)) as the
+// test measures it: the reciprocal least-squares slope of the model's tip twist (nonlinear static
+// solve, model.md §5) against the tip moment at every measured load — a secant over the measured
+// range, like the measured one — and the model's (M, θ) points for the plot. Absent with the
+// reason when the test has no tip moment or a solve does not converge.
+CubicTorsionStiffness cubicTorsionStiffness(const structure::StructuralModel& cubicModel,
+                                            const lab::StaticTest& test);
 
 }  // namespace flutter::correlation

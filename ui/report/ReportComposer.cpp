@@ -232,11 +232,29 @@ struct Composition {
     }
 };
 
+// The specimen's model with its stored K22^C, in the modes of the fit (Specimen.h): the
+// torsional stiffness a stiffening wing shows over the measured twists. None without a K22^C;
+// a model that cannot be built is a note.
+std::optional<structure::StructuralModel> cubicModel(Composition& k) {
+    if (!k.specimen.cubicTorsionStiffness) return std::nullopt;
+    structure::StructuralOptions so;
+    so.cubicStiffening = true;
+    if (k.specimen.cubicTorsionModes) so.modes = *k.specimen.cubicTorsionModes;
+    try {
+        return structure::buildStructuralModel(k.specimen, k.lib, so);
+    } catch (const InputError& e) {
+        k.notes.add(std::string("Static stiffness with K22^C not computed: ") + e.what());
+        return std::nullopt;
+    }
+}
+
 void addStaticTests(ReportDocument& doc, Composition& k,
                     const structure::StructuralModel& structural) {
     std::vector<correlation::StaticCorrelation> statics;
+    const auto cubic = cubicModel(k);
     for (const auto& t : db::StaticTestRepository(k.c).forSpecimen(k.code)) {
         statics.push_back(correlation::correlateStaticTest(structural, t));
+        if (cubic) statics.back().withCubic = correlation::cubicTorsionStiffness(*cubic, t);
         if (t.simulated) {
             ++k.simulated.staticTests;
             k.notes.add("Simulated data: static test '" + t.label + "' is simulated, not measured");

@@ -36,7 +36,9 @@ void addStaticSection(ReportDocument& doc, const std::vector<correlation::Static
     s.paragraph(
         "Measured: reciprocal least-squares slopes of tip deflection against tip load and of tip "
         "twist against tip moment (M = F c (1/2 − a), a the load's chord fraction from the leading "
-        "edge). Predicted: the linear Rayleigh–Ritz solution for the same tip load.");
+        "edge). Predicted: the linear Rayleigh–Ritz solution for the same tip load; for a "
+        "specimen with a fitted K22^C also the stiffening model's secant over the measured "
+        "twists (rows 'with K22^C', in the modes of the fit).");
     ReportTable bend{"Bending stiffness (tip load / tip deflection)",
                      comparisonHeaders("Static test", "N/m"),
                      {}};
@@ -51,6 +53,10 @@ void addStaticSection(ReportDocument& doc, const std::vector<correlation::Static
                                           missingText(t.bending.missingReason)));
         tors.rows.push_back(comparisonRow(label, t.torsion.predicted, t.torsion.measured, 3,
                                           missingText(t.torsion.missingReason)));
+        if (t.withCubic && t.torsion.measured)  // the same test against the stiffening model
+            tors.rows.push_back(comparisonRow(label + " (with K22^C)", t.withCubic->predicted,
+                                              t.torsion.measured, 3,
+                                              missingText(t.withCubic->missingReason)));
         MeasuredSet a{label, {}}, b{label, {}};
         for (const auto& [f, d] : t.loadDeflection) a.points.push_back({f, d});
         for (const auto& [m, th] : t.momentTwist) b.points.push_back({m, th});
@@ -61,6 +67,11 @@ void addStaticSection(ReportDocument& doc, const std::vector<correlation::Static
         for (const auto& [m, th] : t.predictedMomentTwist) pb.points.push_back({m, th});
         if (!pa.points.empty()) ld.predicted.push_back(pa);
         if (!pb.points.empty()) mt.predicted.push_back(pb);
+        if (t.withCubic && !t.withCubic->momentTwist.empty() && !t.momentTwist.empty()) {
+            PredictedCurve pc{label + " (predicted with K22^C)", {}, LineStyle::Dashed};
+            for (const auto& [m, th] : t.withCubic->momentTwist) pc.points.push_back({m, th});
+            mt.predicted.push_back(pc);
+        }
     }
     s.table(bend).table(tors);
     s.plot(loadDeflectionPlot(ld),

@@ -1,4 +1,6 @@
 #include "core/correlation/StaticStiffness.h"
+#include "core/calibration/StiffnessCorrelation.h"
+#include "core/common/Units.h"
 #include "core/laminate/Material.h"
 #include "core/structure/Specimen.h"
 #include "core/structure/StructuralModel.h"
@@ -120,4 +122,56 @@ TEST(StaticStiffness, CoupleTestGivesTorsionOnlyAndEqualsTheSuperposedEdgeLoads)
     const double fTe = rTe.predictedMomentTwist.back().first / (-0.5 * m.chord);
     const double thetaTe = rTe.predictedMomentTwist.back().second / fTe;
     EXPECT_NEAR(*r.torsion.predicted, m.chord / (thetaLe - thetaTe), 1e-9 * *r.torsion.predicted);
+}
+
+namespace {
+// A couple test on W-0290 to about 9 degrees of tip twist in 2 modes (0 to 150 g, 15 g steps).
+lab::StaticTest coupleTest() {
+    lab::StaticTest t;
+    t.specimenCode = "W-0290";
+    t.label = "moment 1";
+    t.loadKind = lab::StaticLoadKind::Couple;
+    for (int i = 0; i <= 10; ++i) {
+        lab::StaticTestPoint p;
+        p.sequence = i;
+        p.weights = 0.015 * i;
+        p.twist = 0.0;  // measured values do not enter the prediction
+        t.points.push_back(p);
+    }
+    return t;
+}
+}  // namespace
+
+// Without K22^C the stiffening model's secant is the linear prediction (limit case); with it,
+// each twist is the static point calibration's own solve predicts (a second implementation,
+// calibration::predictStaticPoint) and the secant stiffens the wing.
+TEST(StaticStiffness, CubicTorsionSecantAgainstTheLinearLimitAndTheCalibrationsSolve) {
+    const auto& lib = laminate::MaterialLibrary::bundled();
+    const auto& w = structure::bundledSpecimen("W-0290");
+    structure::StructuralOptions so;
+    so.modes = 2;
+    const auto linear = structure::buildStructuralModel(w, lib, so);
+    const lab::StaticTest t = coupleTest();
+    auto zero = linear;
+    zero.cubicTorsion = 0;
+    const auto none = correlation::cubicTorsionStiffness(zero, t);
+    const auto lin = correlation::correlateStaticTest(linear, t);
+    ASSERT_TRUE(none.predicted && lin.torsion.predicted) << none.missingReason;
+    EXPECT_NEAR(*none.predicted, *lin.torsion.predicted, 1e-9 * *lin.torsion.predicted);
+
+    auto stiff = linear;
+    stiff.cubicTorsion = 1.4639e5;  // the demo rig's 2-mode K22^C
+    const auto c = correlation::cubicTorsionStiffness(stiff, t);
+    ASSERT_TRUE(c.predicted) << c.missingReason;
+    ASSERT_EQ(c.momentTwist.size(), t.points.size());
+    for (size_t i = 0; i < t.points.size(); ++i) {
+        calibration::StaticReading r;
+        r.tipMomentNm = *t.points[i].weights * units::kStandardGravity * w.chord;
+        const auto s = calibration::predictStaticPoint(linear, stiff.cubicTorsion, r);
+        ASSERT_TRUE(s.status.converged);
+        EXPECT_NEAR(c.momentTwist[i].first, r.tipMomentNm, 1e-15);
+        EXPECT_NEAR(c.momentTwist[i].second, s.tipTwist, 1e-12) << i;
+    }
+    EXPECT_GT(units::radToDeg(c.momentTwist.back().second), 8.0);  // reaches the stiffening
+    EXPECT_GT(*c.predicted, 1.1 * *lin.torsion.predicted);
 }
