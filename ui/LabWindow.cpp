@@ -233,6 +233,8 @@ void LabWindow::buildReportExport() {
     reportDock_->setWidget(reportPanel_);
     addDockWidget(Qt::RightDockWidgetArea, reportDock_);
     reportDock_->hide();
+    if (QMenu* view = menuBar()->findChild<QMenu*>("ViewMenu"))
+        view->addAction(reportDock_->toggleViewAction());
     reportProgress_ = new QProgressBar();
     reportProgress_->setObjectName("reportProgress");
     reportProgress_->setRange(0, 1000);
@@ -273,6 +275,7 @@ void LabWindow::buildReportExport() {
                 const QString text = ok ? tr("Report written: %1").arg(files.join(", "))
                                         : tr("Report not written: %1").arg(e);
                 reportPanel_->setResult(text);
+                reportPanel_->setWritten(ok && !files.isEmpty() ? files.first() : QString());
                 statusBar()->showMessage(text, 15000);
             });
 }

@@ -199,6 +199,7 @@ TEST_F(Background, ExportReportWritesTheDemoSeriesAsPdfAndHtmlInTheBackground) {
     EXPECT_TRUE(window().reportProgressBar().isHidden());
     ASSERT_TRUE(QFileInfo(pdf).size() > 0);
     EXPECT_TRUE(lastFiles.contains(pdf));
+    EXPECT_EQ(window().reportPanel().written(), pdf);  // the panel's Open opens it
     if (!QStandardPaths::findExecutable("pdftotext").isEmpty()) {
         QProcess p;
         p.start("pdftotext", {"-raw", pdf, "-"});

@@ -1,6 +1,7 @@
 #include "ui/views/ReportExportPanel.h"
 
 #include <QComboBox>
+#include <QDesktopServices>
 #include <QDir>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -10,6 +11,7 @@
 #include <QLineEdit>
 #include <QPushButton>
 #include <QRegularExpression>
+#include <QUrl>
 
 namespace flutter::ui {
 
@@ -41,9 +43,18 @@ ReportExportPanel::ReportExportPanel(QWidget* parent) : QWidget(parent) {
     result_->setWordWrap(true);
     result_->setTextInteractionFlags(Qt::TextSelectableByMouse);
     form->addRow(result_);
+    open_ = new QPushButton(tr("Open report"));
+    open_->setObjectName("openReport");
+    open_->setEnabled(false);
+    form->addRow(open_);
+    connect(open_, &QPushButton::clicked, this, [this] {
+        // Only from a panel on screen (headless paths never launch a viewer).
+        if (isVisible() && !written_.isEmpty())
+            QDesktopServices::openUrl(QUrl::fromLocalFile(written_));
+    });
     connect(browse, &QPushButton::clicked, this, &ReportExportPanel::browse);
     connect(format_, QOverload<int>::of(&QComboBox::currentIndexChanged), this,
-            [this] { suggestPath(); });
+            [this] { followFormat(); });
     connect(export_, &QPushButton::clicked, this, [this] {
         if (!selection_)
             return setResult(tr("Select a test series or a specimen in the project tree first"));
@@ -76,6 +87,21 @@ QString ReportExportPanel::path() const { return path_->text().trimmed(); }
 void ReportExportPanel::setPath(const QString& p) { path_->setText(p); }
 void ReportExportPanel::setBusy(bool busy) { export_->setEnabled(!busy); }
 void ReportExportPanel::setResult(const QString& text) { result_->setText(text); }
+void ReportExportPanel::setWritten(const QString& file) {
+    written_ = file;
+    open_->setEnabled(!file.isEmpty());
+}
+
+// PDF ↔ HTML ↔ CSV keeps the typed path: only its extension follows the format.
+void ReportExportPanel::followFormat() {
+    if (path().isEmpty()) return suggestPath();
+    const QFileInfo f(path());
+    const QString ext = f.suffix().toLower();
+    const QString base = ext == "pdf" || ext == "html" || ext == "csv"
+                             ? path().left(path().size() - ext.size() - 1)
+                             : path();
+    path_->setText(base + "." + toString(format()));
+}
 
 // The file name follows the selection and the format; the folder stays the one last used.
 void ReportExportPanel::suggestPath() {

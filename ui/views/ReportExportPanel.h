@@ -29,6 +29,9 @@ public:
     void setPath(const QString& path);
     void setBusy(bool busy);  // Export disabled while a report is being written
     void setResult(const QString& text);
+    // The report last written (the Open button opens it); empty: none.
+    void setWritten(const QString& file);
+    const QString& written() const { return written_; }
 
 signals:
     void exportRequested(const flutter::ui::ReportSelection& selection,
@@ -37,6 +40,9 @@ signals:
 private:
     void browse();
     void suggestPath();
+    void followFormat();
+    QString written_;
+    QPushButton* open_ = nullptr;
     std::optional<ReportSelection> selection_;
     QLabel* what_ = nullptr;
     QComboBox* format_ = nullptr;
