@@ -2,6 +2,7 @@
 
 #include "core/calibration/Manometer.h"
 #include "core/common/Units.h"
+#include "core/io/NumberText.h"
 #include "core/io/TimeHistoryCsv.h"
 #include "core/signal/Reduction.h"
 #include "db/CalibrationRepository.h"
@@ -51,6 +52,24 @@ RunLogForm::RunLogForm(DatabaseSession& session, QUndoStack& undo, std::int64_t 
     auto* sc = new QShortcut(QKeySequence(Qt::CTRL | Qt::Key_Return), this);
     sc->setContext(Qt::WidgetWithChildrenShortcut);
     connect(sc, &QShortcut::activated, this, [this] { saveRunning(); });
+    prefillConstant();
+}
+
+// A series of constant root angle (velocity) holds it from run to run: the form starts with the
+// last run's, as the lab types it (deg, m/s). Nothing without a run yet.
+void RunLogForm::prefillConstant() {
+    if (!session_.isOpen()) return;
+    auto& c = session_.database().connection();
+    const auto series = db::SeriesRepository(c).find(seriesId_);
+    if (!series) return;
+    const auto runs = db::RunRepository(c).forSeries(seriesId_);
+    if (runs.empty()) return;
+    const auto& last = runs.back();
+    if (series->kind == lab::SeriesKind::ConstantRootAngle)
+        setValue("rootAngle",
+                 QString::fromStdString(numtext::significant(units::radToDeg(last.rootAngle), 6)));
+    else if (series->kind == lab::SeriesKind::ConstantVelocity)
+        setValue("velocity", QString::fromStdString(numtext::significant(last.velocity, 6)));
 }
 
 lab::WindTunnelRun RunLogForm::readRun() const {

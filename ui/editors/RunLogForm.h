@@ -37,6 +37,7 @@ signals:
     void runSaved(qint64 id);
 
 private:
+    void prefillConstant();
     bool finish(lab::RunStatus status, const QString& reason);
     DatabaseSession& session_;
     QUndoStack& undo_;

@@ -209,9 +209,9 @@ SeriesPlots seriesPlots(db::Database& d, std::int64_t seriesId, const SeriesPred
                                   db::MaterialRepository(c).library());
     if (!pred) badges << QString("prediction: %1").arg(state);
     if (series->simulated) badges << "simulated series";
-    auto runs = liveRuns(d, seriesId);
-    for (auto& r : runs)
-        r.simulated = r.simulated || series->simulated;  // a simulated series' runs are flagged
+    // One rule with the tree and the report: a run is simulated when its own record says so (a
+    // run typed or reduced by hand into a simulated series is measured).
+    const auto runs = liveRuns(d, seriesId);
 
     SeriesCurves curves;
     curves.vg.badges = curves.vf.badges = curves.fb.badges = badges;

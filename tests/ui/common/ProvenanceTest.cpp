@@ -3,8 +3,10 @@
 // fairing's only when the specimen has a fairing; and the plots on screen and in the reports
 // carry the same badges.
 #include "ui/common/Provenance.h"
+#include "core/common/Units.h"
 #include "db/Database.h"
 #include "db/MaterialRepository.h"
+#include "db/RunRepository.h"
 #include "db/SeriesRepository.h"
 #include "db/SpecimenRepository.h"
 #include "db/StaticTestRepository.h"
@@ -117,4 +119,38 @@ TEST(Provenance, PlotsOnScreenAndInTheReportCarryTheSameBadges) {
     for (const auto* plot : plots)
         EXPECT_TRUE(has(plot->spec.badges))
             << plot->spec.title.toStdString() << ": " << plot->spec.badges.join("; ").toStdString();
+}
+
+// One rule for what is simulated, the same as the tree's and the report's: a run is simulated
+// when its own record says so. A run logged by hand into a simulated series is drawn as
+// measured (no "simulated" cross), the series' own runs as simulated.
+TEST(Provenance, ARunIsSimulatedWhenItsOwnRecordSaysSo) {
+    QTemporaryDir dir;
+    const QString path = dir.filePath("sim.flab");
+    test::buildReportTestDatabase(path);
+    db::Database d(path.toStdString());
+    auto& c = d.connection();
+    auto series = *db::SeriesRepository(c).find("P-0290 root 2 deg");
+    series.simulated = true;
+    db::SeriesRepository(c).update(series);
+    lab::WindTunnelRun typed;
+    typed.seriesId = series.id;
+    typed.sequence = 99;
+    typed.startedAt = "2026-12-18T10:00:00Z";
+    typed.endedAt = "2026-12-18T10:05:00Z";
+    typed.status = lab::RunStatus::Complete;
+    typed.velocity = 17.25;
+    typed.rootAngle = units::degToRad(2);
+    typed.simulated = false;
+    db::RunRepository(c).insert(typed);
+    const auto plots = seriesPlots(d, series.id, nullptr, "computing…");
+    bool seen = false;
+    for (const auto& e : plots.flutterBoundary.experiments)
+        for (const auto& p : e.points)
+            if (std::abs(p.y - 17.25) < 1e-9) {
+                seen = true;
+                EXPECT_FALSE(p.simulated) << "a typed run drawn as simulated";
+            }
+    EXPECT_TRUE(seen);
+    EXPECT_TRUE(plots.flutterBoundary.badges.contains("simulated series"));
 }
