@@ -53,6 +53,21 @@ RunLogForm::RunLogForm(DatabaseSession& session, QUndoStack& undo, std::int64_t 
     sc->setContext(Qt::WidgetWithChildrenShortcut);
     connect(sc, &QShortcut::activated, this, [this] { saveRunning(); });
     prefillConstant();
+    connect(&undo_, &QUndoStack::indexChanged, this, [this](int index) { followUndo(index); });
+}
+
+// Undo or redo moved the database away from what the form's message said ("Run 9 complete."
+// after the completion was undone): the message goes, and Complete/Abort follow whether the
+// form's run is still stored and running.
+void RunLogForm::followUndo(int index) {
+    if (index == messageIndex_) return;
+    messageIndex_ = -1;
+    clearErrors();
+    if (current_ == 0 || !session_.isOpen()) return;
+    const auto run = db::RunRepository(session_.database().connection()).find(current_);
+    const bool running = run && run->status == lab::RunStatus::Running;
+    completeButton_->setEnabled(running);
+    abortButton_->setEnabled(running);
 }
 
 // A series of constant root angle (velocity) holds it from run to run: the form starts with the
@@ -170,6 +185,7 @@ bool RunLogForm::saveRunning() {
     session_.notifyChanged();
     markTextSaved(*this);
     showInfo(tr("Run %1 saved (running). Complete or abort it.").arg(id));
+    messageIndex_ = undo_.index();
     completeButton_->setEnabled(true);
     abortButton_->setEnabled(true);
     emit runSaved(id);
@@ -207,6 +223,7 @@ bool RunLogForm::finish(lab::RunStatus status, const QString& reason) {
     }
     session_.notifyChanged();
     showInfo(tr("Run %1 %2.").arg(current_).arg(QString::fromStdString(lab::toString(status))));
+    messageIndex_ = undo_.index();
     completeButton_->setEnabled(false);
     abortButton_->setEnabled(false);
     return true;

@@ -38,6 +38,8 @@ signals:
 
 private:
     void prefillConstant();
+    void followUndo(int undoIndex);
+    int messageIndex_ = -1;  // the undo index the form's message describes
     bool finish(lab::RunStatus status, const QString& reason);
     DatabaseSession& session_;
     QUndoStack& undo_;
