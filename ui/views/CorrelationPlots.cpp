@@ -27,13 +27,18 @@ StaticPlots staticTestPlots(db::Database& d, std::int64_t id, const Json* predic
     if (it == all.end())
         throw InputError("static test", std::to_string(id), "is not in the database");
     const auto spec = storedSpecimen(d, it->specimenCode);
-    const double arm = spec.chord * (0.5 - it->loadChordPosition);  // nose-up arm about mid-chord
+    // Tip moment per unit load: F c (1/2 - a) for a force at chord fraction a, F c for a couple
+    // (no tip force). A plot with nothing to show says why in one line instead of a stripe.
+    const bool couple = it->loadKind == lab::StaticLoadKind::Couple;
+    const double arm = couple ? spec.chord : spec.chord * (0.5 - it->loadChordPosition);
+    const bool noMoment = std::abs(arm) < 1e-9 * spec.chord;
     MeasuredSet defl{q(it->label), {}, SymbolShape::Circle},
         twist{q(it->label), {}, SymbolShape::Square};
     for (const auto& p : it->points) {
         const double F = p.load ? *p.load : p.weights.value_or(0.0) * units::kStandardGravity;
-        if (p.deflection) defl.points.push_back({F, *p.deflection, false, it->simulated});
-        if (p.twist) twist.points.push_back({F * arm, *p.twist, false, it->simulated});
+        if (p.deflection && !couple)
+            defl.points.push_back({F, *p.deflection, false, it->simulated});
+        if (p.twist && !noMoment) twist.points.push_back({F * arm, *p.twist, false, it->simulated});
     }
     CorrelationData cd, ct;
     cd.title = QString("Load–deflection %1 %2").arg(q(spec.code), q(it->label));
@@ -54,7 +59,19 @@ StaticPlots staticTestPlots(db::Database& d, std::int64_t id, const Json* predic
         cd.badges << QString("prediction: %1").arg(state);
         ct.badges << QString("prediction: %1").arg(state);
     }
-    return {loadDeflectionPlot(cd), momentTwistPlot(ct)};
+    StaticPlots out{loadDeflectionPlot(cd), momentTwistPlot(ct)};
+    const auto nothing = [](PlotSpec& s, const QString& why) {
+        s.experiments.clear();
+        s.predictions.clear();
+        s.emptyText = why;
+    };
+    if (couple)
+        nothing(out.loadDeflection, "Nothing to plot: a couple test puts no force on the tip "
+                                    "(its moment–twist tab has the data).");
+    if (noMoment)
+        nothing(out.momentTwist, "Nothing to plot: the load acts at mid-chord, so there is no "
+                                 "tip moment (the load–deflection tab has the data).");
+    return out;
 }
 
 VibrationPlots vibrationTestPlots(db::Database& d, std::int64_t id, const Json* prediction,

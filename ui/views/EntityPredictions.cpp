@@ -87,7 +87,11 @@ PredictionRequest staticTestPrediction(db::Database& d, std::int64_t id) {
         throw InputError("static test", std::to_string(id), "is not in the database");
     const auto spec = storedSpecimen(d, t->specimenCode);
     const auto lib = db::MaterialRepository(d.connection()).library();
-    const double arm = spec.chord * (0.5 - t->loadChordPosition);  // nose-up arm about mid-chord
+    // A force F at chord fraction a: tip force F and nose-up moment F c (1/2 - a); a couple test's
+    // ±F at the edges: no tip force, moment F c (core/correlation/StaticStiffness.h).
+    const bool couple = t->loadKind == lab::StaticLoadKind::Couple;
+    const double arm = couple ? spec.chord : spec.chord * (0.5 - t->loadChordPosition);
+    const double forcePerLoad = couple ? 0.0 : 1.0;
     double maxLoad = 0;
     for (const auto& p : t->points)
         maxLoad =
@@ -98,19 +102,23 @@ PredictionRequest staticTestPrediction(db::Database& d, std::int64_t id) {
     key["specimen"] = specimenModelJson(d, spec.code);
     key["max_load"] = Json(maxLoad);
     key["arm"] = Json(arm);
-    PredictionRequest r{"static_prediction_v1", key, {}};
-    r.job = [spec, lib, arm, maxLoad](const ProgressCallback& progress) {
+    key["force_per_load"] = Json(forcePerLoad);
+    PredictionRequest r{"static_prediction_v2", key, {}};  // v2: couple tests, K22^C's modes
+    r.job = [spec, lib, arm, forcePerLoad, maxLoad](const ProgressCallback& progress) {
         std::vector<structure::TipLoad> loads;
         for (int i = 0; i <= 20; ++i)
-            loads.push_back({maxLoad * i / 20.0, maxLoad * arm * i / 20.0});
+            loads.push_back({maxLoad * forcePerLoad * i / 20.0, maxLoad * arm * i / 20.0});
         std::vector<PredictedCurve> deflection, twist;
         for (bool cubic : {false, true}) {
             if (cubic && !spec.cubicTorsionStiffness) break;
             step(progress, cubic ? 0.5 : 0.0, cubic ? "cubic stiffening" : "linear");
             structure::StructuralOptions o;
             o.cubicStiffening = cubic;
+            // A fitted K22^C is used in the modes it was fitted in (Specimen.h).
+            if (cubic && spec.cubicTorsionModes) o.modes = *spec.cubicTorsionModes;
             const auto model = structure::buildStructuralModel(spec, lib, o);
-            PredictedCurve pd{cubic ? "cubic stiffening" : "linear",
+            PredictedCurve pd{cubic ? QString("cubic stiffening (%1 modes)").arg(o.modes)
+                                    : QString("linear"),
                               {},
                               cubic ? LineStyle::Dashed : LineStyle::Solid};
             PredictedCurve pt = pd;
