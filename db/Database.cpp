@@ -258,7 +258,8 @@ Database::Database(const std::string& path, const OpenOptions& o)
     }
     conn_.enableWal();
     migratedFrom_ = created_ ? 0 : migrateTo(conn_);
-    if (o.recoverInterrupted) interrupted_ = RunRepository(conn_).abortInterrupted();
+    if (o.recoverInterrupted)
+        interrupted_ = RunRepository(conn_).abortInterrupted(&interruptedIds_);
 }
 
 void saveCopy(Database& db, const std::string& destination) {

@@ -47,6 +47,7 @@ public:
     int schemaVersion() { return conn_.userVersion(); }
     int migratedFrom() const { return migratedFrom_; }    // version found on opening
     int interruptedRuns() const { return interrupted_; }  // runs marked aborted on opening
+    const std::vector<std::int64_t>& interruptedRunIds() const { return interruptedIds_; }
 
 private:
     static bool preflight(const std::string& path, const OpenOptions& o);
@@ -55,6 +56,7 @@ private:
     Connection conn_;
     int migratedFrom_ = 0;
     int interrupted_ = 0;
+    std::vector<std::int64_t> interruptedIds_;
 };
 
 // Writes a consistent copy of the open database to `destination` (File > Save copy) by the

@@ -268,7 +268,7 @@ std::vector<WindTunnelRun> RunRepository::forSeries(std::int64_t seriesId) {
     return query("WHERE series_id = ?", seriesId);
 }
 
-int RunRepository::abortInterrupted() {
+int RunRepository::abortInterrupted(std::vector<std::int64_t>* ids) {
     std::vector<std::int64_t> dead;
     {
         Statement st(c_, "SELECT id, owner FROM runs WHERE status = 'running'");
@@ -282,6 +282,7 @@ int RunRepository::abortInterrupted() {
     int n = 0;
     for (auto id : dead) {
         st.bindAll(softwareVersion(), writeTime(), id).run();
+        if (c_.changes() > 0 && ids) ids->push_back(id);
         n += c_.changes();
     }
     tx.commit();

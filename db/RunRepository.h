@@ -36,8 +36,9 @@ public:
     // Recovery on opening: marks a `running` run `aborted` with reason "interrupted" when its
     // owner ("host:pid", column `owner`, written when a run is stored running) is empty
     // (written by version <= 2) or is a process of this host that is no longer alive. Runs of
-    // a live process, or of another host, are left alone. Returns how many were aborted.
-    int abortInterrupted();
+    // a live process, or of another host, are left alone. Returns how many were aborted (their
+    // ids in `ids` when given).
+    int abortInterrupted(std::vector<std::int64_t>* ids = nullptr);
 
 private:
     std::vector<lab::WindTunnelRun> query(const char* where, std::int64_t arg);

@@ -3,6 +3,7 @@
 #include "db/GaugeRepository.h"
 #include "db/MaterialRepository.h"
 #include "db/Migrations.h"
+#include "db/RunRepository.h"
 #include "db/SeriesRepository.h"
 #include "db/SpecimenRepository.h"
 #include "db/StaticTestRepository.h"
@@ -345,12 +346,35 @@ bool LabWindow::openDatabase(const QString& path, bool create, QString* error) {
     const bool ok = session_->open(path, create, &e);
     if (ok) {
         QSettings().setValue("lastDatabase", QFileInfo(path).absoluteFilePath());
-        statusBar()->showMessage(tr("Opened %1").arg(path), 4000);
+        openNotice_ = interruptedNotice();
+        statusBar()->showMessage(openNotice_.isEmpty() ? tr("Opened %1").arg(path) : openNotice_,
+                                 openNotice_.isEmpty() ? 4000 : 60000);
     } else {
         statusBar()->showMessage(tr("Could not open %1: %2").arg(path, e), 10000);
     }
     if (error) *error = e;
     return ok;
+}
+
+// Runs a process that ended left `running`, marked aborted ("interrupted") on opening
+// (db::RunRepository::abortInterrupted): named by series and sequence; empty when none.
+QString LabWindow::interruptedNotice() {
+    if (!session_->isOpen()) return {};
+    const auto& ids = session_->database().interruptedRunIds();
+    if (ids.empty()) return {};
+    auto& c = session_->database().connection();
+    QStringList runs;
+    for (auto id : ids)
+        if (const auto r = db::RunRepository(c).find(id)) {
+            const auto s = db::SeriesRepository(c).find(r->seriesId);
+            runs << tr("run %1 of series '%2'")
+                        .arg(r->sequence)
+                        .arg(s ? QString::fromStdString(s->name) : QString("?"));
+        }
+    return tr("%n run(s) left running by a program that ended were marked aborted "
+              "(interrupted): %1",
+              nullptr, static_cast<int>(ids.size()))
+        .arg(runs.join(", "));
 }
 
 QString withDatabaseSuffix(const QString& path) {

@@ -100,7 +100,13 @@ public:
     QProgressBar& reportProgressBar() { return *reportProgress_; }
     QPushButton& reportCancelButton() { return *reportCancel_; }
 
+    // What opening the database changed that the user must know (runs marked interrupted);
+    // empty when nothing (also shown in the status bar).
+    const QString& openNotice() const { return openNotice_; }
+
 private:
+    QString interruptedNotice();
+    QString openNotice_;
     using ViewUpdate = std::function<void(const Json* prediction, const QString& state)>;
     void reload();
     void buildLabMenu();

@@ -3,8 +3,11 @@
 // refused (exit 2, a message on stderr saying how to create one, no window), the title bar names
 // the open database, and File ▸ Save copy (Ctrl+Shift+S) adds `.flab` to a bare name.
 #include "db/Database.h"
+#include "db/RunRepository.h"
+#include "db/SeriesRepository.h"
 #include "db/SpecimenRepository.h"
 #include "ui/data/DatabaseSession.h"
+#include "ui/project/PropertiesPanel.h"
 #include "ui/support/LabFixture.h"
 
 #include <QAction>
@@ -12,6 +15,10 @@
 #include <QFileInfo>
 #include <QProcess>
 #include <QProcessEnvironment>
+#include <QTreeView>
+
+#include <sys/wait.h>
+#include <unistd.h>
 
 using namespace flutter;
 using namespace flutter::ui;
@@ -57,6 +64,55 @@ TEST_F(LabOpening, TitleBarNamesTheOpenDatabase) {
     ASSERT_TRUE(window().openDatabase(other, false, &error)) << error.toStdString();
     EXPECT_TRUE(window().windowTitle().contains("wednesday-tunnel.flab"));
     EXPECT_FALSE(window().windowTitle().contains("demo.flab"));
+}
+
+// A run a crashed session left `running` (its owner a process that has ended) is marked
+// aborted "interrupted" on opening, and the window says so, naming the run and its series.
+TEST_F(LabOpening, RunsLeftRunningByAProgramThatEndedAreListedOnOpening) {
+    const QString other = dir_.filePath("after-the-crash.flab");
+    ASSERT_TRUE(QFile::copy(window().session().path(), other));
+    QFile(other).setPermissions(QFile::ReadOwner | QFile::WriteOwner);
+    std::int64_t id = 0;
+    std::string series;
+    {
+        db::Database d(other.toStdString());
+        auto& c = d.connection();
+        const auto all = db::SeriesRepository(c).forSpecimen("W-0290");
+        ASSERT_FALSE(all.empty());
+        series = all.front().name;
+        lab::WindTunnelRun r;
+        r.seriesId = all.front().id;
+        r.sequence = 50;
+        r.startedAt = lab::nowIso();
+        r.status = lab::RunStatus::Running;
+        r.velocity = 21;
+        id = db::RunRepository(c).insert(r, false);
+        const pid_t child = ::fork();  // a pid that has ended
+        if (child == 0) ::_exit(0);
+        int status = 0;
+        ::waitpid(child, &status, 0);
+        const std::string self = db::processOwner();
+        db::Statement(c, "UPDATE runs SET owner = ? WHERE id = ?")
+            .bindAll(self.substr(0, self.rfind(':') + 1) + std::to_string(child), id)
+            .run();
+    }
+    QString error;
+    ASSERT_TRUE(window().openDatabase(other, false, &error)) << error.toStdString();
+    const QString notice = window().openNotice();
+    EXPECT_TRUE(notice.contains("marked aborted (interrupted)")) << notice.toStdString();
+    EXPECT_TRUE(
+        notice.contains(QString("run 50 of series '%1'").arg(QString::fromStdString(series))))
+        << notice.toStdString();
+    const auto r = db::RunRepository(window().session().database().connection()).find(id);
+    ASSERT_TRUE(r);
+    EXPECT_EQ(r->status, lab::RunStatus::Aborted);
+    EXPECT_EQ(r->abortReason, "interrupted");
+    // Properties name the reason of the run selected in the tree.
+    window().projectTree().setCurrentIndex(window().projectModel().find(NodeKind::Run, id));
+    EXPECT_EQ(window().properties().valueOf("Abort reason"), "interrupted");
+    // Opening the same file again has nothing to say.
+    ASSERT_TRUE(window().openDatabase(other, false, &error));
+    EXPECT_TRUE(window().openNotice().isEmpty());
 }
 
 TEST_F(LabOpening, SaveCopyHasCtrlShiftSAndAddsTheFlabExtension) {

@@ -143,6 +143,10 @@ SnapshotItem runItem(const lab::WindTunnelRun& r) {
              {"Tip deflection mean", opt(r.tipDeflectionMean, units::mToMm, 2, "mm")},
              {"Tip twist mean", opt(r.tipTwistMean, units::radToDeg, 2, "deg")},
              {"Flutter observed", r.flutterObserved ? "yes" : "no"},
+             {"Abort reason", r.status == lab::RunStatus::Aborted
+                                  ? (r.abortReason.empty() ? "(none given)" : r.abortReason)
+                                  : "—"},
+             {"Data", r.simulated ? "simulated" : "measured"},
              {"Notes", r.notes}}};
 }
 
