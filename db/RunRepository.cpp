@@ -289,6 +289,20 @@ int RunRepository::abortInterrupted(std::vector<std::int64_t>* ids) {
     return n;
 }
 
+std::vector<lab::WindTunnelRun> RunRepository::runningOwnedBy(const std::string& owner) {
+    std::vector<std::int64_t> ids;
+    {
+        Statement st(c_, "SELECT id FROM runs WHERE status = 'running' AND owner = ?"
+                         " ORDER BY series_id, sequence");
+        st.bindAll(owner);
+        while (st.step()) ids.push_back(st.getInt(0));
+    }
+    std::vector<lab::WindTunnelRun> out;
+    for (auto id : ids)
+        if (auto r = find(id)) out.push_back(*r);
+    return out;
+}
+
 void RunRepository::remove(std::int64_t id) {
     if (!find(id)) throw InputError("run id", std::to_string(id), "is not a run in the database");
     deleteRow(c_, "runs", id);  // time histories cascade

@@ -39,6 +39,9 @@ public:
     // a live process, or of another host, are left alone. Returns how many were aborted (their
     // ids in `ids` when given).
     int abortInterrupted(std::vector<std::int64_t>* ids = nullptr);
+    // Runs still `running` that `owner` (processOwner()) stored: the ones this program must
+    // finish before it quits or opens another database. By sequence within their series.
+    std::vector<lab::WindTunnelRun> runningOwnedBy(const std::string& owner);
 
 private:
     std::vector<lab::WindTunnelRun> query(const char* where, std::int64_t arg);

@@ -22,13 +22,17 @@
 #include "flutterlab/Version.h"
 
 #include <QAction>
+#include <QCloseEvent>
 #include <QDate>
 #include <QDockWidget>
 #include <QFileInfo>
 #include <QHeaderView>
+#include <QInputDialog>
 #include <QLabel>
+#include <QLineEdit>
 #include <QMenu>
 #include <QMenuBar>
+#include <QMessageBox>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSettings>
@@ -342,6 +346,10 @@ void LabWindow::buildLabMenu() {
 }
 
 bool LabWindow::openDatabase(const QString& path, bool create, QString* error) {
+    if (!settleRunningRuns(tr("open %1").arg(QFileInfo(path).fileName()))) {
+        if (error) *error = tr("cancelled: a run is still running");
+        return false;
+    }
     QString e;
     const bool ok = session_->open(path, create, &e);
     if (ok) {
@@ -354,6 +362,73 @@ bool LabWindow::openDatabase(const QString& path, bool create, QString* error) {
     }
     if (error) *error = e;
     return ok;
+}
+
+LabWindow::RunningRunsChoice
+LabWindow::askAboutRunningRuns(const QStringList& runs, const QString& occasion, QString* reason) {
+    if (runningQuestion_) return runningQuestion_(runs, reason);
+    QMessageBox box(
+        QMessageBox::Question, tr("Runs still running"),
+        tr("Before you %1: %2 still running. Complete or abort?").arg(occasion, runs.join(", ")),
+        QMessageBox::NoButton, this);
+    auto* complete = box.addButton(tr("Complete"), QMessageBox::AcceptRole);
+    auto* abort = box.addButton(tr("Abort…"), QMessageBox::DestructiveRole);
+    box.addButton(QMessageBox::Cancel);
+    box.exec();
+    if (box.clickedButton() == complete) return RunningRunsChoice::Complete;
+    if (box.clickedButton() != abort) return RunningRunsChoice::Cancel;
+    bool ok = false;
+    *reason = QInputDialog::getText(this, tr("Abort runs"), tr("Abort reason:"), QLineEdit::Normal,
+                                    tr("stopped when the session ended"), &ok);
+    return ok ? RunningRunsChoice::Abort : RunningRunsChoice::Cancel;
+}
+
+bool LabWindow::settleRunningRuns(const QString& occasion) {
+    if (!session_->isOpen()) return true;
+    auto& c = session_->database().connection();
+    db::RunRepository repo(c);
+    const auto runs = repo.runningOwnedBy(db::processOwner());
+    if (runs.empty()) return true;
+    // No modal question from a window that is not on screen (headless paths, tests): the runs
+    // stay running, as a crash would leave them (the next opening marks them interrupted).
+    if (!runningQuestion_ && !isVisible()) return true;
+    QStringList names;
+    for (const auto& r : runs) {
+        const auto s = db::SeriesRepository(c).find(r.seriesId);
+        names << tr("run %1 of series '%2'")
+                     .arg(r.sequence)
+                     .arg(s ? QString::fromStdString(s->name) : QString("?"));
+    }
+    QString reason;
+    const auto choice = askAboutRunningRuns(names, occasion, &reason);
+    if (choice == RunningRunsChoice::Cancel) return false;
+    try {
+        db::Transaction t(c);
+        for (auto r : runs) {  // each through the run's rules (validate) and the repository
+            r.status = choice == RunningRunsChoice::Complete ? lab::RunStatus::Complete
+                                                             : lab::RunStatus::Aborted;
+            r.endedAt = lab::nowIso();
+            if (choice == RunningRunsChoice::Abort)
+                r.abortReason = reason.trimmed().isEmpty() ? "stopped when the session ended"
+                                                           : reason.trimmed().toStdString();
+            repo.update(r);
+        }
+        t.commit();
+    } catch (const std::exception& e) {
+        statusBar()->showMessage(tr("Runs not finished: %1").arg(e.what()), 15000);
+        return false;  // nothing lost: the runs stay running, the window stays
+    }
+    undoStack().clear();  // the runs' commands no longer describe the stored runs
+    session_->notifyChanged();
+    return true;
+}
+
+void LabWindow::closeEvent(QCloseEvent* event) {
+    if (!settleRunningRuns(tr("quit"))) {
+        event->ignore();
+        return;
+    }
+    MainWindow::closeEvent(event);
 }
 
 // Runs a process that ended left `running`, marked aborted ("interrupted") on opening

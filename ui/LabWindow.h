@@ -57,6 +57,17 @@ public:
     bool openInitialDatabase(QString* error = nullptr);
     bool openDatabase(const QString& path, bool create, QString* error = nullptr);
 
+    // Runs this program saved `running` and has not finished, when the window closes or another
+    // database opens: the one place with a modal question (docs/ui/application.md): complete
+    // them, abort them with a reason, or cancel the close/open. Tests answer it instead.
+    enum class RunningRunsChoice { Complete, Abort, Cancel };
+    using RunningRunsQuestion =
+        std::function<RunningRunsChoice(const QStringList& runs, QString* abortReason)>;
+    void setRunningRunsQuestion(RunningRunsQuestion q) { runningQuestion_ = std::move(q); }
+    // False when the user cancelled (nothing changed); true when no run was running or each
+    // was completed or aborted as chosen.
+    bool settleRunningRuns(const QString& occasion);
+
     // Editors of child entities need a specimen: `specimenCode`, else the one selected in the tree.
     EntityEditor* openEditor(EditorKind kind, const std::string& specimenCode = {});
     QWidget* openEntity(NodeKind kind, qint64 id);
@@ -104,7 +115,13 @@ public:
     // empty when nothing (also shown in the status bar).
     const QString& openNotice() const { return openNotice_; }
 
+protected:
+    void closeEvent(QCloseEvent* event) override;
+
 private:
+    RunningRunsQuestion runningQuestion_;
+    RunningRunsChoice askAboutRunningRuns(const QStringList& runs, const QString& occasion,
+                                          QString* reason);
     QString interruptedNotice();
     QString openNotice_;
     using ViewUpdate = std::function<void(const Json* prediction, const QString& state)>;

@@ -181,3 +181,50 @@ TEST(LabOpeningCli, AnExistingDatabaseStartsTheApplication) {
     EXPECT_EQ(r.code, 2);
     EXPECT_TRUE(r.err.contains("cannot open the database")) << r.err.toStdString();
 }
+
+// Quitting (or opening another database) with a run this program saved `running` asks what to
+// do: Cancel keeps the window and the run; Abort finishes it with the reason given; Complete
+// completes it. The question is answered here as the user would.
+TEST_F(LabOpening, QuittingWithARunningRunAsksToCompleteOrAbortIt) {
+    auto& c = window().session().database().connection();
+    const auto series = db::SeriesRepository(c).forSpecimen("W-0290").front();
+    auto running = [&](int seq) {
+        lab::WindTunnelRun r;
+        r.seriesId = series.id;
+        r.sequence = seq;
+        r.startedAt = lab::nowIso();
+        r.status = lab::RunStatus::Running;
+        r.velocity = 22;
+        return db::RunRepository(c).insert(r, false);
+    };
+    const auto a = running(60);
+    QStringList asked;
+    LabWindow::RunningRunsChoice answer = LabWindow::RunningRunsChoice::Cancel;
+    window().setRunningRunsQuestion([&](const QStringList& runs, QString* reason) {
+        asked = runs;
+        *reason = "tunnel tripped";
+        return answer;
+    });
+    window().show();
+    EXPECT_FALSE(window().close());  // cancelled: the window stays
+    EXPECT_TRUE(window().isVisible());
+    ASSERT_EQ(asked.size(), 1);
+    EXPECT_TRUE(asked[0].contains("run 60 of series")) << asked[0].toStdString();
+    EXPECT_EQ(db::RunRepository(c).find(a)->status, lab::RunStatus::Running);
+    answer = LabWindow::RunningRunsChoice::Abort;
+    EXPECT_TRUE(window().close());
+    auto r = db::RunRepository(c).find(a);
+    EXPECT_EQ(r->status, lab::RunStatus::Aborted);
+    EXPECT_EQ(r->abortReason, "tunnel tripped");
+    EXPECT_FALSE(r->endedAt.empty());
+    // Opening another database asks too; Complete completes.
+    const auto b = running(61);
+    answer = LabWindow::RunningRunsChoice::Complete;
+    const QString other = dir_.filePath("next.flab");
+    ASSERT_TRUE(QFile::copy(window().session().path(), other));
+    QFile(other).setPermissions(QFile::ReadOwner | QFile::WriteOwner);
+    const QString first = window().session().path();
+    ASSERT_TRUE(window().openDatabase(other, false));
+    db::Database d(first.toStdString());
+    EXPECT_EQ(db::RunRepository(d.connection()).find(b)->status, lab::RunStatus::Complete);
+}
