@@ -364,6 +364,16 @@ bool LabWindow::openDatabase(const QString& path, bool create, QString* error) {
     return ok;
 }
 
+namespace {
+// "run 3 of series 'SIMULATED W-0290 root angle 2 deg'": how the window names a run in messages.
+QString runName(db::Connection& c, const lab::WindTunnelRun& r) {
+    const auto s = db::SeriesRepository(c).find(r.seriesId);
+    return LabWindow::tr("run %1 of series '%2'")
+        .arg(r.sequence)
+        .arg(s ? QString::fromStdString(s->name) : QString("?"));
+}
+}  // namespace
+
 LabWindow::RunningRunsChoice
 LabWindow::askAboutRunningRuns(const QStringList& runs, const QString& occasion, QString* reason) {
     if (runningQuestion_) return runningQuestion_(runs, reason);
@@ -393,12 +403,7 @@ bool LabWindow::settleRunningRuns(const QString& occasion) {
     // stay running, as a crash would leave them (the next opening marks them interrupted).
     if (!runningQuestion_ && !isVisible()) return true;
     QStringList names;
-    for (const auto& r : runs) {
-        const auto s = db::SeriesRepository(c).find(r.seriesId);
-        names << tr("run %1 of series '%2'")
-                     .arg(r.sequence)
-                     .arg(s ? QString::fromStdString(s->name) : QString("?"));
-    }
+    for (const auto& r : runs) names << runName(c, r);
     QString reason;
     const auto choice = askAboutRunningRuns(names, occasion, &reason);
     if (choice == RunningRunsChoice::Cancel) return false;
@@ -440,12 +445,7 @@ QString LabWindow::interruptedNotice() {
     auto& c = session_->database().connection();
     QStringList runs;
     for (auto id : ids)
-        if (const auto r = db::RunRepository(c).find(id)) {
-            const auto s = db::SeriesRepository(c).find(r->seriesId);
-            runs << tr("run %1 of series '%2'")
-                        .arg(r->sequence)
-                        .arg(s ? QString::fromStdString(s->name) : QString("?"));
-        }
+        if (const auto r = db::RunRepository(c).find(id)) runs << runName(c, *r);
     return tr("%n run(s) left running by a program that ended were marked aborted "
               "(interrupted): %1",
               nullptr, static_cast<int>(ids.size()))

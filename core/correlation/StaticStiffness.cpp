@@ -2,6 +2,7 @@
 
 #include "core/calibration/LineFit.h"
 #include "core/common/Units.h"
+#include "core/lab/LabStaticTest.h"
 #include "core/structure/StaticSolver.h"
 
 #include <algorithm>
@@ -46,12 +47,10 @@ StaticCorrelation correlateStaticTest(const structure::StructuralModel& model,
     r.testLabel = test.label;
     r.loadChordPosition = test.loadChordPosition;
     r.loadKind = test.loadKind;
-    // Tip force and moment per unit point load F: a force test's F at chord fraction a gives
-    // (F, F c (1/2 − a)); a couple test's ±F at the edges gives (0, F c).
+    // Tip force and moment per unit point load F (core/lab/LabStaticTest.h): M = F · arm.
+    const auto perLoad = calibration::tipLoadPerUnit(test, model.chord);
     const bool couple = test.loadKind == lab::StaticLoadKind::Couple;
-    const double forcePerLoad = couple ? 0.0 : 1.0;
-    const double arm =
-        couple ? model.chord : model.chord * (0.5 - test.loadChordPosition);  // M = F · arm
+    const double forcePerLoad = perLoad.force, arm = perLoad.moment;
     const bool hasArm = std::abs(arm) > 1e-9 * model.chord;
     double fMin = 0, fMax = 0;
     for (const auto& p : test.points) {
@@ -96,9 +95,8 @@ StaticCorrelation correlateStaticTest(const structure::StructuralModel& model,
 CubicTorsionStiffness cubicTorsionStiffness(const structure::StructuralModel& model,
                                             const lab::StaticTest& test) {
     CubicTorsionStiffness r;
-    const bool couple = test.loadKind == lab::StaticLoadKind::Couple;
-    const double arm = couple ? model.chord : model.chord * (0.5 - test.loadChordPosition);
-    if (!(std::abs(arm) > 1e-9 * model.chord)) {
+    const auto unit = calibration::tipLoadPerUnit(test, model.chord);
+    if (!(std::abs(unit.moment) > 1e-9 * model.chord)) {
         r.missingReason = "load at mid-chord: no tip moment";
         return r;
     }
@@ -108,7 +106,7 @@ CubicTorsionStiffness cubicTorsionStiffness(const structure::StructuralModel& mo
     std::sort(loads.begin(), loads.end());
     Eigen::VectorXd guess;  // each solve from the previous one (the loads ascend)
     for (double f : loads) {
-        const auto s = structure::solveStatic(model, {couple ? 0.0 : f, f * arm},
+        const auto s = structure::solveStatic(model, {f * unit.force, f * unit.moment},
                                               structure::StaticOptions{}, guess);
         if (!s.status.converged) {
             r.missingReason = "static solution with K22^C: " + s.status.reason;
@@ -116,7 +114,7 @@ CubicTorsionStiffness cubicTorsionStiffness(const structure::StructuralModel& mo
             return r;
         }
         guess = s.q;
-        r.momentTwist.emplace_back(f * arm, s.tipTwist);
+        r.momentTwist.emplace_back(f * unit.moment, s.tipTwist);
     }
     r.predicted = reciprocalSlope(r.momentTwist, r.missingReason);
     return r;

@@ -7,20 +7,25 @@
 
 namespace flutter::calibration {
 
+TipLoadPerUnit tipLoadPerUnit(const lab::StaticTest& t, double c) {
+    if (staticLoadKind(t) == StaticLoadKind::Couple) return {0.0, c};
+    return {1.0, c * (0.5 - t.loadChordPosition)};
+}
+
 StaticReadings toStaticReadings(const lab::StaticTest& t, double c) {
     requirePositive("chord", c);
     StaticReadings out;
     out.specimenCode = t.specimenCode;
     out.outputUnit = lab::toString(t.outputUnit);
-    const bool couple = staticLoadKind(t) == StaticLoadKind::Couple;
+    const TipLoadPerUnit unit = tipLoadPerUnit(t, c);
     for (const auto& p : t.points) {
         const std::string f =
             "static test '" + t.label + "' point " + std::to_string(p.sequence) + " ";
         if (!p.load && !p.weights) throw InputError(f + "load", "", "needs a load or weights");
         const double F = p.load ? *p.load : units::kStandardGravity * *p.weights;
         StaticReading q;
-        q.tipForceN = couple ? 0 : F;
-        q.tipMomentNm = couple ? F * c : F * c * (0.5 - t.loadChordPosition);
+        q.tipForceN = F * unit.force;
+        q.tipMomentNm = F * unit.moment;
         if (p.deflection && p.twist) {
             q.tipDeflectionM = *p.deflection;
             q.tipTwistRad = *p.twist;

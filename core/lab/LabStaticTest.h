@@ -19,6 +19,13 @@ namespace flutter::calibration {
 using lab::StaticLoadKind;
 inline StaticLoadKind staticLoadKind(const lab::StaticTest& t) { return t.loadKind; }
 
+// The tip force [N] and moment about mid-chord [N·m] that a point load of 1 N gives in test t
+// (the rule above): (1, c(1/2 − p)) for a force test, (0, c) for a couple test.
+struct TipLoadPerUnit {
+    double force = 0, moment = 0;
+};
+TipLoadPerUnit tipLoadPerUnit(const lab::StaticTest& t, double chordM);
+
 // InputError when a point has neither deflection/twist nor both pointers.
 StaticReadings toStaticReadings(const lab::StaticTest& t, double chordM);
 // Pools several tests of one specimen (points in order).

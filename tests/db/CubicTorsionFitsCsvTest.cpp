@@ -15,17 +15,10 @@
 
 using namespace flutter;
 using namespace flutter::db;
+using dbtest::errorOf;
 using dbtest::TempFile;
 
 namespace {
-std::string errorOf(const std::function<void()>& f) {
-    try {
-        f();
-    } catch (const std::exception& e) {
-        return e.what();
-    }
-    return "";
-}
 
 // A database with W-0290's two static tests and a fit to both (ids 1 and 2).
 struct FittedDb {

@@ -18,6 +18,7 @@
 
 using namespace flutter;
 using namespace flutter::db;
+using dbtest::errorOf;
 using dbtest::TempFile;
 
 namespace {
@@ -29,14 +30,6 @@ std::int64_t scalar(Connection& c, const char* sql) {
 bool exists(const std::string& p) {
     struct stat st {};
     return ::stat(p.c_str(), &st) == 0;
-}
-std::string errorOf(const std::function<void()>& f) {
-    try {
-        f();
-    } catch (const std::exception& e) {
-        return e.what();
-    }
-    return "";
 }
 
 // A version-2 file made by the version-2 migration path, holding what version 2 of the rig

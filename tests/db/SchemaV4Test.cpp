@@ -16,17 +16,10 @@
 
 using namespace flutter;
 using namespace flutter::db;
+using dbtest::errorOf;
 using dbtest::TempFile;
 
 namespace {
-std::string errorOf(const std::function<void()>& f) {
-    try {
-        f();
-    } catch (const std::exception& e) {
-        return e.what();
-    }
-    return "";
-}
 
 // A version-3 file with one specimen whose K22^C was typed in by hand.
 void buildVersion3(const std::string& path) {

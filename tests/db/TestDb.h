@@ -2,6 +2,7 @@
 // A temporary database file for one test, removed (with -wal/-shm) afterwards.
 #include <cstdio>
 #include <fstream>
+#include <functional>
 #include <sstream>
 #include <string>
 #include <unistd.h>
@@ -37,6 +38,16 @@ inline std::string slurp(const std::string& path) {
     ss << f.rdbuf();
     return ss.str();
 }
+// The message of what f throws; empty when it throws nothing.
+inline std::string errorOf(const std::function<void()>& f) {
+    try {
+        f();
+    } catch (const std::exception& e) {
+        return e.what();
+    }
+    return "";
+}
+
 inline void spit(const std::string& path, const std::string& bytes) {
     std::ofstream f(path, std::ios::binary | std::ios::trunc);
     f << bytes;

@@ -1,5 +1,6 @@
 #include "ui/report/ReportPdf.h"
 
+#include "core/io/NumberText.h"
 #include "ui/common/AtomicFile.h"
 #include "ui/plots/PlotBuilder.h"
 #include "ui/report/PdfDeterminism.h"
@@ -12,7 +13,6 @@
 #include <QPageSize>
 #include <QPainter>
 #include <QPdfWriter>
-#include <QRegularExpression>
 #include <QTextBlock>
 #include <QTextCursor>
 #include <QTextDocument>
@@ -109,11 +109,9 @@ QVector<QTextLength> columnWidths(const QStringList& headers, const std::vector<
     return out;
 }
 
-// A table cell that holds a number (with sign, decimals, exponent or percent) is right-aligned.
+// A table cell that holds a decimal number (numtext's reading rule) is right-aligned.
 bool numeric(const QString& cell) {
-    static const QRegularExpression number(
-        QStringLiteral("^[-+−]?[0-9]+([.][0-9]+)?([eE][-+]?[0-9]+)?( ?%)?$"));
-    return number.match(cell.trimmed()).hasMatch();
+    return numtext::parseDouble(cell.trimmed().toStdString()).has_value();
 }
 
 class Writer {

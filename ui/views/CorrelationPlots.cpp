@@ -2,6 +2,7 @@
 
 #include "core/common/Error.h"
 #include "core/common/Units.h"
+#include "core/lab/LabStaticTest.h"
 #include "db/AirfoilRepository.h"
 #include "db/MaterialRepository.h"
 #include "db/SpecimenRepository.h"
@@ -27,10 +28,11 @@ StaticPlots staticTestPlots(db::Database& d, std::int64_t id, const Json* predic
     if (it == all.end())
         throw InputError("static test", std::to_string(id), "is not in the database");
     const auto spec = storedSpecimen(d, it->specimenCode);
-    // Tip moment per unit load: F c (1/2 - a) for a force at chord fraction a, F c for a couple
-    // (no tip force). A plot with nothing to show says why in one line instead of a stripe.
-    const bool couple = it->loadKind == lab::StaticLoadKind::Couple;
-    const double arm = couple ? spec.chord : spec.chord * (0.5 - it->loadChordPosition);
+    // Tip force and moment per unit load (core/lab/LabStaticTest.h). A plot with nothing to show
+    // says why in one line instead of a stripe.
+    const auto unit = calibration::tipLoadPerUnit(*it, spec.chord);
+    const bool couple = unit.force == 0.0;
+    const double arm = unit.moment;
     const bool noMoment = std::abs(arm) < 1e-9 * spec.chord;
     MeasuredSet defl{q(it->label), {}, SymbolShape::Circle},
         twist{q(it->label), {}, SymbolShape::Square};

@@ -3,6 +3,7 @@
 #include "core/aero/AeroSetJson.h"
 #include "core/aero/FrameLoop.h"
 #include "core/common/Units.h"
+#include "core/lab/LabStaticTest.h"
 #include "core/structure/FreeVibration.h"
 #include "core/structure/ModeShape.h"
 #include "core/structure/StaticSolver.h"
@@ -87,11 +88,9 @@ PredictionRequest staticTestPrediction(db::Database& d, std::int64_t id) {
         throw InputError("static test", std::to_string(id), "is not in the database");
     const auto spec = storedSpecimen(d, t->specimenCode);
     const auto lib = db::MaterialRepository(d.connection()).library();
-    // A force F at chord fraction a: tip force F and nose-up moment F c (1/2 - a); a couple test's
-    // ±F at the edges: no tip force, moment F c (core/correlation/StaticStiffness.h).
-    const bool couple = t->loadKind == lab::StaticLoadKind::Couple;
-    const double arm = couple ? spec.chord : spec.chord * (0.5 - t->loadChordPosition);
-    const double forcePerLoad = couple ? 0.0 : 1.0;
+    // Tip force and moment per unit load (core/lab/LabStaticTest.h: a couple test has no force).
+    const auto unit = calibration::tipLoadPerUnit(*t, spec.chord);
+    const double arm = unit.moment, forcePerLoad = unit.force;
     double maxLoad = 0;
     for (const auto& p : t->points)
         maxLoad =
