@@ -38,15 +38,15 @@ AeroelasticTimeSystem::AeroelasticTimeSystem(const AeroelasticModel& m, double U
     perStation_ = k;
 }
 
-AeroelasticTimeSystem::StationMotion AeroelasticTimeSystem::motion(const Eigen::VectorXd& x,
-                                                                   int s) const {
+AeroelasticTimeSystem::StationMotion AeroelasticTimeSystem::motion(const Eigen::VectorXd& x, int s,
+                                                                   double gustAlpha) const {
     const AeroelasticModel& m = *model_;
     const StripStation& st = m.stations()[s];
     const double f = m.angleFactor(), b = m.semiChord();
     const auto q = x.head(n_), qd1 = x.segment(n_, n_);
     StationMotion k;
     k.thetaDot = f * st.pitch.dot(qd1);
-    k.alpha = f * (thetaR_ + st.pitch.dot(q)) - f * st.heave.dot(qd1) / b;
+    k.alpha = f * (thetaR_ + st.pitch.dot(q)) - f * st.heave.dot(qd1) / b + gustAlpha;
     return k;
 }
 
@@ -76,7 +76,8 @@ void AeroelasticTimeSystem::pack(Eigen::VectorXd& x, int s, const aero::OneraSta
         if (slot_[i] >= 0) x[o + slot_[i]] = full[i];
 }
 
-Eigen::VectorXd AeroelasticTimeSystem::derivative(const Eigen::VectorXd& x) const {
+Eigen::VectorXd AeroelasticTimeSystem::derivative(const Eigen::VectorXd& x,
+                                                  const GustAngle& gust) const {
     const AeroelasticModel& m = *model_;
     const double b = m.semiChord(), c = m.chord(), f = m.angleFactor(),
                  qd = 0.5 * m.rho() * U_ * U_;
@@ -94,7 +95,7 @@ Eigen::VectorXd AeroelasticTimeSystem::derivative(const Eigen::VectorXd& x) cons
     std::vector<aero::OneraState> xs(S.size());
     for (size_t s = 0; s < S.size(); ++s) {
         const StripStation& st = S[s];
-        kin[s] = motion(x, int(s));
+        kin[s] = motion(x, int(s), gust.alpha);
         xs[s] = fullState(x, int(s), kin[s]);
         const double thetaDot = kin[s].thetaDot;
         const double cl =
@@ -114,7 +115,7 @@ Eigen::VectorXd AeroelasticTimeSystem::derivative(const Eigen::VectorXd& x) cons
         k.alpha = kin[s].alpha;
         k.thetaDot = kin[s].thetaDot;
         k.thetaDDot = f * st.pitch.dot(qdd);
-        k.alphaDot = k.thetaDot - f * st.heave.dot(qdd) / b;
+        k.alphaDot = k.thetaDot - f * st.heave.dot(qdd) / b + gust.rate;
         om.frozenDCL = frozen_[s];
         pack(dx, int(s), aero::oneraStateDerivative(xs[s], k, om));
     }
@@ -126,6 +127,14 @@ void AeroelasticTimeSystem::step(Eigen::VectorXd& x, double h) const {
     const Eigen::VectorXd k2 = derivative(x + h / 2 * k1);
     const Eigen::VectorXd k3 = derivative(x + h / 2 * k2);
     const Eigen::VectorXd k4 = derivative(x + h * k3);
+    x += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+}
+
+void AeroelasticTimeSystem::step(Eigen::VectorXd& x, double h, const GustAngle (&g)[3]) const {
+    const Eigen::VectorXd k1 = derivative(x, g[0]);
+    const Eigen::VectorXd k2 = derivative(x + h / 2 * k1, g[1]);
+    const Eigen::VectorXd k3 = derivative(x + h / 2 * k2, g[1]);
+    const Eigen::VectorXd k4 = derivative(x + h * k3, g[2]);
     x += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
 }
 
@@ -185,6 +194,7 @@ void TimeMarchOptions::validate() const {
                          "must be >= 0 (0 = automatic)");
     if (recordEvery < 1)
         throw InputError("record_every", std::to_string(recordEvery), "must be >= 1");
+    requireFinite("start_time_s", startTimeS);
 }
 
 TimeMarchResult timeMarch(const AeroelasticTimeSystem& sys, const Eigen::VectorXd& x0,
@@ -218,8 +228,19 @@ TimeMarchResult timeMarch(const AeroelasticTimeSystem& sys, const Eigen::VectorX
         r.tipTwist.push_back(sys.tipTwist(x));
     };
     record(0);
+    // The gust in τ: dα_g/dτ = dα_g/dt · b/U.
+    const double perTau = m.semiChord() / sys.velocity();
+    auto gustAt = [&](double t) {
+        const GustSample g = o.gust(o.startTimeS + t);
+        return GustAngle{g.alpha, g.rate * perTau};
+    };
     for (long i = 1; i <= steps; ++i) {
-        sys.step(x, dtau);
+        if (o.gust) {
+            const GustAngle g[3] = {gustAt((i - 1) * dt), gustAt((i - 0.5) * dt), gustAt(i * dt)};
+            sys.step(x, dtau, g);
+        } else {
+            sys.step(x, dtau);
+        }
         if (!x.allFinite()) {
             r.status.stop(SolverReason::Diverged,
                           "non-finite state at t = " + InputError::str(i * dt) + " s (diverged)");

@@ -28,9 +28,17 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <functional>
 #include <vector>
 
 namespace flutter::aeroelastic {
+
+// A spanwise-uniform gust angle of attack α_g = w_g/U added to every station's α (a vertical
+// gust much longer than the chord: no Sears lag, the ONERA lags see it as they see α) and its
+// rate dα_g/dτ added to α' in the ONERA equations. Zero: the undisturbed system.
+struct GustAngle {
+    double alpha = 0, rate = 0;  // [rad], [rad per unit τ]
+};
 
 class AeroelasticTimeSystem {
 public:
@@ -46,8 +54,10 @@ public:
     double rootAngle() const { return thetaR_; }
     const AeroelasticModel& model() const { return *model_; }
 
-    Eigen::VectorXd derivative(const Eigen::VectorXd& x) const;  // d/dτ
-    void step(Eigen::VectorXd& x, double dtau) const;            // one RK4 step
+    Eigen::VectorXd derivative(const Eigen::VectorXd& x, const GustAngle& gust = {}) const;
+    void step(Eigen::VectorXd& x, double dtau) const;  // one RK4 step
+    // One RK4 step with the gust at the step's start, middle and end.
+    void step(Eigen::VectorXd& x, double dtau, const GustAngle (&gust)[3]) const;
 
     // The state at τ = 0 of a harmonic cycle (structural and ONERA states from the HB harmonics);
     // in Frozen mode it also freezes each station's ΔC_L at the cycle's mean.
@@ -62,7 +72,7 @@ private:
     struct StationMotion {
         double alpha = 0, thetaDot = 0;
     };
-    StationMotion motion(const Eigen::VectorXd& x, int station) const;
+    StationMotion motion(const Eigen::VectorXd& x, int station, double gustAlpha = 0) const;
     aero::OneraState fullState(const Eigen::VectorXd& x, int station, const StationMotion& k) const;
     void pack(Eigen::VectorXd& x, int station, const aero::OneraState& full) const;
     const AeroelasticModel* model_;
@@ -81,10 +91,18 @@ private:
 // five Ritz modes, minutes of computing): a longer one is refused before the first step.
 inline constexpr long kMaxTimeMarchSteps = 10'000'000;
 
+// A gust in the time of the march: α_g [rad] and dα_g/dt [rad/s] at t [s] (TurbulenceGust.h).
+struct GustSample {
+    double alpha = 0, rate = 0;
+};
+using GustSignal = std::function<GustSample(double)>;
+
 struct TimeMarchOptions {
     double stepsPerSecond = 0;  // 0: 256 steps per period of the highest in-vacuo mode in use
     int recordEvery = 1;
     aero::StallCoefficients stallMode = aero::StallCoefficients::Instantaneous;
+    GustSignal gust = nullptr;  // none: the undisturbed system
+    double startTimeS = 0;      // the gust's time at the march's start (t = startTimeS + step·dt)
     void validate() const;
 };
 
