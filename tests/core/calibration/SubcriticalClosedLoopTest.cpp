@@ -105,3 +105,53 @@ TEST(SubcriticalClosedLoop, TorsionDampingTrendPredictsTheFirstInstabilityOfP029
     EXPECT_LE(p.lowerVelocity, onset);
     EXPECT_GE(p.upperVelocity, onset);
 }
+
+// The tap at the tip: with no turbulence, a tap at 10% chord after the settling time leaves a
+// free decay whose two modes, identified by the free-decay method (ERA + fit, both asked for:
+// the bending-like pole at ζ ≈ 0.4 overlaps the torsion band, and a one-pole fit is pulled 1.4%
+// low by it), are the model's roots at 0.9 of the onset: torsion-like within 0.2% in f and 2% in
+// ζ, bending-like within 0.5% and 2% (the bridges' noise on a 0.4 s decay).
+TEST(SubcriticalClosedLoop, TipTapGivesAFreeDecayOfTheModelsTorsionMode) {
+    aeroelastic::AeroelasticConfig cfg;
+    cfg.gaussPoints = 6;
+    const auto m = std::make_shared<const aeroelastic::AeroelasticModel>(
+        structure::bundledSpecimen("P-0290"), cfg);
+    const auto fi = aeroelastic::firstInstability(*m, 0.0, aeroelastic::analyzeUg(*m));
+    ASSERT_TRUE(fi.first());
+    const double U = 0.9 * fi.first()->velocity;
+    const auto lm = aeroelastic::linearisedModes(*m, 0.0, {U});
+    ASSERT_TRUE(lm.status.converged);
+    calibration::AeroelasticResponseOptions ao;
+    ao.settleS = 0.5;
+    ao.perturbationTwistRad = 0;
+    ao.march.stepsPerSecond = 4000;
+    ao.tapImpulseNs = 2e-3;
+    ao.tapTimeS = 0.05;
+    const auto ins = calibration::defaultInstrument(m->length(), m->structure().laminate.thickness);
+    calibration::RunRigOptions ro;
+    ro.velocity = U;
+    ro.durationS = 1.0;
+    ro.sampleRateHz = 2000;
+    const auto sim = calibration::simulateRun(calibration::aeroelasticResponse(m, ao), ins, ro);
+    ASSERT_FALSE(sim.aborted);
+    signal::ModalIdentificationOptions o;
+    o.minFrequencyHz = 10;
+    o.maxFrequencyHz = 150;
+    o.blockRows = 20;  // the decay lasts about 0.3 s (1/(ζω) = 0.07 s)
+    o.modes = {{"1B", 10, 22}, {"1T", 22, 45}};
+    o.maxDampingRatio = 0.6;
+    o.coverage = 0.99;
+    o.decayStartS = 0.06;
+    o.decayDurationS = 0.4;
+    const auto id = signal::identifyFreeDecay(sim.history, o);
+    const auto& md = id.modes.at(1);
+    const auto& model = lm.points[0].modes.at(1);
+    ASSERT_TRUE(md.found) << md.reason;
+    EXPECT_NEAR(md.frequencyHz, model.frequencyHz, 2e-3 * model.frequencyHz);
+    EXPECT_NEAR(md.dampingRatio, model.dampingRatio, 0.02 * model.dampingRatio);
+    const auto& bending = id.modes.at(0);
+    const auto& bendingModel = lm.points[0].modes.at(0);
+    ASSERT_TRUE(bending.found) << bending.reason;
+    EXPECT_NEAR(bending.frequencyHz, bendingModel.frequencyHz, 5e-3 * bendingModel.frequencyHz);
+    EXPECT_NEAR(bending.dampingRatio, bendingModel.dampingRatio, 0.02 * bendingModel.dampingRatio);
+}
