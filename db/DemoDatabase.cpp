@@ -74,6 +74,31 @@ SeriesRigOptions demoCampaignSeries() {
     return o;
 }
 
+SeriesRigOptions demoTurbulenceSeries() {
+    SeriesRigOptions o = demoCampaignSeries();
+    o.name = std::string("SIMULATED ") + kDemoCampaignSpecimen + " turbulence root angle 2 deg";
+    // 0.93 to 0.995 of the rig's onset (34.88 m/s): the torsion-like mode's damping stays near
+    // 0.073 up to 33 m/s and falls steeply above (hard flutter), so only runs this close to the
+    // onset point at it.
+    o.velocities = {32.5, 33.25, 34.0, 34.4, 34.7};
+    o.durationS = 20;
+    o.sampleRateHz = 250;
+    o.settleS = 1.0;
+    o.stepsPerSecond = 2000;  // 41 RK4 steps per period of the 49 Hz torsion mode
+    calibration::TurbulenceOptions t;
+    t.rmsAngleRad = units::degToRad(0.1);
+    t.minFrequencyHz = 2;
+    t.maxFrequencyHz = 100;
+    o.turbulence = t;
+    // The gust shakes the wing by up to 0.01 V on the torsion bridge near the onset, more than
+    // the 20 noise SDs (0.004 V) that mark an oscillating run of the undisturbed series: here
+    // an oscillation counts as flutter above 0.04 V, a quarter of the limit cycle's 0.16 V at
+    // 35.5 m/s.
+    o.amplitudeThresholdV = 0.04;
+    o.seed = 17;
+    return o;
+}
+
 void buildDemoDatabase(const std::string& path, const std::string& framesDir,
                        std::vector<std::string>* notes) {
     auto note = [&](const std::string& s) {
@@ -116,6 +141,11 @@ void buildDemoDatabase(const std::string& path, const std::string& framesDir,
                          : "K22^C " + k.k22c.note) +
                     ", a vibration test, " + std::to_string(k.series.runIds.size()) + " runs (" +
                     std::to_string(unsteady) + " unsteady) from " + k.series.responseModel);
+                const auto t = simulateSeries(c, kDemoCampaignSpecimen, demoTurbulenceSeries());
+                note("SIMULATED turbulence-driven series for " +
+                     std::string(kDemoCampaignSpecimen) +
+                     " (simulated rig, never data): " + std::to_string(t.runIds.size()) +
+                     " runs below the onset from " + t.responseModel);
             }
             if (isDir(framesDir)) {
                 lab::TestSeries s;

@@ -23,6 +23,10 @@ inline constexpr const char* kDemoCampaignSpecimen = "W-0290";
 // Every `written_at` of the demo database (the rig's date): rebuilding gives the same bytes.
 inline constexpr const char* kDemoWriteTime = "2026-01-01T00:00:00.000Z";
 SeriesRigOptions demoCampaignSeries();
+// The demo's turbulence-driven series of the same specimen (docs/modal-identification.md,
+// "Demo"): runs below the campaign's flutter onset at its root angle, each a record of the wing
+// shaken by a band-limited random gust, for the damping trend and the flutter margin.
+SeriesRigOptions demoTurbulenceSeries();
 
 // $FLUTTERLAB_DEMO_DB, else $XDG_DATA_HOME/FlutterLab/demo.flab, else
 // ~/.local/share/FlutterLab/demo.flab.

@@ -1,5 +1,7 @@
 #include "db/SimulatedCampaign.h"
 
+#include "core/io/NumberText.h"
+
 #include "core/calibration/AeroelasticResponse.h"
 #include "core/calibration/StiffnessCorrelation.h"
 #include "core/common/Error.h"
@@ -203,6 +205,9 @@ SimulatedSeries simulateSeries(Connection& c, const std::string& code, const Ser
     calibration::AeroelasticResponseOptions ao;
     ao.settleS = o.settleS;
     ao.march.stepsPerSecond = o.stepsPerSecond;
+    ao.turbulence = o.turbulence;
+    ao.tapImpulseNs = o.tapImpulseNs;
+    if (o.turbulence || o.tapImpulseNs > 0) ao.perturbationTwistRad = 0;
     return simulateSeries(c, code, o, calibration::aeroelasticResponse(model, ao));
 }
 
@@ -229,6 +234,11 @@ SimulatedSeries simulateSeries(Connection& c, const std::string& code, const Ser
     s.operatorName = "simulated rig";
     s.simulated = true;
     s.notes = "SIMULATED series (never data): runs synthesised by the simulated rig";
+    if (o.turbulence)
+        s.notes += ", the wing shaken by a band-limited random gust of " +
+                   numtext::significant(units::radToDeg(o.turbulence->rmsAngleRad), 3) +
+                   " deg RMS in " + numtext::significant(o.turbulence->minFrequencyHz, 3) + "-" +
+                   numtext::significant(o.turbulence->maxFrequencyHz, 3) + " Hz";
     s.modelOptionsJson = o.modelOptionsJson.empty() ? "{}" : o.modelOptionsJson;
     const bool calibrated = calibrationInForce(c, code).has_value();
     Transaction tx(c);

@@ -6,11 +6,13 @@
 // labels and names and operator "simulated rig"). Measured mode shapes: 3 x 5 points per mode.
 #include "core/aeroelastic/StabilityBoundary.h"
 #include "core/calibration/SimulatedRig.h"
+#include "core/calibration/TurbulenceGust.h"
 #include "core/numerics/SolverStatus.h"
 #include "db/Acquisition.h"
 #include "db/Connection.h"
 #include "db/SpecimenRepository.h"
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -64,6 +66,10 @@ struct SeriesRigOptions {
     bool cubicStiffening = true;  // the rig's K22^C (rigCubicTorsion in `modes` modes) too
     double stepsPerSecond = 0;    // RK4 steps of the time marching; 0 = its default
     unsigned seed = 3;
+    // Inputs for the modal identification (calibration/AeroelasticResponse.h), off by default:
+    // a band-limited random gust (seeded per run by its velocity) and a tap at the tip.
+    std::optional<calibration::TurbulenceOptions> turbulence;
+    double tapImpulseNs = 0;
     // The series' model options (a JSON object, keys of docs/cli/report.md): what the GUI and
     // the report predict it with. The demo's: 2 modes with cubic stiffening, i.e. the K22^C
     // fitted to the campaign's static tests (stored with the specimen), like for like with the

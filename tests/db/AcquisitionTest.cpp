@@ -234,9 +234,11 @@ TEST(Acquisition, DemoDatabaseHoldsTheSimulatedCampaignEndToEnd) {
     ASSERT_EQ(vib.size(), 1u);
     EXPECT_TRUE(vib[0].simulated);
     for (const auto& m : vib[0].modes) EXPECT_EQ(m.shapePoints.size(), 15u);
-    // The series: every run simulated, reduced through the calibration in force.
+    // The series through flutter (the first; the second is the turbulence-driven one below it,
+    // SeriesMarginTest): every run simulated, reduced through the calibration in force.
     const auto series = SeriesRepository(c).forSpecimen(kCode);
-    ASSERT_EQ(series.size(), 1u);
+    ASSERT_EQ(series.size(), 2u);
+    EXPECT_EQ(series[1].name, demoTurbulenceSeries().name);
     EXPECT_EQ(series[0].kind, lab::SeriesKind::ConstantRootAngle);
     EXPECT_NE(series[0].name.find("SIMULATED"), std::string::npos);
     EXPECT_TRUE(series[0].simulated);
