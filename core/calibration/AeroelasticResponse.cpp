@@ -2,6 +2,8 @@
 
 #include "core/aeroelastic/SteadyDeflection.h"
 #include "core/common/Error.h"
+#include "core/common/Units.h"
+#include "core/io/NumberText.h"
 
 #include <Eigen/Cholesky>
 #include <algorithm>
@@ -83,9 +85,10 @@ ResponseModel aeroelasticResponse(std::shared_ptr<const aeroelastic::Aeroelastic
                   model->structure().specimenCode + ", " + std::to_string(model->size()) +
                   " modes, settle " + InputError::str(o.settleS) + " s";
         if (o.turbulence)
-            r.model += ", turbulence " + InputError::str(o.turbulence->rmsAngleRad) +
-                       " rad RMS in " + InputError::str(o.turbulence->minFrequencyHz) + "-" +
-                       InputError::str(o.turbulence->maxFrequencyHz) + " Hz";
+            r.model += ", turbulence " +
+                       numtext::significant(units::radToDeg(o.turbulence->rmsAngleRad), 3) +
+                       " deg RMS in " + numtext::significant(o.turbulence->minFrequencyHz, 3) +
+                       "-" + numtext::significant(o.turbulence->maxFrequencyHz, 3) + " Hz";
         if (o.tapImpulseNs > 0)
             r.model += ", tip tap " + InputError::str(o.tapImpulseNs) + " N s at " +
                        InputError::str(o.tapTimeS) + " s";

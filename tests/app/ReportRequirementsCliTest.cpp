@@ -154,7 +154,7 @@ TEST_F(ReportRequirements, PdftoppmRendersEveryPage) {
     // The demo campaign's records carry simulated = true (schema 3): notes and title block say so.
     const std::string text = pdfText(pdf);
     EXPECT_NE(text.find("Data SIMULATED (simulated rig, not measured): 2 static tests, 1 vibration "
-                        "test, 1 series"),
+                        "test, 2 series"),
               std::string::npos)
         << text;
     EXPECT_NE(text.find("Simulated data: series 'SIMULATED W-0290 root angle 2 deg' is simulated"),

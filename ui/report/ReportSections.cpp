@@ -165,7 +165,8 @@ void addFlutterTables(ReportSection& s, const QString& series,
         QStringList b = comparisonRow(label, r.predictedFrequency, r.measuredFrequency, 2, miss);
         if (!r.measuredVelocity) {
             a[2] = b[2] =
-                "no flutter observed up to " + formatNumber(r.highestSteadyVelocity, 2) + " m/s";
+                "n/a — no flutter observed up to " + formatNumber(r.highestSteadyVelocity, 2) +
+                " m/s";
         }
         fu.rows.push_back(a);
         ff.rows.push_back(b);
