@@ -1,13 +1,17 @@
 #include "db/Acquisition.h"
 
+#include "core/calibration/AeroelasticResponse.h"
 #include "core/calibration/RunConversion.h"
 #include "core/calibration/StaticCalibration.h"
 #include "core/common/Error.h"
 #include "core/lab/CalibrationRecord.h"
 #include "core/lab/LabStaticTest.h"
+#include "core/lab/LabVocabulary.h"
 #include "db/CalibrationRepository.h"
+#include "db/MaterialRepository.h"
 #include "db/RunRepository.h"
 #include "db/SeriesRepository.h"
+#include "db/SimulatedCampaign.h"
 #include "db/SpecimenRepository.h"
 #include "db/StaticTestRepository.h"
 #include "db/TimeHistoryRepository.h"
@@ -81,8 +85,16 @@ void storeRunHistory(Connection& c, std::int64_t runId, const signal::TimeHistor
     h.validate();
     requireStoredRun(c, runId);  // a clear refusal, not SQLite's FOREIGN KEY constraint failed
     TimeHistoryRepository repo(c);
+    const auto run = RunRepository(c).find(runId);
     Transaction tx(c);
     for (const auto& ch : h.channels) {
+        const auto stored = repo.info(runId, ch.name);
+        if (stored && stored->origin == HistoryOrigin::Recorded &&
+            run->status == lab::RunStatus::Complete)
+            throw InputError("run id " + std::to_string(runId) + " time history '" + ch.name + "'",
+                             "recorded",
+                             "was recorded with the run, which is complete: a recorded time "
+                             "history is immutable (imported ones can be replaced)");
         if (replace) {
             Statement del(c, "DELETE FROM time_histories WHERE run_id = ? AND channel = ?");
             del.bindAll(runId, ch.name).run();
@@ -96,6 +108,71 @@ void storeRunHistory(Connection& c, std::int64_t runId, const signal::TimeHistor
         repo.store(r);
     }
     tx.commit();
+}
+
+RecordingWriter::RecordingWriter(Connection& c, std::int64_t runId,
+                                 const std::vector<signal::ChannelInfo>& channels,
+                                 double sampleRateHz, std::size_t flushFrames)
+    : c_(c), runId_(runId), flushFrames_(flushFrames), pending_(channels.size()) {
+    requireStoredRun(c, runId);
+    const auto run = RunRepository(c).find(runId);
+    if (run->status != lab::RunStatus::Running)
+        throw InputError("run id " + std::to_string(runId) + " status", lab::toString(run->status),
+                         "must be running to record into it");
+    if (channels.empty()) throw InputError("recorded channels", "none", "must be at least one");
+    TimeHistoryRepository repo(c);
+    Transaction tx(c);
+    for (const auto& ch : channels) {
+        if (repo.info(runId, ch.name))
+            throw InputError("run id " + std::to_string(runId) + " time history '" + ch.name + "'",
+                             "stored", "must not be stored before recording it");
+        ids_.push_back(repo.beginRecorded(runId, ch.name, ch.unit, sampleRateHz));
+    }
+    tx.commit();
+}
+
+void RecordingWriter::append(const signal::SampleChunk& chunk) {
+    if (chunk.channels.size() != ids_.size())
+        throw InputError("recorded chunk channels", std::to_string(chunk.channels.size()),
+                         "must be the recording's " + std::to_string(ids_.size()));
+    const std::size_t n = chunk.frames();
+    for (const auto& ch : chunk.channels)
+        if (ch.size() != n)
+            throw InputError("recorded chunk channel length", std::to_string(ch.size()),
+                             "must equal the first channel's " + std::to_string(n));
+    for (std::size_t i = 0; i < ids_.size(); ++i)
+        pending_[i].insert(pending_[i].end(), chunk.channels[i].begin(), chunk.channels[i].end());
+    if (pending_[0].size() >= flushFrames_) flush();
+}
+
+void RecordingWriter::flush() {
+    const std::size_t n = pending_.empty() ? 0 : pending_[0].size();
+    if (n == 0) return;
+    TimeHistoryRepository repo(c_);
+    Transaction tx(c_);
+    for (std::size_t i = 0; i < ids_.size(); ++i) repo.append(ids_[i], pending_[i].data(), n);
+    tx.commit();
+    for (auto& p : pending_) p.clear();
+    frames_ += static_cast<std::int64_t>(n);
+    ++chunks_;
+}
+
+RigSourceSetup rigSourceSetup(Connection& c, const std::string& code, int modes) {
+    const auto spec = SpecimenRepository(c).find(code);
+    if (!spec) throw InputError("specimen", code, "must be stored in the database");
+    const RigSetup rig = rigSetup(c, code);
+    aeroelastic::AeroelasticConfig cfg;  // as simulateSeries marches the rig
+    cfg.modes = modes;
+    cfg.gaussPoints = SeriesRigOptions{}.gaussPoints;
+    cfg.cubicStiffening = true;
+    cfg.cubicTorsion = rigCubicTorsion(c, code, modes);
+    auto model = std::make_shared<aeroelastic::AeroelasticModel>(
+        *spec, MaterialRepository(c).library(), cfg);
+    RigSourceSetup out;
+    out.response = calibration::aeroelasticResponse(model, {});
+    out.instrument = rig.instrument;
+    out.amplitudeThresholdV = 20 * rig.instrument.outputNoiseV;
+    return out;
 }
 
 signal::TimeHistory loadRunHistory(Connection& c, std::int64_t runId) {

@@ -2,9 +2,11 @@
 // The acquisition workflow on a database (docs/calibration.md §7–9): static calibration stored as
 // immutable calibration versions, and runs reduced and converted through the version in force.
 #include "core/calibration/CalibrationFit.h"
+#include "core/calibration/SimulatedRig.h"
 #include "core/calibration/StaticReadings.h"
 #include "core/lab/LabRecords.h"
 #include "core/signal/Reduction.h"
+#include "core/signal/SampleSource.h"
 #include "core/signal/TimeHistory.h"
 #include "db/Connection.h"
 
@@ -43,6 +45,48 @@ void requireStoredRun(Connection& c, std::int64_t runId);
 // `replace` a stored channel of the same name is replaced (else a duplicate is a DbError).
 void storeRunHistory(Connection& c, std::int64_t runId, const signal::TimeHistory& h,
                      bool replace = false);
+// A recorded time history (origin recorded) of a completed run is immutable: storing a channel
+// of that name is refused (InputError naming the run, the channel and that reason); imported
+// ones are replaced as before.
+
+// Writes a recording into a running run's time histories while it runs (docs/database.md,
+// "Time histories"): the constructor stores one recorded channel header per channel (the run
+// must be stored and `running`, none of the channels stored yet); append() collects frames and
+// writes a chunk of every channel in one short transaction once `flushFrames` have come
+// (0: at every append), flush() writes what is collected. A crash loses at most the frames
+// not yet flushed, and the run, recovered as interrupted on the next opening, holds every chunk
+// before them.
+class RecordingWriter {
+public:
+    RecordingWriter(Connection& c, std::int64_t runId,
+                    const std::vector<signal::ChannelInfo>& channels, double sampleRateHz,
+                    std::size_t flushFrames = 0);
+    void append(const signal::SampleChunk& chunk);  // its channels in the constructor's order
+    void flush();
+    std::int64_t frames() const { return frames_; }  // stored so far
+    std::int64_t chunks() const { return chunks_; }
+    std::int64_t runId() const { return runId_; }
+
+private:
+    Connection& c_;
+    std::int64_t runId_;
+    std::vector<std::int64_t> ids_;
+    std::size_t flushFrames_;
+    std::vector<std::vector<double>> pending_;
+    std::int64_t frames_ = 0, chunks_ = 0;
+};
+
+// The simulated rig of a specimen as an acquisition source needs (daq::RigInputs): its
+// response model (the aeroelastic time marching of simulateSeries, `modes` modes with the
+// rig's K22^C), instrument, and the steady/unsteady threshold the rig uses (20 output-noise
+// SDs).
+struct RigSourceSetup {
+    calibration::ResponseModel response;
+    calibration::SimulatedInstrument instrument;
+    double amplitudeThresholdV = 0;
+};
+RigSourceSetup rigSourceSetup(Connection& c, const std::string& code, int modes = 2);
+
 // Loads the run's stored bending and torsion histories as one record (same rate and length).
 signal::TimeHistory loadRunHistory(Connection& c, std::int64_t runId);
 

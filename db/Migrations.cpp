@@ -292,6 +292,57 @@ ALTER TABLE specimens ADD COLUMN k22c_std_error REAL CHECK (k22c_std_error IS NU
 ALTER TABLE specimens ADD COLUMN k22c_static_tests TEXT NOT NULL DEFAULT '';
 ALTER TABLE specimens ADD COLUMN k22c_modes INTEGER CHECK (k22c_modes IS NULL OR k22c_modes BETWEEN 2 AND 5);
 )SQL";
+// Version 5: a channel's samples are stored in chunks (docs/database.md, "Time histories"),
+// so that a recording is written while it runs, one short transaction per chunk: a crash loses
+// at most the chunk being written. `time_histories` keeps one row per (run, channel) with the
+// total sample count and where the samples came from (`origin`: imported from a file or
+// given whole, or recorded by FlutterLab's acquisition); `time_history_chunks` holds the
+// samples, little-endian float64, each chunk's length checked against its count. The triggers
+// keep the chunks contiguous (a chunk starts where the stored samples end, numbered in order)
+// and the header's total equal to the chunks' sum. Version 4's single BLOB of a channel becomes
+// its one chunk (none for an empty one), byte for byte.
+const char* const kSchemaV5 = R"SQL(
+ALTER TABLE time_histories RENAME TO time_histories_v4;
+CREATE TABLE time_histories (
+  id INTEGER PRIMARY KEY,
+  run_id INTEGER NOT NULL REFERENCES runs(id) ON DELETE CASCADE,
+  channel TEXT NOT NULL, unit TEXT NOT NULL DEFAULT '',
+  sample_rate_hz REAL NOT NULL CHECK (sample_rate_hz > 0),
+  sample_count INTEGER NOT NULL DEFAULT 0 CHECK (sample_count >= 0),
+  origin TEXT NOT NULL DEFAULT 'imported' CHECK (origin IN ('imported', 'recorded')),
+  )SQL" STAMP R"SQL(,
+  UNIQUE (run_id, channel)
+);
+CREATE TABLE time_history_chunks (
+  id INTEGER PRIMARY KEY,
+  time_history_id INTEGER NOT NULL REFERENCES time_histories(id) ON DELETE CASCADE,
+  seq INTEGER NOT NULL CHECK (seq >= 0),
+  first_sample INTEGER NOT NULL CHECK (first_sample >= 0),
+  sample_count INTEGER NOT NULL CHECK (sample_count > 0),
+  samples BLOB NOT NULL CHECK (length(samples) = 8 * sample_count),
+  )SQL" STAMP R"SQL(,
+  UNIQUE (time_history_id, seq)
+);
+CREATE TRIGGER time_history_chunks_contiguous BEFORE INSERT ON time_history_chunks
+WHEN NEW.first_sample IS NOT (SELECT sample_count FROM time_histories WHERE id = NEW.time_history_id)
+  OR NEW.seq IS NOT (SELECT coalesce(max(seq) + 1, 0) FROM time_history_chunks
+                      WHERE time_history_id = NEW.time_history_id)
+BEGIN SELECT RAISE(ABORT, 'a time history chunk must start where the stored samples end (first_sample = the history''s sample_count, seq = the next number)'); END;
+CREATE TRIGGER time_history_chunks_total AFTER INSERT ON time_history_chunks
+BEGIN UPDATE time_histories SET sample_count = sample_count + NEW.sample_count
+       WHERE id = NEW.time_history_id; END;
+CREATE TRIGGER time_history_chunks_fixed BEFORE UPDATE ON time_history_chunks
+BEGIN SELECT RAISE(ABORT, 'stored time history chunks are never changed (replace the history)'); END;
+INSERT INTO time_histories(id, run_id, channel, unit, sample_rate_hz, sample_count, origin,
+                           sw_version, written_at)
+  SELECT id, run_id, channel, unit, sample_rate_hz, 0, 'imported', sw_version, written_at
+    FROM time_histories_v4;
+INSERT INTO time_history_chunks(time_history_id, seq, first_sample, sample_count, samples,
+                                sw_version, written_at)
+  SELECT id, 0, 0, sample_count, samples, sw_version, written_at
+    FROM time_histories_v4 WHERE sample_count > 0;
+DROP TABLE time_histories_v4;
+)SQL";
 #undef STAMP
 #undef CALIBRATION_FIELDS_CHANGED
 
@@ -316,11 +367,13 @@ void migrate2to3(Connection& c) { step(c, 3, kSchemaV3); }
 
 void migrate3to4(Connection& c) { step(c, 4, kSchemaV4); }
 
+void migrate4to5(Connection& c) { step(c, 5, kSchemaV5); }
+
 namespace {
 // The migration table: kSteps[N] takes a database from schema N to N + 1, so there is one
 // step per version up to the one this program writes.
 using Step = void (*)(Connection&);
-constexpr Step kSteps[] = {&migrate0to1, &migrate1to2, &migrate2to3, &migrate3to4};
+constexpr Step kSteps[] = {&migrate0to1, &migrate1to2, &migrate2to3, &migrate3to4, &migrate4to5};
 static_assert(std::size(kSteps) == kLatestSchemaVersion,
               "one migration step per schema version: kSteps must end at kLatestSchemaVersion");
 }  // namespace

@@ -32,8 +32,13 @@ void checkRuns(Connection& c, std::vector<RecordProblem>& out) {
             const std::string what = "run id " + std::to_string(r.id);
             check(out, what, [&] { rr.checkRules(r); });
             for (const auto& ch : th.channels(r.id))
-                check(out, what + " time history '" + ch + "'",
-                      [&] { th.load(r.id, ch)->validate(); });
+                check(out, what + " time history '" + ch + "'", [&] {
+                    try {  // its chunks: contiguous, each and all of the length they say
+                        th.load(r.id, ch)->validate();
+                    } catch (const DbError& e) {
+                        throw InputError("stored samples", ch, e.what());
+                    }
+                });
         }
     }
 }

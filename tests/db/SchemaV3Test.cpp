@@ -396,8 +396,8 @@ TEST(SchemaV3, RemoveRefusesWithDependentsAndNamesThem) {
     r.bendingCalibrationId = k2;
     const auto rid = RunRepository(c).insert(r);
     Statement(c, "INSERT INTO time_histories(run_id, channel, sample_rate_hz, sample_count, "
-                 "samples, sw_version,"
-                 " written_at) VALUES (1, 'bending', 100, 0, x'', 'v', 'w')")
+                 "sw_version,"
+                 " written_at) VALUES (1, 'bending', 100, 0, 'v', 'w')")
         .run();
 
     // Specimen: names its static test, calibrations and series.

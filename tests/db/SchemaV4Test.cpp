@@ -69,7 +69,7 @@ TEST(SchemaV4, Version3FileMigratesAndKeepsAHandGivenK22cWithoutAFit) {
     buildVersion3(f.path);
     Database db(f.path);
     EXPECT_EQ(db.migratedFrom(), 3);
-    EXPECT_EQ(db.schemaVersion(), 4);
+    EXPECT_EQ(db.schemaVersion(), kLatestSchemaVersion);  // 3 -> 4 -> 5
     SpecimenRepository sr(db.connection());
     const auto s = sr.find("P-0290");
     ASSERT_TRUE(s);
