@@ -8,3 +8,7 @@ add_executable(flutterlab ${FLUTTERLAB_APP_SOURCES})
 target_include_directories(flutterlab PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(flutterlab PRIVATE flutter_ui flutter_db flutter_core Qt5::Widgets)
 set_target_properties(flutterlab PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+# Live acquisition (`flutterlab acquire`, --version) when libsigrok was found.
+if(TARGET flutter_daq)
+  target_link_libraries(flutterlab PRIVATE flutter_daq)
+endif()

@@ -48,6 +48,7 @@ const std::vector<GroupInfo>& commandGroups() {
         {"import", "import CSV data into a database"},
         {"calibrate", "fit a strain-gauge calibration from a static test"},
         {"simulate", "generate simulated tests with the model (flagged as simulated)"},
+        {"acquire", "record a run from an instrument (libsigrok) or the simulated rig"},
         {"report", "write a correlation report (pdf, html, csv)"},
         {"demo", "build the demo database and write its outputs"},
         {"db", "check, migrate or export a database"},

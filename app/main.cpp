@@ -7,6 +7,10 @@
 #include "flutterlab/Version.h"
 #include "ui/LabWindow.h"
 
+#ifdef FLUTTERLAB_HAVE_DAQ
+#include "daq/SigrokDevices.h"
+#endif
+
 #include <QApplication>
 #include <QCoreApplication>
 #include <QFileInfo>
@@ -113,11 +117,23 @@ int main(int argc, char** argv) {
     if (first == "--version" || first == "-v") {
         QCoreApplication app(argc, argv);
         const bool json = argc > 2 && QString(argv[2]) == "--json";
+#ifdef FLUTTERLAB_HAVE_DAQ
+        const QString acquisition = QString::fromStdString(flutter::daq::sigrokVersion());
+#else
+        const QString acquisition;  // built without libsigrok: no `flutterlab acquire`
+#endif
         if (json)
-            printJson(QJsonObject{{"version", flutter::kVersion}, {"git_hash", flutter::kGitHash}});
+            printJson(QJsonObject{
+                {"version", flutter::kVersion},
+                {"git_hash", flutter::kGitHash},
+                {"acquisition", !acquisition.isEmpty()},
+                {"libsigrok", acquisition.isEmpty() ? QJsonValue() : QJsonValue(acquisition)}});
         else
             QTextStream(stdout) << "flutterlab " << flutter::kVersion << " (git "
-                                << flutter::kGitHash << ")\n";
+                                << flutter::kGitHash << "); acquisition: "
+                                << (acquisition.isEmpty() ? "not built in (no libsigrok)"
+                                                          : acquisition)
+                                << "\n";
         return 0;
     }
     if (first == "--db") {  // flutterlab --db FILE: the GUI on FILE

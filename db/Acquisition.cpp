@@ -157,6 +157,100 @@ void RecordingWriter::flush() {
     ++chunks_;
 }
 
+namespace {
+// The series named by the spec (created for the specimen when it is not stored).
+std::int64_t recordedSeries(Connection& c, const RecordedRunSpec& r) {
+    SeriesRepository repo(c);
+    const std::string name = !r.series.empty() ? r.series
+                                               : std::string(r.simulated ? "SIMULATED " : "") +
+                                                     r.specimen + " acquisition";
+    if (auto s = repo.find(name)) {
+        if (s->specimenCode != r.specimen)
+            throw InputError("series", name,
+                             "belongs to specimen " + s->specimenCode + ", not " + r.specimen);
+        return s->id;
+    }
+    lab::TestSeries s;
+    s.name = name;
+    s.specimenCode = r.specimen;
+    s.kind = lab::SeriesKind::ConstantRootAngle;
+    s.date = lab::nowIso().substr(0, 10);
+    s.simulated = r.simulated;
+    s.notes = std::string(r.simulated ? "SIMULATED (never data): " : "") +
+              "runs recorded by FlutterLab's acquisition";
+    return repo.insert(s);
+}
+}  // namespace
+
+lab::WindTunnelRun beginRecordedRun(Connection& c, const RecordedRunSpec& r) {
+    RunRepository runs(c);
+    if (r.runId > 0) {
+        requireStoredRun(c, r.runId);
+        auto run = *runs.find(r.runId);
+        const auto series = SeriesRepository(c).find(run.seriesId);
+        if (!r.specimen.empty() && series && series->specimenCode != r.specimen)
+            throw InputError("run id " + std::to_string(r.runId) + " specimen",
+                             series->specimenCode, "must be " + r.specimen);
+        if (run.status != lab::RunStatus::Running)
+            throw InputError("run id " + std::to_string(r.runId) + " status",
+                             lab::toString(run.status), "must be running to record into it");
+        return run;
+    }
+    if (r.specimen.empty()) throw InputError("specimen", "", "must name the run's specimen");
+    Transaction tx(c);
+    lab::WindTunnelRun run;
+    run.seriesId = recordedSeries(c, r);
+    int last = 0;
+    for (const auto& x : runs.forSeries(run.seriesId)) last = std::max(last, x.sequence);
+    run.sequence = last + 1;
+    run.startedAt = lab::nowIso();
+    run.status = lab::RunStatus::Running;
+    run.velocity = r.velocity;
+    run.rootAngle = r.rootAngleRad;
+    run.outputUnit = r.outputUnit;
+    run.simulated = r.simulated;
+    run.id = runs.insert(run);
+    tx.commit();
+    return run;
+}
+
+FinishedRun finishRecordedRun(Connection& c, lab::WindTunnelRun run, const signal::TimeHistory& h,
+                              double amplitudeThreshold, const std::string& abortReason) {
+    FinishedRun out;
+    RunRepository runs(c);
+    run.endedAt = lab::nowIso();
+    run.status = abortReason.empty() ? lab::RunStatus::Complete : lab::RunStatus::Aborted;
+    run.abortReason = abortReason;
+    if (h.simulated) run.simulated = true;
+    runs.update(run);
+    out.reduced.run = *runs.find(run.id);
+    if (!abortReason.empty()) return out;
+    const auto series = SeriesRepository(c).find(run.seriesId);
+    RunReductionSettings s;
+    s.amplitudeThreshold = amplitudeThreshold;
+    try {
+        if (!calibrationInForce(c, series->specimenCode)) {
+            out.notReduced = "no calibration of " + series->specimenCode + " in force";
+        } else {
+            out.reduced = reduceRun(c, run.id, h, s);
+            out.isReduced = true;
+            return out;
+        }
+    } catch (const InputError& e) {
+        out.notReduced = e.what();
+    }
+    signal::ReductionOptions ro;  // the record in output units, as reduceRun reduces it
+    ro.amplitudeThreshold = amplitudeThreshold;
+    ro.referenceChannel = s.torsionChannel;
+    ro.windOffZeros = calibration::runWindOffZeros(out.reduced.run);
+    try {
+        out.reduced.reduction = signal::reduceTimeHistory(h, ro);
+    } catch (const InputError& e) {
+        out.notReduced += "; the record cannot be reduced: " + std::string(e.what());
+    }
+    return out;
+}
+
 RigSourceSetup rigSourceSetup(Connection& c, const std::string& code, int modes) {
     const auto spec = SpecimenRepository(c).find(code);
     if (!spec) throw InputError("specimen", code, "must be stored in the database");

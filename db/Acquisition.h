@@ -108,4 +108,34 @@ ReducedRun reduceRun(Connection& c, std::int64_t runId, const signal::TimeHistor
 // The same from the run's stored time histories.
 ReducedRun reduceStoredRun(Connection& c, std::int64_t runId, const RunReductionSettings& s);
 
+// A run recorded by FlutterLab (`flutterlab acquire`, the Live panel): the run it records into.
+struct RecordedRunSpec {
+    std::string specimen;
+    std::string series;      // a new run's series ("" = "[SIMULATED ]CODE acquisition"),
+                             // created for the specimen when it is not stored
+    std::int64_t runId = 0;  // a stored `running` run of the specimen to record into; 0 = new
+    double velocity = 0, rootAngleRad = 0;  // a new run's [m/s], [rad]
+    lab::OutputUnit outputUnit = lab::OutputUnit::Volt;
+    bool simulated = false;  // the source's flag (demo, simulated rig)
+};
+// The run stored `running` (owned by this process) before the first sample is written: a new
+// one (next sequence of its series, started now) or the given one, checked. InputError naming
+// the field otherwise; a new run and series are one transaction.
+lab::WindTunnelRun beginRecordedRun(Connection& c, const RecordedRunSpec& spec);
+
+struct FinishedRun {
+    ReducedRun reduced;      // reduced.run: the run as stored; reduced.reduction: the record's
+                             // reduction in output units (empty for an aborted run)
+    bool isReduced = false;  // converted through the calibration in force into the run
+    std::string notReduced;  // why not ("no calibration in force", the conversion's refusal)
+};
+// Ends a recorded run: with an abort reason ("interrupted", a device's error) it is stored
+// aborted with what it holds; else complete, and `h` (its recorded history) reduced with the
+// threshold (output units) and converted through the calibration in force into the run. When
+// there is none, or the conversion refuses the values (e.g. a twist beyond 90 deg), the run
+// stays complete with its record unconverted and the reason in notReduced. `run` carries the
+// zeros and notes to store; its end time is set now.
+FinishedRun finishRecordedRun(Connection& c, lab::WindTunnelRun run, const signal::TimeHistory& h,
+                              double amplitudeThreshold, const std::string& abortReason = "");
+
 }  // namespace flutter::db
