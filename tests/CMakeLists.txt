@@ -49,6 +49,12 @@ if(FLUTTERLAB_BUILD_TESTS)
                        $<TARGET_FILE:flutter_ui_tests> --gtest_filter=Screenshot.*)
       set_tests_properties(ui_screenshots_xvfb PROPERTIES TIMEOUT 120 ENVIRONMENT
           "QT_QPA_PLATFORM=xcb;FLUTTERLAB_REQUIRE_DISPLAY=1;FLUTTERLAB_SCREENSHOT_DIR=${PROJECT_BINARY_DIR}/screenshots")
+      # The Live panel under a real X server: the end-to-end recording and its screenshot.
+      add_test(NAME ui_live_panel_xvfb
+               COMMAND ${XVFB_RUN} -a -s "-screen 0 1920x1200x24"
+                       $<TARGET_FILE:flutter_ui_tests> --gtest_filter=LivePanel.*)
+      set_tests_properties(ui_live_panel_xvfb PROPERTIES TIMEOUT 120 ENVIRONMENT
+          "QT_QPA_PLATFORM=xcb;FLUTTERLAB_SCREENSHOT_DIR=${PROJECT_BINARY_DIR}/screenshots")
     endif()
 
     flutterlab_test(flutterlab_cli_tests app)

@@ -7,3 +7,7 @@ add_library(flutter_ui STATIC ${FLUTTER_UI_SOURCES})
 set_target_properties(flutter_ui PROPERTIES AUTOMOC ON)
 target_link_libraries(flutter_ui PUBLIC flutter_db flutter_core Qt5::Widgets Qt5::Svg
                       Qt5::PrintSupport Qt5::Concurrent Qwt::Qwt)
+# The Live panel (ui/live) records through flutter_daq when libsigrok was found.
+if(TARGET flutter_daq)
+  target_link_libraries(flutter_ui PUBLIC flutter_daq)
+endif()

@@ -1,0 +1,102 @@
+#pragma once
+// The Live panel (docs/acquisition.md, "Live panel"): records a run from an instrument
+// (libsigrok), the demo device or the simulated rig while showing it.
+//
+// Source and channel map (remembered per bench in QSettings), Zero (the wind-off mean of the
+// last second), Start (acquire and show, nothing stored), Record (from now on the run is stored
+// `running` and its samples written in chunks), Stop (the run completed, reduced and converted
+// through the calibration in force; the window's tree and plots refresh). A scrolling scope of
+// both channels in output units and, through the calibration in force, tip deflection [mm] and
+// twist [deg]; readouts of mean, amplitude and frequency about once a second from the
+// reduction (core/signal/Reduction.h) of the last two seconds; a dropped-sample counter.
+//
+// Acquisition runs on its own thread (daq::LiveRecorder, bounded ring buffer); the GUI thread
+// repaints at most 30 times a second from a QTimer, copies the scope window under a lock the
+// acquisition holds only to append, and writes the recorded chunks to the database itself
+// (its connection), so the acquisition never waits for the GUI or the disk.
+#include <QWidget>
+
+#include <cstdint>
+#include <memory>
+
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+class QLineEdit;
+class QPushButton;
+class QTimer;
+class QwtPlot;
+class QwtPlotCurve;
+
+namespace flutter::ui {
+
+class DatabaseSession;
+
+class LivePanel : public QWidget {
+    Q_OBJECT
+public:
+    explicit LivePanel(DatabaseSession* session, QWidget* parent = nullptr);
+    ~LivePanel() override;
+
+    // The bench whose remembered source, map and rate fill the controls (default: this host).
+    void setBench(const QString& bench);
+    QString bench() const;
+    void setSource(const QString& source, const QString& map, double sampleRateHz);
+    void setSpecimen(const QString& code);
+    void refreshSpecimens();  // from the open database
+
+    bool running() const;
+    bool recording() const;
+    std::int64_t lastRunId() const { return lastRunId_; }
+    std::uint64_t droppedFrames() const { return dropped_; }
+    int repaints() const { return repaints_; }
+    double lastRepaintMs() const { return lastRepaintMs_; }
+    double meanRepaintMs() const { return repaints_ ? totalRepaintMs_ / repaints_ : 0.0; }
+    QString readoutText() const;
+    QString statusText() const;
+    bool zeroed() const;
+
+    static constexpr int kRepaintIntervalMs = 34;  // <= 30 Hz
+    static constexpr double kScopeSeconds = 5.0;
+
+public slots:
+    void start();
+    void zero();
+    void record();
+    void stop();
+
+signals:
+    void runStored(qint64 runId);
+
+private:
+    void buildControls();
+    void buildScope();
+    void tick();
+    void drainRecorded();
+    void repaintScope();
+    void updateReadouts();
+    void finishRecording(const std::string& failure);
+    void setStatus(const QString& text, bool error = false);
+    void saveBench() const;
+    void updateButtons();
+
+    struct State;
+    std::unique_ptr<State> s_;
+    DatabaseSession* session_;
+    QLineEdit *bench_ = nullptr, *map_ = nullptr, *series_ = nullptr;
+    QComboBox *source_ = nullptr, *specimen_ = nullptr;
+    QDoubleSpinBox *rate_ = nullptr, *velocity_ = nullptr, *duration_ = nullptr;
+    QPushButton *zeroButton_ = nullptr, *startButton_ = nullptr, *recordButton_ = nullptr,
+                *stopButton_ = nullptr;
+    QLabel *readouts_ = nullptr, *status_ = nullptr, *counter_ = nullptr;
+    QwtPlot *outputPlot_ = nullptr, *physicalPlot_ = nullptr;
+    QwtPlotCurve *bendingCurve_ = nullptr, *torsionCurve_ = nullptr, *deflectionCurve_ = nullptr,
+                 *twistCurve_ = nullptr;
+    QTimer* timer_ = nullptr;
+    std::int64_t lastRunId_ = 0;
+    std::uint64_t dropped_ = 0;
+    int repaints_ = 0;
+    double lastRepaintMs_ = 0, totalRepaintMs_ = 0;
+};
+
+}  // namespace flutter::ui
