@@ -18,6 +18,9 @@
 #include "ui/views/EntityPredictions.h"
 #include "ui/views/ReportExportPanel.h"
 #include "ui/views/SeriesView.h"
+#ifdef FLUTTERLAB_HAVE_DAQ
+#include "ui/live/LivePanel.h"
+#endif
 
 #include "flutterlab/Version.h"
 
@@ -123,6 +126,15 @@ LabWindow::LabWindow(QWidget* parent) : MainWindow(parent) {
     buildLabMenu();
     buildReportExport();
     buildRunDock();
+#ifdef FLUTTERLAB_HAVE_DAQ
+    auto* live = new QDockWidget(tr("Live"), this);  // acquisition (docs/acquisition.md)
+    live->setObjectName("LiveDock");
+    live->setWidget(new LivePanel(session_));
+    addDockWidget(Qt::BottomDockWidgetArea, live);
+    live->hide();
+    if (QMenu* view = menuBar()->findChild<QMenu*>("ViewMenu"))
+        view->addAction(live->toggleViewAction());
+#endif
     buildHelpMenu();
     // No layout saved: the default for the window's width at first start.
     if (!restoreWindowState()) applyDefaultLayout(width());
