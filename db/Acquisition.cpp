@@ -1,13 +1,17 @@
 #include "db/Acquisition.h"
 
+#include "core/calibration/AeroelasticResponse.h"
 #include "core/calibration/RunConversion.h"
 #include "core/calibration/StaticCalibration.h"
 #include "core/common/Error.h"
 #include "core/lab/CalibrationRecord.h"
 #include "core/lab/LabStaticTest.h"
+#include "core/lab/LabVocabulary.h"
 #include "db/CalibrationRepository.h"
+#include "db/MaterialRepository.h"
 #include "db/RunRepository.h"
 #include "db/SeriesRepository.h"
+#include "db/SimulatedCampaign.h"
 #include "db/SpecimenRepository.h"
 #include "db/StaticTestRepository.h"
 #include "db/TimeHistoryRepository.h"
@@ -81,8 +85,16 @@ void storeRunHistory(Connection& c, std::int64_t runId, const signal::TimeHistor
     h.validate();
     requireStoredRun(c, runId);  // a clear refusal, not SQLite's FOREIGN KEY constraint failed
     TimeHistoryRepository repo(c);
+    const auto run = RunRepository(c).find(runId);
     Transaction tx(c);
     for (const auto& ch : h.channels) {
+        const auto stored = repo.info(runId, ch.name);
+        if (stored && stored->origin == HistoryOrigin::Recorded &&
+            run->status == lab::RunStatus::Complete)
+            throw InputError("run id " + std::to_string(runId) + " time history '" + ch.name + "'",
+                             "recorded",
+                             "was recorded with the run, which is complete: a recorded time "
+                             "history is immutable (imported ones can be replaced)");
         if (replace) {
             Statement del(c, "DELETE FROM time_histories WHERE run_id = ? AND channel = ?");
             del.bindAll(runId, ch.name).run();
@@ -96,6 +108,165 @@ void storeRunHistory(Connection& c, std::int64_t runId, const signal::TimeHistor
         repo.store(r);
     }
     tx.commit();
+}
+
+RecordingWriter::RecordingWriter(Connection& c, std::int64_t runId,
+                                 const std::vector<signal::ChannelInfo>& channels,
+                                 double sampleRateHz, std::size_t flushFrames)
+    : c_(c), runId_(runId), flushFrames_(flushFrames), pending_(channels.size()) {
+    requireStoredRun(c, runId);
+    const auto run = RunRepository(c).find(runId);
+    if (run->status != lab::RunStatus::Running)
+        throw InputError("run id " + std::to_string(runId) + " status", lab::toString(run->status),
+                         "must be running to record into it");
+    if (channels.empty()) throw InputError("recorded channels", "none", "must be at least one");
+    TimeHistoryRepository repo(c);
+    Transaction tx(c);
+    for (const auto& ch : channels) {
+        if (repo.info(runId, ch.name))
+            throw InputError("run id " + std::to_string(runId) + " time history '" + ch.name + "'",
+                             "stored", "must not be stored before recording it");
+        ids_.push_back(repo.beginRecorded(runId, ch.name, ch.unit, sampleRateHz));
+    }
+    tx.commit();
+}
+
+void RecordingWriter::append(const signal::SampleChunk& chunk) {
+    if (chunk.channels.size() != ids_.size())
+        throw InputError("recorded chunk channels", std::to_string(chunk.channels.size()),
+                         "must be the recording's " + std::to_string(ids_.size()));
+    const std::size_t n = chunk.frames();
+    for (const auto& ch : chunk.channels)
+        if (ch.size() != n)
+            throw InputError("recorded chunk channel length", std::to_string(ch.size()),
+                             "must equal the first channel's " + std::to_string(n));
+    for (std::size_t i = 0; i < ids_.size(); ++i)
+        pending_[i].insert(pending_[i].end(), chunk.channels[i].begin(), chunk.channels[i].end());
+    if (pending_[0].size() >= flushFrames_) flush();
+}
+
+void RecordingWriter::flush() {
+    const std::size_t n = pending_.empty() ? 0 : pending_[0].size();
+    if (n == 0) return;
+    TimeHistoryRepository repo(c_);
+    Transaction tx(c_);
+    for (std::size_t i = 0; i < ids_.size(); ++i) repo.append(ids_[i], pending_[i].data(), n);
+    tx.commit();
+    for (auto& p : pending_) p.clear();
+    frames_ += static_cast<std::int64_t>(n);
+    ++chunks_;
+}
+
+namespace {
+// The series named by the spec (created for the specimen when it is not stored).
+std::int64_t recordedSeries(Connection& c, const RecordedRunSpec& r) {
+    SeriesRepository repo(c);
+    const std::string name = !r.series.empty() ? r.series
+                                               : std::string(r.simulated ? "SIMULATED " : "") +
+                                                     r.specimen + " acquisition";
+    if (auto s = repo.find(name)) {
+        if (s->specimenCode != r.specimen)
+            throw InputError("series", name,
+                             "belongs to specimen " + s->specimenCode + ", not " + r.specimen);
+        return s->id;
+    }
+    lab::TestSeries s;
+    s.name = name;
+    s.specimenCode = r.specimen;
+    s.kind = lab::SeriesKind::ConstantRootAngle;
+    s.date = lab::nowIso().substr(0, 10);
+    s.simulated = r.simulated;
+    s.notes = std::string(r.simulated ? "SIMULATED (never data): " : "") +
+              "runs recorded by FlutterLab's acquisition";
+    return repo.insert(s);
+}
+}  // namespace
+
+lab::WindTunnelRun beginRecordedRun(Connection& c, const RecordedRunSpec& r) {
+    RunRepository runs(c);
+    if (r.runId > 0) {
+        requireStoredRun(c, r.runId);
+        auto run = *runs.find(r.runId);
+        const auto series = SeriesRepository(c).find(run.seriesId);
+        if (!r.specimen.empty() && series && series->specimenCode != r.specimen)
+            throw InputError("run id " + std::to_string(r.runId) + " specimen",
+                             series->specimenCode, "must be " + r.specimen);
+        if (run.status != lab::RunStatus::Running)
+            throw InputError("run id " + std::to_string(r.runId) + " status",
+                             lab::toString(run.status), "must be running to record into it");
+        return run;
+    }
+    if (r.specimen.empty()) throw InputError("specimen", "", "must name the run's specimen");
+    Transaction tx(c);
+    lab::WindTunnelRun run;
+    run.seriesId = recordedSeries(c, r);
+    int last = 0;
+    for (const auto& x : runs.forSeries(run.seriesId)) last = std::max(last, x.sequence);
+    run.sequence = last + 1;
+    run.startedAt = lab::nowIso();
+    run.status = lab::RunStatus::Running;
+    run.velocity = r.velocity;
+    run.rootAngle = r.rootAngleRad;
+    run.outputUnit = r.outputUnit;
+    run.simulated = r.simulated;
+    run.id = runs.insert(run);
+    tx.commit();
+    return run;
+}
+
+FinishedRun finishRecordedRun(Connection& c, lab::WindTunnelRun run, const signal::TimeHistory& h,
+                              double amplitudeThreshold, const std::string& abortReason) {
+    FinishedRun out;
+    RunRepository runs(c);
+    run.endedAt = lab::nowIso();
+    run.status = abortReason.empty() ? lab::RunStatus::Complete : lab::RunStatus::Aborted;
+    run.abortReason = abortReason;
+    if (h.simulated) run.simulated = true;
+    runs.update(run);
+    out.reduced.run = *runs.find(run.id);
+    if (!abortReason.empty()) return out;
+    const auto series = SeriesRepository(c).find(run.seriesId);
+    RunReductionSettings s;
+    s.amplitudeThreshold = amplitudeThreshold;
+    try {
+        if (!calibrationInForce(c, series->specimenCode)) {
+            out.notReduced = "no calibration of " + series->specimenCode + " in force";
+        } else {
+            out.reduced = reduceRun(c, run.id, h, s);
+            out.isReduced = true;
+            return out;
+        }
+    } catch (const InputError& e) {
+        out.notReduced = e.what();
+    }
+    signal::ReductionOptions ro;  // the record in output units, as reduceRun reduces it
+    ro.amplitudeThreshold = amplitudeThreshold;
+    ro.referenceChannel = s.torsionChannel;
+    ro.windOffZeros = calibration::runWindOffZeros(out.reduced.run);
+    try {
+        out.reduced.reduction = signal::reduceTimeHistory(h, ro);
+    } catch (const InputError& e) {
+        out.notReduced += "; the record cannot be reduced: " + std::string(e.what());
+    }
+    return out;
+}
+
+RigSourceSetup rigSourceSetup(Connection& c, const std::string& code, int modes) {
+    const auto spec = SpecimenRepository(c).find(code);
+    if (!spec) throw InputError("specimen", code, "must be stored in the database");
+    const RigSetup rig = rigSetup(c, code);
+    aeroelastic::AeroelasticConfig cfg;  // as simulateSeries marches the rig
+    cfg.modes = modes;
+    cfg.gaussPoints = SeriesRigOptions{}.gaussPoints;
+    cfg.cubicStiffening = true;
+    cfg.cubicTorsion = rigCubicTorsion(c, code, modes);
+    auto model = std::make_shared<aeroelastic::AeroelasticModel>(
+        *spec, MaterialRepository(c).library(), cfg);
+    RigSourceSetup out;
+    out.response = calibration::aeroelasticResponse(model, {});
+    out.instrument = rig.instrument;
+    out.amplitudeThresholdV = 20 * rig.instrument.outputNoiseV;
+    return out;
 }
 
 signal::TimeHistory loadRunHistory(Connection& c, std::int64_t runId) {
