@@ -1,18 +1,24 @@
 #include "core/aeroelastic/HarmonicBalanceResidual.h"
 
+#include "core/aeroelastic/MultiHarmonicResidual.h"
+
 #include "core/common/Error.h"
 #include "core/common/Units.h"
 #include "core/numerics/NewtonSolver.h"
 
 #include <cmath>
 #include <limits>
+#include <type_traits>
 
 namespace flutter::aeroelastic {
 
 HarmonicBalanceProblem::HarmonicBalanceProblem(const AeroelasticModel& m, AmplitudeParameter par,
-                                               double amp, LcoLine line, double fixed, double uRef)
-    : m_(&m), par_(par), amp_(0), line_(line), fixed_(fixed), uRef_(uRef), n_(m.size()) {
+                                               double amp, LcoLine line, double fixed, double uRef,
+                                               const HbSettings& hb)
+    : m_(&m), par_(par), amp_(0), line_(line), fixed_(fixed), uRef_(uRef), n_(m.size()), hb_(hb) {
     requirePositive("u_ref", uRef);
+    hb.validate();
+    if (!hb.isThesis()) aft_ = std::make_shared<AftEvaluator>(m, hb);
     if (par == AmplitudeParameter::TipTwist) {
         p_ = m.torsionIndex();
         if (p_ < 0)
@@ -35,13 +41,16 @@ void HarmonicBalanceProblem::setAmplitude(double a) {
 
 Eigen::VectorXd HarmonicBalanceProblem::pack(const HarmonicState& s) const {
     const double c = m_->chord();
-    Eigen::VectorXd x(3 * n_);
+    Eigen::VectorXd x(unknowns());
     int j = 0;
     for (int i = 0; i < n_; ++i) x[j++] = s.q.mean[i] / c;
     for (int i = 0; i < n_; ++i)
         if (i != p_) x[j++] = s.q.sin[i] / c;
     for (int i = 0; i < n_; ++i)
         if (i != p_) x[j++] = s.q.cos[i] / c;
+    for (int col = 0; col < 2 * (hb_.harmonics - 1); ++col)  // missing harmonics start at 0
+        for (int i = 0; i < n_; ++i)
+            x[j++] = col < s.higher.cols() && i < s.higher.rows() ? s.higher(i, col) / c : 0.0;
     x[j++] = s.k;
     x[j++] = line_ == LcoLine::ConstantRootAngle ? s.velocity * s.velocity / (uRef_ * uRef_)
                                                  : s.rootAngle;
@@ -59,6 +68,9 @@ HarmonicBalanceProblem::unpack(const Eigen::Matrix<T, Eigen::Dynamic, 1>& x) con
     for (int i = 0; i < n_; ++i) s.q.mean[i] = c * x[j++];
     for (int i = 0; i < n_; ++i) s.q.sin[i] = i == p_ ? T(amp_ / shape_) : T(c * x[j++]);
     for (int i = 0; i < n_; ++i) s.q.cos[i] = i == p_ ? T(0.0) : T(c * x[j++]);
+    s.higher.resize(n_, 2 * (hb_.harmonics - 1));
+    for (int col = 0; col < s.higher.cols(); ++col)
+        for (int i = 0; i < n_; ++i) s.higher(i, col) = c * x[j++];
     s.k = x[j++];
     const T last = x[j++];
     if (line_ == LcoLine::ConstantRootAngle) {
@@ -78,6 +90,12 @@ HarmonicState HarmonicBalanceProblem::unpack(const Eigen::VectorXd& x) const {
 template <class T>
 Eigen::Matrix<T, Eigen::Dynamic, 1>
 HarmonicBalanceProblem::stateResidual(const HarmonicStateT<T>& s) const {
+    if (aft_) {
+        // The AFT residual is evaluated in double only (its Jacobian by differences).
+        if constexpr (std::is_same_v<T, double>) return aft_->residual(s);
+        return Eigen::Matrix<T, Eigen::Dynamic, 1>::Constant(
+            unknowns(), T(std::numeric_limits<double>::quiet_NaN()));
+    }
     const auto& S = m_->structure();
     const T U = s.velocity, w = s.k * U / m_->semiChord();
     const T w2 = w * w;
@@ -121,7 +139,7 @@ HarmonicBalanceProblem::residual(const Eigen::Matrix<T, Eigen::Dynamic, 1>& x) c
     if (!(valueOf(s.k) > 0) || !(valueOf(s.velocity) > 0) ||
         !(std::abs(valueOf(s.rootAngle)) < units::kPi / 2))
         return Eigen::Matrix<T, Eigen::Dynamic, 1>::Constant(
-            3 * n_, T(std::numeric_limits<double>::quiet_NaN()));
+            unknowns(), T(std::numeric_limits<double>::quiet_NaN()));
     return stateResidual<T>(s);
 }
 
@@ -150,6 +168,12 @@ Eigen::MatrixXd autoDiffJacobian(const HarmonicBalanceProblem& pb, const Eigen::
 
 Eigen::MatrixXd HarmonicBalanceProblem::jacobian(const Eigen::VectorXd& x,
                                                  numerics::JacobianMethod method) const {
+    if (aft_) {
+        // AFT: forward differences for Newton (measured faster than central ones at the same
+        // iteration count, docs/validation-aeroelastic.md), central ones when asked.
+        return method == numerics::JacobianMethod::CentralDifference ? centralDifferenceJacobian(x)
+                                                                     : forwardDifferenceJacobian(x);
+    }
     switch (method) {
     case numerics::JacobianMethod::AutoDiff:
         if (x.size() <= aero::kSmallAdDerivatives)
@@ -170,6 +194,22 @@ Eigen::MatrixXd HarmonicBalanceProblem::centralDifferenceJacobian(const Eigen::V
     for (int j = 0; j < x.size(); ++j) h[j] = 1e-6 * (1 + std::abs(x[j]));
     return numerics::centralDifferenceJacobian(
         [this](const Eigen::VectorXd& z) { return residual(z); }, x, h);
+}
+
+Eigen::MatrixXd HarmonicBalanceProblem::forwardDifferenceJacobian(const Eigen::VectorXd& x) const {
+    // Forward differences: truncation O(h), round-off O(ε/h); h = 1e-7 (1 + |x_j|) in the scaled
+    // unknowns gives about 1e-7 relative, ample for Newton's quadratic phase down to the 1e-10
+    // residual tolerance (the step, not the Jacobian, sets the final accuracy).
+    const Eigen::VectorXd r0 = residual(x);
+    Eigen::MatrixXd J(r0.size(), x.size());
+    Eigen::VectorXd z = x;
+    for (int j = 0; j < x.size(); ++j) {
+        const double h = 1e-7 * (1 + std::abs(x[j]));
+        z[j] = x[j] + h;
+        J.col(j) = (residual(z) - r0) / h;
+        z[j] = x[j];
+    }
+    return J;
 }
 
 #define FLUTTER_INSTANTIATE_HB(T)                                                                  \

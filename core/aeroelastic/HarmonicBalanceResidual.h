@@ -22,37 +22,77 @@
 // at a station's swing extreme α0 ± α_v, StallFourier.h), and there AD returns the one-sided
 // derivative of the side the state lies on.
 #include "core/aero/AutoDiff.h"
+#include "core/aero/SectionTimeMarching.h"
 #include "core/aeroelastic/AeroelasticModel.h"
 #include "core/aeroelastic/StripAerodynamics.h"
 #include "core/numerics/NewtonSolver.h"
 
 #include <Eigen/Core>
+#include <memory>
+#include <string>
 
 namespace flutter::aeroelastic {
 
 enum class AmplitudeParameter { TipTwist, TipDeflection };
 enum class LcoLine { ConstantRootAngle, ConstantVelocity };
 
+// How the harmonic balance evaluates the aerodynamics (model.md §9, §11):
+//   Thesis — one harmonic, the closed-form Fourier sums (2-50)–(2-55) with the stall
+//            coefficients a, r, e frozen at each station's mean ΔC_L (the thesis' method and
+//            the default: harmonics must be 1);
+//   Aft    — H harmonics by the alternating frequency–time method (MultiHarmonicResidual.h):
+//            the cycle sampled at N points, the ONERA right-hand side evaluated there with the
+//            stall coefficients at the instantaneous ΔC_L (as the time marching), so that the
+//            HB converges to the time-marching model as H grows.
+enum class HbMethod { Thesis, Aft };
+const char* hbMethodName(HbMethod m);                // "thesis", "aft"
+HbMethod hbMethodFromName(const std::string& name);  // throws InputError
+struct HbSettings {
+    int harmonics = 1;  // H, 1..kMaxHarmonics
+    HbMethod method = HbMethod::Thesis;
+    int samples = 0;  // AFT samples per cycle N (≥ 4H + 1); 0: automatic (sampleCount)
+    // AFT only: Instantaneous (the time marching's rule, default) or Frozen at the sampled
+    // mean ΔC_L (the thesis' approximation, for checks against the closed forms).
+    aero::StallCoefficients stall = aero::StallCoefficients::Instantaneous;
+    static constexpr int kMaxHarmonics = 7;
+    void validate() const;  // throws InputError naming the field
+    // N: `samples` when set, else the power of two ≥ 8H (twice the 4H + 1 floor, against the
+    // aliasing of the stall curve's kinks; docs/validation-aeroelastic.md measures it).
+    int sampleCount() const;
+    bool isThesis() const { return method == HbMethod::Thesis; }
+};
+
 // A full harmonic state of the wing (templated on the scalar for the AD Jacobian).
+// q holds the mean and the first harmonic; `higher` the harmonics 2..H (n × 2(H − 1): column
+// 2(h − 2) the sin hkτ part, 2(h − 2) + 1 the cos hkτ part), empty with one harmonic.
 template <class T> struct HarmonicStateT {
     ModalHarmonicsT<T> q;
     T k = 0, velocity = 0, rootAngle = 0;
+    Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic> higher;
+    int harmonics() const { return 1 + int(higher.cols()) / 2; }
 };
 using HarmonicState = HarmonicStateT<double>;
+
+class AftEvaluator;
 
 class HarmonicBalanceProblem {
 public:
     // amplitude: tip twist [rad] or tip deflection [m] amplitude of the sine part (≠ 0).
     // fixedValue: θ_R for ConstantRootAngle, U for ConstantVelocity. uRef scales U².
     HarmonicBalanceProblem(const AeroelasticModel& model, AmplitudeParameter parameter,
-                           double amplitude, LcoLine line, double fixedValue, double uRef);
+                           double amplitude, LcoLine line, double fixedValue, double uRef,
+                           const HbSettings& hb = {});
 
-    int unknowns() const { return 3 * n_; }
+    // n (2H + 1): the mean and H harmonics of each mode, less the fixed sine and cosine, plus
+    // k and U² (or θ_R). Scaled unknowns after the first harmonic: q_sh/c, q_ch/c (n each).
+    int unknowns() const { return (2 * hb_.harmonics + 1) * n_; }
+    const HbSettings& settings() const { return hb_; }
     int fixedMode() const { return p_; }
     Eigen::VectorXd pack(const HarmonicState& s) const;
     HarmonicState unpack(const Eigen::VectorXd& x) const;
     Eigen::VectorXd residual(const Eigen::VectorXd& x) const;
-    // Residual of a full state (3n rows, same scaling) — used by tests and verification.
+    // Residual of a full state (n (2H + 1) rows, same scaling: mean, sin 1, cos 1, sin 2, …)
+    // — used by tests and verification.
     Eigen::VectorXd stateResidual(const HarmonicState& s) const;
     // The same in any scalar T (double or aero::AdScalar).
     template <class T> HarmonicStateT<T> unpack(const Eigen::Matrix<T, Eigen::Dynamic, 1>& x) const;
@@ -66,6 +106,7 @@ public:
     jacobian(const Eigen::VectorXd& x,
              numerics::JacobianMethod method = numerics::JacobianMethod::AutoDiff) const;
     Eigen::MatrixXd centralDifferenceJacobian(const Eigen::VectorXd& x) const;
+    Eigen::MatrixXd forwardDifferenceJacobian(const Eigen::VectorXd& x) const;
 
     const AeroelasticModel& model() const { return *m_; }
     double amplitude() const { return amp_; }
@@ -84,6 +125,8 @@ private:
     double fixed_, uRef_;
     int n_, p_;
     double shape_;  // tip twist (or deflection) per unit q_p
+    HbSettings hb_;
+    std::shared_ptr<const AftEvaluator> aft_;  // set in AFT mode
 };
 
 }  // namespace flutter::aeroelastic
