@@ -11,6 +11,7 @@
 namespace flutter::aeroelastic {
 
 void FlutterBoundaryOptions::validate() const {
+    hb.validate();
     requireFinite("amplitude", amplitude);
     if (amplitude == 0)
         throw InputError("amplitude", "0", "the limit-cycle amplitude must be non-zero");
@@ -118,7 +119,8 @@ bool BoundaryContinuation::start() {
         return false;
     }
     f0_ = res_.ug.flutter.front();
-    pb_.emplace(m_, o_.parameter, o_.amplitude, LcoLine::ConstantRootAngle, 0.0, f0_.velocity);
+    pb_.emplace(m_, o_.parameter, o_.amplitude, LcoLine::ConstantRootAngle, 0.0, f0_.velocity,
+                o_.hb);
     cur_ = solve(guessFromUg(m_, f0_, o_.parameter, o_.amplitude, 0.0));
     if (!cur_.status.converged) {
         res_.status = cur_.status;

@@ -27,6 +27,7 @@ struct FlutterBoundaryOptions {
     double maxRelativeVelocityChange = 0.05;
     numerics::NewtonOptions newton;
     UgOptions ug;
+    HbSettings hb;  // harmonics and method of every HB solve (default: the thesis' one harmonic)
     void validate() const;
 };
 

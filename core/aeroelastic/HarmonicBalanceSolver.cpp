@@ -1,5 +1,6 @@
 #include "core/aeroelastic/HarmonicBalanceSolver.h"
 
+#include "core/aeroelastic/MultiHarmonicResidual.h"
 #include "core/aeroelastic/SteadyDeflection.h"
 #include "core/common/Error.h"
 #include "core/common/Units.h"
@@ -17,7 +18,53 @@ void fillTipOutputs(const AeroelasticModel& m, LcoPoint& p) {
     p.tipDeflection = {d.dot(q.mean), d.dot(q.sin), d.dot(q.cos)};
     p.tipTwist = {t.dot(q.mean), t.dot(q.sin), t.dot(q.cos)};
     p.frequencyHz = units::radPerSToHz(p.state.k * p.state.velocity / m.semiChord());
+    p.tipDeflectionHarmonics = {{p.tipDeflection.sin, p.tipDeflection.cos}};
+    p.tipTwistHarmonics = {{p.tipTwist.sin, p.tipTwist.cos}};
+    const auto& hi = p.state.higher;
+    for (int c = 0; c + 1 < hi.cols(); c += 2) {
+        p.tipDeflectionHarmonics.push_back({d.dot(hi.col(c)), d.dot(hi.col(c + 1))});
+        p.tipTwistHarmonics.push_back({t.dot(hi.col(c)), t.dot(hi.col(c + 1))});
+    }
+    if (hi.cols() == 0) {
+        p.tipTwistPeakMean = p.tipTwist.mean;
+        p.tipTwistPeakAmplitude = p.tipTwist.amplitude();
+    } else {
+        const CyclePeak pk = cyclePeak(t, p.state);
+        p.tipTwistPeakMean = pk.mean;
+        p.tipTwistPeakAmplitude = pk.amplitude;
+    }
 }
+
+namespace {
+// Newton on the AFT residual with one forward-difference Jacobian at the start and Broyden's
+// rank-one updates J += ((Δr − J Δx) Δxᵀ) / (ΔxᵀΔx) after it (superlinear; each iteration
+// costs one residual instead of n (2H + 1) + 1). The residual of the point the solver asks the
+// Jacobian at is the last one it evaluated (the accepted trial): it is reused, not recomputed.
+SolverStatus broydenSolve(const HarmonicBalanceProblem& pb, Eigen::VectorXd& x,
+                          const numerics::NewtonOptions& o) {
+    Eigen::VectorXd lastZ, lastR, prevX, prevR;
+    Eigen::MatrixXd J;
+    auto residual = [&](const Eigen::VectorXd& z) {
+        lastZ = z;
+        lastR = pb.residual(z);
+        return lastR;
+    };
+    auto jacobian = [&](const Eigen::VectorXd& z) {
+        const Eigen::VectorXd rz = z == lastZ ? lastR : pb.residual(z);
+        if (J.size() == 0) {
+            J = pb.forwardDifferenceJacobian(z);
+        } else {
+            const Eigen::VectorXd s = z - prevX;
+            const double ss = s.squaredNorm();
+            if (ss > 0) J += ((rz - prevR) - J * s) * s.transpose() / ss;
+        }
+        prevX = z;
+        prevR = rz;
+        return J;
+    };
+    return numerics::newtonSolve(residual, jacobian, x, o);
+}
+}  // namespace
 
 LcoPoint solveLco(const HarmonicBalanceProblem& pb, const HarmonicState& guess,
                   const numerics::NewtonOptions& opt) {
@@ -25,9 +72,16 @@ LcoPoint solveLco(const HarmonicBalanceProblem& pb, const HarmonicState& guess,
     numerics::NewtonOptions o = opt;
     if (!std::isfinite(o.maxStep)) o.maxStep = 0.05;  // q/c, k and U²/U_ref² per step
     LcoPoint p;
-    p.status = numerics::newtonSolve(
-        [&](const Eigen::VectorXd& z) { return pb.residual(z); },
-        [&](const Eigen::VectorXd& z) { return pb.jacobian(z, o.jacobian); }, x, o);
+    const bool broyden =
+        !pb.settings().isThesis() && o.jacobian == numerics::JacobianMethod::AutoDiff;
+    if (broyden) {
+        p.status = broydenSolve(pb, x, o);
+        if (!p.status.converged) x = pb.pack(guess);  // retry with a fresh Jacobian each step
+    }
+    if (!broyden || !p.status.converged)
+        p.status = numerics::newtonSolve(
+            [&](const Eigen::VectorXd& z) { return pb.residual(z); },
+            [&](const Eigen::VectorXd& z) { return pb.jacobian(z, o.jacobian); }, x, o);
     p.state = pb.unpack(x);
     fillTipOutputs(pb.model(), p);
     if (p.status.converged && p.state.k < 1e-4) {

@@ -17,11 +17,21 @@ struct Harmonic3 {
     double amplitude() const;
 };
 
+// One harmonic h of a tip output: x_sh sin hkτ + x_ch cos hkτ.
+struct SinCos {
+    double sin = 0, cos = 0;
+};
+
 struct LcoPoint {
     HarmonicState state;
     double frequencyHz = 0;
     Harmonic3 tipDeflection,
         tipTwist;  // [m], [rad] (linear twist; atan is not applied to harmonics)
+    // Every harmonic h = 1..H of the tip outputs (the first repeats tipX.sin, tipX.cos), and
+    // the cycle's peak measures (max + min)/2, (max − min)/2 of the tip twist over one period
+    // (the time marching's measureTail; with one harmonic they are the mean and hypot(sin, cos)).
+    std::vector<SinCos> tipDeflectionHarmonics, tipTwistHarmonics;
+    double tipTwistPeakMean = 0, tipTwistPeakAmplitude = 0;
     SolverStatus status;
     bool farBranch = false;  // see flagFarBranch
     std::string note;

@@ -12,10 +12,10 @@ std::vector<LcoPoint> lcoOverAmplitude(const AeroelasticModel& m, AmplitudeParam
                                        LcoLine line, double fixed, const std::vector<double>& amps,
                                        const HarmonicState& start,
                                        const numerics::NewtonOptions& newton,
-                                       const ProgressCallback& progress) {
+                                       const ProgressCallback& progress, const HbSettings& hb) {
     if (amps.empty()) throw InputError("amplitudes", "(empty)", "need at least one amplitude");
     const double uRef = start.velocity > 0 ? start.velocity : 1.0;
-    HarmonicBalanceProblem pb(m, par, amps.front(), line, fixed, uRef);
+    HarmonicBalanceProblem pb(m, par, amps.front(), line, fixed, uRef, hb);
     std::vector<LcoPoint> out;
     HarmonicState guess = start;
     for (size_t i = 0; i < amps.size(); ++i) {
@@ -35,7 +35,7 @@ bool startAtOnset(const AeroelasticModel& m, AmplitudeParameter par, double thet
                   const FlutterBoundaryOptions& o, LcoLineResult& res, HarmonicState& start) {
     requireRootAngles({theta});
     const OnsetStart os =
-        lcoAtSteadyOnset(m, par, theta, o.amplitude, analyzeUg(m, o.ug), o.newton);
+        lcoAtSteadyOnset(m, par, theta, o.amplitude, analyzeUg(m, o.ug), o.newton, o.hb);
     if (!os.point.status.converged) {
         res.status = os.point.status;
         res.status.stop(os.onset.found ? os.point.status.code : SolverReason::NoSolution,
@@ -110,7 +110,7 @@ LcoLineResult lcoLine(const AeroelasticModel& m, AmplitudeParameter par, LcoLine
         : o.start == LcoStart::SteadyOnset ? startAtOnset(m, par, fixed, o, res, start)
                                            : startOnBoundary(m, fixed, o, res, start);
     if (!started) return res;
-    res.points = lcoOverAmplitude(m, par, line, fixed, amps, start, o.newton, progress);
+    res.points = lcoOverAmplitude(m, par, line, fixed, amps, start, o.newton, progress, o.hb);
     const UgResult ug = analyzeUg(m, o.ug);
     bool all = true;
     for (auto& p : res.points) {

@@ -13,12 +13,11 @@ namespace flutter::aeroelastic {
 
 // Amplitude continuation on one line (constant root angle: fixedValue = θ_R, unknowns k, U²;
 // constant velocity: fixedValue = U, unknowns k, θ_R) from a converged start state.
-std::vector<LcoPoint> lcoOverAmplitude(const AeroelasticModel& model, AmplitudeParameter parameter,
-                                       LcoLine line, double fixedValue,
-                                       const std::vector<double>& amplitudes,
-                                       const HarmonicState& start,
-                                       const numerics::NewtonOptions& newton = {},
-                                       const ProgressCallback& progress = {});
+std::vector<LcoPoint>
+lcoOverAmplitude(const AeroelasticModel& model, AmplitudeParameter parameter, LcoLine line,
+                 double fixedValue, const std::vector<double>& amplitudes,
+                 const HarmonicState& start, const numerics::NewtonOptions& newton = {},
+                 const ProgressCallback& progress = {}, const HbSettings& hb = {});
 
 // A full line: the start at the first amplitude comes from the flutter boundary continued to
 // θ_R (constant root angle), or to the root angle where the boundary passes U (constant

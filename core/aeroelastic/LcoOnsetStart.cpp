@@ -48,11 +48,11 @@ class OnsetRoutes {
 public:
     OnsetRoutes(const AeroelasticModel& m, AmplitudeParameter par, double th, double amp,
                 const std::vector<Eigen::VectorXcd>& shapes, const numerics::NewtonOptions& newton,
-                OnsetStart& res, const Eigen::VectorXd& mean)
+                OnsetStart& res, const Eigen::VectorXd& mean, const HbSettings& hb)
         : m_(m), par_(par), th_(th), amp_(amp), shapes_(shapes), newton_(newton), res_(res),
           mean_(mean),
           k1_(units::hzToRadPerS(res.onset.frequencyHz) * m.semiChord() / res.onset.velocity),
-          pb_(m, par, amp, LcoLine::ConstantRootAngle, th, res.onset.velocity) {}
+          pb_(m, par, amp, LcoLine::ConstantRootAngle, th, res.onset.velocity, hb) {}
 
     bool direct();
     bool homotopyFromAbove();
@@ -163,8 +163,8 @@ bool OnsetRoutes::steadyMeanBothSides() {
 }  // namespace
 
 OnsetStart lcoAtSteadyOnset(const AeroelasticModel& m, AmplitudeParameter par, double th,
-                            double amp, const UgResult& ug0,
-                            const numerics::NewtonOptions& newton) {
+                            double amp, const UgResult& ug0, const numerics::NewtonOptions& newton,
+                            const HbSettings& hb) {
     requireFinite("amplitude", amp);
     if (amp == 0) throw InputError("amplitude", "0", "the limit-cycle amplitude must be non-zero");
     OnsetStart res;
@@ -179,12 +179,13 @@ OnsetStart lcoAtSteadyOnset(const AeroelasticModel& m, AmplitudeParameter par, d
                                   num(ref) + " m/s");
         return res;
     }
-    return lcoFromOnset(m, par, th, amp, onset, ug0, newton);
+    return lcoFromOnset(m, par, th, amp, onset, ug0, newton, {}, hb);
 }
 
 OnsetStart lcoFromOnset(const AeroelasticModel& m, AmplitudeParameter par, double th, double amp,
                         const SteadyOnset& onset, const UgResult& ug0,
-                        const numerics::NewtonOptions& newton, const Eigen::VectorXd& mean) {
+                        const numerics::NewtonOptions& newton, const Eigen::VectorXd& mean,
+                        const HbSettings& hb) {
     requireFinite("amplitude", amp);
     if (amp == 0) throw InputError("amplitude", "0", "the limit-cycle amplitude must be non-zero");
     if (!onset.found || onset.mode.size() != m.size() || !(onset.velocity > 0))
@@ -199,7 +200,7 @@ OnsetStart lcoFromOnset(const AeroelasticModel& m, AmplitudeParameter par, doubl
         shapes.push_back(u.q.cos.cast<std::complex<double>>() -
                          std::complex<double>(0, 1) * u.q.sin.cast<std::complex<double>>());
     }
-    OnsetRoutes routes(m, par, th, amp, shapes, newton, res, mean);
+    OnsetRoutes routes(m, par, th, amp, shapes, newton, res, mean, hb);
     if (routes.direct() || routes.homotopyFromAbove() || routes.steadyMeanBothSides()) return res;
     res.point = routes.firstFailure();
     return res;

@@ -42,7 +42,7 @@ struct OnsetStart {
 // the flutter speed when there is no divergence; its flutter vector is the second shape).
 OnsetStart lcoAtSteadyOnset(const AeroelasticModel& model, AmplitudeParameter parameter,
                             double rootAngle, double amplitude, const UgResult& ug0,
-                            const numerics::NewtonOptions& newton = {});
+                            const numerics::NewtonOptions& newton = {}, const HbSettings& hb = {});
 
 // The same routes from an onset found elsewhere (FirstInstability.h): its speed, frequency and
 // eigenvector (onset.found, velocity, frequencyHz, mode). mean: the steady modal amplitudes at
@@ -51,6 +51,6 @@ OnsetStart lcoAtSteadyOnset(const AeroelasticModel& model, AmplitudeParameter pa
 OnsetStart lcoFromOnset(const AeroelasticModel& model, AmplitudeParameter parameter,
                         double rootAngle, double amplitude, const SteadyOnset& onset,
                         const UgResult& ug0, const numerics::NewtonOptions& newton = {},
-                        const Eigen::VectorXd& mean = {});
+                        const Eigen::VectorXd& mean = {}, const HbSettings& hb = {});
 
 }  // namespace flutter::aeroelastic

@@ -13,6 +13,8 @@ LcoVerification verifyLco(const AeroelasticModel& m, const LcoPoint& p,
     if (o.cycles < 4) throw InputError("cycles", std::to_string(o.cycles), "must be >= 4");
     LcoVerification v;
     v.hb = {p.tipTwist.mean, p.tipTwist.amplitude(), p.frequencyHz, 0};
+    if (p.state.higher.cols() > 0)  // several harmonics: the peak measures, as measureTail's
+        v.hb = {p.tipTwistPeakMean, p.tipTwistPeakAmplitude, p.frequencyHz, 0};
     AeroelasticTimeSystem sys(m, p.state.velocity, p.state.rootAngle, o.march.stallMode);
     const Eigen::VectorXd x0 = sys.stateOnCycle(p.state);
     const double T = 1 / p.frequencyHz;

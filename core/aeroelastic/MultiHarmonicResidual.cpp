@@ -92,12 +92,27 @@ Eigen::VectorXd AftEvaluator::lag(const aero::OneraLinear& z, double a0, double 
 
 Eigen::VectorXd AftEvaluator::stallState(const Eigen::VectorXd& a, const Eigen::VectorXd& r,
                                          const Eigen::VectorXd& g, const Eigen::MatrixXd& d2,
-                                         const Eigen::MatrixXd& ed) const {
+                                         const Eigen::MatrixXd& ed, double k) const {
+    // No forcing: the unique periodic solution is 0 (an attached station).
+    if (g.isZero(0.0)) return Eigen::VectorXd::Zero(M_);
+    const Eigen::VectorXd G = P_.lazyProduct(g);
+    if ((a.array() == a[0]).all() && (r.array() == r[0]).all()) {
+        // Constant coefficients (frozen, or one ΔC_L over the cycle): harmonic by harmonic,
+        // (r − ω²) s − aω c = G_s, aω s + (r − ω²) c = G_c, ω = hk; r C_o = G_o.
+        Eigen::VectorXd C(M_);
+        C[0] = G[0] / r[0];
+        for (int h = 1; h <= H_; ++h) {
+            const double w = h * k, p = r[0] - w * w, q = a[0] * w, det = p * p + q * q;
+            C[2 * h - 1] = (p * G[2 * h - 1] + q * G[2 * h]) / det;
+            C[2 * h] = (p * G[2 * h] - q * G[2 * h - 1]) / det;
+        }
+        return C;
+    }
     Eigen::MatrixXd B = a.asDiagonal() * ed;
     B.noalias() += r.asDiagonal() * E_;
     Eigen::MatrixXd A = d2;
-    A.noalias() += P_ * B;
-    return A.partialPivLu().solve(P_ * g);
+    A.noalias() += P_.lazyProduct(B);
+    return A.partialPivLu().solve(G);
 }
 
 Eigen::MatrixXd AftEvaluator::modalForces(const HarmonicState& s) const {
@@ -116,6 +131,8 @@ Eigen::MatrixXd AftEvaluator::modalForces(const HarmonicState& s) const {
     const double cosR = std::cos(thetaR), sinR = std::sin(thetaR);
     const bool drag = m.config().drag && sinR != 0;
     const bool frozen = hb_.stall == aero::StallCoefficients::Frozen;
+    const aero::StallState attachedL = aero::stallStateFrom(lawL, 0.0),
+                           attachedM = aero::stallStateFrom(lawM, 0.0);
     Eigen::MatrixXd Qf = Eigen::MatrixXd::Zero(n, M_);
     Eigen::VectorXd dL(N_), dM(N_), gL(N_), gM(N_), aL(N_), rL(N_), aM(N_), rM(N_), cd(N_);
     for (const StripStation& st : m.stations()) {
@@ -134,8 +151,8 @@ Eigen::MatrixXd AftEvaluator::modalForces(const HarmonicState& s) const {
         for (int j = 0; j < N_; ++j) {
             // The moment's stall state uses the lift's ΔC_L too (model.md §6).
             const double dcl = frozen ? dclMean : dL[j];
-            const aero::StallState sl = aero::stallStateFrom(lawL, dcl);
-            const aero::StallState sm = aero::stallStateFrom(lawM, dcl);
+            const aero::StallState sl = dcl == 0 ? attachedL : aero::stallStateFrom(lawL, dcl);
+            const aero::StallState sm = dcl == 0 ? attachedM : aero::stallStateFrom(lawM, dcl);
             aL[j] = sl.a;
             rL[j] = sl.r;
             aM[j] = sm.a;
@@ -147,11 +164,11 @@ Eigen::MatrixXd AftEvaluator::modalForces(const HarmonicState& s) const {
         const Eigen::VectorXd cl =
             st.liftFactor * (on.lift.s * alphaDot + on.lift.kv * thetaDDot +
                              lag(on.lift, a0L, sigL, alpha, alphaDot, thetaDot, thetaDDot, k) +
-                             stallState(aL, rL, gL, d2, ed));
+                             stallState(aL, rL, gL, d2, ed, k));
         const Eigen::VectorXd cm =
             on.moment.s * alphaDot + on.moment.kv * thetaDDot +
             lag(on.moment, a0M, on.moment.sigma, alpha, alphaDot, thetaDot, thetaDDot, k) +
-            stallState(aM, rM, gM, d2, ed);
+            stallState(aM, rM, gM, d2, ed, k);
         Eigen::VectorXd fz = cosR * cl;
         if (drag) fz += sinR * (P_ * cd);
         Qf.noalias() += (st.weight * c) * st.heave * fz.transpose();

@@ -46,7 +46,7 @@ private:
     // Periodic stall state of one coefficient: solve (D² + P diag(a) E D + P diag(r) E) c = P g.
     Eigen::VectorXd stallState(const Eigen::VectorXd& a, const Eigen::VectorXd& r,
                                const Eigen::VectorXd& g, const Eigen::MatrixXd& d2,
-                               const Eigen::MatrixXd& ed) const;
+                               const Eigen::MatrixXd& ed, double k) const;
     // Lag state harmonics of one coefficient from the forcing harmonics.
     Eigen::VectorXd lag(const aero::OneraLinear& z, double a0, double sigma,
                         const Eigen::VectorXd& alpha, const Eigen::VectorXd& alphaDot,

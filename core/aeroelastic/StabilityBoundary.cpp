@@ -80,8 +80,8 @@ StabilityBranch branchOf(const AeroelasticModel& m, double theta, const Instabil
     const AmplitudeParameter par = parameterFor(on.kind);
     const double amp =
         par == AmplitudeParameter::TipTwist ? o.twistAmplitude : o.deflectionAmplitude;
-    const OnsetStart os =
-        lcoFromOnset(m, par, theta, amp, asSteadyOnset(on), ug, o.instability.newton, on.steady.q);
+    const OnsetStart os = lcoFromOnset(m, par, theta, amp, asSteadyOnset(on), ug,
+                                       o.instability.newton, on.steady.q, o.continued.hb);
     b.status = os.point.status;
     b.start = os.route;
     if (os.point.status.converged) {
@@ -177,7 +177,7 @@ std::vector<OnsetLcoLine> lcoLinesFromOnsets(const AeroelasticModel& m, double t
         const auto& amps = l.parameter == AmplitudeParameter::TipTwist ? o0.twistAmplitudes
                                                                        : o0.deflectionAmplitudes;
         const OnsetStart os = lcoFromOnset(m, l.parameter, theta, amps.front(), asSteadyOnset(on),
-                                           ug, o0.newton, on.steady.q);
+                                           ug, o0.newton, on.steady.q, o0.hb);
         l.start = os.route;
         l.criticality = "undetermined";
         if (!os.point.status.converged) {
@@ -186,7 +186,7 @@ std::vector<OnsetLcoLine> lcoLinesFromOnsets(const AeroelasticModel& m, double t
             continue;
         }
         l.points = lcoOverAmplitude(m, l.parameter, LcoLine::ConstantRootAngle, theta, amps,
-                                    os.point.state, o0.newton);
+                                    os.point.state, o0.newton, {}, o0.hb);
         std::vector<const LcoPoint*> ok;
         for (auto& p : l.points) {
             flagFarBranch(p, ug);

@@ -92,6 +92,7 @@ struct OnsetLcoOptions {
                                         units::degToRad(2)};
     std::vector<double> deflectionAmplitudes{1e-4, 5e-4, 1e-3, 2e-3, 5e-3};
     numerics::NewtonOptions newton;
+    HbSettings hb;  // harmonics and method of the lines' HB solves
     void validate() const;
 };
 

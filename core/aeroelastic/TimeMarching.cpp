@@ -135,6 +135,11 @@ Eigen::VectorXd AeroelasticTimeSystem::stateOnCycle(const HarmonicState& hs) {
     const double k = hs.k;
     x.head(n_) = hs.q.mean + hs.q.cos;  // τ = 0
     x.segment(n_, n_) = k * hs.q.sin;
+    for (int c = 0; c + 1 < hs.higher.cols(); c += 2) {  // harmonics 2..H of a multi-harmonic HB
+        const int h = 2 + c / 2;
+        x.head(n_) += hs.higher.col(c + 1);
+        x.segment(n_, n_) += h * k * hs.higher.col(c);
+    }
     std::vector<StationLoads> d;
     modalForces(m, hs.q, k, U_, thetaR_, {}, &d);
     aero::SectionHarmonicOptions so;
