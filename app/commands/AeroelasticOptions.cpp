@@ -52,6 +52,35 @@ aeroelastic::AeroelasticModel aeroelasticModelFromOptions(const QCommandLinePars
     return aeroelastic::AeroelasticModel(src.specimen, *src.materials, c);
 }
 
+void addHbOptions(QCommandLineParser& p) {
+    p.addOption(
+        {"harmonics", "Harmonics of the balance H = 1..7 (default 1; H > 1 needs --hb aft).", "H"});
+    p.addOption({"hb",
+                 "Harmonic-balance method: thesis (default: one harmonic, stall coefficients at "
+                 "the cycle's mean) or aft (alternating frequency-time, instantaneous stall "
+                 "coefficients as the time marching).",
+                 "METHOD"});
+    p.addOption({"hb-samples", "AFT samples per cycle (default: a power of two >= 8H).", "N"});
+}
+
+aeroelastic::HbSettings hbSettingsFromOptions(const QCommandLineParser& p) {
+    aeroelastic::HbSettings s;
+    s.harmonics = optionalInt(p, "harmonics", 1);
+    if (p.isSet("hb")) s.method = aeroelastic::hbMethodFromName(p.value("hb").toStdString());
+    s.samples = optionalInt(p, "hb-samples", 0);
+    if (p.isSet("hb-samples") && s.isThesis())
+        throw InputError("hb-samples", p.value("hb-samples").toStdString(),
+                         "applies to --hb aft only");
+    s.validate();
+    return s;
+}
+
+QJsonObject hbSettingsJson(const aeroelastic::HbSettings& hb) {
+    return QJsonObject{{"method", aeroelastic::hbMethodName(hb.method)},
+                       {"harmonics", hb.harmonics},
+                       {"samples", hb.isThesis() ? 0 : hb.sampleCount()}};
+}
+
 std::vector<double> anglesFromOption(const QCommandLineParser& p, const QString& option) {
     std::vector<double> v = parseRange(p.value(option), option);
     for (double& a : v) {
@@ -67,13 +96,22 @@ QJsonObject harmonicJson(const aeroelastic::Harmonic3& h) {
     return QJsonObject{{"mean", h.mean}, {"sin", h.sin}, {"cos", h.cos}};
 }
 
+QJsonObject harmonicJson(const aeroelastic::Harmonic3& h,
+                         const std::vector<aeroelastic::SinCos>& harmonics) {
+    QJsonObject o = harmonicJson(h);
+    QJsonArray a;
+    for (const auto& x : harmonics) a.append(QJsonObject{{"sin", x.sin}, {"cos", x.cos}});
+    o["harmonics"] = a;
+    return o;
+}
+
 QJsonObject lcoPointJson(const aeroelastic::LcoPoint& p) {
     QJsonObject o{{"velocity_mps", p.state.velocity},
                   {"root_angle_deg", units::radToDeg(p.state.rootAngle)},
                   {"frequency_hz", p.frequencyHz},
                   {"k", p.state.k},
-                  {"tip_deflection_m", harmonicJson(p.tipDeflection)},
-                  {"tip_twist_rad", harmonicJson(p.tipTwist)},
+                  {"tip_deflection_m", harmonicJson(p.tipDeflection, p.tipDeflectionHarmonics)},
+                  {"tip_twist_rad", harmonicJson(p.tipTwist, p.tipTwistHarmonics)},
                   {"converged", p.status.converged},
                   {"iterations", p.status.iterations},
                   {"residual_norm", p.status.residualNorm},
@@ -86,6 +124,18 @@ QJsonObject lcoPointJson(const aeroelastic::LcoPoint& p) {
         QJsonObject{{"q_mean", toJson(p.state.q.mean)}, {"q_sin", toJson(p.state.q.sin)},
                     {"q_cos", toJson(p.state.q.cos)},   {"k", p.state.k},
                     {"velocity_mps", p.state.velocity}, {"root_angle_rad", p.state.rootAngle}};
+    if (p.state.higher.cols() > 0) {
+        // Harmonics 2..H: per harmonic {"sin": [per mode], "cos": [per mode]}.
+        QJsonArray hi;
+        for (int c = 0; c + 1 < p.state.higher.cols(); c += 2)
+            hi.append(QJsonObject{{"sin", toJson(Eigen::VectorXd(p.state.higher.col(c)))},
+                                  {"cos", toJson(Eigen::VectorXd(p.state.higher.col(c + 1)))}});
+        QJsonObject s = o["state"].toObject();
+        s["q_higher"] = hi;
+        o["state"] = s;
+        o["tip_twist_peak_rad"] =
+            QJsonObject{{"mean", p.tipTwistPeakMean}, {"amplitude", p.tipTwistPeakAmplitude}};
+    }
     return o;
 }
 
@@ -126,6 +176,13 @@ aeroelastic::HarmonicState harmonicStateFromJsonFile(const QString& path, int mo
     h.k = s["k"].toDouble();
     h.velocity = s["velocity_mps"].toDouble();
     h.rootAngle = s["root_angle_rad"].toDouble();
+    const QJsonArray hi = s["q_higher"].toArray();
+    h.higher = Eigen::MatrixXd::Zero(modes, 2 * hi.size());
+    for (int j = 0; j < hi.size(); ++j) {
+        const QJsonObject x = hi[j].toObject();
+        h.higher.col(2 * j) = vectorOf(x["sin"], modes, "q_higher.sin");
+        h.higher.col(2 * j + 1) = vectorOf(x["cos"], modes, "q_higher.cos");
+    }
     requirePositive("initial.state.k", h.k);
     return h;
 }

@@ -14,10 +14,20 @@ namespace flutter::app {
 void addAeroelasticOptions(QCommandLineParser& p);
 aeroelastic::AeroelasticModel aeroelasticModelFromOptions(const QCommandLineParser& p);
 
+// --harmonics H (1..7, default 1) and --hb thesis|aft (default thesis; H > 1 needs aft) of the
+// harmonic-balance commands (lco, flutter-boundary); --hb-samples N (AFT samples per cycle).
+void addHbOptions(QCommandLineParser& p);
+aeroelastic::HbSettings hbSettingsFromOptions(const QCommandLineParser& p);
+// {"method", "harmonics", "samples"} (samples 0 in thesis mode).
+QJsonObject hbSettingsJson(const aeroelastic::HbSettings& hb);
+
 // Degrees from an option (A or A:B:STEP) to radians.
 std::vector<double> anglesFromOption(const QCommandLineParser& p, const QString& option);
 
 QJsonObject harmonicJson(const aeroelastic::Harmonic3& h);
+// The same with every harmonic h = 1..H: {mean, sin, cos, harmonics: [{sin, cos}, …]}.
+QJsonObject harmonicJson(const aeroelastic::Harmonic3& h,
+                         const std::vector<aeroelastic::SinCos>& harmonics);
 // One LCO point, with its full harmonic state under "state" (what `timemarch --initial` reads).
 QJsonObject lcoPointJson(const aeroelastic::LcoPoint& p);
 // Reads a state written by lcoPointJson (a point object, or an object with "points": the first).

@@ -1,5 +1,6 @@
 // flutterlab analyze flutter-boundary --specimen CODE --root-angles-deg 0:20:0.5
 //   [--amplitude-deg 0.05] [--no-continued] [--eigenvalues tracked|dense]
+//   [--harmonics H] [--hb thesis|aft] [--hb-samples N]
 // The stability boundary per root angle: the model's first instability (the boundary) and every
 // branch of flutter started at an onset there, with today's branch continued from the
 // zero-root-angle U-g point among them (core/aeroelastic/StabilityBoundary.h).
@@ -21,6 +22,7 @@ using namespace aeroelastic;
 
 void addOptions(QCommandLineParser& p) {
     addAeroelasticOptions(p);
+    addHbOptions(p);
     p.addOption({"root-angles-deg", "Root angles A:B:STEP [deg].", "RANGE"});
     p.addOption({"amplitude-deg",
                  "Small tip-twist amplitude of the torsion-like cycles [deg] (default 0.05).",
@@ -38,6 +40,7 @@ StabilityBoundaryOptions boundaryOptions(const QCommandLineParser& p) {
     o.twistAmplitude = units::degToRad(optionalDouble(p, "amplitude-deg", 0.05));
     o.continued.amplitude = o.twistAmplitude;
     o.continuedBranch = !p.isSet("no-continued");
+    o.continued.hb = hbSettingsFromOptions(p);  // the continued branch and the onsets' cycles
     const QString how = p.value("eigenvalues");
     if (!how.isEmpty() && how != "tracked" && how != "dense")
         throw UsageError("--eigenvalues must be tracked or dense, not '" + how.toStdString() + "'");
@@ -104,6 +107,7 @@ int runBoundary(const QStringList& args) {
         printJson(QJsonObject{{"specimen", QString::fromStdString(m.structure().specimenCode)},
                               {"points", a},
                               {"continued", continuedJson(r.continued, o.continuedBranch)},
+                              {"hb", hbSettingsJson(o.continued.hb)},
                               {"converged", r.status.converged},
                               {"reason", QString::fromStdString(r.status.reason)},
                               {"reason_code", reasonCode(r.status)}});

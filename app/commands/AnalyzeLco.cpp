@@ -1,6 +1,6 @@
 // flutterlab analyze lco --specimen CODE (--root-angle-deg A | --velocity V)
 //   (--twist-amplitude-deg X | --bending-amplitude-m X)   (X or A:B:STEP for continuation)
-//   [--verify]
+//   [--harmonics H] [--hb thesis|aft] [--hb-samples N] [--verify]
 #include "app/CliOptions.h"
 #include "app/CommandRegistry.h"
 #include "app/commands/AeroelasticOptions.h"
@@ -19,6 +19,7 @@ using namespace aeroelastic;
 
 void addOptions(QCommandLineParser& p) {
     addAeroelasticOptions(p);
+    addHbOptions(p);
     p.addOption({"root-angle-deg", "Line of constant root angle [deg] (unknowns k and U^2).", "A"});
     p.addOption({"velocity", "Line of constant velocity [m/s] (unknowns k and root angle).", "V"});
     p.addOption({"twist-amplitude-deg",
@@ -47,7 +48,8 @@ std::vector<double> amplitudes(const QCommandLineParser& p, bool twist) {
 }
 
 void printJsonResult(const AeroelasticModel& m, const LcoLineResult& r,
-                     const std::vector<LcoVerification>& checks, bool verified) {
+                     const std::vector<LcoVerification>& checks, bool verified,
+                     const HbSettings& hb) {
     QJsonArray a;
     size_t c = 0;
     for (const auto& pt : r.points) {
@@ -64,6 +66,7 @@ void printJsonResult(const AeroelasticModel& m, const LcoLineResult& r,
     }
     printJson(QJsonObject{{"specimen", QString::fromStdString(m.structure().specimenCode)},
                           {"points", a},
+                          {"hb", hbSettingsJson(hb)},
                           {"converged", r.status.converged},
                           {"start", QString::fromStdString(r.start)},
                           {"reason", QString::fromStdString(r.status.reason)},
@@ -78,8 +81,9 @@ void printTextResult(const LcoLineResult& r) {
     for (const auto& pt : r.points) {
         out << pt.state.velocity << "  " << units::radToDeg(pt.state.rootAngle) << "  "
             << pt.frequencyHz << "  " << units::radToDeg(pt.tipTwist.mean) << "  "
-            << units::radToDeg(pt.tipTwist.amplitude()) << "  "
-            << units::mToMm(pt.tipDeflection.mean) << "  "
+            << units::radToDeg(pt.tipTwistHarmonics.size() > 1 ? pt.tipTwistPeakAmplitude
+                                                               : pt.tipTwist.amplitude())
+            << "  " << units::mToMm(pt.tipDeflection.mean) << "  "
             << units::mToMm(pt.tipDeflection.amplitude()) << "  "
             << (pt.status.converged ? "yes" : "no");
         if (pt.stable) out << (*pt.stable ? "  stable" : "  unstable");
@@ -100,6 +104,7 @@ int runLco(const QStringList& args) {
         throw UsageError("give exactly one of --twist-amplitude-deg, --bending-amplitude-m");
     const bool twist = p.isSet("twist-amplitude-deg");
     const std::vector<double> amps = amplitudes(p, twist);  // capped before the model is built
+    const HbSettings hb = hbSettingsFromOptions(p);
     const auto m = aeroelasticModelFromOptions(p);
     const LcoLine line =
         p.isSet("velocity") ? LcoLine::ConstantVelocity : LcoLine::ConstantRootAngle;
@@ -112,6 +117,7 @@ int runLco(const QStringList& args) {
     if (!start.isEmpty() && start != "boundary" && start != "onset")
         throw UsageError("--start must be boundary or onset");
     if (start == "onset") fo.start = LcoStart::SteadyOnset;
+    fo.hb = hb;
     LcoLineResult r =
         lcoLine(m, twist ? AmplitudeParameter::TipTwist : AmplitudeParameter::TipDeflection, line,
                 fixed, amps, fo);
@@ -123,7 +129,7 @@ int runLco(const QStringList& args) {
             pt.stable = checks.back().stable;
         }
     if (p.isSet("json"))
-        printJsonResult(m, r, checks, p.isSet("verify"));
+        printJsonResult(m, r, checks, p.isSet("verify"), hb);
     else
         printTextResult(r);
     std::string reason = r.status.reason;

@@ -214,20 +214,25 @@ TEST(MultiHarmonicBalance, DifferenceToTimeMarchingFallsAsHarmonicsGrow) {
     EXPECT_LT(std::abs(d3.meanDeg), std::abs(d1.meanDeg));
 }
 
-// The accuracy targets at H = 3, 2° and 4° of tip twist: amplitude within 1%, mean twist within
-// 0.05°, frequency within 0.1% of the settled marched cycle (measured by its own measureTail).
-TEST(MultiHarmonicBalance, ThreeHarmonicsMeetTheTimeMarchingTargets) {
-    for (int amp : {2, 4}) {
-        const LcoPoint p = aftCycle(amp, 3);
-        const Marched m = march(p);
-        EXPECT_LT(std::abs(m.drift), 1e-3) << amp << " deg";
-        const Difference d = difference(p, m);
-        EXPECT_LT(std::abs(d.amplitude), 0.01) << amp << " deg";
-        EXPECT_LT(std::abs(d.meanDeg), 0.05) << amp << " deg";
-        EXPECT_LT(std::abs(d.frequency), 0.001) << amp << " deg";
-        EXPECT_EQ(p.tipTwistHarmonics.size(), 3u);
-        EXPECT_NEAR(p.tipTwistHarmonics[0].sin, units::degToRad(amp), 1e-12);
-    }
+// The accuracy targets at 2° and 4° of tip twist: amplitude within 1%, mean twist within 0.05°,
+// frequency within 0.1% of the settled marched cycle (measured by its own measureTail), met from
+// H = 2 (the smallest H that does; AFT at H = 1 misses the amplitude at 4° by 3.3%) and at H = 3.
+TEST(MultiHarmonicBalance, TwoAndThreeHarmonicsMeetTheTimeMarchingTargets) {
+    for (int H : {2, 3})
+        for (int amp : {2, 4}) {
+            const LcoPoint p = aftCycle(amp, H);
+            const Marched m = march(p);
+            EXPECT_LT(std::abs(m.drift), 1e-3) << "H " << H << ", " << amp << " deg";
+            const Difference d = difference(p, m);
+            EXPECT_LT(std::abs(d.amplitude), 0.01) << "H " << H << ", " << amp << " deg";
+            EXPECT_LT(std::abs(d.meanDeg), 0.05) << "H " << H << ", " << amp << " deg";
+            EXPECT_LT(std::abs(d.frequency), 0.001) << "H " << H << ", " << amp << " deg";
+            EXPECT_EQ(p.tipTwistHarmonics.size(), size_t(H));
+            EXPECT_NEAR(p.tipTwistHarmonics[0].sin, units::degToRad(amp), 1e-12);
+        }
+    // H = 1 with instantaneous coefficients is not enough at 4° (the amplitude is 3.3% off).
+    const LcoPoint p1 = aftCycle(4, 1);
+    EXPECT_GT(std::abs(difference(p1, march(p1)).amplitude), 0.01);
 }
 
 // The boundary and the lines accept the AFT settings: a constant-root-angle line with H = 2
