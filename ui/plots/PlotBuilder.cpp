@@ -8,6 +8,7 @@
 #include <qwt_plot_textlabel.h>
 #include <qwt_scale_draw.h>
 #include <qwt_scale_engine.h>
+#include <qwt_scale_map.h>
 #include <qwt_symbol.h>
 
 #include <algorithm>
@@ -65,12 +66,26 @@ bool drawable(double x, double y, const PlotSpec& spec) {
     return true;
 }
 
+// A set of measured symbols that knows, per sample, the run the point came from.
+class RunCurve : public QwtPlotCurve {
+public:
+    RunCurve(const QString& title, std::vector<std::optional<PointRun>> runs)
+        : QwtPlotCurve(title), runs_(std::move(runs)) {}
+    const std::optional<PointRun>& runAt(std::size_t i) const { return runs_.at(i); }
+
+private:
+    std::vector<std::optional<PointRun>> runs_;  // parallel to the samples
+};
+
 // `legend`: whether the curve has a legend entry. Set before the curve is attached: turned off
 // after, the entry Qwt made on attaching stays (a legend of one "simulated" per measured set).
+// `runs`: the run of each point (parallel to pts), or empty for a marker overlay.
 QwtPlotCurve* symbolCurve(QwtPlot& plot, const QString& title, const QVector<QPointF>& pts,
                           QwtSymbol::Style shape, const QColor& c, double size, bool filled,
-                          bool legend = true, double z = 20) {
-    auto* curve = new QwtPlotCurve(title);
+                          bool legend = true, double z = 20,
+                          std::vector<std::optional<PointRun>> runs = {}) {
+    QwtPlotCurve* curve =
+        runs.empty() ? new QwtPlotCurve(title) : new RunCurve(title, std::move(runs));
     curve->setStyle(QwtPlotCurve::NoCurve);
     auto* sym = new QwtSymbol(
         shape, filled ? QBrush(c) : QBrush(Qt::white), solidPen(c, 1.5),
@@ -88,22 +103,24 @@ QwtPlotCurve* symbolCurve(QwtPlot& plot, const QString& title, const QVector<QPo
 void addExperiment(QwtPlot& plot, const PlotSpec& spec, const ExperimentSeries& s, const QColor& c,
                    int& skipped, bool& simulatedLegendShown) {
     QVector<QPointF> steady, unsteady, simulated;
+    std::vector<std::optional<PointRun>> steadyRuns, unsteadyRuns;
     for (const auto& p : s.points) {
         if (!drawable(p.x, p.y, spec)) {
             ++skipped;
             continue;
         }
         (p.unsteady ? unsteady : steady).push_back(QPointF(p.x, p.y));
+        (p.unsteady ? unsteadyRuns : steadyRuns).push_back(p.run);
         if (p.simulated) simulated.push_back(QPointF(p.x, p.y));
     }
     const auto shape = qwtShape(s.shape);
     const bool both = !steady.isEmpty() && !unsteady.isEmpty();
     if (!steady.isEmpty() || unsteady.isEmpty())
         symbolCurve(plot, both ? s.name + " (steady)" : s.name, steady, shape, c, s.symbolSize,
-                    false);
+                    false, true, 20, std::move(steadyRuns));
     if (!unsteady.isEmpty())
         symbolCurve(plot, both ? s.name + " (flutter)" : s.name, unsteady, shape, c, s.symbolSize,
-                    true);
+                    true, true, 20, std::move(unsteadyRuns));
     if (!simulated.isEmpty()) {
         symbolCurve(plot, PlotBuilder::simulatedItemTitle(), simulated, QwtSymbol::XCross,
                     QColor(90, 90, 90), s.symbolSize + 4, false, !simulatedLegendShown, 21);
@@ -309,6 +326,61 @@ void PlotBuilder::populate(QwtPlot& plot, const PlotSpec& spec) {
         padAutoscaledAxis(plot, QwtPlot::yLeft, spec, badgeLines);
     }
     plot.updateAxes();
+    plot.replot();
+}
+
+std::optional<PointHit> measuredPointAt(const QwtPlot& plot, const QPoint& canvasPos,
+                                        double tolerancePx) {
+    std::optional<PointHit> best;
+    double bestDistance = tolerancePx;
+    for (const QwtPlotItem* item : plot.itemList(QwtPlotItem::Rtti_PlotCurve)) {
+        const auto* curve = dynamic_cast<const RunCurve*>(item);
+        if (!curve || !curve->isVisible()) continue;
+        const QwtScaleMap xMap = plot.canvasMap(curve->xAxis());
+        const QwtScaleMap yMap = plot.canvasMap(curve->yAxis());
+        for (std::size_t i = 0; i < curve->dataSize(); ++i) {
+            const auto& run = curve->runAt(i);
+            if (!run) continue;
+            const QPointF p = curve->sample(i);
+            const double d = std::hypot(xMap.transform(p.x()) - canvasPos.x(),
+                                        yMap.transform(p.y()) - canvasPos.y());
+            if (d <= bestDistance) {
+                bestDistance = d;
+                best = PointHit{*run, p};
+            }
+        }
+    }
+    return best;
+}
+
+QColor highlightColor() { return QColor(255, 0, 160); }
+
+void highlightRuns(QwtPlot& plot, const QSet<qint64>& runIds) {
+    for (QwtPlotItem* item : plot.itemList(QwtPlotItem::Rtti_PlotCurve))
+        if (item->title().text() == PlotBuilder::highlightItemTitle()) delete item;
+    QVector<QPointF> rings;
+    double size = 8.0;
+    for (const QwtPlotItem* item : plot.itemList(QwtPlotItem::Rtti_PlotCurve)) {
+        const auto* curve = dynamic_cast<const RunCurve*>(item);
+        if (!curve || !curve->isVisible()) continue;
+        for (std::size_t i = 0; i < curve->dataSize(); ++i)
+            if (curve->runAt(i) && runIds.contains(curve->runAt(i)->id)) {
+                rings.push_back(curve->sample(i));
+                if (curve->symbol()) size = std::max(size, curve->symbol()->size().width() * 1.0);
+            }
+    }
+    if (!rings.isEmpty()) {
+        auto* ring = new QwtPlotCurve(PlotBuilder::highlightItemTitle());
+        ring->setStyle(QwtPlotCurve::NoCurve);
+        const int d = static_cast<int>(std::lround(size + 10));
+        ring->setSymbol(new QwtSymbol(QwtSymbol::Ellipse, QBrush(Qt::NoBrush),
+                                      solidPen(highlightColor(), 2.5), QSize(d, d)));
+        ring->setRenderHint(QwtPlotItem::RenderAntialiased, true);
+        ring->setItemAttribute(QwtPlotItem::Legend, false);
+        ring->setSamples(rings);
+        ring->setZ(25);
+        ring->attach(&plot);
+    }
     plot.replot();
 }
 

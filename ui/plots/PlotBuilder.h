@@ -6,10 +6,14 @@
 #include "ui/plots/PlotSpec.h"
 
 #include <QFont>
+#include <QPointF>
+#include <QSet>
 #include <memory>
+#include <optional>
 
 class QwtPlot;
 class QWidget;
+class QPoint;
 
 namespace flutter::ui {
 
@@ -27,7 +31,25 @@ public:
     static QString badgeItemTitle() { return QStringLiteral("provenance badges"); }
     static QString emptyItemTitle() { return QStringLiteral("empty plot notice"); }
     static QString simulatedItemTitle() { return QStringLiteral("simulated"); }
+    static QString highlightItemTitle() { return QStringLiteral("highlighted runs"); }
 };
+
+// A measured point under the mouse: the run it came from and where it is (plot coordinates).
+struct PointHit {
+    PointRun run;
+    QPointF position;
+};
+
+// The measured point nearest to canvasPos (canvas pixels) within tolerancePx, among the
+// visible symbol sets of plot whose points carry their run; nullopt when there is none.
+std::optional<PointHit> measuredPointAt(const QwtPlot& plot, const QPoint& canvasPos,
+                                        double tolerancePx = 7.0);
+
+// Rings in highlightColor() around every visible measured point of those runs (an item titled
+// highlightItemTitle(), without a legend entry); replaces the rings drawn before.
+void highlightRuns(QwtPlot& plot, const QSet<qint64>& runIds);
+// A colour no series is drawn in (the palette and the velocity scale leave it out).
+QColor highlightColor();
 
 // font with ligatures disabled, so text extracted from PDF output reads "fl", not U+FB02.
 QFont withoutLigatures(QFont font);

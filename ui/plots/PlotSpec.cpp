@@ -1,10 +1,23 @@
 #include "ui/plots/PlotSpec.h"
 
+#include "core/common/Units.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
 
 namespace flutter::ui {
+
+QString runDescription(const PointRun& run) {
+    const QString series = run.series.isEmpty() ? QString() : QString(" (%1)").arg(run.series);
+    return QString("Run %1%2: U = %3 m/s, root angle %4°, %5, %6")
+        .arg(run.number)
+        .arg(series)
+        .arg(run.velocity, 0, 'f', 2)
+        .arg(units::radToDeg(run.rootAngle), 0, 'f', 2)
+        .arg(run.status.isEmpty() ? QStringLiteral("status not recorded") : run.status)
+        .arg(run.simulated ? QStringLiteral("simulated") : QStringLiteral("measured"));
+}
 
 bool PlotSpec::hasSimulatedPoints() const {
     for (const auto& s : experiments)

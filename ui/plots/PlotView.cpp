@@ -4,7 +4,18 @@
 #include "ui/plots/PlotBuilder.h"
 #include "ui/plots/ValuePicker.h"
 
+#include <QApplication>
+#include <QClipboard>
+#include <QContextMenuEvent>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QHelpEvent>
+#include <QImage>
+#include <QMenu>
+#include <QMessageBox>
 #include <QMouseEvent>
+#include <QRegularExpression>
+#include <QToolTip>
 #include <QVBoxLayout>
 #include <qwt_legend.h>
 #include <qwt_legend_data.h>
@@ -15,6 +26,8 @@
 #include <qwt_plot_panner.h>
 #include <qwt_plot_zoomer.h>
 
+#include <algorithm>
+
 namespace flutter::ui {
 
 PlotView::PlotView(const PlotSpec& spec, QWidget* parent) : QWidget(parent), spec_(spec) {
@@ -23,14 +36,19 @@ PlotView::PlotView(const PlotSpec& spec, QWidget* parent) : QWidget(parent), spe
     plot_ = PlotBuilder::build(spec_, this).release();
     layout->addWidget(plot_);
     QWidget* canvas = plot_->canvas();
+    canvas_ = canvas;
     zoomer_ = new QwtPlotZoomer(QwtPlot::xBottom, QwtPlot::yLeft, canvas);
     zoomer_->setTrackerMode(QwtPicker::AlwaysOff);
     zoomer_->setRubberBandPen(QPen(QColor(0, 0, 0), 1.0, Qt::DashLine));
+    // The right button opens the plot's menu (Reset zoom is there); Escape still zooms out.
+    zoomer_->setMousePattern(QwtEventPattern::MouseSelect2, Qt::NoButton);
     auto* panner = new QwtPlotPanner(canvas);
     panner->setMouseButton(Qt::MiddleButton);
     auto* magnifier = new QwtPlotMagnifier(canvas);
     magnifier->setMouseButton(Qt::NoButton);  // wheel only; the right button zooms out
     picker_ = new ValuePicker(canvas);
+    canvas->installEventFilter(this);  // after the zoomer's: sees the events first, lets them on
+    canvas->setMouseTracking(true);
     makeLegendCheckable();
     rebaseZoom();
 }
@@ -40,6 +58,7 @@ PlotView::PlotView(const PlotSpec& spec, QWidget* parent) : QWidget(parent), spe
 void PlotView::makeLegendCheckable() { refreshHidden(); }
 
 bool PlotView::eventFilter(QObject* watched, QEvent* event) {
+    if (watched == canvas_) return canvasEvent(event) || QWidget::eventFilter(watched, event);
     if (event->type() == QEvent::MouseButtonRelease &&
         static_cast<QMouseEvent*>(event)->button() == Qt::LeftButton)
         if (auto* label = qobject_cast<QwtLegendLabel*>(watched)) {
@@ -48,6 +67,99 @@ bool PlotView::eventFilter(QObject* watched, QEvent* event) {
             return true;
         }
     return QWidget::eventFilter(watched, event);
+}
+
+// Hover: the run of the point under the mouse as a tooltip. A left click that did not drag a
+// rubber band selects the run of the point under it. Never consumes what the zoomer needs.
+bool PlotView::canvasEvent(QEvent* event) {
+    switch (event->type()) {
+    case QEvent::ToolTip: {
+        auto* help = static_cast<QHelpEvent*>(event);
+        const QString text = toolTipAt(help->pos());
+        if (text.isEmpty())
+            QToolTip::hideText();
+        else
+            QToolTip::showText(help->globalPos(), text, plot_->canvas());
+        return true;
+    }
+    case QEvent::MouseButtonPress: {
+        auto* mouse = static_cast<QMouseEvent*>(event);
+        if (mouse->button() == Qt::LeftButton) pressPos_ = mouse->pos();
+        return false;
+    }
+    case QEvent::MouseButtonRelease: {
+        auto* mouse = static_cast<QMouseEvent*>(event);
+        if (mouse->button() != Qt::LeftButton ||
+            (mouse->pos() - pressPos_).manhattanLength() > QApplication::startDragDistance())
+            return false;
+        if (const auto hit = measuredPointAt(*plot_, mouse->pos())) emit runClicked(hit->run.id);
+        return false;
+    }
+    default: return false;
+    }
+}
+
+QString PlotView::toolTipAt(const QPoint& canvasPos) const {
+    const auto hit = measuredPointAt(*plot_, canvasPos);
+    return hit ? runDescription(hit->run) : QString();
+}
+
+void PlotView::setHighlightedRuns(const QVector<qint64>& runIds) {
+    highlighted_ = QSet<qint64>(runIds.begin(), runIds.end());
+    highlightRuns(*plot_, highlighted_);
+}
+
+QVector<qint64> PlotView::highlightedRuns() const {
+    QVector<qint64> out(highlighted_.begin(), highlighted_.end());
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+QMenu* PlotView::createContextMenu(QWidget* parent) {
+    auto* menu = new QMenu(parent);
+    const std::pair<QString, PlotFormat> exports[] = {{tr("Export PNG…"), PlotFormat::Png},
+                                                      {tr("Export SVG…"), PlotFormat::Svg},
+                                                      {tr("Export PDF…"), PlotFormat::Pdf}};
+    for (const auto& [text, format] : exports) {
+        const PlotFormat f = format;
+        menu->addAction(text, this, [this, f] { exportInteractively(f); });
+    }
+    menu->addSeparator();
+    menu->addAction(tr("Copy image"), this, [this] { copyImage(); });
+    menu->addAction(tr("Reset zoom"), this, [this] { resetZoom(); });
+    return menu;
+}
+
+void PlotView::contextMenuEvent(QContextMenuEvent* event) {
+    QMenu* menu = createContextMenu(this);
+    menu->setAttribute(Qt::WA_DeleteOnClose);
+    menu->popup(event->globalPos());
+    event->accept();
+}
+
+void PlotView::exportInteractively(PlotFormat format) {
+    const char* suffix = format == PlotFormat::Png   ? "png"
+                         : format == PlotFormat::Svg ? "svg"
+                                                     : "pdf";
+    QString path;
+    if (chooser_) {
+        path = chooser_(format);
+    } else {
+        QString stem = spec_.title.isEmpty() ? QStringLiteral("plot") : spec_.title;
+        stem.replace(QRegularExpression("[^A-Za-z0-9._+-]+"), "_");
+        path = QFileDialog::getSaveFileName(
+            this, tr("Export plot"), QString("%1.%2").arg(stem, suffix),
+            tr("%1 image (*.%2)").arg(QString(suffix).toUpper(), suffix));
+    }
+    if (path.isEmpty()) return;
+    if (QFileInfo(path).suffix().isEmpty()) path += QString(".") + suffix;
+    QString error;
+    if (!exportTo(path, {}, &error) && !chooser_)
+        QMessageBox::warning(this, tr("Export plot"), error);
+}
+
+void PlotView::copyImage() const {
+    QApplication::clipboard()->setImage(QImage::fromData(render(PlotFormat::Png), "PNG"));
 }
 
 void PlotView::applyHidden(QwtPlot& plot, bool remove) const {
@@ -89,6 +201,7 @@ void PlotView::setCurveVisible(const QString& title, bool visible) {
     else
         hidden_.insert(title);
     refreshHidden();
+    highlightRuns(*plot_, highlighted_);  // a hidden set's points are not ringed
 }
 
 bool PlotView::isCurveVisible(const QString& title) const { return !hidden_.contains(title); }
@@ -98,13 +211,15 @@ PlotView::~PlotView() = default;
 void PlotView::setSpec(const PlotSpec& spec) {
     spec_ = spec;
     PlotBuilder::populate(*plot_, spec_);
-    refreshHidden();  // the hidden curves stay hidden after a reload
+    refreshHidden();                      // the hidden curves stay hidden after a reload
+    highlightRuns(*plot_, highlighted_);  // and the selected runs stay ringed
     rebaseZoom();
 }
 
 void PlotView::resetZoom() {
     PlotBuilder::populate(*plot_, spec_);
     refreshHidden();
+    highlightRuns(*plot_, highlighted_);
     rebaseZoom();
 }
 

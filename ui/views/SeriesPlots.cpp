@@ -78,31 +78,30 @@ struct SeriesCurves {
 // Every run but the aborted ones: its steady tip deflection and twist on its velocity line
 // (0.5 m/s bins), flutter onsets (U-g), frequencies (U-f), the runs on the boundary plot, and
 // the LCO quantities (the total tip angle is root angle + mean tip twist, thesis §5).
-void addMeasuredRuns(SeriesCurves& d, const std::vector<lab::WindTunnelRun>& runs) {
+void addMeasuredRuns(SeriesCurves& d, const std::vector<lab::WindTunnelRun>& runs,
+                     const QString& series) {
     for (const auto& r : runs) {
         if (r.status == lab::RunStatus::Aborted) continue;
+        const PointRun run{r.id,        r.sequence, r.velocity, r.rootAngle, q(toString(r.status)),
+                           r.simulated, series};
+        const bool fl = r.flutterObserved, sim = r.simulated;
         const double bin = velocityBin(r.velocity);
         auto& dl = d.deflectionLines[bin];
         auto& tl = d.twistLines[bin];
         dl.velocity = tl.velocity = bin;
         if (r.tipDeflectionMean)
-            dl.measured.push_back(
-                {r.rootAngle, *r.tipDeflectionMean, r.flutterObserved, r.simulated});
-        if (r.tipTwistMean)
-            tl.measured.push_back({r.rootAngle, *r.tipTwistMean, r.flutterObserved, r.simulated});
-        if (r.flutterObserved)
-            d.flutterAtZero.points.push_back({r.velocity, 0.0, true, r.simulated});
-        if (r.frequency)
-            d.freq.points.push_back({r.velocity, *r.frequency, r.flutterObserved, r.simulated});
-        d.boundary.points.push_back({r.rootAngle, r.velocity, r.flutterObserved, r.simulated});
+            dl.measured.push_back({r.rootAngle, *r.tipDeflectionMean, fl, sim, run});
+        if (r.tipTwistMean) tl.measured.push_back({r.rootAngle, *r.tipTwistMean, fl, sim, run});
+        if (r.flutterObserved) d.flutterAtZero.points.push_back({r.velocity, 0.0, true, sim, run});
+        if (r.frequency) d.freq.points.push_back({r.velocity, *r.frequency, fl, sim, run});
+        d.boundary.points.push_back({r.rootAngle, r.velocity, fl, sim, run});
         const std::optional<double> lcoValues[4] = {
             r.tipDeflectionMean,
             r.tipTwistMean ? std::optional<double>(r.rootAngle + *r.tipTwistMean) : std::nullopt,
             r.tipDeflectionAmplitude, r.tipTwistAmplitude};
         for (int k = 0; k < 4; ++k)
             if (lcoValues[k])
-                d.lcoRuns[k].points.push_back(
-                    {r.velocity, *lcoValues[k], r.flutterObserved, r.simulated});
+                d.lcoRuns[k].points.push_back({r.velocity, *lcoValues[k], fl, sim, run});
     }
 }
 
@@ -216,7 +215,7 @@ SeriesPlots seriesPlots(db::Database& d, std::int64_t seriesId, const SeriesPred
     SeriesCurves curves;
     curves.vg.badges = curves.vf.badges = curves.fb.badges = badges;
     for (auto& l : curves.lco) l.badges = badges;
-    addMeasuredRuns(curves, runs);
+    addMeasuredRuns(curves, runs, q(series->name));
     if (pred) {
         addSteadyAndFlutterPrediction(curves, *pred);
         addLcoPrediction(curves, *pred, series->kind);

@@ -1,6 +1,7 @@
 // Reports composed from a database built through the repositories (ReportTestDatabase).
 #include "ui/report/ReportComposer.h"
 #include "db/Database.h"
+#include "ui/plots/PlotBuilder.h"
 #include "ui/report/Comparison.h"
 #include "ui/report/ReportCsv.h"
 #include "ui/report/ReportHtml.h"
@@ -13,8 +14,11 @@
 #include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QTextDocument>
+#include <algorithm>
 #include <gtest/gtest.h>
+#include <limits>
 #include <memory>
+#include <qwt_plot.h>
 
 using namespace flutter;
 using namespace flutter::ui;
@@ -261,4 +265,41 @@ TEST_F(ReportComposer, ProgressAdvancesAndErrorsNameTheSelection) {
         [](double, const std::string&) { return false; }, nullptr, &error));
     EXPECT_TRUE(error.contains("cancelled"));
     EXPECT_FALSE(QFile::exists(path("c.pdf")));
+}
+
+// Every plot of a series report, built as the screen and the paper build it, shows every
+// measured point and the prediction over the measured range: the axis intervals are checked
+// against the spec's own points (the flutter boundary's predicted point at the series' root
+// angle lay above the axis before).
+TEST_F(ReportComposer, PlotAxesHoldEveryMeasuredPointAndThePredictionOverTheMeasuredRange) {
+    const auto doc = compose(ReportScope::Series, "P-0290 root 2 deg");
+    bool boundaryChecked = false;
+    for (const auto* p : doc.plots()) {
+        const PlotSpec& spec = p->spec;
+        auto plot = PlotBuilder::build(spec);
+        const QwtInterval xi = plot->axisInterval(QwtPlot::xBottom);
+        const QwtInterval yi = plot->axisInterval(QwtPlot::yLeft);
+        double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+        for (const auto& e : spec.experiments)
+            for (const auto& pt : e.points) {
+                EXPECT_TRUE(xi.contains(pt.x) && yi.contains(pt.y))
+                    << spec.title.toStdString() << ": measured (" << pt.x << ", " << pt.y << ")";
+                lo = std::min(lo, pt.x), hi = std::max(hi, pt.x);
+            }
+        int predicted = 0;
+        for (const auto& s : spec.predictions)
+            for (const auto& part : s.parts)
+                for (const auto& pt : part) {
+                    if (lo <= hi && (pt.x < lo || pt.x > hi)) continue;
+                    ++predicted;
+                    EXPECT_TRUE(xi.contains(pt.x) && yi.contains(pt.y))
+                        << spec.title.toStdString() << ": " << s.name.toStdString() << " (" << pt.x
+                        << ", " << pt.y << ")";
+                }
+        if (spec.title.startsWith("Flutter boundary")) {
+            EXPECT_GE(predicted, 1) << "the boundary has a prediction at the runs' root angle";
+            boundaryChecked = true;
+        }
+    }
+    EXPECT_TRUE(boundaryChecked);
 }
