@@ -348,7 +348,14 @@ void addCalibrations(ReportDocument& doc, Composition& k) {
             k.notes.add("Simulated data: calibration version " + std::to_string(cal.id) + " (" +
                         lab::toString(cal.channel) + ") is simulated, not measured");
         }
-    reportsections::addCalibrationSection(doc, cals, k.allRuns);
+    // The output unit of each version is that of the static test it was fitted to.
+    std::map<std::int64_t, QString> units;
+    db::StaticTestRepository tests(k.c);
+    for (const auto& cal : cals)
+        if (cal.staticTestId)
+            if (const auto t = tests.find(cal.staticTestId))
+                units[cal.id] = QString::fromStdString(lab::toString(t->outputUnit));
+    reportsections::addCalibrationSection(doc, cals, k.allRuns, calRepo.forSpecimen(k.code), units);
 }
 
 // The title block's "Data" (what is simulated) and "Model options", before its date.

@@ -2,9 +2,11 @@
 
 #include "core/common/Units.h"
 #include "core/structure/ModeShape.h"
+#include "ui/plots/CalibrationPlots.h"
 #include "ui/plots/PlotKinds.h"
 #include "ui/report/Comparison.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace flutter::ui::reportsections {
@@ -283,8 +285,48 @@ void addRunsSection(ReportDocument& doc, const QString& series,
     s.table(t);
 }
 
+namespace {
+
+// The newest given version of each specimen channel, plotted over its earlier versions.
+void addCalibrationPlots(ReportSection& s, const std::vector<lab::Calibration>& cals,
+                         const std::vector<lab::Calibration>& history,
+                         const std::map<std::int64_t, QString>& outputUnits) {
+    std::vector<const lab::Calibration*> newest;
+    for (const auto& c : cals) {
+        auto same = std::find_if(newest.begin(), newest.end(), [&](const lab::Calibration* n) {
+            return n->specimenCode == c.specimenCode && n->channel == c.channel;
+        });
+        if (same == newest.end())
+            newest.push_back(&c);
+        else if (c.id > (*same)->id)
+            *same = &c;
+    }
+    for (const lab::Calibration* c : newest) {
+        std::vector<lab::Calibration> all = history;
+        all.insert(all.end(), cals.begin(), cals.end());  // earlier ones given, if not in history
+        std::sort(all.begin(), all.end(), [](auto& a, auto& b) { return a.id < b.id; });
+        all.erase(
+            std::unique(all.begin(), all.end(), [](auto& a, auto& b) { return a.id == b.id; }),
+            all.end());
+        const auto it = outputUnits.find(c->id);
+        const auto data =
+            calibrationPlotData(*c, all, it == outputUnits.end() ? "output unit" : it->second);
+        s.plot(calibrationPlot(data),
+               QString("Calibration of the %1 bridge, version %2: the points it was fitted to, "
+                       "the fitted line with its 95 % confidence band (dashed), earlier versions "
+                       "dotted, flagged outliers as filled diamonds.")
+                   .arg(q(lab::toString(c->channel)))
+                   .arg(c->id));
+        s.paragraph(calibrationStatistics(data).join("; ") + ".");
+    }
+}
+
+}  // namespace
+
 void addCalibrationSection(ReportDocument& doc, const std::vector<lab::Calibration>& cals,
-                           const std::vector<lab::WindTunnelRun>& runs) {
+                           const std::vector<lab::WindTunnelRun>& runs,
+                           const std::vector<lab::Calibration>& history,
+                           const std::map<std::int64_t, QString>& outputUnits) {
     auto& s = doc.addSection("Calibration versions");
     ReportTable t{"Calibration versions used",
                   {"Version", "Channel", "Slope", "Intercept", "R²", "Points", "Date", "Status",
@@ -305,6 +347,7 @@ void addCalibrationSection(ReportDocument& doc, const std::vector<lab::Calibrati
              QString::number(used)});
     }
     s.table(t);
+    addCalibrationPlots(s, cals, history, outputUnits);
 }
 
 }  // namespace flutter::ui::reportsections

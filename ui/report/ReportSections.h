@@ -9,6 +9,7 @@
 #include "core/structure/StructuralModel.h"
 #include "ui/report/ReportDocument.h"
 
+#include <map>
 #include <vector>
 
 namespace flutter::ui::reportsections {
@@ -35,8 +36,13 @@ void addAeroelasticSections(ReportDocument& doc, const QString& series,
 void addRunsSection(ReportDocument& doc, const QString& series,
                     const std::vector<lab::WindTunnelRun>& runs);
 
-// Calibration versions (all given), with the number of the runs that used each.
+// Calibration versions (all given), with the number of the runs that used each, and for the
+// newest given version of each specimen channel its plot (CalibrationPlots.h: points, fitted
+// line and confidence band, the earlier versions found in `history` overlaid) and statistics.
+// outputUnits: the bridge output unit of a version, by id ("output unit" when absent).
 void addCalibrationSection(ReportDocument& doc, const std::vector<lab::Calibration>& calibrations,
-                           const std::vector<lab::WindTunnelRun>& runs);
+                           const std::vector<lab::WindTunnelRun>& runs,
+                           const std::vector<lab::Calibration>& history = {},
+                           const std::map<std::int64_t, QString>& outputUnits = {});
 
 }  // namespace flutter::ui::reportsections

@@ -303,3 +303,38 @@ TEST_F(ReportComposer, PlotAxesHoldEveryMeasuredPointAndThePredictionOverTheMeas
     }
     EXPECT_TRUE(boundaryChecked);
 }
+
+// The calibration section draws the version it lists with its fitted line: the stored line is
+// deflection = 0.01 m per output unit, so the line reads output = w / 0.01 over the stored
+// loads; its statistics follow as a paragraph, and the PDF shows the plot.
+TEST_F(ReportComposer, CalibrationSectionPlotsTheVersionWithItsFittedLine) {
+    const auto doc = compose(ReportScope::Specimen, "P-0290");
+    const ReportSection* section = nullptr;
+    for (const auto& s : doc.sections)
+        if (s.heading == "Calibration versions") section = &s;
+    ASSERT_NE(section, nullptr);
+    const ReportPlot* plot = nullptr;
+    const ReportParagraph* stats = nullptr;
+    for (const auto& b : section->blocks) {
+        if (const auto* p = std::get_if<ReportPlot>(&b)) plot = p;
+        if (const auto* t = std::get_if<ReportParagraph>(&b); t && t->text.startsWith("R² ="))
+            stats = t;
+    }
+    ASSERT_NE(plot, nullptr);
+    EXPECT_TRUE(plot->spec.title.startsWith("P-0290 bending calibration, version "))
+        << plot->spec.title.toStdString();
+    EXPECT_EQ(plot->spec.x.label(), "Tip deflection [mm]");
+    const PredictionSeries* line = nullptr;
+    for (const auto& p : plot->spec.predictions)
+        if (p.name == "fitted line") line = &p;
+    ASSERT_NE(line, nullptr);
+    EXPECT_NEAR(line->parts[0].front().x, 0.0, 1e-12);
+    EXPECT_NEAR(line->parts[0].back().x, 20.0, 1e-9);  // mm
+    EXPECT_NEAR(line->parts[0].back().y, 0.02 / 0.01, 1e-9);
+    ASSERT_NE(stats, nullptr);
+    EXPECT_TRUE(stats->text.startsWith("R² = 1.000000; slope = 0.1 ± 0 "))
+        << stats->text.toStdString();
+    const QString pdf =
+        write(ReportScope::Specimen, "P-0290", ReportFormat::Pdf, path("cal.pdf")).value(0);
+    EXPECT_TRUE(test::pdfText(pdf).contains("P-0290 bending calibration, version"));
+}
