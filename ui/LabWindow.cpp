@@ -7,6 +7,7 @@
 #include "db/SeriesRepository.h"
 #include "db/SpecimenRepository.h"
 #include "db/StaticTestRepository.h"
+#include "db/TimeHistoryRepository.h"
 #include "db/VibrationRepository.h"
 #include "ui/analysis/AnalysisRunner.h"
 #include "ui/analysis/ReportExportJob.h"
@@ -14,10 +15,12 @@
 #include "ui/data/SnapshotLoader.h"
 #include "ui/editors/Editors.h"
 #include "ui/plots/PlotView.h"
+#include "ui/views/CalibrationView.h"
 #include "ui/views/CorrelationPlots.h"
 #include "ui/views/EntityPredictions.h"
 #include "ui/views/ReportExportPanel.h"
 #include "ui/views/SeriesView.h"
+#include "ui/views/TimeHistoryView.h"
 
 #include "flutterlab/Version.h"
 
@@ -682,9 +685,18 @@ QWidget* LabWindow::openEntity(NodeKind kind, qint64 id) {
             return view;
         }
         case NodeKind::TestSeries: return openSeries(id);
-        case NodeKind::Run: {
+        case NodeKind::Calibration:
+            return openTab(tr("Calibration version %1").arg(id),
+                           [&] { return new CalibrationView(d, id); });
+        case NodeKind::Run: {  // its series, and its stored time history when it has one
             const QModelIndex run = projectModel().find(NodeKind::Run, id);
-            return run.isValid() ? openSeries(ProjectTreeModel::id(run.parent())) : nullptr;
+            QWidget* series =
+                run.isValid() ? openSeries(ProjectTreeModel::id(run.parent())) : nullptr;
+            if (!run.isValid() || db::TimeHistoryRepository(d.connection()).channels(id).empty())
+                return series;
+            return openTab(
+                tr("Time history of %1").arg(run.data(ProjectTreeModel::NameRole).toString()),
+                [&] { return new TimeHistoryView(d, id); });
         }
         default: return nullptr;
         }

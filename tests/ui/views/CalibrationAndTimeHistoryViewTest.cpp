@@ -7,6 +7,8 @@
 #include "db/RunRepository.h"
 #include "db/SeriesRepository.h"
 #include "db/TimeHistoryRepository.h"
+#include "ui/analysis/AnalysisRunner.h"
+#include "ui/data/DatabaseSession.h"
 #include "ui/plots/PlotView.h"
 #include "ui/support/LabFixture.h"
 #include "ui/views/CalibrationView.h"
@@ -112,4 +114,33 @@ TEST(TimeHistoryView, MarksTheStoredReductionAndSaysWhenThereIsNoHistory) {
         EXPECT_TRUE(empty.summaryText().endsWith("has no stored time history: nothing to plot."))
             << empty.summaryText().toStdString();
     }
+}
+
+namespace {
+class TreeOpensViews : public test::LabFixture {};
+}  // namespace
+
+// Double-clicking a calibration version in the tree opens its view; a run with a stored time
+// history opens its series and its time-history view.
+TEST_F(TreeOpensViews, CalibrationVersionAndRunTimeHistory) {
+    auto& d = window().session().database();
+    const auto cals = db::CalibrationRepository(d.connection()).all();
+    ASSERT_FALSE(cals.empty());
+    auto* cal =
+        qobject_cast<CalibrationView*>(window().openEntity(NodeKind::Calibration, cals[0].id));
+    ASSERT_NE(cal, nullptr);
+    EXPECT_EQ(measuredPoints(cal->linePlot().spec()), cals[0].points.size());
+    db::TimeHistoryRepository histories(d.connection());
+    for (const auto& series : db::SeriesRepository(d.connection()).all())
+        for (const auto& r : db::RunRepository(d.connection()).forSeries(series.id))
+            if (!histories.channels(r.id).empty()) {
+                auto* view =
+                    qobject_cast<TimeHistoryView*>(window().openEntity(NodeKind::Run, r.id));
+                ASSERT_NE(view, nullptr);
+                EXPECT_FALSE(view->plots().empty());
+                window().runner().cancel();
+                window().runner().waitForIdle();
+                return;
+            }
+    FAIL() << "the demo campaign stores its runs' records";
 }
