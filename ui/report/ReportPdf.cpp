@@ -5,6 +5,7 @@
 #include "ui/plots/PlotBuilder.h"
 #include "ui/report/PdfDeterminism.h"
 #include "ui/report/PlotTextObject.h"
+#include "ui/report/VisibleText.h"
 
 #include <QAbstractTextDocumentLayout>
 #include <QBuffer>
@@ -292,7 +293,8 @@ void keepHeadingsWithNext(QTextDocument& text, const std::vector<int>& headings,
 
 }  // namespace
 
-QByteArray renderReportPdf(const ReportDocument& doc, const ReportPdfOptions& o) {
+QByteArray renderReportPdf(const ReportDocument& source, const ReportPdfOptions& o) {
+    const ReportDocument doc = withVisibleText(source);  // no glyph the font lacks is dropped
     QByteArray bytes;
     QBuffer buffer(&bytes);
     buffer.open(QIODevice::WriteOnly);

@@ -2,7 +2,8 @@
 // PDF of a report: QPdfWriter + QTextDocument laid out on A4 pages, plots drawn as
 // vector graphics by QwtPlotRenderer (through PlotTextObject), text selectable, "page i of n"
 // footers. Deterministic: the PDF's creation date is the one given (default 2000-01-01), never
-// the clock, so the same document gives the same bytes.
+// the clock, so the same document gives the same bytes. A character DejaVu Sans lacks (an
+// emoji) is written as its code point, "[U+1F600]" (VisibleText.h), never dropped.
 #include "ui/report/ReportDocument.h"
 
 #include <QByteArray>
