@@ -53,6 +53,10 @@ struct SeriesPlots {
 SeriesPlots seriesPlots(db::Database& d, std::int64_t seriesId, const SeriesPrediction* prediction,
                         const QString& predictionState);
 
+// Several series (of one or several specimens) in one set of plots, kind by kind
+// (PlotOverlay.h): each series' runs and its own prediction, named by the label given.
+SeriesPlots overlaySeriesPlots(const std::vector<std::pair<QString, SeriesPlots>>& series);
+
 // The inputs of a series' prediction: velocity lines from its runs (0.5 m/s bins; 15 m/s
 // when there is none yet), root angles 0..max(10°, largest run angle) by 1°.
 SeriesAnalysisInputs seriesAnalysisInputs(db::Database& d, std::int64_t seriesId);

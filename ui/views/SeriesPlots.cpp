@@ -8,6 +8,7 @@
 #include "db/SpecimenJson.h"
 #include "db/SpecimenRepository.h"
 #include "ui/common/Provenance.h"
+#include "ui/plots/PlotOverlay.h"
 #include "ui/views/EntityPredictions.h"
 
 #include <algorithm>
@@ -221,6 +222,31 @@ SeriesPlots seriesPlots(db::Database& d, std::int64_t seriesId, const SeriesPred
         addLcoPrediction(curves, *pred, series->kind);
     }
     return buildPlots(curves, q(series->name), badges);
+}
+
+SeriesPlots overlaySeriesPlots(const std::vector<std::pair<QString, SeriesPlots>>& series) {
+    QStringList labels;
+    for (const auto& entry : series) labels << entry.first;
+    // "P-0290 root 2 deg: flutter boundary" -> "P-0290 root 2 deg, P+1520 root 2 deg: flutter
+    // boundary": every series' name, the kind once.
+    auto overlay = [&](auto member) {
+        std::vector<OverlayPart> parts;
+        for (const auto& [label, plots] : series) parts.push_back({label, member(plots)});
+        if (parts.empty()) return overlayPlot(parts);
+        const QString first = parts.front().spec.title, prefix = labels.front() + ": ";
+        return overlayPlot(parts, first.startsWith(prefix)
+                                      ? labels.join(", ") + ": " + first.mid(prefix.size())
+                                      : first);
+    };
+    SeriesPlots out;
+    out.steadyDeflection = overlay([](const SeriesPlots& p) { return p.steadyDeflection; });
+    out.steadyTwist = overlay([](const SeriesPlots& p) { return p.steadyTwist; });
+    out.vg = overlay([](const SeriesPlots& p) { return p.vg; });
+    out.vf = overlay([](const SeriesPlots& p) { return p.vf; });
+    out.flutterBoundary = overlay([](const SeriesPlots& p) { return p.flutterBoundary; });
+    for (int k = 0; k < 4; ++k)
+        out.lco[k] = overlay([k](const SeriesPlots& p) { return p.lco[k]; });
+    return out;
 }
 
 }  // namespace flutter::ui
