@@ -187,6 +187,15 @@ PlotSpec calibrationResidualPlot(const CalibrationPlotData& d) {
     zero.width = 1.0;
     zero.parts = {{{lo, 0.0}, {hi, 0.0}}};
     spec.predictions.push_back(zero);
+    // The scatter the fit expects: ±3 s (the flags use the studentised residual, which also
+    // weighs each point's leverage; a point far outside these lines is the one to look at).
+    PredictionSeries band;
+    const double s3 = 3.0 * a->fit.residualSE;
+    band.name = "±3 s (residual standard error)";
+    band.style = LineStyle::Dotted;
+    band.color = paletteColor(0);
+    band.parts = {{{lo, s3}, {hi, s3}}, {{lo, -s3}, {hi, -s3}}};
+    spec.predictions.push_back(band);
     return spec;
 }
 

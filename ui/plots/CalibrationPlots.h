@@ -63,8 +63,8 @@ analyseCalibration(const CalibrationVersion& v, double flagThreshold, QString* r
 // Points (hollow), flagged points (filled diamonds), fitted line (solid), confidence band
 // (dashed), earlier versions (dotted, their stored lines inverted to output = (x - c) / m).
 PlotSpec calibrationPlot(const CalibrationPlotData& data);
-// Residuals y_i - y_hat(x_i) [output unit] against the output y_i, the zero line, and the
-// flagged points.
+// Residuals y_i - y_hat(x_i) [output unit] against the output y_i, the zero line, ±3 s
+// (dotted), and the flagged points.
 PlotSpec calibrationResidualPlot(const CalibrationPlotData& data);
 // "R² = 0.999870", "slope = … ± … V per mm (standard error)", "intercept = … ± … V (standard
 // error)", "residual standard error s = … V, n = 8", "flagged (|t| > 3): none".

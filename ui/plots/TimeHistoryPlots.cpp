@@ -37,14 +37,21 @@ void addReductionMarks(PlotSpec& spec, const signal::TimeHistory& h, const signa
     if (!(r.frequencyHz > 0)) return;
     sine.name = QString("fitted sine, f = %1 Hz").arg(r.frequencyHz, 0, 'f', 3);
     sine.color = paletteColor(1);
+    sine.style = LineStyle::Dashed;  // over the record it fits: the record shows between dashes
     sine.width = 1.0;
     const double omega = units::hzToRadPerS(r.frequencyHz);
+    auto wave = [&](std::size_t i) {  // the phase is at sample 0
+        return c.amplitude * std::sin(omega * static_cast<double>(i) / h.sampleRateHz + c.phaseRad);
+    };
+    // The sine's own offset, the least-squares one given R, f and phi: the mean of the record
+    // less the wave. (The record mean differs from it by the part of a cycle left over.)
+    const auto& y = h.channels[static_cast<std::size_t>(h.channelIndex(c.name))].samples;
+    double offset = 0;
+    for (std::size_t i = 0; i < h.frames(); ++i) offset += y[i] - wave(i);
+    offset /= static_cast<double>(h.frames());
     std::vector<XY> pts;
     pts.reserve(h.frames());
-    for (std::size_t i = 0; i < h.frames(); ++i) {
-        const double t = static_cast<double>(i) / h.sampleRateHz;  // phase is at sample 0
-        pts.push_back({h.timeOf(i), c.mean + c.amplitude * std::sin(omega * t + c.phaseRad)});
-    }
+    for (std::size_t i = 0; i < h.frames(); ++i) pts.push_back({h.timeOf(i), offset + wave(i)});
     sine.parts = {pts};
     spec.predictions.push_back(sine);
 }

@@ -2,8 +2,8 @@
 // The stored time history of a wind-tunnel run, one plot per channel (bending and torsion
 // bridge outputs in their recorded unit against time), with what the run's reduction
 // (core/signal/Reduction.h) read from it marked: the record mean (dashed), mean ± amplitude
-// (dotted) and the fitted sine y = mean + R sin(2π f (t − t0) + φ) at the common frequency f
-// (solid, thin), its f and R in the legend. PlotSpec factories: screen, exports and report
+// (dotted) and the fitted sine y = C + R sin(2π f (t − t0) + φ) at the common frequency f
+// (dashed, thin; C its least-squares offset given R, f, φ), its f and R in the legend. PlotSpec factories: screen, exports and report
 // draw the same plots.
 #include "core/signal/Reduction.h"
 #include "core/signal/TimeHistory.h"

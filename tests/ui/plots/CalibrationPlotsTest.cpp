@@ -96,6 +96,11 @@ TEST(CalibrationPlots, ResidualsAreTheDeviationsFromTheLineAgainstTheOutput) {
         EXPECT_NEAR(pts->points[i].y, kE[i] * kD, 1e-12);
     }
     ASSERT_NE(prediction(spec, "fitted line (zero residual)"), nullptr);
+    const auto* band = prediction(spec, "±3 s (residual standard error)");
+    ASSERT_TRUE(band && band->parts.size() == 2);
+    const double s = kD * std::sqrt(10.0 / 3.0);  // SSE = 10 d^2 over n - 2 = 3
+    EXPECT_NEAR(band->parts[0][0].y, 3 * s, 1e-15);
+    EXPECT_NEAR(band->parts[1][1].y, -3 * s, 1e-15);
 }
 
 TEST(CalibrationPlots, GrossOutlierIsFlaggedAndEarlierVersionsAreOverlaid) {

@@ -17,11 +17,11 @@ struct Sine {
 };
 const Sine kBending{0.5, 0.2, 0.3}, kTorsion{-0.1, 0.05, 1.1};  // mV/V, rad
 
-signal::TimeHistory record() {
+signal::TimeHistory record(int frames = 2000) {
     signal::TimeHistory h;
     h.sampleRateHz = kRate;
     h.channels = {{"bending", "mV/V", {}}, {"torsion", "mV/V", {}}};
-    for (int i = 0; i < 2000; ++i) {
+    for (int i = 0; i < frames; ++i) {
         const double t = i / kRate, w = units::hzToRadPerS(kF);
         h.channels[0].samples.push_back(kBending.mean +
                                         kBending.amplitude * std::sin(w * t + kBending.phase));
@@ -74,6 +74,27 @@ TEST(TimeHistoryPlots, MarksAreTheMeanAmplitudeAndFrequencyOfTheRecord) {
             worst = std::max(worst, std::abs(sine->parts[0][i].y - rec->parts[0][i].y));
         EXPECT_LT(worst, 1e-5 * s.amplitude);
     }
+}
+
+// A record of 25.5 cycles: its mean is off the sine's centre by the half cycle left over, and
+// the drawn sine still lies on the samples (it has its own offset).
+TEST(TimeHistoryPlots, FittedSineLiesOnARecordOfPartCycles) {
+    TimeHistoryPlotData d;
+    d.history = record(2040);
+    d.reduction = reduceForDisplay(d.history);
+    ASSERT_TRUE(d.reduction.has_value());
+    const PlotSpec p = timeHistoryPlots(d).at(0);
+    const auto* rec = startingWith(p, "recorded ");
+    const auto* sine = startingWith(p, "fitted sine, f = ");
+    ASSERT_TRUE(rec && sine);
+    // Mean of the 0.5 cycle left over: R (cos(phi) - cos(phi + pi)) / (omega T).
+    const double w = units::hzToRadPerS(kF), T = 2040 / kRate;
+    EXPECT_NEAR(startingWith(p, "record mean")->parts[0][0].y - kBending.mean,
+                kBending.amplitude * 2 * std::cos(kBending.phase) / (w * T), 1e-4);
+    double worst = 0;
+    for (std::size_t i = 0; i < rec->parts[0].size(); ++i)
+        worst = std::max(worst, std::abs(sine->parts[0][i].y - rec->parts[0][i].y));
+    EXPECT_LT(worst, 1e-5 * kBending.amplitude);
 }
 
 TEST(TimeHistoryPlots, AnUnreducibleRecordIsDrawnAndSaysWhy) {

@@ -1,6 +1,9 @@
 #include "ui/support/SamplePlots.h"
 
 #include "core/common/Units.h"
+#include "ui/plots/CalibrationPlots.h"
+#include "ui/plots/PlotOverlay.h"
+#include "ui/plots/TimeHistoryPlots.h"
 
 #include <cmath>
 
@@ -186,6 +189,56 @@ void addSampleLco(std::vector<std::pair<QString, PlotSpec>>& out) {
 
 }  // namespace
 
+// A bending calibration with a flagged point over an earlier version, its residuals; a run's
+// record (bending and torsion sines with noise-free drift-free samples) with the reduction's
+// marks; two series' flutter boundaries overlaid.
+void addSampleViews(std::vector<std::pair<QString, PlotSpec>>& out) {
+    CalibrationPlotData cal;
+    cal.outputUnit = "mV/V";
+    cal.version.id = 5;
+    cal.version.date = "2024-05-02";
+    for (int i = 0; i < 15; ++i) {
+        const double w = 0.0012 * i;  // m
+        const double out0 = 0.05 + 30.0 * w + (i % 3 - 1) * 0.004 + (i == 9 ? 0.06 : 0.0);
+        cal.version.points.push_back({out0, w});
+    }
+    CalibrationVersion old;
+    old.id = 2;
+    old.date = "2024-03-11";
+    old.slope = 1.0 / 31.5;
+    old.intercept = -0.04 / 31.5;
+    cal.previous.push_back(old);
+    out.emplace_back("calibration_version", calibrationPlot(cal));
+    out.emplace_back("calibration_residuals", calibrationResidualPlot(cal));
+
+    TimeHistoryPlotData th;
+    th.title = "Run 6 (sample)";
+    th.history.sampleRateHz = 250;
+    th.history.channels = {{"bending", "mV/V", {}}, {"torsion", "mV/V", {}}};
+    for (int i = 0; i < 250; ++i) {
+        const double t = i / 250.0, w = units::hzToRadPerS(9.5);
+        th.history.channels[0].samples.push_back(0.8 + 0.15 * std::sin(w * t + 0.4));
+        th.history.channels[1].samples.push_back(-0.2 + 0.06 * std::sin(w * t + 1.6));
+    }
+    th.reduction = reduceForDisplay(th.history);
+    const auto histories = timeHistoryPlots(th);
+    out.emplace_back("time_history_bending", histories.at(0));
+    out.emplace_back("time_history_torsion", histories.at(1));
+
+    PlotSpec boundary;
+    for (const auto& [stem, spec] : out)
+        if (stem == "fig20_flutter_boundary") boundary = spec;
+    PlotSpec other = boundary;  // a stiffer laminate: everything 12 % faster
+    for (auto& e : other.experiments)
+        for (auto& p : e.points) p.y *= 1.12;
+    for (auto& pr : other.predictions)
+        for (auto& part : pr.parts)
+            for (auto& p : part) p.y *= 1.12;
+    out.emplace_back("overlay_flutter_boundaries",
+                     overlayPlot({{"P-0290", boundary}, {"P+1520", other}},
+                                 "Flutter boundaries: P-0290 and P+1520 (sample)"));
+}
+
 std::vector<std::pair<QString, PlotSpec>> samplePlotKinds() {
     std::vector<std::pair<QString, PlotSpec>> out;
     out.emplace_back("fig14_load_deflection", sampleLoadDeflection());
@@ -196,6 +249,7 @@ std::vector<std::pair<QString, PlotSpec>> samplePlotKinds() {
     addSampleUgUf(out);
     addSampleFlutterBoundary(out);
     addSampleLco(out);
+    addSampleViews(out);
     return out;
 }
 
