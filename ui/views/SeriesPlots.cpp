@@ -166,6 +166,29 @@ std::vector<VelocityLine> nonEmptyLines(const std::map<double, VelocityLine>& m)
     return v;
 }
 
+// A plot whose runs all lie at one abscissa (the quantity the series holds constant: the
+// velocity of a constant-velocity series on an LCO plot, the root angle of a constant-root-angle
+// series on the boundary) and that has no prediction is a vertical stripe: one line says so.
+void noteIfStripe(PlotSpec& spec) {
+    if (!spec.predictions.empty()) return;
+    std::optional<double> x;
+    int n = 0;
+    for (const auto& e : spec.experiments)
+        for (const auto& p : e.points) {
+            if (x && std::abs(p.x - *x) > 1e-9 * std::max(1.0, std::abs(*x))) return;
+            x = p.x;
+            ++n;
+        }
+    if (n < 2) return;
+    spec.experiments.clear();
+    spec.emptyText = QString("All %1 runs at %2 = %3 %4: nothing to plot against it (the series "
+                             "holds it constant).")
+                         .arg(n)
+                         .arg(spec.x.title.toLower())
+                         .arg(*x, 0, 'g', 4)
+                         .arg(spec.x.unit);
+}
+
 SeriesPlots buildPlots(SeriesCurves& d, const QString& name, const QStringList& badges) {
     if (!d.flutterAtZero.points.empty()) d.vg.measured.push_back(d.flutterAtZero);
     if (!d.freq.points.empty()) d.vf.measured.push_back(d.freq);
@@ -221,7 +244,16 @@ SeriesPlots seriesPlots(db::Database& d, std::int64_t seriesId, const SeriesPred
         addSteadyAndFlutterPrediction(curves, *pred);
         addLcoPrediction(curves, *pred, series->kind);
     }
-    return buildPlots(curves, q(series->name), badges);
+    SeriesPlots out = buildPlots(curves, q(series->name), badges);
+    // Only once the prediction is in (or, for the LCO of a series that is not at a constant
+    // root angle, never comes): a stripe while computing may still get its curves.
+    if (pred)
+        for (PlotSpec* p :
+             {&out.steadyDeflection, &out.steadyTwist, &out.vg, &out.vf, &out.flutterBoundary})
+            noteIfStripe(*p);
+    for (auto& l : out.lco)
+        if (pred || series->kind != lab::SeriesKind::ConstantRootAngle) noteIfStripe(l);
+    return out;
 }
 
 SeriesPlots overlaySeriesPlots(const std::vector<std::pair<QString, SeriesPlots>>& series) {
