@@ -40,12 +40,12 @@ PlotView::PlotView(const PlotSpec& spec, QWidget* parent) : QWidget(parent), spe
     zoomer_ = new QwtPlotZoomer(QwtPlot::xBottom, QwtPlot::yLeft, canvas);
     zoomer_->setTrackerMode(QwtPicker::AlwaysOff);
     zoomer_->setRubberBandPen(QPen(QColor(0, 0, 0), 1.0, Qt::DashLine));
-    // The right button opens the plot's menu (Reset zoom is there); Escape still zooms out.
+    // The right button opens the plot's menu (Reset zoom is there); Escape still resets the zoom.
     zoomer_->setMousePattern(QwtEventPattern::MouseSelect2, Qt::NoButton);
     auto* panner = new QwtPlotPanner(canvas);
     panner->setMouseButton(Qt::MiddleButton);
     auto* magnifier = new QwtPlotMagnifier(canvas);
-    magnifier->setMouseButton(Qt::NoButton);  // wheel only; the right button zooms out
+    magnifier->setMouseButton(Qt::NoButton);  // wheel only; the right button opens the menu
     picker_ = new ValuePicker(canvas);
     canvas->installEventFilter(this);  // after the zoomer's: sees the events first, lets them on
     canvas->setMouseTracking(true);

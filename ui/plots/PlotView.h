@@ -1,9 +1,9 @@
 #pragma once
 // On-screen plot: the QwtPlot made by PlotBuilder plus interaction (zoom with the left mouse
-// button, Escape to zoom out, pan with the middle button, wheel to magnify, a picker showing
-// values). A measured point tells its run on hover and selects it on a click; runs selected
-// elsewhere are ringed. The right button opens the plot's menu: Export PNG/SVG/PDF, Copy image,
-// Reset zoom. Exports go through PlotExporter, exactly like the report's plots.
+// button, Escape back to the full view, pan with the middle button, wheel to magnify, a picker
+// showing values). A measured point tells its run on hover and selects it on a click; runs
+// selected elsewhere are ringed. The right button opens the plot's menu: Export PNG/SVG/PDF,
+// Copy image, Reset zoom. Exports go through PlotExporter, exactly like the report's plots.
 #include "ui/plots/PlotExporter.h"
 #include "ui/plots/PlotSpec.h"
 

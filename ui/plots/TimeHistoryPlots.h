@@ -1,10 +1,10 @@
 #pragma once
 // The stored time history of a wind-tunnel run, one plot per channel (bending and torsion
 // bridge outputs in their recorded unit against time), with what the run's reduction
-// (core/signal/Reduction.h) read from it marked: the record mean (dashed), mean ± amplitude
+// (core/signal/Reduction.h) read from it marked: the record mean (dashed), mean ± amplitude R
 // (dotted) and the fitted sine y = C + R sin(2π f (t − t0) + φ) at the common frequency f
-// (dashed, thin; C its least-squares offset given R, f, φ), its f and R in the legend. PlotSpec factories: screen, exports and report
-// draw the same plots.
+// (dashed, thin; C its least-squares offset given R, f, φ); the legend gives the mean, R and
+// f. PlotSpec factories: screen, exports and report draw the same plots.
 #include "core/signal/Reduction.h"
 #include "core/signal/TimeHistory.h"
 #include "ui/plots/PlotSpec.h"
