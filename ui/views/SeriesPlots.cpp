@@ -8,6 +8,7 @@
 #include "db/SpecimenJson.h"
 #include "db/SpecimenRepository.h"
 #include "ui/common/Provenance.h"
+#include "ui/plots/PlotOverlay.h"
 #include "ui/views/EntityPredictions.h"
 
 #include <algorithm>
@@ -78,31 +79,30 @@ struct SeriesCurves {
 // Every run but the aborted ones: its steady tip deflection and twist on its velocity line
 // (0.5 m/s bins), flutter onsets (U-g), frequencies (U-f), the runs on the boundary plot, and
 // the LCO quantities (the total tip angle is root angle + mean tip twist, thesis §5).
-void addMeasuredRuns(SeriesCurves& d, const std::vector<lab::WindTunnelRun>& runs) {
+void addMeasuredRuns(SeriesCurves& d, const std::vector<lab::WindTunnelRun>& runs,
+                     const QString& series) {
     for (const auto& r : runs) {
         if (r.status == lab::RunStatus::Aborted) continue;
+        const PointRun run{r.id,        r.sequence, r.velocity, r.rootAngle, q(toString(r.status)),
+                           r.simulated, series};
+        const bool fl = r.flutterObserved, sim = r.simulated;
         const double bin = velocityBin(r.velocity);
         auto& dl = d.deflectionLines[bin];
         auto& tl = d.twistLines[bin];
         dl.velocity = tl.velocity = bin;
         if (r.tipDeflectionMean)
-            dl.measured.push_back(
-                {r.rootAngle, *r.tipDeflectionMean, r.flutterObserved, r.simulated});
-        if (r.tipTwistMean)
-            tl.measured.push_back({r.rootAngle, *r.tipTwistMean, r.flutterObserved, r.simulated});
-        if (r.flutterObserved)
-            d.flutterAtZero.points.push_back({r.velocity, 0.0, true, r.simulated});
-        if (r.frequency)
-            d.freq.points.push_back({r.velocity, *r.frequency, r.flutterObserved, r.simulated});
-        d.boundary.points.push_back({r.rootAngle, r.velocity, r.flutterObserved, r.simulated});
+            dl.measured.push_back({r.rootAngle, *r.tipDeflectionMean, fl, sim, run});
+        if (r.tipTwistMean) tl.measured.push_back({r.rootAngle, *r.tipTwistMean, fl, sim, run});
+        if (r.flutterObserved) d.flutterAtZero.points.push_back({r.velocity, 0.0, true, sim, run});
+        if (r.frequency) d.freq.points.push_back({r.velocity, *r.frequency, fl, sim, run});
+        d.boundary.points.push_back({r.rootAngle, r.velocity, fl, sim, run});
         const std::optional<double> lcoValues[4] = {
             r.tipDeflectionMean,
             r.tipTwistMean ? std::optional<double>(r.rootAngle + *r.tipTwistMean) : std::nullopt,
             r.tipDeflectionAmplitude, r.tipTwistAmplitude};
         for (int k = 0; k < 4; ++k)
             if (lcoValues[k])
-                d.lcoRuns[k].points.push_back(
-                    {r.velocity, *lcoValues[k], r.flutterObserved, r.simulated});
+                d.lcoRuns[k].points.push_back({r.velocity, *lcoValues[k], fl, sim, run});
     }
 }
 
@@ -166,6 +166,29 @@ std::vector<VelocityLine> nonEmptyLines(const std::map<double, VelocityLine>& m)
     return v;
 }
 
+// A plot whose runs all lie at one abscissa (the quantity the series holds constant: the
+// velocity of a constant-velocity series on an LCO plot, the root angle of a constant-root-angle
+// series on the boundary) and that has no prediction is a vertical stripe: one line says so.
+void noteIfStripe(PlotSpec& spec) {
+    if (!spec.predictions.empty()) return;
+    std::optional<double> x;
+    int n = 0;
+    for (const auto& e : spec.experiments)
+        for (const auto& p : e.points) {
+            if (x && std::abs(p.x - *x) > 1e-9 * std::max(1.0, std::abs(*x))) return;
+            x = p.x;
+            ++n;
+        }
+    if (n < 2) return;
+    spec.experiments.clear();
+    spec.emptyText = QString("All %1 runs at %2 = %3 %4: nothing to plot against it (the series "
+                             "holds it constant).")
+                         .arg(n)
+                         .arg(spec.x.title.toLower())
+                         .arg(*x, 0, 'g', 4)
+                         .arg(spec.x.unit);
+}
+
 SeriesPlots buildPlots(SeriesCurves& d, const QString& name, const QStringList& badges) {
     if (!d.flutterAtZero.points.empty()) d.vg.measured.push_back(d.flutterAtZero);
     if (!d.freq.points.empty()) d.vf.measured.push_back(d.freq);
@@ -216,12 +239,46 @@ SeriesPlots seriesPlots(db::Database& d, std::int64_t seriesId, const SeriesPred
     SeriesCurves curves;
     curves.vg.badges = curves.vf.badges = curves.fb.badges = badges;
     for (auto& l : curves.lco) l.badges = badges;
-    addMeasuredRuns(curves, runs);
+    addMeasuredRuns(curves, runs, q(series->name));
     if (pred) {
         addSteadyAndFlutterPrediction(curves, *pred);
         addLcoPrediction(curves, *pred, series->kind);
     }
-    return buildPlots(curves, q(series->name), badges);
+    SeriesPlots out = buildPlots(curves, q(series->name), badges);
+    // Only once the prediction is in (or, for the LCO of a series that is not at a constant
+    // root angle, never comes): a stripe while computing may still get its curves.
+    if (pred)
+        for (PlotSpec* p :
+             {&out.steadyDeflection, &out.steadyTwist, &out.vg, &out.vf, &out.flutterBoundary})
+            noteIfStripe(*p);
+    for (auto& l : out.lco)
+        if (pred || series->kind != lab::SeriesKind::ConstantRootAngle) noteIfStripe(l);
+    return out;
+}
+
+SeriesPlots overlaySeriesPlots(const std::vector<std::pair<QString, SeriesPlots>>& series) {
+    QStringList labels;
+    for (const auto& entry : series) labels << entry.first;
+    // "P-0290 root 2 deg: flutter boundary" -> "P-0290 root 2 deg, P+1520 root 2 deg: flutter
+    // boundary": every series' name, the kind once.
+    auto overlay = [&](auto member) {
+        std::vector<OverlayPart> parts;
+        for (const auto& [label, plots] : series) parts.push_back({label, member(plots)});
+        if (parts.empty()) return overlayPlot(parts);
+        const QString first = parts.front().spec.title, prefix = labels.front() + ": ";
+        return overlayPlot(parts, first.startsWith(prefix)
+                                      ? labels.join(", ") + ": " + first.mid(prefix.size())
+                                      : first);
+    };
+    SeriesPlots out;
+    out.steadyDeflection = overlay([](const SeriesPlots& p) { return p.steadyDeflection; });
+    out.steadyTwist = overlay([](const SeriesPlots& p) { return p.steadyTwist; });
+    out.vg = overlay([](const SeriesPlots& p) { return p.vg; });
+    out.vf = overlay([](const SeriesPlots& p) { return p.vf; });
+    out.flutterBoundary = overlay([](const SeriesPlots& p) { return p.flutterBoundary; });
+    for (int k = 0; k < 4; ++k)
+        out.lco[k] = overlay([k](const SeriesPlots& p) { return p.lco[k]; });
+    return out;
 }
 
 }  // namespace flutter::ui

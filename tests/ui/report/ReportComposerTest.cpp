@@ -1,6 +1,7 @@
 // Reports composed from a database built through the repositories (ReportTestDatabase).
 #include "ui/report/ReportComposer.h"
 #include "db/Database.h"
+#include "ui/plots/PlotBuilder.h"
 #include "ui/report/Comparison.h"
 #include "ui/report/ReportCsv.h"
 #include "ui/report/ReportHtml.h"
@@ -13,8 +14,11 @@
 #include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QTextDocument>
+#include <algorithm>
 #include <gtest/gtest.h>
+#include <limits>
 #include <memory>
+#include <qwt_plot.h>
 
 using namespace flutter;
 using namespace flutter::ui;
@@ -261,4 +265,76 @@ TEST_F(ReportComposer, ProgressAdvancesAndErrorsNameTheSelection) {
         [](double, const std::string&) { return false; }, nullptr, &error));
     EXPECT_TRUE(error.contains("cancelled"));
     EXPECT_FALSE(QFile::exists(path("c.pdf")));
+}
+
+// Every plot of a series report, built as the screen and the paper build it, shows every
+// measured point and the prediction over the measured range: the axis intervals are checked
+// against the spec's own points (the flutter boundary's predicted point at the series' root
+// angle lay above the axis before).
+TEST_F(ReportComposer, PlotAxesHoldEveryMeasuredPointAndThePredictionOverTheMeasuredRange) {
+    const auto doc = compose(ReportScope::Series, "P-0290 root 2 deg");
+    bool boundaryChecked = false;
+    for (const auto* p : doc.plots()) {
+        const PlotSpec& spec = p->spec;
+        auto plot = PlotBuilder::build(spec);
+        const QwtInterval xi = plot->axisInterval(QwtPlot::xBottom);
+        const QwtInterval yi = plot->axisInterval(QwtPlot::yLeft);
+        double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+        for (const auto& e : spec.experiments)
+            for (const auto& pt : e.points) {
+                EXPECT_TRUE(xi.contains(pt.x) && yi.contains(pt.y))
+                    << spec.title.toStdString() << ": measured (" << pt.x << ", " << pt.y << ")";
+                lo = std::min(lo, pt.x), hi = std::max(hi, pt.x);
+            }
+        int predicted = 0;
+        for (const auto& s : spec.predictions)
+            for (const auto& part : s.parts)
+                for (const auto& pt : part) {
+                    if (lo <= hi && (pt.x < lo || pt.x > hi)) continue;
+                    ++predicted;
+                    EXPECT_TRUE(xi.contains(pt.x) && yi.contains(pt.y))
+                        << spec.title.toStdString() << ": " << s.name.toStdString() << " (" << pt.x
+                        << ", " << pt.y << ")";
+                }
+        if (spec.title.startsWith("Flutter boundary")) {
+            EXPECT_GE(predicted, 1) << "the boundary has a prediction at the runs' root angle";
+            boundaryChecked = true;
+        }
+    }
+    EXPECT_TRUE(boundaryChecked);
+}
+
+// The calibration section draws the version it lists with its fitted line: the stored line is
+// deflection = 0.01 m per output unit, so the line reads output = w / 0.01 over the stored
+// loads; its statistics follow as a paragraph, and the PDF shows the plot.
+TEST_F(ReportComposer, CalibrationSectionPlotsTheVersionWithItsFittedLine) {
+    const auto doc = compose(ReportScope::Specimen, "P-0290");
+    const ReportSection* section = nullptr;
+    for (const auto& s : doc.sections)
+        if (s.heading == "Calibration versions") section = &s;
+    ASSERT_NE(section, nullptr);
+    const ReportPlot* plot = nullptr;
+    const ReportParagraph* stats = nullptr;
+    for (const auto& b : section->blocks) {
+        if (const auto* p = std::get_if<ReportPlot>(&b)) plot = p;
+        if (const auto* t = std::get_if<ReportParagraph>(&b); t && t->text.startsWith("R² ="))
+            stats = t;
+    }
+    ASSERT_NE(plot, nullptr);
+    EXPECT_TRUE(plot->spec.title.startsWith("P-0290 bending calibration, version "))
+        << plot->spec.title.toStdString();
+    EXPECT_EQ(plot->spec.x.label(), "Tip deflection [mm]");
+    const PredictionSeries* line = nullptr;
+    for (const auto& p : plot->spec.predictions)
+        if (p.name == "fitted line") line = &p;
+    ASSERT_NE(line, nullptr);
+    EXPECT_NEAR(line->parts[0].front().x, 0.0, 1e-12);
+    EXPECT_NEAR(line->parts[0].back().x, 20.0, 1e-9);  // mm
+    EXPECT_NEAR(line->parts[0].back().y, 0.02 / 0.01, 1e-9);
+    ASSERT_NE(stats, nullptr);
+    EXPECT_TRUE(stats->text.startsWith("R² = 1.000000; slope = 0.1 ± 0 "))
+        << stats->text.toStdString();
+    const QString pdf =
+        write(ReportScope::Specimen, "P-0290", ReportFormat::Pdf, path("cal.pdf")).value(0);
+    EXPECT_TRUE(test::pdfText(pdf).contains("P-0290 bending calibration, version"));
 }
