@@ -50,7 +50,8 @@ void EntityForm::addRow(const QString& key, const QString& label, QWidget* input
     error->hide();
     v->addWidget(error);
     form_->addRow(label, box);
-    fields_[key] = Field{label, match.isEmpty() ? label.toLower() : match.toLower(), input, error};
+    fields_[key] =
+        Field{label, match.isEmpty() ? label.toLower() : match.toLower(), input, error, {}};
     order_ << key;
 }
 
@@ -64,6 +65,7 @@ void EntityForm::addNumber(const QString& key, const QString& label, const QStri
     auto* e = new QLineEdit(value);
     e->setAlignment(Qt::AlignRight);
     addRow(key, label, e, unit, match);
+    fields_[key].unit = unit;
 }
 
 void EntityForm::addChoice(const QString& key, const QString& label, const QStringList& choices,
@@ -156,11 +158,22 @@ void EntityForm::showError(const InputError& e) {
         for (auto it = fields_.cbegin(); it != fields_.cend(); ++it)
             if (where.contains(it->match) && it->match.size() > bestLen)
                 best = it.key(), bestLen = int(it->match.size());
-    const QString message = QString::fromStdString(e.what());
-    if (best.isEmpty()) return showGeneralError(message);
-    fields_[best].error->setText(message);
+    if (best.isEmpty()) return showGeneralError(QString::fromStdString(e.what()));
+    fields_[best].error->setText(typedMessage(best, e));
     fields_[best].error->show();
     general_->setText(tr("Not saved: %1").arg(fields_[best].label));
+}
+
+QString EntityForm::typedMessage(const QString& key, const InputError& e) const {
+    const QString message = QString::fromStdString(e.what());
+    const Field f = fields_.value(key);
+    const QString typed = text(key);
+    if (f.unit.isEmpty() || typed.isEmpty() || e.value().empty()) return message;
+    bool isNumber = false;
+    QString(typed).replace(',', '.').toDouble(&isNumber);
+    if (!isNumber) return message;  // "abc" is quoted as it stands, without a unit
+    return QString("%1 = %2 %3: %4")
+        .arg(QString::fromStdString(e.field()), typed, f.unit, QString::fromStdString(e.rule()));
 }
 
 void EntityForm::showGeneralError(const QString& message) {

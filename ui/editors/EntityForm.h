@@ -3,7 +3,10 @@
 // Numbers are typed in lab units (the unit is shown after the field) and read back in SI by
 // the editor through core/common/Units.h. showError(InputError) puts the record's validate()
 // message next to the field the error names (matched on the field's `match` words, the
-// longest match wins), or in the form's general message line. Never opens a dialog.
+// longest match wins), or in the form's general message line. Never opens a dialog. A number
+// typed in a lab unit is quoted as typed, with its unit; the rule is the record's own words.
+// The message is word-wrapped under its field and never cut off (the form's minimum height
+// grows with it).
 #include "core/common/Error.h"
 
 #include <QMap>
@@ -58,7 +61,11 @@ private:
         QString label, match;
         QWidget* input = nullptr;
         QLabel* error = nullptr;
+        QString unit;  // the lab unit a number is typed in ("mm"); empty for other fields
     };
+    // The record's message with the value as the lab typed it: the record judges in SI
+    // ("free length = -0.305"), the lab reads what it typed ("free length = -305 mm").
+    QString typedMessage(const QString& key, const InputError& e) const;
     void addRow(const QString& key, const QString& label, QWidget* input, const QString& unit,
                 const QString& match);
 

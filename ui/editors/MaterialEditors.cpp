@@ -1,4 +1,5 @@
 #include "core/common/Units.h"
+#include "core/io/NumberText.h"
 #include "db/GaugeRepository.h"
 #include "db/MaterialRepository.h"
 #include "db/SpecimenRepository.h"
@@ -13,6 +14,16 @@ namespace {
 double gpaToPa(double v) { return units::kpaToPa(v * 1e6); }
 double mpaToPa(double v) { return units::kpaToPa(v * 1e3); }
 std::string s(const QString& x) { return x.toStdString(); }
+// The number of plies as typed: a whole number (6.7 is refused, not cut to 6); empty = 0,
+// not stated. The record's validate() judges the count itself.
+int plyCount(const QString& typed) {
+    if (typed.isEmpty()) return 0;
+    std::string why;
+    const auto n = numtext::parseInteger(typed.toStdString(), &why);
+    if (!n || *n > 100000 || *n < -100000)
+        throw InputError("plies", s(typed), n ? "is too large" : why);
+    return static_cast<int>(*n);
+}
 QString q(const std::string& x) { return QString::fromStdString(x); }
 
 EntityEditor* materialEditor(DatabaseSession& ses, QUndoStack& u, QWidget* parent) {
@@ -123,12 +134,14 @@ EntityEditor* specimenEditor(DatabaseSession& ses, QUndoStack& u, QWidget* paren
             sp.kind = structure::specimenKindFromString(s(e->text("kind")));
             sp.freeLength = units::mmToM(e->number("freeLength"));
             sp.chord = units::mmToM(e->number("chord"));
-            sp.plies = static_cast<int>(e->optNumber("plies").value_or(0));
+            sp.plies = plyCount(e->text("plies"));
             sp.plyMaterial = s(e->text("plyMaterial"));
             sp.fairing = e->text("fairing").isEmpty() ? "none" : s(e->text("fairing"));
             sp.fairingMaterial = s(e->text("fairingMaterial"));
-            if (sp.hasFairing() && sp.fairing.size() >= 8 && sp.fairing.rfind("NACA00", 0) == 0)
-                sp.thicknessRatio = std::stoi(sp.fairing.substr(6)) / 100.0;
+            // NACA 00tt: tt is the thickness in per cent of the chord; the record judges the rest.
+            if (sp.hasFairing() && sp.fairing.rfind("NACA00", 0) == 0)
+                if (const auto tt = numtext::parseInteger(sp.fairing.substr(6)))
+                    sp.thicknessRatio = static_cast<double>(*tt) / 100.0;
             sp.measuredThickness.reset();
             sp.measuredMass.reset();
             if (auto t = e->optNumber("thickness")) sp.measuredThickness = units::mmToM(*t);
