@@ -111,8 +111,19 @@ LabWindow::LabWindow(QWidget* parent) : MainWindow(parent) {
         undoStack().clear();
     });
     connect(session_, &DatabaseSession::changed, this, &LabWindow::reload);
-    connect(session_, &DatabaseSession::failed, this,
-            [this](const QString& m) { statusBar()->showMessage(m, 10000); });
+    connect(session_, &DatabaseSession::failed, this, [this](const QString& m) {
+        statusBar()->showMessage(m, 10000);
+        keepStatus_ = true;  // said by the undo or redo that is moving the stack now
+    });
+    // A message about the database as it was ("Prediction ready", "Cannot show it: …") goes
+    // when undo or redo changes it; what an undo leaves true stays: the reason an undo or redo
+    // failed, the files written (report, copy) and what opening changed.
+    connect(&undoStack(), &QUndoStack::indexChanged, this, [this] {
+        const QString shown = statusBar()->currentMessage();
+        if (!keepStatus_ && !shown.isEmpty() && shown != lastingStatus_)
+            statusBar()->clearMessage();
+        keepStatus_ = false;
+    });
     connect(this, &MainWindow::newDatabaseRequested, this,
             [this](const QString& p) { openDatabase(p, true); });
     connect(this, &MainWindow::openDatabaseRequested, this,
@@ -228,7 +239,9 @@ QString LabWindow::aboutText() const {
         .arg(kVersion, kGitHash, schema);
 }
 
-LabWindow::~LabWindow() = default;
+LabWindow::~LabWindow() {
+    undoStack().disconnect(this);  // the stack clears itself when the window's children go
+}
 
 void LabWindow::buildReportExport() {
     reportJob_ = new ReportExportJob(this);
@@ -282,6 +295,7 @@ void LabWindow::buildReportExport() {
                 reportPanel_->setResult(text);
                 reportPanel_->setWritten(ok && !files.isEmpty() ? files.first() : QString());
                 statusBar()->showMessage(text, 15000);
+                if (ok) lastingStatus_ = text;
             });
 }
 
@@ -355,8 +369,8 @@ bool LabWindow::openDatabase(const QString& path, bool create, QString* error) {
     if (ok) {
         QSettings().setValue("lastDatabase", QFileInfo(path).absoluteFilePath());
         openNotice_ = interruptedNotice();
-        statusBar()->showMessage(openNotice_.isEmpty() ? tr("Opened %1").arg(path) : openNotice_,
-                                 openNotice_.isEmpty() ? 4000 : 60000);
+        lastingStatus_ = openNotice_.isEmpty() ? tr("Opened %1").arg(path) : openNotice_;
+        statusBar()->showMessage(lastingStatus_, openNotice_.isEmpty() ? 4000 : 60000);
     } else {
         statusBar()->showMessage(tr("Could not open %1: %2").arg(path, e), 10000);
     }
@@ -469,7 +483,7 @@ bool LabWindow::saveCopy(const QString& typed, QString* error) {
             e = QString::fromStdString(x.what());
         }
     if (e.isEmpty())
-        statusBar()->showMessage(tr("Copy saved: %1").arg(path), 6000);
+        statusBar()->showMessage(lastingStatus_ = tr("Copy saved: %1").arg(path), 6000);
     else
         statusBar()->showMessage(tr("Copy not saved: %1").arg(e), 10000);
     if (error) *error = e;
@@ -491,18 +505,10 @@ bool LabWindow::openInitialDatabase(QString* error) {
 
 void LabWindow::reload() {
     if (!session_->isOpen()) return setSnapshot({});
-    const QModelIndex cur = projectTree().currentIndex();
-    const NodeKind k = ProjectTreeModel::kind(cur);
-    const qint64 id = ProjectTreeModel::id(cur);
-    try {
+    try {  // the tree keeps its expansion, selection and scroll position (MainWindow)
         setSnapshot(loadSnapshot(session_->database()));
     } catch (const std::exception& e) {
         statusBar()->showMessage(tr("Could not read the database: %1").arg(e.what()), 10000);
-        return;
-    }
-    if (cur.isValid() && k != NodeKind::Group) {
-        const QModelIndex again = projectModel().find(k, id);
-        if (again.isValid()) projectTree().setCurrentIndex(again);
     }
 }
 

@@ -124,6 +124,8 @@ private:
                                           QString* reason);
     QString interruptedNotice();
     QString openNotice_;
+    QString lastingStatus_;    // a status message undo and redo leave standing
+    bool keepStatus_ = false;  // the status message came from the undo or redo under way
     using ViewUpdate = std::function<void(const Json* prediction, const QString& state)>;
     void reload();
     void buildLabMenu();

@@ -6,6 +6,7 @@
 #include "ui/project/PropertiesPanel.h"
 #include "ui/project/RecentDatabases.h"
 #include "ui/project/RenameCommand.h"
+#include "ui/project/TreeState.h"
 
 #include <QAction>
 #include <QApplication>
@@ -196,9 +197,17 @@ void MainWindow::rebuildRecentMenu() {
 QStringList MainWindow::recentDatabases() const { return RecentDatabases::load(); }
 
 void MainWindow::setSnapshot(const ProjectSnapshot& snapshot) {
+    // The same database again (a save, undo, redo, a reload): the tree stays as the user left
+    // it. Another database: its tree opens on the top two levels.
+    const bool sameDatabase =
+        !snapshot.databasePath.empty() && snapshot.databasePath == snapshot_.databasePath;
+    const TreeState state = captureTreeState(*tree_);
     snapshot_ = snapshot;
     model_->setSnapshot(snapshot_);
-    tree_->expandToDepth(1);
+    if (sameDatabase)
+        restoreTreeState(*tree_, state);
+    else
+        tree_->expandToDepth(1);
     if (!snapshot_.databasePath.empty())
         RecentDatabases::add(QString::fromStdString(snapshot_.databasePath));
     rebuildRecentMenu();

@@ -10,7 +10,11 @@ namespace flutter::ui {
 
 EntityEditor::EntityEditor(const QString& title, DatabaseSession& session, QUndoStack& undo,
                            QWidget* parent)
-    : EntityForm(title, parent), session_(session), undo_(undo) {}
+    : EntityForm(title, parent), session_(session), undo_(undo) {
+    connect(&undo_, &QUndoStack::indexChanged, this, [this](int index) {
+        if (index != messageIndex_) clearErrors();
+    });
+}
 
 bool EntityEditor::edit(const EntityRecord& record) {
     if (!show_) return false;
@@ -45,9 +49,11 @@ bool EntityEditor::save() {
         written = std::move(r);
     } catch (const InputError& e) {
         showError(e);
+        messageIndex_ = undo_.index();
         return false;
     } catch (const std::exception& e) {
         showGeneralError(QString::fromStdString(e.what()));
+        messageIndex_ = undo_.index();
         return false;
     }
     const QString what = describe_ ? describe_(*written) : QString();
@@ -60,6 +66,7 @@ bool EntityEditor::save() {
     session_.notifyChanged();
     markTextSaved(*this);
     showInfo(tr("Saved: %1").arg(what));
+    messageIndex_ = undo_.index();
     emit saved(id);
     return true;
 }

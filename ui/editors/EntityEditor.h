@@ -5,7 +5,9 @@
 // form shows it): save() builds the record over the stored one (fields the form does not show are
 // kept), updates it through the repository and pushes an UpdateCommand (undo writes the previous
 // record back). The records' validate() and the repositories judge; on an InputError nothing is
-// written and the message is shown next to the field it names.
+// written and the message is shown next to the field it names. A message says what was true
+// of the database when it was shown ("Saved: specimen X", "specimen code = X: already
+// exists"): it goes when undo or redo moves the database away from that state.
 #include "db/Connection.h"
 #include "ui/data/EntityRecord.h"
 #include "ui/editors/EntityForm.h"
@@ -42,6 +44,7 @@ signals:
     void saved(qint64 id);
 
 private:
+    int messageIndex_ = -1;  // the undo index the form's messages describe
     Builder build_;
     Shower show_;
     Describer describe_;
