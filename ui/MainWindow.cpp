@@ -98,6 +98,10 @@ std::vector<std::pair<QString, QString>> MainWindow::keyboardShortcuts() const {
     }
     list.emplace_back(QKeySequence(Qt::CTRL | Qt::Key_Return).toString(QKeySequence::NativeText),
                       tr("Save the run being logged as running (run form of a series)"));
+    list.emplace_back(QKeySequence(QKeySequence::Copy).toString(QKeySequence::NativeText),
+                      tr("Copy the selected runs as tab-separated text (runs grid of a series)"));
+    list.emplace_back(QKeySequence(QKeySequence::Paste).toString(QKeySequence::NativeText),
+                      tr("Paste spreadsheet rows as new runs (runs grid of a series)"));
     std::sort(list.begin(), list.end());
     return list;
 }

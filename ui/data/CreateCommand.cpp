@@ -24,8 +24,9 @@ const char* table(const EntityRecord& r) {
 }
 }  // namespace
 
-CreateCommand::CreateCommand(DatabaseSession& session, EntityRecord created, const QString& text)
-    : session_(session), record_(std::move(created)) {
+CreateCommand::CreateCommand(DatabaseSession& session, EntityRecord created, const QString& text,
+                             QUndoCommand* parent)
+    : QUndoCommand(parent), session_(session), record_(std::move(created)) {
     setText(text);
 }
 

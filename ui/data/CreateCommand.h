@@ -16,7 +16,9 @@ namespace flutter::ui {
 
 class CreateCommand : public QUndoCommand {
 public:
-    CreateCommand(DatabaseSession& session, EntityRecord created, const QString& text);
+    // `parent`: a command that groups several creations into one (a paste of runs).
+    CreateCommand(DatabaseSession& session, EntityRecord created, const QString& text,
+                  QUndoCommand* parent = nullptr);
     void redo() override;
     void undo() override;
     const EntityRecord& record() const { return record_; }

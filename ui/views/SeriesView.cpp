@@ -9,6 +9,7 @@
 #include "ui/plots/PlotView.h"
 #include "ui/views/CorrelationPlots.h"
 #include "ui/views/ModelOptionsPanel.h"
+#include "ui/views/RunsGrid.h"
 
 #include <QGroupBox>
 #include <QHBoxLayout>
@@ -59,7 +60,16 @@ SeriesView::SeriesView(DatabaseSession& session, QUndoStack& undo, AnalysisRunne
     const QString lcoTabs[4] = {tr("LCO mean deflection"), tr("LCO total tip angle"),
                                 tr("LCO deflection amplitude"), tr("LCO twist amplitude")};
     for (int k = 0; k < 4; ++k) lco_[k] = add(lcoTabs[k]);
-    split->addWidget(plots_);
+    // The runs grid under the plots: the plots keep the width and two thirds of the height.
+    auto* column = new QSplitter(Qt::Vertical);
+    column->setObjectName("PlotsOverRuns");
+    column->addWidget(plots_);
+    grid_ = new RunsGrid(session, undo, seriesId);
+    column->addWidget(grid_);
+    column->setStretchFactor(0, 2);
+    column->setStretchFactor(1, 1);
+    column->setSizes({500, 250});
+    split->addWidget(column);
     split->setStretchFactor(1, 1);
     split->setSizes({360, 1000});  // the plots get the room
     auto* h = new QHBoxLayout(this);

@@ -3,8 +3,9 @@
 // model options (on the left, or in the window's Run log dock once detachControls() gave them
 // away), and the series' plots (steady tip deflection and twist against root angle, U-g, U-f,
 // flutter boundary, LCO mean deflection, total tip angle and amplitudes). Every save reloads the
-// measured runs at once; the predictions are computed in the background (AnalysisRunner, cached by
-// input hash) and overlaid when they arrive; until then a badge says they are pending.
+// measured runs at once; the runs grid under the plots lists them (RunsGrid); the predictions are
+// computed in the background (AnalysisRunner, cached by input hash) and overlaid when they arrive;
+// until then a badge says they are pending.
 #include "ui/analysis/SeriesAnalysis.h"
 
 #include <QPointer>
@@ -22,6 +23,7 @@ class DatabaseSession;
 class ModelOptionsPanel;
 class PlotView;
 class RunLogForm;
+class RunsGrid;
 
 class SeriesView : public QWidget {
     Q_OBJECT
@@ -34,6 +36,8 @@ public:
     RunLogForm& runForm() { return *form_; }
     ModelOptionsPanel& optionsPanel() { return *options_; }
     QTabWidget& plotTabs() { return *plots_; }
+    // The series' runs as a table under the plots (RunsGrid: edit, copy, paste, selection).
+    RunsGrid& runsGrid() { return *grid_; }
     PlotView& steadyPlot() { return *steadyDeflection_; }
     PlotView& lcoPlot(int quantity) { return *lco_[quantity]; }  // LcoQuantity order
     std::vector<PlotView*> plotViews() const;
@@ -54,6 +58,7 @@ private:
     RunLogForm* form_ = nullptr;
     ModelOptionsPanel* options_ = nullptr;
     QTabWidget* plots_ = nullptr;
+    RunsGrid* grid_ = nullptr;
     PlotView *steadyDeflection_ = nullptr, *steadyTwist_ = nullptr, *vg_ = nullptr, *vf_ = nullptr,
              *boundary_ = nullptr;
     PlotView* lco_[4] = {};  // mean deflection, total tip angle, deflection and twist amplitudes
