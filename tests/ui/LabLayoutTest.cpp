@@ -5,18 +5,23 @@
 // version and the data provenance. A screenshot of each default layout goes to
 // $FLUTTERLAB_SCREENSHOT_DIR (default build/screenshots) — run under xvfb-run to look at it.
 #include "db/Database.h"
+#include "db/RunRepository.h"
 #include "db/SeriesRepository.h"
 #include "flutterlab/Version.h"
 #include "ui/analysis/AnalysisRunner.h"
 #include "ui/data/DatabaseSession.h"
+#include "ui/editors/Editors.h"
 #include "ui/editors/RunLogForm.h"
 #include "ui/support/LabFixture.h"
+#include "ui/views/RunsGrid.h"
+#include "ui/views/RunsGridModel.h"
 #include "ui/views/SeriesView.h"
 
 #include <QAction>
 #include <QDir>
 #include <QDockWidget>
 #include <QImage>
+#include <QLabel>
 #include <QPointer>
 #include <QTabWidget>
 #include <QTableWidget>
@@ -130,4 +135,32 @@ TEST_F(LabLayout, AboutNamesVersionGitHashSchemaAndProvenance) {
         << about.toStdString();
     EXPECT_TRUE(about.contains("NASA TM-84245"));
     EXPECT_TRUE(about.contains("simulated"));
+}
+
+// The runs grid under the series' plots at 1280x800: on screen with every run, the plots still
+// over 60 % of the width and most of the height; and a specimen editor's refusals under their
+// fields. Screenshots app_series_runs_grid.png and app_editor_refusal.png.
+TEST_F(LabLayout, RunsGridUnderThePlotsAndEditorRefusalsOnScreen) {
+    SeriesView* view = showDemoSeries(1280, 800);
+    ASSERT_NE(view, nullptr);
+    window().runner().waitForIdle();
+    RunsGrid& grid = view->runsGrid();
+    EXPECT_TRUE(grid.isVisible());
+    EXPECT_EQ(grid.model().rowCount(),
+              static_cast<int>(db::RunRepository(window().session().database().connection())
+                                   .forSeries(view->seriesId())
+                                   .size()));
+    EXPECT_GE(view->plotTabs().width(), 0.6 * window().width());
+    EXPECT_GT(view->plotTabs().height(), grid.height()) << "the plots keep most of the height";
+    if (grid.model().rowCount() > 1) grid.selectRun(grid.model().runs()[1].id);
+    shoot("app_series_runs_grid");
+
+    auto* e = window().openEditor(EditorKind::Specimen);
+    ASSERT_NE(e, nullptr);
+    e->setValue("code", "L-9");
+    e->setValue("layup", "[0_2/9O]s");
+    EXPECT_FALSE(e->save());
+    QTest::qWait(30);
+    EXPECT_TRUE(e->findChild<QLabel*>("layup_error")->isVisible());
+    shoot("app_editor_refusal");
 }

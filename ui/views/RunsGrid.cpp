@@ -117,6 +117,10 @@ void RunsGrid::reload() {
     } catch (const std::exception& e) {
         say(QString::fromStdString(e.what()), true);
     }
+    if (!sized_ && model_->rowCount() > 0) {  // once: later reloads keep the user's widths
+        view_->resizeColumnsToContents();
+        sized_ = true;
+    }
     for (qint64 id : selected) {
         const int row = model_->rowOf(id);
         if (row < 0) continue;

@@ -68,6 +68,7 @@ private:
     QSortFilterProxyModel* proxy_ = nullptr;
     QTableView* view_ = nullptr;
     QLabel* message_ = nullptr;
+    bool sized_ = false;  // the columns were fitted to the first runs shown
     bool quiet_ = false;  // selecting from selectRun or a reload: no runsSelected
 };
 
