@@ -2,6 +2,7 @@
 // position — across saves, undo, redo and background reloads (ui/project/TreeState.h: nodes
 // keyed by kind and id, never by row), and messages go when they stop being true: the status
 // bar's after undo, an editor's "Saved" and "already exists" once the save is undone.
+#include "core/common/Units.h"
 #include "db/CalibrationRepository.h"
 #include "db/RunRepository.h"
 #include "db/SeriesRepository.h"
@@ -178,6 +179,26 @@ TEST_F(LabTreeState, MessagesGoWhenUndoMakesThemUntrue) {
     window().undoStack().undo();
     const QString said = window().statusBar()->currentMessage();
     EXPECT_TRUE(said.startsWith("Cannot undo")) << said.toStdString();
+}
+
+// The editor of a stored specimen after its edit is undone shows the stored chord again, and
+// a second edit builds over what is stored: its undo goes back to that, not to the first edit.
+TEST_F(LabTreeState, AnEditorOfAStoredEntityShowsWhatUndoWroteBack) {
+    auto& c = conn();
+    const double chord = db::SpecimenRepository(c).find("P-0290")->chord;
+    auto* sp = window().editEntity(NodeKind::Specimen, db::SpecimenRepository(c).idOf("P-0290"));
+    ASSERT_NE(sp, nullptr);
+    fill(*sp, "chord", "80");
+    ASSERT_TRUE(sp->save()) << sp->generalError().toStdString();
+    window().undoStack().undo();
+    EXPECT_NEAR(sp->number("chord"), units::mToMm(chord), 1e-9) << "the stored chord";
+    fill(*sp, "notes", "second edit");
+    ASSERT_TRUE(sp->save()) << sp->generalError().toStdString();
+    EXPECT_DOUBLE_EQ(db::SpecimenRepository(c).find("P-0290")->chord, chord);
+    window().undoStack().undo();
+    EXPECT_DOUBLE_EQ(db::SpecimenRepository(c).find("P-0290")->chord, chord)
+        << "undo writes back what was stored before the second edit";
+    EXPECT_NE(db::SpecimenRepository(c).find("P-0290")->notes, "second edit");
 }
 
 }  // namespace

@@ -59,6 +59,32 @@ void removeRecord(db::Connection& c, const EntityRecord& r) {
         r);
 }
 
+std::optional<EntityRecord> findRecord(db::Connection& c, const EntityRecord& r) {
+    const auto wrap = [](auto found) -> std::optional<EntityRecord> {
+        if (!found) return std::nullopt;
+        return EntityRecord(*found);
+    };
+    return std::visit(
+        Overload{
+            [&](const laminate::PlyMaterial& m) {
+                return wrap(db::MaterialRepository(c).findPly(m.name));
+            },
+            [&](const laminate::IsotropicMaterial& m) {
+                return wrap(db::MaterialRepository(c).findIsotropic(m.name));
+            },
+            [&](const structure::Specimen& s) {
+                return wrap(db::SpecimenRepository(c).find(s.code));
+            },
+            [&](const lab::StrainGauge& g) { return wrap(db::GaugeRepository(c).find(g.id)); },
+            [&](const lab::StaticTest& t) { return wrap(db::StaticTestRepository(c).find(t.id)); },
+            [&](const lab::VibrationTest& t) {
+                return wrap(db::VibrationRepository(c).find(t.id));
+            },
+            [&](const lab::TestSeries& s) { return wrap(db::SeriesRepository(c).find(s.id)); },
+            [&](const lab::WindTunnelRun& x) { return wrap(db::RunRepository(c).find(x.id)); }},
+        r);
+}
+
 std::int64_t recordId(const EntityRecord& r) {
     return std::visit(Overload{[](const laminate::PlyMaterial&) -> std::int64_t { return 0; },
                                [](const laminate::IsotropicMaterial&) -> std::int64_t { return 0; },

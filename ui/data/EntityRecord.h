@@ -8,6 +8,7 @@
 #include "core/structure/Specimen.h"
 #include "db/Connection.h"
 
+#include <optional>
 #include <variant>
 
 namespace flutter::ui {
@@ -20,6 +21,8 @@ using EntityRecord = std::variant<laminate::PlyMaterial, laminate::IsotropicMate
 std::int64_t insertRecord(db::Connection& c, const EntityRecord& r);
 void updateRecord(db::Connection& c, const EntityRecord& r);  // by id / name / code
 void removeRecord(db::Connection& c, const EntityRecord& r);
+// The record as stored now under r's id (name / code); nullopt when it is gone.
+std::optional<EntityRecord> findRecord(db::Connection& c, const EntityRecord& r);
 // The id the record carries (0 for materials); setRecordId sets it (not for materials/specimens).
 std::int64_t recordId(const EntityRecord& r);
 void setRecordId(EntityRecord& r, std::int64_t id);

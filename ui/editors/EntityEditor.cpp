@@ -12,8 +12,25 @@ EntityEditor::EntityEditor(const QString& title, DatabaseSession& session, QUndo
                            QWidget* parent)
     : EntityForm(title, parent), session_(session), undo_(undo) {
     connect(&undo_, &QUndoStack::indexChanged, this, [this](int index) {
-        if (index != messageIndex_) clearErrors();
+        if (index == messageIndex_) return;
+        clearErrors();
+        followStored();
     });
+}
+
+// Undo or redo wrote another version of the entity being edited: the form shows what is
+// stored now, and the next save builds over it (and undoes back to it).
+void EntityEditor::followStored() {
+    if (!existing_ || !show_ || !session_.isOpen()) return;
+    try {
+        const auto stored = findRecord(session_.database().connection(), *existing_);
+        if (!stored) return showGeneralError(tr("It is no longer in the database."));
+        existing_ = *stored;
+        show_(*existing_);
+        markTextSaved(*this);
+    } catch (const std::exception& e) {
+        showGeneralError(QString::fromStdString(e.what()));
+    }
 }
 
 bool EntityEditor::edit(const EntityRecord& record) {

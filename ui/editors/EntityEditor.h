@@ -7,7 +7,8 @@
 // record back). The records' validate() and the repositories judge; on an InputError nothing is
 // written and the message is shown next to the field it names. A message says what was true
 // of the database when it was shown ("Saved: specimen X", "specimen code = X: already
-// exists"): it goes when undo or redo moves the database away from that state.
+// exists"): it goes when undo or redo moves the database away from that state. Editing a
+// stored entity, the form then shows it as stored (undo of the edit shows the values before).
 #include "db/Connection.h"
 #include "ui/data/EntityRecord.h"
 #include "ui/editors/EntityForm.h"
@@ -44,6 +45,7 @@ signals:
     void saved(qint64 id);
 
 private:
+    void followStored();
     int messageIndex_ = -1;  // the undo index the form's messages describe
     Builder build_;
     Shower show_;
