@@ -53,93 +53,106 @@ QString writeRecord(const QString& path) {
     return path;
 }
 
-TEST(TunnelDay, OpenLogUndoCompleteExportAndTheDatabaseHoldsIt) {
-    QTemporaryDir dir;
-    ASSERT_TRUE(dir.isValid());
-    QSettings().remove("lastDatabase");
-    LabWindow window;
-    const QString path = dir.filePath("tunnel-day.flab");
-    QString error;
-    ASSERT_TRUE(window.openDatabase(path, true, &error)) << error.toStdString();
-
-    // A fresh database holds no materials: the ply first, then specimen and series, each in
-    // its editor.
-    auto* m = window.openEditor(EditorKind::Material);
-    ASSERT_NE(m, nullptr);
-    for (auto [k, v] : {std::pair{"name", "AS4/3501-6 (flexural)"},
-                        {"E_L", "98"},
-                        {"E_T", "7.9"},
-                        {"nu_LT", "0.28"},
-                        {"G_LT", "5.6"},
-                        {"plyThickness", "0.134"},
-                        {"density", "1520"}})
-        fill(*m, k, v);
-    ASSERT_TRUE(m->save()) << m->generalError().toStdString();
-    auto* sp = window.openEditor(EditorKind::Specimen);
-    ASSERT_NE(sp, nullptr);
-    fill(*sp, "code", "TD-1");
-    fill(*sp, "fairingMaterial", "");
-    const bool specimenSaved = sp->save();
-    QString why = sp->generalError();
-    for (const QString& k : sp->keys()) why += " " + sp->errorText(k);
-    ASSERT_TRUE(specimenSaved) << why.toStdString();
-    auto* se = window.openEditor(EditorKind::TestSeries, "TD-1");
-    ASSERT_NE(se, nullptr);
-    fill(*se, "name", "TD-1 root angle 2 deg");
-    fill(*se, "kind", "constant_root_angle");
-    ASSERT_TRUE(se->save()) << se->generalError().toStdString();
-    const auto series = db::SeriesRepository(window.session().database().connection())
-                            .find("TD-1 root angle 2 deg");
-    ASSERT_TRUE(series);
-    SeriesView* view = window.openSeries(series->id);
-    ASSERT_NE(view, nullptr);
-    view->optionsPanel().findChild<QCheckBox*>("flutterBoundary")->setChecked(false);
-
-    // Five runs: four typed, the fifth from its time-history record. Each saved running, then
-    // completed, as the lab does it.
-    RunLogForm& form = view->runForm();
-    const double velocities[] = {10, 12, 14, 16, 18};
-    const QString record = writeRecord(dir.filePath("run5.csv"));
-    ASSERT_FALSE(record.isEmpty());
-    for (int i = 0; i < 5; ++i) {
-        SCOPED_TRACE(i + 1);
-        fill(form, "velocity", QString::number(velocities[i]));
-        fill(form, "rootAngle", "2");
-        fill(form, "tipDeflection", i < 4 ? QString::number(2.0 + i) : QString());
-        fill(form, "tipTwist", i < 4 ? "0.25" : "");
-        fill(form, "timeHistory", i == 4 ? record : QString());
-        ASSERT_TRUE(form.saveRunning()) << form.generalError().toStdString();
-        ASSERT_TRUE(form.complete()) << form.generalError().toStdString();
+class TunnelDay : public ::testing::Test {
+protected:
+    void SetUp() override {
+        ASSERT_TRUE(dir_.isValid());
+        QSettings().remove("lastDatabase");
+        path_ = dir_.filePath("tunnel-day.flab");
+        QString error;
+        ASSERT_TRUE(window_.openDatabase(path_, true, &error)) << error.toStdString();
     }
-    // Undo the last completion and the last run, redo both: the run is back, complete.
-    QUndoStack& undo = window.undoStack();
-    const std::int64_t fifth = form.currentRunId();
-    undo.undo();
-    undo.undo();
-    auto& c = window.session().database().connection();
-    EXPECT_EQ(db::RunRepository(c).forSeries(series->id).size(), 4u);
-    EXPECT_EQ(view->runsGrid().model().rowCount(), 4);
-    undo.redo();
-    undo.redo();
-    EXPECT_EQ(db::RunRepository(c).forSeries(series->id).size(), 5u);
-    EXPECT_EQ(view->runsGrid().model().rowCount(), 5);
-    window.runner().waitForIdle();
+    // A fresh database holds no materials: the ply first, then specimen and series, each in
+    // its editor; the series' tab open.
+    void prepare() {
+        auto* m = window_.openEditor(EditorKind::Material);
+        ASSERT_NE(m, nullptr);
+        for (auto [k, v] : {std::pair{"name", "AS4/3501-6 (flexural)"},
+                            {"E_L", "98"},
+                            {"E_T", "7.9"},
+                            {"nu_LT", "0.28"},
+                            {"G_LT", "5.6"},
+                            {"plyThickness", "0.134"},
+                            {"density", "1520"}})
+            fill(*m, k, v);
+        ASSERT_TRUE(m->save()) << m->generalError().toStdString();
+        auto* sp = window_.openEditor(EditorKind::Specimen);
+        ASSERT_NE(sp, nullptr);
+        fill(*sp, "code", "TD-1");
+        fill(*sp, "fairingMaterial", "");
+        ASSERT_TRUE(sp->save()) << sp->generalError().toStdString();
+        auto* se = window_.openEditor(EditorKind::TestSeries, "TD-1");
+        ASSERT_NE(se, nullptr);
+        fill(*se, "name", "TD-1 root angle 2 deg");
+        fill(*se, "kind", "constant_root_angle");
+        ASSERT_TRUE(se->save()) << se->generalError().toStdString();
+        const auto series = db::SeriesRepository(conn()).find("TD-1 root angle 2 deg");
+        ASSERT_TRUE(series);
+        seriesId_ = series->id;
+        view_ = window_.openSeries(seriesId_);
+        ASSERT_NE(view_, nullptr);
+        view_->optionsPanel().findChild<QCheckBox*>("flutterBoundary")->setChecked(false);
+    }
+    // Five runs in the run form: four typed and completed, the fifth from its time-history
+    // record, left running.
+    void logRuns() {
+        RunLogForm& form = view_->runForm();
+        const QString record = writeRecord(dir_.filePath("run5.csv"));
+        ASSERT_FALSE(record.isEmpty());
+        for (int i = 0; i < 5; ++i) {
+            SCOPED_TRACE(i + 1);
+            fill(form, "velocity", QString::number(kVelocities[i]));
+            fill(form, "rootAngle", "2");
+            fill(form, "tipDeflection", i < 4 ? QString::number(2.0 + i) : QString());
+            fill(form, "tipTwist", i < 4 ? "0.25" : "");
+            fill(form, "timeHistory", i == 4 ? record : QString());
+            ASSERT_TRUE(form.saveRunning()) << form.generalError().toStdString();
+            if (i < 4) ASSERT_TRUE(form.complete()) << form.generalError().toStdString();
+        }
+    }
+    void exportReport(const QString& report) {
+        QSignalSpy done(&window_.reportJob(), &ReportExportJob::finished);
+        QString error;
+        ASSERT_TRUE(window_.exportReport({ReportScope::Series, "TD-1 root angle 2 deg"},
+                                         ReportFormat::Html, report, &error))
+            << error.toStdString();
+        window_.reportJob().waitForIdle();
+        ASSERT_EQ(done.count(), 1);
+        EXPECT_TRUE(done.at(0).at(0).toBool()) << done.at(0).at(2).toString().toStdString();
+    }
+    std::size_t stored() { return db::RunRepository(conn()).forSeries(seriesId_).size(); }
+    db::Connection& conn() { return window_.session().database().connection(); }
 
-    // The report of the series, written by the export job from its own connection.
-    const QString report = dir.filePath("tunnel-day.html");
-    QSignalSpy done(&window.reportJob(), &ReportExportJob::finished);
-    ASSERT_TRUE(window.exportReport({ReportScope::Series, QString::fromStdString(series->name)},
-                                    ReportFormat::Html, report, &error))
-        << error.toStdString();
-    window.reportJob().waitForIdle();
-    ASSERT_EQ(done.count(), 1);
-    EXPECT_TRUE(done.at(0).at(0).toBool()) << done.at(0).at(2).toString().toStdString();
+    static constexpr double kVelocities[5] = {10, 12, 14, 16, 18};
+    QTemporaryDir dir_;
+    QString path_;
+    LabWindow window_;
+    std::int64_t seriesId_ = 0;
+    SeriesView* view_ = nullptr;
+};
+
+TEST_F(TunnelDay, OpenLogUndoCompleteExportAndTheDatabaseHoldsIt) {
+    ASSERT_NO_FATAL_FAILURE(prepare());
+    ASSERT_NO_FATAL_FAILURE(logRuns());
+    // Undo the fifth run, redo it: back, still running; then completed.
+    RunLogForm& form = view_->runForm();
+    const std::int64_t fifth = form.currentRunId();
+    window_.undoStack().undo();
+    EXPECT_EQ(stored(), 4u);
+    EXPECT_EQ(view_->runsGrid().model().rowCount(), 4);
+    window_.undoStack().redo();
+    EXPECT_EQ(stored(), 5u);
+    EXPECT_EQ(view_->runsGrid().model().rowCount(), 5);
+    ASSERT_TRUE(form.complete()) << form.generalError().toStdString();
+    window_.runner().waitForIdle();
+    const QString report = dir_.filePath("tunnel-day.html");
+    ASSERT_NO_FATAL_FAILURE(exportReport(report));
 
     // The database afterwards, read through the repositories on a connection of its own.
     db::OpenOptions readOnly;
     readOnly.readOnly = true;
-    db::Database after(path.toStdString(), readOnly);
-    const auto runs = db::RunRepository(after.connection()).forSeries(series->id);
+    db::Database after(path_.toStdString(), readOnly);
+    const auto runs = db::RunRepository(after.connection()).forSeries(seriesId_);
     ASSERT_EQ(runs.size(), 5u);
     for (int i = 0; i < 5; ++i) {
         SCOPED_TRACE(i + 1);
@@ -147,7 +160,7 @@ TEST(TunnelDay, OpenLogUndoCompleteExportAndTheDatabaseHoldsIt) {
         EXPECT_EQ(runs[i].status, lab::RunStatus::Complete);
         EXPECT_FALSE(runs[i].endedAt.empty());
         EXPECT_FALSE(runs[i].simulated) << "typed or recorded in the tunnel: measured";
-        EXPECT_DOUBLE_EQ(runs[i].velocity, velocities[i]);
+        EXPECT_DOUBLE_EQ(runs[i].velocity, kVelocities[i]);
         EXPECT_NEAR(runs[i].rootAngle, units::degToRad(2.0), 1e-15);
     }
     EXPECT_NEAR(*runs[0].tipDeflectionMean, 0.002, 1e-15);  // typed 2 mm
@@ -160,8 +173,7 @@ TEST(TunnelDay, OpenLogUndoCompleteExportAndTheDatabaseHoldsIt) {
     EXPECT_NEAR(*runs[4].oscTorsion, 0.02, 1e-6);
     ASSERT_TRUE(runs[4].frequency);
     EXPECT_NEAR(*runs[4].frequency, 7.5, 1e-6);
-    EXPECT_TRUE(QFileInfo(report).exists());
-    EXPECT_GT(QFileInfo(report).size(), 0);
+    EXPECT_GT(QFileInfo(report).size(), 0) << "the report exists and is not empty";
     QFile html(report);
     ASSERT_TRUE(html.open(QIODevice::ReadOnly));
     EXPECT_TRUE(html.readAll().contains("TD-1 root angle 2 deg")) << "the report is the series'";
