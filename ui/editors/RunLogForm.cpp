@@ -18,6 +18,26 @@
 
 namespace flutter::ui {
 
+void convertBridgeReadings(db::Connection& c, lab::WindTunnelRun& r) {
+    const auto series = db::SeriesRepository(c).find(r.seriesId);
+    if (!series || series->specimenCode.empty()) return;
+    db::CalibrationRepository cals(c);  // y = slope x + intercept
+    if (auto cal = cals.current(series->specimenCode, lab::GaugeChannel::Bending)) {
+        if (r.meanBending && !r.tipDeflectionMean)
+            r.tipDeflectionMean = cal->slope * *r.meanBending + cal->intercept;
+        if (r.oscBending && !r.tipDeflectionAmplitude)
+            r.tipDeflectionAmplitude = std::abs(cal->slope * *r.oscBending);
+        r.bendingCalibrationId = cal->id;
+    }
+    if (auto cal = cals.current(series->specimenCode, lab::GaugeChannel::Torsion)) {
+        if (r.meanTorsion && !r.tipTwistMean)
+            r.tipTwistMean = cal->slope * *r.meanTorsion + cal->intercept;
+        if (r.oscTorsion && !r.tipTwistAmplitude)
+            r.tipTwistAmplitude = std::abs(cal->slope * *r.oscTorsion);
+        r.torsionCalibrationId = cal->id;
+    }
+}
+
 RunLogForm::RunLogForm(DatabaseSession& session, QUndoStack& undo, std::int64_t seriesId,
                        QWidget* parent)
     : EntityForm(tr("Log a run"), parent), session_(session), undo_(undo), seriesId_(seriesId) {
@@ -149,25 +169,7 @@ bool RunLogForm::saveRunning() {
         r.sequence = seq + 1;
         r.startedAt = lab::nowIso();
         r.status = lab::RunStatus::Running;
-        // Bridge readings -> tip values with the specimen's current calibrations (y = slope x + b).
-        const auto series = db::SeriesRepository(c).find(seriesId_);
-        if (series && !series->specimenCode.empty()) {
-            db::CalibrationRepository cals(c);
-            if (auto cal = cals.current(series->specimenCode, lab::GaugeChannel::Bending)) {
-                if (r.meanBending && !r.tipDeflectionMean)
-                    r.tipDeflectionMean = cal->slope * *r.meanBending + cal->intercept;
-                if (r.oscBending && !r.tipDeflectionAmplitude)
-                    r.tipDeflectionAmplitude = std::abs(cal->slope * *r.oscBending);
-                r.bendingCalibrationId = cal->id;
-            }
-            if (auto cal = cals.current(series->specimenCode, lab::GaugeChannel::Torsion)) {
-                if (r.meanTorsion && !r.tipTwistMean)
-                    r.tipTwistMean = cal->slope * *r.meanTorsion + cal->intercept;
-                if (r.oscTorsion && !r.tipTwistAmplitude)
-                    r.tipTwistAmplitude = std::abs(cal->slope * *r.oscTorsion);
-                r.torsionCalibrationId = cal->id;
-            }
-        }
+        convertBridgeReadings(c, r);
         r.validate();
         id = runs.insert(r);
         t.commit();

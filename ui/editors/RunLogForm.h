@@ -8,6 +8,7 @@
 // Complete and Abort (with a reason) finish it explicitly. Every write is undoable (CreateCommand,
 // RunUpdateCommand) and the session's changed() makes the series plot redraw.
 #include "core/lab/LabRecords.h"
+#include "db/Connection.h"
 #include "ui/editors/EntityForm.h"
 
 #include <QUndoStack>
@@ -17,6 +18,11 @@ class QPushButton;
 namespace flutter::ui {
 
 class DatabaseSession;
+
+// Bridge readings -> tip values with the specimen's current calibrations (y = slope x +
+// intercept; amplitudes |slope| x), where the run has a reading and not the tip value, and the
+// versions used recorded on the run. The one rule of the run form and the runs grid's paste.
+void convertBridgeReadings(db::Connection& c, lab::WindTunnelRun& run);
 
 class RunLogForm : public EntityForm {
     Q_OBJECT

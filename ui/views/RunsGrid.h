@@ -10,7 +10,8 @@
 //    row validated; all rows in one transaction or none, one undo command ("paste 3 runs").
 //    A pasted run gets the next sequence number; without a Started cell it starts now, and
 //    without a Status it is complete (a row from a notebook is a run done), ending when it
-//    started.
+//    started; bridge readings give tip values with the specimen's current calibrations, as
+//    in the run form.
 //  - Selection API for the plots: runsSelected(ids) when the selection changes; selectRun(id)
 //    selects and shows that row without emitting runsSelected.
 #include <QVector>

@@ -3,6 +3,7 @@
 #include "db/RunRepository.h"
 #include "ui/data/CreateCommand.h"
 #include "ui/data/DatabaseSession.h"
+#include "ui/editors/RunLogForm.h"
 #include "ui/views/RunsGrid.h"
 #include "ui/views/RunsGridModel.h"
 
@@ -66,8 +67,9 @@ std::vector<int> columnMap(const QStringList& first, bool* header) {
 }
 
 // Reads one pasted row into a run; throws Refused. A pasted run is complete unless its
-// Status says otherwise, starts now unless Started says when, ends when it started.
-PastedRow readRow(const QStringList& line, const std::vector<int>& map, int row,
+// Status says otherwise, starts now unless Started says when, ends when it started; its
+// bridge readings give its tip values as in the run form (convertBridgeReadings).
+PastedRow readRow(db::Connection& c, const QStringList& line, const std::vector<int>& map, int row,
                   std::int64_t seriesId, int sequence) {
     PastedRow r;
     r.run.seriesId = seriesId;
@@ -83,6 +85,7 @@ PastedRow readRow(const QStringList& line, const std::vector<int>& map, int row,
         const bool statusGiven = std::any_of(r.typed.keyBegin(), r.typed.keyEnd(),
                                              [&](int c) { return cols[c].match == "status"; });
         if (!statusGiven && r.run.endedAt.empty()) r.run.endedAt = r.run.startedAt;
+        convertBridgeReadings(c, r.run);
         r.run.validate();
     } catch (const InputError& e) {
         throw Refused{refusalOf(row, e, r)};
@@ -111,7 +114,7 @@ bool RunsGrid::paste(const QString& tsv) {
         for (const auto& r : repo.forSeries(seriesId_)) sequence = std::max(sequence, r.sequence);
         db::Transaction t(c);
         for (int i = 0; i < lines.size(); ++i) {
-            PastedRow p = readRow(cells(lines[i]), map, i + 1, seriesId_, sequence + i + 1);
+            PastedRow p = readRow(c, cells(lines[i]), map, i + 1, seriesId_, sequence + i + 1);
             try {
                 p.run.id = repo.insert(p.run);
             } catch (const InputError& e) {

@@ -5,9 +5,11 @@
 #include "ui/views/RunsGrid.h"
 #include "core/common/Units.h"
 #include "core/lab/FieldRules.h"
+#include "db/CalibrationRepository.h"
 #include "db/RunRepository.h"
 #include "db/SeriesRepository.h"
 #include "ui/data/DatabaseSession.h"
+#include "ui/editors/RunLogForm.h"
 #include "ui/support/LabFixture.h"
 #include "ui/views/RunsGridModel.h"
 #include "ui/views/SeriesView.h"
@@ -206,6 +208,30 @@ TEST_F(RunsGridTest, SelectionApiEmitsOnUserSelectionAndNotFromSelectRun) {
     QTest::mouseClick(v.viewport(), Qt::LeftButton, {}, cell.center());
     ASSERT_EQ(spy.count(), 1);
     EXPECT_EQ(spy.takeFirst().at(0).value<QVector<qint64>>(), QVector<qint64>{ids_[1]});
+}
+
+// Bridge readings pasted give the tip values the run form gives for the same readings: the
+// specimen's current calibrations, one rule for both ways in.
+TEST_F(RunsGridTest, PastedBridgeReadingsAreConvertedAsTheRunFormConvertsThem) {
+    ASSERT_TRUE(db::CalibrationRepository(conn()).current("W-0290", lab::GaugeChannel::Bending))
+        << "the demo's W-0290 must have a bending calibration for this test";
+    RunLogForm& form = view_->runForm();
+    form.setValue("velocity", "20");
+    form.setValue("rootAngle", "2");
+    form.setValue("meanBending", "0.4");
+    form.setValue("oscBending", "0.05");
+    ASSERT_TRUE(form.saveRunning()) << form.generalError().toStdString();
+    const auto typed = *db::RunRepository(conn()).find(form.currentRunId());
+    ASSERT_TRUE(typed.tipDeflectionMean && typed.tipDeflectionAmplitude);
+    ASSERT_TRUE(grid().paste("Velocity [m/s]\tRoot angle [deg]\tMean bending\tOscillatory bending\n"
+                             "20\t2\t0.4\t0.05\n"))
+        << grid().message().toStdString();
+    const auto pasted = db::RunRepository(conn()).forSeries(seriesId_).back();
+    ASSERT_TRUE(pasted.tipDeflectionMean && pasted.tipDeflectionAmplitude);
+    EXPECT_DOUBLE_EQ(*pasted.tipDeflectionMean, *typed.tipDeflectionMean);
+    EXPECT_DOUBLE_EQ(*pasted.tipDeflectionAmplitude, *typed.tipDeflectionAmplitude);
+    EXPECT_EQ(pasted.bendingCalibrationId, typed.bendingCalibrationId);
+    EXPECT_NE(pasted.bendingCalibrationId, 0);
 }
 
 }  // namespace
