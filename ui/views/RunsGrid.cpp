@@ -52,6 +52,7 @@ RunsGrid::RunsGrid(DatabaseSession& session, QUndoStack& undo, std::int64_t seri
     view_->setEditTriggers(QAbstractItemView::DoubleClicked | QAbstractItemView::EditKeyPressed |
                            QAbstractItemView::AnyKeyPressed);
     view_->verticalHeader()->hide();
+    view_->verticalHeader()->setDefaultSectionSize(view_->fontMetrics().height() + 8);  // compact
     view_->horizontalHeader()->setSectionsMovable(false);
     message_ = new QLabel();
     message_->setObjectName("RunsGridMessage");
