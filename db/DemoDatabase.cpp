@@ -69,8 +69,11 @@ SeriesRigOptions demoCampaignSeries() {
     o.gaussPoints = 12;
     o.stepsPerSecond = 5000;  // ~100 RK4 steps per period of the 49 Hz torsion mode
     // Predicted like for like with the rig: cubic stiffening with the K22^C fitted to the
-    // campaign's static tests (stored with the specimen by simulateCampaign).
-    o.modelOptionsJson = R"({"cubic_stiffening":true,"modes":2})";
+    // campaign's static tests (stored with the specimen by simulateCampaign), and the limit
+    // cycles by harmonic balance with 3 harmonics and the ONERA stall coefficients evaluated in
+    // time (the rig's time marching's rule): at 36 m/s the thesis' one harmonic is 17% short of
+    // the marched cycle even with the rig's own K22^C, three harmonics 1%.
+    o.modelOptionsJson = R"({"cubic_stiffening":true,"harmonics":3,"hb":"aft","modes":2})";
     return o;
 }
 
@@ -126,21 +129,21 @@ void buildDemoDatabase(const std::string& path, const std::string& framesDir,
             {
                 // One SIMULATED campaign made by the simulated rig (never data): static tests,
                 // calibration, vibration test and a constant-root-angle series through flutter.
-                const auto k = simulateCampaign(c, kDemoCampaignSpecimen, demoCampaignSeries());
+                const auto k = simulateCampaign(c, kDemoCampaignSpecimen, demoCampaignSeries(),
+                                                kDemoCoupleTests);
                 int unsteady = 0;
                 for (const auto& r : k.series.reduced) unsteady += r.run.flutterObserved ? 1 : 0;
-                note(
-                    "SIMULATED campaign for " + std::string(kDemoCampaignSpecimen) +
-                    " (simulated rig, never data): " +
-                    std::to_string(k.statics.force.points.size() + k.statics.moment.points.size()) +
-                    " static points, calibration versions " +
-                    std::to_string(k.calibration.bending.id) + "/" +
-                    std::to_string(k.calibration.torsion.id) + ", " +
-                    (k.k22c.stored
-                         ? "K22^C " + k.k22c.stored->provenance() + " (stored with the specimen)"
-                         : "K22^C " + k.k22c.note) +
-                    ", a vibration test, " + std::to_string(k.series.runIds.size()) + " runs (" +
-                    std::to_string(unsteady) + " unsteady) from " + k.series.responseModel);
+                note("SIMULATED campaign for " + std::string(kDemoCampaignSpecimen) +
+                     " (simulated rig, never data): " +
+                     std::to_string(k.calibration.points.points.size()) +
+                     " static points, calibration versions " +
+                     std::to_string(k.calibration.bending.id) + "/" +
+                     std::to_string(k.calibration.torsion.id) + ", " +
+                     (k.k22c.stored
+                          ? "K22^C " + k.k22c.stored->provenance() + " (stored with the specimen)"
+                          : "K22^C " + k.k22c.note) +
+                     ", a vibration test, " + std::to_string(k.series.runIds.size()) + " runs (" +
+                     std::to_string(unsteady) + " unsteady) from " + k.series.responseModel);
                 const auto t = simulateSeries(c, kDemoCampaignSpecimen, demoTurbulenceSeries());
                 note("SIMULATED turbulence-driven series for " +
                      std::string(kDemoCampaignSpecimen) +

@@ -23,6 +23,11 @@ inline constexpr const char* kDemoCampaignSpecimen = "W-0290";
 // Every `written_at` of the demo database (the rig's date): rebuilding gives the same bytes.
 inline constexpr const char* kDemoWriteTime = "2026-01-01T00:00:00.000Z";
 SeriesRigOptions demoCampaignSeries();
+// The demo campaign's couple tests: the test that decides K22^C is repeated, as a lab repeats
+// the measurement a prediction hangs on. The limit-cycle amplitude just above the onset moves by
+// about −6% per +1% of K22^C (docs/calibration.md §9), and one couple test leaves K22^C a
+// standard error of 3.4%; four bring it to 1.9%.
+inline constexpr int kDemoCoupleTests = 4;
 // The demo's turbulence-driven series of the same specimen (docs/modal-identification.md,
 // "Demo"): runs below the campaign's flutter onset at its root angle, each a record of the wing
 // shaken by a band-limited random gust, for the damping trend and the flutter margin.

@@ -43,11 +43,13 @@ std::optional<double> along(const std::vector<double>& xs, const std::vector<dou
 RigPrediction predictRig(const structure::Specimen& spec, const laminate::MaterialLibrary& lib,
                          const aeroelastic::AeroelasticConfig& cfg, double rootAngle,
                          const std::vector<double>& amplitudes,
-                         const std::vector<lab::WindTunnelRun>& oscillating) {
+                         const std::vector<lab::WindTunnelRun>& oscillating,
+                         const aeroelastic::HbSettings& hb) {
     const aeroelastic::AeroelasticModel model(spec, lib, cfg);
     RigPrediction p;
     p.cubicTorsion = model.structure().cubicTorsion;
     aeroelastic::OnsetLcoOptions lo;
+    lo.hb = hb;
     if (!amplitudes.empty()) lo.twistAmplitudes = amplitudes;
     const auto lines = aeroelastic::lcoLinesFromOnsets(model, rootAngle, lo);
     const auto first =
@@ -184,6 +186,14 @@ SimulatedStatic simulateStaticTests(Connection& c, const std::string& code, unsi
     return s;
 }
 
+std::int64_t simulateCoupleTest(Connection& c, const std::string& code, unsigned seed, int number,
+                                double coupleTwistDeg) {
+    const RigSetup rig = rigSetup(c, code);
+    const auto plan = staticTestPlan(rig, seed, coupleTwistDeg);
+    return StaticTestRepository(c).insert(
+        calibration::simulateMomentTest(rig.model, rig.instrument, plan.second, number));
+}
+
 std::int64_t simulateVibration(Connection& c, const std::string& code, double scatter,
                                unsigned seed) {
     const RigSetup rig = rigSetup(c, code);
@@ -278,7 +288,8 @@ SimulatedSeries simulateSeries(Connection& c, const std::string& code, const Ser
 
 RigComparison compareWithRig(Connection& c, std::int64_t seriesId,
                              const aeroelastic::AeroelasticConfig& predicted,
-                             const std::vector<double>& twistAmplitudes) {
+                             const std::vector<double>& twistAmplitudes,
+                             const aeroelastic::HbSettings& hb) {
     const auto series = SeriesRepository(c).find(seriesId);
     if (!series) throw InputError("series id", std::to_string(seriesId), "is not in the database");
     if (!series->simulated)
@@ -301,22 +312,26 @@ RigComparison compareWithRig(Connection& c, std::int64_t seriesId,
     if (amps.empty())
         for (double d : {0.05, 0.25, 0.5, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0})
             amps.push_back(units::degToRad(d));
-    k.predicted = predictRig(spec, lib, predicted, k.rootAngleRad, amps, oscillating);
+    k.predicted = predictRig(spec, lib, predicted, k.rootAngleRad, amps, oscillating, hb);
     aeroelastic::AeroelasticConfig truth = predicted;
     truth.cubicStiffening = true;
     truth.cubicTorsion = rigCubicTorsion(c, series->specimenCode, predicted.modes);
-    k.rigModel = predictRig(spec, lib, truth, k.rootAngleRad, amps, oscillating);
+    k.rigModel = predictRig(spec, lib, truth, k.rootAngleRad, amps, oscillating, hb);
     return k;
 }
 
 SimulatedCampaign simulateCampaign(Connection& c, const std::string& code,
-                                   const SeriesRigOptions& series) {
+                                   const SeriesRigOptions& series, int coupleTests) {
+    if (coupleTests < 1 || coupleTests > 10)
+        throw InputError("couple tests", std::to_string(coupleTests), "must lie in 1..10");
     SimulatedCampaign k;
     k.statics = simulateStaticTests(c, code);
-    k.calibration = calibrateFromStaticTests(
-        c, code, {k.statics.forceTestId, k.statics.momentTestId}, "simulated rig", "2026-01-01");
-    k.k22c = fitCubicTorsion(c, code, {k.statics.forceTestId, k.statics.momentTestId},
-                             k.calibration.points.points, series.modes);
+    std::vector<std::int64_t> ids{k.statics.forceTestId, k.statics.momentTestId};
+    for (int i = 2; i <= coupleTests; ++i)
+        ids.push_back(simulateCoupleTest(c, code, 1 + 7u * static_cast<unsigned>(i), i));
+    k.statics.testIds = ids;
+    k.calibration = calibrateFromStaticTests(c, code, ids, "simulated rig", "2026-01-01");
+    k.k22c = fitCubicTorsion(c, code, ids, k.calibration.points.points, series.modes);
     k.vibrationTestId = simulateVibration(c, code);
     k.series = simulateSeries(c, code, series);
     return k;

@@ -41,6 +41,7 @@ double rigCubicTorsion(Connection& c, const std::string& code, int modes);
 struct SimulatedStatic {
     std::int64_t forceTestId = 0, momentTestId = 0;
     lab::StaticTest force, moment;
+    std::vector<std::int64_t> testIds;  // every static test of a campaign (force first)
 };
 // Stores a force and a couple test: 4..20 steps each way, the force test in 5 g steps to about
 // 15% of the span in deflection, the couple test to about `coupleTwistDeg` of tip twist in
@@ -50,6 +51,10 @@ struct SimulatedStatic {
 inline constexpr double kRigCoupleTwistDeg = 20.0;
 SimulatedStatic simulateStaticTests(Connection& c, const std::string& code, unsigned seed = 1,
                                     int number = 1, double coupleTwistDeg = kRigCoupleTwistDeg);
+// One more couple test as simulateStaticTests makes it (a repeat with its own seed and number,
+// as a lab repeats the test that decides K22^C); stored, its id returned.
+std::int64_t simulateCoupleTest(Connection& c, const std::string& code, unsigned seed, int number,
+                                double coupleTwistDeg = kRigCoupleTwistDeg);
 
 std::int64_t simulateVibration(Connection& c, const std::string& code,
                                double relativeScatter = 0.01, unsigned seed = 2);
@@ -103,7 +108,7 @@ struct SimulatedCampaign {
 // the value the series' predictions use belongs to their model; stored with the specimen when
 // the fit converged) -> vibration test -> series.
 SimulatedCampaign simulateCampaign(Connection& c, const std::string& code,
-                                   const SeriesRigOptions& series);
+                                   const SeriesRigOptions& series, int coupleTests = 1);
 
 // The closed loop on the simulated rig (docs/calibration.md §9, "Closed loop"): a simulated
 // series' reduced runs against the predictions of a model. `predicted` is the prediction's
@@ -139,6 +144,7 @@ struct RigComparison {
 };
 RigComparison compareWithRig(Connection& c, std::int64_t seriesId,
                              const aeroelastic::AeroelasticConfig& predicted,
-                             const std::vector<double>& twistAmplitudes = {});
+                             const std::vector<double>& twistAmplitudes = {},
+                             const aeroelastic::HbSettings& hb = {});
 
 }  // namespace flutter::db

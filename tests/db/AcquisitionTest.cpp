@@ -212,7 +212,7 @@ TEST(Acquisition, DemoDatabaseHoldsTheSimulatedCampaignEndToEnd) {
     auto& c = d.connection();
     // Static tests and calibration.
     const auto tests = StaticTestRepository(c).forSpecimen(kCode);
-    ASSERT_EQ(tests.size(), 2u);
+    ASSERT_EQ(tests.size(), 1u + kDemoCoupleTests);  // a force test and the couple tests
     for (const auto& t : tests) {
         EXPECT_NE(t.label.find("SIMULATED"), std::string::npos);
         EXPECT_TRUE(t.simulated);

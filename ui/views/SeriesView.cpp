@@ -66,6 +66,15 @@ SeriesView::SeriesView(DatabaseSession& session, QUndoStack& undo, AnalysisRunne
     column->addWidget(plots_);
     grid_ = new RunsGrid(session, undo, seriesId);
     column->addWidget(grid_);
+    // One run selection for the grid and every plot: rows selected in the grid are ringed in
+    // each plot; a point clicked in a plot selects its row and is ringed everywhere.
+    for (PlotView* v : plotViews()) {
+        connect(grid_, &RunsGrid::runsSelected, v, &PlotView::setHighlightedRuns);
+        connect(v, &PlotView::runClicked, this, [this](qint64 id) {
+            grid_->selectRun(id);
+            for (PlotView* w : plotViews()) w->setHighlightedRuns(grid_->selectedRunIds());
+        });
+    }
     column->setStretchFactor(0, 2);
     column->setStretchFactor(1, 1);
     column->setSizes({500, 250});

@@ -10,6 +10,7 @@
 #include "db/SeriesRepository.h"
 #include "ui/data/DatabaseSession.h"
 #include "ui/editors/RunLogForm.h"
+#include "ui/plots/PlotView.h"
 #include "ui/support/LabFixture.h"
 #include "ui/views/RunsGridModel.h"
 #include "ui/views/SeriesView.h"
@@ -235,3 +236,20 @@ TEST_F(RunsGridTest, PastedBridgeReadingsAreConvertedAsTheRunFormConvertsThem) {
 }
 
 }  // namespace
+
+// The grid and the plots share one selection: a row clicked in the grid rings its run in every
+// plot of the series; a run clicked in a plot selects its row and is ringed in every plot.
+TEST_F(RunsGridTest, GridSelectionHighlightsEveryPlotAndAPlottedRunSelectsItsRow) {
+    window().show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&window()));
+    grid().view().sortByColumn(0, Qt::AscendingOrder);
+    QTableView& v = grid().view();
+    QTest::mouseClick(v.viewport(), Qt::LeftButton, {},
+                      v.visualRect(grid().proxy().index(0, 1)).center());
+    for (PlotView* p : view_->plotViews())
+        EXPECT_EQ(p->highlightedRuns(), QVector<qint64>{ids_[0]});
+    emit view_->steadyPlot().runClicked(ids_[2]);
+    EXPECT_EQ(grid().selectedRunIds(), QVector<qint64>{ids_[2]});
+    for (PlotView* p : view_->plotViews())
+        EXPECT_EQ(p->highlightedRuns(), QVector<qint64>{ids_[2]});
+}
