@@ -17,6 +17,8 @@ Json ModelOptions::toJson() const {
     j["flutter_boundary"] = Json(flutterBoundary);
     j["curve_set"] = Json(curveSet);
     j["onera_set"] = Json(oneraSet);
+    if (harmonics != 1) j["harmonics"] = Json(harmonics);
+    if (hbMethod != "thesis") j["hb"] = Json(hbMethod);
     return j;
 }
 
@@ -36,6 +38,9 @@ ModelOptions ModelOptions::fromJson(const Json& j) {
     b("flutter_boundary", o.flutterBoundary);
     if (j.contains("curve_set")) o.curveSet = j.at("curve_set").asString("curve_set");
     if (j.contains("onera_set")) o.oneraSet = j.at("onera_set").asString("onera_set");
+    if (j.contains("harmonics"))
+        o.harmonics = static_cast<int>(j.at("harmonics").asNumber("harmonics"));
+    if (j.contains("hb")) o.hbMethod = j.at("hb").asString("hb");
     return o;
 }
 
@@ -49,6 +54,14 @@ aeroelastic::AeroelasticConfig ModelOptions::config() const {
     c.curveSet = curveSet;
     c.oneraSet = oneraSet;
     return c;
+}
+
+aeroelastic::HbSettings ModelOptions::hbSettings() const {
+    aeroelastic::HbSettings s;
+    s.harmonics = harmonics;
+    s.method = aeroelastic::hbMethodFromName(hbMethod);
+    s.validate();
+    return s;
 }
 
 ModelOptions loadModelOptions(db::Connection& c, std::int64_t seriesId) {

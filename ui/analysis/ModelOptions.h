@@ -9,6 +9,7 @@
 // GUI kept them in the metadata table (session 1: MetadataRepository "test_series"/id/
 // "model_options") are read from there when the series has none.
 #include "core/aeroelastic/AeroelasticConfig.h"
+#include "core/aeroelastic/HarmonicBalanceResidual.h"
 #include "core/io/Json.h"
 #include "db/Connection.h"
 
@@ -26,6 +27,12 @@ struct ModelOptions {
     bool flutterBoundary = true;  // the harmonic-balance boundary (slowest part)
     std::string curveSet = "appendix-c-wing";
     std::string oneraSet = "appendix-d";
+    // The harmonic balance (core/aeroelastic/HarmonicBalanceResidual.h HbSettings): harmonics
+    // 1..7 and "thesis" | "aft". Written to the JSON (and so to the prediction-cache key) only
+    // when they differ from the defaults, so today's options keep today's keys.
+    int harmonics = 1;
+    std::string hbMethod = "thesis";
+    aeroelastic::HbSettings hbSettings() const;  // validated (InputError naming the field)
 
     Json toJson() const;
     // Missing keys keep the defaults; "spanwise_drop" is read as "spanwise_lift_drop".
