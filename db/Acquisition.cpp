@@ -17,6 +17,7 @@
 #include "db/TimeHistoryRepository.h"
 
 #include <algorithm>
+#include <sqlite3.h>
 
 namespace flutter::db {
 
@@ -115,6 +116,11 @@ RecordingWriter::RecordingWriter(Connection& c, std::int64_t runId,
                                  double sampleRateHz, std::size_t flushFrames)
     : c_(c), runId_(runId), flushFrames_(flushFrames), pending_(channels.size()) {
     requireStoredRun(c, runId);
+    if (sqlite3_get_autocommit(c.handle())) {  // outside a transaction: it may be changed
+        Statement st(c, "PRAGMA synchronous");
+        if (st.step()) synchronous_ = static_cast<int>(st.getInt(0));
+        if (synchronous_ > 1) c.exec("PRAGMA synchronous=NORMAL");
+    }
     const auto run = RunRepository(c).find(runId);
     if (run->status != lab::RunStatus::Running)
         throw InputError("run id " + std::to_string(runId) + " status", lab::toString(run->status),
@@ -129,6 +135,12 @@ RecordingWriter::RecordingWriter(Connection& c, std::int64_t runId,
         ids_.push_back(repo.beginRecorded(runId, ch.name, ch.unit, sampleRateHz));
     }
     tx.commit();
+}
+
+RecordingWriter::~RecordingWriter() {
+    if (synchronous_ > 1 && sqlite3_get_autocommit(c_.handle()))
+        sqlite3_exec(c_.handle(), ("PRAGMA synchronous=" + std::to_string(synchronous_)).c_str(),
+                     nullptr, nullptr, nullptr);
 }
 
 void RecordingWriter::append(const signal::SampleChunk& chunk) {

@@ -55,12 +55,17 @@ void storeRunHistory(Connection& c, std::int64_t runId, const signal::TimeHistor
 // writes a chunk of every channel in one short transaction once `flushFrames` have come
 // (0: at every append), flush() writes what is collected. A crash loses at most the frames
 // not yet flushed, and the run, recovered as interrupted on the next opening, holds every chunk
-// before them.
+// before them. While it lives the connection commits with PRAGMA synchronous=NORMAL (WAL: a
+// commit survives a crash or SIGKILL of the program; only a power cut may lose the last ones,
+// never the file's consistency), so a chunk costs no fsync; the setting is restored after.
 class RecordingWriter {
 public:
     RecordingWriter(Connection& c, std::int64_t runId,
                     const std::vector<signal::ChannelInfo>& channels, double sampleRateHz,
                     std::size_t flushFrames = 0);
+    ~RecordingWriter();
+    RecordingWriter(const RecordingWriter&) = delete;
+    RecordingWriter& operator=(const RecordingWriter&) = delete;
     void append(const signal::SampleChunk& chunk);  // its channels in the constructor's order
     void flush();
     std::int64_t frames() const { return frames_; }  // stored so far
@@ -74,6 +79,7 @@ private:
     std::size_t flushFrames_;
     std::vector<std::vector<double>> pending_;
     std::int64_t frames_ = 0, chunks_ = 0;
+    int synchronous_ = -1;  // the connection's setting before, restored by the destructor
 };
 
 // The simulated rig of a specimen as an acquisition source needs (daq::RigInputs): its

@@ -64,9 +64,33 @@ void LivePanel::repaintScope() {
     totalRepaintMs_ += lastRepaintMs_;
 }
 
+namespace {
+// At most kReadoutFrames frames for the readouts (the GUI thread reduces them once a second):
+// block means of k samples at rate / k. A block mean attenuates a sine of frequency f by
+// sin(pi f k / fs) / (k sin(pi f / fs)), e.g. 0.07 % at 40 Hz for 20 kHz (k = 10): the wing's
+// frequencies read right; a signal near fs / (2k) does not (the stored record is never
+// decimated).
+constexpr std::size_t kReadoutFrames = 4096;
+signal::TimeHistory forReadouts(signal::TimeHistory h) {
+    const std::size_t n = h.frames(), k = (n + kReadoutFrames - 1) / kReadoutFrames;
+    if (k <= 1) return h;
+    for (auto& ch : h.channels) {
+        std::vector<double> m(n / k);
+        for (std::size_t i = 0; i < m.size(); ++i) {
+            double sum = 0;
+            for (std::size_t j = 0; j < k; ++j) sum += ch.samples[i * k + j];
+            m[i] = sum / double(k);
+        }
+        ch.samples = std::move(m);
+    }
+    h.sampleRateHz /= double(k);
+    return h;
+}
+}  // namespace
+
 void LivePanel::updateReadouts() {
     if (!s_->recorder) return;
-    const auto h = s_->recorder->recent(2.0);
+    const auto h = forReadouts(s_->recorder->recent(2.0));
     if (h.frames() < 16) return;
     signal::ReductionOptions o;
     o.amplitudeThreshold = s_->thresholdV;
