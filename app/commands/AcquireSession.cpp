@@ -170,14 +170,22 @@ AcquireResult acquire(db::Connection& c, const AcquireRequest& r, InterruptWatch
         run.zeroTorsionBefore = rig->run.zeroTorsionBefore;
         run.zeroBendingAfter = rig->run.zeroBendingAfter;
         run.zeroTorsionAfter = rig->run.zeroTorsionAfter;
-    } else if (r.zeroBeforeS > 0) {
-        setZeros(run, *src, zeroOf(*src, r.zeroBeforeS, watch), true);
     }
     Recorded d;
-    if (!watch.interrupted()) d = recordInto(c, *src, run, r, watch, out);
+    try {  // a device failing in a zero phase ends the run as one failing in the record
+        if (!daq::simulatedRunOf(*src) && r.zeroBeforeS > 0)
+            setZeros(run, *src, zeroOf(*src, r.zeroBeforeS, watch), true);
+    } catch (const std::exception& e) {
+        d.failure = e.what();
+    }
+    if (!watch.interrupted() && d.failure.empty()) d = recordInto(c, *src, run, r, watch, out);
     out.interrupted = watch.interrupted() || d.rec.interrupted;
-    if (!out.interrupted && d.failure.empty() && r.zeroAfterS > 0 && !daq::simulatedRunOf(*src))
-        setZeros(run, *src, zeroOf(*src, r.zeroAfterS, watch), false);
+    try {
+        if (!out.interrupted && d.failure.empty() && r.zeroAfterS > 0 && !daq::simulatedRunOf(*src))
+            setZeros(run, *src, zeroOf(*src, r.zeroAfterS, watch), false);
+    } catch (const std::exception& e) {
+        d.failure = e.what();
+    }
     out.interrupted = out.interrupted || watch.interrupted();
     out.gaps = d.rec.gaps;
     out.missingFrames = d.rec.missingFrames;

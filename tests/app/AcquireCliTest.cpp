@@ -145,9 +145,17 @@ TEST(AcquireCli, DemoSineIsRecordedStoredAndReducedInOutputUnits) {
     demoCopy(d);
     const double rate = 2000, duration = 1.0;
     const int before = chunksIn(d);
-    const auto r = runCli(demoArgs(d, "2000", "1"));
+    auto args = demoArgs(d, "2000", "1");
+    for (const char* a : {"--zero-before", "0.5", "--zero-after", "0.5"}) args.push_back(a);
+    const auto r = runCli(args);
     ASSERT_EQ(r.code, 0) << r.err << r.out;
     const auto run = jsonObject(r);
+    // Wind-off zeros: 0.5 s of each pattern, whole periods of both: mean 0 to float32.
+    for (const char* z : {"zero_bending_before", "zero_torsion_before", "zero_bending_after",
+                          "zero_torsion_after"}) {
+        ASSERT_TRUE(run[z].isDouble()) << z;
+        EXPECT_NEAR(run[z].toDouble(), 0, kAmplitudeTolV) << z;
+    }
     EXPECT_EQ(run["status"].toString(), "complete");
     EXPECT_TRUE(run["simulated"].toBool());  // a pattern generator is never data
     EXPECT_FALSE(run["reduced"].toBool());

@@ -14,6 +14,7 @@
 #include "db/SeriesRepository.h"
 #include "db/TimeHistoryRepository.h"
 
+#include <algorithm>
 #include <csignal>
 #include <cstring>
 #include <filesystem>
@@ -173,6 +174,12 @@ TEST(SchemaV5, RecordingWriterCommitsEachChunkWhileTheRunIsRunning) {
     auto& c = db.connection();
     dbtest::fillBundled(c);
     const auto rid = addRun(c, 1, lab::RunStatus::Running);
+    const std::int64_t sync = scalar(c, "PRAGMA synchronous");
+    {  // while a writer lives its connection commits without fsync; restored after
+        RecordingWriter other(c, addRun(c, 2, lab::RunStatus::Running), kBridges, 2000);
+        EXPECT_EQ(scalar(c, "PRAGMA synchronous"), std::min<std::int64_t>(sync, 1));
+    }
+    EXPECT_EQ(scalar(c, "PRAGMA synchronous"), sync);
     RecordingWriter w(c, rid, kBridges, 2000);
     Connection reader(f.path);  // another connection: sees committed data only
     const std::size_t sizes[] = {4096, 4096, 1020};
@@ -182,8 +189,9 @@ TEST(SchemaV5, RecordingWriterCommitsEachChunkWhileTheRunIsRunning) {
         first += n;
         EXPECT_EQ(scalar(reader, "SELECT sum(sample_count) FROM time_history_chunks"),
                   2 * std::int64_t(first));
-        EXPECT_EQ(scalar(reader, "SELECT min(sample_count) FROM time_histories"),
-                  std::int64_t(first));
+        const std::string total =
+            "SELECT min(sample_count) FROM time_histories WHERE run_id = " + std::to_string(rid);
+        EXPECT_EQ(scalar(reader, total.c_str()), std::int64_t(first));
     }
     EXPECT_EQ(w.frames(), 9212);
     EXPECT_EQ(w.chunks(), 3);
