@@ -19,6 +19,9 @@
 #include <cstdint>
 #include <memory>
 
+// Only with acquisition built in (flutter_daq linked): moc sees the same definition.
+#ifdef FLUTTERLAB_HAVE_DAQ
+
 class QComboBox;
 class QDoubleSpinBox;
 class QLabel;
@@ -100,3 +103,5 @@ private:
 };
 
 }  // namespace flutter::ui
+
+#endif  // FLUTTERLAB_HAVE_DAQ
