@@ -24,6 +24,7 @@
 #include <QElapsedTimer>
 #include <QGuiApplication>
 #include <QLabel>
+#include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QTest>
 #include <gtest/gtest.h>
@@ -110,7 +111,12 @@ TEST(LivePanel, ZeroRecordThreeSecondsFromDemoStopStoresTheReducedRun) {
     runFor(3.0);
     const double seconds = recording.elapsed() / 1000.0;
     const QString readouts = panel.readoutText();
+    QSignalSpy changed(&d.session, &DatabaseSession::changed);  // the window reloads on it
+    QSignalSpy stored(&panel, &LivePanel::runStored);
     panel.stop();
+    EXPECT_EQ(changed.count(), 1);  // the tree and the series plots show the run at once
+    ASSERT_EQ(stored.count(), 1);
+    EXPECT_EQ(stored.at(0).at(0).toLongLong(), panel.lastRunId());
     EXPECT_FALSE(panel.running());
     EXPECT_EQ(panel.droppedFrames(), 0u);
     // The readouts came from the reduction of the live record: the sine's 100 Hz.
