@@ -1,9 +1,9 @@
 #include "core/aeroelastic/MultiHarmonicResidual.h"
 
+#include "core/aero/HarmonicCollocation.h"
 #include "core/common/Error.h"
 #include "core/common/Units.h"
 
-#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 
@@ -41,23 +41,10 @@ int HbSettings::sampleCount() const {
 AftEvaluator::AftEvaluator(const AeroelasticModel& m, const HbSettings& hb)
     : m_(&m), hb_(hb), H_(hb.harmonics), N_(hb.sampleCount()), M_(2 * hb.harmonics + 1) {
     hb.validate();
-    E_.resize(N_, M_);
-    for (int j = 0; j < N_; ++j) {
-        const double phi = 2 * units::kPi * j / N_;
-        E_(j, 0) = 1;
-        for (int h = 1; h <= H_; ++h) {
-            E_(j, 2 * h - 1) = std::sin(h * phi);
-            E_(j, 2 * h) = std::cos(h * phi);
-        }
-    }
-    P_ = E_.transpose() * (2.0 / N_);
-    P_.row(0) *= 0.5;
-    D1_ = Eigen::MatrixXd::Zero(M_, M_);
-    for (int h = 1; h <= H_; ++h) {
-        // x = s sin hφ + c cos hφ: dx/dφ = h (s cos hφ − c sin hφ).
-        D1_(2 * h - 1, 2 * h) = -h;
-        D1_(2 * h, 2 * h - 1) = h;
-    }
+    const aero::HarmonicBasis basis(H_, N_);
+    E_ = basis.E;
+    P_ = basis.P;
+    D1_ = basis.D1;
 }
 
 Eigen::MatrixXd AftEvaluator::modalMatrix(const HarmonicState& s) const {
@@ -75,44 +62,13 @@ Eigen::VectorXd AftEvaluator::lag(const aero::OneraLinear& z, double a0, double 
                                   const Eigen::VectorXd& alpha, const Eigen::VectorXd& alphaDot,
                                   const Eigen::VectorXd& thetaDot, const Eigen::VectorXd& thetaDDot,
                                   double k) const {
-    if (z.lambda == 0) return z.alpha * (a0 * alpha + sigma * thetaDot);  // model.md §11
-    const Eigen::VectorXd u =
-        z.lambda * (a0 * alpha + sigma * thetaDot) + z.alpha * (a0 * alphaDot + sigma * thetaDDot);
-    Eigen::VectorXd C(M_);
-    C[0] = u[0] / z.lambda;
-    for (int h = 1; h <= H_; ++h) {
-        // C' + λC = u at hk: λ s − hk c = u_s, λ c + hk s = u_c.
-        const double w = h * k, det = z.lambda * z.lambda + w * w;
-        const double us = u[2 * h - 1], uc = u[2 * h];
-        C[2 * h - 1] = (z.lambda * us + w * uc) / det;
-        C[2 * h] = (z.lambda * uc - w * us) / det;
-    }
-    return C;
+    return aero::lagHarmonics(z, a0, sigma, alpha, alphaDot, thetaDot, thetaDDot, k);
 }
 
 Eigen::VectorXd AftEvaluator::stallState(const Eigen::VectorXd& a, const Eigen::VectorXd& r,
                                          const Eigen::VectorXd& g, const Eigen::MatrixXd& d2,
                                          const Eigen::MatrixXd& ed, double k) const {
-    // No forcing: the unique periodic solution is 0 (an attached station).
-    if (g.isZero(0.0)) return Eigen::VectorXd::Zero(M_);
-    const Eigen::VectorXd G = P_.lazyProduct(g);
-    if ((a.array() == a[0]).all() && (r.array() == r[0]).all()) {
-        // Constant coefficients (frozen, or one ΔC_L over the cycle): harmonic by harmonic,
-        // (r − ω²) s − aω c = G_s, aω s + (r − ω²) c = G_c, ω = hk; r C_o = G_o.
-        Eigen::VectorXd C(M_);
-        C[0] = G[0] / r[0];
-        for (int h = 1; h <= H_; ++h) {
-            const double w = h * k, p = r[0] - w * w, q = a[0] * w, det = p * p + q * q;
-            C[2 * h - 1] = (p * G[2 * h - 1] + q * G[2 * h]) / det;
-            C[2 * h] = (p * G[2 * h] - q * G[2 * h - 1]) / det;
-        }
-        return C;
-    }
-    Eigen::MatrixXd B = a.asDiagonal() * ed;
-    B.noalias() += r.asDiagonal() * E_;
-    Eigen::MatrixXd A = d2;
-    A.noalias() += P_.lazyProduct(B);
-    return A.partialPivLu().solve(G);
+    return aero::periodicStallHarmonics(E_, P_, a, r, g, d2, ed, k);
 }
 
 Eigen::MatrixXd AftEvaluator::modalForces(const HarmonicState& s) const {
