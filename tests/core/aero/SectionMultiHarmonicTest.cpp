@@ -130,46 +130,58 @@ SamplingBound samplingBound(const StaticCurve& curve, double alpha0, double alph
 
 // The balance and the thesis at one motion: stall coefficients frozen at the closed-form mean
 // ΔC_L, so that the two differ only by the sampling of the forcing; C_z2 = G/(r − ω² + i a ω)
-// per harmonic (mean G_o/r) carries the forcing's error to the coefficients.
+// per harmonic (mean G_o/r) carries the forcing's error to the coefficients. H = 1: mean and
+// first harmonic; H = 2 adds the thesis' second harmonic (its 2k terms, SectionHarmonicBalance.h).
 void expectFrozenMatchesThesis(const SectionMotion& mo, double k, double re,
                                const StaticCurveSet& curves, const OneraCoefficients& on,
                                const char* what) {
     const SectionHarmonicResult thesis = sectionHarmonics(mo, k, curves, on, {true, true, re});
-    for (int N : {32, 128, 512}) {
-        SectionAftOptions o;
-        o.harmonics = 1;
-        o.samples = N;
-        o.coefficients = StallCoefficients::Frozen;
-        o.frozenDCL = thesis.dCL.mean;
-        o.reynolds = re;
-        const SectionAftResult aft = sectionAftHarmonics(mo, k, curves, on, o);
-        struct Part {
-            const StaticCurve* curve;
-            const StallState* st;
-            const Harmonics* ref;
-            const Eigen::VectorXd* got;
-        };
-        for (const Part& p :
-             {Part{&curves.lift, &thesis.liftStall, &thesis.lift, &aft.lift},
-              Part{&curves.moment, &thesis.momentStall, &thesis.moment, &aft.moment}}) {
-            const auto bd = samplingBound(*p.curve, mo.alpha0(), std::abs(mo.alphaS(k)), k, p.st->r,
-                                          p.st->e, N);
-            const double gain = 1 / std::abs(std::complex<double>(p.st->r - k * k, p.st->a * k));
-            const double tolMean = bd.mean / p.st->r + 1e-14;
-            const double tol1 = std::sqrt(2.0) * bd.harmonic * gain + 1e-14;
-            EXPECT_NEAR((*p.got)[0], p.ref->mean, tolMean) << what << " N " << N;
-            EXPECT_NEAR((*p.got)[1], p.ref->s, tol1) << what << " N " << N;
-            EXPECT_NEAR((*p.got)[2], p.ref->c, tol1) << what << " N " << N;
-            std::printf("%s N %4d: |Δ| mean %.2e (bound %.2e), s %.2e c %.2e (bound %.2e)\n", what,
-                        N, std::abs((*p.got)[0] - p.ref->mean), tolMean,
-                        std::abs((*p.got)[1] - p.ref->s), std::abs((*p.got)[2] - p.ref->c), tol1);
+    for (int H : {1, 2})
+        for (int N : {32, 128, 512}) {
+            SectionAftOptions o;
+            o.harmonics = H;
+            o.samples = N;
+            o.coefficients = StallCoefficients::Frozen;
+            o.frozenDCL = thesis.dCL.mean;
+            o.reynolds = re;
+            const SectionAftResult aft = sectionAftHarmonics(mo, k, curves, on, o);
+            struct Part {
+                const StaticCurve* curve;
+                const StallState* st;
+                const Harmonics* ref;
+                const Eigen::VectorXd* got;
+            };
+            for (const Part& p :
+                 {Part{&curves.lift, &thesis.liftStall, &thesis.lift, &aft.lift},
+                  Part{&curves.moment, &thesis.momentStall, &thesis.moment, &aft.moment}}) {
+                const auto bd = samplingBound(*p.curve, mo.alpha0(), std::abs(mo.alphaS(k)), k,
+                                              p.st->r, p.st->e, N);
+                const double gain =
+                    1 / std::abs(std::complex<double>(p.st->r - k * k, p.st->a * k));
+                const double tolMean = bd.mean / p.st->r + 1e-14;
+                const double tol1 = std::sqrt(2.0) * bd.harmonic * gain + 1e-14;
+                EXPECT_NEAR((*p.got)[0], p.ref->mean, tolMean) << what << " N " << N;
+                EXPECT_NEAR((*p.got)[1], p.ref->s, tol1) << what << " N " << N;
+                EXPECT_NEAR((*p.got)[2], p.ref->c, tol1) << what << " N " << N;
+                if (H == 2) {  // the thesis' 2k terms (H(2k) on the ΔC's second harmonic)
+                    const double gain2 =
+                        1 / std::abs(std::complex<double>(p.st->r - 4 * k * k, 2 * p.st->a * k));
+                    const double tol2 = std::sqrt(2.0) * bd.harmonic * gain2 + 1e-14;
+                    EXPECT_NEAR((*p.got)[3], p.ref->s2, tol2) << what << " N " << N;
+                    EXPECT_NEAR((*p.got)[4], p.ref->c2, tol2) << what << " N " << N;
+                    continue;
+                }
+                std::printf("%s N %4d: |Δ| mean %.2e (bound %.2e), s %.2e c %.2e (bound %.2e)\n",
+                            what, N, std::abs((*p.got)[0] - p.ref->mean), tolMean,
+                            std::abs((*p.got)[1] - p.ref->s), std::abs((*p.got)[2] - p.ref->c),
+                            tol1);
+            }
         }
-    }
 }
 
 }  // namespace
 
-TEST(SectionMultiHarmonic, FrozenOneHarmonicIsTheThesisClosedFormsToTheSamplingAccuracy) {
+TEST(SectionMultiHarmonic, FrozenOneAndTwoHarmonicsAreTheThesisClosedFormsToTheSamplingAccuracy) {
     const StaticCurveSet curves = naca0012McAlisterStatic();
     const OneraCoefficients on = appendixD();
     // A frame-like motion that needs no data (deep stall, high-Re law), then the frames'.
