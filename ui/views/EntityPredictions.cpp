@@ -13,6 +13,7 @@
 #include "db/SpecimenRepository.h"
 #include "db/StaticTestRepository.h"
 #include "db/VibrationRepository.h"
+#include "ui/views/CorrelationPlots.h"
 
 #include <algorithm>
 #include <cmath>
@@ -197,6 +198,16 @@ PredictionRequest airfoilFramePrediction(db::Database& d, const std::string& nam
         Json out{Json::Object{}};
         out["loop"] = curvesToJson({pc});
         return out;
+    };
+    return r;
+}
+
+PredictionRequest seriesPredictionRequest(db::Database& d, std::int64_t seriesId) {
+    // v2: with the LCO lines; v3: stability boundary
+    auto in = seriesAnalysisInputs(d, seriesId);
+    PredictionRequest r{"series_prediction_v3", in.cacheKey(), {}};
+    r.job = [in = std::move(in)](const ProgressCallback& p) {
+        return computeSeriesPrediction(in, p).toJson();
     };
     return r;
 }

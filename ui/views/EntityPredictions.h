@@ -29,6 +29,11 @@ PredictionRequest vibrationTestPrediction(db::Database& d, std::int64_t vibratio
 // Airfoil frame: the ONERA loop of the frame's motion. Result {"loop": curves}.
 PredictionRequest airfoilFramePrediction(db::Database& d, const std::string& frameName);
 
+// Test series: the series' predictions (computeSeriesPrediction of seriesAnalysisInputs,
+// CorrelationPlots.h). Result SeriesPrediction::toJson. The one request of the series view and
+// the overlay view: both find what the other computed in the cache.
+PredictionRequest seriesPredictionRequest(db::Database& d, std::int64_t seriesId);
+
 // The specimen as stored; InputError("specimen", code, …) when it is not in the database.
 structure::Specimen storedSpecimen(db::Database& d, const std::string& code);
 

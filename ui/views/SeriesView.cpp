@@ -8,6 +8,7 @@
 #include "ui/editors/RunLogForm.h"
 #include "ui/plots/PlotView.h"
 #include "ui/views/CorrelationPlots.h"
+#include "ui/views/EntityPredictions.h"
 #include "ui/views/ModelOptionsPanel.h"
 #include "ui/views/RunsGrid.h"
 
@@ -20,10 +21,6 @@
 #include <QVBoxLayout>
 
 namespace flutter::ui {
-
-namespace {
-const char* kKind = "series_prediction_v3";  // v2: with the LCO lines; v3: stability boundary
-}
 
 SeriesView::SeriesView(DatabaseSession& session, QUndoStack& undo, AnalysisRunner& runner,
                        std::int64_t seriesId, QWidget* parent)
@@ -147,14 +144,11 @@ std::vector<PlotView*> SeriesView::plotViews() const {
 void SeriesView::requestPrediction() {
     if (!session_.isOpen()) return;
     try {
-        auto in = seriesAnalysisInputs(session_.database(), seriesId_);
-        const Json key = in.cacheKey();
-        predictionKey_ = key.dump();
+        auto r = seriesPredictionRequest(session_.database(), seriesId_);
+        predictionKey_ = r.key.dump();
         state_ = "computing…";
         prediction_.reset();
-        runner_.start(owner_, kKind, key, [in](const ProgressCallback& p) {
-            return computeSeriesPrediction(in, p).toJson();
-        });
+        runner_.start(owner_, r.kind, r.key, std::move(r.job));
     } catch (const std::exception& e) {
         state_ = QString("not available: %1").arg(e.what());
     }
