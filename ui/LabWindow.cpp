@@ -18,6 +18,7 @@
 #include "ui/views/CalibrationView.h"
 #include "ui/views/CorrelationPlots.h"
 #include "ui/views/EntityPredictions.h"
+#include "ui/views/OverlayView.h"
 #include "ui/views/ReportExportPanel.h"
 #include "ui/views/SeriesView.h"
 #include "ui/views/TimeHistoryView.h"
@@ -372,6 +373,46 @@ void LabWindow::buildLabMenu() {
     });
     edit->setObjectName("EditSelected");
     edit->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
+    // Several series in one set of plots: chosen in a tab, or starting from a series in the tree.
+    if (QMenu* view = menuBar()->findChild<QMenu*>("ViewMenu"))
+        view->addAction(tr("&Overlay series…"), this, [this] { openOverlayChooser(); })
+            ->setObjectName("OverlaySeries");
+    projectTree().setContextMenuPolicy(Qt::CustomContextMenu);
+    connect(&projectTree(), &QWidget::customContextMenuRequested, this, [this](const QPoint& at) {
+        const QModelIndex i = projectTree().indexAt(at);
+        if (ProjectTreeModel::kind(i) != NodeKind::TestSeries) return;
+        QMenu menu;
+        menu.addAction(tr("Overlay with other series…"), this,
+                       [this, id = ProjectTreeModel::id(i)] {
+                           if (auto* chooser = openOverlayChooser()) chooser->setChecked({id});
+                       });
+        menu.exec(projectTree().viewport()->mapToGlobal(at));
+    });
+}
+
+OverlayChooser* LabWindow::openOverlayChooser() {
+    return qobject_cast<OverlayChooser*>(openTab(tr("Overlay series"), [this] {
+        auto* chooser = new OverlayChooser(*session_);
+        connect(chooser, &OverlayChooser::overlayRequested, this, [this](const QList<qint64>& ids) {
+            openOverlay({ids.begin(), ids.end()});
+        });
+        return chooser;
+    }));
+}
+
+OverlayView* LabWindow::openOverlay(const std::vector<qint64>& ids) {
+    if (!session_->isOpen()) return nullptr;
+    try {
+        QStringList names;
+        for (qint64 id : ids)
+            if (const auto s = db::SeriesRepository(session_->database().connection()).find(id))
+                names << QString::fromStdString(s->name);
+        return qobject_cast<OverlayView*>(openTab(
+            overlayTitle(names), [&] { return new OverlayView(*session_, *runner_, ids); }));
+    } catch (const std::exception& e) {
+        statusBar()->showMessage(tr("Cannot overlay them: %1").arg(e.what()), 10000);
+        return nullptr;
+    }
 }
 
 bool LabWindow::openDatabase(const QString& path, bool create, QString* error) {

@@ -35,6 +35,8 @@ namespace flutter::ui {
 class AnalysisRunner;
 class DatabaseSession;
 class EntityEditor;
+class OverlayChooser;
+class OverlayView;
 class ReportExportJob;
 class ReportExportPanel;
 class SeriesView;
@@ -76,6 +78,11 @@ public:
     // otherwise.
     EntityEditor* editEntity(NodeKind kind, qint64 id);
     SeriesView* openSeries(qint64 seriesId);
+    // View ▸ Overlay series… (also the tree's context menu on a series): the chooser tab
+    // (OverlayView.h); its Overlay button opens openOverlay(checked). The overlay tab of those
+    // series (raised when open); nullptr and the reason in the status bar when it cannot be.
+    OverlayChooser* openOverlayChooser();
+    OverlayView* openOverlay(const std::vector<qint64>& seriesIds);
     std::string selectedSpecimenCode() const;
 
     // File ▸ Save copy (Ctrl+Shift+S): db::saveCopy (SQLite online backup to a temporary file
