@@ -3,6 +3,8 @@
 // xvfb-run). Skipped on the offscreen platform (no display) unless FLUTTERLAB_REQUIRE_DISPLAY is
 // set, in which case a missing display is a failure. A plot whose canvas shows none of its
 // series' colours counts as rendered empty and fails the test.
+#include "core/common/Units.h"
+#include "db/RunRepository.h"
 #include "db/SeriesRepository.h"
 #include "db/StaticTestRepository.h"
 #include "db/VibrationRepository.h"
@@ -18,6 +20,7 @@
 #include "ui/support/SampleSnapshot.h"
 #include "ui/support/TestSupport.h"
 #include "ui/views/ModelOptionsPanel.h"
+#include "ui/views/OverlayView.h"
 #include "ui/views/ReportExportPanel.h"
 #include "ui/views/SeriesView.h"
 #include <QCheckBox>
@@ -258,4 +261,73 @@ TEST_F(Screenshot, ApplicationViews) {
     ASSERT_NO_FATAL_FAILURE(shootAirfoilLoop());
     ASSERT_NO_FATAL_FAILURE(shootNewSeries("P-0290"));
     ASSERT_NO_FATAL_FAILURE(shootDemoLcoSeries(tmp));
+}
+
+namespace {
+// A series typed for the overlay picture (simulated, never data): (U m/s, root angle deg,
+// flutter) per run.
+std::int64_t typedOverlaySeries(db::Connection& c, const std::string& code,
+                                const std::vector<std::tuple<double, double, bool>>& runs) {
+    flutter::lab::TestSeries s;
+    s.name = code + " screenshot";
+    s.specimenCode = code;
+    s.simulated = true;
+    const std::int64_t id = db::SeriesRepository(c).insert(s);
+    int k = 0;
+    for (const auto& [u, deg, onset] : runs) {
+        flutter::lab::WindTunnelRun r;
+        r.seriesId = id;
+        r.sequence = ++k;
+        r.startedAt = QString("2026-12-18T10:%1:00").arg(k, 2, 10, QChar('0')).toStdString();
+        r.endedAt = QString("2026-12-18T10:%1:30").arg(k, 2, 10, QChar('0')).toStdString();
+        r.status = flutter::lab::RunStatus::Complete;
+        r.velocity = u;
+        r.rootAngle = flutter::units::degToRad(deg);
+        r.flutterObserved = onset;
+        r.simulated = true;
+        db::RunRepository(c).insert(r);
+    }
+    return id;
+}
+}  // namespace
+
+// View > Overlay series: the demo's two W-0290 series (one specimen and root angle, two
+// "days") and two specimens' flutter boundaries (P-0290 and P+1520), each with its prediction.
+TEST_F(Screenshot, OverlayOfSeries) {
+    QTemporaryDir tmp;
+    qputenv("FLUTTERLAB_DEMO_DB", test::demoDatabaseCopy(tmp).toUtf8());
+    QSettings().remove("lastDatabase");
+    LabWindow w;
+    w.resize(1280, 800);
+    w.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+    ASSERT_TRUE(w.openInitialDatabase());
+    app_ = &w;
+    std::vector<qint64> demo;
+    for (const auto& s : db::SeriesRepository(conn()).forSpecimen("W-0290")) demo.push_back(s.id);
+    ASSERT_EQ(demo.size(), 2u);
+    OverlayChooser* chooser = w.openOverlayChooser();
+    ASSERT_NE(chooser, nullptr);
+    chooser->setChecked(demo);
+    shoot("app_overlay_chooser", {});
+    ASSERT_TRUE(chooser->requestOverlay());
+    auto* view = qobject_cast<OverlayView*>(w.tabs().currentWidget());
+    ASSERT_NE(view, nullptr);
+    w.runner().waitForIdle();
+    ASSERT_TRUE(view->hasPredictions()) << view->message().toStdString();
+    view->plotTabs().setCurrentIndex(2);
+    shoot("app_overlay_two_days_ug", {view->plotViews()[2]});
+    view->plotTabs().setCurrentIndex(0);
+    shoot("app_overlay_two_days_steady_deflection", {view->plotViews()[0]});
+    const std::int64_t a = typedOverlaySeries(
+        conn(), "P-0290", {{20, 0, false}, {27, 0, true}, {20, 4, false}, {21, 4, true}});
+    const std::int64_t b = typedOverlaySeries(
+        conn(), "P+1520", {{25, 0, false}, {31, 0, true}, {25, 4, false}, {31, 4, true}});
+    w.session().notifyChanged();
+    OverlayView* specimens = w.openOverlay({a, b});
+    ASSERT_NE(specimens, nullptr);
+    w.runner().waitForIdle();
+    ASSERT_TRUE(specimens->hasPredictions()) << specimens->message().toStdString();
+    specimens->plotTabs().setCurrentIndex(4);
+    shoot("app_overlay_two_specimens_boundary", {&specimens->boundaryPlot()});
 }

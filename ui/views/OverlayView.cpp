@@ -27,6 +27,17 @@ QString q(const std::string& s) { return QString::fromStdString(s); }
 // "constant_root_angle" -> "constant root angle"
 QString kindWords(lab::SeriesKind k) { return q(toString(k)).replace('_', ' '); }
 
+// "A, B: flutter boundary" as long as it fits over the canvas of a tab (about 80 characters at
+// the title's size in a 1280 px window); longer, "2 series: flutter boundary" (the legend names
+// them).
+PlotSpec shortTitled(PlotSpec spec, std::size_t n) {
+    constexpr int kFits = 80;
+    const int colon = spec.title.lastIndexOf(": ");
+    if (spec.title.size() > kFits && colon > 0)
+        spec.title = OverlayView::tr("%1 series: %2").arg(n).arg(spec.title.mid(colon + 2));
+    return spec;
+}
+
 }  // namespace
 
 QString overlayTitle(const QStringList& labels) {
@@ -246,7 +257,7 @@ void OverlayView::refresh() {
         const PlotSpec* specs[9] = {
             &o.steadyDeflection, &o.steadyTwist, &o.vg,     &o.vf,    &o.flutterBoundary,
             &o.lco[0],           &o.lco[1],      &o.lco[2], &o.lco[3]};
-        for (int k = 0; k < 9; ++k) views_[k]->setSpec(*specs[k]);
+        for (int k = 0; k < 9; ++k) views_[k]->setSpec(shortTitled(*specs[k], series.size()));
     } catch (const std::exception& e) {
         problems << QString::fromStdString(e.what());
     }
