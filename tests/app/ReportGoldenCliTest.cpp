@@ -129,6 +129,16 @@ TEST_F(DemoReportGolden, EveryDifferenceIsRecomputedFromItsTwoColumns) {
     EXPECT_GE(checked, 10);  // the campaign's static, frequency, flutter and LCO rows
 }
 
+// The torsional-stiffness row of a static test by its label (a couple test has a second row,
+// "<label> (with K22^C)", right after it).
+const std::vector<std::string>& torsionRow(const CsvTable& t, const std::string& label) {
+    for (const auto& row : t.rows)
+        if (row[0] == label) return row;
+    ADD_FAILURE() << "no torsional-stiffness row for " << label;
+    static const std::vector<std::string> none(5, "n/a");
+    return none;
+}
+
 TEST_F(DemoReportGolden, StaticStiffnessAgainstTheStaticPointsAndADirectSolve) {
     const auto model = w0290Structure();
     for (const Report* r : {&seriesReport(), &w0290()}) {
@@ -145,7 +155,7 @@ TEST_F(DemoReportGolden, StaticStiffnessAgainstTheStaticPointsAndADirectSolve) {
                 // Couple test (±F at the edges): no tip force, M = F c. Predicted k_t = M/θ of
                 // K q = Q(0, c) solved directly; measured = 1 / least-squares slope of (F c, θ).
                 EXPECT_EQ(row[1], "n/a — couple test: no tip force");
-                const auto& trow = tors->rows[static_cast<size_t>(i)];
+                const auto& trow = torsionRow(*tors, t["label"].toString().toStdString());
                 const Eigen::VectorXd q =
                     model.K.ldlt().solve(structure::tipLoadVector(model, {0.0, model.chord}));
                 EXPECT_NEAR(number(trow[1]), model.chord / model.pitch(q, model.length, 0),
@@ -166,10 +176,10 @@ TEST_F(DemoReportGolden, StaticStiffnessAgainstTheStaticPointsAndADirectSolve) {
             if (pts.size() >= 2 && isNumber(row[2])) {
                 EXPECT_NEAR(number(row[2]), 1.0 / lsSlope(pts, false), 0.05 + 1e-9);
             }
-            if (std::abs(arm) > 1e-12 && isNumber(tors->rows[static_cast<size_t>(i)][1])) {
+            const auto& trow = torsionRow(*tors, t["label"].toString().toStdString());
+            if (std::abs(arm) > 1e-12 && isNumber(trow[1])) {
                 const double theta = model.pitch(q, model.length, 0);
-                EXPECT_NEAR(number(tors->rows[static_cast<size_t>(i)][1]), arm / theta,
-                            0.0005 + 1e-9);
+                EXPECT_NEAR(number(trow[1]), arm / theta, 0.0005 + 1e-9);
             }
         }
     }

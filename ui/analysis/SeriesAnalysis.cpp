@@ -35,14 +35,16 @@ std::string degText(double rad) { return numtext::fixed(units::radToDeg(rad), 2)
 // Tip-twist amplitudes 0.25° to 8° by 0.25° (as the report's LCO correlation), continued from
 // the flutter boundary at θ_R; only converged cycles on the near branch are kept.
 LcoPrediction lcoPrediction(const aeroelastic::AeroelasticModel& model, double rootAngle,
-                            const ProgressCallback& p) {
+                            const aeroelastic::HbSettings& hb, const ProgressCallback& p) {
     std::vector<double> amps;
     for (int i = 1; i <= 32; ++i) amps.push_back(units::degToRad(0.25 * i));
     LcoPrediction out;
     out.rootAngle = rootAngle;
+    aeroelastic::FlutterBoundaryOptions fo;
+    fo.hb = hb;
     const auto line =
         aeroelastic::lcoLine(model, aeroelastic::AmplitudeParameter::TipTwist,
-                             aeroelastic::LcoLine::ConstantRootAngle, rootAngle, amps, {}, p);
+                             aeroelastic::LcoLine::ConstantRootAngle, rootAngle, amps, fo, p);
     for (const auto& c : line.points) {
         if (!c.status.converged || c.farBranch) continue;
         out.velocity.push_back(c.state.velocity);
@@ -152,6 +154,7 @@ SeriesPrediction computeSeriesPrediction(const SeriesAnalysisInputs& in,
     SeriesPrediction out;
     const auto config = in.options.config();
     config.validate();
+    const aeroelastic::HbSettings hb = in.options.hbSettings();
     const aeroelastic::AeroelasticModel model(in.specimen, in.materials, config);
     const double nLines = std::max<double>(1.0, static_cast<double>(in.velocities.size()));
     const double steadyShare =
@@ -206,7 +209,9 @@ SeriesPrediction computeSeriesPrediction(const SeriesAnalysisInputs& in,
         ProgressCallback sub = [&](double f, const std::string& m) {
             return !progress || progress(base + (1 - base) * f, "stability boundary: " + m);
         };
-        const auto sb = aeroelastic::stabilityBoundary(model, in.rootAngles, {}, sub);
+        aeroelastic::StabilityBoundaryOptions sbo;
+        sbo.continued.hb = hb;
+        const auto sb = aeroelastic::stabilityBoundary(model, in.rootAngles, sbo, sub);
         for (const auto& p : sb.points)
             for (const auto& b : p.branches)
                 out.boundary.push_back({p.rootAngle, b.velocity, b.frequencyHz,
@@ -225,7 +230,7 @@ SeriesPrediction computeSeriesPrediction(const SeriesAnalysisInputs& in,
             return !progress || progress(f0 + (f1 - f0) * f, "LCO: " + m);
         };
         step(progress, f0, "LCO");
-        out.lco.push_back(lcoPrediction(model, in.lcoRootAngles[i], sub));
+        out.lco.push_back(lcoPrediction(model, in.lcoRootAngles[i], hb, sub));
     }
     step(progress, 1.0, "done");
     return out;

@@ -75,6 +75,10 @@ aeroelastic::AeroelasticConfig configFor(const lab::TestSeries& series,
             solver.boundary.ug.kMin = v.asNumber(f + key);
         else if (key == "ug_k_max")
             solver.boundary.ug.kMax = v.asNumber(f + key);
+        else if (key == "harmonics")
+            solver.boundary.hb.harmonics = static_cast<int>(v.asNumber(f + key));
+        else if (key == "hb")
+            solver.boundary.hb.method = aeroelastic::hbMethodFromName(v.asString(f + key));
         else
             notes.add("Model option '" + key + "' of series '" + series.name +
                       "' is not known and was ignored");
@@ -285,7 +289,13 @@ void addSeriesCorrelation(ReportDocument& doc, Composition& k, const lab::TestSe
     const QString name = q(s.name);
     correlation::AeroelasticCorrelationOptions solver;
     const auto config = configFor(s, runs, k.notes, solver);
-    k.options << name + ": " + describe(config);
+    const auto& hb = solver.boundary.hb;
+    k.options << name + ": " + describe(config) +
+                     QString(", harmonic balance with %1 harmonic%2 (%3)")
+                         .arg(hb.harmonics)
+                         .arg(hb.harmonics == 1 ? "" : "s")
+                         .arg(hb.isThesis() ? "the thesis' frozen stall coefficients"
+                                            : "stall coefficients evaluated in time, AFT");
     const aeroelastic::AeroelasticModel model(k.specimen, k.lib, config);
     const auto corr =
         correlation::correlateAeroelastic(model, runs, solver, [&](double f, const std::string& m) {

@@ -4,6 +4,7 @@
 #include <QComboBox>
 #include <QFormLayout>
 #include <QSpinBox>
+#include <algorithm>
 
 namespace flutter::ui {
 
@@ -38,6 +39,23 @@ ModelOptionsPanel::ModelOptionsPanel(QWidget* parent) : QWidget(parent) {
     onera_->setEditable(true);
     onera_->addItems({"appendix-d", "appendix-d-low-re"});
     f->addRow(tr("ONERA set"), onera_);
+    // The limit cycles' harmonic balance (docs/validation-aeroelastic.md): harmonics 1..7, the
+    // thesis' frozen stall coefficients or the stall evaluated in time (AFT).
+    harmonics_ = new QSpinBox();
+    harmonics_->setRange(1, 7);
+    harmonics_->setObjectName("harmonics");
+    f->addRow(tr("Harmonics"), harmonics_);
+    hbMethod_ = new QComboBox();
+    hbMethod_->setObjectName("hbMethod");
+    hbMethod_->addItem(tr("thesis (frozen stall)"), "thesis");
+    hbMethod_->addItem(tr("stall in time (AFT)"), "aft");
+    f->addRow(tr("Harmonic balance"), hbMethod_);
+    connect(harmonics_, QOverload<int>::of(&QSpinBox::valueChanged), this, [this] {
+        if (!updating_) emit optionsChanged();
+    });
+    connect(hbMethod_, QOverload<int>::of(&QComboBox::currentIndexChanged), this, [this] {
+        if (!updating_) emit optionsChanged();
+    });
     connect(modes_, QOverload<int>::of(&QSpinBox::valueChanged), this, [this] {
         if (!updating_) emit optionsChanged();
     });
@@ -59,6 +77,9 @@ void ModelOptionsPanel::setOptions(const ModelOptions& o) {
     boundary_->setChecked(o.flutterBoundary);
     curves_->setCurrentText(QString::fromStdString(o.curveSet));
     onera_->setCurrentText(QString::fromStdString(o.oneraSet));
+    harmonics_->setValue(o.harmonics);
+    hbMethod_->setCurrentIndex(
+        std::max(0, hbMethod_->findData(QString::fromStdString(o.hbMethod))));
     updating_ = false;
 }
 
@@ -73,6 +94,8 @@ ModelOptions ModelOptionsPanel::options() const {
     o.flutterBoundary = boundary_->isChecked();
     o.curveSet = curves_->currentText().toStdString();
     o.oneraSet = onera_->currentText().toStdString();
+    o.harmonics = harmonics_->value();
+    o.hbMethod = hbMethod_->currentData().toString().toStdString();
     return o;
 }
 

@@ -25,6 +25,8 @@ private:
     QSpinBox* modes_;
     QCheckBox *cubic_, *nonlinear_, *drop_, *finiteSpan_, *exact_, *boundary_;
     QComboBox *curves_, *onera_;
+    QSpinBox* harmonics_;
+    QComboBox* hbMethod_;
     bool updating_ = false;
 };
 

@@ -1,11 +1,15 @@
 // The GUI's model options of a series live in the series' model_options_json, the object the
 // report reads: what the options panel stores is what the report predicts with.
 #include "ui/analysis/ModelOptions.h"
+#include "core/aeroelastic/LcoContinuation.h"
+#include "core/common/Units.h"
 #include "db/Database.h"
 #include "db/MetadataRepository.h"
 #include "db/SeriesRepository.h"
+#include "ui/analysis/SeriesAnalysis.h"
 #include "ui/report/ReportComposer.h"
 #include "ui/support/ReportTestDatabase.h"
+#include "ui/views/ModelOptionsPanel.h"
 
 #include <QTemporaryDir>
 #include <gtest/gtest.h>
@@ -71,4 +75,49 @@ TEST(ModelOptions, OptionsKeptInTheMetadataBySession1sGuiAreStillRead) {
     const ModelOptions o = loadModelOptions(c, series->id);
     EXPECT_EQ(o.modes, 4);
     EXPECT_FALSE(o.spanwiseDrop);
+}
+
+// The harmonic balance of the model options reaches both predictions: the GUI's series
+// prediction (SeriesAnalysis) draws the LCO line the core's lcoLine gives with the same
+// settings (3 harmonics by AFT), which differs from the thesis' one-harmonic line; the report
+// names the balance in the model options; the panel shows and returns them.
+TEST(ModelOptions, HarmonicBalanceOfTheOptionsReachesThePredictionsAndThePanel) {
+    ModelOptions o;
+    o.harmonics = 3;
+    o.hbMethod = "aft";
+    SeriesAnalysisInputs in;
+    in.specimen = structure::bundledSpecimen("P-0290");
+    in.materials = laminate::MaterialLibrary::bundled();
+    in.options = o;
+    in.options.flutterBoundary = false;
+    in.lcoRootAngles = {units::degToRad(6.0)};
+    const auto p = computeSeriesPrediction(in, {});
+    ASSERT_EQ(p.lco.size(), 1u);
+    ASSERT_GE(p.lco[0].velocity.size(), 3u) << p.lco[0].note;
+    const aeroelastic::AeroelasticModel model(in.specimen, in.materials, o.config());
+    std::vector<double> amps;
+    for (int i = 1; i <= 32; ++i) amps.push_back(units::degToRad(0.25 * i));
+    aeroelastic::FlutterBoundaryOptions fo;
+    fo.hb = o.hbSettings();
+    const auto line = aeroelastic::lcoLine(model, aeroelastic::AmplitudeParameter::TipTwist,
+                                           aeroelastic::LcoLine::ConstantRootAngle,
+                                           units::degToRad(6.0), amps, fo);
+    ASSERT_TRUE(line.points.front().status.converged);
+    EXPECT_DOUBLE_EQ(p.lco[0].velocity.front(), line.points.front().state.velocity);
+    in.options.harmonics = 1;
+    in.options.hbMethod = "thesis";
+    const auto thesis = computeSeriesPrediction(in, {});
+    ASSERT_FALSE(thesis.lco[0].velocity.empty());
+    EXPECT_NE(thesis.lco[0].velocity.back(), p.lco[0].velocity.back());
+    EXPECT_NE(in.cacheKey().dump(), [&] {
+        auto k = in;
+        k.options = o;
+        return k.cacheKey().dump();
+    }());
+
+    ModelOptionsPanel panel;
+    panel.setOptions(o);
+    EXPECT_EQ(panel.options().harmonics, 3);
+    EXPECT_EQ(panel.options().hbMethod, "aft");
+    EXPECT_EQ(panel.options().toJson(), o.toJson());
 }
