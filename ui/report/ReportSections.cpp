@@ -166,9 +166,8 @@ void addFlutterTables(ReportSection& s, const QString& series,
         QStringList a = comparisonRow(label, r.predictedVelocity, r.measuredVelocity, 2, miss);
         QStringList b = comparisonRow(label, r.predictedFrequency, r.measuredFrequency, 2, miss);
         if (!r.measuredVelocity) {
-            a[2] = b[2] =
-                "n/a — no flutter observed up to " + formatNumber(r.highestSteadyVelocity, 2) +
-                " m/s";
+            a[2] = b[2] = "n/a — no flutter observed up to " +
+                          formatNumber(r.highestSteadyVelocity, 2) + " m/s";
         }
         fu.rows.push_back(a);
         ff.rows.push_back(b);
