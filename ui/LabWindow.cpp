@@ -57,6 +57,50 @@ namespace flutter::ui {
 LabWindow::LabWindow(QWidget* parent) : MainWindow(parent) {
     session_ = new DatabaseSession(this);
     runner_ = new AnalysisRunner(*session_, this);
+    connectRunner();
+    connect(session_, &DatabaseSession::opened, this, [this] {  // views of the previous database go
+        runner_->cancel();
+        pendingViews_.clear();
+        while (tabs().count() > 0) {
+            QWidget* w = tabs().widget(0);
+            tabs().removeTab(0);
+            delete w;
+        }
+        undoStack().clear();
+    });
+    connect(session_, &DatabaseSession::changed, this, &LabWindow::reload);
+    connect(session_, &DatabaseSession::failed, this, [this](const QString& m) {
+        statusBar()->showMessage(m, 10000);
+        keepStatus_ = true;  // said by the undo or redo that is moving the stack now
+    });
+    // A message about the database as it was ("Prediction ready", "Cannot show it: …") goes
+    // when undo or redo changes it; what an undo leaves true stays: the reason an undo or redo
+    // failed, the files written (report, copy) and what opening changed.
+    connect(&undoStack(), &QUndoStack::indexChanged, this, [this] {
+        const QString shown = statusBar()->currentMessage();
+        if (!keepStatus_ && !shown.isEmpty() && shown != lastingStatus_)
+            statusBar()->clearMessage();
+        keepStatus_ = false;
+    });
+    connect(this, &MainWindow::newDatabaseRequested, this,
+            [this](const QString& p) { openDatabase(p, true); });
+    connect(this, &MainWindow::openDatabaseRequested, this,
+            [this](const QString& p) { openDatabase(p, false); });
+    connect(this, &MainWindow::nodeActivated, this,
+            [this](NodeKind k, qint64 id) { openEntity(k, id); });
+    connect(this, &MainWindow::saveCopyRequested, this, [this](const QString& p) { saveCopy(p); });
+    buildLabMenu();
+    buildReportExport();
+    buildRunDock();
+    buildLiveDock();
+    buildHelpMenu();
+    // No layout saved: the default for the window's width at first start.
+    if (!restoreWindowState()) applyDefaultLayout(width());
+}
+
+// The status bar's progress and Cancel for the background analyses, and the delivery of their
+// results to the views waiting for them.
+void LabWindow::connectRunner() {
     progress_ = new QProgressBar();
     progress_->setRange(0, 1000);
     progress_->setMaximumWidth(220);
@@ -106,41 +150,10 @@ LabWindow::LabWindow(QWidget* parent) : MainWindow(parent) {
                 statusBar()->showMessage(tr("Analysis stopped: %1").arg(m), 8000);
                 deliver(owner, nullptr, tr("not available: %1").arg(m));
             });
+}
 
-    connect(session_, &DatabaseSession::opened, this, [this] {  // views of the previous database go
-        runner_->cancel();
-        pendingViews_.clear();
-        while (tabs().count() > 0) {
-            QWidget* w = tabs().widget(0);
-            tabs().removeTab(0);
-            delete w;
-        }
-        undoStack().clear();
-    });
-    connect(session_, &DatabaseSession::changed, this, &LabWindow::reload);
-    connect(session_, &DatabaseSession::failed, this, [this](const QString& m) {
-        statusBar()->showMessage(m, 10000);
-        keepStatus_ = true;  // said by the undo or redo that is moving the stack now
-    });
-    // A message about the database as it was ("Prediction ready", "Cannot show it: …") goes
-    // when undo or redo changes it; what an undo leaves true stays: the reason an undo or redo
-    // failed, the files written (report, copy) and what opening changed.
-    connect(&undoStack(), &QUndoStack::indexChanged, this, [this] {
-        const QString shown = statusBar()->currentMessage();
-        if (!keepStatus_ && !shown.isEmpty() && shown != lastingStatus_)
-            statusBar()->clearMessage();
-        keepStatus_ = false;
-    });
-    connect(this, &MainWindow::newDatabaseRequested, this,
-            [this](const QString& p) { openDatabase(p, true); });
-    connect(this, &MainWindow::openDatabaseRequested, this,
-            [this](const QString& p) { openDatabase(p, false); });
-    connect(this, &MainWindow::nodeActivated, this,
-            [this](NodeKind k, qint64 id) { openEntity(k, id); });
-    connect(this, &MainWindow::saveCopyRequested, this, [this](const QString& p) { saveCopy(p); });
-    buildLabMenu();
-    buildReportExport();
-    buildRunDock();
+// The Live panel in a dock, hidden at first (docs/acquisition.md); only with acquisition built in.
+void LabWindow::buildLiveDock() {
 #ifdef FLUTTERLAB_HAVE_DAQ
     auto* live = new QDockWidget(tr("Live"), this);  // acquisition (docs/acquisition.md)
     live->setObjectName("LiveDock");
@@ -150,9 +163,6 @@ LabWindow::LabWindow(QWidget* parent) : MainWindow(parent) {
     if (QMenu* view = menuBar()->findChild<QMenu*>("ViewMenu"))
         view->addAction(live->toggleViewAction());
 #endif
-    buildHelpMenu();
-    // No layout saved: the default for the window's width at first start.
-    if (!restoreWindowState()) applyDefaultLayout(width());
 }
 
 void LabWindow::buildRunDock() {

@@ -138,6 +138,8 @@ private:
     void buildLabMenu();
     void buildReportExport();
     void buildRunDock();
+    void connectRunner();
+    void buildLiveDock();
     void buildHelpMenu();
     // Runs the request on the runner under owner; update(result or nullptr, state) when it ends.
     void predict(const QString& owner, PredictionRequest request, ViewUpdate update);

@@ -63,15 +63,6 @@ SeriesView::SeriesView(DatabaseSession& session, QUndoStack& undo, AnalysisRunne
     column->addWidget(plots_);
     grid_ = new RunsGrid(session, undo, seriesId);
     column->addWidget(grid_);
-    // One run selection for the grid and every plot: rows selected in the grid are ringed in
-    // each plot; a point clicked in a plot selects its row and is ringed everywhere.
-    for (PlotView* v : plotViews()) {
-        connect(grid_, &RunsGrid::runsSelected, v, &PlotView::setHighlightedRuns);
-        connect(v, &PlotView::runClicked, this, [this](qint64 id) {
-            grid_->selectRun(id);
-            for (PlotView* w : plotViews()) w->setHighlightedRuns(grid_->selectedRunIds());
-        });
-    }
     column->setStretchFactor(0, 2);
     column->setStretchFactor(1, 1);
     column->setSizes({500, 250});
@@ -82,6 +73,25 @@ SeriesView::SeriesView(DatabaseSession& session, QUndoStack& undo, AnalysisRunne
     h->setContentsMargins(0, 0, 0, 0);
     h->addWidget(split);
 
+    linkSelection();
+    connectOptionsAndPredictions(undo);
+    refresh();
+}
+
+// One run selection for the grid and every plot: rows selected in the grid are ringed in each
+// plot; a point clicked in a plot selects its row and is ringed everywhere.
+void SeriesView::linkSelection() {
+    for (PlotView* v : plotViews()) {
+        connect(grid_, &RunsGrid::runsSelected, v, &PlotView::setHighlightedRuns);
+        connect(v, &PlotView::runClicked, this, [this](qint64 id) {
+            grid_->selectRun(id);
+            for (PlotView* w : plotViews()) w->setHighlightedRuns(grid_->selectedRunIds());
+        });
+    }
+}
+
+// The model options panel as undoable commands, and the background predictions' results.
+void SeriesView::connectOptionsAndPredictions(QUndoStack& undo) {
     if (session_.isOpen())
         options_->setOptions(loadModelOptions(session_.database().connection(), seriesId_));
     // A change in the panel is an undoable command; undo / redo show what is stored (not
@@ -125,7 +135,6 @@ SeriesView::SeriesView(DatabaseSession& session, QUndoStack& undo, AnalysisRunne
                 prediction_.reset();
                 refresh();
             });
-    refresh();
 }
 
 SeriesView::~SeriesView() { delete controls_.data(); }

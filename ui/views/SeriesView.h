@@ -50,6 +50,8 @@ public:
     void requestPrediction();  // (re)start the background analysis for the current inputs
 
 private:
+    void linkSelection();
+    void connectOptionsAndPredictions(QUndoStack& undo);
     DatabaseSession& session_;
     AnalysisRunner& runner_;
     std::int64_t seriesId_;
