@@ -128,7 +128,9 @@ PlotSpec steadyTipPlot(TipQuantity quantity, const std::vector<VelocityLine>& li
         const auto& l = lines[i];
         const QColor colour = velocityColor(l.velocity);  // stable when a line is added
         const QString u = QString("U = %1 m/s").arg(l.velocity, 0, 'f', 1);
-        ExperimentSeries e = experiment(u + " measured", l.measured, toDeg, cy);
+        // "runs", not "measured": a simulated run of the line is drawn in it with the
+        // simulated cross (the one "simulated" legend entry says which).
+        ExperimentSeries e = experiment(u + " runs", l.measured, toDeg, cy);
         e.color = colour;
         if (!e.points.empty()) spec.experiments.push_back(e);  // no empty legend entries
         if (l.predicted.empty()) continue;
