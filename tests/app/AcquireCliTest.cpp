@@ -239,8 +239,10 @@ TEST(AcquireCli, ErrorsExit1WithTheDriversWords) {
     };
     const Case cases[] = {
         {args("sigrok:nosuch", "bending=A0,torsion=A1", "1000"), "libsigrok has no such driver"},
+        // libsigrok's own words; the system's reason after them is in the user's language
+        // ("Connection refused", "Verbindungsaufbau abgelehnt").
         {args("sigrok:rigol-ds:conn=tcp-raw/127.0.0.1/1", "bending=CH1,torsion=CH2", "1000"),
-         "Connection refused"},
+         "the rigol-ds driver found none (scpi_tcp: Failed to connect to 127.0.0.1:1"},
         {args("demo", "bending=A0,torsion=A9", "1000"),
          "channel = A9: device demo has no such channel (analog: A0, A1, A2, A3, A4)"},
         {args("demo", "bending=A0,torsion=A1", "2000000000"),
