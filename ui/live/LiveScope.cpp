@@ -103,10 +103,10 @@ void LivePanel::updateReadouts() {
         for (const auto& ch : r.channels) {
             text += QString("%1: mean %2 %3, amplitude %4 %3, %5 Hz\n")
                         .arg(QString::fromStdString(ch.name))
-                        .arg(ch.zeroedMean, 0, 'g', 5)
+                        .arg(ch.zeroedMean, 0, 'f', 4)  // the bridges read to 0.1 mV
                         .arg(QString::fromStdString(ch.unit))
-                        .arg(ch.amplitude, 0, 'g', 5)
-                        .arg(ch.peakFrequencyHz, 0, 'g', 6);
+                        .arg(ch.amplitude, 0, 'f', 4)
+                        .arg(ch.peakFrequencyHz, 0, 'f', 2);
         }
         if (s_->calibration) {
             const auto& f = s_->calibration->fit;
@@ -115,10 +115,10 @@ void LivePanel::updateReadouts() {
             text +=
                 QString("tip deflection %1 mm mean, %2 mm amplitude; twist %3 deg mean, %4 "
                         "deg amplitude")
-                    .arg(1e3 * physical(f.bending, b.mean, s_->zeroBending), 0, 'g', 4)
-                    .arg(1e3 * b.amplitude / std::abs(f.bending.line.slope), 0, 'g', 4)
-                    .arg(units::radToDeg(physical(f.torsion, t.mean, s_->zeroTorsion)), 0, 'g', 4)
-                    .arg(units::radToDeg(t.amplitude / std::abs(f.torsion.line.slope)), 0, 'g', 4);
+                    .arg(1e3 * physical(f.bending, b.mean, s_->zeroBending), 0, 'f', 2)
+                    .arg(1e3 * b.amplitude / std::abs(f.bending.line.slope), 0, 'f', 2)
+                    .arg(units::radToDeg(physical(f.torsion, t.mean, s_->zeroTorsion)), 0, 'f', 2)
+                    .arg(units::radToDeg(t.amplitude / std::abs(f.torsion.line.slope)), 0, 'f', 2);
         }
     } catch (const std::exception& e) {
         text = QString("readouts: ") + e.what();

@@ -121,7 +121,7 @@ TEST(LivePanel, ZeroRecordThreeSecondsFromDemoStopStoresTheReducedRun) {
     EXPECT_EQ(panel.droppedFrames(), 0u);
     // The readouts came from the reduction of the live record: the sine's 100 Hz.
     EXPECT_NE(readouts.indexOf("torsion: mean"), -1) << readouts.toStdString();
-    EXPECT_NE(readouts.indexOf(", 100 Hz"), -1) << readouts.toStdString();
+    EXPECT_NE(readouts.indexOf(", 100.00 Hz"), -1) << readouts.toStdString();
     // Repaints at most 30 a second.
     EXPECT_LE(panel.repaints(), int((1.3 + seconds + 1) * 30));
     EXPECT_GT(panel.repaints(), 10);
