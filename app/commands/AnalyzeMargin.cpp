@@ -6,6 +6,7 @@
 // and the report predict it).
 #include "app/CliOptions.h"
 #include "app/CommandRegistry.h"
+#include "app/commands/DbOptions.h"
 #include "core/common/Error.h"
 #include "core/common/Units.h"
 #include "db/Database.h"
@@ -14,7 +15,6 @@
 #include "ui/analysis/ModelOptions.h"
 
 #include <QCommandLineParser>
-#include <QFileInfo>
 #include <QJsonArray>
 #include <QTextStream>
 #include <cmath>
@@ -148,8 +148,7 @@ int runMargin(const QStringList& args) {
     for (const char* o : {"db", "specimen", "series"})
         if (!p.isSet(o)) throw UsageError(std::string("--") + o + " is required");
     const QString path = p.value("db");
-    if (!QFileInfo(path).isFile())
-        throw InputError("--db", path.toStdString(), "must be an existing database file");
+    requireExistingDbFile(path);
     db::SeriesMarginOptions mo;
     mo.coverage = optionalDouble(p, "coverage", 0.95);
     db::OpenOptions oo;

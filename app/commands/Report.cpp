@@ -3,6 +3,7 @@
 // offscreen platform before the application exists.
 #include "app/CliOptions.h"
 #include "app/CommandRegistry.h"
+#include "app/commands/DbOptions.h"
 #include "core/common/Error.h"
 #include "db/Database.h"
 #include "ui/report/ReportComposer.h"
@@ -42,8 +43,7 @@ int runReport(const QStringList& args) {
         throw UsageError("--format must be pdf, html or csv, not '" +
                          p.value("format").toStdString() + "'");
     const QString path = p.value("db");
-    if (!QFileInfo(path).isFile())
-        throw InputError("--db", path.toStdString(), "must be an existing database file");
+    requireExistingDbFile(path);
     const QString date = p.isSet("date")
                              ? p.value("date")
                              : QDateTime::currentDateTimeUtc().date().toString(Qt::ISODate);
