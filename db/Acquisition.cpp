@@ -116,7 +116,8 @@ RecordingWriter::RecordingWriter(Connection& c, std::int64_t runId,
                                  double sampleRateHz, std::size_t flushFrames)
     : c_(c), runId_(runId), flushFrames_(flushFrames), pending_(channels.size()) {
     requireStoredRun(c, runId);
-    if (sqlite3_get_autocommit(c.handle())) {  // outside a transaction: it may be changed
+    // An SQLite file outside a transaction: its synchronous mode may be changed.
+    if (c.backend() == Backend::Sqlite && !c.inTransaction()) {
         Statement st(c, "PRAGMA synchronous");
         if (st.step()) synchronous_ = static_cast<int>(st.getInt(0));
         if (synchronous_ > 1) c.exec("PRAGMA synchronous=NORMAL");
@@ -138,7 +139,7 @@ RecordingWriter::RecordingWriter(Connection& c, std::int64_t runId,
 }
 
 RecordingWriter::~RecordingWriter() {
-    if (synchronous_ > 1 && sqlite3_get_autocommit(c_.handle()))
+    if (synchronous_ > 1 && c_.backend() == Backend::Sqlite && !c_.inTransaction())
         sqlite3_exec(c_.handle(), ("PRAGMA synchronous=" + std::to_string(synchronous_)).c_str(),
                      nullptr, nullptr, nullptr);
 }

@@ -1,5 +1,8 @@
 #include "db/Connection.h"
 
+#include "db/Backend.h"
+#include "db/ServerTarget.h"
+
 #include <cctype>
 #include <cstring>
 #include <unistd.h>
@@ -33,56 +36,46 @@ std::string fileUri(const std::string& path) {
 
 Connection::Connection(const std::string& path, bool create, int busyTimeoutMs, bool wal)
     : path_(path), owner_(std::this_thread::get_id()) {
-    open(path, SQLITE_OPEN_READWRITE | SQLITE_OPEN_NOMUTEX | (create ? SQLITE_OPEN_CREATE : 0),
-         busyTimeoutMs);
-    try {
-        if (wal) enableWal();
-    } catch (...) {
-        sqlite3_close(db_);
-        db_ = nullptr;
-        throw;
-    }
+    impl_ = openSqlite(
+        path, path, SQLITE_OPEN_READWRITE | SQLITE_OPEN_NOMUTEX | (create ? SQLITE_OPEN_CREATE : 0),
+        busyTimeoutMs);
+    if (wal) enableWal();  // on failure impl_ closes the file as the exception unwinds
 }
 
 Connection::Connection(const std::string& path, Access access, int busyTimeoutMs)
     : path_(path), owner_(std::this_thread::get_id()), access_(access) {
     switch (access) {
     case Access::ReadWrite:
-        open(path, SQLITE_OPEN_READWRITE | SQLITE_OPEN_NOMUTEX, busyTimeoutMs);
+        impl_ = openSqlite(path, path, SQLITE_OPEN_READWRITE | SQLITE_OPEN_NOMUTEX, busyTimeoutMs);
         break;
     case Access::ReadOnly:
-        open(path, SQLITE_OPEN_READONLY | SQLITE_OPEN_NOMUTEX, busyTimeoutMs);
+        impl_ = openSqlite(path, path, SQLITE_OPEN_READONLY | SQLITE_OPEN_NOMUTEX, busyTimeoutMs);
         break;
     case Access::Immutable:
-        open(fileUri(path) + "?immutable=1",
-             SQLITE_OPEN_READONLY | SQLITE_OPEN_URI | SQLITE_OPEN_NOMUTEX, busyTimeoutMs);
+        impl_ =
+            openSqlite(fileUri(path) + "?immutable=1", path,
+                       SQLITE_OPEN_READONLY | SQLITE_OPEN_URI | SQLITE_OPEN_NOMUTEX, busyTimeoutMs);
         break;
     }
 }
 
-void Connection::open(const std::string& name, int flags, int busyTimeoutMs) {
-    if (sqlite3_open_v2(name.c_str(), &db_, flags, nullptr) != SQLITE_OK) {
-        std::string msg = db_ ? sqlite3_errmsg(db_) : "out of memory";
-        sqlite3_close(db_);
-        db_ = nullptr;
-        throw DbError("cannot open database '" + path_ + "': " + msg);
-    }
-    sqlite3_extended_result_codes(db_, 1);
-    sqlite3_busy_timeout(db_, busyTimeoutMs);
-    try {
-        exec("PRAGMA foreign_keys=ON");
-    } catch (...) {
-        sqlite3_close(db_);
-        db_ = nullptr;
-        throw;
-    }
+Connection::Connection(Backend backend, const std::string& conninfo, int lockTimeoutMs,
+                       Access access)
+    : backend_(backend), path_(printableTarget(conninfo)), owner_(std::this_thread::get_id()),
+      access_(access) {
+    if (backend != Backend::Postgres)
+        throw DbError("'" + path_ + "': a file is opened by its path, not a connection string");
+    impl_ = openPostgres(conninfo, path_, lockTimeoutMs);
+    if (access != Access::ReadWrite) impl_->exec("SET default_transaction_read_only = on");
 }
 
-Connection::~Connection() {
-    if (db_) sqlite3_close_v2(db_);
-}
+Connection::~Connection() = default;
 
-void Connection::enableWal() { exec("PRAGMA journal_mode=WAL"); }
+sqlite3* Connection::handle() const { return impl_->sqliteHandle(); }
+
+void Connection::enableWal() {
+    if (backend_ == Backend::Sqlite) exec("PRAGMA journal_mode=WAL");
+}
 
 void Connection::checkThread() const {
     if (std::this_thread::get_id() != owner_)
@@ -91,76 +84,61 @@ void Connection::checkThread() const {
 }
 
 std::string Connection::error(const std::string& context) const {
-    return "'" + path_ + "': " + context + ": " + sqlite3_errmsg(db_);
+    return "'" + path_ + "': " + context + ": " + impl_->lastError();
 }
 
 void Connection::exec(const char* sql) {
     checkThread();
-    char* err = nullptr;
-    if (sqlite3_exec(db_, sql, nullptr, nullptr, &err) != SQLITE_OK) {
-        std::string msg = err ? err : sqlite3_errmsg(db_);
-        sqlite3_free(err);
-        throw DbError("'" + path_ + "': " + msg);
-    }
+    impl_->exec(sql);
 }
 
 int Connection::userVersion() {
-    Statement st(*this, "PRAGMA user_version");
-    return st.step() ? static_cast<int>(st.getInt(0)) : 0;
+    checkThread();
+    return impl_->userVersion();
 }
 
 void Connection::setUserVersion(int v) {
-    exec(("PRAGMA user_version=" + std::to_string(v)).c_str());  // an int, never user text
+    checkThread();
+    impl_->setUserVersion(v);
 }
+
+std::int64_t Connection::lastInsertId() const { return impl_->lastInsertId(); }
+int Connection::changes() const { return impl_->changes(); }
+bool Connection::inTransaction() const { return impl_->inTransaction(); }
 
 Statement::Statement(Connection& c, const char* sql) : c_(c) {
     c.checkThread();
-    if (sqlite3_prepare_v2(c.handle(), sql, -1, &st_, nullptr) != SQLITE_OK)
-        throw DbError(c.error(std::string("cannot prepare '") + sql + "'"));
+    st_ = c.impl().prepare(sql);
 }
 
-Statement::~Statement() { sqlite3_finalize(st_); }
-
-namespace {
-void check(Connection& c, int rc, const char* what) {
-    if (rc != SQLITE_OK) throw DbError(c.error(what));
-}
-}  // namespace
+Statement::~Statement() = default;
 
 Statement& Statement::bind(int i, double v) {
-    check(c_, sqlite3_bind_double(st_, i, v), "bind");
+    st_->bindDouble(i, v);
     return *this;
 }
 Statement& Statement::bind(int i, std::int64_t v) {
-    check(c_, sqlite3_bind_int64(st_, i, v), "bind");
+    st_->bindInt(i, v);
     return *this;
 }
 Statement& Statement::bind(int i, const std::string& v) {
-    check(c_, sqlite3_bind_text(st_, i, v.data(), static_cast<int>(v.size()), SQLITE_TRANSIENT),
-          "bind");
+    st_->bindText(i, v);
     return *this;
 }
 Statement& Statement::bind(int i, std::nullptr_t) {
-    check(c_, sqlite3_bind_null(st_, i), "bind");
+    st_->bindNull(i);
     return *this;
 }
 Statement& Statement::bind(int i, const std::optional<double>& v) {
     return v ? bind(i, *v) : bind(i, nullptr);
 }
 Statement& Statement::bindBlob(int i, const void* data, size_t bytes) {
-    check(c_, sqlite3_bind_blob64(st_, i, data, bytes, SQLITE_STATIC), "bind blob");
+    st_->bindBlob(i, data, bytes);
     return *this;
 }
 Statement& Statement::bindId(int i, std::int64_t id) { return id ? bind(i, id) : bind(i, nullptr); }
 
-bool Statement::step() {
-    int rc = sqlite3_step(st_);
-    if (rc == SQLITE_ROW) return true;
-    if (rc == SQLITE_DONE) return false;
-    std::string msg = c_.error("step");
-    sqlite3_reset(st_);
-    throw DbError(msg);
-}
+bool Statement::step() { return st_->step(); }
 
 void Statement::run() {
     while (step()) {
@@ -168,39 +146,32 @@ void Statement::run() {
     reset();
 }
 
-void Statement::reset() {
-    sqlite3_reset(st_);
-    sqlite3_clear_bindings(st_);
-}
+void Statement::reset() { st_->reset(); }
 
-bool Statement::isNull(int col) const { return sqlite3_column_type(st_, col) == SQLITE_NULL; }
-double Statement::getDouble(int col) const { return sqlite3_column_double(st_, col); }
-std::int64_t Statement::getInt(int col) const { return sqlite3_column_int64(st_, col); }
-std::string Statement::getText(int col) const {
-    const auto* p = reinterpret_cast<const char*>(sqlite3_column_text(st_, col));
-    return p ? std::string(p, static_cast<size_t>(sqlite3_column_bytes(st_, col))) : std::string();
-}
+bool Statement::isNull(int col) const { return st_->isNull(col); }
+double Statement::getDouble(int col) const { return st_->getDouble(col); }
+std::int64_t Statement::getInt(int col) const { return st_->getInt(col); }
+std::string Statement::getText(int col) const { return st_->getText(col); }
 std::optional<double> Statement::getOptDouble(int col) const {
     if (isNull(col)) return std::nullopt;
     return getDouble(col);
 }
-const void* Statement::blobData(int col) const { return sqlite3_column_blob(st_, col); }
-size_t Statement::blobSize(int col) const {
-    return static_cast<size_t>(sqlite3_column_bytes(st_, col));
-}
+const void* Statement::blobData(int col) const { return st_->blobData(col); }
+size_t Statement::blobSize(int col) const { return st_->blobSize(col); }
 
 Transaction::Transaction(Connection& c) : c_(c) {
-    outer_ = sqlite3_get_autocommit(c_.handle()) != 0;
-    c_.exec(outer_ ? "BEGIN IMMEDIATE" : "SAVEPOINT flutterlab_nested");
+    c_.checkThread();
+    outer_ = !c_.inTransaction();
+    if (outer_)
+        c_.impl().begin();
+    else
+        c_.exec("SAVEPOINT flutterlab_nested");
 }
 
 Transaction::~Transaction() {
     if (done_) return;
-    if (outer_)
-        sqlite3_exec(c_.handle(), "ROLLBACK", nullptr, nullptr, nullptr);
-    else
-        sqlite3_exec(c_.handle(), "ROLLBACK TO flutterlab_nested; RELEASE flutterlab_nested",
-                     nullptr, nullptr, nullptr);
+    c_.impl().rollbackQuietly(outer_ ? "ROLLBACK"
+                                     : "ROLLBACK TO flutterlab_nested; RELEASE flutterlab_nested");
 }
 
 void Transaction::commit() {

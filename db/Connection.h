@@ -2,6 +2,7 @@
 #include <sqlite3.h>
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -10,11 +11,29 @@
 
 namespace flutter::db {
 
-// An error reported by SQLite, or a refusal to open a file (not ours, newer, corrupt).
+// An error reported by the database (SQLite or the PostgreSQL server), or a refusal to open a
+// database (not ours, newer, corrupt). `sqlState` is the server's five-character SQLSTATE
+// (PostgreSQL: "23505" unique violation, "42501" insufficient privilege, ...); empty for SQLite.
 class DbError : public std::runtime_error {
 public:
-    explicit DbError(const std::string& what) : std::runtime_error(what) {}
+    explicit DbError(const std::string& what, std::string sqlState = {})
+        : std::runtime_error(what), sqlState_(std::move(sqlState)) {}
+    const std::string& sqlState() const { return sqlState_; }
+
+private:
+    std::string sqlState_;
 };
+
+// Which database engine a connection talks to (docs/database.md, "Backends").
+enum class Backend {
+    Sqlite,    // an embedded SQLite file (the default: one workstation)
+    Postgres,  // a PostgreSQL server through libpq (a shared lab notebook)
+};
+
+// The engine-specific part of a connection and of a statement (db/SqliteBackend.cpp,
+// db/PgBackend.cpp). Internal to db/.
+class ConnectionImpl;
+class StatementImpl;
 
 // How a connection may touch the file (docs/database.md, "Opening").
 enum class Access {
@@ -25,9 +44,12 @@ enum class Access {
                 // only for a file nobody can change (a read-only folder, no -wal holding pages)
 };
 
-// RAII owner of one sqlite3 connection. One connection per thread: every statement checks
-// that it runs on the thread that opened the connection.
-// Opens with foreign_keys=ON, a busy timeout and (unless wal=false) journal_mode=WAL.
+// One connection to a FlutterLab database, below the repositories: an SQLite file or a
+// PostgreSQL server. The repositories write SQLite's SQL with `?` parameters; the PostgreSQL
+// backend rewrites it through its dialect (db/PgDialect.h). One connection per thread: every
+// statement checks that it runs on the thread that opened the connection.
+// An SQLite file opens with foreign_keys=ON, a busy timeout and (unless wal=false)
+// journal_mode=WAL.
 class Connection {
 public:
     explicit Connection(const std::string& path, bool create = true, int busyTimeoutMs = 5000,
@@ -35,20 +57,36 @@ public:
     // Opens an existing file with `access`; never creates it and never changes its journal
     // mode (Access::ReadWrite here is an existing file opened without enabling WAL).
     Connection(const std::string& path, Access access, int busyTimeoutMs = 5000);
+    // Connects to a PostgreSQL server: `conninfo` is a libpq URI or key=value string (a
+    // password only through libpq's own means: ~/.pgpass, PGPASSWORD, a service file).
+    // `lockTimeoutMs` bounds the wait for a row or table lock, as SQLite's busy timeout does.
+    // Access::ReadOnly (or Immutable) makes every transaction read-only on the server.
+    Connection(Backend backend, const std::string& conninfo, int lockTimeoutMs = 5000,
+               Access access = Access::ReadWrite);
     ~Connection();
     Connection(const Connection&) = delete;
     Connection& operator=(const Connection&) = delete;
 
-    sqlite3* handle() const { return db_; }
+    Backend backend() const { return backend_; }
+    // The SQLite handle; nullptr on a PostgreSQL connection (SQLite-only code checks first).
+    sqlite3* handle() const;
+    // The file path, or for a server the conninfo with any password removed (printable).
     const std::string& path() const { return path_; }
+    ConnectionImpl& impl() { return *impl_; }
 
     // Runs SQL text that takes no parameters (schema, pragmas). Never pass user strings here.
     void exec(const char* sql);
+    // The schema version: PRAGMA user_version of a file, the schema_version table of a server.
     int userVersion();
     void setUserVersion(int v);
     void enableWal();
-    std::int64_t lastInsertId() const { return sqlite3_last_insert_rowid(db_); }
-    int changes() const { return sqlite3_changes(db_); }
+    // The id given to the row of the last INSERT (SQLite's rowid; the identity value on a
+    // server, SELECT lastval()).
+    std::int64_t lastInsertId() const;
+    // Rows changed by the last INSERT/UPDATE/DELETE.
+    int changes() const;
+    // True inside BEGIN ... COMMIT.
+    bool inTransaction() const;
     // Throws DbError when called from another thread than the one that opened the connection.
     void checkThread() const;
     // "path: message" for the last error.
@@ -56,8 +94,8 @@ public:
     Access access() const { return access_; }
 
 private:
-    void open(const std::string& name, int flags, int busyTimeoutMs);
-    sqlite3* db_ = nullptr;
+    std::unique_ptr<ConnectionImpl> impl_;
+    Backend backend_ = Backend::Sqlite;
     std::string path_;
     std::thread::id owner_;
     Access access_ = Access::ReadWrite;
@@ -106,7 +144,7 @@ public:
 
 private:
     Connection& c_;
-    sqlite3_stmt* st_ = nullptr;
+    std::unique_ptr<StatementImpl> st_;
 };
 
 // BEGIN IMMEDIATE (write lock taken at once, waiting up to the busy timeout) ... COMMIT.

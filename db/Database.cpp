@@ -1,8 +1,10 @@
 #include "db/Database.h"
 
 #include "db/Migrations.h"
+#include "db/PgDialect.h"
 #include "db/RecordCheck.h"
 #include "db/RunRepository.h"
+#include "db/ServerTarget.h"
 
 #include "core/common/Error.h"
 
@@ -250,19 +252,57 @@ bool Database::preflight(const std::string& path, const OpenOptions& o) {
     return false;
 }
 
-Database::Database(const std::string& path, const OpenOptions& o)
-    : created_(preflight(path, o)), conn_(path, accessFor(path, o), o.busyTimeoutMs) {
-    if (o.readOnly) {
-        migratedFrom_ = conn_.userVersion();
+Database::Database(const std::string& path, const OpenOptions& o) {
+    if (isServerTarget(path)) {
+        openServer(path, o);
         return;
     }
-    conn_.enableWal();
-    migratedFrom_ = created_ ? 0 : migrateTo(conn_);
+    created_ = preflight(path, o);
+    conn_ = std::make_unique<Connection>(path, accessFor(path, o), o.busyTimeoutMs);
+    if (o.readOnly) {
+        migratedFrom_ = conn_->userVersion();
+        return;
+    }
+    conn_->enableWal();
+    migratedFrom_ = created_ ? 0 : migrateTo(*conn_);
     if (o.recoverInterrupted)
-        interrupted_ = RunRepository(conn_).abortInterrupted(&interruptedIds_);
+        interrupted_ = RunRepository(*conn_).abortInterrupted(&interruptedIds_);
+}
+
+void Database::openServer(const std::string& target, const OpenOptions& o) {
+    const std::string shown = printableTarget(target);
+    if (targetHasPassword(target))
+        throw DbError("'" + shown +
+                      "': the connection string carries a password, which is refused (it "
+                      "would show in the process list and the shell's history); give it "
+                      "through ~/.pgpass, PGPASSWORD or a service file");
+    conn_ = std::make_unique<Connection>(Backend::Postgres, target, o.busyTimeoutMs,
+                                         o.readOnly ? Access::ReadOnly : Access::ReadWrite);
+    const int v = pg::refuseForeignServer(*conn_, o.initServer);
+    if (v > kLatestSchemaVersion)
+        throw DbError("'" + shown + "' was written by a newer FlutterLab (schema version " +
+                      std::to_string(v) + ", this program knows up to " +
+                      std::to_string(kLatestSchemaVersion) + "); upgrade FlutterLab to open it");
+    if (v > 0 && v < kLatestSchemaVersion && (!o.migrate || o.readOnly))
+        throw DbError("'" + shown + "' has schema version " + std::to_string(v) + " (latest " +
+                      std::to_string(kLatestSchemaVersion) + ")" +
+                      (o.readOnly ? " and is opened read-only here, which never migrates" : "") +
+                      "; run `flutterlab db migrate --db '" + shown + "'`");
+    if (o.readOnly) {
+        migratedFrom_ = v;
+        return;
+    }
+    created_ = v == 0;
+    migratedFrom_ = migrateTo(*conn_);
+    if (o.recoverInterrupted)
+        interrupted_ = RunRepository(*conn_).abortInterrupted(&interruptedIds_);
 }
 
 void saveCopy(Database& db, const std::string& destination) {
+    if (db.backend() != Backend::Sqlite)
+        throw DbError("'" + db.path() +
+                      "' is a server database: save a copy with `flutterlab db copy --from '" +
+                      db.path() + "' --to FILE`");
     if (destination.empty()) throw InputError("copy destination", "", "must name a file");
     if (destination == db.path() || sameFile(destination, db.path()))
         throw InputError("copy destination", destination,

@@ -2,6 +2,7 @@
 #include "db/Connection.h"
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -21,6 +22,9 @@ struct OpenOptions {
     // is refused naming `flutterlab db migrate`), no recovery of interrupted runs, no change of
     // journal mode. `create`, `migrate` and `recoverInterrupted` are then ignored.
     bool readOnly = false;
+    // A server database (docs/database.md, "PostgreSQL") is never created on opening: only
+    // `flutterlab db init` sets this, which creates the schema in an empty server database.
+    bool initServer = false;
 };
 
 // How a read-only opening reads `path`: Access::Immutable when its folder is not writable
@@ -39,12 +43,18 @@ Access readOnlyAccess(const std::string& path);
 // page count (truncated) and one that fails PRAGMA quick_check.
 class Database {
 public:
+    // `path` is a file, or a server database's libpq URI or key=value string (isServerTarget):
+    // a server database opens with the same refusals (not FlutterLab's, newer, older without
+    // migrate or read-only), never creates one unless initServer, refuses a connection string
+    // that carries a password, and migrates each step in one transaction.
     explicit Database(const std::string& path, const OpenOptions& options = {});
 
-    Connection& connection() { return conn_; }
-    bool readOnly() const { return conn_.access() != Access::ReadWrite; }
-    const std::string& path() const { return conn_.path(); }
-    int schemaVersion() { return conn_.userVersion(); }
+    Connection& connection() { return *conn_; }
+    Backend backend() const { return conn_->backend(); }
+    bool readOnly() const { return conn_->access() != Access::ReadWrite; }
+    // The file, or the server database's connection string without its password.
+    const std::string& path() const { return conn_->path(); }
+    int schemaVersion() { return conn_->userVersion(); }
     int migratedFrom() const { return migratedFrom_; }    // version found on opening
     int interruptedRuns() const { return interrupted_; }  // runs marked aborted on opening
     const std::vector<std::int64_t>& interruptedRunIds() const { return interruptedIds_; }
@@ -52,8 +62,9 @@ public:
 private:
     static bool preflight(const std::string& path, const OpenOptions& o);
     static Access accessFor(const std::string& path, const OpenOptions& o);
-    bool created_;  // this process built the file (migrated from 0)
-    Connection conn_;
+    void openServer(const std::string& target, const OpenOptions& o);
+    bool created_ = false;  // this process built the file (migrated from 0)
+    std::unique_ptr<Connection> conn_;
     int migratedFrom_ = 0;
     int interrupted_ = 0;
     std::vector<std::int64_t> interruptedIds_;

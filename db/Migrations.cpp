@@ -1,5 +1,7 @@
 #include "db/Migrations.h"
 
+#include "db/PgDialect.h"
+
 #include <iterator>
 #include <string>
 
@@ -380,10 +382,19 @@ static_assert(std::size(kSteps) == kLatestSchemaVersion,
 
 int migrateTo(Connection& c, int target) {
     const int from = c.userVersion();
-    if (target > kLatestSchemaVersion || target < from)
+    const bool server = c.backend() == Backend::Postgres;
+    if (target > kLatestSchemaVersion || target < from ||
+        (server && target < pg::kBaseSchemaVersion))
         throw DbError("cannot migrate '" + c.path() + "' from schema " + std::to_string(from) +
                       " to " + std::to_string(target));
-    for (int v = from; v < target; ++v) kSteps[v](c);
+    // A server database's steps are its dialect's (db/PgDialect.h); the first creates the
+    // schema of version pg::kBaseSchemaVersion at once.
+    for (int v = from; v < target; v = c.userVersion()) {
+        if (server)
+            pg::migrateStep(c, v + 1);
+        else
+            kSteps[v](c);
+    }
     return from;
 }
 

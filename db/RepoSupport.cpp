@@ -1,5 +1,7 @@
 #include "db/RepoSupport.h"
 
+#include "db/Backend.h"
+
 #include "flutterlab/Version.h"
 
 #include "core/common/Error.h"
@@ -8,7 +10,6 @@
 #include <map>
 #include <mutex>
 #include <set>
-#include <sqlite3.h>
 
 namespace flutter::db {
 
@@ -103,9 +104,7 @@ std::mutex replacedMutex;
 std::map<std::pair<std::string, std::string>, std::set<std::string>> replaced;
 
 std::pair<std::string, std::string> replacedKey(Connection& c, const std::string& record) {
-    const char* file = sqlite3_db_filename(c.handle(), "main");
-    return {std::to_string(reinterpret_cast<std::uintptr_t>(c.handle())) + "|" + (file ? file : ""),
-            record};
+    return {c.impl().identity(), record};
 }
 }  // namespace
 
@@ -192,9 +191,12 @@ void rememberReplacedVersion(Connection& c, const std::string& record, const std
 
 void rethrowConstraint(const DbError& e, const std::string& field, const std::string& value) {
     const std::string w = e.what();
-    if (w.find("UNIQUE") != std::string::npos)
+    // SQLite names the constraint in its message; a server gives the SQLSTATE (class 23:
+    // integrity constraint violation, 23505 unique).
+    if (w.find("UNIQUE") != std::string::npos || e.sqlState() == "23505")
         throw InputError(field, value, "already exists in the database");
-    if (w.find("constraint") != std::string::npos || w.find("immutable") != std::string::npos)
+    if (w.find("constraint") != std::string::npos || w.find("immutable") != std::string::npos ||
+        e.sqlState().rfind("23", 0) == 0)
         throw InputError(field, value, "violates a database rule: " + w);
     throw e;
 }

@@ -1,3 +1,4 @@
+#include "Backends.h"
 #include "Fixtures.h"
 #include "TestDb.h"
 #include "core/common/Error.h"
@@ -16,8 +17,15 @@ using namespace flutter;
 using namespace flutter::db;
 using dbtest::TempFile;
 
-TEST(Repositories, MaterialsAndSpecimensRoundTripAsCoreTypes) {
-    TempFile f("mat");
+namespace {
+class Repositories : public dbtest::BothBackends {};
+INSTANTIATE_BOTH_BACKENDS(Repositories);
+class Transactions : public dbtest::BothBackends {};
+INSTANTIATE_BOTH_BACKENDS(Transactions);
+}  // namespace
+
+TEST_P(Repositories, MaterialsAndSpecimensRoundTripAsCoreTypes) {
+    const dbtest::Target f{target("mat")};
     Database db(f.path);
     dbtest::fillBundled(db.connection());
     const auto& bundled = laminate::MaterialLibrary::bundled();
@@ -56,8 +64,8 @@ TEST(Repositories, MaterialsAndSpecimensRoundTripAsCoreTypes) {
     EXPECT_THROW(sr.insert(bad), InputError);
 }
 
-TEST(Repositories, GaugesStaticTestsVibrationRoundTrip) {
-    TempFile f("rec");
+TEST_P(Repositories, GaugesStaticTestsVibrationRoundTrip) {
+    const dbtest::Target f{target("rec")};
     Database db(f.path);
     auto& c = db.connection();
     dbtest::fillBundled(c);
@@ -90,8 +98,8 @@ TEST(Repositories, GaugesStaticTestsVibrationRoundTrip) {
     EXPECT_EQ(v[0].modes[0].dampingRatio, 0.012);
 }
 
-TEST(Repositories, CalibrationVersionsAreImmutableAndRunsReferToThem) {
-    TempFile f("cal");
+TEST_P(Repositories, CalibrationVersionsAreImmutableAndRunsReferToThem) {
+    const dbtest::Target f{target("cal")};
     Database db(f.path);
     auto& c = db.connection();
     dbtest::fillBundled(c);
@@ -123,8 +131,8 @@ TEST(Repositories, CalibrationVersionsAreImmutableAndRunsReferToThem) {
     EXPECT_THROW(RunRepository(c).insert(r), InputError);
 }
 
-TEST(Repositories, RunsRoundTripEveryFieldAndInterruptedRunsAreAborted) {
-    TempFile f("runs");
+TEST_P(Repositories, RunsRoundTripEveryFieldAndInterruptedRunsAreAborted) {
+    const dbtest::Target f{target("runs")};
     std::int64_t rid = 0;
     {
         Database db(f.path);
@@ -190,8 +198,8 @@ TEST(Repositories, RunsRoundTripEveryFieldAndInterruptedRunsAreAborted) {
     EXPECT_EQ(again.interruptedRuns(), 0);
 }
 
-TEST(Repositories, TimeHistoryIsLittleEndianFloat64Blob) {
-    TempFile f("th");
+TEST_P(Repositories, TimeHistoryIsLittleEndianFloat64Blob) {
+    const dbtest::Target f{target("th")};
     Database db(f.path);
     auto& c = db.connection();
     dbtest::fillBundled(c);
@@ -220,8 +228,8 @@ TEST(Repositories, TimeHistoryIsLittleEndianFloat64Blob) {
     EXPECT_FALSE(tr.load(rid, "torsion"));
 }
 
-TEST(Repositories, FramesCoefficientsPredictionsMetadata) {
-    TempFile f("aero");
+TEST_P(Repositories, FramesCoefficientsPredictionsMetadata) {
+    const dbtest::Target f{target("aero")};
     Database db(f.path);
     auto& c = db.connection();
     aero::AirfoilFrame fr;
@@ -266,8 +274,8 @@ TEST(Repositories, FramesCoefficientsPredictionsMetadata) {
     EXPECT_FALSE(md.get("specimens", 2, "humidity"));
 }
 
-TEST(Repositories, EveryRowCarriesSoftwareVersionAndTime) {
-    TempFile f("stamp");
+TEST_P(Repositories, EveryRowCarriesSoftwareVersionAndTime) {
+    const dbtest::Target f{target("stamp")};
     Database db(f.path);
     dbtest::fillBundled(db.connection());
     Statement st(db.connection(), "SELECT sw_version, written_at FROM specimens");
@@ -280,8 +288,8 @@ TEST(Repositories, EveryRowCarriesSoftwareVersionAndTime) {
     EXPECT_EQ(n, 10);
 }
 
-TEST(Connection, TransactionRollsBackOnExceptionAndNests) {
-    TempFile f("tx");
+TEST_P(Transactions, TransactionRollsBackOnExceptionAndNests) {
+    const dbtest::Target f{target("tx")};
     Database db(f.path);
     auto& c = db.connection();
     auto count = [&] {
@@ -317,8 +325,8 @@ TEST(Connection, TransactionRollsBackOnExceptionAndNests) {
     EXPECT_EQ(count(), 1);
 }
 
-TEST(Connection, RefusesUseFromAnotherThread) {
-    TempFile f("thr");
+TEST_P(Transactions, RefusesUseFromAnotherThread) {
+    const dbtest::Target f{target("thr")};
     Database db(f.path);
     bool refused = false;
     std::thread t([&] {

@@ -1,0 +1,58 @@
+#pragma once
+// The interface each database engine implements below Connection and Statement (internal to
+// db/): db/SqliteBackend.cpp for an SQLite file, db/PgBackend.cpp for a PostgreSQL server.
+#include "db/Connection.h"
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <string>
+
+namespace flutter::db {
+
+class StatementImpl {
+public:
+    virtual ~StatementImpl() = default;
+    virtual void bindDouble(int i, double v) = 0;
+    virtual void bindInt(int i, std::int64_t v) = 0;
+    virtual void bindText(int i, const std::string& v) = 0;
+    virtual void bindNull(int i) = 0;
+    // The bytes must stay valid until the statement has been stepped.
+    virtual void bindBlob(int i, const void* data, std::size_t bytes) = 0;
+    virtual bool step() = 0;
+    virtual void reset() = 0;
+    virtual bool isNull(int col) const = 0;
+    virtual double getDouble(int col) const = 0;
+    virtual std::int64_t getInt(int col) const = 0;
+    virtual std::string getText(int col) const = 0;
+    virtual const void* blobData(int col) const = 0;
+    virtual std::size_t blobSize(int col) const = 0;
+};
+
+class ConnectionImpl {
+public:
+    virtual ~ConnectionImpl() = default;
+    virtual void exec(const char* sql) = 0;
+    virtual std::unique_ptr<StatementImpl> prepare(const char* sql) = 0;
+    virtual int userVersion() = 0;
+    virtual void setUserVersion(int v) = 0;
+    virtual std::int64_t lastInsertId() = 0;
+    virtual int changes() = 0;
+    virtual bool inTransaction() = 0;
+    // BEGIN of an outermost transaction: SQLite's BEGIN IMMEDIATE takes the write lock at
+    // once; a server's BEGIN locks rows as they are written.
+    virtual void begin() = 0;
+    // Best effort, never throws (called while unwinding).
+    virtual void rollbackQuietly(const char* sql) = 0;
+    virtual std::string lastError() const = 0;
+    // Tells this connection from any other open one (connection-scoped memories).
+    virtual std::string identity() const = 0;
+    virtual sqlite3* sqliteHandle() const { return nullptr; }
+};
+
+std::unique_ptr<ConnectionImpl> openSqlite(const std::string& name, const std::string& shownPath,
+                                           int flags, int busyTimeoutMs);
+std::unique_ptr<ConnectionImpl> openPostgres(const std::string& conninfo,
+                                             const std::string& shownTarget, int lockTimeoutMs);
+
+}  // namespace flutter::db
