@@ -337,7 +337,43 @@ void saveCopy(Database& db, const std::string& destination) {
     for (const char* ext : {"-wal", "-shm", "-journal"}) std::remove((destination + ext).c_str());
 }
 
+namespace {
+// A server keeps its pages and foreign keys whole itself (there is no integrity_check to run):
+// the report gives the schema version, the row counts and the records that break a rule.
+CheckReport checkServerDatabase(const std::string& target) {
+    CheckReport r;
+    r.latestVersion = kLatestSchemaVersion;
+    OpenOptions o;
+    o.readOnly = true;
+    try {
+        Database db(target, o);
+        r.schemaVersion = db.schemaVersion();
+    } catch (const DbError& e) {
+        // An older schema is reported, not refused (as for a file).
+        if (std::string(e.what()).find("has schema version") == std::string::npos) throw;
+    }
+    Connection c(Backend::Postgres, target, 5000, Access::ReadOnly);
+    if (!r.schemaVersion) r.schemaVersion = c.userVersion();
+    r.integrity = "ok";
+    Statement tables(c, "SELECT tablename FROM pg_catalog.pg_tables WHERE schemaname = "
+                        "current_schema() ORDER BY tablename");
+    while (tables.step()) {
+        const std::string t = tables.getText(0);
+        std::string q = "\"";  // a name from the catalog, quoted as an identifier
+        for (char ch : t) q += ch == '"' ? std::string("\"\"") : std::string(1, ch);
+        Statement cnt(c, ("SELECT count(*) FROM " + q + "\"").c_str());
+        cnt.step();
+        r.rowCounts.emplace_back(t, cnt.getInt(0));
+    }
+    if (r.schemaVersion == r.latestVersion)
+        for (const auto& p : checkRecords(c)) r.invalidRecords.emplace_back(p.record, p.rule);
+    r.ok = r.invalidRecords.empty();
+    return r;
+}
+}  // namespace
+
 CheckReport checkDatabase(const std::string& path) {
+    if (isServerTarget(path)) return checkServerDatabase(path);
     CheckReport r;
     r.latestVersion = kLatestSchemaVersion;
     const Access access = readOnlyAccess(path);

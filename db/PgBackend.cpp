@@ -76,7 +76,11 @@ class PgConnection;
 class PgStatement : public StatementImpl {
 public:
     PgStatement(PgConnection& c, const char* sql);
-    void bindDouble(int i, double v) override { set(i, numberText(v), kFloat8Oid, 0); }
+    // -0.0 is stored as 0, as an SQLite file stores it (an integral REAL is kept as an
+    // integer there): the same records on either backend read back and export alike.
+    void bindDouble(int i, double v) override {
+        set(i, numberText(v == 0 ? 0.0 : v), kFloat8Oid, 0);
+    }
     void bindInt(int i, std::int64_t v) override { set(i, std::to_string(v), kInt8Oid, 0); }
     void bindText(int i, const std::string& v) override { set(i, v, 0, 0); }
     void bindNull(int i) override {

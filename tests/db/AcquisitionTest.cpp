@@ -2,6 +2,7 @@
 // and superseded, runs reduced through the version in force and referring to it, the
 // simulated rig's records marked simulated, and the demo database's simulated campaign
 // (calibration -> reduction -> run, end to end).
+#include "Backends.h"
 #include "Fixtures.h"
 #include "TestDb.h"
 
@@ -30,8 +31,13 @@ namespace {
 const std::string kCode = "W-0290";
 }
 
-TEST(Acquisition, CalibrationIsStoredAsNewVersionsSupersedingTheOld) {
-    dbtest::TempFile f("acq_cal");
+namespace {
+class Acquisition : public dbtest::BothBackends {};
+INSTANTIATE_BOTH_BACKENDS(Acquisition);
+}  // namespace
+
+TEST_P(Acquisition, CalibrationIsStoredAsNewVersionsSupersedingTheOld) {
+    const dbtest::Target f{target("acq_cal")};
     Database d(f.path);
     auto& c = d.connection();
     dbtest::fillBundled(c);
@@ -60,8 +66,8 @@ TEST(Acquisition, CalibrationIsStoredAsNewVersionsSupersedingTheOld) {
     EXPECT_THROW(calibrateFromStaticTests(c, kCode, {}), InputError);
 }
 
-TEST(Acquisition, RunsAreReducedThroughTheVersionInForceAndKeepReferringToIt) {
-    dbtest::TempFile f("acq_run");
+TEST_P(Acquisition, RunsAreReducedThroughTheVersionInForceAndKeepReferringToIt) {
+    const dbtest::Target f{target("acq_run")};
     Database d(f.path);
     auto& c = d.connection();
     dbtest::fillBundled(c);
@@ -109,8 +115,8 @@ TEST(Acquisition, RunsAreReducedThroughTheVersionInForceAndKeepReferringToIt) {
     EXPECT_EQ(reduceStoredRun(c, series.runIds[0], rs).run.torsionCalibrationId, v2.torsion.id);
 }
 
-TEST(Acquisition, ReductionNeedsACalibrationInForce) {
-    dbtest::TempFile f("acq_nocal");
+TEST_P(Acquisition, ReductionNeedsACalibrationInForce) {
+    const dbtest::Target f{target("acq_nocal")};
     Database d(f.path);
     auto& c = d.connection();
     dbtest::fillBundled(c);
@@ -125,8 +131,8 @@ TEST(Acquisition, ReductionNeedsACalibrationInForce) {
     EXPECT_TRUE(RunRepository(c).find(s.runIds[0])->simulated);
 }
 
-TEST(Acquisition, VibrationCsvImportsAllOrNothing) {
-    dbtest::TempFile f("acq_vib");
+TEST_P(Acquisition, VibrationCsvImportsAllOrNothing) {
+    const dbtest::Target f{target("acq_vib")};
     Database d(f.path);
     auto& c = d.connection();
     dbtest::fillBundled(c);
@@ -204,7 +210,7 @@ void checkDemoRuns(Connection& c, const std::vector<lab::WindTunnelRun>& runs,
 
 }  // namespace
 
-TEST(Acquisition, DemoDatabaseHoldsTheSimulatedCampaignEndToEnd) {
+TEST(AcquisitionFile, DemoDatabaseHoldsTheSimulatedCampaignEndToEnd) {
     dbtest::TempFile f("acq_demo");
     std::vector<std::string> notes;
     buildDemoDatabase(f.path, "/nonexistent/frames", &notes);

@@ -1,3 +1,4 @@
+#include "Backends.h"
 #include "Fixtures.h"
 #include "TestDb.h"
 #include "core/common/Error.h"
@@ -58,8 +59,13 @@ std::int64_t rows(Connection& c, const char* table) {
 }
 }  // namespace
 
-TEST(CsvImport, EveryEntityRoundTripsThroughExportExactly) {
-    TempFile a("csva"), b("csvb");
+namespace {
+class CsvImport : public dbtest::BothBackends {};
+INSTANTIATE_BOTH_BACKENDS(CsvImport);
+}  // namespace
+
+TEST_P(CsvImport, EveryEntityRoundTripsThroughExportExactly) {
+    const dbtest::Target a{target("csva")}, b{target("csvb")};
     Database da(a.path), dbb(b.path);
     auto& c = da.connection();
     // Bundled resources formats are accepted for materials and specimens.
@@ -98,8 +104,8 @@ TEST(CsvImport, EveryEntityRoundTripsThroughExportExactly) {
     }
 }
 
-TEST(CsvImport, NastyStringsSurviveCsvAndJsonExactly) {
-    TempFile a("nasty"), b("nasty2");
+TEST_P(CsvImport, NastyStringsSurviveCsvAndJsonExactly) {
+    const dbtest::Target a{target("nasty")}, b{target("nasty2")};
     Database da(a.path), dbb(b.path);
     auto& c = da.connection();
     dbtest::fillBundled(c);
@@ -121,8 +127,8 @@ TEST(CsvImport, NastyStringsSurviveCsvAndJsonExactly) {
     EXPECT_EQ(exportCsv(dbb.connection(), CsvEntity::Specimens), csv);
 }
 
-TEST(CsvImport, SpecimenJsonRoundTripsWithAllTests) {
-    TempFile a("json"), b("json2");
+TEST_P(CsvImport, SpecimenJsonRoundTripsWithAllTests) {
+    const dbtest::Target a{target("json")}, b{target("json2")};
     Database da(a.path), dbb(b.path);
     auto& c = da.connection();
     dbtest::fillBundled(c);
@@ -149,7 +155,7 @@ TEST(CsvImport, SpecimenJsonRoundTripsWithAllTests) {
     EXPECT_NE(doc.find("<script>alert('x')</script>"), std::string::npos);  // text kept verbatim
     // A document broken at its very end (the last run) is refused whole, into a fresh file.
     {
-        TempFile fresh("json3");
+        const dbtest::Target fresh{target("json3")};
         Database df(fresh.path);
         std::string broken = doc;
         const auto at = broken.rfind("\"velocity_mps\": ");
@@ -170,8 +176,8 @@ TEST(CsvImport, SpecimenJsonRoundTripsWithAllTests) {
     EXPECT_EQ(rows(dbb.connection(), "strain_gauges"), gaugesBefore);
 }
 
-TEST(CsvImport, ValidationErrorsNameRecordFieldValueRuleAndWriteNothing) {
-    TempFile a("val");
+TEST_P(CsvImport, ValidationErrorsNameRecordFieldValueRuleAndWriteNothing) {
+    const dbtest::Target a{target("val")};
     Database d(a.path);
     auto& c = d.connection();
     dbtest::fillBundled(c);
@@ -216,11 +222,11 @@ TEST(CsvImport, ValidationErrorsNameRecordFieldValueRuleAndWriteNothing) {
     EXPECT_EQ(rows(c, "test_series"), 0);
 }
 
-TEST(CsvImport, FrameCsvRoundTripsThroughTheDatabase) {
+TEST_P(CsvImport, FrameCsvRoundTripsThroughTheDatabase) {
     const std::string dir = std::string(FLUTTERLAB_SHARED_DIR) + "/data/mcalister";
     const std::string text = dbtest::slurp(dir + "/frame_8019.csv");
     if (text.empty()) GTEST_SKIP() << "no NASA frames at " << dir;
-    TempFile a("frame");
+    const dbtest::Target a{target("frame")};
     Database d(a.path);
     importCsv(d.connection(), CsvEntity::Frame, text, dir + "/frame_8019.csv");
     const auto original = aero::parseAirfoilFrame(text, "8019");
@@ -237,8 +243,8 @@ TEST(CsvImport, FrameCsvRoundTripsThroughTheDatabase) {
 
 // Randomly damaged CSV for every importer: either a clean import or InputError/DbError, never
 // a crash, another exception type or a partial write.
-TEST(CsvImport, FuzzedInputNeverCrashesOrWritesPartially) {
-    TempFile a("fuzz");
+TEST_P(CsvImport, FuzzedInputNeverCrashesOrWritesPartially) {
+    const dbtest::Target a{target("fuzz")};
     Database d(a.path);
     auto& c = d.connection();
     dbtest::fillBundled(c);

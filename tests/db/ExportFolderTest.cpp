@@ -2,6 +2,7 @@
 // code the record rules allow, an atomic folder, and export → import → export giving the same
 // bytes for codes and notes chosen to break naive file naming and quoting.
 #include "db/ExportFolder.h"
+#include "Backends.h"
 #include "Fixtures.h"
 #include "TestDb.h"
 #include "core/aero/AirfoilFrame.h"
@@ -80,6 +81,11 @@ std::vector<std::string> hostileCodes() {
 
 }  // namespace
 
+namespace {
+class ExportFolder : public dbtest::BothBackends {};
+INSTANTIATE_BOTH_BACKENDS(ExportFolder);
+}  // namespace
+
 TEST(ExportNames, EveryCodeGetsItsOwnPortableNameAndDecodesBack) {
     // Hand-encoded from the ASCII and UTF-8 tables: '_' 0x5F, ' ' 0x20, ':' 0x3A, '.' 0x2E,
     // '%' 0x25, U+7FFC (翼) E7 BF BC.
@@ -147,8 +153,8 @@ bool fillHostile(Connection& c) {
 }
 }  // namespace
 
-TEST(ExportFolder, HostileCodesAndNotesRoundTripByteForByteThroughTheImporters) {
-    dbtest::TempFile a("exp-a"), b("exp-b"), cdb("exp-c");
+TEST_P(ExportFolder, HostileCodesAndNotesRoundTripByteForByteThroughTheImporters) {
+    const dbtest::Target a{target("exp-a")}, b{target("exp-b")}, cdb{target("exp-c")};
     TempFolder first("exp1"), again("exp2"), csvAgain("exp3");
     Database da(a.path);
     const bool frames = fillHostile(da.connection());
@@ -194,8 +200,8 @@ TEST(ExportFolder, HostileCodesAndNotesRoundTripByteForByteThroughTheImporters) 
     if (!frames) GTEST_SKIP() << "no NASA frame at ../shared/data/mcalister: frames not checked";
 }
 
-TEST(ExportFolder, AWriteFailingMidwayLeavesNoFolderAtAll) {
-    dbtest::TempFile a("exp-fail");
+TEST_P(ExportFolder, AWriteFailingMidwayLeavesNoFolderAtAll) {
+    const dbtest::Target a{target("exp-fail")};
     TempFolder parent("exp-parent");
     ASSERT_EQ(::mkdir(parent.path.c_str(), 0755), 0);
     Database d(a.path);
@@ -226,8 +232,8 @@ TEST(ExportFolder, AWriteFailingMidwayLeavesNoFolderAtAll) {
     EXPECT_EQ(exportFolder(d.connection(), out).size(), 7u + 10u);
 }
 
-TEST(ExportFolder, AFolderHoldingFilesIsRefusedAndLeftAsItWas) {
-    dbtest::TempFile a("exp-busy");
+TEST_P(ExportFolder, AFolderHoldingFilesIsRefusedAndLeftAsItWas) {
+    const dbtest::Target a{target("exp-busy")};
     TempFolder dir("exp-busy");
     Database d(a.path);
     dbtest::fillBundled(d.connection());

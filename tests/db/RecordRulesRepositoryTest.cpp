@@ -2,6 +2,7 @@
 // import, the GUI and the CLI get one answer), and the rules that need the database in the same
 // transaction. Records stored before a rule existed stay readable, `db check` lists them, an
 // edit must make them valid, and writing back exactly the replaced version (undo) is allowed.
+#include "Backends.h"
 #include "Fixtures.h"
 #include "TestDb.h"
 #include "core/common/Error.h"
@@ -42,8 +43,13 @@ void storeRaw(Connection& c, const std::string& code, const std::string& layup) 
 }
 }  // namespace
 
-TEST(RecordRulesRepository, SpecimenWithABadLayupIsRefusedAtEntryAndNothingWritten) {
-    TempFile f("rules_layup");
+namespace {
+class RecordRulesRepository : public dbtest::BothBackends {};
+INSTANTIATE_BOTH_BACKENDS(RecordRulesRepository);
+}  // namespace
+
+TEST_P(RecordRulesRepository, SpecimenWithABadLayupIsRefusedAtEntryAndNothingWritten) {
+    const dbtest::Target f{target("rules_layup")};
     Database db(f.path);
     auto& c = db.connection();
     dbtest::fillBundled(c);
@@ -72,8 +78,8 @@ TEST(RecordRulesRepository, SpecimenWithABadLayupIsRefusedAtEntryAndNothingWritt
     EXPECT_EQ(count(c, "specimens"), 10);
 }
 
-TEST(RecordRulesRepository, ImportSpecimensRefusesEachBadLayupWithItsColumn) {
-    TempFile f("rules_import");
+TEST_P(RecordRulesRepository, ImportSpecimensRefusesEachBadLayupWithItsColumn) {
+    const dbtest::Target f{target("rules_import")};
     Database db(f.path);
     auto& c = db.connection();
     dbtest::fillBundled(c);
@@ -96,8 +102,8 @@ TEST(RecordRulesRepository, ImportSpecimensRefusesEachBadLayupWithItsColumn) {
     EXPECT_EQ(count(c, "specimens"), 10);
 }
 
-TEST(RecordRulesRepository, RunCalibrationsMustBeOfTheSeriesSpecimen) {
-    TempFile f("rules_run");
+TEST_P(RecordRulesRepository, RunCalibrationsMustBeOfTheSeriesSpecimen) {
+    const dbtest::Target f{target("rules_run")};
     Database db(f.path);
     auto& c = db.connection();
     dbtest::fillBundled(c);
@@ -144,8 +150,8 @@ TEST(RecordRulesRepository, RunCalibrationsMustBeOfTheSeriesSpecimen) {
               std::string::npos);
 }
 
-TEST(RecordRulesRepository, CalibrationGaugeAndStaticTestMustBeOfItsSpecimen) {
-    TempFile f("rules_cal");
+TEST_P(RecordRulesRepository, CalibrationGaugeAndStaticTestMustBeOfItsSpecimen) {
+    const dbtest::Target f{target("rules_cal")};
     Database db(f.path);
     auto& c = db.connection();
     dbtest::fillBundled(c);
@@ -166,8 +172,8 @@ TEST(RecordRulesRepository, CalibrationGaugeAndStaticTestMustBeOfItsSpecimen) {
     EXPECT_EQ(count(c, "calibrations"), 0);
 }
 
-TEST(RecordRulesRepository, RunsCsvNamingAnotherSpecimenForTheSeriesIsRefusedAtItsRow) {
-    TempFile f("rules_runs_csv");
+TEST_P(RecordRulesRepository, RunsCsvNamingAnotherSpecimenForTheSeriesIsRefusedAtItsRow) {
+    const dbtest::Target f{target("rules_runs_csv")};
     Database db(f.path);
     auto& c = db.connection();
     dbtest::fillBundled(c);
@@ -186,7 +192,7 @@ TEST(RecordRulesRepository, RunsCsvNamingAnotherSpecimenForTheSeriesIsRefusedAtI
     EXPECT_EQ(count(c, "test_series"), 0);
 }
 
-TEST(RecordRulesRepository, StoredRecordsBreakingARuleStayReadableAndDbCheckListsThem) {
+TEST(RecordRulesRepositoryFile, StoredRecordsBreakingARuleStayReadableAndDbCheckListsThem) {
     TempFile f("rules_legacy");
     {
         Database db(f.path);
@@ -206,8 +212,8 @@ TEST(RecordRulesRepository, StoredRecordsBreakingARuleStayReadableAndDbCheckList
     EXPECT_EQ(report.invalidRecords[0].first, "specimen OLD-1");
 }
 
-TEST(RecordRulesRepository, AnEditMustMakeAStoredRecordValidButUndoMayRestoreIt) {
-    TempFile f("rules_undo");
+TEST_P(RecordRulesRepository, AnEditMustMakeAStoredRecordValidButUndoMayRestoreIt) {
+    const dbtest::Target f{target("rules_undo")};
     Database db(f.path);
     auto& c = db.connection();
     dbtest::fillBundled(c);
@@ -230,8 +236,8 @@ TEST(RecordRulesRepository, AnEditMustMakeAStoredRecordValidButUndoMayRestoreIt)
     EXPECT_THROW(sr.update(other), InputError);
 }
 
-TEST(RecordRulesRepository, RecordsOfEveryKindFromTheFixturesBreakNoRule) {
-    TempFile f("rules_demo");
+TEST_P(RecordRulesRepository, RecordsOfEveryKindFromTheFixturesBreakNoRule) {
+    const dbtest::Target f{target("rules_demo")};
     Database db(f.path);
     auto& c = db.connection();
     dbtest::fillBundled(c);
@@ -243,7 +249,7 @@ TEST(RecordRulesRepository, RecordsOfEveryKindFromTheFixturesBreakNoRule) {
     EXPECT_TRUE(checkRecords(c).empty());
 }
 
-TEST(RecordRulesRepository, TheDemoDatabaseBreaksNoRule) {
+TEST(RecordRulesRepositoryFile, TheDemoDatabaseBreaksNoRule) {
     TempFile f("rules_demo");
     buildDemoDatabase(f.path, "/nonexistent/frames", nullptr);
     const auto report = checkDatabase(f.path);
@@ -252,7 +258,7 @@ TEST(RecordRulesRepository, TheDemoDatabaseBreaksNoRule) {
     EXPECT_TRUE(report.ok);
 }
 
-TEST(RecordRulesRepository, AVersion1FileBreakingTodaysRulesMigratesAndIsListed) {
+TEST(RecordRulesRepositoryFile, AVersion1FileBreakingTodaysRulesMigratesAndIsListed) {
     TempFile f("rules_v1");
     {
         Connection c(f.path);

@@ -1,5 +1,6 @@
 // The runs this program must finish before it quits (RunRepository::runningOwnedBy): running
 // runs whose owner is this process, not another program's nor finished ones.
+#include "Backends.h"
 #include "Fixtures.h"
 #include "TestDb.h"
 #include "db/Database.h"
@@ -11,8 +12,13 @@
 using namespace flutter;
 using namespace flutter::db;
 
-TEST(RunningRuns, OnlyThisProgramsRunningRunsAreItsToFinish) {
-    dbtest::TempFile f("owned");
+namespace {
+class RunningRuns : public dbtest::BothBackends {};
+INSTANTIATE_BOTH_BACKENDS(RunningRuns);
+}  // namespace
+
+TEST_P(RunningRuns, OnlyThisProgramsRunningRunsAreItsToFinish) {
+    const dbtest::Target f{target("owned")};
     Database db(f.path);
     auto& c = db.connection();
     dbtest::fillBundled(c);
