@@ -343,6 +343,60 @@ INSERT INTO time_history_chunks(time_history_id, seq, first_sample, sample_count
     FROM time_histories_v4 WHERE sample_count > 0;
 DROP TABLE time_histories_v4;
 )SQL";
+// Schema version 6: the modes identified from a run's time history, stored with the run
+// (lab::RunIdentification; docs/modal-identification.md, "Stored with the run"): one
+// identification per run and its modes, each found or with the reason it was not, with the model
+// orders at which it was stable. An identification describes the samples it was made from: a
+// channel added, replaced or removed, or a chunk appended, removes it (the triggers).
+const char* const kSchemaV6 = R"SQL(
+CREATE TABLE run_identifications (
+  id INTEGER PRIMARY KEY,
+  run_id INTEGER NOT NULL UNIQUE REFERENCES runs(id) ON DELETE CASCADE,
+  method TEXT NOT NULL CHECK (method IN ('ssi_cov', 'free_decay')),
+  status TEXT NOT NULL CHECK (status IN ('converged', 'partial', 'no_solution')),
+  status_reason TEXT NOT NULL DEFAULT '',
+  channels TEXT NOT NULL CHECK (length(channels) > 0),
+  sample_rate_hz REAL NOT NULL CHECK (sample_rate_hz > 0),
+  analysis_rate_hz REAL NOT NULL CHECK (analysis_rate_hz > 0),
+  decimation INTEGER NOT NULL CHECK (decimation >= 1),
+  block_rows INTEGER NOT NULL CHECK (block_rows >= 0),
+  segments INTEGER NOT NULL CHECK (segments >= 0),
+  coverage REAL NOT NULL CHECK (coverage > 0 AND coverage < 1),
+  analysed_start_s REAL NOT NULL CHECK (analysed_start_s >= 0),
+  analysed_duration_s REAL NOT NULL CHECK (analysed_duration_s >= 0),
+  min_order INTEGER NOT NULL CHECK (min_order >= 1),
+  max_order INTEGER NOT NULL CHECK (max_order >= min_order),
+  order_step INTEGER NOT NULL CHECK (order_step >= 1),
+  max_damping_ratio REAL NOT NULL CHECK (max_damping_ratio > 0 AND max_damping_ratio < 1),
+  )SQL" STAMP R"SQL(
+);
+CREATE TABLE run_modes (
+  id INTEGER PRIMARY KEY,
+  identification_id INTEGER NOT NULL REFERENCES run_identifications(id) ON DELETE CASCADE,
+  position INTEGER NOT NULL CHECK (position >= 0),
+  label TEXT NOT NULL CHECK (length(label) > 0),
+  band_min_hz REAL NOT NULL CHECK (band_min_hz >= 0),
+  band_max_hz REAL NOT NULL CHECK (band_max_hz > band_min_hz),
+  found INTEGER NOT NULL CHECK (found IN (0, 1)),
+  reason TEXT NOT NULL DEFAULT '',
+  frequency_hz REAL, damping_ratio REAL, frequency_se REAL, damping_se REAL,
+  frequency_half_width REAL, damping_half_width REAL, dof INTEGER, model_order INTEGER,
+  stable_orders TEXT NOT NULL DEFAULT '',
+  min_frequency_hz REAL, max_frequency_hz REAL, min_damping_ratio REAL, max_damping_ratio REAL,
+  CHECK (found = 0 OR (frequency_hz > 0 AND damping_ratio IS NOT NULL AND frequency_se >= 0
+                       AND damping_se >= 0)),
+  UNIQUE (identification_id, position),
+  UNIQUE (identification_id, label)
+);
+CREATE INDEX run_modes_identification ON run_modes(identification_id);
+CREATE TRIGGER time_histories_added_identification AFTER INSERT ON time_histories
+BEGIN DELETE FROM run_identifications WHERE run_id = NEW.run_id; END;
+CREATE TRIGGER time_histories_removed_identification AFTER DELETE ON time_histories
+BEGIN DELETE FROM run_identifications WHERE run_id = OLD.run_id; END;
+CREATE TRIGGER time_history_chunks_identification AFTER INSERT ON time_history_chunks
+BEGIN DELETE FROM run_identifications
+       WHERE run_id = (SELECT run_id FROM time_histories WHERE id = NEW.time_history_id); END;
+)SQL";
 #undef STAMP
 #undef CALIBRATION_FIELDS_CHANGED
 
@@ -369,11 +423,14 @@ void migrate3to4(Connection& c) { step(c, 4, kSchemaV4); }
 
 void migrate4to5(Connection& c) { step(c, 5, kSchemaV5); }
 
+void migrate5to6(Connection& c) { step(c, 6, kSchemaV6); }
+
 namespace {
 // The migration table: kSteps[N] takes a database from schema N to N + 1, so there is one
 // step per version up to the one this program writes.
 using Step = void (*)(Connection&);
-constexpr Step kSteps[] = {&migrate0to1, &migrate1to2, &migrate2to3, &migrate3to4, &migrate4to5};
+constexpr Step kSteps[] = {&migrate0to1, &migrate1to2, &migrate2to3,
+                           &migrate3to4, &migrate4to5, &migrate5to6};
 static_assert(std::size(kSteps) == kLatestSchemaVersion,
               "one migration step per schema version: kSteps must end at kLatestSchemaVersion");
 }  // namespace

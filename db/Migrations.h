@@ -6,7 +6,7 @@ namespace flutter::db {
 // PRAGMA application_id of every FlutterLab database: ASCII "FLab".
 inline constexpr int kApplicationId = 0x464C6162;
 // The schema version this program writes (PRAGMA user_version).
-inline constexpr int kLatestSchemaVersion = 5;
+inline constexpr int kLatestSchemaVersion = 6;
 
 // Migrates the open database from its user_version up to `target` (≤ kLatestSchemaVersion),
 // one step N → N+1 at a time, each step (DDL, data changes and the new user_version) in one
@@ -26,5 +26,8 @@ void migrate3to4(Connection& c);
 // a channel's samples in chunks (time_history_chunks) written while recording; origin of a
 // time history (imported or recorded)
 void migrate4to5(Connection& c);
+// the modes identified from a run's time history, stored with the run (run_identifications,
+// run_modes), removed when the history changes
+void migrate5to6(Connection& c);
 
 }  // namespace flutter::db

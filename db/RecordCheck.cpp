@@ -4,6 +4,7 @@
 #include "db/CalibrationRepository.h"
 #include "db/GaugeRepository.h"
 #include "db/MaterialRepository.h"
+#include "db/RunIdentificationRepository.h"
 #include "db/RunRepository.h"
 #include "db/SeriesRepository.h"
 #include "db/SpecimenRepository.h"
@@ -39,6 +40,9 @@ void checkRuns(Connection& c, std::vector<RecordProblem>& out) {
                         throw InputError("stored samples", ch, e.what());
                     }
                 });
+            check(out, what + " identified modes", [&] {
+                if (const auto id = RunIdentificationRepository(c).forRun(r.id)) id->validate();
+            });
         }
     }
 }

@@ -5,6 +5,7 @@
 #include "core/common/Error.h"
 #include "db/Acquisition.h"
 #include "db/MaterialRepository.h"
+#include "db/RunIdentificationRepository.h"
 #include "db/RunRepository.h"
 #include "db/SeriesRepository.h"
 #include "db/SpecimenRepository.h"
@@ -35,13 +36,9 @@ const correlation::OnsetPrediction* SeriesMargin::predicted() const {
     return best;
 }
 
-namespace {
-
-// Bands from the model's two roots at the run's speed: split at their geometric mean, from half
-// the lower to 1.5 times the higher frequency.
 signal::ModalIdentificationOptions
-identificationOptions(const std::vector<aeroelastic::LinearisedMode>& model,
-                      const SeriesMarginOptions& o) {
+identificationOptionsFor(const std::vector<aeroelastic::LinearisedMode>& model,
+                         const SeriesMarginOptions& o) {
     const double fb = model.at(0).frequencyHz, ft = model.at(1).frequencyHz;
     const double lo = std::min(fb, ft), hi = std::max(fb, ft), split = std::sqrt(lo * hi);
     signal::ModalIdentificationOptions io;
@@ -55,6 +52,24 @@ identificationOptions(const std::vector<aeroelastic::LinearisedMode>& model,
         {"1B", bendingLower ? io.minFrequencyHz : split, bendingLower ? split : io.maxFrequencyHz},
         {"1T", bendingLower ? split : io.minFrequencyHz, bendingLower ? io.maxFrequencyHz : split}};
     return io;
+}
+
+namespace {
+
+// The run's identification: its stored one when made with these settings, else identified now
+// (and stored when asked).
+void identifyRun(Connection& c, RunMargin& m, const SeriesMarginOptions& o) {
+    const auto io = identificationOptionsFor(m.model, o);
+    RunIdentificationRepository repo(c);
+    if (o.useStored)
+        if (const auto s = repo.forRun(m.runId);
+            s && s->coverage == io.coverage && s->maxDampingRatio == io.maxDampingRatio) {
+            m.identification = lab::toModalIdentification(*s);
+            m.fromStore = true;
+            return;
+        }
+    m.identification = signal::identifyOutputOnly(loadRunHistory(c, m.runId), io);
+    if (o.store) repo.store(lab::toRunIdentification(m.runId, m.identification, io));
 }
 
 correlation::ModeEstimate estimate(const signal::IdentifiedMode& m) {
@@ -151,8 +166,7 @@ SeriesMargin analyzeSeriesMargin(Connection& c, std::int64_t seriesId,
         m.velocity = r.velocity;
         m.dynamicPressurePa = 0.5 * o.margin.airDensity * r.velocity * r.velocity;
         m.model = lm.points[k].modes;
-        m.identification =
-            signal::identifyOutputOnly(loadRunHistory(c, r.id), identificationOptions(m.model, o));
+        identifyRun(c, m, o);
         out.runs.push_back(std::move(m));
     }
     extrapolate(out, o);

@@ -24,6 +24,11 @@ struct SeriesMarginOptions {
     double coverage = 0.95;        // of the identification's and the onsets' intervals
     double maxDampingRatio = 0.6;  // aerodynamic damping makes the bending-like mode heavy
     correlation::FlutterMarginOptions margin;
+    // Read a run's stored identification (RunIdentificationRepository) when it was made with
+    // this coverage and damping limit, instead of identifying its history again.
+    bool useStored = true;
+    // Store each identification made (replacing the run's stored one): needs a writable database.
+    bool store = false;
     void validate() const;
 };
 
@@ -31,7 +36,8 @@ struct RunMargin {
     std::int64_t runId = 0;
     int sequence = 0;
     double velocity = 0, dynamicPressurePa = 0;
-    signal::ModalIdentification identification;      // modes "1B", "1T"
+    signal::ModalIdentification identification;  // modes "1B", "1T"
+    bool fromStore = false;  // read from the run's stored identification, not identified now
     std::vector<aeroelastic::LinearisedMode> model;  // the model's roots there (bending, torsion)
 };
 
@@ -50,6 +56,13 @@ struct SeriesMargin {
     // The data's predicted onset: F's when it has one, else the lower of the damping trends'.
     const correlation::OnsetPrediction* predicted() const;
 };
+
+// The identification's settings for a run whose model roots (bending, torsion) are `model`:
+// bands split at the roots' geometric mean, from half the lower to 1.5 times the higher
+// frequency (docs/modal-identification.md, "Per series").
+signal::ModalIdentificationOptions
+identificationOptionsFor(const std::vector<aeroelastic::LinearisedMode>& model,
+                         const SeriesMarginOptions& options);
 
 // InputError for a series that is not stored or not at constant root angle.
 SeriesMargin analyzeSeriesMargin(Connection& c, std::int64_t seriesId,

@@ -1,4 +1,5 @@
-// flutterlab analyze margin --db FILE --specimen CODE --series NAME [--coverage P] [--json]
+// flutterlab analyze margin --db FILE --specimen CODE --series NAME [--coverage P] [--store]
+//                           [--identify-again] [--json]
 // Subcritical flutter prediction from a series' measured responses (db/SeriesMargin.h,
 // docs/modal-identification.md): the modes identified at each run below flutter beside the
 // model's, the flutter-margin and damping trends extrapolated to the onset, the model's first
@@ -66,6 +67,7 @@ QJsonObject toJson(const db::SeriesMargin& m, double coverage) {
                         {"velocity_mps", r.velocity},
                         {"dynamic_pressure_pa", r.dynamicPressurePa},
                         {"method", QString::fromStdString(toString(r.identification.method))},
+                        {"identification", r.fromStore ? "stored" : "identified"},
                         {"modes", modes}});
     }
     QJsonArray damping, skipped;
@@ -101,7 +103,8 @@ void printText(const db::SeriesMargin& m) {
       << QString::fromStdString(m.specimenCode) << ", root angle "
       << QString::number(units::radToDeg(m.rootAngleRad), 'f', 2) << " deg)\n";
     for (const auto& r : m.runs) {
-        o << "  run " << r.sequence << " at " << QString::number(r.velocity, 'f', 2) << " m/s:";
+        o << "  run " << r.sequence << " at " << QString::number(r.velocity, 'f', 2) << " m/s"
+          << (r.fromStore ? " (stored identification)" : "") << ":";
         for (size_t k = 0; k < r.identification.modes.size() && k < r.model.size(); ++k) {
             const auto& md = r.identification.modes[k];
             o << "  " << QString::fromStdString(md.label) << " ";
@@ -140,6 +143,10 @@ int runMargin(const QStringList& args) {
     p.addOption({"specimen", "Specimen code, e.g. W-0290.", "CODE"});
     p.addOption({"series", "Name of a constant-root-angle test series of that specimen.", "NAME"});
     p.addOption({"coverage", "Coverage of the intervals (default 0.95).", "P", "0.95"});
+    p.addOption({"store", "Store each run's identification with the run (replacing a stored "
+                          "one); opens the database for writing."});
+    p.addOption({"identify-again", "Identify every run from its time history even where an "
+                                   "identification with these settings is stored."});
     if (!parseArgs(p, args,
                    "Identify the modal frequency and damping of each run below flutter from its "
                    "stored time history, extrapolate the damping and flutter-margin trends to "
@@ -151,8 +158,10 @@ int runMargin(const QStringList& args) {
     requireExistingDbFile(path);
     db::SeriesMarginOptions mo;
     mo.coverage = optionalDouble(p, "coverage", 0.95);
+    mo.store = p.isSet("store");
+    mo.useStored = !p.isSet("identify-again");
     db::OpenOptions oo;
-    oo.readOnly = true;
+    oo.readOnly = !mo.store;
     db::Database d(path.toStdString(), oo);
     auto& c = d.connection();
     const std::string name = p.value("series").toStdString();

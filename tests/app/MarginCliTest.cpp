@@ -4,6 +4,7 @@
 
 #include <QJsonArray>
 #include <cmath>
+#include <filesystem>
 #include <gtest/gtest.h>
 
 using namespace clitest;
@@ -69,4 +70,37 @@ TEST(MarginCli, RefusesAnotherSpecimensSeriesAnUnknownSeriesAndMissingOptions) {
     r = runCli({"analyze", "margin", "--db", FLUTTERLAB_TEST_DEMO_DB, "--specimen", "W-0290"});
     EXPECT_NE(r.code, 0);
     EXPECT_NE(r.err.find("--series is required"), std::string::npos) << r.err;
+}
+
+// --store keeps each run's identification with the run; the next analysis reads them (marked
+// "stored") and gives the same onset to the printed digit; --identify-again identifies afresh.
+TEST(MarginCli, StoreKeepsTheIdentificationsAndTheNextAnalysisReadsThem) {
+    TempDb db("margin-store");
+    std::filesystem::copy_file(FLUTTERLAB_TEST_DEMO_DB, db.path);
+    auto args = [&](std::vector<std::string> extra) {
+        std::vector<std::string> a = {"analyze", "margin",   "--db",  db.path, "--specimen",
+                                      "W-0290",  "--series", kSeries, "--json"};
+        a.insert(a.end(), extra.begin(), extra.end());
+        return a;
+    };
+    const auto first = runCli(args({"--store"}));
+    ASSERT_EQ(first.code, 0) << first.err;
+    const auto second = runCli(args({}));
+    ASSERT_EQ(second.code, 0) << second.err;
+    const auto again = runCli(args({"--identify-again"}));
+    ASSERT_EQ(again.code, 0) << again.err;
+    const QJsonObject a = jsonObject(first), b = jsonObject(second), c = jsonObject(again);
+    for (const auto& v : a["runs"].toArray())
+        EXPECT_EQ(v.toObject()["identification"].toString(), "identified");
+    for (const auto& v : b["runs"].toArray())
+        EXPECT_EQ(v.toObject()["identification"].toString(), "stored");
+    for (const auto& v : c["runs"].toArray())
+        EXPECT_EQ(v.toObject()["identification"].toString(), "identified");
+    EXPECT_EQ(a["predicted_onset"].toObject()["velocity_mps"].toDouble(),
+              b["predicted_onset"].toObject()["velocity_mps"].toDouble());
+    EXPECT_EQ(a["predicted_onset"].toObject()["velocity_mps"].toDouble(),
+              c["predicted_onset"].toObject()["velocity_mps"].toDouble());
+    const auto text =
+        runCli({"analyze", "margin", "--db", db.path, "--specimen", "W-0290", "--series", kSeries});
+    EXPECT_NE(text.out.find("(stored identification)"), std::string::npos) << text.out;
 }

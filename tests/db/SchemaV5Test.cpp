@@ -114,7 +114,7 @@ TEST(SchemaV5, Version4HistoriesBecomeOneChunkEachByteForByte) {
     buildVersion4(f.path, samples);
     Database db(f.path);
     EXPECT_EQ(db.migratedFrom(), 4);
-    EXPECT_EQ(db.schemaVersion(), 5);
+    EXPECT_EQ(db.schemaVersion(), kLatestSchemaVersion);  // 4 -> 5 -> 6
     auto& c = db.connection();
     EXPECT_EQ(scalar(c, "SELECT count(*) FROM time_histories"), 2);
     // The non-empty channel is one chunk holding version 4's BLOB exactly; the empty one none.
