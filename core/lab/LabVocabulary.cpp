@@ -90,6 +90,13 @@ static long long daysFromCivil(int y, unsigned m, unsigned d) {
     return static_cast<long long>(era) * 146097 + static_cast<long long>(doe) - 719468;
 }
 
+// Days of month `m` (1-12) of Gregorian year `y`.
+static int daysInMonth(int y, int m) {
+    static const int kDays[] = {31, 28, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31};
+    const bool leap = (y % 4 == 0 && y % 100 != 0) || y % 400 == 0;
+    return m == 2 && leap ? 29 : kDays[m - 1];
+}
+
 double isoTimeToSeconds(const std::string& iso, const std::string& field) {
     const char* rule = "must be an ISO 8601 UTC time YYYY-MM-DD[THH:MM:SS[.fff][Z]]";
     auto digits = [&](size_t at, size_t n) {
@@ -103,7 +110,11 @@ double isoTimeToSeconds(const std::string& iso, const std::string& field) {
     };
     if (iso.size() < 10 || iso[4] != '-' || iso[7] != '-') throw InputError(field, iso, rule);
     int y = digits(0, 4), mo = digits(5, 2), d = digits(8, 2);
-    if (mo < 1 || mo > 12 || d < 1 || d > 31) throw InputError(field, iso, rule);
+    if (mo < 1 || mo > 12 || d < 1) throw InputError(field, iso, rule);
+    if (d > daysInMonth(y, mo))
+        throw InputError(field, iso,
+                         "is not a day of the calendar: " + iso.substr(0, 7) + " has " +
+                             std::to_string(daysInMonth(y, mo)) + " days");
     double t = 86400.0 * static_cast<double>(daysFromCivil(y, unsigned(mo), unsigned(d)));
     if (iso.size() == 10) return t;
     if (iso.size() < 19 || (iso[10] != 'T' && iso[10] != ' ') || iso[13] != ':' || iso[16] != ':')

@@ -4,6 +4,7 @@
 #include "LabTestSupport.h"
 
 #include <cmath>
+#include <cstdlib>
 #include <ctime>
 #include <gtest/gtest.h>
 
@@ -19,6 +20,36 @@ TEST(LabVocabulary, IsoTimesParseToEpochSeconds) {
          {"2026-13-01", "2026-1-01", "yesterday", "2026-01-01T25:00:00", "2026-01-01T10:00:00+02"})
         EXPECT_THROW(isoTimeToSeconds(bad, "t"), InputError) << bad;
     EXPECT_NO_THROW(isoTimeToSeconds(nowIso(), "now"));
+}
+
+// Days the calendar does not have are refused, naming the month's length; leap days by the
+// Gregorian rule (2000 and 2024 are leap years, 1900 and 2026 are not), against timegm's
+// normalisation: a day timegm moves into the next month is not a day of the month asked for.
+TEST(LabVocabulary, IsoTimesOutsideTheCalendarAreRefused) {
+    const std::pair<const char*, bool> cases[] = {
+        {"2026-02-29", false}, {"2026-02-30", false}, {"2024-02-29", true},
+        {"2000-02-29", true},  {"1900-02-29", false}, {"2026-04-31", false},
+        {"2026-04-30", true},  {"2026-12-31", true},  {"2026-06-31", false}};
+    for (const auto& [iso, valid] : cases) {
+        std::tm tm{};
+        tm.tm_year = std::atoi(iso) - 1900;
+        tm.tm_mon = std::atoi(iso + 5) - 1;
+        tm.tm_mday = std::atoi(iso + 8);
+        const std::time_t t = timegm(&tm);
+        EXPECT_EQ(tm.tm_mday == std::atoi(iso + 8), valid) << iso << " (timegm's calendar)";
+        if (valid) {
+            EXPECT_EQ(isoTimeToSeconds(iso, "t"), static_cast<double>(t)) << iso;
+        } else {
+            try {
+                isoTimeToSeconds(std::string(iso) + "T10:00:00Z", "run 3 started at");
+                ADD_FAILURE() << iso << " accepted";
+            } catch (const InputError& e) {
+                EXPECT_NE(std::string(e.what()).find("is not a day of the calendar"),
+                          std::string::npos)
+                    << e.what();
+            }
+        }
+    }
 }
 
 // Against the C library's own calendar (timegm, an independent implementation): centuries
