@@ -82,7 +82,14 @@ std::vector<RunColumn> identityColumns() {
         {tr("Run"), "sequence", [](const Run& r) { return QString::number(r.sequence); }, nullptr,
          [](const Run& r) { return QVariant(r.sequence); }},
         {tr("Status"), "status", [](const Run& r) { return q(lab::toString(r.status)); },
-         [](Run& r, const QString& t) { r.status = lab::runStatusFromString(t.toStdString()); },
+         [](Run& r, const QString& t) {
+             const auto s = lab::runStatusFromString(t.toStdString());
+             // Finishing a running run here stamps its end now, as the run log's Complete and
+             // Abort do (a complete run needs an end time).
+             if (r.status == lab::RunStatus::Running && s != r.status && r.endedAt.empty())
+                 r.endedAt = lab::nowIso();
+             r.status = s;
+         },
          nullptr},
         {tr("Data"), "data",
          [](const Run& r) { return QString(r.simulated ? "simulated" : "measured"); },

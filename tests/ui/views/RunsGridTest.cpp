@@ -5,6 +5,7 @@
 #include "ui/views/RunsGrid.h"
 #include "core/common/Units.h"
 #include "core/lab/FieldRules.h"
+#include "core/lab/LabVocabulary.h"
 #include "db/CalibrationRepository.h"
 #include "db/RunRepository.h"
 #include "db/SeriesRepository.h"
@@ -181,6 +182,37 @@ TEST_F(RunsGridTest, AnEditGoesThroughTheRepositoryAndIsUndoable) {
     EXPECT_TRUE(grid().message().contains("value -3")) << grid().message().toStdString();
     EXPECT_TRUE(grid().message().contains("must not be negative"))
         << grid().message().toStdString();
+}
+
+// A running run finished in the grid gets its end time as the run log's Complete gives it (now,
+// after its start); an abort still needs its reason; undo takes the run back to running.
+TEST_F(RunsGridTest, CompletingARunningRunInTheGridStampsItsEnd) {
+    lab::WindTunnelRun r;
+    r.seriesId = seriesId_;
+    r.sequence = 4;
+    r.startedAt = "2026-12-18T10:05:00Z";
+    r.status = lab::RunStatus::Running;
+    r.velocity = 11.0;
+    r.rootAngle = units::degToRad(2.0);
+    const auto id = db::RunRepository(conn()).insert(r);
+    grid().reload();
+    grid().view().sortByColumn(0, Qt::AscendingOrder);  // row 3 is run 4
+    const int status = column("Status");
+    EXPECT_FALSE(grid().edit(3, status, "aborted"));
+    EXPECT_TRUE(grid().message().contains("an aborted run needs a reason"))
+        << grid().message().toStdString();
+    EXPECT_EQ(db::RunRepository(conn()).find(id)->status, lab::RunStatus::Running);
+    const double before = lab::isoTimeToSeconds(lab::nowIso(), "now");
+    ASSERT_TRUE(grid().edit(3, status, "complete")) << grid().message().toStdString();
+    const auto done = db::RunRepository(conn()).find(id);
+    EXPECT_EQ(done->status, lab::RunStatus::Complete);
+    ASSERT_FALSE(done->endedAt.empty());
+    const double ended = lab::isoTimeToSeconds(done->endedAt, "ended");
+    EXPECT_GE(ended, before - 1.0);
+    EXPECT_LE(ended, lab::isoTimeToSeconds(lab::nowIso(), "now") + 1.0);
+    window().undoStack().undo();
+    EXPECT_EQ(db::RunRepository(conn()).find(id)->status, lab::RunStatus::Running);
+    EXPECT_TRUE(db::RunRepository(conn()).find(id)->endedAt.empty());
 }
 
 TEST_F(RunsGridTest, SortsByVelocityAsNumbers) {
