@@ -69,6 +69,11 @@ LabWindow::LabWindow(QWidget* parent) : MainWindow(parent) {
         undoStack().clear();
     });
     connect(session_, &DatabaseSession::changed, this, &LabWindow::reload);
+    connect(session_, &DatabaseSession::changedElsewhere, this, [this] {
+        statusBar()->showMessage(
+            tr("Another program changed the database: the tree and the open views show it now"),
+            8000);
+    });
     connect(session_, &DatabaseSession::failed, this, [this](const QString& m) {
         statusBar()->showMessage(m, 10000);
         keepStatus_ = true;  // said by the undo or redo that is moving the stack now

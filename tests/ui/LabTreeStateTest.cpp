@@ -8,6 +8,7 @@
 #include "db/SeriesRepository.h"
 #include "db/SpecimenRepository.h"
 #include "db/StaticTestRepository.h"
+#include "db/TimeHistoryRepository.h"
 #include "ui/data/DatabaseSession.h"
 #include "ui/editors/Editors.h"
 #include "ui/editors/RunLogForm.h"
@@ -16,6 +17,7 @@
 #include "ui/views/SeriesView.h"
 
 #include <QScrollBar>
+#include <QSignalSpy>
 #include <QStatusBar>
 #include <QTest>
 #include <QTreeView>
@@ -202,3 +204,47 @@ TEST_F(LabTreeState, AnEditorOfAStoredEntityShowsWhatUndoWroteBack) {
 }
 
 }  // namespace
+
+// Another program writing to the file (a second connection, as `flutterlab acquire` or a
+// second station on the same file would): the next poll shows its run in the tree, the tree
+// keeps the user's open nodes and selection, and the status bar says why the tree changed. The
+// chunks a recording appends change no record the tree shows: no reload for them.
+TEST_F(LabTreeState, AnotherProgramsWritesAppearAndTheTreeKeepsItsState) {
+    const auto series = longestSeries();
+    const auto runs = db::RunRepository(conn()).forSeries(series.id);
+    ASSERT_GE(runs.size(), 6u);
+    const TreeState want = arrange(series, runs[runs.size() / 2].id);
+    QSignalSpy changed(&window().session(), &DatabaseSession::changed);
+    window().session().pollExternalChanges();
+    EXPECT_EQ(changed.count(), 0) << "nobody else wrote";
+    std::int64_t added = 0;
+    {
+        db::Connection other(window().session().database().path());
+        lab::WindTunnelRun r = runs.back();
+        r.id = 0;
+        r.sequence = runs.back().sequence + 100;
+        r.startedAt = "2026-12-18T16:00:00Z";
+        r.endedAt = "2026-12-18T16:01:00Z";
+        added = db::RunRepository(other).insert(r);
+    }
+    window().session().pollExternalChanges();
+    EXPECT_EQ(changed.count(), 1);
+    EXPECT_TRUE(window().projectModel().find(NodeKind::Run, added).isValid());
+    QCoreApplication::processEvents();
+    const TreeState now = captureTreeState(tree());
+    EXPECT_EQ(now.currentPath, want.currentPath);
+    for (const auto& e : want.expanded) EXPECT_TRUE(now.expanded.contains(e)) << e.toStdString();
+    EXPECT_TRUE(window().statusBar()->currentMessage().contains("Another program changed"))
+        << window().statusBar()->currentMessage().toStdString();
+    {
+        db::Connection other(window().session().database().path());
+        db::TimeHistoryRepository th(other);
+        const auto hid = th.beginRecorded(added, "bending", "V", 100);
+        const double samples[] = {0.1, 0.2, 0.3};
+        th.append(hid, samples, 3);
+        th.append(hid, samples, 3);
+    }
+    // The header (a new channel row) is no record the tree shows either.
+    window().session().pollExternalChanges();
+    EXPECT_EQ(changed.count(), 1) << "a recording's chunks reloaded the views";
+}

@@ -7,7 +7,10 @@
 
 namespace flutter::ui {
 
-DatabaseSession::DatabaseSession(QObject* parent) : QObject(parent) {}
+DatabaseSession::DatabaseSession(QObject* parent) : QObject(parent) {
+    externalTimer_.setInterval(kExternalPollMs);
+    connect(&externalTimer_, &QTimer::timeout, this, &DatabaseSession::pollExternalChanges);
+}
 DatabaseSession::~DatabaseSession() = default;
 
 QString DatabaseSession::path() const {
@@ -21,7 +24,10 @@ bool DatabaseSession::open(const QString& path, bool create, QString* error) {
         db::OpenOptions o;
         o.create = create;
         auto next = std::make_unique<db::Database>(path.toStdString(), o);
+        external_.reset();
         db_ = std::move(next);
+        external_ = std::make_unique<db::ExternalChanges>(db_->connection());
+        externalTimer_.start();
         renumbered_.clear();
     } catch (const std::exception& e) {
         if (error) *error = QString::fromStdString(e.what());
@@ -48,7 +54,21 @@ bool DatabaseSession::openDemo(QString* error) {
 }
 
 void DatabaseSession::close() {
+    externalTimer_.stop();
+    external_.reset();
     db_.reset();
+    emit changed();
+}
+
+void DatabaseSession::pollExternalChanges() {
+    if (!db_ || !external_) return;
+    try {
+        if (!external_->poll()) return;
+    } catch (const std::exception& e) {  // busy or gone: say so once, try again next time
+        emit failed(tr("Could not look for changes by other programs: %1").arg(e.what()));
+        return;
+    }
+    emit changedElsewhere();
     emit changed();
 }
 

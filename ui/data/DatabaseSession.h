@@ -3,9 +3,11 @@
 // thread (db connections are thread-affine; background analyses get plain inputs, never the
 // connection). Emits changed() after every write so views reload their data.
 #include "db/Database.h"
+#include "db/ExternalChanges.h"
 
 #include <QObject>
 #include <QString>
+#include <QTimer>
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -32,6 +34,11 @@ public:
     QString path() const;
 
     void notifyChanged() { emit changed(); }
+    // Looks whether another program or station changed the records (db::ExternalChanges):
+    // then emits changedElsewhere() and changed(). A timer calls it every
+    // kExternalPollMs while a database is open.
+    void pollExternalChanges();
+    static constexpr int kExternalPollMs = 1000;
     void notifyFailed(const QString& message) { emit failed(message); }
 
     // Ids of entities an undo removed and a redo inserted again under another id: commands
@@ -53,9 +60,12 @@ signals:
     void changed();
     void opened(const QString& path);
     void failed(const QString& message);  // a write that did not happen (e.g. an undo db/ refused)
+    void changedElsewhere();              // another program changed the records
 
 private:
     std::unique_ptr<db::Database> db_;
+    std::unique_ptr<db::ExternalChanges> external_;
+    QTimer externalTimer_;
     std::map<std::pair<std::string, std::int64_t>, std::int64_t> renumbered_;
 };
 

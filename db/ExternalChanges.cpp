@@ -1,0 +1,47 @@
+#include "db/ExternalChanges.h"
+
+namespace flutter::db {
+
+namespace {
+// The tables of the records the views show (not time_histories, time_history_chunks,
+// run_identifications, run_modes, predictions: a recording's chunks and derived data).
+constexpr const char* kSignatureSql =
+    "SELECT (SELECT count(*) || '/' || coalesce(max(written_at), '') FROM materials) || ';' ||"
+    " (SELECT count(*) || '/' || coalesce(max(written_at), '') FROM specimens) || ';' ||"
+    " (SELECT count(*) || '/' || coalesce(max(written_at), '') FROM strain_gauges) || ';' ||"
+    " (SELECT count(*) || '/' || coalesce(max(written_at), '') FROM calibrations) || ';' ||"
+    " (SELECT count(*) || '/' || coalesce(max(written_at), '') FROM static_tests) || ';' ||"
+    " (SELECT count(*) || '/' || coalesce(max(written_at), '') FROM vibration_tests) || ';' ||"
+    " (SELECT count(*) || '/' || coalesce(max(written_at), '') FROM test_series) || ';' ||"
+    " (SELECT count(*) || '/' || coalesce(max(written_at), '') FROM runs) || ';' ||"
+    " (SELECT count(*) || '/' || coalesce(max(written_at), '') FROM airfoil_frames) || ';' ||"
+    " (SELECT count(*) || '/' || coalesce(max(written_at), '') FROM coefficient_sets) || ';' ||"
+    " (SELECT count(*) || '/' || coalesce(max(written_at), '') FROM metadata)";
+}  // namespace
+
+ExternalChanges::ExternalChanges(Connection& c)
+    : c_(c), version_(version()), signature_(signature()) {}
+
+std::int64_t ExternalChanges::version() {
+    Statement st(c_, "PRAGMA data_version");
+    st.step();
+    return st.getInt(0);
+}
+
+std::string ExternalChanges::signature() {
+    Statement st(c_, kSignatureSql);
+    st.step();
+    return st.getText(0);
+}
+
+bool ExternalChanges::poll() {
+    const std::int64_t v = version();
+    if (v == version_) return false;
+    version_ = v;
+    std::string s = signature();
+    if (s == signature_) return false;
+    signature_ = std::move(s);
+    return true;
+}
+
+}  // namespace flutter::db

@@ -1,0 +1,30 @@
+#pragma once
+// Whether another connection — another program, another station — has changed the records since
+// we last looked (docs/database.md, "Several programs at once"). For a SQLite file: PRAGMA
+// data_version, which changes when another connection commits and never for our own writes
+// (one statement per poll); when it has changed, a signature of the records (rows and last
+// write of each record table) tells a change of records from the chunks a recording appends,
+// its identified modes and the prediction cache, which change no record a view shows.
+#include "db/Connection.h"
+
+#include <cstdint>
+#include <string>
+
+namespace flutter::db {
+
+class ExternalChanges {
+public:
+    explicit ExternalChanges(Connection& c);
+    // True when another connection has changed a record since the construction or the last
+    // poll() that returned true.
+    bool poll();
+
+private:
+    std::int64_t version();
+    std::string signature();
+    Connection& c_;
+    std::int64_t version_ = 0;
+    std::string signature_;
+};
+
+}  // namespace flutter::db
