@@ -48,6 +48,10 @@ public:
     // Tells this connection from any other open one (connection-scoped memories).
     virtual std::string identity() const = 0;
     virtual sqlite3* sqliteHandle() const { return nullptr; }
+    // A server's host (or socket folder), port and database name; empty for a file.
+    virtual void serverInfo(std::string& host, std::string& port, std::string& database) const {
+        host.clear(), port.clear(), database.clear();
+    }
 };
 
 std::unique_ptr<ConnectionImpl> openSqlite(const std::string& name, const std::string& shownPath,

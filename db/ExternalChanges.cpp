@@ -23,6 +23,9 @@ ExternalChanges::ExternalChanges(Connection& c)
     : c_(c), version_(version()), signature_(signature()) {}
 
 std::int64_t ExternalChanges::version() {
+    // A server database has no data_version: each poll compares the signature (which then
+    // also sees this connection's own writes).
+    if (c_.backend() == Backend::Postgres) return version_ + 1;
     Statement st(c_, "PRAGMA data_version");
     st.step();
     return st.getInt(0);

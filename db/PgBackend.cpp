@@ -202,6 +202,12 @@ public:
         return "pg:" + std::to_string(reinterpret_cast<std::uintptr_t>(conn_)) + "|" + shown_;
     }
 
+    void serverInfo(std::string& host, std::string& port, std::string& db) const override {
+        host = PQhost(conn_) ? PQhost(conn_) : "";
+        port = PQport(conn_) ? PQport(conn_) : "";
+        db = PQdb(conn_) ? PQdb(conn_) : "";
+    }
+
     PGconn* raw() const { return conn_; }
     const std::string& shown() const { return shown_; }
     void noteChanges(const PGresult* r) {

@@ -282,6 +282,75 @@ CREATE TRIGGER time_history_chunks_fixed BEFORE UPDATE ON time_history_chunks
   FOR EACH ROW EXECUTE FUNCTION flutterlab_time_history_chunks_fixed();
 )SQL";
 
+// Version 6 (db/Migrations.cpp, migrate5to6): the modes identified from a run's time history,
+// removed when the history changes. Tables in SQLite's words (ddl()), triggers in PL/pgSQL.
+const char* const kTablesV6 = R"SQL(
+CREATE TABLE run_identifications (
+  id INTEGER PRIMARY KEY,
+  run_id INTEGER NOT NULL UNIQUE REFERENCES runs(id) ON DELETE CASCADE,
+  method TEXT NOT NULL CHECK (method IN ('ssi_cov', 'free_decay')),
+  status TEXT NOT NULL CHECK (status IN ('converged', 'partial', 'no_solution')),
+  status_reason TEXT NOT NULL DEFAULT '',
+  channels TEXT NOT NULL CHECK (length(channels) > 0),
+  sample_rate_hz REAL NOT NULL CHECK (sample_rate_hz > 0),
+  analysis_rate_hz REAL NOT NULL CHECK (analysis_rate_hz > 0),
+  decimation INTEGER NOT NULL CHECK (decimation >= 1),
+  block_rows INTEGER NOT NULL CHECK (block_rows >= 0),
+  segments INTEGER NOT NULL CHECK (segments >= 0),
+  coverage REAL NOT NULL CHECK (coverage > 0 AND coverage < 1),
+  analysed_start_s REAL NOT NULL CHECK (analysed_start_s >= 0),
+  analysed_duration_s REAL NOT NULL CHECK (analysed_duration_s >= 0),
+  min_order INTEGER NOT NULL CHECK (min_order >= 1),
+  max_order INTEGER NOT NULL CHECK (max_order >= min_order),
+  order_step INTEGER NOT NULL CHECK (order_step >= 1),
+  max_damping_ratio REAL NOT NULL CHECK (max_damping_ratio > 0 AND max_damping_ratio < 1),
+  sw_version TEXT NOT NULL, written_at TEXT NOT NULL
+);
+CREATE TABLE run_modes (
+  id INTEGER PRIMARY KEY,
+  identification_id INTEGER NOT NULL REFERENCES run_identifications(id) ON DELETE CASCADE,
+  position INTEGER NOT NULL CHECK (position >= 0),
+  label TEXT NOT NULL CHECK (length(label) > 0),
+  band_min_hz REAL NOT NULL CHECK (band_min_hz >= 0),
+  band_max_hz REAL NOT NULL CHECK (band_max_hz > band_min_hz),
+  found INTEGER NOT NULL CHECK (found IN (0, 1)),
+  reason TEXT NOT NULL DEFAULT '',
+  frequency_hz REAL, damping_ratio REAL, frequency_se REAL, damping_se REAL,
+  frequency_half_width REAL, damping_half_width REAL, dof INTEGER, model_order INTEGER,
+  stable_orders TEXT NOT NULL DEFAULT '',
+  min_frequency_hz REAL, max_frequency_hz REAL, min_damping_ratio REAL, max_damping_ratio REAL,
+  CHECK (found = 0 OR (frequency_hz > 0 AND damping_ratio IS NOT NULL AND frequency_se >= 0
+                       AND damping_se >= 0)),
+  UNIQUE (identification_id, position),
+  UNIQUE (identification_id, label)
+);
+CREATE INDEX run_modes_identification ON run_modes(identification_id);
+)SQL";
+const char* const kTriggersV6 = R"SQL(
+CREATE FUNCTION flutterlab_time_histories_identification() RETURNS trigger LANGUAGE plpgsql AS $$
+BEGIN
+  IF TG_OP = 'DELETE' THEN
+    DELETE FROM run_identifications WHERE run_id = OLD.run_id;
+  ELSE
+    DELETE FROM run_identifications WHERE run_id = NEW.run_id;
+  END IF;
+  RETURN NULL;
+END $$;
+CREATE TRIGGER time_histories_added_identification AFTER INSERT ON time_histories
+  FOR EACH ROW EXECUTE FUNCTION flutterlab_time_histories_identification();
+CREATE TRIGGER time_histories_removed_identification AFTER DELETE ON time_histories
+  FOR EACH ROW EXECUTE FUNCTION flutterlab_time_histories_identification();
+CREATE FUNCTION flutterlab_time_history_chunks_identification() RETURNS trigger
+LANGUAGE plpgsql AS $$
+BEGIN
+  DELETE FROM run_identifications
+   WHERE run_id = (SELECT run_id FROM time_histories WHERE id = NEW.time_history_id);
+  RETURN NULL;
+END $$;
+CREATE TRIGGER time_history_chunks_identification AFTER INSERT ON time_history_chunks
+  FOR EACH ROW EXECUTE FUNCTION flutterlab_time_history_chunks_identification();
+)SQL";
+
 // The conflict keys of the tables the repositories upsert into (their primary keys).
 const std::map<std::string, std::vector<std::string>>& upsertKeys() {
     static const std::map<std::string, std::vector<std::string>> k = {
@@ -434,6 +503,10 @@ void migrateStep(Connection& c, int to) {
     if (from == 0) {
         createBase(c);
         c.setUserVersion(kBaseSchemaVersion);
+    } else if (from == 5 && to == 6) {
+        c.exec(ddl(kTablesV6).c_str());
+        c.exec(kTriggersV6);
+        c.setUserVersion(6);
     } else {
         throw DbError("'" + c.path() + "': no PostgreSQL migration step from schema " +
                       std::to_string(from) + " to " + std::to_string(to));
