@@ -1,8 +1,6 @@
 #include "PgCluster.h"
 #include "TestDb.h"
 
-#include "db/Connection.h"
-
 #include <arpa/inet.h>
 #include <cctype>
 #include <cstdio>
@@ -13,6 +11,7 @@
 #include <netinet/in.h>
 #include <pwd.h>
 #include <sstream>
+#include <stdexcept>
 #include <sys/socket.h>
 #include <unistd.h>
 #include <vector>
@@ -131,6 +130,12 @@ public:
 [[maybe_unused]] ::testing::Environment* const kEnvironment =
     ::testing::AddGlobalTestEnvironment(new ClusterEnvironment);
 
+std::string quoted(const std::string& s) {
+    std::string q = "'";
+    for (char ch : s) q += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
+    return q + "'";
+}
+
 std::string conninfo(const State& s, const std::string& db) {
     return "host=" + s.dir + " port=" + std::to_string(s.port) + " user=postgres dbname=" + db;
 }
@@ -158,9 +163,11 @@ std::string PgCluster::socketDir() { return state().dir; }
 int PgCluster::port() { return state().port; }
 
 void PgCluster::exec(const std::string& sql, const std::string& dbConninfo) {
-    flutter::db::Connection c(flutter::db::Backend::Postgres,
-                              dbConninfo.empty() ? adminConninfo() : dbConninfo);
-    c.exec(sql.c_str());
+    // Through psql, so that the CLI tests (which do not link flutter_db) share this cluster.
+    const std::string cmd = state().bin + "/psql " +
+                            quoted(dbConninfo.empty() ? adminConninfo() : dbConninfo) +
+                            " -X -q -v ON_ERROR_STOP=1 -c " + quoted(sql) + " > /dev/null 2>&1";
+    if (std::system(cmd.c_str()) != 0) throw std::runtime_error("psql failed: " + sql);
 }
 
 std::string PgCluster::newDatabase(const std::string& tag) {
