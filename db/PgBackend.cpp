@@ -6,6 +6,7 @@
 
 #include <libpq-fe.h>
 
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstring>
@@ -160,12 +161,19 @@ public:
         }
         PQsetNoticeProcessor(
             conn_, [](void*, const char*) {}, nullptr);  // NOTICEs not printed
+        const char* user = PQuser(conn_);
+        user_ = user ? user : "";
         try {
             // Exact doubles as text; waits for locks bounded like SQLite's busy timeout;
             // text compared byte for byte as SQLite does (the schema's columns are COLLATE "C").
             exec(("SET extra_float_digits = 3; SET lock_timeout = " +
                   std::to_string(lockTimeoutMs) + "; SET client_encoding = 'UTF8'")
                      .c_str());
+            Result q(PQexec(conn_, "SELECT coalesce(string_agg(rolname, ', ' ORDER BY rolname), "
+                                   "'') FROM pg_roles WHERE rolname LIKE 'flutterlab%' AND "
+                                   "pg_has_role(current_user, oid, 'MEMBER')"));
+            if (PQresultStatus(q.r) == PGRES_TUPLES_OK && PQntuples(q.r) == 1)
+                roles_ = PQgetvalue(q.r, 0, 0);
         } catch (...) {
             PQfinish(conn_);
             conn_ = nullptr;
@@ -208,6 +216,19 @@ public:
         db = PQdb(conn_) ? PQdb(conn_) : "";
     }
 
+    // A privilege refusal (SQLSTATE 42501) names the action, the user and their FlutterLab
+    // roles (docs/database.md, "Roles"), read on connecting.
+    DbError refusal(const std::string& sql, const PGresult* r) {
+        std::string verb = sql.substr(0, sql.find_first_of(" \n("));
+        for (auto& ch : verb) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+        const char* p = r ? PQresultErrorField(r, PG_DIAG_MESSAGE_PRIMARY) : nullptr;
+        const std::string why = p ? p : "permission denied";
+        const std::string roles = roles_.empty() ? "no FlutterLab role known" : roles_;
+        return DbError("'" + shown_ + "': the server refuses " + verb + " to user " + user_ + " (" +
+                           roles + "): " + why + "; ask the lab's database admin for the privilege",
+                       "42501");
+    }
+
     PGconn* raw() const { return conn_; }
     const std::string& shown() const { return shown_; }
     void noteChanges(const PGresult* r) {
@@ -218,6 +239,7 @@ public:
 private:
     PGconn* conn_ = nullptr;
     std::string shown_;
+    std::string user_, roles_;
     int changes_ = 0;
 };
 
@@ -235,7 +257,10 @@ bool PgStatement::step() {
                                    types_.data(), v.data(), len.data(), formats_.data(), 0));
         const auto st = PQresultStatus(result_.r);
         if (st != PGRES_COMMAND_OK && st != PGRES_TUPLES_OK) {
-            DbError e = errorOf(c_.shown(), "step", result_.r, c_.raw());
+            const char* state = PQresultErrorField(result_.r, PG_DIAG_SQLSTATE);
+            DbError e = state && std::string(state) == "42501"
+                            ? c_.refusal(sql_, result_.r)
+                            : errorOf(c_.shown(), "step", result_.r, c_.raw());
             result_.reset();
             throw e;
         }

@@ -410,6 +410,11 @@ std::string translate(const char* sqliteSql) {
     std::string in = sqliteSql;
     if (std::strstr(sqliteSql, "OR REPLACE") || std::strstr(sqliteSql, "or replace"))
         in = rewriteUpsert(in);
+    if (std::strstr(sqliteSql, "quote(")) {
+        // SQLite's quote(text): the text in single quotes, each quote doubled (a column).
+        static const std::regex quote(R"(\bquote\(([A-Za-z_][\w.]*)\))");
+        in = std::regex_replace(in, quote, "('''' || replace($1, '''', '''''') || '''')");
+    }
     std::string out;
     out.reserve(in.size() + 16);
     int n = 0;

@@ -3,6 +3,7 @@
 // differs from the SQLite SQL the repositories write. Internal to db/.
 //  - parameters: SQLite's `?` become $1, $2, ... (outside quoted text);
 //  - upsert: SQLite's INSERT OR REPLACE becomes INSERT ... ON CONFLICT (key) DO UPDATE;
+//  - SQLite's quote(column) (names in messages) becomes the same quoting spelled out;
 //  - types: INTEGER → BIGINT (64-bit ids and counts, as SQLite's), REAL → DOUBLE PRECISION,
 //    BLOB → BYTEA, TEXT → TEXT COLLATE "C" (compared and sorted byte for byte, as SQLite does,
 //    whatever the server's locale), `id INTEGER PRIMARY KEY` → an identity column;

@@ -8,8 +8,8 @@ namespace flutter::app {
 void addDbOption(QCommandLineParser& p);
 // The --db file; UsageError when it is not given.
 QString requireDb(const QCommandLineParser& p);
-// InputError "--db = PATH: must be an existing database file" unless PATH is a file (for the
-// commands that only read and must not create one).
+// InputError "--db = PATH: must be an existing database file" unless PATH is a file or a
+// server connection string (for the commands that only read and must not create one).
 void requireExistingDbFile(const QString& path);
 
 }  // namespace flutter::app

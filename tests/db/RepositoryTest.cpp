@@ -288,6 +288,20 @@ TEST_P(Repositories, EveryRowCarriesSoftwareVersionAndTime) {
     EXPECT_EQ(n, 10);
 }
 
+TEST_P(Repositories, ARemovalOthersDependOnNamesThemQuotedAlike) {
+    const dbtest::Target f{target("deps")};
+    Database db(f.path);
+    auto& c = db.connection();
+    dbtest::fillBundled(c);
+    GaugeRepository(c).insert(dbtest::gauge("W-0290", "it's G1"));
+    SeriesRepository(c).insert(dbtest::series("W-0290", "O'Neill sweep"));
+    const std::string e = dbtest::errorOf([&] { SpecimenRepository(c).remove("W-0290"); });
+    // SQLite's quote(): single quotes, a quote inside doubled; the same words on a server.
+    EXPECT_NE(e.find("strain gauges 'it''s G1'"), std::string::npos) << e;
+    EXPECT_NE(e.find("series 'O''Neill sweep'"), std::string::npos) << e;
+    EXPECT_EQ(SpecimenRepository(c).all().size(), 10u);
+}
+
 TEST_P(Transactions, TransactionRollsBackOnExceptionAndNests) {
     const dbtest::Target f{target("tx")};
     Database db(f.path);
