@@ -35,8 +35,6 @@ const correlation::OnsetPrediction* SeriesMargin::predicted() const {
     return best;
 }
 
-namespace {
-
 // Bands from the model's two roots at the run's speed: split at their geometric mean, from half
 // the lower to 1.5 times the higher frequency.
 signal::ModalIdentificationOptions
@@ -56,6 +54,8 @@ identificationOptions(const std::vector<aeroelastic::LinearisedMode>& model,
         {"1T", bendingLower ? split : io.minFrequencyHz, bendingLower ? io.maxFrequencyHz : split}};
     return io;
 }
+
+namespace {
 
 correlation::ModeEstimate estimate(const signal::IdentifiedMode& m) {
     correlation::ModeEstimate e;

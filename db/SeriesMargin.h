@@ -51,6 +51,13 @@ struct SeriesMargin {
     const correlation::OnsetPrediction* predicted() const;
 };
 
+// The identification's options for a run whose model roots there are `model` (bending, torsion):
+// channels bending and torsion, modes "1B" and "1T" in bands split at the roots' geometric mean,
+// from half the lower to 1.5 times the higher frequency (the Live panel's estimate uses them too).
+signal::ModalIdentificationOptions
+identificationOptions(const std::vector<aeroelastic::LinearisedMode>& model,
+                      const SeriesMarginOptions& options = {});
+
 // InputError for a series that is not stored or not at constant root angle.
 SeriesMargin analyzeSeriesMargin(Connection& c, std::int64_t seriesId,
                                  const aeroelastic::AeroelasticConfig& config,

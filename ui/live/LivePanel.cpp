@@ -7,6 +7,7 @@
 #include "ui/data/DatabaseSession.h"
 #include "ui/live/LivePanelState.h"
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
@@ -42,6 +43,10 @@ LivePanel::LivePanel(DatabaseSession* session, QWidget* parent)
 LivePanel::~LivePanel() {
     timer_->stop();
     if (s_->recorder) s_->recorder->stop();
+    if (s_->onsetJob) {  // its own connection reads the file: let it finish before it goes
+        s_->onsetJob->disconnect(this);
+        s_->onsetJob->waitForFinished();
+    }
 }
 
 void LivePanel::buildControls() {
@@ -74,6 +79,12 @@ void LivePanel::buildControls() {
     duration_->setRange(1, 3600);
     duration_->setValue(60);
     duration_->setSuffix(" s");
+    velocity_->setObjectName("liveVelocity");
+    duration_->setObjectName("liveRigLength");
+    gust_ = new QCheckBox("turbulence gust (the demo turbulence series')");
+    gust_->setObjectName("liveGust");
+    gust_->setToolTip("The simulated rig shaken by a band-limited random gust, so that a run "
+                      "below flutter carries a response to identify.");
     form->addRow("Bench", bench_);
     form->addRow("Source", source_);
     form->addRow("Channels", map_);
@@ -82,6 +93,7 @@ void LivePanel::buildControls() {
     form->addRow("Series", series_);
     form->addRow("Tunnel speed", velocity_);
     form->addRow("Rig length", duration_);
+    form->addRow("Rig input", gust_);
     connect(bench_, &QLineEdit::editingFinished, this, [this] { setBench(bench_->text()); });
 
     auto* buttons = new QHBoxLayout;
@@ -105,6 +117,15 @@ void LivePanel::buildControls() {
     status_ = new QLabel;
     status_->setObjectName("liveStatus");
     status_->setWordWrap(true);
+    damping_ = new QLabel("Damping estimate: starts with Record");
+    damping_->setObjectName("liveDamping");
+    damping_->setTextFormat(Qt::PlainText);
+    damping_->setWordWrap(true);
+    margin_ = new QLabel("Flutter margin: the series is analysed at Record");
+    margin_->setObjectName("liveMargin");
+    margin_->setTextFormat(Qt::PlainText);
+    margin_->setWordWrap(true);
+    margin_->setMargin(2);
 
     auto* controls = new QWidget;  // a narrow column: the scope takes the rest
     controls->setMaximumWidth(440);
@@ -114,6 +135,8 @@ void LivePanel::buildControls() {
     left->addLayout(buttons);
     left->addWidget(readouts_);
     left->addWidget(counter_);
+    left->addWidget(damping_);
+    left->addWidget(margin_);
     left->addWidget(status_);
     left->addStretch();
     auto* top = new QHBoxLayout(this);
@@ -209,7 +232,7 @@ void LivePanel::updateButtons() {
     recordButton_->setEnabled(on && !recording() && session_ && session_->isOpen());
     stopButton_->setEnabled(on);
     for (QWidget* w : std::initializer_list<QWidget*>{source_, map_, rate_, bench_, specimen_,
-                                                      series_, velocity_, duration_})
+                                                      series_, velocity_, duration_, gust_})
         w->setEnabled(!on);
 }
 

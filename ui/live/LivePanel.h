@@ -14,14 +14,24 @@
 // repaints at most 30 times a second from a QTimer, copies the scope window under a lock the
 // acquisition holds only to append, and writes the recorded chunks to the database itself
 // (its connection), so the acquisition never waits for the GUI or the disk.
+//
+// While a run is recorded, its damping estimate updates as the data arrive (LiveModalEstimate.h,
+// on a worker thread) and the series' extrapolated onset with the margin of the tunnel speed to
+// it is shown in bands (LiveMargin.h; the series analysed in the background when recording
+// starts and after each completed run). The simulated rig can carry the demo turbulence
+// series' gust (its runs below flutter then carry a response to identify).
+#include "ui/live/MarginBand.h"
+
 #include <QWidget>
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 
 // Only with acquisition built in (flutter_daq linked): moc sees the same definition.
 #ifdef FLUTTERLAB_HAVE_DAQ
 
+class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
 class QLabel;
@@ -34,6 +44,8 @@ class QwtPlotCurve;
 namespace flutter::ui {
 
 class DatabaseSession;
+class LiveModalEstimator;
+struct SeriesOnset;
 
 class LivePanel : public QWidget {
     Q_OBJECT
@@ -47,6 +59,9 @@ public:
     void setSource(const QString& source, const QString& map, double sampleRateHz);
     void setSpecimen(const QString& code);
     void refreshSpecimens();  // from the open database
+    // The run's series ("" = the default), tunnel speed [m/s], the simulated rig's record length
+    // [s] and whether the rig carries the demo turbulence series' gust.
+    void setRunConditions(const QString& series, double velocity, double rigLengthS, bool gust);
 
     bool running() const;
     bool recording() const;
@@ -58,6 +73,12 @@ public:
     QString readoutText() const;
     QString statusText() const;
     bool zeroed() const;
+    QString dampingText() const;
+    QString marginText() const;
+    std::optional<MarginBand> currentMarginBand() const { return marginBand_; }
+    const LiveModalEstimator* estimator() const;  // of the run recorded last, or null
+    bool seriesOnsetPending() const;              // the series' analysis is running
+    const SeriesOnset* seriesOnset() const;       // its last result, or null
 
     static constexpr int kRepaintIntervalMs = 34;  // <= 30 Hz
     static constexpr double kScopeSeconds = 5.0;
@@ -82,6 +103,11 @@ private:
     void setStatus(const QString& text, bool error = false);
     void saveBench() const;
     void updateButtons();
+    void startEstimate();
+    void updateDamping();
+    void startSeriesOnset(std::int64_t seriesId);
+    void seriesOnsetDone();
+    void updateMargin();
 
     struct State;
     std::unique_ptr<State> s_;
@@ -91,7 +117,10 @@ private:
     QDoubleSpinBox *rate_ = nullptr, *velocity_ = nullptr, *duration_ = nullptr;
     QPushButton *zeroButton_ = nullptr, *startButton_ = nullptr, *recordButton_ = nullptr,
                 *stopButton_ = nullptr;
-    QLabel *readouts_ = nullptr, *status_ = nullptr, *counter_ = nullptr;
+    QCheckBox* gust_ = nullptr;
+    QLabel *readouts_ = nullptr, *status_ = nullptr, *counter_ = nullptr, *damping_ = nullptr,
+           *margin_ = nullptr;
+    std::optional<MarginBand> marginBand_;
     QwtPlot *outputPlot_ = nullptr, *physicalPlot_ = nullptr;
     QwtPlotCurve *bendingCurve_ = nullptr, *torsionCurve_ = nullptr, *deflectionCurve_ = nullptr,
                  *twistCurve_ = nullptr;

@@ -4,8 +4,11 @@
 #include "core/signal/SampleSource.h"
 #include "daq/Recorder.h"
 #include "db/Acquisition.h"
+#include "ui/live/LiveMargin.h"
+#include "ui/live/LiveModalEstimate.h"
 
 #include <QElapsedTimer>
+#include <QFutureWatcher>
 
 #include <atomic>
 #include <memory>
@@ -32,6 +35,13 @@ struct LivePanel::State {
     lab::WindTunnelRun run;
     signal::TimeHistory recorded;
     QElapsedTimer sinceReadout;
+    // The run's damping estimate (its own worker thread) and the series' onset (a QtConcurrent
+    // job with its own connection); `onsetAgain`: a run completed while the job was running.
+    std::unique_ptr<LiveModalEstimator> estimator;
+    QFutureWatcher<SeriesOnset>* onsetJob = nullptr;
+    bool onsetAgain = false;
+    std::int64_t onsetSeries = 0;
+    std::optional<SeriesOnset> onset;
 };
 
 }  // namespace flutter::ui

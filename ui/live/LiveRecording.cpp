@@ -3,6 +3,8 @@
 
 #ifdef FLUTTERLAB_HAVE_DAQ
 
+#include "core/aeroelastic/AeroelasticModel.h"
+#include "core/calibration/AeroelasticResponse.h"
 #include "core/common/Error.h"
 #include "core/common/Units.h"
 #include "core/lab/LabVocabulary.h"
@@ -10,9 +12,14 @@
 #include "daq/SigrokSource.h"
 #include "daq/SourceFactory.h"
 #include "db/Database.h"
+#include "db/DemoDatabase.h"
+#include "db/MaterialRepository.h"
+#include "db/SimulatedCampaign.h"
+#include "db/SpecimenRepository.h"
 #include "ui/data/DatabaseSession.h"
 #include "ui/live/LivePanelState.h"
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QLabel>
@@ -38,6 +45,28 @@ int indexOf(const std::vector<signal::ChannelInfo>& ch, const std::string& name)
         if (ch[i].name == name) return static_cast<int>(i);
     return -1;
 }
+
+// The simulated rig's response shaken by the demo turbulence series' gust, marched as that
+// series is (db::simulateSeries with db::demoTurbulenceSeries(): its model, settling time,
+// step rate and gust; no initial twist perturbation, the gust excites the wing).
+calibration::ResponseModel gustResponse(db::Connection& c, const std::string& code) {
+    const db::SeriesRigOptions d = db::demoTurbulenceSeries();
+    const auto spec = db::SpecimenRepository(c).find(code);
+    if (!spec) throw InputError("specimen", code, "must be stored in the database");
+    aeroelastic::AeroelasticConfig cfg;
+    cfg.modes = d.modes;
+    cfg.gaussPoints = d.gaussPoints;
+    cfg.cubicStiffening = d.cubicStiffening;
+    if (d.cubicStiffening) cfg.cubicTorsion = db::rigCubicTorsion(c, code, d.modes);
+    auto model = std::make_shared<aeroelastic::AeroelasticModel>(
+        *spec, db::MaterialRepository(c).library(), cfg);
+    calibration::AeroelasticResponseOptions ao;
+    ao.settleS = d.settleS;
+    ao.march.stepsPerSecond = d.stepsPerSecond;
+    ao.turbulence = d.turbulence;
+    ao.perturbationTwistRad = 0;
+    return calibration::aeroelasticResponse(model, ao);
+}
 }  // namespace
 
 void LivePanel::start() {
@@ -55,13 +84,18 @@ void LivePanel::start() {
             auto& c = session_->database().connection();
             s_->calibration = db::calibrationInForce(c, code);
             if (req.spec.kind == daq::SourceKind::Simulated) {
-                const auto rig = db::rigSourceSetup(c, code);
+                auto rig = db::rigSourceSetup(c, code);
+                if (gust_->isChecked()) {
+                    rig.response = gustResponse(c, code);
+                    s_->thresholdV = db::demoTurbulenceSeries().amplitudeThresholdV;
+                } else {
+                    s_->thresholdV = rig.amplitudeThresholdV;
+                }
                 calibration::RunRigOptions ro;
                 ro.velocity = velocity_->value();
                 ro.durationS = duration_->value();
                 ro.startedAt = lab::nowIso();
                 req.rig = daq::RigInputs{rig.response, rig.instrument, ro};
-                s_->thresholdV = rig.amplitudeThresholdV;
             }
         }
         auto src = daq::makeSource(req);
@@ -131,6 +165,8 @@ void LivePanel::record() {
         s_->recorded.simulated = s_->simulated;
         for (const auto& ch : s_->channels) s_->recorded.channels.push_back({ch.name, ch.unit, {}});
         s_->recording = true;
+        startEstimate();
+        startSeriesOnset(s_->run.seriesId);
         session_->notifyChanged();  // the run appears, running
         setStatus(QString("recording run %1").arg(s_->run.id));
     } catch (const std::exception& e) {
@@ -146,6 +182,7 @@ void LivePanel::drainRecorded() {
         chunks.swap(s_->pending);
     }
     for (const auto& k : chunks) {
+        if (s_->estimator) s_->estimator->append(k);  // queued for its worker thread
         s_->writer->append(k);  // a chunk per channel every 0.5 s of data, one transaction each
         for (std::size_t i = 0; i < k.channels.size(); ++i) {
             auto& v = s_->recorded.channels[i].samples;
@@ -194,6 +231,8 @@ void LivePanel::finishRecording(const std::string& failure) {
             text += ", not converted: " + QString::fromStdString(f.notReduced);
         setStatus(text, !failure.empty());
         session_->notifyChanged();  // the tree and the series plots show the run at once
+        updateDamping();
+        startSeriesOnset(s_->run.seriesId);  // the series with this run
         emit runStored(lastRunId_);
     } catch (const std::exception& e) {
         setStatus(QString("storing the run failed: ") + e.what(), true);
@@ -214,6 +253,7 @@ void LivePanel::tick() {
     if (s_->sinceReadout.elapsed() >= 1000) {
         s_->sinceReadout.restart();
         updateReadouts();
+        updateDamping();
     }
     if (s_->recorder->finished()) stop();  // the source ended (rig length, device error)
 }
