@@ -1,0 +1,217 @@
+// The Live panel's flutter margin (ui/live/LiveMargin.h): m = (U_onset − U)/U_onset in its
+// bands on both sides of 10 % and 20 %, the reading in words, and in the panel the onset of the
+// series the run is logged to, the series analysis' own, computed off the GUI thread.
+#include "ui/live/LiveMargin.h"
+#include "ui/live/LivePanel.h"
+
+#include "core/common/Error.h"
+#include "db/Database.h"
+#include "db/DemoDatabase.h"
+#include "db/RunRepository.h"
+#include "db/SeriesRepository.h"
+#include "ui/analysis/ModelOptions.h"
+#include "ui/data/DatabaseSession.h"
+#include "ui/support/LabFixture.h"
+
+#include <QElapsedTimer>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QTimer>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+using namespace flutter;
+using flutter::ui::MarginBand;
+
+// Onset 40 m/s: 20 % margin at 32 m/s, 10 % at 36 m/s (exact in binary: 8/40, 4/40).
+TEST(LiveMargin, BandsOnBothSidesOfTheirBoundaries) {
+    EXPECT_DOUBLE_EQ(ui::marginToOnset(40, 32), 0.2);
+    EXPECT_DOUBLE_EQ(ui::marginToOnset(40, 36), 0.1);
+    EXPECT_DOUBLE_EQ(ui::marginToOnset(40, 0), 1.0);
+    EXPECT_DOUBLE_EQ(ui::marginToOnset(40, 44), -0.1);  // beyond the onset
+    const auto band = [](double speed) { return ui::marginBand(ui::marginToOnset(40, speed)); };
+    EXPECT_EQ(band(31.99), MarginBand::Normal);
+    EXPECT_EQ(band(32.00), MarginBand::Normal);  // 20 % is normal
+    EXPECT_EQ(band(32.01), MarginBand::Caution);
+    EXPECT_EQ(band(35.99), MarginBand::Caution);
+    EXPECT_EQ(band(36.00), MarginBand::Caution);  // 10 % is caution
+    EXPECT_EQ(band(36.01), MarginBand::Warning);
+    EXPECT_EQ(band(44.00), MarginBand::Warning);
+    try {
+        ui::marginToOnset(0, 30);
+        ADD_FAILURE() << "an onset of 0 m/s was accepted";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("onset velocity [m/s]"), std::string::npos);
+        EXPECT_NE(std::string(e.what()).find("must be positive"), std::string::npos);
+    }
+    EXPECT_THROW(ui::marginToOnset(40, -1), InputError);
+    EXPECT_THROW(ui::marginToOnset(std::numeric_limits<double>::infinity(), 1), InputError);
+}
+
+// The reading: the onset with its interval, the margin in words as well as the band, the
+// margin to the interval's lower end; without an onset the reason.
+TEST(LiveMargin, ReadingSaysTheMarginsInWordsOrWhyThereAreNone) {
+    ui::SeriesOnset s;
+    s.seriesName = "S";
+    correlation::OnsetPrediction p;
+    p.quantity = "flutter margin F";
+    p.velocity = 40;
+    p.lowerVelocity = 37.5;
+    p.upperVelocity = std::numeric_limits<double>::infinity();
+    s.predicted = p;
+    s.modelOnset = 41.25;
+    auto r = ui::marginReading(s, 34);  // 15 % to the onset, 9.3 % to the lower end
+    ASSERT_TRUE(r.band);
+    EXPECT_EQ(*r.band, MarginBand::Caution);
+    const std::string t = r.text.toStdString();
+    EXPECT_NE(t.find("predicted onset 40.00 m/s (flutter margin F), interval 37.50 m/s to open "
+                     "above"),
+              std::string::npos)
+        << t;
+    EXPECT_NE(t.find("margin at 34.00 m/s: 15.0 % — CAUTION: within 20 %"), std::string::npos) << t;
+    EXPECT_NE(t.find("margin to the interval's lower end: 9.3 %"), std::string::npos) << t;
+    EXPECT_NE(t.find("model's first instability: 41.25 m/s"), std::string::npos) << t;
+    r = ui::marginReading(s, 37);
+    EXPECT_EQ(*r.band, MarginBand::Warning);
+    EXPECT_NE(r.text.indexOf("7.5 % — WARNING: within 10 % of the predicted onset"), -1);
+    r = ui::marginReading(s, 41);
+    EXPECT_NE(r.text.indexOf("-2.5 % — WARNING: beyond the predicted onset"), -1);
+    r = ui::marginReading(s, 30);
+    EXPECT_EQ(*r.band, MarginBand::Normal);
+    s.predicted.reset();
+    s.noPrediction = "fewer than three identified runs (...)";
+    r = ui::marginReading(s, 30);
+    EXPECT_FALSE(r.band);
+    EXPECT_NE(r.text.indexOf("no extrapolation yet: fewer than three identified runs"), -1);
+}
+
+// Two runs of a series: fewer than three identified runs, said so.
+TEST(LiveMargin, TooFewRunsForAnExtrapolationSaySo) {
+    QTemporaryDir dir;
+    const auto path = ui::test::demoDatabaseCopy(dir).toStdString();
+    std::int64_t seriesId = 0;
+    {
+        db::Database d(path);
+        auto& c = d.connection();
+        const auto series = *db::SeriesRepository(c).find(db::demoTurbulenceSeries().name);
+        seriesId = series.id;
+        db::RunRepository runs(c);
+        auto all = runs.forSeries(series.id);
+        for (std::size_t k = 2; k < all.size(); ++k) {  // leave two complete runs
+            all[k].status = lab::RunStatus::Aborted;
+            all[k].abortReason = "test";
+            runs.update(all[k]);
+        }
+    }
+    const auto s = ui::analyzeSeriesOnset(path, seriesId);
+    EXPECT_TRUE(s.error.empty()) << s.error;
+    EXPECT_FALSE(s.predicted);
+    EXPECT_EQ(s.analysedRuns, 2);
+    EXPECT_NE(s.noPrediction.find("fewer than three identified runs"), std::string::npos)
+        << s.noPrediction;
+    EXPECT_NE(s.noPrediction.find("of 2 analysed runs below flutter; 3 left out"),
+              std::string::npos)
+        << s.noPrediction;
+    const auto bad = ui::analyzeSeriesOnset(path, 9999);
+    EXPECT_NE(bad.error.find("series id"), std::string::npos) << bad.error;
+}
+
+#ifdef FLUTTERLAB_HAVE_DAQ
+
+namespace {
+// Runs the event loop until `done`, recording the longest gap between two 5 ms timer ticks.
+struct TickWatch {
+    int ticks = 0;
+    double longestGapMs = 0, elapsedMs = 0;
+    template <class Done> void until(Done done, int timeoutMs = 120000) {
+        QElapsedTimer since, all;
+        since.start();
+        all.start();
+        QTimer timer;
+        QObject::connect(&timer, &QTimer::timeout, [&] {
+            ++ticks;
+            longestGapMs = std::max(longestGapMs, double(since.nsecsElapsed()) / 1e6);
+            since.restart();
+        });
+        timer.start(5);
+        while (!done() && all.elapsed() < timeoutMs) QTest::qWait(5);
+        elapsedMs = double(all.nsecsElapsed()) / 1e6;
+    }
+};
+}  // namespace
+
+// Recording into the demo turbulence series (the demo device, 34 m/s): the series is analysed
+// in the background when recording starts — the onset shown is analyzeSeriesMargin's for the
+// series, the margin and its band those of (U_onset − U)/U_onset — while the GUI thread keeps
+// processing events; after the run is stored the series is analysed again with it (the demo's
+// sines at 34 m/s, a run below flutter for the analysis: the reduction refuses their 172 deg).
+TEST(LiveMargin, PanelShowsTheSeriesOnsetComputedInTheBackground) {
+    QTemporaryDir dir;
+    ui::DatabaseSession session;
+    ASSERT_TRUE(session.open(ui::test::demoDatabaseCopy(dir), false));
+    auto& c = session.database().connection();
+    const auto series = *db::SeriesRepository(c).find(db::demoTurbulenceSeries().name);
+    const auto config = ui::loadModelOptions(c, series.id).config();
+    const auto want = db::analyzeSeriesMargin(c, series.id, config);
+    ASSERT_TRUE(want.predicted());
+    const double onset = want.predicted()->velocity;
+
+    ui::LivePanel panel(&session);
+    panel.setSource("demo", "bending=A2,torsion=A1", 1000);
+    panel.setSpecimen(QString::fromStdString(series.specimenCode));
+    panel.setRunConditions(QString::fromStdString(series.name), 34.0, 60, false);
+    panel.start();
+    ASSERT_TRUE(panel.running()) << panel.statusText().toStdString();
+    QTest::qWait(300);
+    panel.record();
+    ASSERT_TRUE(panel.recording()) << panel.statusText().toStdString();
+    EXPECT_TRUE(panel.seriesOnsetPending());
+    EXPECT_NE(panel.marginText().indexOf("analysing the series"), -1);
+    TickWatch w;
+    w.until([&] { return !panel.seriesOnsetPending(); });
+    ASSERT_FALSE(panel.seriesOnsetPending());
+    EXPECT_GE(w.ticks, int(w.elapsedMs / 5 / 4)) << w.elapsedMs << " ms";
+    EXPECT_LT(w.longestGapMs, 250) << "while the series was analysed for " << w.elapsedMs << " ms";
+
+    ASSERT_TRUE(panel.seriesOnset());
+    ASSERT_TRUE(panel.seriesOnset()->predicted) << panel.seriesOnset()->noPrediction;
+    EXPECT_EQ(panel.seriesOnset()->predicted->velocity, onset);
+    EXPECT_EQ(panel.seriesOnset()->predicted->lowerVelocity, want.predicted()->lowerVelocity);
+    EXPECT_EQ(panel.seriesOnset()->predicted->quantity, want.predicted()->quantity);
+    const double m = (onset - 34.0) / onset;
+    ASSERT_TRUE(panel.currentMarginBand());
+    EXPECT_EQ(*panel.currentMarginBand(), ui::marginBand(m));
+    const QString text = panel.marginText();
+    EXPECT_NE(text.indexOf(QString("predicted onset %1 m/s").arg(onset, 0, 'f', 2)), -1)
+        << text.toStdString();
+    EXPECT_NE(text.indexOf(QString("margin at 34.00 m/s: %1 %").arg(100 * m, 0, 'f', 1)), -1)
+        << text.toStdString();
+    EXPECT_NE(text.indexOf(ui::toText(ui::marginBand(m))), -1) << text.toStdString();
+    // No model bands at the demo device's sines? They are: the specimen is stored; the
+    // estimate is collecting.
+    EXPECT_NE(panel.dampingText().indexOf("collecting ("), -1) << panel.dampingText().toStdString();
+
+    QTest::qWait(1500);  // a record of at least 1.5 s
+    panel.stop();
+    ASSERT_GT(panel.lastRunId(), 0) << panel.statusText().toStdString();
+    const auto run = db::RunRepository(c).find(panel.lastRunId());
+    ASSERT_TRUE(run);
+    ASSERT_EQ(run->status, lab::RunStatus::Complete) << panel.statusText().toStdString();
+    EXPECT_TRUE(panel.seriesOnsetPending());  // again, with the stored run
+    w.until([&] { return !panel.seriesOnsetPending(); });
+    ASSERT_TRUE(panel.seriesOnset());
+    const auto again = db::analyzeSeriesMargin(c, series.id, config);
+    EXPECT_EQ(again.runs.size(), want.runs.size() + 1);  // the stored run below flutter
+    EXPECT_EQ(panel.seriesOnset()->analysedRuns, int(again.runs.size()));
+    EXPECT_EQ(panel.seriesOnset()->predicted.has_value(), again.predicted() != nullptr);
+    if (again.predicted()) {
+        EXPECT_EQ(panel.seriesOnset()->predicted->velocity, again.predicted()->velocity);
+    } else {
+        EXPECT_NE(panel.marginText().indexOf("no extrapolation yet: "), -1)
+            << panel.marginText().toStdString();
+    }
+}
+
+#endif
