@@ -3,9 +3,11 @@
 
 #ifdef FLUTTERLAB_HAVE_DAQ
 
+#include "core/common/Units.h"
 #include "db/Database.h"
 #include "db/MaterialRepository.h"
 #include "db/RunRepository.h"
+#include "db/SeriesRepository.h"
 #include "db/SpecimenRepository.h"
 #include "ui/analysis/ModelOptions.h"
 #include "ui/data/DatabaseSession.h"
@@ -14,19 +16,67 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QFormLayout>
 #include <QLabel>
 #include <QLineEdit>
 #include <QtConcurrent/QtConcurrentRun>
 
 namespace flutter::ui {
 
+void LivePanel::buildRunControls(QFormLayout* form) {
+    series_ = new QLineEdit;
+    series_->setObjectName("liveSeries");
+    series_->setPlaceholderText("default: [SIMULATED ]CODE acquisition");
+    velocity_ = new QDoubleSpinBox;
+    velocity_->setObjectName("liveVelocity");
+    velocity_->setRange(0, 200);
+    velocity_->setSuffix(" m/s");
+    rootAngle_ = new QDoubleSpinBox;
+    rootAngle_->setObjectName("liveRootAngle");
+    rootAngle_->setRange(-90, 90);
+    rootAngle_->setSuffix(" deg");
+    rootAngle_->setToolTip("The run's root angle (the simulated rig's too); a stored series' "
+                           "runs set it when the series is named.");
+    duration_ = new QDoubleSpinBox;  // the simulated rig synthesises its record up front
+    duration_->setObjectName("liveRigLength");
+    duration_->setRange(1, 3600);
+    duration_->setValue(60);
+    duration_->setSuffix(" s");
+    gust_ = new QCheckBox("turbulence gust (the demo turbulence series')");
+    gust_->setObjectName("liveGust");
+    gust_->setToolTip("The simulated rig shaken by a band-limited random gust, so that a run "
+                      "below flutter carries a response to identify.");
+    form->addRow("Series", series_);
+    form->addRow("Tunnel speed", velocity_);
+    form->addRow("Root angle", rootAngle_);
+    form->addRow("Rig length", duration_);
+    form->addRow("Rig input", gust_);
+    connect(series_, &QLineEdit::editingFinished, this, &LivePanel::rootAngleFromSeries);
+    connect(velocity_, qOverload<double>(&QDoubleSpinBox::valueChanged), this,
+            [this] { updateMargin(); });
+}
+
+// A constant-root-angle series holds one angle: a stored series' first run gives it.
+void LivePanel::rootAngleFromSeries() {
+    if (!session_ || !session_->isOpen()) return;
+    auto& c = session_->database().connection();
+    const auto series = db::SeriesRepository(c).find(series_->text().trimmed().toStdString());
+    if (!series) return;
+    const auto runs = db::RunRepository(c).forSeries(series->id);
+    if (!runs.empty()) rootAngle_->setValue(units::radToDeg(runs.front().rootAngle));
+}
+
 void LivePanel::setRunConditions(const QString& series, double velocity, double rigLengthS,
                                  bool gust) {
     series_->setText(series);
+    rootAngleFromSeries();
     velocity_->setValue(velocity);
     duration_->setValue(rigLengthS);
     gust_->setChecked(gust);
 }
+
+void LivePanel::setRootAngle(double degrees) { rootAngle_->setValue(degrees); }
+double LivePanel::rootAngleDegrees() const { return rootAngle_->value(); }
 
 QString LivePanel::dampingText() const { return damping_->text(); }
 QString LivePanel::marginText() const { return margin_->text(); }

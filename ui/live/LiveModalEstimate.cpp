@@ -103,6 +103,7 @@ void LiveModalEstimator::feed(Engine& e, const signal::SampleChunk& k) {
         std::lock_guard<std::mutex> l(m_);
         snap_.latest = std::move(r);
         snap_.identifiedAtS = double(e.frames) / setup_.sampleRateHz;
+        snap_.identifiedSegments = int(e.frames / e.segmentFrames);
         ++snap_.identifications;
     }
     std::lock_guard<std::mutex> l(m_);
@@ -169,7 +170,7 @@ QString dampingText(const LiveModalSnapshot& s) {
         return text + "not identified: " + QString::fromStdString(r.status.reason);
     text += QString("SSI-cov on %1 s of record (%2 segments)\n")
                 .arg(s.identifiedAtS, 0, 'f', 1)
-                .arg(r.segments);
+                .arg(s.identifiedSegments);
     const auto find = [&](const char* label) -> const signal::IdentifiedMode* {
         for (const auto& m : r.modes)
             if (m.label == label) return &m;

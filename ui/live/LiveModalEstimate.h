@@ -53,6 +53,7 @@ struct LiveModalSnapshot {
     std::vector<aeroelastic::LinearisedMode> model;     // the model's roots at the run's speed
     std::optional<signal::ModalIdentification> latest;  // the last identification
     double identifiedAtS = 0;                           // the record it analysed [s]
+    int identifiedSegments = 0;                         // of segmentS, in that record
 };
 
 class LiveModalEstimator {

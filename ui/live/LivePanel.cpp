@@ -69,31 +69,12 @@ void LivePanel::buildControls() {
     rate_->setValue(2000);
     specimen_ = new QComboBox;
     specimen_->setObjectName("liveSpecimen");
-    series_ = new QLineEdit;
-    series_->setObjectName("liveSeries");
-    series_->setPlaceholderText("default: [SIMULATED ]CODE acquisition");
-    velocity_ = new QDoubleSpinBox;
-    velocity_->setRange(0, 200);
-    velocity_->setSuffix(" m/s");
-    duration_ = new QDoubleSpinBox;  // the simulated rig synthesises its record up front
-    duration_->setRange(1, 3600);
-    duration_->setValue(60);
-    duration_->setSuffix(" s");
-    velocity_->setObjectName("liveVelocity");
-    duration_->setObjectName("liveRigLength");
-    gust_ = new QCheckBox("turbulence gust (the demo turbulence series')");
-    gust_->setObjectName("liveGust");
-    gust_->setToolTip("The simulated rig shaken by a band-limited random gust, so that a run "
-                      "below flutter carries a response to identify.");
     form->addRow("Bench", bench_);
     form->addRow("Source", source_);
     form->addRow("Channels", map_);
     form->addRow("Sample rate", rate_);
     form->addRow("Specimen", specimen_);
-    form->addRow("Series", series_);
-    form->addRow("Tunnel speed", velocity_);
-    form->addRow("Rig length", duration_);
-    form->addRow("Rig input", gust_);
+    buildRunControls(form);
     connect(bench_, &QLineEdit::editingFinished, this, [this] { setBench(bench_->text()); });
 
     auto* buttons = new QHBoxLayout;
@@ -231,8 +212,9 @@ void LivePanel::updateButtons() {
     zeroButton_->setEnabled(on && !recording());
     recordButton_->setEnabled(on && !recording() && session_ && session_->isOpen());
     stopButton_->setEnabled(on);
-    for (QWidget* w : std::initializer_list<QWidget*>{source_, map_, rate_, bench_, specimen_,
-                                                      series_, velocity_, duration_, gust_})
+    for (QWidget* w :
+         std::initializer_list<QWidget*>{source_, map_, rate_, bench_, specimen_, series_,
+                                         velocity_, rootAngle_, duration_, gust_})
         w->setEnabled(!on);
 }
 

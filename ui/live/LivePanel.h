@@ -34,6 +34,7 @@
 class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
+class QFormLayout;
 class QLabel;
 class QLineEdit;
 class QPushButton;
@@ -59,9 +60,12 @@ public:
     void setSource(const QString& source, const QString& map, double sampleRateHz);
     void setSpecimen(const QString& code);
     void refreshSpecimens();  // from the open database
-    // The run's series ("" = the default), tunnel speed [m/s], the simulated rig's record length
-    // [s] and whether the rig carries the demo turbulence series' gust.
+    // The run's series ("" = the default; a stored series with runs sets the root angle to
+    // theirs), tunnel speed [m/s], the simulated rig's record length [s] and whether the rig
+    // carries the demo turbulence series' gust.
     void setRunConditions(const QString& series, double velocity, double rigLengthS, bool gust);
+    void setRootAngle(double degrees);
+    double rootAngleDegrees() const;
 
     bool running() const;
     bool recording() const;
@@ -94,6 +98,8 @@ signals:
 
 private:
     void buildControls();
+    void buildRunControls(QFormLayout* form);
+    void rootAngleFromSeries();
     void buildScope();
     void tick();
     void drainRecorded();
@@ -114,7 +120,8 @@ private:
     DatabaseSession* session_;
     QLineEdit *bench_ = nullptr, *map_ = nullptr, *series_ = nullptr;
     QComboBox *source_ = nullptr, *specimen_ = nullptr;
-    QDoubleSpinBox *rate_ = nullptr, *velocity_ = nullptr, *duration_ = nullptr;
+    QDoubleSpinBox *rate_ = nullptr, *velocity_ = nullptr, *rootAngle_ = nullptr,
+                   *duration_ = nullptr;
     QPushButton *zeroButton_ = nullptr, *startButton_ = nullptr, *recordButton_ = nullptr,
                 *stopButton_ = nullptr;
     QCheckBox* gust_ = nullptr;

@@ -93,6 +93,7 @@ void LivePanel::start() {
                 }
                 calibration::RunRigOptions ro;
                 ro.velocity = velocity_->value();
+                ro.rootAngle = units::degToRad(rootAngle_->value());
                 ro.durationS = duration_->value();
                 ro.startedAt = lab::nowIso();
                 req.rig = daq::RigInputs{rig.response, rig.instrument, ro};
@@ -150,6 +151,7 @@ void LivePanel::record() {
         spec.specimen = specimen_->currentText().toStdString();
         spec.series = series_->text().trimmed().toStdString();
         spec.velocity = velocity_->value();
+        spec.rootAngleRad = units::degToRad(rootAngle_->value());
         spec.simulated = s_->simulated;
         const std::string unit = s_->channels[s_->bendingIndex].unit;
         spec.outputUnit =

@@ -14,6 +14,7 @@
 #include "ui/support/LabFixture.h"
 
 #include <QElapsedTimer>
+#include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
@@ -212,6 +213,94 @@ TEST(LiveMargin, PanelShowsTheSeriesOnsetComputedInTheBackground) {
         EXPECT_NE(panel.marginText().indexOf("no extrapolation yet: "), -1)
             << panel.marginText().toStdString();
     }
+}
+
+#endif
+
+#ifdef FLUTTERLAB_HAVE_DAQ
+
+#include "db/Acquisition.h"
+#include "ui/live/LiveModalEstimate.h"
+#include "ui/support/TestSupport.h"
+
+#include <QDir>
+#include <QGuiApplication>
+#include <QLabel>
+
+// The simulated rig shaken by the demo turbulence series' gust at 34 m/s, recorded into that
+// series at 250 Hz: "collecting" until 20 s have arrived, then the torsion-like mode's estimate,
+// identifyOutputOnly of the first 20 s of the stored record with the series analysis' bands;
+// beside it the series' onset and the margin in its band. Under Xvfb: the screenshot.
+TEST(LivePanel, TurbulenceRigRunShowsItsDampingEstimateAndMargin) {
+    QTemporaryDir dir;
+    ui::DatabaseSession session;
+    ASSERT_TRUE(session.open(ui::test::demoDatabaseCopy(dir), false));
+    auto& c = session.database().connection();
+    const auto series = *db::SeriesRepository(c).find(db::demoTurbulenceSeries().name);
+    ui::LivePanel panel(&session);
+    panel.resize(1280, 800);
+    panel.show();
+    panel.setSource("simulated", "", 250);
+    panel.refreshSpecimens();
+    panel.setSpecimen(QString::fromStdString(series.specimenCode));
+    panel.setRunConditions(QString::fromStdString(series.name), 34.0, 24, true);
+    EXPECT_NEAR(panel.rootAngleDegrees(), 2.0, 1e-9);  // the series' runs'
+    panel.start();
+    ASSERT_TRUE(panel.running()) << panel.statusText().toStdString();
+    panel.record();
+    ASSERT_TRUE(panel.recording()) << panel.statusText().toStdString();
+    ASSERT_TRUE(panel.estimator());
+    TickWatch w;
+    w.until([&] { return panel.estimator()->snapshot().receivedS >= 5; }, 30000);
+    EXPECT_NE(
+        panel.dampingText().indexOf(QRegularExpression(R"(collecting \([0-9.]+ s of 20.0 s\))")),
+        -1)
+        << panel.dampingText().toStdString();
+    w.until([&] { return panel.estimator()->snapshot().identifications > 0; }, 40000);
+    ASSERT_GT(panel.estimator()->snapshot().identifications, 0);
+    QTest::qWait(1100);  // the readouts' once a second
+    EXPECT_NE(panel.dampingText().indexOf("torsion-like (1T): "), -1)
+        << panel.dampingText().toStdString();
+    ASSERT_TRUE(panel.seriesOnset());
+    EXPECT_NE(panel.marginText().indexOf("margin at 34.00 m/s: "), -1)
+        << panel.marginText().toStdString();
+    EXPECT_LT(w.longestGapMs, 250);
+    if (QGuiApplication::platformName() == "xcb") {
+        const QString shots = qEnvironmentVariable("FLUTTERLAB_SCREENSHOT_DIR",
+                                                   QDir::current().filePath("screenshots"));
+        QDir().mkpath(shots);
+        const QImage shot = panel.grab().toImage();
+        EXPECT_EQ(shot.size(), QSize(1280, 800));
+        EXPECT_TRUE(shot.save(QDir(shots).filePath("live_panel_damping.png")));
+    }
+    const auto s = panel.estimator()->snapshot();
+    panel.stop();
+    const auto id = panel.lastRunId();
+    ASSERT_GT(id, 0) << panel.statusText().toStdString();
+    // Second method: the stored record's first 20 s, identified as the series analysis does.
+    auto h = db::loadRunHistory(c, id);
+    ASSERT_GE(h.durationS(), 20.0);
+    for (auto& ch : h.channels) ch.samples.resize(5000);
+    const auto margin =
+        db::analyzeSeriesMargin(c, series.id, ui::loadModelOptions(c, series.id).config());
+    const db::RunMargin* run = nullptr;
+    for (const auto& r : margin.runs)
+        if (r.runId == id) run = &r;
+    ASSERT_TRUE(run) << "the stored run is analysed with the series";
+    const auto want = signal::identifyOutputOnly(h, db::identificationOptions(run->model));
+    ASSERT_TRUE(s.latest);
+    EXPECT_NEAR(s.identifiedAtS, 20.0, 1e-9);
+    const auto* a = s.latest->mode("1T");
+    const auto* b = want.mode("1T");
+    ASSERT_TRUE(a && b) << want.status.reason;
+    EXPECT_NEAR(a->frequencyHz, b->frequencyHz, 1e-9 * b->frequencyHz);
+    EXPECT_NEAR(a->dampingRatio, b->dampingRatio, 1e-9);
+    // And the physics: the rig's torsion-like damping is the model's linearised root's there
+    // (the rig marches that model) within the estimate's stated 95 % interval.
+    ASSERT_EQ(s.model.size(), 2u);
+    ASSERT_GT(a->dof, 0) << a->reason;
+    EXPECT_NEAR(a->dampingRatio, s.model[1].dampingRatio, a->dampingHalfWidth);
+    EXPECT_NEAR(a->frequencyHz, s.model[1].frequencyHz, a->frequencyHalfWidth);
 }
 
 #endif
