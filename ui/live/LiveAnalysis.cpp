@@ -89,31 +89,34 @@ const SeriesOnset* LivePanel::seriesOnset() const { return s_->onset ? &*s_->ons
 // them (analyzeSeriesMargin: the root angle of the series' first run).
 void LivePanel::startEstimate() {
     s_->estimator.reset();
-    auto& c = session_->database().connection();
-    LiveModalSetup st;
-    st.sampleRateHz = s_->rateHz;
-    st.bendingIndex = s_->bendingIndex;
-    st.torsionIndex = s_->torsionIndex;
-    st.velocity = s_->run.velocity;
-    const auto runs = db::RunRepository(c).forSeries(s_->run.seriesId);
-    st.rootAngleRad = runs.empty() ? s_->run.rootAngle : runs.front().rootAngle;
-    const std::string code = specimen_->currentText().toStdString();
-    st.specimen = db::SpecimenRepository(c).find(code);
-    if (!st.specimen) st.noModel = "specimen '" + code + "' is not stored: no model for the bands";
-    if (!(st.velocity > 0))
-        st.noModel = "tunnel speed 0 m/s: the bands need the model's modes at a speed above zero";
-    if (!st.noModel.empty()) st.specimen.reset();
-    st.materials = db::MaterialRepository(c).library();
-    st.config = loadModelOptions(c, s_->run.seriesId).config();
-    s_->estimator = std::make_unique<LiveModalEstimator>(std::move(st));
-    updateDamping();
+    try {
+        auto& c = session_->database().connection();
+        LiveModalSetup st;
+        st.sampleRateHz = s_->rateHz;
+        st.bendingIndex = s_->bendingIndex;
+        st.torsionIndex = s_->torsionIndex;
+        st.velocity = s_->run.velocity;
+        const auto runs = db::RunRepository(c).forSeries(s_->run.seriesId);
+        st.rootAngleRad = runs.empty() ? s_->run.rootAngle : runs.front().rootAngle;
+        const std::string code = specimen_->currentText().toStdString();
+        st.specimen = db::SpecimenRepository(c).find(code);
+        if (!st.specimen)
+            st.noModel = "specimen '" + code + "' is not stored: no model for the bands";
+        if (!(st.velocity > 0))
+            st.noModel =
+                "tunnel speed 0 m/s: the bands need the model's modes at a speed above zero";
+        if (!st.noModel.empty()) st.specimen.reset();
+        st.materials = db::MaterialRepository(c).library();
+        st.config = loadModelOptions(c, s_->run.seriesId).config();
+        s_->estimator = std::make_unique<LiveModalEstimator>(std::move(st));
+        updateDamping();
+    } catch (const std::exception& e) {  // the recording goes on without an estimate
+        damping_->setText(QString("Damping estimate:\nnot identified: ") + e.what());
+    }
 }
 
 void LivePanel::updateDamping() {
-    if (!s_->estimator) {
-        damping_->setText("Damping estimate: starts with Record");
-        return;
-    }
+    if (!s_->estimator) return;  // before the first Record, or the reason it has none
     damping_->setText(ui::dampingText(s_->estimator->snapshot()));
 }
 
@@ -150,7 +153,12 @@ void LivePanel::updateMargin() {
     marginBand_.reset();
     QString style;
     if (s_->onset) {
-        const MarginReading r = marginReading(*s_->onset, velocity_->value());
+        MarginReading r;
+        try {
+            r = marginReading(*s_->onset, velocity_->value());
+        } catch (const std::exception& e) {
+            r.text = QString("Flutter margin: ") + e.what();
+        }
         marginBand_ = r.band;
         QString text = r.text;
         if (s_->onsetJob) text += "\n(analysing the series again)";
