@@ -123,7 +123,13 @@ void LiveModalEstimator::work() {
             chunks.swap(queue_);
             busy_ = true;
         }
-        for (const auto& k : chunks) feed(e, k);
+        try {
+            for (const auto& k : chunks) feed(e, k);
+        } catch (const std::exception& ex) {  // never out of the thread: said, then counted only
+            e.id.reset();
+            std::lock_guard<std::mutex> l(m_);
+            snap_.setupError = std::string("the identification failed: ") + ex.what();
+        }
     }
 }
 
