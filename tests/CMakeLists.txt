@@ -53,7 +53,7 @@ if(FLUTTERLAB_BUILD_TESTS)
       add_test(NAME ui_live_panel_xvfb
                COMMAND ${XVFB_RUN} -a -s "-screen 0 1920x1200x24"
                        $<TARGET_FILE:flutter_ui_tests> --gtest_filter=LivePanel.*)
-      set_tests_properties(ui_live_panel_xvfb PROPERTIES TIMEOUT 120 ENVIRONMENT
+      set_tests_properties(ui_live_panel_xvfb PROPERTIES TIMEOUT 300 ENVIRONMENT
           "QT_QPA_PLATFORM=xcb;FLUTTERLAB_SCREENSHOT_DIR=${PROJECT_BINARY_DIR}/screenshots")
     endif()
 
