@@ -36,9 +36,11 @@ const correlation::OnsetPrediction* SeriesMargin::predicted() const {
     return best;
 }
 
+// Bands from the model's two roots at the run's speed: split at their geometric mean, from half
+// the lower to 1.5 times the higher frequency.
 signal::ModalIdentificationOptions
-identificationOptionsFor(const std::vector<aeroelastic::LinearisedMode>& model,
-                         const SeriesMarginOptions& o) {
+identificationOptions(const std::vector<aeroelastic::LinearisedMode>& model,
+                      const SeriesMarginOptions& o) {
     const double fb = model.at(0).frequencyHz, ft = model.at(1).frequencyHz;
     const double lo = std::min(fb, ft), hi = std::max(fb, ft), split = std::sqrt(lo * hi);
     signal::ModalIdentificationOptions io;
@@ -59,7 +61,7 @@ namespace {
 // The run's identification: its stored one when made with these settings, else identified now
 // (and stored when asked).
 void identifyRun(Connection& c, RunMargin& m, const SeriesMarginOptions& o) {
-    const auto io = identificationOptionsFor(m.model, o);
+    const auto io = identificationOptions(m.model, o);
     RunIdentificationRepository repo(c);
     if (o.useStored)
         if (const auto s = repo.forRun(m.runId);

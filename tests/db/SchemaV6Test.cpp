@@ -119,7 +119,7 @@ TEST_F(StoredIdentification, RecordKeepsBandsAndStableOrders) {
     ASSERT_TRUE(s);
     EXPECT_EQ(s->method, signal::IdentificationMethod::CovarianceSsi);
     ASSERT_EQ(s->modes.size(), 2u);
-    const auto io = identificationOptionsFor(m.runs.front().model, SeriesMarginOptions{});
+    const auto io = identificationOptions(m.runs.front().model, SeriesMarginOptions{});
     for (size_t k = 0; k < 2; ++k) {
         EXPECT_EQ(s->modes[k].bandMinHz, io.modes[k].minHz);
         EXPECT_EQ(s->modes[k].bandMaxHz, io.modes[k].maxHz);

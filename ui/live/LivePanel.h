@@ -14,16 +14,27 @@
 // repaints at most 30 times a second from a QTimer, copies the scope window under a lock the
 // acquisition holds only to append, and writes the recorded chunks to the database itself
 // (its connection), so the acquisition never waits for the GUI or the disk.
+//
+// While a run is recorded, its damping estimate updates as the data arrive (LiveModalEstimate.h,
+// on a worker thread) and the series' extrapolated onset with the margin of the tunnel speed to
+// it is shown in bands (LiveMargin.h; the series analysed in the background when recording
+// starts and after each completed run). The simulated rig can carry the demo turbulence
+// series' gust (its runs below flutter then carry a response to identify).
+#include "ui/live/MarginBand.h"
+
 #include <QWidget>
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 
 // Only with acquisition built in (flutter_daq linked): moc sees the same definition.
 #ifdef FLUTTERLAB_HAVE_DAQ
 
+class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
+class QFormLayout;
 class QLabel;
 class QLineEdit;
 class QPushButton;
@@ -34,6 +45,8 @@ class QwtPlotCurve;
 namespace flutter::ui {
 
 class DatabaseSession;
+class LiveModalEstimator;
+struct SeriesOnset;
 
 class LivePanel : public QWidget {
     Q_OBJECT
@@ -47,6 +60,12 @@ public:
     void setSource(const QString& source, const QString& map, double sampleRateHz);
     void setSpecimen(const QString& code);
     void refreshSpecimens();  // from the open database
+    // The run's series ("" = the default; a stored series with runs sets the root angle to
+    // theirs), tunnel speed [m/s], the simulated rig's record length [s] and whether the rig
+    // carries the demo turbulence series' gust.
+    void setRunConditions(const QString& series, double velocity, double rigLengthS, bool gust);
+    void setRootAngle(double degrees);
+    double rootAngleDegrees() const;
 
     bool running() const;
     bool recording() const;
@@ -58,6 +77,12 @@ public:
     QString readoutText() const;
     QString statusText() const;
     bool zeroed() const;
+    QString dampingText() const;
+    QString marginText() const;
+    std::optional<MarginBand> currentMarginBand() const { return marginBand_; }
+    const LiveModalEstimator* estimator() const;  // of the run recorded last, or null
+    bool seriesOnsetPending() const;              // the series' analysis is running
+    const SeriesOnset* seriesOnset() const;       // its last result, or null
 
     static constexpr int kRepaintIntervalMs = 34;  // <= 30 Hz
     static constexpr double kScopeSeconds = 5.0;
@@ -73,6 +98,8 @@ signals:
 
 private:
     void buildControls();
+    void buildRunControls(QFormLayout* form);
+    void rootAngleFromSeries();
     void buildScope();
     void tick();
     void drainRecorded();
@@ -82,16 +109,25 @@ private:
     void setStatus(const QString& text, bool error = false);
     void saveBench() const;
     void updateButtons();
+    void startEstimate();
+    void updateDamping();
+    void startSeriesOnset(std::int64_t seriesId);
+    void seriesOnsetDone();
+    void updateMargin();
 
     struct State;
     std::unique_ptr<State> s_;
     DatabaseSession* session_;
     QLineEdit *bench_ = nullptr, *map_ = nullptr, *series_ = nullptr;
     QComboBox *source_ = nullptr, *specimen_ = nullptr;
-    QDoubleSpinBox *rate_ = nullptr, *velocity_ = nullptr, *duration_ = nullptr;
+    QDoubleSpinBox *rate_ = nullptr, *velocity_ = nullptr, *rootAngle_ = nullptr,
+                   *duration_ = nullptr;
     QPushButton *zeroButton_ = nullptr, *startButton_ = nullptr, *recordButton_ = nullptr,
                 *stopButton_ = nullptr;
-    QLabel *readouts_ = nullptr, *status_ = nullptr, *counter_ = nullptr;
+    QCheckBox* gust_ = nullptr;
+    QLabel *readouts_ = nullptr, *status_ = nullptr, *counter_ = nullptr, *damping_ = nullptr,
+           *margin_ = nullptr;
+    std::optional<MarginBand> marginBand_;
     QwtPlot *outputPlot_ = nullptr, *physicalPlot_ = nullptr;
     QwtPlotCurve *bendingCurve_ = nullptr, *torsionCurve_ = nullptr, *deflectionCurve_ = nullptr,
                  *twistCurve_ = nullptr;
