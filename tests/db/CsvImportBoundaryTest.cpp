@@ -4,6 +4,7 @@
 // as typed, in the unit typed; a file with no data row gets one answer; rows are read, validated
 // and stored one at a time, so a bad row is refused before the rest of the file is read. Every
 // refusal leaves the database as it was.
+#include "Backends.h"
 #include "Fixtures.h"
 #include "TestDb.h"
 #include "core/common/Error.h"
@@ -22,7 +23,6 @@
 
 using namespace flutter;
 using namespace flutter::db;
-using dbtest::TempFile;
 
 namespace {
 
@@ -127,11 +127,10 @@ std::string everything(Connection& c) {
 // materials for specimens, the bundled materials and specimens (and a vibration test of
 // W-0290, id 1) for the others.
 struct Db {
-    TempFile file;
     Database db;
     Connection& c;
-    explicit Db(CsvEntity e, const std::string& tag)
-        : file(tag), db(file.path), c(db.connection()) {
+    // `path`: a new database of the backend under test (BothBackends::target).
+    Db(CsvEntity e, const std::string& path) : db(path), c(db.connection()) {
         if (e == CsvEntity::Materials) return;
         if (e == CsvEntity::Specimens) {
             MaterialRepository mr(c);
@@ -163,9 +162,14 @@ std::vector<Sample> samples() {
 
 // Spreadsheet programs on Windows write a byte-order mark and CRLF: the same records arrive as
 // from the LF file (compared through the exports, byte for byte), in every CSV importer.
-TEST(CsvImportBoundary, ByteOrderMarkAndCrlfAreAcceptedByEveryImporter) {
+namespace {
+class CsvImportBoundary : public dbtest::BothBackends {};
+INSTANTIATE_BOTH_BACKENDS(CsvImportBoundary);
+}  // namespace
+
+TEST_P(CsvImportBoundary, ByteOrderMarkAndCrlfAreAcceptedByEveryImporter) {
     for (const auto& s : samples()) {
-        Db unix(s.entity, "lf"), win(s.entity, "crlf");
+        Db unix(s.entity, target("lf")), win(s.entity, target("crlf"));
         const auto a = importCsv(unix.c, s.entity, s.text, "frame_1.csv");
         const auto b = importCsv(win.c, s.entity, windows(s.text), "frame_1.csv");
         EXPECT_EQ(a.records, b.records) << toString(s.entity);
@@ -173,11 +177,11 @@ TEST(CsvImportBoundary, ByteOrderMarkAndCrlfAreAcceptedByEveryImporter) {
         EXPECT_EQ(everything(win.c), everything(unix.c)) << toString(s.entity);
     }
     // A quoted field keeps its own line break as written (CRLF inside quotes is data).
-    Db win(CsvEntity::Gauges, "crlfq");
+    Db win(CsvEntity::Gauges, target("crlfq"));
     importCsv(win.c, CsvEntity::Gauges, windows(gaugesCsv("\"root, upper\nskin\"")));
     EXPECT_EQ(GaugeRepository(win.c).forSpecimen("P-0290").at(0).location, "root, upper\r\nskin");
     // The vibration importer too.
-    Db v1(CsvEntity::Gauges, "vib1"), v2(CsvEntity::Gauges, "vib2");
+    Db v1(CsvEntity::Gauges, target("vib1")), v2(CsvEntity::Gauges, target("vib2"));
     EXPECT_EQ(importVibrationCsv(v2.c, windows(vibrationCsv())).size(),
               importVibrationCsv(v1.c, vibrationCsv()).size());
     EXPECT_EQ(VibrationRepository(v2.c).find(2)->modes.at(1).label, "1T");
@@ -185,10 +189,10 @@ TEST(CsvImportBoundary, ByteOrderMarkAndCrlfAreAcceptedByEveryImporter) {
 
 // docs/database.md: an unknown column is an error in every format (a unit typo such as
 // free_length_m for free_length_mm would otherwise be dropped silently).
-TEST(CsvImportBoundary, UnknownColumnsAreRefusedInEveryFormat) {
+TEST_P(CsvImportBoundary, UnknownColumnsAreRefusedInEveryFormat) {
     for (const auto& s : samples()) {
         if (s.entity == CsvEntity::Frame) continue;  // a fixed three-column format, below
-        Db d(s.entity, "unknown");
+        Db d(s.entity, target("unknown"));
         const std::string before = everything(d.c);
         // The header is checked before any row is read.
         std::string text = s.text;
@@ -199,7 +203,7 @@ TEST(CsvImportBoundary, UnknownColumnsAreRefusedInEveryFormat) {
             << text;
         EXPECT_EQ(everything(d.c), before);
     }
-    Db d(CsvEntity::Gauges, "unknownv");
+    Db d(CsvEntity::Gauges, target("unknownv"));
     EXPECT_EQ(refusal([&] {
                   importVibrationCsv(d.c,
                                      "specimen,date,method,mode,frequency_Hz\n"
@@ -223,8 +227,8 @@ TEST(CsvImportBoundary, UnknownColumnsAreRefusedInEveryFormat) {
 
 // Numbers are decimal text (numtext::parseDouble); counts are integers (numtext::parseInteger),
 // refused rather than truncated or overflowed, in both specimens formats.
-TEST(CsvImportBoundary, HexAndNonIntegerCountsAreRefusedNamingTheCell) {
-    Db d(CsvEntity::Specimens, "numbers");
+TEST_P(CsvImportBoundary, HexAndNonIntegerCountsAreRefusedNamingTheCell) {
+    Db d(CsvEntity::Specimens, target("numbers"));
     const std::string decimal = "must be a number (decimal, '.' as the decimal point: no hex, no "
                                 "decimal comma, no thousands separator)";
     const std::vector<std::pair<std::string, std::string>> cases = {
@@ -250,7 +254,7 @@ TEST(CsvImportBoundary, HexAndNonIntegerCountsAreRefusedNamingTheCell) {
         EXPECT_EQ(refusal([&] { importCsv(d.c, CsvEntity::Specimens, text); }), message);
     EXPECT_EQ(count(d.c, "specimens"), 0);
     // A calibration id is an integer too.
-    Db r(CsvEntity::Runs, "ids");
+    Db r(CsvEntity::Runs, target("ids"));
     std::string runs = runsCsv();
     runs.replace(runs.find(",tip_deflection_mean_mm\n"), 24,
                  ",tip_deflection_mean_mm,bending_calibration_id\n");
@@ -263,8 +267,8 @@ TEST(CsvImportBoundary, HexAndNonIntegerCountsAreRefusedNamingTheCell) {
 }
 
 // A value converted from a lab unit is named by its column and its text as typed, in that unit.
-TEST(CsvImportBoundary, RefusalsNameTheValueAsTypedInTheUnitTyped) {
-    Db r(CsvEntity::Runs, "typed");
+TEST_P(CsvImportBoundary, RefusalsNameTheValueAsTypedInTheUnitTyped) {
+    Db r(CsvEntity::Runs, target("typed"));
     EXPECT_EQ(refusal([&] { importCsv(r.c, CsvEntity::Runs, runsCsv("-300")); }),
               "runs CSV line 2 air_temperature_C = -300: must be above absolute zero (-273.15 °C)");
     EXPECT_EQ(refusal([&] { importCsv(r.c, CsvEntity::Runs, runsCsv("-273.15")); }),
@@ -274,12 +278,12 @@ TEST(CsvImportBoundary, RefusalsNameTheValueAsTypedInTheUnitTyped) {
     EXPECT_EQ(importCsv(r.c, CsvEntity::Runs, runsCsv("-5")).records, 2);
     EXPECT_EQ(count(r.c, "runs"), 2);
 
-    Db s(CsvEntity::Specimens, "typed_mm");
+    Db s(CsvEntity::Specimens, target("typed_mm"));
     EXPECT_EQ(refusal([&] { importCsv(s.c, CsvEntity::Specimens, specimensCsv("6", "-76")); }),
               "specimens CSV line 2 chord_mm = -76: must be positive");
     EXPECT_EQ(count(s.c, "specimens"), 0);
 
-    Db g(CsvEntity::Gauges, "typed_g");
+    Db g(CsvEntity::Gauges, target("typed_g"));
     std::string st = staticCsv();
     st.replace(st.find(",50,1.2"), 7, ",-50,1.2");
     EXPECT_EQ(refusal([&] { importCsv(g.c, CsvEntity::StaticPoints, st); }),
@@ -289,11 +293,11 @@ TEST(CsvImportBoundary, RefusalsNameTheValueAsTypedInTheUnitTyped) {
 
 // The one answer for a file with no data row, whatever the importer (docs/database.md, "CSV
 // files"): refused, naming the source; nothing is written.
-TEST(CsvImportBoundary, EmptyAndHeaderOnlyFilesGetOneAnswerFromEveryImporter) {
+TEST_P(CsvImportBoundary, EmptyAndHeaderOnlyFilesGetOneAnswerFromEveryImporter) {
     const std::string rule = "holds no data rows: a file needs its header row and at least one "
                              "data row (nothing was imported)";
     for (const auto& s : samples()) {
-        Db d(s.entity, "nodata");
+        Db d(s.entity, target("nodata"));
         const std::string before = everything(d.c);
         // The header row (with a frame's comment and parameter lines before it).
         const size_t body = s.entity == CsvEntity::Frame ? s.text.find("quantity") : 0;
@@ -311,7 +315,7 @@ TEST(CsvImportBoundary, EmptyAndHeaderOnlyFilesGetOneAnswerFromEveryImporter) {
                 << toString(s.entity) << ": " << headerOnly;
         EXPECT_EQ(everything(d.c), before) << toString(s.entity);
     }
-    Db d(CsvEntity::Gauges, "nodatav");
+    Db d(CsvEntity::Gauges, target("nodatav"));
     EXPECT_EQ(refusal([&] { importVibrationCsv(d.c, "", "v.csv"); }),
               "v.csv = empty file: " + rule);
     EXPECT_EQ(refusal([&] {
@@ -357,8 +361,8 @@ private:
 // Rows are validated as they are read: a bad row early in a long file is refused once the reader
 // reaches it (one 64 KiB block later at most), not after the whole file has been read and
 // parsed; a good long file is imported from the stream in one transaction.
-TEST(CsvImportBoundary, RowsAreValidatedAndStoredAsTheyAreRead) {
-    Db d(CsvEntity::Specimens, "stream");
+TEST_P(CsvImportBoundary, RowsAreValidatedAndStoredAsTheyAreRead) {
+    Db d(CsvEntity::Specimens, target("stream"));
     SpecimenStream bad(200000, 100);  // ~14 MB
     std::istream badIn(&bad);
     EXPECT_EQ(refusal([&] { importCsvStream(d.c, CsvEntity::Specimens, badIn, "big.csv"); }),
@@ -381,8 +385,8 @@ TEST(CsvImportBoundary, RowsAreValidatedAndStoredAsTheyAreRead) {
 
 // Storing a time history for a run that is not in the database names the run, instead of
 // SQLite's "FOREIGN KEY constraint failed".
-TEST(CsvImportBoundary, AMissingRunIsNamed) {
-    Db d(CsvEntity::Gauges, "norun");
+TEST_P(CsvImportBoundary, AMissingRunIsNamed) {
+    Db d(CsvEntity::Gauges, target("norun"));
     signal::TimeHistory h;
     h.sampleRateHz = 100;
     h.channels.push_back({"bending", "V", {0.1, 0.2, 0.3}});
@@ -395,8 +399,8 @@ TEST(CsvImportBoundary, AMissingRunIsNamed) {
 
 // A specimen document's counts are integers too: a plies of 6.7 was truncated to 6, and
 // 1e10 overflowed int, before; now each is refused and nothing is stored.
-TEST(CsvImportBoundary, SpecimenJsonCountsAreIntegers) {
-    Db from(CsvEntity::Gauges, "json_from");
+TEST_P(CsvImportBoundary, SpecimenJsonCountsAreIntegers) {
+    Db from(CsvEntity::Gauges, target("json_from"));
     const std::string doc = exportSpecimenJson(from.c, "P-0290");
     const std::string plies = "\"plies\": 6";
     ASSERT_NE(doc.find(plies), std::string::npos) << doc;
@@ -404,22 +408,22 @@ TEST(CsvImportBoundary, SpecimenJsonCountsAreIntegers) {
              {"6.7", "plies = 6.7: must be an integer within ±2147483647"},
              {"1e10", "plies = 1e+10: must be an integer within ±2147483647"},
              {"06", "JSON text at offset"}}) {
-        Db to(CsvEntity::Specimens, "json_to");
+        Db to(CsvEntity::Specimens, target("json_to"));
         std::string bad = doc;
         bad.replace(bad.find(plies), plies.size(), "\"plies\": " + typed);
         EXPECT_EQ(refusal([&] { importSpecimenJson(to.c, bad); }).substr(0, message.size()),
                   message);
         EXPECT_EQ(count(to.c, "specimens"), 0);
     }
-    Db to(CsvEntity::Specimens, "json_ok");
+    Db to(CsvEntity::Specimens, target("json_ok"));
     EXPECT_EQ(importSpecimenJson(to.c, doc), "P-0290");
     EXPECT_EQ(SpecimenRepository(to.c).find("P-0290")->plies, 6);
 }
 
 // A required column missing is a fault of the header, said once and without a data line
 // (not "specimens CSV line 2 specimens CSV header = kind").
-TEST(CsvImportBoundary, AMissingColumnIsNamedAsTheHeadersFault) {
-    Db d(CsvEntity::Specimens, "missing");
+TEST_P(CsvImportBoundary, AMissingColumnIsNamedAsTheHeadersFault) {
+    Db d(CsvEntity::Specimens, target("missing"));
     const std::string before = everything(d.c);
     EXPECT_EQ(refusal([&] { importCsv(d.c, CsvEntity::Specimens, "code,layup\r\nX,[0/90]s\r\n"); }),
               "specimens CSV header = kind: column is missing");
