@@ -38,11 +38,15 @@ protected:
             files_.push_back(std::make_unique<TempFile>(tag));
             return files_.back()->path;
         }
-        const std::string t = PgCluster::newDatabase(tag);
-        flutter::db::OpenOptions o;
-        o.initServer = true;
-        flutter::db::Database init(t, o);
-        return t;
+        // A copy of one database that `db init` made (a copy is faster than the schema's DDL).
+        static const std::string initialised = [] {
+            const std::string t = PgCluster::newDatabase("flutterlab_template");
+            flutter::db::OpenOptions o;
+            o.initServer = true;
+            flutter::db::Database init(t, o);
+            return PgCluster::nameOf(t);
+        }();
+        return PgCluster::newDatabase(tag, initialised);
     }
     // A new server database without the FlutterLab schema, or an absent file.
     std::string emptyTarget(const std::string& tag) {

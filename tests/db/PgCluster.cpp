@@ -170,7 +170,11 @@ void PgCluster::exec(const std::string& sql, const std::string& dbConninfo) {
     if (std::system(cmd.c_str()) != 0) throw std::runtime_error("psql failed: " + sql);
 }
 
-std::string PgCluster::newDatabase(const std::string& tag) {
+std::string PgCluster::nameOf(const std::string& conninfo) {
+    return conninfo.substr(conninfo.rfind("dbname=") + 7);
+}
+
+std::string PgCluster::newDatabase(const std::string& tag, const std::string& templateName) {
     int n = 0;
     {
         std::lock_guard<std::mutex> lock(state().m);
@@ -184,7 +188,8 @@ std::string PgCluster::newDatabase(const std::string& tag) {
     const std::string name =
         "t" + std::to_string(::getpid()) + "_" + std::to_string(n) + "_" + safe;
     // Letters, digits and _ only. FILE_COPY: a copy of the template without WAL-logging it.
-    exec("CREATE DATABASE " + name.substr(0, 60) + " STRATEGY FILE_COPY");
+    exec("CREATE DATABASE " + name.substr(0, 60) +
+         (templateName.empty() ? "" : " TEMPLATE " + templateName) + " STRATEGY FILE_COPY");
     return conninfo(state(), name.substr(0, 60));
 }
 

@@ -12,8 +12,11 @@ namespace dbtest {
 struct PgCluster {
     // True when the cluster runs (started now if it was not); `why` says why not.
     static bool available(std::string* why = nullptr);
-    // The conninfo of a new, empty database (key=value: host=<socket folder> port= dbname=).
-    static std::string newDatabase(const std::string& tag);
+    // The conninfo of a new database (key=value: host=<socket folder> port= dbname=): empty,
+    // or a copy of the database `templateName` (no one may be connected to it).
+    static std::string newDatabase(const std::string& tag, const std::string& templateName = {});
+    // The dbname of a conninfo made by newDatabase.
+    static std::string nameOf(const std::string& conninfo);
     // The conninfo of the maintenance database (for CREATE ROLE and the like).
     static std::string adminConninfo();
     // Runs SQL on the maintenance connection, or on `dbConninfo` when given.
