@@ -6,7 +6,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
-#include <gtest/gtest.h>
 #include <mutex>
 #include <netinet/in.h>
 #include <pwd.h>
@@ -120,15 +119,15 @@ void stop(State& s) {
     s.dir.clear();
 }
 
-class ClusterEnvironment : public ::testing::Environment {
-public:
-    void TearDown() override {
+// Stops and removes the cluster when the program ends (a static's destructor, so that the
+// benchmark program, which has no GoogleTest, shares this; a forked child that _exit()s
+// leaves it to its parent).
+struct ClusterStopper {
+    ~ClusterStopper() {
         std::lock_guard<std::mutex> lock(state().m);
         stop(state());
     }
 };
-[[maybe_unused]] ::testing::Environment* const kEnvironment =
-    ::testing::AddGlobalTestEnvironment(new ClusterEnvironment);
 
 std::string quoted(const std::string& s) {
     std::string q = "'";
@@ -144,6 +143,7 @@ std::string conninfo(const State& s, const std::string& db) {
 
 bool PgCluster::available(std::string* why) {
     State& s = state();
+    static ClusterStopper stopper;  // constructed after the state: destroyed before it
     std::lock_guard<std::mutex> lock(s.m);
     if (!s.tried) {
         s.tried = true;

@@ -2,7 +2,7 @@
 // A throw-away PostgreSQL cluster for the tests (docs/database.md, "Testing against a server"):
 // started on first use — initdb into a temporary folder (as the `postgres` system user when the
 // tests run as root), pg_ctl listening on a Unix socket in that folder and on a free loopback
-// port — and stopped and removed when the test program ends (a GoogleTest Environment).
+// port — and stopped and removed when the program ends.
 // Each test gets a database of its own. Where the server cannot be started the PostgreSQL
 // tests skip with the reason; with FLUTTERLAB_REQUIRE_POSTGRES=1 (CI) they fail instead.
 #include <string>
