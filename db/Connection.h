@@ -24,7 +24,7 @@ private:
     std::string sqlState_;
 };
 
-// Which database engine a connection talks to (docs/database.md, "Backends").
+// Which database engine a connection talks to (docs/database.md, "PostgreSQL").
 enum class Backend {
     Sqlite,    // an embedded SQLite file (the default: one workstation)
     Postgres,  // a PostgreSQL server through libpq (a shared lab notebook)
