@@ -1,10 +1,13 @@
 #include "ui/plots/PlotBuilder.h"
 
+#include <qwt_interval_symbol.h>
 #include <qwt_legend.h>
 #include <qwt_plot.h>
 #include <qwt_plot_canvas.h>
 #include <qwt_plot_curve.h>
 #include <qwt_plot_grid.h>
+#include <qwt_plot_intervalcurve.h>
+#include <qwt_plot_marker.h>
 #include <qwt_plot_textlabel.h>
 #include <qwt_scale_draw.h>
 #include <qwt_scale_engine.h>
@@ -100,19 +103,41 @@ QwtPlotCurve* symbolCurve(QwtPlot& plot, const QString& title, const QVector<QPo
     return curve;
 }
 
+// Error bars (the interval of each sample: value = the other coordinate), without a legend entry;
+// vertical bars for intervals in y, horizontal for intervals in x.
+void addErrorBars(QwtPlot& plot, const QString& title, const QVector<QwtIntervalSample>& bars,
+                  Qt::Orientation orientation, const QColor& c, double z) {
+    auto* curve = new QwtPlotIntervalCurve(title);
+    curve->setStyle(QwtPlotIntervalCurve::NoCurve);
+    curve->setOrientation(orientation);
+    auto* sym = new QwtIntervalSymbol(QwtIntervalSymbol::Bar);
+    sym->setWidth(7);
+    sym->setPen(solidPen(c, 1.2));
+    curve->setSymbol(sym);
+    curve->setRenderHint(QwtPlotItem::RenderAntialiased, true);
+    curve->setItemAttribute(QwtPlotItem::Legend, false);
+    curve->setSamples(bars);
+    curve->setZ(z);
+    curve->attach(&plot);
+}
+
 void addExperiment(QwtPlot& plot, const PlotSpec& spec, const ExperimentSeries& s, const QColor& c,
                    int& skipped, bool& simulatedLegendShown) {
     QVector<QPointF> steady, unsteady, simulated;
+    QVector<QwtIntervalSample> bars;
     std::vector<std::optional<PointRun>> steadyRuns, unsteadyRuns;
     for (const auto& p : s.points) {
         if (!drawable(p.x, p.y, spec)) {
             ++skipped;
             continue;
         }
+        if (p.yHalfWidth > 0 && std::isfinite(p.yHalfWidth))
+            bars.push_back(QwtIntervalSample(p.x, p.y - p.yHalfWidth, p.y + p.yHalfWidth));
         (p.unsteady ? unsteady : steady).push_back(QPointF(p.x, p.y));
         (p.unsteady ? unsteadyRuns : steadyRuns).push_back(p.run);
         if (p.simulated) simulated.push_back(QPointF(p.x, p.y));
     }
+    if (!bars.isEmpty()) addErrorBars(plot, s.name + " interval", bars, Qt::Vertical, c, 19);
     const auto shape = qwtShape(s.shape);
     const bool both = !steady.isEmpty() && !unsteady.isEmpty();
     if (!steady.isEmpty() || unsteady.isEmpty())
@@ -161,6 +186,31 @@ void addPrediction(QwtPlot& plot, const PlotSpec& spec, const PredictionSeries& 
     }
 }
 
+void addMarker(QwtPlot& plot, const PlotMarker& m) {
+    auto* marker = new QwtPlotMarker(m.name);
+    marker->setLineStyle(m.vertical ? QwtPlotMarker::VLine : QwtPlotMarker::HLine);
+    if (m.vertical)
+        marker->setXValue(m.value);
+    else
+        marker->setYValue(m.value);
+    marker->setLinePen(solidPen(m.color, m.width, qtStyle(m.style)));
+    marker->setRenderHint(QwtPlotItem::RenderAntialiased, true);
+    marker->setItemAttribute(QwtPlotItem::Legend, !m.name.isEmpty());
+    marker->setLegendIconSize(QSize(28, 12));
+    marker->setZ(15);
+    marker->attach(&plot);
+}
+
+// The symbol (named in the legend) and its horizontal bar; an open bound ends at `edge`.
+void addInterval(QwtPlot& plot, const PlotInterval& v, double edge) {
+    const double lo = std::isfinite(v.lower) ? v.lower : std::min(v.x, edge);
+    const double hi = std::isfinite(v.upper) ? v.upper : std::max(v.x, edge);
+    addErrorBars(plot, v.name + " interval", {QwtIntervalSample(v.y, lo, hi)}, Qt::Horizontal,
+                 v.color, 26);
+    symbolCurve(plot, v.name, {QPointF(v.x, v.y)}, qwtShape(v.shape), v.color, v.symbolSize, true,
+                true, 27);
+}
+
 void addLabel(QwtPlot& plot, const QString& title, const QString& text, Qt::Alignment align,
               const QColor& colour, bool boxed) {
     QwtText t(text);
@@ -192,11 +242,31 @@ std::optional<std::pair<double, double>> dataRange(const PlotSpec& spec, bool xA
         hi = std::max(hi, v);
     };
     for (const auto& s : spec.experiments)
-        for (const auto& p : s.points) take(p.x, p.y);
+        for (const auto& p : s.points) {
+            take(p.x, p.y);
+            if (p.yHalfWidth > 0 && drawable(p.x, p.y, spec)) {
+                take(p.x, p.y - p.yHalfWidth);
+                take(p.x, p.y + p.yHalfWidth);
+            }
+        }
     for (const auto& s : spec.predictions)
         for (const auto& part : s.parts)
             for (const auto& p : part) take(p.x, p.y);
-    if (!(lo <= hi)) return std::nullopt;
+    if (!(lo <= hi)) return std::nullopt;  // markers and intervals alone do not make a range
+    const bool logarithmic = xAxis ? spec.x.logarithmic : spec.y.logarithmic;
+    auto takeValue = [&](double v) {
+        if (!std::isfinite(v) || (logarithmic && v <= 0.0)) return;
+        lo = std::min(lo, v);
+        hi = std::max(hi, v);
+    };
+    for (const auto& m : spec.markers)
+        if (m.vertical == xAxis) takeValue(m.value);
+    for (const auto& v : spec.intervals) {
+        if (xAxis)
+            for (double x : {v.x, v.lower, v.upper}) takeValue(x);
+        else
+            takeValue(v.y);
+    }
     return std::make_pair(lo, hi);
 }
 
@@ -302,6 +372,11 @@ void PlotBuilder::populate(QwtPlot& plot, const PlotSpec& spec) {
     for (const auto& s : spec.experiments)
         addExperiment(plot, spec, s, colours[colour++], skipped, simulatedLegendShown);
     for (const auto& s : spec.predictions) addPrediction(plot, spec, s, colours[colour++], skipped);
+    for (const auto& m : spec.markers) addMarker(plot, m);
+    if (!spec.intervals.empty()) {
+        const auto xr = dataRange(spec, true);
+        for (const auto& v : spec.intervals) addInterval(plot, v, xr ? xr->second : v.x);
+    }
 
     QStringList badges = spec.effectiveBadges();
     if (skipped > 0)

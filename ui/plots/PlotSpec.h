@@ -55,6 +55,9 @@ struct PlotPoint {
     bool unsteady = false;   // filled symbol (flutter / LCO observed); hollow = steady
     bool simulated = false;  // generated data, not measured: marked on the plot and badged
     std::optional<PointRun> run = std::nullopt;  // the run it was measured in; none: other records
+    // Error bar y ± yHalfWidth (the half-width of a stated interval, in the y axis' units; 0:
+    // none), drawn as a QwtPlotIntervalCurve titled "<series> interval" (no legend entry).
+    double yHalfWidth = 0.0;
 };
 
 // Measured data: drawn as symbols only.
@@ -81,14 +84,39 @@ struct PredictionSeries {
     double width = 1.5;  // px at 96 dpi, never cosmetic
 };
 
+// A straight line across the canvas at one value: vertical at x (an onset velocity) or
+// horizontal at y (the zero line). Named markers have a legend entry; unnamed ones do not.
+struct PlotMarker {
+    QString name;
+    double value = 0.0;
+    bool vertical = true;
+    LineStyle style = LineStyle::Dashed;
+    QColor color = QColor(0, 0, 0);
+    double width = 1.5;  // px at 96 dpi
+};
+
+// A value with its interval along x, drawn on a horizontal line: a symbol at (x, y) named in the
+// legend and a bar from lower to upper (e.g. a predicted onset on the zero line). A bound that
+// is not finite (an interval open above) draws the bar to the edge of the data range and the
+// legend name says so.
+struct PlotInterval {
+    QString name;
+    double x = 0.0, y = 0.0, lower = 0.0, upper = 0.0;
+    SymbolShape shape = SymbolShape::Diamond;
+    QColor color = QColor(0, 0, 0);
+    double symbolSize = 11.0;
+};
+
 struct PlotSpec {
     QString title;
     PlotAxis x;
     PlotAxis y;
     std::vector<ExperimentSeries> experiments;
     std::vector<PredictionSeries> predictions;
-    QStringList badges;             // provenance, e.g. "assumed material: Styrofoam HD-300"
-    QString emptyText = "no data";  // shown on the canvas when there is nothing to draw
+    std::vector<PlotMarker> markers;      // drawn over the predictions, under the symbols
+    std::vector<PlotInterval> intervals;  // drawn over the symbols
+    QStringList badges;                   // provenance, e.g. "assumed material: Styrofoam HD-300"
+    QString emptyText = "no data";        // shown on the canvas when there is nothing to draw
 
     bool hasSimulatedPoints() const;
     bool isEmpty() const;  // no point in any series

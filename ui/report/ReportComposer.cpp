@@ -15,10 +15,12 @@
 #include "db/StaticTestRepository.h"
 #include "db/VibrationRepository.h"
 #include "flutterlab/Version.h"
+#include "ui/analysis/ModelOptions.h"
 #include "ui/common/Provenance.h"
 #include "ui/plots/PlotKinds.h"
 #include "ui/report/Comparison.h"
 #include "ui/report/ReportSections.h"
+#include "ui/views/DampingTrend.h"
 
 #include <QCryptographicHash>
 #include <QFile>
@@ -311,6 +313,24 @@ void addSeriesCorrelation(ReportDocument& doc, Composition& k, const lab::TestSe
     reportsections::addAeroelasticSections(doc, name, corr, k.badges);
 }
 
+// A constant-root-angle series with stored time histories: its flutter margin (the modes
+// identified from the responses, the damping trend and the predicted onset), with the model of
+// the series' own model options, as the GUI's "Damping trend" tab and `flutterlab analyze
+// margin` compute it, so that the three give the same numbers.
+void addFlutterMargin(ReportDocument& doc, Composition& k, const lab::TestSeries& s, double f0) {
+    if (s.kind != lab::SeriesKind::ConstantRootAngle ||
+        !dampingTrendUnavailable(k.c, s.id).isEmpty())
+        return;
+    k.step(f0, s.name + ": flutter margin");
+    try {
+        const auto config = loadModelOptions(k.c, s.id).config();
+        const auto trend = computeMarginTrend(k.c, s.id, config);
+        reportsections::addFlutterMarginSection(doc, trend, k.badges);
+    } catch (const InputError& e) {
+        k.notes.add("Series '" + s.name + "': flutter margin not computed: " + e.what());
+    }
+}
+
 // Every series: its runs, then (a wind-tunnel series with runs) its correlation.
 void addSeries(ReportDocument& doc, Composition& k, const std::vector<lab::TestSeries>& series) {
     db::RunRepository runRepo(k.c);
@@ -331,7 +351,8 @@ void addSeries(ReportDocument& doc, Composition& k, const std::vector<lab::TestS
             continue;
         }
         const double f0 = 0.1 + 0.85 * i / series.size(), df = 0.85 / series.size();
-        addSeriesCorrelation(doc, k, s, runs, f0, df);
+        addSeriesCorrelation(doc, k, s, runs, f0, 0.9 * df);
+        addFlutterMargin(doc, k, s, f0 + 0.9 * df);
     }
     if (series.empty())
         k.notes.add("Specimen " + k.code + " has no test series: no wind-tunnel data to correlate");

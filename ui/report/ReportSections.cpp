@@ -351,3 +351,132 @@ void addCalibrationSection(ReportDocument& doc, const std::vector<lab::Calibrati
 }
 
 }  // namespace flutter::ui::reportsections
+
+namespace flutter::ui::reportsections {
+
+namespace {
+
+// "22.10 ± 0.05" of an identified value and its interval's half-width.
+QString withHalfWidth(double v, double half, int decimals) {
+    return formatNumber(v, decimals) + " ± " + formatNumber(half, decimals);
+}
+
+// F and its standard error in (rad/s)⁴, four significant digits.
+QString marginText(const TrendRun& r) {
+    if (!r.margin) return "n/a — needs both modes";
+    return QString::number(*r.margin, 'e', 3) + " ± " +
+           QString::number(r.marginSE.value_or(0), 'e', 1);
+}
+
+ReportTable modesTable(const MarginTrend& t) {
+    const QString cov = formatNumber(100 * t.coverage, 0) + "%";
+    ReportTable tab{"Identified modes: " + t.series,
+                    {"Run", "U [m/s]", "q [Pa]", "Mode", "f [Hz] (± " + cov + ")",
+                     "ζ (± " + cov + ")", "Model f [Hz]", "Model ζ", "F [(rad/s)⁴] (± SE)"},
+                    {}};
+    tab.emptyText = "No data: no run of the series was identified (see the runs left out).";
+    for (const auto& r : t.runs)
+        for (int k = 0; k < 2; ++k) {
+            const auto& m = r.modes[k];
+            const QString missing =
+                "n/a — not found" + (m.note.empty() ? QString() : ": " + q(m.note));
+            tab.rows.push_back(
+                {QString::number(r.run.number), formatNumber(r.run.velocity, 2),
+                 formatNumber(r.dynamicPressurePa, 1), kTrendModeLabel[k],
+                 m.found ? withHalfWidth(m.frequencyHz, m.frequencyHalfWidth, 3) : missing,
+                 m.found ? withHalfWidth(m.dampingRatio, m.dampingHalfWidth, 4) : missing,
+                 formatNumber(r.modelFrequencyHz[k], 3), formatNumber(r.modelDampingRatio[k], 4),
+                 marginText(r)});
+        }
+    return tab;
+}
+
+QString velocityCell(double v) { return std::isfinite(v) ? formatNumber(v, 2) : "open"; }
+
+// The data's onsets, the model's first instability and the observed onset; differences from
+// the model's first instability.
+ReportTable onsetTable(const MarginTrend& t) {
+    ReportTable tab{
+        "Flutter onset: " + t.series,
+        {"Onset", "U [m/s]", "Lower [m/s]", "Upper [m/s]", "Difference from the model [%]", "Note"},
+        {}};
+    auto diff = [&](double v) {
+        return t.modelOnsetVelocity && std::isfinite(v)
+                   ? formatNumber(100 * (v - *t.modelOnsetVelocity) / *t.modelOnsetVelocity, 1)
+                   : QString("—");
+    };
+    const std::optional<TrendOnset>* data[3] = {&t.fromMargin, &t.fromDamping[0],
+                                                &t.fromDamping[1]};
+    const char* names[3] = {"flutter margin F(q) → 0 (Zimmerman–Weissenburger)",
+                            "damping of 1B, ζ(q) → 0", "damping of 1T, ζ(q) → 0"};
+    for (int i = 0; i < 3; ++i) {
+        const QString label = QString(names[i]) + (t.predicted == i ? " — predicted onset" : "");
+        if (!*data[i]) {
+            tab.rows.push_back({label, "—", "—", "—", "—",
+                                i == 0 ? "n/a — both modes at fewer than three runs"
+                                       : "n/a — the mode at fewer than three runs"});
+            continue;
+        }
+        const TrendOnset& o = **data[i];
+        if (!o.found) {
+            tab.rows.push_back({label, "—", "—", "—", "—", "n/a — " + q(o.reason)});
+            continue;
+        }
+        tab.rows.push_back({label, velocityCell(o.velocity), velocityCell(o.lowerVelocity),
+                            velocityCell(o.upperVelocity), diff(o.velocity),
+                            o.closed ? QString() : q(o.reason)});
+    }
+    if (t.modelOnsetVelocity)
+        tab.rows.push_back({"model's first instability (" + q(t.modelOnsetKind) + ", " +
+                                formatNumber(t.modelOnsetFrequencyHz.value_or(0), 2) + " Hz)",
+                            formatNumber(*t.modelOnsetVelocity, 2), "—", "—", "—", ""});
+    else
+        tab.rows.push_back(
+            {"model's first instability", "—", "—", "—", "—", "n/a — " + q(t.modelNote)});
+    tab.rows.push_back({"observed onset (first run with flutter)",
+                        t.observedOnset ? formatNumber(*t.observedOnset, 2) : QString("—"), "—",
+                        "—", t.observedOnset ? diff(*t.observedOnset) : QString("—"),
+                        t.observedOnset ? QString() : QString("no flutter observed")});
+    return tab;
+}
+
+}  // namespace
+
+void addFlutterMarginSection(ReportDocument& doc, const MarginTrend& t, const QStringList& badges) {
+    auto& s = doc.addSection("Flutter margin: " + t.series);
+    const QString cov = formatNumber(100 * t.coverage, 0) + "%";
+    s.paragraph(
+        "Subcritical flutter prediction from the measured responses (root angle " +
+        deg(t.rootAngle) +
+        "). At each complete run below the observed onset with a stored "
+        "time history, the bending-like (1B) and torsion-like (1T) modes are identified "
+        "output-only by " +
+        methodText(t) + "; intervals at " + cov +
+        " (Student t on the "
+        "jackknife's degrees of freedom). The model beside them: the roots of the system "
+        "linearised about the steady branch, ζ = −Re s/|s| and f = |s|/2π (U-g's g equals −2ζ "
+        "only near g = 0), from the series' model options as in the GUI and `flutterlab analyze "
+        "margin`. The onset: Zimmerman–Weissenburger's flutter-margin parameter F(q) where both "
+        "modes are found at three runs or more, else each mode's damping ζ(q), fitted by weighted "
+        "least squares (quadratic in q = ½ρU², ρ = " +
+        formatNumber(t.airDensity, 3) +
+        " kg/m³) and extrapolated to zero; its interval is where the fit's " + cov +
+        " confidence band contains zero.");
+    s.table(modesTable(t)).table(onsetTable(t));
+    s.plot(dampingTrendPlot(t, badges),
+           "Damping trend: identified damping ratio with its " + cov +
+               " interval (symbols, error bars), the model's linearised roots (lines), the "
+               "predicted onset with its interval on the zero line, the model's first "
+               "instability (dashed) and the observed onset (dotted).");
+    s.plot(frequencyTrendPlot(t, badges),
+           "Frequency trend: identified natural frequency with its " + cov +
+               " interval on the model's frequency branches.");
+    if (!t.skipped.empty()) {
+        QStringList left;
+        for (const auto& x : t.skipped) left << q(x);
+        s.paragraph("Runs left out: " + left.join("; ") + ".");
+    }
+    if (!t.model.note.empty()) s.paragraph("The model's roots: " + q(t.model.note) + ".");
+}
+
+}  // namespace flutter::ui::reportsections

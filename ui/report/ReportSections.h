@@ -7,6 +7,7 @@
 #include "core/correlation/StaticStiffness.h"
 #include "core/lab/LabRecords.h"
 #include "core/structure/StructuralModel.h"
+#include "ui/plots/MarginPlots.h"
 #include "ui/report/ReportDocument.h"
 
 #include <map>
@@ -32,6 +33,13 @@ void addVibrationSection(ReportDocument& doc, const structure::StructuralModel& 
 void addAeroelasticSections(ReportDocument& doc, const QString& series,
                             const correlation::AeroelasticCorrelation& c,
                             const QStringList& badges);
+
+// "Flutter margin: <series>" (docs/modal-identification.md §8): the method, the modes identified
+// at each run beside the model's roots there (table), the onsets (the data's with their
+// intervals, the model's first instability, the observed onset; table), the damping and the
+// frequency trend (plots) and the runs left out.
+void addFlutterMarginSection(ReportDocument& doc, const MarginTrend& trend,
+                             const QStringList& badges);
 
 void addRunsSection(ReportDocument& doc, const QString& series,
                     const std::vector<lab::WindTunnelRun>& runs);

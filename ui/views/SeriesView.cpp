@@ -1,21 +1,26 @@
 #include "ui/views/SeriesView.h"
 
+#include "db/MaterialRepository.h"
 #include "db/PredictionCache.h"
 #include "db/SeriesRepository.h"
 #include "ui/analysis/AnalysisRunner.h"
+#include "ui/common/Provenance.h"
 #include "ui/data/DatabaseSession.h"
 #include "ui/data/ModelOptionsCommand.h"
 #include "ui/editors/RunLogForm.h"
 #include "ui/plots/PlotView.h"
 #include "ui/views/CorrelationPlots.h"
+#include "ui/views/DampingTrend.h"
 #include "ui/views/EntityPredictions.h"
 #include "ui/views/ModelOptionsPanel.h"
 #include "ui/views/RunsGrid.h"
 
 #include <QGroupBox>
 #include <QHBoxLayout>
+#include <QLabel>
 #include <QScrollArea>
 #include <QSplitter>
+#include <QStackedWidget>
 #include <QTabWidget>
 #include <QUndoStack>
 #include <QVBoxLayout>
@@ -25,7 +30,8 @@ namespace flutter::ui {
 SeriesView::SeriesView(DatabaseSession& session, QUndoStack& undo, AnalysisRunner& runner,
                        std::int64_t seriesId, QWidget* parent)
     : QWidget(parent), session_(session), runner_(runner), seriesId_(seriesId),
-      owner_(QString("series:%1").arg(seriesId)) {
+      owner_(QString("series:%1").arg(seriesId)), runnerGuard_(&runner),
+      trendOwner_(QString("series-margin:%1").arg(seriesId)) {
     setObjectName("SeriesView");
     auto* split = new QSplitter(this);
     auto* left = new QWidget();
@@ -57,6 +63,7 @@ SeriesView::SeriesView(DatabaseSession& session, QUndoStack& undo, AnalysisRunne
     const QString lcoTabs[4] = {tr("LCO mean deflection"), tr("LCO total tip angle"),
                                 tr("LCO deflection amplitude"), tr("LCO twist amplitude")};
     for (int k = 0; k < 4; ++k) lco_[k] = add(lcoTabs[k]);
+    buildDampingTrendTab();
     // The runs grid under the plots: the plots keep the width and two thirds of the height.
     auto* column = new QSplitter(Qt::Vertical);
     column->setObjectName("PlotsOverRuns");
@@ -128,6 +135,20 @@ void SeriesView::connectOptionsAndPredictions(QUndoStack& undo) {
                 state_ = "ready";
                 refresh();
             });
+    connect(&runner_, &AnalysisRunner::finished, this,
+            [this](const QString& owner, const Json& result, bool) {
+                if (owner != trendOwner_) return;
+                trend_ = MarginTrend::fromJson(result);
+                trendState_ = "ready";
+                showDampingTrend();
+            });
+    connect(&runner_, &AnalysisRunner::failed, this,
+            [this](const QString& owner, const QString& message) {
+                if (owner != trendOwner_) return;
+                trendState_ = "not available: " + message;
+                trend_.reset();
+                showDampingTrend();
+            });
     connect(&runner_, &AnalysisRunner::failed, this,
             [this](const QString& owner, const QString& message) {
                 if (owner != owner_) return;
@@ -137,7 +158,89 @@ void SeriesView::connectOptionsAndPredictions(QUndoStack& undo) {
             });
 }
 
-SeriesView::~SeriesView() { delete controls_.data(); }
+// The damping trend's tab: the sentence why there is none, or the two trends side by side over
+// a summary of the onsets and the runs left out.
+void SeriesView::buildDampingTrendTab() {
+    trendTab_ = new QWidget();
+    trendTab_->setObjectName("DampingTrendTab");
+    trendStack_ = new QStackedWidget();
+    trendNote_ = new QLabel();
+    trendNote_->setObjectName("DampingTrendNote");
+    trendNote_->setWordWrap(true);
+    trendNote_->setAlignment(Qt::AlignCenter);
+    trendNote_->setMargin(24);
+    trendStack_->addWidget(trendNote_);
+    auto* page = new QWidget();
+    auto* pv = new QVBoxLayout(page);
+    pv->setContentsMargins(0, 0, 0, 0);
+    auto* pair = new QSplitter(Qt::Horizontal);
+    dampingTrend_ = new PlotView(PlotSpec{});
+    frequencyTrend_ = new PlotView(PlotSpec{});
+    pair->addWidget(dampingTrend_);
+    pair->addWidget(frequencyTrend_);
+    pv->addWidget(pair, 1);
+    trendSummary_ = new QLabel();
+    trendSummary_->setObjectName("DampingTrendSummary");
+    trendSummary_->setWordWrap(true);
+    trendSummary_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    pv->addWidget(trendSummary_);
+    trendStack_->addWidget(page);
+    auto* v = new QVBoxLayout(trendTab_);
+    v->setContentsMargins(0, 0, 0, 0);
+    v->addWidget(trendStack_);
+    plots_->addTab(trendTab_, tr("Damping trend"));
+}
+
+bool SeriesView::dampingTrendShown() const { return trendStack_->currentIndex() == 1; }
+
+// On the GUI thread: whether there is a trend to show, and its request when its inputs changed.
+void SeriesView::refreshDampingTrend() {
+    auto& d = session_.database();
+    const QString why = dampingTrendUnavailable(d.connection(), seriesId_);
+    if (!why.isEmpty()) {
+        runner_.cancel(trendOwner_);
+        trend_.reset();
+        trendKey_.clear();
+        trendNote_->setText(why);
+        trendStack_->setCurrentIndex(0);
+        return;
+    }
+    trendStack_->setCurrentIndex(1);
+    auto r = seriesMarginRequest(d, seriesId_);
+    if (r.key.dump() != trendKey_) {
+        trendKey_ = r.key.dump();
+        trend_.reset();
+        trendState_ = "computing…";
+        runner_.start(trendOwner_, r.kind, r.key, std::move(r.job));  // a cache hit: at once
+    }
+    showDampingTrend();
+}
+
+void SeriesView::showDampingTrend() {
+    if (!trend_) {
+        PlotSpec pending;
+        pending.title = tr("Damping trend");
+        pending.emptyText = tr("Damping trend: %1").arg(trendState_);
+        dampingTrend_->setSpec(pending);
+        pending.title = tr("Frequency trend");
+        frequencyTrend_->setSpec(pending);
+        trendSummary_->setText({});
+        return;
+    }
+    QStringList badges;
+    if (const auto s = db::SeriesRepository(session_.database().connection()).find(seriesId_))
+        badges =
+            provenanceBadges(storedSpecimen(session_.database(), s->specimenCode),
+                             db::MaterialRepository(session_.database().connection()).library());
+    dampingTrend_->setSpec(ui::dampingTrendPlot(*trend_, badges));
+    frequencyTrend_->setSpec(ui::frequencyTrendPlot(*trend_, badges));
+    trendSummary_->setText(marginSummary(*trend_));
+}
+
+SeriesView::~SeriesView() {
+    if (runnerGuard_) runnerGuard_->cancel(trendOwner_);
+    delete controls_.data();
+}
 
 QWidget* SeriesView::detachControls() {
     controls_->setParent(nullptr);
@@ -146,8 +249,8 @@ QWidget* SeriesView::detachControls() {
 }
 
 std::vector<PlotView*> SeriesView::plotViews() const {
-    return {steadyDeflection_, steadyTwist_, vg_,     vf_,    boundary_,
-            lco_[0],           lco_[1],      lco_[2], lco_[3]};
+    return {steadyDeflection_, steadyTwist_, vg_,     vf_,           boundary_,      lco_[0],
+            lco_[1],           lco_[2],      lco_[3], dampingTrend_, frequencyTrend_};
 }
 
 void SeriesView::requestPrediction() {
@@ -182,6 +285,12 @@ void SeriesView::refresh() {
         for (int k = 0; k < 4; ++k) lco_[k]->setSpec(p.lco[k]);
     } catch (const std::exception& e) {
         form_->showGeneralError(QString::fromStdString(e.what()));
+    }
+    try {
+        refreshDampingTrend();
+    } catch (const std::exception& e) {
+        trendNote_->setText(tr("No damping trend: %1").arg(QString::fromStdString(e.what())));
+        trendStack_->setCurrentIndex(0);
     }
 }
 
