@@ -167,6 +167,8 @@ protected:
                                    "app_series_lco_deflection_amplitude",
                                    "app_series_lco_twist_amplitude"};
         for (int i = 0; i < view->plotTabs().count(); ++i) {
+            // Typed runs have no time history: the damping trend is one sentence, no plot.
+            if (view->plotTabs().widget(i) == &view->dampingTrendTab()) continue;
             view->plotTabs().setCurrentIndex(i);
             shoot(stems.value(i, QString("app_series_%1").arg(i)), {view->plotViews()[i]});
         }
@@ -191,6 +193,18 @@ protected:
             shoot("app_report_export_panel", {});
             break;
         }
+    }
+    // The demo's turbulence-driven series: the damping and frequency trends side by side.
+    void shootDampingTrend() {
+        const auto s =
+            db::SeriesRepository(conn()).find("SIMULATED W-0290 turbulence root angle 2 deg");
+        ASSERT_TRUE(s);
+        SeriesView* view = app_->openSeries(s->id);
+        ASSERT_NE(view, nullptr);
+        view->plotTabs().setCurrentWidget(&view->dampingTrendTab());
+        app_->runner().waitForIdle();
+        ASSERT_TRUE(view->hasDampingTrend());
+        shoot("app_series_damping_trend", {&view->dampingTrendPlot(), &view->frequencyTrendPlot()});
     }
 };
 
@@ -260,6 +274,7 @@ TEST_F(Screenshot, ApplicationViews) {
     ASSERT_NO_FATAL_FAILURE(shootVibrationTest("P-0290"));
     ASSERT_NO_FATAL_FAILURE(shootAirfoilLoop());
     ASSERT_NO_FATAL_FAILURE(shootNewSeries("P-0290"));
+    ASSERT_NO_FATAL_FAILURE(shootDampingTrend());
     ASSERT_NO_FATAL_FAILURE(shootDemoLcoSeries(tmp));
 }
 

@@ -2,6 +2,7 @@
 
 #include "core/common/Units.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -197,7 +198,7 @@ QString onsetText(const TrendOnset& o) {
 QString methodText(const MarginTrend& t) {
     const QString m = t.method == "ssi_cov"
                           ? QStringLiteral("SSI-cov (covariance-driven stochastic subspace "
-                                           "identification, output-only)")
+                                           "identification, Peeters & De Roeck 1999)")
                           : QString::fromStdString(t.method);
     return QString("%1, uncertainty by jackknife over %2 segments").arg(m).arg(t.segments);
 }
@@ -278,10 +279,49 @@ ExperimentSeries identified(const MarginTrend& t, int k, Value value, Half halfW
     return s;
 }
 
-PredictionSeries modelLine(const MarginTrend& t, int k, const std::vector<double>& y) {
+bool identifiedAnywhere(const MarginTrend& t, int k) {
+    for (const auto& r : t.runs)
+        if (r.modes[k].found) return true;
+    return false;
+}
+
+// The identified points of both modes: a mode found at no run has no symbols, a badge says so.
+void addIdentified(PlotSpec& spec, const MarginTrend& t, bool damping) {
+    for (int k = 0; k < 2; ++k) {
+        if (!identifiedAnywhere(t, k)) {
+            if (!t.runs.empty())
+                spec.badges << QString("%1 not identified at any run").arg(kTrendModeLabel[k]);
+            continue;
+        }
+        if (damping)
+            spec.experiments.push_back(identified(
+                t, k, [](const TrendMode& m) { return m.dampingRatio; },
+                [](const TrendMode& m) { return m.dampingHalfWidth; }));
+        else
+            spec.experiments.push_back(identified(
+                t, k, [](const TrendMode& m) { return m.frequencyHz; },
+                [](const TrendMode& m) { return m.frequencyHalfWidth; }));
+    }
+}
+
+// The model's root of mode k against velocity. When the other mode is identified and this one
+// is not (the bending-like root heavily damped by the air, ζ ≈ 0.4: no resonance in the
+// response), the axes are scaled to the data and this line may leave the canvas: a badge gives
+// its range.
+PredictionSeries modelLine(PlotSpec& spec, const MarginTrend& t, int k,
+                           const std::vector<double>& y, const QString& quantity, int decimals) {
     PredictionSeries s{modelRootName(k), {{}}, LineStyle::Solid, kModeColour[k]};
     for (size_t i = 0; i < t.model.velocity.size() && i < y.size(); ++i)
         s.parts[0].push_back({t.model.velocity[i], y[i]});
+    s.holdsAxes = identifiedAnywhere(t, k) || !identifiedAnywhere(t, 1 - k);
+    if (!s.holdsAxes && !y.empty()) {
+        const auto [lo, hi] = std::minmax_element(y.begin(), y.end());
+        spec.badges << QString("%1: %2 %3–%4 (%5 not identified; may lie off the axis)")
+                           .arg(modelRootName(k), quantity)
+                           .arg(*lo, 0, 'f', decimals)
+                           .arg(*hi, 0, 'f', decimals)
+                           .arg(kTrendModeLabel[k]);
+    }
     return s;
 }
 
@@ -325,12 +365,9 @@ PlotSpec trendBase(const MarginTrend& t, const QString& what, const QStringList&
 PlotSpec dampingTrendPlot(const MarginTrend& t, const QStringList& badges) {
     PlotSpec spec = trendBase(t, "damping trend", badges);
     spec.y = PlotAxis("Damping ratio ζ");
+    addIdentified(spec, t, true);
     for (int k = 0; k < 2; ++k)
-        spec.experiments.push_back(identified(
-            t, k, [](const TrendMode& m) { return m.dampingRatio; },
-            [](const TrendMode& m) { return m.dampingHalfWidth; }));
-    for (int k = 0; k < 2; ++k)
-        spec.predictions.push_back(modelLine(t, k, t.model.dampingRatio[k]));
+        spec.predictions.push_back(modelLine(spec, t, k, t.model.dampingRatio[k], "ζ", 2));
     addFittedDamping(spec, t);
     spec.markers.push_back({QString(), 0.0, false, LineStyle::Solid, QColor(90, 90, 90), 1.0});
     addOnsetMarkers(spec, t);
@@ -346,11 +383,9 @@ PlotSpec dampingTrendPlot(const MarginTrend& t, const QStringList& badges) {
 PlotSpec frequencyTrendPlot(const MarginTrend& t, const QStringList& badges) {
     PlotSpec spec = trendBase(t, "frequency trend", badges);
     spec.y = PlotAxis("Frequency", "Hz");
+    addIdentified(spec, t, false);
     for (int k = 0; k < 2; ++k)
-        spec.experiments.push_back(identified(
-            t, k, [](const TrendMode& m) { return m.frequencyHz; },
-            [](const TrendMode& m) { return m.frequencyHalfWidth; }));
-    for (int k = 0; k < 2; ++k) spec.predictions.push_back(modelLine(t, k, t.model.frequencyHz[k]));
+        spec.predictions.push_back(modelLine(spec, t, k, t.model.frequencyHz[k], "f", 1));
     addOnsetMarkers(spec, t);
     return spec;
 }

@@ -250,8 +250,9 @@ std::optional<std::pair<double, double>> dataRange(const PlotSpec& spec, bool xA
             }
         }
     for (const auto& s : spec.predictions)
-        for (const auto& part : s.parts)
-            for (const auto& p : part) take(p.x, p.y);
+        if (s.holdsAxes)
+            for (const auto& part : s.parts)
+                for (const auto& p : part) take(p.x, p.y);
     if (!(lo <= hi)) return std::nullopt;  // markers and intervals alone do not make a range
     const bool logarithmic = xAxis ? spec.x.logarithmic : spec.y.logarithmic;
     auto takeValue = [&](double v) {

@@ -82,6 +82,9 @@ struct PredictionSeries {
     LineStyle style = LineStyle::Solid;
     std::optional<QColor> color;
     double width = 1.5;  // px at 96 dpi, never cosmetic
+    // Whether autoscaled axes hold it; false: a reference line that may leave the canvas (a
+    // model root far from every measured point: say so in a badge).
+    bool holdsAxes = true;
 };
 
 // A straight line across the canvas at one value: vertical at x (an onset velocity) or

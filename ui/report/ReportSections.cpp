@@ -378,8 +378,7 @@ ReportTable modesTable(const MarginTrend& t) {
     for (const auto& r : t.runs)
         for (int k = 0; k < 2; ++k) {
             const auto& m = r.modes[k];
-            const QString missing =
-                "n/a — not found" + (m.note.empty() ? QString() : ": " + q(m.note));
+            const QString missing = "n/a — not found";  // why: under the table
             tab.rows.push_back(
                 {QString::number(r.run.number), formatNumber(r.run.velocity, 2),
                  formatNumber(r.dynamicPressurePa, 1), kTrendModeLabel[k],
@@ -462,7 +461,18 @@ void addFlutterMarginSection(ReportDocument& doc, const MarginTrend& t, const QS
         formatNumber(t.airDensity, 3) +
         " kg/m³) and extrapolated to zero; its interval is where the fit's " + cov +
         " confidence band contains zero.");
-    s.table(modesTable(t)).table(onsetTable(t));
+    s.table(modesTable(t));
+    QStringList notFound;
+    for (const auto& r : t.runs)
+        for (int k = 0; k < 2; ++k)
+            if (!r.modes[k].found)
+                notFound << QString("run %1, %2: %3")
+                                .arg(r.run.number)
+                                .arg(kTrendModeLabel[k])
+                                .arg(r.modes[k].note.empty() ? QString("no reason given")
+                                                             : q(r.modes[k].note));
+    if (!notFound.isEmpty()) s.paragraph("Modes not found: " + notFound.join("; ") + ".");
+    s.table(onsetTable(t));
     s.plot(dampingTrendPlot(t, badges),
            "Damping trend: identified damping ratio with its " + cov +
                " interval (symbols, error bars), the model's linearised roots (lines), the "
