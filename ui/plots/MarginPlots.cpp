@@ -233,14 +233,16 @@ QString marginSummary(const MarginTrend& t) {
 }
 
 QString identifiedName(int mode, double coverage) {
-    return QString("identified %1 (SSI-cov), %2% interval")
-        .arg(kTrendModeLabel[mode])
-        .arg(100 * coverage, 0, 'g', 3);
+    return QString("%1 identified, ±%2%").arg(kTrendModeLabel[mode]).arg(100 * coverage, 0, 'g', 3);
+}
+
+QString predictedOnsetName(double coverage) {
+    return QString("predicted onset, ±%1%").arg(100 * coverage, 0, 'g', 3);
 }
 
 QString modelRootName(int mode) {
-    return mode == 0 ? QStringLiteral("model: bending-like root")
-                     : QStringLiteral("model: torsion-like root");
+    return mode == 0 ? QStringLiteral("model, bending-like")
+                     : QStringLiteral("model, torsion-like");
 }
 
 namespace {
@@ -252,13 +254,11 @@ const QColor kObservedColour = paletteColor(2);
 // The model's first instability and the observed onset as named vertical lines.
 void addOnsetMarkers(PlotSpec& spec, const MarginTrend& t) {
     if (t.modelOnsetVelocity)
-        spec.markers.push_back({QString("model's first instability, %1 m/s (%2)")
-                                    .arg(*t.modelOnsetVelocity, 0, 'f', 2)
-                                    .arg(QString::fromStdString(t.modelOnsetKind)),
-                                *t.modelOnsetVelocity, true, LineStyle::Dashed, QColor(0, 0, 0)});
+        spec.markers.push_back({"model's first instability", *t.modelOnsetVelocity, true,
+                                LineStyle::Dashed, QColor(0, 0, 0)});
     if (t.observedOnset)
-        spec.markers.push_back({QString("observed onset, %1 m/s").arg(*t.observedOnset, 0, 'f', 2),
-                                *t.observedOnset, true, LineStyle::Dotted, kObservedColour, 2.0});
+        spec.markers.push_back(
+            {"observed onset", *t.observedOnset, true, LineStyle::Dotted, kObservedColour, 2.0});
 }
 
 // The identified points of mode k: value(mode) and halfWidth(mode) of each run where it was
@@ -288,11 +288,7 @@ bool identifiedAnywhere(const MarginTrend& t, int k) {
 // The identified points of both modes: a mode found at no run has no symbols, a badge says so.
 void addIdentified(PlotSpec& spec, const MarginTrend& t, bool damping) {
     for (int k = 0; k < 2; ++k) {
-        if (!identifiedAnywhere(t, k)) {
-            if (!t.runs.empty())
-                spec.badges << QString("%1 not identified at any run").arg(kTrendModeLabel[k]);
-            continue;
-        }
+        if (!identifiedAnywhere(t, k)) continue;  // modelLine's badge says so
         if (damping)
             spec.experiments.push_back(identified(
                 t, k, [](const TrendMode& m) { return m.dampingRatio; },
@@ -314,14 +310,16 @@ PredictionSeries modelLine(PlotSpec& spec, const MarginTrend& t, int k,
     for (size_t i = 0; i < t.model.velocity.size() && i < y.size(); ++i)
         s.parts[0].push_back({t.model.velocity[i], y[i]});
     s.holdsAxes = identifiedAnywhere(t, k) || !identifiedAnywhere(t, 1 - k);
+    if (identifiedAnywhere(t, k) || t.runs.empty()) return s;
+    QString badge = QString("%1 not identified at any run").arg(kTrendModeLabel[k]);
     if (!s.holdsAxes && !y.empty()) {
         const auto [lo, hi] = std::minmax_element(y.begin(), y.end());
-        spec.badges << QString("%1: %2 %3–%4 (%5 not identified; may lie off the axis)")
-                           .arg(modelRootName(k), quantity)
-                           .arg(*lo, 0, 'f', decimals)
-                           .arg(*hi, 0, 'f', decimals)
-                           .arg(kTrendModeLabel[k]);
+        badge += QString("; its model root %1 %2–%3 (off the axis)")
+                     .arg(quantity)
+                     .arg(*lo, 0, 'f', decimals)
+                     .arg(*hi, 0, 'f', decimals);
     }
+    spec.badges << badge;
     return s;
 }
 
@@ -334,12 +332,11 @@ void addFittedDamping(PlotSpec& spec, const MarginTrend& t) {
     double u0 = t.runs.front().run.velocity;
     for (const auto& r : t.runs) u0 = std::min(u0, r.run.velocity);
     const double u1 = std::isfinite(o->upperVelocity) ? o->upperVelocity : o->velocity;
-    PredictionSeries s{
-        QString("fitted ζ(q) of %1, extrapolated").arg(kTrendModeLabel[t.predicted - 1]),
-        {{}},
-        LineStyle::DashDot,
-        kModeColour[t.predicted - 1],
-        1.2};
+    PredictionSeries s{QString("ζ(q) fit of %1").arg(kTrendModeLabel[t.predicted - 1]),
+                       {{}},
+                       LineStyle::DashDot,
+                       kModeColour[t.predicted - 1],
+                       1.2};
     constexpr int n = 60;
     for (int i = 0; i <= n; ++i) {
         const double u = u0 + (u1 - u0) * i / n, q = 0.5 * t.airDensity * u * u;
@@ -372,11 +369,9 @@ PlotSpec dampingTrendPlot(const MarginTrend& t, const QStringList& badges) {
     spec.markers.push_back({QString(), 0.0, false, LineStyle::Solid, QColor(90, 90, 90), 1.0});
     addOnsetMarkers(spec, t);
     if (const TrendOnset* o = t.predictedOnset(); o && o->found)
-        spec.intervals.push_back({QString("predicted onset (%1), %2 %3% interval")
-                                      .arg(QString::fromStdString(o->quantity), onsetText(*o))
-                                      .arg(100 * t.coverage, 0, 'g', 3),
-                                  o->velocity, 0.0, o->lowerVelocity, o->upperVelocity,
-                                  SymbolShape::Diamond, kPredictedColour});
+        spec.intervals.push_back({predictedOnsetName(t.coverage), o->velocity, 0.0,
+                                  o->lowerVelocity, o->upperVelocity, SymbolShape::Diamond,
+                                  kPredictedColour});
     return spec;
 }
 

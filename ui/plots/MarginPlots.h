@@ -88,7 +88,9 @@ PlotSpec dampingTrendPlot(const MarginTrend& trend, const QStringList& badges = 
 PlotSpec frequencyTrendPlot(const MarginTrend& trend, const QStringList& badges = {});
 
 // Legend names, for the items' titles (tests and the report captions find them by these).
-QString identifiedName(int mode, double coverage);  // "identified 1T (SSI-cov), 95% interval"
-QString modelRootName(int mode);                    // "model: torsion-like root"
+// Short, so that the legend of a plot half a window wide takes two columns.
+QString identifiedName(int mode, double coverage);  // "1T identified, ±95%"
+QString modelRootName(int mode);                    // "model, torsion-like"
+QString predictedOnsetName(double coverage);        // "predicted onset, ±95%"
 
 }  // namespace flutter::ui

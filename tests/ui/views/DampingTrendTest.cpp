@@ -157,11 +157,7 @@ TEST_F(DampingTrendDemo, OnsetsAreMarkedAndNamedInTheLegend) {
     const auto* p = margin_->predicted();
     ASSERT_NE(p, nullptr);
     EXPECT_EQ(p->quantity, "damping of 1T");
-    const QString name = QString("predicted onset (damping of 1T), %1 95% interval")
-                             .arg(QString("%1 m/s [%2, %3]")
-                                      .arg(p->velocity, 0, 'f', 2)
-                                      .arg(p->lowerVelocity, 0, 'f', 2)
-                                      .arg(p->upperVelocity, 0, 'f', 2));
+    const QString name = predictedOnsetName(0.95);
     const auto* sym = curve(*plot, name);
     ASSERT_NE(sym, nullptr) << name.toStdString();
     ASSERT_EQ(sym->dataSize(), 1u);
@@ -355,7 +351,7 @@ TEST_F(DampingTrendView, TurbulenceSeriesShowsTheTrendsComputedInTheBackground) 
     ASSERT_EQ(spec.experiments.size(), 1u);  // 1B is found at no run: no symbols, a badge
     EXPECT_EQ(spec.experiments[0].name, identifiedName(1, 0.95));
     EXPECT_EQ(spec.experiments[0].points.size(), 5u);  // 1T at every run
-    EXPECT_TRUE(spec.badges.contains("1B not identified at any run"));
+    EXPECT_TRUE(spec.badges.join("\n").contains("1B not identified at any run"));
     EXPECT_FALSE(view->frequencyTrendPlot().spec().isEmpty());
     EXPECT_TRUE(
         view->dampingTrendSummary().text().startsWith("Predicted onset from the damping of 1T"));
