@@ -311,13 +311,14 @@ PredictionSeries modelLine(PlotSpec& spec, const MarginTrend& t, int k,
         s.parts[0].push_back({t.model.velocity[i], y[i]});
     s.holdsAxes = identifiedAnywhere(t, k) || !identifiedAnywhere(t, 1 - k);
     if (identifiedAnywhere(t, k) || t.runs.empty()) return s;
-    QString badge = QString("%1 not identified at any run").arg(kTrendModeLabel[k]);
+    QString badge = QString("%1 not identified").arg(kTrendModeLabel[k]);
     if (!s.holdsAxes && !y.empty()) {
         const auto [lo, hi] = std::minmax_element(y.begin(), y.end());
-        badge += QString("; its model root %1 %2–%3 (off the axis)")
+        badge += QString("; model %1 %2–%3%4")  // the line may leave the canvas
                      .arg(quantity)
                      .arg(*lo, 0, 'f', decimals)
-                     .arg(*hi, 0, 'f', decimals);
+                     .arg(*hi, 0, 'f', decimals)
+                     .arg(quantity == "f" ? " Hz" : "");
     }
     spec.badges << badge;
     return s;
@@ -349,7 +350,7 @@ void addFittedDamping(PlotSpec& spec, const MarginTrend& t) {
 
 PlotSpec trendBase(const MarginTrend& t, const QString& what, const QStringList& badges) {
     PlotSpec spec;
-    spec.title = t.series + ": " + what;
+    spec.title = what;  // short: the series is the view's tab and the report's section
     spec.x = PlotAxis("Velocity", "m/s");
     spec.badges = badges;
     if (t.runs.empty())
@@ -360,7 +361,7 @@ PlotSpec trendBase(const MarginTrend& t, const QString& what, const QStringList&
 }  // namespace
 
 PlotSpec dampingTrendPlot(const MarginTrend& t, const QStringList& badges) {
-    PlotSpec spec = trendBase(t, "damping trend", badges);
+    PlotSpec spec = trendBase(t, "Damping trend", badges);
     spec.y = PlotAxis("Damping ratio ζ");
     addIdentified(spec, t, true);
     for (int k = 0; k < 2; ++k)
@@ -376,7 +377,7 @@ PlotSpec dampingTrendPlot(const MarginTrend& t, const QStringList& badges) {
 }
 
 PlotSpec frequencyTrendPlot(const MarginTrend& t, const QStringList& badges) {
-    PlotSpec spec = trendBase(t, "frequency trend", badges);
+    PlotSpec spec = trendBase(t, "Frequency trend", badges);
     spec.y = PlotAxis("Frequency", "Hz");
     addIdentified(spec, t, false);
     for (int k = 0; k < 2; ++k)

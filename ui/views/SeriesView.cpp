@@ -232,13 +232,8 @@ void SeriesView::showDampingTrend() {
         badges =
             provenanceBadges(storedSpecimen(session_.database(), s->specimenCode),
                              db::MaterialRepository(session_.database().connection()).library());
-    // Short titles: the series' name is the view's tab (a plot is half the view wide).
-    PlotSpec damping = ui::dampingTrendPlot(*trend_, badges);
-    PlotSpec frequency = ui::frequencyTrendPlot(*trend_, badges);
-    damping.title = tr("Damping trend");
-    frequency.title = tr("Frequency trend");
-    dampingTrend_->setSpec(damping);
-    frequencyTrend_->setSpec(frequency);
+    dampingTrend_->setSpec(ui::dampingTrendPlot(*trend_, badges));
+    frequencyTrend_->setSpec(ui::frequencyTrendPlot(*trend_, badges));
     trendSummary_->setText(marginSummary(*trend_));
 }
 

@@ -307,8 +307,8 @@ TEST_F(DampingTrendDemo, ReportHasTheFlutterMarginSectionTablesAndPlots) {
         }
     }
     EXPECT_TRUE(predicted && model);
-    EXPECT_TRUE(plots[0]->spec.title.endsWith("damping trend"));
-    EXPECT_TRUE(plots[1]->spec.title.endsWith("frequency trend"));
+    EXPECT_EQ(plots[0]->spec.title, "Damping trend");
+    EXPECT_EQ(plots[1]->spec.title, "Frequency trend");
 
     QTemporaryDir out;
     QString error;
@@ -319,9 +319,9 @@ TEST_F(DampingTrendDemo, ReportHasTheFlutterMarginSectionTablesAndPlots) {
     const QString text = test::runTool("pdftotext", {"-raw", files.value(0), "-"}).out;
     EXPECT_TRUE(text.contains("Flutter margin: " + QString::fromStdString(kTurbulence)));
     EXPECT_TRUE(text.contains("Identified modes: " + QString::fromStdString(kTurbulence)));
-    EXPECT_TRUE(text.contains("damping trend"));  // the plot's title, drawn in the PDF
-    EXPECT_TRUE(text.contains("frequency trend"));
-    EXPECT_TRUE(text.contains("Velocity [m/s]"));  // its axis
+    EXPECT_TRUE(text.contains("Frequency trend\n"));    // the plot's title, drawn in the PDF
+    EXPECT_TRUE(text.contains("1T identified, ±95%"));  // its legend
+    EXPECT_TRUE(text.contains("Velocity [m/s]"));       // its axis
     EXPECT_TRUE(text.contains(formatNumber(p->velocity, 2)));
 }
 
@@ -351,7 +351,7 @@ TEST_F(DampingTrendView, TurbulenceSeriesShowsTheTrendsComputedInTheBackground) 
     ASSERT_EQ(spec.experiments.size(), 1u);  // 1B is found at no run: no symbols, a badge
     EXPECT_EQ(spec.experiments[0].name, identifiedName(1, 0.95));
     EXPECT_EQ(spec.experiments[0].points.size(), 5u);  // 1T at every run
-    EXPECT_TRUE(spec.badges.join("\n").contains("1B not identified at any run"));
+    EXPECT_TRUE(spec.badges.join("\n").contains("1B not identified"));
     EXPECT_FALSE(view->frequencyTrendPlot().spec().isEmpty());
     EXPECT_TRUE(
         view->dampingTrendSummary().text().startsWith("Predicted onset from the damping of 1T"));
