@@ -24,10 +24,15 @@ inline constexpr const char* kDemoCampaignSpecimen = "W-0290";
 inline constexpr const char* kDemoWriteTime = "2026-01-01T00:00:00.000Z";
 SeriesRigOptions demoCampaignSeries();
 // The demo campaign's couple tests: the test that decides K22^C is repeated, as a lab repeats
-// the measurement a prediction hangs on. The limit-cycle amplitude just above the onset moves by
-// about −6% per +1% of K22^C (docs/calibration.md §9), and one couple test leaves K22^C a
-// standard error of 3.4%; four bring it to 1.9%.
-inline constexpr int kDemoCoupleTests = 4;
+// the measurement a prediction hangs on. Each test twists the tip to about 13 deg, past the
+// largest twist of the limit cycles it must predict (mean + amplitude: 10.4 deg at 35.5 m/s,
+// 11.8 deg at 36), and no farther: the 2-mode model's K22^C is the equivalent of the rig's
+// 5-mode law over the range fitted, 1.5% lower for a range to 15 deg, 4.5% to 17 deg. The
+// limit-cycle amplitude at 36 m/s moves by about −7.5% per +1% of K22^C (docs/calibration.md
+// §9): 15% needs K22^C within 2%, i.e. 2.5 standard errors of at most 0.8%. n couple tests leave
+// an SE of about 3.9%/√n (over five seeds of the ruler noise 1.9–2.2% with 4 tests, 0.9% with
+// 20, 0.7% with 30): 24 tests, 0.8%.
+inline constexpr int kDemoCoupleTests = 24;
 // The demo's turbulence-driven series of the same specimen (docs/modal-identification.md,
 // "Demo"): runs below the campaign's flutter onset at its root angle, each a record of the wing
 // shaken by a band-limited random gust, for the damping trend and the flutter margin.

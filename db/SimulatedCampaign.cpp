@@ -320,16 +320,23 @@ RigComparison compareWithRig(Connection& c, std::int64_t seriesId,
     return k;
 }
 
+SimulatedStatic simulateCampaignStatics(Connection& c, const std::string& code, int coupleTests,
+                                        unsigned seed) {
+    if (coupleTests < 1 || coupleTests > kMaxCoupleTests)
+        throw InputError("couple tests", std::to_string(coupleTests),
+                         "must lie in 1.." + std::to_string(kMaxCoupleTests));
+    SimulatedStatic s = simulateStaticTests(c, code, seed);
+    s.testIds = {s.forceTestId, s.momentTestId};
+    for (int i = 2; i <= coupleTests; ++i)
+        s.testIds.push_back(simulateCoupleTest(c, code, seed + 7u * static_cast<unsigned>(i), i));
+    return s;
+}
+
 SimulatedCampaign simulateCampaign(Connection& c, const std::string& code,
                                    const SeriesRigOptions& series, int coupleTests) {
-    if (coupleTests < 1 || coupleTests > 10)
-        throw InputError("couple tests", std::to_string(coupleTests), "must lie in 1..10");
     SimulatedCampaign k;
-    k.statics = simulateStaticTests(c, code);
-    std::vector<std::int64_t> ids{k.statics.forceTestId, k.statics.momentTestId};
-    for (int i = 2; i <= coupleTests; ++i)
-        ids.push_back(simulateCoupleTest(c, code, 1 + 7u * static_cast<unsigned>(i), i));
-    k.statics.testIds = ids;
+    k.statics = simulateCampaignStatics(c, code, coupleTests);
+    const std::vector<std::int64_t>& ids = k.statics.testIds;
     k.calibration = calibrateFromStaticTests(c, code, ids, "simulated rig", "2026-01-01");
     k.k22c = fitCubicTorsion(c, code, ids, k.calibration.points.points, series.modes);
     k.vibrationTestId = simulateVibration(c, code);

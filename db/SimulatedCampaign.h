@@ -55,6 +55,12 @@ SimulatedStatic simulateStaticTests(Connection& c, const std::string& code, unsi
 // as a lab repeats the test that decides K22^C); stored, its id returned.
 std::int64_t simulateCoupleTest(Connection& c, const std::string& code, unsigned seed, int number,
                                 double coupleTwistDeg = kRigCoupleTwistDeg);
+// A campaign's static tests: simulateStaticTests (seed, number 1) and coupleTests − 1 repeats of
+// its couple test (seeds seed + 7 i, numbers i = 2..coupleTests), every id in testIds. Seeds
+// 1..7 give disjoint sets of noise seeds; the demo's is seed 1.
+inline constexpr int kMaxCoupleTests = 40;
+SimulatedStatic simulateCampaignStatics(Connection& c, const std::string& code, int coupleTests,
+                                        unsigned seed = 1);
 
 std::int64_t simulateVibration(Connection& c, const std::string& code,
                                double relativeScatter = 0.01, unsigned seed = 2);
@@ -104,7 +110,8 @@ struct SimulatedCampaign {
     std::int64_t vibrationTestId = 0;
     SimulatedSeries series;
 };
-// Static tests -> calibration and K22^C fit from both in the series' Ritz basis (series.modes:
+// Static tests (simulateCampaignStatics, seed 1) -> calibration and K22^C fit from all of them in
+// the series' Ritz basis (series.modes:
 // the value the series' predictions use belongs to their model; stored with the specimen when
 // the fit converged) -> vibration test -> series.
 SimulatedCampaign simulateCampaign(Connection& c, const std::string& code,

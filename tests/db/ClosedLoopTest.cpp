@@ -199,17 +199,16 @@ TEST(ClosedLoopFit, ScatterOverSeedsIsWhatItsStandardErrorSays) {
 
 // The fit of K22^C to the campaign's static tests (a force test and kDemoCoupleTests couple
 // tests), in the series' 2-mode basis, recovers the rig's "true" K22^C of that basis within 2.5
-// standard errors (the demo's ruler noise draws +1.0 SE), with an SE of at most 2.5% (one couple
-// test, twisting the tip to about 14 deg where the rig's K22^C doubles the torsional stiffness,
-// leaves 3.4%; four, 3.4%/√4 and a little from the force test: 1.9%), and is stored with the
-// specimen and its modes.
+// standard errors (the demo's ruler noise draws −0.8 SE), with an SE of at most 0.85% (n couple
+// tests, each twisting the tip to about 13 deg, leave about 3.9%/√n: 0.8% with 24), and is
+// stored with the specimen and its modes.
 TEST_F(ClosedLoop, FittedK22cRecoversTheRigsAndIsStoredWithTheSpecimen) {
     const double truth = rigCubicTorsion(c_, kDemoCampaignSpecimen, 2);
     const auto rec = SpecimenRepository(c_).cubicTorsionRecord(kDemoCampaignSpecimen);
     ASSERT_TRUE(rec);
     EXPECT_LT(std::abs(rec->value - truth), 2.5 * rec->standardError)
         << rec->value << " +- " << rec->standardError << " against " << truth;
-    EXPECT_LT(rec->standardError, 0.025 * truth);
+    EXPECT_LT(rec->standardError, 0.0085 * truth);
     EXPECT_EQ(rec->staticTests.size(), 1u + kDemoCoupleTests);
     EXPECT_EQ(rec->modes, 2);
     EXPECT_EQ(SpecimenRepository(c_).find(kDemoCampaignSpecimen)->cubicTorsionStiffness,
@@ -272,15 +271,14 @@ TEST_F(ClosedLoop, RigRecordsAreSettledAndTheirFiguresIndependentlyRecovered) {
 
 // The predictions with the series' model options (cubic stiffening with the fitted K22^C, 3
 // harmonics by AFT) against the rig: the onset lies between the rig's last steady and first
-// oscillating run; at both oscillating speeds the frequency within 5% (+0.6%, +1.8%) and at the
+// oscillating run; at both oscillating speeds the frequency within 5% (−0.3%, −0.9%) and at the
 // rig's amplitudes within 3%, the speed of the predicted cycle of the rig's amplitude within 2%;
-// the tip-twist amplitude at 35.5 m/s within 15% (-11%). At 36 m/s the amplitude is -15.1%,
-// just outside 15%: the amplitude at a given speed is ill-conditioned in K22^C (about -6% per
-// +1% at 35.5 m/s, -8% at 36; docs/calibration.md §9) and the fit is +1.9% off (+1.0 SE), while
-// the rig's own K22^C of the 2-mode basis (a perfect calibration) gives both amplitudes within
-// 1.5% and both frequencies within 0.2%: the balance is right, the calibration's noise is what
-// is left. (With the thesis' one harmonic the 36 m/s cycle is 17% short even with the rig's
-// K22^C.)
+// the tip-twist amplitude at both speeds within 15% (+5.1%, +7.4%: the amplitude is
+// ill-conditioned in K22^C, about −6% per +1% at 35.5 m/s and −7.5% at 36, and the fit is 0.7%
+// low, −0.8 SE; docs/calibration.md §9). The rig's own K22^C of the 2-mode basis (a perfect
+// calibration) gives both amplitudes within 2% and both frequencies within 0.5%: the balance is
+// right, the calibration's noise is what is left. (With the thesis' one harmonic the 36 m/s
+// cycle is 17% short even with the rig's K22^C.)
 TEST_F(ClosedLoop, PredictionsWithTheFittedK22cMeetTheRigsRuns) {
     const auto s = series();
     const auto rec = SpecimenRepository(c_).cubicTorsionRecord(kDemoCampaignSpecimen);
@@ -317,11 +315,10 @@ TEST_F(ClosedLoop, PredictionsWithTheFittedK22cMeetTheRigsRuns) {
             EXPECT_NEAR(*r.frequencyHz, r.rigFrequencyHz, 0.05 * r.rigFrequencyHz);
         }
     }
-    EXPECT_NEAR(*p.runs[0].twistAmplitudeRad, p.runs[0].rigTwistAmplitudeRad,
-                0.15 * p.runs[0].rigTwistAmplitudeRad);
-    // 36 m/s: the calibration's part (see above); held to where it is, not to the 15%.
-    EXPECT_NEAR(*p.runs[1].twistAmplitudeRad, p.runs[1].rigTwistAmplitudeRad,
-                0.17 * p.runs[1].rigTwistAmplitudeRad);
+    for (const auto& r : p.runs) {
+        SCOPED_TRACE("fitted K22^C, run at " + std::to_string(r.velocity) + " m/s");
+        EXPECT_NEAR(*r.twistAmplitudeRad, r.rigTwistAmplitudeRad, 0.15 * r.rigTwistAmplitudeRad);
+    }
     // A perfect calibration: both amplitudes within 2%, both frequencies within 0.5%.
     const RigPrediction& t = k.rigModel;
     EXPECT_EQ(t.cubicTorsion, rigCubicTorsion(c_, kDemoCampaignSpecimen, 2));
@@ -336,9 +333,9 @@ TEST_F(ClosedLoop, PredictionsWithTheFittedK22cMeetTheRigsRuns) {
 }
 
 // The closed loop run backwards at 35.5 m/s: the K22^C at which the predicted amplitude (the
-// series' 3 harmonics by AFT) equals the rig's (bisection; the amplitude falls as K22^C rises)
-// is the rig's 2-mode K22^C within 0.5%, a quarter of the fit's SE: the line is right, and the
-// amplitude's sensitivity to K22^C (-6% per +1%) is what the fit's noise costs.
+// series' 3 harmonics by AFT) equals the rig's (bisection over the fit ± 4 SE; the amplitude
+// falls as K22^C rises) is the rig's 2-mode K22^C within 0.5%: the line is right, and the
+// amplitude's sensitivity to K22^C (−6% per +1%) is what the fit's noise costs.
 TEST_F(ClosedLoop, TheRigsAmplitudeImpliesTheRigsK22c) {
     const auto s = series();
     const auto rec = *SpecimenRepository(c_).cubicTorsionRecord(kDemoCampaignSpecimen);
@@ -349,7 +346,7 @@ TEST_F(ClosedLoop, TheRigsAmplitudeImpliesTheRigsK22c) {
         EXPECT_EQ(r.velocity, 35.5);
         return r.twistAmplitudeRad.value_or(0) - r.rigTwistAmplitudeRad;
     };
-    double lo = rec.value - 3 * rec.standardError, hi = rec.value;
+    double lo = rec.value - 4 * rec.standardError, hi = rec.value + 4 * rec.standardError;
     ASSERT_GT(excessAt355(lo), 0);
     ASSERT_LT(excessAt355(hi), 0);
     for (int i = 0; i < 10; ++i) {
@@ -418,4 +415,82 @@ TEST_F(ClosedLoop, BoundaryOnsetsAndLinesConvergeWithTheFittedK22c) {
             for (const auto& pt : l.points) EXPECT_TRUE(pt.status.converged);
         }
     }
+}
+
+// The fix holds for other draws of the ruler noise, not only the demo's: five more campaigns'
+// static tests (the demo's plan, seeds 2..6: disjoint noise) each give a 2-mode K22^C within 3 of
+// its standard errors of the rig's and an SE of at most 0.9%, and with each the predicted cycle at
+// the rig's oscillating speeds meets the rig's amplitude within 15% and frequency within 5%, with
+// the onset between the rig's last steady and first oscillating run. (Over these seeds the fits
+// lie within 1.2% of the rig's, the amplitudes at 36 m/s within 9.4%. With four couple tests, an
+// SE of 2%, one draw in five missed 15% by far: K22^C −1.8%, amplitude at 36 m/s +22%.)
+TEST_F(ClosedLoop, FittedK22cMeetsTheRigForOtherSeedsOfTheRulerNoise) {
+    const auto s = series();
+    const std::string code = kDemoCampaignSpecimen;
+    const double truth = rigCubicTorsion(c_, code, 2);
+    for (unsigned seed = 2; seed <= 6; ++seed) {
+        SCOPED_TRACE("seed " + std::to_string(seed));
+        dbtest::TempFile file("closed-loop-seed-" + std::to_string(seed));
+        Database db(file.path);
+        Connection& c = db.connection();
+        for (const auto& m : laminate::MaterialLibrary::bundled().plies)
+            MaterialRepository(c).insert(m);
+        for (const auto& m : laminate::MaterialLibrary::bundled().isotropic)
+            MaterialRepository(c).insert(m);
+        for (const auto& sp : structure::bundledSpecimens()) SpecimenRepository(c).insert(sp);
+        const auto st = simulateCampaignStatics(c, code, kDemoCoupleTests, seed);
+        const auto lin = linearModel(c, code, 2);
+        const auto f = calibration::correlateStiffness(
+            lin, calibration::toStaticReadings(StaticTestRepository(c).forSpecimen(code), lin.chord)
+                     .points);
+        ASSERT_TRUE(f.status.converged) << f.status.reason;
+        EXPECT_EQ(st.testIds.size(), 1u + kDemoCoupleTests);
+        EXPECT_LT(std::abs(f.cubicTorsion - truth), 3 * f.cubicTorsionSE) << f.cubicTorsion;
+        EXPECT_LT(f.cubicTorsionSE, 0.009 * truth);
+        auto cfg = configOf(s);
+        cfg.cubicTorsion = f.cubicTorsion;
+        const RigComparison k = compareWithRig(c_, s.id, cfg, {}, hbOf(s));
+        ASSERT_TRUE(k.predicted.onset);
+        EXPECT_GT(k.predicted.onset->velocity, k.lastSteadyVelocity);
+        EXPECT_LT(k.predicted.onset->velocity, k.firstOscillatingVelocity);
+        ASSERT_EQ(k.predicted.runs.size(), 2u);
+        for (const auto& r : k.predicted.runs) {
+            SCOPED_TRACE("run at " + std::to_string(r.velocity) + " m/s");
+            ASSERT_TRUE(r.frequencyHz && r.twistAmplitudeRad);
+            EXPECT_NEAR(*r.frequencyHz, r.rigFrequencyHz, 0.05 * r.rigFrequencyHz);
+            EXPECT_NEAR(*r.twistAmplitudeRad, r.rigTwistAmplitudeRad,
+                        0.15 * r.rigTwistAmplitudeRad);
+        }
+    }
+}
+
+// The rig's records no longer drift: the rig's own time marching (its 2-mode K22^C, started as
+// its runs) settled twice as long (8 s instead of 4) gives each oscillating run's frequency
+// within 0.3% and tip-twist amplitude within 1.5% of the stored record's (the bounds of the
+// halves' comparison above), so neither figure is still moving after the rig's settling.
+TEST_F(ClosedLoop, RigRecordsDoNotDriftWhenSettledTwiceAsLong) {
+    const auto s = series();
+    auto cfg = configOf(s);
+    cfg.cubicTorsion = rigCubicTorsion(c_, kDemoCampaignSpecimen, cfg.modes);
+    cfg.gaussPoints = demoCampaignSeries().gaussPoints;
+    const auto model = std::make_shared<aeroelastic::AeroelasticModel>(
+        *SpecimenRepository(c_).find(kDemoCampaignSpecimen), MaterialRepository(c_).library(), cfg);
+    calibration::AeroelasticResponseOptions ao;
+    ao.settleS = 2 * demoCampaignSeries().settleS;
+    ao.march.stepsPerSecond = demoCampaignSeries().stepsPerSecond;
+    const auto response = calibration::aeroelasticResponse(model, ao);
+    int oscillating = 0;
+    for (const auto& r : RunRepository(c_).forSeries(s.id)) {
+        if (!r.flutterObserved) continue;
+        ++oscillating;
+        SCOPED_TRACE("run at " + std::to_string(r.velocity) + " m/s");
+        ASSERT_TRUE(r.frequency && r.tipTwistAmplitude);
+        const double fs = 2000;
+        const auto m = response(r.velocity, r.rootAngle, demoCampaignSeries().durationS, fs);
+        ASSERT_TRUE(m.converged) << m.message;
+        const Sine w = fitSine(m.tipTwistRad, fs);
+        EXPECT_NEAR(w.frequencyHz, *r.frequency, 0.003 * *r.frequency);
+        EXPECT_NEAR(w.amplitude, *r.tipTwistAmplitude, 0.015 * *r.tipTwistAmplitude);
+    }
+    EXPECT_EQ(oscillating, 2);
 }
