@@ -30,7 +30,7 @@ SeriesRigOptions demoCampaignSeries();
 // 5-mode law over the range fitted, 1.5% lower for a range to 15 deg, 4.5% to 17 deg. The
 // limit-cycle amplitude at 36 m/s moves by about −7.5% per +1% of K22^C (docs/calibration.md
 // §9): 15% needs K22^C within 2%, i.e. 2.5 standard errors of at most 0.8%. n couple tests leave
-// an SE of about 3.9%/√n (over five seeds of the ruler noise 1.9–2.2% with 4 tests, 0.9% with
+// an SE of about 3.9%/√n (over five seeds of the ruler noise 1.9–2.3% with 4 tests, 0.9% with
 // 20, 0.7% with 30): 24 tests, 0.8%.
 inline constexpr int kDemoCoupleTests = 24;
 // The demo's turbulence-driven series of the same specimen (docs/modal-identification.md,
