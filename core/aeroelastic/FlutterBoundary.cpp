@@ -1,5 +1,6 @@
 #include "core/aeroelastic/FlutterBoundary.h"
 
+#include "core/aeroelastic/FirstInstability.h"
 #include "core/aeroelastic/SteadyDeflection.h"
 #include "core/aeroelastic/SteadyStability.h"
 #include "core/common/Error.h"
@@ -7,6 +8,7 @@
 
 #include <cmath>
 #include <optional>
+#include <string>
 
 namespace flutter::aeroelastic {
 
@@ -19,6 +21,7 @@ void FlutterBoundaryOptions::validate() const {
     if (!(maxStep >= minStep))
         throw InputError("max_step", InputError::str(maxStep), "must be >= min_step");
     requirePositive("max_relative_velocity_change", maxRelativeVelocityChange);
+    requirePositive("max_restart_velocity_change", maxRestartVelocityChange);
     newton.validate();
     ug.validate();
 }
@@ -38,33 +41,80 @@ FlutterBoundaryPoint boundaryPoint(const LcoPoint& p) {
 }
 
 // The physical steady branch at (U, θ_R): the one connected to the wing at rest, reached by
-// continuation in velocity from 0.1 U at this root angle (20 steps). Where flutter lies above
-// divergence and K22^C stiffens the torsion, the zero-root-angle state is past the pitchfork
-// and a step in θ_R from it may land on either stiffened branch; only the one connected to
-// rest is what a tunnel run at this root angle sees. Empty when the continuation fails.
-Eigen::VectorXd steadyFromRest(const AeroelasticModel& m, double U, double theta) {
-    std::vector<double> vs;
-    for (int i = 1; i <= 20; ++i) vs.push_back(U * (0.1 + 0.9 * i / 20.0));
-    const auto line = steadyOverVelocity(m, theta, vs);
-    for (const auto& p : line)
-        if (!p.status.converged) return {};
+// continuation in velocity from 0.1 U at this root angle (steps of U/20, halved to U/2560 where
+// Newton fails, the tip twist moves by more than 1° in a step or changes sign). Where flutter
+// lies above divergence and K22^C stiffens the torsion, the zero-root-angle state is past the
+// pitchfork and a step in θ_R from it may land on either stiffened branch; only the one
+// connected to rest is what a tunnel run at this root angle sees. Close to θ_R = 0 past
+// divergence the branch bends sharply (the small root angle is all that chooses its sign), hence
+// the step control. Empty q, with `why` saying where and how the branch was lost, when it fails.
+struct RestBranch {
+    Eigen::VectorXd q;
+    std::string why;
+};
+RestBranch steadyFromRest(const AeroelasticModel& m, double U, double theta) {
+    const double maxStep = 0.045 * U, minStep = U / 2560;
+    double u = 0.1 * U, h = maxStep;
+    SteadyPoint p = solveSteady(m, u, theta);
+    if (!p.status.converged)
+        return {{}, "no steady state at " + InputError::str(u) + " m/s: " + p.status.reason};
+    const double lowSpeedTwist = p.tipTwist;
+    while (u < U) {
+        const double next = std::min(U, u + h);
+        const SteadyPoint t = solveSteady(m, next, theta, p.q);
+        // The branch connected to rest keeps the sign its root angle gives it: a step that
+        // changes it (or moves the twist by more than 1°) has jumped to another steady state.
+        const bool sameSign = t.tipTwist * lowSpeedTwist >= 0;
+        const bool smooth = std::abs(t.tipTwist - p.tipTwist) <= units::degToRad(1.0);
+        if (t.status.converged && sameSign && (smooth || h <= minStep)) {
+            p = t;
+            u = next;
+            h = std::min(maxStep, 2 * h);
+        } else if (h > minStep) {
+            h = std::max(minStep, h / 2);
+        } else {
+            return {{},
+                    "the steady branch connected to rest ends at " + InputError::str(u) +
+                        " m/s (tip twist " + InputError::str(units::radToDeg(p.tipTwist)) +
+                        " deg; the next " + InputError::str(minStep) + " m/s step: " +
+                        (t.status.converged ? "lands on the opposite-sign steady state"
+                                            : t.status.reason) +
+                        ")"};
+        }
+    }
     // Past a pitchfork the continuation can jump to the other stiffened branch when θ_R is tiny:
     // the branch connected to rest keeps the sign of the tip twist it has at low speed.
-    if (line.front().tipTwist * line.back().tipTwist < 0) return {};
-    return line.back().q;
+    if (lowSpeedTwist * p.tipTwist < 0)
+        return {{},
+                "the continuation from rest crossed to the opposite-sign branch (tip twist " +
+                    InputError::str(units::radToDeg(lowSpeedTwist)) + " deg at " +
+                    InputError::str(0.1 * U) + " m/s, " +
+                    InputError::str(units::radToDeg(p.tipTwist)) + " deg at " + InputError::str(U) +
+                    " m/s)"};
+    return {p.q, ""};
 }
 
 // Whether an HB state's mean is on the physical steady branch: its mean tip twist within 1° or
 // 25 % of the branch's (the mean of a 0.05° cycle differs from the steady state by far less).
-// The physical mean is continued from `phys` (updated) when given, else found from rest.
-bool onPhysicalBranch(const AeroelasticModel& m, const HarmonicState& s, Eigen::VectorXd& phys) {
+// The physical mean is continued from `phys` (updated) when given, else found from rest; `why`
+// (when given) says why no branch connected to rest was found.
+bool onPhysicalBranch(const AeroelasticModel& m, const HarmonicState& s, Eigen::VectorXd& phys,
+                      std::string* why = nullptr) {
     SteadyPoint sp;
     if (phys.size() == m.size()) sp = solveSteady(m, s.velocity, s.rootAngle, phys);
     if (!sp.status.converged) {
-        const Eigen::VectorXd q = steadyFromRest(m, s.velocity, s.rootAngle);
-        if (q.size() != m.size()) return false;  // no steady branch connected to rest at this speed
-        sp = solveSteady(m, s.velocity, s.rootAngle, q);
-        if (!sp.status.converged) return false;
+        const RestBranch rest = steadyFromRest(m, s.velocity, s.rootAngle);
+        if (rest.q.size() != m.size()) {  // no steady branch connected to rest at this speed
+            phys.resize(0);
+            if (why) *why = rest.why;
+            return false;
+        }
+        sp = solveSteady(m, s.velocity, s.rootAngle, rest.q);
+        if (!sp.status.converged) {
+            phys.resize(0);
+            if (why) *why = "the steady solve from the continued state: " + sp.status.reason;
+            return false;
+        }
     }
     phys = sp.q;
     const double twist = m.tipTwistShape().dot(s.q.mean), branch = m.tipTwistShape().dot(sp.q);
@@ -94,8 +144,9 @@ private:
         iters_ += p.status.iterations;
         return p;
     }
-    LcoPoint coldStart(double th1);
-    LcoPoint onsetStart(double th1, LcoPoint cold);
+    bool acceptable(LcoPoint& p, Eigen::VectorXd& phys) const;
+    LcoPoint coldStart(double th1, Eigen::VectorXd& phys);
+    LcoPoint onsetStart(double th1, LcoPoint cold, Eigen::VectorXd& phys);
     LcoPoint trialStep(double next, Eigen::VectorXd& physTrial);
     bool restart(double next, double target);
     void stopAt(const LcoPoint& trial);
@@ -130,21 +181,40 @@ bool BoundaryContinuation::start() {
     return true;
 }
 
+// A cold start is taken when it converged, its cycle is torsion-like (the continued branch is
+// the torsional one: a bending-like cycle found from an onset is that onset's own branch), its
+// mean is on the steady branch connected to rest (its physical mean returned in `phys`) and it
+// is not on the far low-frequency branch.
+bool BoundaryContinuation::acceptable(LcoPoint& p, Eigen::VectorXd& phys) const {
+    if (!p.status.converged) return false;
+    const Eigen::VectorXcd X =
+        p.state.q.cos.cast<std::complex<double>>() -
+        std::complex<double>(0, 1) * p.state.q.sin.cast<std::complex<double>>();
+    if (torsionShare(m_, X) < 0.5) return false;
+    if (!onPhysicalBranch(m_, p.state, phys)) return false;
+    flagFarBranch(p, res_.ug);
+    return !p.farBranch;
+}
+
 // A cold start at root angle th1 (the problem's fixed value set to it): the U-g point with the
-// mean of the steady branch connected to rest, then the onset start.
-LcoPoint BoundaryContinuation::coldStart(double th1) {
+// mean of the steady branch connected to rest, then the onset start. Not converged unless it
+// is acceptable.
+LcoPoint BoundaryContinuation::coldStart(double th1, Eigen::VectorXd& phys) {
     HarmonicState guess = guessFromUg(m_, f0_, o_.parameter, o_.amplitude, th1);
-    if (const Eigen::VectorXd q = steadyFromRest(m_, f0_.velocity, th1); q.size() == m_.size())
-        guess.q.mean = q;
+    if (const RestBranch rest = steadyFromRest(m_, f0_.velocity, th1); rest.q.size() == m_.size())
+        guess.q.mean = rest.q;
     LcoPoint cold = solve(guess);
-    if (cold.status.converged) return cold;
-    return onsetStart(th1, cold);
+    if (acceptable(cold, phys)) return cold;
+    cold.status.converged = false;
+    return onsetStart(th1, cold, phys);
 }
 
 // model.md §9: the onset where the system linearised about the steady branch loses stability,
 // with its speed, frequency and the steady mean there, the U-g flutter vector and the onset's
-// eigenvector as shapes. Returns `cold` (the failed start) when no onset or shape converges.
-LcoPoint BoundaryContinuation::onsetStart(double th1, LcoPoint cold) {
+// eigenvector as shapes, each kept only when acceptable (from the U-g shape the solve may find
+// a cycle about another steady state: past divergence the onset's eigenvector is the one of the
+// stiffened branch). Returns `cold` (the failed start) when no onset or shape is acceptable.
+LcoPoint BoundaryContinuation::onsetStart(double th1, LcoPoint cold, Eigen::VectorXd& phys) {
     std::vector<double> vs;
     for (double r = 0.3; r <= 1.5 + 1e-9; r += 0.02) vs.push_back(r * f0_.velocity);
     const SteadyOnset on = steadyInstabilityOnset(m_, th1, vs);
@@ -154,34 +224,51 @@ LcoPoint BoundaryContinuation::onsetStart(double th1, LcoPoint cold) {
     const Eigen::VectorXcd ugShape =
         u.q.cos.cast<std::complex<double>>() -
         std::complex<double>(0, 1) * u.q.sin.cast<std::complex<double>>();
+    // The mean: the steady state connected to rest at the onset (guessFromShape's cold steady
+    // solve may land on another steady state past divergence).
+    const RestBranch rest = steadyFromRest(m_, on.velocity, th1);
     for (const Eigen::VectorXcd* shape : {&ugShape, &on.mode}) {
-        cold = solve(guessFromShape(m_, *shape, k1, on.velocity, o_.parameter, o_.amplitude, th1));
-        if (cold.status.converged) break;
+        HarmonicState g =
+            guessFromShape(m_, *shape, k1, on.velocity, o_.parameter, o_.amplitude, th1);
+        if (rest.q.size() == m_.size()) g.q.mean = rest.q;
+        LcoPoint p = solve(g);
+        if (acceptable(p, phys)) return p;
     }
     return cold;
 }
 
-// One step to root angle `next` from the current cycle; a converged trial whose mean left the
-// steady branch connected to rest is marked not converged (WrongBranch) with the reason.
+// One step to root angle `next` from the current cycle; when Newton fails from it, once more
+// with the steady state connected to rest at the new angle as the mean (near divergence a small
+// step in θ_R moves the steady mean far: the static amplification). A converged trial whose
+// mean left the steady branch connected to rest is marked not converged (WrongBranch) with the
+// reason.
 LcoPoint BoundaryContinuation::trialStep(double next, Eigen::VectorXd& physTrial) {
     pb_->setFixedValue(next);
     HarmonicState g = cur_.state;
     g.rootAngle = next;
     LcoPoint trial = solve(g);
+    if (!trial.status.converged) {
+        if (const RestBranch rest = steadyFromRest(m_, g.velocity, next);
+            rest.q.size() == m_.size()) {
+            g.q.mean = rest.q;
+            if (LcoPoint retry = solve(g); retry.status.converged) trial = retry;
+        }
+    }
     physTrial = phys_;
-    if (trial.status.converged && !onPhysicalBranch(m_, trial.state, physTrial)) {
+    std::string why;
+    if (trial.status.converged && !onPhysicalBranch(m_, trial.state, physTrial, &why)) {
         trial.status.converged = false;
         trial.status.code = SolverReason::WrongBranch;
         trial.status.reason =
             physTrial.size() == m_.size()
-                ? "the mean left the steady branch connected to rest (tip twist " +
+                ? "at " + InputError::str(units::radToDeg(next)) + " deg and " +
+                      InputError::str(trial.state.velocity) +
+                      " m/s the mean left the steady branch connected to rest (tip twist " +
                       InputError::str(units::radToDeg(m_.tipTwistShape().dot(trial.state.q.mean))) +
                       " deg against " +
                       InputError::str(units::radToDeg(m_.tipTwistShape().dot(physTrial))) + " deg)"
                 : "no steady branch connected to rest at " + InputError::str(trial.state.velocity) +
-                      " m/s to check the mean against (the wing diverges statically on the "
-                      "way there, or the "
-                      "branch is ill-defined this close to zero root angle)";
+                      " m/s to check the mean against: " + why;
     }
     return trial;
 }
@@ -194,12 +281,11 @@ LcoPoint BoundaryContinuation::trialStep(double next, Eigen::VectorXd& physTrial
 bool BoundaryContinuation::restart(double next, double target) {
     for (const double th1 : {next, target}) {
         pb_->setFixedValue(th1);
-        LcoPoint cold = coldStart(th1);
         Eigen::VectorXd physCold;
-        if (cold.status.converged && !onPhysicalBranch(m_, cold.state, physCold))
-            cold.status.converged = false;
-        if (cold.status.converged) flagFarBranch(cold, res_.ug);
-        if (cold.status.converged && !cold.farBranch) {
+        const LcoPoint cold = coldStart(th1, physCold);
+        const bool near = std::abs(cold.state.velocity - cur_.state.velocity) <=
+                          o_.maxRestartVelocityChange * cur_.state.velocity;
+        if (cold.status.converged && near) {
             theta_ = th1;
             phys_ = physCold;
             cur_ = cold;
@@ -217,9 +303,18 @@ void BoundaryContinuation::stopAt(const LcoPoint& trial) {
     const SolverReason code = trial.status.code == SolverReason::WrongBranch
                                   ? SolverReason::WrongBranch
                                   : SolverReason::Partial;
+    std::string why = trial.status.reason;
+    // Where the zero-root-angle start lies past divergence, that is why no step connects.
+    if (res_.ug.divergenceVelocity && *res_.ug.divergenceVelocity < f0_.velocity)
+        why += "; at zero root angle the U-g flutter speed (" + InputError::str(f0_.velocity) +
+               " m/s) lies above the divergence speed (" +
+               InputError::str(*res_.ug.divergenceVelocity) +
+               " m/s): the cycle started there is about the undeflected state, statically "
+               "unstable past divergence, while a run at a non-zero root angle sits on the "
+               "deflected steady branch connected to rest, about which no torsion-like cycle "
+               "was found at this angle (the first instability is the boundary there)";
     res_.status.stop(code, "continuation stopped at root angle " +
-                               InputError::str(units::radToDeg(theta_)) +
-                               " deg: " + trial.status.reason);
+                               InputError::str(units::radToDeg(theta_)) + " deg: " + why);
 }
 
 bool BoundaryContinuation::advanceTo(double target) {

@@ -4,9 +4,12 @@
 // from the U-g flutter point, with adaptive root-angle steps (0.05°–0.5° by default) and a step
 // accepted only when U moves little (≤ 5% by default) and the cycle's mean stays on the steady
 // branch connected to the wing at rest. When a minimum step fails, one cold restart from the
-// U-g point with the steady deflection at the new root angle as the mean is tried (accepted
-// unless it is on the far branch), then one from the onset where the steady branch loses
-// stability.
+// U-g point with the steady deflection at the new root angle as the mean is tried, then one
+// from the onset where the steady branch loses stability (accepted only as a torsion-like cycle
+// about the steady branch connected to rest, off the far branch and within
+// maxRestartVelocityChange of the last point's speed). When it stops, the status says where and
+// why (docs/validation-aeroelastic.md, "The boundary stays on the steady branch connected to
+// rest").
 #include "core/aeroelastic/HarmonicBalanceSolver.h"
 #include "core/common/Units.h"
 
@@ -25,6 +28,11 @@ struct FlutterBoundaryOptions {
     double amplitude = units::degToRad(0.05);  // small tip twist [rad] (or deflection [m])
     double minStep = units::degToRad(0.05), maxStep = units::degToRad(0.5);  // root-angle steps
     double maxRelativeVelocityChange = 0.05;
+    // A cold restart is taken only within this fraction of the last point's speed: the branch
+    // continued in root angle moves by a few % per degree, and a cycle farther away is another
+    // instability's branch (reported with its onset by the stability boundary), e.g. the wash-in
+    // wings' cycles about their diverged branch at less than half the U-g flutter speed.
+    double maxRestartVelocityChange = 0.25;
     numerics::NewtonOptions newton;
     UgOptions ug;
     HbSettings hb;  // harmonics and method of every HB solve (default: the thesis' one harmonic)

@@ -392,7 +392,10 @@ TEST_F(ClosedLoop, TimeMarchingWithTheFittedK22cConfirmsItsHarmonicBalanceLine) 
 
 // Cubic stiffening end to end on W-0290 with its fitted K22^C: the stability boundary (the first
 // instability and every branch started at an onset) and every LCO line from the Hopf onsets
-// converge at 0, 1, 2, 5, 10 deg.
+// converge at 0, 1, 2, 5, 10 deg. The boundary the GUI plots for the demo series (root angles 1
+// and 2 deg, the series' harmonic balance) is never empty: the first instability at both angles,
+// and the branch continued from the U-g point reaches both too (it once stopped at 0 deg when
+// asked for 1 deg), each at or above the first instability (0.5%).
 TEST_F(ClosedLoop, BoundaryOnsetsAndLinesConvergeWithTheFittedK22c) {
     const auto spec = *SpecimenRepository(c_).find(kDemoCampaignSpecimen);
     aeroelastic::AeroelasticConfig cfg;
@@ -414,6 +417,19 @@ TEST_F(ClosedLoop, BoundaryOnsetsAndLinesConvergeWithTheFittedK22c) {
             EXPECT_TRUE(l.status.converged) << l.status.reason;
             for (const auto& pt : l.points) EXPECT_TRUE(pt.status.converged);
         }
+    }
+    aeroelastic::StabilityBoundaryOptions gui;
+    gui.continued.hb = hbOf(series());
+    const auto g = aeroelastic::stabilityBoundary(m, {degToRad(1.0), degToRad(2.0)}, gui);
+    EXPECT_TRUE(g.status.converged) << g.status.reason;
+    EXPECT_TRUE(g.continued.status.converged) << g.continued.status.reason;
+    ASSERT_EQ(g.points.size(), 2u);
+    ASSERT_EQ(g.continued.points.size(), 2u);
+    for (size_t i = 0; i < 2; ++i) {
+        SCOPED_TRACE(std::to_string(radToDeg(g.points[i].rootAngle)) + " deg");
+        ASSERT_TRUE(g.points[i].first());
+        EXPECT_FALSE(g.points[i].branches.empty());
+        EXPECT_GE(g.continued.points[i].velocity, (1 - 0.005) * g.points[i].first()->velocity);
     }
 }
 
