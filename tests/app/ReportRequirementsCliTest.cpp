@@ -153,9 +153,10 @@ TEST_F(ReportRequirements, PdftoppmRendersEveryPage) {
     EXPECT_EQ(QDir(QString::fromStdString(path("png"))).entryList({"page*.png"}).size(), pages);
     // The demo campaign's records carry simulated = true (schema 3): notes and title block say so.
     const std::string text = pdfText(pdf);
-    EXPECT_NE(text.find("Data SIMULATED (simulated rig, not measured): 5 static tests, 1 vibration "
-                        "test, 2 series"),
-              std::string::npos)
+    EXPECT_NE(
+        text.find("Data SIMULATED (simulated rig, not measured): 25 static tests, 1 vibration "
+                  "test, 2 series"),
+        std::string::npos)
         << text;
     EXPECT_NE(text.find("Simulated data: series 'SIMULATED W-0290 root angle 2 deg' is simulated"),
               std::string::npos);
