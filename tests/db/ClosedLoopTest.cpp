@@ -33,7 +33,7 @@ using units::radToDeg;
 
 namespace {
 
-// One demo database for the whole file (built in about 2 s).
+// One demo database for the whole file (built in about 6 s of CPU).
 class ClosedLoop : public ::testing::Test {
 protected:
     static void SetUpTestSuite() {
