@@ -9,6 +9,7 @@
 #include "db/Database.h"
 #include "db/MaterialRepository.h"
 #include "db/RepoSupport.h"
+#include "db/SeriesMargin.h"
 #include "db/SeriesRepository.h"
 #include "db/SimulatedCampaign.h"
 #include "db/SpecimenRepository.h"
@@ -149,6 +150,17 @@ void buildDemoDatabase(const std::string& path, const std::string& framesDir,
                      std::string(kDemoCampaignSpecimen) +
                      " (simulated rig, never data): " + std::to_string(t.runIds.size()) +
                      " runs below the onset from " + t.responseModel);
+                // Their identified modes, stored with them as `analyze margin --store` stores
+                // them (bands from the series' model: 2 modes, the fitted K22^C).
+                aeroelastic::AeroelasticConfig cfg;
+                cfg.modes = 2;
+                cfg.cubicStiffening = true;
+                SeriesMarginOptions mo;
+                mo.store = true;
+                mo.useStored = false;
+                const auto m = analyzeSeriesMargin(c, t.seriesId, cfg, mo);
+                note("identified modes stored with " + std::to_string(m.runs.size()) +
+                     " runs of the turbulence-driven series");
             }
             if (isDir(framesDir)) {
                 lab::TestSeries s;

@@ -36,6 +36,7 @@ TEST(MarginCli, JsonOfTheDemoTurbulenceSeries) {
                               "damping_half_width", "model_frequency_hz", "model_damping_ratio"})
             EXPECT_TRUE(t[k].isDouble()) << k;
         EXPECT_EQ(v.toObject()["method"].toString(), "ssi_cov");
+        EXPECT_EQ(v.toObject()["identification"].toString(), "stored") << "stored by the demo";
     }
     EXPECT_TRUE(o["flutter_margin"].isNull());
     const QJsonObject p = o["predicted_onset"].toObject();
@@ -72,8 +73,9 @@ TEST(MarginCli, RefusesAnotherSpecimensSeriesAnUnknownSeriesAndMissingOptions) {
     EXPECT_NE(r.err.find("--series is required"), std::string::npos) << r.err;
 }
 
-// --store keeps each run's identification with the run; the next analysis reads them (marked
-// "stored") and gives the same onset to the printed digit; --identify-again identifies afresh.
+// The demo stores the turbulence runs' identifications; --identify-again --store identifies them
+// afresh and stores them again; the next analysis reads them (marked "stored") and gives the
+// same onset; --identify-again alone identifies afresh and stores nothing.
 TEST(MarginCli, StoreKeepsTheIdentificationsAndTheNextAnalysisReadsThem) {
     TempDb db("margin-store");
     std::filesystem::copy_file(FLUTTERLAB_TEST_DEMO_DB, db.path);
@@ -83,7 +85,7 @@ TEST(MarginCli, StoreKeepsTheIdentificationsAndTheNextAnalysisReadsThem) {
         a.insert(a.end(), extra.begin(), extra.end());
         return a;
     };
-    const auto first = runCli(args({"--store"}));
+    const auto first = runCli(args({"--identify-again", "--store"}));
     ASSERT_EQ(first.code, 0) << first.err;
     const auto second = runCli(args({}));
     ASSERT_EQ(second.code, 0) << second.err;
