@@ -37,6 +37,10 @@ std::string ExternalChanges::signature() {
     return st.getText(0);
 }
 
+void ExternalChanges::acknowledgeOwnWrites() {
+    if (c_.backend() == Backend::Postgres) signature_ = signature();
+}
+
 bool ExternalChanges::poll() {
     const std::int64_t v = version();
     if (v == version_) return false;

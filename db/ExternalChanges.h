@@ -18,6 +18,10 @@ public:
     // True when another connection has changed a record since the construction or the last
     // poll() that returned true.
     bool poll();
+    // Our own connection has just written: its writes are no one else's change. A file needs
+    // nothing (data_version ignores our writes); a server's baseline signature is taken again,
+    // so the next poll reports only what others write from now on.
+    void acknowledgeOwnWrites();
 
 private:
     std::int64_t version();

@@ -6,6 +6,8 @@
 #include "app/commands/DbOptions.h"
 #include "core/common/Error.h"
 #include "db/Database.h"
+#include "db/DatabaseCopy.h"
+#include "db/ServerTarget.h"
 #include "ui/report/ReportComposer.h"
 
 #include <QCommandLineParser>
@@ -52,11 +54,15 @@ int runReport(const QStringList& args) {
 
     ui::ReportContext ctx;
     ctx.date = date;
-    ctx.databaseLabel = QFileInfo(path).fileName();
-    ctx.databaseSha256 = ui::sha256OfFile(path);  // the file as given, before opening it
+    const bool server = db::isServerTarget(path.toStdString());
+    if (!server) {  // a server database is named and hashed by the report (db::describe)
+        ctx.databaseLabel = QFileInfo(path).fileName();
+        ctx.databaseSha256 = ui::sha256OfFile(path);  // the file as given, before opening it
+    }
     db::OpenOptions o;
     o.readOnly = true;  // a report only reads: never migrates, works in a read-only folder
     db::Database database(path.toStdString(), o);
+    if (server) ctx.databaseSha256 = QString::fromStdString(db::recordsHash(database.connection()));
     const ui::ReportSelection sel{p.isSet("series") ? ui::ReportScope::Series
                                                     : ui::ReportScope::Specimen,
                                   p.isSet("series") ? p.value("series") : p.value("specimen")};
@@ -67,14 +73,15 @@ int runReport(const QStringList& args) {
     if (p.isSet("json")) {
         QJsonArray a;
         for (const auto& f : files) a.append(QFileInfo(f).absoluteFilePath());
-        printJson(
-            QJsonObject{{"database", QFileInfo(path).absoluteFilePath()},
-                        {"database_sha256", ctx.databaseSha256},
-                        {"scope", sel.scope == ui::ReportScope::Series ? "series" : "specimen"},
-                        {"name", sel.name},
-                        {"format", ui::toString(*format)},
-                        {"date", date},
-                        {"files", a}});
+        printJson(QJsonObject{
+            {"database", server ? QString::fromStdString(db::printableTarget(path.toStdString()))
+                                : QFileInfo(path).absoluteFilePath()},
+            {server ? "records_sha256" : "database_sha256", ctx.databaseSha256},
+            {"scope", sel.scope == ui::ReportScope::Series ? "series" : "specimen"},
+            {"name", sel.name},
+            {"format", ui::toString(*format)},
+            {"date", date},
+            {"files", a}});
     } else {
         QTextStream out(stdout);
         for (const auto& f : files) out << f << "\n";

@@ -4,6 +4,7 @@
 #include "CliRunner.h"
 #include "db/PgCluster.h"
 
+#include <QJsonArray>
 #include <QJsonObject>
 #include <filesystem>
 #include <gtest/gtest.h>
@@ -97,4 +98,37 @@ TEST_F(ServerDbCli, CopyOfTheDemoToTheServerAndBackExportsByteForByte) {
     r = runCli({"db", "copy", "--from", FLUTTERLAB_TEST_DEMO_DB, "--to", t});
     EXPECT_EQ(r.code, 1);
     EXPECT_NE(r.err.find("must be a new database without records"), std::string::npos) << r.err;
+}
+
+// A report from a server database names it (host, database, schema; no password) and, where a
+// file's SHA-256 stood, the SHA-256 of its records' canonical export: the same for two server
+// databases holding the same records.
+TEST_F(ServerDbCli, ReportNamesTheServerDatabaseAndHashesItsRecords) {
+    const std::string t1 = dbtest::PgCluster::newDatabase("cli_report1");
+    const std::string t2 = dbtest::PgCluster::newDatabase("cli_report2");
+    ASSERT_EQ(runCli({"db", "copy", "--from", FLUTTERLAB_TEST_DEMO_DB, "--to", t1}).code, 0);
+    ASSERT_EQ(runCli({"db", "copy", "--from", t1, "--to", t2}).code, 0);
+    const std::string out1 = tempFolder("report1"), out2 = tempFolder("report2");
+    const std::string series = "SIMULATED W-0290 turbulence root angle 2 deg";
+    auto r1 = runCli({"report", "--db", t1, "--series", series, "--format", "html", "--out",
+                      out1 + ".html", "--date", "2026-12-18", "--json"});
+    ASSERT_EQ(r1.code, 0) << r1.err;
+    auto r2 = runCli({"report", "--db", t2, "--series", series, "--format", "html", "--out",
+                      out2 + ".html", "--date", "2026-12-18", "--json"});
+    ASSERT_EQ(r2.code, 0) << r2.err;
+    const auto o1 = clitest::jsonObject(r1.out), o2 = clitest::jsonObject(r2.out);
+    const std::string h1 = o1["records_sha256"].toString().toStdString();
+    EXPECT_EQ(h1.size(), 64u) << r1.out;
+    EXPECT_EQ(h1, o2["records_sha256"].toString().toStdString());
+    EXPECT_TRUE(o1["database_sha256"].isUndefined());
+    std::string text;
+    for (const auto& f : o1["files"].toArray()) text += clitest::slurp(f.toString().toStdString());
+    ASSERT_FALSE(text.empty()) << r1.out;
+    EXPECT_NE(text.find("Records SHA-256"), std::string::npos);
+    EXPECT_NE(text.find(h1), std::string::npos);
+    EXPECT_NE(text.find("PostgreSQL database"), std::string::npos);
+    EXPECT_NE(text.find("schema 6"), std::string::npos);
+    EXPECT_EQ(text.find("password"), std::string::npos);
+    for (const auto& o : {o1, o2})
+        for (const auto& f : o["files"].toArray()) std::remove(f.toString().toUtf8().constData());
 }

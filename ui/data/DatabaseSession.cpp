@@ -60,6 +60,14 @@ void DatabaseSession::close() {
     emit changed();
 }
 
+void DatabaseSession::notifyChanged() {
+    try {
+        if (db_ && external_) external_->acknowledgeOwnWrites();
+    } catch (const std::exception&) {  // the next poll may then reload once more
+    }
+    emit changed();
+}
+
 void DatabaseSession::pollExternalChanges() {
     if (!db_ || !external_) return;
     try {

@@ -33,7 +33,9 @@ public:
     db::Database& database() { return *db_; }
     QString path() const;
 
-    void notifyChanged() { emit changed(); }
+    // After every write of ours: views reload (and our writes are not taken for another
+    // program's on a server database).
+    void notifyChanged();
     // Looks whether another program or station changed the records (db::ExternalChanges):
     // then emits changedElsewhere() and changed(). A timer calls it every
     // kExternalPollMs while a database is open.

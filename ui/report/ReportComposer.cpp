@@ -8,6 +8,7 @@
 #include "db/AirfoilRepository.h"
 #include "db/CalibrationRepository.h"
 #include "db/Database.h"
+#include "db/DatabaseCopy.h"
 #include "db/MaterialRepository.h"
 #include "db/RunRepository.h"
 #include "db/SeriesRepository.h"
@@ -119,8 +120,14 @@ QString materialText(const std::string& name, const laminate::MaterialLibrary& l
     return q(name) + " (not in the database)";
 }
 
+// What the title block names as the report's source: the file and its SHA-256, or a server
+// database (host, database, schema) and the SHA-256 of its records' canonical export.
+struct ReportSource {
+    QString label, hashName, hash;
+};
+
 void titleBlock(ReportDocument& doc, const structure::Specimen& s,
-                const laminate::MaterialLibrary& lib, const QString& dbLabel, const QString& sha,
+                const laminate::MaterialLibrary& lib, const ReportSource& src,
                 const QString& date) {
     auto& t = doc.titleBlock;
     t.push_back({"Specimen", q(s.code)});
@@ -137,8 +144,8 @@ void titleBlock(ReportDocument& doc, const structure::Specimen& s,
     t.push_back({"Dimensions", dims});
     t.push_back({"Ply material", materialText(s.plyMaterial, lib)});
     if (s.hasFairing()) t.push_back({"Fairing material", materialText(s.fairingMaterial, lib)});
-    t.push_back({"Database", dbLabel});
-    t.push_back({"Database SHA-256", sha});
+    t.push_back({"Database", src.label});
+    t.push_back({src.hashName, src.hash});
     t.push_back({"Software", QString("flutterlab %1 (git %2)").arg(kVersion, kGitHash)});
     t.push_back({"Date", date});
 }
@@ -164,14 +171,13 @@ std::vector<lab::TestSeries> selectedSeries(db::Connection& c, const ReportSelec
 // A series of 2-D airfoil frames has no specimen: the report lists the stored frames and
 // plots their measured lift loops, with nothing to correlate.
 ReportDocument airfoilFramesReport(db::Connection& c, const lab::TestSeries& s,
-                                   const QString& dbLabel, const QString& sha,
-                                   const QString& date) {
+                                   const ReportSource& src, const QString& date) {
     ReportDocument doc;
     doc.title = "Correlation report: series " + q(s.name);
     doc.titleBlock = {{"Series", q(s.name)},
                       {"Kind", q(lab::toString(s.kind))},
-                      {"Database", dbLabel},
-                      {"Database SHA-256", sha},
+                      {"Database", src.label},
+                      {src.hashName, src.hash},
                       {"Software", QString("flutterlab %1 (git %2)").arg(kVersion, kGitHash)},
                       {"Date", date}};
     db::AirfoilRepository air(c);
@@ -420,16 +426,22 @@ ReportDocument composeReport(db::Database& database, const ReportSelection& sel,
     auto& c = database.connection();
     std::string code;
     const auto series = selectedSeries(c, sel, code);
-    const QString dbLabel = ctx.databaseLabel.isEmpty() ? q(database.path()) : ctx.databaseLabel;
-    const QString sha =
-        ctx.databaseSha256.isEmpty() ? sha256OfFile(q(database.path())) : ctx.databaseSha256;
-    if (code.empty()) return airfoilFramesReport(c, series.front(), dbLabel, sha, ctx.date);
+    const bool server = c.backend() == db::Backend::Postgres;
+    ReportSource src;
+    src.label = !ctx.databaseLabel.isEmpty() ? ctx.databaseLabel
+                : server                     ? q(db::describe(database).summary())
+                                             : q(database.path());
+    src.hashName = server ? "Records SHA-256" : "Database SHA-256";
+    src.hash = !ctx.databaseSha256.isEmpty() ? ctx.databaseSha256
+               : server                      ? q(db::recordsHash(c))
+                                             : sha256OfFile(q(database.path()));
+    if (code.empty()) return airfoilFramesReport(c, series.front(), src, ctx.date);
 
     Composition k(c, sel.scope, code, progress);
     ReportDocument doc;
     doc.title = sel.scope == ReportScope::Series ? "Correlation report: series " + sel.name
                                                  : "Correlation report: " + q(code);
-    titleBlock(doc, k.specimen, k.lib, dbLabel, sha, ctx.date);
+    titleBlock(doc, k.specimen, k.lib, src, ctx.date);
     k.notes.addMaterials(k.specimen, k.lib);
     k.badges = provenanceBadges(k.specimen, k.lib);  // on every plot
 

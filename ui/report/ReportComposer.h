@@ -28,9 +28,13 @@ struct ReportSelection {
 };
 
 struct ReportContext {
-    QString date;            // shown in the title block, e.g. "2024-05-01" (required)
-    QString databaseLabel;   // shown as the database file; empty: the database's path
-    QString databaseSha256;  // hex; empty: computed from the database file
+    QString date;  // shown in the title block, e.g. "2024-05-01" (required)
+    // shown as the database; empty: the file's path, or the server database's description
+    // (db::describe: host, database, schema version; never a password)
+    QString databaseLabel;
+    // hex; empty: the file's SHA-256, or for a server database the SHA-256 of its records'
+    // canonical export (db::recordsHash, shown as "Records SHA-256")
+    QString databaseSha256;
 };
 
 // The document for selection. Throws InputError when the series/specimen is not in the
