@@ -327,7 +327,9 @@ ReducedRun reduceRun(Connection& c, std::int64_t runId, const signal::TimeHistor
     run->bendingCalibrationId = cal->bending.id;
     run->torsionCalibrationId = cal->torsion.id;
     run->status = lab::RunStatus::Complete;
-    if (run->endedAt.empty()) run->endedAt = run->startedAt;
+    // A run logged without its end (the simulated rig) ended when its record did.
+    if (run->endedAt.empty())
+        run->endedAt = lab::isoPlusSeconds(run->startedAt, h.durationS(), "run started at");
     if (h.simulated) run->simulated = true;
     runs.update(*run);
     out.run = *runs.find(runId);

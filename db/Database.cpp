@@ -225,8 +225,10 @@ bool Database::preflight(const std::string& path, const OpenOptions& o) {
     const bool exists = ::stat(path.c_str(), &st) == 0;
     if (!exists || st.st_size == 0) {
         if (!o.create || o.readOnly)
-            throw DbError("'" + path + "' " + (exists ? "is an empty file" : "does not exist") +
-                          ", not a FlutterLab database");
+            throw DbError("'" + path + "' " +
+                          (exists ? "is an empty file, not a FlutterLab database"
+                                  : "does not exist (a database is created only by a command "
+                                    "that writes, never by one that reads)"));
         if (createAtomically(path, o.busyTimeoutMs)) return true;
     }
     int v = 0;

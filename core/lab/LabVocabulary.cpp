@@ -3,6 +3,7 @@
 #include "core/common/Error.h"
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <ctime>
 
@@ -136,6 +137,27 @@ double isoTimeToSeconds(const std::string& iso, const std::string& field) {
     if (k < iso.size() && iso[k] == 'Z') ++k;
     if (k != iso.size()) throw InputError(field, iso, rule);
     return t;
+}
+
+std::string isoPlusSeconds(const std::string& iso, double seconds, const std::string& field) {
+    if (!(seconds >= 0) || !std::isfinite(seconds))
+        throw InputError(field + " offset [s]", InputError::str(seconds),
+                         "must be a finite number of seconds ≥ 0");
+    const double t = isoTimeToSeconds(iso, field) + seconds;
+    const double whole = std::floor(t);
+    long ms = std::lround((t - whole) * 1000.0);
+    std::time_t tt = static_cast<std::time_t>(whole);
+    if (ms == 1000) ++tt, ms = 0;
+    std::tm tm{};
+    gmtime_r(&tt, &tm);
+    char buf[64];
+    if (ms == 0)
+        std::snprintf(buf, sizeof buf, "%04d-%02d-%02dT%02d:%02d:%02dZ", tm.tm_year + 1900,
+                      tm.tm_mon + 1, tm.tm_mday, tm.tm_hour, tm.tm_min, tm.tm_sec);
+    else
+        std::snprintf(buf, sizeof buf, "%04d-%02d-%02dT%02d:%02d:%02d.%03ldZ", tm.tm_year + 1900,
+                      tm.tm_mon + 1, tm.tm_mday, tm.tm_hour, tm.tm_min, tm.tm_sec, ms);
+    return buf;
 }
 
 std::string nowIso() {

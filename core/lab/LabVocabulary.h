@@ -43,5 +43,9 @@ StaticLoadKind staticLoadKindFromString(const std::string& s,
 double isoTimeToSeconds(const std::string& iso, const std::string& field);
 // The current UTC time as "YYYY-MM-DDTHH:MM:SS.mmmZ".
 std::string nowIso();
+// `iso` (as isoTimeToSeconds reads it) plus `seconds` (≥ 0), as YYYY-MM-DDTHH:MM:SS.mmmZ
+// (whole seconds without the fraction); InputError naming `field` when `iso` is malformed.
+std::string isoPlusSeconds(const std::string& iso, double seconds,
+                           const std::string& field = "time");
 
 }  // namespace flutter::lab

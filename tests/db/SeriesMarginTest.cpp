@@ -5,6 +5,7 @@
 #include "db/SeriesMargin.h"
 #include "TestDb.h"
 #include "core/common/Units.h"
+#include "core/lab/LabVocabulary.h"
 #include "db/Database.h"
 #include "db/DemoDatabase.h"
 #include "db/RunRepository.h"
@@ -60,6 +61,11 @@ TEST_F(SeriesMarginDemo, DemoHasATurbulenceDrivenSeriesBelowFlutter) {
         EXPECT_TRUE(r.simulated);
         EXPECT_EQ(r.status, lab::RunStatus::Complete);
         EXPECT_FALSE(r.flutterObserved) << r.velocity;
+        // A simulated run ends when its 20 s record does.
+        EXPECT_NEAR(lab::isoTimeToSeconds(r.endedAt, "ended") -
+                        lab::isoTimeToSeconds(r.startedAt, "started"),
+                    demoTurbulenceSeries().durationS, 1e-3)
+            << r.startedAt << " to " << r.endedAt;
     }
 }
 

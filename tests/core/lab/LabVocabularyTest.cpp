@@ -122,3 +122,20 @@ TEST(LabVocabulary, EveryWordRoundTripsAndUnknownWordsListTheChoices) {
     expectRefused([] { runStatusFromString(""); }, "status", "running, complete, aborted");
     expectRefused([] { staticLoadKindFromString("moment"); }, "load kind", "force, couple");
 }
+
+// Adding a duration to a time stamp: back through isoTimeToSeconds to the millisecond, across a
+// day, a month and a leap day, and refusals of a negative offset or a malformed stamp.
+TEST(LabVocabulary, IsoPlusSecondsRoundTripsThroughTheParser) {
+    EXPECT_EQ(isoPlusSeconds("2026-01-01T10:00:00Z", 20.0), "2026-01-01T10:00:20Z");
+    EXPECT_EQ(isoPlusSeconds("2026-01-01T10:00:00Z", 0.6), "2026-01-01T10:00:00.600Z");
+    EXPECT_EQ(isoPlusSeconds("2024-02-28T23:59:59.5Z", 1.0), "2024-02-29T00:00:00.500Z");
+    EXPECT_EQ(isoPlusSeconds("2026-12-31T23:59:59Z", 1.0), "2027-01-01T00:00:00Z");
+    for (double d : {0.0, 0.001, 59.999, 3600.25, 86400.0 * 40 + 0.5}) {
+        const std::string start = "2026-02-27T22:15:30.125Z";
+        EXPECT_NEAR(isoTimeToSeconds(isoPlusSeconds(start, d), "t") - isoTimeToSeconds(start, "t"),
+                    d, 5e-4)
+            << d;
+    }
+    EXPECT_THROW(isoPlusSeconds("2026-01-01T10:00:00Z", -1.0), InputError);
+    EXPECT_THROW(isoPlusSeconds("2026-02-30T10:00:00Z", 1.0), InputError);
+}
