@@ -4,6 +4,7 @@
 // offscreen platform before the application object exists.
 #include "app/CliOptions.h"
 #include "app/CommandRegistry.h"
+#include "db/ServerTarget.h"
 #include "flutterlab/Version.h"
 #include "ui/LabWindow.h"
 
@@ -43,7 +44,8 @@ void printTopHelp() {
                 out << "      " << QString(c->name).leftJustified(18) << summaryLine(*c) << "\n";
     }
     out << "\nflutterlab FILE.flab (or --db FILE.flab) opens that database in the desktop "
-           "application.\n"
+           "application;\na PostgreSQL connection string (postgresql://host/db, or \"host=... "
+           "dbname=...\") opens a server database.\n"
            "\nOptions:\n  --help       this text (COMMAND --help for a command's options)\n"
            "  --version    version and git hash (--json for JSON)\n\n"
            "Exit codes: 0 ok, 1 analysis did not converge or data invalid, 2 usage error.\n";
@@ -82,7 +84,8 @@ int runGui(int argc, char** argv, const QString& database = {}) {
     QString error;
     if (!w.openDatabase(database, false, &error)) {  // no window on a file that is no database
         std::fprintf(stderr, "flutterlab: cannot open the database '%s': %s\n",
-                     qPrintable(database), qPrintable(error));
+                     flutter::db::printableTarget(database.toStdString()).c_str(),
+                     qPrintable(error));
         return 2;
     }
     w.show();
@@ -143,11 +146,15 @@ int main(int argc, char** argv) {
             return 2;
         }
         const QString path = QString::fromLocal8Bit(argv[2]);
-        return QFileInfo(path).isFile() ? runGui(argc, argv, path) : refuseMissingDatabase(path);
+        return QFileInfo(path).isFile() || flutter::db::isServerTarget(path.toStdString())
+                   ? runGui(argc, argv, path)
+                   : refuseMissingDatabase(path);
     }
     bool knownGroup = false;
     for (const auto& g : commandGroups()) knownGroup |= (first == g.name);
-    if (!knownGroup && QFileInfo(first).isFile()) return runGui(argc, argv, first);
+    if (!knownGroup &&
+        (QFileInfo(first).isFile() || flutter::db::isServerTarget(first.toStdString())))
+        return runGui(argc, argv, first);
     if (!knownGroup && looksLikePath(first)) return refuseMissingDatabase(first);
     if (!knownGroup) {
         std::fprintf(stderr, "flutterlab: unknown command '%s' (flutterlab --help lists them)\n",

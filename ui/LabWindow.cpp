@@ -5,6 +5,7 @@
 #include "db/Migrations.h"
 #include "db/RunRepository.h"
 #include "db/SeriesRepository.h"
+#include "db/ServerTarget.h"
 #include "db/SpecimenRepository.h"
 #include "db/StaticTestRepository.h"
 #include "db/TimeHistoryRepository.h"
@@ -438,12 +439,19 @@ bool LabWindow::openDatabase(const QString& path, bool create, QString* error) {
     QString e;
     const bool ok = session_->open(path, create, &e);
     if (ok) {
-        QSettings().setValue("lastDatabase", QFileInfo(path).absoluteFilePath());
+        // A server database is remembered by its connection string (never holding a password:
+        // the opening refuses one), a file by its absolute path.
+        QSettings().setValue("lastDatabase", db::isServerTarget(path.toStdString())
+                                                 ? path
+                                                 : QFileInfo(path).absoluteFilePath());
         openNotice_ = interruptedNotice();
         lastingStatus_ = openNotice_.isEmpty() ? tr("Opened %1").arg(path) : openNotice_;
         statusBar()->showMessage(lastingStatus_, openNotice_.isEmpty() ? 4000 : 60000);
     } else {
-        statusBar()->showMessage(tr("Could not open %1: %2").arg(path, e), 10000);
+        statusBar()->showMessage(
+            tr("Could not open %1: %2")
+                .arg(QString::fromStdString(db::printableTarget(path.toStdString())), e),
+            10000);
     }
     if (error) *error = e;
     return ok;
@@ -563,7 +571,9 @@ bool LabWindow::saveCopy(const QString& typed, QString* error) {
 
 bool LabWindow::openInitialDatabase(QString* error) {
     const QString last = QSettings().value("lastDatabase").toString();
-    if (!last.isEmpty() && QFileInfo::exists(last) && openDatabase(last, false)) return true;
+    if (!last.isEmpty() && (db::isServerTarget(last.toStdString()) || QFileInfo::exists(last)) &&
+        openDatabase(last, false))
+        return true;
     QString e;
     const bool ok = session_->openDemo(&e);
     if (ok)

@@ -1,6 +1,7 @@
 #include "ui/data/DatabaseSession.h"
 
 #include "db/DemoDatabase.h"
+#include "db/ServerTarget.h"
 
 #include <QDir>
 #include <QFileInfo>
@@ -19,7 +20,7 @@ QString DatabaseSession::path() const {
 
 bool DatabaseSession::open(const QString& path, bool create, QString* error) {
     try {
-        if (!create && !QFileInfo::exists(path))
+        if (!create && !db::isServerTarget(path.toStdString()) && !QFileInfo::exists(path))
             throw db::DbError(path.toStdString() + ": no such file");
         db::OpenOptions o;
         o.create = create;
