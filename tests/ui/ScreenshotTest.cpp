@@ -80,6 +80,16 @@ protected:
     LabWindow* app_ = nullptr;
     int minPixels_ = kMinDataPixels / 2;
     db::Connection& conn() { return app_->session().database().connection(); }
+    // The window at 1280x800 on a copy of the demo database in `tmp` (as on a first start).
+    void openDemoWindow(LabWindow& w, QTemporaryDir& tmp) {
+        qputenv("FLUTTERLAB_DEMO_DB", test::demoDatabaseCopy(tmp).toUtf8());
+        QSettings().remove("lastDatabase");
+        w.resize(1280, 800);
+        w.show();
+        ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+        ASSERT_TRUE(w.openInitialDatabase());
+        app_ = &w;
+    }
     void shoot(const QString& stem, const std::vector<PlotView*>& views) {
         QTest::qWait(30);
         const QImage shot = app_->grab().toImage();
@@ -261,14 +271,8 @@ TEST_F(Screenshot, MainWindowWithAPlotTab) {
 // lines, a 2-D loop, and every plot of a series with logged runs and its predictions.
 TEST_F(Screenshot, ApplicationViews) {
     QTemporaryDir tmp;
-    qputenv("FLUTTERLAB_DEMO_DB", test::demoDatabaseCopy(tmp).toUtf8());
-    QSettings().remove("lastDatabase");
     LabWindow w;
-    w.resize(1280, 800);
-    w.show();
-    ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
-    ASSERT_TRUE(w.openInitialDatabase());
-    app_ = &w;
+    ASSERT_NO_FATAL_FAILURE(openDemoWindow(w, tmp));
     shoot("app_main_window", {});
     ASSERT_NO_FATAL_FAILURE(shootStaticTest("P-0290"));
     ASSERT_NO_FATAL_FAILURE(shootVibrationTest("P-0290"));
@@ -310,14 +314,8 @@ std::int64_t typedOverlaySeries(db::Connection& c, const std::string& code,
 // "days") and two specimens' flutter boundaries (P-0290 and P+1520), each with its prediction.
 TEST_F(Screenshot, OverlayOfSeries) {
     QTemporaryDir tmp;
-    qputenv("FLUTTERLAB_DEMO_DB", test::demoDatabaseCopy(tmp).toUtf8());
-    QSettings().remove("lastDatabase");
     LabWindow w;
-    w.resize(1280, 800);
-    w.show();
-    ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
-    ASSERT_TRUE(w.openInitialDatabase());
-    app_ = &w;
+    ASSERT_NO_FATAL_FAILURE(openDemoWindow(w, tmp));
     std::vector<qint64> demo;
     for (const auto& s : db::SeriesRepository(conn()).forSpecimen("W-0290")) demo.push_back(s.id);
     ASSERT_EQ(demo.size(), 2u);
