@@ -32,9 +32,16 @@ std::uint32_t be32(const unsigned char* p) {
            p[3];
 }
 
+std::uint64_t sizeOrZero(const std::string& path) {
+    struct stat st {};
+    return ::stat(path.c_str(), &st) == 0 ? static_cast<std::uint64_t>(st.st_size) : 0;
+}
+
 // Reads the 100-byte SQLite header without SQLite (so nothing can touch the file); refuses
 // files that are not SQLite and files shorter than the page count their header states.
-// Returns the file size.
+// Returns the file size. With a hot WAL beside the file the header may state more pages than
+// the file holds: a checkpoint cut by a crash writes page 1 before it extends the file, and
+// the WAL still holds every page; SQLite recovers that and checks the size itself on opening.
 std::uint64_t checkHeader(const std::string& path) {
     std::ifstream f(path, std::ios::binary | std::ios::ate);
     if (!f) throw DbError("cannot read '" + path + "'");
@@ -51,7 +58,8 @@ std::uint64_t checkHeader(const std::string& path) {
     const std::uint32_t pageSize = h[16] * 256u + h[17] == 1 ? 65536u : h[16] * 256u + h[17];
     const std::uint32_t pages = be32(h + 28);
     const bool countValid = be32(h + 92) == be32(h + 24);  // "version-valid-for" = change counter
-    if (countValid && pages > 0 && size < std::uint64_t(pages) * pageSize)
+    const bool hotWal = sizeOrZero(path + "-wal") > 0;
+    if (countValid && pages > 0 && size < std::uint64_t(pages) * pageSize && !hotWal)
         throw DbError("'" + path + "' is corrupt (truncated: " + std::to_string(size) +
                       " bytes, header states " + std::to_string(pages) + " pages of " +
                       std::to_string(pageSize) + " bytes)");
@@ -113,11 +121,6 @@ std::string folderOf(const std::string& path) {
     const auto slash = path.find_last_of('/');
     if (slash == std::string::npos) return ".";
     return slash == 0 ? "/" : path.substr(0, slash);
-}
-
-std::uint64_t sizeOrZero(const std::string& path) {
-    struct stat st {};
-    return ::stat(path.c_str(), &st) == 0 ? static_cast<std::uint64_t>(st.st_size) : 0;
 }
 
 bool sameFile(const std::string& a, const std::string& b) {

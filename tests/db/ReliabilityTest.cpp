@@ -140,3 +140,59 @@ TEST(Reliability, TwoProcessesImportingAtOnceBothSucceed) {
     EXPECT_EQ(runCount(f.path), 1600);
     EXPECT_EQ(checkDatabase(f.path).integrity, "ok");
 }
+
+namespace {
+std::uint32_t bigEndian32(const std::string& b, std::size_t at) {
+    auto u = [&](std::size_t i) { return std::uint32_t(static_cast<unsigned char>(b[at + i])); };
+    return (u(0) << 24) | (u(1) << 16) | (u(2) << 8) | u(3);
+}
+}  // namespace
+
+// The state a SIGKILL inside a checkpoint leaves (CI met it once in the kill test above): page 1
+// of the file already carries the new page count, the file is not yet extended, and the WAL
+// beside it still holds every committed page. That is not corruption: the file opens, and the
+// committed import is all there. Built here byte for byte from a WAL, so the case is
+// deterministic.
+TEST(Reliability, CheckpointCutAfterItsFirstPageOpensFromTheWal) {
+    TempFile f("cutckpt"), copy("cutckpt_copy");
+    prepare(f.path);
+    Connection writer(f.path);
+    writer.exec("PRAGMA wal_autocheckpoint=0");
+    importCsv(writer, CsvEntity::Runs, bigRunsCsv("big", 400));
+    // The writer stays open, so the WAL is not checkpointed: copy the file and its WAL.
+    std::string file = dbtest::slurp(f.path);
+    const std::string wal = dbtest::slurp(f.path + "-wal");
+    dbtest::spit(copy.path + "-wal", wal);
+
+    // Page 1 as the WAL's last frame of it has it, written over the file's (WAL format: 32-byte
+    // header, then frames of a 24-byte header and one page).
+    const std::uint32_t pageSize = bigEndian32(wal, 8);
+    ASSERT_EQ(pageSize, file.size() % pageSize == 0 ? pageSize : 0u);
+    std::size_t lastPage1 = 0;
+    for (std::size_t at = 32; at + 24 + pageSize <= wal.size(); at += 24 + pageSize)
+        if (bigEndian32(wal, at) == 1) lastPage1 = at + 24;
+    ASSERT_GT(lastPage1, 0u) << "the import did not change page 1";
+    file.replace(0, pageSize, wal.substr(lastPage1, pageSize));
+    dbtest::spit(copy.path, file);
+    const std::uint32_t statedPages = bigEndian32(file, 28);
+    ASSERT_GT(std::uint64_t(statedPages) * pageSize, file.size())
+        << "the case needs a header stating more pages than the file holds";
+
+    {
+        Database opened(copy.path);  // the refusal checks of every open, the header's among them
+        Statement st(opened.connection(), "SELECT count(*) FROM runs");
+        ASSERT_TRUE(st.step());
+        EXPECT_EQ(st.getInt(0), 400);
+    }
+    EXPECT_EQ(checkDatabase(copy.path).integrity, "ok");
+    // (Opening checkpointed the WAL into the copy, which is now whole.) Without its WAL the
+    // same cut file is refused as truncated, naming the sizes.
+    TempFile alone("cutckpt_alone");
+    dbtest::spit(alone.path, file);
+    try {
+        Database d(alone.path);
+        ADD_FAILURE() << "a truncated file without its WAL was opened";
+    } catch (const DbError& e) {
+        EXPECT_NE(std::string(e.what()).find("truncated"), std::string::npos) << e.what();
+    }
+}
