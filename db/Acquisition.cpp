@@ -164,6 +164,7 @@ void RecordingWriter::flush() {
     TimeHistoryRepository repo(c_);
     Transaction tx(c_);
     for (std::size_t i = 0; i < ids_.size(); ++i) repo.append(ids_[i], pending_[i].data(), n);
+    RunRepository(c_).beatRun(runId_);
     tx.commit();
     for (auto& p : pending_) p.clear();
     frames_ += static_cast<std::int64_t>(n);

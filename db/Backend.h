@@ -48,6 +48,12 @@ public:
     // Tells this connection from any other open one (connection-scoped memories).
     virtual std::string identity() const = 0;
     virtual sqlite3* sqliteHandle() const { return nullptr; }
+    // LISTEN on `channel` (a fixed name) of a server; false for a file, which has no
+    // notifications.
+    virtual bool listen(const char* /*channel*/) { return false; }
+    // How many notifications from other sessions have arrived since the last call (never
+    // blocks; a session's own notifications are not counted).
+    virtual int notificationsFromOthers() { return 0; }
     // A server's host (or socket folder), port and database name; empty for a file.
     virtual void serverInfo(std::string& host, std::string& port, std::string& database) const {
         host.clear(), port.clear(), database.clear();

@@ -4,7 +4,9 @@
 #include "db/ServerTarget.h"
 
 #include <cctype>
+#include <cstdlib>
 #include <cstring>
+#include <pwd.h>
 #include <unistd.h>
 
 namespace flutter::db {
@@ -33,6 +35,20 @@ std::string fileUri(const std::string& path) {
     return out;
 }
 }  // namespace
+
+std::string stationAuthor() {
+    if (const char* a = std::getenv("FLUTTERLAB_AUTHOR"); a && *a) return a;
+    std::string user;
+    passwd pw{}, *found = nullptr;
+    char buf[1024];
+    if (::getpwuid_r(::geteuid(), &pw, buf, sizeof buf, &found) == 0 && found && pw.pw_name)
+        user = pw.pw_name;
+    if (user.empty())
+        if (const char* u = std::getenv("USER")) user = u;
+    char host[256] = {};
+    if (::gethostname(host, sizeof host - 1) != 0) host[0] = 0;
+    return (user.empty() ? std::string("unknown") : user) + "@" + host;
+}
 
 Connection::Connection(const std::string& path, bool create, int busyTimeoutMs, bool wal)
     : path_(path), owner_(std::this_thread::get_id()) {

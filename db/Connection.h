@@ -50,6 +50,11 @@ enum class Access {
 // statement checks that it runs on the thread that opened the connection.
 // An SQLite file opens with foreign_keys=ON, a busy timeout and (unless wal=false)
 // journal_mode=WAL.
+// "user@host": the login name of this process and the host it runs on, the author of what a
+// station writes. FLUTTERLAB_AUTHOR, when set and not empty, replaces it (a shared login on
+// a tunnel PC, where the operator's name says more).
+std::string stationAuthor();
+
 class Connection {
 public:
     explicit Connection(const std::string& path, bool create = true, int busyTimeoutMs = 5000,
@@ -92,6 +97,10 @@ public:
     // "path: message" for the last error.
     std::string error(const std::string& context) const;
     Access access() const { return access_; }
+    // Who writes through this connection, stamped on the records it writes (written_by,
+    // schema 7): stationAuthor() unless set.
+    const std::string& author() const { return author_; }
+    void setAuthor(std::string author) { author_ = std::move(author); }
 
 private:
     std::unique_ptr<ConnectionImpl> impl_;
@@ -99,6 +108,7 @@ private:
     std::string path_;
     std::thread::id owner_;
     Access access_ = Access::ReadWrite;
+    std::string author_ = stationAuthor();
 };
 
 // A prepared statement. Parameters are bound by 1-based index; bindAll binds them in order.

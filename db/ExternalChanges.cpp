@@ -1,5 +1,9 @@
 #include "db/ExternalChanges.h"
 
+#include "db/Backend.h"
+#include "db/Migrations.h"
+#include "db/PgDialect.h"
+
 namespace flutter::db {
 
 namespace {
@@ -20,7 +24,10 @@ constexpr const char* kSignatureSql =
 }  // namespace
 
 ExternalChanges::ExternalChanges(Connection& c)
-    : c_(c), version_(version()), signature_(signature()) {}
+    : c_(c), version_(version()), signature_(signature()) {
+    if (c_.backend() == Backend::Postgres && c_.userVersion() >= pg::kNotifyingSchemaVersion)
+        listening_ = c_.impl().listen(pg::kChangesChannel);
+}
 
 std::int64_t ExternalChanges::version() {
     // A server database has no data_version: each poll compares the signature (which then
@@ -38,10 +45,15 @@ std::string ExternalChanges::signature() {
 }
 
 void ExternalChanges::acknowledgeOwnWrites() {
-    if (c_.backend() == Backend::Postgres) signature_ = signature();
+    if (listening_) return;
+    // A file: unless another connection has committed since the last poll (the next poll then
+    // reports it), the signature with our writes is the new baseline.
+    if (c_.backend() == Backend::Sqlite && version() != version_) return;
+    signature_ = signature();
 }
 
 bool ExternalChanges::poll() {
+    if (listening_) return c_.impl().notificationsFromOthers() > 0;
     const std::int64_t v = version();
     if (v == version_) return false;
     version_ = v;

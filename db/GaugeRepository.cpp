@@ -2,6 +2,7 @@
 
 #include "core/common/Error.h"
 #include "db/RepoSupport.h"
+#include "db/RowVersion.h"
 
 namespace flutter::db {
 
@@ -12,11 +13,14 @@ namespace {
 // excitation_v, amplifier_gain, spanwise_position_m, location, calibration_due, sw_version,
 // written_at) from parameter 1 and runs: shared by INSERT and UPDATE.
 void bindAndRun(Statement& st, std::int64_t sid, const StrainGauge& g,
-                std::optional<std::int64_t> id) {
+                std::optional<std::int64_t> id, const std::string& author = {}) {
     st.bindAll(sid, lab::toString(g.channel), g.model, g.serial, g.gaugeFactor,
                lab::toString(g.bridge), g.excitation, g.amplifierGain, g.spanwisePosition,
                g.location, g.calibrationDue, softwareVersion(), writeTime());
-    if (id) st.bind(14, *id);
+    if (id)
+        st.bind(14, *id);  // UPDATE: the gauge's id
+    else
+        st.bind(14, author);  // INSERT: its author
     try {
         st.run();
     } catch (const DbError& e) {
@@ -33,12 +37,12 @@ std::int64_t GaugeRepository::insert(const StrainGauge& g) {
         c_,
         "INSERT INTO strain_gauges(specimen_id, channel, model, serial, gauge_factor, bridge_type,"
         " excitation_v, amplifier_gain, spanwise_position_m, location, calibration_due, sw_version,"
-        " written_at) VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?)");
-    bindAndRun(st, sid, g, std::nullopt);
+        " written_at, written_by) VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
+    bindAndRun(st, sid, g, std::nullopt, c_.author());
     return c_.lastInsertId();
 }
 
-void GaugeRepository::update(const StrainGauge& g) {
+std::int64_t GaugeRepository::update(const StrainGauge& g) {
     const auto old = find(g.id);
     if (!old)
         throw InputError("strain gauge '" + g.serial + "' id", std::to_string(g.id),
@@ -57,6 +61,9 @@ void GaugeRepository::update(const StrainGauge& g) {
     const std::int64_t sid =
         specimenIdOf(c_, g.specimenCode, "strain gauge '" + g.serial + "' specimen");
     Transaction tx(c_);
+    const std::int64_t version =
+        claimNextVersion(c_, "strain_gauges", "id", g.id, g.rowVersion,
+                         "strain gauge '" + old->serial + "' of specimen " + old->specimenCode);
     Statement st(c_, "UPDATE strain_gauges SET specimen_id = ?, channel = ?, model = ?, serial = "
                      "?, gauge_factor = ?,"
                      " bridge_type = ?, excitation_v = ?, amplifier_gain = ?, spanwise_position_m "
@@ -64,6 +71,7 @@ void GaugeRepository::update(const StrainGauge& g) {
                      " calibration_due = ?, sw_version = ?, written_at = ? WHERE id = ?");
     bindAndRun(st, sid, g, g.id);
     tx.commit();
+    return version;
 }
 
 void GaugeRepository::remove(std::int64_t id) {
@@ -91,8 +99,8 @@ std::optional<StrainGauge> GaugeRepository::find(std::int64_t id) {
 std::vector<StrainGauge> GaugeRepository::query(const char* where, const std::string* code) {
     std::string sql = "SELECT g.id, s.code, g.channel, g.model, g.serial, g.gauge_factor, "
                       "g.bridge_type, g.excitation_v,"
-                      " g.amplifier_gain, g.spanwise_position_m, g.location, g.calibration_due "
-                      "FROM strain_gauges g"
+                      " g.amplifier_gain, g.spanwise_position_m, g.location, g.calibration_due, "
+                      "g.row_version FROM strain_gauges g"
                       " JOIN specimens s ON s.id = g.specimen_id ";
     sql += where;
     sql += " ORDER BY s.code, g.serial";
@@ -113,6 +121,7 @@ std::vector<StrainGauge> GaugeRepository::query(const char* where, const std::st
         g.spanwisePosition = st.getDouble(9);
         g.location = st.getText(10);
         g.calibrationDue = st.getText(11);
+        g.rowVersion = st.getInt(12);
         v.push_back(g);
     }
     return v;

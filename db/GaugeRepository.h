@@ -12,8 +12,10 @@ class GaugeRepository {
 public:
     explicit GaugeRepository(Connection& c) : c_(c) {}
     std::int64_t insert(const lab::StrainGauge& g);  // validates first
-    // By g.id; validates; InputError for an unknown id or a serial taken on the specimen.
-    void update(const lab::StrainGauge& g);
+    // By g.id; validates; InputError for an unknown id or a serial taken on the specimen;
+    // ConflictError (db/RowVersion.h) when g.rowVersion is no longer the stored version.
+    // Returns the new version.
+    std::int64_t update(const lab::StrainGauge& g);
     // InputError for an unknown id, or naming the calibration versions that refer to it.
     void remove(std::int64_t id);
     std::optional<lab::StrainGauge> find(std::int64_t id);

@@ -2,6 +2,7 @@
 
 #include "core/common/Error.h"
 #include "db/RepoSupport.h"
+#include "db/RowVersion.h"
 
 namespace flutter::db {
 
@@ -9,13 +10,14 @@ using laminate::IsotropicMaterial;
 using laminate::PlyMaterial;
 
 namespace {
-const char* const kInsert = "INSERT INTO materials(name, kind, e_l_pa, e_t_pa, nu_lt, g_lt_pa, "
-                            "e_pa, nu, g_pa, density_kg_m3,"
-                            " ply_thickness_m, status, source, sw_version, written_at) VALUES "
-                            "(?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)";
+const char* const kInsert =
+    "INSERT INTO materials(name, kind, e_l_pa, e_t_pa, nu_lt, g_lt_pa, "
+    "e_pa, nu, g_pa, density_kg_m3,"
+    " ply_thickness_m, status, source, sw_version, written_at, written_by) VALUES "
+    "(?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)";
 const char* const kSelect = "SELECT name, kind, e_l_pa, e_t_pa, nu_lt, g_lt_pa, e_pa, nu, g_pa, "
                             "density_kg_m3, ply_thickness_m,"
-                            " status, source FROM materials";
+                            " status, source, row_version FROM materials";
 
 PlyMaterial plyFrom(const Statement& s) {
     PlyMaterial m;
@@ -28,6 +30,7 @@ PlyMaterial plyFrom(const Statement& s) {
     m.plyThickness = s.getDouble(10);
     m.status = laminate::materialStatusFromString(s.getText(11));
     m.source = s.getText(12);
+    m.rowVersion = s.getInt(13);
     return m;
 }
 IsotropicMaterial isoFrom(const Statement& s) {
@@ -39,12 +42,13 @@ IsotropicMaterial isoFrom(const Statement& s) {
     m.density = s.getDouble(9);
     m.status = laminate::materialStatusFromString(s.getText(11));
     m.source = s.getText(12);
+    m.rowVersion = s.getInt(13);
     return m;
 }
 }  // namespace
 
 namespace {
-// The 15 columns of kInsert / kUpdate in order (a ply binds NULL for the isotropic constants
+// The first 15 columns of kInsert / kUpdate in order (a ply binds NULL for the isotropic constants
 // and vice versa).
 void bindPly(Statement& st, const PlyMaterial& m) {
     st.bindAll(m.name, "ply", m.E_L, m.E_T, m.nu_LT, m.G_LT, nullptr, nullptr, nullptr, m.density,
@@ -82,6 +86,7 @@ std::int64_t MaterialRepository::insert(const PlyMaterial& m) {
     m.validate();
     Statement st(c_, kInsert);
     bindPly(st, m);
+    st.bind(16, c_.author());
     run(st, m.name);
     return c_.lastInsertId();
 }
@@ -90,31 +95,42 @@ std::int64_t MaterialRepository::insert(const IsotropicMaterial& m) {
     m.validate();
     Statement st(c_, kInsert);
     bindIso(st, m);
+    st.bind(16, c_.author());
     run(st, m.name);
     return c_.lastInsertId();
 }
 
-void MaterialRepository::update(const PlyMaterial& m) {
+std::int64_t MaterialRepository::update(const PlyMaterial& m) {
     if (kindOf(c_, m.name) != "ply")
         throw InputError("material name", m.name,
                          "is an isotropic material; update it as isotropic");
     checkUpdate(c_, "material " + m.name, findPly(m.name), m,
                 [](const PlyMaterial& x) { x.validate(); });
+    Transaction t(c_);
+    const std::int64_t version =
+        claimNextVersion(c_, "materials", "name", m.name, m.rowVersion, "material " + m.name);
     Statement st(c_, kUpdate);
     bindPly(st, m);
     st.bind(16, m.name);
     run(st, m.name);
+    t.commit();
+    return version;
 }
 
-void MaterialRepository::update(const IsotropicMaterial& m) {
+std::int64_t MaterialRepository::update(const IsotropicMaterial& m) {
     if (kindOf(c_, m.name) != "isotropic")
         throw InputError("material name", m.name, "is a ply material; update it as a ply");
     checkUpdate(c_, "material " + m.name, findIsotropic(m.name), m,
                 [](const IsotropicMaterial& x) { x.validate(); });
+    Transaction t(c_);
+    const std::int64_t version =
+        claimNextVersion(c_, "materials", "name", m.name, m.rowVersion, "material " + m.name);
     Statement st(c_, kUpdate);
     bindIso(st, m);
     st.bind(16, m.name);
     run(st, m.name);
+    t.commit();
+    return version;
 }
 
 void MaterialRepository::remove(const std::string& name) {

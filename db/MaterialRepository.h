@@ -18,8 +18,10 @@ public:
     std::int64_t insert(const laminate::IsotropicMaterial& m);  // validates first
     // Replace the stored material of the same name (and kind); validate like insert;
     // InputError when the name is unknown or of the other kind.
-    void update(const laminate::PlyMaterial& m);
-    void update(const laminate::IsotropicMaterial& m);
+    // ConflictError (db/RowVersion.h) when m.rowVersion is no longer the stored version.
+    // Return the new version.
+    std::int64_t update(const laminate::PlyMaterial& m);
+    std::int64_t update(const laminate::IsotropicMaterial& m);
     // Removes a material; refuses (InputError naming them) while specimens use it.
     void remove(const std::string& name);
     std::optional<laminate::PlyMaterial> findPly(const std::string& name);

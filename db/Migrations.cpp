@@ -399,6 +399,23 @@ CREATE TRIGGER time_history_chunks_identification AFTER INSERT ON time_history_c
 BEGIN DELETE FROM run_identifications
        WHERE run_id = (SELECT run_id FROM time_histories WHERE id = NEW.time_history_id); END;
 )SQL";
+// Schema version 7 (docs/database.md, "Several writers"): every record an editor changes carries
+// its row version (1 when written first, one more with each update) and the author of its last
+// write ("user@host" of the station), so that an edit of a version another station replaced
+// meanwhile is refused naming who replaced it and when. A running run's owner beats
+// (heartbeat_at, UTC): a run is recovered as interrupted only when its owner has stopped
+// beating, on any machine. The runs running now get their last write as their first beat.
+#define VERSIONED(table)                                                                           \
+    "ALTER TABLE " table " ADD COLUMN row_version INTEGER NOT NULL DEFAULT 1"                      \
+    " CHECK (row_version >= 1);\n"                                                                 \
+    "ALTER TABLE " table " ADD COLUMN written_by TEXT NOT NULL DEFAULT '';\n"
+const char* const kSchemaV7 = VERSIONED("materials") VERSIONED("specimens")
+    VERSIONED("strain_gauges") VERSIONED("static_tests") VERSIONED("vibration_tests")
+        VERSIONED("test_series") VERSIONED("runs") R"SQL(
+ALTER TABLE runs ADD COLUMN heartbeat_at TEXT NOT NULL DEFAULT '';
+UPDATE runs SET heartbeat_at = written_at WHERE status = 'running';
+)SQL";
+#undef VERSIONED
 #undef STAMP
 #undef CALIBRATION_FIELDS_CHANGED
 
@@ -427,12 +444,16 @@ void migrate4to5(Connection& c) { step(c, 5, kSchemaV5); }
 
 void migrate5to6(Connection& c) { step(c, 6, kSchemaV6); }
 
+void migrate6to7(Connection& c) { step(c, 7, kSchemaV7); }
+
+const char* schemaStep7Sql() { return kSchemaV7; }
+
 namespace {
 // The migration table: kSteps[N] takes a database from schema N to N + 1, so there is one
 // step per version up to the one this program writes.
 using Step = void (*)(Connection&);
-constexpr Step kSteps[] = {&migrate0to1, &migrate1to2, &migrate2to3,
-                           &migrate3to4, &migrate4to5, &migrate5to6};
+constexpr Step kSteps[] = {&migrate0to1, &migrate1to2, &migrate2to3, &migrate3to4,
+                           &migrate4to5, &migrate5to6, &migrate6to7};
 static_assert(std::size(kSteps) == kLatestSchemaVersion,
               "one migration step per schema version: kSteps must end at kLatestSchemaVersion");
 }  // namespace

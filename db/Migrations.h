@@ -6,7 +6,7 @@ namespace flutter::db {
 // PRAGMA application_id of every FlutterLab database: ASCII "FLab".
 inline constexpr int kApplicationId = 0x464C6162;
 // The schema version this program writes (PRAGMA user_version).
-inline constexpr int kLatestSchemaVersion = 6;
+inline constexpr int kLatestSchemaVersion = 7;
 
 // Migrates the open database from its user_version up to `target` (≤ kLatestSchemaVersion),
 // one step N → N+1 at a time, each step (DDL, data changes and the new user_version) in one
@@ -29,5 +29,17 @@ void migrate4to5(Connection& c);
 // the modes identified from a run's time history, stored with the run (run_identifications,
 // run_modes), removed when the history changes
 void migrate5to6(Connection& c);
+// a row version and its author on every record an editor changes (an edit of a version changed
+// meanwhile is refused), and the heartbeat of a running run's owner
+void migrate6to7(Connection& c);
+
+// The SQL of step 6 → 7 in SQLite's words; the server's dialect translates it (db/PgDialect.h).
+const char* schemaStep7Sql();
+
+// The tables whose records carry a row version and its author (schema 7), as the
+// repositories name them.
+inline constexpr const char* kVersionedTables[] = {
+    "materials",       "specimens",   "strain_gauges", "static_tests",
+    "vibration_tests", "test_series", "runs"};
 
 }  // namespace flutter::db

@@ -210,6 +210,21 @@ public:
         return "pg:" + std::to_string(reinterpret_cast<std::uintptr_t>(conn_)) + "|" + shown_;
     }
 
+    bool listen(const char* channel) override {
+        exec(("LISTEN " + std::string(channel)).c_str());
+        return true;
+    }
+    int notificationsFromOthers() override {
+        if (PQconsumeInput(conn_) == 0) throw errorOf(shown_, "notifications", nullptr, conn_);
+        int n = 0;
+        const int self = PQbackendPID(conn_);
+        while (PGnotify* note = PQnotifies(conn_)) {
+            if (note->be_pid != self) ++n;
+            PQfreemem(note);
+        }
+        return n;
+    }
+
     void serverInfo(std::string& host, std::string& port, std::string& db) const override {
         host = PQhost(conn_) ? PQhost(conn_) : "";
         port = PQport(conn_) ? PQport(conn_) : "";

@@ -351,6 +351,28 @@ CREATE TRIGGER time_history_chunks_identification AFTER INSERT ON time_history_c
   FOR EACH ROW EXECUTE FUNCTION flutterlab_time_history_chunks_identification();
 )SQL";
 
+// Version 7 (db/Migrations.cpp, migrate6to7, whose SQL the server runs translated): and on a
+// server, NOTIFY of every write of a record the views show (the tables ExternalChanges
+// watches on a file). A runs row whose only change is its heartbeat notifies nobody: every
+// other write of a run sets its written_at or its row version.
+#define NOTIFY_ON(table)                                                                           \
+    "CREATE TRIGGER " table "_notify AFTER INSERT OR UPDATE OR DELETE OR TRUNCATE ON " table       \
+    " FOR EACH STATEMENT EXECUTE FUNCTION flutterlab_notify_change();\n"
+const char* const kNotifyV7 =
+    "CREATE FUNCTION flutterlab_notify_change() RETURNS trigger LANGUAGE plpgsql AS $$\n"
+    "BEGIN PERFORM pg_notify('flutterlab_changes', TG_TABLE_NAME); RETURN NULL; END "
+    "$$;\n" NOTIFY_ON("materials") NOTIFY_ON("specimens") NOTIFY_ON("strain_gauges")
+        NOTIFY_ON("calibrations") NOTIFY_ON("static_tests") NOTIFY_ON("vibration_tests") NOTIFY_ON(
+            "test_series") NOTIFY_ON("airfoil_frames") NOTIFY_ON("coefficient_sets")
+            NOTIFY_ON(
+                "metadata") "CREATE TRIGGER runs_notify AFTER INSERT OR DELETE OR TRUNCATE ON runs"
+                            " FOR EACH STATEMENT EXECUTE FUNCTION flutterlab_notify_change();\n"
+                            "CREATE TRIGGER runs_notify_update AFTER UPDATE ON runs FOR EACH ROW"
+                            " WHEN (OLD.row_version IS DISTINCT FROM NEW.row_version"
+                            " OR OLD.written_at IS DISTINCT FROM NEW.written_at)"
+                            " EXECUTE FUNCTION flutterlab_notify_change();\n";
+#undef NOTIFY_ON
+
 // The conflict keys of the tables the repositories upsert into (their primary keys).
 const std::map<std::string, std::vector<std::string>>& upsertKeys() {
     static const std::map<std::string, std::vector<std::string>> k = {
@@ -512,6 +534,10 @@ void migrateStep(Connection& c, int to) {
         c.exec(ddl(kTablesV6).c_str());
         c.exec(kTriggersV6);
         c.setUserVersion(6);
+    } else if (from == 6 && to == 7) {
+        c.exec(ddl(schemaStep7Sql()).c_str());
+        c.exec(kNotifyV7);
+        c.setUserVersion(7);
     } else {
         throw DbError("'" + c.path() + "': no PostgreSQL migration step from schema " +
                       std::to_string(from) + " to " + std::to_string(to));

@@ -9,7 +9,7 @@
 //    whatever the server's locale), `id INTEGER PRIMARY KEY` → an identity column;
 //  - the schema version: a one-row schema_version table (PRAGMA user_version of a file);
 //  - the application id: the flutterlab_info row 'application_id' (PRAGMA application_id);
-//  - the schema's triggers in PL/pgSQL;
+//  - the schema's triggers in PL/pgSQL, and NOTIFY of every write of a record (schema 7);
 //  - a writing transaction takes one advisory lock, so that writers take turns as they do on
 //    a file (SQLite's BEGIN IMMEDIATE) while readers never wait.
 #include <string>
@@ -24,6 +24,12 @@ namespace flutter::db::pg {
 // The schema version at which PostgreSQL databases begin: `db init` creates this schema in
 // one step (there were no server databases of older versions); later steps run one by one.
 inline constexpr int kBaseSchemaVersion = 5;
+
+// From schema 7 the record tables notify channel kChangesChannel of every write (payload: the
+// table), so that other stations refresh their views (db/ExternalChanges.h). A running run's
+// heartbeat alone notifies nobody.
+inline constexpr int kNotifyingSchemaVersion = 7;
+inline constexpr const char* kChangesChannel = "flutterlab_changes";
 
 // BEGIN of a writing transaction (the advisory lock's key is "FLab", the application id).
 inline constexpr const char* kBeginWrite = "BEGIN; SELECT pg_advisory_xact_lock(1179406690)";

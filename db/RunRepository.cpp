@@ -2,6 +2,7 @@
 
 #include "core/common/Error.h"
 #include "db/RepoSupport.h"
+#include "db/RowVersion.h"
 
 #include <cerrno>
 #include <csignal>
@@ -32,6 +33,17 @@ bool ownerAlive(const std::string& owner) {
     }
     if (pid <= 0) return false;
     return ::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM;
+}
+
+bool ownerStopped(const std::string& owner, const std::string& lastBeat, double now) {
+    if (owner.empty()) return true;             // written before owners were recorded
+    if (owner == processOwner()) return false;  // this process: alive, whatever its beats
+    if (!ownerAlive(owner)) return true;        // a process of this host that has ended
+    try {
+        return now - lab::isoTimeToSeconds(lastBeat, "heartbeat") > kHeartbeatTimeoutSeconds;
+    } catch (const InputError&) {
+        return true;  // no beat recorded: no sign of life
+    }
 }
 
 namespace {
@@ -69,11 +81,14 @@ const char* const kCols[] = {"started_at",
                              "torsion_calibration_id",
                              "notes",
                              "sw_version",
-                             "written_at"};
+                             "written_at",
+                             "written_by",
+                             "heartbeat_at"};
 constexpr int kNCols = sizeof kCols / sizeof kCols[0];
 
-// Binds kCols starting at parameter `first`.
-void bindRun(Statement& st, int first, const WindTunnelRun& r) {
+// Binds kCols starting at parameter `first`. A run stored running gets its owner (this
+// process) and its first heartbeat, on the real clock (never a ScopedWriteTime's).
+void bindRun(Statement& st, int first, const WindTunnelRun& r, const std::string& author) {
     int i = first;
     auto b = [&](const auto& v) { st.bind(i++, v); };
     b(r.startedAt);
@@ -103,6 +118,8 @@ void bindRun(Statement& st, int first, const WindTunnelRun& r) {
     b(r.notes);
     b(softwareVersion());
     b(writeTime());
+    b(author);
+    b(r.status == lab::RunStatus::Running ? lab::nowIso() : std::string());
 }
 
 WindTunnelRun readRun(const Statement& st) {
@@ -136,6 +153,8 @@ WindTunnelRun readRun(const Statement& st) {
     r.bendingCalibrationId = st.getInt(i++);
     r.torsionCalibrationId = st.getInt(i++);
     r.notes = st.getText(i++);
+    i += 4;  // sw_version, written_at, written_by, heartbeat_at
+    r.rowVersion = st.getInt(i);
     return r;
 }
 
@@ -209,7 +228,7 @@ std::int64_t RunRepository::insert(const WindTunnelRun& r, bool checkSequence) {
     if (!insert_) insert_ = std::make_unique<Statement>(c_, sql.c_str());
     Statement& st = *insert_;
     st.bind(1, r.seriesId).bind(2, r.sequence);
-    bindRun(st, 3, r);
+    bindRun(st, 3, r, c_.author());
     try {
         st.run();
     } catch (const DbError& e) {
@@ -222,7 +241,7 @@ std::int64_t RunRepository::insert(const WindTunnelRun& r, bool checkSequence) {
     return id;
 }
 
-void RunRepository::update(const WindTunnelRun& r) {
+std::int64_t RunRepository::update(const WindTunnelRun& r) {
     Transaction tx(c_);
     const auto runs = forSeries(r.seriesId);
     std::optional<WindTunnelRun> old;
@@ -238,19 +257,23 @@ void RunRepository::update(const WindTunnelRun& r) {
             if (x.id == version.id) x = version;
         lab::validateRunSequence(all);
     });
+    const std::int64_t version = claimNextVersion(
+        c_, "runs", "id", r.id, r.rowVersion,
+        "run " + std::to_string(old->sequence) + " of series id " + std::to_string(r.seriesId));
     static const std::string sql = "UPDATE runs SET " + joined(", ", true) + " WHERE id = ?";
     Statement st(c_, sql.c_str());
-    bindRun(st, 1, r);
+    bindRun(st, 1, r, c_.author());
     st.bind(kNCols + 1, r.id);
     st.run();
     tx.commit();
+    return version;
 }
 
 void RunRepository::checkRules(const WindTunnelRun& r) { checkForeign(c_, r); }
 
 std::vector<WindTunnelRun> RunRepository::query(const char* where, std::int64_t arg) {
-    std::string sql = "SELECT id, series_id, sequence, " + joined(", ", false) + " FROM runs " +
-                      where + " ORDER BY sequence";
+    std::string sql = "SELECT id, series_id, sequence, " + joined(", ", false) +
+                      ", row_version FROM runs " + where + " ORDER BY sequence";
     Statement st(c_, sql.c_str());
     st.bind(1, arg);
     std::vector<WindTunnelRun> v;
@@ -269,24 +292,51 @@ std::vector<WindTunnelRun> RunRepository::forSeries(std::int64_t seriesId) {
 }
 
 int RunRepository::abortInterrupted(std::vector<std::int64_t>* ids) {
-    std::vector<std::int64_t> dead;
+    std::vector<std::pair<std::int64_t, std::string>> dead;  // id, the heartbeat seen
+    const double now = lab::isoTimeToSeconds(lab::nowIso(), "now");
     {
-        Statement st(c_, "SELECT id, owner FROM runs WHERE status = 'running'");
+        Statement st(c_, "SELECT id, owner, heartbeat_at FROM runs WHERE status = 'running'");
         while (st.step())
-            if (!ownerAlive(st.getText(1))) dead.push_back(st.getInt(0));
+            if (ownerStopped(st.getText(1), st.getText(2), now))
+                dead.emplace_back(st.getInt(0), st.getText(2));
     }
     if (dead.empty()) return 0;  // the usual case: no write at all
-    Transaction tx(c_);
-    Statement st(c_, "UPDATE runs SET status = 'aborted', abort_reason = 'interrupted', owner = '',"
-                     " sw_version = ?, written_at = ? WHERE id = ? AND status = 'running'");
-    int n = 0;
-    for (auto id : dead) {
-        st.bindAll(softwareVersion(), writeTime(), id).run();
-        if (c_.changes() > 0 && ids) ids->push_back(id);
-        n += c_.changes();
+    try {
+        Transaction tx(c_);
+        // Only a run whose heartbeat is still the one seen: an owner that beat meanwhile keeps it.
+        Statement st(c_, "UPDATE runs SET status = 'aborted', abort_reason = 'interrupted', owner "
+                         "= '', sw_version = ?, written_at = ?, written_by = ?,"
+                         " row_version = row_version + 1"
+                         " WHERE id = ? AND status = 'running' AND heartbeat_at = ?");
+        std::vector<std::int64_t> done;
+        for (const auto& [id, beat] : dead) {
+            st.bindAll(softwareVersion(), writeTime(), c_.author(), id, beat).run();
+            if (c_.changes() > 0) done.push_back(id);
+        }
+        tx.commit();
+        if (ids) ids->insert(ids->end(), done.begin(), done.end());
+        return static_cast<int>(done.size());
+    } catch (const DbError& e) {
+        // A station that may not write runs (an analyst's) leaves them to one that may.
+        if (e.sqlState() == "42501") return 0;
+        throw;
     }
-    tx.commit();
-    return n;
+}
+
+int RunRepository::beat(const std::string& owner) {
+    {
+        Statement any(c_, "SELECT 1 FROM runs WHERE status = 'running' AND owner = ? LIMIT 1");
+        any.bind(1, owner);
+        if (!any.step()) return 0;  // nothing running: no write (and no write lock) at all
+    }
+    Statement st(c_, "UPDATE runs SET heartbeat_at = ? WHERE status = 'running' AND owner = ?");
+    st.bindAll(lab::nowIso(), owner).run();
+    return c_.changes();
+}
+
+void RunRepository::beatRun(std::int64_t runId) {
+    Statement st(c_, "UPDATE runs SET heartbeat_at = ? WHERE id = ? AND status = 'running'");
+    st.bindAll(lab::nowIso(), runId).run();
 }
 
 std::vector<lab::WindTunnelRun> RunRepository::runningOwnedBy(const std::string& owner) {

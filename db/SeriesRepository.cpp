@@ -2,6 +2,7 @@
 
 #include "core/common/Error.h"
 #include "db/RepoSupport.h"
+#include "db/RowVersion.h"
 
 namespace flutter::db {
 
@@ -30,13 +31,15 @@ void bindAndRun(Connection& c, Statement& st, const TestSeries& s) {
 std::int64_t SeriesRepository::insert(const TestSeries& s) {
     Statement st(c_, "INSERT INTO test_series(name, specimen_id, kind, tunnel, date, operator, "
                      "model_options_json,"
-                     " notes, simulated, sw_version, written_at) VALUES (?,?,?,?,?,?,?,?,?,?,?)");
+                     " notes, simulated, sw_version, written_at, written_by)"
+                     " VALUES (?,?,?,?,?,?,?,?,?,?,?,?)");
     s.validate();
+    st.bind(12, c_.author());
     bindAndRun(c_, st, s);
     return c_.lastInsertId();
 }
 
-void SeriesRepository::update(const TestSeries& s) {
+std::int64_t SeriesRepository::update(const TestSeries& s) {
     const auto old = find(s.id);
     if (!old)
         throw InputError("series '" + s.name + "' id", std::to_string(s.id),
@@ -52,12 +55,17 @@ void SeriesRepository::update(const TestSeries& s) {
                              "cannot change while the series has runs (recorded on specimen " +
                                  (old->specimenCode.empty() ? "(none)" : old->specimenCode) + ")");
     }
+    Transaction t(c_);
+    const std::int64_t version =
+        claimNextVersion(c_, "test_series", "id", s.id, s.rowVersion, "series '" + old->name + "'");
     Statement st(c_, "UPDATE test_series SET name = ?, specimen_id = ?, kind = ?, tunnel = ?, date "
                      "= ?, operator = ?,"
                      " model_options_json = ?, notes = ?, simulated = ?, sw_version = ?, "
                      "written_at = ? WHERE id = ?");
     st.bind(12, s.id);
     bindAndRun(c_, st, s);
+    t.commit();
+    return version;
 }
 
 void SeriesRepository::remove(std::int64_t id) {
@@ -79,7 +87,8 @@ void SeriesRepository::remove(std::int64_t id) {
 std::vector<TestSeries> SeriesRepository::query(const char* where, const std::string* arg) {
     std::string sql =
         "SELECT t.id, t.name, coalesce(s.code, ''), t.kind, t.tunnel, t.date, t.operator,"
-        " t.model_options_json, t.notes, t.simulated FROM test_series t LEFT JOIN specimens s ON "
+        " t.model_options_json, t.notes, t.simulated, t.row_version FROM test_series t LEFT JOIN "
+        "specimens s ON "
         "s.id = t.specimen_id ";
     sql += where;
     sql += " ORDER BY t.id";
@@ -98,6 +107,7 @@ std::vector<TestSeries> SeriesRepository::query(const char* where, const std::st
         s.modelOptionsJson = st.getText(7);
         s.notes = st.getText(8);
         s.simulated = st.getInt(9) != 0;
+        s.rowVersion = st.getInt(10);
         v.push_back(s);
     }
     return v;

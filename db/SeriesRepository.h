@@ -13,8 +13,9 @@ public:
     explicit SeriesRepository(Connection& c) : c_(c) {}
     std::int64_t insert(const lab::TestSeries& s);  // validates first
     // Replaces the stored series s.id (name, specimen, kind, ...); validates like insert;
-    // InputError when the id is unknown or the new name is taken.
-    void update(const lab::TestSeries& s);
+    // InputError when the id is unknown or the new name is taken; ConflictError
+    // (db/RowVersion.h) when s.rowVersion is no longer the stored version. Returns the new one.
+    std::int64_t update(const lab::TestSeries& s);
     // Removes a series; refuses (InputError naming them) while runs, airfoil frames or
     // coefficient sets refer to it.
     void remove(std::int64_t id);

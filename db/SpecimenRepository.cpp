@@ -4,6 +4,7 @@
 #include "core/io/Json.h"
 #include "db/MaterialRepository.h"
 #include "db/RepoSupport.h"
+#include "db/RowVersion.h"
 
 #include <cmath>
 
@@ -16,7 +17,7 @@ const char* const kSelect =
     "SELECT s.code, s.layup, s.kind, s.free_length_m, s.chord_m, s.plies, pm.name, s.fairing, "
     "fm.name,"
     " s.fairing_start, s.thickness_ratio, s.measured_thickness_m, s.measured_mass_kg, s.k22c,"
-    " s.k22c_provenance, s.notes, s.k22c_modes FROM specimens s"
+    " s.k22c_provenance, s.notes, s.k22c_modes, s.row_version FROM specimens s"
     " JOIN materials pm ON pm.id = s.ply_material_id"
     " LEFT JOIN materials fm ON fm.id = s.fairing_material_id";
 
@@ -39,13 +40,14 @@ Specimen from(const Statement& st) {
     s.cubicTorsionProvenance = st.getText(14);
     s.notes = st.getText(15);
     if (!st.isNull(16)) s.cubicTorsionModes = static_cast<int>(st.getInt(16));
+    s.rowVersion = st.getInt(17);
     return s;
 }
 }  // namespace
 
 namespace {
 // Resolves the material names and binds the 18 columns (code ... written_at) of INSERT /
-// UPDATE from parameter 1.
+// UPDATE from parameter 1 (INSERT binds written_by as the 19th).
 void bindSpecimen(Connection& c, Statement& st, const Specimen& s) {
     const std::string p = "specimen " + s.code + " ";
     const std::int64_t ply = materialIdOf(c, s.plyMaterial, p + "ply material");
@@ -78,19 +80,22 @@ std::int64_t SpecimenRepository::insert(const Specimen& s) {
         c_,
         "INSERT INTO specimens(code, layup, kind, free_length_m, chord_m, plies, ply_material_id,"
         " fairing, fairing_material_id, fairing_start, thickness_ratio, measured_thickness_m,"
-        " measured_mass_kg, k22c, k22c_provenance, notes, sw_version, written_at)"
-        " VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
+        " measured_mass_kg, k22c, k22c_provenance, notes, sw_version, written_at, written_by)"
+        " VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
     s.validate();
     bindSpecimen(c_, st, s);
+    st.bind(19, c_.author());
     run(st, s);
     return c_.lastInsertId();
 }
 
-void SpecimenRepository::update(const Specimen& s) {
+std::int64_t SpecimenRepository::update(const Specimen& s) {
     specimenIdOf(c_, s.code, "specimen code");
     const auto old = find(s.code);
     checkUpdate(c_, "specimen " + s.code, old, s, [](const Specimen& x) { x.validate(); });
     Transaction tx(c_);
+    const std::int64_t version =
+        claimNextVersion(c_, "specimens", "code", s.code, s.rowVersion, "specimen " + s.code);
     if (old && old->cubicTorsionStiffness != s.cubicTorsionStiffness) {
         // A K22^C other than the fitted one: the stored fit no longer describes it.
         Statement clear(c_, "UPDATE specimens SET k22c_std_error = NULL, k22c_static_tests = '',"
@@ -110,6 +115,7 @@ void SpecimenRepository::update(const Specimen& s) {
     bindSpecimen(c_, st, s);
     run(st, s);
     tx.commit();
+    return version;
 }
 
 void SpecimenRepository::remove(const std::string& code) {
@@ -159,12 +165,15 @@ void SpecimenRepository::storeCubicTorsion(const std::string& code,
                              "is not a static test of specimen " + code);
         ids.push(Json(static_cast<double>(t)));
     }
+    Transaction tx(c_);
+    claimNextVersion(c_, "specimens", "id", id, 0, "specimen " + code);  // a fit, not an edit
     Statement st(c_, "UPDATE specimens SET k22c = ?, k22c_provenance = ?, k22c_std_error = ?,"
                      " k22c_static_tests = ?, k22c_modes = ?, sw_version = ?, written_at = ?"
                      " WHERE id = ?");
     st.bindAll(r.value, r.provenance(), r.standardError, ids.dump(), r.modes, softwareVersion(),
                writeTime(), id);
     st.run();
+    tx.commit();
 }
 
 std::optional<calibration::CubicTorsionRecord>

@@ -19,8 +19,9 @@ public:
     // unknown.
     std::int64_t insert(const structure::Specimen& s);
     // Replaces the stored specimen of the same code; validates like insert; InputError when
-    // the code or a material is unknown.
-    void update(const structure::Specimen& s);
+    // the code or a material is unknown; ConflictError (db/RowVersion.h) when s.rowVersion is
+    // no longer the stored version. Returns the new version.
+    std::int64_t update(const structure::Specimen& s);
     // Removes a specimen; refuses (InputError naming them) while gauges, static tests,
     // calibrations, vibration tests or series refer to it.
     void remove(const std::string& code);

@@ -2,6 +2,7 @@
 
 #include "core/common/Error.h"
 #include "db/RepoSupport.h"
+#include "db/RowVersion.h"
 
 namespace flutter::db {
 
@@ -49,8 +50,10 @@ std::int64_t StaticTestRepository::insert(const StaticTest& t) {
     Statement st(
         c_, "INSERT INTO static_tests(specimen_id, label, date, operator, load_chord_position, "
             "output_unit,"
-            " notes, simulated, load_kind, sw_version, written_at) VALUES (?,?,?,?,?,?,?,?,?,?,?)");
+            " notes, simulated, load_kind, sw_version, written_at, written_by)"
+            " VALUES (?,?,?,?,?,?,?,?,?,?,?,?)");
     bindTest(st, sid, t);
+    st.bind(12, c_.author());
     try {
         st.run();
     } catch (const DbError& e) {
@@ -68,10 +71,13 @@ void StaticTestRepository::addPoints(std::int64_t testId,
     if (!t) throw InputError("static test id", std::to_string(testId), "is not in the database");
     t->points.insert(t->points.end(), points.begin(), points.end());
     t->validate();
+    Transaction tx(c_);
+    claimNextVersion(c_, "static_tests", "id", testId, 0, what(*t));  // points added, no edit
     insertPoints(c_, testId, points, what(*t));
+    tx.commit();
 }
 
-void StaticTestRepository::update(const StaticTest& t) {
+std::int64_t StaticTestRepository::update(const StaticTest& t) {
     const auto old = find(t.id);
     if (!old)
         throw InputError(what(t) + " id", std::to_string(t.id),
@@ -88,6 +94,8 @@ void StaticTestRepository::update(const StaticTest& t) {
     }
     const std::int64_t sid = specimenIdOf(c_, t.specimenCode, what(t) + " specimen");
     Transaction tx(c_);
+    const std::int64_t version =
+        claimNextVersion(c_, "static_tests", "id", t.id, t.rowVersion, what(*old));
     Statement st(
         c_, "UPDATE static_tests SET specimen_id = ?, label = ?, date = ?, operator = ?,"
             " load_chord_position = ?, output_unit = ?, notes = ?, simulated = ?, load_kind = ?,"
@@ -103,6 +111,7 @@ void StaticTestRepository::update(const StaticTest& t) {
     del.bind(1, t.id).run();
     insertPoints(c_, t.id, t.points, what(t));
     tx.commit();
+    return version;
 }
 
 void StaticTestRepository::remove(std::int64_t id) {
@@ -131,7 +140,8 @@ std::optional<std::int64_t> StaticTestRepository::findId(const std::string& code
 std::vector<StaticTest> StaticTestRepository::query(const char* where, const std::string* arg) {
     std::string sql =
         "SELECT t.id, s.code, t.label, t.date, t.operator, t.load_chord_position, t.output_unit,"
-        " t.notes, t.simulated, t.load_kind FROM static_tests t JOIN specimens s ON s.id = "
+        " t.notes, t.simulated, t.load_kind, t.row_version FROM static_tests t JOIN specimens s ON "
+        "s.id = "
         "t.specimen_id ";
     sql += where;
     sql += " ORDER BY s.code, t.label";
@@ -150,6 +160,7 @@ std::vector<StaticTest> StaticTestRepository::query(const char* where, const std
         t.notes = st.getText(7);
         t.simulated = st.getInt(8) != 0;
         t.loadKind = lab::staticLoadKindFromString(st.getText(9), what(t) + " load kind");
+        t.rowVersion = st.getInt(10);
         v.push_back(t);
     }
     Statement pts(

@@ -17,7 +17,9 @@ public:
     void addPoints(std::int64_t testId, const std::vector<lab::StaticTestPoint>& points);
     // Replaces the stored test t.id (fields and all its points) in one transaction; validates
     // like insert; InputError when the id is unknown. Writes nothing when invalid.
-    void update(const lab::StaticTest& t);
+    // ConflictError (db/RowVersion.h) when t.rowVersion is no longer the stored version.
+    // Returns the new version.
+    std::int64_t update(const lab::StaticTest& t);
     // Removes a test and its points; refuses (InputError naming them) while calibrations refer to
     // it.
     void remove(std::int64_t id);

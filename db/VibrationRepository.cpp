@@ -2,6 +2,7 @@
 
 #include "core/common/Error.h"
 #include "db/RepoSupport.h"
+#include "db/RowVersion.h"
 
 namespace flutter::db {
 
@@ -45,9 +46,9 @@ std::int64_t VibrationRepository::insert(const VibrationTest& t) {
     Transaction tx(c_);
     Statement st(
         c_, "INSERT INTO vibration_tests(specimen_id, method, date, operator, notes, simulated,"
-            " sw_version, written_at) VALUES (?,?,?,?,?,?,?,?)");
+            " sw_version, written_at, written_by) VALUES (?,?,?,?,?,?,?,?,?)");
     st.bindAll(sid, lab::toString(t.method), t.date, t.operatorName, t.notes, t.simulated,
-               softwareVersion(), writeTime())
+               softwareVersion(), writeTime(), c_.author())
         .run();
     const std::int64_t id = c_.lastInsertId();
     insertModes(id, t);
@@ -55,7 +56,7 @@ std::int64_t VibrationRepository::insert(const VibrationTest& t) {
     return id;
 }
 
-void VibrationRepository::update(const VibrationTest& t) {
+std::int64_t VibrationRepository::update(const VibrationTest& t) {
     const auto old = find(t.id);
     checkUpdate(c_, "vibration test " + std::to_string(t.id), old, t,
                 [](const VibrationTest& x) { x.validate(); });
@@ -64,6 +65,8 @@ void VibrationRepository::update(const VibrationTest& t) {
                          "is not a vibration test in the database");
     const std::int64_t sid = specimenIdOf(c_, t.specimenCode, what(t) + " specimen");
     Transaction tx(c_);
+    const std::int64_t version =
+        claimNextVersion(c_, "vibration_tests", "id", t.id, t.rowVersion, what(*old));
     Statement st(
         c_,
         "UPDATE vibration_tests SET specimen_id = ?, method = ?, date = ?, operator = ?, notes = ?,"
@@ -77,6 +80,7 @@ void VibrationRepository::update(const VibrationTest& t) {
     del.bind(1, t.id).run();
     insertModes(t.id, t);
     tx.commit();
+    return version;
 }
 
 void VibrationRepository::remove(std::int64_t id) {
@@ -88,8 +92,8 @@ void VibrationRepository::remove(std::int64_t id) {
 
 std::vector<VibrationTest> VibrationRepository::query(const char* where, const std::string* arg) {
     std::vector<VibrationTest> out;
-    std::string sql = "SELECT t.id, s.code, t.method, t.date, t.operator, t.notes, t.simulated "
-                      "FROM vibration_tests t"
+    std::string sql = "SELECT t.id, s.code, t.method, t.date, t.operator, t.notes, t.simulated, "
+                      "t.row_version FROM vibration_tests t"
                       " JOIN specimens s ON s.id = t.specimen_id ";
     sql += where;
     sql += " ORDER BY t.id";
@@ -104,6 +108,7 @@ std::vector<VibrationTest> VibrationRepository::query(const char* where, const s
         t.operatorName = st.getText(4);
         t.notes = st.getText(5);
         t.simulated = st.getInt(6) != 0;
+        t.rowVersion = st.getInt(7);
         out.push_back(t);
     }
     Statement modes(c_, "SELECT id, label, frequency_hz, damping_ratio FROM vibration_modes"

@@ -16,7 +16,9 @@ public:
     std::int64_t insert(const lab::VibrationTest& t);  // validates; one transaction
     // Replaces the stored test t.id: its fields, modes, node lines and shape points, in one
     // transaction; validates like insert; InputError when the id is unknown.
-    void update(const lab::VibrationTest& t);
+    // ConflictError (db/RowVersion.h) when t.rowVersion is no longer the stored version.
+    // Returns the new version.
+    std::int64_t update(const lab::VibrationTest& t);
     // Removes a test with its modes, node lines and shape points; InputError when unknown.
     void remove(std::int64_t id);
     std::optional<lab::VibrationTest> find(std::int64_t id);

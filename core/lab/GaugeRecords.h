@@ -21,6 +21,10 @@ struct StrainGauge {
     double spanwisePosition = 0;  // from the clamp [m]
     std::string location;         // free text ("root, upper surface")
     std::string calibrationDue;   // ISO date or empty
+    // The stored version this copy was read as (a database's row version; 0: not read from
+    // one). An update of a version that is no longer the stored one is refused.
+    std::int64_t rowVersion = 0;
+
     void validate() const;
 };
 

@@ -18,6 +18,10 @@ struct TestSeries {
     std::string modelOptionsJson = "{}";  // model options for the predictions (a JSON object)
     std::string notes;
     bool simulated = false;  // a series of the simulated rig, never data
+    // The stored version this copy was read as (a database's row version; 0: not read from
+    // one). An update of a version that is no longer the stored one is refused.
+    std::int64_t rowVersion = 0;
+
     void validate() const;
 };
 
@@ -48,6 +52,10 @@ struct WindTunnelRun {
     bool simulated = false;
     std::int64_t bendingCalibrationId = 0, torsionCalibrationId = 0;  // versions used, 0 = none
     std::string notes;
+    // The stored version this copy was read as (a database's row version; 0: not read from
+    // one). An update of a version that is no longer the stored one is refused.
+    std::int64_t rowVersion = 0;
+
     void validate() const;
 };
 

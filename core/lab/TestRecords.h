@@ -32,6 +32,10 @@ struct StaticTest {
     std::string notes;
     bool simulated = false;  // made by the simulated rig, never data
     std::vector<StaticTestPoint> points;
+    // The stored version this copy was read as (a database's row version; 0: not read from
+    // one). An update of a version that is no longer the stored one is refused.
+    std::int64_t rowVersion = 0;
+
     void validate() const;
 };
 
@@ -61,6 +65,10 @@ struct VibrationTest {
     std::string date, operatorName, notes;
     bool simulated = false;  // made by the simulated rig, never data
     std::vector<VibrationMode> modes;
+    // The stored version this copy was read as (a database's row version; 0: not read from
+    // one). An update of a version that is no longer the stored one is refused.
+    std::int64_t rowVersion = 0;
+
     void validate() const;
 };
 

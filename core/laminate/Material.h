@@ -1,4 +1,5 @@
 #pragma once
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -20,6 +21,10 @@ struct PlyMaterial {
     MaterialStatus status = MaterialStatus::Nominal;
     std::string source;
 
+    // The stored version this copy was read as (a database's row version; 0: not read from
+    // one). An update of a version that is no longer the stored one is refused.
+    std::int64_t rowVersion = 0;
+
     void validate() const;  // throws InputError naming the field
 };
 
@@ -30,6 +35,10 @@ struct IsotropicMaterial {
     double density = 0;
     MaterialStatus status = MaterialStatus::Nominal;
     std::string source;
+
+    // The stored version this copy was read as (a database's row version; 0: not read from
+    // one). An update of a version that is no longer the stored one is refused.
+    std::int64_t rowVersion = 0;
 
     void validate() const;
 };

@@ -1,4 +1,5 @@
 #pragma once
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -33,6 +34,10 @@ struct Specimen {
     std::string notes;
 
     bool hasFairing() const { return fairing != "none" && !fairing.empty(); }
+    // The stored version this copy was read as (a database's row version; 0: not read from
+    // one). An update of a version that is no longer the stored one is refused.
+    std::int64_t rowVersion = 0;
+
     void validate() const;  // throws InputError naming the field, value and rule
 };
 

@@ -2,6 +2,7 @@
 // compiled into this program too): db init, db copy file → server → file with byte-identical
 // exports, db check and export of a server database, passwords refused and never printed.
 #include "CliRunner.h"
+#include "db/Migrations.h"
 #include "db/PgCluster.h"
 
 #include <QJsonArray>
@@ -127,7 +128,8 @@ TEST_F(ServerDbCli, ReportNamesTheServerDatabaseAndHashesItsRecords) {
     EXPECT_NE(text.find("Records SHA-256"), std::string::npos);
     EXPECT_NE(text.find(h1), std::string::npos);
     EXPECT_NE(text.find("PostgreSQL database"), std::string::npos);
-    EXPECT_NE(text.find("schema 6"), std::string::npos);
+    EXPECT_NE(text.find("schema " + std::to_string(flutter::db::kLatestSchemaVersion)),
+              std::string::npos);
     EXPECT_EQ(text.find("password"), std::string::npos);
     for (const auto& o : {o1, o2})
         for (const auto& f : o["files"].toArray()) std::remove(f.toString().toUtf8().constData());

@@ -13,11 +13,64 @@
 #include "db/StaticTestRepository.h"
 #include "db/VibrationRepository.h"
 
+#include <map>
+#include <string>
+#include <vector>
+
 namespace dbtest {
 
 // Awkward text that must survive every round trip byte for byte.
 inline const std::string kNasty =
     "He said \"flutter\", then left;\nline 2, <script>alert('x')</script> µm 翼 Ωé";
+
+// Copies the rows of `tables` (fixed names, parents first) from `from` into `to`, the columns
+// `to` has: how the migration tests build a database as an older schema held it, with records
+// the current repositories wrote into a latest-schema file (the repositories write only the
+// latest schema). `to` may be a file or a server.
+inline void copyRowsIntoOlderSchema(flutter::db::Connection& from, flutter::db::Connection& to,
+                                    const std::vector<std::string>& tables) {
+    using flutter::db::Statement;
+    for (const auto& t : tables) {
+        std::vector<std::string> cols;
+        std::map<std::string, std::string> typeOf;  // the source's declared types
+        {
+            Statement st(from, "SELECT name, upper(type) FROM pragma_table_info(?)");
+            st.bind(1, t);
+            while (st.step()) typeOf[st.getText(0)] = st.getText(1);
+        }
+        {
+            Statement st(to, to.backend() == flutter::db::Backend::Sqlite
+                                 ? "SELECT name FROM pragma_table_info(?) ORDER BY cid"
+                                 : "SELECT column_name::text FROM information_schema.columns"
+                                   " WHERE table_schema = current_schema() AND table_name = ?"
+                                   " ORDER BY ordinal_position");
+            st.bind(1, t);
+            while (st.step()) cols.push_back(st.getText(0));
+        }
+        std::string names, marks;
+        for (const auto& c : cols) {
+            names += (names.empty() ? "" : ", ") + c;
+            marks += marks.empty() ? "?" : ", ?";
+        }
+        Statement read(from, ("SELECT " + names + " FROM " + t + " ORDER BY rowid").c_str());
+        Statement write(to,
+                        ("INSERT INTO " + t + "(" + names + ") VALUES (" + marks + ")").c_str());
+        while (read.step()) {
+            for (int i = 0; i < static_cast<int>(cols.size()); ++i) {
+                const std::string& type = typeOf[cols[i]];
+                if (read.isNull(i))
+                    write.bind(i + 1, nullptr);
+                else if (type == "REAL")
+                    write.bind(i + 1, read.getDouble(i));  // exact, as text would not be
+                else if (type == "INTEGER")
+                    write.bind(i + 1, read.getInt(i));
+                else
+                    write.bind(i + 1, read.getText(i));
+            }
+            write.run();
+        }
+    }
+}
 
 inline void fillBundled(flutter::db::Connection& c) {
     flutter::db::MaterialRepository mr(c);

@@ -8,6 +8,7 @@
 
 #include "db/Database.h"
 #include "db/Migrations.h"
+#include "db/RowVersion.h"
 #include "db/ServerTarget.h"
 
 #include <gtest/gtest.h>
@@ -128,12 +129,18 @@ TEST_F(PgBackend, AFailedMigrationStepRollsBackWhole) {
     EXPECT_EQ(st.getInt(0), 1);  // step 6's first table is not left behind
 }
 
-TEST_F(PgBackend, Version5ServerDatabaseMigratesTo6KeepingItsRecords) {
+TEST_F(PgBackend, Version5ServerDatabaseMigratesToTheLatestKeepingItsRecords) {
     const std::string t = dbtest::PgCluster::newDatabase("mig56");
     {
+        dbtest::TempFile latest("mig56_src");
+        {
+            Database src(latest.path);
+            dbtest::fillBundled(src.connection());
+        }
+        Connection from(latest.path);
         Connection c(Backend::Postgres, t);
         migrateTo(c, 5);
-        dbtest::fillBundled(c);
+        dbtest::copyRowsIntoOlderSchema(from, c, {"materials", "specimens"});
     }
     OpenOptions noMigrate;
     noMigrate.migrate = false;
@@ -141,8 +148,14 @@ TEST_F(PgBackend, Version5ServerDatabaseMigratesTo6KeepingItsRecords) {
     EXPECT_NE(e.find("has schema version 5"), std::string::npos) << e;
     Database db(t);
     EXPECT_EQ(db.migratedFrom(), 5);
-    EXPECT_EQ(db.schemaVersion(), 6);
-    EXPECT_EQ(SpecimenRepository(db.connection()).all().size(), 10u);
+    EXPECT_EQ(db.schemaVersion(), kLatestSchemaVersion);
+    const auto specimens = SpecimenRepository(db.connection()).all();
+    ASSERT_EQ(specimens.size(), 10u);
+    // Step 7 gave every record its first version, by no recorded author.
+    EXPECT_EQ(specimens.front().rowVersion, 1);
+    const auto stamp = rowStamp(db.connection(), "specimens", "code", specimens.front().code);
+    ASSERT_TRUE(stamp);
+    EXPECT_EQ(stamp->author, "");
 }
 
 TEST(ServerTarget, FilesAndConnectionStringsAreToldApart) {

@@ -62,7 +62,7 @@ TEST(PgRoles, EachRoleWritesWhatItMayAndARefusalNamesActionUserAndRole) {
         auto& c = db.connection();
         auto s = *SeriesRepository(c).find("alpha");
         s.modelOptionsJson = R"({"aero":"onera","modes":4})";
-        SeriesRepository(c).update(s);
+        s.rowVersion = SeriesRepository(c).update(s);
         EXPECT_EQ(SeriesRepository(c).find("alpha")->modelOptionsJson, s.modelOptionsJson);
         PredictionCache(c).put("flutter", Json::parse(R"({"v":1})"), Json::parse(R"({"vf":2})"));
         s.name = "renamed by an analyst";

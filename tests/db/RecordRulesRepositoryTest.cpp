@@ -225,13 +225,18 @@ TEST_P(RecordRulesRepository, AnEditMustMakeAStoredRecordValidButUndoMayRestoreI
     EXPECT_NE(refusal([&] { sr.update(edited); }).find("layup = [0/q]s: column 4"),
               std::string::npos);
     edited.layup = "[0_2/90]s";  // the 6 plies stored
-    EXPECT_NO_THROW(sr.update(edited));
+    std::int64_t version = 0;
+    EXPECT_NO_THROW(version = sr.update(edited));
     EXPECT_EQ(sr.find("OLD-1")->layup, "[0_2/90]s");
-    // Undo writes back exactly the version it replaced, bad layup and all.
-    EXPECT_NO_THROW(sr.update(before));
+    // Undo writes back exactly the version it replaced, bad layup and all (as an edit of the
+    // version the edit stored).
+    auto undo = before;
+    undo.rowVersion = version;
+    EXPECT_NO_THROW(version = sr.update(undo));
     EXPECT_EQ(sr.find("OLD-1")->layup, "[0/q]s");
     // Anything else that breaks the rule is still refused.
     auto other = before;
+    other.rowVersion = version;
     other.notes = "changed";
     EXPECT_THROW(sr.update(other), InputError);
 }

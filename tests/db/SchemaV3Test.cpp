@@ -281,7 +281,7 @@ void updateSpecimen(Connection& c) {
     auto sp = *sr.find("W-0290");
     sp.measuredMass = 0.123;
     sp.notes = "re-weighed";
-    sr.update(sp);
+    sp.rowVersion = sr.update(sp);  // the edited copy is now the stored version
     EXPECT_EQ(sr.find("W-0290")->measuredMass, 0.123);
     auto badSp = sp;
     badSp.chord = 0;
@@ -651,7 +651,7 @@ TEST(SchemaV3, StrainGaugesUpdateAndRemoveLikeTheOtherEntities) {
     auto g = *gauges.find(a);
     g.gaugeFactor = 2.11;
     g.location = "root, lower surface";
-    gauges.update(g);
+    g.rowVersion = gauges.update(g);
     EXPECT_EQ(gauges.find(a)->gaugeFactor, 2.11);
     EXPECT_EQ(gauges.find(a)->location, "root, lower surface");
     auto bad = g;

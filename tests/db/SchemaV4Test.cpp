@@ -127,7 +127,7 @@ TEST(SchemaV4, UpdatingTheValueByHandClearsTheFitAndOtherUpdatesKeepIt) {
     sr.storeCubicTorsion("W-0290", record({t.w1}));
     auto s = *sr.find("W-0290");
     s.notes = "re-measured mass";
-    sr.update(s);
+    s.rowVersion = sr.update(s);
     ASSERT_TRUE(sr.cubicTorsionRecord("W-0290"));
     EXPECT_EQ(sr.cubicTorsionRecord("W-0290")->staticTests, std::vector<std::int64_t>{t.w1});
     s.cubicTorsionStiffness = 2e5;

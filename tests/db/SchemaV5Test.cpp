@@ -61,12 +61,23 @@ std::int64_t addRun(Connection& c, int seq, lab::RunStatus status) {
 
 // A version-4 file: the bundled materials and specimens, one run with a bending channel of
 // awkward samples, an empty torsion channel, written as version 4 wrote them (one BLOB each).
-void buildVersion4(const std::string& path, const std::vector<double>& samples) {
+// The records are written by today's repositories into `latest` (a latest-schema file, kept by
+// the caller) and copied into the version-4 file column by column.
+void buildVersion4(const std::string& path, const std::vector<double>& samples,
+                   const std::string& latest) {
+    std::int64_t rid = 0;
+    {
+        Database src(latest);
+        dbtest::fillBundled(src.connection());
+        rid = addRun(src.connection(), 1, lab::RunStatus::Complete);
+    }
     Connection c(path);
     migrateTo(c, 4);
     ASSERT_EQ(c.userVersion(), 4);
-    dbtest::fillBundled(c);
-    const auto rid = addRun(c, 1, lab::RunStatus::Complete);
+    {
+        Connection src(latest);
+        dbtest::copyRowsIntoOlderSchema(src, c, {"materials", "specimens", "test_series", "runs"});
+    }
     Statement th(c, "INSERT INTO time_histories(run_id, channel, unit, sample_rate_hz,"
                     " sample_count, samples, sw_version, written_at) VALUES (?,?,?,?,?,?,?,?)");
     th.bindAll(rid, std::string("bending"), std::string("mV/V"), 1000.0,
@@ -109,9 +120,9 @@ const std::vector<signal::ChannelInfo> kBridges = {{"bending", "V"}, {"torsion",
 }  // namespace
 
 TEST(SchemaV5, Version4HistoriesBecomeOneChunkEachByteForByte) {
-    TempFile f("v4hist");
+    TempFile f("v4hist"), latest("v4hist_src");
     const auto samples = awkwardSamples(1000);
-    buildVersion4(f.path, samples);
+    buildVersion4(f.path, samples, latest.path);
     Database db(f.path);
     EXPECT_EQ(db.migratedFrom(), 4);
     EXPECT_EQ(db.schemaVersion(), kLatestSchemaVersion);  // 4 -> 5 -> 6
@@ -149,11 +160,13 @@ TEST(SchemaV5, Version4HistoriesBecomeOneChunkEachByteForByte) {
 
 // `db export` writes the same files from the same data before and after the migration.
 TEST(SchemaV5, ExportOfTheSameDataIsUnchangedByTheMigration) {
-    TempFile f("v4exp");
-    buildVersion4(f.path, awkwardSamples(64));
+    // "Before": the records as the latest-schema file they were copied from holds them (today's
+    // export cannot read a version-4 file).
+    TempFile f("v4exp"), latest("v4exp_src");
+    buildVersion4(f.path, awkwardSamples(64), latest.path);
     Folder before("exp-v4"), after("exp-v5");
     {
-        Connection c(f.path);
+        Connection c(latest.path);
         exportFolder(c, before.path);
     }
     {

@@ -240,7 +240,7 @@ TEST(SchemaV6Migration, FromVersionFiveKeepsTheHistoriesAndAddsEmptyTables) {
     }
     Database d(f.path);
     EXPECT_EQ(d.migratedFrom(), 5);
-    EXPECT_EQ(d.schemaVersion(), 6);
+    EXPECT_EQ(d.schemaVersion(), kLatestSchemaVersion);
     auto& c = d.connection();
     EXPECT_EQ(scalar(c, "SELECT count(*) FROM materials WHERE name = 'alloy of version 5'"), 1);
     EXPECT_EQ(scalar(c, "SELECT count(*) FROM run_identifications"), 0);

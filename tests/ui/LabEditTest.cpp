@@ -4,6 +4,7 @@
 // written on invalid input), and the simulated flags of the records are on screen.
 #include "core/common/Units.h"
 #include "db/CalibrationRepository.h"
+#include "db/Database.h"
 #include "db/GaugeRepository.h"
 #include "db/MaterialRepository.h"
 #include "db/SeriesRepository.h"
@@ -287,6 +288,50 @@ TEST_F(LabEdit, UndoThatDbRefusesIsSaidAndKeepsTheEntity) {
     undo().undo();
     EXPECT_TRUE(db::StaticTestRepository(conn()).find(id).has_value());
     EXPECT_FALSE(said.isEmpty());
+}
+
+// Another station (another program on the same notebook, another author) changes a record
+// while it is open in an editor: saving the editor's version is refused naming that author and
+// writes nothing; reloaded, the edit is stored; its undo is refused once the other station has
+// changed the record again (db/RowVersion.h) — nothing of theirs is overwritten unseen.
+TEST_F(LabEdit, AnotherStationsChangeIsNeverOverwrittenByAnEditOrAnUndo) {
+    auto& c = conn();
+    const auto before = *db::SpecimenRepository(c).find("P-0290");
+    auto* sp = window().editEntity(NodeKind::Specimen, specimenId("P-0290"));
+    ASSERT_NE(sp, nullptr);
+    const auto otherStation = [&](const std::string& notes) {
+        db::Database other(window().session().database().path());
+        other.connection().setAuthor("bo@office");
+        auto s = *db::SpecimenRepository(other.connection()).find("P-0290");
+        s.notes = notes;
+        db::SpecimenRepository(other.connection()).update(s);
+    };
+    otherStation("re-weighed in the office");
+    fill(*sp, "chord", "80");
+    EXPECT_FALSE(sp->save());
+    EXPECT_NE(sp->generalError().indexOf("bo@office"), -1) << sp->generalError().toStdString();
+    EXPECT_DOUBLE_EQ(db::SpecimenRepository(c).find("P-0290")->chord, before.chord);
+    EXPECT_EQ(db::SpecimenRepository(c).find("P-0290")->notes, "re-weighed in the office");
+
+    ASSERT_TRUE(sp->edit(EntityRecord(*db::SpecimenRepository(c).find("P-0290"))));  // reload
+    fill(*sp, "chord", "80");
+    ASSERT_TRUE(sp->save()) << sp->generalError().toStdString();
+    EXPECT_NEAR(db::SpecimenRepository(c).find("P-0290")->chord, 0.080, 1e-12);
+    EXPECT_EQ(db::SpecimenRepository(c).find("P-0290")->notes, "re-weighed in the office");
+    // Undo and redo of this station's own edit work while nobody else writes.
+    undo().undo();
+    EXPECT_DOUBLE_EQ(db::SpecimenRepository(c).find("P-0290")->chord, before.chord);
+    undo().redo();
+    EXPECT_NEAR(db::SpecimenRepository(c).find("P-0290")->chord, 0.080, 1e-12);
+
+    otherStation("re-measured in the office");
+    QString said;
+    QObject::connect(&window().session(), &DatabaseSession::failed,
+                     [&](const QString& m) { said = m; });
+    undo().undo();
+    EXPECT_NE(said.indexOf("bo@office"), -1) << said.toStdString();
+    EXPECT_NEAR(db::SpecimenRepository(c).find("P-0290")->chord, 0.080, 1e-12) << "not undone";
+    EXPECT_EQ(db::SpecimenRepository(c).find("P-0290")->notes, "re-measured in the office");
 }
 
 TEST_F(LabEdit, EditorsEditStoredEntitiesWithUndoRedoAndRejectInvalidEdits) {

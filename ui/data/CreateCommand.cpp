@@ -1,5 +1,7 @@
 #include "ui/data/CreateCommand.h"
 
+#include "core/common/Error.h"
+
 namespace flutter::ui {
 namespace {
 // Runs write(connection) in a transaction; false and DatabaseSession::failed on an error.
@@ -42,11 +44,23 @@ void CreateCommand::redo() {
     });
 }
 
+namespace {
+// Refuses (db::ConflictError, naming who and when) when another station (another author) has
+// changed the record since this one created it.
+void requireNotChangedElsewhere(db::Connection& c, const EntityRecord& created) {
+    const auto stamp = recordStamp(c, created);
+    if (stamp && stamp->version > 1 && stamp->author != c.author())
+        throw db::ConflictError(recordName(created), 1, *stamp);
+}
+}  // namespace
+
 void CreateCommand::undo() {
     EntityRecord now = record_;
     setRecordId(now, session_.currentId(table(record_), recordId(record_)));
-    inTransaction(session_, QObject::tr("undo %1").arg(text()),
-                  [&](db::Connection& c) { removeRecord(c, now); });
+    inTransaction(session_, QObject::tr("undo %1").arg(text()), [&](db::Connection& c) {
+        requireNotChangedElsewhere(c, now);  // never remove another station's edit unseen
+        removeRecord(c, now);
+    });
 }
 
 UpdateCommand::UpdateCommand(DatabaseSession& session, EntityRecord before, EntityRecord after,
@@ -55,9 +69,23 @@ UpdateCommand::UpdateCommand(DatabaseSession& session, EntityRecord before, Enti
     setText(text);
 }
 
-void UpdateCommand::write(EntityRecord r) {
-    setRecordId(r, session_.currentId(table(r), recordId(r)));
-    inTransaction(session_, text(), [&](db::Connection& c) { updateRecord(c, r); });
+// Writes `r` over `expected`, what this command wrote last, as an edit of the version stored
+// now — refused (db::ConflictError, naming who and when) when another station (another author)
+// has changed the record since: an undo never overwrites another station's edit unseen.
+// Re-created records start again at version 1, so the stored version is the one edited.
+void UpdateCommand::write(EntityRecord r, EntityRecord expected) {
+    const std::int64_t id = session_.currentId(table(r), recordId(r));
+    setRecordId(r, id);
+    setRecordId(expected, id);
+    inTransaction(session_, text(), [&](db::Connection& c) {
+        const auto stored = findRecord(c, expected);
+        if (!stored) throw InputError(recordName(expected), "", "is no longer in the database");
+        const auto stamp = recordStamp(c, expected);
+        if (!sameContent(*stored, expected) && stamp && stamp->author != c.author())
+            throw db::ConflictError(recordName(expected), recordRowVersion(expected), *stamp);
+        setRecordRowVersion(r, recordRowVersion(*stored));
+        updateRecord(c, r);
+    });
 }
 
 void UpdateCommand::redo() {
@@ -65,9 +93,9 @@ void UpdateCommand::redo() {
         first_ = false;
         return;
     }
-    write(after_);
+    write(after_, before_);
 }
 
-void UpdateCommand::undo() { write(before_); }
+void UpdateCommand::undo() { write(before_, after_); }
 
 }  // namespace flutter::ui

@@ -37,7 +37,7 @@ public:
     void undo() override;
 
 private:
-    void write(EntityRecord r);
+    void write(EntityRecord r, EntityRecord expected);
     DatabaseSession& session_;
     EntityRecord before_, after_;
     bool first_ = true;

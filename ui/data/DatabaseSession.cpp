@@ -1,6 +1,7 @@
 #include "ui/data/DatabaseSession.h"
 
 #include "db/DemoDatabase.h"
+#include "db/RunRepository.h"
 #include "db/ServerTarget.h"
 
 #include <QDir>
@@ -69,8 +70,22 @@ void DatabaseSession::notifyChanged() {
     emit changed();
 }
 
+void DatabaseSession::beat() {
+    if (!db_ || db_->readOnly()) return;
+    try {
+        db::RunRepository(db_->connection()).beat();
+    } catch (const std::exception&) {  // busy, or not ours to write: the next beat tries again
+    }
+}
+
 void DatabaseSession::pollExternalChanges() {
     if (!db_ || !external_) return;
+    // The heartbeat of the runs this program has running (db/RunRepository.h), every
+    // kHeartbeatIntervalSeconds of polling.
+    if (++polls_ * kExternalPollMs >= 1000 * db::kHeartbeatIntervalSeconds) {
+        polls_ = 0;
+        beat();
+    }
     try {
         if (!external_->poll()) return;
     } catch (const std::exception& e) {  // busy or gone: say so once, try again next time

@@ -41,6 +41,9 @@ public:
     // kExternalPollMs while a database is open.
     void pollExternalChanges();
     static constexpr int kExternalPollMs = 1000;
+    // The heartbeat of the runs this program has running (the poll beats every
+    // db::kHeartbeatIntervalSeconds): another station recovers them only once it stops.
+    void beat();
     void notifyFailed(const QString& message) { emit failed(message); }
 
     // Ids of entities an undo removed and a redo inserted again under another id: commands
@@ -68,6 +71,7 @@ private:
     std::unique_ptr<db::Database> db_;
     std::unique_ptr<db::ExternalChanges> external_;
     QTimer externalTimer_;
+    int polls_ = 0;  // polls since the last heartbeat
     std::map<std::pair<std::string, std::int64_t>, std::int64_t> renumbered_;
 };
 

@@ -3,6 +3,7 @@
 #include "core/common/Error.h"
 #include "db/GaugeRepository.h"
 #include "db/MaterialRepository.h"
+#include "db/RepoSupport.h"
 #include "db/RunRepository.h"
 #include "db/SeriesRepository.h"
 #include "db/SpecimenRepository.h"
@@ -32,16 +33,19 @@ std::int64_t insertRecord(db::Connection& c, const EntityRecord& r) {
         r);
 }
 
-void updateRecord(db::Connection& c, const EntityRecord& r) {
-    std::visit(
-        Overload{[&](const laminate::PlyMaterial& m) { db::MaterialRepository(c).update(m); },
-                 [&](const laminate::IsotropicMaterial& m) { db::MaterialRepository(c).update(m); },
-                 [&](const structure::Specimen& s) { db::SpecimenRepository(c).update(s); },
-                 [&](const lab::StrainGauge& g) { db::GaugeRepository(c).update(g); },
-                 [&](const lab::StaticTest& t) { db::StaticTestRepository(c).update(t); },
-                 [&](const lab::VibrationTest& t) { db::VibrationRepository(c).update(t); },
-                 [&](const lab::TestSeries& s) { db::SeriesRepository(c).update(s); },
-                 [&](const lab::WindTunnelRun& x) { db::RunRepository(c).update(x); }},
+std::int64_t updateRecord(db::Connection& c, const EntityRecord& r) {
+    return std::visit(
+        Overload{
+            [&](const laminate::PlyMaterial& m) { return db::MaterialRepository(c).update(m); },
+            [&](const laminate::IsotropicMaterial& m) {
+                return db::MaterialRepository(c).update(m);
+            },
+            [&](const structure::Specimen& s) { return db::SpecimenRepository(c).update(s); },
+            [&](const lab::StrainGauge& g) { return db::GaugeRepository(c).update(g); },
+            [&](const lab::StaticTest& t) { return db::StaticTestRepository(c).update(t); },
+            [&](const lab::VibrationTest& t) { return db::VibrationRepository(c).update(t); },
+            [&](const lab::TestSeries& s) { return db::SeriesRepository(c).update(s); },
+            [&](const lab::WindTunnelRun& x) { return db::RunRepository(c).update(x); }},
         r);
 }
 
@@ -97,6 +101,69 @@ void setRecordId(EntityRecord& r, std::int64_t id) {
     std::visit(Overload{[](laminate::PlyMaterial&) {}, [](laminate::IsotropicMaterial&) {},
                         [](structure::Specimen&) {}, [id](auto& x) { x.id = id; }},
                r);
+}
+
+std::int64_t recordRowVersion(const EntityRecord& r) {
+    return std::visit([](const auto& x) { return x.rowVersion; }, r);
+}
+
+void setRecordRowVersion(EntityRecord& r, std::int64_t version) {
+    std::visit([version](auto& x) { x.rowVersion = version; }, r);
+}
+
+bool sameContent(const EntityRecord& a, const EntityRecord& b) {
+    if (a.index() != b.index()) return false;
+    return std::visit(
+        [&](const auto& x) {
+            using T = std::decay_t<decltype(x)>;
+            return db::fingerprint(x) == db::fingerprint(std::get<T>(b));  // no row version
+        },
+        a);
+}
+
+std::string recordName(const EntityRecord& r) {
+    return std::visit(
+        Overload{[](const laminate::PlyMaterial& m) { return "material " + m.name; },
+                 [](const laminate::IsotropicMaterial& m) { return "material " + m.name; },
+                 [](const structure::Specimen& s) { return "specimen " + s.code; },
+                 [](const lab::StrainGauge& g) {
+                     return "strain gauge '" + g.serial + "' of specimen " + g.specimenCode;
+                 },
+                 [](const lab::StaticTest& t) {
+                     return "static test '" + t.label + "' of specimen " + t.specimenCode;
+                 },
+                 [](const lab::VibrationTest& t) {
+                     return "vibration test " + std::to_string(t.id) + " of specimen " +
+                            t.specimenCode;
+                 },
+                 [](const lab::TestSeries& s) { return "series '" + s.name + "'"; },
+                 [](const lab::WindTunnelRun& x) {
+                     return "run " + std::to_string(x.sequence) + " of series id " +
+                            std::to_string(x.seriesId);
+                 }},
+        r);
+}
+
+std::optional<db::RowStamp> recordStamp(db::Connection& c, const EntityRecord& r) {
+    return std::visit(
+        Overload{
+            [&](const laminate::PlyMaterial& m) {
+                return db::rowStamp(c, "materials", "name", m.name);
+            },
+            [&](const laminate::IsotropicMaterial& m) {
+                return db::rowStamp(c, "materials", "name", m.name);
+            },
+            [&](const structure::Specimen& s) {
+                return db::rowStamp(c, "specimens", "code", s.code);
+            },
+            [&](const lab::StrainGauge& g) { return db::rowStamp(c, "strain_gauges", "id", g.id); },
+            [&](const lab::StaticTest& t) { return db::rowStamp(c, "static_tests", "id", t.id); },
+            [&](const lab::VibrationTest& t) {
+                return db::rowStamp(c, "vibration_tests", "id", t.id);
+            },
+            [&](const lab::TestSeries& s) { return db::rowStamp(c, "test_series", "id", s.id); },
+            [&](const lab::WindTunnelRun& x) { return db::rowStamp(c, "runs", "id", x.id); }},
+        r);
 }
 
 }  // namespace flutter::ui

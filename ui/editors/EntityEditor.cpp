@@ -56,7 +56,7 @@ bool EntityEditor::save() {
         EntityRecord r = build_(existing_ ? &*existing_ : nullptr);
         if (existing_) {
             setRecordId(r, recordId(*existing_));
-            updateRecord(c, r);
+            setRecordRowVersion(r, updateRecord(c, r));  // the next save edits this version
             id = recordId(r);
         } else {
             id = insertRecord(c, r);
