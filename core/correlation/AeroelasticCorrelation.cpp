@@ -121,9 +121,17 @@ void matchOnset(const aeroelastic::StabilityBoundaryPoint& p, FlutterComparison&
                               : "not converged: " + st.reason;
         return;
     }
-    // A Hopf onset whose small cycle did not converge keeps the onset's speed and frequency.
-    c.predictedVelocity = f->velocity;
-    if (f->kind != aeroelastic::InstabilityKind::Divergence) c.predictedFrequency = f->frequencyHz;
+    // The predicted onset is the model's first instability (model.md §11): the onset's own
+    // speed and frequency, not those of the small cycle started there, which lie off the onset
+    // where a station crosses a stall break (the eigenvalues jump across the axis). So the
+    // report's flutter speed is the figure the flutter margin's model onset is
+    // (db::analyzeSeriesMargin, the same search). A first branch that is only the continued
+    // one (no onset below it) keeps the cycle's speed and frequency.
+    const aeroelastic::InstabilityOnset* on =
+        f->onset >= 0 ? &p.instability.onsets.at(size_t(f->onset)) : nullptr;
+    c.predictedVelocity = on ? on->velocity : f->velocity;
+    if (f->kind != aeroelastic::InstabilityKind::Divergence)
+        c.predictedFrequency = on ? on->frequencyHz : f->frequencyHz;
     c.predictedKind = aeroelastic::toString(f->kind);
     c.predictedOrigin = f->origin;
     c.farBranch = f->lco && f->lco->farBranch;

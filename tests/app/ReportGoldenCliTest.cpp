@@ -329,6 +329,39 @@ TEST_F(DemoReportGolden, RunsOnsetLcoAndCalibrationsAreTheRecords) {
     }
 }
 
+// The model's first instability is one figure in the report: the "Flutter speed per root angle"
+// row and the "Flutter margin" section's model onset are the same search (model.md §11), so
+// their printed cells are equal; and both are the onset of the dense-eigenvalue search (a
+// second method: every eigenvalue of the time-marching Jacobian, not the tracked roots) to the
+// bisection tolerance (each bracket at most 0.01 m/s wide, so the two onsets within 0.01 m/s)
+// plus the cell's rounding.
+TEST_F(DemoReportGolden, FlutterSpeedIsTheMarginsModelFirstInstability) {
+    const auto& r = seriesReport();
+    const auto* fu = r.find("flutter-speed-per-root-angle");
+    const auto* ff = r.find("flutter-frequency-per-root-angle");
+    const auto* on = r.find("flutter-onset");
+    ASSERT_TRUE(fu && ff && on && fu->rows.size() == 1 && ff->rows.size() == 1);
+    const std::vector<std::string>* model = nullptr;
+    for (const auto& row : on->rows)
+        if (row[0].rfind("model's first instability", 0) == 0) model = &row;
+    ASSERT_TRUE(model) << "no model onset row in the flutter margin section";
+    EXPECT_EQ(fu->rows[0][1], (*model)[1]);
+    // The margin's label names the onset's frequency: "(torsion-like, 46.59 Hz)".
+    EXPECT_NE((*model)[0].find(", " + ff->rows[0][1] + " Hz)"), std::string::npos)
+        << (*model)[0] << " vs " << ff->rows[0][1];
+    // The series' model options (stored with the demo series): 2 modes, K22^C, 3 harmonics AFT.
+    const auto dense = clitest::jsonObject(
+        runCli({"analyze", "flutter-boundary", "--specimen", "W-0290", "--root-angles-deg", "2:2:1",
+                "--cubic", "--harmonics", "3", "--hb", "aft", "--no-continued", "--eigenvalues",
+                "dense", "--json"}));
+    const QJsonArray onsets = dense["points"].toArray()[0].toObject()["onsets"].toArray();
+    ASSERT_FALSE(onsets.isEmpty()) << "the dense search found no onset at 2°";
+    const auto first = onsets[0].toObject();
+    EXPECT_EQ(first["kind"].toString().toStdString(), "torsion-like");
+    EXPECT_NEAR(number(fu->rows[0][1]), first["velocity_mps"].toDouble(),
+                0.01 + halfUlp(fu->rows[0][1]) + 1e-9);
+}
+
 TEST_F(DemoReportGolden, DivergenceSpeedIsTheRootOfTheSteadyDeterminant) {
     const auto& r = seriesReport();
     const auto* dt = r.find("divergence-speed");
