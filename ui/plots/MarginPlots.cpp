@@ -2,6 +2,7 @@
 
 #include "core/common/Units.h"
 
+#include <QRegularExpression>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -203,15 +204,18 @@ QString methodText(const MarginTrend& t) {
     return QString("%1, uncertainty by jackknife over %2 segments").arg(m).arg(t.segments);
 }
 
-QString marginSummary(const MarginTrend& t) {
+namespace {
+
+// A duration [s] or a range of them: "0.60 s", "1.03–1.44 s".
+QString secondsText(double lo, double hi) {
+    const QString a = QString::number(lo, 'f', 2), b = QString::number(hi, 'f', 2);
+    return (a == b ? a : a + "–" + b) + " s";
+}
+
+// The model's first instability and the observed onset, then the runs left out and where the
+// model's roots stop (marginSummary's sentences after the data's onset).
+QStringList modelAndObserved(const MarginTrend& t) {
     QStringList parts;
-    const QString cov = QString::number(100 * t.coverage, 'g', 3) + "%";
-    if (const TrendOnset* o = t.predictedOnset(); o && o->found)
-        parts << QString("Predicted onset from the %1: %2 (%3 interval; modes by %4).")
-                     .arg(QString::fromStdString(o->quantity), onsetText(*o), cov, methodText(t));
-    else
-        parts << QString("No onset predicted from the data (a mode found at fewer than three "
-                         "runs, or its trend does not reach zero).");
     if (t.modelOnsetVelocity)
         parts << QString("Model's first instability: %1 m/s, %2 Hz (%3).")
                      .arg(*t.modelOnsetVelocity, 0, 'f', 2)
@@ -229,7 +233,57 @@ QString marginSummary(const MarginTrend& t) {
     }
     if (!t.model.note.empty())
         parts << "Model roots: " + QString::fromStdString(t.model.note) + ".";
-    return parts.join(" ");
+    return parts;
+}
+
+}  // namespace
+
+QString unusableRecordsText(const MarginTrend& t) {
+    if (t.runs.empty()) return {};
+    for (const auto& r : t.runs)
+        if (r.modes[0].found || r.modes[1].found) return {};
+    // The identification's own rule, as its reason states it (core/signal/ModalIdentification:
+    // the record after decimation needs 8 samples per block row, a block row one period of the
+    // band's lower edge).
+    static const QRegularExpression tooShort(
+        "^record too short: (\\d+) samples at ([0-9.eE+-]+) Hz after decimation, needs at least "
+        "(\\d+) for (\\d+) block rows");
+    double recLo = INFINITY, recHi = 0, needLo = INFINITY, needHi = 0, rate = 0;
+    for (const auto& r : t.runs) {
+        const auto m = tooShort.match(QString::fromStdString(r.modes[0].note));
+        if (!m.hasMatch()) {
+            const std::string& why = r.modes[0].note.empty() ? r.modes[1].note : r.modes[0].note;
+            return QString("No flutter margin from this series: the identification found no "
+                           "mode at any run (run %1: %2)")
+                .arg(r.run.number)
+                .arg(why.empty() ? QStringLiteral("no reason given") : QString::fromStdString(why));
+        }
+        rate = m.captured(2).toDouble();
+        const double rec = m.captured(1).toDouble() / rate, need = m.captured(3).toDouble() / rate;
+        recLo = std::min(recLo, rec), recHi = std::max(recHi, rec);
+        needLo = std::min(needLo, need), needHi = std::max(needHi, need);
+    }
+    return QString("No flutter margin from this series: its records of %1 are shorter than the "
+                   "%2 the identification needs (8 samples per block row at %3 Hz after "
+                   "decimation, a block row one period of the band's lower edge)")
+        .arg(secondsText(recLo, recHi), secondsText(needLo, needHi), QString::number(rate, 'g', 4));
+}
+
+QString marginSummary(const MarginTrend& t) {
+    QStringList parts;
+    const QString cov = QString::number(100 * t.coverage, 'g', 3) + "%";
+    if (const TrendOnset* o = t.predictedOnset(); o && o->found)
+        parts << QString("Predicted onset from the %1: %2 (%3 interval; modes by %4).")
+                     .arg(QString::fromStdString(o->quantity), onsetText(*o), cov, methodText(t));
+    else
+        parts << QString("No onset predicted from the data (a mode found at fewer than three "
+                         "runs, or its trend does not reach zero).");
+    return (parts + modelAndObserved(t)).join(" ");
+}
+
+QString unusableRecordsSummary(const MarginTrend& t) {
+    const QString why = unusableRecordsText(t);
+    return why.isEmpty() ? why : (QStringList{why + "."} + modelAndObserved(t)).join(" ");
 }
 
 QString identifiedName(int mode, double coverage) {

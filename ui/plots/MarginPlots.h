@@ -79,6 +79,15 @@ QString onsetText(const TrendOnset& onset);
 // The onsets in words: the data's predicted onset with its interval and method, the model's
 // first instability, the observed onset, and the runs left out.
 QString marginSummary(const MarginTrend& trend);
+// Why no analysed run of the trend has a record the identification can use, in one sentence
+// without its full stop ("" when a mode is identified at some run, or no run was analysed):
+// records shorter than the identification needs (its own rule, read from its reason), or the
+// identification's reason at the first run. The report's "Flutter margin" section and the
+// "Damping trend" tab say it instead of a table or plots of nothing found.
+QString unusableRecordsText(const MarginTrend& trend);
+// That sentence, then the model's first instability, the observed onset and the runs left out
+// (as marginSummary says them); "" when the records are usable.
+QString unusableRecordsSummary(const MarginTrend& trend);
 // "SSI-cov (covariance-driven stochastic subspace identification), jackknife over 8 segments"
 QString methodText(const MarginTrend& trend);
 

@@ -394,7 +394,9 @@ QString velocityCell(double v) { return std::isfinite(v) ? formatNumber(v, 2) : 
 
 // The data's onsets, the model's first instability and the observed onset; differences from
 // the model's first instability.
-ReportTable onsetTable(const MarginTrend& t) {
+// withData: the rows of the onsets extrapolated from the identified modes (off where no run's
+// record could be identified: only the model's first instability and the observed onset).
+ReportTable onsetTable(const MarginTrend& t, bool withData = true) {
     ReportTable tab{
         "Flutter onset: " + t.series,
         {"Onset", "U [m/s]", "Lower [m/s]", "Upper [m/s]", "Difference from the model [%]", "Note"},
@@ -408,7 +410,7 @@ ReportTable onsetTable(const MarginTrend& t) {
                                                 &t.fromDamping[1]};
     const char* names[3] = {"flutter margin F(q) → 0 (Zimmerman–Weissenburger)",
                             "damping of 1B, ζ(q) → 0", "damping of 1T, ζ(q) → 0"};
-    for (int i = 0; i < 3; ++i) {
+    for (int i = 0; i < 3 && withData; ++i) {
         const QString label = QString(names[i]) + (t.predicted == i ? " — predicted onset" : "");
         if (!*data[i]) {
             tab.rows.push_back({label, "—", "—", "—", "—",
@@ -441,8 +443,27 @@ ReportTable onsetTable(const MarginTrend& t) {
 
 }  // namespace
 
+namespace {
+// What closes the section: the runs left out and where the model's roots stop.
+void addMarginNotes(ReportSection& s, const MarginTrend& t) {
+    if (!t.skipped.empty()) {
+        QStringList left;
+        for (const auto& x : t.skipped) left << q(x);
+        s.paragraph("Runs left out: " + left.join("; ") + ".");
+    }
+    if (!t.model.note.empty()) s.paragraph("The model's roots: " + q(t.model.note) + ".");
+}
+}  // namespace
+
 void addFlutterMarginSection(ReportDocument& doc, const MarginTrend& t, const QStringList& badges) {
     auto& s = doc.addSection("Flutter margin: " + t.series);
+    if (const QString why = unusableRecordsText(t); !why.isEmpty()) {
+        // Nothing identified anywhere: one sentence why, not a table of "not found".
+        s.paragraph(why + ".");
+        s.table(onsetTable(t, false));
+        addMarginNotes(s, t);
+        return;
+    }
     const QString cov = formatNumber(100 * t.coverage, 0) + "%";
     s.paragraph(
         "Subcritical flutter prediction from the measured responses (root angle " +
@@ -481,12 +502,7 @@ void addFlutterMarginSection(ReportDocument& doc, const MarginTrend& t, const QS
     s.plot(frequencyTrendPlot(t, badges),
            "Frequency trend: identified natural frequency with its " + cov +
                " interval on the model's frequency branches.");
-    if (!t.skipped.empty()) {
-        QStringList left;
-        for (const auto& x : t.skipped) left << q(x);
-        s.paragraph("Runs left out: " + left.join("; ") + ".");
-    }
-    if (!t.model.note.empty()) s.paragraph("The model's roots: " + q(t.model.note) + ".");
+    addMarginNotes(s, t);
 }
 
 }  // namespace flutter::ui::reportsections

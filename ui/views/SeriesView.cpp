@@ -227,6 +227,13 @@ void SeriesView::showDampingTrend() {
         trendSummary_->setText({});
         return;
     }
+    if (const QString why = unusableRecordsSummary(*trend_); !why.isEmpty()) {
+        // No run's record could be identified: say why instead of plots of nothing found.
+        trendNote_->setText(why);
+        trendStack_->setCurrentIndex(0);
+        return;
+    }
+    trendStack_->setCurrentIndex(1);
     QStringList badges;
     if (const auto s = db::SeriesRepository(session_.database().connection()).find(seriesId_))
         badges =

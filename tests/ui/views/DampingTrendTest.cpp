@@ -12,6 +12,7 @@
 #include "db/RunRepository.h"
 #include "db/SeriesMargin.h"
 #include "db/SeriesRepository.h"
+#include "db/TimeHistoryRepository.h"
 #include "ui/analysis/AnalysisRunner.h"
 #include "ui/analysis/ModelOptions.h"
 #include "ui/data/DatabaseSession.h"
@@ -325,6 +326,69 @@ TEST_F(DampingTrendDemo, ReportHasTheFlutterMarginSectionTablesAndPlots) {
     EXPECT_TRUE(text.contains(formatNumber(p->velocity, 2)));
 }
 
+// The demo's ordinary series (0.6 s records, no turbulence): no run's record is long enough to
+// identify, so the report's "Flutter margin" section says so in one sentence, with the record
+// length read from the stored histories and the length needed recomputed from the
+// identification's setup (8 samples per block row after decimation), and keeps only the
+// model's first instability and the observed onset; no table of "not found", no plots.
+TEST(DampingTrendShortRecords, ReportSaysTheRecordsAreTooShortInsteadOfAnEmptyTable) {
+    QTemporaryDir dir;
+    const QString path = test::demoDatabaseCopy(dir);
+    db::Database d(path.toStdString());
+    auto& c = d.connection();
+    const std::string name = "SIMULATED W-0290 root angle 2 deg";
+    const auto series = db::SeriesRepository(c).find(name);
+    ASSERT_TRUE(series);
+    const auto m = db::analyzeSeriesMargin(c, series->id, loadModelOptions(c, series->id).config());
+    ASSERT_FALSE(m.runs.empty());
+    double recordS = 0, needLo = INFINITY, needHi = 0;
+    for (const auto& r : m.runs) {
+        const auto info = db::TimeHistoryRepository(c).info(r.runId, "bending");
+        ASSERT_TRUE(info);
+        recordS = double(info->samples) / info->sampleRate;
+        const auto& id = r.identification;
+        EXPECT_EQ(id.status.code, SolverReason::NoSolution) << "run " << r.sequence;
+        ASSERT_GT(id.blockRows, 0);
+        const double need = 8.0 * id.blockRows / id.analysisRateHz;
+        EXPECT_LT(recordS, need) << "run " << r.sequence;  // too short by the rule itself
+        needLo = std::min(needLo, need), needHi = std::max(needHi, need);
+    }
+    auto sec = [](double x) { return QString::number(x, 'f', 2); };
+    const QString needText =
+        sec(needLo) == sec(needHi) ? sec(needLo) : sec(needLo) + "–" + sec(needHi);
+
+    const ReportContext ctx{"2026-12-18", "demo.flab", "0"};
+    const auto doc = composeReport(d, {ReportScope::Series, QString::fromStdString(name)}, ctx);
+    const ReportSection* s = nullptr;
+    for (const auto& x : doc.sections)
+        if (x.heading == "Flutter margin: " + QString::fromStdString(name)) s = &x;
+    ASSERT_NE(s, nullptr);
+    std::vector<const ReportTable*> tables;
+    std::vector<QString> paragraphs;
+    int plots = 0;
+    for (const auto& b : s->blocks) {
+        if (const auto* t = std::get_if<ReportTable>(&b)) tables.push_back(t);
+        if (const auto* p = std::get_if<ReportParagraph>(&b)) paragraphs.push_back(p->text);
+        plots += std::holds_alternative<ReportPlot>(b);
+    }
+    EXPECT_EQ(plots, 0);
+    ASSERT_FALSE(paragraphs.empty());
+    EXPECT_EQ(paragraphs[0].toStdString(),
+              ("No flutter margin from this series: its records of " + sec(recordS) +
+               " s are shorter than the " + needText +
+               " s the identification needs (8 samples per block row at " +
+               QString::number(m.runs[0].identification.analysisRateHz) +
+               " Hz after decimation, a block row one period of the band's "
+               "lower edge).")
+                  .toStdString());
+    ASSERT_EQ(tables.size(), 1u);  // the onsets: only the model's and the observed one
+    ASSERT_EQ(tables[0]->rows.size(), 2u);
+    ASSERT_TRUE(m.modelOnset && m.observedOnset);
+    EXPECT_TRUE(tables[0]->rows[0][0].startsWith("model's first instability"));
+    EXPECT_EQ(tables[0]->rows[0][1], formatNumber(m.modelOnset->velocity, 2));
+    EXPECT_EQ(tables[0]->rows[1][1], formatNumber(*m.observedOnset, 2));
+}
+
 // The series view: the tab for the demo's turbulence series (computed in the background), one
 // sentence for a constant-root-angle series whose runs have no stored time history.
 class DampingTrendView : public test::LabFixture {
@@ -355,6 +419,25 @@ TEST_F(DampingTrendView, TurbulenceSeriesShowsTheTrendsComputedInTheBackground) 
     EXPECT_FALSE(view->frequencyTrendPlot().spec().isEmpty());
     EXPECT_TRUE(
         view->dampingTrendSummary().text().startsWith("Predicted onset from the damping of 1T"));
+}
+
+// The demo's ordinary series: records too short to identify; the tab says so (computed in the
+// background) with the model's first instability and the observed onset, not empty plots.
+TEST_F(DampingTrendView, SeriesWithTooShortRecordsSaysWhyInsteadOfEmptyPlots) {
+    const auto s = db::SeriesRepository(conn()).find("SIMULATED W-0290 root angle 2 deg");
+    ASSERT_TRUE(s);
+    SeriesView* view = window().openSeries(s->id);
+    ASSERT_NE(view, nullptr);
+    window().runner().waitForIdle();
+    ASSERT_TRUE(view->hasDampingTrend());
+    EXPECT_FALSE(view->dampingTrendShown());
+    const QString text = view->dampingTrendNote().text();
+    EXPECT_TRUE(text.startsWith("No flutter margin from this series: its records of 0.60 s are "
+                                "shorter than the "))
+        << text.toStdString();
+    EXPECT_TRUE(text.contains("Model's first instability: ")) << text.toStdString();
+    EXPECT_TRUE(text.contains("Observed onset: 35.50 m/s.")) << text.toStdString();
+    EXPECT_FALSE(text.contains("No onset predicted from the data")) << text.toStdString();
 }
 
 TEST_F(DampingTrendView, SeriesWithoutTimeHistoriesSaysWhyInsteadOfAnEmptyPlot) {
