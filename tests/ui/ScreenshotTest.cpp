@@ -22,10 +22,13 @@
 #include "ui/views/ModelOptionsPanel.h"
 #include "ui/views/OverlayView.h"
 #include "ui/views/ReportExportPanel.h"
+#include "ui/views/RunsGrid.h"
 #include "ui/views/SeriesView.h"
 #include <QCheckBox>
+#include <QScrollBar>
 #include <QSettings>
 #include <QTabWidget>
+#include <QTableView>
 
 #include <QCursor>
 #include <QDir>
@@ -182,6 +185,13 @@ protected:
             view->plotTabs().setCurrentIndex(i);
             shoot(stems.value(i, QString("app_series_%1").arg(i)), {view->plotViews()[i]});
         }
+        // The runs grid scrolled across its columns: every title whole at 1280 px.
+        QScrollBar* across = view->runsGrid().view().horizontalScrollBar();
+        for (int k = 1; k <= 3; ++k) {
+            across->setValue(across->maximum() * k / 3);
+            shoot(QString("app_series_runs_grid_%1").arg(k), {});
+        }
+        across->setValue(0);
     }
     // The demo's constant-root-angle series: LCO with the harmonic-balance prediction, then
     // File > Export > Report: the panel docked beside the plots.

@@ -13,6 +13,7 @@
 #include <QLabel>
 #include <QSet>
 #include <QSortFilterProxyModel>
+#include <QStyle>
 #include <QTableView>
 #include <QUndoStack>
 #include <QVBoxLayout>
@@ -54,6 +55,11 @@ RunsGrid::RunsGrid(DatabaseSession& session, QUndoStack& undo, std::int64_t seri
     view_->verticalHeader()->hide();
     view_->verticalHeader()->setDefaultSectionSize(view_->fontMetrics().height() + 8);  // compact
     view_->horizontalHeader()->setSectionsMovable(false);
+    view_->setTextElideMode(Qt::ElideRight);
+    connect(view_->horizontalHeader(), &QHeaderView::sectionResized, this,
+            [this](int column, int, int) {
+                if (!sizing_) userSized_.insert(column);
+            });
     message_ = new QLabel();
     message_->setObjectName("RunsGridMessage");
     message_->setWordWrap(true);
@@ -118,10 +124,7 @@ void RunsGrid::reload() {
     } catch (const std::exception& e) {
         say(QString::fromStdString(e.what()), true);
     }
-    if (!sized_ && model_->rowCount() > 0) {  // once: later reloads keep the user's widths
-        view_->resizeColumnsToContents();
-        sized_ = true;
-    }
+    fitColumns();
     for (qint64 id : selected) {
         const int row = model_->rowOf(id);
         if (row < 0) continue;
@@ -130,6 +133,32 @@ void RunsGrid::reload() {
     }
     quiet_ = false;
     if (selectedRunIds() != selected) emit runsSelected(selectedRunIds());  // a run went away
+}
+
+// Every column not resized by the user, to its header and its cells (RunColumnWidth): so
+// every title is whole, a timestamp column is as wide as a full ISO time even while its runs
+// are running, and free text stops at about 28 characters (elided, its tooltip whole).
+void RunsGrid::fitColumns() {
+    const QFontMetrics fm = view_->fontMetrics();
+    const int pad = 2 * view_->style()->pixelMetric(QStyle::PM_FocusFrameHMargin, nullptr, view_) +
+                    view_->showGrid() + 8;
+    const int stamp = fm.horizontalAdvance("2026-12-18T15:59:44.134Z") + pad;
+    const int cap = fm.horizontalAdvance(QString(28, QChar('n'))) + pad;
+    QHeaderView* header = view_->horizontalHeader();
+    sizing_ = true;
+    for (int c = 0; c < model_->columnCount(); ++c) {
+        if (userSized_.contains(c)) continue;
+        const int title = header->sectionSizeHint(c);
+        // QTableView hides it; its base declares it public (the same virtual).
+        int cells = static_cast<QAbstractItemView*>(view_)->sizeHintForColumn(c);
+        switch (runColumns()[static_cast<size_t>(c)].width) {
+        case RunColumnWidth::Contents: break;
+        case RunColumnWidth::Timestamp: cells = std::max(cells, stamp); break;
+        case RunColumnWidth::FreeText: cells = std::min(cells, cap); break;
+        }
+        header->resizeSection(c, std::max(title, cells));
+    }
+    sizing_ = false;
 }
 
 void RunsGrid::selectRun(qint64 runId) {

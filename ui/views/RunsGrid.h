@@ -14,6 +14,7 @@
 //    in the run form.
 //  - Selection API for the plots: runsSelected(ids) when the selection changes; selectRun(id)
 //    selects and shows that row without emitting runsSelected.
+#include <QSet>
 #include <QVector>
 #include <QWidget>
 #include <cstdint>
@@ -69,8 +70,10 @@ private:
     QSortFilterProxyModel* proxy_ = nullptr;
     QTableView* view_ = nullptr;
     QLabel* message_ = nullptr;
-    bool sized_ = false;  // the columns were fitted to the first runs shown
-    bool quiet_ = false;  // selecting from selectRun or a reload: no runsSelected
+    void fitColumns();
+    QSet<int> userSized_;  // columns the user resized: reloads keep their widths
+    bool sizing_ = false;  // fitColumns is resizing (not the user)
+    bool quiet_ = false;   // selecting from selectRun or a reload: no runsSelected
 };
 
 }  // namespace flutter::ui

@@ -57,6 +57,11 @@ RunColumn text(const QString& header, const QString& match, std::string Run::*fi
             [=](Run& r, const QString& t) { r.*field = t.toStdString(); }, nullptr};
 }
 
+RunColumn sized(RunColumn c, RunColumnWidth width) {
+    c.width = width;
+    return c;
+}
+
 RunColumn flag(const QString& header, const QString& match, bool Run::*field) {
     return {header, match, [=](const Run& r) { return QString(r.*field ? "yes" : "no"); },
             [=](Run& r, const QString& t) {
@@ -99,8 +104,8 @@ std::vector<RunColumn> identityColumns() {
              r.simulated = t == "simulated";
          },
          nullptr},
-        text(tr("Started"), "started at", &Run::startedAt),
-        text(tr("Ended"), "ended at", &Run::endedAt),
+        sized(text(tr("Started"), "started at", &Run::startedAt), RunColumnWidth::Timestamp),
+        sized(text(tr("Ended"), "ended at", &Run::endedAt), RunColumnWidth::Timestamp),
     };
 }
 
@@ -161,8 +166,9 @@ std::vector<RunColumn> tipColumns() {
         optional(tr("Frequency [Hz]"), "frequency", &Run::frequency, same, same, 2),
         calibrationId(tr("Bending calibration"), &Run::bendingCalibrationId),
         calibrationId(tr("Torsion calibration"), &Run::torsionCalibrationId),
-        text(tr("Abort reason"), "abort reason", &Run::abortReason),
-        text(tr("Notes"), "notes", &Run::notes),
+        sized(text(tr("Abort reason"), "abort reason", &Run::abortReason),
+              RunColumnWidth::FreeText),
+        sized(text(tr("Notes"), "notes", &Run::notes), RunColumnWidth::FreeText),
     };
 }
 
@@ -224,6 +230,9 @@ QVariant RunsGridModel::data(const QModelIndex& index, int role) const {
     case Qt::EditRole: return c.show(r);
     case Qt::UserRole: return c.sortKey ? c.sortKey(r) : QVariant(c.show(r));
     case Qt::UserRole + 1: return static_cast<qlonglong>(r.id);
+    case Qt::ToolTipRole:  // free text may be elided in its column: the whole of it
+        return c.width == RunColumnWidth::FreeText && !c.show(r).isEmpty() ? QVariant(c.show(r))
+                                                                           : QVariant();
     case Qt::TextAlignmentRole:
         return c.sortKey ? int(Qt::AlignRight | Qt::AlignVCenter)
                          : int(Qt::AlignLeft | Qt::AlignVCenter);

@@ -14,6 +14,11 @@
 
 namespace flutter::ui {
 
+// How the grid sizes a column (RunsGrid): to its header and cells; a timestamp column to a
+// whole ISO time even before a run has one; free text to its cells up to a cap, elided beyond
+// it with the whole text in the cell's tooltip.
+enum class RunColumnWidth { Contents, Timestamp, FreeText };
+
 struct RunColumn {
     QString header;  // "Velocity [m/s]": the title, the copied header and the pasted one
     QString match;   // the words a run's InputError field ends with ("velocity")
@@ -22,6 +27,7 @@ struct RunColumn {
     // it is no value of that kind. Null: the column cannot be typed (sequence, calibrations).
     std::function<void(lab::WindTunnelRun&, const QString&)> read;
     std::function<QVariant(const lab::WindTunnelRun&)> sortKey;  // null: the shown text
+    RunColumnWidth width = RunColumnWidth::Contents;
 };
 
 // The grid's columns, in order.

@@ -18,6 +18,7 @@
 
 #include <QApplication>
 #include <QClipboard>
+#include <QHeaderView>
 #include <QItemSelectionModel>
 #include <QSignalSpy>
 #include <QSortFilterProxyModel>
@@ -284,4 +285,52 @@ TEST_F(RunsGridTest, GridSelectionHighlightsEveryPlotAndAPlottedRunSelectsItsRow
     EXPECT_EQ(grid().selectedRunIds(), QVector<qint64>{ids_[2]});
     for (PlotView* p : view_->plotViews())
         EXPECT_EQ(p->highlightedRuns(), QVector<qint64>{ids_[2]});
+}
+
+// Column widths (docs/ui/application.md, Runs grid): every title is whole; the timestamps are
+// whole even when the grid was first sized while its only run was running (no end yet); long
+// notes stop at a cap, elided, with the whole text in the cell's tooltip; a column the user
+// resized keeps the user's width over reloads. Widths are checked against the text's own
+// advance in the grid's font, not against the grid's sizing code.
+TEST_F(RunsGridTest, ColumnsShowEveryTitleWholeTimestampsAndElideLongNotes) {
+    lab::TestSeries s;
+    s.name = "Grid widths";
+    s.specimenCode = "W-0290";
+    s.kind = lab::SeriesKind::ConstantRootAngle;
+    const auto sid = db::SeriesRepository(conn()).insert(s);
+    lab::WindTunnelRun r;
+    r.seriesId = sid;
+    r.sequence = 1;
+    r.startedAt = "2026-12-18T15:59:43.997Z";
+    r.status = lab::RunStatus::Running;
+    r.velocity = 15.0;
+    r.rootAngle = units::degToRad(2.0);
+    r.id = db::RunRepository(conn()).insert(r);
+    SeriesView* v = window().openSeries(sid);
+    ASSERT_NE(v, nullptr);
+    RunsGrid& g = v->runsGrid();
+    r.status = lab::RunStatus::Complete;
+    r.endedAt = "2026-12-18T15:59:44.045Z";
+    r.notes = "gusty: the tunnel door was opened at 15:59 and the flow settled again after "
+              "about ten seconds";
+    db::RunRepository(conn()).update(r);
+    g.reload();
+    QTableView& t = g.view();
+    const QFontMetrics fm = t.fontMetrics();
+    const auto& cols = runColumns();
+    for (int c = 0; c < static_cast<int>(cols.size()); ++c)
+        EXPECT_GT(t.columnWidth(c), fm.horizontalAdvance(cols[size_t(c)].header))
+            << cols[size_t(c)].header.toStdString();
+    const int ended = column("Ended"), notes = column("Notes");
+    EXPECT_GT(t.columnWidth(ended), fm.horizontalAdvance(QString::fromStdString(r.endedAt)));
+    EXPECT_GT(t.columnWidth(column("Started")),
+              fm.horizontalAdvance(QString::fromStdString(r.startedAt)));
+    const QModelIndex cell = g.proxy().index(0, notes);
+    EXPECT_LT(t.columnWidth(notes), fm.horizontalAdvance(QString::fromStdString(r.notes)));
+    EXPECT_EQ(cell.data(Qt::ToolTipRole).toString().toStdString(), r.notes);
+    EXPECT_FALSE(g.proxy().index(0, ended).data(Qt::ToolTipRole).isValid());  // not free text
+    const int velocity = column("Velocity [m/s]");
+    t.horizontalHeader()->resizeSection(velocity, 300);  // as the user drags it
+    g.reload();
+    EXPECT_EQ(t.columnWidth(velocity), 300);
 }
