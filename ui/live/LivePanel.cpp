@@ -83,6 +83,10 @@ void LivePanel::buildControls() {
     recordButton_ = new QPushButton("Record");
     stopButton_ = new QPushButton("Stop");
     zeroButton_->setToolTip("Wind-off zero: the mean of the last second of each channel.");
+    startButton_->setObjectName("liveStart");
+    zeroButton_->setObjectName("liveZero");
+    recordButton_->setObjectName("liveRecord");
+    stopButton_->setObjectName("liveStop");
     for (auto* b : {startButton_, zeroButton_, recordButton_, stopButton_}) buttons->addWidget(b);
     connect(startButton_, &QPushButton::clicked, this, &LivePanel::start);
     connect(zeroButton_, &QPushButton::clicked, this, &LivePanel::zero);
@@ -208,14 +212,15 @@ void LivePanel::setStatus(const QString& text, bool error) {
 
 void LivePanel::updateButtons() {
     const bool on = running();
-    startButton_->setEnabled(!on);
+    const bool busy = on || s_->starting;  // starting: the source is being made
+    startButton_->setEnabled(!busy);
     zeroButton_->setEnabled(on && !recording());
     recordButton_->setEnabled(on && !recording() && session_ && session_->isOpen());
     stopButton_->setEnabled(on);
     for (QWidget* w :
          std::initializer_list<QWidget*>{source_, map_, rate_, bench_, specimen_, series_,
                                          velocity_, rootAngle_, duration_, gust_})
-        w->setEnabled(!on);
+        w->setEnabled(!busy);
 }
 
 }  // namespace flutter::ui

@@ -10,6 +10,9 @@
 // twist [deg]; readouts of mean, amplitude and frequency about once a second from the
 // reduction (core/signal/Reduction.h) of the last two seconds; a dropped-sample counter.
 //
+// Start makes the source on a worker thread (the simulated rig synthesises its whole run when it
+// is made, a second or more with the gust); the GUI thread keeps processing its events
+// meanwhile, the status saying so and the buttons and the run's settings off.
 // Acquisition runs on its own thread (daq::LiveRecorder, bounded ring buffer); the GUI thread
 // repaints at most 30 times a second from a QTimer, copies the scope window under a lock the
 // acquisition holds only to append, and writes the recorded chunks to the database itself
@@ -41,6 +44,10 @@ class QPushButton;
 class QTimer;
 class QwtPlot;
 class QwtPlotCurve;
+
+namespace flutter::signal {
+class SampleSource;
+}
 
 namespace flutter::ui {
 
@@ -101,6 +108,7 @@ private:
     void buildRunControls(QFormLayout* form);
     void rootAngleFromSeries();
     void buildScope();
+    void acquireFrom(std::unique_ptr<signal::SampleSource> source);
     void tick();
     void drainRecorded();
     void repaintScope();

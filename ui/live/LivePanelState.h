@@ -23,6 +23,7 @@ struct LivePanel::State {
     std::vector<signal::ChannelInfo> channels;
     double rateHz = 0;
     bool simulated = false;
+    bool starting = false;      // Start is making the source on a worker thread
     double thresholdV = 0.004;  // [V] the simulated rig's 20 output-noise SDs, else its own
     std::optional<db::CalibrationInForce> calibration;  // of the specimen, for the scope
     std::optional<double> zeroBending, zeroTorsion;     // the Zero button's wind-off means

@@ -22,14 +22,20 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QEventLoop>
+#include <QFutureWatcher>
 #include <QLabel>
 #include <QLineEdit>
+#include <QPointer>
 #include <QPushButton>
 #include <QTimer>
+#include <QtConcurrent/QtConcurrentRun>
 #include <qwt_plot.h>
 #include <qwt_plot_curve.h>
 
+#include <exception>
 #include <numeric>
+#include <optional>
 
 namespace flutter::ui {
 
@@ -48,31 +54,78 @@ int indexOf(const std::vector<signal::ChannelInfo>& ch, const std::string& name)
 
 // The simulated rig's response shaken by the demo turbulence series' gust, marched as that
 // series is (db::simulateSeries with db::demoTurbulenceSeries(): its model, settling time,
-// step rate and gust; no initial twist perturbation, the gust excites the wing).
-calibration::ResponseModel gustResponse(db::Connection& c, const std::string& code) {
-    const db::SeriesRigOptions d = db::demoTurbulenceSeries();
-    const auto spec = db::SpecimenRepository(c).find(code);
-    if (!spec) throw InputError("specimen", code, "must be stored in the database");
-    aeroelastic::AeroelasticConfig cfg;
-    cfg.modes = d.modes;
-    cfg.gaussPoints = d.gaussPoints;
-    cfg.cubicStiffening = d.cubicStiffening;
-    if (d.cubicStiffening) cfg.cubicTorsion = db::rigCubicTorsion(c, code, d.modes);
-    auto model = std::make_shared<aeroelastic::AeroelasticModel>(
-        *spec, db::MaterialRepository(c).library(), cfg);
-    calibration::AeroelasticResponseOptions ao;
-    ao.settleS = d.settleS;
-    ao.march.stepsPerSecond = d.stepsPerSecond;
-    ao.turbulence = d.turbulence;
-    ao.perturbationTwistRad = 0;
-    return calibration::aeroelasticResponse(model, ao);
+// step rate and gust; no initial twist perturbation, the gust excites the wing). What it reads
+// from the database is read here, on the GUI thread (its connection); the model and the
+// response are built by build(), on the worker thread.
+struct GustInputs {
+    structure::Specimen specimen;
+    laminate::MaterialLibrary library;
+    aeroelastic::AeroelasticConfig config;
+    calibration::AeroelasticResponseOptions options;
+
+    GustInputs(db::Connection& c, const std::string& code) {
+        const db::SeriesRigOptions d = db::demoTurbulenceSeries();
+        const auto spec = db::SpecimenRepository(c).find(code);
+        if (!spec) throw InputError("specimen", code, "must be stored in the database");
+        specimen = *spec;
+        library = db::MaterialRepository(c).library();
+        config.modes = d.modes;
+        config.gaussPoints = d.gaussPoints;
+        config.cubicStiffening = d.cubicStiffening;
+        if (d.cubicStiffening) config.cubicTorsion = db::rigCubicTorsion(c, code, d.modes);
+        options.settleS = d.settleS;
+        options.march.stepsPerSecond = d.stepsPerSecond;
+        options.turbulence = d.turbulence;
+        options.perturbationTwistRad = 0;
+    }
+    calibration::ResponseModel build() const {
+        return calibration::aeroelasticResponse(
+            std::make_shared<aeroelastic::AeroelasticModel>(specimen, library, config), options);
+    }
+};
+
+// What Start hands the worker thread: the request, and the gust to build into its rig.
+struct SourceJob {
+    daq::SourceRequest request;
+    std::optional<GustInputs> gust;
+};
+
+// The source, made on a worker thread: the simulated rig synthesises its whole run when it is
+// made (a second or more with the gust), which must not freeze the window. The GUI thread
+// processes its events meanwhile (Start and the run's settings off, LivePanel::updateButtons);
+// null when the panel went away while it waited. Throws what making the source throws.
+std::unique_ptr<signal::SampleSource> makeSourceOffThread(LivePanel* panel, SourceJob job) {
+    struct Outcome {
+        std::unique_ptr<signal::SampleSource> source;
+        std::exception_ptr error;
+    };
+    auto out = std::make_shared<Outcome>();
+    QFutureWatcher<void> watcher;
+    QEventLoop loop;
+    QObject::connect(&watcher, &QFutureWatcherBase::finished, &loop, &QEventLoop::quit);
+    watcher.setFuture(QtConcurrent::run([out, job = std::move(job)]() mutable {
+        try {
+            if (job.gust) job.request.rig->response = job.gust->build();
+            out->source = daq::makeSource(job.request);
+        } catch (...) {
+            out->error = std::current_exception();
+        }
+    }));
+    const QPointer<LivePanel> alive(panel);
+    if (!watcher.isFinished()) loop.exec();
+    watcher.waitForFinished();  // the loop also ends when the application quits
+    if (!alive) return nullptr;
+    if (out->error) std::rethrow_exception(out->error);
+    return std::move(out->source);
 }
 }  // namespace
 
+// The request of the source chosen, read on the GUI thread (settings and the database).
 void LivePanel::start() {
-    if (running()) return;
+    if (running() || s_->starting) return;
     try {
-        daq::SourceRequest req;
+        SourceJob job;
+        daq::SourceRequest& req = job.request;
         req.spec = daq::parseSourceSpec(source_->currentText().trimmed().toStdString());
         if (req.spec.kind == daq::SourceKind::Sigrok && !map_->text().trimmed().isEmpty())
             req.map = daq::parseChannelMap(map_->text().trimmed().toStdString());
@@ -86,7 +139,7 @@ void LivePanel::start() {
             if (req.spec.kind == daq::SourceKind::Simulated) {
                 auto rig = db::rigSourceSetup(c, code);
                 if (gust_->isChecked()) {
-                    rig.response = gustResponse(c, code);
+                    job.gust.emplace(c, code);
                     s_->thresholdV = db::demoTurbulenceSeries().amplitudeThresholdV;
                 } else {
                     s_->thresholdV = rig.amplitudeThresholdV;
@@ -99,35 +152,55 @@ void LivePanel::start() {
                 req.rig = daq::RigInputs{rig.response, rig.instrument, ro};
             }
         }
-        auto src = daq::makeSource(req);
-        s_->channels = src->channels();
-        s_->bendingIndex = indexOf(s_->channels, "bending");
-        s_->torsionIndex = indexOf(s_->channels, "torsion");
-        if (s_->bendingIndex < 0 || s_->torsionIndex < 0)
-            throw InputError("channel map", map_->text().toStdString(),
-                             "must name bending and torsion");
-        s_->rateHz = src->sampleRateHz();
-        s_->simulated = src->simulated();
-        daq::RecordOptions o;
-        o.keepHistory = false;  // the panel keeps the recorded part itself
-        o.onChunk = [state = s_.get()](const signal::SampleChunk& k) {
-            if (!state->recording) return;
-            std::lock_guard<std::mutex> l(state->pendingMutex);
-            state->pending.push_back(k);
-        };
-        s_->recorder = std::make_unique<daq::LiveRecorder>(std::move(src), o, kScopeSeconds);
-        s_->recorder->start();
-        s_->zeroBending.reset();
-        s_->zeroTorsion.reset();
-        s_->sinceReadout.start();
-        saveBench();
-        timer_->start();
-        setStatus(QString::fromStdString("acquiring: " + s_->recorder->source().description()));
+        s_->starting = true;
+        updateButtons();
+        setStatus(req.spec.kind == daq::SourceKind::Simulated
+                      ? QString("synthesising the simulated rig's run (%1 s)…")
+                            .arg(duration_->value(), 0, 'g', 4)
+                      : QString("opening the source…"));
+        const QPointer<LivePanel> alive(this);
+        std::unique_ptr<signal::SampleSource> src;
+        try {
+            src = makeSourceOffThread(this, std::move(job));
+        } catch (...) {
+            if (alive) s_->starting = false;
+            throw;
+        }
+        if (!alive) return;  // the panel was closed while the rig synthesised
+        s_->starting = false;
+        acquireFrom(std::move(src));
     } catch (const std::exception& e) {
         s_->recorder.reset();
         setStatus(QString("cannot start: ") + e.what(), true);
     }
     updateButtons();
+}
+
+// Start's second half, on the GUI thread: the channels, the acquisition thread, the timer.
+void LivePanel::acquireFrom(std::unique_ptr<signal::SampleSource> src) {
+    s_->channels = src->channels();
+    s_->bendingIndex = indexOf(s_->channels, "bending");
+    s_->torsionIndex = indexOf(s_->channels, "torsion");
+    if (s_->bendingIndex < 0 || s_->torsionIndex < 0)
+        throw InputError("channel map", map_->text().toStdString(),
+                         "must name bending and torsion");
+    s_->rateHz = src->sampleRateHz();
+    s_->simulated = src->simulated();
+    daq::RecordOptions o;
+    o.keepHistory = false;  // the panel keeps the recorded part itself
+    o.onChunk = [state = s_.get()](const signal::SampleChunk& k) {
+        if (!state->recording) return;
+        std::lock_guard<std::mutex> l(state->pendingMutex);
+        state->pending.push_back(k);
+    };
+    s_->recorder = std::make_unique<daq::LiveRecorder>(std::move(src), o, kScopeSeconds);
+    s_->recorder->start();
+    s_->zeroBending.reset();
+    s_->zeroTorsion.reset();
+    s_->sinceReadout.start();
+    saveBench();
+    timer_->start();
+    setStatus(QString::fromStdString("acquiring: " + s_->recorder->source().description()));
 }
 
 void LivePanel::zero() {

@@ -226,6 +226,62 @@ TEST(LiveMargin, PanelShowsTheSeriesOnsetComputedInTheBackground) {
 #include <QDir>
 #include <QGuiApplication>
 #include <QLabel>
+#include <QPushButton>
+
+// Start on the simulated rig synthesises the whole run (here the demo turbulence series' gust,
+// 24 s at 250 Hz, marched in time: a second or more) on a worker thread: a QTimer on the GUI
+// thread keeps firing while it computes (asked every 5 ms; no gap of 250 ms, a quarter of the
+// ticks at least), saying so, with Start, Zero, Record and Stop off meanwhile; then it acquires.
+TEST(LivePanel, TheGuiThreadKeepsProcessingEventsWhileTheRigSynthesisesItsRun) {
+    QTemporaryDir dir;
+    ui::DatabaseSession session;
+    ASSERT_TRUE(session.open(ui::test::demoDatabaseCopy(dir), false));
+    auto& c = session.database().connection();
+    const auto series = *db::SeriesRepository(c).find(db::demoTurbulenceSeries().name);
+    ui::LivePanel panel(&session);
+    panel.resize(1280, 800);
+    panel.show();
+    panel.setSource("simulated", "", 250);
+    panel.refreshSpecimens();
+    panel.setSpecimen(QString::fromStdString(series.specimenCode));
+    panel.setRunConditions(QString::fromStdString(series.name), 34.0, 24, true);
+    std::vector<QPushButton*> buttons;
+    for (const char* name : {"liveStart", "liveZero", "liveRecord", "liveStop"}) {
+        buttons.push_back(panel.findChild<QPushButton*>(name));
+        ASSERT_NE(buttons.back(), nullptr) << name;
+    }
+    int ticks = 0, enabled = 0, saying = 0;
+    double longestGapMs = 0;
+    QElapsedTimer since, all;
+    QTimer timer;
+    QObject::connect(&timer, &QTimer::timeout, [&] {
+        ++ticks;
+        for (auto* b : buttons) enabled += b->isEnabled();
+        saying += panel.statusText().startsWith("synthesising the simulated rig's run (24 s)");
+        if (ticks == 20 && QGuiApplication::platformName() == "xcb") {  // the panel meanwhile
+            const QString shots = qEnvironmentVariable("FLUTTERLAB_SCREENSHOT_DIR",
+                                                       QDir::current().filePath("screenshots"));
+            QDir().mkpath(shots);
+            panel.grab().save(QDir(shots).filePath("live_panel_synthesising.png"));
+        }
+        longestGapMs = std::max(longestGapMs, double(since.nsecsElapsed()) / 1e6);
+        since.restart();
+    });
+    timer.start(5);
+    since.start();
+    all.start();
+    panel.start();
+    const double elapsedMs = double(all.nsecsElapsed()) / 1e6;
+    longestGapMs = std::max(longestGapMs, double(since.nsecsElapsed()) / 1e6);  // to the end
+    timer.stop();
+    ASSERT_TRUE(panel.running()) << panel.statusText().toStdString();
+    ASSERT_GT(elapsedMs, 200) << "a synthesis this quick shows nothing about the GUI thread";
+    EXPECT_LT(longestGapMs, 250) << "while the rig synthesised for " << elapsedMs << " ms";
+    EXPECT_GE(ticks, int(elapsedMs / 5 / 4)) << elapsedMs << " ms";
+    EXPECT_EQ(enabled, 0);  // no Start, Zero, Record or Stop while the source is made
+    EXPECT_EQ(saying, ticks) << panel.statusText().toStdString();
+    panel.stop();
+}
 
 // The simulated rig shaken by the demo turbulence series' gust at 34 m/s, recorded into that
 // series at 250 Hz: "collecting" until 20 s have arrived, then the torsion-like mode's estimate,
