@@ -39,10 +39,8 @@ bool ReportExportJob::start(const QString& databasePath, const ReportSelection& 
                                            cb]() -> Outcome {
         Outcome o;
         try {
-            db::OpenOptions opts;
-            opts.create = false;
-            opts.migrate = false;
-            opts.recoverInterrupted = false;
+            db::OpenOptions opts;  // a report only reads: never created, migrated or written
+            opts.readOnly = true;
             db::Database database(dbPath, opts);
             o.ok = writeReport(database, selection, format, path, context, cb, &o.files, &o.error);
         } catch (const std::exception& e) {

@@ -1,7 +1,8 @@
 #pragma once
 // File ▸ Export ▸ Report in the background: ui::writeReport runs on a
-// QtConcurrent worker that opens its OWN db::Database on the file (connections are per thread;
-// no creation, no migration, no recovery of running runs: the GUI's connection owns those),
+// QtConcurrent worker that opens its OWN db::Database on the file (connections are per thread),
+// read-only (db::OpenOptions::readOnly: a report only reads; no creation, no migration, no
+// recovery of running runs, nothing written: a read-only file or folder gives its report),
 // with a ProgressCallback that reports through queued signals and returns false once cancel()
 // was asked (writeReport then writes nothing and fails with the reason). One export at a time.
 #include "ui/report/ReportComposer.h"
