@@ -4,6 +4,8 @@
 #include "db/MetadataRepository.h"
 #include "db/SeriesRepository.h"
 
+#include <set>
+
 namespace flutter::ui {
 
 Json ModelOptions::toJson() const {
@@ -22,13 +24,19 @@ Json ModelOptions::toJson() const {
     return j;
 }
 
-ModelOptions ModelOptions::fromJson(const Json& j) {
+ModelOptions ModelOptions::fromJson(const Json& j, const std::string& field) {
     ModelOptions o;
     if (!j.isObject()) return o;
     auto b = [&](const char* k, bool& v) {
-        if (j.contains(k)) v = j.at(k).asBool(k);
+        if (j.contains(k)) v = j.at(k).asBool(field + k);
     };
-    if (j.contains("modes")) o.modes = static_cast<int>(j.at("modes").asNumber("modes"));
+    auto str = [&](const char* k, std::string& v) {
+        if (j.contains(k)) v = j.at(k).asString(field + k);
+    };
+    auto integer = [&](const char* k, int& v) {
+        if (j.contains(k)) v = static_cast<int>(j.at(k).asNumber(field + k));
+    };
+    integer("modes", o.modes);
     b("cubic_stiffening", o.cubicStiffening);
     b("nonlinear_aerodynamics", o.nonlinearAerodynamics);
     b("spanwise_drop", o.spanwiseDrop);  // the key of session 1's GUI
@@ -36,12 +44,20 @@ ModelOptions ModelOptions::fromJson(const Json& j) {
     b("finite_span_reduction", o.finiteSpanReduction);
     b("exact_angle", o.exactAngle);
     b("flutter_boundary", o.flutterBoundary);
-    if (j.contains("curve_set")) o.curveSet = j.at("curve_set").asString("curve_set");
-    if (j.contains("onera_set")) o.oneraSet = j.at("onera_set").asString("onera_set");
-    if (j.contains("harmonics"))
-        o.harmonics = static_cast<int>(j.at("harmonics").asNumber("harmonics"));
-    if (j.contains("hb")) o.hbMethod = j.at("hb").asString("hb");
+    str("curve_set", o.curveSet);
+    str("onera_set", o.oneraSet);
+    integer("harmonics", o.harmonics);
+    str("hb", o.hbMethod);
     return o;
+}
+
+bool ModelOptions::reads(const std::string& key) {
+    static const std::set<std::string> keys = {
+        "modes",         "cubic_stiffening",   "nonlinear_aerodynamics",
+        "spanwise_drop", "spanwise_lift_drop", "finite_span_reduction",
+        "exact_angle",   "flutter_boundary",   "curve_set",
+        "onera_set",     "harmonics",          "hb"};
+    return keys.count(key) > 0;
 }
 
 aeroelastic::AeroelasticConfig ModelOptions::config() const {

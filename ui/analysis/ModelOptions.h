@@ -35,8 +35,13 @@ struct ModelOptions {
     aeroelastic::HbSettings hbSettings() const;  // validated (InputError naming the field)
 
     Json toJson() const;
-    // Missing keys keep the defaults; "spanwise_drop" is read as "spanwise_lift_drop".
-    static ModelOptions fromJson(const Json& j);
+    // The one reading of these keys, for the GUI, the report (ReportComposer, which reads the
+    // keys only it uses on top: air_density, drag, newton_max_iterations, ug_k_min, ug_k_max)
+    // and `flutterlab analyze margin`. Missing keys keep the defaults; "spanwise_drop" is read
+    // as "spanwise_lift_drop" (which wins when both are given). A value of the wrong type is an
+    // InputError whose field is `field` followed by the key.
+    static ModelOptions fromJson(const Json& j, const std::string& field = {});
+    static bool reads(const std::string& key);  // whether fromJson reads this key
     aeroelastic::AeroelasticConfig config() const;
 };
 

@@ -35,36 +35,21 @@ namespace {
 QString q(const std::string& s) { return QString::fromStdString(s); }
 
 // Model options of a series (a JSON object, docs/cli/report.md) on top of model.md §6's
-// defaults; air density from the runs' mean when the options do not give one.
+// defaults: the keys the GUI shows read as the GUI reads them (ModelOptions::fromJson), then
+// those only the report uses; air density from the runs' mean when the options do not give one.
 aeroelastic::AeroelasticConfig configFor(const lab::TestSeries& series,
                                          const std::vector<lab::WindTunnelRun>& runs,
                                          correlation::CorrelationNotes& notes,
                                          correlation::AeroelasticCorrelationOptions& solver) {
-    aeroelastic::AeroelasticConfig c;
     const Json o = Json::parse(series.modelOptionsJson.empty() ? "{}" : series.modelOptionsJson);
     const std::string f = "series '" + series.name + "' model options ";
-    for (const auto& [key, v] : o.asObject(f)) {
-        if (key == "modes")
-            c.modes = static_cast<int>(v.asNumber(f + key));
-        else if (key == "cubic_stiffening")
-            c.cubicStiffening = v.asBool(f + key);
-        else if (key == "air_density")
-            c.airDensity = v.asNumber(f + key);
-        else if (key == "curve_set")
-            c.curveSet = v.asString(f + key);
-        else if (key == "onera_set")
-            c.oneraSet = v.asString(f + key);
-        else if (key == "spanwise_lift_drop")
-            c.spanwiseLiftDrop = v.asBool(f + key);
-        else if (key == "finite_span_reduction")
-            c.finiteSpanReduction = v.asBool(f + key);
-        else if (key == "drag")
-            c.drag = v.asBool(f + key);
-        else if (key == "exact_angle")
-            c.exactAngle = v.asBool(f + key);
-        else if (key == "spanwise_drop")
-            c.spanwiseLiftDrop = v.asBool(f + key);  // session 1's GUI name
-        else if (key == "nonlinear_aerodynamics" || key == "flutter_boundary") {
+    const Json::Object& keys = o.asObject(f);
+    const ModelOptions gui = ModelOptions::fromJson(o, f);
+    aeroelastic::AeroelasticConfig c = gui.config();
+    solver.boundary.hb.harmonics = gui.harmonics;
+    solver.boundary.hb.method = aeroelastic::hbMethodFromName(gui.hbMethod);
+    for (const auto& [key, v] : keys) {
+        if (key == "nonlinear_aerodynamics" || key == "flutter_boundary") {
             // GUI view choices (ui/analysis/ModelOptions.h): the report always computes the
             // nonlinear predictions and the harmonic-balance boundary; say so when they differ.
             if (!v.asBool(f + key))
@@ -72,17 +57,17 @@ aeroelastic::AeroelasticConfig configFor(const lab::TestSeries& series,
                     "Series '" + series.name + "' has '" + key +
                     "' off in the GUI; the report computes it (nonlinear aerodynamics and the "
                     "harmonic-balance flutter boundary)");
-        } else if (key == "newton_max_iterations")
+        } else if (key == "air_density")
+            c.airDensity = v.asNumber(f + key);
+        else if (key == "drag")
+            c.drag = v.asBool(f + key);
+        else if (key == "newton_max_iterations")
             solver.boundary.newton.maxIterations = static_cast<int>(v.asNumber(f + key));
         else if (key == "ug_k_min")
             solver.boundary.ug.kMin = v.asNumber(f + key);
         else if (key == "ug_k_max")
             solver.boundary.ug.kMax = v.asNumber(f + key);
-        else if (key == "harmonics")
-            solver.boundary.hb.harmonics = static_cast<int>(v.asNumber(f + key));
-        else if (key == "hb")
-            solver.boundary.hb.method = aeroelastic::hbMethodFromName(v.asString(f + key));
-        else
+        else if (!ModelOptions::reads(key))
             notes.add("Model option '" + key + "' of series '" + series.name +
                       "' is not known and was ignored");
     }
