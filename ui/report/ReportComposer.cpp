@@ -276,9 +276,11 @@ void addVibrationTests(ReportDocument& doc, Composition& k,
 }
 
 // The divergence, flutter and LCO correlation of one series with runs; its progress runs
-// from `f0` to `f0 + df`.
-void addSeriesCorrelation(ReportDocument& doc, Composition& k, const lab::TestSeries& s,
-                          const std::vector<lab::WindTunnelRun>& runs, double f0, double df) {
+// from `f0` to `f0 + df`. Returns the model's configuration (the flutter margin's too).
+aeroelastic::AeroelasticConfig addSeriesCorrelation(ReportDocument& doc, Composition& k,
+                                                    const lab::TestSeries& s,
+                                                    const std::vector<lab::WindTunnelRun>& runs,
+                                                    double f0, double df) {
     const QString name = q(s.name);
     correlation::AeroelasticCorrelationOptions solver;
     const auto config = configFor(s, runs, k.notes, solver);
@@ -302,19 +304,21 @@ void addSeriesCorrelation(ReportDocument& doc, Composition& k, const lab::TestSe
                         formatNumber(units::radToDeg(r.rootAngle), 2).toStdString() +
                         " deg is on the far branch");
     reportsections::addAeroelasticSections(doc, name, corr, k.badges);
+    return config;
 }
 
 // A constant-root-angle series with stored time histories: its flutter margin (the modes
-// identified from the responses, the damping trend and the predicted onset), with the model of
-// the series' own model options, as the GUI's "Damping trend" tab and `flutterlab analyze
-// margin` compute it, so that the three give the same numbers.
-void addFlutterMargin(ReportDocument& doc, Composition& k, const lab::TestSeries& s, double f0) {
+// identified from the responses, the damping trend and the predicted onset), computed as the
+// GUI's "Damping trend" tab and `flutterlab analyze margin` compute it, with the model the
+// series' correlation used (`config`: its options, and the air density of its runs), so that
+// the model's first instability here is the report's flutter speed at that root angle.
+void addFlutterMargin(ReportDocument& doc, Composition& k, const lab::TestSeries& s,
+                      const aeroelastic::AeroelasticConfig& config, double f0) {
     if (s.kind != lab::SeriesKind::ConstantRootAngle ||
         !dampingTrendUnavailable(k.c, s.id).isEmpty())
         return;
     k.step(f0, s.name + ": flutter margin");
     try {
-        const auto config = loadModelOptions(k.c, s.id).config();
         const auto trend = computeMarginTrend(k.c, s.id, config);
         reportsections::addFlutterMarginSection(doc, trend, k.badges);
     } catch (const InputError& e) {
@@ -342,8 +346,8 @@ void addSeries(ReportDocument& doc, Composition& k, const std::vector<lab::TestS
             continue;
         }
         const double f0 = 0.1 + 0.85 * i / series.size(), df = 0.85 / series.size();
-        addSeriesCorrelation(doc, k, s, runs, f0, 0.9 * df);
-        addFlutterMargin(doc, k, s, f0 + 0.9 * df);
+        const auto config = addSeriesCorrelation(doc, k, s, runs, f0, 0.9 * df);
+        addFlutterMargin(doc, k, s, config, f0 + 0.9 * df);
     }
     if (series.empty())
         k.notes.add("Specimen " + k.code + " has no test series: no wind-tunnel data to correlate");

@@ -475,8 +475,9 @@ void addFlutterMarginSection(ReportDocument& doc, const MarginTrend& t, const QS
         " (Student t on the "
         "jackknife's degrees of freedom). The model beside them: the roots of the system "
         "linearised about the steady branch, ζ = −Re s/|s| and f = |s|/2π (U-g's g equals −2ζ "
-        "only near g = 0), from the series' model options as in the GUI and `flutterlab analyze "
-        "margin`. The onset: Zimmerman–Weissenburger's flutter-margin parameter F(q) where both "
+        "only near g = 0), of the model of this report's predictions for the series (its model "
+        "options, the air density its runs record). The onset: Zimmerman–Weissenburger's "
+        "flutter-margin parameter F(q) where both "
         "modes are found at three runs or more, else each mode's damping ζ(q), fitted by weighted "
         "least squares (quadratic in q = ½ρU², ρ = " +
         formatNumber(t.airDensity, 3) +

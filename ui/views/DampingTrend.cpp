@@ -138,7 +138,8 @@ MarginTrend computeMarginTrend(db::Connection& c, std::int64_t seriesId,
         if (progress && !progress(f, what)) throw Cancelled();
     };
     step(0.02, "identifying the modes of the series' runs");
-    const db::SeriesMarginOptions options;
+    db::SeriesMarginOptions options;
+    options.margin.airDensity = config.airDensity;  // q = ½ρU² of the data, the model's ρ
     const auto m = db::analyzeSeriesMargin(c, seriesId, config, options);
     step(0.7, "the model's roots against velocity");
     MarginTrend t;

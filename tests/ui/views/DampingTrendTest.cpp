@@ -389,6 +389,40 @@ TEST(DampingTrendShortRecords, ReportSaysTheRecordsAreTooShortInsteadOfAnEmptyTa
     EXPECT_EQ(tables[0]->rows[1][1], formatNumber(*m.observedOnset, 2));
 }
 
+// The report's flutter speed at the series' root angle and its "Flutter margin" section's
+// model onset are one figure even where the runs record their air density (which the report's
+// model takes, their mean): the margin section uses the model of the series' correlation.
+TEST(DampingTrendReport, MarginModelOnsetIsTheFlutterSpeedWithTheRunsAirDensity) {
+    QTemporaryDir dir;
+    const QString path = test::demoDatabaseCopy(dir);
+    db::Database d(path.toStdString());
+    auto& c = d.connection();
+    const std::string name = "SIMULATED W-0290 root angle 2 deg";
+    const auto series = db::SeriesRepository(c).find(name);
+    ASSERT_TRUE(series);
+    for (auto r : db::RunRepository(c).forSeries(series->id)) {
+        r.airDensity = 1.15;  // a warm day: 6% below the default 1.226 kg/m³
+        db::RunRepository(c).update(r);
+    }
+    const ReportContext ctx{"2026-12-18", "demo.flab", "0"};
+    const auto doc = composeReport(d, {ReportScope::Series, QString::fromStdString(name)}, ctx);
+    QString speed, onset;
+    for (const auto* t : doc.tables()) {
+        if (t->caption.startsWith("Flutter speed per root angle") && t->rows.size() == 1)
+            speed = t->rows[0][1];
+        if (t->caption.startsWith("Flutter onset"))
+            for (const auto& row : t->rows)
+                if (row[0].startsWith("model's first instability")) onset = row[1];
+    }
+    ASSERT_FALSE(speed.isEmpty() || onset.isEmpty());
+    EXPECT_EQ(speed.toStdString(), onset.toStdString());
+    // The density moved the figure (dynamic pressure ½ρU²): above the default density's.
+    const auto atDefault =
+        db::analyzeSeriesMargin(c, series->id, loadModelOptions(c, series->id).config());
+    ASSERT_TRUE(atDefault.modelOnset);
+    EXPECT_GT(speed.toDouble(), atDefault.modelOnset->velocity + 0.5);
+}
+
 // The series view: the tab for the demo's turbulence series (computed in the background), one
 // sentence for a constant-root-angle series whose runs have no stored time history.
 class DampingTrendView : public test::LabFixture {
