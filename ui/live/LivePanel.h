@@ -10,7 +10,7 @@
 // twist [deg]; readouts of mean, amplitude and frequency about once a second from the
 // reduction (core/signal/Reduction.h) of the last two seconds; a dropped-sample counter.
 //
-// Start makes the source on a worker thread (the simulated rig synthesises its whole run when it
+// Start makes the simulated rig on a worker thread (it synthesises its whole run when it
 // is made, a second or more with the gust); the GUI thread keeps processing its events
 // meanwhile, the status saying so and the buttons and the run's settings off.
 // Acquisition runs on its own thread (daq::LiveRecorder, bounded ring buffer); the GUI thread

@@ -90,7 +90,7 @@ struct SourceJob {
     std::optional<GustInputs> gust;
 };
 
-// The source, made on a worker thread: the simulated rig synthesises its whole run when it is
+// The simulated rig's source, made on a worker thread: it synthesises its whole run when it is
 // made (a second or more with the gust), which must not freeze the window. The GUI thread
 // processes its events meanwhile (Start and the run's settings off, LivePanel::updateButtons);
 // null when the panel went away while it waited. Throws what making the source throws.
@@ -152,23 +152,25 @@ void LivePanel::start() {
                 req.rig = daq::RigInputs{rig.response, rig.instrument, ro};
             }
         }
-        s_->starting = true;
-        updateButtons();
-        setStatus(req.spec.kind == daq::SourceKind::Simulated
-                      ? QString("synthesising the simulated rig's run (%1 s)…")
-                            .arg(duration_->value(), 0, 'g', 4)
-                      : QString("opening the source…"));
-        const QPointer<LivePanel> alive(this);
-        std::unique_ptr<signal::SampleSource> src;
-        try {
-            src = makeSourceOffThread(this, std::move(job));
-        } catch (...) {
-            if (alive) s_->starting = false;
-            throw;
+        if (req.spec.kind != daq::SourceKind::Simulated) {  // opened at once, as always
+            acquireFrom(daq::makeSource(req));
+        } else {
+            s_->starting = true;
+            updateButtons();
+            setStatus(QString("synthesising the simulated rig's run (%1 s)…")
+                          .arg(duration_->value(), 0, 'g', 4));
+            const QPointer<LivePanel> alive(this);
+            std::unique_ptr<signal::SampleSource> src;
+            try {
+                src = makeSourceOffThread(this, std::move(job));
+            } catch (...) {
+                if (alive) s_->starting = false;
+                throw;
+            }
+            if (!alive) return;  // the panel was closed while the rig synthesised
+            s_->starting = false;
+            acquireFrom(std::move(src));
         }
-        if (!alive) return;  // the panel was closed while the rig synthesised
-        s_->starting = false;
-        acquireFrom(std::move(src));
     } catch (const std::exception& e) {
         s_->recorder.reset();
         setStatus(QString("cannot start: ") + e.what(), true);
