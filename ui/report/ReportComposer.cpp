@@ -35,36 +35,21 @@ namespace {
 QString q(const std::string& s) { return QString::fromStdString(s); }
 
 // Model options of a series (a JSON object, docs/cli/report.md) on top of model.md §6's
-// defaults; air density from the runs' mean when the options do not give one.
+// defaults: the keys the GUI shows read as the GUI reads them (ModelOptions::fromJson), then
+// those only the report uses; air density from the runs' mean when the options do not give one.
 aeroelastic::AeroelasticConfig configFor(const lab::TestSeries& series,
                                          const std::vector<lab::WindTunnelRun>& runs,
                                          correlation::CorrelationNotes& notes,
                                          correlation::AeroelasticCorrelationOptions& solver) {
-    aeroelastic::AeroelasticConfig c;
     const Json o = Json::parse(series.modelOptionsJson.empty() ? "{}" : series.modelOptionsJson);
     const std::string f = "series '" + series.name + "' model options ";
-    for (const auto& [key, v] : o.asObject(f)) {
-        if (key == "modes")
-            c.modes = static_cast<int>(v.asNumber(f + key));
-        else if (key == "cubic_stiffening")
-            c.cubicStiffening = v.asBool(f + key);
-        else if (key == "air_density")
-            c.airDensity = v.asNumber(f + key);
-        else if (key == "curve_set")
-            c.curveSet = v.asString(f + key);
-        else if (key == "onera_set")
-            c.oneraSet = v.asString(f + key);
-        else if (key == "spanwise_lift_drop")
-            c.spanwiseLiftDrop = v.asBool(f + key);
-        else if (key == "finite_span_reduction")
-            c.finiteSpanReduction = v.asBool(f + key);
-        else if (key == "drag")
-            c.drag = v.asBool(f + key);
-        else if (key == "exact_angle")
-            c.exactAngle = v.asBool(f + key);
-        else if (key == "spanwise_drop")
-            c.spanwiseLiftDrop = v.asBool(f + key);  // session 1's GUI name
-        else if (key == "nonlinear_aerodynamics" || key == "flutter_boundary") {
+    const Json::Object& keys = o.asObject(f);
+    const ModelOptions gui = ModelOptions::fromJson(o, f);
+    aeroelastic::AeroelasticConfig c = gui.config();
+    solver.boundary.hb.harmonics = gui.harmonics;
+    solver.boundary.hb.method = aeroelastic::hbMethodFromName(gui.hbMethod);
+    for (const auto& [key, v] : keys) {
+        if (key == "nonlinear_aerodynamics" || key == "flutter_boundary") {
             // GUI view choices (ui/analysis/ModelOptions.h): the report always computes the
             // nonlinear predictions and the harmonic-balance boundary; say so when they differ.
             if (!v.asBool(f + key))
@@ -72,17 +57,17 @@ aeroelastic::AeroelasticConfig configFor(const lab::TestSeries& series,
                     "Series '" + series.name + "' has '" + key +
                     "' off in the GUI; the report computes it (nonlinear aerodynamics and the "
                     "harmonic-balance flutter boundary)");
-        } else if (key == "newton_max_iterations")
+        } else if (key == "air_density")
+            c.airDensity = v.asNumber(f + key);
+        else if (key == "drag")
+            c.drag = v.asBool(f + key);
+        else if (key == "newton_max_iterations")
             solver.boundary.newton.maxIterations = static_cast<int>(v.asNumber(f + key));
         else if (key == "ug_k_min")
             solver.boundary.ug.kMin = v.asNumber(f + key);
         else if (key == "ug_k_max")
             solver.boundary.ug.kMax = v.asNumber(f + key);
-        else if (key == "harmonics")
-            solver.boundary.hb.harmonics = static_cast<int>(v.asNumber(f + key));
-        else if (key == "hb")
-            solver.boundary.hb.method = aeroelastic::hbMethodFromName(v.asString(f + key));
-        else
+        else if (!ModelOptions::reads(key))
             notes.add("Model option '" + key + "' of series '" + series.name +
                       "' is not known and was ignored");
     }
@@ -291,9 +276,11 @@ void addVibrationTests(ReportDocument& doc, Composition& k,
 }
 
 // The divergence, flutter and LCO correlation of one series with runs; its progress runs
-// from `f0` to `f0 + df`.
-void addSeriesCorrelation(ReportDocument& doc, Composition& k, const lab::TestSeries& s,
-                          const std::vector<lab::WindTunnelRun>& runs, double f0, double df) {
+// from `f0` to `f0 + df`. Returns the model's configuration (the flutter margin's too).
+aeroelastic::AeroelasticConfig addSeriesCorrelation(ReportDocument& doc, Composition& k,
+                                                    const lab::TestSeries& s,
+                                                    const std::vector<lab::WindTunnelRun>& runs,
+                                                    double f0, double df) {
     const QString name = q(s.name);
     correlation::AeroelasticCorrelationOptions solver;
     const auto config = configFor(s, runs, k.notes, solver);
@@ -317,19 +304,21 @@ void addSeriesCorrelation(ReportDocument& doc, Composition& k, const lab::TestSe
                         formatNumber(units::radToDeg(r.rootAngle), 2).toStdString() +
                         " deg is on the far branch");
     reportsections::addAeroelasticSections(doc, name, corr, k.badges);
+    return config;
 }
 
 // A constant-root-angle series with stored time histories: its flutter margin (the modes
-// identified from the responses, the damping trend and the predicted onset), with the model of
-// the series' own model options, as the GUI's "Damping trend" tab and `flutterlab analyze
-// margin` compute it, so that the three give the same numbers.
-void addFlutterMargin(ReportDocument& doc, Composition& k, const lab::TestSeries& s, double f0) {
+// identified from the responses, the damping trend and the predicted onset), computed as the
+// GUI's "Damping trend" tab and `flutterlab analyze margin` compute it, with the model the
+// series' correlation used (`config`: its options, and the air density of its runs), so that
+// the model's first instability here is the report's flutter speed at that root angle.
+void addFlutterMargin(ReportDocument& doc, Composition& k, const lab::TestSeries& s,
+                      const aeroelastic::AeroelasticConfig& config, double f0) {
     if (s.kind != lab::SeriesKind::ConstantRootAngle ||
         !dampingTrendUnavailable(k.c, s.id).isEmpty())
         return;
     k.step(f0, s.name + ": flutter margin");
     try {
-        const auto config = loadModelOptions(k.c, s.id).config();
         const auto trend = computeMarginTrend(k.c, s.id, config);
         reportsections::addFlutterMarginSection(doc, trend, k.badges);
     } catch (const InputError& e) {
@@ -357,8 +346,8 @@ void addSeries(ReportDocument& doc, Composition& k, const std::vector<lab::TestS
             continue;
         }
         const double f0 = 0.1 + 0.85 * i / series.size(), df = 0.85 / series.size();
-        addSeriesCorrelation(doc, k, s, runs, f0, 0.9 * df);
-        addFlutterMargin(doc, k, s, f0 + 0.9 * df);
+        const auto config = addSeriesCorrelation(doc, k, s, runs, f0, 0.9 * df);
+        addFlutterMargin(doc, k, s, config, f0 + 0.9 * df);
     }
     if (series.empty())
         k.notes.add("Specimen " + k.code + " has no test series: no wind-tunnel data to correlate");
