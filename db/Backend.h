@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace flutter::db {
 
@@ -27,6 +28,18 @@ public:
     virtual std::string getText(int col) const = 0;
     virtual const void* blobData(int col) const = 0;
     virtual std::size_t blobSize(int col) const = 0;
+};
+
+// One value of a row written by ConnectionImpl::copyRows: an integer, or bytes (text or a
+// BLOB, as the column's type says). Bytes are not copied: they must outlive the call.
+struct CopyValue {
+    enum class Kind { Integer, Bytes } kind = Kind::Integer;
+    std::int64_t integer = 0;
+    const void* data = nullptr;
+    std::size_t size = 0;
+    static CopyValue of(std::int64_t v) { return {Kind::Integer, v, nullptr, 0}; }
+    static CopyValue of(const std::string& s) { return {Kind::Bytes, 0, s.data(), s.size()}; }
+    static CopyValue bytes(const void* d, std::size_t n) { return {Kind::Bytes, 0, d, n}; }
 };
 
 class ConnectionImpl {
@@ -54,6 +67,13 @@ public:
     // How many notifications from other sessions have arrived since the last call (never
     // blocks; a session's own notifications are not counted).
     virtual int notificationsFromOthers() { return 0; }
+    // Inserts `rows` into `table`(`columns`) (fixed names) in bulk: a server by COPY ... FROM
+    // STDIN (FORMAT binary), every value in binary (integers as int8, bytes as they are); its
+    // row triggers fire as for INSERT. False for a file: the caller inserts row by row.
+    virtual bool copyRows(const char* /*table*/, const char* /*columns*/,
+                          const std::vector<std::vector<CopyValue>>& /*rows*/) {
+        return false;
+    }
     // A server's host (or socket folder), port and database name; empty for a file.
     virtual void serverInfo(std::string& host, std::string& port, std::string& database) const {
         host.clear(), port.clear(), database.clear();

@@ -6,6 +6,7 @@
 
 #include <libpq-fe.h>
 
+#include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cmath>
@@ -225,6 +226,9 @@ public:
         return n;
     }
 
+    bool copyRows(const char* table, const char* columns,
+                  const std::vector<std::vector<CopyValue>>& rows) override;
+
     void serverInfo(std::string& host, std::string& port, std::string& db) const override {
         host = PQhost(conn_) ? PQhost(conn_) : "";
         port = PQport(conn_) ? PQport(conn_) : "";
@@ -257,6 +261,77 @@ private:
     std::string user_, roles_;
     int changes_ = 0;
 };
+
+namespace {
+void putBigEndian(std::string& out, std::uint64_t v, int bytes) {
+    for (int k = bytes - 1; k >= 0; --k) out += static_cast<char>((v >> (8 * k)) & 0xFF);
+}
+}  // namespace
+
+// COPY's binary format (PostgreSQL manual, "COPY", "Binary Format"): the 11-byte signature,
+// flags and header-extension length (int32 0 each); per row an int16 field count and per field
+// an int32 length and the value; the int16 -1 trailer. Large values go to the server as they
+// are, without a copy into the buffer.
+bool PgConnection::copyRows(const char* table, const char* columns,
+                            const std::vector<std::vector<CopyValue>>& rows) {
+    const std::string sql =
+        std::string("COPY ") + table + "(" + columns + ") FROM STDIN (FORMAT binary)";
+    Result start(PQexec(conn_, sql.c_str()));
+    if (PQresultStatus(start.r) != PGRES_COPY_IN) {
+        const char* state = PQresultErrorField(start.r, PG_DIAG_SQLSTATE);
+        if (state && std::string(state) == "42501") throw refusal(sql, start.r);
+        throw errorOf(shown_, "copy", start.r, conn_);
+    }
+    std::string buf("PGCOPY\n\377\r\n\0", 11);
+    putBigEndian(buf, 0, 4);
+    putBigEndian(buf, 0, 4);
+    bool sent = true;
+    const auto flush = [&] {
+        if (!buf.empty())
+            sent = sent && PQputCopyData(conn_, buf.data(), static_cast<int>(buf.size())) == 1;
+        buf.clear();
+    };
+    for (const auto& row : rows) {
+        putBigEndian(buf, row.size(), 2);
+        for (const auto& v : row) {
+            if (v.kind == CopyValue::Kind::Integer) {
+                putBigEndian(buf, 8, 4);
+                putBigEndian(buf, static_cast<std::uint64_t>(v.integer), 8);
+            } else if (v.size < 4096) {
+                putBigEndian(buf, v.size, 4);
+                buf.append(static_cast<const char*>(v.data), v.size);
+            } else {  // straight from the caller's memory
+                putBigEndian(buf, v.size, 4);
+                flush();
+                const char* p = static_cast<const char*>(v.data);
+                for (std::size_t at = 0; at < v.size && sent; at += 1 << 20) {
+                    const std::size_t n = std::min<std::size_t>(1 << 20, v.size - at);
+                    sent = PQputCopyData(conn_, p + at, static_cast<int>(n)) == 1;
+                }
+            }
+        }
+    }
+    putBigEndian(buf, 0xFFFF, 2);
+    flush();
+    const bool ended = PQputCopyEnd(conn_, sent ? nullptr : "client could not send the rows") == 1;
+    DbError failure("");
+    bool failed = !sent || !ended;
+    while (PGresult* r = PQgetResult(conn_)) {
+        Result res(r);
+        if (PQresultStatus(r) != PGRES_COMMAND_OK && !failed) {
+            const char* state = PQresultErrorField(r, PG_DIAG_SQLSTATE);
+            failure = state && std::string(state) == "42501" ? refusal(sql, r)
+                                                             : errorOf(shown_, "copy", r, conn_);
+            failed = true;
+        } else if (PQresultStatus(r) == PGRES_COMMAND_OK) {
+            noteChanges(r);
+        }
+    }
+    if (failed)
+        throw std::string(failure.what()).empty() ? errorOf(shown_, "copy", nullptr, conn_)
+                                                  : failure;
+    return true;
+}
 
 PgStatement::PgStatement(PgConnection& c, const char* sql) : c_(c), sql_(pg::translate(sql)) {}
 

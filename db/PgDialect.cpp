@@ -372,6 +372,10 @@ const char* const kNotifyV7 =
                             " OR OLD.written_at IS DISTINCT FROM NEW.written_at)"
                             " EXECUTE FUNCTION flutterlab_notify_change();\n";
 #undef NOTIFY_ON
+// Samples are float64 noise to a compressor: stored out of line uncompressed (no pglz attempt
+// over megabytes that do not compress), as a file stores its BLOBs.
+const char* const kSamplesUncompressedV7 =
+    "ALTER TABLE time_history_chunks ALTER COLUMN samples SET STORAGE EXTERNAL";
 
 // The conflict keys of the tables the repositories upsert into (their primary keys).
 const std::map<std::string, std::vector<std::string>>& upsertKeys() {
@@ -537,6 +541,7 @@ void migrateStep(Connection& c, int to) {
     } else if (from == 6 && to == 7) {
         c.exec(ddl(schemaStep7Sql()).c_str());
         c.exec(kNotifyV7);
+        c.exec(kSamplesUncompressedV7);
         c.setUserVersion(7);
     } else {
         throw DbError("'" + c.path() + "': no PostgreSQL migration step from schema " +

@@ -4,8 +4,7 @@
 
 namespace flutter::db {
 
-ConflictError::ConflictError(const std::string& record, std::int64_t editedVersion,
-                             RowStamp stored)
+ConflictError::ConflictError(const std::string& record, std::int64_t editedVersion, RowStamp stored)
     : DbError(record + " was changed by " +
               (stored.author.empty() ? std::string("an earlier FlutterLab (no author recorded)")
                                      : stored.author) +

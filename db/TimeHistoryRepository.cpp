@@ -1,6 +1,7 @@
 #include "db/TimeHistoryRepository.h"
 
 #include "core/common/Error.h"
+#include "db/Backend.h"
 #include "db/RepoSupport.h"
 
 #include <cmath>
@@ -84,11 +85,22 @@ void TimeHistoryRepository::insertChunk(std::int64_t historyId, std::int64_t fir
     seq.bind(1, historyId);
     seq.step();
     const std::int64_t next = seq.getInt(0);
+    // A server takes the samples by binary COPY (no parameter encoding of megabytes).
+    const std::string version = softwareVersion(), at = writeTime();
+    if (c_.impl().copyRows(
+            "time_history_chunks",
+            "time_history_id, seq, first_sample, sample_count, samples, "
+            "sw_version, written_at",
+            {{CopyValue::of(historyId), CopyValue::of(next), CopyValue::of(firstSample),
+              CopyValue::of(static_cast<std::int64_t>(n)),
+              CopyValue::bytes(blob.data(), blob.size()), CopyValue::of(version),
+              CopyValue::of(at)}}))
+        return;
     Statement st(c_, "INSERT INTO time_history_chunks(time_history_id, seq, first_sample,"
                      " sample_count, samples, sw_version, written_at) VALUES (?,?,?,?,?,?,?)");
     st.bindAll(historyId, next, firstSample, static_cast<std::int64_t>(n));
     st.bindBlob(5, blob.data(), blob.size());
-    st.bind(6, softwareVersion()).bind(7, writeTime());
+    st.bind(6, version).bind(7, at);
     st.run();
 }
 

@@ -98,8 +98,11 @@ TEST_P(SeveralWriters, AnEditOfARecordChangedMeanwhileIsRefusedWithWhoAndWhenFor
     const std::string ply = laminate::MaterialLibrary::bundled().plies[0].name;
 
     secondEditIsRefused<laminate::PlyMaterial>(
-        ana, bo, "material " + ply, [&](Connection& c) { return *MaterialRepository(c).findPly(ply); },
-        [](Connection& c, const laminate::PlyMaterial& m) { return MaterialRepository(c).update(m); },
+        ana, bo, "material " + ply,
+        [&](Connection& c) { return *MaterialRepository(c).findPly(ply); },
+        [](Connection& c, const laminate::PlyMaterial& m) {
+            return MaterialRepository(c).update(m);
+        },
         [](laminate::PlyMaterial& m) -> std::string& { return m.source; });
     secondEditIsRefused<structure::Specimen>(
         ana, bo, "specimen W-0290",
@@ -112,7 +115,8 @@ TEST_P(SeveralWriters, AnEditOfARecordChangedMeanwhileIsRefusedWithWhoAndWhenFor
         [](Connection& c, const lab::StrainGauge& g) { return GaugeRepository(c).update(g); },
         [](lab::StrainGauge& g) -> std::string& { return g.location; });
     secondEditIsRefused<lab::StaticTest>(
-        ana, bo, "static test", [&](Connection& c) { return *StaticTestRepository(c).find(testId); },
+        ana, bo, "static test",
+        [&](Connection& c) { return *StaticTestRepository(c).find(testId); },
         [](Connection& c, const lab::StaticTest& t) { return StaticTestRepository(c).update(t); },
         [](lab::StaticTest& t) -> std::string& { return t.notes; });
     secondEditIsRefused<lab::VibrationTest>(
@@ -206,8 +210,7 @@ TEST_P(SeveralWriters, ARunningRunIsRecoveredOnlyWhenItsOwnerHasStoppedBeating) 
         // Both owned by a station on another host; one beat 30 s ago, the other 2 min ago.
         Statement st(c, "UPDATE runs SET owner = ?, heartbeat_at = ? WHERE id = ?");
         st.bindAll(std::string("tunnel-pc:4242"),
-                   lab::isoPlusSeconds("1970-01-01T00:00:00Z",
-                                       now - kHeartbeatTimeoutSeconds / 2),
+                   lab::isoPlusSeconds("1970-01-01T00:00:00Z", now - kHeartbeatTimeoutSeconds / 2),
                    fresh)
             .run();
         st.bindAll(std::string("tunnel-pc:4243"),
