@@ -6,11 +6,15 @@
 #include "PgCluster.h"
 #include "TestDb.h"
 
+#include "db/Backend.h"
 #include "db/Database.h"
 #include "db/Migrations.h"
 #include "db/RowVersion.h"
 #include "db/ServerTarget.h"
+#include "db/TimeHistoryRepository.h"
 
+#include <cmath>
+#include <cstring>
 #include <gtest/gtest.h>
 #include <map>
 #include <vector>
@@ -200,4 +204,51 @@ TEST_F(PgBackend, APasswordInTheConnectionStringIsRefusedAndNeverShown) {
     });
     EXPECT_NE(e2.find("cannot connect"), std::string::npos) << e2;
     EXPECT_EQ(e2.find("Hunter2"), std::string::npos) << e2;
+}
+
+// Samples reach the server by binary COPY: what is stored is what was sent, bit for bit
+// (awkward doubles included), the chunk triggers hold for COPY as for INSERT, and the column
+// is kept uncompressed out of line.
+TEST_F(PgBackend, SamplesGoByBinaryCopyAndTheChunkRulesHoldForIt) {
+    OpenOptions init;
+    init.initServer = true;
+    Database db(dbtest::PgCluster::newDatabase("copy"), init);
+    auto& c = db.connection();
+    dbtest::fillBundled(c);
+    const auto sid = SeriesRepository(c).insert(dbtest::series("W-0290", "copied"));
+    const auto rid = RunRepository(c).insert(dbtest::run(sid, 1));
+    lab::TimeHistory h;
+    h.runId = rid;
+    h.channel = "bending";
+    h.unit = "mV/V";
+    h.sampleRate = 2000;
+    h.samples = {-0.0, 1e-310, 0.1, -1.7976931348623157e308, 3.0, 1.0 / 3.0};
+    for (int i = 0; i < 20000; ++i) h.samples.push_back(std::sin(0.37 * i) * 1e-3 * i);
+    TimeHistoryRepository repo(c);
+    const auto id = repo.store(h);
+    const auto back = repo.load(rid, "bending");
+    ASSERT_TRUE(back);
+    ASSERT_EQ(back->samples.size(), h.samples.size());
+    EXPECT_EQ(std::memcmp(back->samples.data(), h.samples.data(), h.samples.size() * 8), 0);
+    EXPECT_EQ(repo.info(rid, "bending")->samples, static_cast<std::int64_t>(h.samples.size()));
+
+    // A chunk that does not start where the stored samples end is refused through COPY too.
+    const std::string blob(16, '\0');
+    const std::string version = "test", at = "2026-12-18T00:00:00Z";
+    const std::string e = dbtest::errorOf([&] {
+        c.impl().copyRows(
+            "time_history_chunks",
+            "time_history_id, seq, first_sample, sample_count, samples, "
+            "sw_version, written_at",
+            {{CopyValue::of(id), CopyValue::of(std::int64_t(1)), CopyValue::of(std::int64_t(7)),
+              CopyValue::of(std::int64_t(2)), CopyValue::bytes(blob.data(), blob.size()),
+              CopyValue::of(version), CopyValue::of(at)}});
+    });
+    EXPECT_NE(e.find("must start where the stored samples end"), std::string::npos) << e;
+    EXPECT_EQ(repo.info(rid, "bending")->samples, static_cast<std::int64_t>(h.samples.size()));
+
+    Statement st(c, "SELECT attstorage FROM pg_attribute WHERE attrelid = "
+                    "'time_history_chunks'::regclass AND attname = 'samples'");
+    ASSERT_TRUE(st.step());
+    EXPECT_EQ(st.getText(0), "e");  // EXTERNAL: out of line, never compressed
 }
