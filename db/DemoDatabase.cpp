@@ -117,6 +117,7 @@ void buildDemoDatabase(const std::string& path, const std::string& framesDir,
             const ScopedWriteTime at(kDemoWriteTime);  // reproducible bytes (RepoSupport.h)
             Database db(tmp);
             Connection& c = db.connection();
+            c.setAuthor(kDemoAuthor);
             Transaction tx(c);
             const auto& lib = laminate::MaterialLibrary::bundled();
             MaterialRepository mr(c);

@@ -22,6 +22,9 @@ void buildDemoDatabase(const std::string& path, const std::string& framesDir,
 inline constexpr const char* kDemoCampaignSpecimen = "W-0290";
 // Every `written_at` of the demo database (the rig's date): rebuilding gives the same bytes.
 inline constexpr const char* kDemoWriteTime = "2026-01-01T00:00:00.000Z";
+// The author of every record the demo writes (written_by, schema 7): not this machine's
+// "user@host", so that the demo database is the same file on every machine.
+inline constexpr const char* kDemoAuthor = "FlutterLab demo";
 SeriesRigOptions demoCampaignSeries();
 // The demo campaign's couple tests: the test that decides K22^C is repeated, as a lab repeats
 // the measurement a prediction hangs on. Each test twists the tip to about 13 deg, past the

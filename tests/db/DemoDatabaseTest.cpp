@@ -4,6 +4,7 @@
 #include "db/AirfoilRepository.h"
 #include "db/Database.h"
 #include "db/MaterialRepository.h"
+#include "db/Migrations.h"
 #include "db/RepoSupport.h"
 #include "db/SeriesRepository.h"
 #include "db/SpecimenRepository.h"
@@ -75,6 +76,14 @@ TEST(DemoDatabase, RebuildingGivesTheSameBytes) {
     st.bind(1, std::string(kDemoWriteTime));
     ASSERT_TRUE(st.step());
     EXPECT_EQ(st.getInt(0), 0);
+    // Nor does the machine that built it show: every record's author is the demo's.
+    for (const char* table : kVersionedTables) {
+        Statement by(db.connection(),
+                     ("SELECT count(*), sum(written_by = ?) FROM " + std::string(table)).c_str());
+        by.bind(1, std::string(kDemoAuthor));
+        ASSERT_TRUE(by.step());
+        EXPECT_EQ(by.getInt(1), by.getInt(0)) << table;
+    }
 }
 
 TEST(DemoDatabase, ScopedWriteTimeRestoresTheClockAndRefusesAMalformedStamp) {
