@@ -234,6 +234,21 @@ bool Database::preflight(const std::string& path, const OpenOptions& o) {
                                     "that writes, never by one that reads)"));
         if (createAtomically(path, o.busyTimeoutMs)) return true;
     }
+    // A command that writes needs the file and its folder (the -wal and -shm beside it)
+    // writable: say which is not, rather than what SQLite's refusal would look like (a file
+    // "corrupt or not a database").
+    if (!o.readOnly) {
+        const std::string dir = folderOf(path);
+        const bool file = ::access(path.c_str(), W_OK) == 0,
+                   folder = ::access(dir.c_str(), W_OK) == 0;
+        if (!file || !folder)
+            throw DbError("'" + path + "' cannot be written here: " +
+                          (!file ? std::string("the file is read-only for this user")
+                                 : "its folder '" + dir + "' is read-only for this user") +
+                          " (" + std::strerror(EACCES) +
+                          "); commands that only read open it read-only (report, db export, "
+                          "db check, analyze), or give this user write permission");
+    }
     int v = 0;
     try {
         v = inspectDatabaseFile(path, o.quickCheckLimitBytes, accessFor(path, o));

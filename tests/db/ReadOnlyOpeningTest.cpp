@@ -209,6 +209,38 @@ TEST(ReadOnlyOpening, PagesOnlyInAWalFileOfAReadOnlyFolderAreNamedNotCalledCorru
     EXPECT_EQ(rc, 0) << "1: chose immutable, 2: wrong count, 3: another message";
 }
 
+// Opening for writing where this user may not write says so, naming the file or the folder
+// (it used to say "corrupt or not a database"); nothing is written.
+TEST(ReadOnlyOpening, WritingWhereTheUserMayNotIsRefusedNamingTheFileOrTheFolder) {
+    Folder f("nowrite");
+    f.fill();
+    ::chmod(f.db.c_str(), 0444);  // the file read-only, the folder writable
+    const FileState before = stateOf(f.db);
+    const auto refusal = [&](const char* expected) {
+        return unprivileged([&] {
+            try {
+                Database d(f.db);
+                return 1;
+            } catch (const DbError& e) {
+                const std::string w = e.what();
+                if (w.find("cannot be written here") == std::string::npos) return 2;
+                if (w.find(expected) == std::string::npos) return 3;
+                if (w.find("corrupt") != std::string::npos) return 4;
+                return 0;
+            }
+        });
+    };
+    int rc = refusal("the file is read-only");
+    if (rc == -1) GTEST_SKIP() << "running as root and cannot drop to uid 65534";
+    EXPECT_EQ(rc, 0) << "1: opened, 2: not the refusal, 3: not naming the file, 4: 'corrupt'";
+    ::chmod(f.db.c_str(), 0666);  // the file writable by anyone, its folder read-only
+    ::chmod(f.dir.c_str(), 0555);
+    rc = refusal("its folder");
+    EXPECT_EQ(rc, 0) << "1: opened, 2: not the refusal, 3: not naming the folder, 4: 'corrupt'";
+    EXPECT_TRUE(stateOf(f.db) == before);
+    EXPECT_FALSE(exists(f.db + "-wal"));
+}
+
 TEST(ConcurrentCreation, ThirtyProcessesCreatingOneFileAllSucceed) {
     dbtest::TempFile f("create");
     constexpr int kProcesses = 30;
