@@ -146,14 +146,12 @@ int main(int argc, char** argv) {
             return 2;
         }
         const QString path = QString::fromLocal8Bit(argv[2]);
-        return QFileInfo(path).isFile() || flutter::db::isServerTarget(path.toStdString())
-                   ? runGui(argc, argv, path)
-                   : refuseMissingDatabase(path);
+        return flutter::db::isOpenableTarget(path.toStdString()) ? runGui(argc, argv, path)
+                                                                 : refuseMissingDatabase(path);
     }
     bool knownGroup = false;
     for (const auto& g : commandGroups()) knownGroup |= (first == g.name);
-    if (!knownGroup &&
-        (QFileInfo(first).isFile() || flutter::db::isServerTarget(first.toStdString())))
+    if (!knownGroup && flutter::db::isOpenableTarget(first.toStdString()))
         return runGui(argc, argv, first);
     if (!knownGroup && looksLikePath(first)) return refuseMissingDatabase(first);
     if (!knownGroup) {

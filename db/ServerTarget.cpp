@@ -1,5 +1,7 @@
 #include "db/ServerTarget.h"
 
+#include <sys/stat.h>
+
 #include <libpq-fe.h>
 
 #include <cctype>
@@ -131,6 +133,11 @@ bool targetHasPassword(const std::string& target) {
         if (std::strcmp(o->keyword, "password") == 0 && o->val && *o->val) has = true;
     PQconninfoFree(opts);
     return has;
+}
+
+bool isOpenableTarget(const std::string& target) {
+    struct stat st {};
+    return isServerTarget(target) || (::stat(target.c_str(), &st) == 0 && S_ISREG(st.st_mode));
 }
 
 }  // namespace flutter::db

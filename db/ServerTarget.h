@@ -11,6 +11,11 @@ namespace flutter::db {
 // string whose first key is one of libpq's; false for a file path.
 bool isServerTarget(const std::string& target);
 
+// The rule of opening a database that is not to be created (the GUI's `flutterlab FILE`,
+// `--db FILE`, the last database reopened, File > Open): a server connection string (the server
+// says on connecting whether the database is there) or an existing regular file.
+bool isOpenableTarget(const std::string& target);
+
 // `target` with any password removed (a URI's user:password@ and password= parameters, a
 // key=value string's password=...), fit for messages, logs and reports. A file path as it is.
 std::string printableTarget(const std::string& target);

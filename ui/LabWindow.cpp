@@ -571,8 +571,7 @@ bool LabWindow::saveCopy(const QString& typed, QString* error) {
 
 bool LabWindow::openInitialDatabase(QString* error) {
     const QString last = QSettings().value("lastDatabase").toString();
-    if (!last.isEmpty() && (db::isServerTarget(last.toStdString()) || QFileInfo::exists(last)) &&
-        openDatabase(last, false))
+    if (!last.isEmpty() && db::isOpenableTarget(last.toStdString()) && openDatabase(last, false))
         return true;
     QString e;
     const bool ok = session_->openDemo(&e);

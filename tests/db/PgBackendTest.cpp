@@ -162,6 +162,16 @@ TEST_F(PgBackend, Version5ServerDatabaseMigratesToTheLatestKeepingItsRecords) {
     EXPECT_EQ(stamp->author, "");
 }
 
+TEST(ServerTarget, WhatMayBeOpenedWithoutBeingCreated) {
+    dbtest::TempFile f("openable");
+    EXPECT_FALSE(isOpenableTarget(f.path));  // absent: not created by an opening
+    dbtest::spit(f.path, "x");
+    EXPECT_TRUE(isOpenableTarget(f.path));  // a file (whether it is a database is checked then)
+    EXPECT_FALSE(isOpenableTarget(dbtest::tempDir()));                    // a folder
+    EXPECT_TRUE(isOpenableTarget("postgresql://lab-server/flutterlab"));  // the server says
+    EXPECT_TRUE(isOpenableTarget("host=lab-server dbname=flutterlab"));
+}
+
 TEST(ServerTarget, FilesAndConnectionStringsAreToldApart) {
     EXPECT_TRUE(isServerTarget("postgresql://lab-server/flutterlab"));
     EXPECT_TRUE(isServerTarget("postgres://lab-server:5433/flutterlab?sslmode=require"));

@@ -21,7 +21,7 @@ QString DatabaseSession::path() const {
 
 bool DatabaseSession::open(const QString& path, bool create, QString* error) {
     try {
-        if (!create && !db::isServerTarget(path.toStdString()) && !QFileInfo::exists(path))
+        if (!create && !db::isOpenableTarget(path.toStdString()))
             throw db::DbError(path.toStdString() + ": no such file");
         db::OpenOptions o;
         o.create = create;
