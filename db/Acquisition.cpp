@@ -164,7 +164,10 @@ void RecordingWriter::flush() {
     TimeHistoryRepository repo(c_);
     Transaction tx(c_);
     for (std::size_t i = 0; i < ids_.size(); ++i) repo.append(ids_[i], pending_[i].data(), n);
-    RunRepository(c_).beatRun(runId_);
+    if (!RunRepository(c_).beatRun(runId_))
+        throw InputError("recorded run id " + std::to_string(runId_) + " status", "not running",
+                         "must be running to record into it (another station recovered it as "
+                         "interrupted: its owner's heartbeat had stopped)");
     tx.commit();
     for (auto& p : pending_) p.clear();
     frames_ += static_cast<std::int64_t>(n);
@@ -224,6 +227,7 @@ lab::WindTunnelRun beginRecordedRun(Connection& c, const RecordedRunSpec& r) {
     run.outputUnit = r.outputUnit;
     run.simulated = r.simulated;
     run.id = runs.insert(run);
+    run.rowVersion = 1;  // as stored: the finish is an edit of this version
     tx.commit();
     return run;
 }
@@ -232,11 +236,42 @@ FinishedRun finishRecordedRun(Connection& c, lab::WindTunnelRun run, const signa
                               double amplitudeThreshold, const std::string& abortReason) {
     FinishedRun out;
     RunRepository runs(c);
-    run.endedAt = lab::nowIso();
-    run.status = abortReason.empty() ? lab::RunStatus::Complete : lab::RunStatus::Aborted;
-    run.abortReason = abortReason;
-    if (h.simulated) run.simulated = true;
-    runs.update(run);
+    {
+        // The finish applies to the run as stored now (another station may have corrected its
+        // notes meanwhile), and only while it is still running: a run recovered as interrupted
+        // elsewhere is not made complete again.
+        Transaction tx(c);
+        const auto stored = runs.find(run.id);
+        if (!stored)
+            throw InputError("run id " + std::to_string(run.id), "", "is no longer stored");
+        if (stored->status != lab::RunStatus::Running)
+            throw InputError(
+                "run id " + std::to_string(run.id) + " status",
+                lab::toString(stored->status) +
+                    (stored->abortReason.empty() ? "" : " (" + stored->abortReason + ")"),
+                "must still be running to finish its recording (another station "
+                "recovered it, or finished it)");
+        // What the recorder owns comes from `run` (its zeros, its note), the rest as stored; a
+        // note another station wrote meanwhile is kept before the recorder's.
+        lab::WindTunnelRun next = *stored;
+        for (auto [to, from] : {std::pair{&next.zeroBendingBefore, &run.zeroBendingBefore},
+                                {&next.zeroTorsionBefore, &run.zeroTorsionBefore},
+                                {&next.zeroBendingAfter, &run.zeroBendingAfter},
+                                {&next.zeroTorsionAfter, &run.zeroTorsionAfter}})
+            if (*from) *to = *from;
+        if (stored->notes.empty() || stored->notes == run.notes || run.notes.empty())
+            next.notes = run.notes.empty() ? stored->notes : run.notes;
+        else
+            next.notes = stored->notes + " | " + run.notes;
+        next.simulated = run.simulated || stored->simulated;
+        run = next;
+        run.endedAt = lab::nowIso();
+        run.status = abortReason.empty() ? lab::RunStatus::Complete : lab::RunStatus::Aborted;
+        run.abortReason = abortReason;
+        run.simulated = run.simulated || h.simulated;
+        runs.update(run);
+        tx.commit();
+    }
     out.reduced.run = *runs.find(run.id);
     if (!abortReason.empty()) return out;
     const auto series = SeriesRepository(c).find(run.seriesId);

@@ -58,7 +58,7 @@ std::uint64_t checkHeader(const std::string& path) {
     const std::uint32_t pageSize = h[16] * 256u + h[17] == 1 ? 65536u : h[16] * 256u + h[17];
     const std::uint32_t pages = be32(h + 28);
     const bool countValid = be32(h + 92) == be32(h + 24);  // "version-valid-for" = change counter
-    const bool hotWal = sizeOrZero(path + "-wal") > 0;
+    const bool hotWal = sizeOrZero(path + "-wal") > 32;    // frames beyond the WAL's header
     if (countValid && pages > 0 && size < std::uint64_t(pages) * pageSize && !hotWal)
         throw DbError("'" + path + "' is corrupt (truncated: " + std::to_string(size) +
                       " bytes, header states " + std::to_string(pages) + " pages of " +

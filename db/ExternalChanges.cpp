@@ -47,9 +47,13 @@ std::string ExternalChanges::signature() {
 void ExternalChanges::acknowledgeOwnWrites() {
     if (listening_) return;
     // A file: unless another connection has committed since the last poll (the next poll then
-    // reports it), the signature with our writes is the new baseline.
-    if (c_.backend() == Backend::Sqlite && version() != version_) return;
-    signature_ = signature();
+    // reports it), the signature with our writes is the new baseline — read between two looks
+    // at data_version, so that a commit by another connection meanwhile is not taken into it.
+    const bool file = c_.backend() == Backend::Sqlite;
+    if (file && version() != version_) return;
+    std::string s = signature();
+    if (file && version() != version_) return;
+    signature_ = std::move(s);
 }
 
 bool ExternalChanges::poll() {

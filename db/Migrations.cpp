@@ -404,7 +404,8 @@ BEGIN DELETE FROM run_identifications
 // write ("user@host" of the station), so that an edit of a version another station replaced
 // meanwhile is refused naming who replaced it and when. A running run's owner beats
 // (heartbeat_at, UTC): a run is recovered as interrupted only when its owner has stopped
-// beating, on any machine. The runs running now get their last write as their first beat.
+// beating, on any machine. Runs running now have no beat: their owners (programs before schema
+// 7, which do not beat) keep them by the rule of then (RunRepository.h, ownerStopped).
 #define VERSIONED(table)                                                                           \
     "ALTER TABLE " table " ADD COLUMN row_version INTEGER NOT NULL DEFAULT 1"                      \
     " CHECK (row_version >= 1);\n"                                                                 \
@@ -413,7 +414,6 @@ const char* const kSchemaV7 = VERSIONED("materials") VERSIONED("specimens")
     VERSIONED("strain_gauges") VERSIONED("static_tests") VERSIONED("vibration_tests")
         VERSIONED("test_series") VERSIONED("runs") R"SQL(
 ALTER TABLE runs ADD COLUMN heartbeat_at TEXT NOT NULL DEFAULT '';
-UPDATE runs SET heartbeat_at = written_at WHERE status = 'running';
 )SQL";
 #undef VERSIONED
 #undef STAMP

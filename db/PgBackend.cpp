@@ -11,6 +11,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstring>
+#include <optional>
 #include <vector>
 
 namespace flutter::db {
@@ -314,22 +315,24 @@ bool PgConnection::copyRows(const char* table, const char* columns,
     putBigEndian(buf, 0xFFFF, 2);
     flush();
     const bool ended = PQputCopyEnd(conn_, sent ? nullptr : "client could not send the rows") == 1;
-    DbError failure("");
-    bool failed = !sent || !ended;
+    std::optional<DbError> failure;  // the first error the server or libpq reports
     while (PGresult* r = PQgetResult(conn_)) {
         Result res(r);
-        if (PQresultStatus(r) != PGRES_COMMAND_OK && !failed) {
+        const auto st = PQresultStatus(r);
+        if (st == PGRES_COPY_IN) {  // the end could not be sent: libpq stays in COPY
+            if (!failure) failure = errorOf(shown_, "copy", nullptr, conn_);
+            break;
+        }
+        if (st == PGRES_COMMAND_OK) {
+            noteChanges(r);
+        } else if (!failure) {
             const char* state = PQresultErrorField(r, PG_DIAG_SQLSTATE);
             failure = state && std::string(state) == "42501" ? refusal(sql, r)
                                                              : errorOf(shown_, "copy", r, conn_);
-            failed = true;
-        } else if (PQresultStatus(r) == PGRES_COMMAND_OK) {
-            noteChanges(r);
         }
     }
-    if (failed)
-        throw std::string(failure.what()).empty() ? errorOf(shown_, "copy", nullptr, conn_)
-                                                  : failure;
+    if (!failure && (!sent || !ended)) failure = errorOf(shown_, "copy", nullptr, conn_);
+    if (failure) throw *failure;
     return true;
 }
 

@@ -1,6 +1,7 @@
 #include "db/RowVersion.h"
 
 #include "core/common/Error.h"
+#include "db/RepoSupport.h"
 
 namespace flutter::db {
 
@@ -30,13 +31,14 @@ template <class Key>
 std::int64_t claim(Connection& c, const char* table, const char* keyColumn, const Key& key,
                    std::int64_t edited, const std::string& record) {
     std::string sql = "UPDATE " + std::string(table) +
-                      " SET row_version = row_version + 1, written_by = ? WHERE " + keyColumn +
-                      " = ?";
+                      " SET row_version = row_version + 1, written_by = ?, written_at = ? WHERE " +
+                      keyColumn + " = ?";
     if (edited != 0) sql += " AND row_version = ?";
     Statement st(c, sql.c_str());  // fixed names
     st.bind(1, c.author());
-    st.bind(2, key);
-    if (edited != 0) st.bind(3, edited);
+    st.bind(2, writeTime());
+    st.bind(3, key);
+    if (edited != 0) st.bind(4, edited);
     st.run();
     const bool claimed = c.changes() > 0;
     const auto now = stampOf(c, table, keyColumn, key);

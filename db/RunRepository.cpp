@@ -39,10 +39,13 @@ bool ownerStopped(const std::string& owner, const std::string& lastBeat, double 
     if (owner.empty()) return true;             // written before owners were recorded
     if (owner == processOwner()) return false;  // this process: alive, whatever its beats
     if (!ownerAlive(owner)) return true;        // a process of this host that has ended
+    // No beat recorded: stored by a program before schema 7, which does not beat; the rule of
+    // then holds (a live process of this host, or any process of another host, keeps it).
+    if (lastBeat.empty()) return false;
     try {
         return now - lab::isoTimeToSeconds(lastBeat, "heartbeat") > kHeartbeatTimeoutSeconds;
     } catch (const InputError&) {
-        return true;  // no beat recorded: no sign of life
+        return false;  // unreadable: no evidence that the owner stopped
     }
 }
 
@@ -86,9 +89,20 @@ const char* const kCols[] = {"started_at",
                              "heartbeat_at"};
 constexpr int kNCols = sizeof kCols / sizeof kCols[0];
 
-// Binds kCols starting at parameter `first`. A run stored running gets its owner (this
-// process) and its first heartbeat, on the real clock (never a ScopedWriteTime's).
-void bindRun(Statement& st, int first, const WindTunnelRun& r, const std::string& author) {
+// Who owns a running run and its last heartbeat, as bindRun writes them.
+struct Ownership {
+    std::string owner, heartbeat;
+};
+// A run stored running gets this process as its owner and its first heartbeat, on the real
+// clock (never a ScopedWriteTime's); a run that is not running has neither.
+Ownership newOwnership(const WindTunnelRun& r) {
+    if (r.status != lab::RunStatus::Running) return {};
+    return {processOwner(), lab::nowIso()};
+}
+
+// Binds kCols starting at parameter `first`.
+void bindRun(Statement& st, int first, const WindTunnelRun& r, const std::string& author,
+             const Ownership& own) {
     int i = first;
     auto b = [&](const auto& v) { st.bind(i++, v); };
     b(r.startedAt);
@@ -112,14 +126,14 @@ void bindRun(Statement& st, int first, const WindTunnelRun& r, const std::string
     b(r.divergenceObserved);
     b(r.frequency);
     b(r.simulated);
-    b(r.status == lab::RunStatus::Running ? processOwner() : std::string());
+    b(own.owner);
     st.bindId(i++, r.bendingCalibrationId);
     st.bindId(i++, r.torsionCalibrationId);
     b(r.notes);
     b(softwareVersion());
     b(writeTime());
     b(author);
-    b(r.status == lab::RunStatus::Running ? lab::nowIso() : std::string());
+    b(own.heartbeat);
 }
 
 WindTunnelRun readRun(const Statement& st) {
@@ -228,7 +242,7 @@ std::int64_t RunRepository::insert(const WindTunnelRun& r, bool checkSequence) {
     if (!insert_) insert_ = std::make_unique<Statement>(c_, sql.c_str());
     Statement& st = *insert_;
     st.bind(1, r.seriesId).bind(2, r.sequence);
-    bindRun(st, 3, r, c_.author());
+    bindRun(st, 3, r, c_.author(), newOwnership(r));
     try {
         st.run();
     } catch (const DbError& e) {
@@ -260,9 +274,17 @@ std::int64_t RunRepository::update(const WindTunnelRun& r) {
     const std::int64_t version = claimNextVersion(
         c_, "runs", "id", r.id, r.rowVersion,
         "run " + std::to_string(old->sequence) + " of series id " + std::to_string(r.seriesId));
+    // A run that stays running keeps its owner and heartbeat: a correction by another station
+    // does not take the run over from the station recording it.
+    Ownership own = newOwnership(r);
+    if (old->status == lab::RunStatus::Running && r.status == lab::RunStatus::Running) {
+        Statement o(c_, "SELECT owner, heartbeat_at FROM runs WHERE id = ?");
+        o.bind(1, r.id);
+        if (o.step()) own = {o.getText(0), o.getText(1)};
+    }
     static const std::string sql = "UPDATE runs SET " + joined(", ", true) + " WHERE id = ?";
     Statement st(c_, sql.c_str());
-    bindRun(st, 1, r, c_.author());
+    bindRun(st, 1, r, c_.author(), own);
     st.bind(kNCols + 1, r.id);
     st.run();
     tx.commit();
@@ -305,7 +327,7 @@ int RunRepository::abortInterrupted(std::vector<std::int64_t>* ids) {
         Transaction tx(c_);
         // Only a run whose heartbeat is still the one seen: an owner that beat meanwhile keeps it.
         Statement st(c_, "UPDATE runs SET status = 'aborted', abort_reason = 'interrupted', owner "
-                         "= '', sw_version = ?, written_at = ?, written_by = ?,"
+                         "= '', heartbeat_at = '', sw_version = ?, written_at = ?, written_by = ?,"
                          " row_version = row_version + 1"
                          " WHERE id = ? AND status = 'running' AND heartbeat_at = ?");
         std::vector<std::int64_t> done;
@@ -334,9 +356,10 @@ int RunRepository::beat(const std::string& owner) {
     return c_.changes();
 }
 
-void RunRepository::beatRun(std::int64_t runId) {
+bool RunRepository::beatRun(std::int64_t runId) {
     Statement st(c_, "UPDATE runs SET heartbeat_at = ? WHERE id = ? AND status = 'running'");
     st.bindAll(lab::nowIso(), runId).run();
+    return c_.changes() > 0;
 }
 
 std::vector<lab::WindTunnelRun> RunRepository::runningOwnedBy(const std::string& owner) {

@@ -24,7 +24,9 @@ inline constexpr double kHeartbeatTimeoutSeconds = 60;
 // Whether the owner of a running run has stopped: no owner recorded (written by version
 // <= 2), a process of this host that is no longer alive, or an owner on any host whose last
 // heartbeat (`lastBeat`, ISO 8601 UTC) is more than kHeartbeatTimeoutSeconds before `now`
-// (seconds since 1970). This process never has stopped.
+// (seconds since 1970). No beat recorded (a program before schema 7 stored the run; it does
+// not beat): a live process of this host or one of another host has not stopped, as before.
+// This process never has stopped.
 bool ownerStopped(const std::string& owner, const std::string& lastBeat, double now);
 
 // Wind-tunnel runs (table `runs`), unique by (series, sequence).
@@ -59,8 +61,9 @@ public:
     // when there are none). A beat changes no record: no row version, no written_at, no
     // notification to other stations.
     int beat(const std::string& owner = processOwner());
-    // The heartbeat of one running run (the recorder's, with each chunk).
-    void beatRun(std::int64_t runId);
+    // The heartbeat of one running run (the recorder's, with each chunk); false when the run
+    // is no longer running (recovered elsewhere as interrupted).
+    bool beatRun(std::int64_t runId);
     // Runs still `running` that `owner` (processOwner()) stored: the ones this program must
     // finish before it quits or opens another database. By sequence within their series.
     std::vector<lab::WindTunnelRun> runningOwnedBy(const std::string& owner);

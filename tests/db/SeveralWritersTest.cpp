@@ -255,7 +255,64 @@ TEST(Heartbeat, WhoHasStoppedFollowsTheOwnerAndItsLastBeat) {
     EXPECT_FALSE(ownerStopped("tunnel-pc:4242", recent, now));
     EXPECT_TRUE(ownerStopped("tunnel-pc:4242", old, now));
     EXPECT_FALSE(ownerStopped("tunnel-pc:4242", "2026-12-18T11:59:00.5Z", now));  // 59.5 s
-    EXPECT_TRUE(ownerStopped("tunnel-pc:4242", "", now));  // never beat: no sign of life
+    // No beat recorded: a program before schema 7 stored it, and does not beat; as then, a
+    // process of another host keeps its run.
+    EXPECT_FALSE(ownerStopped("tunnel-pc:4242", "", now));
+}
+
+// A station correcting a run another station is recording does not take the run over (its
+// owner and heartbeat stay); the recorder's finish keeps that correction, and a run recovered
+// as interrupted elsewhere is neither recorded into nor finished again.
+TEST_P(SeveralWriters, ACorrectionOfALiveRunKeepsItsOwnerAndTheFinishKeepsTheCorrection) {
+    const dbtest::Target f{target("live_fix")};
+    {
+        Database db(f.path);
+        dbtest::fillBundled(db.connection());
+    }
+    Database tunnel(f.path), office(f.path);
+    office.connection().setAuthor("bo@office");
+    RecordedRunSpec spec;
+    spec.specimen = "W-0290";
+    spec.series = "live";
+    spec.velocity = 12;
+    auto live = beginRecordedRun(tunnel.connection(), spec);
+    const auto ownerOf = [&](Connection& c) {
+        Statement st(c, "SELECT owner || '|' || heartbeat_at FROM runs WHERE id = ?");
+        st.bind(1, live.id);
+        st.step();
+        return st.getText(0);
+    };
+    const std::string owned = ownerOf(tunnel.connection());
+    ASSERT_EQ(owned.substr(0, owned.find('|')), processOwner());
+    auto fix = *RunRepository(office.connection()).find(live.id);
+    fix.notes = "tunnel fan at 40 %";
+    RunRepository(office.connection()).update(fix);
+    EXPECT_EQ(ownerOf(office.connection()), owned);  // neither owner nor heartbeat moved
+
+    live.zeroBendingBefore = 0.125;
+    live.notes = "recorded by the test";
+    signal::TimeHistory h;
+    const auto done = finishRecordedRun(tunnel.connection(), live, h, 0.01, "stopped by the test");
+    EXPECT_EQ(done.reduced.run.status, lab::RunStatus::Aborted);
+    EXPECT_EQ(done.reduced.run.notes, "tunnel fan at 40 % | recorded by the test");
+    EXPECT_EQ(done.reduced.run.zeroBendingBefore, 0.125);
+
+    // Recovered elsewhere: the recorder's next chunk and its finish are refused.
+    auto second = beginRecordedRun(tunnel.connection(), spec);
+    RecordingWriter w(tunnel.connection(), second.id, {{"bending", "mV/V"}}, 1000.0, 10);
+    {
+        Statement st(office.connection(), "UPDATE runs SET status = 'aborted', abort_reason = "
+                                          "'interrupted', owner = '' WHERE id = ?");
+        st.bind(1, second.id).run();
+    }
+    signal::SampleChunk k;
+    k.channels = {std::vector<double>(10, 0.5)};
+    EXPECT_NE(dbtest::errorOf([&] { w.append(k); }).find("must be running"), std::string::npos);
+    EXPECT_NE(dbtest::errorOf([&] {
+                  finishRecordedRun(tunnel.connection(), second, h, 0.01, "");
+              }).find("must still be running"),
+              std::string::npos);
+    EXPECT_EQ(RunRepository(office.connection()).find(second.id)->status, lab::RunStatus::Aborted);
 }
 
 // The recorder beats with every chunk it writes.

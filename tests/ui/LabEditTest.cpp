@@ -328,8 +328,11 @@ TEST_F(LabEdit, AnotherStationsChangeIsNeverOverwrittenByAnEditOrAnUndo) {
     QString said;
     QObject::connect(&window().session(), &DatabaseSession::failed,
                      [&](const QString& m) { said = m; });
+    const int commands = undo().count();
     undo().undo();
     EXPECT_NE(said.indexOf("bo@office"), -1) << said.toStdString();
+    EXPECT_EQ(undo().count(), commands - 1) << "the refused command is dropped from the stack";
+    EXPECT_FALSE(undo().canRedo()) << "nothing to redo: the edit was never undone";
     EXPECT_NEAR(db::SpecimenRepository(c).find("P-0290")->chord, 0.080, 1e-12) << "not undone";
     EXPECT_EQ(db::SpecimenRepository(c).find("P-0290")->notes, "re-measured in the office");
 }

@@ -4,14 +4,21 @@
 
 namespace flutter::ui {
 namespace {
-// Runs write(connection) in a transaction; false and DatabaseSession::failed on an error.
-template <class F> bool inTransaction(DatabaseSession& s, const QString& what, F write) {
+// Runs write(connection) in a transaction; false and DatabaseSession::failed on an error. A
+// command refused because another station changed the record is made obsolete: the stack drops
+// it (a redo of what was never undone would write it twice), and the record stays as stored.
+template <class F>
+bool inTransaction(DatabaseSession& s, QUndoCommand* command, const QString& what, F write) {
     if (!s.isOpen()) return false;
     try {
         auto& c = s.database().connection();
         db::Transaction t(c);
         write(c);
         t.commit();
+    } catch (const db::ConflictError& e) {
+        command->setObsolete(true);
+        s.notifyFailed(QObject::tr("Cannot %1: %2").arg(what, QString::fromStdString(e.what())));
+        return false;
     } catch (const std::exception& e) {
         s.notifyFailed(QObject::tr("Cannot %1: %2").arg(what, QString::fromStdString(e.what())));
         return false;
@@ -37,7 +44,7 @@ void CreateCommand::redo() {
         first_ = false;
         return;
     }
-    inTransaction(session_, QObject::tr("redo %1").arg(text()), [&](db::Connection& c) {
+    inTransaction(session_, this, QObject::tr("redo %1").arg(text()), [&](db::Connection& c) {
         const std::int64_t old = session_.currentId(table(record_), recordId(record_));
         const std::int64_t id = insertRecord(c, record_);
         if (old && id && id != old) session_.renumber(table(record_), old, id);
@@ -57,7 +64,7 @@ void requireNotChangedElsewhere(db::Connection& c, const EntityRecord& created) 
 void CreateCommand::undo() {
     EntityRecord now = record_;
     setRecordId(now, session_.currentId(table(record_), recordId(record_)));
-    inTransaction(session_, QObject::tr("undo %1").arg(text()), [&](db::Connection& c) {
+    inTransaction(session_, this, QObject::tr("undo %1").arg(text()), [&](db::Connection& c) {
         requireNotChangedElsewhere(c, now);  // never remove another station's edit unseen
         removeRecord(c, now);
     });
@@ -77,7 +84,7 @@ void UpdateCommand::write(EntityRecord r, EntityRecord expected) {
     const std::int64_t id = session_.currentId(table(r), recordId(r));
     setRecordId(r, id);
     setRecordId(expected, id);
-    inTransaction(session_, text(), [&](db::Connection& c) {
+    inTransaction(session_, this, text(), [&](db::Connection& c) {
         const auto stored = findRecord(c, expected);
         if (!stored) throw InputError(recordName(expected), "", "is no longer in the database");
         const auto stamp = recordStamp(c, expected);
