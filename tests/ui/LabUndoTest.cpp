@@ -3,6 +3,7 @@
 // unsaved typing undoes that typing first; model-option changes are undoable commands named in
 // the Edit menu; every command on the stack has a name. Keys are real QTest key events on the
 // shown, active window (offscreen).
+#include "db/Database.h"
 #include "db/SeriesRepository.h"
 #include "ui/analysis/AnalysisRunner.h"
 #include "ui/analysis/ModelOptions.h"
@@ -148,5 +149,33 @@ TEST_F(LabUndo, ModelOptionChangesAreNamedUndoableCommands) {
     // Every command on the stack has a name for the Edit menu.
     for (int i = 0; i < window().undoStack().count(); ++i)
         EXPECT_FALSE(window().undoStack().text(i).trimmed().isEmpty()) << i;
+    window().runner().waitForIdle();
+}
+
+// Another station changes the series' model options after this one did: undoing this one's
+// change is refused naming that station, writes nothing and is dropped from the stack.
+TEST_F(LabUndo, UndoOfModelOptionsAnotherStationChangedSinceIsRefused) {
+    SeriesView* view = openNewSeries();
+    ASSERT_NE(view, nullptr);
+    auto* cubic = view->optionsPanel().findChild<QCheckBox*>("cubicStiffening");
+    const bool wasOn = stored().cubicStiffening;
+    cubic->setChecked(!wasOn);
+    ASSERT_EQ(stored().cubicStiffening, !wasOn);
+    {
+        db::Database other(window().session().database().path());
+        other.connection().setAuthor("bo@office");
+        ModelOptions theirs = loadModelOptions(other.connection(), seriesId_);
+        theirs.modes = theirs.modes == 4 ? 3 : 4;
+        storeModelOptions(other.connection(), seriesId_, theirs);
+    }
+    const ModelOptions theirs = stored();
+    QString said;
+    QObject::connect(&window().session(), &DatabaseSession::failed,
+                     [&](const QString& m) { said = m; });
+    const int commands = window().undoStack().count();
+    window().undoStack().undo();
+    EXPECT_NE(said.indexOf("bo@office"), -1) << said.toStdString();
+    EXPECT_EQ(stored().toJson().dump(), theirs.toJson().dump()) << "nothing of theirs undone";
+    EXPECT_EQ(window().undoStack().count(), commands - 1);
     window().runner().waitForIdle();
 }

@@ -89,7 +89,7 @@ ModelOptions loadModelOptions(db::Connection& c, std::int64_t seriesId) {
     return legacy ? ModelOptions::fromJson(*legacy) : ModelOptions{};
 }
 
-void storeModelOptions(db::Connection& c, std::int64_t seriesId, const ModelOptions& o) {
+std::int64_t storeModelOptions(db::Connection& c, std::int64_t seriesId, const ModelOptions& o) {
     db::SeriesRepository repo(c);
     auto s = repo.find(seriesId);
     if (!s)
@@ -100,7 +100,7 @@ void storeModelOptions(db::Connection& c, std::int64_t seriesId, const ModelOpti
     const Json gui = o.toJson();    // named: a range-for over a temporary's member would dangle
     for (const auto& [key, value] : gui.asObject("model options")) merged[key] = value;
     s->modelOptionsJson = Json(merged).dump();
-    repo.update(*s);
+    return repo.update(*s);
 }
 
 }  // namespace flutter::ui

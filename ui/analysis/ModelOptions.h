@@ -46,6 +46,7 @@ struct ModelOptions {
 };
 
 ModelOptions loadModelOptions(db::Connection& c, std::int64_t seriesId);
-void storeModelOptions(db::Connection& c, std::int64_t seriesId, const ModelOptions& o);
+// Returns the series' new row version (db/RowVersion.h).
+std::int64_t storeModelOptions(db::Connection& c, std::int64_t seriesId, const ModelOptions& o);
 
 }  // namespace flutter::ui

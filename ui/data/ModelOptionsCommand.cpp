@@ -2,6 +2,8 @@
 
 #include "ui/data/DatabaseSession.h"
 
+#include "db/RowVersion.h"
+
 #include <QObject>
 #include <QStringList>
 
@@ -58,18 +60,33 @@ void ModelOptionsCommand::name() {
                 .arg(seriesName_, describeModelOptionsChange(before_, after_)));
 }
 
-void ModelOptionsCommand::write(const ModelOptions& o) {
+// Stores `o` over `expected`, the options this command left (db/RowVersion.h): refused, naming
+// who and when, when the stored options are no longer those and another author wrote the
+// series last — an undo never replaces another station's options unseen. A refused command is
+// dropped from the stack.
+void ModelOptionsCommand::write(const ModelOptions& o, const ModelOptions& expected) {
     if (!session_.isOpen()) return;
     try {
-        storeModelOptions(session_.database().connection(), seriesId_, o);
+        auto& c = session_.database().connection();
+        db::Transaction t(c);
+        const auto stamp = db::rowStamp(c, "test_series", "id", seriesId_);
+        if (stamp && stamp->author != c.author() &&
+            loadModelOptions(c, seriesId_).toJson().dump() != expected.toJson().dump())
+            throw db::ConflictError("model options of series " + seriesName_.toStdString(),
+                                    written_, *stamp);
+        written_ = storeModelOptions(c, seriesId_, o);
+        t.commit();
+    } catch (const db::ConflictError& e) {
+        setObsolete(true);
+        session_.notifyFailed(QObject::tr("Model options not stored: %1").arg(e.what()));
     } catch (const std::exception& e) {
         session_.notifyFailed(QObject::tr("Model options not stored: %1").arg(e.what()));
     }
     emit ModelOptionsNotifier::instance().changed(seriesId_);
 }
 
-void ModelOptionsCommand::redo() { write(after_); }
-void ModelOptionsCommand::undo() { write(before_); }
+void ModelOptionsCommand::redo() { write(after_, before_); }
+void ModelOptionsCommand::undo() { write(before_, after_); }
 
 bool ModelOptionsCommand::mergeWith(const QUndoCommand* other) {
     const auto* o = dynamic_cast<const ModelOptionsCommand*>(other);

@@ -38,12 +38,13 @@ public:
     bool mergeWith(const QUndoCommand* other) override;
 
 private:
-    void write(const ModelOptions& o);
+    void write(const ModelOptions& o, const ModelOptions& expected);
     void name();
     DatabaseSession& session_;
     std::int64_t seriesId_;
     QString seriesName_;
     ModelOptions before_, after_;
+    std::int64_t written_ = 0;  // the series' row version this command's last write stored
 };
 
 }  // namespace flutter::ui
