@@ -249,6 +249,14 @@ public:
                        "42501");
     }
 
+    // The server's error for `sql` as a DbError: a privilege refusal (refusal()) or the
+    // message with its SQLSTATE; `context` names the step ("step", "copy").
+    DbError failureOf(const std::string& sql, const PGresult* r, const char* context) {
+        const char* state = r ? PQresultErrorField(r, PG_DIAG_SQLSTATE) : nullptr;
+        return state && std::string(state) == "42501" ? refusal(sql, r)
+                                                      : errorOf(shown_, context, r, conn_);
+    }
+
     PGconn* raw() const { return conn_; }
     const std::string& shown() const { return shown_; }
     void noteChanges(const PGresult* r) {
@@ -278,11 +286,7 @@ bool PgConnection::copyRows(const char* table, const char* columns,
     const std::string sql =
         std::string("COPY ") + table + "(" + columns + ") FROM STDIN (FORMAT binary)";
     Result start(PQexec(conn_, sql.c_str()));
-    if (PQresultStatus(start.r) != PGRES_COPY_IN) {
-        const char* state = PQresultErrorField(start.r, PG_DIAG_SQLSTATE);
-        if (state && std::string(state) == "42501") throw refusal(sql, start.r);
-        throw errorOf(shown_, "copy", start.r, conn_);
-    }
+    if (PQresultStatus(start.r) != PGRES_COPY_IN) throw failureOf(sql, start.r, "copy");
     std::string buf("PGCOPY\n\377\r\n\0", 11);
     putBigEndian(buf, 0, 4);
     putBigEndian(buf, 0, 4);
@@ -326,9 +330,7 @@ bool PgConnection::copyRows(const char* table, const char* columns,
         if (st == PGRES_COMMAND_OK) {
             noteChanges(r);
         } else if (!failure) {
-            const char* state = PQresultErrorField(r, PG_DIAG_SQLSTATE);
-            failure = state && std::string(state) == "42501" ? refusal(sql, r)
-                                                             : errorOf(shown_, "copy", r, conn_);
+            failure = failureOf(sql, r, "copy");
         }
     }
     if (!failure && (!sent || !ended)) failure = errorOf(shown_, "copy", nullptr, conn_);
@@ -350,10 +352,7 @@ bool PgStatement::step() {
                                    types_.data(), v.data(), len.data(), formats_.data(), 0));
         const auto st = PQresultStatus(result_.r);
         if (st != PGRES_COMMAND_OK && st != PGRES_TUPLES_OK) {
-            const char* state = PQresultErrorField(result_.r, PG_DIAG_SQLSTATE);
-            DbError e = state && std::string(state) == "42501"
-                            ? c_.refusal(sql_, result_.r)
-                            : errorOf(c_.shown(), "step", result_.r, c_.raw());
+            DbError e = c_.failureOf(sql_, result_.r, "step");
             result_.reset();
             throw e;
         }
