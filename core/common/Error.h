@@ -26,11 +26,15 @@ public:
     }
 
 private:
-    static std::string compose(const std::string& f, const std::string& v, const std::string& r) {
-        return f + " = " + (v.empty() ? "(empty)" : v) + ": " + r;
-    }
+    static std::string compose(const std::string& f, const std::string& v, const std::string& r);
     std::string field_, value_, rule_;
 };
+
+// The value as an error message shows it: control
+// bytes and bytes that are not UTF-8 as \xNN (a NUL would end what() there), and a long value
+// cut after kShownValueBytes with the length it has. value() keeps the bytes as given.
+std::string printableValue(const std::string& value);
+constexpr std::size_t kShownValueBytes = 160;
 
 // Throws InputError unless value > 0 and finite.
 void requirePositive(const std::string& field, double value);

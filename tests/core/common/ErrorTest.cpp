@@ -61,3 +61,39 @@ TEST(Error, RequirePositiveAndRequireFinite) {
         }
     }
 }
+
+// A value read from a binary or mis-encoded file: what() is a C string, so a NUL byte in the
+// value used to end the message there and lose the rule. Control bytes and bytes that are not
+// UTF-8 are shown as \xNN, well-formed UTF-8 (a lab's "Kraftmeßdose", "θ_R") as it is, and a
+// long value is cut with its length; value() keeps the bytes as they were given.
+TEST(Error, ValuesFromBinaryFilesKeepTheRuleInTheMessage) {
+    const std::string binary("\x89PNG\r\n\x1a\n\0\0\0\rIHDR", 16);
+    const InputError e("gauges.csv CSV header", binary,
+                       "must name the columns gauge, specimen, ...");
+    EXPECT_STREQ(e.what(), "gauges.csv CSV header = \\x89PNG\\x0D\\x0A\\x1A\\x0A\\x00\\x00\\x00"
+                           "\\x0DIHDR: must name the columns gauge, specimen, ...");
+    EXPECT_EQ(e.value(), binary);
+    EXPECT_EQ(std::string(e.what()).find('\0'), std::string::npos);
+
+    EXPECT_STREQ(InputError("name",
+                            "Kraftme\xC3\x9F"
+                            "dose \xCE\xB8_R",
+                            "r")
+                     .what(),
+                 "name = Kraftme\xC3\x9F"
+                 "dose \xCE\xB8_R: r");
+    // overlong, surrogate, truncated and out-of-range sequences are not UTF-8 (RFC 3629)
+    EXPECT_STREQ(
+        InputError("n", "\xC0\xAF|\xED\xA0\x80|\xE2\x82|\xF4\x90\x80\x80|\x7F", "r").what(),
+        "n = \\xC0\\xAF|\\xED\\xA0\\x80|\\xE2\\x82|\\xF4\\x90\\x80\\x80|\\x7F: r");
+
+    const std::string longValue(1000, 'a');
+    const std::string shown = InputError("line", longValue, "is too long").what();
+    EXPECT_EQ(shown, "line = " + std::string(kShownValueBytes, 'a') +
+                         "\xE2\x80\xA6 (1000 bytes in all): is too long");
+    // a cut never splits a UTF-8 sequence: 159 ASCII bytes, then a two-byte letter
+    const std::string atEdge = std::string(kShownValueBytes - 1, 'b') + "\xC3\x9F" + "tail";
+    const std::string cut = InputError("v", atEdge, "r").what();
+    EXPECT_NE(cut.find(std::string(kShownValueBytes - 1, 'b') + "\xC3\x9F\xE2\x80\xA6 ("),
+              std::string::npos);
+}
