@@ -171,7 +171,7 @@ int runMargin(const QStringList& args) {
     if (series->specimenCode != code)
         throw InputError("--series", name,
                          "belongs to specimen " + series->specimenCode + ", not " + code);
-    const auto config = ui::loadModelOptions(c, series->id).config();
+    const auto config = ui::loadPredictionOptions(c, series->id).config();
     const auto m = db::analyzeSeriesMargin(c, series->id, config, mo);
     if (p.isSet("json"))
         printJson(toJson(m, mo.coverage));

@@ -2,6 +2,7 @@
 
 #include "core/common/Error.h"
 #include "db/MetadataRepository.h"
+#include "db/RunRepository.h"
 #include "db/SeriesRepository.h"
 
 #include <set>
@@ -21,6 +22,7 @@ Json ModelOptions::toJson() const {
     j["onera_set"] = Json(oneraSet);
     if (harmonics != 1) j["harmonics"] = Json(harmonics);
     if (hbMethod != "thesis") j["hb"] = Json(hbMethod);
+    if (airDensity) j["air_density"] = Json(*airDensity);
     return j;
 }
 
@@ -48,6 +50,10 @@ ModelOptions ModelOptions::fromJson(const Json& j, const std::string& field) {
     str("onera_set", o.oneraSet);
     integer("harmonics", o.harmonics);
     str("hb", o.hbMethod);
+    if (j.contains("air_density")) {
+        o.airDensity = j.at("air_density").asNumber(field + "air_density");
+        requirePositive(field + "air_density", *o.airDensity);
+    }
     return o;
 }
 
@@ -56,7 +62,8 @@ bool ModelOptions::reads(const std::string& key) {
         "modes",         "cubic_stiffening",   "nonlinear_aerodynamics",
         "spanwise_drop", "spanwise_lift_drop", "finite_span_reduction",
         "exact_angle",   "flutter_boundary",   "curve_set",
-        "onera_set",     "harmonics",          "hb"};
+        "onera_set",     "harmonics",          "hb",
+        "air_density"};
     return keys.count(key) > 0;
 }
 
@@ -69,6 +76,7 @@ aeroelastic::AeroelasticConfig ModelOptions::config() const {
     c.exactAngle = exactAngle;
     c.curveSet = curveSet;
     c.oneraSet = oneraSet;
+    if (airDensity) c.airDensity = *airDensity;
     return c;
 }
 
@@ -87,6 +95,27 @@ ModelOptions loadModelOptions(db::Connection& c, std::int64_t seriesId) {
     }
     const auto legacy = db::MetadataRepository(c).get("test_series", seriesId, "model_options");
     return legacy ? ModelOptions::fromJson(*legacy) : ModelOptions{};
+}
+
+SeriesAirDensity seriesAirDensity(const ModelOptions& o,
+                                  const std::vector<lab::WindTunnelRun>& runs) {
+    SeriesAirDensity rho;
+    if (o.airDensity) {
+        rho.value = *o.airDensity;
+        return rho;
+    }
+    double sum = 0;
+    for (const auto& r : runs)
+        if (r.airDensity) sum += *r.airDensity, ++rho.runs;
+    rho.assumed = rho.runs == 0;
+    rho.value = rho.assumed ? aeroelastic::AeroelasticConfig{}.airDensity : sum / rho.runs;
+    return rho;
+}
+
+ModelOptions loadPredictionOptions(db::Connection& c, std::int64_t seriesId) {
+    ModelOptions o = loadModelOptions(c, seriesId);
+    o.airDensity = seriesAirDensity(o, db::RunRepository(c).forSeries(seriesId)).value;
+    return o;
 }
 
 std::int64_t storeModelOptions(db::Connection& c, std::int64_t seriesId, const ModelOptions& o) {

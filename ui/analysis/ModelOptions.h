@@ -11,9 +11,12 @@
 #include "core/aeroelastic/AeroelasticConfig.h"
 #include "core/aeroelastic/HarmonicBalanceResidual.h"
 #include "core/io/Json.h"
+#include "core/lab/RunRecords.h"
 #include "db/Connection.h"
 
 #include <cstdint>
+#include <optional>
+#include <vector>
 
 namespace flutter::ui {
 
@@ -33,10 +36,13 @@ struct ModelOptions {
     int harmonics = 1;
     std::string hbMethod = "thesis";
     aeroelastic::HbSettings hbSettings() const;  // validated (InputError naming the field)
+    // ρ [kg/m³] when the series states it (key "air_density", not edited in the GUI); unset:
+    // the series' runs decide (seriesAirDensity).
+    std::optional<double> airDensity;
 
     Json toJson() const;
     // The one reading of these keys, for the GUI, the report (ReportComposer, which reads the
-    // keys only it uses on top: air_density, drag, newton_max_iterations, ug_k_min, ug_k_max)
+    // keys only it uses on top: drag, newton_max_iterations, ug_k_min, ug_k_max)
     // and `flutterlab analyze margin`. Missing keys keep the defaults; "spanwise_drop" is read
     // as "spanwise_lift_drop" (which wins when both are given). A value of the wrong type is an
     // InputError whose field is `field` followed by the key.
@@ -45,7 +51,22 @@ struct ModelOptions {
     aeroelastic::AeroelasticConfig config() const;
 };
 
+// The air density of a series' predictions, one rule for the GUI's plots and damping trend, the
+// live panel, the report and `flutterlab analyze margin`: the series' own option when it states
+// one, else the mean of the densities its runs record (the tunnel's ρ of q = ½ρU²), else
+// AeroelasticConfig's default, `assumed`.
+struct SeriesAirDensity {
+    double value = 0;      // [kg/m³]
+    int runs = 0;          // how many runs' densities were averaged
+    bool assumed = false;  // no option and no run records one: the default
+};
+SeriesAirDensity seriesAirDensity(const ModelOptions& o,
+                                  const std::vector<lab::WindTunnelRun>& runs);
+
 ModelOptions loadModelOptions(db::Connection& c, std::int64_t seriesId);
+// The options a series' predictions use: loadModelOptions with airDensity set by
+// seriesAirDensity from the series' stored runs (so that it is part of every cache key).
+ModelOptions loadPredictionOptions(db::Connection& c, std::int64_t seriesId);
 // Returns the series' new row version (db/RowVersion.h).
 std::int64_t storeModelOptions(db::Connection& c, std::int64_t seriesId, const ModelOptions& o);
 

@@ -107,7 +107,7 @@ void LivePanel::startEstimate() {
                 "tunnel speed 0 m/s: the bands need the model's modes at a speed above zero";
         if (!st.noModel.empty()) st.specimen.reset();
         st.materials = db::MaterialRepository(c).library();
-        st.config = loadModelOptions(c, s_->run.seriesId).config();
+        st.config = loadPredictionOptions(c, s_->run.seriesId).config();
         s_->estimator = std::make_unique<LiveModalEstimator>(std::move(st));
         updateDamping();
     } catch (const std::exception& e) {  // the recording goes on without an estimate

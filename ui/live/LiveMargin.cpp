@@ -80,7 +80,7 @@ SeriesOnset analyzeSeriesOnset(const std::string& databasePath, std::int64_t ser
         o.readOnly = true;  // never written: the GUI thread's connection records the run
         db::Database d(databasePath, o);
         auto& c = d.connection();
-        const auto config = loadModelOptions(c, seriesId).config();
+        const auto config = loadPredictionOptions(c, seriesId).config();
         s = summarizeSeriesOnset(db::analyzeSeriesMargin(c, seriesId, config));
     } catch (const std::exception& e) {
         s.error = e.what();

@@ -174,7 +174,7 @@ PredictionRequest seriesMarginRequest(db::Database& d, std::int64_t seriesId) {
     auto& c = d.connection();
     const auto series = db::SeriesRepository(c).find(seriesId);
     if (!series) throw InputError("test series", std::to_string(seriesId), "is not stored");
-    const ModelOptions options = loadModelOptions(c, seriesId);
+    const ModelOptions options = loadPredictionOptions(c, seriesId);
     Json key{Json::Object{}};
     key["specimen"] = specimenModelJson(d, series->specimenCode);
     key["options"] = options.toJson();

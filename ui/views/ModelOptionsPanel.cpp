@@ -68,6 +68,7 @@ ModelOptionsPanel::ModelOptionsPanel(QWidget* parent) : QWidget(parent) {
 
 void ModelOptionsPanel::setOptions(const ModelOptions& o) {
     updating_ = true;
+    airDensity_ = o.airDensity;
     modes_->setValue(o.modes);
     cubic_->setChecked(o.cubicStiffening);
     nonlinear_->setChecked(o.nonlinearAerodynamics);
@@ -96,6 +97,7 @@ ModelOptions ModelOptionsPanel::options() const {
     o.oneraSet = onera_->currentText().toStdString();
     o.harmonics = harmonics_->value();
     o.hbMethod = hbMethod_->currentData().toString().toStdString();
+    o.airDensity = airDensity_;  // not edited here: kept as the series states it
     return o;
 }
 

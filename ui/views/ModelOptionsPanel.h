@@ -27,6 +27,7 @@ private:
     QComboBox *curves_, *onera_;
     QSpinBox* harmonics_;
     QComboBox* hbMethod_;
+    std::optional<double> airDensity_;  // the series' own, when it states one
     bool updating_ = false;
 };
 

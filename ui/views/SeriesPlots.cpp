@@ -37,7 +37,7 @@ SeriesAnalysisInputs seriesAnalysisInputs(db::Database& d, std::int64_t seriesId
     SeriesAnalysisInputs in;
     in.specimen = storedSpecimen(d, series->specimenCode);
     in.materials = db::MaterialRepository(c).library();
-    in.options = loadModelOptions(c, seriesId);
+    in.options = loadPredictionOptions(c, seriesId);
     in.specimenJson = specimenModelJson(d, series->specimenCode);
     std::vector<double> vs;
     double maxAngle = units::degToRad(10.0);

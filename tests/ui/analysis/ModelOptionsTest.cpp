@@ -2,9 +2,11 @@
 // report reads: what the options panel stores is what the report predicts with.
 #include "ui/analysis/ModelOptions.h"
 #include "core/aeroelastic/LcoContinuation.h"
+#include "core/common/Error.h"
 #include "core/common/Units.h"
 #include "db/Database.h"
 #include "db/MetadataRepository.h"
+#include "db/RunRepository.h"
 #include "db/SeriesRepository.h"
 #include "ui/analysis/SeriesAnalysis.h"
 #include "ui/report/ReportComposer.h"
@@ -13,6 +15,7 @@
 
 #include <QTemporaryDir>
 #include <gtest/gtest.h>
+#include <optional>
 
 using namespace flutter;
 using namespace flutter::ui;
@@ -120,4 +123,70 @@ TEST(ModelOptions, HarmonicBalanceOfTheOptionsReachesThePredictionsAndThePanel) 
     EXPECT_EQ(panel.options().harmonics, 3);
     EXPECT_EQ(panel.options().hbMethod, "aft");
     EXPECT_EQ(panel.options().toJson(), o.toJson());
+}
+
+// One air density for everything that predicts a series (seriesAirDensity): the series' own
+// option, else the mean of its runs' recorded densities, else the default, said to be assumed;
+// it reaches the model, the cache key and the panel, which keeps the option it does not show.
+TEST(ModelOptions, TheAirDensityIsTheSeriesOptionElseItsRunsMeanElseAssumed) {
+    QTemporaryDir dir;
+    const QString path = dir.filePath("lab.flab");
+    test::buildReportTestDatabase(path);
+    db::Database database(path.toStdString());
+    auto& c = database.connection();
+    std::optional<lab::TestSeries> series;
+    for (const auto& s : db::SeriesRepository(c).all())
+        if (!db::RunRepository(c).forSeries(s.id).empty()) series = s;
+    ASSERT_TRUE(series);
+    auto runs = db::RunRepository(c).forSeries(series->id);
+    ASSERT_GE(runs.size(), 2u);
+
+    for (auto& r : runs) {
+        r.airDensity.reset();
+        r.rowVersion = db::RunRepository(c).update(r);
+    }
+    const ModelOptions none;
+    const auto assumed = seriesAirDensity(none, runs);
+    EXPECT_TRUE(assumed.assumed);
+    EXPECT_EQ(assumed.runs, 0);
+    EXPECT_EQ(assumed.value, aeroelastic::AeroelasticConfig{}.airDensity);
+
+    // two densities a day apart in the tunnel (cold morning, warm afternoon); one run has none
+    double sum = 0;
+    int n = 0;
+    for (std::size_t i = 0; i + 1 < runs.size(); ++i) {
+        runs[i].airDensity = i % 2 ? 1.10 : 1.20;
+        sum += *runs[i].airDensity, ++n;
+        db::RunRepository(c).update(runs[i]);
+    }
+    const auto mean = seriesAirDensity(none, runs);
+    EXPECT_FALSE(mean.assumed);
+    EXPECT_EQ(mean.runs, n);
+    EXPECT_DOUBLE_EQ(mean.value, sum / n);
+    const ModelOptions predicted = loadPredictionOptions(c, series->id);
+    ASSERT_TRUE(predicted.airDensity);
+    EXPECT_DOUBLE_EQ(*predicted.airDensity, sum / n);
+    EXPECT_DOUBLE_EQ(predicted.config().airDensity, sum / n);
+    EXPECT_DOUBLE_EQ(predicted.toJson().at("air_density").asNumber(), sum / n);  // cache keys
+    EXPECT_FALSE(loadModelOptions(c, series->id).airDensity);  // nothing was stored
+
+    // the series' own option wins over its runs, and the panel keeps it through an edit
+    ModelOptions own = loadModelOptions(c, series->id);
+    own.airDensity = 1.30;
+    storeModelOptions(c, series->id, own);
+    EXPECT_EQ(seriesAirDensity(loadModelOptions(c, series->id), runs).value, 1.30);
+    EXPECT_EQ(seriesAirDensity(loadModelOptions(c, series->id), runs).runs, 0);
+    ModelOptionsPanel panel;
+    panel.setOptions(loadModelOptions(c, series->id));
+    storeModelOptions(c, series->id, panel.options());
+    EXPECT_EQ(*loadPredictionOptions(c, series->id).airDensity, 1.30);
+
+    // a density that is not one is refused naming the key, as the report's reading refuses it
+    try {
+        ModelOptions::fromJson(Json::parse(R"({"air_density": -1.2})"), "series 'x' ");
+        ADD_FAILURE() << "a negative air density was accepted";
+    } catch (const InputError& e) {
+        EXPECT_EQ(e.field(), "series 'x' air_density");
+        EXPECT_EQ(e.rule(), "must be positive");
+    }
 }

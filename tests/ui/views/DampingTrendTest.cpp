@@ -23,6 +23,7 @@
 #include "ui/report/ReportComposer.h"
 #include "ui/support/LabFixture.h"
 #include "ui/support/TestSupport.h"
+#include "ui/views/CorrelationPlots.h"
 #include "ui/views/SeriesView.h"
 
 #include <QLabel>
@@ -421,6 +422,17 @@ TEST(DampingTrendReport, MarginModelOnsetIsTheFlutterSpeedWithTheRunsAirDensity)
         db::analyzeSeriesMargin(c, series->id, loadModelOptions(c, series->id).config());
     ASSERT_TRUE(atDefault.modelOnset);
     EXPECT_GT(speed.toDouble(), atDefault.modelOnset->velocity + 0.5);
+    // The GUI's Damping trend tab (its background job) and its series plots predict with the
+    // same density: the tab's model onset is the report's figure, and ρ is in the cache keys.
+    const Json trend = seriesMarginRequest(d, series->id).job({});
+    const MarginTrend t = MarginTrend::fromJson(trend);
+    EXPECT_DOUBLE_EQ(t.airDensity, 1.15);
+    ASSERT_TRUE(t.modelOnsetVelocity);
+    EXPECT_EQ(formatNumber(*t.modelOnsetVelocity, 2).toStdString(), speed.toStdString());
+    const auto in = seriesAnalysisInputs(d, series->id);
+    ASSERT_TRUE(in.options.airDensity);
+    EXPECT_DOUBLE_EQ(*in.options.airDensity, 1.15);
+    EXPECT_DOUBLE_EQ(in.cacheKey().at("options").at("air_density").asNumber(), 1.15);
 }
 
 // The series view: the tab for the demo's turbulence series (computed in the background), one
