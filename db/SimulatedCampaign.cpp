@@ -1,5 +1,7 @@
 #include "db/SimulatedCampaign.h"
 
+#include "core/correlation/AeroelasticCorrelation.h"
+
 #include "core/io/NumberText.h"
 
 #include "core/calibration/AeroelasticResponse.h"
@@ -309,9 +311,10 @@ RigComparison compareWithRig(Connection& c, std::int64_t seriesId,
     const auto spec = specimenOf(c, series->specimenCode);
     const auto lib = MaterialRepository(c).library();
     std::vector<double> amps = twistAmplitudes;
-    if (amps.empty())
-        for (double d : {0.05, 0.25, 0.5, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0})
-            amps.push_back(units::degToRad(d));
+    if (amps.empty()) {  // the report's grid (one computation of one figure), started small
+        amps = correlation::defaultLcoTwistAmplitudes();
+        amps.insert(amps.begin(), units::degToRad(0.05));
+    }
     k.predicted = predictRig(spec, lib, predicted, k.rootAngleRad, amps, oscillating, hb);
     aeroelastic::AeroelasticConfig truth = predicted;
     truth.cubicStiffening = true;

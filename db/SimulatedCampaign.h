@@ -125,7 +125,8 @@ SimulatedCampaign simulateCampaign(Connection& c, const std::string& code,
 // The rig's figures are those of the reduced runs (sine fit at the fundamental, converted through
 // the calibration in force); the predictions come from the first instability at the series'
 // root angle and the harmonic-balance line started there (aeroelastic::lcoLinesFromOnsets,
-// tip-twist amplitudes `twistAmplitudes`), interpolated linearly in U between its points.
+// tip-twist amplitudes `twistAmplitudes`; empty: 0.05° and then the report's grid,
+// correlation::defaultLcoTwistAmplitudes), interpolated linearly in U between its points.
 struct RigRunComparison {
     double velocity = 0;                                  // the rig's run [m/s]
     double rigFrequencyHz = 0, rigTwistAmplitudeRad = 0;  // its reduced record

@@ -60,6 +60,12 @@ MeasuredDivergence measuredDivergence(const std::vector<lab::WindTunnelRun>& run
     return d;
 }
 
+std::vector<double> defaultLcoTwistAmplitudes() {
+    std::vector<double> amps;
+    for (int i = 1; i <= 32; ++i) amps.push_back(units::degToRad(0.25 * i));
+    return amps;
+}
+
 std::optional<LcoAmplitudes> lcoAtVelocity(const std::vector<aeroelastic::LcoPoint>& cycles,
                                            double u) {
     for (size_t i = 0; i + 1 < cycles.size(); ++i) {
@@ -72,7 +78,8 @@ std::optional<LcoAmplitudes> lcoAtVelocity(const std::vector<aeroelastic::LcoPoi
         return LcoAmplitudes{a.tipTwist.amplitude() +
                                  t * (b.tipTwist.amplitude() - a.tipTwist.amplitude()),
                              a.tipDeflection.amplitude() +
-                                 t * (b.tipDeflection.amplitude() - a.tipDeflection.amplitude())};
+                                 t * (b.tipDeflection.amplitude() - a.tipDeflection.amplitude()),
+                             a.frequencyHz + t * (b.frequencyHz - a.frequencyHz)};
     }
     return std::nullopt;
 }
@@ -196,9 +203,8 @@ AeroelasticCorrelation::LcoCurve lcoCurveAt(const aeroelastic::AeroelasticModel&
 void lcoStep(const aeroelastic::AeroelasticModel& model,
              const std::vector<lab::WindTunnelRun>& runs, const AeroelasticCorrelationOptions& o,
              const ProgressCallback& progress, AeroelasticCorrelation& res) {
-    std::vector<double> amps = o.lcoAmplitudes;
-    if (amps.empty())
-        for (int i = 1; i <= 32; ++i) amps.push_back(units::degToRad(0.25 * i));
+    const std::vector<double> amps =
+        o.lcoAmplitudes.empty() ? defaultLcoTwistAmplitudes() : o.lcoAmplitudes;
     std::map<double, size_t> curveOf;
     int lcoRuns = 0;
     for (const auto& r : runs)
@@ -213,6 +219,7 @@ void lcoStep(const aeroelastic::AeroelasticModel& model,
         c.simulated = r.simulated;
         c.measuredTwistAmplitude = r.tipTwistAmplitude;
         c.measuredDeflectionAmplitude = r.tipDeflectionAmplitude;
+        c.measuredFrequency = r.frequency;
         size_t idx = res.lcoCurves.size();
         for (const auto& [angle, i] : curveOf)
             if (std::abs(angle - r.rootAngle) <= o.angleTolerance) idx = i;
@@ -228,6 +235,7 @@ void lcoStep(const aeroelastic::AeroelasticModel& model,
         if (const auto a = lcoAtVelocity(curve.points, r.velocity)) {
             c.predictedTwistAmplitude = a->twist;
             c.predictedDeflectionAmplitude = a->deflection;
+            c.predictedFrequency = a->frequencyHz;
         } else {
             c.missingReason = curve.points.empty()
                                   ? "not converged: no LCO computed at this root angle"

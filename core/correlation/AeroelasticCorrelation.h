@@ -58,6 +58,7 @@ struct LcoComparison {
     bool simulated = false;
     std::optional<double> measuredTwistAmplitude, measuredDeflectionAmplitude;    // [rad], [m]
     std::optional<double> predictedTwistAmplitude, predictedDeflectionAmplitude;  // [rad], [m]
+    std::optional<double> measuredFrequency, predictedFrequency;  // of the cycle [Hz]
     std::string missingReason;
 };
 
@@ -88,7 +89,7 @@ struct AeroelasticCorrelationOptions {
     aeroelastic::FlutterBoundaryOptions boundary;  // the continued branch and the LCO lines
     // The first-instability search (its newton and ug are taken from `boundary`).
     aeroelastic::FirstInstabilityOptions instability;
-    std::vector<double> lcoAmplitudes;  // tip-twist amplitudes [rad]; empty: 0.25° to 8° by 0.25°
+    std::vector<double> lcoAmplitudes;  // tip-twist amplitudes [rad]; empty: the default grid
     double angleTolerance = units::degToRad(0.01);  // grouping of root angles [rad]
 };
 
@@ -101,10 +102,16 @@ AeroelasticCorrelation correlateAeroelastic(const aeroelastic::AeroelasticModel&
                                             const AeroelasticCorrelationOptions& options = {},
                                             const ProgressCallback& progress = {});
 
-// Linear interpolation of the cycles' tip-twist [rad] and tip-deflection [m] amplitudes at
-// velocity U (see above); nullopt when no pair of consecutive cycles brackets U.
+// The tip-twist amplitudes [rad] of the LCO lines the correlation interpolates the runs on:
+// 0.25° to 8° by 0.25° (the closed loop on the simulated rig uses the same grid, so that its
+// figures and the report's are one computation).
+std::vector<double> defaultLcoTwistAmplitudes();
+
+// Linear interpolation of the cycles' tip-twist [rad] and tip-deflection [m] amplitudes and
+// their frequency [Hz] at velocity U (see above); nullopt when no pair of consecutive cycles
+// brackets U.
 struct LcoAmplitudes {
-    double twist = 0, deflection = 0;
+    double twist = 0, deflection = 0, frequencyHz = 0;
 };
 std::optional<LcoAmplitudes> lcoAtVelocity(const std::vector<aeroelastic::LcoPoint>& cycles,
                                            double velocity);

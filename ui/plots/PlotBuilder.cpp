@@ -14,6 +14,7 @@
 #include <qwt_scale_map.h>
 #include <qwt_symbol.h>
 
+#include <QLocale>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -211,10 +212,21 @@ void addInterval(QwtPlot& plot, const PlotInterval& v, double edge) {
                 true, 27);
 }
 
+// A text label whose box is sized for any paint device: QwtPlotTextLabel measures the text with
+// the screen's font metrics, while a PDF or printer device advances glyphs a little wider, and
+// QPainter::drawText clips to the box — the last letter of a badge went missing in reports. The
+// box gets 4 % more width and the text is not clipped to it, so nothing is ever cut.
+class DeviceSafeTextLabel : public QwtPlotTextLabel {
+protected:
+    QRectF textRect(const QRectF& rect, const QSizeF& textSize) const override {
+        return QwtPlotTextLabel::textRect(rect, {textSize.width() * 1.04 + 2.0, textSize.height()});
+    }
+};
+
 void addLabel(QwtPlot& plot, const QString& title, const QString& text, Qt::Alignment align,
               const QColor& colour, bool boxed) {
     QwtText t(text);
-    t.setRenderFlags(static_cast<int>(align));
+    t.setRenderFlags(static_cast<int>(align) | Qt::TextDontClip);
     t.setColor(colour);
     QFont f = plot.font();
     f.setPointSizeF(boxed ? 8.5 : 12.0);
@@ -224,7 +236,7 @@ void addLabel(QwtPlot& plot, const QString& title, const QString& text, Qt::Alig
         t.setBorderPen(solidPen(colour, 1.0));
         t.setBorderRadius(2.0);
     }
-    auto* label = new QwtPlotTextLabel();
+    auto* label = new DeviceSafeTextLabel();
     label->setTitle(title);
     label->setText(t);
     label->setMargin(6);
@@ -306,7 +318,15 @@ void padAutoscaledAxis(QwtPlot& plot, int axis, const PlotSpec& spec, int badgeL
     plot.setAxisScale(axis, lo, hi);
 }
 
+// Tick labels with a decimal point in every locale, as the tables, the CSV and the JSON write
+// numbers (QwtScaleDraw's own labels follow the system locale: "0,5" beside "0.5" in a table).
+class PointDecimalScaleDraw : public QwtScaleDraw {
+public:
+    QwtText label(double value) const override { return QLocale::c().toString(value); }
+};
+
 void configureAxis(QwtPlot& plot, int axis, const PlotAxis& a) {
+    plot.setAxisScaleDraw(axis, new PointDecimalScaleDraw());
     QwtText title(a.label());
     QFont f = withoutLigatures(plot.axisFont(axis));
     f.setPointSizeF(10.0);

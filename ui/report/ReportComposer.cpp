@@ -57,9 +57,7 @@ aeroelastic::AeroelasticConfig configFor(const lab::TestSeries& series,
                     "Series '" + series.name + "' has '" + key +
                     "' off in the GUI; the report computes it (nonlinear aerodynamics and the "
                     "harmonic-balance flutter boundary)");
-        } else if (key == "air_density")
-            c.airDensity = v.asNumber(f + key);
-        else if (key == "drag")
+        } else if (key == "drag")
             c.drag = v.asBool(f + key);
         else if (key == "newton_max_iterations")
             solver.boundary.newton.maxIterations = static_cast<int>(v.asNumber(f + key));
@@ -71,30 +69,34 @@ aeroelastic::AeroelasticConfig configFor(const lab::TestSeries& series,
             notes.add("Model option '" + key + "' of series '" + series.name +
                       "' is not known and was ignored");
     }
-    if (!o.contains("air_density")) {
-        double sum = 0;
-        int n = 0;
-        for (const auto& r : runs)
-            if (r.airDensity) sum += *r.airDensity, ++n;
-        if (n > 0)
-            c.airDensity = sum / n;
-        else
-            notes.add("Assumed air density " + InputError::str(c.airDensity) +
-                      " kg/m³ for series '" + series.name + "' (no run records it)");
-    }
+    const SeriesAirDensity rho = seriesAirDensity(gui, runs);
+    c.airDensity = rho.value;
+    if (rho.assumed)
+        notes.add("Assumed air density " + InputError::str(c.airDensity) + " kg/m³ for series '" +
+                  series.name + "' (no run records it)");
     c.validate();
     solver.boundary.validate();
     return c;
 }
 
-QString describe(const aeroelastic::AeroelasticConfig& c) {
+QString describe(const aeroelastic::AeroelasticConfig& c, const structure::Specimen& specimen) {
+    // K22^C as the model takes it: its value and where it came from (the calibration's record)
+    QString cubic = c.cubicStiffening ? "on" : "off";
+    if (c.cubicStiffening)
+        cubic += specimen.cubicTorsionStiffness
+                     ? " (K22^C " +
+                           q(specimen.cubicTorsionProvenance.empty()
+                                 ? InputError::str(*specimen.cubicTorsionStiffness) + " N/m^3"
+                                 : specimen.cubicTorsionProvenance) +
+                           ")"
+                     : QString(" (no K22^C stored with the specimen)");
     return QString("%1 modes, curves %2, ONERA %3, spanwise lift drop %4, finite-span reduction "
                    "%5, drag %6, "
                    "cubic stiffening %7, air density %8 kg/m³")
         .arg(c.modes)
         .arg(q(c.curveSet), q(c.oneraSet), c.spanwiseLiftDrop ? "on" : "off",
-             c.finiteSpanReduction ? "on" : "off", c.drag ? "on" : "off",
-             c.cubicStiffening ? "on" : "off", formatNumber(c.airDensity, 4));
+             c.finiteSpanReduction ? "on" : "off", c.drag ? "on" : "off", cubic,
+             formatNumber(c.airDensity, 4));
 }
 
 QString materialText(const std::string& name, const laminate::MaterialLibrary& lib) {
@@ -285,7 +287,7 @@ aeroelastic::AeroelasticConfig addSeriesCorrelation(ReportDocument& doc, Composi
     correlation::AeroelasticCorrelationOptions solver;
     const auto config = configFor(s, runs, k.notes, solver);
     const auto& hb = solver.boundary.hb;
-    k.options << name + ": " + describe(config) +
+    k.options << name + ": " + describe(config, k.specimen) +
                      QString(", harmonic balance with %1 harmonic%2 (%3)")
                          .arg(hb.harmonics)
                          .arg(hb.harmonics == 1 ? "" : "s")

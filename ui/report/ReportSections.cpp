@@ -223,7 +223,9 @@ void addLcoSection(ReportDocument& doc, const QString& series,
     auto& l = doc.addSection("Limit-cycle amplitudes: " + series);
     ReportTable lt{"LCO tip-twist amplitude: " + series, comparisonHeaders("Run", "deg"), {}};
     ReportTable ld{"LCO tip-deflection amplitude: " + series, comparisonHeaders("Run", "mm"), {}};
-    lt.emptyText = ld.emptyText = "No data: no run of the series has a measured limit cycle.";
+    ReportTable lf{"LCO frequency: " + series, comparisonHeaders("Run", "Hz"), {}};
+    lt.emptyText = ld.emptyText = lf.emptyText =
+        "No data: no run of the series has a measured limit cycle.";
     CorrelationData tw;
     tw.badges = badges;
     MeasuredSet meas{"measured", {}};
@@ -236,9 +238,10 @@ void addLcoSection(ReportDocument& doc, const QString& series,
                                         inDegrees(r.measuredTwistAmplitude), 2, miss));
         ld.rows.push_back(comparisonRow(label, inMillimetres(r.predictedDeflectionAmplitude),
                                         inMillimetres(r.measuredDeflectionAmplitude), 2, miss));
+        lf.rows.push_back(comparisonRow(label, r.predictedFrequency, r.measuredFrequency, 2, miss));
         meas.points.push_back({r.velocity, *r.measuredTwistAmplitude, true, r.simulated});
     }
-    l.table(lt).table(ld);
+    l.table(lt).table(ld).table(lf);
     tw.measured.push_back(meas);
     for (const auto& curve : c.lcoCurves) {
         PredictedCurve p{"harmonic balance, θ_R " + deg(curve.rootAngle), {}};

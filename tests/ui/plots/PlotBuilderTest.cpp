@@ -3,11 +3,13 @@
 #include "ui/plots/ValuePicker.h"
 #include "ui/support/SamplePlots.h"
 
+#include <QLocale>
 #include <algorithm>
 #include <gtest/gtest.h>
 #include <qwt_plot.h>
 #include <qwt_plot_curve.h>
 #include <qwt_plot_textlabel.h>
+#include <qwt_scale_draw.h>
 #include <qwt_scale_engine.h>
 #include <qwt_symbol.h>
 
@@ -191,4 +193,40 @@ TEST(ValuePicker, ShowsValuesWithAxisTitles) {
     ValuePicker picker(plot->canvas());
     const QString text = picker.textAt(QPointF(12.5, 3.25));
     EXPECT_EQ(text, "Tip load [N] = 12.5, Tip deflection [mm] = 3.25");
+}
+
+// Tick labels read as the tables and the CSV write numbers, with a decimal point, also where the
+// system's locale writes a comma (a German lab PC: "0,5" on an axis beside "0.5" in a table).
+TEST(PlotBuilder, TickLabelsUseADecimalPointInEveryLocale) {
+    const QLocale before;
+    QLocale::setDefault(QLocale(QLocale::German, QLocale::Germany));
+    EXPECT_EQ(QLocale().toString(0.5), "0,5");  // what Qwt's own labels would have shown
+    PlotSpec spec;
+    spec.x = {"Velocity", "m/s"};
+    spec.y = {"Amplitude", "mm"};
+    spec.experiments.push_back(measured("m", {{0.5, 1250.0}, {2.5, -0.125}}));
+    auto plot = PlotBuilder::build(spec);
+    for (int axis : {QwtPlot::xBottom, QwtPlot::yLeft}) {
+        const QwtScaleDraw* d = plot->axisScaleDraw(axis);
+        EXPECT_EQ(d->label(0.5).text(), "0.5");
+        EXPECT_EQ(d->label(-0.125).text(), "-0.125");
+        EXPECT_EQ(d->label(1250.0).text(), "1250");  // no group separator either
+    }
+    QLocale::setDefault(before);
+}
+
+// A badge's text is never clipped by its box: on a PDF device the glyphs advance wider than the
+// screen metrics the box is sized with, and the last letter used to be cut off.
+TEST(PlotBuilder, BadgeTextIsNotClippedByItsBox) {
+    PlotSpec spec;
+    spec.experiments.push_back(measured("m", {{1, 1}, {2, 2}}));
+    spec.badges << "nominal material: AS4/3501-6 (flexural)";
+    auto plot = PlotBuilder::build(spec);
+    for (auto* item : plot->itemList(QwtPlotItem::Rtti_PlotTextLabel)) {
+        if (item->title().text() != PlotBuilder::badgeItemTitle()) continue;
+        const QwtText& t = static_cast<QwtPlotTextLabel*>(item)->text();
+        EXPECT_TRUE(t.renderFlags() & Qt::TextDontClip);
+        return;
+    }
+    ADD_FAILURE() << "no badge label";
 }
