@@ -1,6 +1,7 @@
 #include "core/aeroelastic/FlutterBoundary.h"
 
 #include "core/aeroelastic/FirstInstability.h"
+#include "core/aeroelastic/LcoOnsetStart.h"
 #include "core/aeroelastic/SteadyDeflection.h"
 #include "core/aeroelastic/SteadyStability.h"
 #include "core/common/Error.h"
@@ -144,7 +145,13 @@ private:
         iters_ += p.status.iterations;
         return p;
     }
-    bool acceptable(LcoPoint& p, Eigen::VectorXd& phys) const;
+    std::string rejection(LcoPoint& p, Eigen::VectorXd& phys) const;
+    bool acceptable(LcoPoint& p, Eigen::VectorXd& phys) {
+        const std::string why = rejection(p, phys);
+        if (!why.empty() && tried_.find(why) == std::string::npos)
+            tried_ += (tried_.empty() ? "" : "; ") + why;
+        return why.empty();
+    }
     LcoPoint coldStart(double th1, Eigen::VectorXd& phys);
     LcoPoint onsetStart(double th1, LcoPoint cold, Eigen::VectorXd& phys);
     LcoPoint trialStep(double next, Eigen::VectorXd& physTrial);
@@ -160,6 +167,7 @@ private:
     int iters_ = 0;
     double theta_ = 0, h_ = 0;
     Eigen::VectorXd phys_;  // the physical steady mean of the last accepted point (empty at 0°)
+    std::string tried_;     // why each start of the last restart was rejected
 };
 
 bool BoundaryContinuation::start() {
@@ -184,16 +192,21 @@ bool BoundaryContinuation::start() {
 // A cold start is taken when it converged, its cycle is torsion-like (the continued branch is
 // the torsional one: a bending-like cycle found from an onset is that onset's own branch), its
 // mean is on the steady branch connected to rest (its physical mean returned in `phys`) and it
-// is not on the far low-frequency branch.
-bool BoundaryContinuation::acceptable(LcoPoint& p, Eigen::VectorXd& phys) const {
-    if (!p.status.converged) return false;
+// is not on the far low-frequency branch. Empty when it is taken, else why not (in words, with
+// the start's root angle and speed).
+std::string BoundaryContinuation::rejection(LcoPoint& p, Eigen::VectorXd& phys) const {
+    const std::string at = "at " + InputError::str(units::radToDeg(p.state.rootAngle)) +
+                           " deg and " + InputError::str(p.state.velocity) + " m/s ";
+    if (!p.status.converged) return "Newton stopped " + at + "(" + p.status.reason + ")";
     const Eigen::VectorXcd X =
         p.state.q.cos.cast<std::complex<double>>() -
         std::complex<double>(0, 1) * p.state.q.sin.cast<std::complex<double>>();
-    if (torsionShare(m_, X) < 0.5) return false;
-    if (!onPhysicalBranch(m_, p.state, phys)) return false;
+    if (const double share = torsionShare(m_, X); share < 0.5)
+        return "a bending-like cycle " + at + "(torsion share " + InputError::str(share) + ")";
+    if (!onPhysicalBranch(m_, p.state, phys))
+        return "a cycle " + at + "whose mean is off the steady branch connected to rest";
     flagFarBranch(p, res_.ug);
-    return !p.farBranch;
+    return p.farBranch ? "a cycle " + at + "on the far low-frequency branch" : "";
 }
 
 // A cold start at root angle th1 (the problem's fixed value set to it): the U-g point with the
@@ -213,12 +226,24 @@ LcoPoint BoundaryContinuation::coldStart(double th1, Eigen::VectorXd& phys) {
 // with its speed, frequency and the steady mean there, the U-g flutter vector and the onset's
 // eigenvector as shapes, each kept only when acceptable (from the U-g shape the solve may find
 // a cycle about another steady state: past divergence the onset's eigenvector is the one of the
-// stiffened branch). Returns `cold` (the failed start) when no onset or shape is acceptable.
+// stiffened branch). When neither direct solve converges to an acceptable cycle and the
+// onset is torsion-like, the robust routes of LcoOnsetStart.h from the same onset and mean
+// (amplitude homotopy from above, the steady mean either side of a stall break): past divergence
+// the mean tip twist of the branch connected to rest sits at the 10° stall break near the onset
+// (W-0290 with K22^C: 9.9° at 1°, 10.4° at 0.05°), where the HB residual is kinked in the mean and
+// a direct Newton start stops with "no descent" or not depending on digits of the model (K22^C
+// = 1.4630e5–1.4642e5 N/m³). Returns `cold` (the failed start) when no onset or shape is
+// acceptable.
 LcoPoint BoundaryContinuation::onsetStart(double th1, LcoPoint cold, Eigen::VectorXd& phys) {
     std::vector<double> vs;
     for (double r = 0.3; r <= 1.5 + 1e-9; r += 0.02) vs.push_back(r * f0_.velocity);
     const SteadyOnset on = steadyInstabilityOnset(m_, th1, vs);
-    if (!(on.found && on.frequencyHz > 0 && on.mode.size() == m_.size())) return cold;
+    if (!(on.found && on.frequencyHz > 0 && on.mode.size() == m_.size())) {
+        tried_ += "; no Hopf onset of the steady branch at " +
+                  InputError::str(units::radToDeg(th1)) + " deg between 0.3 and 1.5 x " +
+                  InputError::str(f0_.velocity) + " m/s";
+        return cold;
+    }
     const double k1 = units::hzToRadPerS(on.frequencyHz) * m_.semiChord() / on.velocity;
     const HarmonicState u = guessFromUg(m_, f0_, o_.parameter, o_.amplitude, 0.0);
     const Eigen::VectorXcd ugShape =
@@ -234,6 +259,14 @@ LcoPoint BoundaryContinuation::onsetStart(double th1, LcoPoint cold, Eigen::Vect
         LcoPoint p = solve(g);
         if (acceptable(p, phys)) return p;
     }
+    // A bending-like onset starts its own branch (the stability boundary reports it), not the
+    // torsional one continued here.
+    if (torsionShare(m_, on.mode) < 0.5) return cold;
+    OnsetStart robust =
+        lcoFromOnset(m_, o_.parameter, th1, o_.amplitude, on, res_.ug, o_.newton,
+                     rest.q.size() == m_.size() ? rest.q : Eigen::VectorXd(), o_.hb);
+    iters_ += robust.point.status.iterations;
+    if (acceptable(robust.point, phys)) return robust.point;
     return cold;
 }
 
@@ -279,12 +312,18 @@ LcoPoint BoundaryContinuation::trialStep(double next, Eigen::VectorXd& physTrial
 // at the next root angle, then at the target itself (near θ_R = 0 past divergence the branch
 // connected to rest is ill-defined: the imperfection is too small to choose it).
 bool BoundaryContinuation::restart(double next, double target) {
+    tried_.clear();
     for (const double th1 : {next, target}) {
         pb_->setFixedValue(th1);
         Eigen::VectorXd physCold;
         const LcoPoint cold = coldStart(th1, physCold);
         const bool near = std::abs(cold.state.velocity - cur_.state.velocity) <=
                           o_.maxRestartVelocityChange * cur_.state.velocity;
+        if (cold.status.converged && !near)
+            tried_ += (tried_.empty() ? "" : "; ") + std::string("a cycle at ") +
+                      InputError::str(cold.state.velocity) + " m/s, farther than " +
+                      InputError::str(o_.maxRestartVelocityChange) + " x " +
+                      InputError::str(cur_.state.velocity) + " m/s from the last point";
         if (cold.status.converged && near) {
             theta_ = th1;
             phys_ = physCold;
@@ -304,8 +343,13 @@ void BoundaryContinuation::stopAt(const LcoPoint& trial) {
                                   ? SolverReason::WrongBranch
                                   : SolverReason::Partial;
     std::string why = trial.status.reason;
-    // Where the zero-root-angle start lies past divergence, that is why no step connects.
-    if (res_.ug.divergenceVelocity && *res_.ug.divergenceVelocity < f0_.velocity)
+    if (!tried_.empty()) why += "; the restarts found " + tried_;
+    // Where the zero-root-angle start lies far past divergence (the wash-in layups: U_D at
+    // 24-40% of the U-g flutter speed), the steady branch connected to rest at the U-g speed is
+    // the diverged one, tens of degrees from the undeflected state, and the cycles the restarts
+    // find about it are another instability's: that is why no step connects. Just past
+    // divergence (W-0290: U_D 1.5% below) the restarts' own failures listed above are the reason.
+    if (res_.ug.divergenceVelocity && *res_.ug.divergenceVelocity < 0.5 * f0_.velocity)
         why += "; at zero root angle the U-g flutter speed (" + InputError::str(f0_.velocity) +
                " m/s) lies above the divergence speed (" +
                InputError::str(*res_.ug.divergenceVelocity) +
