@@ -25,6 +25,9 @@
 #include <cmath>
 #include <gtest/gtest.h>
 #include <memory>
+#include <optional>
+#include <string>
+#include <vector>
 
 using namespace flutter;
 using namespace flutter::db;
@@ -430,6 +433,52 @@ TEST_F(ClosedLoop, BoundaryOnsetsAndLinesConvergeWithTheFittedK22c) {
         ASSERT_TRUE(g.points[i].first());
         EXPECT_FALSE(g.points[i].branches.empty());
         EXPECT_GE(g.continued.points[i].velocity, (1 - 0.005) * g.points[i].first()->velocity);
+    }
+}
+
+// The branch continued from the zero-root-angle U-g point reaches 10° (every degree from 0°)
+// with the rig's own K22^C (1.4639e5 N/m³ in 2 modes, inside the window 1.4630e5–1.4642e5 where
+// the onset restart's direct Newton start used to stop at the stall break's kink: "stopped at
+// root angle 0 deg") and with the fitted one, by the thesis' one harmonic and by the series' 3
+// harmonics (AFT). Second method: each point from 1° on lies at or above that angle's first
+// instability (0.5%: the onsets' 0.01 m/s bracket and the 0.05° cycle's amplitude), and at 0° it
+// is the U-g flutter point (K22^C acts on the twist cubed: nil on a 0.05° cycle, 0.1%).
+TEST_F(ClosedLoop, ContinuedBoundaryReachesTenDegreesWithTheRigsAndTheFittedK22c) {
+    const auto spec = *SpecimenRepository(c_).find(kDemoCampaignSpecimen);
+    std::vector<double> angles;
+    for (int d = 0; d <= 10; ++d) angles.push_back(degToRad(d));
+    struct Case {
+        std::string name;
+        std::optional<double> k22c;  // empty: the stored (fitted) value
+        aeroelastic::HbSettings hb;
+    };
+    const double rig = rigCubicTorsion(c_, kDemoCampaignSpecimen, 2);
+    EXPECT_NEAR(rig, 1.4639e5, 0.0001e5);  // the window this test is about
+    const std::vector<Case> cases{{"rig's K22^C, 1 harmonic", rig, {}},
+                                  {"rig's K22^C, series' HB", rig, hbOf(series())},
+                                  {"fitted K22^C, series' HB", std::nullopt, hbOf(series())}};
+    for (const auto& cs : cases) {
+        SCOPED_TRACE(cs.name);
+        aeroelastic::AeroelasticConfig cfg;
+        cfg.cubicStiffening = true;
+        cfg.cubicTorsion = cs.k22c;
+        const aeroelastic::AeroelasticModel m(spec, MaterialRepository(c_).library(), cfg);
+        aeroelastic::StabilityBoundaryOptions o;
+        o.continued.hb = cs.hb;
+        const auto b = aeroelastic::stabilityBoundary(m, angles, o);
+        const auto& c = b.continued;
+        EXPECT_TRUE(c.status.converged) << c.status.reason;
+        ASSERT_EQ(c.points.size(), angles.size()) << c.status.reason;
+        ASSERT_EQ(b.points.size(), angles.size());
+        ASSERT_FALSE(c.ug.flutter.empty());
+        EXPECT_NEAR(c.points[0].velocity, c.ug.flutter.front().velocity,
+                    0.001 * c.ug.flutter.front().velocity);
+        for (size_t i = 1; i < angles.size(); ++i) {
+            SCOPED_TRACE(std::to_string(i) + " deg");
+            EXPECT_NEAR(c.points[i].rootAngle, angles[i], 1e-12);
+            ASSERT_TRUE(b.points[i].first());
+            EXPECT_GE(c.points[i].velocity, (1 - 0.005) * b.points[i].first()->velocity);
+        }
     }
 }
 

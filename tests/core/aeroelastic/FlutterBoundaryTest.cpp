@@ -11,6 +11,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <string>
+#include <vector>
+
 using namespace flutter;
 using namespace flutter::aeroelastic;
 
@@ -54,6 +58,77 @@ TEST(FlutterBoundary, CubicStiffenedWingNeverReportsAMeanOnTheWrongBranch) {
                         std::max(units::degToRad(1), 0.25 * line.back().tipTwist));
         }
     }
+}
+
+// W-0290 with cubic stiffening near the demo rig's K22^C (1.4639e5 N/m³): the zero-root-angle
+// U-g point (36.95 m/s) lies 1.5% above divergence, so every root-angle step from it lands on the
+// middle steady state of the imperfect pitchfork (mean tip twist −1.6° at 0.05°, against +5.1° on
+// the branch connected to rest) and the boundary is reached through the onset restart on the
+// branch connected to rest, whose mean tip twist sits at the 10° stall break (10.4° at 0.05°,
+// 9.9° at 1°). There the HB residual is kinked in the mean and the direct Newton start used to stop
+// for K22^C = 1.4630e5–1.4642e5 only ("stopped at root angle 0 deg"). Over a sweep across that
+// window every boundary reaches 10°, and at each degree the speed is continuous in K22^C: two
+// neighbours (ΔK = 100 N/m³) differ by at most twice the largest |dU/dK22^C| measured by finite
+// difference just outside either end of the sweep, times ΔK, plus 1e-5 U for the Newton
+// tolerances; a jump to another branch moves U by metres per second.
+TEST(FlutterBoundary, CubicW0290ContinuesToTenDegreesAcrossTheRigsK22cWindow) {
+    std::vector<double> angles;
+    for (int d = 0; d <= 10; ++d) angles.push_back(units::degToRad(d));
+    const auto speeds = [&](double k22c) {
+        AeroelasticConfig c;
+        c.cubicStiffening = true;
+        c.cubicTorsion = k22c;
+        const AeroelasticModel m(structure::bundledSpecimen("W-0290"),
+                                 laminate::MaterialLibrary::bundled(), c);
+        const auto r = flutterBoundary(m, angles);
+        EXPECT_TRUE(r.status.converged) << "K22^C " << k22c << ": " << r.status.reason;
+        EXPECT_EQ(r.points.size(), angles.size()) << "K22^C " << k22c;
+        std::vector<double> u(angles.size(), NAN);
+        for (size_t i = 0; i < r.points.size() && i < u.size(); ++i) u[i] = r.points[i].velocity;
+        return u;
+    };
+    const double k0 = 1.460e5, dk = 100;
+    std::vector<std::vector<double>> u;
+    for (int i = 0; i < 6; ++i) u.push_back(speeds(k0 + i * dk));
+    const auto below = speeds(k0 - dk), above = speeds(k0 + 6 * dk);
+    for (size_t j = 0; j < angles.size(); ++j) {
+        SCOPED_TRACE(std::to_string(j) + " deg");
+        const double slope =
+            std::max(std::abs(u.front()[j] - below[j]), std::abs(above[j] - u.back()[j])) / dk;
+        ASSERT_TRUE(std::isfinite(slope));
+        const double bound = 2 * slope * dk + 1e-5 * u.front()[j];
+        for (size_t i = 1; i < u.size(); ++i) {
+            EXPECT_LE(std::abs(u[i][j] - u[i - 1][j]), bound) << "K22^C " << k0 + i * dk;
+        }
+    }
+}
+
+// When the continuation really stops, the reason names what failed. W-0290 with the rig's K22^C
+// and the restarts allowed only 2% from the last point's speed: every step from 0° lands on the
+// middle steady state (WrongBranch) and the restarts' cycles lie 4–12% faster (38.4 m/s at 1°,
+// 41.2 m/s at 0.05°, against 36.95 m/s), so the reason says so; U_D lies only 1.5% below the
+// U-g flutter speed, so the wash-in explanation (the cycles about a diverged branch far below
+// it) is not given.
+TEST(FlutterBoundary, StopReasonNamesWhatTheRestartsFoundNotTheWashInCase) {
+    AeroelasticConfig c;
+    c.cubicStiffening = true;
+    c.cubicTorsion = 1.4639e5;
+    const AeroelasticModel m(structure::bundledSpecimen("W-0290"),
+                             laminate::MaterialLibrary::bundled(), c);
+    FlutterBoundaryOptions o;
+    o.maxRestartVelocityChange = 0.02;
+    const auto r = flutterBoundary(m, {0.0, units::degToRad(1)}, o);
+    ASSERT_FALSE(r.status.converged);
+    ASSERT_TRUE(r.ug.divergenceVelocity);
+    EXPECT_GT(*r.ug.divergenceVelocity, 0.95 * r.ug.flutter.front().velocity);
+    EXPECT_EQ(r.status.code, SolverReason::WrongBranch) << r.status.reason;
+    EXPECT_EQ(r.points.size(), 1u);
+    const std::string& why = r.status.reason;
+    EXPECT_NE(why.find("continuation stopped at root angle 0 deg"), std::string::npos) << why;
+    EXPECT_NE(why.find("the mean left the steady branch connected to rest"), std::string::npos)
+        << why;
+    EXPECT_NE(why.find("farther than 0.02 x"), std::string::npos) << why;
+    EXPECT_EQ(why.find("lies above the divergence speed"), std::string::npos) << why;
 }
 
 TEST(FlutterBoundary, LinearStiffnessWingBoundaryIsUnchangedAndOnTheBranchFromRest) {
