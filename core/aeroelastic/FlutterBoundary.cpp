@@ -154,7 +154,8 @@ private:
     }
     LcoPoint coldStart(double th1, Eigen::VectorXd& phys);
     LcoPoint onsetStart(double th1, LcoPoint cold, Eigen::VectorXd& phys);
-    LcoPoint trialStep(double next, Eigen::VectorXd& physTrial);
+    LcoPoint trialStep(double next, bool minimal, Eigen::VectorXd& physTrial);
+    LcoPoint robustStep(double next, const Eigen::VectorXd& mean);
     bool restart(double next, double target);
     void stopAt(const LcoPoint& trial);
 
@@ -270,12 +271,39 @@ LcoPoint BoundaryContinuation::onsetStart(double th1, LcoPoint cold, Eigen::Vect
     return cold;
 }
 
+// The routes of LcoOnsetStart.h (direct, amplitude homotopy from above, the steady mean either
+// side of a stall break) at root angle `next`, from the current cycle as the "onset" (its speed,
+// frequency and first harmonic) with `mean` (the steady state connected to rest there): where the
+// mean tip twist sits at the 10° stall break the HB residual is kinked in the mean, and a step
+// whose plain Newton stops there ("no descent") converges from a larger swing. Taken only as a
+// torsion-like cycle (the continued branch is the torsional one); not converged otherwise.
+LcoPoint BoundaryContinuation::robustStep(double next, const Eigen::VectorXd& mean) {
+    SteadyOnset from;
+    from.found = true;
+    from.velocity = cur_.state.velocity;
+    from.frequencyHz = cur_.frequencyHz;
+    from.mode = cur_.state.q.cos.cast<std::complex<double>>() -
+                std::complex<double>(0, 1) * cur_.state.q.sin.cast<std::complex<double>>();
+    OnsetStart r =
+        lcoFromOnset(m_, o_.parameter, next, o_.amplitude, from, res_.ug, o_.newton, mean, o_.hb);
+    iters_ += r.point.status.iterations;
+    LcoPoint& p = r.point;
+    if (p.status.converged) {
+        const Eigen::VectorXcd X =
+            p.state.q.cos.cast<std::complex<double>>() -
+            std::complex<double>(0, 1) * p.state.q.sin.cast<std::complex<double>>();
+        if (torsionShare(m_, X) < 0.5) p.status.converged = false;
+    }
+    return p;
+}
+
 // One step to root angle `next` from the current cycle; when Newton fails from it, once more
 // with the steady state connected to rest at the new angle as the mean (near divergence a small
-// step in θ_R moves the steady mean far: the static amplification). A converged trial whose
-// mean left the steady branch connected to rest is marked not converged (WrongBranch) with the
-// reason.
-LcoPoint BoundaryContinuation::trialStep(double next, Eigen::VectorXd& physTrial) {
+// step in θ_R moves the steady mean far: the static amplification), and at a minimal step (the
+// next thing would be a cold restart) by the robust routes from the current cycle (robustStep).
+// A converged trial whose mean left the steady branch connected to rest is marked not converged
+// (WrongBranch) with the reason.
+LcoPoint BoundaryContinuation::trialStep(double next, bool minimal, Eigen::VectorXd& physTrial) {
     pb_->setFixedValue(next);
     HarmonicState g = cur_.state;
     g.rootAngle = next;
@@ -285,6 +313,9 @@ LcoPoint BoundaryContinuation::trialStep(double next, Eigen::VectorXd& physTrial
             rest.q.size() == m_.size()) {
             g.q.mean = rest.q;
             if (LcoPoint retry = solve(g); retry.status.converged) trial = retry;
+            if (!trial.status.converged && minimal)
+                if (LcoPoint robust = robustStep(next, rest.q); robust.status.converged)
+                    trial = robust;
         }
     }
     physTrial = phys_;
@@ -367,10 +398,10 @@ bool BoundaryContinuation::advanceTo(double target) {
         const double dir = target > theta_ ? 1 : -1;
         const double step = std::min(h_, std::abs(target - theta_));
         Eigen::VectorXd physTrial;
-        const LcoPoint trial = trialStep(theta_ + dir * step, physTrial);
+        const bool minimal = step <= o_.minStep * (1 + 1e-9);
+        const LcoPoint trial = trialStep(theta_ + dir * step, minimal, physTrial);
         const bool small = std::abs(trial.state.velocity - cur_.state.velocity) <=
                            o_.maxRelativeVelocityChange * cur_.state.velocity;
-        const bool minimal = step <= o_.minStep * (1 + 1e-9);
         if (trial.status.converged && (small || minimal)) {
             phys_ = physTrial;
             theta_ += dir * step;
