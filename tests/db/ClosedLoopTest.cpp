@@ -276,7 +276,7 @@ TEST_F(ClosedLoop, RigRecordsAreSettledAndTheirFiguresIndependentlyRecovered) {
 // harmonics by AFT) against the rig: the onset lies between the rig's last steady and first
 // oscillating run; at both oscillating speeds the frequency within 5% (−0.3%, −0.9%) and at the
 // rig's amplitudes within 3%, the speed of the predicted cycle of the rig's amplitude within 2%;
-// the tip-twist amplitude at both speeds within 15% (+5.1%, +7.4%: the amplitude is
+// the tip-twist amplitude at both speeds within 15% (+4.5%, +7.1%: the amplitude is
 // ill-conditioned in K22^C, about −6% per +1% at 35.5 m/s and −7.5% at 36, and the fit is 0.7%
 // low, −0.8 SE; docs/calibration.md §9). The rig's own K22^C of the 2-mode basis (a perfect
 // calibration) gives both amplitudes within 2% and both frequencies within 0.5%: the balance is
