@@ -26,6 +26,7 @@
 #include <QCryptographicHash>
 #include <QFile>
 #include <QFileInfo>
+#include <algorithm>
 #include <set>
 
 namespace flutter::ui {
@@ -79,17 +80,40 @@ aeroelastic::AeroelasticConfig configFor(const lab::TestSeries& series,
     return c;
 }
 
-QString describe(const aeroelastic::AeroelasticConfig& c, const structure::Specimen& specimen) {
-    // K22^C as the model takes it: its value and where it came from (the calibration's record)
-    QString cubic = c.cubicStiffening ? "on" : "off";
-    if (c.cubicStiffening)
-        cubic += specimen.cubicTorsionStiffness
-                     ? " (K22^C " +
-                           q(specimen.cubicTorsionProvenance.empty()
-                                 ? InputError::str(*specimen.cubicTorsionStiffness) + " N/m^3"
-                                 : specimen.cubicTorsionProvenance) +
-                           ")"
-                     : QString(" (no K22^C stored with the specimen)");
+// Ids as a reader counts them: "1–25", "1, 3, 5–7".
+QString idRanges(std::vector<std::int64_t> ids) {
+    std::sort(ids.begin(), ids.end());
+    QStringList parts;
+    for (std::size_t a = 0; a < ids.size();) {
+        std::size_t b = a;
+        while (b + 1 < ids.size() && ids[b + 1] == ids[b] + 1) ++b;
+        parts << (b > a + 1 ? QString("%1–%2").arg(ids[a]).arg(ids[b])
+                            : QString::number(ids[a]) +
+                                  (b == a + 1 ? ", " + QString::number(ids[b]) : QString()));
+        a = b + 1;
+    }
+    return parts.join(", ");
+}
+
+// The K22^C the model takes with cubic stiffening on: the calibration's record (value, standard
+// error, the static tests it was fitted to), else the stored value and its provenance.
+QString cubicTorsionText(db::Connection& c, const structure::Specimen& specimen) {
+    if (const auto r = db::SpecimenRepository(c).cubicTorsionRecord(specimen.code))
+        return QString("K22^C %1 ± %2 N/m³, fitted to static test%3 %4, %5 points, %6 Ritz modes")
+            .arg(QString::number(r->value, 'g', 5), QString::number(r->standardError, 'g', 3),
+                 r->staticTests.size() == 1 ? "" : "s", idRanges(r->staticTests))
+            .arg(r->points)
+            .arg(r->modes);
+    if (specimen.cubicTorsionStiffness)
+        return "K22^C " + QString::number(*specimen.cubicTorsionStiffness, 'g', 5) + " N/m³" +
+               (specimen.cubicTorsionProvenance.empty()
+                    ? QString()
+                    : ", " + q(specimen.cubicTorsionProvenance));
+    return "no K22^C stored with the specimen";
+}
+
+QString describe(const aeroelastic::AeroelasticConfig& c, const QString& cubicTorsion) {
+    const QString cubic = c.cubicStiffening ? "on (" + cubicTorsion + ")" : QString("off");
     return QString("%1 modes, curves %2, ONERA %3, spanwise lift drop %4, finite-span reduction "
                    "%5, drag %6, "
                    "cubic stiffening %7, air density %8 kg/m³")
@@ -287,7 +311,7 @@ aeroelastic::AeroelasticConfig addSeriesCorrelation(ReportDocument& doc, Composi
     correlation::AeroelasticCorrelationOptions solver;
     const auto config = configFor(s, runs, k.notes, solver);
     const auto& hb = solver.boundary.hb;
-    k.options << name + ": " + describe(config, k.specimen) +
+    k.options << name + ": " + describe(config, cubicTorsionText(k.c, k.specimen)) +
                      QString(", harmonic balance with %1 harmonic%2 (%3)")
                          .arg(hb.harmonics)
                          .arg(hb.harmonics == 1 ? "" : "s")

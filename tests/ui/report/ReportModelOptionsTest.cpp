@@ -6,8 +6,10 @@
 // options" line states what was used.
 #include "db/Database.h"
 #include "db/SeriesRepository.h"
+#include "db/SpecimenRepository.h"
 #include "ui/analysis/ModelOptions.h"
 #include "ui/report/ReportComposer.h"
+#include "ui/support/LabFixture.h"
 #include "ui/support/ReportTestDatabase.h"
 
 #include <QTemporaryDir>
@@ -85,4 +87,31 @@ TEST(ReportModelOptions, AValueOfTheWrongTypeIsRefusedNamingTheSeriesAndTheKey) 
         EXPECT_TRUE(error.contains("series 'P-0290 root 2 deg' model options "))
             << json << ": " << error.toStdString();
     }
+}
+
+// With cubic stiffening on, the model options name the K22^C the model takes: the value and
+// standard error of the calibration's record and the static tests it was fitted to (the demo's
+// campaign: 25 tests, in 2 Ritz modes, the series' basis).
+TEST(ReportModelOptions, CubicStiffeningStatesTheK22cTheModelTakesAndWhereItCameFrom) {
+    QTemporaryDir dir;
+    const QString path = test::demoDatabaseCopy(dir);
+    db::Database d(path.toStdString());
+    auto& c = d.connection();
+    const std::string name = "SIMULATED W-0290 root angle 2 deg";
+    const auto series = db::SeriesRepository(c).find(name);
+    ASSERT_TRUE(series);
+    ASSERT_TRUE(loadModelOptions(c, series->id).cubicStiffening);
+    const auto rec = db::SpecimenRepository(c).cubicTorsionRecord(series->specimenCode);
+    ASSERT_TRUE(rec);
+    ASSERT_EQ(rec->staticTests.size(), 25u);
+    const auto doc = composeReport(d, {ReportScope::Series, QString::fromStdString(name)},
+                                   {"2026-12-18", "x", "0"});
+    const QString options = titleValue(doc, "Model options");
+    const QString expected =
+        "cubic stiffening on (K22^C " + QString::number(rec->value, 'g', 5) + " ± " +
+        QString::number(rec->standardError, 'g', 3) + " N/m³, fitted to static tests " +
+        QString::number(rec->staticTests.front()) + "–" + QString::number(rec->staticTests.back()) +
+        ", " + QString::number(rec->points) + " points, 2 Ritz modes)";
+    EXPECT_TRUE(options.contains(expected)) << options.toStdString();
+    EXPECT_EQ(rec->staticTests.back() - rec->staticTests.front(), 24);  // consecutive ids
 }
