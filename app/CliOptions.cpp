@@ -2,7 +2,9 @@
 
 #include "core/common/Error.h"
 #include "core/io/Json.h"
+#include "core/lab/LabVocabulary.h"
 
+#include <QDateTime>
 #include <QJsonDocument>
 #include <QTextStream>
 #include <cmath>
@@ -166,6 +168,21 @@ QJsonValue toQtJson(const Json& v) {
 }
 
 QString reasonCode(const SolverStatus& s) { return QString::fromStdString(toString(s.code)); }
+
+QString reportDate(const QCommandLineParser& p) {
+    if (!p.isSet("date")) return QDateTime::currentDateTimeUtc().date().toString(Qt::ISODate);
+    const QString date = p.value("date");
+    const std::string d = date.toStdString();
+    if (d.size() != 10) throw UsageError("--date must be YYYY-MM-DD, not '" + d + "'");
+    try {
+        lab::isoTimeToSeconds(d, "--date");  // digits, month 1-12, a day of that month
+    } catch (const InputError& e) {
+        if (e.rule().rfind("must be", 0) == 0)
+            throw UsageError("--date must be YYYY-MM-DD, not '" + d + "'");
+        throw UsageError(e.what());
+    }
+    return date;
+}
 
 void printJson(const QJsonObject& o) {
     QTextStream(stdout) << QJsonDocument(o).toJson(QJsonDocument::Indented);

@@ -50,6 +50,10 @@ inline constexpr long kMaxRangePoints = 10000;
 std::vector<double> parseRange(const QString& text, const QString& option,
                                long maxPoints = kMaxRangePoints);
 
+// The --date of a report (YYYY-MM-DD, a day of the calendar: lab::isoTimeToSeconds' rule, e.g.
+// 2026-02 has 28 days), today's UTC date when not given; UsageError naming --date otherwise.
+QString reportDate(const QCommandLineParser& p);
+
 // `--frames A B C --static D E` → `--frames A --frames B --frames C --static D --static E`,
 // so that QCommandLineParser sees one value per occurrence of a multi-valued option.
 QStringList expandMultiValued(const QStringList& args, const QStringList& multi);

@@ -5,8 +5,6 @@
 #include "app/DemoOutputs.h"
 
 #include <QCommandLineParser>
-#include <QDate>
-#include <QDateTime>
 #include <QDir>
 #include <QHash>
 #include <QJsonArray>
@@ -29,11 +27,7 @@ int runDemo(const QStringList& args) {
     // the same report gave other bytes. A fixed seed, set before any PDF engine exists, makes
     // the bytes reproducible across runs (this process only writes reports).
     qSetGlobalQHashSeed(0);
-    const QString date = p.isSet("date")
-                             ? p.value("date")
-                             : QDateTime::currentDateTimeUtc().date().toString(Qt::ISODate);
-    if (!QDate::fromString(date, Qt::ISODate).isValid())
-        throw UsageError("--date must be YYYY-MM-DD, not '" + date.toStdString() + "'");
+    const QString date = reportDate(p);
     const QString out = p.value("out");
     if (!QDir().mkpath(out))
         throw std::runtime_error(("cannot create folder " + out).toStdString());

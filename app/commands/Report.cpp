@@ -11,8 +11,6 @@
 #include "ui/report/ReportComposer.h"
 
 #include <QCommandLineParser>
-#include <QDate>
-#include <QDateTime>
 #include <QFileInfo>
 #include <QHash>
 #include <QJsonArray>
@@ -46,11 +44,7 @@ int runReport(const QStringList& args) {
                          p.value("format").toStdString() + "'");
     const QString path = p.value("db");
     requireExistingDbFile(path);
-    const QString date = p.isSet("date")
-                             ? p.value("date")
-                             : QDateTime::currentDateTimeUtc().date().toString(Qt::ISODate);
-    if (!QDate::fromString(date, Qt::ISODate).isValid())
-        throw UsageError("--date must be YYYY-MM-DD, not '" + date.toStdString() + "'");
+    const QString date = reportDate(p);
 
     ui::ReportContext ctx;
     ctx.date = date;
