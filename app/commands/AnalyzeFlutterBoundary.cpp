@@ -68,10 +68,14 @@ QJsonObject continuedJson(const FlutterBoundaryResult& r, bool computed) {
 
 void printText(const StabilityBoundaryResult& r) {
     QTextStream out(stdout);
-    out << "# first instability (*) and the branches of flutter started at each root angle\n";
+    out << "# first instability (the stability boundary) and the branches of flutter started at\n"
+           "# each root angle (their small cycles; * the lowest)\n";
     out << "root_angle_deg  velocity_mps  frequency_hz  kind  origin\n";
     for (const auto& pt : r.points) {
         const double deg = units::radToDeg(pt.rootAngle);
+        if (const auto* i = pt.instability.first())
+            out << "# first instability at " << deg << " deg: " << i->velocity << " m/s, "
+                << i->frequencyHz << " Hz, " << QString::fromStdString(toString(i->kind)) << "\n";
         if (pt.branches.empty())
             out << deg << "  -  -  none  # " << QString::fromStdString(pt.instability.status.reason)
                 << "\n";

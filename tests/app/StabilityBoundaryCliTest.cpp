@@ -11,6 +11,8 @@
 #include <QJsonArray>
 #include <QJsonObject>
 #include <gtest/gtest.h>
+#include <string>
+#include <vector>
 
 using namespace flutter;
 using clitest::runCli;
@@ -100,4 +102,51 @@ TEST(StabilityBoundaryCli, OnsetsGiveALimitCycleLineFromEachHopfPoint) {
         const double u0 = l["onset"].toObject()["velocity_mps"].toDouble();
         EXPECT_NEAR(p0["velocity_mps"].toDouble(), u0, 0.01 * u0);
     }
+}
+
+// The demo's W-0290 at 2° with the series' model options (2 modes, K22^C, 3 harmonics AFT): a
+// point's top level is the stability boundary, the first instability (model.md §11) — the
+// lowest onset, the same search `analyze margin` reports as the model's first instability, and
+// within the 0.01 m/s bracket of the dense-eigenvalue search (a second method) — not the small
+// limit cycle, whose speed and frequency stay under its branch (cycle_velocity_mps,
+// cycle_frequency_hz: a 0.05° cycle sits within 0.5% in speed and 2% in frequency of its
+// onset, the rule that joins a cycle to an onset, but is not the onset).
+TEST(StabilityBoundaryCli, TopLevelIsTheFirstInstabilityNotTheSmallCycle) {
+    const std::vector<std::string> args{
+        "analyze", "flutter-boundary", "--specimen",  "W-0290", "--root-angles-deg",
+        "2",       "--cubic",          "--harmonics", "3",      "--hb",
+        "aft",     "--no-continued",   "--json"};
+    const auto r = runCli(args);
+    ASSERT_EQ(r.code, 0) << r.err;
+    const QJsonObject p = clitest::jsonObject(r)["points"].toArray()[0].toObject();
+    const QJsonObject onset = p["onsets"].toArray()[0].toObject();
+    EXPECT_EQ(p["velocity_mps"].toDouble(), onset["velocity_mps"].toDouble());
+    EXPECT_EQ(p["frequency_hz"].toDouble(), onset["frequency_hz"].toDouble());
+    EXPECT_EQ(p["kind"].toString(), "torsion-like");
+
+    auto denseArgs = args;
+    denseArgs.insert(denseArgs.end() - 1, {"--eigenvalues", "dense"});
+    const auto d = runCli(denseArgs);
+    ASSERT_EQ(d.code, 0) << d.err;
+    const QJsonObject dense = clitest::jsonObject(d)["points"].toArray()[0].toObject();
+    EXPECT_NEAR(p["velocity_mps"].toDouble(), dense["velocity_mps"].toDouble(), 0.01);
+
+    const auto m =
+        runCli({"analyze", "margin", "--db", FLUTTERLAB_TEST_DEMO_DB, "--specimen", "W-0290",
+                "--series", "SIMULATED W-0290 turbulence root angle 2 deg", "--json"});
+    ASSERT_EQ(m.code, 0) << m.err;
+    const QJsonObject model = clitest::jsonObject(m)["model_first_instability"].toObject();
+    EXPECT_EQ(p["velocity_mps"].toDouble(), model["velocity_mps"].toDouble());
+    EXPECT_EQ(p["frequency_hz"].toDouble(), model["frequency_hz"].toDouble());
+
+    const QJsonObject b = p["branches"].toArray()[0].toObject();
+    ASSERT_TRUE(b["first"].toBool());
+    EXPECT_EQ(b["onset"].toInt(-1), 0);
+    ASSERT_TRUE(b["cycle_velocity_mps"].isDouble()) << r.out;
+    EXPECT_EQ(b["cycle_velocity_mps"].toDouble(), b["velocity_mps"].toDouble());
+    EXPECT_EQ(b["cycle_frequency_hz"].toDouble(), b["frequency_hz"].toDouble());
+    const double u = p["velocity_mps"].toDouble(), f = p["frequency_hz"].toDouble();
+    EXPECT_NEAR(b["cycle_velocity_mps"].toDouble(), u, 5e-3 * u);
+    EXPECT_NEAR(b["cycle_frequency_hz"].toDouble(), f, 0.02 * f);
+    EXPECT_NE(b["cycle_frequency_hz"].toDouble(), f) << "the cycle is not the onset";
 }
