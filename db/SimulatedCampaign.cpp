@@ -217,6 +217,8 @@ SimulatedSeries simulateSeries(Connection& c, const std::string& code, const Ser
     ao.march.stepsPerSecond = o.stepsPerSecond;
     ao.turbulence = o.turbulence;
     ao.tapImpulseNs = o.tapImpulseNs;
+    ao.tapTimeS = o.tapTimeS;
+    ao.tapChordPosition = o.tapChordPosition;
     if (o.turbulence || o.tapImpulseNs > 0) ao.perturbationTwistRad = 0;
     return simulateSeries(c, code, o, calibration::aeroelasticResponse(model, ao));
 }
@@ -249,6 +251,10 @@ SimulatedSeries simulateSeries(Connection& c, const std::string& code, const Ser
                    numtext::significant(units::radToDeg(o.turbulence->rmsAngleRad), 3) +
                    " deg RMS in " + numtext::significant(o.turbulence->minFrequencyHz, 3) + "-" +
                    numtext::significant(o.turbulence->maxFrequencyHz, 3) + " Hz";
+    if (o.tapImpulseNs > 0)
+        s.notes += ", a tap at the tip of " + numtext::significant(o.tapImpulseNs, 3) + " N s at " +
+                   numtext::significant(100 * o.tapChordPosition, 3) + "% chord, " +
+                   numtext::significant(o.tapTimeS, 3) + " s into each record";
     s.modelOptionsJson = o.modelOptionsJson.empty() ? "{}" : o.modelOptionsJson;
     const bool calibrated = calibrationInForce(c, code).has_value();
     Transaction tx(c);

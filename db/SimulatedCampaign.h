@@ -81,6 +81,7 @@ struct SeriesRigOptions {
     // a band-limited random gust (seeded per run by its velocity) and a tap at the tip.
     std::optional<calibration::TurbulenceOptions> turbulence;
     double tapImpulseNs = 0;
+    double tapTimeS = 0.1, tapChordPosition = 0.1;  // into each record [s]; p from the LE
     // The series' model options (a JSON object, keys of docs/cli/report.md): what the GUI and
     // the report predict it with. The demo's: 2 modes with cubic stiffening, i.e. the K22^C
     // fitted to the campaign's static tests (stored with the specimen), like for like with the
