@@ -1,19 +1,27 @@
 // Subcritical flutter prediction for a stored series (SeriesMargin.h) on the demo's
 // turbulence-driven W-0290 series at 2 deg: the simulated rig's truth is known, so the
 // identified torsion-like damping must be the rig model's roots and the trend must point at the
-// first instability.
+// first instability. And the flutter margin F of both modes on a stored series whose records
+// are those of a typical section, F(q) known in closed form (at the end).
 #include "db/SeriesMargin.h"
 #include "TestDb.h"
 #include "core/common/Units.h"
+#include "core/correlation/TypicalSection.h"
 #include "core/lab/LabVocabulary.h"
+#include "core/laminate/Material.h"
+#include "core/structure/Specimen.h"
+#include "db/Acquisition.h"
 #include "db/Database.h"
 #include "db/DemoDatabase.h"
+#include "db/MaterialRepository.h"
 #include "db/RunRepository.h"
 #include "db/SeriesRepository.h"
 #include "db/SimulatedCampaign.h"
+#include "db/SpecimenRepository.h"
 
 #include <gtest/gtest.h>
 #include <memory>
+#include <random>
 
 using namespace flutter;
 using namespace flutter::db;
@@ -141,4 +149,132 @@ TEST_F(SeriesMarginDemo, UnknownSeriesIsRefused) {
     } catch (const InputError& e) {
         EXPECT_EQ(e.field(), "series id");
     }
+}
+
+// ---------------------------------------------------------------------------------------------
+// The flutter margin F of Zimmerman–Weissenburger at series level, on records whose two modes
+// are known in closed form: a stored series of W-0290 whose runs' tip motion is that of a
+// typical section (tests/core/correlation/TypicalSection.h: quasi-steady aerodynamics, for
+// which F(q) is exactly a quadratic in q) shaken by a white gust, recorded through the rig's
+// bridges with their noise, stored, identified output-only and fitted by analyzeSeriesMargin.
+
+namespace {
+
+// A section with W-0290's modes (in-vacuo 12 and 45 Hz, so that its coupled modes fall in the
+// bands the series' model sets: 1B about 12.5–14 Hz, 1T 44–35 Hz over the runs), semi-chord
+// 5 cm and mass ratio 35: flutter at q_F ≈ 562 Pa (30.3 m/s), the bending-like mode's damping
+// 0.18–0.35 over the runs, the torsion-like 0.036–0.01.
+test::TypicalSection section() {
+    test::TypicalSection t;
+    t.bendingHz = 12;
+    t.torsionHz = 45;
+    t.massRatio = 35;
+    t.b = 0.05;
+    return t;
+}
+
+// Characteristic polynomial of the section's state matrix (Faddeev–LeVerrier, no eigenvalue
+// solver) and its Routh–Hurwitz discriminant Δ₃/A₃²: F of the two modes in closed form.
+double closedFormMargin(const test::TypicalSection& t, double q) {
+    const Eigen::Matrix4d a = t.stateMatrix(q);
+    std::vector<double> c(5, 0.0);
+    c[0] = 1;
+    Eigen::Matrix4d m = Eigen::Matrix4d::Zero();
+    for (int k = 1; k <= 4; ++k) {
+        m = a * m + c[size_t(k - 1)] * Eigen::Matrix4d::Identity();
+        c[size_t(k)] = -(a * m).trace() / k;
+    }
+    return (c[1] * c[2] * c[3] - c[3] * c[3] - c[4] * c[1] * c[1]) / (c[1] * c[1]);
+}
+
+// The rig's response model: at speed U the section at q = ½ ρ U² (ρ = 1.226 kg/m³, the margin's
+// air density), 1 mm RMS of tip deflection and 0.2° of tip twist (the gust's intensity only
+// scales the records), each run its own seeded gust.
+calibration::ResponseModel sectionResponse(const test::TypicalSection& t) {
+    return [t](double u, double, double duration, double fs) {
+        std::mt19937 rng(static_cast<unsigned>(std::lround(100 * u)));
+        const auto h = t.turbulenceResponse(0.5 * 1.226 * u * u, duration, fs, 0.02, rng);
+        calibration::TipResponse r;
+        r.model = "typical section (quasi-steady, closed-form F), white gust";
+        auto scaled = [](const std::vector<double>& x, double rms) {
+            double ms = 0;
+            for (double v : x) ms += v * v;
+            const double s = rms / std::sqrt(ms / double(x.size()));
+            std::vector<double> y;
+            for (double v : x) y.push_back(s * v);
+            return y;
+        };
+        r.tipDeflectionM = scaled(h.channels[0].samples, 1e-3);
+        r.tipTwistRad = scaled(h.channels[1].samples, units::degToRad(0.2));
+        return r;
+    };
+}
+
+}  // namespace
+
+// Ten runs at 0.4–0.85 of q_F (120 s at 250 Hz each; fewer runs leave the quadratic's interval
+// open above, on 2 degrees of freedom): both modes are identified at every run; each run's F lies
+// within three of its standard errors (first-order propagation of the identification's uncertainty)
+// of the closed form F(q); and F(q) → 0 extrapolated from them, the series' predicted onset,
+// has a 95% interval holding q_F (the closed form's zero, checked against a second method: the
+// largest real part of the section's eigenvalues changing sign).
+TEST(SeriesMarginClosedForm, FlutterMarginOfTwoModesMeetsTheClosedForm) {
+    dbtest::TempFile file("series-margin-section");
+    Database db(file.path);
+    Connection& c = db.connection();
+    MaterialRepository mr(c);
+    const auto& lib = laminate::MaterialLibrary::bundled();
+    for (const auto& m : lib.plies) mr.insert(m);
+    for (const auto& m : lib.isotropic) mr.insert(m);
+    SpecimenRepository(c).insert(structure::bundledSpecimen("W-0290"));
+    // The rig's static tests and the calibration from them (the runs are reduced through it:
+    // complete, steady below the 10 V threshold).
+    const auto st = simulateStaticTests(c, "W-0290");
+    calibrateFromStaticTests(c, "W-0290", {st.forceTestId, st.momentTestId}, "simulated rig",
+                             "2026-01-01");
+
+    const auto t = section();
+    const double qf = t.flutterDynamicPressure(100, 3000);
+    // The closed form falls with q and vanishes where the eigenvalues cross (two methods).
+    const double f0 = closedFormMargin(t, 0.2 * qf);
+    EXPECT_GT(f0, closedFormMargin(t, 0.6 * qf));
+    EXPECT_NEAR(closedFormMargin(t, qf), 0, 1e-6 * f0) << "F vanishes where the section flutters";
+    SeriesRigOptions o;
+    o.name = "typical section";
+    o.rootAngleRad = 0;
+    for (double r : {0.4, 0.45, 0.5, 0.55, 0.6, 0.65, 0.7, 0.75, 0.8, 0.85})
+        o.velocities.push_back(std::sqrt(2 * r * qf / 1.226));
+    o.durationS = 120;
+    o.sampleRateHz = 250;
+    o.amplitudeThresholdV = 10;
+    const auto s = simulateSeries(c, "W-0290", o, sectionResponse(t));
+    ASSERT_EQ(s.runIds.size(), o.velocities.size());
+    ASSERT_TRUE(s.abortedRunIds.empty());
+
+    const auto m = analyzeSeriesMargin(c, s.seriesId, aeroelastic::AeroelasticConfig{});
+    EXPECT_TRUE(m.skipped.empty()) << (m.skipped.empty() ? "" : m.skipped.front());
+    ASSERT_EQ(m.runs.size(), o.velocities.size());
+    for (const auto& r : m.runs) {
+        SCOPED_TRACE("at " + std::to_string(r.velocity) + " m/s");
+        const auto* b = r.identification.mode("1B");
+        const auto* tt = r.identification.mode("1T");
+        ASSERT_TRUE(b && tt) << r.identification.status.reason;
+        EXPECT_GT(b->dampingSE, 0);
+        EXPECT_GT(tt->dampingSE, 0);
+    }
+    ASSERT_TRUE(m.margin) << "both modes at every run";
+    const auto& a = *m.margin;
+    ASSERT_EQ(a.margin.size(), o.velocities.size());
+    for (size_t i = 0; i < a.margin.size(); ++i)
+        EXPECT_NEAR(a.margin[i].value, closedFormMargin(t, a.dynamicPressurePa[i]),
+                    3 * a.margin[i].standardError)
+            << "q = " << a.dynamicPressurePa[i];
+    const auto& p = a.fromMargin;
+    ASSERT_EQ(p.status.code, SolverReason::Converged) << p.status.reason;
+    EXPECT_EQ(p.quantity, "flutter margin F");
+    EXPECT_LE(p.lowerPa, qf);
+    EXPECT_GE(p.upperPa, qf);
+    EXPECT_NEAR(p.velocity, std::sqrt(2 * qf / 1.226), 0.05 * std::sqrt(2 * qf / 1.226));
+    ASSERT_TRUE(m.predicted());
+    EXPECT_EQ(m.predicted()->quantity, "flutter margin F") << "F's onset when it has one";
 }
