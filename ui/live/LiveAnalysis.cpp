@@ -5,6 +5,7 @@
 
 #include "core/common/Units.h"
 #include "db/Database.h"
+#include "db/DemoDatabase.h"
 #include "db/MaterialRepository.h"
 #include "db/RunRepository.h"
 #include "db/SeriesRepository.h"
@@ -17,6 +18,7 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
+#include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
 #include <QtConcurrent/QtConcurrentRun>
@@ -42,15 +44,51 @@ void LivePanel::buildRunControls(QFormLayout* form) {
     duration_->setRange(1, 3600);
     duration_->setValue(60);
     duration_->setSuffix(" s");
-    gust_ = new QCheckBox("turbulence gust (the demo turbulence series')");
+    gust_ = new QCheckBox("gust");
     gust_->setObjectName("liveGust");
-    gust_->setToolTip("The simulated rig shaken by a band-limited random gust, so that a run "
-                      "below flutter carries a response to identify.");
+    gust_->setToolTip("The simulated rig shaken by a band-limited random gust (the demo "
+                      "turbulence series' band), so that a run below flutter carries a response "
+                      "to identify.");
+    gustRms_ = new QDoubleSpinBox;
+    gustRms_->setObjectName("liveGustRms");
+    gustRms_->setDecimals(3);
+    gustRms_->setRange(0.001, 5);
+    gustRms_->setSingleStep(0.05);
+    gustRms_->setValue(units::radToDeg(db::demoTurbulenceSeries().turbulence->rmsAngleRad));
+    gustRms_->setSuffix(" deg RMS");
+    tap_ = new QCheckBox("tip tap");
+    tap_->setObjectName("liveTap");
+    tap_->setToolTip("An impulse at the tip, 10% chord, into the simulated rig's record: after "
+                     "it the record is a free decay of the wing's modes.");
+    tapImpulse_ = new QDoubleSpinBox;
+    tapImpulse_->setObjectName("liveTapImpulse");
+    tapImpulse_->setDecimals(4);
+    tapImpulse_->setRange(0.0001, 1);
+    tapImpulse_->setSingleStep(0.001);
+    tapImpulse_->setValue(0.002);
+    tapImpulse_->setSuffix(" N s");
+    tapTime_ = new QDoubleSpinBox;
+    tapTime_->setObjectName("liveTapTime");
+    tapTime_->setDecimals(2);
+    tapTime_->setRange(0, 3600);
+    tapTime_->setValue(0.1);
+    tapTime_->setPrefix("at ");
+    tapTime_->setSuffix(" s");
+    auto* gustRow = new QHBoxLayout;
+    gustRow->addWidget(gust_);
+    gustRow->addWidget(gustRms_);
+    auto* tapRow = new QHBoxLayout;
+    tapRow->addWidget(tap_);
+    tapRow->addWidget(tapImpulse_);
+    tapRow->addWidget(tapTime_);
     form->addRow("Series", series_);
     form->addRow("Tunnel speed", velocity_);
     form->addRow("Root angle", rootAngle_);
     form->addRow("Rig length", duration_);
-    form->addRow("Rig input", gust_);
+    form->addRow("Rig input", gustRow);
+    form->addRow("", tapRow);
+    for (QCheckBox* b : {gust_, tap_})
+        connect(b, &QCheckBox::toggled, this, [this] { updateButtons(); });
     connect(series_, &QLineEdit::editingFinished, this, &LivePanel::rootAngleFromSeries);
     connect(velocity_, qOverload<double>(&QDoubleSpinBox::valueChanged), this,
             [this] { updateMargin(); });
@@ -73,6 +111,14 @@ void LivePanel::setRunConditions(const QString& series, double velocity, double 
     velocity_->setValue(velocity);
     duration_->setValue(rigLengthS);
     gust_->setChecked(gust);
+}
+
+void LivePanel::setGustRms(double degrees) { gustRms_->setValue(degrees); }
+
+void LivePanel::setTap(double impulseNs, double timeS) {
+    tap_->setChecked(impulseNs > 0);
+    if (impulseNs > 0) tapImpulse_->setValue(impulseNs);
+    tapTime_->setValue(timeS);
 }
 
 void LivePanel::setRootAngle(double degrees) { rootAngle_->setValue(degrees); }

@@ -6,6 +6,7 @@
 #include "db/SpecimenRepository.h"
 #include "ui/data/DatabaseSession.h"
 #include "ui/live/LivePanelState.h"
+#include "ui/plots/PlotBuilder.h"
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -156,6 +157,8 @@ void LivePanel::buildScope() {
     for (auto* p : {outputPlot_, physicalPlot_}) {
         p->setAutoReplot(false);
         p->setMinimumSize(360, 180);
+        for (int axis : {QwtPlot::xBottom, QwtPlot::yLeft, QwtPlot::yRight})
+            setPointDecimalTickLabels(*p, axis);  // "1000", "0.5" as the readouts write them
     }
     auto* scope = new QVBoxLayout;
     scope->addWidget(outputPlot_, 1);
@@ -219,8 +222,11 @@ void LivePanel::updateButtons() {
     stopButton_->setEnabled(on);
     for (QWidget* w :
          std::initializer_list<QWidget*>{source_, map_, rate_, bench_, specimen_, series_,
-                                         velocity_, rootAngle_, duration_, gust_})
+                                         velocity_, rootAngle_, duration_, gust_, tap_})
         w->setEnabled(!busy);
+    gustRms_->setEnabled(!busy && gust_->isChecked());
+    tapImpulse_->setEnabled(!busy && tap_->isChecked());
+    tapTime_->setEnabled(!busy && tap_->isChecked());
 }
 
 }  // namespace flutter::ui

@@ -71,6 +71,11 @@ public:
     // theirs), tunnel speed [m/s], the simulated rig's record length [s] and whether the rig
     // carries the demo turbulence series' gust.
     void setRunConditions(const QString& series, double velocity, double rigLengthS, bool gust);
+    // The simulated rig's gust intensity [deg RMS] (with the gust on; default the demo
+    // turbulence series') and a tap at the tip, impulse [N·s] at timeS into the rig's record
+    // (a free decay; impulse 0: none), as the CLI's simulate series --gust-rms-deg / --tap-ns.
+    void setGustRms(double degrees);
+    void setTap(double impulseNs, double timeS);
     void setRootAngle(double degrees);
     double rootAngleDegrees() const;
 
@@ -132,7 +137,8 @@ private:
                    *duration_ = nullptr;
     QPushButton *zeroButton_ = nullptr, *startButton_ = nullptr, *recordButton_ = nullptr,
                 *stopButton_ = nullptr;
-    QCheckBox* gust_ = nullptr;
+    QCheckBox *gust_ = nullptr, *tap_ = nullptr;
+    QDoubleSpinBox *gustRms_ = nullptr, *tapImpulse_ = nullptr, *tapTime_ = nullptr;
     QLabel *readouts_ = nullptr, *status_ = nullptr, *counter_ = nullptr, *damping_ = nullptr,
            *margin_ = nullptr;
     std::optional<MarginBand> marginBand_;

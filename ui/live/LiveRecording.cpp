@@ -52,18 +52,20 @@ int indexOf(const std::vector<signal::ChannelInfo>& ch, const std::string& name)
     return -1;
 }
 
-// The simulated rig's response shaken by the demo turbulence series' gust, marched as that
-// series is (db::simulateSeries with db::demoTurbulenceSeries(): its model, settling time,
-// step rate and gust; no initial twist perturbation, the gust excites the wing). What it reads
-// from the database is read here, on the GUI thread (its connection); the model and the
-// response are built by build(), on the worker thread.
+// The simulated rig's response to an input, marched as the demo turbulence series is
+// (db::simulateSeries with db::demoTurbulenceSeries(): its model, settling time, step rate and
+// gust band): the gust at the RMS angle asked for, a tap at the tip, or both; no initial twist
+// perturbation, the input excites the wing. What it reads from the database is read here, on
+// the GUI thread (its connection); the model and the response are built by build(), on the
+// worker thread.
 struct GustInputs {
     structure::Specimen specimen;
     laminate::MaterialLibrary library;
     aeroelastic::AeroelasticConfig config;
     calibration::AeroelasticResponseOptions options;
 
-    GustInputs(db::Connection& c, const std::string& code) {
+    GustInputs(db::Connection& c, const std::string& code, std::optional<double> gustRmsRad,
+               double tapImpulseNs, double tapTimeS) {
         const db::SeriesRigOptions d = db::demoTurbulenceSeries();
         const auto spec = db::SpecimenRepository(c).find(code);
         if (!spec) throw InputError("specimen", code, "must be stored in the database");
@@ -75,7 +77,13 @@ struct GustInputs {
         if (d.cubicStiffening) config.cubicTorsion = db::rigCubicTorsion(c, code, d.modes);
         options.settleS = d.settleS;
         options.march.stepsPerSecond = d.stepsPerSecond;
-        options.turbulence = d.turbulence;
+        options.turbulence.reset();
+        if (gustRmsRad) {
+            options.turbulence = d.turbulence;
+            options.turbulence->rmsAngleRad = *gustRmsRad;
+        }
+        options.tapImpulseNs = tapImpulseNs;
+        options.tapTimeS = tapTimeS;
         options.perturbationTwistRad = 0;
     }
     calibration::ResponseModel build() const {
@@ -138,12 +146,19 @@ void LivePanel::start() {
             s_->calibration = db::calibrationInForce(c, code);
             if (req.spec.kind == daq::SourceKind::Simulated) {
                 auto rig = db::rigSourceSetup(c, code);
-                if (gust_->isChecked()) {
-                    job.gust.emplace(c, code);
-                    s_->thresholdV = db::demoTurbulenceSeries().amplitudeThresholdV;
-                } else {
-                    s_->thresholdV = rig.amplitudeThresholdV;
-                }
+                const bool gust = gust_->isChecked(), tap = tap_->isChecked();
+                if (tap && !(tapTime_->value() < duration_->value()))
+                    throw InputError("tap time [s]", InputError::str(tapTime_->value()),
+                                     "must lie before the end of the rig's record (rig length " +
+                                         InputError::str(duration_->value()) + " s)");
+                if (gust || tap)
+                    job.gust.emplace(c, code,
+                                     gust
+                                         ? std::optional<double>(units::degToRad(gustRms_->value()))
+                                         : std::nullopt,
+                                     tap ? tapImpulse_->value() : 0.0, tapTime_->value());
+                s_->thresholdV =
+                    gust ? db::demoTurbulenceSeries().amplitudeThresholdV : rig.amplitudeThresholdV;
                 calibration::RunRigOptions ro;
                 ro.velocity = velocity_->value();
                 ro.rootAngle = units::degToRad(rootAngle_->value());

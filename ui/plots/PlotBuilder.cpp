@@ -318,15 +318,8 @@ void padAutoscaledAxis(QwtPlot& plot, int axis, const PlotSpec& spec, int badgeL
     plot.setAxisScale(axis, lo, hi);
 }
 
-// Tick labels with a decimal point in every locale, as the tables, the CSV and the JSON write
-// numbers (QwtScaleDraw's own labels follow the system locale: "0,5" beside "0.5" in a table).
-class PointDecimalScaleDraw : public QwtScaleDraw {
-public:
-    QwtText label(double value) const override { return QLocale::c().toString(value); }
-};
-
 void configureAxis(QwtPlot& plot, int axis, const PlotAxis& a) {
-    plot.setAxisScaleDraw(axis, new PointDecimalScaleDraw());
+    setPointDecimalTickLabels(plot, axis);
     QwtText title(a.label());
     QFont f = withoutLigatures(plot.axisFont(axis));
     f.setPointSizeF(10.0);
@@ -344,6 +337,20 @@ void configureAxis(QwtPlot& plot, int axis, const PlotAxis& a) {
 }
 
 }  // namespace
+
+namespace {
+// Tick labels with a decimal point in every locale, as the tables, the CSV and the JSON write
+// numbers (QwtScaleDraw's own labels follow the system locale: "0,5" beside "0.5" in a table,
+// "1,000" or "1.000" for a thousand).
+class PointDecimalScaleDraw : public QwtScaleDraw {
+public:
+    QwtText label(double value) const override { return QLocale::c().toString(value); }
+};
+}  // namespace
+
+void setPointDecimalTickLabels(QwtPlot& plot, int axis) {
+    plot.setAxisScaleDraw(axis, new PointDecimalScaleDraw());
+}
 
 std::unique_ptr<QwtPlot> PlotBuilder::build(const PlotSpec& spec, QWidget* parent) {
     auto plot = std::make_unique<QwtPlot>(parent);

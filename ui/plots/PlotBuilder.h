@@ -51,6 +51,10 @@ void highlightRuns(QwtPlot& plot, const QSet<qint64>& runIds);
 // A colour no series is drawn in (the palette and the velocity scale leave it out).
 QColor highlightColor();
 
+// Tick labels of `axis` with a decimal point and no group separator whatever the locale (the
+// builder's axes have them; a plot made elsewhere, e.g. the Live panel's, calls this).
+void setPointDecimalTickLabels(QwtPlot& plot, int axis);
+
 // font with ligatures disabled, so text extracted from PDF output reads "fl", not U+FB02.
 QFont withoutLigatures(QFont font);
 

@@ -5,6 +5,7 @@
 #include "ui/live/LivePanel.h"
 
 #include "core/common/Error.h"
+#include "db/Acquisition.h"
 #include "db/Database.h"
 #include "db/DemoDatabase.h"
 #include "db/RunRepository.h"
@@ -359,4 +360,74 @@ TEST(LivePanel, TurbulenceRigRunShowsItsDampingEstimateAndMargin) {
     EXPECT_NEAR(a->frequencyHz, s.model[1].frequencyHz, a->frequencyHalfWidth);
 }
 
+#endif
+
+#ifdef FLUTTERLAB_HAVE_DAQ
+// The panel's tap reaches the simulated rig: W-0290 at 20 m/s and 0° (below flutter), no gust,
+// a 0.002 N s tap 2.5 s into a 4 s record at 500 Hz, recorded from the start. The wing rests on
+// its steady deflection until the tap (no initial perturbation with an input: the stored torsion
+// output is flat to the instrument's noise), then rings and decays — its 1T damping of a few per
+// cent empties the ring within half a second. A tap after the record's end is refused, naming
+// the rule, and nothing starts.
+TEST(LivePanel, TapAtTheTipGivesTheSimulatedRigAFreeDecay) {
+    QTemporaryDir dir;
+    ui::DatabaseSession session;
+    ASSERT_TRUE(session.open(ui::test::demoDatabaseCopy(dir), false));
+    auto& c = session.database().connection();
+    ui::LivePanel panel(&session);
+    panel.resize(1280, 800);
+    panel.show();
+    panel.setSource("simulated", "", 500);
+    panel.refreshSpecimens();
+    panel.setSpecimen("W-0290");
+    panel.setRunConditions("tap test", 20.0, 4, false);
+    panel.setRootAngle(0);
+
+    panel.setTap(0.002, 4.5);  // after the record's end
+    panel.start();
+    EXPECT_FALSE(panel.running());
+    EXPECT_NE(panel.statusText().indexOf("tap time [s] = 4.5: must lie before the end of the "
+                                         "rig's record (rig length 4 s)"),
+              -1)
+        << panel.statusText().toStdString();
+
+    panel.setTap(0.002, 2.5);
+    panel.start();
+    ASSERT_TRUE(panel.running()) << panel.statusText().toStdString();
+    panel.record();
+    ASSERT_TRUE(panel.recording()) << panel.statusText().toStdString();
+    TickWatch w;
+    // the rig's record ends after 4 s; the panel's next tick stops and stores the run
+    w.until([&] { return panel.lastRunId() > 0; }, 20000);
+    const auto id = panel.lastRunId();
+    ASSERT_GT(id, 0) << panel.statusText().toStdString();
+    const auto h = db::loadRunHistory(c, id);
+    int torsion = -1;
+    for (std::size_t i = 0; i < h.channels.size(); ++i)
+        if (h.channels[i].name == "torsion") torsion = int(i);
+    ASSERT_GE(torsion, 0);
+    const auto& x = h.channels[std::size_t(torsion)].samples;
+    ASSERT_GT(x.size(), 1000u);
+    // the peak after the tap, and the record before it and well after it
+    std::size_t peak = 0;
+    double mean = 0;
+    const std::size_t quiet = x.size() / 4;
+    for (std::size_t i = 0; i < quiet; ++i) mean += x[i] / double(quiet);
+    for (std::size_t i = 0; i < x.size(); ++i)
+        if (std::abs(x[i] - mean) > std::abs(x[peak] - mean)) peak = i;
+    auto rms = [&](std::size_t a, std::size_t b) {
+        double s = 0;
+        for (std::size_t i = a; i < b; ++i) s += (x[i] - mean) * (x[i] - mean);
+        return std::sqrt(s / double(b - a));
+    };
+    const double before = rms(0, quiet), ring = rms(peak, std::min(x.size(), peak + 25)),
+                 later = rms(std::min(x.size() - 50, peak + 250), x.size());
+    EXPECT_GT(peak, x.size() / 2) << "the tap falls 2.5 s into the 4 s record";
+    EXPECT_GT(ring, 20 * before) << before << " V before the tap, " << ring << " after it";
+    EXPECT_LT(later, 0.2 * ring) << "0.5 s after the tap the ring has decayed";
+    const auto run = db::RunRepository(c).find(id);
+    ASSERT_TRUE(run);
+    EXPECT_LT(later, 2 * before) << "back at the instrument's noise";
+    EXPECT_FALSE(run->flutterObserved) << "a decaying ring is not a limit cycle";
+}
 #endif
