@@ -205,16 +205,16 @@ std::int64_t simulateVibration(Connection& c, const std::string& code, double sc
     return VibrationRepository(c).insert(calibration::simulateVibrationTest(rig.model, o));
 }
 
-SimulatedSeries simulateSeries(Connection& c, const std::string& code, const SeriesRigOptions& o) {
-    const auto spec = specimenOf(c, code);
-    aeroelastic::AeroelasticConfig cfg;
-    cfg.modes = o.modes;
-    cfg.gaussPoints = o.gaussPoints;
-    cfg.cubicStiffening = o.cubicStiffening;
-    if (o.cubicStiffening) cfg.cubicTorsion = rigCubicTorsion(c, code, o.modes);
-    auto model =
-        std::make_shared<aeroelastic::AeroelasticModel>(spec, MaterialRepository(c).library(), cfg);
-    calibration::AeroelasticResponseOptions ao;
+SeriesResponseInputs seriesResponseInputs(Connection& c, const std::string& code,
+                                          const SeriesRigOptions& o) {
+    SeriesResponseInputs in;
+    in.specimen = specimenOf(c, code);
+    in.library = MaterialRepository(c).library();
+    in.config.modes = o.modes;
+    in.config.gaussPoints = o.gaussPoints;
+    in.config.cubicStiffening = o.cubicStiffening;
+    if (o.cubicStiffening) in.config.cubicTorsion = rigCubicTorsion(c, code, o.modes);
+    auto& ao = in.options;
     ao.settleS = o.settleS;
     ao.march.stepsPerSecond = o.stepsPerSecond;
     ao.turbulence = o.turbulence;
@@ -222,7 +222,16 @@ SimulatedSeries simulateSeries(Connection& c, const std::string& code, const Ser
     ao.tapTimeS = o.tapTimeS;
     ao.tapChordPosition = o.tapChordPosition;
     if (o.turbulence || o.tapImpulseNs > 0) ao.perturbationTwistRad = 0;
-    return simulateSeries(c, code, o, calibration::aeroelasticResponse(model, ao));
+    return in;
+}
+
+calibration::ResponseModel SeriesResponseInputs::build() const {
+    return calibration::aeroelasticResponse(
+        std::make_shared<aeroelastic::AeroelasticModel>(specimen, library, config), options);
+}
+
+SimulatedSeries simulateSeries(Connection& c, const std::string& code, const SeriesRigOptions& o) {
+    return simulateSeries(c, code, o, seriesResponseInputs(c, code, o).build());
 }
 
 SimulatedSeries simulateSeries(Connection& c, const std::string& code, const SeriesRigOptions& o,

@@ -5,8 +5,10 @@
 // calibrations fitted to them, series, runs and time histories; people see "SIMULATED" in
 // labels and names and operator "simulated rig"). Measured mode shapes: 3 x 5 points per mode.
 #include "core/aeroelastic/StabilityBoundary.h"
+#include "core/calibration/AeroelasticResponse.h"
 #include "core/calibration/SimulatedRig.h"
 #include "core/calibration/TurbulenceGust.h"
+#include "core/laminate/Material.h"
 #include "core/numerics/SolverStatus.h"
 #include "db/Acquisition.h"
 #include "db/Connection.h"
@@ -100,6 +102,19 @@ struct SimulatedSeries {
 // Runs from the aeroelastic time marching (calibration/AeroelasticResponse.h). Each run and its
 // time histories are stored; when a calibration is in force each run is reduced through it.
 SimulatedSeries simulateSeries(Connection& c, const std::string& code, const SeriesRigOptions& opt);
+// What the rig's response to a series' options is made of (its model: modes, Gauss points, cubic
+// stiffening with the rig's K22^C; its march: settling, step rate, gust, tap — with a gust or a
+// tap, no initial twist perturbation), read on the caller's connection; build() makes the
+// response without the database (the Live panel builds it on a worker thread).
+struct SeriesResponseInputs {
+    structure::Specimen specimen;
+    laminate::MaterialLibrary library;
+    aeroelastic::AeroelasticConfig config;
+    calibration::AeroelasticResponseOptions options;
+    calibration::ResponseModel build() const;
+};
+SeriesResponseInputs seriesResponseInputs(Connection& c, const std::string& code,
+                                          const SeriesRigOptions& opt);
 // The same with any response model (e.g. calibration::sinusoidalResponse for tests).
 SimulatedSeries simulateSeries(Connection& c, const std::string& code, const SeriesRigOptions& opt,
                                const calibration::ResponseModel& response);

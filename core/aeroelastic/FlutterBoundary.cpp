@@ -199,10 +199,7 @@ std::string BoundaryContinuation::rejection(LcoPoint& p, Eigen::VectorXd& phys) 
     const std::string at = "at " + InputError::str(units::radToDeg(p.state.rootAngle)) +
                            " deg and " + InputError::str(p.state.velocity) + " m/s ";
     if (!p.status.converged) return "Newton stopped " + at + "(" + p.status.reason + ")";
-    const Eigen::VectorXcd X =
-        p.state.q.cos.cast<std::complex<double>>() -
-        std::complex<double>(0, 1) * p.state.q.sin.cast<std::complex<double>>();
-    if (const double share = torsionShare(m_, X); share < 0.5)
+    if (const double share = torsionShare(m_, firstHarmonicPhasor(p.state)); share < 0.5)
         return "a bending-like cycle " + at + "(torsion share " + InputError::str(share) + ")";
     if (!onPhysicalBranch(m_, p.state, phys))
         return "a cycle " + at + "whose mean is off the steady branch connected to rest";
@@ -247,9 +244,7 @@ LcoPoint BoundaryContinuation::onsetStart(double th1, LcoPoint cold, Eigen::Vect
     }
     const double k1 = units::hzToRadPerS(on.frequencyHz) * m_.semiChord() / on.velocity;
     const HarmonicState u = guessFromUg(m_, f0_, o_.parameter, o_.amplitude, 0.0);
-    const Eigen::VectorXcd ugShape =
-        u.q.cos.cast<std::complex<double>>() -
-        std::complex<double>(0, 1) * u.q.sin.cast<std::complex<double>>();
+    const Eigen::VectorXcd ugShape = firstHarmonicPhasor(u);
     // The mean: the steady state connected to rest at the onset (guessFromShape's cold steady
     // solve may land on another steady state past divergence).
     const RestBranch rest = steadyFromRest(m_, on.velocity, th1);
@@ -282,18 +277,13 @@ LcoPoint BoundaryContinuation::robustStep(double next, const Eigen::VectorXd& me
     from.found = true;
     from.velocity = cur_.state.velocity;
     from.frequencyHz = cur_.frequencyHz;
-    from.mode = cur_.state.q.cos.cast<std::complex<double>>() -
-                std::complex<double>(0, 1) * cur_.state.q.sin.cast<std::complex<double>>();
+    from.mode = firstHarmonicPhasor(cur_.state);
     OnsetStart r =
         lcoFromOnset(m_, o_.parameter, next, o_.amplitude, from, res_.ug, o_.newton, mean, o_.hb);
     iters_ += r.point.status.iterations;
     LcoPoint& p = r.point;
-    if (p.status.converged) {
-        const Eigen::VectorXcd X =
-            p.state.q.cos.cast<std::complex<double>>() -
-            std::complex<double>(0, 1) * p.state.q.sin.cast<std::complex<double>>();
-        if (torsionShare(m_, X) < 0.5) p.status.converged = false;
-    }
+    if (p.status.converged && torsionShare(m_, firstHarmonicPhasor(p.state)) < 0.5)
+        p.status.converged = false;
     return p;
 }
 

@@ -28,6 +28,7 @@
 #include "core/numerics/NewtonSolver.h"
 
 #include <Eigen/Core>
+#include <complex>
 #include <memory>
 #include <string>
 
@@ -72,6 +73,13 @@ template <class T> struct HarmonicStateT {
     int harmonics() const { return 1 + int(higher.cols()) / 2; }
 };
 using HarmonicState = HarmonicStateT<double>;
+
+// The first harmonic of the modal coordinates as a phasor, X = q_c − i q_s (model.md §1): the
+// form the eigenvector rules of FirstInstability.h (torsion share, kind) read.
+inline Eigen::VectorXcd firstHarmonicPhasor(const HarmonicState& s) {
+    return s.q.cos.cast<std::complex<double>>() -
+           std::complex<double>(0, 1) * s.q.sin.cast<std::complex<double>>();
+}
 
 class AftEvaluator;
 

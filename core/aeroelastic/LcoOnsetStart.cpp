@@ -197,8 +197,7 @@ OnsetStart lcoFromOnset(const AeroelasticModel& m, AmplitudeParameter par, doubl
     std::vector<Eigen::VectorXcd> shapes{on.mode};
     if (!ug0.flutter.empty()) {
         const HarmonicState u = guessFromUg(m, ug0.flutter.front(), par, amp, 0.0);
-        shapes.push_back(u.q.cos.cast<std::complex<double>>() -
-                         std::complex<double>(0, 1) * u.q.sin.cast<std::complex<double>>());
+        shapes.push_back(firstHarmonicPhasor(u));
     }
     OnsetRoutes routes(m, par, th, amp, shapes, newton, res, mean, hb);
     if (routes.direct() || routes.homotopyFromAbove() || routes.steadyMeanBothSides()) return res;

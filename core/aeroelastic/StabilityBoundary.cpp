@@ -39,10 +39,8 @@ void OnsetLcoOptions::validate() const {
 }
 
 InstabilityKind cycleKind(const AeroelasticModel& m, const LcoPoint& p) {
-    const Eigen::VectorXcd X =
-        p.state.q.cos.cast<std::complex<double>>() -
-        std::complex<double>(0, 1) * p.state.q.sin.cast<std::complex<double>>();
-    return torsionShare(m, X) >= 0.5 ? InstabilityKind::TorsionLike : InstabilityKind::BendingLike;
+    return torsionShare(m, firstHarmonicPhasor(p.state)) >= 0.5 ? InstabilityKind::TorsionLike
+                                                                : InstabilityKind::BendingLike;
 }
 
 namespace {

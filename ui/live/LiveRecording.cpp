@@ -52,50 +52,13 @@ int indexOf(const std::vector<signal::ChannelInfo>& ch, const std::string& name)
     return -1;
 }
 
-// The simulated rig's response to an input, marched as the demo turbulence series is
-// (db::simulateSeries with db::demoTurbulenceSeries(): its model, settling time, step rate and
-// gust band): the gust at the RMS angle asked for, a tap at the tip, or both; no initial twist
-// perturbation, the input excites the wing. What it reads from the database is read here, on
-// the GUI thread (its connection); the model and the response are built by build(), on the
-// worker thread.
-struct GustInputs {
-    structure::Specimen specimen;
-    laminate::MaterialLibrary library;
-    aeroelastic::AeroelasticConfig config;
-    calibration::AeroelasticResponseOptions options;
-
-    GustInputs(db::Connection& c, const std::string& code, std::optional<double> gustRmsRad,
-               double tapImpulseNs, double tapTimeS) {
-        const db::SeriesRigOptions d = db::demoTurbulenceSeries();
-        const auto spec = db::SpecimenRepository(c).find(code);
-        if (!spec) throw InputError("specimen", code, "must be stored in the database");
-        specimen = *spec;
-        library = db::MaterialRepository(c).library();
-        config.modes = d.modes;
-        config.gaussPoints = d.gaussPoints;
-        config.cubicStiffening = d.cubicStiffening;
-        if (d.cubicStiffening) config.cubicTorsion = db::rigCubicTorsion(c, code, d.modes);
-        options.settleS = d.settleS;
-        options.march.stepsPerSecond = d.stepsPerSecond;
-        options.turbulence.reset();
-        if (gustRmsRad) {
-            options.turbulence = d.turbulence;
-            options.turbulence->rmsAngleRad = *gustRmsRad;
-        }
-        options.tapImpulseNs = tapImpulseNs;
-        options.tapTimeS = tapTimeS;
-        options.perturbationTwistRad = 0;
-    }
-    calibration::ResponseModel build() const {
-        return calibration::aeroelasticResponse(
-            std::make_shared<aeroelastic::AeroelasticModel>(specimen, library, config), options);
-    }
-};
-
-// What Start hands the worker thread: the request, and the gust to build into its rig.
+// What Start hands the worker thread: the request, and the rig's response to an input (a gust,
+// a tap) to build into it there — marched as the demo turbulence series is
+// (db::demoTurbulenceSeries(): its model, settling time, step rate and gust band), read from the
+// database on the GUI thread (db::seriesResponseInputs).
 struct SourceJob {
     daq::SourceRequest request;
-    std::optional<GustInputs> gust;
+    std::optional<db::SeriesResponseInputs> input;
 };
 
 // The simulated rig's source, made on a worker thread: it synthesises its whole run when it is
@@ -113,7 +76,7 @@ std::unique_ptr<signal::SampleSource> makeSourceOffThread(LivePanel* panel, Sour
     QObject::connect(&watcher, &QFutureWatcherBase::finished, &loop, &QEventLoop::quit);
     watcher.setFuture(QtConcurrent::run([out, job = std::move(job)]() mutable {
         try {
-            if (job.gust) job.request.rig->response = job.gust->build();
+            if (job.input) job.request.rig->response = job.input->build();
             out->source = daq::makeSource(job.request);
         } catch (...) {
             out->error = std::current_exception();
@@ -151,12 +114,16 @@ void LivePanel::start() {
                     throw InputError("tap time [s]", InputError::str(tapTime_->value()),
                                      "must lie before the end of the rig's record (rig length " +
                                          InputError::str(duration_->value()) + " s)");
-                if (gust || tap)
-                    job.gust.emplace(c, code,
-                                     gust
-                                         ? std::optional<double>(units::degToRad(gustRms_->value()))
-                                         : std::nullopt,
-                                     tap ? tapImpulse_->value() : 0.0, tapTime_->value());
+                if (gust || tap) {
+                    db::SeriesRigOptions d = db::demoTurbulenceSeries();
+                    if (gust)
+                        d.turbulence->rmsAngleRad = units::degToRad(gustRms_->value());
+                    else
+                        d.turbulence.reset();
+                    d.tapImpulseNs = tap ? tapImpulse_->value() : 0.0;
+                    d.tapTimeS = tapTime_->value();
+                    job.input = db::seriesResponseInputs(c, code, d);
+                }
                 s_->thresholdV =
                     gust ? db::demoTurbulenceSeries().amplitudeThresholdV : rig.amplitudeThresholdV;
                 calibration::RunRigOptions ro;
